@@ -1,0 +1,40 @@
+# tubenet developer targets. `make help` lists them.
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+
+.DEFAULT_GOAL := help
+.PHONY: help install test lint format validate bench table clean
+
+help: ## list the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
+
+install: ## create .venv and install tubenet with its dev tools
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[dev]'
+
+test: ## run the test suite
+	$(BIN)/pytest
+
+lint: ## ruff (lint + format check) and mypy on the package
+	$(BIN)/ruff check tubenet_cli tests bench
+	$(BIN)/ruff format --check tubenet_cli tests bench
+	$(BIN)/mypy tubenet_cli
+
+format: ## apply ruff formatting and safe fixes
+	$(BIN)/ruff check --fix tubenet_cli tests bench
+	$(BIN)/ruff format tubenet_cli tests bench
+
+validate: ## validate every shipped design
+	$(BIN)/tubenet validate designs/*.yaml
+
+bench: ## run the benchmarks (results go to bench/RESULTS.md by hand)
+	$(BIN)/python bench/section_bench.py
+	$(BIN)/python bench/gcode_bench.py
+
+table: ## regenerate the shipped cross-section table (slow)
+	$(BIN)/python -m tubenet_cli.physics.table build
+
+clean: ## remove the virtual environment and caches
+	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache build *.egg-info

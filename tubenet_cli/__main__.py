@@ -1,0 +1,3 @@
+from tubenet_cli.cli import main
+
+main()

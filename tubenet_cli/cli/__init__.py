@@ -1,0 +1,41 @@
+"""The ``tubenet`` command line: a thin click layer over the core library.
+
+Each sub-command lives in its own module and turns options into one core
+call. Only this package imports click and rich. stdout carries only the
+requested output; messages, progress and warnings go to stderr.
+"""
+
+from __future__ import annotations
+
+import click
+
+from tubenet_cli import __version__
+from tubenet_cli.cli import (
+    design_cmds,
+    gcode_cmd,
+    predict_cmd,
+    section_cmd,
+    svg_cmd,
+)
+
+__all__ = ["main"]
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="tubenet")
+def main() -> None:
+    """Design heat-sealed inflatable tube networks: predict, draw, weld.
+
+    \b
+    Typical session:
+      tubenet init my-gripper            # commented starter design
+      tubenet validate my-gripper.yaml   # schema + physics + airtightness checks
+      tubenet predict my-gripper.yaml    # inflated shape at the design pressures
+      tubenet svg my-gripper.yaml -o my-gripper.svg
+      tubenet gcode my-gripper.yaml > my-gripper.gcode
+    """
+
+
+for _module in (design_cmds, section_cmd, predict_cmd, svg_cmd, gcode_cmd):
+    for _command in _module.COMMANDS:
+        main.add_command(_command)

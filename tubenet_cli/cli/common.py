@@ -1,0 +1,51 @@
+"""Helpers shared by the CLI commands: loading designs, reporting, writing."""
+
+from __future__ import annotations
+
+import sys
+
+import click
+
+from tubenet_cli.design.errors import DesignError
+from tubenet_cli.design.layout import Design
+from tubenet_cli.io import write_atomic
+
+__all__ = ["load_or_exit", "emit", "warn"]
+
+
+def warn(message: str) -> None:
+    """Print a message on stderr (never on stdout)."""
+    click.echo(message, err=True)
+
+
+def load_or_exit(path: str) -> Design:
+    """Load and validate a design; on errors print them on stderr and exit 1.
+
+    Warnings are printed on stderr and do not stop the command.
+    """
+    from tubenet_cli.design.loader import load_design_with_warnings
+
+    try:
+        design, warnings = load_design_with_warnings(path)
+    except DesignError as error:
+        for problem in error.problems:
+            warn(str(problem))
+        sys.exit(1)
+    for problem in warnings:
+        warn(str(problem))
+    return design
+
+
+def emit(text: str | bytes, output: str | None) -> None:
+    """Write generated output to ``output`` atomically, or to stdout if None.
+
+    Call only once generation has succeeded, so nothing is half-written.
+    """
+    if output is None or output == "-":
+        if isinstance(text, bytes):
+            sys.stdout.buffer.write(text)
+        else:
+            sys.stdout.write(text)
+        sys.stdout.flush()
+    else:
+        write_atomic(output, text)

@@ -1,0 +1,3 @@
+"""Design-file commands: validate, schema, init, materials (being built)."""
+
+COMMANDS: list = []

@@ -1,0 +1,63 @@
+"""SeamPattern: the geometry that is welded, cut and glued (mm, design frame).
+
+Produced by ``tubenet_cli.fabrication.seams.seam_pattern(design)``; read by
+the SVG writer, the airtightness checks and the G-code toolpath planner, so
+that what is welded is exactly what was drawn.
+
+Frame: x along the tubes, y across them, origin at the lower-left corner of
+the network (before the inlet and arches), units mm, seen from the iron
+(recto up).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from shapely.geometry import LineString, MultiPolygon, Polygon
+
+from tubenet_cli.design.layout import Face
+
+__all__ = ["PatchShape", "SeamPattern"]
+
+
+@dataclass(frozen=True)
+class PatchShape:
+    """Outline of one stiffening patch, to cut and glue on ``face``."""
+
+    tube: int
+    face: Face
+    outline: Polygon
+
+
+@dataclass(frozen=True)
+class SeamPattern:
+    """Everything drawn and welded for one design (all lengths mm).
+
+    Attributes:
+        seams: centre lines of every seam to weld (the iron follows them).
+        seam_width: width of a seam, mm; the welded area is each centre
+            line buffered by seam_width / 2 (flat caps where seams end on
+            other seams, round at free ends).
+        welded: union of the buffered seams (what the SVG fills).
+        outline: the cut line around the part, a polygon.
+        air: the air region (inside the outer seam, minus the welded area),
+            which must be one connected region containing the inlet.
+        inlet_mouth: where the connector goes (a short segment across the
+            inlet channel at the outline).
+        patches: patch outlines on each face.
+        marks: registration marks (small crosses), as line strings.
+    """
+
+    seams: tuple[LineString, ...]
+    seam_width: float
+    welded: Polygon | MultiPolygon
+    outline: Polygon
+    air: Polygon | MultiPolygon
+    inlet_mouth: LineString
+    patches: tuple[PatchShape, ...]
+    marks: tuple[LineString, ...]
+
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(xmin, ymin, xmax, ymax) of the outline, mm."""
+        return tuple(self.outline.bounds)  # type: ignore[return-value]
