@@ -227,6 +227,8 @@ class Network:
         zones: the zones, bottom to top.
         min_channel: narrowest allowed air channel, m.
         registration_marks: draw alignment marks for patches.
+        extra_seams: additional straight welds ((x0, y0), (x1, y1)), m, in
+            the network frame (fins, spot welds, or deliberate closures).
     """
 
     length: float
@@ -236,6 +238,7 @@ class Network:
     zones: tuple[Zone, ...]
     min_channel: float
     registration_marks: bool = False
+    extra_seams: tuple[tuple[tuple[float, float], tuple[float, float]], ...] = ()
 
 
 @dataclass(frozen=True)
