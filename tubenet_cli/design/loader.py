@@ -1,0 +1,207 @@
+"""Load a design file: read -> parse YAML -> schema -> resolve -> check.
+
+Every problem comes out as ``file:line:col: key.path: message``; all errors
+of a file are collected in one ``DesignError``. No step raises anything
+else, whatever the input (the fuzz tests hold the loader to that).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import os
+import re
+from typing import Any
+
+from pydantic import ValidationError
+
+from tubenet_cli.design import schema
+from tubenet_cli.design.checks import check_design
+from tubenet_cli.design.errors import DesignError, Problem
+from tubenet_cli.design.layout import Design
+from tubenet_cli.design.resolve import Finding, resolve
+from tubenet_cli.design.yaml_source import Positions, dotted, read_yaml
+
+__all__ = ["load_design", "load_design_with_warnings", "load_design_text", "locate_problems"]
+
+
+def _read(path: str) -> str:
+    try:
+        with open(path, "rb") as handle:
+            raw = handle.read(2_000_001)
+    except OSError as error:
+        reason = error.strerror or str(error)
+        raise DesignError([Problem(path, "", f"cannot read the design file: {reason}")]) from None
+    if b"\x00" in raw:
+        raise DesignError([Problem(path, "", "not a text file (contains NUL bytes)")])
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise DesignError([Problem(path, "", f"not UTF-8 text (byte {error.start})")]) from None
+
+
+def _model_for(loc: tuple[Any, ...]) -> type | None:
+    """The pydantic model that holds the key at ``loc`` (for suggestions)."""
+    model: Any = schema.DesignSpec
+    for part in loc[:-1]:
+        if isinstance(part, int) or model is None:
+            continue
+        field = model.model_fields.get(part)
+        if field is None:
+            field = next((f for f in model.model_fields.values() if f.alias == part), None)
+        if field is None:
+            return None
+        model = next((m for m in _models_in(field.annotation)), None)
+    return model
+
+
+def _models_in(annotation: Any) -> list[type]:
+    out: list[type] = []
+    if isinstance(annotation, type) and issubclass(annotation, schema.BaseModel):
+        out.append(annotation)
+    for arg in getattr(annotation, "__args__", ()) or ():
+        out.extend(_models_in(arg))
+    return out
+
+
+def _data_path(loc: tuple[Any, ...], data: Any) -> tuple[tuple[Any, ...], tuple[Any, ...]]:
+    """Split pydantic's ``loc`` into the data path and the union group key.
+
+    pydantic inserts union-branch tags (``'list[...]'``, ``'Alternate'``...)
+    into ``loc``; they are not keys of the data. The group key is the data
+    path up to the first tag: errors of one union field share it.
+    """
+    path: list[Any] = []
+    group: tuple[Any, ...] | None = None
+    for part in loc:
+        if isinstance(data, dict) and part in data:
+            data = data[part]
+        elif isinstance(data, list) and isinstance(part, int) and 0 <= part < len(data):
+            data = data[part]
+        elif isinstance(data, dict) and not isinstance(part, int) and "[" not in str(part) \
+                and not str(part)[:1].isupper() and str(part) not in ("float", "int", "str"):
+            path.append(part)  # a missing or unknown key
+            data = None
+            continue
+        else:
+            group = tuple(path) if group is None else group
+            continue
+        path.append(part)
+    return tuple(path), (tuple(path) if group is None else group)
+
+
+def _schema_problems(errors: list[dict[str, Any]], data: Any, pos: Positions,
+                     source: str) -> list[Problem]:
+    """One problem per field: of a union's branch errors, the most specific."""
+    best: dict[tuple[Any, ...], tuple[int, tuple[Any, ...], dict[str, Any]]] = {}
+    for error in errors:
+        path, group = _data_path(error["loc"], data)
+        if group not in best or len(path) > best[group][0]:
+            best[group] = (len(path), path, error)
+    return [_schema_problem(e, path, data, pos, source) for _, path, e in best.values()]
+
+
+def _schema_problem(error: dict[str, Any], loc: tuple[Any, ...], data: Any, pos: Positions,
+                    source: str) -> Problem:
+    kind, message = error["type"], error["msg"]
+    message = message.removeprefix("Value error, ")
+    if kind == "extra_forbidden":
+        model = _model_for(loc)
+        names = [f.alias or n for n, f in model.model_fields.items()] if model else []
+        close = difflib.get_close_matches(str(loc[-1]), names, n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        valid = f" (valid keys: {', '.join(names)})" if names else ""
+        message = f"unknown key{hint}{valid}"
+        line, col = pos.locate(loc, key=True)
+    elif kind == "missing":
+        message = f"missing required key {loc[-1]!r}"
+        line, col = pos.locate(loc[:-1])
+    else:
+        raw = _lookup(data, loc)
+        if raw is not None and kind not in ("value_error",) and not isinstance(raw, (dict, list)):
+            message += f" (got {raw!r})"
+        line, col = pos.locate(loc)
+    return Problem(source, dotted(loc), message, line, col)
+
+
+def _lookup(data: Any, loc: tuple[Any, ...]) -> Any:
+    for part in loc:
+        try:
+            data = data[part]
+        except (KeyError, IndexError, TypeError):
+            return None
+    return data
+
+
+def _located(finding: Finding, pos: Positions, source: str) -> Problem:
+    line, col = pos.locate(finding.path)
+    return Problem(source, dotted(finding.path), finding.message, line, col,
+                   "warning" if finding.severity == "warning" else "error")
+
+
+def load_design_text(text: str, source: str = "<string>") -> tuple[Design, list[Problem]]:
+    """Validate YAML text; return the Design and its warnings.
+
+    Raises:
+        DesignError: listing every error (and the warnings found so far).
+    """
+    data, pos = read_yaml(text, source)
+    if not isinstance(data, dict):
+        raise DesignError([Problem(source, "", "a design is a mapping of keys (format, name, "
+                                   f"sheets, network, ...), got {type(data).__name__}", 1, 1)])
+    try:
+        spec = schema.DesignSpec.model_validate(data)
+    except ValidationError as error:
+        problems = _schema_problems(error.errors(), data, pos, source)
+        raise DesignError(sorted(problems, key=lambda p: (p.line or 0, p.column or 0))) from None
+    except (RecursionError, OverflowError, ValueError, TypeError) as error:
+        raise DesignError([Problem(source, "", f"unusable value: {error}")]) from None
+    design, findings = resolve(spec, source)
+    if design is not None:
+        findings += check_design(design)
+    problems = [_located(f, pos, source) for f in findings]
+    errors = [p for p in problems if p.severity == "error"]
+    if errors or design is None:
+        raise DesignError(problems)
+    return design, problems
+
+
+def load_design_with_warnings(path: str | os.PathLike[str]) -> tuple[Design, list[Problem]]:
+    """Read and validate a design file; return (Design, warnings)."""
+    source = os.fspath(path)
+    return load_design_text(_read(source), source)
+
+
+def load_design(path: str | os.PathLike[str]) -> Design:
+    """Read and validate a design file (warnings are dropped)."""
+    return load_design_with_warnings(path)[0]
+
+
+def _parse_dotted(path: str) -> tuple[Any, ...]:
+    parts: list[Any] = []
+    for token in re.findall(r"[^.\[\]]+|\[\d+\]", path):
+        parts.append(int(token[1:-1]) if token.startswith("[") else token)
+    return tuple(parts)
+
+
+def locate_problems(problems: list[Problem]) -> list[Problem]:
+    """Fill in line and column of problems that name a key path but no line.
+
+    Used for problems found after loading (geometry checks), which know the
+    key path and the file but not the position.
+    """
+    out: list[Problem] = []
+    cache: dict[str, Positions | None] = {}
+    for problem in problems:
+        if problem.line is None and problem.path:
+            if problem.file not in cache:
+                try:
+                    cache[problem.file] = read_yaml(_read(problem.file), problem.file)[1]
+                except DesignError:
+                    cache[problem.file] = None
+            pos = cache[problem.file]
+            if pos is not None:
+                line, col = pos.locate(_parse_dotted(problem.path))
+                problem = dataclasses.replace(problem, line=line, column=col)
+        out.append(problem)
+    return out

@@ -1,0 +1,123 @@
+"""Reading YAML with positions: every key path mapped to its line and column.
+
+``read_yaml`` returns the plain data (as ``yaml.safe_load`` would) and a
+``Positions`` map from key paths (tuples of keys and list indices) to
+1-based (line, column), so that schema errors point into the file.
+Duplicate keys, which ``safe_load`` silently merges, are reported.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import yaml
+
+from tubenet_cli.design.errors import DesignError, Problem
+
+__all__ = ["Positions", "read_yaml", "MAX_BYTES"]
+
+MAX_BYTES = 2_000_000
+Path = tuple[Any, ...]
+
+
+@dataclass
+class Positions:
+    """Key path -> (line, column) of the value (and of the key itself)."""
+
+    values: dict[Path, tuple[int, int]] = field(default_factory=dict)
+    keys: dict[Path, tuple[int, int]] = field(default_factory=dict)
+
+    def locate(self, path: Path, *, key: bool = False) -> tuple[int | None, int | None]:
+        """Position of ``path``, or of its nearest known ancestor."""
+        table = self.keys if key else self.values
+        probe = tuple(path)
+        while probe:
+            if probe in table:
+                return table[probe]
+            if probe in self.values:
+                return self.values[probe]
+            probe = probe[:-1]
+        return self.values.get((), (None, None))
+
+
+def _mark(node: yaml.Node) -> tuple[int, int]:
+    return node.start_mark.line + 1, node.start_mark.column + 1
+
+
+MAX_NODES = 200_000
+MAX_DEPTH = 40
+
+
+class _TooBig(Exception):
+    pass
+
+
+def _walk(node: yaml.Node, path: Path, pos: Positions, problems: list[Problem], src: str) -> None:
+    if len(pos.values) >= MAX_NODES or len(path) > MAX_DEPTH:
+        raise _TooBig
+    pos.values[path] = _mark(node)
+    if isinstance(node, yaml.MappingNode):
+        seen: set[Any] = set()
+        for key_node, value_node in node.value:
+            key = key_node.value if isinstance(key_node, yaml.ScalarNode) else str(key_node)
+            child = (*path, key)
+            if key in seen:
+                line, col = _mark(key_node)
+                problems.append(
+                    Problem(src, _dotted(child), "duplicate key (the later value would win)",
+                            line, col)
+                )
+            seen.add(key)
+            pos.keys[child] = _mark(key_node)
+            _walk(value_node, child, pos, problems, src)
+    elif isinstance(node, yaml.SequenceNode):
+        for index, item in enumerate(node.value):
+            _walk(item, (*path, index), pos, problems, src)
+
+
+def _dotted(path: Path) -> str:
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out
+
+
+def read_yaml(text: str, source: str) -> tuple[Any, Positions]:
+    """Parse ``text``; return (data, positions).
+
+    Raises:
+        DesignError: YAML syntax errors (with line), duplicate keys, anchors
+            that expand into huge documents, or an empty document.
+    """
+    if len(text) > MAX_BYTES:
+        raise DesignError([Problem(source, "", f"file is larger than {MAX_BYTES} bytes")])
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as error:
+        mark = error.problem_mark or error.context_mark
+        line = mark.line + 1 if mark else None
+        col = mark.column + 1 if mark else None
+        message = f"YAML syntax error: {error.problem or error.context}"
+        raise DesignError([Problem(source, "", message, line, col)]) from None
+    except (yaml.YAMLError, ValueError, RecursionError) as error:
+        raise DesignError([Problem(source, "", f"not readable as YAML: {error}")]) from None
+    if node is None:
+        raise DesignError([Problem(source, "", "the file is empty; start from `tubenet init`")])
+    positions = Positions()
+    problems: list[Problem] = []
+    try:
+        _walk(node, (), positions, problems, source)
+    except _TooBig:
+        message = f"document too large or too deep (over {MAX_NODES} nodes or {MAX_DEPTH} levels)"
+        raise DesignError([Problem(source, "", message)]) from None
+    if problems:
+        raise DesignError(problems)
+    try:
+        data = yaml.safe_load(text)
+    except (yaml.YAMLError, ValueError, RecursionError) as error:
+        raise DesignError([Problem(source, "", f"not readable as YAML: {error}")]) from None
+    return data, positions
+
+
+dotted = _dotted
