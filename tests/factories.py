@@ -39,8 +39,18 @@ def default_rig(**overrides) -> Rig:
     return replace(rig, **overrides)
 
 
-def make_tubes(widths, *, recto=NYLON_160, verso=NYLON_160, patch_faces=None,
-               patch_material=PET_100, patch_b=None, alpha=0.0, zone="main", start=0):
+def make_tubes(
+    widths,
+    *,
+    recto=NYLON_160,
+    verso=NYLON_160,
+    patch_faces=None,
+    patch_material=PET_100,
+    patch_b=None,
+    alpha=0.0,
+    zone="main",
+    start=0,
+):
     """Tubes of the given widths (m); patch_faces: list of 'recto'/'verso'/None."""
     tubes = []
     for i, w in enumerate(widths):
@@ -54,26 +64,48 @@ def make_tubes(widths, *, recto=NYLON_160, verso=NYLON_160, patch_faces=None,
                 b_r = lam
             else:
                 b_v = lam
-        tubes.append(Tube(start + i, zone, w, alpha, b_r, b_v, recto.thickness,
-                          verso.thickness, patch))
+        tubes.append(
+            Tube(start + i, zone, w, alpha, b_r, b_v, recto.thickness, verso.thickness, patch)
+        )
     return tuple(tubes)
 
 
-def make_design(n=12, width=15 * MM, length=150 * MM, seam_width=1.0 * MM,
-                patch_faces=None, alpha_deg=0.0, connection="serpentine",
-                pressures=(20e3, 50e3, 100e3), tubes=None, zones=None, **overrides) -> Design:
+def make_design(
+    n=12,
+    width=15 * MM,
+    length=150 * MM,
+    seam_width=1.0 * MM,
+    patch_faces=None,
+    alpha_deg=0.0,
+    connection="serpentine",
+    pressures=(20e3, 50e3, 100e3),
+    tubes=None,
+    zones=None,
+    **overrides,
+) -> Design:
     alpha = math.radians(alpha_deg)
     if tubes is None:
         tubes = make_tubes([width] * n, patch_faces=patch_faces, alpha=alpha)
     if zones is None:
         zones = (Zone("main", 0, len(tubes), alpha),)
-    network = Network(length=length, seam_width=seam_width, connection=connection,
-                      tubes=tubes, zones=zones, min_channel=2 * MM,
-                      registration_marks=False)
+    network = Network(
+        length=length,
+        seam_width=seam_width,
+        connection=connection,
+        tubes=tubes,
+        zones=zones,
+        min_channel=2 * MM,
+        registration_marks=False,
+    )
     design = Design(
-        name="test", description="factory design", source="<factory>",
-        recto=NYLON_160, verso=NYLON_160, network=network,
+        name="test",
+        description="factory design",
+        source="<factory>",
+        recto=NYLON_160,
+        verso=NYLON_160,
+        network=network,
         inlet=Inlet("luer-3/32", 6.75 * MM, 7.5 * MM, "right"),
-        pressures=tuple(pressures), rig=default_rig(),
+        pressures=tuple(pressures),
+        rig=default_rig(),
     )
     return replace(design, **overrides)

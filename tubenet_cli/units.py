@@ -25,8 +25,16 @@ class QuantityError(ValueError):
 # unit -> factor to SI, per kind. Spellings are matched case-sensitively
 # (mN != MN), after removing spaces around '*', '.', '/' and '·'.
 KINDS: dict[str, dict[str, float]] = {
-    "length": {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "µm": 1e-6, "μm": 1e-6,
-               "in": 0.0254, "mil": 25.4e-6},
+    "length": {
+        "m": 1.0,
+        "cm": 1e-2,
+        "mm": 1e-3,
+        "um": 1e-6,
+        "µm": 1e-6,
+        "μm": 1e-6,
+        "in": 0.0254,
+        "mil": 25.4e-6,
+    },
     "pressure": {"Pa": 1.0, "kPa": 1e3, "MPa": 1e6, "bar": 1e5, "mbar": 1e2, "psi": 6894.757293168},
     "modulus": {"Pa": 1.0, "kPa": 1e3, "MPa": 1e6, "GPa": 1e9},
     "bending_stiffness": {"N*m": 1.0, "mN*m": 1e-3, "uN*m": 1e-6, "µN*m": 1e-6, "μN*m": 1e-6},

@@ -37,8 +37,14 @@ def validate_file(path: str) -> list[Problem]:
 @click.command("validate")
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
 @click.option("--strict", is_flag=True, help="Treat warnings as errors.")
-@click.option("--format", "fmt", type=click.Choice(["text", "json"]), default="text",
-              show_default=True, help="Report format on stdout.")
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(["text", "json"]),
+    default="text",
+    show_default=True,
+    help="Report format on stdout.",
+)
 def validate_command(files: tuple[str, ...], strict: bool, fmt: str) -> None:
     """Check design files: schema, physics sanity and airtightness.
 
@@ -52,10 +58,22 @@ def validate_command(files: tuple[str, ...], strict: bool, fmt: str) -> None:
         problems = validate_file(path)
         errors = [p for p in problems if p.severity == "error" or strict]
         failed += bool(errors)
-        report.append({"file": path, "ok": not errors,
-                       "problems": [{"severity": p.severity, "path": p.path, "line": p.line,
-                                     "column": p.column, "message": p.message}
-                                    for p in problems]})
+        report.append(
+            {
+                "file": path,
+                "ok": not errors,
+                "problems": [
+                    {
+                        "severity": p.severity,
+                        "path": p.path,
+                        "line": p.line,
+                        "column": p.column,
+                        "message": p.message,
+                    }
+                    for p in problems
+                ],
+            }
+        )
         if fmt == "text":
             for problem in problems:
                 click.echo(str(problem))
@@ -102,17 +120,35 @@ def materials_command(as_json: bool) -> None:
 
     entries = list(library().values())
     if as_json:
-        click.echo(json.dumps([
-            {"name": m.name, "description": m.description, "weldable": m.weldable,
-             "bending_stiffness_mNm": m.bending_stiffness * 1e3,
-             "thickness_um": m.thickness * 1e6, "source": m.source} for m in entries], indent=2))
+        click.echo(
+            json.dumps(
+                [
+                    {
+                        "name": m.name,
+                        "description": m.description,
+                        "weldable": m.weldable,
+                        "bending_stiffness_mNm": m.bending_stiffness * 1e3,
+                        "thickness_um": m.thickness * 1e6,
+                        "source": m.source,
+                    }
+                    for m in entries
+                ],
+                indent=2,
+            )
+        )
         return
     table = Table(title="tubenet material library")
     for column in ("name", "weldable", "B (mN*m)", "t (um)", "description", "source"):
         table.add_column(column, overflow="fold")
     for m in entries:
-        table.add_row(m.name, "yes" if m.weldable else "patch", f"{m.bending_stiffness * 1e3:.4g}",
-                      f"{m.thickness * 1e6:.4g}", m.description, m.source)
+        table.add_row(
+            m.name,
+            "yes" if m.weldable else "patch",
+            f"{m.bending_stiffness * 1e3:.4g}",
+            f"{m.thickness * 1e6:.4g}",
+            m.description,
+            m.source,
+        )
     Console(file=sys.stdout, width=160).print(table)
 
 

@@ -52,39 +52,80 @@ def check_design(design: Design) -> list[Finding]:
         narrow = [t for t in members if t.width - net.seam_width < rig.tip_diameter]
         if narrow:
             w = min(t.width for t in narrow)
-            findings.append(Finding(path, f"{_span([t.index for t in narrow])}: width "
-                                    f"{w * 1e3:.3g} mm leaves less than the iron tip "
-                                    f"({rig.tip_diameter * 1e3:.3g} mm) between seams of "
-                                    f"{net.seam_width * 1e3:.3g} mm"))
+            findings.append(
+                Finding(
+                    path,
+                    f"{_span([t.index for t in narrow])}: width "
+                    f"{w * 1e3:.3g} mm leaves less than the iron tip "
+                    f"({rig.tip_diameter * 1e3:.3g} mm) between seams of "
+                    f"{net.seam_width * 1e3:.3g} mm",
+                )
+            )
         short = [t for t in members if net.length < MIN_SLENDER_LENGTH * t.width]
         if short:
             w = max(t.width for t in short)
-            findings.append(Finding(path, f"{_span([t.index for t in short])}: length "
-                                    f"{net.length * 1e3:.4g} mm is under 10 widths "
-                                    f"({w * 1e3:.3g} mm): the model assumes L/W > 10, expect "
-                                    "end effects", "warning"))
+            findings.append(
+                Finding(
+                    path,
+                    f"{_span([t.index for t in short])}: length "
+                    f"{net.length * 1e3:.4g} mm is under 10 widths "
+                    f"({w * 1e3:.3g} mm): the model assumes L/W > 10, expect "
+                    "end effects",
+                    "warning",
+                )
+            )
         symmetric = [t for t in members if t.stiff_face is None]
         if symmetric and len(symmetric) < len(tubes):
-            findings.append(Finding(path, f"{_span([t.index for t in symmetric])}: both faces "
-                                    "equally stiff (B+ = B-): these tubes will not curl", "warning"))
+            findings.append(
+                Finding(
+                    path,
+                    f"{_span([t.index for t in symmetric])}: both faces "
+                    "equally stiff (B+ = B-): these tubes will not curl",
+                    "warning",
+                )
+            )
         steep = [t for t in members if t.ratio > RATIO_RANGE[1]]
         if steep:
             r = max(t.ratio for t in steep)
-            findings.append(Finding(path, f"{_span([t.index for t in steep])}: B+/B- = {r:.4g} is "
-                                    f"beyond the model's range (<= {RATIO_RANGE[1]:g})", "warning"))
+            findings.append(
+                Finding(
+                    path,
+                    f"{_span([t.index for t in steep])}: B+/B- = {r:.4g} is "
+                    f"beyond the model's range (<= {RATIO_RANGE[1]:g})",
+                    "warning",
+                )
+            )
     if all(t.stiff_face is None for t in tubes):
-        findings.append(Finding(("sheets",), "both sheets are equally stiff and no tube carries a "
-                                "patch: the network inflates flat (phi = 0)", "warning"))
+        findings.append(
+            Finding(
+                ("sheets",),
+                "both sheets are equally stiff and no tube carries a "
+                "patch: the network inflates flat (phi = 0)",
+                "warning",
+            )
+        )
     for p in design.pressures:
         high = [t for t in tubes if t.p_star(p) > P_STAR_RANGE[1]]
         if high:
-            findings.append(Finding(("pressures",), f"{p / 1e3:.4g} kPa gives P* = "
-                                    f"{max(t.p_star(p) for t in high):.3g} on "
-                                    f"{_span([t.index for t in high])}, beyond the model's "
-                                    f"P* <= {P_STAR_RANGE[1]:g}", "warning"))
+            findings.append(
+                Finding(
+                    ("pressures",),
+                    f"{p / 1e3:.4g} kPa gives P* = "
+                    f"{max(t.p_star(p) for t in high):.3g} on "
+                    f"{_span([t.index for t in high])}, beyond the model's "
+                    f"P* <= {P_STAR_RANGE[1]:g}",
+                    "warning",
+                )
+            )
     for face, sheet in (("recto", design.recto), ("verso", design.verso)):
         entry = library().get(sheet.name)
         if entry is not None and not entry.weldable:
-            findings.append(Finding(("sheets", face), f"{sheet.name} is not heat-sealable (a "
-                                    "stiffening-patch material): seams may not hold", "warning"))
+            findings.append(
+                Finding(
+                    ("sheets", face),
+                    f"{sheet.name} is not heat-sealable (a "
+                    "stiffening-patch material): seams may not hold",
+                    "warning",
+                )
+            )
     return findings

@@ -40,7 +40,7 @@ def _read(path: str) -> str:
         raise DesignError([Problem(path, "", f"not UTF-8 text (byte {error.start})")]) from None
 
 
-def _model_for(loc: tuple[Any, ...]) -> type | None:
+def _model_for(loc: tuple[Any, ...]) -> Any:
     """The pydantic model that holds the key at ``loc`` (for suggestions)."""
     model: Any = schema.DesignSpec
     for part in loc[:-1]:
@@ -78,8 +78,13 @@ def _data_path(loc: tuple[Any, ...], data: Any) -> tuple[tuple[Any, ...], tuple[
             data = data[part]
         elif isinstance(data, list) and isinstance(part, int) and 0 <= part < len(data):
             data = data[part]
-        elif isinstance(data, dict) and not isinstance(part, int) and "[" not in str(part) \
-                and not str(part)[:1].isupper() and str(part) not in ("float", "int", "str"):
+        elif (
+            isinstance(data, dict)
+            and not isinstance(part, int)
+            and "[" not in str(part)
+            and not str(part)[:1].isupper()
+            and str(part) not in ("float", "int", "str")
+        ):
             path.append(part)  # a missing or unknown key
             data = None
             continue
@@ -90,8 +95,9 @@ def _data_path(loc: tuple[Any, ...], data: Any) -> tuple[tuple[Any, ...], tuple[
     return tuple(path), (tuple(path) if group is None else group)
 
 
-def _schema_problems(errors: list[dict[str, Any]], data: Any, pos: Positions,
-                     source: str) -> list[Problem]:
+def _schema_problems(
+    errors: list[dict[str, Any]], data: Any, pos: Positions, source: str
+) -> list[Problem]:
     """One problem per field: of a union's branch errors, the most specific."""
     best: dict[tuple[Any, ...], tuple[int, tuple[Any, ...], dict[str, Any]]] = {}
     for error in errors:
@@ -101,8 +107,9 @@ def _schema_problems(errors: list[dict[str, Any]], data: Any, pos: Positions,
     return [_schema_problem(e, path, data, pos, source) for _, path, e in best.values()]
 
 
-def _schema_problem(error: dict[str, Any], loc: tuple[Any, ...], data: Any, pos: Positions,
-                    source: str) -> Problem:
+def _schema_problem(
+    error: dict[str, Any], loc: tuple[Any, ...], data: Any, pos: Positions, source: str
+) -> Problem:
     kind, message = error["type"], error["msg"]
     message = message.removeprefix("Value error, ")
     if kind == "extra_forbidden":
@@ -135,8 +142,14 @@ def _lookup(data: Any, loc: tuple[Any, ...]) -> Any:
 
 def _located(finding: Finding, pos: Positions, source: str) -> Problem:
     line, col = pos.locate(finding.path)
-    return Problem(source, dotted(finding.path), finding.message, line, col,
-                   "warning" if finding.severity == "warning" else "error")
+    return Problem(
+        source,
+        dotted(finding.path),
+        finding.message,
+        line,
+        col,
+        "warning" if finding.severity == "warning" else "error",
+    )
 
 
 def load_design_text(text: str, source: str = "<string>") -> tuple[Design, list[Problem]]:
@@ -147,12 +160,22 @@ def load_design_text(text: str, source: str = "<string>") -> tuple[Design, list[
     """
     data, pos = read_yaml(text, source)
     if not isinstance(data, dict):
-        raise DesignError([Problem(source, "", "a design is a mapping of keys (format, name, "
-                                   f"sheets, network, ...), got {type(data).__name__}", 1, 1)])
+        raise DesignError(
+            [
+                Problem(
+                    source,
+                    "",
+                    "a design is a mapping of keys (format, name, "
+                    f"sheets, network, ...), got {type(data).__name__}",
+                    1,
+                    1,
+                )
+            ]
+        )
     try:
         spec = schema.DesignSpec.model_validate(data)
     except ValidationError as error:
-        problems = _schema_problems(error.errors(), data, pos, source)
+        problems = _schema_problems(list(error.errors()), data, pos, source)  # type: ignore[arg-type]
         raise DesignError(sorted(problems, key=lambda p: (p.line or 0, p.column or 0))) from None
     except (RecursionError, OverflowError, ValueError, TypeError) as error:
         raise DesignError([Problem(source, "", f"unusable value: {error}")]) from None

@@ -58,8 +58,11 @@ class _Resolver:
             if entry is None:
                 close = difflib.get_close_matches(spec.material, material_names(), n=3)
                 hint = f"; did you mean {', '.join(close)}?" if close else ""
-                self.fail((*path, "material"), f"unknown material {spec.material!r}{hint} "
-                          "(`tubenet materials` lists the library)")
+                self.fail(
+                    (*path, "material"),
+                    f"unknown material {spec.material!r}{hint} "
+                    "(`tubenet materials` lists the library)",
+                )
                 return None
             b, t, e_plate = entry.bending_stiffness, entry.thickness, entry.plate_modulus
         if spec.thickness is not None:
@@ -80,7 +83,9 @@ class _Resolver:
             return None
         return _Layer(Sheet(name, b, t), e_plate)
 
-    def patch(self, spec: PatchSpec, base: _Layer, face: str, path: tuple[Any, ...]) -> Patch | None:
+    def patch(
+        self, spec: PatchSpec, base: _Layer, face: str, path: tuple[Any, ...]
+    ) -> Patch | None:
         """The patch on a face of sheet ``base``, with the laminate B."""
         layer = self.material(spec, path)
         if layer is None:
@@ -88,20 +93,31 @@ class _Resolver:
         if spec.measured_stiffness is not None:
             laminate = spec.measured_stiffness
             if laminate < base.sheet.bending_stiffness:
-                self.fail((*path, "measured_stiffness"),
-                          f"measured B of sheet + patch ({laminate * 1e3:.4g} mN*m) is below "
-                          f"the bare {face} sheet's ({base.sheet.bending_stiffness * 1e3:.4g} "
-                          "mN*m): a patch cannot soften a face")
-        elif None in (base.plate_modulus, layer.plate_modulus, base.sheet.thickness,
-                      layer.sheet.thickness):
-            self.fail(path, f"the laminate B needs the thickness of the {face} sheet and of the "
-                      "patch; give them, or a `measured_stiffness`")
+                self.fail(
+                    (*path, "measured_stiffness"),
+                    f"measured B of sheet + patch ({laminate * 1e3:.4g} mN*m) is below "
+                    f"the bare {face} sheet's ({base.sheet.bending_stiffness * 1e3:.4g} "
+                    "mN*m): a patch cannot soften a face",
+                )
+        elif None in (
+            base.plate_modulus,
+            layer.plate_modulus,
+            base.sheet.thickness,
+            layer.sheet.thickness,
+        ):
+            self.fail(
+                path,
+                f"the laminate B needs the thickness of the {face} sheet and of the "
+                "patch; give them, or a `measured_stiffness`",
+            )
             return None
         else:
-            laminate = laminate_stiffness([
-                (base.plate_modulus, base.sheet.thickness),  # type: ignore[list-item]
-                (layer.plate_modulus, layer.sheet.thickness),  # type: ignore[list-item]
-            ])
+            laminate = laminate_stiffness(
+                [
+                    (base.plate_modulus, base.sheet.thickness),  # type: ignore[list-item]
+                    (layer.plate_modulus, layer.sheet.thickness),  # type: ignore[list-item]
+                ]
+            )
         return Patch(layer.sheet, face, spec.margin, laminate)  # type: ignore[arg-type]
 
 
@@ -125,14 +141,17 @@ def resolve(spec: DesignSpec, source: str) -> tuple[Design | None, list[Finding]
     for zi, zone in enumerate(spec.network.zone_list()):
         zpath = (*zone_key, zi) if spec.network.zones is not None else zone_key
         if abs(zone.pitch_angle) > math.radians(80) + 1e-12:
-            r.fail((*zpath, "pitch_angle"), f"pitch angle {math.degrees(zone.pitch_angle):.1f} "
-                   "deg is outside -80..80 deg")
+            r.fail(
+                (*zpath, "pitch_angle"),
+                f"pitch angle {math.degrees(zone.pitch_angle):.1f} deg is outside -80..80 deg",
+            )
         zones.append(Zone(zone.name, len(tubes), len(zone.tubes.widths()), zone.pitch_angle))
         stiff = zone.stiffening
         if stiff is not None and stiff.patch not in spec.patches:
             known = ", ".join(sorted(spec.patches)) or "none defined"
-            r.fail((*zpath, "stiffening", "patch"),
-                   f"unknown patch {stiff.patch!r} (patches: {known})")
+            r.fail(
+                (*zpath, "stiffening", "patch"), f"unknown patch {stiff.patch!r} (patches: {known})"
+            )
             stiff = None
         for i, width in enumerate(zone.tubes.widths()):
             if recto is None or verso is None:
@@ -146,8 +165,19 @@ def resolve(spec: DesignSpec, source: str) -> tuple[Design | None, list[Finding]
             if patch is not None:
                 b_r = patch.laminate_stiffness if face == "recto" else b_r
                 b_v = patch.laminate_stiffness if face == "verso" else b_v
-            tubes.append(Tube(len(tubes), zone.name, width, zone.pitch_angle, b_r, b_v,
-                              recto.sheet.thickness, verso.sheet.thickness, patch))
+            tubes.append(
+                Tube(
+                    len(tubes),
+                    zone.name,
+                    width,
+                    zone.pitch_angle,
+                    b_r,
+                    b_v,
+                    recto.sheet.thickness,
+                    verso.sheet.thickness,
+                    patch,
+                )
+            )
     names = [z.name for z in zones]
     for name in {n for n in names if names.count(n) > 1}:
         r.fail(("network", "zones"), f"zone name {name!r} is used twice")
@@ -155,17 +185,32 @@ def resolve(spec: DesignSpec, source: str) -> tuple[Design | None, list[Finding]
         return None, r.findings
     rig_spec = spec.rig
     rig = Rig(**{k: getattr(rig_spec, k) for k in Rig.__dataclass_fields__})
-    width, length = INLETS.get(spec.inlet.connector, (spec.inlet.width, 7.5e-3))
-    inlet = Inlet(spec.inlet.connector, spec.inlet.width or width,  # type: ignore[arg-type]
-                  spec.inlet.length or length, spec.inlet.side)  # type: ignore[arg-type]
+    if spec.inlet.connector == "custom":
+        assert spec.inlet.width is not None  # enforced by InletSpec
+        width, length = spec.inlet.width, 7.5e-3
+    else:
+        width, length = INLETS[spec.inlet.connector]
+    inlet = Inlet(spec.inlet.connector, width, spec.inlet.length or length, spec.inlet.side)
     net = spec.network
     network = Network(
-        length=net.length, seam_width=net.seam_width, connection=net.connection,
-        tubes=tuple(tubes), zones=tuple(zones),
+        length=net.length,
+        seam_width=net.seam_width,
+        connection=net.connection,
+        tubes=tuple(tubes),
+        zones=tuple(zones),
         min_channel=net.min_channel or rig.tip_diameter,
         registration_marks=net.registration_marks,
         extra_seams=tuple((s.start, s.end) for s in net.extra_seams),
     )
-    design = Design(spec.name, spec.description, source, recto.sheet, verso.sheet, network,
-                    inlet, _pressures(spec), rig)
+    design = Design(
+        spec.name,
+        spec.description,
+        source,
+        recto.sheet,
+        verso.sheet,
+        network,
+        inlet,
+        _pressures(spec),
+        rig,
+    )
     return design, r.findings

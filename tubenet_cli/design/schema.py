@@ -69,8 +69,10 @@ class MaterialSpec(_Strict):
 
     @model_validator(mode="after")
     def _enough_to_know_b(self) -> MaterialSpec:
-        if self.material is None and self.bending_stiffness is None and (
-            self.youngs_modulus is None or self.thickness is None
+        if (
+            self.material is None
+            and self.bending_stiffness is None
+            and (self.youngs_modulus is None or self.thickness is None)
         ):
             raise ValueError(
                 "give a library `material`, or `bending_stiffness`, or "
@@ -81,8 +83,6 @@ class MaterialSpec(_Strict):
 
 def _name_to_material(value: Any) -> Any:
     return {"material": value} if isinstance(value, str) else value
-
-
 
 
 class PatchSpec(MaterialSpec):
@@ -115,6 +115,9 @@ class TubesSpec(_Strict):
 
     @model_validator(mode="after")
     def _one_form(self) -> TubesSpec:
+        given = self.width if isinstance(self.width, list) else [self.width]
+        if any(w is not None and w <= 0 for w in [*given, *(self.repeat or [])]):
+            raise ValueError("tube widths must be positive")
         if (self.width is None) == (self.repeat is None):
             raise ValueError("give either `width` (one value or a list) or `repeat` (a list)")
         if isinstance(self.width, list):
@@ -148,7 +151,7 @@ class StiffeningSpec(_Strict):
     """Which face of which tube of a zone carries which patch."""
 
     patch: str = Field(description="a key of the top-level `patches`")
-    faces: FaceOrNone | list[FaceOrNone] | Alternate = "recto"
+    faces: FaceOrNone | Annotated[list[FaceOrNone], Field(min_length=1)] | Alternate = "recto"
 
     def face_of(self, i: int) -> str:
         """Face ('recto', 'verso' or 'none') of the zone's i-th tube."""

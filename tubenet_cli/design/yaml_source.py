@@ -65,8 +65,9 @@ def _walk(node: yaml.Node, path: Path, pos: Positions, problems: list[Problem], 
             if key in seen:
                 line, col = _mark(key_node)
                 problems.append(
-                    Problem(src, _dotted(child), "duplicate key (the later value would win)",
-                            line, col)
+                    Problem(
+                        src, _dotted(child), "duplicate key (the later value would win)", line, col
+                    )
                 )
             seen.add(key)
             pos.keys[child] = _mark(key_node)

@@ -46,6 +46,12 @@ class SeamPattern:
             inlet channel at the outline).
         patches: patch outlines on each face.
         marks: registration marks (small crosses), as line strings.
+        seam_kinds: one per seam: ``"tube"``, ``"arch"``, ``"inlet"``,
+            ``"manifold"``, ``"end"`` or ``"extra"`` (empty if unknown).
+        seam_labels: one per seam, human-readable (``"tube seam 3"``,
+            ``"arch 2-4 left"``, ``"extra seam 0"``), for messages and comments.
+        tube_regions: one per tube, the quadrilateral between its two seam
+            centre lines and their end points (patches and checks use it).
     """
 
     seams: tuple[LineString, ...]
@@ -56,6 +62,9 @@ class SeamPattern:
     inlet_mouth: LineString
     patches: tuple[PatchShape, ...]
     marks: tuple[LineString, ...]
+    seam_kinds: tuple[str, ...] = ()
+    seam_labels: tuple[str, ...] = ()
+    tube_regions: tuple[Polygon, ...] = ()
 
     @property
     def bounds(self) -> tuple[float, float, float, float]:

@@ -1,0 +1,15 @@
+# expect: 15:3 inlet: a `custom` inlet needs a `width`
+format: 1
+name: broken
+sheets:
+  recto: tpu-nylon-250
+  verso: tpu-nylon-160
+network:
+  length: "150 mm"
+  tubes:
+    count: 4
+    width: "15 mm"
+pressures:
+  values: ["20 kPa"]
+inlet:
+  connector: custom

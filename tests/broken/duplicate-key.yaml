@@ -1,0 +1,14 @@
+# expect: 12:5 network.tubes.width: duplicate key
+format: 1
+name: broken
+sheets:
+  recto: tpu-nylon-250
+  verso: tpu-nylon-160
+network:
+  length: "150 mm"
+  tubes:
+    count: 4
+    width: "15 mm"
+    width: "10 mm"
+pressures:
+  values: ["20 kPa"]

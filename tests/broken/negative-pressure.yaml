@@ -1,0 +1,13 @@
+# expect: 13:12 pressures.values[0]: Input should be greater than 0 (got '-20 kPa')
+format: 1
+name: broken
+sheets:
+  recto: tpu-nylon-250
+  verso: tpu-nylon-160
+network:
+  length: "150 mm"
+  tubes:
+    count: 4
+    width: "15 mm"
+pressures:
+  values: ["-20 kPa"]
