@@ -1,0 +1,19 @@
+# Use tubenet's design checks from another repository's pre-commit config:
+#   - repo: <this repository>
+#     rev: v0.1.0
+#     hooks:
+#       - id: tubenet-validate
+- id: tubenet-validate
+  name: tubenet validate
+  description: Check tubenet design files (schema, physics sanity, airtightness).
+  entry: tubenet validate
+  language: python
+  files: '(^|/)designs/.*\.ya?ml$'
+  types: [yaml]
+- id: tubenet-validate-strict
+  name: tubenet validate --strict
+  description: As tubenet-validate, failing on warnings too.
+  entry: tubenet validate --strict
+  language: python
+  files: '(^|/)designs/.*\.ya?ml$'
+  types: [yaml]
