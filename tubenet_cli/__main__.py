@@ -1,3 +1,3 @@
-from tubenet_cli.cli import main
+from tubenet_cli.cli import run
 
-main()
+run()

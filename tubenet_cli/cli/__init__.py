@@ -7,6 +7,9 @@ requested output; messages, progress and warnings go to stderr.
 
 from __future__ import annotations
 
+import os
+import sys
+
 import click
 
 from tubenet_cli import __version__
@@ -18,7 +21,7 @@ from tubenet_cli.cli import (
     svg_cmd,
 )
 
-__all__ = ["main"]
+__all__ = ["main", "run"]
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -39,3 +42,25 @@ def main() -> None:
 for _module in (design_cmds, section_cmd, predict_cmd, svg_cmd, gcode_cmd):
     for _command in _module.COMMANDS:
         main.add_command(_command)
+
+
+def run() -> None:
+    """Console entry point: ``main`` with a last guard against tracebacks.
+
+    Design problems exit 1 with their messages; an unexpected exception is
+    reported in one line (set TUBENET_DEBUG=1 for the traceback) and exits 70.
+    """
+    from tubenet_cli.design.errors import DesignError
+
+    try:
+        main(standalone_mode=True)
+    except DesignError as error:
+        for problem in error.problems:
+            click.echo(str(problem), err=True)
+        sys.exit(1)
+    except Exception as error:  # noqa: BLE001 - the last guard of the CLI
+        if os.environ.get("TUBENET_DEBUG"):
+            raise
+        click.echo(f"tubenet: internal error: {type(error).__name__}: {error}", err=True)
+        click.echo("set TUBENET_DEBUG=1 for the traceback and please report it", err=True)
+        sys.exit(70)
