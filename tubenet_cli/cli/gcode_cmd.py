@@ -1,12 +1,67 @@
-"""`tubenet gcode` (being built: this placeholder is replaced by its real module)."""
+"""`tubenet gcode`: RepRapFirmware G-code that heat-seals the design's seams."""
+
+from __future__ import annotations
+
+import sys
 
 import click
 
+from tubenet_cli.cli.common import emit, load_or_exit, warn
+from tubenet_cli.design.errors import DesignError
+from tubenet_cli.io import write_atomic
+
+__all__ = ["gcode_command", "COMMANDS"]
+
 
 @click.command("gcode")
-def gcode_command() -> None:
-    """Not built yet."""
-    raise click.ClickException("tubenet gcode is not built yet")
+@click.argument("design_file", type=click.Path(exists=True, dir_okay=False))
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Write the G-code to FILE (atomically) instead of stdout.",
+)
+@click.option(
+    "--preview",
+    type=click.Path(dir_okay=False),
+    default=None,
+    metavar="FILE.svg",
+    help="Also draw the strokes (solid, numbered) and travel moves (dashed), true to scale.",
+)
+def gcode_command(design_file: str, output: str | None, preview: str | None) -> None:
+    """Write Duet/RepRapFirmware G-code that seals DESIGN_FILE.
+
+    \b
+    stdout carries only the G-code; the summary goes to stderr:
+      tubenet gcode my-gripper.yaml > my-gripper.gcode
+      tubenet gcode my-gripper.yaml -o my-gripper.gcode --preview path.svg
+    """
+    from tubenet_cli.fabrication.airtight import build_checked_pattern
+    from tubenet_cli.fabrication.gcode import format_duration, gcode_text
+    from tubenet_cli.fabrication.preview import preview_svg
+    from tubenet_cli.fabrication.toolpath import plan_toolpath
+
+    design = load_or_exit(design_file)
+    try:
+        pattern = build_checked_pattern(design)
+        plan = plan_toolpath(pattern, design.rig, source=design.source)
+        text = gcode_text(design, plan)
+        svg = preview_svg(plan, title=f"{design.name}: toolpath") if preview else None
+    except DesignError as error:
+        for problem in error.problems:
+            warn(str(problem))
+        sys.exit(1)
+    emit(text, output)
+    if svg is not None and preview is not None:
+        write_atomic(preview, svg)
+    warn(
+        f"{design.name}: {len(plan.strokes)} strokes x {plan.passes} pass(es), "
+        f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "
+        f"estimated {format_duration(plan.estimated_time)}"
+    )
+    if output:
+        warn(f"wrote {output}" + (f" and {preview}" if preview else ""))
 
 
 COMMANDS = [gcode_command]

@@ -189,7 +189,8 @@ class Rig:
         lead: lead-in / lead-out length, m (0 for none).
         tip_diameter: iron tip diameter, m (minimum seam spacing).
         bed_size: (x, y) usable bed size, m.
-        origin: (x, y) of the design's (0, 0) on the bed, m.
+        origin: (x, y) of the design's (0, 0) on the bed, m, or None (auto:
+            the pattern's lower-left corner 10 mm from the bed's).
         temperature_control: ``"station"`` (set by hand, paper set-up) or
             ``"firmware"`` (M568 on ``tool``).
         tool: RRF tool number for firmware temperature control.
@@ -208,7 +209,7 @@ class Rig:
     lead: float
     tip_diameter: float
     bed_size: tuple[float, float]
-    origin: tuple[float, float]
+    origin: tuple[float, float] | None
     temperature_control: Literal["station", "firmware"]
     tool: int = 0
 

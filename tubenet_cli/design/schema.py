@@ -272,7 +272,9 @@ class RigSpec(_Strict):
     lead: Length = Field(0.0, ge=0)
     tip_diameter: Length = Field(1.6e-3, gt=0)
     bed_size: tuple[Length, Length] = (800e-3, 750e-3)
-    origin: tuple[Length, Length] = (10e-3, 10e-3)
+    origin: tuple[Length, Length] | None = Field(
+        None, description="bed position of the design's (0, 0); default: auto, 10 mm margin"
+    )
     temperature_control: Literal["station", "firmware"] = "station"
     tool: int = Field(0, ge=0, le=49)
 

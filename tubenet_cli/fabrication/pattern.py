@@ -15,9 +15,11 @@ from dataclasses import dataclass
 
 from shapely.geometry import LineString, MultiPolygon, Polygon
 
-from tubenet_cli.design.layout import Face
+from tubenet_cli.design.layout import Face, Rig
 
-__all__ = ["PatchShape", "SeamPattern"]
+__all__ = ["PatchShape", "SeamPattern", "AUTO_MARGIN", "bed_origin"]
+
+AUTO_MARGIN = 10.0  # mm between the bed corner and the pattern when rig.origin is auto
 
 
 @dataclass(frozen=True)
@@ -70,3 +72,16 @@ class SeamPattern:
     def bounds(self) -> tuple[float, float, float, float]:
         """(xmin, ymin, xmax, ymax) of the outline, mm."""
         return tuple(self.outline.bounds)  # type: ignore[return-value]
+
+
+def bed_origin(pattern: SeamPattern, rig: Rig) -> tuple[float, float]:
+    """Where the design's (0, 0) sits on the bed, mm.
+
+    ``rig.origin`` when the design gives it; otherwise (auto) the pattern's
+    lower-left corner (outline bounds) is placed ``AUTO_MARGIN`` mm from the
+    bed's, so arches and inlet at negative x stay on the bed.
+    """
+    if rig.origin is not None:
+        return rig.origin[0] * 1e3, rig.origin[1] * 1e3
+    xmin, ymin, _, _ = pattern.bounds
+    return AUTO_MARGIN - xmin, AUTO_MARGIN - ymin

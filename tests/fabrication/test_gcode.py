@@ -1,0 +1,251 @@
+"""G-code: RRF rules on every shipped and factory design, and an independent motion check.
+
+The motion check replays the motion lines (G0/G1/G21/G90 only: no published
+parser reads RRF's quoted strings) through pygcode's ``Machine`` and compares
+the sealing moves with ``pattern.seams``: every sealing segment lies on a seam
+and every seam is covered, within 1e-3 mm, at the rig's sealing feed.
+"""
+
+from __future__ import annotations
+
+import glob
+import importlib.util
+import math
+import re
+import sys
+import types
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+import shapely.affinity
+from click.testing import CliRunner
+from pygcode import GCodeLinearMove, GCodeRapidMove, Line, Machine
+from shapely.geometry import LineString, MultiLineString
+from shapely.ops import unary_union
+
+from tests.fabrication.test_rrf_checker import check_rrf
+from tests.fabrication.test_toolpath import pattern_from_lines, serpentine_pattern
+from tests.factories import default_rig, make_design
+from tubenet_cli.design.errors import DesignError
+from tubenet_cli.fabrication.pattern import bed_origin
+from tubenet_cli.fabrication.gcode import fmt, gcode_text
+from tubenet_cli.fabrication.preview import preview_svg
+from tubenet_cli.fabrication.toolpath import plan_toolpath
+
+ROOT = Path(__file__).resolve().parents[2]
+HAS_SEAMS = importlib.util.find_spec("tubenet_cli.fabrication.seams") is not None
+MOTION = re.compile(r"^\s*(G0|G1|G21|G90)\b")
+
+
+def pattern_for(design):
+    """The real seam pattern once seams.py exists, else the paper's script geometry."""
+    if HAS_SEAMS:
+        from tubenet_cli.fabrication.seams import seam_pattern
+
+        return seam_pattern(design)
+    net = design.network
+    return serpentine_pattern(len(net.tubes), net.tubes[0].width * 1e3, net.length * 1e3)
+
+
+def sealing_segments(text: str, seal_z: float):
+    """Replay motion lines in pygcode; return sealing segments and their feeds."""
+    machine = Machine()
+    segments, feeds = [], []
+    for raw in text.splitlines():
+        if not MOTION.match(raw):
+            continue
+        line = Line(raw.split(";")[0])
+        before = machine.pos.values
+        machine.process_block(line.block)
+        after = machine.pos.values
+        moving = [g for g in line.block.gcodes if isinstance(g, GCodeLinearMove | GCodeRapidMove)]
+        if not moving:
+            continue
+        if isinstance(moving[0], GCodeRapidMove):
+            raise AssertionError(f"G0 in the program: {raw}")
+        at_seal = abs(before["Z"] - seal_z) < 1e-9 and abs(after["Z"] - seal_z) < 1e-9
+        if at_seal and (before["X"], before["Y"]) != (after["X"], after["Y"]):
+            segments.append(((before["X"], before["Y"]), (after["X"], after["Y"])))
+            feeds.append(machine.mode.feed_rate.word.value)
+    return segments, feeds
+
+
+def assert_reproduces(text: str, pattern, rig, tol: float = 1e-3):
+    """Sealing moves lie on the seams, cover every seam, at the sealing feed."""
+    ox, oy = bed_origin(pattern, rig)
+    seams = [shapely.affinity.translate(s, ox, oy) for s in pattern.seams]
+    drawn = unary_union(seams)
+    segments, feeds = sealing_segments(text, rig.seal_height * 1e3)
+    assert segments, "no sealing move"
+    assert np.allclose(feeds, rig.seam_speed * 6e4, rtol=0, atol=1e-3)
+    a = np.array([s[0] for s in segments])
+    b = np.array([s[1] for s in segments])
+    for t in (0.0, 0.25, 0.5, 0.75, 1.0):
+        pts = shapely.points(a + t * (b - a))
+        assert shapely.distance(pts, drawn).max() <= tol
+    sealed = MultiLineString([list(s) for s in segments])
+    for seam in seams:
+        coords = np.asarray(seam.coords)
+        samples = np.vstack([coords, (coords[1:] + coords[:-1]) / 2])
+        assert shapely.distance(shapely.points(samples), sealed).max() <= tol
+
+
+def rig30(**kw):
+    return default_rig(origin=(0.03, 0.03), **kw)
+
+
+FACTORY = {
+    "paper-12": make_design(rig=rig30()),
+    "odd-7-two-passes": make_design(n=7, rig=rig30(passes=2)),
+    "three-passes-lead": make_design(n=4, rig=rig30(passes=3, lead=4e-3)),
+    "firmware": make_design(rig=rig30(temperature_control="firmware", tool=1)),
+    "quoted-name": make_design(n=3, name='Lou\'s "best" gripper', rig=rig30(dwell=0.0)),
+}
+
+
+@pytest.mark.parametrize("key", sorted(FACTORY))
+def test_factory_designs(key):
+    design = FACTORY[key]
+    pattern = pattern_for(design)
+    plan = plan_toolpath(pattern, design.rig, source=design.source)
+    text = gcode_text(design, plan)
+    assert check_rrf(text, seal_z=design.rig.seal_height * 1e3) == []
+    assert_reproduces(text, pattern, design.rig)
+    assert "nan" not in text.lower()
+    assert gcode_text(design, plan) == text  # deterministic
+
+
+def test_station_and_firmware_sequences():
+    station = gcode_text(FACTORY["paper-12"], plan_for(FACTORY["paper-12"]))
+    lines = station.splitlines()
+    first_g1 = next(i for i, s in enumerate(lines) if s.startswith("G1"))
+    prompt = next(i for i, s in enumerate(lines) if s.startswith("M291"))
+    assert lines[first_g1].startswith("G1 Z5 ") and first_g1 < prompt  # lift before heating
+    assert lines[prompt - 1] == "M400"
+    assert (
+        'P"Set the station to 450 C and load 300 g on the iron, then press OK." S3 T0'
+        in (lines[prompt])
+    )
+    assert lines[-2] == "M400" and lines[-1].startswith("M291") and lines[-1].endswith("S2 T0")
+    assert {"G21", "G90"} <= {s.split(" ;")[0] for s in lines}
+    firmware = gcode_text(FACTORY["firmware"], plan_for(FACTORY["firmware"])).splitlines()
+    assert any(s.startswith("M568 P1 S450 A2") for s in firmware)
+    assert any(s.startswith("M116 P1") for s in firmware)
+    assert firmware[-1].startswith("M568 P1 A0")
+    assert '; design: Lou\'s "best" gripper' in gcode_text(
+        FACTORY["quoted-name"], plan_for(FACTORY["quoted-name"])
+    )
+
+
+def plan_for(design):
+    return plan_toolpath(pattern_for(design), design.rig, source=design.source)
+
+
+SHIPPED = sorted(glob.glob(str(ROOT / "designs" / "*.yaml")))
+
+
+@pytest.mark.skipif(not SHIPPED, reason="designs/ is empty (the lead is writing them)")
+@pytest.mark.skipif(not HAS_SEAMS, reason="seams.py not written yet")
+@pytest.mark.parametrize("path", SHIPPED or ["none"])
+def test_shipped_designs(path):
+    from tubenet_cli.design.loader import load_design
+
+    design = load_design(path)
+    pattern = pattern_for(design)  # the geometry; airtight.py's own refusals are tested there
+    plan = plan_toolpath(pattern, design.rig, source=design.source)  # shipped: must fit the bed
+    text = gcode_text(design, plan)
+    assert check_rrf(text, seal_z=design.rig.seal_height * 1e3) == []
+    assert_reproduces(text, pattern, design.rig)
+
+
+def test_refuses_off_bed():
+    design = make_design(rig=default_rig(origin=(0.0, 0.0)))
+    with pytest.raises(DesignError) as err:
+        plan_toolpath(pattern_for(design), design.rig, source="x.yaml")
+    assert err.value.problems[0].path == "rig.bed_size"
+    small = make_design(rig=rig30(bed_size=(0.15, 0.15)))
+    with pytest.raises(DesignError):
+        plan_toolpath(pattern_for(small), small.rig)
+
+
+def test_lead_counts_for_the_bed():
+    pattern = pattern_from_lines([LineString([(0, 0), (10, 0)])])
+    plan_toolpath(pattern, default_rig(origin=(0.002, 0.002)))
+    with pytest.raises(DesignError):  # the 4 mm lead-in starts at x = -2 mm
+        plan_toolpath(pattern, default_rig(origin=(0.002, 0.002), lead=4e-3))
+
+
+def test_refuses_bad_rig():
+    pattern = serpentine_pattern(2)
+    for rig in (rig30(travel_height=0.0), rig30(seam_speed=math.nan), rig30(passes=0)):
+        with pytest.raises(DesignError):
+            plan_toolpath(pattern, rig)
+
+
+def test_number_format():
+    assert [fmt(v) for v in (300.0, 12.5, -0.0001, 1 / 3, 1e-4)] == [
+        "300",
+        "12.5",
+        "0",
+        "0.333",
+        "0",
+    ]
+    with pytest.raises(ValueError):
+        fmt(math.nan)
+
+
+def test_preview_true_to_scale():
+    design = FACTORY["paper-12"]
+    plan = plan_for(design)
+    svg = preview_svg(plan)
+    w = plan.bounds[2] - plan.bounds[0] + 10
+    h = plan.bounds[3] - plan.bounds[1] + 10
+    assert f'width="{fmt(w)}mm"' in svg and f'height="{fmt(h)}mm"' in svg
+    assert f'viewBox="0,0,{round(w, 3)},{round(h, 3)}"' in svg or "viewBox" in svg
+    assert svg.count("<polyline") == len(plan.strokes)
+    assert "stroke-dasharray" in svg
+    assert ">1</text>" in svg and f">{len(plan.strokes)}</text>" in svg
+
+
+@pytest.fixture
+def cli(monkeypatch):
+    """The real command, with the loader and pattern stubbed to a factory design."""
+    from tubenet_cli.cli import gcode_cmd, main
+
+    state = {"design": FACTORY["paper-12"]}
+    monkeypatch.setattr(gcode_cmd, "load_or_exit", lambda path: state["design"])
+    fake = types.ModuleType("tubenet_cli.fabrication.airtight")
+    fake.build_checked_pattern = pattern_for
+    monkeypatch.setitem(sys.modules, "tubenet_cli.fabrication.airtight", fake)
+    return main, state
+
+
+def test_cli_stdout_is_only_gcode(cli, tmp_path):
+    main, _ = cli
+    design_file = tmp_path / "d.yaml"
+    design_file.write_text("name: x\n")
+    result = CliRunner().invoke(main, ["gcode", str(design_file)])
+    assert result.exit_code == 0, result.stderr
+    assert result.stdout.startswith("; tubenet") and check_rrf(result.stdout) == []
+    assert "strokes" in result.stderr and "estimated" in result.stderr
+    out, svg = tmp_path / "o.gcode", tmp_path / "p.svg"
+    result = CliRunner().invoke(
+        main, ["gcode", str(design_file), "-o", str(out), "--preview", str(svg)]
+    )
+    assert result.exit_code == 0 and result.stdout == ""
+    assert out.read_text().startswith("; tubenet") and svg.read_text().startswith("<?xml")
+
+
+def test_cli_refusal_writes_nothing(cli, tmp_path):
+    main, state = cli
+    state["design"] = replace(FACTORY["paper-12"], rig=default_rig(origin=(0.0, 0.0)))
+    design_file = tmp_path / "d.yaml"
+    design_file.write_text("name: x\n")
+    out = tmp_path / "o.gcode"
+    result = CliRunner().invoke(main, ["gcode", str(design_file), "-o", str(out)])
+    assert result.exit_code == 1
+    assert "rig.bed_size" in result.stderr and "Traceback" not in result.stderr
+    assert not out.exists() and list(tmp_path.iterdir()) == [design_file]

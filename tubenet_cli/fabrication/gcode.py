@@ -1,0 +1,158 @@
+"""G-code writer: fills the dialect's templates with a toolpath plan.
+
+The writer decides nothing about the machine (that is the dialect's job,
+:mod:`tubenet_cli.fabrication.rrf_dialect`) nor about the path (the plan's,
+:mod:`tubenet_cli.fabrication.toolpath`). Numbers are written with at most
+three decimals (mm, mm/min, s), trailing zeros dropped; output is
+deterministic (no dates).
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from typing import TextIO
+
+from tubenet_cli import __version__
+from tubenet_cli.design.errors import DesignError, Problem
+from tubenet_cli.design.layout import Design
+from tubenet_cli.fabrication.rrf_dialect import RRF, Dialect, quote
+from tubenet_cli.fabrication.toolpath import ToolpathPlan
+
+__all__ = ["fmt", "format_duration", "write_gcode", "gcode_text"]
+
+
+def fmt(value: float) -> str:
+    """``value`` with at most 3 decimals, no trailing zeros, never ``-0``.
+
+    Raises:
+        ValueError: for NaN or infinity (never written to a machine).
+    """
+    if not math.isfinite(value):
+        raise ValueError(f"refusing to write a non-finite number: {value!r}")
+    text = f"{value:.3f}".rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+def format_duration(seconds: float) -> str:
+    """``1 h 02 min 05 s`` style duration."""
+    s = int(round(seconds))
+    h, m, s = s // 3600, s % 3600 // 60, s % 60
+    return f"{h} h {m:02d} min {s:02d} s" if h else f"{m} min {s:02d} s"
+
+
+def _comment(text: str, limit: int) -> str:
+    clean = "".join(c if " " <= c <= "~" else " " for c in text)
+    return clean[:limit]
+
+
+def _fields(design: Design, plan: ToolpathPlan, dialect: Dialect) -> dict[str, str]:
+    """Every value a template may use, already formatted."""
+    rig, mm = design.rig, 1e3
+    f = {
+        "version": __version__,
+        "dialect": dialect.name,
+        "name": design.name,
+        "source": design.source,
+        "seal_feed": fmt(plan.seal_feed),
+        "travel_feed": fmt(plan.travel_feed),
+        "plunge_feed": fmt(plan.plunge_feed),
+        "temperature": fmt(rig.temperature),
+        "control": rig.temperature_control,
+        "weight": fmt(rig.weight * 1e3),
+        "tip": fmt(rig.tip_diameter * mm),
+        "dwell": fmt(plan.dwell),
+        "passes": str(plan.passes),
+        "overlap": fmt(rig.overlap * mm),
+        "lead": fmt(rig.lead * mm),
+        "seal_z": fmt(plan.seal_z),
+        "travel_z": fmt(plan.travel_z),
+        "ox": fmt(plan.origin[0]),
+        "oy": fmt(plan.origin[1]),
+        "bed_x": fmt(rig.bed_size[0] * mm),
+        "bed_y": fmt(rig.bed_size[1] * mm),
+        "xmin": fmt(plan.bounds[0]),
+        "ymin": fmt(plan.bounds[1]),
+        "xmax": fmt(plan.bounds[2]),
+        "ymax": fmt(plan.bounds[3]),
+        "strokes": str(len(plan.strokes)),
+        "seal_length": fmt(round(plan.seal_length, 1)),
+        "travel_length": fmt(round(plan.travel_length, 1)),
+        "time": format_duration(plan.estimated_time),
+        "tool": str(int(rig.tool)),
+    }
+    f["lift"] = dialect.moves["lift"].format(z=f["travel_z"], f=f["plunge_feed"])
+    return f
+
+
+def _messages(dialect: Dialect, fields: dict[str, str]) -> dict[str, str]:
+    short = dict(fields, name=fields["name"][:40])
+    msgs = {"title": quote(dialect.messages["title"].format(**short))}
+    for key, text in dialect.messages.items():
+        if key != "title":
+            msgs[f"msg_{key}"] = quote(text.format(**short))
+    return msgs
+
+
+def write_gcode(stream: TextIO, design: Design, plan: ToolpathPlan, dialect: Dialect = RRF) -> None:
+    """Write the G-code sealing ``plan`` for ``design`` to ``stream``.
+
+    Raises:
+        DesignError: the plan has a move below the sealing height, or a
+            line would exceed the dialect's limits (nothing is half-valid:
+            write to a buffer, see :func:`gcode_text`).
+        ValueError: a non-finite number reached the writer.
+    """
+    fields = _fields(design, plan, dialect)
+    fields.update(_messages(dialect, fields))
+    control = design.rig.temperature_control
+    lines = [_comment(t.format(**fields), dialect.max_line) for t in dialect.header]
+    lines += [t.format(**fields) for t in dialect.preamble]
+    lines += [t.format(**fields) for t in dialect.start[control]]
+    moves, templates = plan.moves, dialect.moves
+    feeds: dict[float, str] = {}
+    for k, m in enumerate(moves):
+        if m.z < plan.seal_z - 1e-9:
+            raise DesignError(
+                [Problem(design.source, "rig.seal_height", f"move {k} goes below the seal height")]
+            )
+        if k == 0:
+            continue  # the preamble's lift
+        if m.stroke and m.stroke != moves[k - 1].stroke:
+            st = plan.strokes[m.stroke - 1]
+            seams = ",".join(str(i) for i in st.seams)
+            lines.append(
+                _comment(
+                    dialect.stroke.format(
+                        n=m.stroke,
+                        total=len(plan.strokes),
+                        seams=seams,
+                        length=fmt(round(st.length, 1)),
+                        passes=plan.passes,
+                    ),
+                    dialect.max_line,
+                )
+            )
+        f = feeds.get(m.feed) or feeds.setdefault(m.feed, fmt(m.feed))
+        lines.append(
+            templates[m.kind].format(x=fmt(m.x), y=fmt(m.y), z=fmt(m.z), f=f, s=fmt(m.seconds))
+        )
+    lines += [t.format(**fields) for t in dialect.end[control]]
+    for n, line in enumerate(lines, start=1):
+        limit = dialect.max_message_line if line.startswith("M291") else dialect.max_line
+        if len(line) > limit:
+            raise DesignError(
+                [
+                    Problem(
+                        design.source, "name", f"G-code line {n} is longer than {limit} characters"
+                    )
+                ]
+            )
+    stream.write("\n".join(lines) + "\n")
+
+
+def gcode_text(design: Design, plan: ToolpathPlan, dialect: Dialect = RRF) -> str:
+    """The whole program as one string (nothing is written if this raises)."""
+    buffer = io.StringIO()
+    write_gcode(buffer, design, plan, dialect)
+    return buffer.getvalue()
