@@ -1,0 +1,207 @@
+"""Chain of chords: the centre line of an inflated tube network (pure geometry, SI).
+
+Model (paper, "curvature of a network", Fig. 2g; Supp. G "shrinking ratio"):
+tube i is a rigid chord of length W_eff,i between its two seams; at every seam
+the chain turns by the sum of the two junction angles met there, each signed
+by the side its tube curls to (a tube curls towards its softer sheet)::
+
+    turn_k = s_{k-1} * phi_{k-1}(top junction) + s_k * phi_k(bottom junction)
+
+    s = +1  stiff face verso: the tube curls towards recto (+z, the iron)
+    s = -1  stiff face recto: the tube curls towards verso (-z, the bed)
+
+Cross-section plane, perpendicular to the tubes (u across the tubes, tube 0
+first; z normal to the flat sheet, towards recto)::
+
+      z ^   recto side                    turn > 0: the chain bends
+        |  o                         o    counter-clockwise, towards +z;
+        |   `o                     o'     its centre of curvature is on
+        |     `--o-------------o--'       the recto side.
+        +-------------------------------> u
+
+Seams are points here (their width only enters the contact criterion). A
+uniform chain (all chords W_eff, all turns 2 phi) has its seams on a circle
+of radius W_eff / (2 sin phi), i.e. kappa0 = 2 sin(phi) / W_eff (the main
+text's sin(phi)/(2 W_eff) is a misprint, see PHYSICS-NOTES).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from shapely.geometry import LineString
+
+__all__ = ["ChainShape", "HelixFigures", "chain_vertices", "chain_shape", "helix_figures"]
+
+
+@dataclass(frozen=True)
+class ChainShape:
+    """Centre line of a network cross-section and its global figures.
+
+    Attributes:
+        vertices: (n + 1, 2) seam positions (u, z), m; vertex k is seam k
+            (0 and n are the outer edges of the first and last tube). Turned
+            so that the end-to-end vector lies along +u (for chains that are
+            nearly closed, as in :func:`chain_vertices`).
+        chords: chord length of every tube, W_eff,i, m.
+        turns: turn at every interior seam 1..n-1, rad (> 0 towards recto).
+        end_turns: junction angles at the two outer seams (signed), rad.
+        local_curvature: signed curvature at every interior seam, 1/m: the
+            curvature of the circle through the seam and its two neighbours.
+        mean_curvature: chord-weighted mean of ``local_curvature``, 1/m (for
+            one tube, 2 sin(phi)/W_eff from its end junctions).
+        end_to_end: distance between the outer edges, m.
+        flat_length: sum of the unswollen widths, m.
+        shrink_ratio: end_to_end / flat_length, L/L0.
+        wrap: total rotation of the seam direction from the first outer seam
+            to the last one, rad (2 n phi for a uniform chain; the seams
+            close a full circle when |wrap| >= 2 pi).
+        closed: the profile closes on itself (|wrap| >= 2 pi, or the centre
+            line crosses itself).
+    """
+
+    vertices: np.ndarray
+    chords: tuple[float, ...]
+    turns: tuple[float, ...]
+    end_turns: tuple[float, float]
+    local_curvature: tuple[float, ...]
+    mean_curvature: float
+    end_to_end: float
+    flat_length: float
+    shrink_ratio: float
+    wrap: float
+    closed: bool
+
+    @property
+    def radius(self) -> float:
+        """1 / |mean curvature|, m (inf for a flat network)."""
+        return math.inf if self.mean_curvature == 0 else 1.0 / abs(self.mean_curvature)
+
+
+@dataclass(frozen=True)
+class HelixFigures:
+    """The helix traced by a zone with pitch angle alpha (paper, Applications, Fig. 5c iii).
+
+    Attributes:
+        alpha: pitch angle, rad.
+        radius: helix radius 1/|kappa|, m.
+        pitch: axial advance per turn of the edge, m.
+        contraction: circumferential extent of the inflated zone over its flat
+            edge length, (W_eff/W) cos(alpha) for a uniform zone.
+    """
+
+    alpha: float
+    radius: float
+    pitch: float
+    contraction: float
+
+
+def chain_vertices(chords: Sequence[float], turns: Sequence[float]) -> np.ndarray:
+    """Seam positions of a chain of chords, m.
+
+    Args:
+        chords: n chord lengths, m.
+        turns: n - 1 turns at the interior seams, rad.
+
+    Returns:
+        (n + 1, 2) array of (u, z). The first chord points at -sum(turns)/2,
+        so that a chain with symmetric turns is symmetric about a vertical
+        axis and its ends lie on the same height.
+    """
+    chords_a = np.asarray(chords, dtype=float)
+    turns_a = np.asarray(turns, dtype=float)
+    if turns_a.size != max(chords_a.size - 1, 0):
+        raise ValueError(f"{chords_a.size} chords need {chords_a.size - 1} turns")
+    theta = -0.5 * turns_a.sum() + np.concatenate([[0.0], np.cumsum(turns_a)])
+    steps = chords_a[:, None] * np.column_stack([np.cos(theta), np.sin(theta)])
+    return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+
+
+def _menger(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> float:
+    """Signed curvature of the circle through a, b, c (> 0 counter-clockwise), 1/m."""
+    ab, bc, ac = b - a, c - b, c - a
+    cross = ab[0] * bc[1] - ab[1] * bc[0]
+    denominator = np.linalg.norm(ab) * np.linalg.norm(bc) * np.linalg.norm(ac)
+    if denominator == 0.0:
+        return math.copysign(math.inf, cross) if cross else 0.0
+    return float(2.0 * cross / denominator)
+
+
+def chain_shape(
+    chords: Sequence[float],
+    turns: Sequence[float],
+    flat_widths: Sequence[float],
+    end_turns: tuple[float, float] = (0.0, 0.0),
+) -> ChainShape:
+    """Centre line, curvature, length and closure of a chain of chords.
+
+    Args:
+        chords: W_eff of every tube, m.
+        turns: turn at every interior seam, rad (> 0 towards recto).
+        flat_widths: unswollen width W of every tube, m.
+        end_turns: signed junction angles at the first and last outer seam, rad.
+
+    Returns:
+        The :class:`ChainShape`.
+    """
+    vertices = chain_vertices(chords, turns)
+    span = vertices[-1] - vertices[0]
+    if np.hypot(*span) > 0.05 * float(sum(chords)):  # open chain: end-to-end along +u
+        c, s = span / np.hypot(*span)
+        vertices = vertices @ np.array([[c, -s], [s, c]])
+    vertices.setflags(write=False)
+    local = tuple(
+        _menger(vertices[k - 1], vertices[k], vertices[k + 1]) for k in range(1, len(chords))
+    )
+    if local:
+        weights = np.add(chords[:-1], chords[1:])
+        mean = float(np.dot(weights, local) / weights.sum())
+        if abs(mean) <= 1e-12 * max(abs(k) for k in local):  # cancelling turns: round-off
+            mean = 0.0
+    else:  # a single tube: the circle its two end junctions would start
+        mean = 2.0 * math.sin(0.5 * (end_turns[0] + end_turns[1])) / float(chords[0])
+    wrap = float(sum(turns) + end_turns[0] + end_turns[1])
+    end_to_end = float(np.linalg.norm(vertices[-1] - vertices[0]))
+    flat = float(sum(flat_widths))
+    crosses = len(chords) > 2 and not LineString(vertices).is_simple
+    return ChainShape(
+        vertices=vertices,
+        chords=tuple(float(c) for c in chords),
+        turns=tuple(float(t) for t in turns),
+        end_turns=(float(end_turns[0]), float(end_turns[1])),
+        local_curvature=local,
+        mean_curvature=mean,
+        end_to_end=end_to_end,
+        flat_length=flat,
+        shrink_ratio=end_to_end / flat if flat > 0 else math.nan,
+        wrap=wrap,
+        closed=bool(abs(wrap) >= 2.0 * math.pi - 1e-12 or crosses),
+    )
+
+
+def helix_figures(shape: ChainShape, flat_widths: Sequence[float], alpha: float) -> HelixFigures:
+    """Helix figures of a zone whose tubes make the angle alpha with the pattern edge.
+
+    The tubes keep their length and the cylinder axis is parallel to them; per
+    tube the pattern edge advances W tan(alpha) along the axis while the
+    surface turns by the tube's share of ``wrap``. Hence
+
+        radius = 1/|kappa|,  pitch = 2 pi sum(W) tan(alpha) / |wrap|,
+        contraction = cos(alpha) sum(W_eff) / sum(W).
+
+    For a uniform zone pitch = pi W tan(alpha) / phi: the paper's
+    2 pi tan(alpha) / kappa0 is this times (W_eff / W) (phi / sin phi), i.e. it
+    assumes the edge keeps its angle alpha on the inflated surface.
+
+    Args:
+        shape: the zone's chain (its end turns at the zone boundaries).
+        flat_widths: unswollen widths W of the zone's tubes, m.
+        alpha: pitch angle, rad.
+    """
+    axial = float(sum(flat_widths)) * math.tan(alpha)
+    pitch = math.inf if shape.wrap == 0 else 2.0 * math.pi * abs(axial / shape.wrap)
+    contraction = math.cos(alpha) * sum(shape.chords) / float(sum(flat_widths))
+    return HelixFigures(alpha=alpha, radius=shape.radius, pitch=pitch, contraction=contraction)

@@ -1,0 +1,207 @@
+"""Contact between neighbouring tubes at every seam (paper, "Contact between tubes"; Supp. E).
+
+At a seam the soft sheets of two neighbours bulge towards each other as the
+junction angles grow; from the pressure of first contact on, the single
+cross-section model over-predicts the junction angle. The pressure of first
+contact is found
+
+* for identical neighbours (same W, B+, r and curling side), from the
+  symmetry construction of Supp. E(1) with the seam width (table of
+  ``contact_onset(ratio, e_seam / W)``);
+* for any other pair, by bisection in log pressure on the sign of
+  ``pair_contact_gap`` between the two tubes' directly solved profiles
+  (Supp. E(1), "neighbouring tubes differing in width") -- the only direct
+  solves of a prediction; they are cached per pair type.
+
+After contact (documented choice): each junction angle is held at its value
+at contact and joins the reduced model of Supp. E(3),
+phi_reduced: cos(phi) = 1 / (1 + sqrt(pi^3 / P*)), which holds at large P*
+(P* > 500 in the paper's FEM)::
+
+    delta   = max(0, phi_contact - phi_reduced(P*_contact))
+    phi(P*) = min(phi_contact, phi_reduced(P*) + delta * sqrt(P*_contact / P*))
+
+With delta = 0 (the reduced law lies above phi_contact at contact) this is
+min(phi_contact, phi_reduced): phi plateaus, then decreases. When the reduced
+law is already below phi_contact at contact (r = 10: 45 deg against 40 deg),
+plain min() would drop phi abruptly at first touch, although the contact
+force starts from zero; the offset delta keeps phi continuous and fades like
+the reduced law's own sqrt(pi^3/P*) term. Either way the curvature turns down
+(grab then release). W_eff keeps its single-tube value.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Literal
+
+from tubenet_cli.design.layout import Tube
+
+__all__ = [
+    "SeamContact",
+    "seam_contacts",
+    "curl_sign",
+    "junction_phi",
+    "P_STAR_SEARCH",
+]
+
+P_STAR_SEARCH = (1.0, 1000.0)
+"""P* range (of the wider tube of a pair) searched for first contact by bisection."""
+
+_BISECTION_STEPS = 14  # log-pressure bracket shrinks by 2**14: < 0.1 % on P
+
+
+@dataclass(frozen=True)
+class SeamContact:
+    """First contact at one interior seam.
+
+    Attributes:
+        seam: seam index k (between tube k - 1 below and tube k above).
+        pressure: gauge pressure of first contact, Pa; None when the
+            neighbours do not touch up to ``searched_up_to``.
+        phi_below, phi_above: junction angles of the two tubes at contact, rad.
+        p_star_below, p_star_above: their P* at contact.
+        method: ``"identical"`` (symmetry construction), ``"pair"``
+            (bisection on direct profiles) or ``"failed"`` (solver error).
+        searched_up_to: highest pressure examined, Pa (inf for the table).
+    """
+
+    seam: int
+    pressure: float | None
+    phi_below: float | None
+    phi_above: float | None
+    p_star_below: float | None
+    p_star_above: float | None
+    method: Literal["identical", "pair", "failed"]
+    searched_up_to: float
+
+
+def curl_sign(tube: Tube) -> int:
+    """+1 if the tube curls towards recto (stiff face verso), -1 towards verso, 0 if symmetric."""
+    face = tube.stiff_face
+    return 0 if face is None else (1 if face == "verso" else -1)
+
+
+def _tube_key(tube: Tube) -> tuple[float, float, float]:
+    return (tube.width, tube.b_plus, tube.ratio)
+
+
+def junction_phi(
+    phi_free: float,
+    p_star: float,
+    phi_contact: float | None,
+    p_star_contact: float | None,
+    in_contact: bool,
+) -> float:
+    """Junction angle after the contact rule (module docstring), rad.
+
+    Args:
+        phi_free: single-tube junction angle at P*, rad.
+        p_star: the tube's P*.
+        phi_contact, p_star_contact: its junction angle and P* at first contact.
+        in_contact: whether the seam is past first contact.
+    """
+    if not in_contact or phi_contact is None or p_star_contact is None:
+        return phi_free
+    from tubenet_cli.physics import post_contact_phi
+
+    delta = max(0.0, phi_contact - post_contact_phi(p_star_contact))
+    return min(phi_contact, post_contact_phi(p_star) + delta * math.sqrt(p_star_contact / p_star))
+
+
+def seam_contacts(
+    tubes: tuple[Tube, ...], seam_width: float, progress: Callable[[str], None] | None = None
+) -> tuple[SeamContact, ...]:
+    """First contact at every interior seam of the network.
+
+    Args:
+        tubes: the design's tubes, bottom to top.
+        seam_width: e_seam, m.
+        progress: called with a short message before each (slow) pair search.
+    """
+    found: dict[tuple, tuple] = {}
+    result = []
+    for k in range(1, len(tubes)):
+        below, above = tubes[k - 1], tubes[k]
+        s_below, s_above = curl_sign(below), curl_sign(above)
+        identical = _tube_key(below) == _tube_key(above) and s_below == s_above
+        same_side = s_below == s_above or 0 in (s_below, s_above)
+        if identical:
+            key = ("identical", _tube_key(below), seam_width)
+        else:
+            pair = sorted([_tube_key(below), _tube_key(above)])
+            key = ("pair", pair[0], pair[1], seam_width, same_side)
+        if key not in found:
+            if identical:
+                found[key] = _identical(below, seam_width)
+            else:
+                if progress is not None:
+                    progress(f"contact search, seam {k}")
+                found[key] = _pair(below, above, seam_width, same_side)
+        pressure, phis, stars, method, up_to = found[key]
+        if key[0] == "pair" and _tube_key(below) != key[1]:  # stored in sorted order
+            phis, stars = phis[::-1], stars[::-1]
+        result.append(SeamContact(k, pressure, phis[0], phis[1], stars[0], stars[1], method, up_to))
+    return tuple(result)
+
+
+def _identical(tube: Tube, seam_width: float) -> tuple:
+    from tubenet_cli.physics import contact_onset
+
+    onset = contact_onset(tube.ratio, seam_width / tube.width)
+    if onset is None:
+        return None, (None, None), (None, None), "identical", math.inf
+    pressure = onset.p_star * tube.b_plus / tube.width**3  # P = P* B+ / W^3
+    return pressure, (onset.phi, onset.phi), (onset.p_star, onset.p_star), "identical", math.inf
+
+
+@lru_cache(maxsize=512)
+def _direct_section(p_star: float, ratio: float):
+    from tubenet_cli.physics import cross_section
+
+    return cross_section(p_star, ratio, direct=True, profile=True)
+
+
+def _pair(a: Tube, b: Tube, seam_width: float, same_side: bool) -> tuple:
+    """Bisection in log P on the sign of the gap between two directly solved profiles."""
+    from tubenet_cli.physics import SolverError, pair_contact_gap
+
+    wide = a if a.width >= b.width else b
+    lo = P_STAR_SEARCH[0] * wide.b_plus / wide.width**3
+    hi = P_STAR_SEARCH[1] * wide.b_plus / wide.width**3
+    top = hi
+
+    def gap(pressure: float) -> tuple[float, object, object]:
+        sa = _direct_section(_round(a.p_star(pressure)), a.ratio)
+        sb = _direct_section(_round(b.p_star(pressure)), b.ratio)
+        return pair_contact_gap(sa, a.width, sb, b.width, seam_width, same_side), sa, sb
+
+    try:
+        g_hi, sa, sb = gap(hi)
+        if g_hi > 0:
+            return None, (None, None), (None, None), "pair", top
+        g_lo, _, _ = gap(lo)
+        if g_lo <= 0:  # touching from the start of the range
+            sa, sb = (
+                _direct_section(_round(a.p_star(lo)), a.ratio),
+                _direct_section(_round(b.p_star(lo)), b.ratio),
+            )
+            return lo, (sa.phi, sb.phi), (a.p_star(lo), b.p_star(lo)), "pair", top
+        for _ in range(_BISECTION_STEPS):
+            mid = math.sqrt(lo * hi)
+            g_mid, sa_mid, sb_mid = gap(mid)
+            if g_mid > 0:
+                lo = mid
+            else:
+                hi, sa, sb = mid, sa_mid, sb_mid
+    except SolverError:
+        return None, (None, None), (None, None), "failed", lo
+    return hi, (sa.phi, sb.phi), (a.p_star(hi), b.p_star(hi)), "pair", top
+
+
+def _round(p_star: float) -> float:
+    """Round P* to 6 significant digits so that cached solves are shared."""
+    return float(f"{p_star:.6g}")

@@ -1,0 +1,205 @@
+"""Figure of a prediction: inflated cross-sections and phi, curvature against pressure.
+
+Top row: for up to six of the requested pressures, the network cut across its
+tubes, true to scale (mm), both sheets of every tube (stiff sheet dark, soft
+sheet light) placed on the chain of chords. The sheet shapes are the directly
+solved single-tube profiles (paper Supp. C) scaled by W; after contact the
+chain uses the reduced junction angles while each tube keeps its free shape.
+Bottom row: junction angle and mean network curvature against pressure, with
+the pressure of first contact marked. Matplotlib, Agg backend, no state kept.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tubenet_cli.design.layout import Design, Tube
+from tubenet_cli.network.predict import NetworkPrediction, PressureState, TubeState
+
+__all__ = ["write_plot", "tube_sheets", "profile_sheets"]
+
+MAX_PANELS = 6
+SWEEP_POINTS = 60
+PHI_COLOURS = ["#b03030", "#30a050", "#8040b0", "#c08000"]
+
+
+def profile_sheets(profile, w_eff: float, width: float):
+    """Both sheets of a solved profile in the tube frame, m.
+
+    Frame: junctions at (-W_eff/2, 0) and (W_eff/2, 0), the soft sheet on the
+    +y side. Returns (stiff, soft) as (k, 2) arrays, or None if the profile
+    has an unknown layout.
+    """
+    arrays = _profile_arrays(profile)
+    if arrays is None:
+        return None
+    (xp, yp), (xm, ym) = arrays
+    x_j, y_j = xp[-1], yp[-1]
+    out = []
+    for x, y in ((xp, yp), (xm, ym)):
+        full_x = np.concatenate([-x[::-1], x[1:]])
+        full_y = np.concatenate([y[::-1], y[1:]]) - y_j
+        out.append(np.column_stack([full_x, full_y]) * width)
+    stiff, soft = out
+    if np.mean(soft[:, 1]) < np.mean(stiff[:, 1]):  # put the soft sheet on +y
+        stiff, soft = stiff * [1, -1], soft * [1, -1]
+    scale = w_eff / (2 * abs(x_j) * width) if x_j else 1.0
+    return stiff * scale, soft * scale
+
+
+def _profile_arrays(profile):
+    """(x+, y+), (x-, y-) half-section arrays in units of W, from a physics profile."""
+    if profile is None:
+        return None
+    for names in (("x_plus", "y_plus", "x_minus", "y_minus"), ("xp", "yp", "xm", "ym")):
+        if all(hasattr(profile, n) for n in names):
+            xp, yp, xm, ym = (np.asarray(getattr(profile, n), float) for n in names)
+            return (xp, yp), (xm, ym)
+    y = getattr(profile, "y", profile)
+    try:
+        y = np.asarray(y, float)
+    except (TypeError, ValueError):
+        return None
+    if y.ndim == 2 and y.shape[0] == 12:  # state rows [th+, ka+, N+, T+, x+, y+, th-, ...]
+        return (y[4], y[5]), (y[10], y[11])
+    return None
+
+
+def _arc(chord: float, length: float, bulge: int, k: int = 41) -> np.ndarray:
+    """Circular arc of given length through (+-chord/2, 0), bulging to sign ``bulge``."""
+    if length <= chord * (1 + 1e-9):
+        return np.column_stack([np.linspace(-chord / 2, chord / 2, k), np.zeros(k)])
+    lo, hi = 1e-9, 2 * math.pi - 1e-9  # central angle: chord = length * sin(a/2) / (a/2)
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if length * math.sin(mid / 2) / (mid / 2) > chord else (lo, mid)
+    a = 0.5 * (lo + hi)
+    radius = length / a
+    t = np.linspace(-a / 2, a / 2, k)
+    pts = np.column_stack([radius * np.sin(t), radius * (np.cos(t) - math.cos(a / 2))])
+    return pts * [1, bulge]
+
+
+def tube_sheets(tube: Tube, state: TubeState) -> tuple[np.ndarray, np.ndarray]:
+    """(stiff, soft) sheet polylines of one tube in its own frame, m (soft on +y)."""
+    sheets = None
+    if state.p_star > 0:
+        try:
+            from tubenet_cli.physics import cross_section
+
+            section = cross_section(state.p_star, tube.ratio, direct=True, profile=True)
+            sheets = profile_sheets(section.profile, state.w_eff, tube.width)
+        except Exception:  # noqa: BLE001 - fall back to arcs, the figure is indicative
+            sheets = None
+    if sheets is None:  # two arcs of length W on the chord W_eff
+        sheets = (_arc(state.w_eff, tube.width, -1), _arc(state.w_eff, tube.width, +1))
+    return sheets
+
+
+def _draw_network(ax, design: Design, state: PressureState) -> None:
+    vertices = state.chain.vertices
+    for tube, ts, a, b in zip(
+        design.network.tubes, state.tubes, vertices[:-1], vertices[1:], strict=True
+    ):
+        stiff, soft = tube_sheets(tube, ts)
+        mirror = -1.0 if ts.curl < 0 else 1.0
+        d = (b - a) / np.linalg.norm(b - a)
+        rot = np.array([[d[0], -d[1]], [d[1], d[0]]])
+        centre = (a + b) / 2
+        for sheet, colour in ((stiff, "#222222"), (soft, "#d08020")):
+            pts = (sheet * [1, mirror]) @ rot.T + centre
+            ax.plot(pts[:, 0] * 1e3, pts[:, 1] * 1e3, color=colour, lw=1.0)
+    ax.plot(vertices[:, 0] * 1e3, vertices[:, 1] * 1e3, "o", ms=2, color="#3060c0")
+    ax.set_aspect("equal")
+    ax.set_title(f"{state.pressure / 1e3:.4g} kPa", fontsize=9)
+    ax.tick_params(labelsize=7)
+    ax.set_xlabel("across tubes (mm)", fontsize=7)
+
+
+def _panels(states: tuple[PressureState, ...]) -> list[PressureState]:
+    if len(states) <= MAX_PANELS:
+        return list(states)
+    picks = np.linspace(0, len(states) - 1, MAX_PANELS).round().astype(int)
+    return [states[i] for i in picks]
+
+
+def write_plot(prediction: NetworkPrediction, design: Design, path: str) -> None:
+    """Draw the figure and save it to ``path`` (.svg or .png, by extension)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    from tubenet_cli.network.predict import predict_network
+
+    panels = _panels(prediction.states)
+    fig = Figure(figsize=(3.2 * max(len(panels), 2), 7.0), layout="constrained")
+    grid = fig.add_gridspec(2, max(len(panels), 2))
+    for i, state in enumerate(panels):
+        ax = fig.add_subplot(grid[0, i])
+        _draw_network(ax, design, state)
+        if i == 0:
+            ax.set_ylabel("normal to sheet, recto up (mm)", fontsize=7)
+    top = max(prediction.pressures)
+    contact = prediction.first_contact
+    if contact is not None and contact < 3 * top:
+        top = max(top, 1.5 * contact)
+    sweep_p = np.concatenate([np.geomspace(top / 200, top, SWEEP_POINTS), prediction.pressures])
+    sweep = predict_network(design, np.unique(sweep_p[sweep_p > 0]))
+    p_kpa = np.array(sweep.pressures) / 1e3
+    ax_phi = fig.add_subplot(grid[1, :])
+    zones = design.network.zones
+    for zone, colour in zip(zones, PHI_COLOURS * len(zones), strict=False):
+        i = zone.first_tube + zone.count // 2
+        label = f" ({zone.name})" if len(zones) > 1 else ""
+        free = [math.degrees(s.tubes[i].phi) for s in sweep.states]
+        used = [math.degrees(min(s.tubes[i].phi_bottom, s.tubes[i].phi_top)) for s in sweep.states]
+        (line,) = ax_phi.plot(p_kpa, used, lw=1.8, color=colour, label=f"φ at seams{label}")
+        ax_phi.plot(
+            p_kpa, free, "--", lw=1.0, color=line.get_color(), label=f"φ single tube{label}"
+        )
+    ax_phi.set_xlabel("pressure (kPa)")
+    ax_phi.set_ylabel("junction angle φ (deg)")
+    ax_k = ax_phi.twinx()
+    ax_k.plot(
+        p_kpa,
+        [abs(s.chain.mean_curvature) for s in sweep.states],
+        color="#3060c0",
+        lw=2.0,
+        label="|mean curvature κ|",
+    )
+    ax_k.plot(
+        p_kpa,
+        [max((abs(c) for c in s.chain.local_curvature), default=0.0) for s in sweep.states],
+        ":",
+        color="#3060c0",
+        lw=1.2,
+        label="largest local |κ|",
+    )
+    ax_k.plot(
+        np.array(prediction.pressures) / 1e3,
+        [abs(s.chain.mean_curvature) for s in prediction.states],
+        "o",
+        color="#3060c0",
+        label="requested pressures",
+    )
+    ax_k.set_ylabel("curvature |κ| (1/m)", color="#3060c0")
+    if contact is not None and contact <= top:
+        ax_phi.axvline(contact / 1e3, color="red", ls=":", lw=1.2)
+        ax_phi.annotate(
+            f"first contact {contact / 1e3:.4g} kPa",
+            (contact / 1e3, 0.02),
+            xycoords=("data", "axes fraction"),
+            color="red",
+            fontsize=8,
+            rotation=90,
+            ha="right",
+            va="bottom",
+        )
+    handles = ax_phi.get_legend_handles_labels()
+    more = ax_k.get_legend_handles_labels()
+    ax_phi.legend(handles[0] + more[0], handles[1] + more[1], fontsize=7, loc="upper left")
+    fig.suptitle(f"{design.name}: predicted cross-sections and response", fontsize=10)
+    fig.savefig(path, dpi=130, metadata={"Date": None} if path.lower().endswith(".svg") else None)

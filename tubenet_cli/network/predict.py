@@ -1,0 +1,297 @@
+"""Design x pressures -> NetworkPrediction: the inflated shape of a whole network (SI).
+
+Pipeline per pressure P (one table look-up per tube, no direct solve):
+
+1. every tube i: P*_i = P W_i^3 / B+_i (paper eq. 1), cross-section (phi_i,
+   W_eff,i, H_eff,i, K*_i) at (P*_i, r_i);
+2. every interior seam: contact state (``contact.py``) and the junction
+   angles actually met there (held and then reduced after contact);
+3. the chain of chords (``chain.py``): profile, curvature, L/L0, closure,
+   and for zones with a pitch angle the helix figures;
+4. rotational stiffness at every seam. A tube junction has
+   K_i = K*_i B+_i / W_i (Supp. F: K* in units of B+/W), in N*m/rad per metre
+   of seam. The two junctions at a seam carry the same torque and their
+   rotations add, so they act in series: K_seam = 1 / (1/K_below + 1/K_above).
+   After contact this is still the contact-free K_eff (the paper's
+   K_contact is not modelled).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+from tubenet_cli.design.layout import Design, Tube
+from tubenet_cli.network.chain import ChainShape, HelixFigures, chain_shape, helix_figures
+from tubenet_cli.network.contact import SeamContact, curl_sign, junction_phi, seam_contacts
+
+__all__ = ["TubeState", "SeamState", "PressureState", "NetworkPrediction", "predict_network"]
+
+MIN_LENGTH_RATIO = 10.0  # Supp. C: the cross-section model needs L/W > 10
+
+
+@dataclass(frozen=True)
+class TubeState:
+    """One tube at one pressure.
+
+    Attributes:
+        index, zone: the tube's position and zone.
+        p_star: P W^3 / B+.
+        phi: single-tube junction angle, rad (> 0; the tube curls to its soft sheet).
+        phi_bottom, phi_top: junction angles used at its lower / upper seam after
+            the contact rule, rad.
+        curl: +1 towards recto, -1 towards verso, 0 for identical faces.
+        w_eff, h_eff: effective width and height, m.
+        kappa0: 2 sin(phi) / W_eff, curvature of a uniform network of this tube, 1/m.
+        stiffness: junction stiffness K = K* B+ / W, N*m/rad per m of seam.
+        regime: cross-section regime name.
+    """
+
+    index: int
+    zone: str
+    p_star: float
+    phi: float
+    phi_bottom: float
+    phi_top: float
+    curl: int
+    w_eff: float
+    h_eff: float
+    kappa0: float
+    stiffness: float
+    regime: str
+
+
+@dataclass(frozen=True)
+class SeamState:
+    """One interior seam k (between tube k - 1 and tube k) at one pressure.
+
+    Attributes:
+        seam: k.
+        turn: turn of the centre line, rad (> 0 towards recto).
+        curvature: local curvature of the centre line, 1/m.
+        in_contact: the neighbours touch.
+        stiffness: series stiffness of its two junctions, N*m/rad per m.
+    """
+
+    seam: int
+    turn: float
+    curvature: float
+    in_contact: bool
+    stiffness: float
+
+
+@dataclass(frozen=True)
+class PressureState:
+    """The network at one pressure.
+
+    Attributes:
+        pressure: gauge pressure, Pa.
+        tubes, seams: per tube and per interior seam.
+        chain: centre line and global figures.
+        helices: (zone name, helix figures) for zones with alpha != 0.
+        warnings: validity warnings at this pressure, in plain words.
+    """
+
+    pressure: float
+    tubes: tuple[TubeState, ...]
+    seams: tuple[SeamState, ...]
+    chain: ChainShape
+    helices: tuple[tuple[str, HelixFigures], ...]
+    warnings: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class NetworkPrediction:
+    """Prediction for a design over a list of pressures.
+
+    Attributes:
+        design: design name.
+        pressures: the pressures, Pa, ascending.
+        states: one :class:`PressureState` per pressure.
+        contacts: first contact at every interior seam.
+        slender_pressure: lowest slenderness threshold over the tubes, Pa (inf
+            when sheet thicknesses are unknown).
+        warnings: warnings that hold at every pressure.
+    """
+
+    design: str
+    pressures: tuple[float, ...]
+    states: tuple[PressureState, ...]
+    contacts: tuple[SeamContact, ...]
+    slender_pressure: float
+    warnings: tuple[str, ...]
+
+    @property
+    def first_contact(self) -> float | None:
+        """Lowest pressure of first contact over all seams, Pa."""
+        found = [c.pressure for c in self.contacts if c.pressure is not None]
+        return min(found) if found else None
+
+
+@lru_cache(maxsize=4096)
+def _section(p_star: float, ratio: float):
+    from tubenet_cli.physics import cross_section
+
+    return cross_section(p_star, ratio)
+
+
+def _tube_state(tube: Tube, pressure: float) -> TubeState:
+    p_star = tube.p_star(pressure)
+    if p_star <= 0.0:  # flat sheet: no look-up at zero pressure
+        sec = _section(1e-3, tube.ratio)  # stiffness tends to a constant at low P*
+        phi, w_eff, h_eff, k_star, regime = 0.0, 1.0, 0.0, sec.stiffness, "flat"
+    else:
+        sec = _section(float(f"{p_star:.9g}"), tube.ratio)
+        phi, w_eff, h_eff, k_star, regime = sec.phi, sec.w_eff, sec.h_eff, sec.stiffness, sec.regime
+    return TubeState(
+        index=tube.index,
+        zone=tube.zone,
+        p_star=p_star,
+        phi=phi,
+        phi_bottom=phi,
+        phi_top=phi,
+        curl=curl_sign(tube),
+        w_eff=w_eff * tube.width,
+        h_eff=h_eff * tube.width,
+        kappa0=2.0 * math.sin(phi) / (w_eff * tube.width),
+        stiffness=k_star * tube.b_plus / tube.width,
+        regime=str(regime),
+    )
+
+
+def _series(k_a: float, k_b: float) -> float:
+    return 1.0 / (1.0 / k_a + 1.0 / k_b) if k_a > 0 and k_b > 0 else 0.0
+
+
+def _sub_chain(tubes: Sequence[TubeState], widths: Sequence[float]) -> ChainShape:
+    turns = [
+        a.curl * a.phi_top + b.curl * b.phi_bottom
+        for a, b in zip(tubes[:-1], tubes[1:], strict=True)
+    ]
+    ends = (tubes[0].curl * tubes[0].phi_bottom, tubes[-1].curl * tubes[-1].phi_top)
+    return chain_shape([t.w_eff for t in tubes], turns, widths, ends)
+
+
+def _mm(x: float) -> str:
+    return f"{x * 1e3:.3g} mm"
+
+
+def _kpa(x: float) -> str:
+    return f"{x / 1e3:.4g} kPa"
+
+
+def _state(
+    design: Design, pressure: float, contacts: tuple[SeamContact, ...], slender: float
+) -> PressureState:
+    tubes = design.network.tubes
+    states = [_tube_state(t, pressure) for t in tubes]
+    touching = []
+    for c in contacts:
+        if c.pressure is None or pressure < c.pressure:
+            continue
+        touching.append(c.seam)
+        lo, hi = states[c.seam - 1], states[c.seam]
+        states[c.seam - 1] = _replace(
+            lo, phi_top=junction_phi(lo.phi, lo.p_star, c.phi_below, c.p_star_below, True)
+        )
+        states[c.seam] = _replace(
+            hi, phi_bottom=junction_phi(hi.phi, hi.p_star, c.phi_above, c.p_star_above, True)
+        )
+    widths = [t.width for t in tubes]
+    chain = _sub_chain(states, widths)
+    seams = tuple(
+        SeamState(
+            k,
+            chain.turns[k - 1],
+            chain.local_curvature[k - 1],
+            k in touching,
+            _series(states[k - 1].stiffness, states[k].stiffness),
+        )
+        for k in range(1, len(tubes))
+    )
+    helices = []
+    for zone in design.network.zones:
+        if zone.pitch_angle != 0.0:
+            part = slice(zone.first_tube, zone.first_tube + zone.count)
+            shape = _sub_chain(states[part], widths[part])
+            helices.append((zone.name, helix_figures(shape, widths[part], zone.pitch_angle)))
+    warnings = []
+    if pressure > slender:
+        warnings.append(
+            f"above {_kpa(slender)} the sheets bend too sharply at the seams for their "
+            "thickness (slenderness limit, Supp. D): expect less curl than predicted and "
+            "possible permanent creases"
+        )
+    if touching:
+        warnings.append(
+            f"neighbouring tubes touch at {len(touching)} of {len(tubes) - 1} seams: the curl "
+            "stops growing and then unwinds (post-contact estimate, Supp. E)"
+        )
+    if chain.closed:
+        warnings.append(
+            "the network curls past a full turn and closes on itself: its edges will "
+            "touch and the shape shown is not reached"
+        )
+    return PressureState(pressure, tuple(states), seams, chain, tuple(helices), tuple(warnings))
+
+
+def _replace(state: TubeState, **changes) -> TubeState:
+    from dataclasses import replace
+
+    return replace(state, **changes)
+
+
+def _design_warnings(design: Design, slender: float) -> list[str]:
+    network, out = design.network, []
+    widest = max(t.width for t in network.tubes)
+    if network.length < MIN_LENGTH_RATIO * widest:
+        out.append(
+            f"tubes are only {network.length / widest:.3g} widths long (under 10): near their "
+            "ends the tubes are held flat, so the curl will be weaker than predicted"
+        )
+    if math.isinf(slender):
+        out.append("sheet thickness unknown: the slenderness limit (Supp. D) is not checked")
+    return out
+
+
+def predict_network(
+    design: Design,
+    pressures: Sequence[float] | None = None,
+    *,
+    progress: Callable[[int, int], None] | None = None,
+) -> NetworkPrediction:
+    """Predict the inflated network at every pressure.
+
+    Args:
+        design: the validated design (SI).
+        pressures: gauge pressures, Pa; defaults to the design's.
+        progress: called as progress(done, total) after each pressure.
+
+    Returns:
+        The :class:`NetworkPrediction` (pressures sorted ascending).
+    """
+    from tubenet_cli.physics import slender_pressure
+
+    chosen = tuple(sorted(float(p) for p in (design.pressures if pressures is None else pressures)))
+    tubes = design.network.tubes
+    slender = min(
+        (
+            slender_pressure(t.b_plus, t.b_minus, t.t_plus, t.t_minus, t.width)
+            if t.t_plus is not None and t.t_minus is not None
+            else math.inf
+        )
+        for t in tubes
+    )
+    contacts = seam_contacts(tubes, design.network.seam_width)
+    warnings = _design_warnings(design, slender)
+    failed = [c.seam for c in contacts if c.method == "failed"]
+    if failed:
+        warnings.append(f"contact could not be computed at seams {failed} (solver failure)")
+    states = []
+    for done, pressure in enumerate(chosen, start=1):
+        states.append(_state(design, pressure, contacts, slender))
+        if progress is not None:
+            progress(done, len(chosen))
+    return NetworkPrediction(design.name, chosen, tuple(states), contacts, slender, tuple(warnings))

@@ -1,0 +1,270 @@
+"""NetworkPrediction -> rows, JSON and CSV in the user's units (no click, no rich).
+
+Every number is rounded once, to ``SIGNIFICANT`` digits, and the same rounded
+value feeds the table cells, the JSON and the CSV: ``json.loads`` of the JSON
+gives back exactly the numbers the table shows. Units (carried by the keys):
+pressure kPa, lengths mm, angles deg, curvature 1/m, stiffness N*m/rad per m
+of seam (``_nm_per_rad_m``). Values that do not exist (no contact, a flat
+network's radius) are ``null`` in JSON, empty in CSV and "-" in the table.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from dataclasses import dataclass
+
+from tubenet_cli.network.predict import NetworkPrediction, PressureState
+
+__all__ = ["SIGNIFICANT", "TableSpec", "to_dict", "to_json", "to_csv", "tables", "cell"]
+
+SIGNIFICANT = 4
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    """A table to render: title, column headers (with units) and rows of cell text."""
+
+    title: str
+    headers: tuple[str, ...]
+    rows: tuple[tuple[str, ...], ...]
+
+
+def _r(x: float | None, scale: float = 1.0) -> float | None:
+    """Round to SIGNIFICANT digits after scaling; None for missing or infinite values."""
+    if x is None or not math.isfinite(x):
+        return None
+    return float(f"{x * scale:.{SIGNIFICANT}g}")
+
+
+def cell(value: object) -> str:
+    """Table text of a rounded value (parses back to the same float)."""
+    if value is None:
+        return "-"
+    if isinstance(value, float):
+        return f"{value:.{SIGNIFICANT}g}"
+    return str(value)
+
+
+def _side(curl: int) -> str:
+    return {1: "recto", -1: "verso", 0: "none"}[curl]
+
+
+def _tube_row(state: PressureState, i: int) -> dict:
+    t = state.tubes[i]
+    n = len(state.tubes)
+    used = [t.phi_bottom] if i > 0 else []
+    used += [t.phi_top] if i < n - 1 else []
+    return {
+        "tube": t.index,
+        "zone": t.zone,
+        "p_star": _r(t.p_star),
+        "phi_deg": _r(math.degrees(t.phi)),
+        "phi_used_deg": _r(math.degrees(min(used) if used else t.phi)),
+        "curls_to": _side(t.curl),
+        "w_eff_mm": _r(t.w_eff, 1e3),
+        "h_eff_mm": _r(t.h_eff, 1e3),
+        "kappa0_per_m": _r(t.kappa0),
+        "k_junction_nm_per_rad_m": _r(t.stiffness),
+        "regime": t.regime,
+    }
+
+
+def _network_row(state: PressureState) -> dict:
+    chain, seams = state.chain, state.seams
+    return {
+        "curvature_per_m": _r(chain.mean_curvature),
+        "radius_mm": _r(chain.radius, 1e3),
+        "max_curvature_per_m": _r(max((abs(s.curvature) for s in seams), default=None)),
+        "shrink_ratio": _r(chain.shrink_ratio),
+        "end_to_end_mm": _r(chain.end_to_end, 1e3),
+        "wrap_deg": _r(math.degrees(chain.wrap)),
+        "closes_on_itself": chain.closed,
+        "seams_in_contact": sum(s.in_contact for s in seams),
+        "seams": len(seams),
+        "k_seam_min_nm_per_rad_m": _r(min((s.stiffness for s in seams), default=None)),
+    }
+
+
+def to_dict(prediction: NetworkPrediction) -> dict:
+    """The whole prediction as plain JSON-able data (rounded, units in the keys)."""
+    pressures = []
+    for state in prediction.states:
+        pressures.append(
+            {
+                "pressure_kpa": _r(state.pressure, 1e-3),
+                "network": _network_row(state),
+                "tubes": [_tube_row(state, i) for i in range(len(state.tubes))],
+                "seams": [
+                    {
+                        "seam": s.seam,
+                        "turn_deg": _r(math.degrees(s.turn)),
+                        "curvature_per_m": _r(s.curvature),
+                        "in_contact": s.in_contact,
+                        "k_seam_nm_per_rad_m": _r(s.stiffness),
+                    }
+                    for s in state.seams
+                ],
+                "helices": [
+                    {
+                        "zone": name,
+                        "alpha_deg": _r(math.degrees(h.alpha)),
+                        "radius_mm": _r(h.radius, 1e3),
+                        "pitch_mm": _r(h.pitch, 1e3),
+                        "contraction": _r(h.contraction),
+                    }
+                    for name, h in state.helices
+                ],
+                "warnings": list(state.warnings),
+            }
+        )
+    contacts = [
+        {
+            "seam": c.seam,
+            "pressure_kpa": _r(c.pressure, 1e-3),
+            "method": c.method,
+            "p_star_below": _r(c.p_star_below),
+            "p_star_above": _r(c.p_star_above),
+            "phi_below_deg": _r(None if c.phi_below is None else math.degrees(c.phi_below)),
+            "phi_above_deg": _r(None if c.phi_above is None else math.degrees(c.phi_above)),
+            "searched_up_to_kpa": _r(c.searched_up_to, 1e-3),
+        }
+        for c in prediction.contacts
+    ]
+    return {
+        "design": prediction.design,
+        "slender_pressure_kpa": _r(prediction.slender_pressure, 1e-3),
+        "first_contact_kpa": _r(prediction.first_contact, 1e-3),
+        "contacts": contacts,
+        "warnings": list(prediction.warnings),
+        "pressures": pressures,
+    }
+
+
+def to_json(prediction: NetworkPrediction) -> str:
+    """JSON text (indented, ends with a newline)."""
+    return json.dumps(to_dict(prediction), indent=2, ensure_ascii=False) + "\n"
+
+
+TUBE_COLUMNS = (
+    ("p_star", "P*"),
+    ("phi_deg", "φ (deg)"),
+    ("phi_used_deg", "φ at seams (deg)"),
+    ("curls_to", "curls to"),
+    ("w_eff_mm", "W_eff (mm)"),
+    ("h_eff_mm", "H_eff (mm)"),
+    ("kappa0_per_m", "κ0 (1/m)"),
+    ("k_junction_nm_per_rad_m", "K junction (N·m/rad/m)"),
+)
+NETWORK_COLUMNS = (
+    ("curvature_per_m", "κ mean (1/m)"),
+    ("radius_mm", "R (mm)"),
+    ("max_curvature_per_m", "|κ| max (1/m)"),
+    ("shrink_ratio", "L/L0"),
+    ("end_to_end_mm", "L (mm)"),
+    ("k_seam_min_nm_per_rad_m", "K seam min (N·m/rad/m)"),
+)
+HELIX_COLUMNS = (
+    ("alpha_deg", "α (deg)"),
+    ("radius_mm", "radius (mm)"),
+    ("pitch_mm", "pitch (mm)"),
+    ("contraction", "contraction"),
+)
+
+
+def _tube_label(first: int, last: int) -> str:
+    return str(first) if first == last else f"{first}-{last}"
+
+
+def tables(prediction: NetworkPrediction) -> tuple[TableSpec, ...]:
+    """Tube, network and helix tables (consecutive tubes with equal figures share a row)."""
+    data = to_dict(prediction)
+    keys = [k for k, _ in TUBE_COLUMNS]
+    tube_rows, net_rows, helix_rows = [], [], []
+    for entry in data["pressures"]:
+        p = cell(entry["pressure_kpa"])
+        groups: list[list[dict]] = []
+        for row in entry["tubes"]:
+            if groups and all(groups[-1][-1][k] == row[k] for k in keys):
+                groups[-1].append(row)
+            else:
+                groups.append([row])
+        for group in groups:
+            label = _tube_label(group[0]["tube"], group[-1]["tube"])
+            tube_rows.append((p, label) + tuple(cell(group[0][k]) for k in keys))
+        net = entry["network"]
+        contact = f"{net['seams_in_contact']}/{net['seams']}"
+        net_rows.append(
+            (p,)
+            + tuple(cell(net[k]) for k, _ in NETWORK_COLUMNS)
+            + (contact, "yes" if net["closes_on_itself"] else "no")
+        )
+        for h in entry["helices"]:
+            helix_rows.append((p, h["zone"]) + tuple(cell(h[k]) for k, _ in HELIX_COLUMNS))
+    specs = [
+        TableSpec(
+            f"{prediction.design}: tubes",
+            ("P (kPa)", "tubes") + tuple(h for _, h in TUBE_COLUMNS),
+            tuple(tube_rows),
+        ),
+        TableSpec(
+            f"{prediction.design}: network",
+            ("P (kPa)",) + tuple(h for _, h in NETWORK_COLUMNS) + ("seams in contact", "closes"),
+            tuple(net_rows),
+        ),
+    ]
+    if helix_rows:
+        specs.append(
+            TableSpec(
+                f"{prediction.design}: helix zones",
+                ("P (kPa)", "zone") + tuple(h for _, h in HELIX_COLUMNS),
+                tuple(helix_rows),
+            )
+        )
+    return tuple(specs)
+
+
+def contact_lines(prediction: NetworkPrediction) -> tuple[str, ...]:
+    """One line per group of consecutive seams with the same first contact."""
+    lines, data = [], to_dict(prediction)["contacts"]
+    groups: list[list[dict]] = []
+    for c in data:
+        same = groups and {k: v for k, v in groups[-1][-1].items() if k != "seam"} == {
+            k: v for k, v in c.items() if k != "seam"
+        }
+        groups[-1].append(c) if same else groups.append([c])
+    for g in groups:
+        c, label = g[0], _tube_label(g[0]["seam"], g[-1]["seam"])
+        label = ("seam " if len(g) == 1 else "seams ") + label
+        if c["pressure_kpa"] is None:
+            limit = c["searched_up_to_kpa"]
+            tail = f" up to {cell(limit)} kPa" if limit is not None else ""
+            lines.append(f"{label}: no contact between neighbours{tail}")
+        else:
+            lines.append(
+                f"{label}: neighbours first touch at {cell(c['pressure_kpa'])} kPa "
+                f"(P* = {cell(c['p_star_below'])}/{cell(c['p_star_above'])}, "
+                f"φ = {cell(c['phi_below_deg'])}/{cell(c['phi_above_deg'])} deg)"
+            )
+    return tuple(lines)
+
+
+__all__ += ["contact_lines"]
+
+
+def to_csv(prediction: NetworkPrediction) -> str:
+    """CSV text: one row per pressure and tube, network columns repeated on each row."""
+    data = to_dict(prediction)
+    out = io.StringIO()
+    writer = None
+    for entry in data["pressures"]:
+        net = entry["network"]
+        for row in entry["tubes"]:
+            record = {"pressure_kpa": entry["pressure_kpa"], **row, **net}
+            if writer is None:
+                writer = csv.DictWriter(out, fieldnames=list(record), lineterminator="\n")
+                writer.writeheader()
+            writer.writerow({k: ("" if v is None else v) for k, v in record.items()})
+    return out.getvalue()
