@@ -1,12 +1,138 @@
-"""`tubenet section` (being built: this placeholder is replaced by its real module)."""
+"""`tubenet section`: the cross-section of one tube over a range of pressures."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
 
 import click
 
+from tubenet_cli.physics import SolverError, contact_onset, cross_section, section_curve
+
+__all__ = ["COMMANDS", "section_command"]
+
+
+def _parse_range(text: str) -> list[float]:
+    try:
+        lo, hi, n = text.split(":")
+        lo_f, hi_f, count = float(lo), float(hi), int(n)
+    except ValueError as exc:
+        raise click.BadParameter(f"expected LO:HI:N such as 1e-3:1e4:200, got {text!r}") from exc
+    if lo_f <= 0 or hi_f <= 0 or count < 1:
+        raise click.BadParameter("LO and HI must be positive and N >= 1")
+    if count == 1:
+        return [lo_f]
+    step = (math.log(hi_f) - math.log(lo_f)) / (count - 1)
+    return [math.exp(math.log(lo_f) + k * step) for k in range(count)]
+
+
+def _plot(path: str, sections, ratio: float) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
+    p = [s.p_star for s in sections]
+    ax1.semilogx(p, [math.degrees(s.phi) / 90 for s in sections], label="phi / 90 deg")
+    ax1.semilogx(p, [s.w_eff for s in sections], label="W_eff / W")
+    ax1.semilogx(p, [s.h_eff for s in sections], label="H_eff / W")
+    ax1.axhline(2 / math.pi, color="grey", lw=0.5, ls="--")
+    ax1.set_xlabel("P* = P W^3 / B+")
+    ax1.set_title(f"r = B+/B- = {ratio:g}")
+    ax1.legend()
+    pick = sections if len(sections) <= 8 else sections[:: max(1, len(sections) // 8)]
+    for s in pick:
+        x, y = s.profile.full_outline()
+        ax2.plot(x, y - s.h_eff / 2, lw=1, label=f"P* = {s.p_star:.3g}")
+    ax2.set_aspect("equal")
+    ax2.set_xlabel("x / W")
+    ax2.set_ylabel("y / W")
+    ax2.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
 
 @click.command("section")
-def section_command() -> None:
-    """Not built yet."""
-    raise click.ClickException("tubenet section is not built yet")
+@click.option("--ratio", "-r", type=float, required=True, help="stiffness ratio r = B+/B- (>= 1)")
+@click.option("--p-star", "p_stars", type=float, multiple=True, help="P* = P W^3/B+ (repeatable)")
+@click.option("--p-star-range", help="log-spaced LO:HI:N, e.g. 1e-3:1e4:200")
+@click.option("--contact", is_flag=True, help="also print the contact onset of identical tubes")
+@click.option("--seam-ratio", type=float, default=0.0, show_default=True, help="e_seam / W")
+@click.option("--stiffness", is_flag=True, help="add the rotational stiffness K_eff* = dM*/dphi")
+@click.option("--plot", "plot_path", type=click.Path(dir_okay=False), help="SVG or PNG figure")
+@click.option("--json", "as_json", is_flag=True, help="print a JSON list instead of a table")
+@click.option("--direct", is_flag=True, help="solve every point instead of reading the table")
+def section_command(
+    ratio, p_stars, p_star_range, contact, seam_ratio, stiffness, plot_path, as_json, direct
+) -> None:
+    """Junction angle, effective width and height of a tube cross-section (Supp. C).
+
+    \b
+      tubenet section --ratio 10 --p-star 0.1 --p-star 100
+      tubenet section --ratio 2 --p-star-range 1e-3:1e4:200 --json
+    """
+    points = list(p_stars) + (_parse_range(p_star_range) if p_star_range else [])
+    if not points:
+        raise click.UsageError("give --p-star (repeatable) or --p-star-range")
+    need_profile = plot_path is not None
+    try:
+        if direct or need_profile:
+            sections = section_curve(points, ratio, profile=need_profile)
+        else:
+            sections = [cross_section(p, ratio) for p in points]
+        onset = contact_onset(ratio, seam_ratio, direct=direct) if contact else None
+    except (SolverError, ValueError) as exc:
+        raise click.ClickException(str(exc)) from None
+    if plot_path:
+        _plot(plot_path, sections, ratio)
+        click.echo(f"wrote {plot_path}", err=True)
+    rows = []
+    for s in sections:
+        row = {
+            "ratio": s.ratio, "p_star": s.p_star, "phi": s.phi, "w_eff": s.w_eff,
+            "h_eff": s.h_eff, "kappa0": s.kappa0, "regime": s.regime, "source": s.source,
+        }  # fmt: skip
+        if stiffness:
+            row["stiffness"] = s.stiffness
+        if contact:
+            row["contact_margin"] = s.contact_margin
+            row["contact_p_star"] = onset.p_star if onset else None
+            row["contact_phi"] = onset.phi if onset else None
+        rows.append(row)
+    if as_json:
+        sys.stdout.write(json.dumps(rows, indent=1) + "\n")
+        return
+    _print_table(rows, ratio, contact, onset, seam_ratio, stiffness)
+
+
+def _print_table(rows, ratio, contact, onset, seam_ratio, stiffness) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"cross-section, r = B+/B- = {ratio:g}")
+    for name in ("P*", "phi (deg)", "W_eff/W", "H_eff/W", "kappa0 W", "regime"):
+        table.add_column(name, justify="left" if name == "regime" else "right")
+    if stiffness:
+        table.add_column("K_eff*", justify="right")
+    for r in rows:
+        cells = [f"{r['p_star']:.4g}", f"{math.degrees(r['phi']):.4f}", f"{r['w_eff']:.5f}",
+                 f"{r['h_eff']:.5f}", f"{r['kappa0']:.5f}", r["regime"]]  # fmt: skip
+        if stiffness:
+            cells.append(f"{r['stiffness']:.4f}")
+        table.add_row(*cells)
+    console = Console(file=sys.stdout)
+    console.print(table)
+    if contact:
+        if onset is None:
+            console.print(f"contact onset (e_seam/W = {seam_ratio:g}): none for P* <= 1e4")
+        else:
+            console.print(
+                f"contact onset (e_seam/W = {seam_ratio:g}): P* = {onset.p_star:.5g}, "
+                f"phi = {math.degrees(onset.phi):.3f} deg"
+            )
 
 
 COMMANDS = [section_command]

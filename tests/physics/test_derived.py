@@ -1,0 +1,66 @@
+"""Derived quantities: curvature, boundary layers, slenderness, stiffness."""
+
+import math
+
+import numpy as np
+import pytest
+
+from tubenet_cli.physics import (
+    boundary_layer_lengths,
+    boundary_layer_stiffness,
+    cross_section,
+    network_curvature,
+    section_curve,
+    slender_pressure,
+    torque_response,
+)
+
+
+def test_curvature_of_a_chain_of_chords():
+    phi, w = 0.4, 0.7
+    pts = [np.zeros(2)]
+    heading = 0.0
+    for _ in range(12):  # chords of length W_eff, turning 2 phi at each seam
+        pts.append(pts[-1] + w * np.array([math.cos(heading), math.sin(heading)]))
+        heading += 2 * phi
+    pts = np.array(pts)
+    # circle through three vertices
+    a, b, c = pts[0], pts[3], pts[7]
+    area2 = abs((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]))
+    radius = np.linalg.norm(b - a) * np.linalg.norm(c - b) * np.linalg.norm(c - a) / (2 * area2)
+    assert network_curvature(phi, w) == pytest.approx(1 / radius, rel=1e-12)
+
+
+def test_boundary_layer_lengths_and_slenderness():
+    lp, lm = boundary_layer_lengths(1e-3, 1e-4, 1e4, 0.02)
+    assert lp == pytest.approx(math.sqrt(math.pi * 1e-3 / 200))
+    assert lm == pytest.approx(lp / math.sqrt(10))
+    ps = slender_pressure(1e-3, 1e-4, 3e-4, 1e-4, 0.02)
+    assert ps == pytest.approx(min(math.pi * 1e-3 / (20 * 9e-8), math.pi * 1e-4 / (20 * 1e-8)))
+    l_plus, l_minus = boundary_layer_lengths(1e-3, 1e-4, ps, 0.02)
+    # as printed, the threshold puts l at sqrt(1000) t, not at the t/10 of the text (docstring)
+    assert min(l_plus / 3e-4, l_minus / 1e-4) == pytest.approx(math.sqrt(1000))
+    assert slender_pressure(1e-3, 1e-4, None, 1e-4, 0.02) == math.inf
+
+
+def test_stiffness_is_the_linear_torque_response():
+    p, r, dm = 30.0, 10.0, 1e-3
+    fd = 2 * dm / (torque_response(p, r, dm) - torque_response(p, r, -dm))
+    assert cross_section(p, r, direct=True).stiffness == pytest.approx(fd, rel=1e-6)
+
+
+def test_stiffness_flat_then_square_root():
+    ps = [1e-3, 1.0, 1e3, 3e3, 1e4]
+    k = [s.stiffness for s in section_curve(ps, 10.0)]
+    assert k[1] == pytest.approx(k[0], rel=0.01)  # flat at low pressure
+    exponent = math.log(k[4] / k[3]) / math.log(ps[4] / ps[3])
+    assert 0.4 < exponent < 0.55
+    assert exponent > math.log(k[3] / k[2]) / math.log(ps[3] / ps[2])  # approaching 1/2
+
+
+@pytest.mark.parametrize("ratio", [2.0, 10.0, 100.0])
+def test_boundary_layer_law_prefactor(ratio):
+    """The rod model gives about half the printed law's stiffness at P* = 1e4."""
+    sec = cross_section(1e4, ratio, direct=True)
+    ratio_to_law = sec.stiffness / boundary_layer_stiffness(1e4, ratio)
+    assert 0.45 < ratio_to_law < 0.6

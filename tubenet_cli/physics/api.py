@@ -1,0 +1,77 @@
+"""Entry points: one cross-section, or a curve of them, from the table or by direct solve.
+
+Policy: :func:`cross_section` answers from the shipped table (about 0.1 ms)
+inside P* in [1e-3, 1e4], r in [1, 1000]; outside that range, or with
+``direct=True`` or ``profile=True``, it solves by continuation (tens of ms),
+which works for r >= 1 and 1e-6 <= P* (convergence verified up to P* = 1e4;
+beyond it the solver tries and raises :class:`SolverError` if it fails).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from tubenet_cli.physics import table
+from tubenet_cli.physics.continuation import continue_to
+from tubenet_cli.physics.derived import network_curvature
+from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.section import CrossSection, from_solution, regime
+
+__all__ = ["cross_section", "section_curve"]
+
+
+def _validate(p_star: float, ratio: float) -> None:
+    if not (math.isfinite(p_star) and p_star > 0):
+        raise SolverError(p_star, ratio, "P* must be a positive number")
+    if not (math.isfinite(ratio) and ratio >= 1.0):
+        raise SolverError(p_star, ratio, "r = B+/B- must be >= 1 (B+ is the stiffer sheet)")
+
+
+def cross_section(
+    p_star: float, ratio: float, *, direct: bool = False, profile: bool = False
+) -> CrossSection:
+    """Cross-section at P* = P W^3/B+ and r = B+/B- (see the module policy).
+
+    Raises:
+        SolverError: invalid input, or a direct solve that cannot reach the point.
+    """
+    p_star, ratio = float(p_star), float(ratio)
+    _validate(p_star, ratio)
+    if not (direct or profile) and table.in_table(p_star, ratio):
+        v = table.query(p_star, ratio)
+        return CrossSection(
+            p_star=p_star,
+            ratio=ratio,
+            phi=v["phi"],
+            w_eff=v["w_eff"],
+            h_eff=v["h_eff"],
+            kappa0=network_curvature(v["phi"], v["w_eff"]),
+            stiffness=v["stiffness"],
+            contact_margin=v["contact_margin"],
+            regime=regime(p_star, ratio),
+            profile=None,
+            source="table",
+        )
+    return from_solution(continue_to([p_star], ratio)[0], with_profile=True)
+
+
+def section_curve(
+    p_stars: Sequence[float] | np.ndarray,
+    ratio: float,
+    *,
+    direct: bool = True,
+    profile: bool = False,
+) -> list[CrossSection]:
+    """Cross-sections at every P* of ``p_stars`` (results in the given order).
+
+    ``direct=True`` (default) runs one continuation through all points;
+    ``direct=False`` reads the table where possible.
+    """
+    for p in p_stars:
+        _validate(float(p), float(ratio))
+    if not direct and not profile:
+        return [cross_section(p, ratio) for p in p_stars]
+    return [from_solution(s, with_profile=profile) for s in continue_to(p_stars, ratio)]

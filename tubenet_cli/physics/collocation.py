@@ -1,0 +1,246 @@
+"""Newton solver for the cross-section BVP: Hermite-Simpson collocation.
+
+The 12 ODEs of :mod:`.equations` are discretised on a mesh graded towards the
+junction (s* = 1/2), where the boundary layers of size
+l+- = sqrt(pi B+-/(P W)) (Supp. D) develop, with the fourth-order
+Hermite-Simpson (Lobatto IIIA) scheme also used by ``scipy.integrate.solve_bvp``::
+
+    y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
+    R_i = y_i+1 - y_i - h/6 (f_i + 4 f(y_m) + f_i+1) = 0
+
+The analytic Jacobian of the 12 n equations is block-banded (lower bandwidth
+18, upper 16 with the unknowns ordered node by node) and is solved by LAPACK
+``gbsv`` through :func:`scipy.linalg.solve_banded`. Each Newton solve returns,
+for free, the sensitivities dy/dlnP* (the continuation tangent) and dy/dM*
+(the point-torque response of Supp. F, i.e. the rotational compliance).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from scipy.linalg import get_lapack_funcs
+
+from tubenet_cli.physics import equations as eq
+from tubenet_cli.physics.linear import linear_limit
+
+__all__ = [
+    "Mesh",
+    "make_mesh",
+    "NewtonResult",
+    "newton",
+    "residual",
+    "hermite_resample",
+    "NewtonFailure",
+]
+
+_LOWER, _UPPER = 18, 16
+_H_BULK = 1.0 / 48.0  # largest interval, units of W
+_PER_LAYER = (32.0, 6.0)  # node density c/l at the junction for the layers (l-, l+)
+_DECAY = (2.0, 4.0)  # the density of a layer decays as exp(-d / (decay l)) from the junction
+
+
+class NewtonFailure(RuntimeError):
+    """Newton iteration did not converge (internal; continuation retries)."""
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """Nodes s* in [0, 1/2] for the boundary layers (l-, l+) that produced them."""
+
+    s: np.ndarray
+    layers: tuple[float, float]
+    refine: float
+
+
+def layer_sizes(p_star: float, ratio: float) -> tuple[float, float]:
+    """Boundary-layer sizes (l-, l+)/W used for the mesh, quantised in quarter octaves.
+
+    l = sqrt(B/N) (Supp. D) with the tension N = max(P W/pi, m B+/W^2): at small P*
+    the soft rod still carries the finite tension m of :mod:`.linear`.
+    """
+    tension = max(p_star / math.pi, linear_limit(ratio).m)
+    out = []
+    for layer in (1.0 / math.sqrt(ratio * tension), math.sqrt(math.pi / p_star)):
+        level = math.floor(-4.0 * math.log2(min(layer, 1.0)))
+        out.append(2.0 ** (-level / 4.0))
+    return out[0], out[1]
+
+
+def make_mesh(p_star: float, ratio: float, refine: float = 1.0) -> Mesh:
+    """Mesh graded towards the junction for (P*, r); ``refine`` multiplies the node density."""
+    return _mesh(layer_sizes(p_star, ratio), float(refine))
+
+
+@lru_cache(maxsize=128)
+def _mesh(layers: tuple[float, float], refine: float) -> Mesh:
+    # node density rho(d), d = 1/2 - s the distance to the junction: equidistributes the
+    # h^4 error of layers decaying as exp(-d/l)
+    d = np.linspace(0.0, 0.5, 20001)
+    rho = np.full_like(d, 1.0 / _H_BULK)
+    for layer, per, decay in zip(layers, _PER_LAYER, _DECAY, strict=True):
+        rho = np.maximum(rho, per / layer * np.exp(-d / (decay * layer)))
+    rho *= refine
+    count = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(d))])
+    n_int = max(int(math.ceil(count[-1])), 8)
+    d_nodes = np.interp(np.linspace(0.0, count[-1], n_int + 1), count, d)
+    s = np.sort(0.5 - d_nodes)
+    s[0], s[-1] = 0.0, 0.5
+    s.setflags(write=False)
+    return Mesh(s=s, layers=layers, refine=refine)
+
+
+_GBSV = get_lapack_funcs("gbsv", dtype=np.float64)
+_BAND_ROWS = 2 * _LOWER + _UPPER + 1  # LAPACK band storage with room for pivoting fill-in
+
+
+@lru_cache(maxsize=64)
+def _band_index(n_nodes: int) -> np.ndarray:
+    """Flat index into LAPACK band storage of every entry that _assemble fills."""
+    n_int = n_nodes - 1
+    k = np.arange(12)
+    i = np.arange(n_int)[:, None, None]
+    rows = np.broadcast_to(eq.N_LEFT + 12 * i + k[None, :, None], (n_int, 12, 12))
+    cols_a = np.broadcast_to(12 * i + k[None, None, :], (n_int, 12, 12))
+    rows_bc_l = np.repeat(np.arange(eq.N_LEFT), 12)
+    cols_bc_l = np.tile(k, eq.N_LEFT)
+    last = 12 * n_nodes - 5
+    rows_bc_r = np.repeat(last + np.arange(5), 12)
+    cols_bc_r = np.tile(12 * n_int + k, 5)
+    all_rows = np.concatenate([rows.ravel(), rows.ravel(), rows_bc_l, rows_bc_r])
+    all_cols = np.concatenate([cols_a.ravel(), cols_a.ravel() + 12, cols_bc_l, cols_bc_r])
+    size = 12 * n_nodes
+    return (_LOWER + _UPPER + all_rows - all_cols) * size + all_cols
+
+
+def residual(s, y, p_star, ratio, torque=0.0, h=None):
+    """Residual vector (length 12 n) of the collocation system; also y_mid."""
+    h = np.diff(s) if h is None else h
+    f = eq.rhs(y, p_star, ratio)
+    y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - (h / 8.0) * (f[:, 1:] - f[:, :-1])
+    f_mid = eq.rhs(y_mid, p_star, ratio)
+    res_int = y[:, 1:] - y[:, :-1] - (h / 6.0) * (f[:, :-1] + 4.0 * f_mid + f[:, 1:])
+    res = np.concatenate(
+        [eq.bc_left(y[:, 0]), res_int.T.ravel(), eq.bc_right(y[:, -1], ratio, torque)]
+    )
+    return res, y_mid
+
+
+def _assemble(s, y, p_star, ratio, torque):
+    """Residual vector and LAPACK band storage of the Jacobian of the collocation system."""
+    h = np.diff(s)
+    res, y_mid = residual(s, y, p_star, ratio, torque, h)
+    jn = eq.rhs_jac(y, ratio)
+    jm = eq.rhs_jac(y_mid, ratio)
+    hh = h[:, None, None]
+    eye = np.eye(12)
+    left = jn[:-1]
+    right = jn[1:]
+    jm_l = jm @ (0.5 * eye + (hh / 8.0) * left)
+    jm_r = jm @ (0.5 * eye - (hh / 8.0) * right)
+    block_a = -eye - (hh / 6.0) * left - (2.0 * hh / 3.0) * jm_l
+    block_b = eye - (hh / 6.0) * right - (2.0 * hh / 3.0) * jm_r
+    vals = np.concatenate(
+        [block_a.ravel(), block_b.ravel(), eq.BC_LEFT_JAC.ravel(), eq.bc_right_jac(ratio).ravel()]
+    )
+    band = np.zeros((_BAND_ROWS, 12 * y.shape[1]))
+    band.flat[_band_index(y.shape[1])] = vals
+    return res, band
+
+
+@dataclass
+class NewtonResult:
+    """Converged collocation solution with its sensitivities."""
+
+    y: np.ndarray  # (12, n)
+    dy_dlogp: np.ndarray  # (12, n), d y / d ln P*
+    dy_dtorque: np.ndarray  # (12, n), d y / d M*
+    iterations: int
+    residual: float  # max |R| of the discrete equations at the solution
+    step: float  # last scaled Newton step
+    history: tuple[float, ...] = ()  # scaled Newton steps, first to last
+
+
+def newton(
+    s: np.ndarray,
+    y: np.ndarray,
+    p_star: float,
+    ratio: float,
+    *,
+    torque: float = 0.0,
+    tol: float = 1e-7,
+    quadratic_tol: float = 1e-5,
+    max_iter: int = 12,
+) -> NewtonResult:
+    """Solve the collocation equations by Newton's method from the guess ``y``.
+
+    Raises:
+        NewtonFailure: no convergence in ``max_iter`` iterations, or non-finite values.
+    """
+    n = s.size
+    h = np.diff(s)
+    # d R / d ln P*: only the interval equations depend on P*, through -h f_P (Simpson weights)
+    dres_dp = np.zeros(12 * n)
+    dres_dp[eq.N_LEFT : eq.N_LEFT + 12 * (n - 1)] = (-h[:, None] * eq.rhs_dp()[None, :]).ravel()
+    dres_dm = np.zeros(12 * n)
+    dres_dm[12 * n - 5 + eq.TORQUE_ROW] = -1.0
+    rhs_cols = np.empty((12 * n, 3))
+    rhs_cols[:, 1] = -p_star * dres_dp
+    rhs_cols[:, 2] = -dres_dm
+    y = np.array(y, dtype=float)
+    step = math.inf
+    prev = math.inf
+    history = []
+    for it in range(1, max_iter + 1):
+        res, band = _assemble(s, y, p_star, ratio, torque)
+        rhs_cols[:, 0] = -res
+        _, _, sol, info = _GBSV(_LOWER, _UPPER, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
+        if info != 0 or not np.all(np.isfinite(sol)):
+            raise NewtonFailure("non-finite Newton step")
+        delta = sol[:, 0].reshape(n, 12).T
+        scale = 1.0 + np.max(np.abs(y), axis=1, keepdims=True)
+        step = float(np.max(np.abs(delta) / scale))
+        y = y + delta
+        history.append(step)
+        # converged (quadratic convergence: the next step would be ~ step^2), or stalled at
+        # round-off (at small P* the axial forces are set by an O(P*^2) condition)
+        # quadratic_tol: a Newton step that small leaves an error ~ C step^2 <~ 1e-10 (C = O(1-10)
+        # measured on this problem, see tests), far below the discretisation error
+        if step < tol or step < quadratic_tol or (step < 1e-7 and step > 0.3 * prev):
+            res, _ = residual(s, y, p_star, ratio, torque)
+            return NewtonResult(
+                y=y,
+                dy_dlogp=sol[:, 1].reshape(n, 12).T,
+                dy_dtorque=sol[:, 2].reshape(n, 12).T,
+                iterations=it,
+                residual=float(np.max(np.abs(res))),
+                step=step,
+                history=tuple(history),
+            )
+        if step > 1e3 or not np.all(np.isfinite(y)):
+            break
+        prev = step
+    raise NewtonFailure(f"Newton did not converge (last scaled step {step:.2e})")
+
+
+def hermite_resample(
+    s_old: np.ndarray, y_old: np.ndarray, s_new: np.ndarray, dy_old: np.ndarray
+) -> np.ndarray:
+    """Cubic Hermite interpolation of nodal values ``y_old`` with slopes ``dy_old``."""
+    idx = np.clip(np.searchsorted(s_old, s_new, side="right") - 1, 0, s_old.size - 2)
+    s0, s1 = s_old[idx], s_old[idx + 1]
+    h = s1 - s0
+    t = (s_new - s0) / h
+    h00 = (1 + 2 * t) * (1 - t) ** 2
+    h10 = t * (1 - t) ** 2
+    h01 = t**2 * (3 - 2 * t)
+    h11 = t**2 * (t - 1)
+    return (
+        h00 * y_old[:, idx]
+        + h10 * h * dy_old[:, idx]
+        + h01 * y_old[:, idx + 1]
+        + h11 * h * dy_old[:, idx + 1]
+    )

@@ -1,0 +1,171 @@
+"""Contact between neighbouring tubes (Supp. E).
+
+* :func:`contact_onset`: identical neighbours (Supp. E(1)). The seam line is an
+  axis of symmetry; contact occurs when a point of the section crosses it, i.e.
+  when ``contact_margin`` (see :class:`.CrossSection`) reaches e_seam/(2W).
+* :func:`pair_contact_gap`: two different neighbours (Supp. E(1), "neighbouring
+  tubes differing in width"), a general distance test between the two sections.
+* :func:`post_contact_phi`: the reduced geometric model of Supp. E(3).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from tubenet_cli.physics import table
+from tubenet_cli.physics.api import cross_section, section_curve
+from tubenet_cli.physics.section import CrossSection
+
+__all__ = ["ContactOnset", "contact_onset", "pair_contact_gap", "post_contact_phi", "seam_frame"]
+
+P_CONTACT_MAX = 1e4
+JUNCTION_BAND = 0.02  # |v| / min(W_a, W_b) ignored by pair_contact_gap (see there)
+
+
+@dataclass(frozen=True)
+class ContactOnset:
+    """First contact of identical neighbours: P*_contact and phi_contact (rad)."""
+
+    p_star: float
+    phi: float
+
+
+def contact_onset(
+    ratio: float, seam_ratio: float = 0.0, *, direct: bool = False
+) -> ContactOnset | None:
+    """Smallest P* <= 1e4 at which identical neighbours touch (Supp. E(1)).
+
+    Args:
+        ratio: r = B+/B-.
+        seam_ratio: seam width over tube width, e_seam / W (>= 0).
+        direct: solve by continuation instead of reading the table (also used for
+            r outside the table).
+
+    Returns:
+        ContactOnset(p_star, phi), or None if no contact for P* <= 1e4.
+    """
+    if seam_ratio < 0:
+        raise ValueError("seam_ratio must be >= 0")
+    threshold = 0.5 * seam_ratio
+    use_table = not direct and table.in_table(1.0, ratio)
+    grid = np.logspace(-3, math.log10(P_CONTACT_MAX), 141)
+    if use_table:
+        margins = np.array([cross_section(p, ratio).contact_margin for p in grid])
+    else:
+        margins = np.array([c.contact_margin for c in section_curve(grid, ratio)])
+    above = np.nonzero(margins > threshold)[0]
+    if above.size == 0:
+        return None
+    k = int(above[0])
+    if k == 0:
+        return ContactOnset(float(grid[0]), cross_section(grid[0], ratio, direct=direct).phi)
+
+    def excess(log_p: float) -> float:
+        return (
+            cross_section(math.exp(log_p), ratio, direct=not use_table).contact_margin - threshold
+        )
+
+    log_p = brentq(excess, math.log(grid[k - 1]), math.log(grid[k]), xtol=1e-9)
+    p = math.exp(log_p)
+    return ContactOnset(p, cross_section(p, ratio, direct=not use_table).phi)
+
+
+def seam_frame(section: CrossSection, width: float, mirror: bool, flip: bool) -> list[np.ndarray]:
+    """Both rods of one half section in the seam frame, in m (arrays of shape (2, n)).
+
+    Seam frame (Supp. E(1)): origin at the junction, u along the seam line
+    (pointing away from the tube for ``mirror=False``), v normal to it::
+
+        u = (x - x_j) cos phi + (y - y_j) sin phi,   v = -(x - x_j) sin phi + (y - y_j) cos phi
+
+    ``mirror`` takes the other half of the tube (u -> -u); ``flip`` turns the
+    tube upside down (v -> -v), i.e. its stiff face on the other sheet.
+    """
+    prof = section.profile
+    if prof is None:
+        raise ValueError("pair_contact_gap needs profiles: use cross_section(..., profile=True)")
+    phi = section.phi
+    xj, yj = prof.x_plus[-1], prof.y_plus[-1]
+    out = []
+    for x, y in ((prof.x_plus, prof.y_plus), (prof.x_minus, prof.y_minus)):
+        u = (x - xj) * math.cos(phi) + (y - yj) * math.sin(phi)
+        v = -(x - xj) * math.sin(phi) + (y - yj) * math.cos(phi)
+        out.append(width * np.vstack([-u if mirror else u, -v if flip else v]))
+    return out
+
+
+def _extreme_u(curves: list[np.ndarray], levels: np.ndarray, largest: bool) -> np.ndarray:
+    """Largest (or smallest) u of the polylines at each level v; NaN where none reaches."""
+    best = np.full(levels.size, -np.inf if largest else np.inf)
+    for c in curves:
+        u0, u1, v0, v1 = c[0, :-1], c[0, 1:], c[1, :-1], c[1, 1:]
+        lo, hi = np.minimum(v0, v1), np.maximum(v0, v1)
+        span = (levels[:, None] >= lo[None, :]) & (levels[:, None] <= hi[None, :])
+        dv = np.where(v1 == v0, 1.0, v1 - v0)
+        t = np.clip((levels[:, None] - v0[None, :]) / dv[None, :], 0.0, 1.0)
+        u = u0[None, :] + t * (u1 - u0)[None, :]
+        if largest:
+            best = np.maximum(best, np.max(np.where(span, u, -np.inf), axis=1))
+        else:
+            best = np.minimum(best, np.min(np.where(span, u, np.inf), axis=1))
+    return np.where(np.isfinite(best), best, np.nan)
+
+
+def pair_contact_gap(
+    a: CrossSection,
+    width_a: float,
+    b: CrossSection,
+    width_b: float,
+    seam_width: float,
+    same_side: bool,
+) -> float:
+    """Smallest clearance (m) between neighbours a and b sharing one seam (<= 0: contact).
+
+    Tube a lies on the left of the seam, b on the right; the seam of width
+    ``seam_width`` (m) is straight before contact and tangent to both tubes at
+    their junctions. In the seam frame (:func:`seam_frame`) a occupies u <= 0
+    near its junction and b, placed at u = seam_width and mirrored, u >= seam_width.
+    The clearance is measured along the seam line: at every level v reached by
+    both tubes, gap(v) = min u of b - max u of a, and the result is min_v gap(v).
+    The two tubes are connected through the seam, so a Euclidean distance would
+    vanish at the junction; this along-seam clearance is exact for polylines
+    (gap is concave between vertex levels) and, for identical neighbours, equals
+    e_seam - 2 W contact_margin: the Supp. E(1) criterion. Levels within
+    ``JUNCTION_BAND`` (2 %) of the smaller width from the seam line are skipped:
+    there both tubes only converge to their junctions, and with e_seam = 0 the
+    trivial gap 0 at v = 0 would read as contact.
+
+    Args:
+        a, b: sections with profiles (``cross_section(..., profile=True)``), each at
+            its own P* = P W^3/B+.
+        width_a, width_b: unswollen widths W, m.
+        seam_width: e_seam, m.
+        same_side: True if both tubes have their stiff face on the same sheet.
+    """
+    curves_a = seam_frame(a, width_a, mirror=False, flip=False)
+    curves_b = [
+        c + np.array([[seam_width], [0.0]]) for c in seam_frame(b, width_b, True, not same_side)
+    ]
+    levels = np.unique(np.concatenate([c[1] for c in curves_a + curves_b]))
+    band = JUNCTION_BAND * min(width_a, width_b)
+    levels = levels[np.abs(levels) >= band]
+    gap = _extreme_u(curves_b, levels, largest=False) - _extreme_u(curves_a, levels, largest=True)
+    gap = gap[np.isfinite(gap)]
+    return float(np.min(gap)) if gap.size else math.inf
+
+
+def post_contact_phi(p_star: float) -> float:
+    """Reduced post-contact model (Supp. E(3)): cos phi = 1 / (1 + sqrt(pi^3 / P*)), rad.
+
+    An approximation, not a solution of the rod model: it treats the sections as
+    circles of diameter 2W/pi touching at one point, with a lever arm equal to the
+    stiff boundary layer sqrt(pi B+/(P W)); the paper finds it matches FEM for
+    P* > 500. It decreases towards 0 as P* grows.
+    """
+    if p_star <= 0:
+        raise ValueError("P* must be positive")
+    return math.acos(1.0 / (1.0 + math.sqrt(math.pi**3 / p_star)))

@@ -1,0 +1,155 @@
+"""Pressure continuation of the cross-section, in ln P*, with adaptive steps.
+
+The path starts from the small-pressure solution of :mod:`.linear` at
+P* = min(1e-3, first target) and climbs in ln P*. Each step predicts with the
+exact tangent dy/dlnP* (returned by the Newton solve), moves to the mesh
+graded for the new P* (Hermite resampling), and corrects by Newton. A step
+that fails (no Newton convergence, or a corrected junction angle far from the
+prediction, a sign of branch jumping) is halved and retried; after a run of
+easy steps the step grows again. A target that cannot be reached raises
+:class:`SolverError` naming P*, r and the reason: no unconverged answer is
+ever returned.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from tubenet_cli.physics import equations as eq
+from tubenet_cli.physics.collocation import (
+    NewtonFailure,
+    NewtonResult,
+    hermite_resample,
+    make_mesh,
+    newton,
+)
+from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.linear import linear_guess
+
+__all__ = ["Solution", "continue_to", "P_MIN", "START_P"]
+
+START_P = 1e-3  # continuation starts here (or lower, at the first target)
+P_MIN = 1e-6  # below, the axial forces are fixed by an O(P*^2) condition lost in round-off
+_STEP_INIT, _STEP_MAX, _STEP_MIN = 0.5, 1.2, 1e-4
+_MAX_PHI_JUMP = 0.05  # rad between predicted and corrected phi
+
+
+@dataclass
+class Solution:
+    """A converged half cross-section (internal state, see :mod:`.equations`)."""
+
+    p_star: float
+    ratio: float
+    s: np.ndarray
+    newton: NewtonResult
+    steps: int  # accepted continuation steps from the start of the path
+    refine: float
+
+    @property
+    def y(self) -> np.ndarray:
+        return self.newton.y
+
+
+def _check(p_star: float, ratio: float) -> None:
+    if not (math.isfinite(p_star) and math.isfinite(ratio)):
+        raise SolverError(p_star, ratio, "P* and r must be finite numbers")
+    if ratio < 1.0:
+        raise SolverError(p_star, ratio, "r = B+/B- must be >= 1 (B+ is the stiffer sheet)")
+    if p_star < P_MIN:
+        raise SolverError(
+            p_star, ratio, f"P* below {P_MIN:g}: use the linear limit phi = P* dphi/dP*(0)"
+        )
+
+
+def _start(p_star: float, ratio: float, refine: float) -> Solution:
+    mesh = make_mesh(p_star, ratio, refine)
+    try:
+        res = newton(mesh.s, linear_guess(mesh.s, p_star, ratio), p_star, ratio)
+    except NewtonFailure as exc:
+        raise SolverError(p_star, ratio, f"no convergence from the linear limit ({exc})") from exc
+    return Solution(p_star, ratio, mesh.s, res, 0, refine)
+
+
+def _predict(sol: Solution, prev: Solution | None, dlog: float) -> np.ndarray:
+    """Predicted state at ln P* + dlog on the mesh of ``sol``.
+
+    Cubic Hermite extrapolation through the last two solutions and their exact
+    tangents when they share a mesh (error O(dlog^4)), else first order.
+    """
+    tangent = sol.newton.dy_dlogp
+    if prev is None or prev.s is not sol.s:
+        return sol.y + dlog * tangent
+    span = math.log(sol.p_star / prev.p_star)
+    x = 1.0 + dlog / span
+    h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
+    h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
+    return h00 * prev.y + h10 * span * prev.newton.dy_dlogp + h01 * sol.y + h11 * span * tangent
+
+
+def _advance(
+    sol: Solution, prev: Solution | None, target: float, step: float
+) -> tuple[Solution, Solution | None, float]:
+    """Continue ``sol`` up to ``target``; returns the solution there, its predecessor, next step."""
+    r = sol.ratio
+    while sol.p_star < target * (1 - 1e-14):
+        remaining = math.log(target / sol.p_star)
+        dlog = min(step, remaining)
+        if prev is not None:  # cubic extrapolation: stay within one previous span
+            dlog = min(dlog, 1.5 * math.log(sol.p_star / prev.p_star))
+        p_new = target if dlog >= remaining else sol.p_star * math.exp(dlog)
+        mesh = make_mesh(p_new, r, sol.refine)
+        guess = _predict(sol, prev, dlog)
+        if mesh.s is not sol.s:
+            guess = hermite_resample(sol.s, guess, mesh.s, eq.rhs(guess, p_new, r))
+        phi_pred = float(guess[eq.TH_P, -1])
+        try:
+            res = newton(mesh.s, guess, p_new, r)
+            if abs(res.y[eq.TH_P, -1] - phi_pred) > _MAX_PHI_JUMP:
+                raise NewtonFailure("corrected junction angle far from prediction")
+        except NewtonFailure as exc:
+            step = 0.5 * dlog
+            prev = None
+            if step < _STEP_MIN:
+                raise SolverError(
+                    target,
+                    r,
+                    f"continuation stalled at P* = {sol.p_star:.6g} (step in ln P* "
+                    f"below {_STEP_MIN:g}; last failure: {exc})",
+                ) from exc
+            continue
+        prev = sol
+        sol = Solution(p_new, r, mesh.s, res, sol.steps + 1, sol.refine)
+        if res.iterations <= 3:
+            step = min(step * 1.6, _STEP_MAX)
+        elif res.iterations >= 6:
+            step *= 0.7
+    return sol, prev, step
+
+
+def continue_to(
+    p_stars: Sequence[float] | np.ndarray, ratio: float, *, refine: float = 1.0
+) -> list[Solution]:
+    """Solutions at every P* of ``p_stars`` (any order) for r = ``ratio``, by continuation.
+
+    Raises:
+        SolverError: a point is out of range or cannot be reached.
+    """
+    targets = [float(p) for p in p_stars]
+    if not targets:
+        return []
+    for p in targets:
+        _check(p, float(ratio))
+    order = sorted(range(len(targets)), key=targets.__getitem__)
+    first = targets[order[0]]
+    sol = _start(min(START_P, first), float(ratio), refine)
+    step = _STEP_INIT
+    prev: Solution | None = None
+    out: list[Solution | None] = [None] * len(targets)
+    for k in order:
+        sol, prev, step = _advance(sol, prev, targets[k], step)
+        out[k] = sol
+    return [s for s in out if s is not None]

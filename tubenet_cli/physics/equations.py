@@ -1,0 +1,159 @@
+"""The 12 ODEs of half a cross-section and their boundary conditions (Supp. C).
+
+Convention (the one place it is written down; ``tests/physics/test_equations.py``
+checks it):
+
+* Dimensionless form of Supp. C: lengths in units of the unswollen width W,
+  forces in B+/W^2, torques in B+/W, P* = P W^3 / B+, r = B+/B- >= 1.
+* State order follows the paper's script (Supp. H)::
+
+      index  0    1    2    3    4    5    6    7    8    9    10   11
+      y  = [th+, ka+, N+,  T+,  x+,  y+,  th-, ka-, N-,  T-,  x-,  y-]
+
+  Internally components 4 and 10 hold the shortening u = x - s* (du/ds =
+  cos theta - 1), which is O(P*^2) at small P*: storing x itself loses the
+  digits that fix the axial forces there (x(1/2) - x-(1/2) is the condition
+  that sets them). :func:`to_physical` adds s* back.
+  ``+`` is the stiff rod (B+), ``-`` the soft rod (B-). theta is the tangent
+  angle, counted counter-clockwise, kappa = dtheta/ds, N the normal (axial)
+  and T the transverse internal force.
+* Half section: s* runs from 0 (mid point, symmetry line) to 1/2 (junction)
+  on both rods. The stiff rod carries +P*, the soft rod -P* (pressure pushes
+  the stiff rod towards -y and the soft rod towards +y). The soft-rod
+  curvature equation carries the factor r.
+* With this convention phi = theta(1/2) > 0 for r > 1, the stiff rod is the
+  lower face (y < 0 side), and a network of such tubes curls towards the soft
+  (upper) sheet. W_eff = 2 x(1/2), H_eff = y-(0) - y+(0).
+
+Boundary conditions (Supp. C, eqs. midpoint and junction BCs), with one
+change. The paper imposes T+ + T- = 0 at the junction. Integrating the force
+balance dF/ds = +-P n along both rods shows that, once the other junction
+conditions hold, the vertical force balance at the junction reads
+P* x-(0) = 0 (the total pressure force on the half section is P* times the
+chord from x-(0) to x+(0) = 0). The paper's form is therefore multiplied by
+P* and is badly conditioned at small P*; we impose the equivalent x-(0) = 0
+instead (they coincide for P* > 0 and |phi| < pi/2; the tests check that
+T+ + T- = 0 holds on the solutions). Left (s* = 0): th+ = th- = 0, T+ = T- = 0,
+x+ = y+ = 0, x- = 0. Right (s* = 1/2): th+ = th-, x+ = x-, y+ = y-,
+N+ + N- = 0, ka+ + ka-/r = M* (M* = M W / B+, the point torque of Supp. F,
+zero for the plain cross-section).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "N_STATE",
+    "TH_P",
+    "KA_P",
+    "N_P",
+    "T_P",
+    "X_P",
+    "Y_P",
+    "TH_M",
+    "KA_M",
+    "N_M",
+    "T_M",
+    "X_M",
+    "Y_M",
+    "N_LEFT",
+    "TORQUE_ROW",
+    "rhs",
+    "rhs_jac",
+    "rhs_dp",
+    "bc_left",
+    "bc_right",
+    "BC_LEFT_JAC",
+    "bc_right_jac",
+    "to_physical",
+]
+
+N_STATE = 12
+TH_P, KA_P, N_P, T_P, X_P, Y_P, TH_M, KA_M, N_M, T_M, X_M, Y_M = range(12)
+
+# indices pinned to zero at s* = 0 (Supp. C midpoint BCs, plus x-(0) = 0 above)
+_LEFT_ZERO = (TH_P, X_P, Y_P, T_P, TH_M, T_M, X_M)
+N_LEFT = len(_LEFT_ZERO)
+TORQUE_ROW = 4  # row of the torque balance within bc_right
+
+
+def rhs(y: np.ndarray, p_star: float, ratio: float) -> np.ndarray:
+    """dy/ds* for states ``y`` of shape (12, n) (Supp. C, eqs. (kirchhoff +/-))."""
+    out = np.empty_like(y)
+    for base, sign, stiff in ((0, 1.0, 1.0), (6, -1.0, ratio)):
+        th, ka, nn, tt = y[base], y[base + 1], y[base + 2], y[base + 3]
+        out[base] = ka  # dtheta/ds = kappa
+        out[base + 1] = -stiff * tt  # dkappa/ds = -(B+/B) T   (torque balance)
+        out[base + 2] = tt * ka  # dN/ds = T kappa             (tangential force)
+        out[base + 3] = sign * p_star - nn * ka  # dT/ds = +-P* - N kappa (normal force)
+        out[base + 4] = -2.0 * np.sin(0.5 * th) ** 2  # d(x - s)/ds = cos theta - 1
+        out[base + 5] = np.sin(th)  # dy/ds = sin theta
+    return out
+
+
+def rhs_jac(y: np.ndarray, ratio: float) -> np.ndarray:
+    """Jacobian d(rhs)/dy, shape (n, 12, 12) for states of shape (12, n)."""
+    n = y.shape[1]
+    jac = np.zeros((n, N_STATE, N_STATE))
+    for base, stiff in ((0, 1.0), (6, ratio)):
+        th, ka, nn, tt = y[base], y[base + 1], y[base + 2], y[base + 3]
+        jac[:, base, base + 1] = 1.0
+        jac[:, base + 1, base + 3] = -stiff
+        jac[:, base + 2, base + 1] = tt
+        jac[:, base + 2, base + 3] = ka
+        jac[:, base + 3, base + 1] = -nn
+        jac[:, base + 3, base + 2] = -ka
+        jac[:, base + 4, base] = -np.sin(th)
+        jac[:, base + 5, base] = np.cos(th)
+    return jac
+
+
+def rhs_dp() -> np.ndarray:
+    """d(rhs)/dP*, a constant vector of length 12."""
+    out = np.zeros(N_STATE)
+    out[T_P] = 1.0
+    out[T_M] = -1.0
+    return out
+
+
+def bc_left(y0: np.ndarray) -> np.ndarray:
+    """Residuals of the 7 conditions at s* = 0."""
+    return y0[list(_LEFT_ZERO)]
+
+
+BC_LEFT_JAC = np.zeros((N_LEFT, N_STATE))
+for _row, _col in enumerate(_LEFT_ZERO):
+    BC_LEFT_JAC[_row, _col] = 1.0
+
+
+def bc_right(y1: np.ndarray, ratio: float, torque: float = 0.0) -> np.ndarray:
+    """Residuals of the 5 junction conditions at s* = 1/2 (Supp. C / Supp. F)."""
+    return np.array(
+        [
+            y1[TH_P] - y1[TH_M],  # same tangent
+            y1[X_P] - y1[X_M],  # same position
+            y1[Y_P] - y1[Y_M],
+            y1[N_P] + y1[N_M],  # force balance (normal part)
+            y1[KA_P] + y1[KA_M] / ratio - torque,  # torque balance, M* (Supp. F)
+        ]
+    )
+
+
+def bc_right_jac(ratio: float) -> np.ndarray:
+    """Jacobian of :func:`bc_right` with respect to y1, shape (5, 12)."""
+    jac = np.zeros((5, N_STATE))
+    jac[0, TH_P], jac[0, TH_M] = 1.0, -1.0
+    jac[1, X_P], jac[1, X_M] = 1.0, -1.0
+    jac[2, Y_P], jac[2, Y_M] = 1.0, -1.0
+    jac[3, N_P], jac[3, N_M] = 1.0, 1.0
+    jac[4, KA_P], jac[4, KA_M] = 1.0, 1.0 / ratio
+    return jac
+
+
+def to_physical(s: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Copy of internal states with components 4 and 10 turned back into x = u + s*."""
+    out = np.array(y, dtype=float)
+    out[X_P] += s
+    out[X_M] += s
+    return out

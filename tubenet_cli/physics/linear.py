@@ -1,0 +1,127 @@
+"""Small-pressure limit of the cross-section: the starting point of continuation.
+
+Linearising Supp. C around the flat state is subtle (main text: "straightforward
+linearization fails"): the axial forces do not vanish with P*. At leading order
+N+ = -m and N- = +m are constants (dN/ds = T kappa is O(P*^2)), and the
+deflections are linear in P*::
+
+    ka+'' + m ka+ = -P*          (stiff rod in compression)
+    ka-'' - r m ka- = r P*       (soft rod in tension)
+    ka+- = -P*/m + A cos(sqrt(m) s),  -P*/m + C cosh(sqrt(r m) s)
+
+Symmetry (ka'(0) = 0, theta(0) = 0), equal junction angles and the torque
+balance ka+ + ka-/r = 0 fix A and C for each m. The vertical force balance is
+then automatic, and the compression m is set by the second-order condition
+x+(1/2) = x-(1/2), i.e. int theta+^2 ds = int theta-^2 ds, which is
+independent of P*: m is a finite number (about 2.9 at r = 2, 5.2 at r = 10),
+the "finite compression of order -3 to -5" of PHYSICS-NOTES. Dropping it
+predicts phi = 0. For r = 1, m = 0 and theta- = -theta+ = P*(s^3/6 - s/24).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from scipy.optimize import brentq
+
+from tubenet_cli.physics import equations as eq
+
+__all__ = ["LinearLimit", "linear_limit", "linear_guess"]
+
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(64)
+_S_Q = 0.25 * (_GL_X + 1.0)  # Gauss nodes on [0, 1/2]
+_W_Q = 0.25 * _GL_W
+
+
+@dataclass(frozen=True)
+class LinearLimit:
+    """Leading-order small-P* solution per unit P* (except ``m``, which is O(1))."""
+
+    ratio: float
+    m: float  # compression of the stiff rod, -N+ in B+/W^2
+    a_coef: float
+    c_coef: float
+
+    def fields(self, s: np.ndarray) -> dict[str, np.ndarray]:
+        """theta, kappa, dkappa/ds and int theta for both rods, per unit P*."""
+        r, m = self.ratio, self.m
+        if m == 0.0:  # r = 1: N = 0, theta- = -theta+
+            th = s**3 / 6.0 - s / 24.0
+            ka = s**2 / 2.0 - 1.0 / 24.0
+            dka = s
+            yy = s**4 / 24.0 - s**2 / 48.0
+            return {"th+": -th, "ka+": -ka, "dka+": -dka, "y+": -yy,
+                    "th-": th, "ka-": ka, "dka-": dka, "y-": yy}  # fmt: skip
+        a, b = math.sqrt(m), math.sqrt(r * m)
+        big_a, big_c = self.a_coef, self.c_coef  # big_c multiplies cosh(b s)/cosh(b/2)
+        sech = 2.0 * math.exp(-0.5 * b) / (1.0 + math.exp(-b))
+        # cosh(b s)/cosh(b/2) and sinh(b s)/cosh(b/2) without overflow (b ~ sqrt(r m))
+        ch = (np.exp(b * (s - 0.5)) + np.exp(-b * (s + 0.5))) / (1.0 + math.exp(-b))
+        sh = (np.exp(b * (s - 0.5)) - np.exp(-b * (s + 0.5))) / (1.0 + math.exp(-b))
+        return {
+            "th+": -s / m + big_a * np.sin(a * s) / a,
+            "ka+": -1.0 / m + big_a * np.cos(a * s),
+            "dka+": -big_a * a * np.sin(a * s),
+            "y+": -(s**2) / (2 * m) + big_a * (1 - np.cos(a * s)) / a**2,
+            "th-": -s / m + big_c * sh / b,
+            "ka-": -1.0 / m + big_c * ch,
+            "dka-": big_c * b * sh,
+            "y-": -(s**2) / (2 * m) + big_c * (ch - sech) / b**2,
+        }
+
+    @property
+    def phi_slope(self) -> float:
+        """lim phi/P* as P* -> 0 (rad)."""
+        return float(self.fields(np.array([0.5]))["th+"][0])
+
+
+def _coefficients(m: float, r: float) -> tuple[float, float]:
+    a, b = math.sqrt(m), math.sqrt(r * m)
+    mat = np.array([[math.cos(a / 2), 1.0 / r],
+                    [math.sin(a / 2) / a, -math.tanh(b / 2) / b]])  # fmt: skip
+    big_a, big_c = np.linalg.solve(mat, [(1 + 1 / r) / m, 0.0])
+    return float(big_a), float(big_c)
+
+
+def _mismatch(m: float, r: float) -> float:
+    """int_0^1/2 (theta+^2 - theta-^2) ds per unit P*^2: zero when x+(1/2) = x-(1/2)."""
+    big_a, big_c = _coefficients(m, r)
+    f = LinearLimit(r, m, big_a, big_c).fields(_S_Q)
+    return float(np.sum(_W_Q * (f["th+"] ** 2 - f["th-"] ** 2)))
+
+
+@lru_cache(maxsize=256)
+def linear_limit(ratio: float) -> LinearLimit:
+    """Solve the small-P* problem for r = ``ratio`` (root of the x-matching condition)."""
+    if ratio < 1.0:
+        raise ValueError(f"ratio B+/B- must be >= 1, got {ratio}")
+    if ratio - 1.0 < 1e-3:
+        # m -> 0 as r -> 1 and the closed form cancels badly: start from the r = 1 shape
+        # (an initial guess only; Newton finds the small compression)
+        return LinearLimit(ratio, 0.0, 0.0, 0.0)
+    # the root lies in (0, pi^2): pi^2 is the buckling load where cos(sqrt(m)/2) = 0
+    m = brentq(_mismatch, 1e-7, 9.5, args=(ratio,), xtol=1e-13, rtol=1e-13)
+    big_a, big_c = _coefficients(m, ratio)
+    return LinearLimit(ratio, m, big_a, big_c)
+
+
+def linear_guess(s: np.ndarray, p_star: float, ratio: float) -> np.ndarray:
+    """Internal state (12, n) of the small-P* solution at ``p_star`` on nodes ``s``."""
+    lim = linear_limit(ratio)
+    f = lim.fields(s)
+    y = np.zeros((eq.N_STATE, s.size))
+    y[eq.TH_P], y[eq.TH_M] = p_star * f["th+"], p_star * f["th-"]
+    y[eq.KA_P], y[eq.KA_M] = p_star * f["ka+"], p_star * f["ka-"]
+    y[eq.N_P], y[eq.N_M] = -lim.m, lim.m
+    y[eq.T_P] = -p_star * f["dka+"]  # dka+/ds = -T+
+    y[eq.T_M] = -p_star * f["dka-"] / ratio  # dka-/ds = -r T-
+    y[eq.X_P] = -0.5 * p_star**2 * np.cumsum(np.gradient(s) * f["th+"] ** 2)  # u = x - s
+    y[eq.X_M] = -0.5 * p_star**2 * np.cumsum(np.gradient(s) * f["th-"] ** 2)
+    y[eq.X_P] -= y[eq.X_P][0]
+    y[eq.X_M] -= y[eq.X_M][0]
+    y[eq.Y_P] = p_star * f["y+"]
+    y[eq.Y_M] = p_star * (f["y-"] - f["y-"][-1] + f["y+"][-1])  # y-(1/2) = y+(1/2)
+    return y

@@ -1,0 +1,177 @@
+"""Results for one cross-section: :class:`CrossSection` and :class:`SectionProfile`.
+
+Quantities (Supp. C; units of W unless stated)::
+
+            soft rod (-), y > 0
+         .-~~~~~~~~~~~~~~-.
+        /         ^ H_eff  \\  junction (x_j, y_j), tangent at angle phi
+       ( ---------|--------- )~~~~ seam / next tube
+        \\         v        /
+         '-~~~~~~~~~~~~~~-'
+            stiff rod (+)
+        |<------ W_eff ------>|
+
+Regime (criterion of this package, after the configuration diagram of Fig. 2e):
+a rod acts as a *string* when its boundary layer l = sqrt(pi B/(P W)) (Supp. D)
+is shorter than W/10, i.e. when its own dimensionless pressure P W^3/B exceeds
+100 pi (about 314): P* for the stiff rod, r P* for the soft rod. Since r >= 1
+the soft rod becomes a string first: "rod-rod", "rod-string" (soft rod a
+string), "string-string".
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from tubenet_cli.physics import equations as eq
+from tubenet_cli.physics.collocation import hermite_resample
+from tubenet_cli.physics.continuation import Solution
+from tubenet_cli.physics.derived import network_curvature
+
+__all__ = ["CrossSection", "SectionProfile", "regime", "STRING_PRESSURE", "from_solution"]
+
+STRING_PRESSURE = 100.0 * math.pi  # P W^3 / B above which a rod is a string (l < W/10)
+
+
+def regime(p_star: float, ratio: float) -> str:
+    """ "rod-rod", "rod-string" or "string-string" (criterion in the module docstring)."""
+    stiff_string = p_star > STRING_PRESSURE
+    soft_string = ratio * p_star > STRING_PRESSURE
+    if stiff_string:
+        return "string-string"
+    return "rod-string" if soft_string else "rod-rod"
+
+
+@dataclass(frozen=True)
+class SectionProfile:
+    """Half cross-section (mid point s* = 0 to junction s* = 1/2), arrays in units of W.
+
+    Forces N, T in B+/W^2, curvatures in 1/W, angles in rad; ``plus`` is the stiff rod.
+    """
+
+    s: np.ndarray
+    x_plus: np.ndarray
+    y_plus: np.ndarray
+    theta_plus: np.ndarray
+    kappa_plus: np.ndarray
+    n_plus: np.ndarray
+    t_plus: np.ndarray
+    x_minus: np.ndarray
+    y_minus: np.ndarray
+    theta_minus: np.ndarray
+    kappa_minus: np.ndarray
+    n_minus: np.ndarray
+    t_minus: np.ndarray
+
+    def full_outline(self) -> tuple[np.ndarray, np.ndarray]:
+        """Closed outline (x, y) of the whole section, centred on the mid line."""
+        x = np.concatenate(
+            [self.x_plus, self.x_minus[::-1], -self.x_minus[1:], -self.x_plus[::-1][1:]]
+        )
+        y = np.concatenate(
+            [self.y_plus, self.y_minus[::-1], self.y_minus[1:], self.y_plus[::-1][1:]]
+        )
+        return x, y
+
+
+@dataclass(frozen=True)
+class CrossSection:
+    """Shape and stiffness of one tube cross-section at (P*, r).
+
+    Attributes:
+        p_star: P W^3 / B+.  ratio: r = B+/B-.
+        phi: junction angle theta(1/2), rad (> 0 for r > 1).
+        w_eff: W_eff / W = 2 x_j.  h_eff: H_eff / W = y-(0) - y+(0).
+        kappa0: kappa0 W of a uniform network, 2 sin(phi) / w_eff.
+        stiffness: K_eff* = dM*/dphi at M* = 0 (Supp. F), units of B+/W per unit length;
+            M* is the point torque of the junction torque balance ka+ + ka-/r = M*.
+        contact_margin: max over points M of both rods (junction excluded) of
+            (x_M - x_j) cos phi + (y_M - y_j) sin phi (Supp. E(1)), units of W; an
+            identical neighbour is touched when contact_margin >= e_seam / (2 W).
+        regime: "rod-rod" | "rod-string" | "string-string".
+        profile: arrays of the half section (None when read from the table).
+        source: "table" or "direct".
+        residual: max |collocation residual| (direct) or NaN (table).
+        nodes: mesh nodes (direct) or 0.  steps: continuation steps from the start.
+    """
+
+    p_star: float
+    ratio: float
+    phi: float
+    w_eff: float
+    h_eff: float
+    kappa0: float
+    stiffness: float
+    contact_margin: float
+    regime: str
+    profile: SectionProfile | None
+    source: str
+    residual: float = math.nan
+    nodes: int = 0
+    steps: int = 0
+    newton_iterations: int = 0
+
+
+def _contact_margin(sol: Solution) -> float:
+    """Supp. E(1) margin: the largest interior excursion of the rods across the seam normal.
+
+    Along a rod, u(s) = (x - x_j) cos phi + (y - y_j) sin phi has du/ds = cos(theta - phi)
+    and u(1/2) = 0; the supremum of u near the junction is always 0, so the margin is the
+    largest *interior* local maximum of u. Before such a maximum exists we report u at the
+    shoulder (where du/ds is smallest), where it is born: the margin is continuous in P*
+    and crosses 0 exactly at the contact onset of Supp. E(1). Evaluated on the cubic
+    Hermite interpolant (8 points per interval).
+    """
+    y, s = sol.y, sol.s
+    phys = eq.to_physical(s, y)
+    phi = phys[eq.TH_P, -1]
+    xj, yj = phys[eq.X_P, -1], phys[eq.Y_P, -1]
+    c, sn = math.cos(phi), math.sin(phi)
+    fine = np.linspace(0.0, 1.0, 9)[:-1]
+    s_fine = np.concatenate([(s[:-1, None] + np.diff(s)[:, None] * fine[None, :]).ravel(), [0.5]])
+    dense = eq.to_physical(s_fine, hermite_resample(s, y, s_fine, eq.rhs(y, sol.p_star, sol.ratio)))
+    best = -math.inf
+    for ix, iy, ith in ((eq.X_P, eq.Y_P, eq.TH_P), (eq.X_M, eq.Y_M, eq.TH_M)):
+        u = (dense[ix] - xj) * c + (dense[iy] - yj) * sn
+        du = np.cos(dense[ith] - phi)
+        peaks = np.nonzero((du[:-2] > 0) & (du[1:-1] <= 0))[0] + 1  # du/ds changes + to -
+        if peaks.size:
+            best = max(best, float(np.max(u[peaks])))
+        else:
+            best = max(best, float(u[np.argmin(du[:-1])]))
+    return best
+
+
+def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
+    """Build the :class:`CrossSection` of a converged continuation :class:`Solution`."""
+    phys = eq.to_physical(sol.s, sol.y)
+    phi = float(phys[eq.TH_P, -1])
+    w_eff = 2.0 * float(phys[eq.X_P, -1])
+    compliance = float(sol.newton.dy_dtorque[eq.TH_P, -1])  # dphi/dM*
+    profile = None
+    if with_profile:
+        profile = SectionProfile(
+            sol.s.copy(),
+            *(phys[k].copy() for k in (eq.X_P, eq.Y_P, eq.TH_P, eq.KA_P, eq.N_P, eq.T_P)),
+            *(phys[k].copy() for k in (eq.X_M, eq.Y_M, eq.TH_M, eq.KA_M, eq.N_M, eq.T_M)),
+        )
+    return CrossSection(
+        p_star=sol.p_star,
+        ratio=sol.ratio,
+        phi=phi,
+        w_eff=w_eff,
+        h_eff=float(phys[eq.Y_M, 0] - phys[eq.Y_P, 0]),
+        kappa0=network_curvature(phi, w_eff),
+        stiffness=1.0 / compliance,
+        contact_margin=_contact_margin(sol),
+        regime=regime(sol.p_star, sol.ratio),
+        profile=profile,
+        source="direct",
+        residual=sol.newton.residual,
+        nodes=int(sol.s.size),
+        steps=sol.steps,
+        newton_iterations=sol.newton.iterations,
+    )
