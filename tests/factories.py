@@ -32,7 +32,7 @@ def default_rig(**overrides) -> Rig:
         lead=0.0,
         tip_diameter=1.6 * MM,
         bed_size=(800 * MM, 750 * MM),
-        origin=(10 * MM, 10 * MM),
+        origin=None,
         temperature_control="station",
         tool=0,
     )

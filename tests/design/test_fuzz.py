@@ -138,9 +138,9 @@ def test_mutated_designs(name, data):
         if action == "delete" and isinstance(parent, dict):
             del parent[where[-1]]
         elif action == "add" and isinstance(parent, dict):
-            parent[data.draw(KEYS)] = data.draw(TREES)
+            parent[data.draw(KEYS)] = copy.deepcopy(data.draw(TREES))
         else:
-            parent[where[-1]] = data.draw(TREES)
+            parent[where[-1]] = copy.deepcopy(data.draw(TREES))
     try:
         text = yaml.safe_dump(tree, allow_unicode=True)
     except (yaml.YAMLError, ValueError, OverflowError):

@@ -30,8 +30,8 @@ from tests.fabrication.test_rrf_checker import check_rrf
 from tests.fabrication.test_toolpath import pattern_from_lines, serpentine_pattern
 from tests.factories import default_rig, make_design
 from tubenet_cli.design.errors import DesignError
-from tubenet_cli.fabrication.pattern import bed_origin
 from tubenet_cli.fabrication.gcode import fmt, gcode_text
+from tubenet_cli.fabrication.pattern import bed_origin
 from tubenet_cli.fabrication.preview import preview_svg
 from tubenet_cli.fabrication.toolpath import plan_toolpath
 

@@ -1,12 +1,59 @@
-"""`tubenet svg` (being built: this placeholder is replaced by its real module)."""
+"""``tubenet svg``: the seam pattern as an SVG drawing, true to scale (mm)."""
+
+from __future__ import annotations
+
+import io
+import sys
 
 import click
 
+from tubenet_cli.cli.common import emit, load_or_exit, warn
+from tubenet_cli.fabrication.svg import LAYERS
+
+__all__ = ["COMMANDS", "svg_command"]
+
+_LAYER_HELP = "Write only this layer: " + ", ".join(f"{k} ({v})" for k, v in LAYERS.items()) + "."
+
 
 @click.command("svg")
-def svg_command() -> None:
-    """Not built yet."""
-    raise click.ClickException("tubenet svg is not built yet")
+@click.argument("design_file", type=click.Path(dir_okay=False))
+@click.option(
+    "-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE instead of stdout."
+)
+@click.option("--layer", type=click.Choice(list(LAYERS)), help=_LAYER_HELP)
+def svg_command(design_file: str, output: str | None, layer: str | None) -> None:
+    """Write the seam pattern of DESIGN_FILE as SVG (1 user unit = 1 mm).
+
+    \b
+    Inkscape layers: seams to weld (centre lines stroked at the seam width),
+    outline to cut, patches recto, patches verso, registration marks.
+    Seen from the iron, design y axis pointing up the page.
+      tubenet svg my-gripper.yaml -o my-gripper.svg
+      tubenet svg my-gripper.yaml --layer patches-recto > patches.svg
+
+    The airtightness checks run first: a design with errors (trapped air
+    pocket, narrow channel, crossing seams, off the bed...) is refused with
+    exit status 1 and nothing is written.
+    """
+    from tubenet_cli.design.loader import locate_problems
+    from tubenet_cli.fabrication.airtight import check_pattern
+    from tubenet_cli.fabrication.seams import seam_pattern
+    from tubenet_cli.fabrication.svg import write_svg
+
+    design = load_or_exit(design_file)
+    pattern = seam_pattern(design)
+    problems = locate_problems(check_pattern(design, pattern))
+    for problem in problems:
+        warn(str(problem))
+    errors = sum(problem.severity == "error" for problem in problems)
+    if errors:
+        warn(f"{design_file}: {errors} error(s); no SVG written")
+        sys.exit(1)
+    buffer = io.StringIO()
+    write_svg(buffer, pattern, layers=[layer] if layer else None, title=design.name)
+    emit(buffer.getvalue(), output)
+    if output:
+        warn(f"wrote {output}")
 
 
 COMMANDS = [svg_command]

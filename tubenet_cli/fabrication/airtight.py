@@ -1,0 +1,232 @@
+"""Airtightness and fabrication checks of a seam pattern: ``check_pattern``.
+
+The air region (inside the outer seam, minus the welds, closed at the inlet
+mouth) must be one connected region containing the inlet:
+
+- every other connected piece is a *trapped air pocket*, named by a point
+  inside it and its area, with the tubes it holds;
+- a tube with no air at all is welded shut;
+- the region is eroded by min_channel / 2 (what is left is reachable through
+  channels at least ``network.min_channel`` wide): any piece of it cut off
+  from the inlet's piece lies behind a *narrow passage*: the part of the air
+  that the opening (erosion then dilation) removes between the two pieces;
+  its position and clear width are the centre and diameter of its largest
+  inscribed circle. Narrow ends of zone-transition wedges are only warned about
+  (``seam_checks.width_problems``).
+
+Then the seam checks of ``seam_checks``: channel widths, crossings, iron
+spacing (``rig.tip_diameter``), inlet fit, bed fit, vanishing patches.
+
+Message formats (mm, one decimal for positions), e.g.::
+
+    <file>: network.extra_seams[0]: trapped air pocket at (37.5, 37.2) mm,
+        area 10125.0 mm², cut off from the inlet: tubes 0-4 and part of tube 5
+        (bounded by extra seam 0)
+"""
+
+from __future__ import annotations
+
+import shapely
+from shapely.geometry import Point, Polygon
+from shapely.ops import nearest_points
+
+from tubenet_cli.design.errors import DesignError, Problem
+from tubenet_cli.design.layout import Design
+from tubenet_cli.fabrication import seam_checks
+from tubenet_cli.fabrication.pattern import SeamPattern
+from tubenet_cli.fabrication.seams import MM, inlet_point, seam_pattern, wedge_tubes
+
+__all__ = ["check_pattern", "build_checked_pattern", "air_problems"]
+
+_WHOLE = 0.99
+"""Share of a tube's air that makes it 'whole' in a pocket."""
+_MIN_AREA = 0.5
+"""Air pieces smaller than this (mm²) are ignored as numerical slivers."""
+_TOUCH = 0.05
+"""Buffered polygons closer than this (mm) touch (their arcs are polygonal)."""
+
+
+def _polygons(geom) -> list[Polygon]:
+    if geom.is_empty:
+        return []
+    if isinstance(geom, Polygon):
+        return [geom]
+    return [g for g in getattr(geom, "geoms", []) if isinstance(g, Polygon)]
+
+
+def _inside(poly: Polygon) -> Point:
+    c = poly.centroid
+    return c if poly.contains(c) else poly.representative_point()
+
+
+def _ranges(indices: list[int]) -> str:
+    runs: list[list[int]] = []
+    for i in indices:
+        if runs and i == runs[-1][-1] + 1:
+            runs[-1].append(i)
+        else:
+            runs.append([i])
+    text = ", ".join(f"{r[0]}-{r[-1]}" if len(r) > 1 else f"{r[0]}" for r in runs)
+    return ("tubes " if len(indices) > 1 else "tube ") + text
+
+
+def _tube_share(pattern: SeamPattern, piece: Polygon) -> tuple[list[int], list[int]]:
+    """Tubes wholly and partly inside ``piece``."""
+    whole: list[int] = []
+    part: list[int] = []
+    for k, region in enumerate(pattern.tube_regions):
+        inside = piece.intersection(region).area
+        if inside < _MIN_AREA:
+            continue
+        total = pattern.air.intersection(region).area
+        (whole if inside >= _WHOLE * total else part).append(k)
+    return whole, part
+
+
+def _describe(whole: list[int], part: list[int]) -> str:
+    words = []
+    if whole:
+        words.append(_ranges(whole))
+    if part:
+        words.append("part of " + _ranges(part))
+    return " and ".join(words) or "no tube (between the tube ends)"
+
+
+def _pocket(design: Design, pattern: SeamPattern, piece: Polygon) -> Problem:
+    whole, part = _tube_share(pattern, piece)
+    sw = pattern.seam_width
+    extras = [
+        i
+        for i, (seam, kind) in enumerate(zip(pattern.seams, pattern.seam_kinds, strict=True))
+        if kind == "extra" and piece.distance(seam) <= sw / 2 + 1e-6
+    ]
+    where = _inside(piece)
+    message = (
+        f"trapped air pocket at ({where.x:.1f}, {where.y:.1f}) mm, area {piece.area:.1f} mm²,"
+        f" cut off from the inlet: {_describe(whole, part)}"
+    )
+    path = "network.tubes"
+    if extras:
+        path = seam_checks.seam_key(pattern, extras[0])
+        names = ", ".join(pattern.seam_labels[i] for i in extras)
+        message += f" (bounded by {names})"
+    return Problem(design.source, path, message)
+
+
+def _extra_near(pattern: SeamPattern, where, distance: float) -> str:
+    """Key path of the first extra seam within ``distance`` of ``where``, else the tubes."""
+    for i, (seam, kind) in enumerate(zip(pattern.seams, pattern.seam_kinds, strict=False)):
+        if kind == "extra" and seam.distance(where) <= distance:
+            return seam_checks.seam_key(pattern, i)
+    return "network.tubes"
+
+
+def _neck(air: Polygon, main: Polygon, piece: Polygon) -> tuple[Point, float]:
+    """Centre and clear width of the narrow passage joining two opened air pieces."""
+    lost = _polygons(air.difference(main.union(piece)))
+    necks = [g for g in lost if g.distance(main) < _TOUCH and g.distance(piece) < _TOUCH]
+    if not necks:
+        a, b = nearest_points(main, piece)
+        mid = Point((a.x + b.x) / 2, (a.y + b.y) / 2)
+        return mid, 2 * air.exterior.distance(mid)
+    radius = shapely.maximum_inscribed_circle(max(necks, key=lambda g: g.area), 1e-3)
+    return Point(radius.coords[0]), 2 * radius.length
+
+
+def _narrow(design: Design, pattern: SeamPattern, air: Polygon) -> list[Problem]:
+    m = design.network.min_channel * MM
+    pieces = [p for p in _polygons(air.buffer(-(m / 2 - 1e-6))) if p.area > _MIN_AREA]
+    if len(pieces) < 2:
+        return []
+    ref = inlet_point(pattern)
+    main = min(pieces, key=lambda p: p.distance(ref))
+    wedges = [
+        pattern.tube_regions[k].buffer(pattern.seam_width) for k in wedge_tubes(design.network)
+    ]
+    out = []
+    for piece in pieces:
+        if piece is main:
+            continue
+        mid, clear = _neck(air, main.buffer(m / 2), piece.buffer(m / 2))
+        if any(w.contains(mid) for w in wedges):
+            continue
+        whole, part = _tube_share(pattern, piece.buffer(m / 2))
+        out.append(
+            Problem(
+                design.source,
+                _extra_near(pattern, mid, clear / 2 + pattern.seam_width),
+                (
+                    f"narrow passage at ({mid.x:.1f}, {mid.y:.1f}) mm, about {clear:.2f} mm clear,"
+                    f" narrower than network.min_channel ({m:.2f} mm): {_describe(whole, part)}"
+                    " reached only through it"
+                ),
+            )
+        )
+    return out
+
+
+def air_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
+    """Pockets, welded-shut tubes and narrow passages of the air region."""
+    pieces = [p for p in _polygons(pattern.air) if p.area > _MIN_AREA]
+    ref = inlet_point(pattern)
+    inlet = next((p for p in pieces if p.covers(ref)), None)
+    out = []
+    if inlet is None:
+        out.append(
+            Problem(
+                design.source,
+                "inlet.width",
+                (
+                    f"the inlet channel is welded shut at ({ref.x:.1f}, {ref.y:.1f}) mm: no air"
+                    " between its seams"
+                ),
+            )
+        )
+    for piece in sorted(pieces, key=lambda p: -p.area):
+        if piece is not inlet:
+            out.append(_pocket(design, pattern, piece))
+    for k, region in enumerate(pattern.tube_regions):
+        if pattern.air.intersection(region).area < _MIN_AREA:
+            out.append(
+                Problem(
+                    design.source,
+                    f"network.tubes[{k}]",
+                    (f"tube {k} has no air channel: it is welded shut"),
+                )
+            )
+    if inlet is not None:
+        out += _narrow(design, pattern, inlet)
+    return out
+
+
+def check_pattern(design: Design, pattern: SeamPattern) -> list[Problem]:
+    """Every error and warning about ``pattern`` (built from ``design``).
+
+    Args:
+        design: the validated design; its ``source`` names the file.
+        pattern: ``seam_pattern(design)``.
+
+    Returns:
+        Problems (no line numbers: the caller maps key paths to lines),
+        errors and warnings, in a stable order.
+    """
+    out: list[Problem] = []
+    out += seam_checks.width_problems(design, pattern)
+    out += seam_checks.crossing_problems(design, pattern)
+    out += seam_checks.spacing_problems(design, pattern)
+    out += air_problems(design, pattern)
+    out += seam_checks.patch_problems(design, pattern)
+    out += seam_checks.bed_problems(design, pattern)
+    return out
+
+
+def build_checked_pattern(design: Design) -> SeamPattern:
+    """``seam_pattern(design)``, refused with ``DesignError`` if any check fails.
+
+    Warnings do not stop it; call ``check_pattern`` to report them.
+    """
+    pattern = seam_pattern(design)
+    errors = [p for p in check_pattern(design, pattern) if p.severity == "error"]
+    if errors:
+        raise DesignError(errors)
+    return pattern

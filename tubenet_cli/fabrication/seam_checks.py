@@ -1,0 +1,261 @@
+"""Checks of the seams themselves: widths, crossings, iron spacing, inlet fit, bed.
+
+Each function takes the Design (SI) and its SeamPattern (mm) and returns
+Problems; messages are in mm. ``tubenet_cli.fabrication.airtight`` runs them
+all with the air-region checks. Key paths follow the design file:
+``network.tubes[k]``, ``network.extra_seams[i]``, ``network.zones``,
+``inlet.width``, ``rig.origin``, ``rig.bed_size``.
+"""
+
+from __future__ import annotations
+
+import math
+from itertools import combinations
+
+from shapely.geometry import LineString, Point
+from shapely.ops import nearest_points
+
+from tubenet_cli.design.errors import Problem
+from tubenet_cli.design.layout import Design
+from tubenet_cli.fabrication.pattern import SeamPattern, bed_origin
+from tubenet_cli.fabrication.seams import MM, wedge_tubes
+
+__all__ = [
+    "JOIN_TOL",
+    "width_problems",
+    "crossing_problems",
+    "spacing_problems",
+    "bed_problems",
+    "patch_problems",
+    "seam_key",
+]
+
+JOIN_TOL = 1e-6
+"""Seams closer than this (mm) touch: a junction, not a spacing problem."""
+
+
+def _problem(design: Design, path: str, message: str, severity: str = "error") -> Problem:
+    return Problem(design.source, path, message, severity=severity)  # type: ignore[arg-type]
+
+
+def _label(pattern: SeamPattern, i: int) -> str:
+    return pattern.seam_labels[i] if pattern.seam_labels else f"seam {i}"
+
+
+def _kind(pattern: SeamPattern, i: int) -> str:
+    return pattern.seam_kinds[i] if pattern.seam_kinds else ""
+
+
+def seam_key(pattern: SeamPattern, *indices: int) -> str:
+    """Design key path to blame for a problem involving these seams."""
+    for i in indices:
+        if _kind(pattern, i) == "extra":
+            return f"network.extra_seams[{_label(pattern, i).rsplit(' ', 1)[1]}]"
+    tubes = sorted(i for i in indices if _kind(pattern, i) == "tube")
+    if len(tubes) == 2 and tubes[1] - tubes[0] == 1:
+        return f"network.tubes[{tubes[0]}]"
+    if any(_kind(pattern, i) == "inlet" for i in indices):
+        return "inlet"
+    return "network.tubes"
+
+
+def _xy(p: Point) -> str:
+    return f"({p.x:.1f}, {p.y:.1f}) mm"
+
+
+def width_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
+    """Tube and inlet channels narrower than ``network.min_channel``; wedge warnings."""
+    net, sw = design.network, pattern.seam_width
+    m = net.min_channel * MM
+    wedges = set(wedge_tubes(net))
+    seams = pattern.seams
+    out = []
+    for tube in net.tubes:
+        k = tube.index
+        if k in wedges:
+            lo, hi = seams[k], seams[k + 1]
+            ends = [Point(c) for c in (*lo.boundary.geoms, *hi.boundary.geoms)]
+            dists = [e.distance(hi if i < 2 else lo) for i, e in enumerate(ends)]
+            narrow, wide = min(dists), max(dists)
+            above = net.tubes[k + 1]
+            short = narrow - sw < m
+            out.append(
+                _problem(
+                    design,
+                    "network.zones",
+                    (
+                        f"tube {k} joins zone '{tube.zone}' (alpha {math.degrees(tube.pitch_angle):.1f}"
+                        f" deg) to zone '{above.zone}' ({math.degrees(above.pitch_angle):.1f} deg) as a"
+                        f" wedge {narrow:.2f} to {wide:.2f} mm wide between seam centre lines"
+                        + (
+                            f": its narrowest channel ({narrow - sw:.2f} mm) is below"
+                            f" network.min_channel ({m:.2f} mm)"
+                            if short
+                            else f"; predictions assume its nominal {tube.width * MM:.2f} mm"
+                        )
+                    ),
+                    "warning",
+                )
+            )
+            continue
+        clear = tube.width * MM - sw
+        if clear < m - JOIN_TOL:
+            out.append(
+                _problem(
+                    design,
+                    f"network.tubes[{k}]",
+                    (
+                        f"tube {k} leaves a {clear:.2f} mm channel ({tube.width * MM:.2f} mm between"
+                        f" seam centre lines minus the {sw:.2f} mm seam), narrower than"
+                        f" network.min_channel ({m:.2f} mm)"
+                    ),
+                )
+            )
+    w_in = design.inlet.width * MM
+    if w_in - sw < m - JOIN_TOL:
+        out.append(
+            _problem(
+                design,
+                "inlet.width",
+                (
+                    f"the inlet channel leaves {w_in - sw:.2f} mm ({w_in:.2f} mm minus the {sw:.2f} mm"
+                    f" seam), narrower than network.min_channel ({m:.2f} mm)"
+                ),
+            )
+        )
+    if net.connection == "serpentine":
+        top, below = seams[len(net.tubes)], seams[len(net.tubes) - 1]
+        end = -1 if design.inlet.side == "right" else 0
+        gap = top.coords[end][1] - below.coords[end][1]
+        if w_in > gap + JOIN_TOL:
+            out.append(
+                _problem(
+                    design,
+                    "inlet.width",
+                    (
+                        f"the inlet channel ({w_in:.2f} mm) is wider than the end of the top tube"
+                        f" ({gap:.2f} mm between seam centre lines): use a smaller connector, a wider"
+                        f" top tube, or network.connection: manifold"
+                    ),
+                )
+            )
+    return out
+
+
+def _points(geom) -> list[Point]:
+    if geom.is_empty:
+        return []
+    if hasattr(geom, "geoms"):
+        return [p for g in geom.geoms for p in _points(g)]
+    return [Point(c) for c in geom.coords]
+
+
+def _at_end(p: Point, *lines: LineString) -> bool:
+    return any(p.distance(Point(line.coords[e])) <= JOIN_TOL for line in lines for e in (0, -1))
+
+
+def crossing_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
+    """Seams whose centre lines cross or overlap (a junction at an end point is fine)."""
+    out = []
+    for i, j in combinations(range(len(pattern.seams)), 2):
+        a, b = pattern.seams[i], pattern.seams[j]
+        if not a.intersects(b):
+            continue
+        inter = a.intersection(b)
+        overlap = inter.length > JOIN_TOL
+        crossing = [p for p in _points(inter) if not _at_end(p, a, b)]
+        if overlap or crossing:
+            where = crossing[0] if crossing else inter.representative_point()
+            verb = "overlap" if overlap else "cross"
+            out.append(
+                _problem(
+                    design,
+                    seam_key(pattern, i, j),
+                    (
+                        f"seams {verb} at {_xy(where)}: {_label(pattern, i)} and {_label(pattern, j)};"
+                        " the iron would weld over a finished seam (end one seam on the other instead)"
+                    ),
+                )
+            )
+    return out
+
+
+def spacing_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
+    """Seams that do not touch but are closer than the iron tip (``rig.tip_diameter``)."""
+    tip = design.rig.tip_diameter * MM
+    out = []
+    for i, j in combinations(range(len(pattern.seams)), 2):
+        a, b = pattern.seams[i], pattern.seams[j]
+        d = a.distance(b)
+        if JOIN_TOL < d < tip - JOIN_TOL:
+            pa, pb = nearest_points(a, b)
+            mid = Point((pa.x + pb.x) / 2, (pa.y + pb.y) / 2)
+            out.append(
+                _problem(
+                    design,
+                    seam_key(pattern, i, j),
+                    (
+                        f"{_label(pattern, i)} and {_label(pattern, j)} are {d:.2f} mm apart near"
+                        f" {_xy(mid)}, closer than the iron tip (rig.tip_diameter {tip:.2f} mm):"
+                        " join them or move them apart"
+                    ),
+                )
+            )
+    return out
+
+
+def bed_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
+    """The welds and marks, placed by ``bed_origin``, must lie on ``rig.bed_size``."""
+    ox, oy = bed_origin(pattern, design.rig)
+    bx, by = (v * MM for v in design.rig.bed_size)
+    boxes = [
+        pattern.welded.bounds,
+        *(m.buffer(pattern.seam_width / 2).bounds for m in pattern.marks),
+    ]
+    x0, y0 = min(b[0] for b in boxes), min(b[1] for b in boxes)
+    x1, y1 = max(b[2] for b in boxes), max(b[3] for b in boxes)
+    if x1 - x0 > bx or y1 - y0 > by:
+        return [
+            _problem(
+                design,
+                "rig.bed_size",
+                (
+                    f"the pattern ({x1 - x0:.1f} x {y1 - y0:.1f} mm of welds) is larger than the bed"
+                    f" ({bx:.1f} x {by:.1f} mm)"
+                ),
+            )
+        ]
+    if ox + x0 < 0 or oy + y0 < 0 or ox + x1 > bx or oy + y1 > by:
+        nx = min(max(ox, -x0), bx - x1)
+        ny = min(max(oy, -y0), by - y1)
+        return [
+            _problem(
+                design,
+                "rig.origin",
+                (
+                    f"the pattern leaves the bed: its welds span x {ox + x0:.1f} to {ox + x1:.1f} mm and"
+                    f" y {oy + y0:.1f} to {oy + y1:.1f} mm on a {bx:.1f} x {by:.1f} mm bed with"
+                    f" rig.origin at ({ox:.1f}, {oy:.1f}) mm; an origin of ({math.ceil(nx * 10) / 10:.1f},"
+                    f" {math.ceil(ny * 10) / 10:.1f}) mm fits"
+                ),
+            )
+        ]
+    return []
+
+
+def patch_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
+    """Warn about patches that the margin leaves no room for."""
+    drawn = {p.tube for p in pattern.patches}
+    return [
+        _problem(
+            design,
+            f"network.tubes[{t.index}].patch",
+            (
+                f"the patch of tube {t.index} vanishes: its margin ({t.patch.margin * MM:.2f} mm from"
+                f" the weld edge) leaves no room in the {t.width * MM:.2f} mm tube"
+            ),
+            "warning",
+        )
+        for t in design.network.tubes
+        if t.patch is not None and t.index not in drawn
+    ]

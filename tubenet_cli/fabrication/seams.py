@@ -1,0 +1,231 @@
+"""Build the SeamPattern of a design: seams, welded area, air, outline, patches, marks.
+
+``seam_pattern(design)`` converts the Design's metres to mm at the edge and
+never raises for geometric reasons: impossible geometry (crossing seams,
+pockets, narrow channels) is built as drawn and reported by
+``tubenet_cli.fabrication.airtight.check_pattern``.
+
+Tube seams (design frame, mm)::
+
+    y ^        seam k+1 (angle alpha_{k+1})
+      |   +----------------------------------+  ends on x = L cos alpha
+      |   |  tube k, width W_k               |
+      |   +----------------------------------+  seam k (angle alpha_k)
+      +---0----------------------------------L cos alpha-----> x
+
+- Seam k starts at (0, Y_k) and runs at the angle of tube k over L (the top
+  seam n takes the angle of tube n-1); Y_{k+1} = Y_k + W_k / cos alpha_k, so
+  W is measured perpendicular to the seams, and seam 0 starts at (0, 0).
+- Zones: the boundary seam is the first seam of the upper zone, so the last
+  tube of the lower zone has seams at two angles and becomes a *wedge*. Its
+  nominal width W is kept at its narrow end (the seams are W / cos(mean
+  alpha) apart vertically there, at x = 0 or at the end of the shorter seam)
+  and it widens by about L |tan a_hi - tan a_lo| towards the other end, so
+  seams never cross however different the zones; ``check_pattern`` warns
+  about every wedge with its width range (the cross-section physics assumes
+  W), and reports an error-free pattern otherwise. Keeping W at mid-length
+  instead would cross the seams of e.g. 6 mm tubes at 20 deg next to 0 deg.
+- Tube widths are between seam centre lines (as the paper's script); the
+  welded area is each centre line buffered by seam_width / 2 with round caps
+  and joins, as a round iron tip leaves it (where a seam ends on another seam
+  its cap lies inside the other weld, so caps only show at free ends).
+- Arches, manifold and inlet: see ``ends.py``. Extra seams come last.
+
+Other shapes:
+
+- Cut outline: the outer boundary of the welded area (with the marks), offset
+  outwards by ``CUT_MARGIN``, its notches smoothed by a morphological closing
+  of radius 4 mm (easier to cut by hand), and cut straight across the inlet
+  at its mouth so that the connector goes in there.
+- Patch: the tube region inset by seam_width / 2 + margin from the seam
+  centre lines (so ``margin`` is measured from the weld edge), and by the
+  same amount from the tube's end lines. Verso patches are drawn as seen from
+  the iron, like everything else: flip a one-sided patch material over.
+- Registration marks: crosses of arm ``MARK_ARM`` on the outward normal of the
+  bottom and top seams at both tube ends, clear of the welds and inside the
+  cut outline: they mark the tube end lines, to place patches after welding.
+"""
+
+from __future__ import annotations
+
+import math
+
+from shapely.geometry import LineString, MultiPolygon, Point, Polygon, box
+from shapely.ops import unary_union
+
+from tubenet_cli.design.layout import Design, Network
+from tubenet_cli.fabrication.ends import EndSeam, manifold_ends, serpentine_ends
+from tubenet_cli.fabrication.pattern import PatchShape, SeamPattern
+
+__all__ = [
+    "CUT_MARGIN",
+    "MARK_ARM",
+    "inlet_point",
+    "seam_pattern",
+    "tube_seam_lines",
+    "wedge_tubes",
+]
+
+MM = 1000.0
+"""mm per m: the Design is SI, the pattern mm."""
+CUT_MARGIN = 2.0
+"""Cut outline distance from the weld edge, mm."""
+MARK_ARM = 2.5
+"""Half length of a registration cross arm, mm."""
+_SMOOTH = 4.0
+"""Radius of the morphological closing that smooths the cut outline's notches, mm."""
+
+Seg = tuple[tuple[float, float], tuple[float, float]]
+
+
+def _seam_angles(network: Network) -> list[float]:
+    angles = [tube.pitch_angle for tube in network.tubes]
+    return angles + angles[-1:]
+
+
+def tube_seam_lines(network: Network) -> list[Seg]:
+    """The n + 1 tube seam centre lines ``((x0, y0), (x1, y1))``, bottom to top, mm."""
+    length = network.length * MM
+    angles = _seam_angles(network)
+    y0 = [0.0]
+    for k, tube in enumerate(network.tubes):
+        lo, hi, width = angles[k], angles[k + 1], tube.width * MM
+        if lo == hi:
+            y0.append(y0[-1] + width / math.cos(lo))
+        else:  # wedge: W / cos(mean alpha) apart vertically at its narrow end
+            x_narrow = 0.0 if hi > lo else length * min(math.cos(lo), math.cos(hi))
+            gap = width / math.cos((lo + hi) / 2)
+            y0.append(y0[-1] + x_narrow * (math.tan(lo) - math.tan(hi)) + gap)
+    return [
+        ((0.0, y), (length * math.cos(a), y + length * math.sin(a)))
+        for y, a in zip(y0, angles, strict=True)
+    ]
+
+
+def wedge_tubes(network: Network) -> list[int]:
+    """Indices of the tubes whose two seams have different angles (zone transitions)."""
+    angles = _seam_angles(network)
+    return [k for k in range(len(network.tubes)) if angles[k] != angles[k + 1]]
+
+
+def _end_seams(design: Design, lines: list[Seg]) -> list[EndSeam]:
+    net, inlet = design.network, design.inlet
+    width, length = inlet.width * MM, inlet.length * MM
+    sw, m, tip = net.seam_width * MM, net.min_channel * MM, design.rig.tip_diameter * MM
+    if net.connection == "manifold":
+        return manifold_ends(lines, inlet.side, width, length, sw, m, tip)
+    widths = [tube.width * MM for tube in net.tubes]
+    return serpentine_ends(lines, widths, inlet.side, width, length, sw, m, tip)
+
+
+def _polygons(geom) -> list[Polygon]:
+    if geom.is_empty:
+        return []
+    if isinstance(geom, Polygon):
+        return [geom]
+    return [g for g in getattr(geom, "geoms", []) if isinstance(g, Polygon)]
+
+
+def _as_area(geom) -> Polygon | MultiPolygon:
+    parts = _polygons(geom)
+    return parts[0] if len(parts) == 1 else MultiPolygon(parts)
+
+
+def _marks(lines: list[Seg], seam_width: float) -> list[LineString]:
+    """Registration crosses outside the bottom and top seams, at both tube ends."""
+    dist = MARK_ARM + seam_width + 1.0
+    crosses = []
+    for (a, b), outward in ((lines[0], -1.0), (lines[-1], 1.0)):
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        norm = math.hypot(dx, dy)
+        nx, ny = -dy / norm * outward, dx / norm * outward
+        for px, py in (a, b):
+            cx, cy = px + nx * dist, py + ny * dist
+            crosses.append(LineString([(cx - MARK_ARM, cy), (cx + MARK_ARM, cy)]))
+            crosses.append(LineString([(cx, cy - MARK_ARM), (cx, cy + MARK_ARM)]))
+    return crosses
+
+
+def _patches(design: Design, regions: list[Polygon], seam_width: float) -> list[PatchShape]:
+    out = []
+    for tube, region in zip(design.network.tubes, regions, strict=True):
+        if tube.patch is None:
+            continue
+        inset = region.buffer(-(seam_width / 2 + tube.patch.margin * MM), join_style="mitre")
+        if isinstance(inset, Polygon) and not inset.is_empty:
+            out.append(PatchShape(tube.index, tube.patch.face, inset))
+    return out
+
+
+def _outline(filled, marks: list[LineString], mouth: LineString, seam_width: float):
+    """Cut outline: welded shell + marks offset by CUT_MARGIN, open at the inlet mouth."""
+    shape = unary_union([filled, *marks]).buffer(CUT_MARGIN + _SMOOTH).buffer(-_SMOOTH)
+    (mx, y_lo), (_, y_hi) = mouth.coords
+    far = 1e4  # beyond anything drawn, mm
+    sense = 1.0 if mx >= filled.centroid.x else -1.0
+    x0, x1 = sorted((mx, mx + sense * far))
+    shape = shape.difference(box(x0, y_lo - seam_width / 2 - CUT_MARGIN, x1, y_hi + far))
+    parts = _polygons(shape)
+    return max(parts, key=lambda p: p.area) if parts else Polygon()
+
+
+def seam_pattern(design: Design) -> SeamPattern:
+    """The full seam pattern of ``design``, in mm (see the module docstring).
+
+    Args:
+        design: a validated design (SI units).
+
+    Returns:
+        The SeamPattern: seams in order tube seams 0..n, end seams (arches or
+        manifold, inlet), extra seams; welded area, air, outline, patches, marks.
+    """
+    net = design.network
+    sw = net.seam_width * MM
+    lines = tube_seam_lines(net)
+    seams = [LineString(seg) for seg in lines]
+    kinds = ["tube"] * len(lines)
+    labels = [f"tube seam {k}" for k in range(len(lines))]
+    for end in _end_seams(design, lines):
+        seams.append(LineString(end.points))
+        kinds.append(end.kind)
+        labels.append(end.label)
+    for i, (a, b) in enumerate(net.extra_seams):
+        seams.append(LineString([(a[0] * MM, a[1] * MM), (b[0] * MM, b[1] * MM)]))
+        kinds.append("extra")
+        labels.append(f"extra seam {i}")
+
+    welded = unary_union([s.buffer(sw / 2) for s in seams])
+    upper = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet upper")
+    lower = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet lower")
+    mouth = LineString([lower.coords[-1], upper.coords[-1]])
+    plug = mouth.buffer(sw / 2, cap_style="flat")
+    closed = unary_union([welded, plug])
+    filled = unary_union([Polygon(p.exterior) for p in _polygons(closed)])
+    air = filled.difference(closed)
+
+    regions = [
+        Polygon([lo[0], lo[1], hi[1], hi[0]]) for lo, hi in zip(lines[:-1], lines[1:], strict=True)
+    ]
+    marks = _marks(lines, sw) if net.registration_marks else []
+    return SeamPattern(
+        seams=tuple(seams),
+        seam_width=sw,
+        welded=_as_area(welded),
+        outline=_outline(filled, marks, mouth, sw),
+        air=_as_area(air),
+        inlet_mouth=mouth,
+        patches=tuple(_patches(design, regions, sw)),
+        marks=tuple(marks),
+        seam_kinds=tuple(kinds),
+        seam_labels=tuple(labels),
+        tube_regions=tuple(regions),
+    )
+
+
+def inlet_point(pattern: SeamPattern) -> Point:
+    """A point on the inlet channel's middle line, one seam width inside the mouth, mm."""
+    upper = pattern.seams[pattern.seam_labels.index("inlet upper")]
+    (x0, _), (x1, _) = upper.coords[0], upper.coords[-1]
+    (mx, y0), (_, y1) = pattern.inlet_mouth.coords
+    inward = math.copysign(min(pattern.seam_width, abs(x1 - x0) / 2), x0 - x1)
+    return Point(mx + inward, (y0 + y1) / 2)

@@ -1,0 +1,173 @@
+"""Write a SeamPattern as an SVG with Inkscape layers, 1 user unit = 1 mm.
+
+The page is the cut outline's bounding box grown by ``PAGE_MARGIN`` and
+rounded outwards to whole mm; ``width``/``height`` are given in mm and the
+``viewBox`` matches, so any client (Inkscape, rsvg, a plotter CAM) reads the
+drawing at true scale.
+
+SVG y points down, the design frame's y up. Coordinates are written flipped,
+without a transform, so the drawing looks like the design frame (recto up,
+seen from the iron)::
+
+    u = x - x0          x = u + x0         (x0, y1): page's upper-left corner
+    v = y1 - y          y = y1 - v         in the design frame, mm
+
+Layers (``--layer`` names), each an Inkscape layer with a label:
+
+- ``seams``: one path per seam centre line, stroked with the real seam width
+  (round caps and joins: exactly the buffered ``welded`` area). A CAM tool
+  that follows paths follows the centre lines the iron must trace.
+- ``outline``: the cut line, a closed path (hairline).
+- ``patches-recto`` / ``patches-verso``: patch outlines to cut and glue.
+- ``marks``: registration crosses.
+
+Output is deterministic (no dates, fixed number format: 6 decimals, trailing
+zeros dropped), so golden files can be compared as text.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from typing import TextIO
+from xml.sax.saxutils import escape, quoteattr
+
+from shapely.geometry import LineString, Polygon
+
+from tubenet_cli.fabrication.pattern import SeamPattern
+
+__all__ = ["LAYERS", "PAGE_MARGIN", "page_frame", "write_svg"]
+
+PAGE_MARGIN = 2.0
+"""Free space around the cut outline, mm."""
+
+LAYERS: dict[str, str] = {
+    "seams": "seams to weld",
+    "outline": "outline to cut",
+    "patches-recto": "patches recto",
+    "patches-verso": "patches verso",
+    "marks": "registration marks",
+}
+"""Layer key (``--layer`` choice) -> Inkscape label, in drawing order."""
+
+_STYLES = {
+    "outline": "fill:none;stroke:#d40000;stroke-width:0.25",
+    "patches-recto": "fill:#2a7fff;fill-opacity:0.2;stroke:#0044aa;stroke-width:0.25",
+    "patches-verso": (
+        "fill:#00aa44;fill-opacity:0.2;stroke:#006622;stroke-width:0.25;stroke-dasharray:1.5,1"
+    ),
+    "marks": "fill:none;stroke:#000000;stroke-width:0.3;stroke-linecap:butt",
+}
+
+
+def page_frame(pattern: SeamPattern) -> tuple[float, float, float, float]:
+    """(x0, y1, width, height) of the page, mm: its upper-left corner in the design frame."""
+    boxes = [pattern.outline.bounds, pattern.welded.bounds, *(m.bounds for m in pattern.marks)]
+    boxes = [b for b in boxes if len(b) == 4 and not any(math.isnan(v) for v in b)]
+    x0 = math.floor(min(b[0] for b in boxes) - PAGE_MARGIN)
+    y0 = math.floor(min(b[1] for b in boxes) - PAGE_MARGIN)
+    x1 = math.ceil(max(b[2] for b in boxes) + PAGE_MARGIN)
+    y1 = math.ceil(max(b[3] for b in boxes) + PAGE_MARGIN)
+    return float(x0), float(y1), float(x1 - x0), float(y1 - y0)
+
+
+def _num(value: float) -> str:
+    text = f"{value:.6f}".rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+class _Flip:
+    def __init__(self, x0: float, y1: float):
+        self.x0, self.y1 = x0, y1
+
+    def points(self, coords: Iterable[Sequence[float]]) -> str:
+        return " ".join(f"{_num(x - self.x0)},{_num(self.y1 - y)}" for x, y, *_ in coords)
+
+    def line(self, line: LineString) -> str:
+        first, *rest = line.coords
+        return f"M {self.points([first])} L {self.points(rest)}"
+
+    def polygon(self, poly: Polygon) -> str:
+        return " ".join(
+            self.line(LineString(ring.coords[:-1])) + " Z"
+            for ring in [poly.exterior, *poly.interiors]
+        )
+
+
+def _path(path_id: str, label: str, d: str, extra: str = "") -> str:
+    return f'    <path id="{path_id}" inkscape:label={quoteattr(label)}{extra} d="{d}"/>\n'
+
+
+def _layer_body(key: str, pattern: SeamPattern, flip: _Flip) -> list[str]:
+    if key == "seams":
+        labels = pattern.seam_labels or tuple(f"seam {i}" for i in range(len(pattern.seams)))
+        kinds = pattern.seam_kinds or ("",) * len(pattern.seams)
+        return [
+            _path(f"seam-{i}", label, flip.line(seam), f' class="{kind}"' if kind else "")
+            for i, (seam, label, kind) in enumerate(zip(pattern.seams, labels, kinds, strict=True))
+        ]
+    if key == "outline":
+        return [_path("outline", "cut outline", flip.polygon(pattern.outline))]
+    if key.startswith("patches-"):
+        face = key.removeprefix("patches-")
+        return [
+            _path(f"patch-{p.tube}-{face}", f"patch tube {p.tube} {face}", flip.polygon(p.outline))
+            for p in pattern.patches
+            if p.face == face
+        ]
+    return [_path(f"mark-{i}", f"mark {i // 2}", flip.line(m)) for i, m in enumerate(pattern.marks)]
+
+
+def _style(key: str, pattern: SeamPattern) -> str:
+    if key == "seams":
+        width = _num(pattern.seam_width)
+        return f"fill:none;stroke:#000000;stroke-width:{width};stroke-linecap:round;stroke-linejoin:round"
+    return _STYLES[key]
+
+
+def write_svg(
+    stream: TextIO,
+    pattern: SeamPattern,
+    layers: Sequence[str] | None = None,
+    title: str = "tubenet seam pattern",
+) -> None:
+    """Write ``pattern`` as SVG text to ``stream``.
+
+    Args:
+        stream: a text stream (``io.StringIO``, ``sys.stdout``...).
+        pattern: the seam pattern, mm.
+        layers: layer keys to write (see ``LAYERS``), all by default; the page
+            is the same whatever the selection, so single layers overlay.
+        title: the document title.
+
+    Raises:
+        ValueError: an unknown layer key.
+    """
+    keys = list(LAYERS) if layers is None else list(layers)
+    unknown = [k for k in keys if k not in LAYERS]
+    if unknown:
+        raise ValueError(f"unknown layer {unknown[0]!r}: choose from {', '.join(LAYERS)}")
+    x0, y1, width, height = page_frame(pattern)
+    flip = _Flip(x0, y1)
+    w, h = _num(width), _num(height)
+    stream.write('<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n')
+    stream.write(
+        '<svg xmlns="http://www.w3.org/2000/svg"\n'
+        '     xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"\n'
+        f'     version="1.1" width="{w}mm" height="{h}mm" viewBox="0 0 {w} {h}">\n'
+    )
+    stream.write(f"  <title>{escape(title)}</title>\n")
+    stream.write(
+        "  <desc>tubenet seam pattern; 1 user unit = 1 mm; design frame (mm, y up): "
+        f"x = u {'-' if x0 < 0 else '+'} {_num(abs(x0))}, y = {_num(y1)} - v</desc>\n"
+    )
+    for key in LAYERS:
+        if key not in keys:
+            continue
+        stream.write(
+            f'  <g id="layer-{key}" inkscape:groupmode="layer" '
+            f'inkscape:label="{LAYERS[key]}" style="{_style(key, pattern)}">\n'
+        )
+        stream.writelines(_layer_body(key, pattern, flip))
+        stream.write("  </g>\n")
+    stream.write("</svg>\n")
