@@ -36,7 +36,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Literal
+from typing import Any, Literal
 
 from tubenet_cli.design.layout import Tube
 
@@ -129,6 +129,7 @@ def seam_contacts(
         s_below, s_above = curl_sign(below), curl_sign(above)
         identical = _tube_key(below) == _tube_key(above) and s_below == s_above
         same_side = s_below == s_above or 0 in (s_below, s_above)
+        key: tuple[Any, ...]
         if identical:
             key = ("identical", _tube_key(below), seam_width)
         else:
@@ -174,7 +175,7 @@ def _pair(a: Tube, b: Tube, seam_width: float, same_side: bool) -> tuple:
     hi = P_STAR_SEARCH[1] * wide.b_plus / wide.width**3
     top = hi
 
-    def gap(pressure: float) -> tuple[float, object, object]:
+    def gap(pressure: float) -> tuple[float, Any, Any]:
         sa = _direct_section(_round(a.p_star(pressure)), a.ratio)
         sb = _direct_section(_round(b.p_star(pressure)), b.ratio)
         return pair_contact_gap(sa, a.width, sb, b.width, seam_width, same_side), sa, sb
