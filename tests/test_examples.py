@@ -35,8 +35,11 @@ PAPER_RATIOS = {
 
 def test_the_paper_devices_are_shipped():
     names = {p.stem for p in DESIGNS}
-    assert set(PAPER_RATIOS) | {"alternating-lifter", "helix", "muscle-finger-gripper",
-                                "grab-release", "manifold-strip"} <= names
+    assert (
+        set(PAPER_RATIOS)
+        | {"alternating-lifter", "helix", "muscle-finger-gripper", "grab-release", "manifold-strip"}
+        <= names
+    )
 
 
 @pytest.mark.parametrize("path", DESIGNS, ids=lambda p: p.stem)

@@ -29,10 +29,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from typing import TextIO
-from xml.sax.saxutils import escape, quoteattr
+from typing import Any, TextIO
 
+import svgwrite
 from shapely.geometry import LineString, Polygon
+from svgwrite.extensions import Inkscape
 
 from tubenet_cli.fabrication.pattern import SeamPattern
 
@@ -94,28 +95,40 @@ class _Flip:
         )
 
 
-def _path(path_id: str, label: str, d: str, extra: str = "") -> str:
-    return f'    <path id="{path_id}" inkscape:label={quoteattr(label)}{extra} d="{d}"/>\n'
+_LABEL = "inkscape:label"
 
 
-def _layer_body(key: str, pattern: SeamPattern, flip: _Flip) -> list[str]:
+def _path(dwg: Any, path_id: str, label: str, d: str, kind: str = "") -> Any:
+    path = dwg.path(d=d, id=path_id, class_=kind or None)
+    path[_LABEL] = label
+    return path
+
+
+def _layer_body(dwg: Any, key: str, pattern: SeamPattern, flip: _Flip) -> list[Any]:
     if key == "seams":
         labels = pattern.seam_labels or tuple(f"seam {i}" for i in range(len(pattern.seams)))
         kinds = pattern.seam_kinds or ("",) * len(pattern.seams)
         return [
-            _path(f"seam-{i}", label, flip.line(seam), f' class="{kind}"' if kind else "")
+            _path(dwg, f"seam-{i}", label, flip.line(seam), kind)
             for i, (seam, label, kind) in enumerate(zip(pattern.seams, labels, kinds, strict=True))
         ]
     if key == "outline":
-        return [_path("outline", "cut outline", flip.polygon(pattern.outline))]
+        return [_path(dwg, "outline", "cut outline", flip.polygon(pattern.outline))]
     if key.startswith("patches-"):
         face = key.removeprefix("patches-")
         return [
-            _path(f"patch-{p.tube}-{face}", f"patch tube {p.tube} {face}", flip.polygon(p.outline))
+            _path(
+                dwg,
+                f"patch-{p.tube}-{face}",
+                f"patch tube {p.tube} {face}",
+                flip.polygon(p.outline),
+            )
             for p in pattern.patches
             if p.face == face
         ]
-    return [_path(f"mark-{i}", f"mark {i // 2}", flip.line(m)) for i, m in enumerate(pattern.marks)]
+    return [
+        _path(dwg, f"mark-{i}", f"mark {i // 2}", flip.line(m)) for i, m in enumerate(pattern.marks)
+    ]
 
 
 def _style(key: str, pattern: SeamPattern) -> str:
@@ -123,6 +136,31 @@ def _style(key: str, pattern: SeamPattern) -> str:
         width = _num(pattern.seam_width)
         return f"fill:none;stroke:#000000;stroke-width:{width};stroke-linecap:round;stroke-linejoin:round"
     return _STYLES[key]
+
+
+_ATTRIBUTE_ORDER = (
+    *("xmlns", "xmlns:inkscape", "version", "width", "height", "viewBox"),
+    *("id", "inkscape:groupmode", _LABEL, "class", "style", "d"),
+)
+"""Attributes in reading order (page size next to its viewBox, id first); others follow."""
+
+
+def _rank(attribute: str) -> tuple[int, str]:
+    if attribute in _ATTRIBUTE_ORDER:
+        return _ATTRIBUTE_ORDER.index(attribute), ""
+    return len(_ATTRIBUTE_ORDER), attribute
+
+
+class _Drawing(svgwrite.Drawing):  # type: ignore[misc]
+    """A ``Drawing`` writing attributes in ``_ATTRIBUTE_ORDER``, not svgwrite's alphabetical one."""
+
+    def get_xml(self) -> Any:
+        xml = super().get_xml()
+        for element in xml.iter():
+            ordered = sorted(element.attrib.items(), key=lambda item: _rank(item[0]))
+            element.attrib.clear()
+            element.attrib.update(ordered)
+        return xml
 
 
 def write_svg(
@@ -150,24 +188,18 @@ def write_svg(
     x0, y1, width, height = page_frame(pattern)
     flip = _Flip(x0, y1)
     w, h = _num(width), _num(height)
-    stream.write('<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n')
-    stream.write(
-        '<svg xmlns="http://www.w3.org/2000/svg"\n'
-        '     xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"\n'
-        f'     version="1.1" width="{w}mm" height="{h}mm" viewBox="0 0 {w} {h}">\n'
-    )
-    stream.write(f"  <title>{escape(title)}</title>\n")
-    stream.write(
-        "  <desc>tubenet seam pattern; 1 user unit = 1 mm; design frame (mm, y up): "
-        f"x = u {'-' if x0 < 0 else '+'} {_num(abs(x0))}, y = {_num(y1)} - v</desc>\n"
+    dwg = _Drawing(size=(f"{w}mm", f"{h}mm"), viewBox=f"0 0 {w} {h}", debug=False)
+    inkscape = Inkscape(dwg)
+    dwg.set_desc(
+        title=title,
+        desc="tubenet seam pattern; 1 user unit = 1 mm; design frame (mm, y up): "
+        f"x = u {'-' if x0 < 0 else '+'} {_num(abs(x0))}, y = {_num(y1)} - v",
     )
     for key in LAYERS:
         if key not in keys:
             continue
-        stream.write(
-            f'  <g id="layer-{key}" inkscape:groupmode="layer" '
-            f'inkscape:label="{LAYERS[key]}" style="{_style(key, pattern)}">\n'
-        )
-        stream.writelines(_layer_body(key, pattern, flip))
-        stream.write("  </g>\n")
-    stream.write("</svg>\n")
+        layer = inkscape.layer(label=LAYERS[key], id=f"layer-{key}", style=_style(key, pattern))
+        for path in _layer_body(dwg, key, pattern, flip):
+            layer.add(path)
+        dwg.add(layer)
+    dwg.write(stream, pretty=True)
