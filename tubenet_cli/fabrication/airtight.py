@@ -34,7 +34,7 @@ from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication import seam_checks
 from tubenet_cli.fabrication.pattern import SeamPattern
-from tubenet_cli.fabrication.seams import MM, inlet_point, seam_pattern, wedge_tubes
+from tubenet_cli.fabrication.seams import MM, inlet_point, polygons_of, seam_pattern, wedge_tubes
 
 __all__ = ["check_pattern", "build_checked_pattern", "air_problems"]
 
@@ -44,14 +44,6 @@ _MIN_AREA = 0.5
 """Air pieces smaller than this (mm²) are ignored as numerical slivers."""
 _TOUCH = 0.05
 """Buffered polygons closer than this (mm) touch (their arcs are polygonal)."""
-
-
-def _polygons(geom) -> list[Polygon]:
-    if geom.is_empty:
-        return []
-    if isinstance(geom, Polygon):
-        return [geom]
-    return [g for g in getattr(geom, "geoms", []) if isinstance(g, Polygon)]
 
 
 def _inside(poly: Polygon) -> Point:
@@ -123,7 +115,7 @@ def _extra_near(pattern: SeamPattern, where, distance: float) -> str:
 
 def _neck(air: Polygon, main: Polygon, piece: Polygon) -> tuple[Point, float]:
     """Centre and clear width of the narrow passage joining two opened air pieces."""
-    lost = _polygons(air.difference(main.union(piece)))
+    lost = polygons_of(air.difference(main.union(piece)))
     necks = [g for g in lost if g.distance(main) < _TOUCH and g.distance(piece) < _TOUCH]
     if not necks:
         a, b = nearest_points(main, piece)
@@ -135,7 +127,7 @@ def _neck(air: Polygon, main: Polygon, piece: Polygon) -> tuple[Point, float]:
 
 def _narrow(design: Design, pattern: SeamPattern, air: Polygon) -> list[Problem]:
     m = design.network.min_channel * MM
-    pieces = [p for p in _polygons(air.buffer(-(m / 2 - 1e-6))) if p.area > _MIN_AREA]
+    pieces = [p for p in polygons_of(air.buffer(-(m / 2 - 1e-6))) if p.area > _MIN_AREA]
     if len(pieces) < 2:
         return []
     ref = inlet_point(pattern)
@@ -167,7 +159,7 @@ def _narrow(design: Design, pattern: SeamPattern, air: Polygon) -> list[Problem]
 
 def air_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
     """Pockets, welded-shut tubes and narrow passages of the air region."""
-    pieces = [p for p in _polygons(pattern.air) if p.area > _MIN_AREA]
+    pieces = [p for p in polygons_of(pattern.air) if p.area > _MIN_AREA]
     ref = inlet_point(pattern)
     inlet = next((p for p in pieces if p.covers(ref)), None)
     out = []

@@ -60,6 +60,7 @@ from tubenet_cli.fabrication.pattern import PatchShape, SeamPattern
 __all__ = [
     "CUT_MARGIN",
     "MARK_ARM",
+    "polygons_of",
     "inlet_point",
     "seam_pattern",
     "tube_seam_lines",
@@ -118,7 +119,8 @@ def _end_seams(design: Design, lines: list[Seg]) -> list[EndSeam]:
     return serpentine_ends(lines, widths, inlet.side, width, length, sw, m, tip)
 
 
-def _polygons(geom) -> list[Polygon]:
+def polygons_of(geom) -> list[Polygon]:
+    """The polygons of a (multi)polygon or collection, empty for an empty geometry."""
     if geom.is_empty:
         return []
     if isinstance(geom, Polygon):
@@ -127,7 +129,7 @@ def _polygons(geom) -> list[Polygon]:
 
 
 def _as_area(geom) -> Polygon | MultiPolygon:
-    parts = _polygons(geom)
+    parts = polygons_of(geom)
     return parts[0] if len(parts) == 1 else MultiPolygon(parts)
 
 
@@ -165,7 +167,7 @@ def _outline(filled, marks: list[LineString], mouth: LineString, seam_width: flo
     sense = 1.0 if mx >= filled.centroid.x else -1.0
     x0, x1 = sorted((mx, mx + sense * far))
     shape = shape.difference(box(x0, y_lo - seam_width / 2 - CUT_MARGIN, x1, y_hi + far))
-    parts = _polygons(shape)
+    parts = polygons_of(shape)
     return max(parts, key=lambda p: p.area) if parts else Polygon()
 
 
@@ -200,7 +202,7 @@ def seam_pattern(design: Design) -> SeamPattern:
     mouth = LineString([lower.coords[-1], upper.coords[-1]])
     plug = mouth.buffer(sw / 2, cap_style="flat")
     closed = unary_union([welded, plug])
-    filled = unary_union([Polygon(p.exterior) for p in _polygons(closed)])
+    filled = unary_union([Polygon(p.exterior) for p in polygons_of(closed)])
     air = filled.difference(closed)
 
     regions = [
