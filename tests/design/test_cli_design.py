@@ -75,3 +75,21 @@ def test_patch_laminate_and_stiff_face_are_resolved(tmp_path):
     # nylon 160 um (0.2 mN*m) + PET 100 um (E = 4 GPa, nu = 0.38): bonded laminate
     assert tubes[0].b_plus / tubes[0].b_minus > 5
     assert tubes[0].b_minus == tubes[3].b_minus == 0.2e-3
+
+
+def test_patch_on_the_softer_face_is_flagged(tmp_path):
+    # a thin PET patch on 160 um textile stays softer than the 250 um verso sheet
+    design = tmp_path / "reversed.yaml"
+    design.write_text(
+        "format: 1\nname: reversed\n"
+        "sheets: {recto: tpu-nylon-160, verso: tpu-nylon-250}\n"
+        "patches: {thin: {material: pet-50}}\n"
+        'network: {length: "150 mm", tubes: {count: 4, width: "12 mm"},\n'
+        "          stiffening: {patch: thin, faces: recto}}\n"
+        'pressures: {values: ["20 kPa"]}\n'
+    )
+    result = CliRunner().invoke(main, ["validate", "--strict", str(design)])
+    assert result.exit_code == 1
+    assert "B+ is on the verso, so the tube curls towards the patch" in result.output
+    tubes = load_design(design).network.tubes
+    assert all(t.stiff_face == "verso" and t.patch.face == "recto" for t in tubes)

@@ -84,6 +84,20 @@ def check_design(design: Design) -> list[Finding]:
                     "warning",
                 )
             )
+        reversed_ = [t for t in members if t.patch and t.stiff_face not in (None, t.patch.face)]
+        if reversed_:
+            t = reversed_[0]
+            other = "verso" if t.patch.face == "recto" else "recto"  # type: ignore[union-attr]
+            findings.append(
+                Finding(
+                    path,
+                    f"{_span([t.index for t in reversed_])}: the patch on the "
+                    f"{t.patch.face} leaves that face softer ({t.b_minus * 1e3:.4g} mN*m) than "  # type: ignore[union-attr]
+                    f"the {other} sheet ({t.b_plus * 1e3:.4g} mN*m): B+ is on the {other}, so "
+                    f"the tube curls towards the patch, not away from it",
+                    "warning",
+                )
+            )
         steep = [t for t in members if t.ratio > RATIO_RANGE[1]]
         if steep:
             r = max(t.ratio for t in steep)
