@@ -47,7 +47,7 @@ for _module in (design_cmds, section_cmd, predict_cmd, svg_cmd, gcode_cmd):
 def run() -> None:
     """Console entry point: ``main`` with a last guard against tracebacks.
 
-    Design problems exit 1 with their messages; an unexpected exception is
+    Design problems and I/O failures exit 1 with their messages; an unexpected exception is
     reported in one line (set TUBENET_DEBUG=1 for the traceback) and exits 70.
     """
     from tubenet_cli.design.errors import DesignError
@@ -57,6 +57,10 @@ def run() -> None:
     except DesignError as error:
         for problem in error.problems:
             click.echo(str(problem), err=True)
+        sys.exit(1)
+    except OSError as error:  # an output that cannot be written, a full disk...
+        where = f"{error.filename}: " if error.filename else ""
+        click.echo(f"tubenet: {where}{error.strerror or error}", err=True)
         sys.exit(1)
     except Exception as error:  # noqa: BLE001 - the last guard of the CLI
         if os.environ.get("TUBENET_DEBUG"):

@@ -10,7 +10,7 @@ from tubenet_cli.design.errors import DesignError
 from tubenet_cli.design.layout import Design
 from tubenet_cli.io import write_atomic
 
-__all__ = ["load_or_exit", "emit", "warn"]
+__all__ = ["load_or_exit", "emit", "warn", "write_file"]
 
 
 def warn(message: str) -> None:
@@ -48,4 +48,12 @@ def emit(text: str | bytes, output: str | None) -> None:
             sys.stdout.write(text)
         sys.stdout.flush()
     else:
-        write_atomic(output, text)
+        write_file(output, text)
+
+
+def write_file(path: str, data: str | bytes) -> None:
+    """Write ``path`` atomically; a failure is a clean error naming the file."""
+    try:
+        write_atomic(path, data)
+    except OSError as error:
+        raise click.ClickException(f"cannot write {path}: {error.strerror or error}") from None

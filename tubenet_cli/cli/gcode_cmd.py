@@ -6,9 +6,8 @@ import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, load_or_exit, warn
+from tubenet_cli.cli.common import emit, load_or_exit, warn, write_file
 from tubenet_cli.design.errors import DesignError
-from tubenet_cli.io import write_atomic
 
 __all__ = ["gcode_command", "COMMANDS"]
 
@@ -54,7 +53,7 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
         sys.exit(1)
     emit(text, output)
     if svg is not None and preview is not None:
-        write_atomic(preview, svg)
+        write_file(preview, svg)
     warn(
         f"{design.name}: {len(plan.strokes)} strokes x {plan.passes} pass(es), "
         f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "

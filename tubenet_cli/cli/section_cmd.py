@@ -8,6 +8,7 @@ import sys
 
 import click
 
+from tubenet_cli.io import save_figure
 from tubenet_cli.physics import SolverError, contact_onset, cross_section, section_curve
 
 __all__ = ["COMMANDS", "section_command"]
@@ -51,7 +52,7 @@ def _plot(path: str, sections, ratio: float) -> None:
     ax2.set_ylabel("y / W")
     ax2.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path)
+    save_figure(fig, path)
     plt.close(fig)
 
 

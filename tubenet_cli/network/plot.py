@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from tubenet_cli.design.layout import Design, Tube
+from tubenet_cli.io import save_figure
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, TubeState
 
 __all__ = ["write_plot", "tube_sheets", "profile_sheets"]
@@ -202,4 +203,6 @@ def write_plot(prediction: NetworkPrediction, design: Design, path: str) -> None
     more = ax_k.get_legend_handles_labels()
     ax_phi.legend(handles[0] + more[0], handles[1] + more[1], fontsize=7, loc="upper left")
     fig.suptitle(f"{design.name}: predicted cross-sections and response", fontsize=10)
-    fig.savefig(path, dpi=130, metadata={"Date": None} if path.lower().endswith(".svg") else None)
+    save_figure(
+        fig, path, dpi=130, metadata={"Date": None} if path.lower().endswith(".svg") else None
+    )
