@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # The period-3 alternating lifter (paper Fig. 5a): PET patches on the recto
 # of three tubes, then on the verso of the next three, and so on. The
 # surface undulates and the part shrinks along its length:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # The grab-and-release gripper (paper Fig. 3d inset): driven past the contact
 # pressure, neighbouring tubes touch, the junction angle drops and the
 # network uncurls, releasing what it grabbed at lower pressure.

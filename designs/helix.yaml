@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # Tubes at a pitch angle alpha to the edge curl into a helix (paper
 # Fig. 5c(iii)): radius 1/kappa0, pitch 2 pi tan(alpha) / kappa0,
 # contraction along the long edge W_eff/W cos(alpha).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # A manifold strip along the inlet end feeds every tube at once (instead of
 # the serpentine arches); widths follow a repeating pattern.
 format: 1

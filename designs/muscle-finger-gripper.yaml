@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # The muscle-plus-finger gripper (paper Supp. G): a pitched "muscle" of 6 mm
 # tubes that pulls, then a straight "finger" of 1 cm tubes that grips. The
 # finger's softer patch (lower B+) makes it move at a smaller pressure than

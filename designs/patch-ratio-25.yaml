@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # Identical 160 um textiles, 100 um PET (Mylar) glued on the recto of every
 # tube: the paper measured B+/B- = 25 for this couple (Supp. B). The measured
 # laminate stiffness overrides the bonded-laminate estimate (9.5x), which

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # Identical 160 um textiles, 200 um PET on the recto of every tube:
 # B+/B- = 50 as measured in the paper (Supp. B; main-text Fig. 4 uses
 # B+/B- = 50 and W = 2 cm for the stiffness experiments).

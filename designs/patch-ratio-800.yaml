@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # 30 tubes of 1 cm with 750 um PLA-coated paper on the recto: the paper's
 # B+/B- = 800 network (Supp. F, low-pressure stiffness experiments). The
 # network curls strongly at small P*; it closes on itself when

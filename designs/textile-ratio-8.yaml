@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../tubenet-design.schema.json
 # Two different TPU-coated textiles welded together (90 um on 160 um):
 # B+/B- = 8, the paper's lowest asymmetry (Supp. B), no patch needed.
 format: 1

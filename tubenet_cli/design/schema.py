@@ -300,6 +300,15 @@ def design_json_schema() -> dict[str, Any]:
     props = schema["$defs"]["SheetsSpec"]["properties"]
     for face in ("recto", "verso"):
         props[face] = {**sheet, "description": f"{face} sheet: library name or properties"}
+    # cross-field rules of the model validators that JSON Schema can state
+    defs = schema["$defs"]
+    defs["InletSpec"]["if"] = {
+        "properties": {"connector": {"const": "custom"}},
+        "required": ["connector"],
+    }
+    defs["InletSpec"]["then"] = {"required": ["width"]}
+    defs["NetworkSpec"]["oneOf"] = [{"required": ["tubes"]}, {"required": ["zones"]}]
+    defs["TubesSpec"]["oneOf"] = [{"required": ["width"]}, {"required": ["repeat"]}]
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["title"] = "tubenet design, format 1"
     return schema
