@@ -69,8 +69,12 @@ def _render_tables(prediction) -> str:
         console.print(table)
     for line in contact_lines(prediction):
         console.print(line, soft_wrap=True)
-    for text in prediction.warnings:
-        console.print(f"warning: {text}", soft_wrap=True)
+    return "\n".join(line.rstrip() for line in buffer.getvalue().splitlines()) + "\n"
+
+
+def _warning_lines(prediction) -> list[str]:
+    """The prediction's warnings, each once, with the pressures it holds at."""
+    lines = [f"warning: {text}" for text in prediction.warnings]
     where: dict[str, list[str]] = {}
     for state in prediction.states:
         for text in state.warnings:
@@ -83,8 +87,8 @@ def _render_tables(prediction) -> str:
             span = f"from {at[0]} kPa"
         else:
             span = f"at {', '.join(at)} kPa"
-        console.print(f"warning {span}: {text}", soft_wrap=True)
-    return "\n".join(line.rstrip() for line in buffer.getvalue().splitlines()) + "\n"
+        lines.append(f"warning {span}: {text}")
+    return lines
 
 
 @click.command("predict")
@@ -167,6 +171,8 @@ def predict_command(
     else:
         text = _render_tables(prediction)
     emit(text, output)
+    for line in _warning_lines(prediction):
+        warn(line)
 
 
 COMMANDS = [predict_command]
