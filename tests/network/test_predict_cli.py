@@ -141,3 +141,12 @@ def test_every_example_design_predicts(path):
             assert math.isfinite(tube["phi_deg"])
         ratio = entry["network"]["shrink_ratio"]
         assert ratio is None or 0 <= ratio <= 1.0 + 1e-9
+
+
+def test_table_mode_keeps_warnings_off_stdout():
+    path = Path(__file__).resolve().parents[2] / "designs" / "grab-release.yaml"
+    result = CliRunner().invoke(main, ["predict", str(path)])
+    assert result.exit_code == 0
+    assert "warning" not in result.stdout
+    assert "neighbours first touch" in result.stdout
+    assert "warning from" in result.stderr and "touch" in result.stderr
