@@ -12,8 +12,6 @@ import glob
 import importlib.util
 import math
 import re
-import sys
-import types
 from dataclasses import replace
 from pathlib import Path
 
@@ -212,14 +210,12 @@ def test_preview_true_to_scale():
 
 @pytest.fixture
 def cli(monkeypatch):
-    """The real command, with the loader and pattern stubbed to a factory design."""
+    """The real command, with the loader stubbed to a factory design (and its pattern)."""
     from tubenet_cli.cli import gcode_cmd, main
 
     state = {"design": FACTORY["paper-12"]}
     monkeypatch.setattr(gcode_cmd, "load_or_exit", lambda path: state["design"])
-    fake = types.ModuleType("tubenet_cli.fabrication.airtight")
-    fake.build_checked_pattern = pattern_for
-    monkeypatch.setitem(sys.modules, "tubenet_cli.fabrication.airtight", fake)
+    monkeypatch.setattr(gcode_cmd, "checked_pattern_or_exit", lambda d, what: pattern_for(d))
     return main, state
 
 

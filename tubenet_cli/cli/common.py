@@ -6,11 +6,19 @@ import sys
 
 import click
 
-from tubenet_cli.design.errors import DesignError
+from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
+from tubenet_cli.fabrication.pattern import SeamPattern
 from tubenet_cli.io import write_atomic
 
-__all__ = ["load_or_exit", "emit", "warn", "write_file"]
+__all__ = [
+    "load_or_exit",
+    "checked_pattern_or_exit",
+    "pattern_problems",
+    "emit",
+    "warn",
+    "write_file",
+]
 
 
 def warn(message: str) -> None:
@@ -34,6 +42,31 @@ def load_or_exit(path: str) -> Design:
     for problem in warnings:
         warn(str(problem))
     return design
+
+
+def pattern_problems(design: Design) -> tuple[SeamPattern, list[Problem]]:
+    """The seam pattern and its geometry problems (airtightness, tip, bed), with lines."""
+    from tubenet_cli.design.loader import locate_problems
+    from tubenet_cli.fabrication.airtight import check_pattern
+    from tubenet_cli.fabrication.seams import seam_pattern
+
+    pattern = seam_pattern(design)
+    return pattern, locate_problems(check_pattern(design, pattern))
+
+
+def checked_pattern_or_exit(design: Design, what: str) -> SeamPattern:
+    """The seam pattern; its warnings on stderr; on errors print them and exit 1.
+
+    ``what`` names the output that is then not written (``"SVG"``, ``"G-code"``).
+    """
+    pattern, problems = pattern_problems(design)
+    for problem in problems:
+        warn(str(problem))
+    errors = sum(problem.severity == "error" for problem in problems)
+    if errors:
+        warn(f"{design.source}: {errors} error(s); no {what} written")
+        sys.exit(1)
+    return pattern
 
 
 def emit(text: str | bytes, output: str | None) -> None:

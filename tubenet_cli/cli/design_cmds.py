@@ -9,20 +9,11 @@ from typing import Any
 
 import click
 
-from tubenet_cli.cli.common import emit, warn
+from tubenet_cli.cli.common import emit, pattern_problems, warn
 from tubenet_cli.design.errors import DesignError, Problem
-from tubenet_cli.design.layout import Design
-from tubenet_cli.design.loader import load_design_with_warnings, locate_problems
+from tubenet_cli.design.loader import load_design_with_warnings
 
 __all__ = ["COMMANDS", "validate_file"]
-
-
-def _geometry_problems(design: Design) -> list[Problem]:
-    """Airtightness, channel, tip and bed checks of the seam pattern."""
-    from tubenet_cli.fabrication.airtight import check_pattern
-    from tubenet_cli.fabrication.seams import seam_pattern
-
-    return locate_problems(check_pattern(design, seam_pattern(design)))
 
 
 def validate_file(path: str) -> list[Problem]:
@@ -31,7 +22,7 @@ def validate_file(path: str) -> list[Problem]:
         design, warnings = load_design_with_warnings(path)
     except DesignError as error:
         return error.problems
-    return warnings + _geometry_problems(design)
+    return warnings + pattern_problems(design)[1]
 
 
 @click.command("validate")

@@ -6,7 +6,7 @@ import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, load_or_exit, warn, write_file
+from tubenet_cli.cli.common import checked_pattern_or_exit, emit, load_or_exit, warn, write_file
 from tubenet_cli.design.errors import DesignError
 
 __all__ = ["gcode_command", "COMMANDS"]
@@ -36,20 +36,21 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
       tubenet gcode my-gripper.yaml > my-gripper.gcode
       tubenet gcode my-gripper.yaml -o my-gripper.gcode --preview path.svg
     """
-    from tubenet_cli.fabrication.airtight import build_checked_pattern
+    from tubenet_cli.design.loader import locate_problems
     from tubenet_cli.fabrication.gcode import format_duration, gcode_text
     from tubenet_cli.fabrication.preview import preview_svg
     from tubenet_cli.fabrication.toolpath import plan_toolpath
 
     design = load_or_exit(design_file)
+    pattern = checked_pattern_or_exit(design, "G-code")
     try:
-        pattern = build_checked_pattern(design)
         plan = plan_toolpath(pattern, design.rig, source=design.source)
         text = gcode_text(design, plan)
         svg = preview_svg(plan, title=f"{design.name}: toolpath") if preview else None
     except DesignError as error:
-        for problem in error.problems:
+        for problem in locate_problems(error.problems):
             warn(str(problem))
+        warn(f"{design.source}: no G-code written")
         sys.exit(1)
     emit(text, output)
     if svg is not None and preview is not None:

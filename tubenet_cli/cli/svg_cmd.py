@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import io
-import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, load_or_exit, warn
+from tubenet_cli.cli.common import checked_pattern_or_exit, emit, load_or_exit, warn
 from tubenet_cli.fabrication.svg import LAYERS
 
 __all__ = ["COMMANDS", "svg_command"]
@@ -35,20 +34,10 @@ def svg_command(design_file: str, output: str | None, layer: str | None) -> None
     pocket, narrow channel, crossing seams, off the bed...) is refused with
     exit status 1 and nothing is written.
     """
-    from tubenet_cli.design.loader import locate_problems
-    from tubenet_cli.fabrication.airtight import check_pattern
-    from tubenet_cli.fabrication.seams import seam_pattern
     from tubenet_cli.fabrication.svg import write_svg
 
     design = load_or_exit(design_file)
-    pattern = seam_pattern(design)
-    problems = locate_problems(check_pattern(design, pattern))
-    for problem in problems:
-        warn(str(problem))
-    errors = sum(problem.severity == "error" for problem in problems)
-    if errors:
-        warn(f"{design_file}: {errors} error(s); no SVG written")
-        sys.exit(1)
+    pattern = checked_pattern_or_exit(design, "SVG")
     buffer = io.StringIO()
     write_svg(buffer, pattern, layers=[layer] if layer else None, title=design.name)
     emit(buffer.getvalue(), output)
