@@ -7,10 +7,10 @@ fit) is checked by ``tubenet_cli.fabrication.airtight``.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Any
 
-from tubenet_cli.design.layout import Design
+from tubenet_cli.design.layout import Design, Tube
 from tubenet_cli.design.materials import library
 from tubenet_cli.design.resolve import Finding
 
@@ -19,6 +19,9 @@ __all__ = ["check_design", "MIN_SLENDER_LENGTH", "RATIO_RANGE", "P_STAR_RANGE"]
 MIN_SLENDER_LENGTH = 10.0  # L/W: the cross-section model assumes L/W > 10 (Supp. C)
 RATIO_RANGE = (1.0, 1000.0)  # r = B+/B- covered by the cross-section model and table
 P_STAR_RANGE = (1e-3, 1e4)  # P* = P W^3 / B+ covered by the model
+
+Rule = Callable[[Tube], bool]
+Message = Callable[[list[Tube]], str]
 
 
 def _tube_path(design: Design, index: int) -> tuple[Any, ...]:
@@ -42,73 +45,71 @@ def _span(indices: list[int]) -> str:
     return f"tube {indices[0]}" if len(indices) == 1 else f"tubes {indices[0]}-{indices[-1]}"
 
 
+def _other(face: str) -> str:
+    return "verso" if face == "recto" else "recto"
+
+
+def _tube_rules(design: Design) -> list[tuple[Rule, str, Message]]:
+    """(applies to a tube, severity, message about the tubes it applies to)."""
+    net, rig = design.network, design.rig
+    some_curl = any(t.stiff_face is not None for t in net.tubes)
+    mm = 1e3
+    return [
+        (
+            lambda t: t.width - net.seam_width < rig.tip_diameter,
+            "error",
+            lambda ts: (
+                f"width {min(t.width for t in ts) * mm:.3g} mm leaves less than the iron "
+                f"tip ({rig.tip_diameter * mm:.3g} mm) between seams of {net.seam_width * mm:.3g} mm"
+            ),
+        ),
+        (
+            lambda t: net.length < MIN_SLENDER_LENGTH * t.width,
+            "warning",
+            lambda ts: (
+                f"length {net.length * mm:.4g} mm is under 10 widths "
+                f"({max(t.width for t in ts) * mm:.3g} mm): the model assumes L/W > 10, expect "
+                "end effects"
+            ),
+        ),
+        (
+            lambda t: some_curl and t.stiff_face is None,
+            "warning",
+            lambda ts: "both faces equally stiff (B+ = B-): these tubes will not curl",
+        ),
+        (
+            lambda t: t.patch is not None and t.stiff_face not in (None, t.patch.face),
+            "warning",
+            lambda ts: (
+                f"the patch on the {ts[0].patch.face} leaves that face softer "
+                f"({ts[0].b_minus * mm:.4g} mN*m) than the {_other(ts[0].patch.face)} sheet "
+                f"({ts[0].b_plus * mm:.4g} mN*m): B+ is on the {_other(ts[0].patch.face)}, so the "
+                "tube curls towards the patch, not away from it"
+            ),
+        ),
+        (
+            lambda t: t.ratio > RATIO_RANGE[1],
+            "warning",
+            lambda ts: (
+                f"B+/B- = {max(t.ratio for t in ts):.4g} is beyond the model's range "
+                f"(<= {RATIO_RANGE[1]:g})"
+            ),
+        ),
+    ]
+
+
 def check_design(design: Design) -> list[Finding]:
     """All geometry-free checks: widths vs seams and tip, L/W, symmetry, model range."""
     findings: list[Finding] = []
-    net, rig = design.network, design.rig
-    tubes = net.tubes
+    tubes = design.network.tubes
+    rules = _tube_rules(design)
     for path, group in _groups(design):
         members = [tubes[i] for i in group]
-        narrow = [t for t in members if t.width - net.seam_width < rig.tip_diameter]
-        if narrow:
-            w = min(t.width for t in narrow)
-            findings.append(
-                Finding(
-                    path,
-                    f"{_span([t.index for t in narrow])}: width "
-                    f"{w * 1e3:.3g} mm leaves less than the iron tip "
-                    f"({rig.tip_diameter * 1e3:.3g} mm) between seams of "
-                    f"{net.seam_width * 1e3:.3g} mm",
-                )
-            )
-        short = [t for t in members if net.length < MIN_SLENDER_LENGTH * t.width]
-        if short:
-            w = max(t.width for t in short)
-            findings.append(
-                Finding(
-                    path,
-                    f"{_span([t.index for t in short])}: length "
-                    f"{net.length * 1e3:.4g} mm is under 10 widths "
-                    f"({w * 1e3:.3g} mm): the model assumes L/W > 10, expect "
-                    "end effects",
-                    "warning",
-                )
-            )
-        symmetric = [t for t in members if t.stiff_face is None]
-        if symmetric and len(symmetric) < len(tubes):
-            findings.append(
-                Finding(
-                    path,
-                    f"{_span([t.index for t in symmetric])}: both faces "
-                    "equally stiff (B+ = B-): these tubes will not curl",
-                    "warning",
-                )
-            )
-        reversed_ = [t for t in members if t.patch and t.stiff_face not in (None, t.patch.face)]
-        if reversed_:
-            t = reversed_[0]
-            other = "verso" if t.patch.face == "recto" else "recto"  # type: ignore[union-attr]
-            findings.append(
-                Finding(
-                    path,
-                    f"{_span([t.index for t in reversed_])}: the patch on the "
-                    f"{t.patch.face} leaves that face softer ({t.b_minus * 1e3:.4g} mN*m) than "  # type: ignore[union-attr]
-                    f"the {other} sheet ({t.b_plus * 1e3:.4g} mN*m): B+ is on the {other}, so "
-                    f"the tube curls towards the patch, not away from it",
-                    "warning",
-                )
-            )
-        steep = [t for t in members if t.ratio > RATIO_RANGE[1]]
-        if steep:
-            r = max(t.ratio for t in steep)
-            findings.append(
-                Finding(
-                    path,
-                    f"{_span([t.index for t in steep])}: B+/B- = {r:.4g} is "
-                    f"beyond the model's range (<= {RATIO_RANGE[1]:g})",
-                    "warning",
-                )
-            )
+        for applies, severity, message in rules:
+            hit = [t for t in members if applies(t)]
+            if hit:
+                text = f"{_span([t.index for t in hit])}: {message(hit)}"
+                findings.append(Finding(path, text, severity))
     if all(t.stiff_face is None for t in tubes):
         findings.append(
             Finding(
