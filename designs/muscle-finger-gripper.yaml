@@ -3,8 +3,8 @@
 # tubes that pulls, then a straight "finger" of 1 cm tubes that grips. The
 # finger's softer patch (lower B+) makes it move at a smaller pressure than
 # the muscle. Where the pitched zone meets the straight one, the last muscle
-# tube becomes a wedge (validate warns and gives its widths); the paper's
-# gripper has the same transition.
+# tube becomes a wedge (validate warns and gives its widths): joining two
+# pitch angles needs such a transition tube.
 format: 1
 name: muscle-finger-gripper
 description: 8 pitched 6 mm muscle tubes then 6 straight 10 mm finger tubes.
