@@ -39,3 +39,12 @@ def test_plot_writes_an_svg(tmp_path):
     )
     assert res.exit_code == 0, res.output
     assert out.read_text().lstrip().startswith("<?xml")
+
+
+def test_direct_json_reports_solver_diagnostics():
+    args = ["section", "-r", "800", "--p-star", "1e4", "--json", "--direct"]
+    res = CliRunner().invoke(main, args)
+    assert res.exit_code == 0, res.output
+    diagnostics = json.loads(res.stdout)[0]["diagnostics"]
+    assert diagnostics["residual"] < 1e-8
+    assert diagnostics["nodes"] > 20 and diagnostics["continuation_steps"] > 1

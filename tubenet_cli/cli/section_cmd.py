@@ -96,6 +96,11 @@ def section_command(
             "ratio": s.ratio, "p_star": s.p_star, "phi": s.phi, "w_eff": s.w_eff,
             "h_eff": s.h_eff, "kappa0": s.kappa0, "regime": s.regime, "source": s.source,
         }  # fmt: skip
+        if s.source == "direct":  # solver diagnostics
+            row["diagnostics"] = {
+                "residual": s.residual, "nodes": s.nodes, "continuation_steps": s.steps,
+                "newton_iterations": s.newton_iterations,
+            }  # fmt: skip
         if stiffness:
             row["stiffness"] = s.stiffness
         if contact:
