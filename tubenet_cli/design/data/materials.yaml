@@ -23,8 +23,9 @@ tpu-nylon-160:
   bending_stiffness: "0.2 mN*m"
   thickness: "160 um"
   source: >-
-    order of magnitude of the paper's textiles (main text: B ~ 1e-3 N*m for
-    typical soft-robot sheets; Supp. B thicknesses); measure your roll
+    assumed value, of the order the paper implies (Supp. B: welded textiles
+    stay below B+ = 10 mN*m; with it, 750 um PLA gives the measured
+    B+/B- ~ 800 as a bonded laminate); measure your roll
 tpu-nylon-250:
   description: TPU-coated nylon textile, 250 um (ExtremTextil)
   weldable: true
