@@ -24,8 +24,8 @@ tpu-nylon-160:
   thickness: "160 um"
   source: >-
     assumed value, of the order the paper implies (Supp. B: welded textiles
-    stay below B+ = 10 mN*m; with it, 750 um PLA gives the measured
-    B+/B- ~ 800 as a bonded laminate); measure your roll
+    stay below B+ = 10 mN*m; with it, 750 um PLA gives a
+    bonded-laminate B+/B- = 674, the paper measured 800); measure your roll
 tpu-nylon-250:
   description: TPU-coated nylon textile, 250 um (ExtremTextil)
   weldable: true
