@@ -66,7 +66,9 @@ def parse_paths(text: str) -> dict[str, list[list[tuple[float, float]]]]:
     return out
 
 
-@pytest.mark.skipif(RSVG is None, reason="rsvg-convert not installed")
+@pytest.mark.skipif(
+    RSVG is None and not os.environ.get("CI"), reason="rsvg-convert not installed (required in CI)"
+)
 def test_rsvg_pdf_media_box_is_the_page_size_in_points(tmp_path):
     pattern = seam_pattern(make_design())
     _, _, width, height = page_frame(pattern)
