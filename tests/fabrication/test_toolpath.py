@@ -153,7 +153,7 @@ def test_planner_properties(lines, passes, overlap, lead):
         assert len(seal) == passes * (len(s.path) - 1)
     assert plan.seal_length == pytest.approx(passes * sum(s.length for s in plan.strokes))
     xyz = np.array([(m.x, m.y, m.z, m.feed, m.seconds) for m in plan.moves])
-    assert np.isfinite(xyz).all() and (xyz[:, 2] >= plan.seal_z).all()
+    assert np.isfinite(xyz).all() and (xyz[:, 2] >= plan.settings.seal_z).all()
     assert math.isfinite(plan.estimated_time) and plan.estimated_time > 0
     # sealing moves stay on the drawn seams and cover them
     drawn = unary_union([shift(s) for s in seams])
@@ -163,9 +163,9 @@ def test_planner_properties(lines, passes, overlap, lead):
     assert all(path.distance(Point(p)) < 1e-6 for s in seams for p in shift(s).coords)
     # travel never exceeds sealing the same strokes in the order they were built
     built = add_overlaps(merge_seams(seams), seams, overlap)
-    naive = travel_length([s.shifted(20, 20) for s in built], plan.start, passes)
-    assert travel_length(plan.strokes, plan.start, passes) <= naive + 1e-6
-    assert plan.travel_length >= travel_length(plan.strokes, plan.start, passes) - 1e-6
+    naive = travel_length([s.shifted(20, 20) for s in built], plan.settings.start, passes)
+    assert travel_length(plan.strokes, plan.settings.start, passes) <= naive + 1e-6
+    assert plan.travel_length >= travel_length(plan.strokes, plan.settings.start, passes) - 1e-6
 
 
 def shift(line: LineString) -> LineString:

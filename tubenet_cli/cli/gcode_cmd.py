@@ -56,7 +56,7 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
     if svg is not None and preview is not None:
         write_file(preview, svg)
     warn(
-        f"{design.name}: {len(plan.strokes)} strokes x {plan.passes} pass(es), "
+        f"{design.name}: {len(plan.strokes)} strokes x {plan.settings.passes} pass(es), "
         f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "
         f"estimated {format_duration(plan.estimated_time)}"
     )

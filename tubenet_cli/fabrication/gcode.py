@@ -54,19 +54,19 @@ def _fields(design: Design, plan: ToolpathPlan, dialect: Dialect) -> dict[str, s
         "dialect": dialect.name,
         "name": design.name,
         "source": design.source,
-        "seal_feed": fmt(plan.seal_feed),
-        "travel_feed": fmt(plan.travel_feed),
-        "plunge_feed": fmt(plan.plunge_feed),
+        "seal_feed": fmt(plan.settings.seal_feed),
+        "travel_feed": fmt(plan.settings.travel_feed),
+        "plunge_feed": fmt(plan.settings.plunge_feed),
         "temperature": fmt(rig.temperature),
         "control": rig.temperature_control,
         "weight": fmt(rig.weight * 1e3),
         "tip": fmt(rig.tip_diameter * mm),
-        "dwell": fmt(plan.dwell),
-        "passes": str(plan.passes),
+        "dwell": fmt(plan.settings.dwell),
+        "passes": str(plan.settings.passes),
         "overlap": fmt(rig.overlap * mm),
         "lead": fmt(rig.lead * mm),
-        "seal_z": fmt(plan.seal_z),
-        "travel_z": fmt(plan.travel_z),
+        "seal_z": fmt(plan.settings.seal_z),
+        "travel_z": fmt(plan.settings.travel_z),
         "ox": fmt(plan.origin[0]),
         "oy": fmt(plan.origin[1]),
         "bed_x": fmt(rig.bed_size[0] * mm),
@@ -112,7 +112,7 @@ def write_gcode(stream: TextIO, design: Design, plan: ToolpathPlan, dialect: Dia
     moves, templates = plan.moves, dialect.moves
     feeds: dict[float, str] = {}
     for k, m in enumerate(moves):
-        if m.z < plan.seal_z - 1e-9:
+        if m.z < plan.settings.seal_z - 1e-9:
             raise DesignError(
                 [Problem(design.source, "rig.seal_height", f"move {k} goes below the seal height")]
             )
@@ -128,7 +128,7 @@ def write_gcode(stream: TextIO, design: Design, plan: ToolpathPlan, dialect: Dia
                         total=len(plan.strokes),
                         seams=seams,
                         length=fmt(round(st.length, 1)),
-                        passes=plan.passes,
+                        passes=plan.settings.passes,
                     ),
                     dialect.max_line,
                 )

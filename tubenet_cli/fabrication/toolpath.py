@@ -40,6 +40,7 @@ from tubenet_cli.fabrication.strokes import Pt, Stroke, add_overlaps, merge_seam
 __all__ = [
     "Move",
     "Stroke",
+    "ToolSettings",
     "ToolpathPlan",
     "merge_seams",
     "add_overlaps",
@@ -65,51 +66,11 @@ class Move(NamedTuple):
     seconds: float = 0.0
 
 
-@dataclass(frozen=True)
-class ToolpathPlan:
-    """Ordered strokes and the moves that seal them (machine frame, mm).
+class ToolSettings(NamedTuple):
+    """The rig in toolpath units: heights and lead mm, feeds mm/min, dwell s.
 
-    Attributes:
-        strokes: in sealing order, oriented (each sealed ``passes`` times).
-        moves: every move, in order (see :class:`Move`).
-        passes: passes per stroke.
-        seal_z, travel_z: tip heights, mm.
-        seal_feed, travel_feed, plunge_feed: mm/min.
-        dwell: pause after each touch-down, s.
-        start: where the head is assumed to start (machine zero), mm.
-        seal_length: XY length of sealing moves, passes included, mm.
-        travel_length: XY length of travel moves and lead ramps, mm.
-        vertical_length: Z travel of plunges and lifts, mm.
-        estimated_time: at the programmed feeds, no acceleration, s.
-        bounds: (xmin, ymin, xmax, ymax) of every move, mm.
-        origin: where the design's (0, 0) sits on the bed, mm (``bed_origin``).
+    ``start`` is where the head is assumed to start (machine zero), mm.
     """
-
-    strokes: tuple[Stroke, ...]
-    moves: tuple[Move, ...]
-    passes: int
-    seal_z: float
-    travel_z: float
-    seal_feed: float
-    travel_feed: float
-    plunge_feed: float
-    dwell: float
-    start: Pt
-    seal_length: float
-    travel_length: float
-    vertical_length: float
-    estimated_time: float
-    bounds: tuple[float, float, float, float]
-    origin: Pt = (0.0, 0.0)
-
-
-def _tangent(path: np.ndarray, at_end: bool) -> np.ndarray:
-    """Unit direction of motion leaving the start, or arriving at the end."""
-    return unit_vector(path[-1] - path[-2]) if at_end else unit_vector(path[1] - path[0])
-
-
-class _Settings(NamedTuple):
-    """The rig in toolpath units: heights and lead mm, feeds mm/min, dwell s."""
 
     seal_z: float
     travel_z: float
@@ -122,7 +83,7 @@ class _Settings(NamedTuple):
     start: Pt = (0.0, 0.0)
 
     @classmethod
-    def from_rig(cls, rig: Rig) -> _Settings:
+    def from_rig(cls, rig: Rig) -> ToolSettings:
         mm, per_min = 1e3, 6e4  # the one place SI becomes mm and mm/min
         return cls(
             rig.seal_height * mm,
@@ -136,7 +97,39 @@ class _Settings(NamedTuple):
         )
 
 
-def _moves(strokes: Sequence[Stroke], c: _Settings) -> list[Move]:
+@dataclass(frozen=True)
+class ToolpathPlan:
+    """Ordered strokes and the moves that seal them (machine frame, mm).
+
+    Attributes:
+        strokes: in sealing order, oriented (each sealed ``passes`` times).
+        moves: every move, in order (see :class:`Move`).
+        settings: the rig in toolpath units (heights, feeds, dwell, passes, start).
+        seal_length: XY length of sealing moves, passes included, mm.
+        travel_length: XY length of travel moves and lead ramps, mm.
+        vertical_length: Z travel of plunges and lifts, mm.
+        estimated_time: at the programmed feeds, no acceleration, s.
+        bounds: (xmin, ymin, xmax, ymax) of every move, mm.
+        origin: where the design's (0, 0) sits on the bed, mm (``bed_origin``).
+    """
+
+    strokes: tuple[Stroke, ...]
+    moves: tuple[Move, ...]
+    settings: ToolSettings
+    seal_length: float
+    travel_length: float
+    vertical_length: float
+    estimated_time: float
+    bounds: tuple[float, float, float, float]
+    origin: Pt = (0.0, 0.0)
+
+
+def _tangent(path: np.ndarray, at_end: bool) -> np.ndarray:
+    """Unit direction of motion leaving the start, or arriving at the end."""
+    return unit_vector(path[-1] - path[-2]) if at_end else unit_vector(path[1] - path[0])
+
+
+def _moves(strokes: Sequence[Stroke], c: ToolSettings) -> list[Move]:
     """The move list: lift, then per stroke travel, touch-down, dwell, passes, lift."""
     moves = [Move("lift", c.start[0], c.start[1], c.travel_z, c.plunge_feed, 0)]
     for n, st in enumerate(strokes, start=1):
@@ -180,7 +173,7 @@ def plan_toolpath(pattern: SeamPattern, rig: Rig, *, source: str = "<design>") -
         DesignError: nothing to seal, travel height not above the sealing
             height, a non-finite value, or a move (leads included) off the bed.
     """
-    c = _Settings.from_rig(rig)
+    c = ToolSettings.from_rig(rig)
     if not all(map(math.isfinite, c[:-1])) or not pattern.seams:
         raise _problem(
             source, "rig", "the rig settings or the seam pattern are empty or not finite"
@@ -224,14 +217,7 @@ def plan_toolpath(pattern: SeamPattern, rig: Rig, *, source: str = "<design>") -
     return ToolpathPlan(
         strokes=tuple(strokes),
         moves=tuple(moves),
-        passes=c.passes,
-        seal_z=c.seal_z,
-        travel_z=c.travel_z,
-        seal_feed=c.seal_feed,
-        travel_feed=c.travel_feed,
-        plunge_feed=c.plunge_feed,
-        dwell=c.dwell,
-        start=c.start,
+        settings=c,
         seal_length=seal,
         travel_length=travel,
         vertical_length=vertical,
