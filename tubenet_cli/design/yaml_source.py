@@ -94,7 +94,8 @@ def read_yaml(text: str, source: str) -> tuple[Any, Positions]:
     if len(text) > MAX_BYTES:
         raise DesignError([Problem(source, "", f"file is larger than {MAX_BYTES} bytes")])
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        loader = yaml.SafeLoader(text)
+        node = loader.get_single_node()
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
         line = mark.line + 1 if mark else None
@@ -115,9 +116,11 @@ def read_yaml(text: str, source: str) -> tuple[Any, Positions]:
     if problems:
         raise DesignError(problems)
     try:
-        data = yaml.safe_load(text)
+        data = loader.construct_document(node)  # the same node tree: parsed once
     except (yaml.YAMLError, ValueError, RecursionError) as error:
         raise DesignError([Problem(source, "", f"not readable as YAML: {error}")]) from None
+    finally:
+        loader.dispose()
     return data, positions
 
 
