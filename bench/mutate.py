@@ -45,6 +45,26 @@ MODULES = [
     "tubenet_cli.fabrication.gcode",
     "tubenet_cli.fabrication.strokes",
     "tubenet_cli.fabrication.toolpath",
+    # round 0.2: the contact model, networks under load, design from intent, measure
+    "tubenet_cli.physics.pieces",
+    "tubenet_cli.physics.contact_bvp",
+    "tubenet_cli.physics.contact_path",
+    "tubenet_cli.physics.contact_section",
+    "tubenet_cli.physics.contact_table",
+    "tubenet_cli.mechanics.springs",
+    "tubenet_cli.mechanics.chain_model",
+    "tubenet_cli.mechanics.equilibrium",
+    "tubenet_cli.mechanics.network_load",
+    "tubenet_cli.mechanics.equations",
+    "tubenet_cli.mechanics.elastica",
+    "tubenet_cli.mechanics.report",
+    "tubenet_cli.intent.align",
+    "tubenet_cli.intent.evaluate",
+    "tubenet_cli.intent.search",
+    "tubenet_cli.intent.solve",
+    "tubenet_cli.intent.report",
+    "tubenet_cli.measure.fit",
+    "tubenet_cli.measure.sheet",
 ]
 # Hand-written mutants that mutmut 3 cannot make (module-level constants and data) and the
 # ten survivors of issue 14, each with the tests that must kill it: (file, old, new, tests).
