@@ -1,0 +1,104 @@
+"""Loads: the stroke force and the load-path tangents against closed forms and differences."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from tests.factories import MM, NYLON_160, PET_100, make_design, make_tubes
+from tubenet_cli.mechanics import LoadError, load_network
+from tubenet_cli.mechanics.equations import EquilibriumEquations
+from tubenet_cli.mechanics.equilibrium import Chain, Loading, solve_path
+from tubenet_cli.mechanics.network_load import _stroke_force
+from tubenet_cli.mechanics.springs import SeamSprings
+
+A, B, TAU0, K_C, K_F, D_O = 0.012, 0.009, 1.2, 8e-3, 1e-3, 0.3
+
+
+def _two_chords() -> Chain:
+    springs = SeamSprings(*(np.array([v]) for v in (TAU0, K_C, K_F, D_O, -1.0)))
+    return Chain(np.array([A, B]), springs)
+
+
+def _force_for_span(span: float) -> float:
+    """Closed form: the turn with r(tau) = span, then F = M(tau) r / (a b sin tau)."""
+    tau = math.acos((span**2 - A * A - B * B) / (2 * A * B))
+    d = TAU0 - tau
+    moment = K_C * d if d <= D_O else K_C * D_O + K_F * (d - D_O)
+    return moment * span / (A * B * math.sin(tau))
+
+
+@pytest.mark.parametrize("turn", [1.05, 0.7, 0.3])  # before the kink (0.9), and past it
+def test_stroke_force_is_the_two_chord_closed_form(turn):
+    """The force whose span reaches a target, before and after the seam opens (F(span) kinks)."""
+    chain, pull = _two_chords(), Loading("pull")
+    (base,) = solve_path(chain, pull, [0.0])
+    target = math.sqrt(A * A + B * B + 2 * A * B * math.cos(turn))
+    force = _stroke_force(chain, pull, base, target)
+    assert force == pytest.approx(_force_for_span(target), rel=1e-12)
+
+
+@pytest.mark.parametrize("case", ["pull", "cantilever"])
+def test_path_tangents_are_the_derivatives_of_the_residual(case):
+    """dR/dF and dR/dgamma (the continuation tangents) against central differences."""
+    rng = np.random.default_rng(5)
+    n = 6
+    springs = SeamSprings.linear(rng.uniform(0.1, 0.5, n - 1), 3e-3)
+    chain = Chain(rng.uniform(0.008, 0.012, n), springs, rng.uniform(1e-3, 3e-3, n))
+    direction = (math.cos(-0.7), math.sin(-0.7)) if case == "cantilever" else (1.0, 0.0)
+    eqs = EquilibriumEquations(chain, Loading(case, direction, (2.0, -9.0)))
+    theta = np.cumsum(rng.uniform(-0.3, 0.6, n))
+    z = np.append(theta, 0.3) if case == "pull" else theta[1:]
+    h = 1e-6
+    d_force = (eqs.residual(z, 0.5 + h, 0.7) - eqs.residual(z, 0.5 - h, 0.7)) / (2 * h)
+    d_gamma = (eqs.residual(z, 0.5, 0.7 + h) - eqs.residual(z, 0.5, 0.7 - h)) / (2 * h)
+    assert eqs.d_force(z) == pytest.approx(d_force, rel=1e-7, abs=1e-12)
+    assert eqs.d_gamma(z) == pytest.approx(d_gamma, rel=1e-7, abs=1e-12)
+    assert np.max(np.abs(eqs.d_gamma(z))) > 1e-4  # the gravity term is really there
+
+
+def _curled(recto=NYLON_160, verso=NYLON_160, patch=PET_100):
+    tubes = make_tubes(
+        [12 * MM] * 3,
+        recto=recto,
+        verso=verso,
+        patch_faces=["verso", None, "verso"],
+        patch_b=10e-3,
+        patch_material=patch,
+    )
+    return make_design(tubes=tubes, recto=recto, verso=verso)
+
+
+def test_self_weight_names_every_missing_density_once():
+    """One problem per missing key: both sheets, and the patch once for all its tubes."""
+    with pytest.raises(LoadError) as caught:
+        load_network(_curled(), 20e3, "cantilever", [0.0], self_weight=True)
+    paths = [path for path, _ in caught.value.problems]
+    assert paths == ["sheets.recto", "sheets.verso", "patches"]
+    assert str(caught.value).startswith("self-weight needs the areal densities: sheets.recto: ")
+    assert "; sheets.verso: " in str(caught.value) and "; patches: " in str(caught.value)
+    heavy = replace(NYLON_160, areal_density=0.185)
+    with pytest.raises(LoadError) as caught:
+        load_network(_curled(heavy, heavy), 20e3, "cantilever", [0.0], self_weight=True)
+    assert caught.value.problems == (
+        ("patches", "no areal density for the 'pet-100' patch: give `areal_density`"),
+    )
+    assert str(caught.value) == (
+        "self-weight needs the areal densities: patches: no areal density for the "
+        "'pet-100' patch: give `areal_density`"
+    )
+    # the patch's density counts over W - 2 margin (3 tubes, two of them patched)
+    ok = load_network(
+        _curled(heavy, heavy, replace(PET_100, areal_density=0.139)),
+        20e3,
+        "cantilever",
+        [0.0],
+        self_weight=True,
+    )
+    tube = _curled().network.tubes[0]
+    patch_width = tube.width - 2 * tube.patch.margin
+    expected = 0.15 * (3 * 12 * MM * 2 * 0.185 + 2 * patch_width * 0.139)
+    assert ok.mass == pytest.approx(expected, rel=1e-12)
