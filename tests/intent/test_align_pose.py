@@ -1,0 +1,59 @@
+"""The pose an alignment reports, and targets that cannot be measured (closed forms)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tests.intent.helpers import design_text
+from tubenet_cli.design.loader import load_design_text
+from tubenet_cli.intent.align import align_profile, moved, point_polyline_distances, pose_jacobian
+from tubenet_cli.intent.evaluate import UNREACHED, evaluate_targets
+
+
+def _rotation(theta):
+    c, s = math.cos(theta), math.sin(theta)
+    return np.array([[c, -s], [s, c]])
+
+
+def test_the_reported_pose_is_the_inverse_of_the_known_motion():
+    """Points moved by R(t) p + c are brought back by R(-t) q - R(-t) c (closed form)."""
+    line = np.array([[0.0, 0.0], [0.03, 0.0], [0.045, 0.012], [0.05, 0.03]])
+    theta, shift = 0.9, np.array([0.21, -0.07])
+    copy = line @ _rotation(theta).T + shift
+    fit = align_profile(copy, line)
+    assert fit.theta == pytest.approx(-theta, abs=1e-9)
+    assert fit.shift == pytest.approx(-_rotation(-theta) @ shift, abs=1e-10)
+    assert moved(copy, np.array([fit.theta, *fit.shift])) == pytest.approx(line, abs=1e-10)
+
+
+def test_pose_jacobian_is_finite_on_the_line_and_matches_differences_off_it():
+    line = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]])
+    on = np.array([[0.5, 0.0], [1.0, 0.25]])  # exactly on the polyline: d = 0
+    jac = pose_jacobian(on, line, np.zeros(3))
+    assert np.all(np.isfinite(jac)) and np.all(jac == 0.0)
+    off = np.array([[0.4, 0.3], [1.3, 0.6], [0.2, -0.5]])
+    x = np.array([0.1, 0.02, -0.03])
+    h = 1e-7
+    fd = np.column_stack(
+        [
+            (
+                point_polyline_distances(moved(off, x + h * e), line)
+                - point_polyline_distances(moved(off, x - h * e), line)
+            )
+            / (2 * h)
+            for e in np.eye(3)
+        ]
+    )  # distances: closed form in test_align.py
+    assert pose_jacobian(off, line, x) == pytest.approx(fd, abs=1e-7)
+
+
+def test_a_load_target_on_a_network_that_cannot_be_loaded_is_unreached():
+    """One tube has no seam to bend (LoadError): the miss is UNREACHED, never a crash."""
+    target = '  - {pressure: "20 kPa", load: {case: pull, force: "1 N", span: "5 mm"}, tolerance: "2 %"}\n'
+    design, _ = load_design_text(design_text(count=1, targets=target))
+    (result,) = evaluate_targets(design)
+    assert result.achieved is None and result.miss == UNREACHED and result.margin == -math.inf
+    assert not result.ok
