@@ -102,3 +102,5 @@ def test_self_weight_names_every_missing_density_once():
     patch_width = tube.width - 2 * tube.patch.margin
     expected = 0.15 * (3 * 12 * MM * 2 * 0.185 + 2 * patch_width * 0.139)
     assert ok.mass == pytest.approx(expected, rel=1e-12)
+    note = f"self-weight: {expected * 1e3:.4g} g under gravity at -90 deg in the load frame"
+    assert note in ok.notes

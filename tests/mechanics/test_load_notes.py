@@ -1,0 +1,66 @@
+"""load_network's figures and notes against predict and plain geometry."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tests.factories import MM, make_design, make_tubes
+from tubenet_cli.mechanics import load_network
+from tubenet_cli.network.predict import predict_network
+
+
+def _crosses(vertices: np.ndarray) -> bool:
+    """Two non-adjacent chords of the polyline intersect (orientation test, written here)."""
+
+    def side(a, b, c):
+        return np.sign((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+
+    n = len(vertices) - 1
+    for i in range(n):
+        for j in range(i + 2, n):
+            p, q, r, s = vertices[i], vertices[i + 1], vertices[j], vertices[j + 1]
+            if side(p, q, r) != side(p, q, s) and side(r, s, p) != side(r, s, q):
+                return True
+    return False
+
+
+def test_a_chain_pushed_through_itself_is_noted_from_the_first_crossing_force():
+    design = make_design(tubes=make_tubes([12 * MM] * 10, patch_faces=["verso"], patch_b=20e-3))
+    rest = load_network(design, 100e3, "cantilever", [0.0]).rows[0].vertices
+    push = rest[1] - rest[-1]  # the free end pushed towards the clamped tube
+    forces = [0.5, 5.0, 2.0]
+    result = load_network(
+        design, 100e3, "cantilever", forces, direction=math.atan2(push[1], push[0])
+    )
+    crossing = [r.force for r in result.rows if _crosses(r.vertices)]
+    assert crossing == [5.0, 2.0]
+    assert (
+        "the loaded chain crosses itself at 2 of the forces (from 2 N): self-contact is not modelled"
+        in result.notes
+    )
+
+
+def test_a_straight_network_has_no_linear_stiffness_and_says_why():
+    design = make_design(tubes=make_tubes([12 * MM] * 4))  # identical sheets: phi = 0
+    result = load_network(design, 20e3, "pull", [0.0, 1.0], direction=1.0)
+    assert result.linear_stiffness is None and result.kappa0 == 0.0
+    assert "the network is straight along the load: no extension at F -> 0" in result.notes
+    assert result.rows[1].span == pytest.approx(result.arc_length, rel=1e-12)
+    assert result.direction == 0.0  # a pull is along +x whatever direction is given
+
+
+def test_kappa0_is_predicts_and_b_eff_needs_one_curl():
+    one_way = make_design(tubes=make_tubes([12 * MM] * 6, patch_faces=["verso"], patch_b=10e-3))
+    result = load_network(one_way, 30e3, "cantilever", [0.0], direction=0.4)
+    chain = predict_network(one_way, [30e3]).states[0].chain
+    assert result.kappa0 == chain.mean_curvature != 0.0
+    assert result.direction == 0.4 and result.b_eff is not None
+    both = make_design(
+        tubes=make_tubes([12 * MM] * 6, patch_faces=["verso", "recto"] * 3, patch_b=10e-3)
+    )
+    alternating = load_network(both, 30e3, "pull", [0.0])
+    assert alternating.b_eff is None
+    assert "B_eff (Supp. F) needs a network curled one way: not defined here" in alternating.notes
