@@ -64,3 +64,41 @@ def test_kappa0_is_predicts_and_b_eff_needs_one_curl():
     alternating = load_network(both, 30e3, "pull", [0.0])
     assert alternating.b_eff is None
     assert "B_eff (Supp. F) needs a network curled one way: not defined here" in alternating.notes
+
+
+def test_chain_notes_name_what_the_model_leaves_out(monkeypatch):
+    from dataclasses import replace
+
+    from tubenet_cli.mechanics import chain_model
+    from tubenet_cli.network import predict
+
+    closed = make_design(tubes=make_tubes([12 * MM] * 12, patch_faces=["verso"], patch_b=10e-3))
+    _, state, _, notes = chain_model.network_chain(closed, 100e3)
+    assert state.chain.closed
+    assert notes == ["the network curls past a full turn: self-contact is not modelled"]
+    pitched = make_design(
+        tubes=make_tubes([12 * MM] * 4, patch_faces=["verso"], patch_b=10e-3, alpha=0.3),
+        alpha_deg=math.degrees(0.3),
+    )
+    assert chain_model.network_chain(pitched, 20e3)[3] == [
+        "zones with a pitch angle are loaded in the plane across their tubes (the helix "
+        "is not modelled)"
+    ]
+    flat = make_design(tubes=make_tubes([12 * MM] * 4, patch_faces=["verso"], patch_b=10e-3))
+    assert chain_model.network_chain(flat, 20e3)[3] == []
+    # a touching seam without an opening turn (the contact model gave none)
+    real = predict.predict_network(flat, [20e3])
+    seams = tuple(
+        replace(s, in_contact=s.seam == 2, opening_turn=None) for s in real.states[0].seams
+    )
+    fake = replace(real, states=(replace(real.states[0], seams=seams),))
+    monkeypatch.setattr(predict, "predict_network", lambda design, pressures: fake)
+    chain, _, infos, notes = chain_model.network_chain(flat, 20e3)
+    assert notes == [
+        "seams [2] touch but the contact model gives no opening angle: their contact-free "
+        "stiffness K_eff is used (contact stiffening not modelled)"
+    ]
+    assert [i.model for i in infos] == ["linear", "contact-k-eff", "linear"]
+    for info, seam in zip(infos, seams, strict=True):
+        assert (info.seam, info.rest_turn, info.opening_turn) == (seam.seam, seam.turn, None)
+    assert chain.springs.k_contact[1] == seams[1].stiffness_free * flat.network.length
