@@ -67,3 +67,11 @@ def test_the_combination_limit_is_inclusive(monkeypatch):
     assert found.feasible and said[:1] == ["combination 1/4"]
     assert not preflight(found.design).errors  # the answer passes validate's checks
     assert not any("fails the fabrication checks" in s for s in said)
+
+
+def test_progress_names_the_combination_and_the_contact_check():
+    two = CHOICES.replace("faces: {choose: [recto, verso]}", "faces: recto")
+    said: list[str] = []
+    solve.solve_goal(read_goal_text(two, "g.yaml"), progress=said.append)
+    assert said[0] == "combination 1/2" and "combination 2/2" in said
+    assert said[-1] == "checking with contact"
