@@ -31,14 +31,17 @@ def test_widths_below_the_tip_are_cut_and_tied_widths_share_the_common_range():
     assert search.u_of(free) == pytest.approx([0.25, 0.5], rel=1e-12)
 
 
-def test_an_answer_on_the_upper_end_of_its_range_is_reported_as_a_bound():
-    """A radius smaller than the widest tube gives: the width ends on its upper bound."""
+@pytest.mark.parametrize(
+    ("radius", "side", "end"), [("5 mm", "upper", 0.010), ("300 mm", "lower", 0.008)]
+)
+def test_an_answer_on_an_end_of_its_range_is_reported_as_a_bound(radius, side, end):
+    """Wider tubes curl tighter: too small a radius ends on the widest, too large on the narrowest."""
     text = design_text(
         width='{between: ["8 mm", "10 mm"]}',
-        targets='  - {pressure: "20 kPa", radius: "5 mm", tolerance: "2 %"}\n',
+        targets=f'  - {{pressure: "20 kPa", radius: "{radius}", tolerance: "2 %"}}\n',
     )
     goal = read_goal_text(text, "g.yaml")
     found = solve_goal(goal)
     assert not found.feasible
-    assert found.bounds == (Bound(goal.free[0], "upper", 0.010, "range"),)
-    assert found.values[0] == pytest.approx(0.010, abs=1e-9)
+    assert found.bounds == (Bound(goal.free[0], side, end, "range"),)
+    assert found.values[0] == pytest.approx(end, abs=1e-9)

@@ -61,6 +61,7 @@ def test_the_combination_limit_is_inclusive(monkeypatch):
         "4 combinations of the discrete free parameters; at most 3 are searched: narrow the choices"
     )
     assert (problem.path, problem.line, problem.column) == ("network.pitch_angle", 10, 16)
+    assert str(caught.value) == str(problem)
     monkeypatch.setattr(solve, "MAX_COMBINATIONS", 4)
     said: list[str] = []
     found = solve.solve_goal(goal, progress=said.append)
