@@ -57,3 +57,12 @@ def test_a_load_target_on_a_network_that_cannot_be_loaded_is_unreached():
     (result,) = evaluate_targets(design)
     assert result.achieved is None and result.miss == UNREACHED and result.margin == -math.inf
     assert not result.ok
+
+
+def test_a_radius_target_on_a_flat_network_is_unreached():
+    """Identical sheets without a patch stay flat: no radius exists (1 / 0)."""
+    text = design_text(targets='  - {pressure: "20 kPa", radius: "30 mm", tolerance: "1 %"}\n')
+    design, _ = load_design_text(text.replace("  stiffening: {patch: pet, faces: recto}\n", ""))
+    (result,) = evaluate_targets(design)
+    assert result.achieved is None and result.curvature == 0.0
+    assert (result.miss, result.margin, result.residuals) == (UNREACHED, -math.inf, (UNREACHED,))

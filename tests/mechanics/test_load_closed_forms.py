@@ -104,3 +104,14 @@ def test_self_weight_names_every_missing_density_once():
     assert ok.mass == pytest.approx(expected, rel=1e-12)
     note = f"self-weight: {expected * 1e3:.4g} g under gravity at -90 deg in the load frame"
     assert note in ok.notes
+
+
+@pytest.mark.parametrize("n", [2, 3, 6])
+def test_unloaded_pull_solve_of_short_chains_is_the_dense_solve(n):
+    """The free-rotation (KKT) solve against numpy's dense solve, down to two chords."""
+    chain = Chain(np.full(n, 0.01), SeamSprings.linear(np.full(n - 1, 0.4), 2e-3))
+    eqs = EquilibriumEquations(chain, Loading("pull"))
+    z = np.append(np.cumsum(np.full(n, 0.4)) - 0.3, 0.0)
+    rhs = np.linspace(1.0, -2.0, z.size)
+    dense = np.linalg.solve(eqs.jacobian(z, 0.0, 0.0), rhs)
+    assert eqs.solve(z, 0.0, 0.0, rhs) == pytest.approx(dense, rel=1e-9, abs=1e-12)
