@@ -115,3 +115,41 @@ def test_unloaded_pull_solve_of_short_chains_is_the_dense_solve(n):
     rhs = np.linspace(1.0, -2.0, z.size)
     dense = np.linalg.solve(eqs.jacobian(z, 0.0, 0.0), rhs)
     assert eqs.solve(z, 0.0, 0.0, rhs) == pytest.approx(dense, rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.parametrize("case", ["pull", "cantilever"])
+def test_loaded_solve_is_the_o_n_path_and_agrees_with_the_dense_solve(case, monkeypatch):
+    """The banded (and Schur-bordered) solve answers by itself: no dense fallback needed."""
+    rng = np.random.default_rng(8)
+    n = 9
+    chain = Chain(
+        rng.uniform(0.008, 0.012, n),
+        SeamSprings.linear(rng.uniform(0.1, 0.5, n - 1), rng.uniform(1e-3, 4e-3, n - 1)),
+        rng.uniform(1e-3, 3e-3, n),
+    )
+    direction = (math.cos(-0.9), math.sin(-0.9)) if case == "cantilever" else (1.0, 0.0)
+    eqs = EquilibriumEquations(chain, Loading(case, direction, (0.0, -9.8)))
+    theta = np.cumsum(rng.uniform(-0.2, 0.5, n))
+    z = np.append(theta, 0.2) if case == "pull" else theta[1:]
+    rhs = np.linspace(-1.0, 2.0, z.size)
+    dense = np.linalg.solve(eqs.jacobian(z, 0.7, 1.0), rhs)
+
+    def no_dense(*args, **kwargs):
+        raise AssertionError("the dense fallback was used")
+
+    monkeypatch.setattr(np.linalg, "solve", no_dense)
+    assert eqs.solve(z, 0.7, 1.0, rhs) == pytest.approx(dense, rel=1e-10, abs=1e-13)
+
+
+def test_a_singular_spring_block_falls_back_to_the_dense_solve():
+    """Pull, both chords at tan(theta) = F / lam: the load terms vanish, the tridiagonal
+    block k [[1, -1], [-1, 1]] is singular, the bordered (KKT) matrix is not."""
+    chain = Chain(np.array([0.01, 0.012]), SeamSprings.linear([0.3], 2e-3))
+    eqs = EquilibriumEquations(chain, Loading("pull"))
+    force, lam = 0.5, 0.8
+    theta = math.atan2(force, lam)
+    z = np.array([theta, theta, lam])
+    jac = eqs.jacobian(z, force, 0.0)
+    assert abs(np.linalg.det(jac[:2, :2])) < 1e-18 and abs(np.linalg.det(jac)) > 1e-12
+    rhs = np.array([1.0, -0.5, 0.25])
+    assert eqs.solve(z, force, 0.0, rhs) == pytest.approx(np.linalg.solve(jac, rhs), rel=1e-12)
