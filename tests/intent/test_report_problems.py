@@ -59,3 +59,16 @@ def test_a_new_header_replaces_the_old_one_and_its_target_lines():
     assert with_header(old, new) == (
         "# yaml-language-server: $schema=x\n" + new + "# my own comment\nformat: 1\n"
     )
+
+
+def test_predict_json_targets_carry_the_result_in_the_target_units():
+    """helix in mm: (radius, pitch) and the margin x 1e3; seams in contact as counted."""
+    from tubenet_cli.intent.report import targets_to_dicts
+
+    text = design_text(alpha='"25 deg"', targets=HELIX)
+    _, result = _missed(text)
+    (row,) = targets_to_dicts((result,))
+    assert row["units"] == "mm" and row["quantity"] == "helix" and row["pressure_kpa"] == 20.0
+    assert row["achieved"] == [20.0, 90.0] and row["margin"] == -500.0
+    assert row["wanted"] == [30.0, 100.0] and row["normalised_miss"] == 3.0
+    assert row["seams_in_contact"] == 2 and row["ok"] is False

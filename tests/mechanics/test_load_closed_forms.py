@@ -15,30 +15,32 @@ from tubenet_cli.mechanics.equilibrium import Chain, Loading, solve_path
 from tubenet_cli.mechanics.network_load import _stroke_force
 from tubenet_cli.mechanics.springs import SeamSprings
 
-A, B, TAU0, K_C, K_F, D_O = 0.012, 0.009, 1.2, 8e-3, 1e-3, 0.3
+A, B, TAU0, K_C, K_F = 0.012, 0.009, 1.2, 8e-3, 1e-3
 
 
-def _two_chords() -> Chain:
-    springs = SeamSprings(*(np.array([v]) for v in (TAU0, K_C, K_F, D_O, -1.0)))
+def _two_chords(d_o: float) -> Chain:
+    springs = SeamSprings(*(np.array([v]) for v in (TAU0, K_C, K_F, d_o, -1.0)))
     return Chain(np.array([A, B]), springs)
 
 
-def _force_for_span(span: float) -> float:
+def _force_for_span(span: float, d_o: float) -> float:
     """Closed form: the turn with r(tau) = span, then F = M(tau) r / (a b sin tau)."""
     tau = math.acos((span**2 - A * A - B * B) / (2 * A * B))
     d = TAU0 - tau
-    moment = K_C * d if d <= D_O else K_C * D_O + K_F * (d - D_O)
+    moment = K_C * d if d <= d_o else K_C * d_o + K_F * (d - d_o)
     return moment * span / (A * B * math.sin(tau))
 
 
-@pytest.mark.parametrize("turn", [1.05, 0.7, 0.3])  # before the kink (0.9), and past it
-def test_stroke_force_is_the_two_chord_closed_form(turn):
+# before the kink (at 0.9), past it; a kink near rest (1.15) makes Newton overshoot, so
+# the bracketing step is used too
+@pytest.mark.parametrize(("turn", "d_o"), [(1.05, 0.3), (0.7, 0.3), (0.3, 0.3), (0.8, 0.05)])
+def test_stroke_force_is_the_two_chord_closed_form(turn, d_o):
     """The force whose span reaches a target, before and after the seam opens (F(span) kinks)."""
-    chain, pull = _two_chords(), Loading("pull")
+    chain, pull = _two_chords(d_o), Loading("pull")
     (base,) = solve_path(chain, pull, [0.0])
     target = math.sqrt(A * A + B * B + 2 * A * B * math.cos(turn))
     force = _stroke_force(chain, pull, base, target)
-    assert force == pytest.approx(_force_for_span(target), rel=1e-12)
+    assert force == pytest.approx(_force_for_span(target, d_o), rel=1e-12)
 
 
 @pytest.mark.parametrize("case", ["pull", "cantilever"])
