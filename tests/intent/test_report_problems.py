@@ -72,3 +72,17 @@ def test_predict_json_targets_carry_the_result_in_the_target_units():
     assert row["achieved"] == [20.0, 90.0] and row["margin"] == -500.0
     assert row["wanted"] == [30.0, 100.0] and row["normalised_miss"] == 3.0
     assert row["seams_in_contact"] == 2 and row["ok"] is False
+
+
+def test_wanted_and_achieved_texts_name_the_load_case_and_the_missing_value():
+    from dataclasses import replace
+
+    from tubenet_cli.intent.report import achieved_text, wanted_text
+
+    load = '  - {pressure: "20 kPa", load: {case: pull, force: "1 N", span: "50 mm"}, tolerance: "2 %"}\n'
+    design, _ = load_design_text(design_text(targets=load), "g.yaml")
+    (target,) = design.targets
+    assert wanted_text(target) == "span 50 mm ± 2 % (pull, 1 N)"
+    found = TargetResult(target, 0.0512, 0.6, 0.0004)
+    assert achieved_text(found) == "51.2 mm"
+    assert achieved_text(replace(found, achieved=None)) == "-"

@@ -155,3 +155,14 @@ def test_a_singular_spring_block_falls_back_to_the_dense_solve():
     assert abs(np.linalg.det(jac[:2, :2])) < 1e-18 and abs(np.linalg.det(jac)) > 1e-12
     rhs = np.array([1.0, -0.5, 0.25])
     assert eqs.solve(z, force, 0.0, rhs) == pytest.approx(np.linalg.solve(jac, rhs), rel=1e-12)
+
+
+def test_gravity_energy_is_the_weight_of_the_chord_midpoints():
+    """-sum m_i G . c_i with c_i the chord midpoints, for gravity with both components."""
+    masses = np.array([2e-3, 1e-3, 3e-3, 2e-3])
+    chain = Chain(np.full(4, 0.01), SeamSprings.linear(np.full(3, 0.3), 2e-3), masses)
+    gravity = np.array([4.0, -8.0])
+    (state,) = solve_path(chain, Loading("cantilever", (0.0, -1.0), tuple(gravity)), [0.1])
+    centres = 0.5 * (state.vertices[1:] + state.vertices[:-1])
+    assert state.gravity_energy == pytest.approx(-float(np.sum(masses * (centres @ gravity))))
+    assert abs(state.gravity_energy) > 1e-5
