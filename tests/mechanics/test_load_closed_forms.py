@@ -166,3 +166,15 @@ def test_gravity_energy_is_the_weight_of_the_chord_midpoints():
     centres = 0.5 * (state.vertices[1:] + state.vertices[:-1])
     assert state.gravity_energy == pytest.approx(-float(np.sum(masses * (centres @ gravity))))
     assert abs(state.gravity_energy) > 1e-5
+
+
+@pytest.mark.parametrize("angle", [-0.785, 1.571])
+def test_one_continuation_lands_where_small_loading_steps_do(angle):
+    """The equilibrium at F reached in one call is the one on the quasi-static path (200
+    small load steps): the predicted tangent keeps the path on its branch (a curled chain
+    under a sideways load has other equilibria that a plain Newton from rest can reach)."""
+    chain = Chain(np.full(12, 0.01), SeamSprings.linear(np.full(11, 0.5), 2e-3))
+    loading = Loading("cantilever", (math.cos(angle), math.sin(angle)))
+    steps = solve_path(chain, loading, list(np.linspace(0.0, 0.3, 201)))[-1]
+    (direct,) = solve_path(chain, loading, [0.3])
+    assert direct.theta == pytest.approx(steps.theta, abs=1e-9)
