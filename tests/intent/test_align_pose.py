@@ -66,3 +66,44 @@ def test_a_radius_target_on_a_flat_network_is_unreached():
     (result,) = evaluate_targets(design)
     assert result.achieved is None and result.curvature == 0.0
     assert (result.miss, result.margin, result.residuals) == (UNREACHED, -math.inf, (UNREACHED,))
+
+
+def test_profile_miss_margin_and_residuals_follow_from_the_distances():
+    """m = RMS / tol, margin = tol - RMS, residuals d_j / (tol sqrt(n)) (module docstring)."""
+    points = ", ".join(f"[{x}, 0]" for x in (0.0, 10.0, 20.0, 30.0, 40.0))  # a straight line
+    target = f'  - {{pressure: "20 kPa", profile: {{points: [{points}]}}, tolerance: "1 mm"}}\n'
+    design, _ = load_design_text(design_text(targets=target))
+    (r,) = evaluate_targets(design)
+    assert r.achieved > 1e-4  # the predicted chain curls: a line does not fit
+    assert r.miss == pytest.approx(r.achieved / 1e-3, rel=1e-12)
+    assert r.margin == pytest.approx(1e-3 - r.achieved, rel=1e-12)
+    assert sum(x * x for x in r.residuals) == pytest.approx(r.miss**2, rel=1e-12)
+    assert r.max_distance >= r.achieved
+
+
+HELIX = '  - {pressure: "20 kPa", helix: {radius: "30 mm", pitch: "100 mm"}, tolerance: "5 %"}\n'
+
+
+def test_helix_residuals_are_the_signed_errors_over_their_tolerances():
+    design, _ = load_design_text(design_text(alpha='"25 deg"', targets=HELIX))
+    (r,) = evaluate_targets(design)
+    radius, pitch = r.achieved
+    assert r.residuals == pytest.approx(((radius - 0.03) / 0.0015, (pitch - 0.1) / 0.005))
+
+
+def test_a_helix_target_on_a_flat_network_is_unreached():
+    text = design_text(alpha='"25 deg"', targets=HELIX)
+    design, _ = load_design_text(text.replace("  stiffening: {patch: pet, faces: recto}\n", ""))
+    (r,) = evaluate_targets(design)
+    assert (r.achieved, r.miss, r.margin) == (None, UNREACHED, -math.inf)
+    assert r.residuals == (UNREACHED, UNREACHED) and not r.ok
+
+
+def test_the_contact_free_inner_loop_predicts_without_contact():
+    """contact=False (the optimiser's inner loop): no seam touches even past the onset."""
+    target = '  - {pressure: "2400 kPa", radius: "3 mm", tolerance: "5 %"}\n'
+    design, _ = load_design_text(design_text(targets=target))
+    (free,) = evaluate_targets(design, contact=False)
+    (touching,) = evaluate_targets(design)
+    assert free.in_contact == 0 and touching.in_contact > 0
+    assert free.achieved != touching.achieved
