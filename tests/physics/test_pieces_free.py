@@ -61,3 +61,18 @@ def test_free_pieces_converge_under_mesh_refinement():
     phis = [_solve(30.0, 10.0, 20.0, refine)[1].states[0][TH, -1] for refine in (0.5, 1.0, 2.0)]
     coarse, mid = abs(phis[0] - phis[2]), abs(phis[1] - phis[2])
     assert mid < coarse / 10  # measured: 16
+
+
+@pytest.mark.parametrize(
+    ("length", "refine", "wanted"), [(0.5, 1.0, 24), (0.5, 2.0, 48), (0.1, 1.0, 8)]
+)
+def test_tau_mesh_without_layers_is_uniform_at_48_nodes_per_unit_length(length, refine, wanted):
+    """Density 48 per unit s (times refine), at least 8 intervals (``tau_mesh`` docstring).
+
+    The count is the ceiling of the integrated density: one more when its sum of
+    trapezoids lands a round-off above an integer (24.000000000000004 -> 25).
+    """
+    tau = tau_mesh(length, [], refine)
+    intervals = tau.size - 1
+    assert intervals in (wanted, wanted + 1)
+    assert tau == pytest.approx(np.linspace(0.0, 1.0, intervals + 1), abs=1e-12)
