@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 
 .DEFAULT_GOAL := help
-.PHONY: help system-deps install test lint format validate bench table contact-table mutate clean
+.PHONY: help system-deps install test lint format validate bench table contact-table opening-table mutate clean
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-12s %s\n", $$1, $$2}'
@@ -57,6 +57,9 @@ table: ## regenerate the shipped cross-section and slenderness tables (slow)
 
 contact-table: ## regenerate the shipped contact-branch table (about 16 min of CPU, 2 processes)
 	$(BIN)/python -m tubenet_cli.physics.contact_table build --jobs 2
+
+opening-table: ## regenerate the shipped opening-branch table, after contact-table (about 7 min of CPU, 2 processes)
+	$(BIN)/python -m tubenet_cli.physics.opening_table build --jobs 2
 
 clean: ## remove the virtual environment and caches
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache build *.egg-info mutants

@@ -6,7 +6,9 @@ estimate + Newton on F_c = 0), (b) one continuation through 12 log-spaced P* fro
 torque at 3 of them (time per point), (d) max |dphi| of (b) against the same solver on
 a mesh refined 4x. The independent checks (solve_bvp with interior boundaries, penalty
 limit) are in tests/physics/test_contact_model.py. Times are CPU times of this process
-(time.process_time), less sensitive to the shared machine. Run: make bench.
+(time.process_time), less sensitive to the shared machine. Then the contact table and
+the opening table against direct solves at off-grid points. Run: make bench;
+``--opening`` runs only the opening-table check.
 """
 
 from __future__ import annotations
@@ -97,5 +99,70 @@ def table_errors(contact_table, n: int = 24) -> None:
         print(f"  max |d{name}| = {err:.2e} {unit} at (P*, r, e/W) = {where}")
 
 
+def opening_errors(n: int = 16) -> None:
+    """Opening table vs direct solves at n seeded random off-grid (r, e/W), 4 P* each.
+
+    Table: phi (contact table) - phi_open (opening table), as predict reads it. Direct:
+    the contact branch and the opening branch solved (``contact_curve``, no table); and,
+    at one P* per (r, e/W), the continuation in M* at that P* (``torque_to_opening``).
+    """
+    import math
+
+    from tubenet_cli.physics import contact_path as cp
+    from tubenet_cli.physics import contact_table, opening_table
+
+    rng = np.random.default_rng(1215)
+    worst = {"angle": (0.0, None), "torque": (0.0, None), "m_star_path": (0.0, None)}
+    count = 0
+    for _ in range(n):
+        ratio = float(np.exp(rng.uniform(math.log(2.0), math.log(1000.0))))
+        seam = float(rng.uniform(0.0, 0.25))
+        onset = contact_table.query(1.0, ratio, seam)
+        if onset is None:
+            continue
+        p_on = onset["onset_p_star"]
+        p_stars = p_on * np.exp(rng.uniform(0.0, 1.0, 3) ** 2 * math.log(0.999e4 / p_on))
+        p_stars = np.append(p_stars, p_on * 1.02)
+        try:
+            direct = cs.contact_curve(p_stars, ratio, seam)
+        except cs.SolverError:
+            continue
+        for p, d in zip(p_stars, direct, strict=True):
+            row, cont = (
+                opening_table.query(float(p), ratio, seam),
+                contact_table.query(float(p), ratio, seam),
+            )
+            if row is None or cont is None or d.opening_angle is None:
+                continue
+            count += 1
+            where = (round(float(p), 1), round(ratio, 2), round(seam, 4))
+            errs = {
+                "angle": abs(cont["phi"] - row["phi_open"] - d.opening_angle),
+                "torque": abs(row["opening_torque"] / d.opening_torque - 1),
+            }
+            for name, err in errs.items():
+                if err > worst[name][0]:
+                    worst[name] = (err, where)
+        d = direct[0]
+        if d.opening_angle is not None:  # the M* continuation at one P*, from the contact state
+            state = cs.contact_state(float(p_stars[0]), ratio, seam)
+            assert state is not None
+            opened = cp.torque_to_opening(state)
+            err = abs(d.phi - opened.phi - d.opening_angle)
+            if err > worst["m_star_path"][0]:
+                worst["m_star_path"] = (err, (round(float(p_stars[0]), 1), round(ratio, 2)))
+    print(f"opening table vs direct solves, {count} off-grid points (r 2-1000, e/W 0-0.25):")
+    print(f"  max |d opening angle| = {worst['angle'][0]:.2e} rad at {worst['angle'][1]}")
+    print(f"  max |d M*_open| = {worst['torque'][0]:.2e} relative at {worst['torque'][1]}")
+    print(f"  opening branch vs continuation in M*: max |d angle| = {worst['m_star_path'][0]:.2e} "
+          f"rad at {worst['m_star_path'][1]}")  # fmt: skip
+
+
 if __name__ == "__main__":
-    main()
+    import sys
+
+    if "--opening" in sys.argv[1:]:
+        opening_errors()
+    else:
+        main()
+        opening_errors()

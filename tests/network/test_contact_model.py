@@ -110,10 +110,11 @@ def test_default_reads_the_contact_table_and_agrees_with_direct_solves():
             assert a.w_eff_used == pytest.approx(b.w_eff_used, rel=1e-5)
         for a, b in zip(t.seams, d.seams, strict=True):
             assert a.stiffness == pytest.approx(b.stiffness, rel=1e-3)
-            # the opening angle is not tabulated: solved directly in both (other paths: 1e-10)
+            # opening angle: phi (contact table) - phi_open (opening table) against both solved
             assert (a.opening_turn is None) == (b.opening_turn is None)
             if a.opening_turn is not None:
-                assert a.opening_turn == pytest.approx(b.opening_turn, rel=1e-8)
+                assert a.opening_turn == pytest.approx(b.opening_turn, abs=1e-5)
+                assert a.opening_turn != b.opening_turn  # it did come from the tables
     mid = table[1].tubes[1]
     assert mid.phi_top != direct[1].tubes[1].phi_top  # it did come from the table
 
@@ -134,10 +135,32 @@ def test_contact_solutions_are_solved_once_per_p_star_r_and_seam(monkeypatch):
     monkeypatch.setattr(contact_model, "_OPENING", {})
     design = r10_design(n=4)  # 3 identical seams: one tube type
     predict_network(design, [p_of(1000.0), p_of(3000.0)])
-    opened = [c for c in calls if c[2]]
-    # the table answered both points once; each opening angle was solved once
+    # the tables answered both points once (the opening angles too: nothing solved)
     assert sum(len(c[0]) for c in calls if c[1]) == 2
-    assert sorted(p for c in opened for p in c[0]) == pytest.approx([1000.0, 3000.0])
+    assert not [c for c in calls if c[2]]
+    assert len(contact_model._OPENING) == 2
     calls.clear()
     predict_network(design, [p_of(3000.0)])  # same run: nothing solved again
     assert calls == []
+
+
+def test_opening_angles_outside_the_opening_table_come_from_one_branch(monkeypatch):
+    from tubenet_cli.network import contact_model
+    from tubenet_cli.physics import contact_section as cs
+    from tubenet_cli.physics import opening_table
+
+    calls = []
+    real = cs.opening_angles
+
+    def counting(p_stars, ratio, seam_ratio, phi):
+        calls.append(tuple(p_stars))
+        return real(p_stars, ratio, seam_ratio, phi)
+
+    monkeypatch.setattr(cs, "opening_angles", counting)
+    monkeypatch.setattr(opening_table, "query", lambda *a: None)  # the table answers nothing
+    monkeypatch.setattr(contact_model, "_SOLVED", {})
+    monkeypatch.setattr(contact_model, "_OPENING", {})
+    design = r10_design(n=4)
+    states = predict_network(design, [p_of(1000.0), p_of(3000.0)]).states
+    assert [sorted(c) for c in calls] == [pytest.approx([1000.0, 3000.0])]  # one branch
+    assert all(s.opening_turn is not None and s.opening_turn > 0 for s in states[0].seams)

@@ -85,10 +85,13 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
     Policy (as the free table's): the contact table answers inside its range (phi,
     W_eff, H_eff, K_contact, F_c); points it cannot answer, and all with ``direct``,
     are solved directly in one continuation per (r, e/W). With ``opening`` the
-    opening angles (not tabulated) come from one direct solve per point in contact.
+    opening angles are phi - phi_open: for tabulated points phi_open from the
+    opening table (:mod:`...physics.opening_table`) where it answers, else from one
+    direct continuation of the opening branch per (r, e/W)
+    (:mod:`...physics.contact_opening`); for points solved directly, solved directly.
     """
-    from tubenet_cli.physics import contact_table
-    from tubenet_cli.physics.contact_section import contact_curve
+    from tubenet_cli.physics import contact_table, opening_table
+    from tubenet_cli.physics.contact_section import contact_curve, opening_angles
     from tubenet_cli.physics.warm import p_star_key
 
     keys = [p_star_key(p) for p in p_stars]
@@ -117,9 +120,16 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
         return out
     need = sorted({k for k, sec in zip(keys, out, strict=True)
                    if sec.in_contact and (k, ratio, seam_ratio) not in _OPENING})  # fmt: skip
-    if need:  # opening angles of tabulated points: one direct solve each (per run)
-        for k, sec in zip(need, contact_curve(need, ratio, seam_ratio, opening=True), strict=True):
-            _OPENING[(k, ratio, seam_ratio)] = sec.opening_angle
+    by_key = dict(zip(keys, out, strict=True))
+    for k in need:  # tabulated points: phi_open from the opening table where it answers
+        row = opening_table.query(k, ratio, seam_ratio)
+        if row is not None:
+            _OPENING[(k, ratio, seam_ratio)] = by_key[k].phi - row["phi_open"]
+    need = [k for k in need if (k, ratio, seam_ratio) not in _OPENING]
+    if need:  # the rest: one direct continuation of the opening branch (per run)
+        angles = opening_angles(need, ratio, seam_ratio, [by_key[k].phi for k in need])
+        for k, opened in zip(need, angles, strict=True):
+            _OPENING[(k, ratio, seam_ratio)] = None if opened is None else opened[1]
     return [
         replace(sec, opening_angle=_OPENING.get((k, ratio, seam_ratio))) if sec.in_contact else sec
         for k, sec in zip(keys, out, strict=True)

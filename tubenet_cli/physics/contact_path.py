@@ -34,7 +34,15 @@ from tubenet_cli.physics.pieces import (
 )
 from tubenet_cli.physics.section import seam_coordinates
 
-__all__ = ["PathState", "start_from_free", "advance", "onset_state", "torque_to_opening"]
+__all__ = [
+    "PathState",
+    "start_from_free",
+    "advance",
+    "onset_state",
+    "torque_to_opening",
+    "mesh",
+    "resample",
+]
 
 _STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
 
@@ -90,7 +98,8 @@ class PathState:
         raise KeyError(name)
 
 
-def _taus(kind: str, q: np.ndarray, p_star: float, ratio: float, refine: float):
+def mesh(kind: str, q: np.ndarray, p_star: float, ratio: float, refine: float):
+    """tau meshes of the three pieces for the contact at ``q`` (boundary layers at P*, r)."""
     lm, lp = layer_sizes(p_star, ratio)
     first = float(q[0])
     second = float(q[1]) if kind == "segment" else first
@@ -105,7 +114,7 @@ def _system(kind, taus, ratio, a):
     return (point_system if kind == "point" else segment_system)(taus, ratio, a)
 
 
-def _resample(old: PathState, states, q, p_star, taus_new):
+def resample(old: PathState, states, q, p_star, taus_new):
     """Hermite resampling of piece states onto new tau meshes (slopes L f)."""
     out = []
     for piece, y, tau in zip(old.system.pieces, states, taus_new, strict=True):
@@ -132,8 +141,8 @@ def _solve_at(old: PathState, p_star: float, torque: float, kind: str | None = N
         raise PieceFailure("contact point left the rod")
     if kind == "segment" and not (0.0 < q[0] < 0.5 and 0.0 < q[1] < 0.5 and q[1] - q[0] > -0.05):
         raise PieceFailure("contact segment left the rod")
-    taus = _taus(kind, q, p_star, old.ratio, old.refine)
-    states = _resample(old, states, q, p_star, taus)
+    taus = mesh(kind, q, p_star, old.ratio, old.refine)
+    states = resample(old, states, q, p_star, taus)
     system = _system(kind, taus, old.ratio, old.a)
     sol = system.solve(system.pack(states, q), p_star, torque)
     return PathState(kind, p_star, old.ratio, old.a, old.refine, system, sol, torque)
@@ -151,7 +160,7 @@ def start_from_free(free: Solution, a: float, refine: float = 1.0) -> PathState:
     k = int(peaks[np.argmax(u[peaks])]) if peaks.size else int(np.argmin(du[:-1]))
     s_c = float(s_f[k])
     q = np.array([s_c, 0.0])
-    taus = _taus("point", q, p, r, refine)
+    taus = mesh("point", q, p, r, refine)
     slopes = eq.rhs(free.y, p, r)
     pieces_s = (0.5 * taus[0], s_c * taus[1], s_c + (0.5 - s_c) * taus[2])
     states = []

@@ -22,7 +22,8 @@ response from the Newton Jacobian; the mirror symmetry holds under the
 symmetric torque). A torque in the opening direction (M* < 0, phi smaller)
 lowers F_c; at M*_open it reaches 0 and the neighbours separate; beyond,
 the response is the contact-free K_eff. ``opening_angle`` is
-phi(0) - phi(M*_open) > 0 (rad).
+phi(0) - phi(M*_open) > 0 (rad); M*_open(P*) is followed along its own branch
+from the onset (:mod:`.contact_opening`).
 """
 
 from __future__ import annotations
@@ -38,13 +39,21 @@ from tubenet_cli.physics import contact_path as cp
 from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.collocation import hermite_resample
 from tubenet_cli.physics.contact import contact_onset
+from tubenet_cli.physics.contact_opening import Opening, find_openings
 from tubenet_cli.physics.continuation import continue_to
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.pieces import TH, PieceFailure, T, X, Y, rod_rhs
 from tubenet_cli.physics.section import CrossSection, seam_coordinates
 
-__all__ = ["ContactSection", "contact_curve", "contact_section", "contact_state", "PENETRATION_TOL"]
+__all__ = [
+    "ContactSection",
+    "contact_curve",
+    "contact_section",
+    "contact_state",
+    "opening_angles",
+    "PENETRATION_TOL",
+]
 
 PENETRATION_TOL = 1e-8  # W: allowed crossing of the wall on the dense check
 FORCE_TOL = 1e-8  # B+/W^2: allowed negative contact force
@@ -116,7 +125,7 @@ def _dense(state: cp.PathState) -> list[np.ndarray]:
     return out
 
 
-def _from_state(state: cp.PathState, free: CrossSection, onset: float, opening: bool):
+def _from_state(state: cp.PathState, free: CrossSection, onset: float, opened: Opening | None):
     dense = _dense(state)
     plus, m1, m2 = state.sol.states
     phi = float(plus[TH, -1])
@@ -141,12 +150,8 @@ def _from_state(state: cp.PathState, free: CrossSection, onset: float, opening: 
         )
     comp = state.sol.dz_dtorque[state.system.offsets[1] - 6 + TH]
     m_open = a_open = None
-    if opening:
-        try:
-            opened = cp.torque_to_opening(state)
-            m_open, a_open = opened.torque, phi - opened.phi
-        except (PieceFailure, SolverError):
-            m_open = a_open = None
+    if opened is not None:
+        m_open, a_open = opened.torque, phi - opened.phi
     w_eff = 2.0 * xj
     rods = ((np.concatenate([dense[0][X]]), np.concatenate([dense[0][Y]])),
             (np.concatenate([dense[1][X], dense[2][X]]), np.concatenate([dense[1][Y], dense[2][Y]])))  # fmt: skip
@@ -208,8 +213,9 @@ def contact_curve(
 
     ``direct``/``profile`` are passed to :func:`.cross_section` for the free part, unless
     the free sections at the same P* are given as ``free``. ``opening=False`` skips the
-    opening torque (a continuation in M*, the slow part). ``table=True``: read the
-    contact table where it answers (module policy).
+    opening torque and angle (one continuation of the opening branch from the onset,
+    :mod:`.contact_opening`). ``table=True``: read the contact table where it answers
+    (module policy).
 
     Raises:
         SolverError: a point cannot be solved, or violates complementarity.
@@ -224,6 +230,8 @@ def contact_curve(
     start = _onset(ratio, seam_ratio, float(refine))
     onset = None if start is None else start.p_star
     out: list[ContactSection | None] = [None] * len(p_stars)
+    above = [float(p) for p in p_stars if onset is not None and float(p) > onset]
+    openings = dict(zip(above, find_openings(start, above), strict=True)) if opening else {}
     state = start
     for k in sorted(range(len(p_stars)), key=lambda i: float(p_stars[i])):
         p = float(p_stars[k])
@@ -237,8 +245,27 @@ def contact_curve(
         if state.force <= 0.0:  # the contact has released again
             out[k] = _free_result(free_k, seam_ratio, onset)
             continue
-        out[k] = _from_state(state, free_k, onset, opening)
+        out[k] = _from_state(state, free_k, onset, openings.get(p))
     return [c for c in out if c is not None]
+
+
+def opening_angles(
+    p_stars: Sequence[float], ratio: float, seam_ratio: float, phi: Sequence[float]
+) -> list[tuple[float, float] | None]:
+    """(M*_open, opening angle phi - phi_open) at every P*, given phi with contact there.
+
+    For points whose junction angle with contact ``phi`` comes from elsewhere (the
+    contact table); M*_open and phi_open solved directly by
+    :func:`.contact_opening.find_openings`. None: not in contact, or not found.
+    """
+    start = _onset(float(ratio), float(seam_ratio), 1.0)
+    if start is None:
+        return [None] * len(p_stars)
+    found = find_openings(start, [float(p) for p in p_stars])
+    return [
+        None if o is None else (o.torque, float(ph) - o.phi)
+        for o, ph in zip(found, phi, strict=True)
+    ]
 
 
 def _from_table(p_stars, ratio, seam_ratio, free) -> list[ContactSection] | None:

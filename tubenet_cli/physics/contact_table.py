@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["FIELDS", "query", "build", "table_path"]
+__all__ = ["FIELDS", "query", "build", "table_path", "stencil", "interpolate", "grid"]
 
 FIELDS = ("phi", "w_eff", "h_eff", "contact_length", "contact_force", "log_stiffness")
 _R_PER_DECADE, _E_NODES, _E_MAX, _U_NODES, P_TOP = 16, 16, 0.25, 41, 1e4
@@ -78,11 +78,13 @@ def _weights(x: float, grid: np.ndarray) -> tuple[int, np.ndarray] | None:
     return i, w
 
 
-def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | None:
-    """Interpolated contact branch at (P*, r, e/W); None when the table cannot answer.
+def stencil(
+    p_star: float, ratio: float, seam_ratio: float
+) -> tuple[float, tuple[int, int, int, np.ndarray, np.ndarray, np.ndarray] | None] | None:
+    """Where (P*, r, e/W) falls on the grid: (ln P*_on, stencil), stencil None before the onset.
 
-    Returns the fields of :data:`FIELDS` (``stiffness`` instead of ``log_stiffness``)
-    and ``onset_p_star``; before the onset only ``{"onset_p_star": ...}`` (free section).
+    The stencil is (ir, ie, iu, w_r, w_e, w_u): first indices and cubic Lagrange weights
+    on the three axes. None when the table cannot answer (module docstring).
     """
     data = _data()
     if data is None or p_star <= 0:
@@ -99,15 +101,38 @@ def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | 
     span = math.log(P_TOP) - log_on
     t = math.log(p_star) - log_on
     if t <= 0.0:
-        return {"onset_p_star": math.exp(log_on)}
+        return log_on, None
     if t > span:
         return None
     wu = _weights(math.sqrt(t / span), data["u"])
     if wu is None:
         return None
     iu, w_u = wu
-    block = data["stack"][ir : ir + 4, ie : ie + 4, iu : iu + 4]
-    vals = np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
+    return log_on, (ir, ie, iu, w_r, w_e, w_u)
+
+
+def interpolate(stack: np.ndarray, where: tuple) -> np.ndarray:
+    """Tricubic interpolation of ``stack`` (r, e, u, field) on the stencil ``where``."""
+    ir, ie, iu, w_r, w_e, w_u = where
+    block = stack[ir : ir + 4, ie : ie + 4, iu : iu + 4]
+    return np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
+
+
+def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | None:
+    """Interpolated contact branch at (P*, r, e/W); None when the table cannot answer.
+
+    Returns the fields of :data:`FIELDS` (``stiffness`` instead of ``log_stiffness``)
+    and ``onset_p_star``; before the onset only ``{"onset_p_star": ...}`` (free section).
+    """
+    found = stencil(p_star, ratio, seam_ratio)
+    if found is None:
+        return None
+    log_on, where = found
+    if where is None:
+        return {"onset_p_star": math.exp(log_on)}
+    data = _data()
+    assert data is not None
+    vals = interpolate(data["stack"], where)
     if not np.all(np.isfinite(vals)):  # a NaN node in the stencil: not tabulated here
         return None
     out = dict(zip(FIELDS, vals.tolist(), strict=True))
@@ -150,16 +175,22 @@ def _row(lr: float) -> tuple[np.ndarray, np.ndarray]:
     return log_onset, values
 
 
-def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> Path:
-    """Solve the contact branch on the whole grid by continuation and write the table.
-
-    ``jobs`` > 1 solves the ln r rows in that many worker processes.
-    """
+def grid() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The axes (ln r, sqrt(e/W), u) of the table (module docstring)."""
     r_hi = math.log10(1000.0)
     n_r = int(round((r_hi - math.log10(2.0)) * _R_PER_DECADE)) + 1
     log_r = np.linspace(math.log(2.0), math.log(1000.0), n_r)
     sqrt_seam = np.linspace(0.0, math.sqrt(_E_MAX), _E_NODES)
     u = np.linspace(0.0, 1.0, _U_NODES)
+    return log_r, sqrt_seam, u
+
+
+def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> Path:
+    """Solve the contact branch on the whole grid by continuation and write the table.
+
+    ``jobs`` > 1 solves the ln r rows in that many worker processes.
+    """
+    log_r, sqrt_seam, u = grid()
     start = time.process_time()
     if jobs > 1:
         from multiprocessing import Pool

@@ -27,8 +27,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import csc_matrix
-from scipy.sparse.linalg import splu
 
 __all__ = ["Piece", "PieceSystem", "PieceSolution", "rod_rhs", "tau_mesh", "PieceFailure"]
 
@@ -141,6 +139,8 @@ class PieceSystem:
 
     def assemble(self, z: np.ndarray, p_star: float, torque: float):
         """Residual, sparse Jacobian, dR/dP* and dR/dM* at ``z``."""
+        from scipy.sparse import csc_matrix  # here: importing scipy.sparse costs 0.15-0.3 s
+
         states, q = self.unpack(z)
         res, rows, cols, vals = [], [], [], []
         dres_dp = []
@@ -226,6 +226,8 @@ class PieceSystem:
         max_iter: int = 14,
     ) -> PieceSolution:
         """Newton's method from ``z``; raises :class:`PieceFailure` without convergence."""
+        from scipy.sparse.linalg import splu
+
         z = np.array(z, dtype=float)
         for it in range(1, max_iter + 1):
             res, matrix, dres_dp, dres_dm = self.assemble(z, p_star, torque)

@@ -1,0 +1,127 @@
+"""Table of the opening branch (identical neighbours): build it, and answer queries from it.
+
+The opening torque M*_open (< 0, B+/W per unit length) and the junction angle
+phi_open (rad) at which the contact opens (:mod:`.contact_opening`, Supp. F
+with contact), on the grid of the contact-branch table (:mod:`.contact_table`:
+ln r, sqrt(e/W), u along the branch with the same onsets), interpolated by
+the same tricubic stencil. The opening angle at P* is phi - phi_open, phi the
+junction angle with contact at M* = 0 from the contact table.
+
+A stencil that the contact table refuses, or that touches a node left out
+here (NaN: the branch was not followed there), is outside this table too (the
+caller solves directly). Accuracy against direct solves at off-grid points:
+bench/RESULTS.md ("Issue 12", perfcontact), measured by
+``bench/contact_bench.py --opening``.
+
+Regenerate with ``python -m tubenet_cli.physics.opening_table build [--jobs 2]``
+(``make opening-table``: about 7 min of CPU), after the contact table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from tubenet_cli.physics import contact_table
+
+__all__ = ["OPENING_FIELDS", "query", "build", "table_path"]
+
+OPENING_FIELDS = ("opening_torque", "phi_open")
+
+
+def table_path() -> Path:
+    """Location of ``opening_table.npz`` inside the package."""
+    return Path(str(resources.files("tubenet_cli.physics") / "data" / "opening_table.npz"))
+
+
+@lru_cache(maxsize=1)
+def _stack() -> np.ndarray | None:
+    path = table_path()
+    if not path.exists():
+        return None
+    with np.load(path) as data:
+        return np.stack([data[name] for name in OPENING_FIELDS], axis=-1)  # (r, e, u, field)
+
+
+def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | None:
+    """``opening_torque`` (M*_open) and ``phi_open`` at (P*, r, e/W) past the onset, or None."""
+    stack = _stack()
+    found = contact_table.stencil(p_star, ratio, seam_ratio)
+    if stack is None or found is None or found[1] is None:
+        return None
+    vals = contact_table.interpolate(stack, found[1])
+    if not np.all(np.isfinite(vals)):
+        return None
+    return dict(zip(OPENING_FIELDS, vals.tolist(), strict=True))
+
+
+def _row(lr: float) -> tuple[np.ndarray, np.ndarray]:
+    """One ln r row: (log_onset (e,), values (field, e, u)); NaN where left out."""
+    from tubenet_cli.physics.contact_opening import opening_branch
+    from tubenet_cli.physics.contact_section import _onset
+
+    ratio = float(np.exp(lr))
+    _, sqrt_seam, u = contact_table.grid()
+    values = np.full((len(OPENING_FIELDS), sqrt_seam.size, u.size), np.nan)
+    log_onset = np.full(sqrt_seam.size, np.nan)
+    for j, e in enumerate(sqrt_seam**2):
+        state = _onset(ratio, float(e), 1.0)
+        if state is None or state.p_star >= contact_table.P_TOP:
+            continue
+        log_onset[j] = math.log(state.p_star)
+        span = math.log(contact_table.P_TOP) - log_onset[j]
+        values[:, j, 0] = (0.0, state.phi)
+        for k, opened in enumerate(opening_branch(state, state.p_star * np.exp(span * u[1:] ** 2))):
+            if opened is not None:
+                values[:, j, k + 1] = (opened.torque, opened.phi)
+    return log_onset, values
+
+
+def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> Path:
+    """Follow the opening branch at every (r, e/W) node and write the table.
+
+    ``jobs`` > 1 solves the ln r rows in that many worker processes.
+    """
+    log_r, sqrt_seam, u = contact_table.grid()
+    start = time.process_time()
+    if jobs > 1:
+        from multiprocessing import Pool
+
+        with Pool(jobs) as pool:
+            rows = pool.map(_row, [float(x) for x in log_r], chunksize=1)
+    else:
+        rows = []
+        for lr in log_r:
+            rows.append(_row(float(lr)))
+            if verbose:
+                print(f"r = {math.exp(lr):8.3f}  ({time.process_time() - start:6.1f} s CPU)",
+                      file=sys.stderr)  # fmt: skip
+    log_onset = np.stack([row[0] for row in rows])
+    stacked = np.stack([row[1] for row in rows], axis=1)  # (field, r, e, u)
+    values = {name: stacked[k] for k, name in enumerate(OPENING_FIELDS)}
+    path = table_path() if path is None else path
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(path, log_r=log_r, sqrt_seam=sqrt_seam, u=u, log_onset=log_onset, **values)  # type: ignore[arg-type]
+    _stack.cache_clear()
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m tubenet_cli.physics.opening_table")
+    parser.add_argument("command", choices=["build"], help="build: regenerate the opening table")
+    parser.add_argument("--output", type=Path, default=None, help="write here instead")
+    parser.add_argument("--jobs", type=int, default=1, help="worker processes (ln r rows)")
+    args = parser.parse_args(argv)
+    print(build(args.output, jobs=args.jobs))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
