@@ -58,7 +58,7 @@ table: ## regenerate the shipped cross-section and slenderness tables (slow)
 contact-table: ## regenerate the shipped contact-branch table (about 16 min of CPU, 2 processes)
 	$(BIN)/python -m tubenet_cli.physics.contact_table build --jobs 2
 
-opening-table: ## regenerate the shipped opening-branch table, after contact-table (about 7 min of CPU, 2 processes)
+opening-table: ## regenerate the shipped opening-branch table, after contact-table (about 14 min of CPU, 2 processes)
 	$(BIN)/python -m tubenet_cli.physics.opening_table build --jobs 2
 
 clean: ## remove the virtual environment and caches

@@ -67,8 +67,12 @@ def test_opening_table_has_the_contact_tables_onsets():
     with np.load(opening_table.table_path()) as own, np.load(contact_table.table_path()) as ref:
         both = np.isfinite(ref["log_onset"])
         assert np.array_equal(own["log_r"], ref["log_r"]) and np.array_equal(own["u"], ref["u"])
-        assert np.all(np.isfinite(own["log_onset"][both]))
-        assert np.max(np.abs(own["log_onset"][both] - ref["log_onset"][both])) < 1e-9
+        # twice as fine in sqrt(e/W): every other column is the contact table's
+        assert np.array_equal(own["sqrt_seam"][::2], ref["sqrt_seam"])
+        on = own["log_onset"][:, ::2]
+        assert np.array_equal(np.isfinite(on), both)
+        assert np.max(np.abs(on[both] - ref["log_onset"][both])) < 1e-9
+        assert np.all(np.isfinite(own["phi_open"][np.isfinite(own["log_onset"])]))
 
 
 def test_opening_table_matches_direct_solves_off_grid(branch):
@@ -80,9 +84,22 @@ def test_opening_table_matches_direct_solves_off_grid(branch):
         row = opening_table.query(p, ratio, seam)
         phi = contact_table.query(p, ratio, seam)
         assert row is not None and phi is not None
-        angle = phi["phi"] - row["phi_open"]
-        assert angle == pytest.approx(state.phi - opened.phi, abs=5e-6)
+        assert row["phi_open"] == pytest.approx(opened.phi, abs=opening_table.PHI_TOL)
+        angle = phi["phi"] - row["phi_open"]  # with the contact table's own phi error
+        assert angle == pytest.approx(state.phi - opened.phi, abs=3e-6)
         assert row["opening_torque"] == pytest.approx(opened.torque, rel=1e-3)
+
+
+def test_opening_table_refuses_where_its_error_estimate_is_large():
+    # small e/W at high P*: phi_open varies like sqrt(e + e0) there (e0 of order the
+    # boundary layer); on the table it was off by 1.1e-5 rad, the estimate refuses it
+    ratio, seam, p_star = 300.0, 0.003, 9000.0
+    assert contact_table.query(p_star, ratio, seam) is not None
+    assert opening_table.query(p_star, ratio, seam) is None
+    start = _onset(ratio, seam, 1.0)
+    assert start is not None
+    (opened,) = opening_branch(start, [p_star])  # what the caller solves instead
+    assert opened is not None and opened.torque < 0
 
 
 def test_opening_table_answers_only_past_the_onset_inside_the_contact_table():

@@ -59,13 +59,16 @@ def _data() -> dict[str, np.ndarray] | None:
     return out
 
 
-def _weights(x: float, grid: np.ndarray) -> tuple[int, np.ndarray] | None:
-    """First index and cubic Lagrange weights of the 4-node stencil around x (uniform grid)."""
+def _weights(x: float, grid: np.ndarray, shift: int = 0) -> tuple[int, np.ndarray] | None:
+    """First index and cubic Lagrange weights of the 4-node stencil around x (uniform grid).
+
+    ``shift`` moves the stencil by that many nodes (x stays inside it: an error check).
+    """
     h = grid[1] - grid[0]
     pos = (x - grid[0]) / h
     if pos < -1e-12 or pos > grid.size - 1 + 1e-12:
         return None
-    i = min(max(int(math.floor(pos)) - 1, 0), grid.size - 4)
+    i = min(max(int(math.floor(pos)) - 1 + shift, 0), grid.size - 4)
     t = pos - i
     w = np.array(
         [
@@ -79,18 +82,24 @@ def _weights(x: float, grid: np.ndarray) -> tuple[int, np.ndarray] | None:
 
 
 def stencil(
-    p_star: float, ratio: float, seam_ratio: float
+    p_star: float,
+    ratio: float,
+    seam_ratio: float,
+    data: dict[str, np.ndarray] | None = None,
+    shift: tuple[int, int, int] = (0, 0, 0),
 ) -> tuple[float, tuple[int, int, int, np.ndarray, np.ndarray, np.ndarray] | None] | None:
     """Where (P*, r, e/W) falls on the grid: (ln P*_on, stencil), stencil None before the onset.
 
     The stencil is (ir, ie, iu, w_r, w_e, w_u): first indices and cubic Lagrange weights
-    on the three axes. None when the table cannot answer (module docstring).
+    on the three axes. None when the table cannot answer (module docstring). ``data``:
+    the axes and ``log_onset`` of another table on the same kind of grid (default: this one).
+    ``shift``: stencils moved by that many nodes along (r, e, u) (:func:`_weights`).
     """
-    data = _data()
+    data = _data() if data is None else data
     if data is None or p_star <= 0:
         return None
-    wr = _weights(math.log(ratio), data["log_r"])
-    we = _weights(math.sqrt(max(seam_ratio, 0.0)), data["sqrt_seam"])
+    wr = _weights(math.log(ratio), data["log_r"], shift[0])
+    we = _weights(math.sqrt(max(seam_ratio, 0.0)), data["sqrt_seam"], shift[1])
     if wr is None or we is None:
         return None
     (ir, w_r), (ie, w_e) = wr, we
@@ -104,7 +113,7 @@ def stencil(
         return log_on, None
     if t > span:
         return None
-    wu = _weights(math.sqrt(t / span), data["u"])
+    wu = _weights(math.sqrt(t / span), data["u"], shift[2])
     if wu is None:
         return None
     iu, w_u = wu
