@@ -99,8 +99,8 @@ def table_errors(contact_table, n: int = 24) -> None:
         print(f"  max |d{name}| = {err:.2e} {unit} at (P*, r, e/W) = {where}")
 
 
-def opening_errors(n: int = 16) -> None:
-    """Opening table vs direct solves at n seeded random off-grid (r, e/W), 4 P* each.
+def opening_errors(n: int = 40) -> None:
+    """Opening table vs direct solves at n seeded random (r, e/W) (off-grid), 4 P* each.
 
     Table: phi (contact table) - phi_open (opening table), as predict reads it. Direct:
     the contact branch and the opening branch solved (``contact_curve``, no table); and,
@@ -112,8 +112,13 @@ def opening_errors(n: int = 16) -> None:
     from tubenet_cli.physics import contact_table, opening_table
 
     rng = np.random.default_rng(1215)
-    worst = {"angle": (0.0, None), "torque": (0.0, None), "m_star_path": (0.0, None)}
-    count = 0
+    worst = {
+        "angle": (0.0, None),
+        "phi_open": (0.0, None),
+        "torque": (0.0, None),
+        "m_star_path": (0.0, None),
+    }
+    count = refused = 0
     for _ in range(n):
         ratio = float(np.exp(rng.uniform(math.log(2.0), math.log(1000.0))))
         seam = float(rng.uniform(0.0, 0.25))
@@ -132,13 +137,17 @@ def opening_errors(n: int = 16) -> None:
                 opening_table.query(float(p), ratio, seam),
                 contact_table.query(float(p), ratio, seam),
             )
-            if row is None or cont is None or d.opening_angle is None:
+            if cont is None or d.opening_angle is None:
+                continue
+            if row is None:
+                refused += 1
                 continue
             count += 1
             where = (round(float(p), 1), round(ratio, 2), round(seam, 4))
             errs = {
                 "angle": abs(cont["phi"] - row["phi_open"] - d.opening_angle),
-                "torque": abs(row["opening_torque"] / d.opening_torque - 1),
+                "phi_open": abs(row["phi_open"] - (d.phi - d.opening_angle)),
+                "torque": abs(row["opening_torque"] - d.opening_torque),
             }
             for name, err in errs.items():
                 if err > worst[name][0]:
@@ -151,9 +160,12 @@ def opening_errors(n: int = 16) -> None:
             err = abs(d.phi - opened.phi - d.opening_angle)
             if err > worst["m_star_path"][0]:
                 worst["m_star_path"] = (err, (round(float(p_stars[0]), 1), round(ratio, 2)))
-    print(f"opening table vs direct solves, {count} off-grid points (r 2-1000, e/W 0-0.25):")
-    print(f"  max |d opening angle| = {worst['angle'][0]:.2e} rad at {worst['angle'][1]}")
-    print(f"  max |d M*_open| = {worst['torque'][0]:.2e} relative at {worst['torque'][1]}")
+    print(f"opening table vs direct solves, {count} off-grid points (r 2-1000, e/W 0-0.25; "
+          f"{refused} more inside the contact table refused by the error estimate):")  # fmt: skip
+    print(f"  max |d opening angle| = {worst['angle'][0]:.2e} rad at (P*, r, e/W) = "
+          f"{worst['angle'][1]}; of phi_open alone {worst['phi_open'][0]:.2e} rad at "
+          f"{worst['phi_open'][1]}")  # fmt: skip
+    print(f"  max |d M*_open| = {worst['torque'][0]:.2e} B+/W at {worst['torque'][1]}")
     print(f"  opening branch vs continuation in M*: max |d angle| = {worst['m_star_path'][0]:.2e} "
           f"rad at {worst['m_star_path'][1]}")  # fmt: skip
 
