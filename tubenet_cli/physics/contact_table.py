@@ -8,7 +8,7 @@ turns into a segment). Stored per node: phi, w_eff, h_eff, contact_length,
 contact_force, ln K_contact*, and ln P*_on per (r, e) (NaN: no contact up to
 P* = 1e4). Queries interpolate with cubic Lagrange weights in all three axes
 (4 x 4 x 4 nodes); a stencil touching a NaN node, or whose onsets spread by more
-than :data:`ONSET_SPREAD` in ln P*, is outside the table (the caller solves directly). Opening angles are not tabulated.
+than :data:`ONSET_SPREAD` in ln P*, is outside the table (the caller solves directly). Opening angles: :mod:`.opening_table`.
 
 Accuracy: the interpolation error of the first grid (12 per decade x 11) was
 dominated by the r and e axes, not by the branch axis (leave-one-out fourth
