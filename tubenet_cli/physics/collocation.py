@@ -24,6 +24,7 @@ from functools import lru_cache
 import numpy as np
 
 from tubenet_cli.physics import equations as eq
+from tubenet_cli.physics.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
 from tubenet_cli.physics.lapack import gbsv as _gbsv
 from tubenet_cli.physics.linear import linear_limit
 
@@ -37,7 +38,6 @@ __all__ = [
     "NewtonFailure",
 ]
 
-_LOWER, _UPPER = 18, 16
 _H_BULK = 1.0 / 48.0  # largest interval, units of W
 _PER_LAYER = (32.0, 6.0)  # node density c/l at the junction for the layers (l-, l+)
 _DECAY = (2.0, 4.0)  # the density of a layer decays as exp(-d / (decay l)) from the junction
@@ -93,43 +93,12 @@ def _mesh(layers: tuple[float, float], refine: float) -> Mesh:
     return Mesh(s=s, layers=layers, refine=refine)
 
 
-_BAND_ROWS = 2 * _LOWER + _UPPER + 1  # LAPACK band storage with room for pivoting fill-in
-
-
-@lru_cache(maxsize=64)
-def _bc_index(n_nodes: int) -> np.ndarray:
-    """Flat index into LAPACK band storage of the boundary-condition rows."""
-    k = np.arange(12)
-    rows_l = np.repeat(np.arange(eq.N_LEFT), 12)
-    cols_l = np.tile(k, eq.N_LEFT)
-    rows_r = np.repeat(12 * n_nodes - 5 + np.arange(5), 12)
-    cols_r = np.tile(12 * (n_nodes - 1) + k, 5)
-    rows, cols = np.concatenate([rows_l, rows_r]), np.concatenate([cols_l, cols_r])
-    return (_LOWER + _UPPER + rows - cols) * (12 * n_nodes) + cols
-
-
-def _block_views(band: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Views (n - 1, 12, 12) of ``band`` (LAPACK band storage) on the interval blocks A_i, B_i.
-
-    Equation row N_LEFT + 12 i + k couples the unknowns 12 i + l (A_i) and 12 (i + 1) + l
-    (B_i); band storage keeps entry (row, col) at [KL + KU + row - col, col], an address
-    affine in (i, k, l): strides (12, n_cols, 1 - n_cols) elements. Writing the blocks
-    through these views fills the preallocated band in place (no index arrays).
-    """
-    n_cols = band.shape[1]
-    item = band.itemsize
-    shape = (n_cols // 12 - 1, 12, 12)
-    strides = (12 * item, n_cols * item, (1 - n_cols) * item)
-    flat = band.reshape(-1)
-    views = []
-    for shift in (0, 12):  # B_i sits 12 columns right of A_i
-        start = (_LOWER + _UPPER + eq.N_LEFT - shift) * n_cols + shift
-        views.append(np.lib.stride_tricks.as_strided(flat[start:], shape, strides, writeable=True))
-    return views[0], views[1]
-
-
 def residual(s, y, p_star, ratio, torque=0.0, h=None):
-    """Residual vector (length 12 n) of the collocation system; also y_mid."""
+    """Residual vector (length 12 n) of the collocation system; also y_mid.
+
+    Order: the N_LEFT conditions at s* = 0, the 12 equations of each interval, the
+    N_RIGHT junction conditions.
+    """
     h = np.diff(s) if h is None else h
     f = eq.rhs(y, p_star, ratio)
     y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - (h / 8.0) * (f[:, 1:] - f[:, :-1])
@@ -141,51 +110,68 @@ def residual(s, y, p_star, ratio, torque=0.0, h=None):
     return res, y_mid
 
 
-class _Workspace:
-    """Preallocated band storage for n nodes, its block views and boundary rows."""
+def _combination() -> tuple[np.ndarray, np.ndarray]:
+    """Matrix M and constant c with [A-entries; B-entries] = M X + c (see :func:`_assemble`).
 
-    def __init__(self, n_nodes: int) -> None:
-        self.band = np.zeros((_BAND_ROWS, 12 * n_nodes))
-        self.block_a, self.block_b = _block_views(self.band)
-        self.bc_index = _bc_index(n_nodes)
-        self.diag = np.arange(12)
+    X stacks, per rod and interval, h/6 J_i + h/3 J_m (8 rows), h/6 J_i+1 + h/3 J_m (8),
+    h^2/12 J_m[a] J_i[b] (one row per pair of :data:`.band_layout.PAIRS`) and the same
+    with J_i+1. Entries in the order of :data:`.band_layout.BLOCK`.
+    """
+    n_e, n_j, n_p = len(BLOCK), len(J_ENTRIES), len(PAIRS)
+    lin = np.zeros((n_e, n_j))
+    quad = np.zeros((n_e, n_p))
+    for e, entry in enumerate(BLOCK):
+        for a, j_entry in enumerate(J_ENTRIES):
+            lin[e, a] = float(entry == j_entry)
+        for q, (a, b) in enumerate(PAIRS):
+            quad[e, q] = float(entry == (J_ENTRIES[a][0], J_ENTRIES[b][1]))
+    zl, zq = np.zeros_like(lin), np.zeros_like(quad)
+    mat = np.block([[-lin, zl, -quad, zq], [zl, -lin, zq, quad]])
+    diag = np.array([float(r == c) for r, c in BLOCK])
+    return mat, np.concatenate([-diag, diag])[:, None]
 
 
-@lru_cache(maxsize=16)
-def _workspace(n_nodes: int) -> _Workspace:
-    return _Workspace(n_nodes)
+_MIX, _MIX_CONST = _combination()
+_PAIR_A = np.array([a for a, _ in PAIRS])
+_PAIR_B = np.array([b for _, b in PAIRS])
 
 
 def _assemble(s, y, p_star, ratio, torque):
-    """Residual vector and LAPACK band storage of the Jacobian of the collocation system.
+    """Residual and LAPACK band storage of the Jacobian, both in the folded order.
 
-    The band is a preallocated buffer per mesh size, refilled in place: valid until
-    the next call (``newton`` hands it straight to ``gbsv``, which overwrites it).
+    Interval i couples y_i and y_i+1 through A_i = dR_i/dy_i and B_i = dR_i/dy_i+1.
+    With d y_mid / d y_i = I/2 + h/8 J_i and d y_mid / d y_i+1 = I/2 - h/8 J_i+1::
+
+        A_i = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
+        B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
+
+    computed entry by entry on the 18 structural entries of each rod block
+    (:mod:`.band_layout`) for all rods and intervals at once, then scattered into
+    a fresh band (``gbsv`` overwrites it with its LU factors).
     """
     h = np.diff(s)
     res, y_mid = residual(s, y, p_star, ratio, torque, h)
     n = y.shape[1]
-    jac = eq.rhs_jac(np.concatenate([y, y_mid], axis=1), ratio)  # nodes, then midpoints
-    jn, jm = jac[:n], jac[n:]
-    hh = h[:, None, None]
-    # d y_mid / d y_i = I/2 + h/8 J_i and d y_mid / d y_i+1 = I/2 - h/8 J_i+1, so
-    # A_i = -I - h/6 J_i - 2h/3 J_m (I/2 + h/8 J_i) = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
-    # B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
-    left, right = jn[:-1], jn[1:]
-    common = (hh / 3.0) * jm
-    h6, h12 = hh / 6.0, hh * hh / 12.0
-    work = _workspace(n)
-    band = work.band
-    band.fill(0.0)
-    block_a, block_b, diag = work.block_a, work.block_b, work.diag
-    block_a[...] = -h6 * left - common - h12 * (jm @ left)
-    block_b[...] = -h6 * right - common + h12 * (jm @ right)
-    block_a[:, diag, diag] -= 1.0
-    block_b[:, diag, diag] += 1.0
-    band.reshape(-1)[work.bc_index] = np.concatenate(
-        [eq.BC_LEFT_JAC.ravel(), eq.bc_right_jac(ratio).ravel()]
-    )
-    return res, band
+    lay = layout(n)
+    vals = eq.rod_jac_values(np.concatenate([y, y_mid], axis=1), ratio)  # (8, 2, 2n - 1)
+    left, right, mid = vals[:, :, : n - 1], vals[:, :, 1:n], vals[:, :, n:]
+    mix = np.empty((_MIX.shape[1], 2, n - 1))
+    n_j, n_p = left.shape[0], _PAIR_A.size
+    mid_h3 = (h / 3.0) * mid
+    h6 = h / 6.0
+    np.add(h6 * left, mid_h3, out=mix[:n_j])
+    np.add(h6 * right, mid_h3, out=mix[n_j : 2 * n_j])
+    mid_pairs = (h * h / 12.0) * mid[_PAIR_A]
+    np.multiply(mid_pairs, left[_PAIR_B], out=mix[2 * n_j : 2 * n_j + n_p])
+    np.multiply(mid_pairs, right[_PAIR_B], out=mix[2 * n_j + n_p :])
+    entries = _MIX @ mix.reshape(mix.shape[0], -1)
+    entries += _MIX_CONST
+    band = np.zeros((lay.rows, eq.N_STATE * n))
+    flat = band.reshape(-1)
+    flat[lay.interval_index.reshape(entries.shape)] = entries
+    flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
+    flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
+    return res[lay.row_perm], band
 
 
 @dataclass
@@ -219,23 +205,25 @@ def newton(
     """
     n = s.size
     h = np.diff(s)
+    lay = layout(n)
     # d R / d ln P*: only the interval equations depend on P*, through -h f_P (Simpson weights)
     dres_dp = np.zeros(12 * n)
     dres_dp[eq.N_LEFT : eq.N_LEFT + 12 * (n - 1)] = (-h[:, None] * eq.rhs_dp()[None, :]).ravel()
     dres_dm = np.zeros(12 * n)
-    dres_dm[12 * n - 5 + eq.TORQUE_ROW] = -1.0
+    dres_dm[12 * n - eq.N_RIGHT + eq.TORQUE_ROW] = -1.0
     rhs_cols = np.empty((12 * n, 3))
-    rhs_cols[:, 1] = -p_star * dres_dp
-    rhs_cols[:, 2] = -dres_dm
+    rhs_cols[:, 1] = (-p_star * dres_dp)[lay.row_perm]
+    rhs_cols[:, 2] = (-dres_dm)[lay.row_perm]
     y = np.array(y, dtype=float)
     step = math.inf
     history = []
     for it in range(1, max_iter + 1):
         res, band = _assemble(s, y, p_star, ratio, torque)
         rhs_cols[:, 0] = -res
-        _, _, sol, info = _gbsv()(_LOWER, _UPPER, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
+        _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
         if info != 0 or not np.all(np.isfinite(sol)):
             raise NewtonFailure("non-finite Newton step")
+        sol = sol[lay.col_of]  # back to node-by-node order
         delta = sol[:, 0].reshape(n, 12).T
         scale = 1.0 + np.max(np.abs(y), axis=1, keepdims=True)
         step = float(np.max(np.abs(delta) / scale))

@@ -62,6 +62,8 @@ __all__ = [
     "TORQUE_ROW",
     "rhs",
     "rhs_jac",
+    "ROD_JAC_ENTRIES",
+    "rod_jac_values",
     "rhs_dp",
     "bc_left",
     "bc_right",
@@ -81,16 +83,52 @@ TORQUE_ROW = 4  # row of the torque balance within bc_right
 
 
 def rhs(y: np.ndarray, p_star: float, ratio: float) -> np.ndarray:
-    """dy/ds* for states ``y`` of shape (12, n) (Supp. C, eqs. (kirchhoff +/-))."""
-    out = np.empty_like(y)
-    for base, sign, stiff in ((0, 1.0, 1.0), (6, -1.0, ratio)):
-        th, ka, nn, tt = y[base], y[base + 1], y[base + 2], y[base + 3]
-        out[base] = ka  # dtheta/ds = kappa
-        out[base + 1] = -stiff * tt  # dkappa/ds = -(B+/B) T   (torque balance)
-        out[base + 2] = tt * ka  # dN/ds = T kappa             (tangential force)
-        out[base + 3] = sign * p_star - nn * ka  # dT/ds = +-P* - N kappa (normal force)
-        out[base + 4] = -2.0 * np.sin(0.5 * th) ** 2  # d(x - s)/ds = cos theta - 1
-        out[base + 5] = np.sin(th)  # dy/ds = sin theta
+    """dy/ds* for states ``y`` of shape (12, ...) (Supp. C, eqs. (kirchhoff +/-)).
+
+    Both rods at once, ``y`` seen as (rod, 6, ...): the stiff rod carries +P* and
+    the stiffness factor 1, the soft rod -P* and r.
+    """
+    shape = np.shape(y)
+    if len(shape) == 1:  # one state
+        return rhs(np.reshape(y, (N_STATE, 1)), p_star, ratio)[:, 0]
+    rods = np.reshape(y, (2, 6) + shape[1:])
+    out = np.empty_like(rods)
+    th, ka, nn, tt = rods[:, 0], rods[:, 1], rods[:, 2], rods[:, 3]
+    out[:, 0] = ka  # dtheta/ds = kappa
+    np.negative(tt[0], out=out[0, 1])  # dkappa/ds = -(B+/B) T   (torque balance)
+    np.multiply(tt[1], -ratio, out=out[1, 1])
+    np.multiply(tt, ka, out=out[:, 2])  # dN/ds = T kappa     (tangential force)
+    n_ka = nn * ka
+    np.subtract(p_star, n_ka[0], out=out[0, 3])  # dT/ds = +-P* - N kappa (normal force)
+    np.subtract(-p_star, n_ka[1], out=out[1, 3])
+    half = np.sin(0.5 * th)
+    np.multiply(half, half, out=out[:, 4])  # d(x - s)/ds = cos theta - 1 = -2 sin^2(theta/2)
+    out[:, 4] *= -2.0
+    np.sin(th, out=out[:, 5])  # dy/ds = sin theta
+    return out.reshape(shape)
+
+
+ROD_JAC_ENTRIES = ((0, 1), (1, 3), (2, 1), (2, 3), (3, 1), (3, 2), (4, 0), (5, 0))
+"""Nonzero entries (row, col) of one rod's 6 x 6 block of d(rhs)/dy (the rods decouple)."""
+
+
+def rod_jac_values(y: np.ndarray, ratio: float) -> np.ndarray:
+    """Values of :data:`ROD_JAC_ENTRIES`, shape (8, 2 rods, n), for states of shape (12, n).
+
+    In entry order: 1, -stiff, T, kappa, -N, -kappa, -sin theta, cos theta (stiff = 1
+    for the stiff rod, r for the soft one).
+    """
+    rods = np.reshape(y, (2, 6, -1))
+    th = rods[:, 0]
+    out = np.empty((8,) + th.shape)
+    out[0] = 1.0
+    out[1] = np.array([[-1.0], [-float(ratio)]])
+    out[2] = rods[:, 3]
+    out[3] = rods[:, 1]
+    out[4] = -rods[:, 2]
+    out[5] = -rods[:, 1]
+    out[6] = -np.sin(th)
+    out[7] = np.cos(th)
     return out
 
 
@@ -98,16 +136,9 @@ def rhs_jac(y: np.ndarray, ratio: float) -> np.ndarray:
     """Jacobian d(rhs)/dy, shape (n, 12, 12) for states of shape (12, n)."""
     n = y.shape[1]
     jac = np.zeros((n, N_STATE, N_STATE))
-    for base, stiff in ((0, 1.0), (6, ratio)):
-        th, ka, nn, tt = y[base], y[base + 1], y[base + 2], y[base + 3]
-        jac[:, base, base + 1] = 1.0
-        jac[:, base + 1, base + 3] = -stiff
-        jac[:, base + 2, base + 1] = tt
-        jac[:, base + 2, base + 3] = ka
-        jac[:, base + 3, base + 1] = -nn
-        jac[:, base + 3, base + 2] = -ka
-        jac[:, base + 4, base] = -np.sin(th)
-        jac[:, base + 5, base] = np.cos(th)
+    rows = np.array([[r + base for base in (0, 6)] for r, _ in ROD_JAC_ENTRIES])
+    cols = np.array([[c + base for base in (0, 6)] for _, c in ROD_JAC_ENTRIES])
+    jac[:, rows, cols] = np.moveaxis(rod_jac_values(y, ratio), -1, 0)
     return jac
 
 

@@ -1,0 +1,143 @@
+"""Folded band layout of the collocation Jacobian: the two rods as one chain (issue 12).
+
+The rods decouple in the 12 ODEs of :mod:`.equations` (Supp. C): the Hermite-Simpson
+equations of interval i of a rod couple only that rod's 6 unknowns at nodes i and
+i + 1 (blocks A_i, B_i, each block-diagonal with two 6 x 6 blocks of 18 entries),
+and the rods meet only in the N_RIGHT junction conditions at s* = 1/2. Ordering
+the unknowns along the half section -- the stiff rod from s* = 0 to the junction,
+then the soft rod back from the junction to s* = 0 -- makes the system a chain of
+2 n positions of 6 unknowns. With the components of a position ordered
+(theta, y, x, kappa, N, T) and the equations sorted by the columns they touch,
+the band is (kl, ku) = (6, 6) instead of the (18, 16) of node-by-node ordering:
+about 8x fewer flops in the banded LU, and a 19-row band storage instead of 53.
+
+A :class:`Layout` holds, for n nodes, the row and column permutations, the
+bandwidths (computed from the sparsity pattern, not assumed) and the flat indices
+into LAPACK band storage of every structural entry. Units: none (indices).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from tubenet_cli.physics import equations as eq
+
+__all__ = [
+    "ROD",
+    "J_ENTRIES",
+    "PAIRS",
+    "BLOCK",
+    "Layout",
+    "layout",
+]
+
+ROD = 6  # unknowns per rod and node: theta, kappa, N, T, x - s*, y (local indices 0-5)
+_TH, _KA, _N, _T, _X, _Y = eq.TH_P, eq.KA_P, eq.N_P, eq.T_P, eq.X_P, eq.Y_P
+
+# nonzero entries (row, col) of one rod's 6 x 6 block of d f / d y, in the order of
+# eq.rod_jac_values
+J_ENTRIES = eq.ROD_JAC_ENTRIES
+# products J_m[a] J_x[b] that make up (J_m J_x)[row a, col b]: col of a == row of b
+PAIRS = tuple(
+    (a, b)
+    for a in range(len(J_ENTRIES))
+    for b in range(len(J_ENTRIES))
+    if J_ENTRIES[a][1] == J_ENTRIES[b][0]
+)
+# entries of one rod block of A_i (and of B_i): identity, J and J_m J pattern (18 of 36)
+BLOCK = tuple(
+    sorted(
+        {(k, k) for k in range(ROD)}
+        | set(J_ENTRIES)
+        | {(J_ENTRIES[a][0], J_ENTRIES[b][1]) for a, b in PAIRS}
+    )
+)
+_ORDER = (_TH, _Y, _X, _KA, _N, _T)  # order of the components within a chain position
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Band layout for n nodes (module docstring).
+
+    Attributes:
+        kl, ku: lower and upper bandwidths; ``rows`` = 2 kl + ku + 1 rows of band storage
+            (LAPACK ``gbsv``, with room for the pivoting fill-in).
+        row_perm: equation order, ``row_perm[new] = old`` (old = the order of
+            :func:`.collocation.residual`: left BCs, intervals, right BCs).
+        col_of: ``col_of[old] = new`` for the unknowns (old = 12 i + component).
+        interval_index: flat band-storage indices, shape (2 * len(BLOCK), 2, n - 1): the
+            entries of A_i then of B_i, per rod, per interval.
+        bc_index: flat indices of the N_LEFT pins, then the nonzeros of bc_right_jac.
+        bc_right_nz: (row, col) of the nonzeros of bc_right_jac, in bc_index order.
+    """
+
+    n: int
+    kl: int
+    ku: int
+    rows: int
+    row_perm: np.ndarray
+    col_of: np.ndarray
+    interval_index: np.ndarray
+    bc_index: np.ndarray
+    bc_right_nz: tuple[np.ndarray, np.ndarray]
+
+
+def _new_column(n: int) -> np.ndarray:
+    """``col_of[12 i + c]``: the stiff rod up the chain, the soft rod back down it."""
+    node = np.repeat(np.arange(n), eq.N_STATE)
+    comp = np.tile(np.arange(eq.N_STATE), n)
+    rod, local = comp // ROD, comp % ROD
+    position = np.where(rod == 0, node, 2 * n - 1 - node)
+    slot = np.argsort(_ORDER)[local]
+    return ROD * position + slot
+
+
+@lru_cache(maxsize=64)
+def layout(n: int) -> Layout:
+    """The :class:`Layout` of a mesh of ``n`` nodes (cached)."""
+    n_unk = eq.N_STATE * n
+    col_of = _new_column(n)
+    blk_r = np.array([r for r, _ in BLOCK])
+    blk_c = np.array([c for _, c in BLOCK])
+    # old (row, col) of every interval entry, shape (2 * len(BLOCK), 2 rods, n - 1)
+    i = np.arange(n - 1)[None, None, :]
+    rho = np.arange(2)[None, :, None]
+    e_r = np.concatenate([blk_r, blk_r])[:, None, None]
+    e_c = np.concatenate([blk_c, blk_c])[:, None, None]
+    e_node = np.repeat([0, 1], len(BLOCK))[:, None, None]
+    old_r = eq.N_LEFT + eq.N_STATE * i + ROD * rho + e_r
+    old_c = eq.N_STATE * (i + e_node) + ROD * rho + e_c
+    # boundary conditions: pins at node 0, the junction conditions at node n - 1
+    pin_r = np.arange(eq.N_LEFT)
+    pin_c = np.nonzero(eq.BC_LEFT_JAC)[1]
+    jr, jc = np.nonzero(eq.bc_right_jac(1.0))
+    bc_r = np.concatenate([pin_r, n_unk - eq.N_RIGHT + jr])
+    bc_c = np.concatenate([pin_c, eq.N_STATE * (n - 1) + jc])
+    all_r = np.concatenate([old_r.ravel(), bc_r])
+    all_c = col_of[np.concatenate([np.broadcast_to(old_c, old_r.shape).ravel(), bc_c])]
+    # sort the equations by the columns they touch (centre, then right end)
+    lo = np.full(n_unk, n_unk)
+    hi = np.full(n_unk, -1)
+    np.minimum.at(lo, all_r, all_c)
+    np.maximum.at(hi, all_r, all_c)
+    row_perm = np.lexsort((np.arange(n_unk), hi, lo + hi))
+    new_row = np.empty(n_unk, dtype=int)
+    new_row[row_perm] = np.arange(n_unk)
+    nr = new_row[all_r]
+    kl, ku = int(np.max(nr - all_c)), int(np.max(all_c - nr))
+    flat = (kl + ku + nr - all_c) * n_unk + all_c
+    n_int = old_r.size
+    return Layout(
+        n=n,
+        kl=kl,
+        ku=ku,
+        rows=2 * kl + ku + 1,
+        row_perm=row_perm,
+        col_of=col_of,
+        interval_index=flat[:n_int].reshape(old_r.shape),
+        bc_index=flat[n_int:],
+        bc_right_nz=(jr, jc),
+    )
