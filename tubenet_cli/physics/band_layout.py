@@ -72,6 +72,10 @@ class Layout:
             entries of A_i then of B_i, per rod, per interval.
         bc_index: flat indices of the N_LEFT pins, then the nonzeros of bc_right_jac.
         bc_right_nz: (row, col) of the nonzeros of bc_right_jac, in bc_index order.
+        interval_rows: new row of the equation of component c on interval i, shape (12, n - 1).
+        left_rows, right_rows: new rows of the N_LEFT and N_RIGHT boundary conditions.
+        dp_rows, dp_values: new rows (k, n - 1) of the interval equations of the k
+            components with d(rhs)/dP* != 0, and those derivatives (k,).
     """
 
     n: int
@@ -83,6 +87,11 @@ class Layout:
     interval_index: np.ndarray
     bc_index: np.ndarray
     bc_right_nz: tuple[np.ndarray, np.ndarray]
+    interval_rows: np.ndarray
+    left_rows: np.ndarray
+    right_rows: np.ndarray
+    dp_rows: np.ndarray
+    dp_values: np.ndarray
 
 
 def _new_column(n: int) -> np.ndarray:
@@ -130,6 +139,8 @@ def layout(n: int) -> Layout:
     kl, ku = int(np.max(nr - all_c)), int(np.max(all_c - nr))
     flat = (kl + ku + nr - all_c) * n_unk + all_c
     n_int = old_r.size
+    interval_rows = new_row[eq.N_LEFT : n_unk - eq.N_RIGHT].reshape(n - 1, eq.N_STATE).T.copy()
+    dp_comp = np.nonzero(eq.rhs_dp())[0]
     return Layout(
         n=n,
         kl=kl,
@@ -140,4 +151,9 @@ def layout(n: int) -> Layout:
         interval_index=flat[:n_int].reshape(old_r.shape),
         bc_index=flat[n_int:],
         bc_right_nz=(jr, jc),
+        interval_rows=interval_rows,
+        left_rows=new_row[: eq.N_LEFT],
+        right_rows=new_row[n_unk - eq.N_RIGHT :],
+        dp_rows=interval_rows[dp_comp],
+        dp_values=eq.rhs_dp()[dp_comp],
     )

@@ -93,6 +93,20 @@ def _mesh(layers: tuple[float, float], refine: float) -> Mesh:
     return Mesh(s=s, layers=layers, refine=refine)
 
 
+def _residual_parts(y, p_star, ratio, torque, steps):
+    """Interval residuals (12, n - 1), bc_left, bc_right, y_mid and f = dy/ds* at the nodes.
+
+    ``steps`` = (h/8, h/6) of the mesh intervals.
+    """
+    h8, h6 = steps
+    f = eq.rhs(y, p_star, ratio)
+    y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - h8 * (f[:, 1:] - f[:, :-1])
+    f_mid = eq.rhs(y_mid, p_star, ratio)
+    res_int = y[:, 1:] - y[:, :-1] - h6 * (f[:, :-1] + 4.0 * f_mid + f[:, 1:])
+    left, right = eq.bc_left(y[:, 0]), eq.bc_right(y[:, -1], ratio, torque)
+    return res_int, left, right, y_mid, f
+
+
 def residual(s, y, p_star, ratio, torque=0.0, h=None):
     """Residual vector (length 12 n) of the collocation system; also y_mid.
 
@@ -100,18 +114,12 @@ def residual(s, y, p_star, ratio, torque=0.0, h=None):
     N_RIGHT junction conditions.
     """
     h = np.diff(s) if h is None else h
-    f = eq.rhs(y, p_star, ratio)
-    y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - (h / 8.0) * (f[:, 1:] - f[:, :-1])
-    f_mid = eq.rhs(y_mid, p_star, ratio)
-    res_int = y[:, 1:] - y[:, :-1] - (h / 6.0) * (f[:, :-1] + 4.0 * f_mid + f[:, 1:])
-    res = np.concatenate(
-        [eq.bc_left(y[:, 0]), res_int.T.ravel(), eq.bc_right(y[:, -1], ratio, torque)]
-    )
-    return res, y_mid
+    res_int, left, right, y_mid, _ = _residual_parts(y, p_star, ratio, torque, (h / 8.0, h / 6.0))
+    return np.concatenate([left, res_int.T.ravel(), right]), y_mid
 
 
-def _combination() -> tuple[np.ndarray, np.ndarray]:
-    """Matrix M and constant c with [A-entries; B-entries] = M X + c (see :func:`_assemble`).
+def _combination() -> np.ndarray:
+    """Matrix M with [A-entries; B-entries] = M X + [-diag; diag] (see :func:`_assemble`).
 
     X stacks, per rod and interval, h/6 J_i + h/3 J_m (8 rows), h/6 J_i+1 + h/3 J_m (8),
     h^2/12 J_m[a] J_i[b] (one row per pair of :data:`.band_layout.PAIRS`) and the same
@@ -126,18 +134,32 @@ def _combination() -> tuple[np.ndarray, np.ndarray]:
         for q, (a, b) in enumerate(PAIRS):
             quad[e, q] = float(entry == (J_ENTRIES[a][0], J_ENTRIES[b][1]))
     zl, zq = np.zeros_like(lin), np.zeros_like(quad)
-    mat = np.block([[-lin, zl, -quad, zq], [zl, -lin, zq, quad]])
-    diag = np.array([float(r == c) for r, c in BLOCK])
-    return mat, np.concatenate([-diag, diag])[:, None]
+    return np.block([[-lin, zl, -quad, zq], [zl, -lin, zq, quad]])
 
 
-_MIX, _MIX_CONST = _combination()
+_MIX = _combination()
 _PAIR_A = np.array([a for a, _ in PAIRS])
 _PAIR_B = np.array([b for _, b in PAIRS])
+_DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
 
 
-def _assemble(s, y, p_star, ratio, torque):
-    """Residual and LAPACK band storage of the Jacobian, both in the folded order.
+@lru_cache(maxsize=64)
+def _band_template(n: int, ratio: float) -> np.ndarray:
+    """Band storage (read-only) with the boundary-condition rows filled, the rest zero.
+
+    The pins of bc_left and the entries of bc_right_jac depend only on (n, r).
+    """
+    lay = layout(n)
+    band = np.zeros((lay.rows, eq.N_STATE * n))
+    flat = band.reshape(-1)
+    flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
+    flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
+    band.setflags(write=False)
+    return band
+
+
+def _assemble(y, p_star, ratio, torque, steps, lay):
+    """Residual and LAPACK band storage of the Jacobian, both in the folded order of ``lay``.
 
     Interval i couples y_i and y_i+1 through A_i = dR_i/dy_i and B_i = dR_i/dy_i+1.
     With d y_mid / d y_i = I/2 + h/8 J_i and d y_mid / d y_i+1 = I/2 - h/8 J_i+1::
@@ -145,33 +167,33 @@ def _assemble(s, y, p_star, ratio, torque):
         A_i = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
         B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
 
-    computed entry by entry on the 18 structural entries of each rod block
-    (:mod:`.band_layout`) for all rods and intervals at once, then scattered into
-    a fresh band (``gbsv`` overwrites it with its LU factors).
+    computed on the 18 structural entries of each rod block (:mod:`.band_layout`)
+    for all rods and intervals at once, then scattered into a fresh copy of the
+    band (``gbsv`` overwrites it with its LU factors). ``steps`` = (h/8, h/6, h/3, h^2/12).
     """
-    h = np.diff(s)
-    res, y_mid = residual(s, y, p_star, ratio, torque, h)
+    res_int, left, right, y_mid, _ = _residual_parts(y, p_star, ratio, torque, steps[:2])
     n = y.shape[1]
-    lay = layout(n)
+    res = np.empty(eq.N_STATE * n)
+    res[lay.interval_rows] = res_int
+    res[lay.left_rows] = left
+    res[lay.right_rows] = right
+    _, h6, h3, h12 = steps
     vals = eq.rod_jac_values(np.concatenate([y, y_mid], axis=1), ratio)  # (8, 2, 2n - 1)
-    left, right, mid = vals[:, :, : n - 1], vals[:, :, 1:n], vals[:, :, n:]
+    n_j, n_p = vals.shape[0], _PAIR_A.size
     mix = np.empty((_MIX.shape[1], 2, n - 1))
-    n_j, n_p = left.shape[0], _PAIR_A.size
-    mid_h3 = (h / 3.0) * mid
-    h6 = h / 6.0
-    np.add(h6 * left, mid_h3, out=mix[:n_j])
-    np.add(h6 * right, mid_h3, out=mix[n_j : 2 * n_j])
-    mid_pairs = (h * h / 12.0) * mid[_PAIR_A]
-    np.multiply(mid_pairs, left[_PAIR_B], out=mix[2 * n_j : 2 * n_j + n_p])
-    np.multiply(mid_pairs, right[_PAIR_B], out=mix[2 * n_j + n_p :])
-    entries = _MIX @ mix.reshape(mix.shape[0], -1)
-    entries += _MIX_CONST
-    band = np.zeros((lay.rows, eq.N_STATE * n))
-    flat = band.reshape(-1)
-    flat[lay.interval_index.reshape(entries.shape)] = entries
-    flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
-    flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
-    return res[lay.row_perm], band
+    mid_h3 = h3 * vals[:, :, n:]
+    np.add(h6 * vals[:, :, : n - 1], mid_h3, out=mix[:n_j])
+    np.add(h6 * vals[:, :, 1:n], mid_h3, out=mix[n_j : 2 * n_j])
+    mid_pairs = h12 * vals[_PAIR_A, :, n:]
+    second = vals[_PAIR_B, :, :n]
+    np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * n_j : 2 * n_j + n_p])
+    np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * n_j + n_p :])
+    entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
+    entries[_DIAG] -= 1.0  # -I in A_i
+    entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
+    band = _band_template(n, float(ratio)).copy()
+    band.reshape(-1)[lay.interval_index.reshape(entries.shape)] = entries
+    return res, band
 
 
 @dataclass
@@ -185,6 +207,7 @@ class NewtonResult:
     residual: float  # max |R| of the discrete equations at the solution
     step: float  # last scaled Newton step
     history: tuple[float, ...] = ()  # scaled Newton steps, first to last
+    slopes: np.ndarray | None = None  # (12, n), dy/ds* at the nodes of the solution
 
 
 def newton(
@@ -205,43 +228,44 @@ def newton(
     """
     n = s.size
     h = np.diff(s)
+    steps = (h / 8.0, h / 6.0, h / 3.0, h * h / 12.0)
     lay = layout(n)
-    # d R / d ln P*: only the interval equations depend on P*, through -h f_P (Simpson weights)
-    dres_dp = np.zeros(12 * n)
-    dres_dp[eq.N_LEFT : eq.N_LEFT + 12 * (n - 1)] = (-h[:, None] * eq.rhs_dp()[None, :]).ravel()
-    dres_dm = np.zeros(12 * n)
-    dres_dm[12 * n - eq.N_RIGHT + eq.TORQUE_ROW] = -1.0
-    rhs_cols = np.empty((12 * n, 3))
-    rhs_cols[:, 1] = (-p_star * dres_dp)[lay.row_perm]
-    rhs_cols[:, 2] = (-dres_dm)[lay.row_perm]
+    # right-hand sides, folded order: -R (per iteration), -P* dR/dP* and -dR/dM*, where
+    # only the interval equations depend on P* (through -h f_P, Simpson weights) and only
+    # the junction torque balance on M*
+    rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
+    rhs_cols[lay.dp_rows, 1] = -p_star * (-h[None, :] * lay.dp_values[:, None])
+    rhs_cols[lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
     y = np.array(y, dtype=float)
     step = math.inf
     history = []
     for it in range(1, max_iter + 1):
-        res, band = _assemble(s, y, p_star, ratio, torque)
-        rhs_cols[:, 0] = -res
+        res, band = _assemble(y, p_star, ratio, torque, steps, lay)
+        np.negative(res, out=rhs_cols[:, 0])
         _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
-        if info != 0 or not np.all(np.isfinite(sol)):
+        if info != 0 or not math.isfinite(sol.sum()):
             raise NewtonFailure("non-finite Newton step")
-        sol = sol[lay.col_of]  # back to node-by-node order
-        delta = sol[:, 0].reshape(n, 12).T
-        scale = 1.0 + np.max(np.abs(y), axis=1, keepdims=True)
-        step = float(np.max(np.abs(delta) / scale))
+        delta = sol[:, 0].take(lay.col_of).reshape(n, eq.N_STATE).T  # node-by-node order
+        scale = 1.0 + np.abs(y).max(axis=1, keepdims=True)
+        step = float((np.abs(delta) / scale).max())
         y = y + delta
         history.append(step)
         # converged (quadratic convergence: the next step would be ~ step^2)
         # quadratic_tol: a Newton step that small leaves an error ~ C step^2 <~ 1e-10 (C = O(1-10)
         # measured on this problem, see tests), far below the discretisation error
         if step < tol or step < quadratic_tol:
-            res, _ = residual(s, y, p_star, ratio, torque)
+            res_int, left, right, _, slopes = _residual_parts(y, p_star, ratio, torque, steps[:2])
+            worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
+            tangents = sol[:, 1:].take(lay.col_of, axis=0)
             return NewtonResult(
                 y=y,
-                dy_dlogp=sol[:, 1].reshape(n, 12).T,
-                dy_dtorque=sol[:, 2].reshape(n, 12).T,
+                dy_dlogp=tangents[:, 0].reshape(n, eq.N_STATE).T,
+                dy_dtorque=tangents[:, 1].reshape(n, eq.N_STATE).T,
                 iterations=it,
-                residual=float(np.max(np.abs(res))),
+                residual=float(worst),
                 step=step,
                 history=tuple(history),
+                slopes=slopes,
             )
         if step > 1e3 or not np.all(np.isfinite(y)):
             break

@@ -145,26 +145,40 @@ def _contact_margin(sol: Solution) -> float:
     Hermite interpolant (8 points per interval).
     """
     y, s = sol.y, sol.s
-    phys = eq.to_physical(s, y)
-    phi = phys[eq.TH_P, -1]
-    xj, yj = phys[eq.X_P, -1], phys[eq.Y_P, -1]
-    fine = np.linspace(0.0, 1.0, 9)[:-1]
-    s_fine = np.concatenate([(s[:-1, None] + np.diff(s)[:, None] * fine[None, :]).ravel(), [0.5]])
-    rows = [eq.X_P, eq.Y_P, eq.TH_P, eq.X_M, eq.Y_M, eq.TH_M]  # only what u needs (issue 12)
-    slopes = eq.rhs(y, sol.p_star, sol.ratio)[rows]
-    dense = hermite_resample(s, y[rows], s_fine, slopes)
-    dense[0] += s_fine  # x = u + s* (to_physical)
-    dense[3] += s_fine
-    best = -math.inf
-    for ix, iy, ith in ((0, 1, 2), (3, 4, 5)):
-        u, _ = seam_coordinates(dense[ix], dense[iy], xj, yj, phi)
-        du = np.cos(dense[ith] - phi)
-        peaks = np.nonzero((du[:-2] > 0) & (du[1:-1] <= 0))[0] + 1  # du/ds changes + to -
-        if peaks.size:
-            best = max(best, float(np.max(u[peaks])))
-        else:
-            best = max(best, float(u[np.argmin(du[:-1])]))
-    return best
+    slopes = sol.newton.slopes
+    if slopes is None:
+        slopes = eq.rhs(y, sol.p_star, sol.ratio)
+    phi = float(y[eq.TH_P, -1])
+    xj, yj = float(y[eq.X_P, -1] + s[-1]), float(y[eq.Y_P, -1])  # x = u + s* (to_physical)
+    # u is linear in (x, y): its cubic Hermite interpolant is that of u at the nodes with
+    # slopes du/ds = (dx/ds, dy/ds) . (cos phi, sin phi); both rods at once (issue 12)
+    u_nodes, _ = seam_coordinates(y[_X] + s, y[_Y], xj, yj, phi)
+    u_slopes, _ = seam_coordinates(1.0 + slopes[_X], slopes[_Y], 0.0, 0.0, phi)
+    nodal = np.concatenate([u_nodes, y[_TH]])  # (4, n): u+, u-, th+, th-
+    nodal_slopes = np.concatenate([u_slopes, slopes[_TH]])
+    h = np.diff(s)
+    d0, d1 = nodal_slopes[:, :-1] * h, nodal_slopes[:, 1:] * h
+    coef = np.stack([nodal[:, :-1], d0, nodal[:, 1:], d1], axis=-1)  # (4, n - 1, 4)
+    dense = np.empty((4, (s.size - 1) * _FINE.size + 1))
+    dense[:, :-1] = (coef @ _BASIS).reshape(4, -1)  # at s_i + t h_i, t = 0, 1/8, ..., 7/8
+    dense[:, -1] = nodal[:, -1]
+    u, du = dense[:2], np.cos(dense[2:] - phi)
+    peaks = (du[:, :-2] > 0) & (du[:, 1:-1] <= 0)  # du/ds changes + to -
+    at_peaks = np.max(np.where(peaks, u[:, 1:-1], -math.inf), axis=1)
+    shoulder = u[[0, 1], np.argmin(du[:, :-1], axis=1)]
+    return float(np.max(np.where(np.any(peaks, axis=1), at_peaks, shoulder)))
+
+
+_X, _Y, _TH = [eq.X_P, eq.X_M], [eq.Y_P, eq.Y_M], [eq.TH_P, eq.TH_M]
+_FINE = np.linspace(0.0, 1.0, 9)[:-1]  # 8 points per interval
+_BASIS = np.array(  # cubic Hermite basis h00, h10, h01, h11 at _FINE
+    [
+        (1 + 2 * _FINE) * (1 - _FINE) ** 2,
+        _FINE * (1 - _FINE) ** 2,
+        _FINE**2 * (3 - 2 * _FINE),
+        _FINE**2 * (_FINE - 1),
+    ]
+)
 
 
 def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
