@@ -68,7 +68,7 @@ class Layout:
         row_perm: equation order, ``row_perm[new] = old`` (old = the order of
             :func:`.collocation.residual`: left BCs, intervals, right BCs).
         col_of: ``col_of[old] = new`` for the unknowns (old = 12 i + component).
-        interval_index: flat band-storage indices, shape (2 * len(BLOCK), 2, n - 1): the
+        interval_index: flat indices into the column-major band storage, shape (2 * len(BLOCK), 2, n - 1): the
             entries of A_i then of B_i, per rod, per interval.
         bc_index: flat indices of the N_LEFT pins, then the nonzeros of bc_right_jac.
         bc_right_nz: (row, col) of the nonzeros of bc_right_jac, in bc_index order.
@@ -137,7 +137,7 @@ def layout(n: int) -> Layout:
     new_row[row_perm] = np.arange(n_unk)
     nr = new_row[all_r]
     kl, ku = int(np.max(nr - all_c)), int(np.max(all_c - nr))
-    flat = (kl + ku + nr - all_c) * n_unk + all_c
+    flat = all_c * (2 * kl + ku + 1) + (kl + ku + nr - all_c)  # Fortran order (column-major)
     n_int = old_r.size
     interval_rows = new_row[eq.N_LEFT : n_unk - eq.N_RIGHT].reshape(n - 1, eq.N_STATE).T.copy()
     dp_comp = np.nonzero(eq.rhs_dp())[0]

@@ -25,7 +25,8 @@ import numpy as np
 
 from tubenet_cli.physics import equations as eq
 from tubenet_cli.physics.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
-from tubenet_cli.physics.lapack import gbsv as _gbsv
+from tubenet_cli.physics.lapack import gbtrf as _gbtrf
+from tubenet_cli.physics.lapack import gbtrs as _gbtrs
 from tubenet_cli.physics.linear import linear_limit
 
 __all__ = [
@@ -145,17 +146,15 @@ _DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
 
 @lru_cache(maxsize=64)
 def _band_template(n: int, ratio: float) -> np.ndarray:
-    """Band storage (read-only) with the boundary-condition rows filled, the rest zero.
-
-    The pins of bc_left and the entries of bc_right_jac depend only on (n, r).
-    """
+    """Band storage, transposed (n_unknowns, rows), read-only: the boundary-condition
+    entries filled, the rest zero (the pins of bc_left and bc_right_jac depend on (n, r))."""
     lay = layout(n)
-    band = np.zeros((lay.rows, eq.N_STATE * n))
-    flat = band.reshape(-1)
+    storage = np.zeros((eq.N_STATE * n, lay.rows))
+    flat = storage.reshape(-1)
     flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
     flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
-    band.setflags(write=False)
-    return band
+    storage.setflags(write=False)
+    return storage
 
 
 def _assemble(y, p_star, ratio, torque, steps, lay):
@@ -191,9 +190,9 @@ def _assemble(y, p_star, ratio, torque, steps, lay):
     entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
     entries[_DIAG] -= 1.0  # -I in A_i
     entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
-    band = _band_template(n, float(ratio)).copy()
-    band.reshape(-1)[lay.interval_index.reshape(entries.shape)] = entries
-    return res, band
+    storage = _band_template(n, float(ratio)).copy()
+    storage.reshape(-1)[lay.interval_index.reshape(entries.shape)] = entries
+    return res, storage.T  # (rows, n_unknowns), column-major as LAPACK wants it
 
 
 @dataclass
@@ -230,19 +229,15 @@ def newton(
     h = np.diff(s)
     steps = (h / 8.0, h / 6.0, h / 3.0, h * h / 12.0)
     lay = layout(n)
-    # right-hand sides, folded order: -R (per iteration), -P* dR/dP* and -dR/dM*, where
-    # only the interval equations depend on P* (through -h f_P, Simpson weights) and only
-    # the junction torque balance on M*
-    rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
-    rhs_cols[lay.dp_rows, 1] = -p_star * (-h[None, :] * lay.dp_values[:, None])
-    rhs_cols[lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
     y = np.array(y, dtype=float)
+    factorise, solve = _gbtrf(), _gbtrs()
     step = math.inf
     history = []
     for it in range(1, max_iter + 1):
         res, band = _assemble(y, p_star, ratio, torque, steps, lay)
-        np.negative(res, out=rhs_cols[:, 0])
-        _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
+        lu, piv, info = factorise(band, lay.kl, lay.ku, overwrite_ab=1)
+        if info == 0:
+            sol, info = solve(lu, lay.kl, lay.ku, np.negative(res)[:, None], piv, overwrite_b=1)
         if info != 0 or not math.isfinite(sol.sum()):
             raise NewtonFailure("non-finite Newton step")
         delta = sol[:, 0].take(lay.col_of).reshape(n, eq.N_STATE).T  # node-by-node order
@@ -254,9 +249,9 @@ def newton(
         # quadratic_tol: a Newton step that small leaves an error ~ C step^2 <~ 1e-10 (C = O(1-10)
         # measured on this problem, see tests), far below the discretisation error
         if step < tol or step < quadratic_tol:
+            tangents = _tangents(lu, piv, lay, h, p_star)
             res_int, left, right, _, slopes = _residual_parts(y, p_star, ratio, torque, steps[:2])
             worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
-            tangents = sol[:, 1:].take(lay.col_of, axis=0)
             return NewtonResult(
                 y=y,
                 dy_dlogp=tangents[:, 0].reshape(n, eq.N_STATE).T,
@@ -270,6 +265,21 @@ def newton(
         if step > 1e3 or not np.all(np.isfinite(y)):
             break
     raise NewtonFailure(f"Newton did not converge (last scaled step {step:.2e})")
+
+
+def _tangents(lu, piv, lay, h, p_star) -> np.ndarray:
+    """dy/dlnP* and dy/dM* (columns, node-by-node order) from the LU factors of the Jacobian.
+
+    J dy/dlnP* = -P* dR/dP*: only the interval equations depend on P* (through -h f_P,
+    Simpson weights); J dy/dM* = -dR/dM*: only the junction torque balance depends on M*.
+    """
+    rhs = np.zeros((eq.N_STATE * lay.n, 2), order="F")
+    rhs[lay.dp_rows, 0] = -p_star * (-h[None, :] * lay.dp_values[:, None])
+    rhs[lay.right_rows[eq.TORQUE_ROW], 1] = 1.0
+    sol, info = _gbtrs()(lu, lay.kl, lay.ku, rhs, piv, overwrite_b=1)
+    if info != 0 or not math.isfinite(sol.sum()):
+        raise NewtonFailure("non-finite tangent")
+    return sol.take(lay.col_of, axis=0)
 
 
 def hermite_resample(

@@ -88,10 +88,11 @@ def rhs(y: np.ndarray, p_star: float, ratio: float) -> np.ndarray:
     Both rods at once, ``y`` seen as (rod, 6, ...): the stiff rod carries +P* and
     the stiffness factor 1, the soft rod -P* and r.
     """
-    shape = np.shape(y)
+    y = np.asarray(y)
+    shape = y.shape
     if len(shape) == 1:  # one state
-        return rhs(np.reshape(y, (N_STATE, 1)), p_star, ratio)[:, 0]
-    rods = np.reshape(y, (2, 6) + shape[1:])
+        return rhs(y.reshape(N_STATE, 1), p_star, ratio)[:, 0]
+    rods = y.reshape((2, 6) + shape[1:])
     out = np.empty_like(rods)
     th, ka, nn, tt = rods[:, 0], rods[:, 1], rods[:, 2], rods[:, 3]
     out[:, 0] = ka  # dtheta/ds = kappa
@@ -101,9 +102,8 @@ def rhs(y: np.ndarray, p_star: float, ratio: float) -> np.ndarray:
     n_ka = nn * ka
     np.subtract(p_star, n_ka[0], out=out[0, 3])  # dT/ds = +-P* - N kappa (normal force)
     np.subtract(-p_star, n_ka[1], out=out[1, 3])
-    half = np.sin(0.5 * th)
-    np.multiply(half, half, out=out[:, 4])  # d(x - s)/ds = cos theta - 1 = -2 sin^2(theta/2)
-    out[:, 4] *= -2.0
+    half = np.sin(0.5 * th)  # d(x - s)/ds = cos theta - 1 = -2 sin^2(theta/2) (exact x2 scaling)
+    np.multiply(half, -2.0 * half, out=out[:, 4])
     np.sin(th, out=out[:, 5])  # dy/ds = sin theta
     return out.reshape(shape)
 

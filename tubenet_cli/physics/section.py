@@ -151,22 +151,33 @@ def _contact_margin(sol: Solution) -> float:
     phi = float(y[eq.TH_P, -1])
     xj, yj = float(y[eq.X_P, -1] + s[-1]), float(y[eq.Y_P, -1])  # x = u + s* (to_physical)
     # u is linear in (x, y): its cubic Hermite interpolant is that of u at the nodes with
-    # slopes du/ds = (dx/ds, dy/ds) . (cos phi, sin phi); both rods at once (issue 12)
-    u_nodes, _ = seam_coordinates(y[_X] + s, y[_Y], xj, yj, phi)
-    u_slopes, _ = seam_coordinates(1.0 + slopes[_X], slopes[_Y], 0.0, 0.0, phi)
-    nodal = np.concatenate([u_nodes, y[_TH]])  # (4, n): u+, u-, th+, th-
-    nodal_slopes = np.concatenate([u_slopes, slopes[_TH]])
+    # slopes du/ds = (dx/ds, dy/ds) . (cos phi, sin phi); both rods, nodes and slopes in
+    # one projection (issue 12)
+    origin = np.array([[xj], [xj], [0.0], [0.0]])
+    u, _ = seam_coordinates(
+        np.concatenate([y[_X] + s, 1.0 + slopes[_X]]),
+        np.concatenate([y[_Y], slopes[_Y]]),
+        origin,
+        np.array([[yj], [yj], [0.0], [0.0]]),
+        phi,
+    )
+    nodal = np.concatenate([u[:2], y[_TH]])  # (4, n): u+, u-, theta+, theta-
+    nodal_slopes = np.concatenate([u[2:], slopes[_TH]])
     h = np.diff(s)
-    d0, d1 = nodal_slopes[:, :-1] * h, nodal_slopes[:, 1:] * h
-    coef = np.stack([nodal[:, :-1], d0, nodal[:, 1:], d1], axis=-1)  # (4, n - 1, 4)
-    dense = np.empty((4, (s.size - 1) * _FINE.size + 1))
-    dense[:, :-1] = (coef @ _BASIS).reshape(4, -1)  # at s_i + t h_i, t = 0, 1/8, ..., 7/8
-    dense[:, -1] = nodal[:, -1]
+    coef = np.stack(
+        [nodal[:, :-1], nodal_slopes[:, :-1] * h, nodal[:, 1:], nodal_slopes[:, 1:] * h], axis=-1
+    )
+    # at s_i + t h_i, t = 0, 1/8, ..., 7/8 (the junction itself is never a candidate)
+    dense = (coef.reshape(-1, 4) @ _BASIS).reshape(4, -1)
     u, du = dense[:2], np.cos(dense[2:] - phi)
-    peaks = (du[:, :-2] > 0) & (du[:, 1:-1] <= 0)  # du/ds changes + to -
-    at_peaks = np.max(np.where(peaks, u[:, 1:-1], -math.inf), axis=1)
-    shoulder = u[[0, 1], np.argmin(du[:, :-1], axis=1)]
-    return float(np.max(np.where(np.any(peaks, axis=1), at_peaks, shoulder)))
+    peaks = (du[:, :-1] > 0) & (du[:, 1:] <= 0)  # du/ds changes + to -
+    at_peaks = np.where(peaks, u[:, 1:], -math.inf).max(axis=1).tolist()
+    best = -math.inf
+    for rod, value in enumerate(at_peaks):
+        if value == -math.inf:  # no interior maximum yet: u at the shoulder
+            value = float(u[rod, du[rod].argmin()])
+        best = max(best, value)
+    return best
 
 
 _X, _Y, _TH = [eq.X_P, eq.X_M], [eq.Y_P, eq.Y_M], [eq.TH_P, eq.TH_M]
@@ -183,12 +194,13 @@ _BASIS = np.array(  # cubic Hermite basis h00, h10, h01, h11 at _FINE
 
 def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
     """Build the :class:`CrossSection` of a converged continuation :class:`Solution`."""
-    phys = eq.to_physical(sol.s, sol.y)
-    phi = float(phys[eq.TH_P, -1])
-    w_eff = 2.0 * float(phys[eq.X_P, -1])
+    y, s = sol.y, sol.s
+    phi = float(y[eq.TH_P, -1])
+    w_eff = 2.0 * float(y[eq.X_P, -1] + s[-1])  # x = u + s* (to_physical)
     compliance = float(sol.newton.dy_dtorque[eq.TH_P, -1])  # dphi/dM*
     profile = None
     if with_profile:
+        phys = eq.to_physical(s, y)
         profile = SectionProfile(
             sol.s.copy(),
             *(phys[k].copy() for k in (eq.X_P, eq.Y_P, eq.TH_P, eq.KA_P, eq.N_P, eq.T_P)),
@@ -199,7 +211,7 @@ def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
         ratio=sol.ratio,
         phi=phi,
         w_eff=w_eff,
-        h_eff=float(phys[eq.Y_M, 0] - phys[eq.Y_P, 0]),
+        h_eff=float(y[eq.Y_M, 0] - y[eq.Y_P, 0]),
         kappa0=network_curvature(phi, w_eff),
         stiffness=1.0 / compliance,
         contact_margin=_contact_margin(sol),
