@@ -68,6 +68,8 @@ class Layout:
         row_perm: equation order, ``row_perm[new] = old`` (old = the order of
             :func:`.collocation.residual`: left BCs, intervals, right BCs).
         col_of: ``col_of[old] = new`` for the unknowns (old = 12 i + component).
+        state_cols: the new column of state component c at node i at ``c * n + i``: taking
+            a solution vector at these gives the (12, n) state, C-contiguous.
         interval_index: flat indices into the column-major band storage, shape (2 * len(BLOCK), 2, n - 1): the
             entries of A_i then of B_i, per rod, per interval.
         bc_index: flat indices of the N_LEFT pins, then the nonzeros of bc_right_jac.
@@ -84,6 +86,7 @@ class Layout:
     rows: int
     row_perm: np.ndarray
     col_of: np.ndarray
+    state_cols: np.ndarray
     interval_index: np.ndarray
     bc_index: np.ndarray
     bc_right_nz: tuple[np.ndarray, np.ndarray]
@@ -148,6 +151,7 @@ def layout(n: int) -> Layout:
         rows=2 * kl + ku + 1,
         row_perm=row_perm,
         col_of=col_of,
+        state_cols=col_of.reshape(n, eq.N_STATE).T.ravel(),
         interval_index=flat[:n_int].reshape(old_r.shape),
         bc_index=flat[n_int:],
         bc_right_nz=(jr, jc),

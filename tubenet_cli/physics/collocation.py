@@ -240,7 +240,7 @@ def newton(
             sol, info = solve(lu, lay.kl, lay.ku, np.negative(res)[:, None], piv, overwrite_b=1)
         if info != 0 or not math.isfinite(sol.sum()):
             raise NewtonFailure("non-finite Newton step")
-        delta = sol[:, 0].take(lay.col_of).reshape(n, eq.N_STATE).T  # node-by-node order
+        delta = sol[:, 0].take(lay.state_cols).reshape(eq.N_STATE, n)
         scale = 1.0 + np.abs(y).max(axis=1, keepdims=True)
         step = float((np.abs(delta) / scale).max())
         y = y + delta
@@ -254,8 +254,8 @@ def newton(
             worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
             return NewtonResult(
                 y=y,
-                dy_dlogp=tangents[:, 0].reshape(n, eq.N_STATE).T,
-                dy_dtorque=tangents[:, 1].reshape(n, eq.N_STATE).T,
+                dy_dlogp=tangents[0],
+                dy_dtorque=tangents[1],
                 iterations=it,
                 residual=float(worst),
                 step=step,
@@ -268,7 +268,7 @@ def newton(
 
 
 def _tangents(lu, piv, lay, h, p_star) -> np.ndarray:
-    """dy/dlnP* and dy/dM* (columns, node-by-node order) from the LU factors of the Jacobian.
+    """dy/dlnP* and dy/dM*, shape (2, 12, n), from the LU factors of the Jacobian.
 
     J dy/dlnP* = -P* dR/dP*: only the interval equations depend on P* (through -h f_P,
     Simpson weights); J dy/dM* = -dR/dM*: only the junction torque balance depends on M*.
@@ -279,7 +279,7 @@ def _tangents(lu, piv, lay, h, p_star) -> np.ndarray:
     sol, info = _gbtrs()(lu, lay.kl, lay.ku, rhs, piv, overwrite_b=1)
     if info != 0 or not math.isfinite(sol.sum()):
         raise NewtonFailure("non-finite tangent")
-    return sol.take(lay.col_of, axis=0)
+    return sol.T.take(lay.state_cols, axis=1).reshape(2, eq.N_STATE, lay.n)
 
 
 def hermite_resample(
