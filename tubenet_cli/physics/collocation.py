@@ -25,8 +25,7 @@ import numpy as np
 
 from tubenet_cli.physics import equations as eq
 from tubenet_cli.physics.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
-from tubenet_cli.physics.lapack import gbtrf as _gbtrf
-from tubenet_cli.physics.lapack import gbtrs as _gbtrs
+from tubenet_cli.physics.lapack import gbsv as _gbsv
 from tubenet_cli.physics.linear import linear_limit
 
 __all__ = [
@@ -229,18 +228,24 @@ def newton(
     h = np.diff(s)
     steps = (h / 8.0, h / 6.0, h / 3.0, h * h / 12.0)
     lay = layout(n)
+    # right-hand sides, folded order: -R (per iteration), then -P* dR/dP* and -dR/dM* for the
+    # tangents: only the interval equations depend on P* (through -h f_P, Simpson weights),
+    # only the junction torque balance on M*. All three share one LU factorisation.
+    rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
+    rhs_cols[lay.dp_rows, 1] = -p_star * (-h[None, :] * lay.dp_values[:, None])
+    rhs_cols[lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
     y = np.array(y, dtype=float)
-    factorise, solve = _gbtrf(), _gbtrs()
     step = math.inf
     history = []
     for it in range(1, max_iter + 1):
         res, band = _assemble(y, p_star, ratio, torque, steps, lay)
-        lu, piv, info = factorise(band, lay.kl, lay.ku, overwrite_ab=1)
-        if info == 0:
-            sol, info = solve(lu, lay.kl, lay.ku, np.negative(res)[:, None], piv, overwrite_b=1)
+        np.negative(res, out=rhs_cols[:, 0])
+        _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
         if info != 0 or not math.isfinite(sol.sum()):
             raise NewtonFailure("non-finite Newton step")
-        delta = sol[:, 0].take(lay.state_cols).reshape(eq.N_STATE, n)
+        # back to states (12, n), C-contiguous: the step, then the two tangents
+        states = sol.T.take(lay.state_cols, axis=1).reshape(3, eq.N_STATE, n)
+        delta = states[0]
         scale = 1.0 + np.abs(y).max(axis=1, keepdims=True)
         step = float((np.abs(delta) / scale).max())
         y = y + delta
@@ -249,13 +254,12 @@ def newton(
         # quadratic_tol: a Newton step that small leaves an error ~ C step^2 <~ 1e-10 (C = O(1-10)
         # measured on this problem, see tests), far below the discretisation error
         if step < tol or step < quadratic_tol:
-            tangents = _tangents(lu, piv, lay, h, p_star)
             res_int, left, right, _, slopes = _residual_parts(y, p_star, ratio, torque, steps[:2])
             worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
             return NewtonResult(
                 y=y,
-                dy_dlogp=tangents[0],
-                dy_dtorque=tangents[1],
+                dy_dlogp=states[1],
+                dy_dtorque=states[2],
                 iterations=it,
                 residual=float(worst),
                 step=step,
@@ -265,21 +269,6 @@ def newton(
         if step > 1e3 or not np.all(np.isfinite(y)):
             break
     raise NewtonFailure(f"Newton did not converge (last scaled step {step:.2e})")
-
-
-def _tangents(lu, piv, lay, h, p_star) -> np.ndarray:
-    """dy/dlnP* and dy/dM*, shape (2, 12, n), from the LU factors of the Jacobian.
-
-    J dy/dlnP* = -P* dR/dP*: only the interval equations depend on P* (through -h f_P,
-    Simpson weights); J dy/dM* = -dR/dM*: only the junction torque balance depends on M*.
-    """
-    rhs = np.zeros((eq.N_STATE * lay.n, 2), order="F")
-    rhs[lay.dp_rows, 0] = -p_star * (-h[None, :] * lay.dp_values[:, None])
-    rhs[lay.right_rows[eq.TORQUE_ROW], 1] = 1.0
-    sol, info = _gbtrs()(lu, lay.kl, lay.ku, rhs, piv, overwrite_b=1)
-    if info != 0 or not math.isfinite(sol.sum()):
-        raise NewtonFailure("non-finite tangent")
-    return sol.T.take(lay.state_cols, axis=1).reshape(2, eq.N_STATE, lay.n)
 
 
 def hermite_resample(

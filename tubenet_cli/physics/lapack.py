@@ -1,14 +1,12 @@
-"""LAPACK ``dgbsv``, ``dgbtrf``, ``dgbtrs`` (banded LU) for the collocation Newton steps, loaded cheaply.
+"""LAPACK ``dgbsv`` (banded LU solve) for the collocation Newton steps, loaded cheaply.
 
 ``scipy.linalg.get_lapack_funcs("gbsv")`` returns the ``dgbsv`` of scipy's compiled
 wrapper ``scipy.linalg._flapack``; importing it that way runs the ``scipy.linalg``
 package's ``__init__`` (0.1-0.3 s of imports on this machine, a quarter of a
 200-point ``tubenet section --direct``: issue 12). :func:`gbsv` loads the same
-extension module directly (the same function objects, checked by
-``tests/cli/test_lazy_startup.py`` and ``tests/physics/test_band_layout.py``) and
-falls back to ``scipy.linalg`` if scipy's files are not laid out as expected.
-:func:`gbtrf` factorises once, :func:`gbtrs` reuses the factors (the Newton step,
-then the two tangents of the converged iteration).
+extension module directly (the same function object, checked by
+``tests/cli/test_lazy_startup.py``) and falls back to ``scipy.linalg`` if scipy's
+files are not laid out as expected.
 """
 
 from __future__ import annotations
@@ -20,34 +18,20 @@ from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["gbsv", "gbtrf", "gbtrs"]
+__all__ = ["gbsv"]
 
 _EXT_SUFFIXES = tuple(importlib.machinery.EXTENSION_SUFFIXES)
 
 
-@lru_cache(maxsize=4)
-def _routine(name: str):
+@lru_cache(maxsize=1)
+def gbsv():
+    """LAPACK ``dgbsv``: ``gbsv(kl, ku, ab, b, overwrite_ab=...)`` as in scipy (module docstring)."""
     try:
-        return getattr(_flapack(), "d" + name)
+        return _flapack().dgbsv
     except (ImportError, OSError, StopIteration, AttributeError):
         from scipy.linalg import get_lapack_funcs
 
-        return get_lapack_funcs(name, dtype=np.float64)
-
-
-def gbsv():
-    """LAPACK ``dgbsv``: ``gbsv(kl, ku, ab, b, overwrite_ab=...)`` as in scipy (module docstring)."""
-    return _routine("gbsv")
-
-
-def gbtrf():
-    """LAPACK ``dgbtrf``: ``lu, ipiv, info = gbtrf(ab, kl, ku, overwrite_ab=...)`` as in scipy."""
-    return _routine("gbtrf")
-
-
-def gbtrs():
-    """LAPACK ``dgbtrs``: ``x, info = gbtrs(lu, kl, ku, b, ipiv, overwrite_b=...)`` as in scipy."""
-    return _routine("gbtrs")
+        return get_lapack_funcs("gbsv", dtype=np.float64)
 
 
 def _flapack():
