@@ -8,11 +8,14 @@ Hermite-Simpson (Lobatto IIIA) scheme also used by ``scipy.integrate.solve_bvp``
     y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
     R_i = y_i+1 - y_i - h/6 (f_i + 4 f(y_m) + f_i+1) = 0
 
-The analytic Jacobian of the 12 n equations is block-banded (lower bandwidth
-18, upper 16 with the unknowns ordered node by node) and is solved by LAPACK
-``gbsv`` through :func:`scipy.linalg.solve_banded`. Each Newton solve returns,
-for free, the sensitivities dy/dlnP* (the continuation tangent) and dy/dM*
-(the point-torque response of Supp. F, i.e. the rotational compliance).
+The analytic Jacobian of the 12 n equations is banded: with the unknowns in the
+folded order of :mod:`.band_layout` (stiff rod out to the junction, soft rod back)
+its bandwidths are (6, 6), against (18, 16) node by node. It is assembled on its
+structural entries only, for all intervals at once, and solved by LAPACK ``gbsv``
+(:mod:`.lapack`). Each Newton solve returns, from the same factorisation, the
+sensitivities dy/dlnP* (the continuation tangent) and dy/dM* (the point-torque
+response of Supp. F, i.e. the rotational compliance), and dy/ds* at the nodes of
+the solution (for the contact margin).
 """
 
 from __future__ import annotations
