@@ -27,7 +27,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.collocation import hermite_resample
 from tubenet_cli.physics.continuation import Solution
 from tubenet_cli.physics.derived import network_curvature
 
@@ -122,13 +121,14 @@ class CrossSection:
     newton_iterations: int = 0
 
 
-def seam_coordinates(x, y, x_j: float, y_j: float, phi: float):
+def seam_coordinates(x, y, x_j: float | np.ndarray, y_j: float | np.ndarray, phi: float):
     """Seam frame of Supp. E(1): (u, v) of points (x, y) for the junction (x_j, y_j), angle phi.
 
     u = (x - x_j) cos phi + (y - y_j) sin phi runs along the seam (away from the tube),
     v = -(x - x_j) sin phi + (y - y_j) cos phi normal to it; same units as x and y. The
     one projection used by the contact margin, the pair gap and the contact model
-    (numpy functions: also valid for complex-step derivatives).
+    (numpy functions: also valid for complex-step derivatives; x_j, y_j may be arrays
+    that broadcast with x and y).
     """
     c, sn = np.cos(phi), np.sin(phi)
     return (x - x_j) * c + (y - y_j) * sn, -(x - x_j) * sn + (y - y_j) * c
