@@ -81,6 +81,11 @@ def run() -> None:
     # builds the first model (30-40 ms of each command that reads a design); the design
     # schema uses none. An explicit PYDANTIC_DISABLE_PLUGINS (even empty) is respected.
     os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
+    # OpenBLAS (numpy's and scipy's) starts one thread per core when numpy is imported:
+    # 0.1 s of CPU per command for nothing, the linear algebra here being small (banded
+    # LAPACK, dense systems of a few dozen unknowns). Set before numpy is imported; an
+    # explicit OPENBLAS_NUM_THREADS is respected (README, "Start-up").
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     try:
         main(standalone_mode=True)
     except DesignError as error:

@@ -28,7 +28,7 @@ from tubenet_cli.fabrication.pattern import AUTO_MARGIN, SeamPattern
 from tubenet_cli.fabrication.settings import Pt, ToolSettings
 from tubenet_cli.fabrication.strokes import Stroke, add_overlaps, merge_seams, unit_vector
 
-__all__ = ["sealing_strokes", "job_extent", "auto_origin", "bed_origin", "bed_problems"]
+__all__ = ["sealing_strokes", "sealing_extent", "job_extent", "auto_origin", "bed_origin", "bed_problems"]
 
 Box = tuple[float, float, float, float]
 
@@ -92,13 +92,35 @@ def auto_origin(extent: Box, bed: Pt) -> Pt:
     return mx - x0, my - y0
 
 
+_LAST_EXTENT: list[tuple[SeamPattern, float, float, Box]] = []  # the last pattern's extent
+
+
+def sealing_extent(pattern: SeamPattern, settings: ToolSettings) -> Box:
+    """``job_extent`` of the pattern's own sealing strokes, kept for the last pattern.
+
+    The bed check and the toolpath plan both place the same pattern (issue 12): the
+    extent depends on the pattern, the overlap (through the strokes) and the lead only.
+    """
+    for known, overlap, lead, extent in _LAST_EXTENT:
+        if known is pattern and overlap == settings.overlap and lead == settings.lead:
+            return extent
+    extent = job_extent(pattern, settings, sealing_strokes(pattern, settings))
+    _LAST_EXTENT[:] = [(pattern, settings.overlap, settings.lead, extent)]
+    return extent
+
+
 def bed_origin(
     pattern: SeamPattern, rig: Rig | ToolSettings, strokes: Sequence[Stroke] | None = None
 ) -> Pt:
-    """Where the design's (0, 0) sits on the bed, mm: ``rig.origin`` or automatic."""
+    """Where the design's (0, 0) sits on the bed, mm: ``rig.origin`` or automatic.
+
+    ``strokes`` defaults to the pattern's sealing strokes.
+    """
     settings = rig if isinstance(rig, ToolSettings) else ToolSettings.from_rig(rig)
     if settings.origin is not None:
         return settings.origin
+    if strokes is None:
+        return auto_origin(sealing_extent(pattern, settings), settings.bed)
     return auto_origin(job_extent(pattern, settings, strokes), settings.bed)
 
 
@@ -140,9 +162,8 @@ def off_bed(
 def bed_problems(design, pattern: SeamPattern) -> list[Problem]:
     """The whole job (welds, marks, strokes, leads) must lie on ``rig.bed_size``."""
     settings = ToolSettings.from_rig(design.rig)
-    strokes = sealing_strokes(pattern, settings)
-    x0, y0, x1, y1 = job_extent(pattern, settings, strokes)
-    ox, oy = bed_origin(pattern, settings, strokes)
+    x0, y0, x1, y1 = extent = sealing_extent(pattern, settings)
+    ox, oy = settings.origin if settings.origin is not None else auto_origin(extent, settings.bed)
     span = (x0 + ox, y0 + oy, x1 + ox, y1 + oy)
     problem = off_bed(design.source, design.rig, span, (ox, oy), settings.bed)
     return [problem] if problem is not None else []

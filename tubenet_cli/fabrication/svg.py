@@ -32,9 +32,11 @@ zeros dropped), so golden files can be compared as text.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from typing import Any, TextIO
 
+import numpy as np
+import shapely
 import svgwrite
 from shapely.geometry import LineString, Polygon
 from svgwrite.extensions import Inkscape
@@ -93,19 +95,31 @@ def _num(value: float) -> str:
 
 
 class _Flip:
+    """Design frame (mm) -> page coordinates, formatted; coordinates read as arrays.
+
+    ``shapely.get_coordinates`` reads a geometry's x, y in one call (a 1000-tube cut
+    outline has 10^5 vertices; iterating ``coords`` point by point took 0.3 s, issue 12).
+    The differences are taken on the same doubles, so the text is the same.
+    """
+
     def __init__(self, x0: float, y1: float):
         self.x0, self.y1 = x0, y1
 
-    def points(self, coords: Iterable[Sequence[float]]) -> str:
-        return " ".join(f"{_num(x - self.x0)},{_num(self.y1 - y)}" for x, y, *_ in coords)
+    def _pairs(self, xy: np.ndarray) -> list[str]:
+        us, vs = (xy[:, 0] - self.x0).tolist(), (self.y1 - xy[:, 1]).tolist()
+        return [f"{_num(u)},{_num(v)}" for u, v in zip(us, vs, strict=True)]
+
+    def _path(self, xy: np.ndarray) -> str:
+        first, *rest = self._pairs(xy)
+        return f"M {first} L {' '.join(rest)}"
 
     def line(self, line: LineString) -> str:
-        first, *rest = line.coords
-        return f"M {self.points([first])} L {self.points(rest)}"
+        return self._path(shapely.get_coordinates(line))
 
     def polygon(self, poly: Polygon) -> str:
+        # each ring without its closing point, closed by "Z"
         return " ".join(
-            self.line(LineString(ring.coords[:-1])) + " Z"
+            self._path(shapely.get_coordinates(ring)[:-1]) + " Z"
             for ring in [poly.exterior, *poly.interiors]
         )
 

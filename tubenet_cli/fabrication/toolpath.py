@@ -119,7 +119,7 @@ def _moves(strokes: Sequence[Stroke], c: ToolSettings) -> list[Move]:
         for k in range(c.passes if len(a) > 1 else 0):
             last = a if k % 2 == 0 else a[::-1]
             moves.extend(
-                Move("seal", float(x), float(y), c.seal_z, c.seal_feed, n) for x, y in last[1:]
+                Move("seal", x, y, c.seal_z, c.seal_feed, n) for x, y in last[1:].tolist()
             )
         ex, ey = moves[-1].x, moves[-1].y
         if c.lead > 0 and len(a) > 1:
@@ -156,7 +156,7 @@ def plan_toolpath(pattern: SeamPattern, rig: Rig, *, source: str = "<design>") -
     if min(c.seal_feed, c.travel_feed, c.plunge_feed) <= 0 or c.passes < 1:
         raise _problem(source, "rig", "speeds must be positive and passes at least 1")
     strokes = sealing_strokes(pattern, c)
-    ox, oy = bed_origin(pattern, c, strokes)
+    ox, oy = bed_origin(pattern, c)  # the extent of these strokes, as the bed check found it
     strokes = order_strokes([s.shifted(ox, oy) for s in strokes], c.start, c.passes)
     moves = _moves(strokes, c)
     xyz = np.array([(m.x, m.y, m.z) for m in moves])
