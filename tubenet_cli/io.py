@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import io
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +24,8 @@ def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
         with open(target, mode) as handle:
             handle.write(data)
         return
+    import tempfile  # here, not at the top: 4 ms of every command's start-up (issue 12)
+
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
     except OSError as error:
