@@ -7,6 +7,7 @@ requested output; messages, progress and warnings go to stderr.
 
 from __future__ import annotations
 
+import gc
 import os
 import sys
 
@@ -86,6 +87,12 @@ def run() -> None:
     # LAPACK, dense systems of a few dozen unknowns). Set before numpy is imported; an
     # explicit OPENBLAS_NUM_THREADS is respected (README, "Start-up").
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    # One command is one short process that allocates many long-lived objects (the modules
+    # at start-up, a toolpath's moves) and next to no cyclic garbage: the cyclic collector's
+    # passes re-scanned all of them (20 ms of `validate`, 0.2 s of a 1000-tube `svg`, 2.6 s
+    # of a 5000-tube one). Reference counting still frees everything; peak memory measured
+    # unchanged (README, "Start-up").
+    gc.disable()
     try:
         main(standalone_mode=True)
     except DesignError as error:
