@@ -15,6 +15,7 @@ install: system-deps ## create .venv and install tubenet with its dev tools (no 
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[dev]'
+	$(BIN)/python -m compileall -q tubenet_cli  # bytecode, as pip compiles a wheel's (README, Start-up)
 
 system-deps: ## optional Debian package for the SVG scale tests (rsvg-convert); never fails
 	@command -v rsvg-convert >/dev/null 2>&1 || { \

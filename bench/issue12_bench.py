@@ -13,6 +13,7 @@ times. Run from the repository root: ``.venv/bin/python bench/issue12_bench.py``
 from __future__ import annotations
 
 import argparse
+import compileall
 import glob
 import os
 import sys
@@ -42,6 +43,20 @@ def _cpu_best(fn, repeat: int = 5) -> float:
     return best
 
 
+def bytecode() -> str:
+    """Compile the package's bytecode where it is missing or stale, and say so.
+
+    The figures are those of the installed program: pip compiles a wheel's modules when
+    it installs them, ``make install`` those of the editable install. Python writes
+    none itself when ``PYTHONDONTWRITEBYTECODE`` is set (as on the shared machine);
+    every process would then compile tubenet's own modules from source again
+    (35-85 ms of ``validate``).
+    """
+    compileall.compile_dir(str(ROOT / "tubenet_cli"), quiet=1)
+    flag = "set" if os.environ.get("PYTHONDONTWRITEBYTECODE") else "not set"
+    return f"bytecode of tubenet_cli compiled (PYTHONDONTWRITEBYTECODE {flag})"
+
+
 def startup(n: int) -> list[str]:
     out = []
     cases = [
@@ -60,14 +75,26 @@ def startup(n: int) -> list[str]:
     for what, argv, target in cases:
         runs = run_process(argv, n, cwd=str(ROOT))
         out.append(row(what, runs, f"< {target} s", target))
-    # the slowest shipped prediction: one run of each, then n runs of the slowest
-    designs = sorted(glob.glob(str(ROOT / "designs" / "*.yaml")))
-    once = {d: run_process([TUBENET, "predict", d, "--json"], 1).median for d in designs}
-    slowest = max(once, key=once.__getitem__)
-    runs = run_process([TUBENET, "predict", slowest, "--json"], n)
-    name = Path(slowest).name
-    out.append(row(f"slowest predict --json ({name})", runs, "< 1.0 s", 1.0))
+    out.append(slowest_predict(n))
     return out
+
+
+def slowest_predict(n: int) -> str:
+    """The row of the slowest shipped ``predict --json`` (every design in ``designs/``).
+
+    One run of each design ranks them by CPU time (the machine's load stretches wall
+    times, so one wall time per design can name the wrong one); every design within
+    30 % of the first is then run ``n`` times, and the one with the largest CPU median
+    is reported (its wall median judged against the target, as every row).
+    """
+    designs = sorted(glob.glob(str(ROOT / "designs" / "*.yaml")))
+    once = {d: run_process([TUBENET, "predict", d, "--json"], 1, cwd=str(ROOT)) for d in designs}
+    top = max(r.cpu_median for r in once.values())
+    close = [d for d, r in once.items() if r.cpu_median >= 0.7 * top]
+    runs = {d: run_process([TUBENET, "predict", d, "--json"], n, cwd=str(ROOT)) for d in close}
+    slowest = max(runs, key=lambda d: runs[d].cpu_median)
+    name = Path(slowest).name
+    return row(f"slowest predict --json ({name})", runs[slowest], "< 1.0 s", 1.0)
 
 
 def networks(sizes: list[int], n: int, n_big: int) -> list[str]:
@@ -157,6 +184,7 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"machine: {os.cpu_count()} cores, load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}"
     )
+    print(bytecode())
     print(HEADER)
     for line in startup(args.n):
         print(line, flush=True)
