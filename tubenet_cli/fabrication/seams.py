@@ -49,7 +49,9 @@ Other shapes:
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
+import numpy as np
 import shapely
 from shapely.geometry import LineString, MultiPolygon, Point, Polygon, box
 from shapely.ops import unary_union
@@ -152,6 +154,13 @@ def _air(filled, closed):
     return MultiPolygon(holes) if len(holes) != 1 else holes[0]
 
 
+def _linestrings(paths: Sequence[Sequence[tuple[float, float]]]) -> list[LineString]:
+    """``[LineString(p) for p in paths]`` in one call (the same coordinates; issue 12)."""
+    sizes = [len(p) for p in paths]
+    flat = np.asarray([xy for p in paths for xy in p], dtype=float).reshape(-1, 2)
+    return list(shapely.linestrings(flat, indices=np.repeat(np.arange(len(paths)), sizes)))
+
+
 def _as_area(geom) -> Polygon | MultiPolygon:
     parts = polygons_of(geom)
     return parts[0] if len(parts) == 1 else MultiPolygon(parts)
@@ -208,19 +217,21 @@ def seam_pattern(design: Design) -> SeamPattern:
     net = design.network
     sw = net.seam_width * MM
     lines = tube_seam_lines(net)
-    seams = [LineString(seg) for seg in lines]
+    paths: list[Sequence[tuple[float, float]]] = list(lines)
     kinds = ["tube"] * len(lines)
     labels = [f"tube seam {k}" for k in range(len(lines))]
     for end in _end_seams(design, lines):
-        seams.append(LineString(end.points))
+        paths.append(end.points)
         kinds.append(end.kind)
         labels.append(end.label)
     for i, (a, b) in enumerate(net.extra_seams):
-        seams.append(LineString([(a[0] * MM, a[1] * MM), (b[0] * MM, b[1] * MM)]))
+        paths.append([(a[0] * MM, a[1] * MM), (b[0] * MM, b[1] * MM)])
         kinds.append("extra")
         labels.append(f"extra seam {i}")
+    seams = _linestrings(paths)
 
-    welded = unary_union([s.buffer(sw / 2) for s in seams])
+    # LineString.buffer's own defaults (16 segments per quarter circle), one call for all
+    welded = unary_union(shapely.buffer(np.asarray(seams, dtype=object), sw / 2, quad_segs=16))
     upper = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet upper")
     lower = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet lower")
     mouth = LineString([lower.coords[-1], upper.coords[-1]])
@@ -229,9 +240,12 @@ def seam_pattern(design: Design) -> SeamPattern:
     filled = unary_union([Polygon(p.exterior) for p in polygons_of(closed)])
     air = _air(filled, closed)
 
-    regions = [
-        Polygon([lo[0], lo[1], hi[1], hi[0]]) for lo, hi in zip(lines[:-1], lines[1:], strict=True)
-    ]
+    corners = np.asarray(lines, dtype=float)  # (n + 1, 2 ends, 2)
+    regions = list(
+        shapely.polygons(
+            np.stack([corners[:-1, 0], corners[:-1, 1], corners[1:, 1], corners[1:, 0]], 1)
+        )
+    )
     marks = _marks(lines, sw) if net.registration_marks else []
     return SeamPattern(
         seams=tuple(seams),

@@ -64,6 +64,20 @@ def _coords(line: LineString) -> np.ndarray:
     return a[keep]
 
 
+def _all_coords(lines: Sequence[LineString]) -> list[np.ndarray]:
+    """``[_coords(line) for line in lines]``, the vertices read in one call (issue 12)."""
+    if not len(lines):
+        return []
+    xy, owner = shapely.get_coordinates(np.asarray(lines, dtype=object), return_index=True)
+    cuts = np.searchsorted(owner, np.arange(1, len(lines)))
+    out = []
+    for a in np.split(xy, cuts):
+        keep = np.ones(len(a), bool)
+        keep[1:] = np.hypot(*np.diff(a, axis=0).T) > 1e-9
+        out.append(a[keep])
+    return out
+
+
 def unit_vector(v: np.ndarray) -> np.ndarray:
     n = float(np.hypot(v[0], v[1]))
     return v / n if n > 0 else np.zeros(2)
@@ -87,7 +101,7 @@ def merge_seams(seams: Sequence[LineString], tol: float = TOL) -> list[Stroke]:
     (a crossing goes straight through); an odd end out ends its stroke there.
     Zero-length seams become single-point strokes (spot welds).
     """
-    arrays = [_coords(s) for s in seams]
+    arrays = _all_coords(seams)
     edges = [i for i, a in enumerate(arrays) if len(a) > 1]
     strokes = [Stroke((tuple(arrays[i][0]),), (i,)) for i, a in enumerate(arrays) if len(a) == 1]
     if not edges:
