@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 from shapely import STRtree
-from shapely.geometry import LineString, Point
+from shapely.geometry import LineString
 from shapely.ops import substring
 
 __all__ = ["Pt", "TOL", "Stroke", "merge_seams", "add_overlaps", "unit_vector"]
@@ -166,14 +166,18 @@ def merge_seams(seams: Sequence[LineString], tol: float = TOL) -> list[Stroke]:
     return strokes
 
 
-def _extension(p: np.ndarray, d: np.ndarray, own: int, seams, tree, overlap, tol):
-    """Best path (k, 2) of ``overlap`` mm along a seam through ``p`` (not ``own``)."""
+def _extension(d: np.ndarray, own: int, seams, near: list[tuple[int, float]], overlap):
+    """Best path (k, 2) of ``overlap`` mm along a seam through an end (not ``own``).
+
+    ``near``: the seams within the junction tolerance of the end, in the index's order,
+    each with the end's position along it (mm from its start); ``d`` the direction the
+    stroke leaves the end.
+    """
     best, best_dot = None, -math.inf
-    for j in tree.query(Point(p), predicate="dwithin", distance=tol):
+    for j, s in near:
         if j == own:
             continue
         line = seams[j]
-        s = line.project(Point(p))
         for stop in (s + overlap, s - overlap):
             stop = min(max(stop, 0.0), line.length)
             if abs(stop - s) < 1e-9:
@@ -197,16 +201,26 @@ def add_overlaps(
     if overlap <= 0:
         return list(strokes)
     tree = STRtree(list(seams))
+    paths = [np.asarray(st.path) for st in strokes]
+    open_ = [k for k, st in enumerate(strokes) if not (st.closed or len(paths[k]) < 2)]
+    # every open stroke's tail and head (rows 2m, 2m + 1): the seams near each and where
+    # along them, in one index query and one projection (issue 12)
+    ends = shapely.points(np.array([paths[k][e] for k in open_ for e in (-1, 0)]).reshape(-1, 2))
+    which, cand = tree.query(ends, predicate="dwithin", distance=tol)
+    where = shapely.line_locate_point(np.asarray(seams, dtype=object)[cand], ends[which])
+    near: list[list[tuple[int, float]]] = [[] for _ in range(len(ends))]
+    for row, j, s in zip(which.tolist(), cand.tolist(), where.tolist(), strict=True):
+        near[row].append((j, s))
     result = []
-    for st in strokes:
-        a = np.asarray(st.path)
-        if st.closed or len(a) < 2:
+    rank = {k: m for m, k in enumerate(open_)}
+    for k, st in enumerate(strokes):
+        a = paths[k]
+        if k not in rank:
             result.append(st)
             continue
-        tail = _extension(
-            a[-1], unit_vector(a[-1] - a[-2]), st.seams[-1], seams, tree, overlap, tol
-        )
-        head = _extension(a[0], unit_vector(a[0] - a[1]), st.seams[0], seams, tree, overlap, tol)
+        m = rank[k]
+        tail = _extension(unit_vector(a[-1] - a[-2]), st.seams[-1], seams, near[2 * m], overlap)
+        head = _extension(unit_vector(a[0] - a[1]), st.seams[0], seams, near[2 * m + 1], overlap)
         parts = ([head[::-1][:-1]] if head is not None else []) + [a]
         parts += [tail[1:]] if tail is not None else []
         path = np.vstack(parts)
