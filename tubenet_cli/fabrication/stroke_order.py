@@ -91,9 +91,10 @@ def order_strokes(strokes: Sequence[Stroke], start: Pt, passes: int) -> list[Str
     s0 = np.asarray(start, float)
     here, nn, nn_flip = s0, [], np.zeros(n, bool)
     used = np.zeros(n, bool)  # a mask, not a sorted candidate list per step (issue 12)
+    (ax, ay), (bx, by) = np.array(pts[0].T), np.array(pts[2].T)  # contiguous columns
     for _ in range(n):
-        d0 = np.hypot(*(pts[0] - here).T)
-        d1 = np.hypot(*(pts[2] - here).T)
+        d0 = np.hypot(ax - here[0], ay - here[1])
+        d1 = np.hypot(bx - here[0], by - here[1])
         k = int(np.argmin(np.where(used, np.inf, np.minimum(d0, d1))))  # lowest index on ties
         nn_flip[k] = d1[k] < d0[k]
         nn.append(k)
