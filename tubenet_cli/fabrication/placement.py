@@ -28,7 +28,14 @@ from tubenet_cli.fabrication.pattern import AUTO_MARGIN, SeamPattern
 from tubenet_cli.fabrication.settings import Pt, ToolSettings
 from tubenet_cli.fabrication.strokes import Stroke, add_overlaps, merge_seams, unit_vector
 
-__all__ = ["sealing_strokes", "sealing_extent", "job_extent", "auto_origin", "bed_origin", "bed_problems"]
+__all__ = [
+    "sealing_strokes",
+    "sealing_extent",
+    "job_extent",
+    "auto_origin",
+    "bed_origin",
+    "bed_problems",
+]
 
 Box = tuple[float, float, float, float]
 

@@ -118,9 +118,7 @@ def _moves(strokes: Sequence[Stroke], c: ToolSettings) -> list[Move]:
         last = a
         for k in range(c.passes if len(a) > 1 else 0):
             last = a if k % 2 == 0 else a[::-1]
-            moves.extend(
-                Move("seal", x, y, c.seal_z, c.seal_feed, n) for x, y in last[1:].tolist()
-            )
+            moves.extend(Move("seal", x, y, c.seal_z, c.seal_feed, n) for x, y in last[1:].tolist())
         ex, ey = moves[-1].x, moves[-1].y
         if c.lead > 0 and len(a) > 1:
             lx, ly = np.array([ex, ey]) + c.lead * _tangent(last, True)
