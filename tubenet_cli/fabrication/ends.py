@@ -94,13 +94,22 @@ def half_ellipse(a: Point, b: Point, reach: float, outward: float) -> tuple[Poin
     x, so the arch leaves and meets the tube seams horizontally, like its
     neighbours, and never dips into them.
     """
+    return _as_points(_half_ellipse_xy(a, b, reach, outward))
+
+
+def _half_ellipse_xy(a: Point, b: Point, reach: float, outward: float) -> np.ndarray:
+    """:func:`half_ellipse` as an (ARCH_POINTS, 2) array, mm."""
     half = np.array([(b[0] - a[0]) / 2, (b[1] - a[1]) / 2])
     mid = np.array([(a[0] + b[0]) / 2, (a[1] + b[1]) / 2])
     theta = np.linspace(-math.pi / 2, math.pi / 2, ARCH_POINTS)
     bulge = np.array([outward * reach, 0.0])
     pts = mid + np.outer(np.sin(theta), half) + np.outer(np.cos(theta), bulge)
     pts[0], pts[-1] = a, b  # exact junctions with the tube seams
-    return tuple((float(x), float(y)) for x, y in pts)
+    return pts
+
+
+def _as_points(xy: np.ndarray) -> tuple[Point, ...]:
+    return tuple(map(tuple, xy.tolist()))
 
 
 def _arch_around(
@@ -110,13 +119,13 @@ def _arch_around(
     free_line = LineString(middle)
     free = ShapelyPoint(_end(middle, side))
     for _ in range(40):
-        pts = half_ellipse(a, b, reach, _sign(side))
-        arch = LineString(pts)
+        xy = _half_ellipse_xy(a, b, reach, _sign(side))
+        arch = LineString(xy)  # from the array: the same vertices, no per-point conversion
         gap = 0.0 if arch.intersects(free_line) else arch.distance(free)
         if gap >= clearance - 1e-9:
             break
         reach *= min(max(1.05, clearance / max(gap, 1e-3)), 2.0)
-    return pts
+    return _as_points(xy)
 
 
 def _end(seam: Segment, side: str) -> Point:
