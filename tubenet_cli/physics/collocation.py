@@ -8,11 +8,14 @@ Hermite-Simpson (Lobatto IIIA) scheme also used by ``scipy.integrate.solve_bvp``
     y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
     R_i = y_i+1 - y_i - h/6 (f_i + 4 f(y_m) + f_i+1) = 0
 
-The analytic Jacobian of the 12 n equations is block-banded (lower bandwidth
-18, upper 16 with the unknowns ordered node by node) and is solved by LAPACK
-``gbsv`` through :func:`scipy.linalg.solve_banded`. Each Newton solve returns,
-for free, the sensitivities dy/dlnP* (the continuation tangent) and dy/dM*
-(the point-torque response of Supp. F, i.e. the rotational compliance).
+The analytic Jacobian of the 12 n equations is banded: with the unknowns in the
+folded order of :mod:`.band_layout` (stiff rod out to the junction, soft rod back)
+its bandwidths are (6, 6), against (18, 16) node by node. It is assembled on its
+structural entries only, for all intervals at once, and solved by LAPACK ``gbsv``
+(:mod:`.lapack`). Each Newton solve returns, from the same factorisation, the
+sensitivities dy/dlnP* (the continuation tangent) and dy/dM* (the point-torque
+response of Supp. F, i.e. the rotational compliance), and dy/ds* at the nodes of
+the solution (for the contact margin).
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ from functools import lru_cache
 import numpy as np
 
 from tubenet_cli.physics import equations as eq
+from tubenet_cli.physics.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
 from tubenet_cli.physics.lapack import gbsv as _gbsv
 from tubenet_cli.physics.linear import linear_limit
 
@@ -37,7 +41,6 @@ __all__ = [
     "NewtonFailure",
 ]
 
-_LOWER, _UPPER = 18, 16
 _H_BULK = 1.0 / 48.0  # largest interval, units of W
 _PER_LAYER = (32.0, 6.0)  # node density c/l at the junction for the layers (l-, l+)
 _DECAY = (2.0, 4.0)  # the density of a layer decays as exp(-d / (decay l)) from the junction
@@ -93,99 +96,105 @@ def _mesh(layers: tuple[float, float], refine: float) -> Mesh:
     return Mesh(s=s, layers=layers, refine=refine)
 
 
-_BAND_ROWS = 2 * _LOWER + _UPPER + 1  # LAPACK band storage with room for pivoting fill-in
+def _residual_parts(y, p_star, ratio, torque, steps):
+    """Interval residuals (12, n - 1), bc_left, bc_right, y_mid and f = dy/ds* at the nodes.
 
-
-@lru_cache(maxsize=64)
-def _bc_index(n_nodes: int) -> np.ndarray:
-    """Flat index into LAPACK band storage of the boundary-condition rows."""
-    k = np.arange(12)
-    rows_l = np.repeat(np.arange(eq.N_LEFT), 12)
-    cols_l = np.tile(k, eq.N_LEFT)
-    rows_r = np.repeat(12 * n_nodes - 5 + np.arange(5), 12)
-    cols_r = np.tile(12 * (n_nodes - 1) + k, 5)
-    rows, cols = np.concatenate([rows_l, rows_r]), np.concatenate([cols_l, cols_r])
-    return (_LOWER + _UPPER + rows - cols) * (12 * n_nodes) + cols
-
-
-def _block_views(band: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Views (n - 1, 12, 12) of ``band`` (LAPACK band storage) on the interval blocks A_i, B_i.
-
-    Equation row N_LEFT + 12 i + k couples the unknowns 12 i + l (A_i) and 12 (i + 1) + l
-    (B_i); band storage keeps entry (row, col) at [KL + KU + row - col, col], an address
-    affine in (i, k, l): strides (12, n_cols, 1 - n_cols) elements. Writing the blocks
-    through these views fills the preallocated band in place (no index arrays).
+    ``steps`` = (h/8, h/6) of the mesh intervals.
     """
-    n_cols = band.shape[1]
-    item = band.itemsize
-    shape = (n_cols // 12 - 1, 12, 12)
-    strides = (12 * item, n_cols * item, (1 - n_cols) * item)
-    flat = band.reshape(-1)
-    views = []
-    for shift in (0, 12):  # B_i sits 12 columns right of A_i
-        start = (_LOWER + _UPPER + eq.N_LEFT - shift) * n_cols + shift
-        views.append(np.lib.stride_tricks.as_strided(flat[start:], shape, strides, writeable=True))
-    return views[0], views[1]
+    h8, h6 = steps
+    f = eq.rhs(y, p_star, ratio)
+    y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - h8 * (f[:, 1:] - f[:, :-1])
+    f_mid = eq.rhs(y_mid, p_star, ratio)
+    res_int = y[:, 1:] - y[:, :-1] - h6 * (f[:, :-1] + 4.0 * f_mid + f[:, 1:])
+    left, right = eq.bc_left(y[:, 0]), eq.bc_right(y[:, -1], ratio, torque)
+    return res_int, left, right, y_mid, f
 
 
 def residual(s, y, p_star, ratio, torque=0.0, h=None):
-    """Residual vector (length 12 n) of the collocation system; also y_mid."""
-    h = np.diff(s) if h is None else h
-    f = eq.rhs(y, p_star, ratio)
-    y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - (h / 8.0) * (f[:, 1:] - f[:, :-1])
-    f_mid = eq.rhs(y_mid, p_star, ratio)
-    res_int = y[:, 1:] - y[:, :-1] - (h / 6.0) * (f[:, :-1] + 4.0 * f_mid + f[:, 1:])
-    res = np.concatenate(
-        [eq.bc_left(y[:, 0]), res_int.T.ravel(), eq.bc_right(y[:, -1], ratio, torque)]
-    )
-    return res, y_mid
+    """Residual vector (length 12 n) of the collocation system; also y_mid.
 
-
-class _Workspace:
-    """Preallocated band storage for n nodes, its block views and boundary rows."""
-
-    def __init__(self, n_nodes: int) -> None:
-        self.band = np.zeros((_BAND_ROWS, 12 * n_nodes))
-        self.block_a, self.block_b = _block_views(self.band)
-        self.bc_index = _bc_index(n_nodes)
-        self.diag = np.arange(12)
-
-
-@lru_cache(maxsize=16)
-def _workspace(n_nodes: int) -> _Workspace:
-    return _Workspace(n_nodes)
-
-
-def _assemble(s, y, p_star, ratio, torque):
-    """Residual vector and LAPACK band storage of the Jacobian of the collocation system.
-
-    The band is a preallocated buffer per mesh size, refilled in place: valid until
-    the next call (``newton`` hands it straight to ``gbsv``, which overwrites it).
+    Order: the N_LEFT conditions at s* = 0, the 12 equations of each interval, the
+    N_RIGHT junction conditions.
     """
-    h = np.diff(s)
-    res, y_mid = residual(s, y, p_star, ratio, torque, h)
+    h = np.diff(s) if h is None else h
+    res_int, left, right, y_mid, _ = _residual_parts(y, p_star, ratio, torque, (h / 8.0, h / 6.0))
+    return np.concatenate([left, res_int.T.ravel(), right]), y_mid
+
+
+def _combination() -> np.ndarray:
+    """Matrix M with [A-entries; B-entries] = M X + [-diag; diag] (see :func:`_assemble`).
+
+    X stacks, per rod and interval, h/6 J_i + h/3 J_m (8 rows), h/6 J_i+1 + h/3 J_m (8),
+    h^2/12 J_m[a] J_i[b] (one row per pair of :data:`.band_layout.PAIRS`) and the same
+    with J_i+1. Entries in the order of :data:`.band_layout.BLOCK`.
+    """
+    n_e, n_j, n_p = len(BLOCK), len(J_ENTRIES), len(PAIRS)
+    lin = np.zeros((n_e, n_j))
+    quad = np.zeros((n_e, n_p))
+    for e, entry in enumerate(BLOCK):
+        for a, j_entry in enumerate(J_ENTRIES):
+            lin[e, a] = float(entry == j_entry)
+        for q, (a, b) in enumerate(PAIRS):
+            quad[e, q] = float(entry == (J_ENTRIES[a][0], J_ENTRIES[b][1]))
+    zl, zq = np.zeros_like(lin), np.zeros_like(quad)
+    return np.block([[-lin, zl, -quad, zq], [zl, -lin, zq, quad]])
+
+
+_MIX = _combination()
+_PAIR_A = np.array([a for a, _ in PAIRS])
+_PAIR_B = np.array([b for _, b in PAIRS])
+_DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
+
+
+@lru_cache(maxsize=64)
+def _band_template(n: int, ratio: float) -> np.ndarray:
+    """Band storage, transposed (n_unknowns, rows), read-only: the boundary-condition
+    entries filled, the rest zero (the pins of bc_left and bc_right_jac depend on (n, r))."""
+    lay = layout(n)
+    storage = np.zeros((eq.N_STATE * n, lay.rows))
+    flat = storage.reshape(-1)
+    flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
+    flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
+    storage.setflags(write=False)
+    return storage
+
+
+def _assemble(y, p_star, ratio, torque, steps, lay):
+    """Residual and LAPACK band storage of the Jacobian, both in the folded order of ``lay``.
+
+    Interval i couples y_i and y_i+1 through A_i = dR_i/dy_i and B_i = dR_i/dy_i+1.
+    With d y_mid / d y_i = I/2 + h/8 J_i and d y_mid / d y_i+1 = I/2 - h/8 J_i+1::
+
+        A_i = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
+        B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
+
+    computed on the 18 structural entries of each rod block (:mod:`.band_layout`)
+    for all rods and intervals at once, then scattered into a fresh copy of the
+    band (``gbsv`` overwrites it with its LU factors). ``steps`` = (h/8, h/6, h/3, h^2/12).
+    """
+    res_int, left, right, y_mid, _ = _residual_parts(y, p_star, ratio, torque, steps[:2])
     n = y.shape[1]
-    jac = eq.rhs_jac(np.concatenate([y, y_mid], axis=1), ratio)  # nodes, then midpoints
-    jn, jm = jac[:n], jac[n:]
-    hh = h[:, None, None]
-    # d y_mid / d y_i = I/2 + h/8 J_i and d y_mid / d y_i+1 = I/2 - h/8 J_i+1, so
-    # A_i = -I - h/6 J_i - 2h/3 J_m (I/2 + h/8 J_i) = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
-    # B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
-    left, right = jn[:-1], jn[1:]
-    common = (hh / 3.0) * jm
-    h6, h12 = hh / 6.0, hh * hh / 12.0
-    work = _workspace(n)
-    band = work.band
-    band.fill(0.0)
-    block_a, block_b, diag = work.block_a, work.block_b, work.diag
-    block_a[...] = -h6 * left - common - h12 * (jm @ left)
-    block_b[...] = -h6 * right - common + h12 * (jm @ right)
-    block_a[:, diag, diag] -= 1.0
-    block_b[:, diag, diag] += 1.0
-    band.reshape(-1)[work.bc_index] = np.concatenate(
-        [eq.BC_LEFT_JAC.ravel(), eq.bc_right_jac(ratio).ravel()]
-    )
-    return res, band
+    res = np.empty(eq.N_STATE * n)
+    res[lay.interval_rows] = res_int
+    res[lay.left_rows] = left
+    res[lay.right_rows] = right
+    _, h6, h3, h12 = steps
+    vals = eq.rod_jac_values(np.concatenate([y, y_mid], axis=1), ratio)  # (8, 2, 2n - 1)
+    n_j, n_p = vals.shape[0], _PAIR_A.size
+    mix = np.empty((_MIX.shape[1], 2, n - 1))
+    mid_h3 = h3 * vals[:, :, n:]
+    np.add(h6 * vals[:, :, : n - 1], mid_h3, out=mix[:n_j])
+    np.add(h6 * vals[:, :, 1:n], mid_h3, out=mix[n_j : 2 * n_j])
+    mid_pairs = h12 * vals[_PAIR_A, :, n:]
+    second = vals[_PAIR_B, :, :n]
+    np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * n_j : 2 * n_j + n_p])
+    np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * n_j + n_p :])
+    entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
+    entries[_DIAG] -= 1.0  # -I in A_i
+    entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
+    storage = _band_template(n, float(ratio)).copy()
+    storage.reshape(-1)[lay.interval_index.reshape(entries.shape)] = entries
+    return res, storage.T  # (rows, n_unknowns), column-major as LAPACK wants it
 
 
 @dataclass
@@ -199,6 +208,7 @@ class NewtonResult:
     residual: float  # max |R| of the discrete equations at the solution
     step: float  # last scaled Newton step
     history: tuple[float, ...] = ()  # scaled Newton steps, first to last
+    slopes: np.ndarray | None = None  # (12, n), dy/ds* at the nodes of the solution
 
 
 def newton(
@@ -219,41 +229,45 @@ def newton(
     """
     n = s.size
     h = np.diff(s)
-    # d R / d ln P*: only the interval equations depend on P*, through -h f_P (Simpson weights)
-    dres_dp = np.zeros(12 * n)
-    dres_dp[eq.N_LEFT : eq.N_LEFT + 12 * (n - 1)] = (-h[:, None] * eq.rhs_dp()[None, :]).ravel()
-    dres_dm = np.zeros(12 * n)
-    dres_dm[12 * n - 5 + eq.TORQUE_ROW] = -1.0
-    rhs_cols = np.empty((12 * n, 3))
-    rhs_cols[:, 1] = -p_star * dres_dp
-    rhs_cols[:, 2] = -dres_dm
+    steps = (h / 8.0, h / 6.0, h / 3.0, h * h / 12.0)
+    lay = layout(n)
+    # right-hand sides, folded order: -R (per iteration), then -P* dR/dP* and -dR/dM* for the
+    # tangents: only the interval equations depend on P* (through -h f_P, Simpson weights),
+    # only the junction torque balance on M*. All three share one LU factorisation.
+    rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
+    rhs_cols[lay.dp_rows, 1] = -p_star * (-h[None, :] * lay.dp_values[:, None])
+    rhs_cols[lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
     y = np.array(y, dtype=float)
     step = math.inf
     history = []
     for it in range(1, max_iter + 1):
-        res, band = _assemble(s, y, p_star, ratio, torque)
-        rhs_cols[:, 0] = -res
-        _, _, sol, info = _gbsv()(_LOWER, _UPPER, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
-        if info != 0 or not np.all(np.isfinite(sol)):
+        res, band = _assemble(y, p_star, ratio, torque, steps, lay)
+        np.negative(res, out=rhs_cols[:, 0])
+        _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
+        if info != 0 or not math.isfinite(sol.sum()):
             raise NewtonFailure("non-finite Newton step")
-        delta = sol[:, 0].reshape(n, 12).T
-        scale = 1.0 + np.max(np.abs(y), axis=1, keepdims=True)
-        step = float(np.max(np.abs(delta) / scale))
+        # back to states (12, n), C-contiguous: the step, then the two tangents
+        states = sol.T.take(lay.state_cols, axis=1).reshape(3, eq.N_STATE, n)
+        delta = states[0]
+        scale = 1.0 + np.abs(y).max(axis=1, keepdims=True)
+        step = float((np.abs(delta) / scale).max())
         y = y + delta
         history.append(step)
         # converged (quadratic convergence: the next step would be ~ step^2)
         # quadratic_tol: a Newton step that small leaves an error ~ C step^2 <~ 1e-10 (C = O(1-10)
         # measured on this problem, see tests), far below the discretisation error
         if step < tol or step < quadratic_tol:
-            res, _ = residual(s, y, p_star, ratio, torque)
+            res_int, left, right, _, slopes = _residual_parts(y, p_star, ratio, torque, steps[:2])
+            worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
             return NewtonResult(
                 y=y,
-                dy_dlogp=sol[:, 1].reshape(n, 12).T,
-                dy_dtorque=sol[:, 2].reshape(n, 12).T,
+                dy_dlogp=states[1],
+                dy_dtorque=states[2],
                 iterations=it,
-                residual=float(np.max(np.abs(res))),
+                residual=float(worst),
                 step=step,
                 history=tuple(history),
+                slopes=slopes,
             )
         if step > 1e3 or not np.all(np.isfinite(y)):
             break
