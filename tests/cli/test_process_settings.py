@@ -1,0 +1,53 @@
+"""What the ``tubenet`` entry point sets for its process (README, "Start-up")."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+DESIGN = Path(__file__).resolve().parents[2] / "designs" / "paper-12-tubes.yaml"
+
+_PROBE = """
+import gc, json, os, sys
+sys.argv = ["tubenet", "validate", sys.argv[1]]
+import tubenet_cli.cli
+before = "numpy" in sys.modules
+from tubenet_cli.cli import run
+try:
+    run()
+except SystemExit:
+    pass
+print(json.dumps({
+    "numpy_before_run": before,
+    "numpy_after": "numpy" in sys.modules,
+    "openblas": os.environ.get("OPENBLAS_NUM_THREADS"),
+    "plugins": os.environ.get("PYDANTIC_DISABLE_PLUGINS"),
+    "gc": gc.isenabled(),
+}), file=sys.stderr)
+"""
+
+
+def _settings(**env: str) -> dict:
+    environ = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS",)}
+    done = subprocess.run(
+        [sys.executable, "-c", _PROBE, str(DESIGN)],
+        capture_output=True,
+        text=True,
+        env={**environ, **env},
+        check=False,
+    )
+    return json.loads(done.stderr.strip().splitlines()[-1])
+
+
+def test_openblas_one_thread_set_before_numpy_and_collector_off():
+    found = _settings()
+    assert not found["numpy_before_run"]  # so the variable is read by OpenBLAS
+    assert found["numpy_after"]  # validate does load numpy: the setting matters
+    assert found["openblas"] == "1"
+    assert found["plugins"] == "__all__"
+    assert found["gc"] is False
+
+
+def test_an_explicit_thread_count_is_kept():
+    assert _settings(OPENBLAS_NUM_THREADS="2")["openblas"] == "2"
