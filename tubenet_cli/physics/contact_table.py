@@ -8,7 +8,7 @@ turns into a segment). Stored per node: phi, w_eff, h_eff, contact_length,
 contact_force, ln K_contact*, and ln P*_on per (r, e) (NaN: no contact up to
 P* = 1e4). Queries interpolate with cubic Lagrange weights in all three axes
 (4 x 4 x 4 nodes); a stencil touching a NaN node, or whose onsets spread by more
-than :data:`ONSET_SPREAD` in ln P*, is outside the table (the caller solves directly). Opening angles are not tabulated.
+than :data:`ONSET_SPREAD` in ln P*, is outside the table (the caller solves directly). Opening angles: :mod:`.opening_table`.
 
 Accuracy: the interpolation error of the first grid (12 per decade x 11) was
 dominated by the r and e axes, not by the branch axis (leave-one-out fourth
@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["FIELDS", "query", "build", "table_path"]
+__all__ = ["FIELDS", "query", "build", "table_path", "stencil", "interpolate", "grid"]
 
 FIELDS = ("phi", "w_eff", "h_eff", "contact_length", "contact_force", "log_stiffness")
 _R_PER_DECADE, _E_NODES, _E_MAX, _U_NODES, P_TOP = 16, 16, 0.25, 41, 1e4
@@ -59,13 +59,16 @@ def _data() -> dict[str, np.ndarray] | None:
     return out
 
 
-def _weights(x: float, grid: np.ndarray) -> tuple[int, np.ndarray] | None:
-    """First index and cubic Lagrange weights of the 4-node stencil around x (uniform grid)."""
+def _weights(x: float, grid: np.ndarray, shift: int = 0) -> tuple[int, np.ndarray] | None:
+    """First index and cubic Lagrange weights of the 4-node stencil around x (uniform grid).
+
+    ``shift`` moves the stencil by that many nodes (x stays inside it: an error check).
+    """
     h = grid[1] - grid[0]
     pos = (x - grid[0]) / h
     if pos < -1e-12 or pos > grid.size - 1 + 1e-12:
         return None
-    i = min(max(int(math.floor(pos)) - 1, 0), grid.size - 4)
+    i = min(max(int(math.floor(pos)) - 1 + shift, 0), grid.size - 4)
     t = pos - i
     w = np.array(
         [
@@ -78,17 +81,25 @@ def _weights(x: float, grid: np.ndarray) -> tuple[int, np.ndarray] | None:
     return i, w
 
 
-def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | None:
-    """Interpolated contact branch at (P*, r, e/W); None when the table cannot answer.
+def stencil(
+    p_star: float,
+    ratio: float,
+    seam_ratio: float,
+    data: dict[str, np.ndarray] | None = None,
+    shift: tuple[int, int, int] = (0, 0, 0),
+) -> tuple[float, tuple[int, int, int, np.ndarray, np.ndarray, np.ndarray] | None] | None:
+    """Where (P*, r, e/W) falls on the grid: (ln P*_on, stencil), stencil None before the onset.
 
-    Returns the fields of :data:`FIELDS` (``stiffness`` instead of ``log_stiffness``)
-    and ``onset_p_star``; before the onset only ``{"onset_p_star": ...}`` (free section).
+    The stencil is (ir, ie, iu, w_r, w_e, w_u): first indices and cubic Lagrange weights
+    on the three axes. None when the table cannot answer (module docstring). ``data``:
+    the axes and ``log_onset`` of another table on the same kind of grid (default: this one).
+    ``shift``: stencils moved by that many nodes along (r, e, u) (:func:`_weights`).
     """
-    data = _data()
+    data = _data() if data is None else data
     if data is None or p_star <= 0:
         return None
-    wr = _weights(math.log(ratio), data["log_r"])
-    we = _weights(math.sqrt(max(seam_ratio, 0.0)), data["sqrt_seam"])
+    wr = _weights(math.log(ratio), data["log_r"], shift[0])
+    we = _weights(math.sqrt(max(seam_ratio, 0.0)), data["sqrt_seam"], shift[1])
     if wr is None or we is None:
         return None
     (ir, w_r), (ie, w_e) = wr, we
@@ -99,15 +110,38 @@ def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | 
     span = math.log(P_TOP) - log_on
     t = math.log(p_star) - log_on
     if t <= 0.0:
-        return {"onset_p_star": math.exp(log_on)}
+        return log_on, None
     if t > span:
         return None
-    wu = _weights(math.sqrt(t / span), data["u"])
+    wu = _weights(math.sqrt(t / span), data["u"], shift[2])
     if wu is None:
         return None
     iu, w_u = wu
-    block = data["stack"][ir : ir + 4, ie : ie + 4, iu : iu + 4]
-    vals = np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
+    return log_on, (ir, ie, iu, w_r, w_e, w_u)
+
+
+def interpolate(stack: np.ndarray, where: tuple) -> np.ndarray:
+    """Tricubic interpolation of ``stack`` (r, e, u, field) on the stencil ``where``."""
+    ir, ie, iu, w_r, w_e, w_u = where
+    block = stack[ir : ir + 4, ie : ie + 4, iu : iu + 4]
+    return np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
+
+
+def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | None:
+    """Interpolated contact branch at (P*, r, e/W); None when the table cannot answer.
+
+    Returns the fields of :data:`FIELDS` (``stiffness`` instead of ``log_stiffness``)
+    and ``onset_p_star``; before the onset only ``{"onset_p_star": ...}`` (free section).
+    """
+    found = stencil(p_star, ratio, seam_ratio)
+    if found is None:
+        return None
+    log_on, where = found
+    if where is None:
+        return {"onset_p_star": math.exp(log_on)}
+    data = _data()
+    assert data is not None
+    vals = interpolate(data["stack"], where)
     if not np.all(np.isfinite(vals)):  # a NaN node in the stencil: not tabulated here
         return None
     out = dict(zip(FIELDS, vals.tolist(), strict=True))
@@ -150,16 +184,22 @@ def _row(lr: float) -> tuple[np.ndarray, np.ndarray]:
     return log_onset, values
 
 
-def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> Path:
-    """Solve the contact branch on the whole grid by continuation and write the table.
-
-    ``jobs`` > 1 solves the ln r rows in that many worker processes.
-    """
+def grid() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The axes (ln r, sqrt(e/W), u) of the table (module docstring)."""
     r_hi = math.log10(1000.0)
     n_r = int(round((r_hi - math.log10(2.0)) * _R_PER_DECADE)) + 1
     log_r = np.linspace(math.log(2.0), math.log(1000.0), n_r)
     sqrt_seam = np.linspace(0.0, math.sqrt(_E_MAX), _E_NODES)
     u = np.linspace(0.0, 1.0, _U_NODES)
+    return log_r, sqrt_seam, u
+
+
+def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> Path:
+    """Solve the contact branch on the whole grid by continuation and write the table.
+
+    ``jobs`` > 1 solves the ln r rows in that many worker processes.
+    """
+    log_r, sqrt_seam, u = grid()
     start = time.process_time()
     if jobs > 1:
         from multiprocessing import Pool
