@@ -107,3 +107,21 @@ def test_the_contact_free_inner_loop_predicts_without_contact():
     (touching,) = evaluate_targets(design)
     assert free.in_contact == 0 and touching.in_contact > 0
     assert free.achieved != touching.achieved
+
+
+def test_first_contact_is_searched_past_the_other_targets_pressures():
+    """A first_contact target next to a 20 kPa target: the onset (about 820 kPa here) is still
+    found, at the identical-neighbour onset P* B+ / W^3 (closed form of ``test_targets``)."""
+    from tubenet_cli.physics import contact_onset
+
+    targets = (
+        '  - {pressure: "20 kPa", radius: "30 mm", tolerance: "50 %"}\n'
+        '  - {first_contact: "100 kPa", tolerance: "50 %"}\n'
+    )
+    design, _ = load_design_text(design_text(targets=targets))
+    tube = design.network.tubes[0]
+    onset = contact_onset(tube.ratio, design.network.seam_width / tube.width)
+    expected = onset.p_star * tube.b_plus / tube.width**3
+    assert expected > 40e3  # above the other target's pressure
+    _, first = evaluate_targets(design)
+    assert first.achieved == pytest.approx(expected, rel=1e-9)

@@ -102,3 +102,16 @@ def test_chain_notes_name_what_the_model_leaves_out(monkeypatch):
     for info, seam in zip(infos, seams, strict=True):
         assert (info.seam, info.rest_turn, info.opening_turn) == (seam.seam, seam.turn, None)
     assert chain.springs.k_contact[1] == seams[1].stiffness_free * flat.network.length
+
+
+def test_seam_infos_carry_the_opening_turn_of_a_touching_seam():
+    from tubenet_cli.mechanics.chain_model import seam_springs
+    from tubenet_cli.network.predict import SeamState
+
+    seam = SeamState(seam=3, turn=-0.4, curvature=0.0, in_contact=True, stiffness=0.3,
+                     stiffness_free=0.1, opening_turn=0.12)  # fmt: skip
+    springs, (info,), _ = seam_springs([seam], 0.2)
+    assert (info.seam, info.rest_turn, info.opening_turn, info.model) == (3, -0.4, 0.12, "contact")
+    assert (info.stiffness, info.stiffness_free) == (0.3, 0.1)
+    assert springs.sign[0] == 1.0  # curled towards verso: opening is a positive turn
+    assert springs.k_contact[0] == pytest.approx(0.06) and springs.k_free[0] == pytest.approx(0.02)
