@@ -178,3 +178,18 @@ def test_one_continuation_lands_where_small_loading_steps_do(angle):
     steps = solve_path(chain, loading, list(np.linspace(0.0, 0.3, 201)))[-1]
     (direct,) = solve_path(chain, loading, [0.3])
     assert direct.theta == pytest.approx(steps.theta, abs=1e-9)
+
+
+def test_unloading_in_several_steps_ends_at_the_asked_force():
+    """follow() down from 0.3 N to 0.1 or 0.2 N (rotations large enough to need several
+    limited steps) gives the state solve_path reaches there, with the force asked for."""
+    from tubenet_cli.mechanics.equilibrium import follow
+
+    chain = Chain(np.full(12, 0.01), SeamSprings.linear(np.full(11, 0.5), 2e-3))
+    loading = Loading("cantilever", (math.cos(-0.785), math.sin(-0.785)))
+    for force in (0.1, 0.2):
+        low, high = solve_path(chain, loading, [force, 0.3])
+        assert np.max(np.abs(high.theta - low.theta)) > 0.4  # more than one step of 0.2 rad
+        back = follow(chain, loading, high, force)
+        assert back.force == force
+        assert back.theta == pytest.approx(low.theta, abs=1e-9)
