@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../tubenet-design.schema.json
-# Solved by `tubenet design` from designs/goals/j-finger.yaml (462 candidates).
-# J profile: profile at 40 kPa: wanted 26 pts, RMS ≤ 1.5 mm; achieved RMS 0.7203 mm, max 1.983 mm; margin 0.7797 mm
+# Solved by `tubenet design` from designs/goals/j-finger.yaml (482 candidates).
+# J profile: profile at 40 kPa: wanted 26 pts, RMS ≤ 1.5 mm; achieved RMS 0.7176 mm, max 2 mm; margin 0.7824 mm
 # Goal: a J-shaped finger (a straight 25 mm shank, then a 200 deg hook of
 # 15 mm radius) at 40 kPa, fitted by the width of each of its 12 tubes:
 # narrow tubes stay nearly straight (small P* = P W^3 / B+), wide ones curl.
@@ -22,18 +22,18 @@ network:
   seam_width: "1 mm"
   tubes:
     width:
-      - "8.29 mm"
-      - "8.25 mm"
-      - "8.01 mm"
-      - "9.51 mm"
-      - "13.59 mm"
-      - "14.2 mm"
-      - "14.1 mm"
-      - "11.47 mm"
-      - "5.88 mm"
-      - "5.71 mm"
-      - "6.93 mm"
-      - "8.92 mm"
+      - "8.62 mm"
+      - "8.07 mm"
+      - "7.62 mm"
+      - "9.43 mm"
+      - "12.43 mm"
+      - "15.23 mm"
+      - "14.21 mm"
+      - "10.9 mm"
+      - "6.21 mm"
+      - "5.92 mm"
+      - "7.35 mm"
+      - "8.97 mm"
   stiffening: {patch: pet100, faces: recto}
 inlet: {connector: luer-3/32, side: right}
 pressures:

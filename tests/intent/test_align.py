@@ -67,3 +67,45 @@ def test_kabsch_recovers_a_known_motion():
     target = source @ _rotation(0.4).T + [1.0, 2.0]
     theta, shift = kabsch(source, target)
     assert theta == pytest.approx(0.4) and shift == pytest.approx([1.0, 2.0])
+
+
+def _random_case(rng):
+    """A wiggly polyline (10 mm chords) and noisy, moved samples of it."""
+    turns = np.cumsum(rng.normal(0.2, 0.3, size=rng.integers(5, 40)))
+    line = 0.01 * np.column_stack([np.cumsum(np.cos(turns)), np.cumsum(np.sin(turns))])
+    picked = np.sort(rng.choice(len(line), size=min(rng.integers(4, 30), len(line)), replace=False))
+    theta = rng.normal(0.0, 0.3)
+    points = (line[picked] + rng.normal(0.0, 0.002, size=(len(picked), 2))) @ _rotation(
+        theta
+    ).T + rng.normal(0.0, 0.01, 2)
+    start = np.array([-theta, *rng.normal(0.0, 0.005, 2)])
+    scale = float(np.ptp(line, axis=0).max())
+    return points, line, start, np.array([1.0, scale, scale])
+
+
+def test_refine_pose_ends_at_a_minimum_scipy_cannot_improve():
+    # the independent method: scipy's MINPACK Levenberg-Marquardt, started from our
+    # answer, finds no lower cost (a first-order minimum of the kinked distance sum)
+    from scipy.optimize import least_squares
+
+    from tubenet_cli.intent.align import moved, pose_jacobian, refine_pose
+
+    rng = np.random.default_rng(1)
+    for _ in range(60):
+        points, line, start, x_scale = _random_case(rng)
+        x, cost = refine_pose(points, line, start, x_scale)
+        start_cost = float(np.sum(point_polyline_distances(moved(points, start), line) ** 2))
+        assert cost <= start_cost
+        assert cost == pytest.approx(
+            float(np.sum(point_polyline_distances(moved(points, x), line) ** 2)), rel=1e-15
+        )
+        polish = least_squares(
+            lambda v, p=points, q=line: point_polyline_distances(moved(p, v), q),
+            x,
+            jac=lambda v, p=points, q=line: pose_jacobian(p, q, v),
+            x_scale=x_scale,
+            method="lm",
+            xtol=1e-12,
+            ftol=1e-12,
+        )
+        assert float(np.sum(polish.fun**2)) >= cost * (1.0 - 1e-12)

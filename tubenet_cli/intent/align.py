@@ -5,8 +5,11 @@ The wanted points p_j are moved by a rotation R(theta) and a translation t
 is the distance from a point to the predicted polyline (the chain of chords,
 ``tubenet_cli.network.chain``). Start: the Kabsch (orthogonal Procrustes)
 fit of the points to the polyline sampled at the same fractions of arc
-length, in both directions along it; then ``scipy.optimize.least_squares``
-on the distances. Deterministic.
+length, in both directions along it; then Levenberg-Marquardt on the
+distances (``refine_pose``: three unknowns, the analytic Jacobian
+``pose_jacobian``; written here because ``scipy.optimize`` alone costs
+0.24 s of start-up, a quarter of ``predict`` on a design with a profile
+target). Deterministic.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ __all__ = [
     "kabsch",
     "moved",
     "pose_jacobian",
+    "refine_pose",
 ]
 
 
@@ -105,6 +109,64 @@ def pose_jacobian(points: np.ndarray, line: np.ndarray, x: np.ndarray) -> np.nda
     return np.column_stack([np.einsum("ij,ij->i", n, dq), n])
 
 
+def refine_pose(
+    points: np.ndarray,
+    line: np.ndarray,
+    x: np.ndarray,
+    x_scale: np.ndarray,
+    *,
+    tol: float = 1e-12,
+    max_evaluations: int = 200,
+) -> tuple[np.ndarray, float]:
+    """Levenberg-Marquardt on the distances of the moved points to the polyline.
+
+    Minimises sum_j d_j(x)^2 over the pose x = (theta, t_x, t_y) from ``x``, in
+    the scaled unknowns z = x / x_scale (theta in rad, t in the polyline's units):
+    each step solves (A + mu I) dz = -g, A = J_z^T J_z, g = J_z^T d, and is kept
+    when it lowers the cost; mu follows Nielsen's rule on the gain ratio rho of the
+    actual to the predicted decrease (mu * max(1/3, 1 - (2 rho - 1)^3) after a kept
+    step, mu * nu with nu doubling after a refused one). Stops when a kept step
+    changes z by less than ``tol`` relatively, when |g| falls to round-off, when
+    only steps too short to count are left, or after ``max_evaluations`` distance
+    evaluations.
+
+    Returns:
+        The polished pose and its cost sum_j d_j^2.
+    """
+    scale = np.asarray(x_scale, dtype=float)
+    d = point_polyline_distances(moved(points, x), line)
+    cost = float(d @ d)
+    mu, nu, evaluations = -1.0, 2.0, 1
+    while evaluations < max_evaluations and cost > 0.0:
+        jac = pose_jacobian(points, line, x) * scale
+        normal, gradient = jac.T @ jac, jac.T @ d
+        if np.linalg.norm(gradient) <= 1e-15 * np.linalg.norm(jac) * np.sqrt(cost):
+            break
+        level = float(normal.diagonal().max())
+        if mu < 0.0:
+            mu = 1e-3 * level
+        while evaluations < max_evaluations and mu <= 1e16 * level:
+            dz = np.linalg.solve(normal + mu * np.eye(3), -gradient)
+            trial = x + dz * scale
+            d_trial = point_polyline_distances(moved(points, trial), line)
+            evaluations += 1
+            trial_cost = float(d_trial @ d_trial)
+            predicted = float(dz @ (mu * dz - gradient))  # cost decrease of the linear model
+            if trial_cost < cost and predicted > 0.0:
+                rho = (cost - trial_cost) / predicted
+                mu *= max(1.0 / 3.0, 1.0 - (2.0 * rho - 1.0) ** 3)
+                nu = 2.0
+                break
+            mu, nu = mu * nu, 2.0 * nu
+        else:
+            break
+        small_step = np.linalg.norm(dz) <= tol * (tol + np.linalg.norm(x / scale))
+        x, d, cost = trial, d_trial, trial_cost
+        if small_step:
+            break
+    return x, cost
+
+
 def align_profile(wanted, polyline, *, refine: bool = True) -> Alignment:
     """Best rigid alignment of ``wanted`` points onto ``polyline`` (both (n, 2), m).
 
@@ -127,21 +189,10 @@ def align_profile(wanted, polyline, *, refine: bool = True) -> Alignment:
     assert best is not None
     x = best[1]
     if refine:
-        from scipy.optimize import least_squares
-
         scale = max(float(np.ptp(line, axis=0).max()), 1e-9)
-        fit = least_squares(
-            lambda v: point_polyline_distances(moved(points, v), line),
-            x,
-            jac=lambda v: pose_jacobian(points, line, v),
-            x_scale=np.array([1.0, scale, scale]),
-            method="lm",
-            xtol=1e-12,
-            ftol=1e-12,
-            max_nfev=200,
-        )
-        if float(np.sum(fit.fun**2)) <= best[0]:
-            x = fit.x
+        polished, cost = refine_pose(points, line, x, np.array([1.0, scale, scale]))
+        if cost <= best[0]:
+            x = polished
     distances = point_polyline_distances(moved(points, x), line)
     return Alignment(
         rms=float(np.sqrt(np.mean(distances**2))),

@@ -58,9 +58,8 @@ class JunctionContact:
 @lru_cache(maxsize=256)
 def effective_seam_ratio(ratio: float, p_star_contact: float) -> float:
     """e_eff/W >= 0 such that mirror neighbours of r = ``ratio`` first touch at P*_contact."""
-    from scipy.optimize import brentq
-
     from tubenet_cli.physics import contact_onset
+    from tubenet_cli.physics.roots import brentq
 
     def late(e: float) -> float:
         onset = contact_onset(ratio, e)
