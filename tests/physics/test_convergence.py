@@ -1,6 +1,7 @@
 """Mesh convergence and agreement with independent methods."""
 
 import functools
+import warnings
 
 import numpy as np
 import pytest
@@ -52,7 +53,9 @@ def test_agrees_with_shooting_at_low_pressure(ratio, p):
 
     z0 = [prof.kappa_plus[0] * 1.001, prof.n_plus[0] * 1.001, prof.kappa_minus[0] * 1.001,
           prof.n_minus[0] * 1.001, 0.0, prof.y_minus[0] * 1.001]  # fmt: skip
-    z = fsolve(shoot, z0, xtol=1e-13)
+    with warnings.catch_warnings():  # "not making good progress" once at the ODE's round-off;
+        warnings.simplefilter("ignore", RuntimeWarning)  # the residual below is the check
+        z = fsolve(shoot, z0, xtol=1e-13)
     assert np.max(np.abs(shoot(z))) < 1e-9
     y0 = np.array([0, z[0], z[1], 0, 0, 0, 0, z[2], z[3], 0, z[4], z[5]])
     phi = solve_ivp(f, (0, 0.5), y0, rtol=1e-12, atol=1e-13, method="DOP853").y[0, -1]
