@@ -33,7 +33,17 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["FIELDS", "query", "build", "table_path", "stencil", "interpolate", "grid"]
+__all__ = [
+    "FIELDS",
+    "query",
+    "build",
+    "build_grid",
+    "build_main",
+    "table_path",
+    "stencil",
+    "interpolate",
+    "grid",
+]
 
 FIELDS = ("phi", "w_eff", "h_eff", "contact_length", "contact_force", "log_stiffness")
 _R_PER_DECADE, _E_NODES, _E_MAX, _U_NODES, P_TOP = 16, 16, 0.25, 41, 1e4
@@ -199,38 +209,52 @@ def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> P
 
     ``jobs`` > 1 solves the ln r rows in that many worker processes.
     """
-    log_r, sqrt_seam, u = grid()
+    path = build_grid(_row, grid(), FIELDS, table_path() if path is None else path, verbose, jobs)
+    _data.cache_clear()
+    return path
+
+
+def build_grid(row, axes: tuple, fields: tuple, path: Path, verbose: bool, jobs: int) -> Path:
+    """Solve ``row(ln r)`` -> (ln onset (e), values (field, e, u)) for every ln r of
+    ``axes`` = (ln r, sqrt(e/W), u), in ``jobs`` processes, and save the ``.npz`` table.
+
+    Shared by this table and ``opening_table``.
+    """
+    log_r, sqrt_seam, u = axes
     start = time.process_time()
     if jobs > 1:
         from multiprocessing import Pool
 
         with Pool(jobs) as pool:
-            rows = pool.map(_row, [float(x) for x in log_r], chunksize=1)
+            rows = pool.map(row, [float(x) for x in log_r], chunksize=1)
     else:
         rows = []
         for lr in log_r:
-            rows.append(_row(float(lr)))
+            rows.append(row(float(lr)))
             if verbose:
                 print(f"r = {math.exp(lr):8.3f}  ({time.process_time() - start:6.1f} s CPU)",
                       file=sys.stderr)  # fmt: skip
-    log_onset = np.stack([row[0] for row in rows])
-    stacked = np.stack([row[1] for row in rows], axis=1)  # (field, r, e, u)
-    values = {name: stacked[k] for k, name in enumerate(FIELDS)}
-    path = table_path() if path is None else path
+    log_onset = np.stack([r[0] for r in rows])
+    stacked = np.stack([r[1] for r in rows], axis=1)  # (field, r, e, u)
+    values = {name: stacked[k] for k, name in enumerate(fields)}
     path.parent.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(path, log_r=log_r, sqrt_seam=sqrt_seam, u=u, log_onset=log_onset, **values)  # type: ignore[arg-type]
-    _data.cache_clear()
     return path
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m tubenet_cli.physics.contact_table")
-    parser.add_argument("command", choices=["build"], help="build: regenerate the contact table")
+def build_main(prog: str, what: str, build_table, argv: list[str] | None) -> int:
+    """``python -m <prog> build [--output F] [--jobs N]``: rebuild a shipped table."""
+    parser = argparse.ArgumentParser(prog=f"python -m {prog}")
+    parser.add_argument("command", choices=["build"], help=f"build: regenerate the {what}")
     parser.add_argument("--output", type=Path, default=None, help="write here instead")
     parser.add_argument("--jobs", type=int, default=1, help="worker processes (ln r rows)")
     args = parser.parse_args(argv)
-    print(build(args.output, jobs=args.jobs))
+    print(build_table(args.output, jobs=args.jobs))
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    return build_main("tubenet_cli.physics.contact_table", "contact table", build, argv)
 
 
 if __name__ == "__main__":

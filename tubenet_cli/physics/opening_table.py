@@ -20,10 +20,7 @@ Regenerate with ``python -m tubenet_cli.physics.opening_table build [--jobs 2]``
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
-import time
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -133,38 +130,16 @@ def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> P
 
     ``jobs`` > 1 solves the ln r rows in that many worker processes.
     """
-    log_r, sqrt_seam, u = grid()
-    start = time.process_time()
-    if jobs > 1:
-        from multiprocessing import Pool
-
-        with Pool(jobs) as pool:
-            rows = pool.map(_row, [float(x) for x in log_r], chunksize=1)
-    else:
-        rows = []
-        for lr in log_r:
-            rows.append(_row(float(lr)))
-            if verbose:
-                print(f"r = {math.exp(lr):8.3f}  ({time.process_time() - start:6.1f} s CPU)",
-                      file=sys.stderr)  # fmt: skip
-    log_onset = np.stack([row[0] for row in rows])
-    stacked = np.stack([row[1] for row in rows], axis=1)  # (field, r, e, u)
-    values = {name: stacked[k] for k, name in enumerate(OPENING_FIELDS)}
     path = table_path() if path is None else path
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, log_r=log_r, sqrt_seam=sqrt_seam, u=u, log_onset=log_onset, **values)  # type: ignore[arg-type]
+    path = contact_table.build_grid(_row, grid(), OPENING_FIELDS, path, verbose, jobs)
     _data.cache_clear()
     return path
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m tubenet_cli.physics.opening_table")
-    parser.add_argument("command", choices=["build"], help="build: regenerate the opening table")
-    parser.add_argument("--output", type=Path, default=None, help="write here instead")
-    parser.add_argument("--jobs", type=int, default=1, help="worker processes (ln r rows)")
-    args = parser.parse_args(argv)
-    print(build(args.output, jobs=args.jobs))
-    return 0
+    return contact_table.build_main(
+        "tubenet_cli.physics.opening_table", "opening table", build, argv
+    )
 
 
 if __name__ == "__main__":
