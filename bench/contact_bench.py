@@ -13,6 +13,7 @@ the opening table against direct solves at off-grid points. Run: make bench;
 
 from __future__ import annotations
 
+import math
 import platform
 import time
 
@@ -61,9 +62,22 @@ def main() -> None:
     table_errors(contact_table)
 
 
+def _samples(rng, n: int, contact_table, per: int, near: float):
+    """Up to ``n`` random (r, e/W) in the tables' range that touch below P* = 1e4, each
+    with ``per`` P* spread from the onset to 1e4 and one at ``near`` x the onset."""
+    for _ in range(n):
+        ratio = float(np.exp(rng.uniform(math.log(2.0), math.log(1000.0))))
+        seam = float(rng.uniform(0.0, 0.25))
+        onset = contact_table.query(1.0, ratio, seam)
+        if onset is None:
+            continue
+        p_on = onset["onset_p_star"]
+        p_stars = p_on * np.exp(rng.uniform(0.0, 1.0, per) ** 2 * math.log(0.999e4 / p_on))
+        yield ratio, seam, np.append(p_stars, p_on * near)
+
+
 def table_errors(contact_table, n: int = 24) -> None:
     """Max |table - direct| over n seeded random off-grid (r, e/W), 5 P* each (onset to 1e4)."""
-    import math
 
     rng = np.random.default_rng(2026)
     worst = {
@@ -73,15 +87,7 @@ def table_errors(contact_table, n: int = 24) -> None:
         "stiffness": (0.0, None),
     }
     count = 0
-    for _ in range(n):
-        ratio = float(np.exp(rng.uniform(math.log(2.0), math.log(1000.0))))
-        seam = float(rng.uniform(0.0, 0.25))
-        onset = contact_table.query(1.0, ratio, seam)
-        if onset is None:
-            continue
-        p_on = onset["onset_p_star"]
-        p_stars = p_on * np.exp(rng.uniform(0.0, 1.0, 5) ** 2 * math.log(0.999e4 / p_on))
-        p_stars = np.append(p_stars, p_on * 1.01)
+    for ratio, seam, p_stars in _samples(rng, n, contact_table, 5, 1.01):
         table = cs.contact_curve(p_stars, ratio, seam, opening=False, table=True)
         direct = cs.contact_curve(p_stars, ratio, seam, opening=False)
         for t, d in zip(table, direct, strict=True):
@@ -106,7 +112,6 @@ def opening_errors(n: int = 40) -> None:
     the contact branch and the opening branch solved (``contact_curve``, no table); and,
     at one P* per (r, e/W), the continuation in M* at that P* (``torque_to_opening``).
     """
-    import math
 
     from tubenet_cli.physics import contact_path as cp
     from tubenet_cli.physics import contact_table, opening_table
@@ -119,15 +124,7 @@ def opening_errors(n: int = 40) -> None:
         "m_star_path": (0.0, None),
     }
     count = refused = 0
-    for _ in range(n):
-        ratio = float(np.exp(rng.uniform(math.log(2.0), math.log(1000.0))))
-        seam = float(rng.uniform(0.0, 0.25))
-        onset = contact_table.query(1.0, ratio, seam)
-        if onset is None:
-            continue
-        p_on = onset["onset_p_star"]
-        p_stars = p_on * np.exp(rng.uniform(0.0, 1.0, 3) ** 2 * math.log(0.999e4 / p_on))
-        p_stars = np.append(p_stars, p_on * 1.02)
+    for ratio, seam, p_stars in _samples(rng, n, contact_table, 3, 1.02):
         try:
             direct = cs.contact_curve(p_stars, ratio, seam)
         except cs.SolverError:
