@@ -1,4 +1,4 @@
-"""The pose an alignment reports, and targets that cannot be measured (closed forms)."""
+"""The pose an alignment reports, and each target's figures from their definitions (evaluate)."""
 
 from __future__ import annotations
 
