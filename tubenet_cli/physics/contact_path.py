@@ -183,18 +183,14 @@ def onset_state(state: PathState) -> PathState:
     return state
 
 
-def _to_segment(prev: PathState, new: PathState, param: str) -> PathState:
-    """Point -> segment where kappa(s_c) = 0, between ``prev`` (< 0) and ``new`` (> 0)."""
+def _to_segment(prev: PathState) -> PathState:
+    """Point -> segment where kappa(s_c) = 0, by Newton in ln P* from ``prev`` (kappa < 0)."""
     state = prev
     for _ in range(8):
-        k, dk = state.value("kappa"), state.value("kappa", param)
-        delta = -k / dk
+        k, dk = state.value("kappa"), state.value("kappa", "logp")
         if abs(k) < 1e-11:
             break
-        if param == "logp":
-            state = _solve_at(state, state.p_star * math.exp(delta), state.torque)
-        else:
-            state = _solve_at(state, state.p_star, state.torque + delta)
+        state = _solve_at(state, state.p_star * math.exp(-k / dk), state.torque)
     states, q = state.sol.states, state.q
     q_seg = np.array([q[0], q[0], states[2][T, 0]])
     return _solve_at(state, state.p_star, state.torque, "segment", (states, q_seg))
@@ -211,7 +207,7 @@ def advance(state: PathState, target: float) -> PathState:
             if abs(new.phi - state.phi - dlog * state.value("phi", "logp")) > 0.02:
                 raise PieceFailure("junction angle far from prediction")
             if new.kind == "point" and new.value("kappa") > 0.0:
-                new = _to_segment(state, new, "logp")
+                new = _to_segment(state)
             elif new.kind == "segment" and (new.value("length") < 0.0):
                 raise PieceFailure("segment length negative")
         except PieceFailure as exc:
