@@ -63,12 +63,26 @@ def test_stiffness_flat_then_square_root():
     assert exponent > math.log(k[3] / k[2]) / math.log(ps[3] / ps[2])  # approaching 1/2
 
 
-@pytest.mark.parametrize("ratio", [2.0, 10.0, 100.0])
+@pytest.mark.parametrize("ratio", [1.0, 2.0, 10.0, 100.0])
 def test_boundary_layer_law_prefactor(ratio):
-    """The rod model gives about half the printed law's stiffness at P* = 1e4."""
-    sec = cross_section(1e4, ratio, direct=True)
-    ratio_to_law = sec.stiffness / boundary_layer_stiffness(1e4, ratio)
-    assert 0.45 < ratio_to_law < 0.6
+    """The rod model's K tends to exactly half the printed boundary-layer law as P* -> oo.
+
+    Reference (closed form): Supp. F's law, Delta phi = M / (2 sqrt(N (B+ + B-))) with the
+    membrane tension N = P W / pi, i.e. K* = 2 sqrt(P* (1 + 1/r) / pi); its scaling in
+    sqrt(P* (B+ + B-)) is the boundary-layer argument, its prefactor 2 is the suspect
+    part (PHYSICS-NOTES). The rod model adds the bending of the rest of the section, a
+    correction of relative order l/W ~ 1/sqrt(P*): K = K_bl (1 + c / sqrt(P*)). So the
+    Richardson extrapolation in x = 1/sqrt(P*) of K / K_law from P* = 3e4 and 1e5 must
+    give the law's limit; it gives 1/2 to 2e-4 at every r (one value for all r: the
+    sqrt(B+ + B-) scaling holds), and the excesses over 1/2 fall as 1/sqrt(P*).
+    """
+    lo, hi = 3e4, 1e5
+    q = {p: cross_section(p, ratio, direct=True).stiffness / boundary_layer_stiffness(p, ratio)
+         for p in (lo, hi)}  # fmt: skip
+    x_lo, x_hi = lo**-0.5, hi**-0.5
+    limit = (q[lo] * x_hi - q[hi] * x_lo) / (x_hi - x_lo)
+    assert limit == pytest.approx(0.5, abs=5e-4)
+    assert (q[lo] - 0.5) / (q[hi] - 0.5) == pytest.approx(math.sqrt(hi / lo), rel=0.03)
 
 
 def test_slender_pressure_takes_the_lower_face():
