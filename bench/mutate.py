@@ -40,6 +40,11 @@ MODULES = [
     "tubenet_cli.network.validity",
     "tubenet_cli.network.report",
     "tubenet_cli.network.plot",
+    "tubenet_cli.network.warning_report",
+    "tubenet_cli.network.overlap",
+    "tubenet_cli.network.contact_model",
+    "tubenet_cli.network.surface",
+    "tubenet_cli.network.view3d",
     "tubenet_cli.fabrication.rrf_dialect",
     "tubenet_cli.fabrication.settings",
     "tubenet_cli.fabrication.gcode",
@@ -130,7 +135,8 @@ def run_module(module: str, sample: int | None) -> None:
     """Run (again) every mutant of ``module``, or ``sample`` of them evenly spread."""
     _sample_file(module).unlink(missing_ok=True)
     if not _results(module):  # first run in this checkout: mutmut generates all mutants
-        _mutmut_run([f"{module}.x*"])
+        # (with a sample, run only each function's first mutant now, not all of them)
+        _mutmut_run([f"{module}.x*"] if sample is None else [f"{module}.x*__mutmut_1"])
         if sample is None:
             return
     names = sorted(_results(module))
