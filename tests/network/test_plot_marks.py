@@ -31,10 +31,16 @@ def _p(p_star):
 
 
 @pytest.fixture(scope="module")
-def closed():
+def predicted():
     """Twelve tubes at P* = 3 (open) and 500 (in contact, closed on itself)."""
     design = _design(12)
-    prediction = predict_network(design, [_p(3.0), _p(500.0)])
+    return design, predict_network(design, [_p(3.0), _p(500.0)])
+
+
+@pytest.fixture
+def closed(predicted):
+    """The prediction and its figure, drawn anew for every test (for mutmut's test map)."""
+    design, prediction = predicted
     return design, prediction, build_figure(prediction, design)
 
 

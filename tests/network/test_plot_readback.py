@@ -42,10 +42,16 @@ def _p(p_star):
 
 
 @pytest.fixture(scope="module")
-def case():
-    """Four identical r = 10 tubes at P* = 5 and 60 (no contact, open), and their figure."""
+def predicted():
+    """Four identical r = 10 tubes at P* = 5 and 60 (no contact, open)."""
     design = _design()
-    prediction = predict_network(design, [_p(5.0), _p(60.0)])
+    return design, predict_network(design, [_p(5.0), _p(60.0)])
+
+
+@pytest.fixture
+def case(predicted):
+    """The prediction and its figure, drawn anew for every test (for mutmut's test map)."""
+    design, prediction = predicted
     return design, prediction, build_figure(prediction, design)
 
 

@@ -35,8 +35,9 @@ def prediction():
     return predict_network(make_design(tubes=tubes, pressures=PRESSURES))
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def data(prediction):
+    """Rendered anew for every test (mutmut maps a function to the tests that call it)."""
     return json.loads(to_json(prediction))
 
 
