@@ -1,0 +1,72 @@
+"""The 3-D view read back from its figure: limits from the meshes, views, labels, faces.
+
+Reference: the meshes' own extent (mm), computed here; the figure is caught as it is
+closed (``pyplot.close`` wrapped), after it was saved.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from matplotlib.colors import to_rgba
+
+from tests.factories import MM, make_design, make_tubes
+from tubenet_cli.network.predict import predict_network
+from tubenet_cli.network.surface import tube_meshes
+from tubenet_cli.network.view3d import render_3d
+
+
+@pytest.fixture(scope="module")
+def meshes():
+    tubes = make_tubes([15 * MM] * 3, patch_faces=["verso"], patch_b=10e-3)
+    design = make_design(tubes=tubes, pressures=(30e3,))
+    state = predict_network(design, contact=False).states[0]
+    return tube_meshes(design, state, points=24)
+
+
+def _drawn(meshes, monkeypatch, file_type="png"):
+    caught = []
+    close = plt.close
+
+    def keep(fig=None):
+        caught.append(fig)
+        close(fig)
+
+    monkeypatch.setattr(plt, "close", keep)
+    data = render_3d(meshes, "a title", file_type)
+    (fig,) = caught
+    return data, fig
+
+
+def test_both_views_are_true_to_scale_around_the_meshes(meshes, monkeypatch):
+    data, fig = _drawn(meshes, monkeypatch)
+    assert data.startswith(b"\x89PNG")
+    points = np.vstack([m.vertices for m in meshes]) * 1e3
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    centre = (lo + hi) / 2
+    perspective, end = fig.axes
+    for ax, span in ((perspective, np.max(hi - lo) / 2), (end, 0.6 * np.max((hi - lo)[1:]))):
+        limits = [ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d()]
+        assert np.array(limits) == pytest.approx(np.column_stack([centre - span, centre + span]))
+        assert len(ax.collections) == len(meshes)
+        for coll, mesh, colour in zip(ax.collections, meshes, plt.get_cmap("viridis")(
+            np.linspace(0.15, 0.85, len(meshes))), strict=True):  # fmt: skip
+            assert to_rgba(coll.get_facecolor()[0])[:3] == pytest.approx(tuple(colour[:3]))
+            assert coll.get_alpha() == 0.9 and len(coll.get_edgecolor()) == 0
+            vec = np.asarray(coll._faces).reshape(-1, 3)  # the 3-D faces mplot3d projects
+            assert vec.min(axis=0) == pytest.approx(mesh.vertices.min(axis=0) * 1e3)
+            assert vec.max(axis=0) == pytest.approx(mesh.vertices.max(axis=0) * 1e3)
+        assert ax.get_ylabel() == "across (mm)" and ax.get_zlabel() == "towards recto (mm)"
+        assert ax.title.get_fontsize() == 9
+    assert (perspective.get_title(), end.get_title()) == ("perspective", "along the tubes")
+    assert (perspective.elev, perspective.azim, end.elev, end.azim) == (25, -60, 0, 0)
+    assert perspective.get_xlabel() == "along the tubes (mm)" and end.get_xlabel() == ""
+    assert list(end.get_xticks()) == [] and len(perspective.get_xticks()) > 0
+    assert (perspective._focal_length, end._focal_length) == (1, np.inf)  # end view: ortho
+    assert fig.get_suptitle() == "a title" and fig._suptitle.get_fontsize() == 10
+
+
+def test_svg_too(meshes, monkeypatch):
+    data, _ = _drawn(meshes, monkeypatch, "svg")
+    assert b"<svg" in data[:500]
