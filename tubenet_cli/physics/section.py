@@ -27,7 +27,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.collocation import hermite_resample
 from tubenet_cli.physics.continuation import Solution
 from tubenet_cli.physics.derived import network_curvature
 
@@ -122,13 +121,14 @@ class CrossSection:
     newton_iterations: int = 0
 
 
-def seam_coordinates(x, y, x_j: float, y_j: float, phi: float):
+def seam_coordinates(x, y, x_j: float | np.ndarray, y_j: float | np.ndarray, phi: float):
     """Seam frame of Supp. E(1): (u, v) of points (x, y) for the junction (x_j, y_j), angle phi.
 
     u = (x - x_j) cos phi + (y - y_j) sin phi runs along the seam (away from the tube),
     v = -(x - x_j) sin phi + (y - y_j) cos phi normal to it; same units as x and y. The
     one projection used by the contact margin, the pair gap and the contact model
-    (numpy functions: also valid for complex-step derivatives).
+    (numpy functions: also valid for complex-step derivatives; x_j, y_j may be arrays
+    that broadcast with x and y).
     """
     c, sn = np.cos(phi), np.sin(phi)
     return (x - x_j) * c + (y - y_j) * sn, -(x - x_j) * sn + (y - y_j) * c
@@ -145,36 +145,62 @@ def _contact_margin(sol: Solution) -> float:
     Hermite interpolant (8 points per interval).
     """
     y, s = sol.y, sol.s
-    phys = eq.to_physical(s, y)
-    phi = phys[eq.TH_P, -1]
-    xj, yj = phys[eq.X_P, -1], phys[eq.Y_P, -1]
-    fine = np.linspace(0.0, 1.0, 9)[:-1]
-    s_fine = np.concatenate([(s[:-1, None] + np.diff(s)[:, None] * fine[None, :]).ravel(), [0.5]])
-    rows = [eq.X_P, eq.Y_P, eq.TH_P, eq.X_M, eq.Y_M, eq.TH_M]  # only what u needs (issue 12)
-    slopes = eq.rhs(y, sol.p_star, sol.ratio)[rows]
-    dense = hermite_resample(s, y[rows], s_fine, slopes)
-    dense[0] += s_fine  # x = u + s* (to_physical)
-    dense[3] += s_fine
+    slopes = sol.newton.slopes
+    if slopes is None:
+        slopes = eq.rhs(y, sol.p_star, sol.ratio)
+    phi = float(y[eq.TH_P, -1])
+    xj, yj = float(y[eq.X_P, -1] + s[-1]), float(y[eq.Y_P, -1])  # x = u + s* (to_physical)
+    # u is linear in (x, y): its cubic Hermite interpolant is that of u at the nodes with
+    # slopes du/ds = (dx/ds, dy/ds) . (cos phi, sin phi); both rods, nodes and slopes in
+    # one projection (issue 12)
+    origin = np.array([[xj], [xj], [0.0], [0.0]])
+    u, _ = seam_coordinates(
+        np.concatenate([y[_X] + s, 1.0 + slopes[_X]]),
+        np.concatenate([y[_Y], slopes[_Y]]),
+        origin,
+        np.array([[yj], [yj], [0.0], [0.0]]),
+        phi,
+    )
+    nodal = np.concatenate([u[:2], y[_TH]])  # (4, n): u+, u-, theta+, theta-
+    nodal_slopes = np.concatenate([u[2:], slopes[_TH]])
+    h = np.diff(s)
+    coef = np.stack(
+        [nodal[:, :-1], nodal_slopes[:, :-1] * h, nodal[:, 1:], nodal_slopes[:, 1:] * h], axis=-1
+    )
+    # at s_i + t h_i, t = 0, 1/8, ..., 7/8 (the junction itself is never a candidate)
+    dense = (coef.reshape(-1, 4) @ _BASIS).reshape(4, -1)
+    u, du = dense[:2], np.cos(dense[2:] - phi)
+    peaks = (du[:, :-1] > 0) & (du[:, 1:] <= 0)  # du/ds changes + to -
+    at_peaks = np.where(peaks, u[:, 1:], -math.inf).max(axis=1).tolist()
     best = -math.inf
-    for ix, iy, ith in ((0, 1, 2), (3, 4, 5)):
-        u, _ = seam_coordinates(dense[ix], dense[iy], xj, yj, phi)
-        du = np.cos(dense[ith] - phi)
-        peaks = np.nonzero((du[:-2] > 0) & (du[1:-1] <= 0))[0] + 1  # du/ds changes + to -
-        if peaks.size:
-            best = max(best, float(np.max(u[peaks])))
-        else:
-            best = max(best, float(u[np.argmin(du[:-1])]))
+    for rod, value in enumerate(at_peaks):
+        if value == -math.inf:  # no interior maximum yet: u at the shoulder
+            value = float(u[rod, du[rod].argmin()])
+        best = max(best, value)
     return best
+
+
+_X, _Y, _TH = [eq.X_P, eq.X_M], [eq.Y_P, eq.Y_M], [eq.TH_P, eq.TH_M]
+_FINE = np.linspace(0.0, 1.0, 9)[:-1]  # 8 points per interval
+_BASIS = np.array(  # cubic Hermite basis h00, h10, h01, h11 at _FINE
+    [
+        (1 + 2 * _FINE) * (1 - _FINE) ** 2,
+        _FINE * (1 - _FINE) ** 2,
+        _FINE**2 * (3 - 2 * _FINE),
+        _FINE**2 * (_FINE - 1),
+    ]
+)
 
 
 def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
     """Build the :class:`CrossSection` of a converged continuation :class:`Solution`."""
-    phys = eq.to_physical(sol.s, sol.y)
-    phi = float(phys[eq.TH_P, -1])
-    w_eff = 2.0 * float(phys[eq.X_P, -1])
+    y, s = sol.y, sol.s
+    phi = float(y[eq.TH_P, -1])
+    w_eff = 2.0 * float(y[eq.X_P, -1] + s[-1])  # x = u + s* (to_physical)
     compliance = float(sol.newton.dy_dtorque[eq.TH_P, -1])  # dphi/dM*
     profile = None
     if with_profile:
+        phys = eq.to_physical(s, y)
         profile = SectionProfile(
             sol.s.copy(),
             *(phys[k].copy() for k in (eq.X_P, eq.Y_P, eq.TH_P, eq.KA_P, eq.N_P, eq.T_P)),
@@ -185,7 +211,7 @@ def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
         ratio=sol.ratio,
         phi=phi,
         w_eff=w_eff,
-        h_eff=float(phys[eq.Y_M, 0] - phys[eq.Y_P, 0]),
+        h_eff=float(y[eq.Y_M, 0] - y[eq.Y_P, 0]),
         kappa0=network_curvature(phi, w_eff),
         stiffness=1.0 / compliance,
         contact_margin=_contact_margin(sol),
