@@ -31,9 +31,7 @@ zeros dropped), so golden files can be compared as text.
 
 from __future__ import annotations
 
-import io
 import math
-import re
 from collections.abc import Sequence
 from typing import Any, TextIO
 
@@ -282,75 +280,4 @@ def write_svg(
         for path in body:
             layer.add(path)
         dwg.add(layer)
-    stream.write(_document(dwg))
-
-
-_HEADER = '<?xml version="1.0" encoding="utf-8" ?>\n'
-"""The first line svgwrite writes."""
-
-_PLAIN = re.compile("[\x20-\x7e\xa0-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]*")
-"""Text that an XML parser reads back unchanged: no control characters (tabs and line
-breaks included, which a parser normalises), nothing XML does not allow."""
-
-
-def _escape(text: str) -> str:
-    """minidom's escaping of attribute values and text (``&``, ``<``, ``"``, ``>``)."""
-    return (
-        text.replace("&", "&amp;").replace("<", "&lt;").replace('"', "&quot;").replace(">", "&gt;")
-    )
-
-
-def _pretty(root: Any) -> str | None:
-    """``svgwrite``'s pretty text of the tree ``root``, or None where it might differ.
-
-    svgwrite serialises the tree, parses it back with ``xml.dom.minidom`` and writes it
-    with ``toprettyxml`` (a 4 MB drawing of 1000 tubes: 0.1 s, issue 12). The same text
-    is written here from the tree directly: two spaces per level, namespace declarations
-    before the other attributes (as minidom orders them), a lone text child on the
-    element's line, ``<empty/>``. Trees the round trip could change (control
-    characters, text next to child elements, tails) return None: the caller then asks
-    svgwrite. ``tests/fabrication/test_svg_writer.py`` compares both.
-    """
-    out: list[str] = []
-
-    def write(element: Any, indent: str, bound: frozenset[str]) -> bool:
-        if element.tail or not isinstance(element.tag, str) or not _PLAIN.fullmatch(element.tag):
-            return False
-        items = list(element.attrib.items())
-        if not all(_PLAIN.fullmatch(k) and _PLAIN.fullmatch(v) for k, v in items):
-            return False
-        declared = [kv for kv in items if kv[0] == "xmlns" or kv[0].startswith("xmlns:")]
-        others = [kv for kv in items if kv not in declared]
-        if any(k != "xmlns" and not v for k, v in declared):
-            return False  # a prefix bound to nothing: not namespace-well-formed
-        bound |= {k.partition(":")[2] for k, _ in declared if k != "xmlns"}
-        prefixes = {name.partition(":")[0] for name in [element.tag, *dict(others)] if ":" in name}
-        if not prefixes <= bound:
-            return False  # an undeclared prefix: minidom would refuse the tree
-        out.append(indent + "<" + element.tag)
-        out.extend(f' {k}="{_escape(v)}"' for k, v in declared + others)
-        children = list(element)
-        if element.text:
-            if children or not _PLAIN.fullmatch(element.text):
-                return False
-            out.append(f">{_escape(element.text)}</{element.tag}>\n")
-        elif children:
-            out.append(">\n")
-            if not all(write(child, indent + "  ", bound) for child in children):
-                return False
-            out.append(f"{indent}</{element.tag}>\n")
-        else:
-            out.append("/>\n")
-        return True
-
-    return "".join(out) if write(root, "", frozenset()) else None
-
-
-def _document(dwg: Any) -> str:
-    """The drawing's text, as ``dwg.write(stream, pretty=True)`` writes it."""
-    text = _pretty(dwg.get_xml())
-    if text is not None and not dwg._stylesheets:
-        return _HEADER + text
-    buffer = io.StringIO()
-    dwg.write(buffer, pretty=True)
-    return buffer.getvalue()
+    dwg.write(stream, pretty=True)
