@@ -56,12 +56,16 @@ class Stroke:
         return Stroke(tuple((x + dx, y + dy) for x, y in self.path), self.seams, self.closed)
 
 
-def _coords(line: LineString) -> np.ndarray:
-    """Vertices (k, 2) without consecutive duplicates."""
-    a = np.asarray(line.coords, dtype=float)[:, :2]
+def _deduplicated(a: np.ndarray) -> np.ndarray:
+    """Vertices (k, 2) without consecutive duplicates (closer than 1e-9 mm)."""
     keep = np.ones(len(a), bool)
     keep[1:] = np.hypot(*np.diff(a, axis=0).T) > 1e-9
     return a[keep]
+
+
+def _coords(line: LineString) -> np.ndarray:
+    """Vertices (k, 2) of ``line`` without consecutive duplicates."""
+    return _deduplicated(np.asarray(line.coords, dtype=float)[:, :2])
 
 
 def _all_coords(lines: Sequence[LineString]) -> list[np.ndarray]:
@@ -70,12 +74,7 @@ def _all_coords(lines: Sequence[LineString]) -> list[np.ndarray]:
         return []
     xy, owner = shapely.get_coordinates(np.asarray(lines, dtype=object), return_index=True)
     cuts = np.searchsorted(owner, np.arange(1, len(lines)))
-    out = []
-    for a in np.split(xy, cuts):
-        keep = np.ones(len(a), bool)
-        keep[1:] = np.hypot(*np.diff(a, axis=0).T) > 1e-9
-        out.append(a[keep])
-    return out
+    return [_deduplicated(a) for a in np.split(xy, cuts)]
 
 
 def unit_vector(v: np.ndarray) -> np.ndarray:
