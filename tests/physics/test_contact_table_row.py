@@ -23,6 +23,7 @@ def test_a_table_row_is_the_direct_branch_at_its_nodes(monkeypatch):
     monkeypatch.setattr(contact_table, "_U_NODES", 3)
     ratio = 50.0
     log_on, values = contact_table._row(math.log(ratio))
+    assert log_on.dtype == np.float64 and values.dtype == np.float64  # NaN where no contact
     assert values.shape == (len(contact_table.FIELDS), 2, 3)
     assert contact_table.FIELDS[-1] == "log_stiffness"
     for j, seam in enumerate([0.0, contact_table._E_MAX]):

@@ -58,3 +58,38 @@ def test_build_main_writes_where_asked(tmp_path, capsys):
     assert capsys.readouterr().out.strip() == str(target)
     with pytest.raises(SystemExit):
         contact_table.build_main("m", "test table", fake_build, ["rebuild"])
+
+
+def test_the_builders_grid_is_the_shipped_tables():
+    # the grid the builder solves on is the grid the shipped table was built on
+    data = contact_table._data()
+    assert data is not None
+    for name, axis in zip(("log_r", "sqrt_seam", "u"), contact_table.grid(), strict=True):
+        assert np.array_equal(data[name], axis)
+    assert data["log_onset"].dtype == np.float64  # NaN (not None) where nothing touches
+
+
+def test_build_writes_the_default_path_or_the_one_given(tmp_path, monkeypatch):
+    fields = len(contact_table.FIELDS)
+    monkeypatch.setattr(
+        contact_table, "_row", lambda lr: (lr + np.arange(3.0), np.full((fields, 3, 4), lr))
+    )
+    monkeypatch.setattr(contact_table, "grid", lambda: AXES)
+    monkeypatch.setattr(contact_table, "table_path", lambda: tmp_path / "default.npz")
+    assert contact_table.build(verbose=False) == tmp_path / "default.npz"
+    assert contact_table.build(tmp_path / "given.npz", verbose=False) == tmp_path / "given.npz"
+    data = np.load(tmp_path / "given.npz")
+    assert sorted(data.files) == sorted(
+        ["log_r", "sqrt_seam", "u", "log_onset", *contact_table.FIELDS]
+    )
+
+
+def test_the_stencil_is_centred_on_the_interval_of_x():
+    # cubic Lagrange on the 4 nodes around x: x lies between the middle two, and the
+    # weights reproduce any cubic exactly
+    grid = np.linspace(0.0, 3.0, 13)
+    for x in (0.3, 1.01, 1.6, 2.2):
+        i, w = contact_table._weights(x, grid)
+        assert grid[i + 1] <= x <= grid[i + 2]
+        nodes = grid[i : i + 4]
+        assert w @ (nodes**3 - 2 * nodes) == pytest.approx(x**3 - 2 * x, abs=1e-12)
