@@ -39,6 +39,7 @@ __all__ = [
     "build",
     "build_grid",
     "build_main",
+    "read_table",
     "table_path",
     "stencil",
     "interpolate",
@@ -60,12 +61,17 @@ def table_path() -> Path:
 
 @lru_cache(maxsize=1)
 def _data() -> dict[str, np.ndarray] | None:
-    path = table_path()
+    return read_table(table_path(), FIELDS)
+
+
+def read_table(path: Path, fields: tuple[str, ...]) -> dict[str, np.ndarray] | None:
+    """A table built by ``build_grid``: its arrays and ``stack`` (r, e, u, field), or None
+    if the file is missing (shared with ``opening_table``)."""
     if not path.exists():
         return None
     with np.load(path) as data:
         out = {k: data[k] for k in data.files}
-    out["stack"] = np.stack([out[name] for name in FIELDS], axis=-1)  # (r, e, u, field)
+    out["stack"] = np.stack([out[name] for name in fields], axis=-1)
     return out
 
 

@@ -49,13 +49,7 @@ def table_path() -> Path:
 
 @lru_cache(maxsize=1)
 def _data() -> dict[str, np.ndarray] | None:
-    path = table_path()
-    if not path.exists():
-        return None
-    with np.load(path) as data:
-        out = {k: data[k] for k in data.files}
-    out["stack"] = np.stack([out[name] for name in OPENING_FIELDS], axis=-1)  # (r, e, u, field)
-    return out
+    return contact_table.read_table(table_path(), OPENING_FIELDS)
 
 
 def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | None:
