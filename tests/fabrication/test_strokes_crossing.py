@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from shapely.geometry import LineString
 
-from tubenet_cli.fabrication.strokes import merge_seams, unit_vector
+from tubenet_cli.fabrication.strokes import Stroke, merge_seams, unit_vector
 
 NODE = (20.0, 30.0)
 
@@ -43,3 +43,13 @@ def test_unit_vector_of_short_and_zero_vectors():
     assert unit_vector(np.array([0.3, 0.4])) == pytest.approx([0.6, 0.8])
     assert unit_vector(np.array([3e-6, -4e-6])) == pytest.approx([0.6, -0.8])
     assert unit_vector(np.array([0.0, 0.0])).tolist() == [0.0, 0.0]
+
+
+@pytest.mark.parametrize("closed", [True, False])
+def test_a_reversed_stroke_is_the_same_seal_the_other_way(closed):
+    # the stroke order may flip any stroke, a closed loop included: it stays closed
+    path = ((0.0, 0.0), (10.0, 0.0), (10.0, 5.0), (0.0, 0.0) if closed else (0.0, 5.0))
+    stroke = Stroke(path, (3, 4), closed)
+    back = stroke.reversed()
+    assert back.path == path[::-1] and back.seams == (3, 4) and back.closed is closed
+    assert back.reversed() == stroke
