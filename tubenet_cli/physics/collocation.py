@@ -207,8 +207,8 @@ class NewtonResult:
     iterations: int
     residual: float  # max |R| of the discrete equations at the solution
     step: float  # last scaled Newton step
+    slopes: np.ndarray  # (12, n), dy/ds* at the nodes of the solution
     history: tuple[float, ...] = ()  # scaled Newton steps, first to last
-    slopes: np.ndarray | None = None  # (12, n), dy/ds* at the nodes of the solution
 
 
 def newton(

@@ -146,8 +146,6 @@ def _contact_margin(sol: Solution) -> float:
     """
     y, s = sol.y, sol.s
     slopes = sol.newton.slopes
-    if slopes is None:
-        slopes = eq.rhs(y, sol.p_star, sol.ratio)
     phi = float(y[eq.TH_P, -1])
     xj, yj = float(y[eq.X_P, -1] + s[-1]), float(y[eq.Y_P, -1])  # x = u + s* (to_physical)
     # u is linear in (x, y): its cubic Hermite interpolant is that of u at the nodes with
