@@ -84,15 +84,14 @@ def _dense(s: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray, sub: 
 
     The slopes are exact: dx/ds = cos theta, dy/ds = sin theta (Supp. C), so this is the
     interpolant of the collocation solution itself, not a smoothing of the polyline.
+    Every ``sub``-th sample is a node, where the Hermite basis is exactly (1, 0, 0, 0) or
+    (0, 0, 1, 0): the nodes (``sub = 1``: all of them) and the junction come back exactly.
     """
-    if sub <= 1:
-        return x, y
     from tubenet_cli.physics.collocation import hermite_resample
 
     fine = np.linspace(0.0, 1.0, sub + 1)[:-1]
     s_fine = np.concatenate([(s[:-1, None] + np.diff(s)[:, None] * fine[None, :]).ravel(), [s[-1]]])
     xy = hermite_resample(s, np.vstack([x, y]), s_fine, np.vstack([np.cos(theta), np.sin(theta)]))
-    xy[:, -1] = x[-1], y[-1]  # the junction exactly
     return xy[0], xy[1]
 
 
