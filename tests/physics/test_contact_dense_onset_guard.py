@@ -71,7 +71,7 @@ def test_a_margin_past_the_threshold_at_the_first_point_puts_contact_there(direc
     assert onset.p_star == 1e-3  # the smallest P* searched
     ref = cross_section(1e-3, 10.0, direct=True).phi  # a direct solve at that P*
     # the same source: exactly the direct solve; from the table: to its accuracy
-    assert onset.phi == pytest.approx(ref, rel=1e-12 if direct else 1e-5)
+    assert onset.phi == pytest.approx(ref, rel=1e-12 if direct else 1e-5, abs=0.0)
     assert 0.0 < onset.phi < 1e-4  # nearly flat at P* = 1e-3 (2.3e-5 rad at r = 10)
 
 
