@@ -8,10 +8,13 @@ from the table's by about 5e-8 rad in phi, so the source shows).
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from tubenet_cli.physics import cross_section
 from tubenet_cli.physics.contact_section import contact_curve, contact_section
+from tubenet_cli.physics.errors import SolverError
 
 RATIO, SEAM = 23.7, 0.061  # inside the contact table; onset near P* = 116
 P_STARS = [60.0, 400.0]  # before and after the onset
@@ -52,3 +55,12 @@ def test_contact_section_passes_its_options_on(direct):
     solved = contact_section(P_STARS[1], RATIO, SEAM, opening=False)
     assert solved.source == "direct" and solved.opening_angle is None
     assert solved.phi == pytest.approx(direct[1].phi, rel=0.0, abs=1e-12)
+    # a solved contact state carries the point it was asked for
+    assert solved.in_contact and (solved.p_star, solved.ratio) == (P_STARS[1], RATIO)
+    assert solved.seam_ratio == pytest.approx(SEAM, rel=1e-15)
+
+
+@pytest.mark.parametrize("seam", [-0.01, math.nan, math.inf])
+def test_a_seam_ratio_that_is_not_a_number_above_zero_is_refused(seam):
+    with pytest.raises(SolverError, match="e_seam/W must be a number >= 0"):
+        contact_curve([100.0], RATIO, seam)
