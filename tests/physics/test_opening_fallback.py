@@ -3,16 +3,21 @@
 References: the opening branch through the same P* in ascending order (one
 continuation in ln P*), and, for the fallback (``_by_torque``: the contact state
 at P* continued in M* to F_c = 0), that same branch: two different paths through
-different systems must give the same M*_open and phi_open.
+different systems must give the same M*_open and phi_open. A branch that cannot step
+stalls after the closed-form number of halvings, with its reason.
 """
 
 from __future__ import annotations
+
+import math
+from types import SimpleNamespace
 
 import pytest
 
 from tubenet_cli.physics import contact_opening as co
 from tubenet_cli.physics.contact_section import _onset
 from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.pieces import PieceFailure
 
 RATIO, SEAM = 23.7, 0.061  # as tests/physics/test_contact_opening.py (the onset is cached)
 P_STARS = [125.0, 400.0]
@@ -54,3 +59,31 @@ def test_a_stalled_branch_falls_back_to_the_torque_continuation(start, ascending
         assert got.p_star == ref.p_star
         assert got.torque == pytest.approx(ref.torque, rel=1e-7, abs=0.0)
         assert got.phi == pytest.approx(ref.phi, rel=0.0, abs=1e-8)
+
+
+class _AskedTooOften(Exception):
+    pass
+
+
+@pytest.mark.parametrize("why", ["not converged", "kappa"])
+def test_a_branch_that_cannot_step_stalls_after_fourteen_halvings(monkeypatch, why):
+    """From the first step 0.1 in ln P*, halved on each failure, below 1e-5 after
+    ceil(log2(0.1 / 1e-5)) = 14 tries at ln P* + 0.1 / 2^k; the reason is in the error."""
+    asked: list[float] = []
+
+    def failing(state, p_star):
+        asked.append(p_star)
+        if len(asked) > 40:
+            raise _AskedTooOften
+        if why == "kappa":  # converged, but the rod would cross the wall beside s_c
+            return SimpleNamespace(value=lambda name: {"kappa": 1e-3}[name])
+        raise PieceFailure("not converged")
+
+    monkeypatch.setattr(co, "_solve", failing)
+    state = SimpleNamespace(p_star=100.0, ratio=RATIO)
+    reason = "curvature at the contact point positive" if why == "kappa" else "not converged"
+    with pytest.raises(SolverError, match=rf"opening branch stalled \({reason}\)"):
+        co._advance(state, 300.0, co._STEP_INIT)  # type: ignore[arg-type]
+    expected = [100.0 * math.exp(0.1 / 2**k) for k in range(math.ceil(math.log2(0.1 / 1e-5)))]
+    assert len(asked) == len(expected) == 14
+    assert asked == pytest.approx(expected, rel=1e-14)
