@@ -113,6 +113,23 @@ HAND_MUTANTS = [
      ["tests/fabrication/test_merge_tolerance.py"]),
     ("design/checks.py", "MIN_SLENDER_LENGTH = 10.0", "MIN_SLENDER_LENGTH = 5.0",
      ["tests/network/test_predict.py"]),
+    # session 4 (mutphys): bodies of lru_cache-decorated functions, which mutmut 3 skips
+    # (band_layout.layout, contact_section._onset)
+    ("physics/band_layout.py", "rows=2 * kl + ku + 1,", "rows=2 * kl + ku,",
+     ["tests/physics/test_band_layout.py"]),
+    ("physics/band_layout.py", "row_perm = np.lexsort((np.arange(n_unk), hi, lo + hi))",
+     "row_perm = np.lexsort((np.arange(n_unk), lo, hi))", ["tests/physics/test_band_layout.py"]),
+    ("physics/band_layout.py", "dp_rows=interval_rows[dp_comp],",
+     "dp_rows=interval_rows[dp_comp][::-1],", ["tests/physics/test_band_layout.py"]),
+    ("physics/band_layout.py", "flat = all_c * (2 * kl + ku + 1) + (kl + ku + nr - all_c)",
+     "flat = all_c * (2 * kl + ku + 1) + (kl + ku + nr - all_c) - 1",
+     ["tests/physics/test_band_layout.py"]),
+    ("physics/band_layout.py", "kl, ku = int(np.max(nr - all_c)), int(np.max(all_c - nr))",
+     "kl, ku = int(np.max(nr - all_c)) + 1, int(np.max(all_c - nr))",
+     ["tests/physics/test_band_layout.py"]),
+    ("physics/contact_section.py", "cp.start_from_free(free, 0.5 * seam_ratio, refine)",
+     "cp.start_from_free(free, seam_ratio, refine)",
+     ["tests/physics/test_contact_section_table_path.py"]),
 ]  # fmt: skip
 KILLED = {1, 3, 36, 24, -24, 152, 255}  # mutmut exit codes: failed tests, timeouts
 SURVIVED, NO_TESTS = {0}, {5, 33}
