@@ -130,6 +130,14 @@ HAND_MUTANTS = [
     ("physics/contact_section.py", "cp.start_from_free(free, 0.5 * seam_ratio, refine)",
      "cp.start_from_free(free, seam_ratio, refine)",
      ["tests/physics/test_contact_section_table_path.py"]),
+    # ... and properties (contact_path.PathState.force, .phi)
+    ("physics/contact_path.py",
+     'return contact_force(self.q, t_before, self.p_star, self.kind == "segment")',
+     'return contact_force(self.q, t_before, self.p_star, self.kind == "point")',
+     ["tests/physics/test_contact_model.py"]),
+    ("physics/contact_path.py", "        return float(self.sol.states[0][TH, -1])\n",
+     "        return float(self.sol.states[1][TH, -1])\n",
+     ["tests/physics/test_contact_section_table_path.py", "tests/physics/test_contact_opening.py"]),
 ]  # fmt: skip
 KILLED = {1, 3, 36, 24, -24, 152, 255}  # mutmut exit codes: failed tests, timeouts
 SURVIVED, NO_TESTS = {0}, {5, 33}
