@@ -64,7 +64,9 @@ def test_a_margin_past_the_threshold_at_the_first_point_puts_contact_there(direc
         monkeypatch.setattr(contact, "section_curve", _touching(0.3))
     else:
         monkeypatch.setattr(
-            contact.table, "query_arrays", lambda grid, r: {"contact_margin": np.full(grid.size, 0.3)}
+            contact.table,
+            "query_arrays",
+            lambda grid, r: {"contact_margin": np.full(grid.size, 0.3)},
         )
     onset = contact_onset(10.0, 0.05, direct=direct)
     assert onset is not None
