@@ -33,6 +33,7 @@ _OLD = SimpleNamespace(kind="point", ratio=10.0, refine=1.0, a=0.02)
         ("segment", (0.3, 0.55, 0.0)),  # the far end past the junction
         ("segment", (-0.02, 0.1, 0.0)),  # the near end before the rod's start
         ("segment", (0.3, 0.2, 0.0)),  # length -0.1: much shorter than a point
+        ("segment", (0.52, 0.49, 0.0)),  # the near end past the junction (length -0.03)
     ],
 )
 def test_predictions_off_the_rod_are_refused(kind, q):
