@@ -65,6 +65,16 @@ def test_two_vertex_pieces_running_down_are_turned_round():
     assert _extreme_u([curve], levels, False).tolist() == [1.25, 1.5, 1.75]
 
 
+def test_pieces_that_reach_no_level_are_passed_over():
+    # pieces: up v 0 -> 1, down 1 -> 0.5, up 0.5 -> 3; only the last reaches v = 2, 2.5
+    curve = np.array([[0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 0.5, 3.0]])
+    levels = np.array([2.0, 2.5])
+    # on the last piece u = 2 + (v - 0.5) / 2.5 (linear interpolation by hand)
+    expected = [2.0 + 1.5 / 2.5, 2.0 + 2.0 / 2.5]
+    for largest in (True, False):
+        assert _extreme_u([curve], levels, largest) == pytest.approx(expected, abs=1e-15)
+
+
 def test_seam_frame_without_a_profile_says_how_to_get_one():
     with pytest.raises(ValueError, match="profile=True"):
         seam_frame(cross_section(50.0, 10.0), WIDTH, False, False)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
 from tubenet_cli.physics import contact_opening as co
@@ -87,3 +88,18 @@ def test_a_branch_that_cannot_step_stalls_after_fourteen_halvings(monkeypatch, w
     expected = [100.0 * math.exp(0.1 / 2**k) for k in range(math.ceil(math.log2(0.1 / 1e-5)))]
     assert len(asked) == len(expected) == 14
     assert asked == pytest.approx(expected, rel=1e-14)
+
+
+@pytest.mark.parametrize("s_c", [0.0, -0.1, 0.5, 0.7])
+def test_a_predicted_contact_point_off_the_rod_is_refused(s_c):
+    """The contact point lies on the soft rod strictly inside (0, 1/2): at s* = 0 the
+    piece [0, s_c] has no length, at 1/2 it is the junction."""
+    old = SimpleNamespace(
+        p_star=100.0,
+        q=np.array([0.3, -0.01]),
+        system=SimpleNamespace(pack=lambda states, q: np.zeros(1), unpack=lambda z: ([], q_new)),
+        sol=SimpleNamespace(states=[], dz_dlogp=np.zeros(1)),
+    )
+    q_new = np.array([s_c, -0.02])
+    with pytest.raises(PieceFailure, match=r"^contact point left the rod$"):
+        co._solve(old, 120.0)  # type: ignore[arg-type]
