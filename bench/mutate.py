@@ -63,6 +63,7 @@ MODULES = [
     "tubenet_cli.mechanics.equations",
     "tubenet_cli.mechanics.elastica",
     "tubenet_cli.mechanics.report",
+    "tubenet_cli.mechanics.plot",
     "tubenet_cli.intent.align",
     "tubenet_cli.intent.evaluate",
     "tubenet_cli.intent.search",

@@ -231,14 +231,9 @@ class Search:
             return candidate
         return start
 
-    def u_of(self, values: list[Any], tied: bool = False) -> list[float]:
-        widths = [i for i in self.cont if is_width(self.goal.free[i])]
-        out = []
-        for i in self.cont:
-            if tied and i in widths[1:]:
-                continue
-            out.append((values[i] - self.low[i]) / (self.high[i] - self.low[i]))
-        return out
+    def u_of(self, values: list[Any]) -> list[float]:
+        """The continuous values scaled to [0, 1] (untied: one u per continuous parameter)."""
+        return [(values[i] - self.low[i]) / (self.high[i] - self.low[i]) for i in self.cont]
 
     def rounded(self, values: list[Any]) -> list[Any]:
         out = list(values)

@@ -12,8 +12,8 @@ Search (documented choices):
    met with half its tolerance to spare; width ranges are first narrowed to
    what the iron tip allows (W - seam >= tip, the ``validate`` rule);
 3. the inner loop predicts without contact (exact below first contact);
-   the best candidates are then predicted with contact, and refitted with
-   contact if a seam touches at a target's pressure;
+   the best ``CONTACT_CHECKS`` candidates are then predicted with contact, and
+   refitted with contact if a seam touches at a target's pressure;
 4. values are rounded to what a maker can set (0.01 mm, 0.01 deg, 4
    significant digits) and checked again, with the fabrication checks
    ``validate`` runs (``fabrication.preflight``: tip, channels, airtightness,
@@ -44,9 +44,19 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.intent.evaluate import TargetResult, worst_miss
 from tubenet_cli.intent.search import GoalError, Search, is_width
 
-__all__ = ["Bound", "GoalError", "Solution", "solve_goal", "MAX_COMBINATIONS", "simplicity"]
+__all__ = [
+    "Bound",
+    "GoalError",
+    "Solution",
+    "solve_goal",
+    "MAX_COMBINATIONS",
+    "CONTACT_CHECKS",
+    "simplicity",
+]
 
 MAX_COMBINATIONS = 64
+CONTACT_CHECKS = 3
+"""Candidates (the best ranked without contact) checked with contact, at most."""
 _AT_BOUND = 1e-3  # fraction of a range: a value this close to an end sits on it
 
 
@@ -189,7 +199,7 @@ def solve_goal(
     best = None
     checked = 0
     for values, design, _ in entries:
-        if design is None or checked >= 3:
+        if design is None or checked >= CONTACT_CHECKS:
             break
         checked += 1
         say("checking with contact")

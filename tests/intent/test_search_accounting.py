@@ -1,0 +1,100 @@
+"""The search's bookkeeping read back: candidates predicted once and counted, the evaluation
+budget of a fit, the penalty of invalid candidates, the tip rule, and the error of a goal
+without targets. References: the calls to the predictor themselves (recorded by a wrapper),
+the budget's bound for a trust-region fit with forward differences, the file's ranges."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+
+from tests.intent.helpers import design_text
+from tubenet_cli.design.goal import read_goal_text
+from tubenet_cli.intent import search as search_module
+from tubenet_cli.intent.search import PENALTY, GoalError, Search
+from tubenet_cli.intent.solve import solve_goal
+
+TWO = (
+    '  - {pressure: "20 kPa", radius: "25 mm", tolerance: "2 %"}\n'
+    '  - {pressure: "20 kPa", radius: "40 mm", tolerance: "4 %"}\n'
+)
+CONTACT = '  - {pressure: "3000 kPa", radius: "20 mm", tolerance: "1 %"}\n'
+
+
+def _goal(targets: str, width='{between: ["8 mm", "16 mm"]}', pressure="20 kPa"):
+    text = design_text(width=width, targets=targets).replace('["20 kPa"]', f'["{pressure}"]')
+    return read_goal_text(text, "g.yaml")
+
+
+@pytest.mark.parametrize(
+    ("targets", "pressure"), [(TWO, "20 kPa"), (CONTACT, "3000 kPa")], ids=["minimax", "contact"]
+)
+def test_each_candidate_is_predicted_once_and_every_prediction_is_counted(
+    targets, pressure, monkeypatch
+):
+    """``Solution.evaluations`` (the count in the solved file's header) is the number of
+    candidate designs predicted, and no candidate is predicted twice with the same contact
+    setting (the cache): an infeasible goal (minimax step) and one refitted with contact."""
+    calls: list[tuple] = []
+    real = search_module.evaluate_targets
+
+    def recording(design, targets=None, *, contact=True, poses=None):
+        calls.append((tuple(t.width for t in design.network.tubes), contact))
+        return real(design, targets, contact=contact, poses=poses)
+
+    monkeypatch.setattr(search_module, "evaluate_targets", recording)
+    said: list[str] = []
+    found = solve_goal(_goal(targets, pressure=pressure), progress=said.append)
+    # the first call sizes the residual vector on the baseline design (not a candidate)
+    candidates = calls[1:]
+    assert found.evaluations == len(candidates) > 10
+    repeated = [key for key, n in Counter(candidates).items() if n > 1]
+    assert repeated == []
+    assert {contact for _, contact in candidates} == {False, True}
+
+
+def test_a_fit_stops_at_its_evaluation_budget():
+    """Trust-region least squares with forward differences: at most ``nfev`` residual
+    evaluations, each iteration adding one per variable for the Jacobian, so a budget of
+    2 predicts at most 2 (1 + 1) candidates; without it the fit goes on (and gets closer)."""
+    goal = _goal('  - {pressure: "20 kPa", radius: "30 mm", tolerance: "0.1 %"}\n')
+    short, full = Search(goal, None, None), Search(goal, None, None)
+    near = short.fit((), [0.5], False, False, 2)
+    far = full.fit((), [0.5], False, False, 1000)
+    assert short.count <= 2 * (1 + 1)
+    assert full.count > short.count
+    misses = [s.evaluate(v, False)[1][0].miss for s, v in ((short, near), (full, far))]
+    assert misses[1] < misses[0]
+
+
+def test_an_invalid_candidate_costs_the_penalty_in_every_residual():
+    """A seam so wide that the tube is narrower than the iron tip is not a design: its
+    residual vector is PENALTY everywhere (one entry per residual), and the minimax from
+    there keeps a valid answer or the start (no miss is known to be smaller)."""
+    text = design_text(width='{between: ["8 mm", "16 mm"]}', targets=TWO).replace(
+        'seam_width: "1 mm"', 'seam_width: {between: ["0.5 mm", "12 mm"]}'
+    )
+    search = Search(read_goal_text(text, "g.yaml"), None, None)
+    bad = search.values([0.99, 0.5], ())  # seam 11.9 mm in a 12 mm tube
+    assert search.evaluate(bad, False) == (None, ())
+    assert search.vector(bad, False).tolist() == [PENALTY, PENALTY]
+    answer = search.minimax(bad, ())
+    design, results = search.evaluate(answer, False)
+    assert answer == bad or (design is not None and max(r.miss for r in results) < PENALTY)
+
+
+def test_a_width_range_above_the_tip_is_the_files_range():
+    """Only a lower bound below the tip (2.6 mm: tip 1.6 + seam 1) is raised to it."""
+    search = Search(_goal(TWO, width='{between: ["3 mm", "20 mm"]}'), None, None)
+    assert search.tip_width == pytest.approx(2.6e-3, rel=1e-12)
+    assert (search.low, search.high, search.reason) == ({0: 0.003}, {0: 0.02}, {})
+    assert search.u_of([0.003]) == [0.0] and search.u_of([0.02]) == [1.0]
+
+
+def test_a_goal_asked_to_meet_no_targets_names_the_targets_key():
+    with pytest.raises(GoalError) as caught:
+        solve_goal(_goal(TWO), targets=[])
+    (problem,) = caught.value.problems
+    assert (problem.file, problem.path) == ("g.yaml", "targets")
+    assert problem.message == "the goal has no targets to meet"
