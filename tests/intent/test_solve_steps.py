@@ -94,3 +94,37 @@ def test_two_free_widths_are_also_fitted_untied():
     found = solve.solve_goal(goal)
     assert found.feasible
     assert found.values[0] < 11e-3 <= found.values[1]
+
+
+def test_a_near_miss_with_contact_does_not_end_the_contact_checks():
+    """The best candidate misses by less than twice its tolerance (1.8): not met, so the
+    other candidates are still checked (all ``CONTACT_CHECKS`` of them)."""
+    said: list[str] = []
+    found = solve.solve_goal(
+        _goal(
+            '  - {pressure: "20 kPa", radius: "25 mm", tolerance: "2 %"}\n',
+            width='[{between: ["8 mm", "12 mm"]}, {between: ["11 mm", "16 mm"]}]',
+            count=2,
+        ),
+        progress=said.append,
+    )
+    assert 1.0 < found.worst < 2.0
+    assert said.count("checking with contact") == solve.CONTACT_CHECKS
+
+
+def test_when_every_candidate_fails_the_fabrication_checks_the_best_is_still_returned():
+    """A 100 mm bed is too small for a 200 mm network: every candidate meets the radius but
+    fails ``validate``'s checks; the answer is the best of them (validate names why)."""
+    from tubenet_cli.fabrication.preflight import preflight
+
+    text = design_text(
+        width='{between: ["8 mm", "16 mm"]}',
+        targets='  - {pressure: "20 kPa", radius: "40 mm", tolerance: "50 %"}\n',
+    )
+    goal = read_goal_text(text + 'rig: {bed_size: ["100 mm", "100 mm"]}\n', "g.yaml")
+    said: list[str] = []
+    found = solve.solve_goal(goal, progress=said.append)
+    assert found.feasible
+    assert any(p.path == "rig.bed_size" for p in preflight(found.design).errors)
+    failing = said.count("a candidate fails the fabrication checks; trying the next")
+    assert failing == said.count("checking with contact") >= 1

@@ -1,11 +1,19 @@
 """Figure of a load result: loaded shapes overlaid, and the force-displacement curve.
 
-Left: the centre line of the network (seam positions, mm) at every force, in
+Left: the centre line of the network (seam positions, mm) at every force (at most
+``MAX_SHAPES``, evenly spread over the sorted forces, first and last included), in
 the load frame (``network_load``), coloured from light (F = 0) to dark
-(largest force). Right: F (N) against the displacement (mm) of the loaded end along the force
+(largest force) on viridis_r; the origin (first outer edge) a black square.
+Right: F (N) against the displacement (mm) of the loaded end along the force
 (for ``pull`` the extension of the span), with
-the linear stiffness at F -> 0 drawn as a dashed tangent. Matplotlib, Agg
+the linear stiffness at F -> 0 drawn as a dashed grey tangent from 0 to half
+the largest displacement. Matplotlib, Agg
 backend, written atomically (``tubenet_cli.io.save_figure``).
+
+Style (read back by ``tests/mechanics/test_load_plot_readback.py``): 11 x 4.8 in;
+shapes 1.2 pt lines with 2 pt round markers, equal aspect, legend 7 pt at the
+best place; the curve with 3 pt round markers in #30508a, legend 8 pt; the
+origin square 6 pt; a light grid (alpha 0.3) on the curve.
 """
 
 from __future__ import annotations
