@@ -128,3 +128,28 @@ def test_when_every_candidate_fails_the_fabrication_checks_the_best_is_still_ret
     assert any(p.path == "rig.bed_size" for p in preflight(found.design).errors)
     failing = said.count("a candidate fails the fabrication checks; trying the next")
     assert failing == said.count("checking with contact") >= 1
+
+
+def test_every_start_is_fitted_while_the_targets_are_missed(monkeypatch):
+    """Docstring step 2: from the centre, and while a target is still missed (here by 1.8
+    tolerances at best) from the corners 0.25 and 0.75 too, tied and untied; a goal met
+    from the centre is fitted once (tied, and untied)."""
+    from tubenet_cli.intent.search import Search
+
+    starts: list[tuple] = []
+    real = Search.fit
+
+    def recording(self, combo, start, contact, tied, nfev):
+        starts.append((tuple(start), tied, contact))
+        return real(self, combo, start, contact, tied, nfev)
+
+    monkeypatch.setattr(Search, "fit", recording)
+    near = '  - {pressure: "20 kPa", radius: "25 mm", tolerance: "2 %"}\n'
+    widths = '[{between: ["8 mm", "12 mm"]}, {between: ["11 mm", "16 mm"]}]'
+    found = solve.solve_goal(_goal(near, width=widths, count=2))
+    assert 1.0 < found.worst < 2.0
+    corners = [(0.5,), (0.25,), (0.75,)]
+    assert starts == [(s, True, False) for s in corners] + [(s * 2, False, False) for s in corners]
+    starts.clear()
+    met = solve.solve_goal(_goal(near.replace("2 %", "50 %"), width=widths, count=2))
+    assert met.feasible and starts == [((0.5,), True, False), ((0.5, 0.5), False, False)]
