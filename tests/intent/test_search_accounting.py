@@ -5,6 +5,7 @@ the budget's bound for a trust-region fit with forward differences, the file's r
 
 from __future__ import annotations
 
+import math
 from collections import Counter
 
 import pytest
@@ -98,3 +99,49 @@ def test_a_goal_asked_to_meet_no_targets_names_the_targets_key():
     (problem,) = caught.value.problems
     assert (problem.file, problem.path) == ("g.yaml", "targets")
     assert problem.message == "the goal has no targets to meet"
+
+
+def _seam_goal(seam_range: str):
+    one = '  - {pressure: "20 kPa", radius: "25 mm", tolerance: "2 %"}\n'
+    text = design_text(targets=one).replace(
+        'seam_width: "1 mm"', f"seam_width: {{between: {seam_range}}}"
+    )
+    return read_goal_text(text, "g.yaml")
+
+
+def test_the_baseline_is_the_first_valid_of_the_middle_upper_and_lower_values():
+    """The tip rule is read from a valid candidate: a 6.25 mm seam (the middle of 0.5-12 mm)
+    in 12 mm tubes is valid; of 0.5-30 mm the middle (15.25) and upper (30) seams are wider
+    than the tube, so the lower (0.5 mm) one is used. Tip = 1.6 mm + the seam."""
+    assert Search(_seam_goal('["0.5 mm", "12 mm"]'), None, None).tip_width == pytest.approx(
+        1.6e-3 + 6.25e-3, rel=1e-12
+    )
+    assert Search(_seam_goal('["0.5 mm", "30 mm"]'), None, None).tip_width == pytest.approx(
+        1.6e-3 + 0.5e-3, rel=1e-12
+    )
+
+
+def test_a_goal_without_any_valid_baseline_reports_the_middle_candidates_problem():
+    with pytest.raises(GoalError) as caught:
+        Search(_seam_goal('["12 mm", "30 mm"]'), None, None)
+    (problem,) = caught.value.problems
+    assert problem.path == "network.tubes"
+    assert "width 12 mm leaves less than the iron tip (1.6 mm) between seams of 21 mm" in str(
+        problem
+    )  # 21 mm: the middle of 12-30 mm, the first one tried
+
+
+def test_tied_widths_leave_the_other_continuous_values_in_place():
+    """Tied: one u for both widths, then the pitch angle's own u (0 to 20 deg)."""
+    text = design_text(
+        count=3,
+        width='[{between: ["8 mm", "16 mm"]}, {between: ["10 mm", "14 mm"]}, "12 mm"]',
+        alpha='{between: ["0 deg", "20 deg"]}',
+        targets=TWO,
+    )
+    search = Search(read_goal_text(text, "g.yaml"), None, None)
+    values = search.values([0.25, 0.5], (), tied=True)
+    assert values == pytest.approx([0.011, 0.011, math.radians(10.0)], rel=1e-12)
+    assert search.values([0.25, 0.5, 1.0], (), tied=False) == pytest.approx(
+        [0.010, 0.012, math.radians(20.0)], rel=1e-12
+    )

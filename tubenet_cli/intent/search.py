@@ -158,8 +158,8 @@ class Search:
         """Least squares over the continuous values (and the poses of profile targets)."""
         from scipy.optimize import least_squares
 
-        if not len(start):
-            return self.values([], combo, tied)
+        if not len(start):  # nothing continuous: no widths to tie either
+            return self.values([], combo)
         n = len(start)
         design, results = self.evaluate(self.values(start, combo, tied), contact)
         profiles = [r for r in results if r.pose is not None]
