@@ -153,3 +153,19 @@ def test_every_start_is_fitted_while_the_targets_are_missed(monkeypatch):
     starts.clear()
     met = solve.solve_goal(_goal(near.replace("2 %", "50 %"), width=widths, count=2))
     assert met.feasible and starts == [((0.5,), True, False), ((0.5, 0.5), False, False)]
+
+
+def test_a_goal_whose_every_fitted_candidate_is_invalid_names_the_centres_problem():
+    """Seams of 0.5-100 mm in 12 mm tubes: the baseline (0.5 mm) is valid, but every start
+    (25.4, 50.25, 75.1 mm) is wider than the tube and least squares cannot leave the flat
+    penalty: no valid candidate, and the error is the best-ranked one's, the centre's."""
+    text = design_text(
+        targets='  - {pressure: "20 kPa", radius: "25 mm", tolerance: "2 %"}\n'
+    ).replace('seam_width: "1 mm"', 'seam_width: {between: ["0.5 mm", "100 mm"]}')
+    with pytest.raises(solve.GoalError) as caught:
+        solve.solve_goal(read_goal_text(text, "g.yaml"))
+    (problem,) = caught.value.problems
+    assert (problem.file, problem.path) == ("g.yaml", "network.tubes")
+    assert problem.message.endswith(
+        "width 12 mm leaves less than the iron tip (1.6 mm) between seams of 50.2 mm"
+    )  # 50.25 mm: the centre of 0.5-100 mm
