@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from collections import Counter
 
+import numpy as np
 import pytest
 
 from tests.intent.helpers import design_text
@@ -145,3 +146,83 @@ def test_tied_widths_leave_the_other_continuous_values_in_place():
     assert search.values([0.25, 0.5, 1.0], (), tied=False) == pytest.approx(
         [0.010, 0.012, math.radians(20.0)], rel=1e-12
     )
+
+
+def test_a_free_width_in_a_repeat_pattern_is_a_width_for_the_tip_rule():
+    """``tubes: {count, repeat: [...]}`` widths are tube widths too: a range starting at
+    1 mm is cut at the tip like a plain width (and the tied-width rules apply)."""
+    text = design_text(targets=TWO).replace(
+        'tubes: {count: 4, width: "12 mm"}',
+        'tubes: {count: 4, repeat: [{between: ["1 mm", "20 mm"]}, "12 mm"]}',
+    )
+    search = Search(read_goal_text(text, "g.yaml"), None, None)
+    assert search_module.is_width(search.goal.free[0])
+    assert search.reason == {0: "tip"}
+    assert search.low[0] == pytest.approx(2.6e-3 * (1 + 1e-6) + 1e-7, rel=1e-12)
+
+
+def test_a_range_starting_at_the_tip_counts_as_cut_at_the_tip():
+    """A lower bound equal to the tip (2.6 mm, within round-off) is the tip: the search
+    starts just above it, so that no rounding puts a candidate below it."""
+    search = Search(_goal(TWO, width='{between: ["2.6 mm", "20 mm"]}'), None, None)
+    assert search.reason == {0: "tip"}
+    assert search.low[0] > 2.6e-3
+
+
+def test_no_valid_candidate_costs_more_than_an_invalid_one():
+    """The least squares must never prefer an invalid candidate: a valid one's residuals
+    (here 1292 and -1544 tolerances: a 12 mm network, radius 33.9 mm, against 30 mm at
+    0.01 % and 40 mm at 0.001 %) count at most PENALTY either way, what an invalid one costs."""
+    goal = _goal(
+        '  - {pressure: "20 kPa", radius: "30 mm", tolerance: "0.01 %"}\n'
+        '  - {pressure: "20 kPa", radius: "40 mm", tolerance: "0.001 %"}\n'
+    )
+    search = Search(goal, None, None)
+    values = search.values([0.5], ())
+    _, results = search.evaluate(values, False)
+    raw = [(r.achieved - r.target.wanted) / r.target.tolerance for r in results]
+    assert raw[0] > PENALTY and raw[1] < -PENALTY
+    vector = search.vector(values, False)
+    assert np.all(np.abs(vector) <= PENALTY) and np.sign(vector).tolist() == [1.0, -1.0]
+
+
+def test_discrete_choices_are_told_apart_by_the_cache():
+    """Two combinations (patch on the recto or the verso) are two candidates: the signed
+    curvature target is met only with the patch on the verso (curl towards the recto)."""
+    from tubenet_cli.design.loader import load_design_text
+    from tubenet_cli.network.predict import predict_network
+
+    design, _ = load_design_text(design_text().replace("faces: recto", "faces: verso"))
+    curvature = predict_network(design, [20e3], contact=False).states[0].chain.mean_curvature
+    text = design_text(
+        targets=f'  - {{pressure: "20 kPa", curvature: "{curvature:.6g} 1/m", tolerance: "1 %"}}\n'
+    ).replace("faces: recto", "faces: {choose: [recto, verso]}")
+    search = Search(read_goal_text(text, "g.yaml"), None, None)
+    recto, verso = (search.evaluate(search.values([], (f,)), False)[1] for f in ("recto", "verso"))
+    assert verso[0].miss < 0.01 and recto[0].miss > 100  # opposite curls
+    assert search.count == 2
+    found = solve_goal(read_goal_text(text, "g.yaml"))
+    assert found.feasible and found.values == ["verso"]
+
+
+def test_a_fit_stops_at_its_first_candidate_with_half_the_tolerance_to_spare(monkeypatch):
+    """Docstring step 2: the least squares stops as soon as every target is met with
+    GOOD_ENOUGH (half) of its tolerance to spare: the last candidate it predicts is the
+    first such one, every earlier one missed by more."""
+    from tubenet_cli.intent.search import GOOD_ENOUGH
+
+    worst: list[float] = []
+    real = search_module.evaluate_targets
+
+    def recording(design, targets=None, *, contact=True, poses=None):
+        results = real(design, targets, contact=contact, poses=poses)
+        worst.append(max(r.miss for r in results))
+        return results
+
+    goal = _goal('  - {pressure: "20 kPa", radius: "30 mm", tolerance: "1 %"}\n')
+    search = Search(goal, None, None)
+    monkeypatch.setattr(search_module, "evaluate_targets", recording)
+    values = search.fit((), [0.5], False, False, 1000)
+    assert len(worst) >= 3 and worst[-1] <= GOOD_ENOUGH
+    assert all(w > GOOD_ENOUGH for w in worst[:-1])
+    assert search.evaluate(values, False)[1][0].miss == worst[-1]
