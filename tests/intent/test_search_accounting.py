@@ -226,3 +226,19 @@ def test_a_fit_stops_at_its_first_candidate_with_half_the_tolerance_to_spare(mon
     assert len(worst) >= 3 and worst[-1] <= GOOD_ENOUGH
     assert all(w > GOOD_ENOUGH for w in worst[:-1])
     assert search.evaluate(values, False)[1][0].miss == worst[-1]
+
+
+@pytest.mark.parametrize(
+    ("radius", "tolerance"), [("45 mm", "0.05 %"), ("25 mm", "0.2 %"), ("30 mm", "0.02 %")]
+)
+def test_a_one_width_fit_converges_like_gauss_newton(radius, tolerance):
+    """One free width, one radius: a smooth scalar residual. With an accurate forward-
+    difference Jacobian (a step of 1e-6 of the range) each trust-region iteration costs two
+    predictions (the step and its difference) and the error is squared near the answer, so
+    from 170-650 tolerances off, 4 iterations reach half a tolerance: at most 1 + 2 x 4 + 1
+    predictions. (A Jacobian from a coarse difference converges linearly: 13-16.)"""
+    target = f'  - {{pressure: "20 kPa", radius: "{radius}", tolerance: "{tolerance}"}}\n'
+    search = Search(_goal(target), None, None)
+    values = search.fit((), [0.5], False, False, 1000)
+    assert search.evaluate(values, False)[1][0].miss <= 0.5
+    assert search.count <= 10
