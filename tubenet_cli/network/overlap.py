@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from shapely.geometry import LineString, Polygon
+from shapely.geometry.base import BaseGeometry
 from shapely.ops import unary_union
 from shapely.validation import make_valid
 
@@ -45,10 +46,9 @@ class Overlap:
         return self.chain_crosses or bool(self.pairs)
 
 
-def _polygon(stiff: np.ndarray, soft: np.ndarray) -> Polygon:
-    ring = np.concatenate([stiff, soft[::-1]])
-    poly = make_valid(Polygon(ring))
-    return poly if poly.area > 0 else Polygon()
+def _polygon(stiff: np.ndarray, soft: np.ndarray) -> BaseGeometry:
+    """The tube's outline as a valid shapely geometry, m (area 0 for a flat tube)."""
+    return make_valid(Polygon(np.concatenate([stiff, soft[::-1]])))
 
 
 def find_overlaps(
@@ -61,17 +61,16 @@ def find_overlaps(
         sections: per tube, its (stiff, soft) sheet polylines placed in the
             network frame, m, each running from one seam to the next.
     """
-    chain = LineString(vertices) if len(vertices) >= 2 else LineString()
-    crosses = len(vertices) > 2 and not chain.is_simple
+    crosses = len(vertices) > 2 and not LineString(vertices).is_simple
     polys = [_polygon(stiff, soft) for stiff, soft in sections]
-    pairs, parts = [], []
+    pairs, parts = [], []  # a flat tube (area 0) shares no area above the tolerance
     for i, a in enumerate(polys):
         for j in range(i + 1, len(polys)):
             b = polys[j]
-            if a.is_empty or b.is_empty or not a.intersects(b):
+            if not a.intersects(b):  # a shortcut: apart (or flat) tubes share no area
                 continue
             common = a.intersection(b)
             if common.area > AREA_TOLERANCE * min(a.area, b.area):
                 pairs.append((i, j))
                 parts.append(common)
-    return Overlap(crosses, tuple(pairs), unary_union(parts) if parts else Polygon())
+    return Overlap(crosses, tuple(pairs), unary_union(parts))
