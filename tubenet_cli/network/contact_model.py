@@ -78,7 +78,7 @@ _OPENING: dict[tuple[float, float, float], float | None] = {}  # (P* key, r, e/W
 
 
 def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening: bool,
-           direct: bool = False) -> list[Any]:  # fmt: skip
+           direct: bool) -> list[Any]:  # fmt: skip
     """Contact sections at every P*, each (p_star_key(P*), r, e/W) solved once per run.
 
     Policy (as the free table's): the contact table answers inside its range (phi,
@@ -89,8 +89,8 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
     direct continuation of the opening branch per (r, e/W)
     (:mod:`...physics.contact_opening`); for points solved directly, solved directly.
     """
-    from tubenet_cli.physics import contact_table, opening_table
-    from tubenet_cli.physics.contact_section import contact_curve, opening_angles
+    from tubenet_cli.physics import contact_table
+    from tubenet_cli.physics.contact_section import contact_curve
     from tubenet_cli.physics.warm import p_star_key
 
     keys = [p_star_key(p) for p in p_stars]
@@ -114,25 +114,30 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
             chosen[k] = _SOLVED[(k, ratio, seam_ratio, "direct")] = sec
             if opening:
                 _OPENING[(k, ratio, seam_ratio)] = sec.opening_angle
-    out = [chosen[k] for k in keys]
-    if not opening:
-        return out
-    need = sorted({k for k, sec in zip(keys, out, strict=True)
-                   if sec.in_contact and (k, ratio, seam_ratio) not in _OPENING})  # fmt: skip
-    by_key = dict(zip(keys, out, strict=True))
+    if opening:
+        _open(chosen, ratio, seam_ratio)
+    return [chosen[k] for k in keys]
+
+
+def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
+    """Put the opening angle into each section of ``chosen`` {P* key: section} in contact."""
+    from tubenet_cli.physics import opening_table
+    from tubenet_cli.physics.contact_section import opening_angles
+
+    need = sorted(k for k, sec in chosen.items()
+                  if sec.in_contact and (k, ratio, seam_ratio) not in _OPENING)  # fmt: skip
     for k in need:  # tabulated points: phi_open from the opening table where it answers
         row = opening_table.query(k, ratio, seam_ratio)
         if row is not None:
-            _OPENING[(k, ratio, seam_ratio)] = by_key[k].phi - row["phi_open"]
+            _OPENING[(k, ratio, seam_ratio)] = chosen[k].phi - row["phi_open"]
     need = [k for k in need if (k, ratio, seam_ratio) not in _OPENING]
     if need:  # the rest: one direct continuation of the opening branch (per run)
-        angles = opening_angles(need, ratio, seam_ratio, [by_key[k].phi for k in need])
+        angles = opening_angles(need, ratio, seam_ratio, [chosen[k].phi for k in need])
         for k, opened in zip(need, angles, strict=True):
             _OPENING[(k, ratio, seam_ratio)] = None if opened is None else opened[1]
-    return [
-        replace(sec, opening_angle=_OPENING.get((k, ratio, seam_ratio))) if sec.in_contact else sec
-        for k, sec in zip(keys, out, strict=True)
-    ]
+    for k, sec in chosen.items():
+        if sec.in_contact:
+            chosen[k] = replace(sec, opening_angle=_OPENING.get((k, ratio, seam_ratio)))
 
 
 def junction_contacts(
