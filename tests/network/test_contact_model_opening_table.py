@@ -36,5 +36,6 @@ def test_opening_angles_inside_the_tables_need_no_direct_solve(monkeypatch):
     for p_star, state in zip(p_stars, states, strict=True):
         phi = contact_table.query(p_star, 10.0, e)["phi"]
         phi_open = opening_table.query(p_star, 10.0, e)["phi_open"]
-        for seam in state.seams[1:-1]:  # the interior seams, both in contact
+        assert len(state.seams) == 2  # the two interior seams, both in contact
+        for seam in state.seams:
             assert seam.opening_turn == pytest.approx(2 * (phi - phi_open), rel=1e-12)
