@@ -40,9 +40,8 @@ class JunctionContact:
     Attributes:
         in_contact: the rod model with contact finds a positive contact force.
         phi: junction angle, rad.  w_eff, h_eff: over W (dimensionless).
-        k_star: K* with contact (B+/W per unit length); k_star_free: K_eff*.
+        k_star: K* with contact (B+/W per unit length).
         opening_angle: phi(0) - phi(M*_open), rad, or None.
-        contact_force: F_c, B+/W^2 per unit length.
     """
 
     in_contact: bool
@@ -50,9 +49,7 @@ class JunctionContact:
     w_eff: float
     h_eff: float
     k_star: float
-    k_star_free: float
     opening_angle: float | None
-    contact_force: float
 
 
 @lru_cache(maxsize=256)
@@ -181,8 +178,6 @@ def junction_contacts(
                     w_eff=sec.w_eff,
                     h_eff=sec.h_eff,
                     k_star=sec.stiffness,
-                    k_star_free=sec.free.stiffness,
                     opening_angle=sec.opening_angle,
-                    contact_force=sec.contact_force,
                 )
     return out
