@@ -158,8 +158,8 @@ class Search:
         """Least squares over the continuous values (and the poses of profile targets)."""
         from scipy.optimize import least_squares
 
-        if not len(start):
-            return self.values([], combo, tied)
+        if not len(start):  # nothing continuous: no widths to tie either
+            return self.values([], combo)
         n = len(start)
         design, results = self.evaluate(self.values(start, combo, tied), contact)
         profiles = [r for r in results if r.pose is not None]
@@ -231,14 +231,9 @@ class Search:
             return candidate
         return start
 
-    def u_of(self, values: list[Any], tied: bool = False) -> list[float]:
-        widths = [i for i in self.cont if is_width(self.goal.free[i])]
-        out = []
-        for i in self.cont:
-            if tied and i in widths[1:]:
-                continue
-            out.append((values[i] - self.low[i]) / (self.high[i] - self.low[i]))
-        return out
+    def u_of(self, values: list[Any]) -> list[float]:
+        """The continuous values scaled to [0, 1] (untied: one u per continuous parameter)."""
+        return [(values[i] - self.low[i]) / (self.high[i] - self.low[i]) for i in self.cont]
 
     def rounded(self, values: list[Any]) -> list[Any]:
         out = list(values)
