@@ -95,9 +95,8 @@ class Search:
         for end in (None, "high", "low"):
             values = default_values(self.goal)
             for i in self.cont:
-                p = self.goal.free[i]
-                if end is not None:
-                    values[i] = p.high if end == "high" else p.low
+                if end is not None:  # the parameter's upper or lower bound
+                    values[i] = getattr(self.goal.free[i], end)
             try:
                 return goal_design(self.goal, values)[0]
             except DesignError as error:

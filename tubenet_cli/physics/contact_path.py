@@ -36,6 +36,8 @@ from tubenet_cli.physics.section import seam_coordinates
 
 __all__ = [
     "PathState",
+    "CONTACT_KINDS",
+    "checked_kind",
     "start_from_free",
     "advance",
     "onset_state",
@@ -45,6 +47,16 @@ __all__ = [
 ]
 
 _STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
+
+
+CONTACT_KINDS = ("point", "segment")  # a point contact (a line force F_c) or a contact segment
+
+
+def checked_kind(kind: str) -> str:
+    """``kind`` itself if it is one of :data:`CONTACT_KINDS`; a ValueError otherwise."""
+    if kind not in CONTACT_KINDS:
+        raise ValueError(f"contact kind must be 'point' or 'segment', not {kind!r}")
+    return kind
 
 
 @dataclass
@@ -59,6 +71,9 @@ class PathState:
     system: PieceSystem
     sol: PieceSolution
     torque: float = 0.0
+
+    def __post_init__(self) -> None:
+        checked_kind(self.kind)
 
     @property
     def q(self) -> np.ndarray:
@@ -102,7 +117,7 @@ def mesh(kind: str, q: np.ndarray, p_star: float, ratio: float, refine: float):
     """tau meshes of the three pieces for the contact at ``q`` (boundary layers at P*, r)."""
     lm, lp = layer_sizes(p_star, ratio)
     first = float(q[0])
-    second = float(q[1]) if kind == "segment" else first
+    second = float(q[1]) if checked_kind(kind) == "segment" else first
     return (
         tau_mesh(0.5, [(1, lm), (1, lp)], refine),
         tau_mesh(first, [(1, lm)], refine),
