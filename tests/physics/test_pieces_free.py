@@ -23,11 +23,15 @@ from tubenet_cli.physics.continuation import continue_to
 from tubenet_cli.physics.pieces import TH, X, Y, tau_mesh
 
 
-def _solve(p_star: float, ratio: float, guess_p: float, refine: float = 1.0):
-    """Pieces solution at P*, Newton started from the free solution at ``guess_p``."""
+def _solve(p_star: float, ratio: float, guess_p: float, refine: float = 1.0, soft=None):
+    """Pieces solution at P*, Newton started from the free solution at ``guess_p``.
+
+    ``soft``: the soft rod's mesh refinement, if not ``refine`` (each rod its own mesh).
+    """
     start = continue_to([guess_p], ratio)[0]
     lm, lp = layer_sizes(p_star, ratio)
-    taus = (tau_mesh(0.5, [(1, lm), (1, lp)], refine), tau_mesh(0.5, [(1, lm), (1, lp)], refine))
+    soft = refine if soft is None else soft
+    taus = (tau_mesh(0.5, [(1, lm), (1, lp)], refine), tau_mesh(0.5, [(1, lm), (1, lp)], soft))
     slopes = eq.rhs(start.y, start.p_star, ratio)
     states = []
     for rod, tau in enumerate(taus):
@@ -76,3 +80,19 @@ def test_tau_mesh_without_layers_is_uniform_at_48_nodes_per_unit_length(length, 
     intervals = tau.size - 1
     assert intervals in (wanted, wanted + 1)
     assert tau == pytest.approx(np.linspace(0.0, 1.0, intervals + 1), abs=1e-12)
+
+
+def test_each_rod_is_solved_on_its_own_mesh():
+    """The rods of ``free_system`` live on their own tau meshes: with meshes of different
+    sizes (the soft rod's finer) the solution must still be the collocation one."""
+    system, sol = _solve(30.0, 10.0, 20.0, refine=1.0, soft=1.7)
+    ref = cross_section(30.0, 10.0, direct=True)
+    plus, minus = sol.states
+    assert (
+        plus.shape[1] == system.pieces[0].tau.size and minus.shape[1] == system.pieces[1].tau.size
+    )
+    assert system.pieces[0].tau.size != system.pieces[1].tau.size
+    assert sol.residual < 1e-9
+    assert plus[TH, -1] == pytest.approx(ref.phi, abs=2e-7)
+    assert 2.0 * plus[X, -1] == pytest.approx(ref.w_eff, abs=2e-7)
+    assert minus[Y, 0] - plus[Y, 0] == pytest.approx(ref.h_eff, abs=2e-7)
