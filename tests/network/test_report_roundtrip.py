@@ -15,6 +15,7 @@ import math
 import pytest
 
 from tests.factories import MM, make_design, make_tubes
+from tests.network.test_predict_cli import TUBE_KEYS  # the table's tube columns, in order
 from tubenet_cli.design.layout import Zone
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.network.report import cell, contact_lines, tables, to_csv, to_dict, to_json
@@ -219,19 +220,7 @@ def test_table_specs(prediction, data):
         p = _cell(entry["pressure_kpa"])
         for t in entry["tubes"]:  # no two neighbours read the same here: one row per tube
             row = rows[(p, str(t["tube"]))]
-            assert row[2:] == tuple(
-                _cell(t[k])
-                for k in (
-                    "p_star",
-                    "phi_deg",
-                    "phi_used_deg",
-                    "curls_to",
-                    "w_eff_mm",
-                    "h_eff_mm",
-                    "kappa0_per_m",
-                    "k_junction_nm_per_rad_m",
-                )
-            )
+            assert row[2:] == tuple(_cell(t[k]) for k in TUBE_KEYS)
     assert len(tube_spec.rows) == 12
     last = net_spec.rows[-1]
     assert last[0] == "2000" and last[-2:] == ("1/3", "no")
