@@ -18,12 +18,31 @@ checked on every solution).
 
 Forces (units of B+/W^2 per unit tube length). The wall pushes the soft rod
 along -(cos phi, sin phi) with total force F_c; the neighbour pulls the
-junction back through the seam with the same F_c along +(cos phi, sin phi)
-(vertical balance of the whole tube). Junction balance (Supp. C, junction BCs
-with the seam force): N+ + N- = F_c, T+ + T- = 0. As in :mod:`.equations` we
-impose the equivalent closure x-(0) = 0 instead of T+ + T- = 0 (the vertical
-balance of the half section reads P* x-(0) = (F_c - F_seam) sin phi = 0), and
-check T+ + T- = 0 on the solutions.
+junction back through the seam with the same F_c along +(cos phi, sin phi).
+
+Free body (main text, "contact applies a counter-torque at the junction";
+PHYSICS-NOTES, "The junction after contact"). Nothing acts on the far ends of
+a free network, so a cut through the middle of a tube carries no net force
+and no net moment (rods and gas together). The half section between its mid
+cut and its junction therefore has two other loads only, the wall's reaction
+and the seam's load, and they balance:
+
+* force: N+ + N- = F_c, T+ + T- = 0 (Supp. C, junction BCs with the seam force);
+* moment about the junction: the wall force -f e_u at the wall point
+  a e_u - t e_v (t the distance from the junction along the wall, direction
+  (sin phi, -cos phi) = -e_v, i.e. t = -v of :func:`.section.seam_coordinates`)
+  has the moment -f t; the seam's moment ka+ + ka-/r on the rods balances it:
+
+      ka+ + ka-/r = M* + M_wall,   M_wall = sum_i F_i t_i + P* (t2^2 - t1^2)/2
+
+  (point contact: M_wall = F_c t_c). The contact lies on the soft side
+  (t < 0), so M_wall < 0 turns the junction back: phi falls after contact.
+
+As in :mod:`.equations` we impose the equivalent closure x-(0) = 0 instead of
+T+ + T- = 0 (the vertical balance of the half section reads
+P* x-(0) = (F_c - F_seam) sin phi = 0), and check T+ + T- = 0 on the solutions.
+:mod:`.contact_balance` checks both balances on every solution from the shape
+alone (pressure integrated along the rods).
 
 * Point contact at s_c (unknowns s_c, F_c): u(s_c) = a, theta-(s_c) = phi - pi/2
   (tangent to the wall), T- jumps by +F_c, theta, kappa, N, x, y continuous.
@@ -43,7 +62,14 @@ import numpy as np
 from tubenet_cli.physics.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y
 from tubenet_cli.physics.section import seam_coordinates
 
-__all__ = ["free_system", "point_system", "segment_system", "contact_force"]
+__all__ = [
+    "free_system",
+    "point_system",
+    "segment_system",
+    "contact_force",
+    "wall_distance",
+    "wall_moment",
+]
 
 
 def _left(p0, m0):
@@ -51,20 +77,36 @@ def _left(p0, m0):
     return [p0[TH], p0[T], p0[X], p0[Y], m0[TH], m0[T], m0[X]]
 
 
-def _junction(p1, m1, force, ratio, torque):
-    """Junction BCs: same tangent and position, N+ + N- = F_c, ka+ + ka-/r = M* (Supp. F)."""
+def _junction(p1, m1, force, ratio, torque, wall_moment=0.0):
+    """Junction BCs: same tangent and position, N+ + N- = F_c, ka+ + ka-/r = M* + M_wall.
+
+    Supp. C junction BCs with the seam force and the point torque M* of Supp. F;
+    M_wall is the wall's counter-torque carried by the seam (module docstring).
+    """
     return [
         p1[TH] - m1[TH],
         p1[X] - m1[X],
         p1[Y] - m1[Y],
         p1[N] + m1[N] - force,
-        p1[KA] + m1[KA] / ratio - torque,
+        p1[KA] + m1[KA] / ratio - torque - wall_moment,
     ]
 
 
 def _seam_u(point, p1, a):
     """u - a of ``point`` in the seam frame of the junction state ``p1``."""
     return seam_coordinates(point[X], point[Y], p1[X], p1[Y], p1[TH])[0] - a
+
+
+def wall_distance(point, p1):
+    """t = -v: distance of ``point`` from the junction ``p1`` along the wall (sin phi, -cos phi)."""
+    return -seam_coordinates(point[X], point[Y], p1[X], p1[Y], p1[TH])[1]
+
+
+def wall_moment(forces, distances, p_star=0.0, t1=0.0, t2=0.0):
+    """M_wall = sum F_i t_i + P* (t2^2 - t1^2)/2 (module docstring; units B+/W)."""
+    return sum(f * t for f, t in zip(forces, distances, strict=True)) + 0.5 * p_star * (
+        t2 * t2 - t1 * t1
+    )
 
 
 def free_system(taus: tuple[np.ndarray, np.ndarray], ratio: float) -> PieceSystem:
@@ -86,7 +128,9 @@ def point_system(taus, ratio: float, a: float) -> PieceSystem:
         force = q[1]
         interface = [mc2[k] - mc[k] for k in (TH, KA, N, X, Y)] + [mc2[T] - mc[T] - force]
         contact = [_seam_u(mc, p1, a), mc[TH] - (p1[TH] - 0.5 * math.pi)]
-        return _left(p0, m0) + _junction(p1, m1, force, ratio, torque) + interface + contact
+        moment = force * wall_distance(mc, p1)
+        junction = _junction(p1, m1, force, ratio, torque, moment)
+        return _left(p0, m0) + junction + interface + contact
 
     pieces = [
         Piece(1.0, 1.0, 0.0, 0.5, taus[0]),
@@ -112,7 +156,10 @@ def segment_system(taus, ratio: float, a: float) -> PieceSystem:
         phi = p1[TH]
         wall = phi - 0.5 * math.pi
         length = s2 - s1
-        force = -m_1[T] + f2 + p_star * length
+        f1 = -m_1[T]
+        force = f1 + f2 + p_star * length
+        t1 = wall_distance(m_1, p1)
+        moment = wall_moment((f1, f2), (t1, t1 + length), p_star, t1, t1 + length)
         at_s1 = [m_1[TH] - wall, m_1[KA], _seam_u(m_1, p1, a)]
         at_s2 = [
             m_2[TH] - wall,
@@ -122,7 +169,7 @@ def segment_system(taus, ratio: float, a: float) -> PieceSystem:
             m_2[Y] - m_1[Y] + length * np.cos(phi),
             m_2[T] - f2,
         ]
-        return _left(p0, m0) + _junction(p1, m1, force, ratio, torque) + at_s1 + at_s2
+        return _left(p0, m0) + _junction(p1, m1, force, ratio, torque, moment) + at_s1 + at_s2
 
     pieces = [
         Piece(1.0, 1.0, 0.0, 0.5, taus[0]),
