@@ -93,10 +93,10 @@ def describe(notice: Notice, subject: bool = True) -> str:
     elif code == CONTACT:
         start = f" from {_kpa(limit)}" if limit is not None else ""
         body = (
-            f"neighbouring tubes touch{start}: beyond first contact the curl stops growing "
-            "(rod model with contact; the paper's reduced model and experiments show it "
-            "unwinding, Supp. E); for more curl, keep below that pressure "
-            "or space the tubes (wider seams)"
+            f"neighbouring tubes touch{start}: the wall of each neighbour pushes the junction "
+            "back, so beyond first contact the junction angle falls and the network uncurls "
+            "(rod model with contact, as the paper measures, Supp. E); for more curl, keep "
+            "below that pressure or space the tubes (wider seams)"
         )
     elif code == CLOSED:
         body = (

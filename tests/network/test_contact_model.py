@@ -78,8 +78,8 @@ def test_predict_cli_contact_model_option():
 
     path = str(Path(__file__).resolve().parents[2] / "designs" / "grab-release.yaml")
 
-    def run(*extra):
-        res = CliRunner().invoke(main, ["predict", path, "-p", "200kPa", "--json", *extra])
+    def run(*extra, pressure="200kPa"):
+        res = CliRunner().invoke(main, ["predict", path, "-p", pressure, "--json", *extra])
         assert res.exit_code == 0, res.output
         return json.loads(res.stdout)["pressures"][0]
 
@@ -89,8 +89,11 @@ def test_predict_cli_contact_model_option():
     assert seam_rod["k_seam_nm_per_rad_m"] > seam_rod["k_seam_free_nm_per_rad_m"]
     assert seam_red["k_seam_nm_per_rad_m"] == seam_red["k_seam_free_nm_per_rad_m"]
     assert seam_rod["opening_turn_deg"] > 0 and seam_red["opening_turn_deg"] is None
-    # the reduced model releases (less curl than at contact), the rod model does not
-    assert abs(reduced["network"]["curvature_per_m"]) < abs(rod["network"]["curvature_per_m"])
+    # both models release: less curl at 200 kPa than just before first contact (129.4 kPa)
+    before = run(pressure="125kPa")
+    assert before["network"]["seams_in_contact"] == 0
+    for after in (rod, reduced):
+        assert abs(after["network"]["curvature_per_m"]) < abs(before["network"]["curvature_per_m"])
     res = CliRunner().invoke(main, ["predict", path, "--contact-model", "fem"])
     assert res.exit_code == 2 and "fem" in res.output
 

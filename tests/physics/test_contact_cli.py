@@ -20,9 +20,9 @@ def _run(*args):
 
 def test_contact_json_keys_and_free_values_before_contact():
     args = ["--ratio", "10", "--seam-ratio", "0.05", "--contact", "--stiffness", "--json"]
-    rows = json.loads(_run(*args, "--p-star", "100", "--p-star", "1000").stdout)
+    rows = json.loads(_run(*args, "--p-star", "100", "--p-star", "1e4").stdout)
     plain = json.loads(_run("--ratio", "10", "--stiffness", "--json", "--p-star", "100",
-                            "--p-star", "1000").stdout)  # fmt: skip
+                            "--p-star", "1e4").stdout)  # fmt: skip
     for row, old in zip(rows, plain, strict=True):
         assert {k: row[k] for k in old} == old  # every current key kept, same values
         for key in (*CONTACT_KEYS, "stiffness_with_contact", "contact_opening_angle"):

@@ -5,11 +5,13 @@ References written for these tests (none shares code with the solver):
 * ``_bvp_reference``: scipy ``solve_bvp`` on the pieces of the half section with the
   contact as an interior boundary (point: s_c, F_c; segment: s1, s2, F2 as unknown
   parameters), with the *paper's* junction condition T+ + T- = 0 instead of the
-  solver's closure x-(0) = 0, adaptive mesh at tol 1e-6.
+  solver's closure x-(0) = 0, adaptive mesh at tol 1e-6; the junction torque balance
+  carries the wall's moment, written out here from the point/segment forces.
 * ``_penalty_reference``: no contact structure at all: a one-sided wall spring of
   stiffness k on the soft rod, the wall following the (unknown) junction, T+ + T- = 0
-  and x-(0) = 0 both imposed so that the seam tension N+ + N- is *computed*, then
-  Richardson-extrapolated k -> infinity.
+  and x-(0) = 0 both imposed so that the seam tension N+ + N- is *computed*; the
+  seam's moment is the integrated moment of the distributed wall force about the
+  junction (an extra state); then Richardson-extrapolated k -> infinity.
 """
 
 import math
@@ -49,22 +51,27 @@ def _bvp_reference(state, torque=0.0):
         pl0, pl1, m0, mc, mc2, m1 = ya[0:6], yb[0:6], ya[6:12], yb[6:12], ya[12:18], yb[12:18]
         phi = pl1[0]
         u = (mc[4] - pl1[4]) * math.cos(phi) + (mc[5] - pl1[5]) * math.sin(phi) - a
+        # distance from the junction along the wall (sin phi, -cos phi)
+        t_c = (mc[4] - pl1[4]) * math.sin(phi) - (mc[5] - pl1[5]) * math.cos(phi)
         wall = phi - math.pi / 2
         if seg:
             s1, s2, f2 = q
             force = -mc[3] + f2 + p * (s2 - s1)
+            t_2 = t_c + (s2 - s1)
+            moment = -mc[3] * t_c + f2 * t_2 + 0.5 * p * (t_2**2 - t_c**2)
             inner = [mc2[0] - wall, mc2[1], mc2[2] - mc[2],
                      mc2[4] - mc[4] - (s2 - s1) * math.sin(phi),
                      mc2[5] - mc[5] + (s2 - s1) * math.cos(phi), mc2[3] - f2,
                      mc[0] - wall, mc[1], u]  # fmt: skip
         else:
             force = q[1]
+            moment = force * t_c
             inner = [mc2[0] - mc[0], mc2[1] - mc[1], mc2[2] - mc[2], mc2[4] - mc[4],
                      mc2[5] - mc[5], mc2[3] - mc[3] - force, u, mc[0] - wall]  # fmt: skip
         return np.array([pl0[0], pl0[3], pl0[4], pl0[5], m0[0], m0[3],
                          pl1[0] - m1[0], pl1[4] - m1[4], pl1[5] - m1[5],
                          pl1[2] + m1[2] - force, pl1[3] + m1[3],  # paper: T+ + T- = 0
-                         pl1[1] + m1[1] / r - torque] + inner)  # fmt: skip
+                         pl1[1] + m1[1] / r - torque - moment] + inner)  # fmt: skip
 
     sol = solve_bvp(f, bc, tau, y0, q0, tol=1e-6, max_nodes=30000)
     assert sol.status == 0, sol.message
@@ -73,7 +80,7 @@ def _bvp_reference(state, torque=0.0):
 
 @pytest.fixture(scope="module")
 def corners():
-    return {key: contact_state(*key) for key in [(300.0, 10.0, 0.0), (3000.0, 1000.0, 0.05),
+    return {key: contact_state(*key) for key in [(3000.0, 10.0, 0.0), (3000.0, 1000.0, 0.05),
                                                  (60.0, 100.0, 0.0)]}  # fmt: skip
 
 
@@ -87,7 +94,7 @@ def _penalty_reference(state, k):
     minus = np.vstack([np.interp(s, np.r_[pieces[1][0], pieces[2][0]],
                                  np.r_[pieces[1][1][j], pieces[2][1][j]]) for j in range(6)])  # fmt: skip
     plus = np.vstack([np.interp(s, pieces[0][0], pieces[0][1][j]) for j in range(6)])
-    y_init = np.vstack([plus, minus, np.zeros(s.size)])
+    y_init = np.vstack([plus, minus, np.zeros(s.size), np.zeros(s.size)])
     width = 0.05 * p / k  # softplus width, small against the indentation P*/k
 
     def wall(y, q):
@@ -96,15 +103,17 @@ def _penalty_reference(state, k):
 
     def f(x, y, q):
         w = wall(y, q)
-        out = np.vstack([_rod(y[0:6], p, 1.0, 1.0), _rod(y[6:12], p, -1.0, r), w])
+        t = (y[10] - q[1]) * np.sin(q[0]) - (y[11] - q[2]) * np.cos(q[0])  # along the wall
+        out = np.vstack([_rod(y[0:6], p, 1.0, 1.0), _rod(y[6:12], p, -1.0, r), w, w * t])
         out[8] += w * np.cos(y[6] - q[0])  # dN-/ds: wall force along -(cos phi, sin phi)
         out[9] += w * np.sin(q[0] - y[6])  # dT-/ds
         return out
 
     def bc(ya, yb, q):
-        return np.array([ya[0], ya[3], ya[4], ya[5], ya[6], ya[9], ya[10], ya[12],
+        return np.array([ya[0], ya[3], ya[4], ya[5], ya[6], ya[9], ya[10], ya[12], ya[13],
                          yb[0] - yb[6], yb[4] - yb[10], yb[5] - yb[11], yb[3] + yb[9],
-                         yb[1] + yb[7] / r, yb[0] - q[0], yb[4] - q[1], yb[5] - q[2]])  # fmt: skip
+                         yb[1] + yb[7] / r - yb[13],  # the seam carries the wall's moment
+                         yb[0] - q[0], yb[4] - q[1], yb[5] - q[2]])  # fmt: skip
 
     q0 = np.array([state.phi, plus[4, -1], plus[5, -1]])
     sol = solve_bvp(f, bc, s, y_init, q0, tol=1e-5, max_nodes=60000)
@@ -112,7 +121,7 @@ def _penalty_reference(state, k):
     return sol.p[0], sol.y[12, -1], sol.y[2, -1] + sol.y[8, -1]
 
 
-@pytest.mark.parametrize("key", [(300.0, 10.0, 0.0), (3000.0, 1000.0, 0.05), (60.0, 100.0, 0.0)])
+@pytest.mark.parametrize("key", [(3000.0, 10.0, 0.0), (3000.0, 1000.0, 0.05), (60.0, 100.0, 0.0)])
 def test_agrees_with_interior_boundary_reference(corners, key):
     state = corners[key]
     assert state.kind == "segment"
@@ -127,7 +136,7 @@ def test_point_contact_agrees_with_the_penalty_limit():
     assert state.kind == "point"
     runs = [_penalty_reference(state, k) for k in (1e5, 2e5, 4e5)]
     for _, force, seam in runs:  # seam tension computed, not imposed: equals the wall force
-        assert seam == pytest.approx(force, rel=1e-7)
+        assert seam == pytest.approx(force, rel=5e-7)  # solve_bvp at tol 1e-5
 
     def aitken(v):
         d1, d2 = v[1] - v[0], v[2] - v[1]
@@ -178,7 +187,7 @@ def test_no_contact_gives_back_the_free_solution():
             assert c.contact_force == 0.0 and c.contact_length == 0.0
 
 
-@pytest.mark.parametrize("key", [(300.0, 10.0, 0.0), (3000.0, 1000.0, 0.05), (60.0, 100.0, 0.0)])
+@pytest.mark.parametrize("key", [(3000.0, 10.0, 0.0), (3000.0, 1000.0, 0.05), (60.0, 100.0, 0.0)])
 def test_complementarity_and_force_balance(corners, key):
     c = contact_section(*key)
     assert c.in_contact and c.penetration < 1e-8

@@ -10,7 +10,7 @@ from tubenet_cli.physics.contact_section import contact_section, contact_state
 from tubenet_cli.physics.section import seam_coordinates
 
 
-@pytest.mark.parametrize("key", [(300.0, 10.0, 0.0), (3000.0, 1000.0, 0.05)])
+@pytest.mark.parametrize("key", [(3000.0, 10.0, 0.0), (3000.0, 1000.0, 0.05)])
 def test_segment_ends_lie_on_the_wall_one_contact_length_apart(key):
     c = contact_section(*key, opening=False)
     assert c.kind == "segment" and len(c.contact_xy) == 2
@@ -24,7 +24,7 @@ def test_segment_ends_lie_on_the_wall_one_contact_length_apart(key):
 
 def test_segment_force_sensitivity_is_the_difference_of_direct_solves():
     """d F_c / d ln P* from the Newton Jacobian against a central difference in ln P*."""
-    p, r, e = 300.0, 10.0, 0.0
+    p, r, e = 3000.0, 10.0, 0.0
     state = contact_state(p, r, e)
     assert state.kind == "segment"
     h = 1e-3

@@ -47,4 +47,6 @@ def test_a_table_row_is_the_direct_branch_at_its_nodes(monkeypatch):
                 math.log(c.stiffness),
             )
             assert values[:, j, k] == pytest.approx(want, rel=1e-7, abs=1e-10)  # one path vs two
-    assert np.all(values[3, :, 1:] > 0) and np.all(values[4, :, 1:] > 0)  # touching
+    # touching: a force everywhere past the onset, a segment at the top of the branch
+    assert np.all(values[3, :, 1:] >= 0) and np.all(values[4, :, 1:] > 0)
+    assert np.all(values[3, :, -1] > 0)

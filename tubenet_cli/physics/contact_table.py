@@ -108,10 +108,12 @@ def stencil(
 
     The stencil is (ir, ie, iu, w_r, w_e, w_u): first indices and cubic Lagrange weights
     on the three axes. None when the table cannot answer (module docstring). ``data``:
-    the axes and ``log_onset`` of another table on the same kind of grid (default: this one).
+    the axes and ``log_onset`` of another table on the same kind of grid (default: this
+    one, whose onset comes from the free model, :func:`_log_onset`).
     ``shift``: stencils moved by that many nodes along (r, e, u) (:func:`_weights`).
     """
-    data = _data() if data is None else data
+    own = data is None
+    data = _data() if own else data
     if data is None or p_star <= 0:
         return None
     wr = _weights(math.log(ratio), data["log_r"], shift[0])
@@ -122,7 +124,11 @@ def stencil(
     onset_block = data["log_onset"][ir : ir + 4, ie : ie + 4]
     if not np.all(np.isfinite(onset_block)) or np.ptp(onset_block) > ONSET_SPREAD:
         return None  # no contact at some node, or the onset rises steeply (region edge)
-    log_on = float(w_r @ onset_block @ w_e)
+    # this table: the onset of the free model (:func:`_log_onset`); another table on the
+    # same grid (the opening table, whose branch it follows): its own interpolated onset
+    log_on = _log_onset(float(ratio), float(seam_ratio)) if own else float(w_r @ onset_block @ w_e)
+    if log_on is None:  # the free model finds no contact below P* = 1e4: region edge
+        return None
     span = math.log(P_TOP) - log_on
     t = math.log(p_star) - log_on
     if t <= 0.0:
@@ -134,6 +140,21 @@ def stencil(
         return None
     iu, w_u = wu
     return log_on, (ir, ie, iu, w_r, w_e, w_u)
+
+
+@lru_cache(maxsize=256)
+def _log_onset(ratio: float, seam_ratio: float) -> float | None:
+    """ln P*_on of :func:`.contact.contact_onset` (the free table's margin root), cached.
+
+    Five times closer to the discrete onset than interpolating ``log_onset`` across the
+    stencil (max 3e-5 against 1.4e-4 in ln P*, 29 random (r, e/W)); since phi changes
+    along the branch, an onset off by d ln P* shifts every answer by about
+    (d phi / d ln P*) d ln P* (bench/RESULTS.md, issue 20).
+    """
+    from tubenet_cli.physics.contact import contact_onset
+
+    onset = contact_onset(ratio, seam_ratio)
+    return None if onset is None else math.log(onset.p_star)
 
 
 def interpolate(stack: np.ndarray, where: tuple) -> np.ndarray:
