@@ -5,8 +5,9 @@ format: 1
 name: homed-firmware
 description: >-
   Six tubes of the paper's geometry on a homing machine: the job homes,
-  asks for the cold tip on the pattern zero, sets the work zero there,
-  checks that the firmware took the temperature, then heats and seals.
+  switches the iron heater off, asks for the cold tip on the zero mark,
+  sets the work zero there, checks the machine's travel, then (after the
+  cold-iron prompt) gives the temperature, checks it, heats and seals.
 sheets:
   recto: tpu-nylon-250
   verso: tpu-nylon-160
@@ -17,7 +18,7 @@ inlet: {connector: luer-3/32, side: right}
 pressures:
   values: ["10 kPa", "40 kPa"]
 rig:
-  zero: homed                 # G28, jog the cold tip to the pattern zero, G10 L20
+  zero: homed                 # G28, jog the cold tip to the zero mark, G10 L20 (no origin)
   temperature_control: firmware
   tool: 0
   temperature: "450 C"
@@ -26,4 +27,3 @@ rig:
   weight: "300 g"
   travel_height: "5 mm"
   park_height: "40 mm"        # prompts and the end wait here, well above the sheets
-  origin: ["30 mm", "20 mm"]

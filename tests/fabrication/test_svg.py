@@ -254,4 +254,4 @@ def test_cli_refuses_a_design_with_a_trapped_pocket_and_writes_nothing(tmp_path)
 
 def test_cli_help_lists_the_layer_choices():
     result = CliRunner().invoke(main, ["svg", "--help"])
-    assert "seams|outline|patches-recto|patches-verso|marks|title" in result.stdout
+    assert "seams|outline|patches-recto|patches-verso|marks|zero|title" in result.stdout

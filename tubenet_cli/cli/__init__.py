@@ -43,6 +43,8 @@ COMMANDS = (
                 "Write the seam pattern of DESIGN_FILE as SVG (1 user unit = 1 mm)."),
     LazyCommand("gcode", f"{_PKG}.gcode_cmd:gcode_command",
                 "Write Duet/RepRapFirmware G-code that seals DESIGN_FILE."),
+    LazyCommand("rig-macros", f"{_PKG}.rig_cmd:rig_macros_command",
+                "Write pause.g, resume.g, cancel.g and stop.g for the rig into DIRECTORY."),
     LazyCommand("load", f"{_PKG}.load_cmd:load_command",
                 "The network at a pressure under an end force: span, extension, seam turns,"
                 " contact opening, linear stiffness, B_eff (Supp. F), work, lifter stroke."),

@@ -25,7 +25,8 @@ def svg_command(design_file: str, output: str | None, layer: str | None) -> None
 
     \b
     Inkscape layers: seams to weld (centre lines stroked at the seam width),
-    outline to cut, patches recto, patches verso, registration marks, and a
+    outline to cut, patches recto, patches verso, registration marks, the
+    zero mark (the design's 0,0, where the G-code job starts the iron), and a
     10 mm scale bar with the title block (design name, recto and verso sheets).
     Seen from the iron, design y axis pointing up the page.
       tubenet svg my-gripper.yaml -o my-gripper.svg

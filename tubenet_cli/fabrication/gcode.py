@@ -15,7 +15,7 @@ from typing import TextIO
 
 from tubenet_cli import __version__
 from tubenet_cli.design.errors import DesignError, Problem
-from tubenet_cli.design.layout import Design
+from tubenet_cli.design.layout import Design, Rig
 from tubenet_cli.fabrication.rrf_dialect import RRF, Dialect, quote
 from tubenet_cli.fabrication.toolpath import ToolpathPlan
 
@@ -72,6 +72,10 @@ def _fields(design: Design, plan: ToolpathPlan, dialect: Dialect) -> dict[str, s
         "oy": fmt(plan.origin[1]),
         "bed_x": fmt(c.bed[0]),
         "bed_y": fmt(c.bed[1]),
+        "wxmin": fmt(plan.welds[0]),
+        "wymin": fmt(plan.welds[1]),
+        "wxmax": fmt(plan.welds[2]),
+        "wymax": fmt(plan.welds[3]),
         "xmin": fmt(plan.bounds[0]),
         "ymin": fmt(plan.bounds[1]),
         "xmax": fmt(plan.bounds[2]),
@@ -81,9 +85,30 @@ def _fields(design: Design, plan: ToolpathPlan, dialect: Dialect) -> dict[str, s
         "travel_length": fmt(round(plan.travel_length, 1)),
         "time": format_duration(plan.estimated_time),
         "tool": str(int(rig.tool)),
-        "zero_text": dialect.zero_text[rig.zero],
     }
+    f.update(_limit_fields(plan))
+    f["zero_text"] = dialect.zero_text[rig.zero].format(**f)
     return f
+
+
+def _signed(value: float) -> str:
+    """`` + 3.5`` / `` - 3.5``: an offset added to an object-model value in an expression."""
+    text = fmt(abs(value))
+    return (" - " if value < 0 and text != "0" else " + ") + text
+
+
+def _limit_fields(plan: ToolpathPlan) -> dict[str, str]:
+    """``X_lo`` .. ``Z_hi``: the job's extent relative to the zero mark, per axis, signed.
+
+    Every move (leads and the start included) in X and Y; the seal and park
+    heights in Z (the zero mark is Z0).
+    """
+    (x0, y0, x1, y1), (ox, oy), c = plan.bounds, plan.origin, plan.settings
+    span = {"X": (x0 - ox, x1 - ox), "Y": (y0 - oy, y1 - oy), "Z": (c.seal_z, c.park_z)}
+    out = {}
+    for axis, (lo, hi) in span.items():
+        out[f"{axis}_lo"], out[f"{axis}_hi"] = _signed(lo), _signed(hi)
+    return out
 
 
 def _messages(dialect: Dialect, fields: dict[str, str]) -> dict[str, str]:
@@ -110,11 +135,32 @@ def _too_long(design: Design, lines: list[str], limit: int) -> None:
             )
 
 
+def _opening(dialect: Dialect, rig: Rig) -> tuple[str, ...]:
+    """Templates before the first move of the plan, in program order (see the dialect)."""
+    control = rig.temperature_control
+    limits = tuple(t for axis in ("Z", "X", "Y") for t in dialect.limits[axis])
+    return (
+        *dialect.preamble,
+        *dialect.safe[control],
+        *dialect.zero[rig.zero],
+        *dialect.pin,
+        *limits,
+        dialect.park,
+        *dialect.start[control],
+    )
+
+
+def _closing(dialect: Dialect, rig: Rig) -> tuple[str, ...]:
+    """Templates after the last move: park, end block."""
+    return (dialect.park, *dialect.end[rig.temperature_control])
+
+
 def write_gcode(stream: TextIO, design: Design, plan: ToolpathPlan, dialect: Dialect = RRF) -> None:
     """Write the G-code sealing ``plan`` for ``design`` to ``stream``.
 
-    Order: header, preamble, zero block (``rig.zero``), speed pin, park, start
-    block (``rig.temperature_control``), the plan's moves, park, end block.
+    Order: header, preamble, heater off (firmware), zero block (``rig.zero``),
+    speed pin, machine-limit check, park, start block
+    (``rig.temperature_control``), the plan's moves, park, end block.
 
     Raises:
         DesignError: the plan has a move below the sealing height, or a
@@ -127,9 +173,7 @@ def write_gcode(stream: TextIO, design: Design, plan: ToolpathPlan, dialect: Dia
     rig = design.rig
     seal_z = plan.settings.seal_z
     lines = [_comment(t.format(**fields), dialect.max_line) for t in dialect.header]
-    for block in (dialect.preamble, dialect.zero[rig.zero], dialect.pin, (dialect.park,)):
-        lines += [t.format(**fields) for t in block]
-    lines += [t.format(**fields) for t in dialect.start[rig.temperature_control]]
+    lines += [t.format(**fields) for t in _opening(dialect, rig)]
     moves, templates = plan.moves, dialect.moves
     feeds: dict[float, str] = {}
     for k, m in enumerate(moves):
@@ -156,8 +200,7 @@ def write_gcode(stream: TextIO, design: Design, plan: ToolpathPlan, dialect: Dia
         lines.append(
             templates[m.kind].format(x=fmt(m.x), y=fmt(m.y), z=fmt(m.z), f=f, s=fmt(m.seconds))
         )
-    lines.append(dialect.park.format(**fields))
-    lines += [t.format(**fields) for t in dialect.end[rig.temperature_control]]
+    lines += [t.format(**fields) for t in _closing(dialect, rig)]
     _too_long(design, lines, dialect.max_line)
     stream.write("\n".join(lines) + "\n")
 
@@ -173,13 +216,8 @@ def _fixed_lines(design: Design, plan: ToolpathPlan, dialect: Dialect) -> list[s
     """The lines of :func:`write_gcode` that are neither moves nor stroke comments."""
     fields = _fields(design, plan, dialect)
     fields.update(_messages(dialect, fields))
-    rig = design.rig
-    blocks = (dialect.preamble, dialect.zero[rig.zero], dialect.pin, (dialect.park,))
-    lines = [t.format(**fields) for block in blocks for t in block]
-    lines += [t.format(**fields) for t in dialect.start[rig.temperature_control]]
-    lines.append(dialect.park.format(**fields))
-    lines += [t.format(**fields) for t in dialect.end[rig.temperature_control]]
-    return lines
+    blocks = (*_opening(dialect, design.rig), *_closing(dialect, design.rig))
+    return [t.format(**fields) for t in blocks]
 
 
 def check_gcode(design: Design, plan: ToolpathPlan, dialect: Dialect = RRF) -> None:

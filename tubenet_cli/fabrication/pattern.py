@@ -13,13 +13,26 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from shapely.geometry import LineString, MultiPolygon, Polygon
+from shapely.geometry import LineString, MultiPolygon, Point, Polygon
 
 from tubenet_cli.design.layout import Face, Rig
 
-__all__ = ["PatchShape", "SeamPattern", "AUTO_MARGIN", "bed_origin"]
+__all__ = ["PatchShape", "SeamPattern", "AUTO_MARGIN", "ZERO_MARK", "bed_origin", "zero_mark"]
 
 AUTO_MARGIN = 10.0  # mm between the bed corner and the pattern when rig.origin is auto
+ZERO_MARK = 3.0
+"""Arm length of the zero mark (a cross in a circle at the design's (0, 0)), mm."""
+
+
+def zero_mark(x: float = 0.0, y: float = 0.0) -> tuple[LineString, LineString, Polygon]:
+    """The zero mark at (x, y), mm: two arms and a circle of radius ``ZERO_MARK / 2``.
+
+    Drawn on the sheets (SVG layer ``zero``) and on the toolpath preview: the
+    by-hand and homed zero modes start with the cold tip on its centre.
+    """
+    a, r = ZERO_MARK, ZERO_MARK / 2
+    ring = Point(x, y).buffer(r, quad_segs=8)
+    return LineString([(x - a, y), (x + a, y)]), LineString([(x, y - a), (x, y + a)]), ring
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,9 @@
    errors, typical ranges warnings; travel height above the seal height,
    park height above the travel height, firmware temperature below the
    board's heater limit);
-2. rules on the design's own seams (zero-length extra seams);
+2. rules on the design's own seams (zero-length extra seams) and the
+   plausibility warnings (``plausibility``: a pressure above what heat-sealed
+   seams hold, a weld outside every sheet outline);
 3. the seam pattern's geometry and airtightness (``airtight.check_pattern``:
    channels, crossings, tip spacing, pockets, narrow passages, bed fit of
    the whole job, leads included);
@@ -31,6 +33,7 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication.airtight import check_pattern
 from tubenet_cli.fabrication.gcode import check_gcode, gcode_text
 from tubenet_cli.fabrication.pattern import SeamPattern
+from tubenet_cli.fabrication.plausibility import pressure_problems, weld_problems
 from tubenet_cli.fabrication.rig_limits import rig_problems
 from tubenet_cli.fabrication.rrf_dialect import RRF, Dialect
 from tubenet_cli.fabrication.seams import seam_pattern
@@ -86,6 +89,7 @@ def preflight(design: Design, dialect: Dialect = RRF, *, text: bool = True) -> P
     """
     problems = rig_problems(design) + seam_rule_problems(design)
     pattern = seam_pattern(design)
+    problems += pressure_problems(design) + weld_problems(design, pattern)
     problems += check_pattern(design, pattern)
     plan = program = None
     if not any(p.severity == "error" for p in problems):

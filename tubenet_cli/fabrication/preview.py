@@ -1,7 +1,9 @@
 """Preview of a toolpath plan as SVG, true to scale (machine frame, mm).
 
 Sealing strokes are solid, travel moves and lead ramps dashed, and each
-stroke carries its order number at its start. The SVG is seen from the iron,
+stroke carries its order number at its start; the zero mark (group
+``zero``, a cross in a circle) sits at the design's (0, 0), where the job
+starts the cold tip (``plan.origin``). The SVG is seen from the iron,
 as the pattern SVG: machine +y points up on the page, 1 user unit = 1 mm
 (``width``/``height`` in mm, ``viewBox`` in mm).
 """
@@ -14,6 +16,7 @@ from typing import TextIO
 import svgwrite
 
 from tubenet_cli.fabrication.gcode import fmt
+from tubenet_cli.fabrication.pattern import ZERO_MARK, zero_mark
 from tubenet_cli.fabrication.toolpath import ToolpathPlan
 
 __all__ = ["write_preview", "preview_svg"]
@@ -50,7 +53,12 @@ def write_preview(stream: TextIO, plan: ToolpathPlan, title: str = "tubenet tool
             labels.add(dwg.text(str(m.stroke), insert=pt(m.x + 1.0, m.y + 1.0)))
     for n, run in runs.items():
         seal.add(dwg.polyline(run, id=f"stroke-{n}"))
-    for group in (travel, seal, labels):
+    zero = dwg.g(id="zero", fill="none", stroke="#7f00c0", stroke_width=0.3)
+    arm_x, arm_y, ring = zero_mark(*plan.origin)
+    for arm in (arm_x, arm_y):
+        zero.add(dwg.line(*(pt(x, y) for x, y in arm.coords)))
+    zero.add(dwg.circle(pt(*plan.origin), r=ZERO_MARK / 2))
+    for group in (travel, seal, labels, zero):
         dwg.add(group)
     dwg.write(stream, pretty=True)
 

@@ -2,13 +2,15 @@
 
 Machine frame, mm, equal axes with mm ticks: sealing strokes solid red,
 travel moves and lead ramps dashed blue, each stroke's order number at its
-start. The image is at most ``MAX_PIXELS`` on its longer side.
+start, the zero mark (the job's start, the design's 0,0) in purple. The
+image is at most ``MAX_PIXELS`` on its longer side.
 """
 
 from __future__ import annotations
 
 import io
 
+from tubenet_cli.fabrication.pattern import zero_mark
 from tubenet_cli.fabrication.toolpath import ToolpathPlan
 
 __all__ = ["MAX_PIXELS", "preview_png"]
@@ -41,12 +43,15 @@ def preview_png(plan: ToolpathPlan, title: str = "tubenet toolpath") -> bytes:
     for run in runs.values():
         xs, ys = zip(*run, strict=True)
         ax.plot(xs, ys, "-", color="#c0392b", lw=1.2)
+    for part in zero_mark(*plan.origin):
+        xs, ys = part.exterior.xy if hasattr(part, "exterior") else part.xy
+        ax.plot(list(xs), list(ys), "-", color="#7f00c0", lw=0.8)
     ax.set_xlim(xmin - MARGIN, xmax + MARGIN)
     ax.set_ylim(ymin - MARGIN, ymax + MARGIN)
     ax.set_aspect("equal")
     ax.set_xlabel("bed x (mm)")
     ax.set_ylabel("bed y (mm)")
-    ax.set_title(f"{title}: sealing (red, numbered), travel (dashed)", fontsize=9)
+    ax.set_title(f"{title}: sealing (red, numbered), travel (dashed), zero mark", fontsize=9)
     longest = max(fig.get_size_inches())
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=min(200.0, MAX_PIXELS / longest))

@@ -116,7 +116,9 @@ def rig_problems(design: Design) -> list[Problem]:
     """Rig values outside their hard (error) or typical (warning) range.
 
     The overlap is also bounded by the narrowest tube: a run-on longer than a
-    tube width reaches the next junction and re-welds finished seams.
+    tube width reaches the next junction and re-welds finished seams. With
+    ``zero: homed`` the file may not set ``rig.origin`` (the jogged zero mark
+    is the design's (0, 0)).
     """
     out: list[Problem] = []
     narrowest = min(t.width for t in design.network.tubes) * MM
@@ -133,6 +135,18 @@ def rig_problems(design: Design) -> list[Problem]:
                 )
             out.append(problem)
     rig = design.rig
+    if rig.zero == "homed" and "origin" in rig.given:
+        # One coordinate story per zero mode (rrf_dialect, "Position"): homed places the
+        # pattern's (0, 0) where the operator jogs the tip; an origin would only renumber it.
+        out.append(
+            Problem(
+                design.source,
+                "rig.origin",
+                "zero: homed places the design's (0, 0) where you jog the cold tip (the zero"
+                " mark, G10 L20): rig.origin would not move the pattern. Remove rig.origin,"
+                " or use zero: by-hand",
+            )
+        )
     if rig.temperature_control == "firmware" and rig.temperature >= rig.heater_limit:
         # RRF Tool::SetToolHeaterActiveOrStandbyTemperature refuses temp >= the heater's
         # highest limit ("Requested temperature out of range"); the default limit

@@ -21,6 +21,8 @@ Layers (``--layer`` names), each an Inkscape layer with a label:
 - ``outline``: the cut line, a closed path (hairline).
 - ``patches-recto`` / ``patches-verso``: patch outlines to cut and glue.
 - ``marks``: registration crosses.
+- ``zero``: the zero mark, a cross in a circle at the design's (0, 0): the
+  G-code job starts with the cold tip on its centre (``docs/rig.md``).
 - ``title``: a 10 mm scale bar (a print scaled to fit the page shows it: the
   bar no longer measures 10 mm) and the title block: design name, which sheet
   is recto (top, facing the iron) and verso (bottom, on the bed).
@@ -41,7 +43,7 @@ import svgwrite
 from shapely.geometry import LineString, Polygon
 from svgwrite.extensions import Inkscape
 
-from tubenet_cli.fabrication.pattern import SeamPattern
+from tubenet_cli.fabrication.pattern import SeamPattern, zero_mark
 
 __all__ = ["LAYERS", "PAGE_MARGIN", "TITLE_BLOCK", "SCALE_BAR", "page_frame", "write_svg"]
 
@@ -60,6 +62,7 @@ LAYERS: dict[str, str] = {
     "patches-recto": "patches recto",
     "patches-verso": "patches verso",
     "marks": "registration marks",
+    "zero": "zero mark (start the iron here)",
     "title": "scale bar and title",
 }
 """Layer key (``--layer`` choice) -> Inkscape label, in drawing order."""
@@ -71,6 +74,7 @@ _STYLES = {
         "fill:#00aa44;fill-opacity:0.2;stroke:#006622;stroke-width:0.25;stroke-dasharray:1.5,1"
     ),
     "marks": "fill:none;stroke:#000000;stroke-width:0.3;stroke-linecap:butt",
+    "zero": "fill:none;stroke:#7f00c0;stroke-width:0.3;stroke-linecap:butt",
     "title": "fill:none;stroke:#000000;stroke-width:0.4;stroke-linecap:butt",
 }
 
@@ -81,6 +85,7 @@ def page_frame(pattern: SeamPattern) -> tuple[float, float, float, float]:
     The height includes the ``TITLE_BLOCK`` strip at the bottom of the page.
     """
     boxes = [pattern.outline.bounds, pattern.welded.bounds, *(m.bounds for m in pattern.marks)]
+    boxes += [g.bounds for g in zero_mark()]
     boxes = [b for b in boxes if len(b) == 4 and not any(math.isnan(v) for v in b)]
     x0 = math.floor(min(b[0] for b in boxes) - PAGE_MARGIN)
     y0 = math.floor(min(b[1] for b in boxes) - PAGE_MARGIN)
@@ -157,6 +162,10 @@ def _layer_body(dwg: Any, key: str, pattern: SeamPattern, flip: _Flip) -> list[A
         ]
     if key == "title":
         return []  # see _title_block: it needs the page and the words
+    if key == "zero":
+        arm_x, arm_y, ring = zero_mark()
+        d = f"{flip.line(arm_x)} {flip.line(arm_y)} {flip.polygon(ring)}"
+        return [_path(dwg, "zero-mark", "zero mark: design (0, 0)", d)]
     return [
         _path(dwg, f"mark-{i}", f"mark {i // 2}", flip.line(m)) for i, m in enumerate(pattern.marks)
     ]

@@ -80,8 +80,10 @@ class ToolpathPlan:
         travel_length: XY length of travel moves and lead ramps, mm.
         vertical_length: Z travel of plunges and lifts, mm.
         estimated_time: at the programmed feeds, no acceleration, s.
-        bounds: (xmin, ymin, xmax, ymax) of every move, mm.
-        origin: where the design's (0, 0) sits on the bed, mm (``bed_origin``).
+        bounds: (xmin, ymin, xmax, ymax) of every move, mm (the start included).
+        origin: where the design's (0, 0) sits on the bed, mm (``bed_origin``):
+            the zero mark, where the job starts (``settings.start``).
+        welds: (xmin, ymin, xmax, ymax) of the welded area on the bed, mm.
     """
 
     strokes: tuple[Stroke, ...]
@@ -93,6 +95,7 @@ class ToolpathPlan:
     estimated_time: float
     bounds: tuple[float, float, float, float]
     origin: Pt = (0.0, 0.0)
+    welds: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
 
 
 def _tangent(path: np.ndarray, at_end: bool) -> np.ndarray:
@@ -136,7 +139,7 @@ def plan_toolpath(pattern: SeamPattern, rig: Rig, *, source: str = "<design>") -
     """Plan the sealing of ``pattern`` on ``rig`` (units converted by ``ToolSettings``).
 
     The pattern is placed with its (0, 0) at ``bed_origin(pattern, rig)``; the
-    head starts at the pattern zero, X0 Y0 (the bed corner).
+    head starts there, on the zero mark (``settings.start`` is that point).
 
     Raises:
         DesignError: nothing to seal, travel height not above the sealing
@@ -155,6 +158,7 @@ def plan_toolpath(pattern: SeamPattern, rig: Rig, *, source: str = "<design>") -
         raise _problem(source, "rig", "speeds must be positive and passes at least 1")
     strokes = sealing_strokes(pattern, c)
     ox, oy = bed_origin(pattern, c)  # the extent of these strokes, as the bed check found it
+    c = c._replace(start=(ox, oy))  # the tip starts on the zero mark, the design's (0, 0)
     strokes = order_strokes([s.shifted(ox, oy) for s in strokes], c.start, c.passes)
     moves = _moves(strokes, c)
     xyz = np.array([(m.x, m.y, m.z) for m in moves])
@@ -162,7 +166,7 @@ def plan_toolpath(pattern: SeamPattern, rig: Rig, *, source: str = "<design>") -
         raise _problem(source, "network", "the toolpath has a non-finite coordinate")
     lo, hi = xyz[:, :2].min(axis=0), xyz[:, :2].max(axis=0)
     span = (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
-    outside = off_bed(source, rig, span, (ox, oy), c.bed, "the toolpath")
+    outside = off_bed(source, rig, span, (ox, oy), c.bed, "the toolpath (from the zero mark)")
     if outside is not None:
         raise DesignError([outside])
     step = np.diff(xyz, axis=0)
@@ -190,4 +194,13 @@ def plan_toolpath(pattern: SeamPattern, rig: Rig, *, source: str = "<design>") -
         estimated_time=time + dwells,
         bounds=(float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])),
         origin=(ox, oy),
+        welds=_welds(pattern, ox, oy),
     )
+
+
+def _welds(pattern: SeamPattern, ox: float, oy: float) -> tuple[float, float, float, float]:
+    """Bounds of the welded area placed at ``(ox, oy)`` on the bed, mm."""
+    if pattern.welded.is_empty:
+        return (ox, oy, ox, oy)
+    x0, y0, x1, y1 = pattern.welded.bounds
+    return (x0 + ox, y0 + oy, x1 + ox, y1 + oy)
