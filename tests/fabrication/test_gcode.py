@@ -120,39 +120,49 @@ def test_station_and_firmware_sequences():
     lines = [s.split(" ;")[0] for s in station.splitlines()]
     first_g1 = next(i for i, s in enumerate(lines) if s.startswith("G1 "))
     prompt = next(i for i, s in enumerate(lines) if s.startswith("M291"))
-    # by-hand zero: offsets cleared, G92 at the tip, speed pinned, then the lift to park
-    assert lines[first_g1 - 4 : first_g1 + 1] == [
+    # by-hand zero: offsets cleared, G92 at the zero mark (rig.origin 30, 30), speed pinned,
+    # the limit check of Z, X, Y (X and Y park before they abort), then the first lift
+    zero = lines.index("G92 X30 Y30 Z0")
+    assert lines[zero - 2 : zero + 3] == [
         "G10 L2 P1 X0 Y0 Z0",
         "G54",
-        "G92 X0 Y0 Z0",
+        "G92 X30 Y30 Z0",
         "M220 S100",
-        "G1 Z30 F300",
+        "M400",
     ]
-    assert first_g1 < prompt and lines[prompt - 1] == "M400"
+    checks = [s for s in lines[zero:first_g1] if s.startswith("if move.axes[")]
+    assert [c[len("if move.axes[")] for c in checks] == ["2", "0", "1"]
+    bail = [i for i, s in enumerate(lines[:first_g1]) if s == "  G1 Z30 F300"]
+    assert len(bail) == 2 and all(lines[i + 1].startswith("  abort ") for i in bail)
+    assert lines[first_g1] == "G1 Z30 F300" and first_g1 < prompt
+    assert lines[prompt - 1] == "M400"
     assert (
         'P"Set the station to 450 C and load 300 g on the iron; press OK once it is hot." S3 T0'
         in lines[prompt]
     )
     assert lines[-3:-1] == ["G1 Z30 F300", "M400"] and lines[-1].endswith("S2 T0")
-    assert {"G21", "G90"} <= set(lines)
+    assert {"G21", "G90"} <= set(lines) and not any(s.startswith("M568") for s in lines)
     firmware = [
         s.split(" ;")[0]
         for s in gcode_text(FACTORY["firmware"], plan_for(FACTORY["firmware"])).splitlines()
     ]
-    at = {s: i for i, s in reversed(list(enumerate(firmware)))}
+    at = {s.strip(): i for i, s in reversed(list(enumerate(firmware)))}
     prompt = next(i for i, s in enumerate(firmware) if s.startswith("M291"))
-    # set-point first (heater off), prompt cold, heater on, check, wait
-    assert at["M568 P1 S450"] < prompt < at["M568 P1 A2"] < at["M116 P1"]
+    # heater off first, prompt cold, then the set-point, checked, heater on, checked, wait
+    assert firmware[at["G90"] + 1] == "M568 P1 A0"
+    assert at["M568 P1 A0"] < at["G10 L2 P1 X0 Y0 Z0"] < prompt < at["M568 P1 S450"]
+    assert at["M568 P1 S450"] < at["M568 P1 A2"] < at["M116 P1"]
+    assert firmware[at["M568 P1 S450"] + 1] == 'if state.status != "simulating"'
     check = firmware[at["M568 P1 A2"] + 1]
-    assert check.startswith("if tools[1].active[0] != 450 ||") and '"active"' in check
+    assert check.startswith("  if tools[1].active[0] != 450 ||") and '"active"' in check
     assert firmware[at["M568 P1 A2"] + 3].lstrip().startswith("abort ")
     assert firmware[-4:-2] == ["G1 Z30 F300", "M568 P1 A0"]
     homed = replace(FACTORY["paper-12"], rig=rig30(zero="homed"))
     text = gcode_text(homed, plan_for(homed))
     body = [s.split(" ;")[0] for s in text.splitlines() if not s.startswith(";")]
-    assert body[2:4] == ["G28", "G10 L2 P1 X0 Y0 Z0"]
+    assert body[2:5] == ["G10 L2 P1 X0 Y0 Z0", "G54", "G28"]  # offsets cleared before homing
     assert body[6].startswith("M291") and body[6].endswith("S3 T0 X1 Y1 Z1")  # jog, cold
-    assert body[7:10] == ["G10 L20 P1 X0 Y0 Z0", "M220 S100", "G1 Z30 F300"]
+    assert body[7:9] == ["G10 L20 P1 X30 Y30 Z0", "M220 S100"]
     assert check_rrf(text) == []
     assert '; design: Lou\'s "best" gripper' in gcode_text(
         FACTORY["quoted-name"], plan_for(FACTORY["quoted-name"])

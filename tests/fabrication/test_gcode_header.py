@@ -26,10 +26,20 @@ def program(design=DESIGN):
 
 def test_header_bounds_and_counts_match_the_moves():
     plan, text = program()
-    found = re.search(r"; toolpath X([\d.]+)\.\.([\d.]+) Y([\d.]+)\.\.([\d.]+) mm", text)
-    xmin, xmax, ymin, ymax = map(float, found.groups())
-    assert (xmin, ymin, xmax, ymax) == pytest.approx(plan.bounds, abs=1e-3)
-    assert abs(xmax - ymax) > 1.0  # x and y differ (the minima are the machine zero, 0)
+    number = r"(-?[\d.]+)"
+    found = re.search(
+        rf"; welds X{number}\.\.{number} Y{number}\.\.{number} mm \(leads and travel:"
+        rf" X{number}\.\.{number} Y{number}\.\.{number}\)",
+        text,
+    )
+    v = list(map(float, found.groups()))
+    # the welds: the pattern's welded area placed at the origin (the start is not counted)
+    x0, y0, x1, y1 = seam_pattern(DESIGN).welded.bounds
+    ox, oy = plan.origin
+    assert (v[0], v[2], v[1], v[3]) == pytest.approx((x0 + ox, y0 + oy, x1 + ox, y1 + oy), abs=1e-3)
+    assert (v[4], v[6], v[5], v[7]) == pytest.approx(plan.bounds, abs=1e-3)
+    assert abs(v[1] - v[3]) > 1.0  # x and y differ
+    assert f"; zero mark (the design's 0,0) at X{fmt(ox)} Y{fmt(oy)};" in text
     comments = re.findall(r"^; stroke (\d+)/(\d+): seams [\d,]+, ([\d.]+) mm x (\d+)$", text, re.M)
     assert f"; {len(comments)} strokes," in text and len(comments) == len(plan.strokes)
     strokes, _ = read_program(text, DESIGN.rig.seal_height * 1e3)

@@ -11,18 +11,29 @@ returns a list of problems:
 - only known commands (G1, G4, G10, G21, G28, G54, G90, G92, M116, M220,
   M291, M400, M568), no G0;
 - ``G21`` and ``G90`` before the first motion, and the position set before
-  it (``G92 X0 Y0 Z0`` after ``G10 L2 P1 X0 Y0 Z0`` clears the offsets, or
-  ``G28`` then ``G10 L20 P1 X0 Y0 Z0``): with M564 H1 a G1 on unhomed axes
-  aborts the job; ``M220 S100`` before it; the first motion a Z lift to the
-  park height (``park Z..`` in the header);
+  it at the zero mark: ``G92 X.. Y.. Z0`` after ``G10 L2 P1 X0 Y0 Z0``
+  clears the offsets, or ``G10 L2 P1 X0 Y0 Z0``, ``G28``, then ``G10 L20 P1
+  X.. Y.. Z0`` (the offsets cleared before homing); with M564 H1 a G1 on
+  unhomed axes aborts the job; ``M220 S100`` before it; an ``if`` that
+  compares ``move.axes[i]`` with its ``min`` and ``max`` for X, Y and Z,
+  with an ``abort``, before it; the first motion a Z lift to the park
+  height (``park Z..`` in the header);
 - ``F`` on every G1; ``G4`` with S (seconds), never P;
 - no Z below the sealing height, no XY move at the sealing height that
   did not start from a plunge or a lead ramp;
 - M291 with P"..", S2 or S3 and T0, shown with the tip at the park height;
-- firmware heating: a set-point (``M568 S``) before the heater goes on
-  (``M568 A2``), no S3 prompt once it is on before sealing, ``M116`` only
-  after an ``if`` that checks the set-point and the heater state (with an
-  ``abort``), the heater off (``A0``) at the end; the job ends parked.
+- firmware heating: the heater off (``M568 A0``) before the first prompt,
+  no set-point (``M568 S``) before the operator's S3 prompt, a set-point
+  before the heater goes on (``M568 A2``), no S3 prompt once it is on
+  before sealing, ``M116`` only after an ``if`` that checks the set-point
+  and the heater state (with an ``abort``), the heater off (``A0``) at the
+  end; the job ends parked;
+- meta commands: ``if`` blocks nested by indentation, ``abort`` with a
+  quoted message or a ``^`` concatenation, ``global``/``set``.
+
+``check_rrf(text, macro=True)`` checks a ``/sys`` macro: the same line
+rules, without the job's start-up (units, zero, pin, limits, first lift) and
+end rules; ``G1 R1`` moves are relative to the pause point.
 """
 
 from __future__ import annotations
@@ -103,29 +114,46 @@ VERSION = re.compile(r"^; requires RepRapFirmware (\d+)\.(\d+)")
 PARK = re.compile(r"park Z([\d.]+)")
 
 
+_ABORT = re.compile(r'^abort "([^"]|"")*"( \^ (\([^"]*\)|"([^"]|"")*"|[\w.\[\]]+))*$')
+
+
 def _meta(line: str, state: dict, bad) -> None:
-    """RRF 3 meta commands: ``if`` conditions and ``abort`` inside them."""
+    """RRF 3 meta commands: ``if`` blocks (nested by indentation), ``abort``, variables."""
     text = line.strip()
-    indented = line[:1] in " \t"
+    indent = len(line) - len(line.lstrip())
+    blocks = state["blocks"]
+    while blocks and indent <= blocks[-1]:
+        blocks.pop()
     if text.startswith("if "):
         state["checks"].append(text)
-        state["in_if"] = True
+        blocks.append(indent)
     elif text.startswith("abort"):
-        if not (indented and state["in_if"]):
+        if not blocks:
             bad("abort outside an if block")
-        if not re.match(r'^abort "([^"]|"")*"$', text):
-            bad("abort needs one quoted message")
+        if not _ABORT.match(text):
+            bad("abort needs a quoted message (or a ^ concatenation)")
+    elif text.startswith(("global ", "set global.")):
+        if not re.match(r"^(global \w+|set global\.\w+) = \S", text):
+            bad("global/set needs NAME = expression")
     else:
         bad(f"unknown meta command: {text.split()[0]}")
 
 
-def check_rrf(text: str, seal_z: float = 0.0, park_z: float | None = None) -> list[str]:
-    """Problems found in an RRF program (empty when it passes)."""
+LIMIT_CHECK = re.compile(r"move\.axes\[(\d)\]\.machinePosition.*< move\.axes\[\1\]\.min.*> move\.axes")
+
+
+def check_rrf(
+    text: str, seal_z: float = 0.0, park_z: float | None = None, macro: bool = False
+) -> list[str]:
+    """Problems found in an RRF program, or a ``/sys`` macro (empty when it passes)."""
     problems: list[str] = []
-    units = absolute = moved = lowered = pinned = placed = cleared = homed = False
+    units = absolute = moved = lowered = pinned = placed = cleared = homed = macro
     z: float | None = None
-    heater_on = set_point = checked_on = sealed_since_on = False
-    state: dict = {"checks": [], "in_if": False}
+    heater_on = set_point = checked_on = sealed_since_on = consent = False
+    firmware = re.search(r"^\s*M568", text, re.M) is not None
+    heater_off = not firmware or macro
+    limited: set[str] = set() if not macro else {"0", "1", "2"}
+    state: dict = {"checks": [], "blocks": []}
     head = text.splitlines()[:20]
     version = next((VERSION.match(h) for h in head if VERSION.match(h)), None)
     if version is None:
@@ -146,13 +174,17 @@ def check_rrf(text: str, seal_z: float = 0.0, park_z: float | None = None) -> li
         if not line.strip() or line.lstrip().startswith(";"):
             continue
         stripped = line.strip()
-        if stripped.split()[0] in ("if", "abort", "elif", "else", "while", "var", "set"):
+        if stripped.split()[0] in ("if", "abort", "elif", "else", "while", "var", "set", "global"):
             _meta(line, state, bad)
+            found = LIMIT_CHECK.search(stripped)
+            if stripped.startswith("if ") and found:
+                limited.add(found[1])
             continue
-        if line[:1] in " \t" and not state["in_if"]:
+        indent = len(line) - len(line.lstrip())
+        while state["blocks"] and indent <= state["blocks"][-1]:
+            state["blocks"].pop()
+        if indent and not state["blocks"]:
             bad("indented command outside a meta block")
-        if line[:1] not in " \t":
-            state["in_if"] = False
         words, error = tokenise(line)
         if error:
             bad(error)
@@ -174,25 +206,33 @@ def check_rrf(text: str, seal_z: float = 0.0, park_z: float | None = None) -> li
         elif cmd == "M220":
             pinned = num.get("S") == 100.0
         elif cmd == "G28":
+            if not cleared:
+                bad("G28 before the work offsets are cleared (a stale G54 offset shifts homing)")
             homed = True
         elif cmd == "G10":
             zero = all(num.get(a) == 0.0 for a in "XYZ")
             if num.get("L") == 2 and num.get("P") == 1 and zero:
                 cleared = True
-            elif num.get("L") == 20 and num.get("P") == 1 and zero:
+            elif num.get("L") == 20 and num.get("P") == 1 and {"X", "Y"} <= set(num):
+                if num.get("Z") != 0.0:
+                    bad("G10 L20 must set Z0 at the zero mark (the tip on the sheets)")
                 if not (homed and cleared):
                     bad("G10 L20 work zero without G28 and cleared offsets")
                 placed = True
             else:
-                bad("G10 must clear (L2 P1 X0 Y0 Z0) or set (L20 P1 X0 Y0 Z0) the G54 zero")
+                bad("G10 must clear (L2 P1 X0 Y0 Z0) or set (L20 P1 X.. Y.. Z0) the G54 zero")
         elif cmd == "G54":
             pass
         elif cmd == "G92":
-            if not all(num.get(a) == 0.0 for a in "XYZ"):
-                bad("G92 must set X0 Y0 Z0 (the pattern zero)")
+            if not {"X", "Y"} <= set(num) or num.get("Z") != 0.0:
+                bad("G92 must set X, Y and Z0 (the zero mark, the tip on the sheets)")
             if not cleared:
                 bad("G92 with the work offsets not cleared (G10 L2 P1 X0 Y0 Z0 first)")
             placed = True
+        elif cmd == "G1" and state["blocks"] and not macro:
+            # a bail-out inside an if block (the job aborts after it): only a park lift
+            if "F" not in num or set(num) - {"Z", "F"} or num["Z"] < (park_z or 0.0) - 1e-9:
+                bad("a move inside an if block must be a lift to the park height, with F")
         elif cmd == "G1":
             if not (units and absolute):
                 bad("motion before G21 and G90")
@@ -200,15 +240,25 @@ def check_rrf(text: str, seal_z: float = 0.0, park_z: float | None = None) -> li
                 bad("motion before the position is set (M564 H1: insufficient axes homed)")
             if not pinned:
                 bad("motion without M220 S100: the speed slider would scale the sealing speed")
+            if not moved and limited != {"0", "1", "2"}:
+                bad("motion before the machine-limit check of X, Y and Z (move.axes[].min/max)")
+            if not heater_off:
+                bad("motion with the heater not switched off first (M568 A0)")
+            relative = "R" in num
             if "F" not in num:
                 bad("G1 without F")
             xy = "X" in num or "Y" in num
-            if not moved and (xy or "Z" not in num):
+            if not moved and not relative and (xy or "Z" not in num):
                 bad("first motion is not a Z lift")
-            if not moved and park_z is not None and num.get("Z", 0.0) < park_z - 1e-9:
-                bad("first lift is not to the park height")
+            if not moved and not relative and park_z is not None:
+                if num.get("Z", 0.0) < park_z - 1e-9:
+                    bad("first lift is not to the park height")
             moved = True
-            if "Z" in num:
+            if relative:
+                if num.get("R") != 1.0 or num.get("Z", 0.0) < 0:
+                    bad("G1 R must be R1 (the pause point), never below it")
+                z = None
+            elif "Z" in num:
                 if num["Z"] < seal_z - 1e-9:
                     bad(f"Z{num['Z']} below the sealing height {seal_z}")
                 if z is not None and num["Z"] < z and num["Z"] <= seal_z + 1e-9:
@@ -218,7 +268,7 @@ def check_rrf(text: str, seal_z: float = 0.0, park_z: float | None = None) -> li
                 z = num["Z"]
             elif xy and z is not None and z <= seal_z + 1e-9 and not lowered:
                 bad("XY move at sealing height without a plunge")
-            if "Z" in num and num["Z"] > seal_z + 1e-9:
+            if "Z" in num and not relative and num["Z"] > seal_z + 1e-9:
                 lowered = False
         elif cmd == "G4":
             if "P" in params:
@@ -233,44 +283,58 @@ def check_rrf(text: str, seal_z: float = 0.0, park_z: float | None = None) -> li
             if len(line) >= 200:
                 bad("M291 line of 200 characters or more")
             if placed and park_z is not None and (z is None or z < park_z - 1e-9):
-                bad(f"prompt with the tip at Z{z}, below the park height Z{park_z}")
+                if not (macro and z is not None and z >= park_z - 1e-9):
+                    bad(f"prompt with the tip at Z{z}, below the park height Z{park_z}")
             if heater_on and num.get("S") == 3.0 and not sealed_since_on:
                 bad("heater switched on before the operator prompt")
+            if not heater_off:
+                bad("prompt before the heater is switched off (M568 A0)")
+            if num.get("S") == 3.0:
+                consent = True
         elif cmd == "M568":
             if "P" not in num or ("A" not in num and "S" not in num):
                 bad("M568 needs P<tool> and S<temperature> or A0/A1/A2")
             if "A" in num and num["A"] not in (0.0, 1.0, 2.0):
                 bad("M568 needs P<tool> and A0/A1/A2")
             if "S" in num:
+                if not consent and not macro:
+                    bad("set-point before the cold-iron prompt (on a selected tool it heats)")
                 set_point, state["checks"] = True, []
             if num.get("A") == 2.0:
                 if not set_point:
                     bad("heater on without a set-point")
                 heater_on, checked_on, state["checks"] = True, False, []
-            elif num.get("A") == 0.0 and line[:1] not in " \t":
-                heater_on = False
+            elif num.get("A") == 0.0 and not state["blocks"]:
+                heater_on, heater_off = False, True
         elif cmd == "M116":
             if "P" not in num:
                 bad("M116 without P<tool>")
             accepted = any("active" in c and '"active"' in c for c in state["checks"])
-            if not (heater_on and accepted):
+            if not (heater_on and (accepted or macro)):
                 bad("M116 without checking that the heater is on at the set-point (if/abort)")
             checked_on = True
     if not units or not absolute:
         problems.append("G21 or G90 missing")
-    if heater_on:
+    if heater_on and not macro:
         problems.append("the heater is left on at the end (M568 A0 missing)")
-    if park_z is not None and moved and (z is None or z < park_z - 1e-9):
+    if park_z is not None and moved and not macro and (z is None or z < park_z - 1e-9):
         problems.append(f"the job ends at Z{z}, below the park height Z{park_z}")
     del checked_on
     return problems
 
 
 HEADER = "; requires RepRapFirmware 3.3 or later\n; heights: seal Z0, travel Z5, park Z30 mm\n"
-ZERO = "G21\nG90\nG10 L2 P1 X0 Y0 Z0\nG54\nG92 X0 Y0 Z0\nM220 S100\nG1 Z30 F300\n"
+_AXIS = (
+    "if move.axes[{i}].machinePosition - 1 < move.axes[{i}].min"
+    " || move.axes[{i}].machinePosition + 30 > move.axes[{i}].max\n"
+    '  abort "{a} needs " ^ (move.axes[{i}].machinePosition - 1) ^ ".." ^ move.axes[{i}].max\n'
+)
+LIMITS = "M400\n" + "".join(_AXIS.format(i=i, a=a) for i, a in ((2, "Z"), (0, "X"), (1, "Y")))
+ZERO = "G10 L2 P1 X0 Y0 Z0\nG54\nG92 X10 Y10 Z0\nM220 S100\n" + LIMITS + "G1 Z30 F300\n"
 GOOD = (
     HEADER
     + "; comment with 'quotes' and \"anything\"\n"
+    + "G21\nG90\n"
     + ZERO
     + "M400\n"
     + 'M291 R"tubenet: it\'\'s ""ok""" P"Set the station to 450 C, then press OK." S3 T0\n'
@@ -279,21 +343,27 @@ GOOD = (
 )
 FIRMWARE = (
     HEADER
+    + "G21\nG90\nM568 P0 A0\n"
     + ZERO
-    + 'M568 P0 S450\nif tools[0].active[0] != 450\n  abort "refused"\nM400\n'
-    + 'M291 P"Load the weight, OK heats" S3 T0\nM568 P0 A2\n'
-    + 'if tools[0].active[0] != 450 || heat.heaters[tools[0].heaters[0]].state != "active"\n'
-    + '  M568 P0 A0\n  abort "not heating"\nM116 P0\n'
+    + 'M400\nM291 P"Load the weight on the cold iron, OK heats" S3 T0\n'
+    + 'M568 P0 S450\nif state.status != "simulating"\n'
+    + '  if tools[0].active[0] != 450\n    abort "refused"\n  M568 P0 A2\n'
+    + '  if tools[0].active[0] != 450 || heat.heaters[tools[0].heaters[0]].state != "active"\n'
+    + '    M568 P0 A0\n    abort "not heating"\n  M116 P0\n'
     + "G1 Z5 F300\nG1 X10 Y10 F3000\nG1 Z0 F300\nG1 X20 Y10 F300\nG1 Z5 F300\nG1 Z30 F300\n"
     + 'M568 P0 A0\nM400\nM291 P"done" S2 T0\n'
 )
+HOMED = 'G10 L2 P1 X0 Y0 Z0\nG54\nG28\nM400\nM291 P"jog" S3 T0 X1 Y1 Z1\nG10 L20 P1 X10 Y10 Z0\n'
 
 
 def test_good_program_passes():
     assert check_rrf(GOOD) == []
     assert check_rrf(FIRMWARE) == []
-    homed = FIRMWARE.replace(ZERO, ZERO.replace("G92 X0 Y0 Z0", "G28\nG10 L20 P1 X0 Y0 Z0"))
-    assert check_rrf(homed.replace("G28\n", "", 1).replace("G54\n", "G54\nG28\n")) == []
+    homed = FIRMWARE.replace("G10 L2 P1 X0 Y0 Z0\nG54\nG92 X10 Y10 Z0\n", HOMED)
+    assert homed != FIRMWARE and check_rrf(homed) == []
+    late = homed.replace("G54\nG28\n", "G28\nG54\n").replace("G10 L2 P1 X0 Y0 Z0\n", "", 1)
+    late = late.replace("G28\n", "G28\nG10 L2 P1 X0 Y0 Z0\n")
+    assert any("G28 before the work offsets are cleared" in p for p in check_rrf(late))
 
 
 @pytest.mark.parametrize(
@@ -325,18 +395,29 @@ def test_checker_catches(line, expected):
 
 
 def test_checker_catches_structure():
-    assert any("first motion" in p for p in check_rrf(HEADER + ZERO.replace("Z30", "X1 Y1")))
+    start = HEADER + "G21\nG90\n" + ZERO
+    assert any("first motion" in p for p in check_rrf(start.replace("Z30 F", "X1 Y1 F")))
     assert any("before G21" in p for p in check_rrf(HEADER + "G1 Z5 F300\nG21\nG90\n"))
     assert any("missing" in p for p in check_rrf("G21\n"))
-    assert any("requires RepRapFirmware" in p for p in check_rrf(ZERO))
-    no_plunge = HEADER + ZERO.replace("G1 Z30 F300\n", "") + "G1 Z0 F300\nG1 X5 Y5 F300\n"
+    assert any("requires RepRapFirmware" in p for p in check_rrf("G21\nG90\n" + ZERO))
+    no_plunge = start.replace("G1 Z30 F300\n", "") + "G1 Z0 F300\nG1 X5 Y5 F300\n"
     assert any("without a plunge" in p for p in check_rrf(no_plunge))
 
 
 @pytest.mark.parametrize(
     ("change", "expected"),
     [
-        (("G92 X0 Y0 Z0\n", ""), "insufficient axes homed"),
+        (("G92 X10 Y10 Z0\n", ""), "insufficient axes homed"),
+        (("G92 X10 Y10 Z0\n", "G92 X10 Y10 Z1\n"), "G92 must set X, Y and Z0"),
+        ((LIMITS, LIMITS.split("if move.axes[1]")[0]), "machine-limit check"),
+        (("G21\nG90\nM568 P0 A0\n", "G21\nG90\n"), "heater not switched off first"),
+        (
+            (
+                'M400\nM291 P"Load the weight on the cold iron, OK heats" S3 T0\nM568 P0 S450\n',
+                'M568 P0 S450\nM400\nM291 P"Load the weight on the cold iron, OK heats" S3 T0\n',
+            ),
+            "set-point before the cold-iron prompt",
+        ),
         (("G10 L2 P1 X0 Y0 Z0\n", ""), "offsets not cleared"),
         (("M220 S100\n", ""), "M220 S100"),
         (("G1 Z30 F300\n", "G1 Z5 F300\n"), "park height"),
@@ -344,14 +425,12 @@ def test_checker_catches_structure():
         (("M568 P0 A0\nM400", "M400"), "heater is left on"),
         ((' || heat.heaters[tools[0].heaters[0]].state != "active"', ""), "M116 without checking"),
         (
-            (
-                'M400\nM291 P"Load the weight, OK heats" S3 T0\nM568 P0 A2\n',
-                'M568 P0 A2\nM400\nM291 P"Load the weight, OK heats" S3 T0\n',
-            ),
+            ("G1 Z5 F300\nG1 X10 Y10", 'M291 P"again" S3 T0\nG1 Z5 F300\nG1 X10 Y10'),
             "heater switched on before the operator prompt",
         ),
         (("M568 P0 S450\n", ""), "without a set-point"),
-        (('  abort "refused"', 'abort "refused"'), "abort outside an if"),
+        (('    abort "refused"', 'abort "refused"'), "abort outside an if"),
+        (('    abort "refused"', "    abort refused"), "abort needs a quoted message"),
     ],
 )
 def test_checker_catches_start_and_end_traps(change, expected):

@@ -2,7 +2,8 @@
 
 Reference: the span of the moves computed by hand from the line, the origin, the lead
 ramps along the line (a straight stroke: its end tangents are the line's direction) and
-the head's start at the bed corner (0, 0). A lone line has no junction: no overlap.
+the head's start on the zero mark, the design's (0, 0) at the origin. A lone line has no
+junction: no overlap.
 """
 
 from __future__ import annotations
@@ -28,17 +29,21 @@ def _problem(rig):
 
 
 def test_moves_wider_than_the_bed_blame_the_bed_size():
-    rig = default_rig(origin=(750 * MM, 100 * MM), lead=15 * MM)  # bed 800 x 750 mm
-    problem = _problem(rig)  # x from the start (0) to the lead-out's end, 750 + 40 + 15
+    bed = (55 * MM, 0.75)
+    rig = default_rig(origin=(20 * MM, 100 * MM), lead=15 * MM, bed_size=bed)
+    problem = _problem(rig)  # x from the lead-in, 20 + 10 - 15, to the lead-out, 20 + 40 + 15
     assert problem.path == "rig.bed_size"
     assert problem.message.startswith(
-        "the toolpath (welds, leads and marks) spans x 0.0..805.0 mm, y 0.0..100.0 mm"
+        "the toolpath (welds, leads and marks) spans x 15.0..75.0 mm, y 100.0..100.0 mm"
     )
-    assert "it needs 805.0 x 100.0 mm" in problem.message
-    wider = default_rig(origin=(750 * MM, 100 * MM), lead=15 * MM, bed_size=(806 * MM, 0.75))
+    assert "it needs 60.0 x 0.0 mm" in problem.message
+    wider = default_rig(origin=(20 * MM, 100 * MM), lead=15 * MM, bed_size=(75 * MM, 0.75))
     assert plan_toolpath(pattern_from_lines(LINE), wider).bounds == pytest.approx(
-        (0.0, 0.0, 805.0, 100.0)
+        (15.0, 100.0, 75.0, 100.0)
     )
+    start = default_rig(origin=(-5 * MM, 100 * MM), lead=0.0, bed_size=(40 * MM, 0.75))
+    problem = _problem(start)  # the strokes fit (5..35 mm), the zero mark at x -5 does not
+    assert problem.path == "rig.origin" and "spans x -5.0..35.0 mm" in problem.message
 
 
 def test_moves_below_the_bed_corner_blame_the_origin():
@@ -46,5 +51,5 @@ def test_moves_below_the_bed_corner_blame_the_origin():
     problem = _problem(rig)  # lead-in from -20 + 10 - 15 = -25, lead-out to -20 + 40 + 15
     assert problem.path == "rig.origin"
     assert problem.message.startswith(
-        "the toolpath (welds, leads and marks) spans x -25.0..35.0 mm, y 0.0..100.0 mm"
+        "the toolpath (welds, leads and marks) spans x -25.0..35.0 mm, y 100.0..100.0 mm"
     )

@@ -4,9 +4,52 @@ from __future__ import annotations
 
 import click
 
-from tubenet_cli.cli.common import checked_or_exit, emit, load_or_exit, warn, write_file
+import os
+import sys
+
+from tubenet_cli.cli.common import checked_or_exit, load_or_exit, warn
 
 __all__ = ["gcode_command", "COMMANDS"]
+
+
+def _write_all(outputs: list[tuple[str, str | bytes]]) -> None:
+    """Write every ``(path, data)`` or none: all to temporary files, then all renamed.
+
+    A path that exists and is not a regular file (``/dev/null``) is written in
+    place, last. On any failure the temporary files are removed and the
+    targets are left as they were; the error names the file.
+    """
+    import tempfile
+
+    staged: list[tuple[str, str]] = []
+    direct: list[tuple[str, str | bytes]] = []
+    current = ""
+    try:
+        for path, data in outputs:
+            current = path
+            if os.path.exists(path) and not os.path.isfile(path):
+                direct.append((path, data))
+                continue
+            folder = os.path.dirname(os.path.abspath(path))
+            fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", dir=folder)
+            staged.append((tmp, path))
+            with os.fdopen(fd, "wb" if isinstance(data, bytes) else "w") as handle:
+                handle.write(data)
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
+        for tmp, path in staged:
+            current = path
+            os.replace(tmp, path)
+        for path, data in direct:
+            current = path
+            with open(path, "wb" if isinstance(data, bytes) else "w") as handle:
+                handle.write(data)
+    except OSError as error:
+        for tmp, _ in staged:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        raise click.ClickException(f"cannot write {current}: {error.strerror or error}") from None
 
 
 @click.command("gcode")
@@ -16,7 +59,8 @@ __all__ = ["gcode_command", "COMMANDS"]
     "--output",
     type=click.Path(dir_okay=False),
     default=None,
-    help="Write the G-code to FILE (atomically) instead of stdout.",
+    help="Write the G-code to FILE (atomically) instead of stdout; with --preview, both or"
+    " neither are written.",
 )
 @click.option(
     "--preview",
@@ -55,9 +99,17 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
         from tubenet_cli.fabrication.preview_png import preview_png
 
         image = preview_png(plan, title=design.name)
-    emit(text, output)
+    files: list[tuple[str, str | bytes]] = []  # every output computed: now write them all
     if image is not None and preview is not None:
-        write_file(preview, image)
+        files.append((preview, image))
+    to_stdout = output is None or output == "-"
+    if not to_stdout:
+        assert output is not None
+        files.append((output, text))
+    _write_all(files)  # nothing, or every file; the G-code goes to stdout only after it
+    if to_stdout:
+        sys.stdout.write(text)
+        sys.stdout.flush()
     warn(
         f"{design.name}: {len(plan.strokes)} strokes x {plan.settings.passes} pass(es), "
         f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "

@@ -166,7 +166,7 @@ def plan_toolpath(pattern: SeamPattern, rig: Rig, *, source: str = "<design>") -
         raise _problem(source, "network", "the toolpath has a non-finite coordinate")
     lo, hi = xyz[:, :2].min(axis=0), xyz[:, :2].max(axis=0)
     span = (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
-    outside = off_bed(source, rig, span, (ox, oy), c.bed, "the toolpath (from the zero mark)")
+    outside = off_bed(source, rig, span, (ox, oy), c.bed, "the toolpath")
     if outside is not None:
         raise DesignError([outside])
     step = np.diff(xyz, axis=0)
