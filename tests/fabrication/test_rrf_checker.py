@@ -139,7 +139,9 @@ def _meta(line: str, state: dict, bad) -> None:
         bad(f"unknown meta command: {text.split()[0]}")
 
 
-LIMIT_CHECK = re.compile(r"move\.axes\[(\d)\]\.machinePosition.*< move\.axes\[\1\]\.min.*> move\.axes")
+LIMIT_CHECK = re.compile(
+    r"move\.axes\[(\d)\]\.machinePosition.*< move\.axes\[\1\]\.min.*> move\.axes"
+)
 
 
 def check_rrf(

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import click
-
 import os
 import sys
+
+import click
 
 from tubenet_cli.cli.common import checked_or_exit, load_or_exit, warn
 
