@@ -152,6 +152,7 @@ def check_rrf(
     units = absolute = moved = lowered = pinned = placed = cleared = homed = macro
     z: float | None = None
     heater_on = set_point = checked_on = sealed_since_on = consent = False
+    set_point = macro  # a macro heats at the job's set-point
     firmware = re.search(r"^\s*M568", text, re.M) is not None
     heater_off = not firmware or macro
     limited: set[str] = set() if not macro else {"0", "1", "2"}
