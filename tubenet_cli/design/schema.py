@@ -297,12 +297,14 @@ class RigSpec(_Strict):
     tip_diameter: Length = Field(1.6e-3, gt=0)
     bed_size: tuple[PositiveLength, PositiveLength] = (800e-3, 750e-3)
     origin: tuple[Length, Length] | None = Field(
-        None, description="bed position of the design's (0, 0); default: auto, 10 mm margin"
+        None,
+        description="bed position of the design's (0, 0), the zero mark (zero: by-hand only);"
+        " default: auto, 10 mm margin",
     )
     zero: Literal["by-hand", "homed"] = Field(
         "by-hand",
-        description="by-hand: the tip is placed on the pattern zero before the job (paper);"
-        " homed: G28, then jog the cold tip to the pattern zero",
+        description="by-hand: the cold tip is placed on the zero mark before the job, G92"
+        " (paper); homed: G28, then jog the cold tip to the zero mark, G10 L20 (no rig.origin)",
     )
     temperature_control: Literal["station", "firmware"] = "station"
     tool: Int = Field(0, ge=0, le=49)

@@ -73,7 +73,7 @@ rig:                              # the soldering rig (paper Supp. B defaults)
   passes: 1
   tip_diameter: "1.6 mm"
   bed_size: ["800 mm", "750 mm"]
-  origin: ["10 mm", "10 mm"]      # where the design's (0, 0) sits on the bed
-  zero: by-hand                   # by-hand: tip on the pattern zero at start; homed: G28 + jog
+  origin: ["10 mm", "10 mm"]      # where the design's (0, 0), the zero mark, sits on the bed
+  zero: by-hand                   # by-hand: cold tip on the zero mark; homed: G28 + jog, no origin
   temperature_control: station    # station (set by hand) or firmware (M568)
   heater_limit: "285 C"           # firmware only: the board's M143 limit (RRF 3.3 default)
