@@ -100,7 +100,8 @@ Choices and reasons:
   ``"simulating"`` (``Platform/RepRap.cpp`` ``GetStatusString``, index 8 in
   ``GetStatusIndex``: printing while ``IsSimulating()``, 3.3 to 3.5) and
   ``M568 S`` is skipped (``GCodes.cpp`` ``SetOrReportOffsets``: ``if
-  (!IsSimulating())``), so the set-point check would abort every file: the
+  (simulationMode == 0)`` in 3.3, ``if (!IsSimulating())`` in 3.5.0; ``A``
+  is not skipped), so the set-point check would abort every file: the
   set-point check, the heater switch-on, its check and ``M116`` run only
   when not simulating (a simulation never heats the iron).
 - **Lines.** RRF 3.3 keeps at most 200 non-comment characters per line
