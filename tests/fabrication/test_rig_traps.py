@@ -177,3 +177,22 @@ def test_the_first_weld_lands_where_the_svg_draws_it(name, zero):
     assert shapely.distance(shapely.Point(*on_sheet), seams) < 2e-3
     # and not by accident: the tip's start is not itself that point
     assert np.hypot(*(first[:2] - mark[:2])) > 1.0
+
+
+def test_the_zero_mark_is_at_the_design_origin_in_the_svg_and_the_preview():
+    from tubenet_cli.fabrication.preview import preview_svg
+    from tubenet_cli.fabrication.svg import page_frame
+
+    design = shipped("finger")
+    pattern = seam_pattern(design)
+    _, centre = _svg_seams_and_zero(design)
+    x0, y1, _, _ = page_frame(pattern)
+    assert centre == pytest.approx((0.0 - x0, -(y1 - 0.0)))  # page (u, -v) of design (0, 0)
+    plan = plan_toolpath(pattern, design.rig)
+    svg = preview_svg(plan)
+    circle = re.search(
+        r'<g [^>]*id="zero"[^>]*>.*?<circle cx="([-\d.]+)" cy="([-\d.]+)"', svg, re.S
+    )
+    xmin, _, _, ymax = plan.bounds
+    cx, cy = float(circle[1]), float(circle[2])
+    assert (cx + xmin - 5.0, ymax + 5.0 - cy) == pytest.approx(plan.origin, abs=1e-3)
