@@ -50,6 +50,7 @@ class Replay:
     tool_setpoint: float = 0.0
     heater_on: bool = False
     heater_limit: float = 500.0
+    shared: bool = False  # another selected tool uses the heater: A0 leaves it on
     status: str = "processing"
     start: tuple[float, float, float] = (123.0, 45.0, 0.0)
     home: tuple[float, float, float] = (0.0, 0.0, 150.0)
@@ -118,7 +119,7 @@ class Replay:
             else:
                 self.tool_setpoint = t  # our tool is the current one, or none is: the heater's too
                 self.heater_setpoint = t
-        if w.get("A") == "0":
+        if w.get("A") == "0" and not self.shared:  # HeatersToOff skips a shared heater
             self.heater_on = False
         elif w.get("A") == "2":
             self.heater_on, self.heater_setpoint = True, self.tool_setpoint

@@ -85,11 +85,19 @@ def test_cancel_at_the_cold_iron_prompt_leaves_a_cold_iron(selected):
 def test_the_old_order_heats_during_the_prompt_in_the_same_model():
     """The issue's bug, reproduced by the model: set-point first, on a selected tool."""
     text = job(FIRMWARE["homed-firmware"]())
-    old = text.replace("M568 P0 A0 ; iron heater off: it stays off until you confirm\n", "")
+    safe = text.index("M568 P0 A0 ; iron heater off")
+    old = text[:safe] + text[text.index("G10 L2 P1", safe) :]  # no heater-off block
     setpoint = "M568 P0 S450 ; set-point only: the heater is off and stays off\n"
     old = old.replace(setpoint, "").replace("M220 S100", setpoint + "M220 S100", 1)
     r = replay(old, Replay(limits=WIDE, selected=True, tool_setpoint=0.0))
     assert r.events[_consent(r)][1][1] is True  # hot while the operator loads the weights
+
+
+def test_a_heater_that_stays_on_after_a0_aborts_the_job_at_once():
+    text = job(FIRMWARE["homed-firmware"]())
+    r = replay(text, Replay(limits=WIDE, selected=True, tool_setpoint=450.0, shared=True))
+    assert r.aborted.startswith("tubenet: the heater of tool 0 is not off after M568 A0")
+    assert r.moves == [] and r.prompts == 0 and "home" not in [k for k, _ in r.events]
 
 
 def test_a_simulation_runs_through_and_never_heats():

@@ -32,7 +32,11 @@ Choices and reasons:
   ``off``; from there a set-point is stored without switching on, and only
   a tool selection (``Tool::Activate``, which the job never does) or
   ``M568 A2`` switches it on again. So deselecting the tool is not needed:
-  the heater's mode, not the tool's, is what keeps it off. Cancel at any
+  the heater's mode, not the tool's, is what keeps it off. ``HeatersToOff``
+  skips a heater that another selected tool uses
+  (``IsHeaterUsedByDifferentCurrentTool``), so the job then checks that the
+  heater's state is ``"off"`` (``Heating/Heater.h`` ``HeaterStatus``: off,
+  standby, active, fault, tuning, offline) and aborts otherwise. Cancel at any
   prompt before ``A2`` (``StopPrint`` leaves heaters as they are) then
   leaves a cold iron.
 - **Position: one story per zero mode.** The job frame is the bed frame
@@ -226,7 +230,11 @@ RRF = Dialect(
     preamble=("G21 ; millimetres", "G90 ; absolute positions"),
     safe={
         "station": (),
-        "firmware": ("M568 P{tool} A0 ; iron heater off: it stays off until you confirm",),
+        "firmware": (
+            "M568 P{tool} A0 ; iron heater off: it stays off until you confirm",
+            "if " + _HEATER + ' != "off"',
+            '  abort "{msg_still_on}"',
+        ),
     },
     zero={
         "by-hand": (
@@ -293,6 +301,8 @@ RRF = Dialect(
         "station_end": "Sealing done. Switch the iron off at the station, then press OK.",
         "firmware_end": "Sealing done. The iron heater is off.",
         "refused": "tubenet: {temperature} C refused for tool {tool} (M143 limit?)",
+        "still_on": "tubenet: the heater of tool {tool} is not off after M568 A0 (another selected"
+        " tool uses it, or a fault): deselect tools (T-1) and restart",
         "not_heating": "tubenet: the heater of tool {tool} is not on at {temperature} C",
     },
     zero_text={
