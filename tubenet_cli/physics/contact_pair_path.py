@@ -33,9 +33,27 @@ from tubenet_cli.physics.contact_pair import (
 )
 from tubenet_cli.physics.continuation import Solution, continue_to
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import KA, TH, N, PieceFailure, PieceSolution, PieceSystem, T, rod_rhs
+from tubenet_cli.physics.pieces import (
+    KA,
+    TH,
+    N,
+    PieceFailure,
+    PieceSolution,
+    PieceSystem,
+    T,
+    rod_rhs,
+)
 
-__all__ = ["PairState", "pair_onset_estimate", "start_pair", "advance_pair", "state_values"]
+__all__ = [
+    "PairState",
+    "pair_onset_estimate",
+    "start_pair",
+    "advance_pair",
+    "solve_at",
+    "arc_to_point",
+    "reactions",
+    "state_values",
+]
 
 _STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
 _B0 = 3  # first piece of B in the point system (4 in the arc system)
@@ -122,7 +140,7 @@ def _valid(kind: str, q: np.ndarray) -> bool:
     return all(0.0 < v < 0.5 for v in q) and q[1] - q[0] > -0.05
 
 
-def _solve_at(old: PairState, p_star: float, torque: float, kind=None, guess=None) -> PairState:
+def solve_at(old: PairState, p_star: float, torque: float, kind=None, guess=None) -> PairState:
     """Predict from ``old`` to (P*_A, M*_A), re-mesh, correct by Newton."""
     kind = kind or old.kind
     if guess is None:
@@ -169,7 +187,9 @@ def pair_onset_estimate(key: PairKey, lo: float = 1.0, hi: float = 1e4) -> float
 def _dense_soft(free: Solution, n: int = 2001):
     """s, physical states of the soft rod (6, n) and the junction state (stiff rod end)."""
     s = np.linspace(0.0, 0.5, n)
-    y = eq.to_physical(s, hermite_resample(free.s, free.y, s, eq.rhs(free.y, free.p_star, free.ratio)))
+    y = eq.to_physical(
+        s, hermite_resample(free.s, free.y, s, eq.rhs(free.y, free.p_star, free.ratio))
+    )
     return s, y[6:], y[:6, -1]
 
 
@@ -205,9 +225,11 @@ def start_pair(key: PairKey, p_guess: float, refine: float = 1.0) -> PairState:
             dlog = -state.value("force") / state.value("force", "logp")
             if abs(dlog) < 1e-12:
                 break
-            state = _solve_at(state, state.p_star * math.exp(dlog), 0.0)
+            state = solve_at(state, state.p_star * math.exp(dlog), 0.0)
     except PieceFailure as exc:
-        raise SolverError(p_guess, key.ratio_a, f"pair contact onset not converged ({exc})") from exc
+        raise SolverError(
+            p_guess, key.ratio_a, f"pair contact onset not converged ({exc})"
+        ) from exc
     return state
 
 
@@ -218,7 +240,7 @@ def _to_arc(prev: PairState) -> PairState:
         g, dg = state.value("gap_kappa"), state.value("gap_kappa", "logp")
         if abs(g) < 1e-11:
             break
-        state = _solve_at(state, state.p_star * math.exp(-g / dg), state.torque)
+        state = solve_at(state, state.p_star * math.exp(-g / dg), state.torque)
     st, q, key = state.sol.states, state.q, state.key
     a1, b1 = st[1][:, -1], st[_B0 + 1][:, -1]
     comp = a1.copy()
@@ -229,7 +251,19 @@ def _to_arc(prev: PairState) -> PairState:
     q_arc = np.array([q[0], q[0], q[1], q[1]])
     taus_old = [p.tau for p in state.system.pieces]
     arc_src = arc_pair_system([*taus_old[:2], COMP_TAU, *taus_old[2:]], key)
-    return _solve_at(state, state.p_star, state.torque, "arc", (states, q_arc, arc_src))
+    return solve_at(state, state.p_star, state.torque, "arc", (states, q_arc, arc_src))
+
+
+def arc_to_point(state: PairState) -> PairState:
+    """The point system at a zero-length arc (F = the jump of T_A across it)."""
+    st, q = state.sol.states, state.q
+    force = float(st[3][T, 0] - st[1][T, -1])
+    states = [st[0], st[1], st[3], st[4], st[5], st[6]]
+    src = point_pair_system(
+        [st_.tau for st_ in (state.system.pieces[k] for k in (0, 1, 3, 4, 5, 6))], state.key
+    )
+    guess = (states, np.array([q[0], q[2], force]), src)
+    return solve_at(state, state.p_star, state.torque, "point", guess)
 
 
 def advance_pair(state: PairState, target: float) -> PairState:
@@ -239,7 +273,7 @@ def advance_pair(state: PairState, target: float) -> PairState:
         dlog = min(step, math.log(target / state.p_star))
         p_new = target if dlog >= math.log(target / state.p_star) else state.p_star * math.exp(dlog)
         try:
-            new = _solve_at(state, p_new, state.torque)
+            new = solve_at(state, p_new, state.torque)
             for name in ("phi_a", "phi_b"):
                 pred = state.value(name) + dlog * state.value(name, "logp")
                 if abs(new.value(name) - pred) > 0.02:

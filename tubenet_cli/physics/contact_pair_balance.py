@@ -1,0 +1,150 @@
+"""Balance of both half sections of a pair solution, from the shapes, not the BCs.
+
+For each half section (own frame and units), with its loads:
+
+* gas pressure on both rods, integrated numerically (composite Simpson on the
+  cubic Hermite interpolant of the states, 8 samples per mesh interval): load
+  -P* n on the stiff rod, +P* n on the soft one (n the rod normal, Supp. C);
+  on a common arc B's shape is A's composite piece mapped into B's frame;
+* the mid cut: -F(0) = -(N t + T n)(0) and -m(0) of both rods, m = kappa/c;
+* the contact reaction R, m_R (:func:`.contact_pair.reaction`, from the jumps
+  of the soft rod's own states);
+* the seam's load read from the junction states: F+(1/2) + F-(1/2) and
+  m+(1/2) + m-(1/2);
+
+the resultant force and moment about the junction vanish. Separately, the mid
+cut carries no net load: rods plus the gas across the cut line x = 0 (force
+P* H e_x, moment -P* H^2/2 about the stiff mid point). And Newton's third law
+across the contact: R_A + R_B (mapped into A's frame) = 0 in force and in
+moment about J_A. Units of each half: forces B+/W^2, moments B+/W.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tubenet_cli.physics.collocation import hermite_resample
+from tubenet_cli.physics.contact_pair_path import PairState, reactions
+from tubenet_cli.physics.pieces import KA, TH, N, T, X, Y, rod_rhs
+
+__all__ = ["pair_balance"]
+
+_SUB = 8
+
+
+def _dense(piece, y, q, p_star):
+    lo, hi = piece.bounds(q)
+    fine = np.linspace(0.0, 1.0, _SUB + 1)[:-1]
+    tau = np.concatenate(
+        [(piece.tau[:-1, None] + np.diff(piece.tau)[:, None] * fine).ravel(), [1.0]]
+    )
+    dy = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
+    return lo + (hi - lo) * tau, hermite_resample(piece.tau, y, tau, dy)
+
+
+def _simpson(s, f):
+    """Composite Simpson over consecutive pairs of sub-intervals (``_SUB`` even)."""
+    h = np.diff(s)[::2]
+    return np.sum(h / 3.0 * (f[..., :-2:2] + 4.0 * f[..., 1:-1:2] + f[..., 2::2]), axis=-1)
+
+
+def _gas(s, y, load, p_star, junction):
+    """Force (2,) and moment about the junction of the load ``load`` * P* n along (s, y)."""
+    nx, ny = -np.sin(y[TH]), np.cos(y[TH])
+    fx, fy = load * p_star * nx, load * p_star * ny
+    px, py = y[X] - junction[X], y[Y] - junction[Y]
+    return _simpson(s, np.vstack([fx, fy, px * fy - py * fx]))
+
+
+def _cut(st, stiff):
+    c, sn = np.cos(st[TH]), np.sin(st[TH])
+    return st[N] * c - st[T] * sn, st[N] * sn + st[T] * c, st[KA] / stiff
+
+
+def _mapped_arc(a_s, a_y, state: PairState):
+    """A's composite arc (A frame) as B's soft rod states (B frame, B units)."""
+    key, st = state.key, state.sol.states
+    ja, jb = st[0][:, -1], st[4][:, -1]
+    ca, sa = np.cos(ja[TH]), np.sin(ja[TH])
+    u = (a_y[X] - ja[X]) * ca + (a_y[Y] - ja[Y]) * sa
+    v = -(a_y[X] - ja[X]) * sa + (a_y[Y] - ja[Y]) * ca
+    ub, vb = (key.seam_a - u) / key.lam, v / key.lam
+    cb, sb = np.cos(jb[TH]), np.sin(jb[TH])
+    out = np.zeros_like(a_y)
+    out[X], out[Y] = jb[X] + ub * cb - vb * sb, jb[Y] + ub * sb + vb * cb
+    out[TH] = jb[TH] - np.pi - (a_y[TH] - ja[TH])
+    s1a, s1b = state.q[0], state.q[2]
+    return s1b + (a_s - s1a) / key.lam, out
+
+
+def _half(state: PairState, tube: str) -> dict[str, float]:
+    key, st, q = state.key, state.sol.states, state.q
+    arc = state.kind == "arc"
+    b0 = state.b0
+    first = 0 if tube == "a" else b0
+    n_rod = 3 if (tube == "a" and arc) else 2
+    idx = list(range(first, first + 1 + n_rod))
+    p_star = state.p_star * (1.0 if tube == "a" else key.p_scale)
+    ratio = key.ratio_a if tube == "a" else key.ratio_b
+    junction = st[first][:, -1]
+    pressure = np.zeros(3)
+    for k in idx:
+        piece = state.system.pieces[k]
+        s, y = _dense(piece, st[k], q, state.p_star)
+        load = -1.0 if k == first else 1.0  # stiff rod -P* n, soft rod (incl. arc) +P* n
+        pressure += _gas(s, y, load, p_star, junction)
+    if tube == "b" and arc:
+        s, y = _dense(state.system.pieces[2], st[2], q, state.p_star)
+        s, y = _mapped_arc(s, y, state)
+        pressure += _gas(s, y, 1.0, p_star, junction)
+    force, moment = pressure[:2].copy(), float(pressure[2])
+    for rod, stiff in ((st[first][:, 0], 1.0), (st[first + 1][:, 0], ratio)):
+        fx, fy, m = _cut(rod, stiff)
+        force -= (fx, fy)
+        moment -= m + (rod[X] - junction[X]) * fy - (rod[Y] - junction[Y]) * fx
+    ends = (st[first][:, -1], st[idx[-1]][:, -1])
+    for rod, stiff in zip(ends, (1.0, ratio), strict=True):
+        fx, fy, m = _cut(rod, stiff)
+        force += (fx, fy)
+        moment += m
+    react = reactions(state)[0 if tube == "a" else 1]
+    rods = np.array([*(force + react[:2]), moment + react[2]])
+    p0, m0 = st[first][:, 0], st[first + 1][:, 0]
+    cut = np.zeros(3)  # what the other half of the tube exerts across the cut, about J
+    for rod, stiff in ((p0, 1.0), (m0, ratio)):
+        fx, fy, m = _cut(rod, stiff)
+        cut -= (fx, fy, m + (rod[X] - junction[X]) * fy - (rod[Y] - junction[Y]) * fx)
+    gx, gy = p_star * (m0[Y] - p0[Y]), -p_star * (m0[X] - p0[X])  # gas across the cut line
+    mx, my = 0.5 * (m0[X] + p0[X]) - junction[X], 0.5 * (m0[Y] + p0[Y]) - junction[Y]
+    cut += (gx, gy, mx * gy - my * gx)
+    t_sum = ends[0][T] + ends[1][T] - react[0] * np.sin(junction[TH])
+    return {
+        "rods": rods,
+        "centre_cut": -cut,
+        "scale": float(np.max(np.abs(pressure))),
+        "t_sum": float(abs(t_sum + react[1] * np.cos(junction[TH]))),
+    }
+
+
+def _third_law(state: PairState) -> float:
+    key, st = state.key, state.sol.states
+    ra, rb = reactions(state)
+    ja, jb = st[0][:, -1], st[state.b0][:, -1]
+    ru = rb[0] * np.cos(jb[TH]) + rb[1] * np.sin(jb[TH])
+    rv = -rb[0] * np.sin(jb[TH]) + rb[1] * np.cos(jb[TH])
+    ru, rv = -key.mu * ru, key.mu * rv  # reflected into the common frame, A's units
+    rx = ru * np.cos(ja[TH]) - rv * np.sin(ja[TH])
+    ry = ru * np.sin(ja[TH]) + rv * np.cos(ja[TH])
+    moment = -key.nu * rb[2] + key.seam_a * rv
+    return float(max(abs(ra[0] + rx), abs(ra[1] + ry), abs(ra[2] + moment)))
+
+
+def pair_balance(state: PairState) -> dict[str, dict]:
+    """{"a": half, "b": half, "third_law": residual} (module docstring).
+
+    Each half: ``rods`` (F_x, F_y, M about J) of all loads, ``centre_cut`` the net
+    load (rods and gas) passed on across the mid cut, ``scale`` the largest
+    component of the pressure resultant, ``t_sum`` |T+ + T- + R.e_v| at the junction.
+    Under an applied torque M*_A the centre cut of A carries (0, 0, M*_A).
+    """
+    return {"a": _half(state, "a"), "b": _half(state, "b"), "third_law": _third_law(state)}
