@@ -17,8 +17,8 @@ from tubenet_cli.physics import contact_pair
 from tubenet_cli.physics.contact import contact_onset
 from tubenet_cli.physics.contact_pair import PairKey
 from tubenet_cli.physics.contact_pair_balance import pair_balance
-from tubenet_cli.physics.contact_pair_path import advance_pair, pair_onset_estimate, start_pair
-from tubenet_cli.physics.contact_pair_section import pair_curve, pair_opening
+from tubenet_cli.physics.contact_pair_path import advance_pair, start_pair
+from tubenet_cli.physics.contact_pair_section import pair_curve, pair_onset_estimate, pair_opening
 from tubenet_cli.physics.contact_section import contact_curve
 
 IDENTICAL = [  # (r, e/W, P*/P*_contact): point (r = 10, 30) and segment (r = 100, 1000) contacts
@@ -134,3 +134,20 @@ def test_after_contact_phi_of_both_tubes_falls():
         phi = np.array([getattr(c, side).phi for c in curve])
         assert np.all(np.diff(phi) < 0), phi
     assert curve[-1].kind == "arc" and curve[0].a.phi > curve[0].b.phi  # wider tube turns more
+
+
+def test_the_pair_seen_from_either_side_is_the_same():
+    """Swapping A and B (units, frames, the mirror) changes nothing physical."""
+    key = DIFFERING[1]
+    p_stars = [200.0, 600.0, 3000.0]
+    one = pair_curve(p_stars, key, opening=True)
+    other = pair_curve([p * key.p_scale for p in p_stars], key.swapped(), opening=True)
+    assert {"point", "arc"} <= {c.kind for c in one}
+    for x, y in zip(one, other, strict=True):
+        assert x.kind == y.kind
+        for mine, theirs in ((x.a, y.b), (x.b, y.a)):
+            assert mine.phi == pytest.approx(theirs.phi, abs=1e-10)
+            assert mine.stiffness == pytest.approx(theirs.stiffness, rel=1e-9)
+            assert mine.opening_angle == pytest.approx(theirs.opening_angle, abs=1e-10)
+        assert x.contact_length == pytest.approx(y.contact_length * key.lam, abs=1e-10)
+        assert x.onset_p_star * key.p_scale == pytest.approx(y.onset_p_star, rel=1e-9)

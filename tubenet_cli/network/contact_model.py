@@ -5,19 +5,24 @@ junction state (angle, W_eff, H_eff, stiffness with contact, opening angle)
 comes from :func:`tubenet_cli.physics.contact_section.contact_curve`: the tube
 between mirror walls (Supp. E, exact for identical neighbours).
 
-Neighbours that differ (width, r, stiff face) -- documented approximation:
-each tube is solved against its *own* mirror wall, with an effective seam
+Neighbours that differ (width, r, B+) with their soft sheets on the same face:
+both half sections solved as one problem
+(:func:`tubenet_cli.physics.contact_pair_section.pair_curve`: a shared contact
+point, then a shared arc; each half a free body), started from the pair's
+first contact found by :mod:`.contact`, cached per pair type (the
+dimensionless :class:`~tubenet_cli.physics.contact_pair.PairKey`) and P*.
+Stiffness with contact and opening angles come from the same pair solution.
+Measured on designs/graded-widths.yaml (issue 20): the former per-tube
+approximation below was off by up to 0.10 rad in the junction angle.
+
+Neighbours with opposite stiff faces (alternating patterns), and any pair the
+pair solver cannot follow, keep the former approximation (documented, not
+measured): each tube against its *own* mirror wall, with an effective seam
 ratio e_eff/W chosen so that this mirror problem touches exactly at the
-tube's P* at the pair's first contact (found by the pair search of
-:mod:`.contact`); the contact therefore starts from zero force at the right
-pressure on both sides, but the two tubes do not share one contact segment.
-If even e_eff = 0 touches later than the pair, e_eff = 0 is used (that side
-then stays free a little longer). For identical neighbours e_eff = e_seam and
-the construction is exact. Measured (tests/network/test_contact_model.py):
-applied to two identical tubes through the pair search (the path of differing
-neighbours), junction angles agree with the identical-neighbour solution to
-4.8e-7 rad (the onset precision of the pair search). Between truly different
-neighbours the error of not sharing one contact segment is not measured.
+tube's P* at the pair's first contact (:func:`effective_seam_ratio`); the
+contact starts from zero force at the right pressure on both sides, but the
+two tubes share neither the contact nor its moment. If even e_eff = 0
+touches later than the pair, e_eff = 0 is used.
 """
 
 from __future__ import annotations
@@ -28,9 +33,9 @@ from functools import lru_cache
 from typing import Any
 
 from tubenet_cli.design.layout import Tube
-from tubenet_cli.network.contact import SeamContact
+from tubenet_cli.network.contact import SeamContact, curl_sign
 
-__all__ = ["JunctionContact", "junction_contacts", "effective_seam_ratio"]
+__all__ = ["JunctionContact", "junction_contacts", "effective_seam_ratio", "pair_key"]
 
 
 @dataclass(frozen=True)
@@ -137,6 +142,57 @@ def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
             chosen[k] = replace(sec, opening_angle=_OPENING.get((k, ratio, seam_ratio)))
 
 
+def pair_key(below: Tube, above: Tube, seam_width: float) -> Any:
+    """The dimensionless pair type of two neighbours (A below, B above)."""
+    from tubenet_cli.physics.contact_pair import PairKey
+
+    def key(x: float) -> float:
+        return float(f"{x:.12g}")
+
+    return PairKey(key(below.ratio), key(above.ratio), key(above.width / below.width),
+                   key(above.b_plus / below.b_plus), key(seam_width / below.width))  # fmt: skip
+
+
+_PAIRS: dict[tuple[Any, float, bool], Any] = {}  # (PairKey, P*_A key, opening) -> PairSection
+
+
+def _pair_sections(key: Any, stars: tuple[float, ...], onset: float, opening: bool) -> list[Any]:
+    """Pair sections at every P*_A, each (key, p_star_key, opening) solved once per run."""
+    from tubenet_cli.physics.contact_pair_section import pair_curve
+    from tubenet_cli.physics.warm import p_star_key
+
+    keys = [p_star_key(p) for p in stars]
+    todo = sorted({k for k in keys if (key, k, opening) not in _PAIRS})
+    if todo:
+        for k, sec in zip(todo, pair_curve(todo, key, onset_guess=onset, opening=opening),
+                          strict=True):  # fmt: skip
+            _PAIRS[(key, k, opening)] = sec
+    return [_PAIRS[(key, k, opening)] for k in keys]
+
+
+def _pair_joints(c: SeamContact, tubes: tuple[Tube, ...], seam_width: float,
+                 after: list[float], opening: bool) -> dict | None:  # fmt: skip
+    """JunctionContacts of both tubes at seam ``c`` from the pair solution, or None (fallback)."""
+    from tubenet_cli.physics import SolverError
+
+    below, above = tubes[c.seam - 1], tubes[c.seam]
+    if c.p_star_below is None or curl_sign(below) * curl_sign(above) < 0:
+        return None  # opposite stiff faces: not modelled by the pair solver
+    key = pair_key(below, above, seam_width)
+    try:
+        secs = _pair_sections(key, tuple(below.p_star(p) for p in after), c.p_star_below, opening)
+    except SolverError:
+        return None
+    out = {}
+    for p, sec in zip(after, secs, strict=True):
+        for tube, side in ((below, sec.a), (above, sec.b)):
+            out[(c.seam, tube.index, p)] = JunctionContact(
+                in_contact=sec.in_contact, phi=side.phi, w_eff=side.w_eff, h_eff=side.h_eff,
+                k_star=side.stiffness, opening_angle=side.opening_angle if opening else None,
+            )  # fmt: skip
+    return out
+
+
 def junction_contacts(
     tubes: tuple[Tube, ...],
     seam_width: float,
@@ -163,6 +219,11 @@ def junction_contacts(
         after = [p for p in pressures if p >= c.pressure]
         if not after:
             continue
+        if c.method != "identical":
+            joints = _pair_joints(c, tubes, seam_width, after, opening)
+            if joints is not None:
+                out.update(joints)
+                continue
         for tube, star_c in ((tubes[c.seam - 1], c.p_star_below), (tubes[c.seam], c.p_star_above)):
             if c.method == "identical" or star_c is None:
                 e_ratio = seam_width / tube.width

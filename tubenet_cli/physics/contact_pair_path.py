@@ -46,7 +46,6 @@ from tubenet_cli.physics.pieces import (
 
 __all__ = [
     "PairState",
-    "pair_onset_estimate",
     "start_pair",
     "advance_pair",
     "solve_at",
@@ -160,28 +159,6 @@ def solve_at(old: PairState, p_star: float, torque: float, kind=None, guess=None
     system = _system(kind, taus, old.key)
     sol = system.solve(system.pack(states, q), p_star, torque)
     return PairState(kind, p_star, old.key, old.refine, system, sol, torque)
-
-
-def pair_onset_estimate(key: PairKey, lo: float = 1.0, hi: float = 1e4) -> float | None:
-    """P*_A of first contact from the free profiles (:func:`.contact.pair_contact_gap`)."""
-    from tubenet_cli.physics.api import cross_section
-    from tubenet_cli.physics.contact import pair_contact_gap
-    from tubenet_cli.physics.roots import brentq
-
-    def gap(log_p: float) -> float:
-        p = math.exp(log_p)
-        sa = cross_section(p, key.ratio_a, direct=True, profile=True)
-        sb = cross_section(key.p_scale * p, key.ratio_b, direct=True, profile=True)
-        return pair_contact_gap(sa, 1.0, sb, key.lam, key.seam_a, True)
-
-    grid = np.linspace(math.log(lo), math.log(hi), int(4 * math.log10(hi / lo)) + 1)
-    prev = None
-    for g in grid:
-        val = gap(float(g))
-        if val <= 0.0:
-            return math.exp(g) if prev is None else math.exp(brentq(gap, prev, g, xtol=1e-8))
-        prev = float(g)
-    return None
 
 
 def _dense_soft(free: Solution, n: int = 2001):

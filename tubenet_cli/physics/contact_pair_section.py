@@ -30,7 +30,14 @@ from tubenet_cli.physics.contact_pair import PairKey
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.pieces import TH, PieceFailure, X, Y
 
-__all__ = ["PairSide", "PairSection", "pair_curve", "pair_opening", "FORCE_TOL"]
+__all__ = [
+    "PairSide",
+    "PairSection",
+    "pair_curve",
+    "pair_opening",
+    "pair_onset_estimate",
+    "FORCE_TOL",
+]
 
 FORCE_TOL = 1e-8  # B+_A/W_A^2: allowed negative contact force (point force or arc end forces)
 
@@ -110,9 +117,31 @@ def _free(p_star: float, key: PairKey, onset: float | None) -> PairSection:
     return PairSection(p_star, key, "none", sides[0], sides[1], 0.0, 0.0, onset)
 
 
+def pair_onset_estimate(key: PairKey, lo: float = 1.0, hi: float = 1e4) -> float | None:
+    """P*_A of first contact from the free profiles (:func:`.contact.pair_contact_gap`)."""
+    from tubenet_cli.physics.api import cross_section
+    from tubenet_cli.physics.contact import pair_contact_gap
+    from tubenet_cli.physics.roots import brentq
+
+    def gap(log_p: float) -> float:
+        p = math.exp(log_p)
+        sa = cross_section(p, key.ratio_a, direct=True, profile=True)
+        sb = cross_section(key.p_scale * p, key.ratio_b, direct=True, profile=True)
+        return pair_contact_gap(sa, 1.0, sb, key.lam, key.seam_a, True)
+
+    grid = np.linspace(math.log(lo), math.log(hi), int(4 * math.log10(hi / lo)) + 1)
+    prev = None
+    for g in grid:
+        val = gap(float(g))
+        if val <= 0.0:
+            return math.exp(g) if prev is None else math.exp(brentq(gap, prev, g, xtol=1e-8))
+        prev = float(g)
+    return None
+
+
 @lru_cache(maxsize=64)
 def _onset(key: PairKey, guess: float | None, refine: float) -> pp.PairState | None:
-    p0 = guess if guess is not None else pp.pair_onset_estimate(key)
+    p0 = guess if guess is not None else pair_onset_estimate(key)
     return None if p0 is None else pp.start_pair(key, p0, refine)
 
 
