@@ -81,6 +81,7 @@ def test_every_pair_solution_has_both_halves_in_balance(curve):
             assert cut < 1e-8  # nothing crosses the middle of a tube of a free network
             assert t_sum < 1e-8  # the seam's shear, implied by the closure x-(0) = 0
         assert b["third_law"] < 1e-10 * b["a"]["scale"]  # one contact, opposite reactions
+        assert sec.penetration < 1e-9  # the rods touch, they do not cross
 
 
 def test_balance_residual_is_discretisation_error_of_fourth_order():

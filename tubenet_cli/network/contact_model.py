@@ -12,8 +12,11 @@ point, then a shared arc; each half a free body), started from the pair's
 first contact found by :mod:`.contact`, cached per pair type (the
 dimensionless :class:`~tubenet_cli.physics.contact_pair.PairKey`) and P*.
 Stiffness with contact and opening angles come from the same pair solution.
-Measured on designs/graded-widths.yaml (issue 20): the former per-tube
-approximation below was off by up to 0.10 rad in the junction angle.
+Measured on designs/graded-widths.yaml (bench/pair_graded_widths.py): its
+sweep (10-80 kPa) stays below every first contact (256 kPa and up), so
+nothing changes there; past contact (to 8 MPa) the former per-tube
+approximation below was off by up to 0.015, 0.024, 0.029, 0.033 rad at seams
+1, 2, 3, 5 (the wider tube turned too far, the narrower not far enough).
 
 Neighbours with opposite stiff faces (alternating patterns), and any pair the
 pair solver cannot follow, keep the former approximation (documented, not

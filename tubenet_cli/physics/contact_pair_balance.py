@@ -21,13 +21,16 @@ moment about J_A. Units of each half: forces B+/W^2, moments B+/W.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from tubenet_cli.physics.collocation import hermite_resample
+from tubenet_cli.physics.contact_pair import to_common
 from tubenet_cli.physics.contact_pair_path import PairState, reactions
 from tubenet_cli.physics.pieces import KA, TH, N, T, X, Y, rod_rhs
 
-__all__ = ["pair_balance"]
+__all__ = ["pair_balance", "pair_penetration"]
 
 _SUB = 8
 
@@ -77,7 +80,7 @@ def _mapped_arc(a_s, a_y, state: PairState):
     return s1b + (a_s - s1a) / key.lam, out
 
 
-def _half(state: PairState, tube: str) -> dict[str, float]:
+def _half(state: PairState, tube: str) -> dict[str, Any]:
     key, st, q = state.key, state.sol.states, state.q
     arc = state.kind == "arc"
     b0 = state.b0
@@ -139,7 +142,7 @@ def _third_law(state: PairState) -> float:
     return float(max(abs(ra[0] + rx), abs(ra[1] + ry), abs(ra[2] + moment)))
 
 
-def pair_balance(state: PairState) -> dict[str, dict]:
+def pair_balance(state: PairState) -> dict[str, Any]:
     """{"a": half, "b": half, "third_law": residual} (module docstring).
 
     Each half: ``rods`` (F_x, F_y, M about J) of all loads, ``centre_cut`` the net
@@ -148,3 +151,25 @@ def pair_balance(state: PairState) -> dict[str, dict]:
     Under an applied torque M*_A the centre cut of A carries (0, 0, M*_A).
     """
     return {"a": _half(state, "a"), "b": _half(state, "b"), "third_law": _third_law(state)}
+
+
+def pair_penetration(state: PairState) -> float:
+    """Largest crossing of B's rods into A's along the seam line, in W_A (<= 0: none).
+
+    As :func:`.contact.pair_contact_gap` (levels v within 2 % of the smaller width of
+    the seam line skipped), on the Hermite interpolants of all rods of the solution.
+    """
+    from tubenet_cli.physics.contact import JUNCTION_BAND, _extreme_u
+
+    st, q, key, b0 = state.sol.states, state.q, state.key, state.b0
+    curves: dict[str, list[np.ndarray]] = {"a": [], "b": []}
+    for k, piece in enumerate(state.system.pieces):
+        tube = "a" if k < b0 else "b"
+        _, y = _dense(piece, st[k], q, state.p_star)
+        u, v, _ = to_common(y, st[0 if tube == "a" else b0][:, -1], key, tube)
+        curves[tube].append(np.vstack([u, v]))
+    levels = np.unique(np.concatenate([c[1] for c in curves["a"] + curves["b"]]))
+    levels = levels[np.abs(levels) >= JUNCTION_BAND * min(1.0, key.lam)]
+    gap = _extreme_u(curves["b"], levels, largest=False) - _extreme_u(curves["a"], levels, True)
+    gap = gap[np.isfinite(gap)]
+    return float(-np.min(gap)) if gap.size else -np.inf

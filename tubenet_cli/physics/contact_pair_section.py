@@ -27,6 +27,7 @@ import numpy as np
 from tubenet_cli.physics import contact_pair_path as pp
 from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.contact_pair import PairKey
+from tubenet_cli.physics.contact_pair_balance import pair_penetration
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.pieces import TH, PieceFailure, X, Y
 
@@ -37,9 +38,11 @@ __all__ = [
     "pair_opening",
     "pair_onset_estimate",
     "FORCE_TOL",
+    "PENETRATION_TOL",
 ]
 
 FORCE_TOL = 1e-8  # B+_A/W_A^2: allowed negative contact force (point force or arc end forces)
+PENETRATION_TOL = 1e-7  # W_A: allowed crossing of the two tubes' rods (dense Hermite check)
 
 
 @dataclass(frozen=True)
@@ -58,7 +61,8 @@ class PairSection:
     """Both tubes at P*_A: ``a`` and ``b`` (:class:`PairSide`), kind "none", "point" or "arc".
 
     ``contact_force``: |R| on A (B+_A/W_A^2 per unit length); ``contact_length``: arc
-    length over W_A; ``onset_p_star``: P*_A of first contact (None: none found).
+    length over W_A; ``onset_p_star``: P*_A of first contact (None: none found);
+    ``penetration``: largest crossing of the rods, W_A (<= :data:`PENETRATION_TOL`).
     ``state``: the raw pair solution (None before the onset).
     """
 
@@ -70,6 +74,7 @@ class PairSection:
     contact_force: float
     contact_length: float
     onset_p_star: float | None
+    penetration: float = -math.inf
     state: pp.PairState | None = None
 
     @property
@@ -95,6 +100,10 @@ def _from_state(state: pp.PairState, onset: float) -> PairSection:
     if min(ends) < -FORCE_TOL:
         raise SolverError(state.p_star, state.key.ratio_a,
                           f"pair contact pulls (end forces {ends}): configuration not modelled")  # fmt: skip
+    pen = pair_penetration(state)
+    if pen > PENETRATION_TOL:
+        raise SolverError(state.p_star, state.key.ratio_a,
+                          f"pair contact solution crosses the neighbour by {pen:.2e} W")  # fmt: skip
     ra, _ = pp.reactions(state)
     return PairSection(
         p_star=state.p_star,
@@ -105,6 +114,7 @@ def _from_state(state: pp.PairState, onset: float) -> PairSection:
         contact_force=math.hypot(ra[0], ra[1]),
         contact_length=0.0 if state.kind == "point" else vals["length"],
         onset_p_star=onset,
+        penetration=pen,
         state=state,
     )
 
