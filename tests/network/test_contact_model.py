@@ -45,8 +45,8 @@ def test_junctions_after_contact_come_from_the_contact_solution():
     assert reduced.seams[1].stiffness == reduced.seams[1].stiffness_free
 
 
-def test_differing_neighbour_approximation_on_identical_tubes():
-    """The effective-seam mirror construction, driven by the pair search, on identical tubes."""
+def test_differing_neighbour_path_on_identical_tubes():
+    """The path of differing neighbours (the pair solver, started from the pair search)."""
     design = r10_design(n=2)
     tube, seam = design.network.tubes[0], design.network.seam_width
     found = _pair(tube, tube, seam, True)
@@ -58,9 +58,10 @@ def test_differing_neighbour_approximation_on_identical_tubes():
     for p_star in p_stars:
         exact = contact_section(p_star, 10.0, seam / W, opening=False)
         approx = found[(1, 0, p_of(p_star))]
-        # measured 4.8e-7 rad at P* = 350 (the pair search's onset precision)
-        assert approx.phi == pytest.approx(exact.phi, abs=5e-6)
-        assert approx.w_eff == pytest.approx(exact.w_eff, abs=5e-6)
+        # measured 1e-12 rad (the former per-tube approximation: 4.8e-7, the pair
+        # search's onset precision; the pair solver finds the onset itself)
+        assert approx.phi == pytest.approx(exact.phi, abs=1e-9)
+        assert approx.w_eff == pytest.approx(exact.w_eff, abs=1e-9)
 
 
 def test_unknown_contact_model_is_refused():

@@ -3,14 +3,20 @@
 Geometry (common seam frame: A's junction J_A at the origin, u along the seam
 towards B, v normal; both soft sheets on the +v side, i.e. same-side pairs)::
 
-          tube A (W_A, B+_A, r_A)          tube B (W_B, B+_B, r_B)
-        .-~~~~~~~-.   contact  .-~~~~-.
-       /  soft A   \\   (+)   /  soft B \\       (+): common point, or a common arc
-      |             )--------(           |       [s1, s2] of both soft rods
-    mid A           J_A  seam  J_B      mid B
-      |             )========(           |
-       \\  stiff A  / u=0   u=e \\ stiff B/
-        '-~~~~~~~-'            '-~~~~-'
+                   v ^
+        soft A       |       soft B
+      .-~~~~~~-.     |     .-~~~~-.
+     /          \\   (+)   /        \\     (+): the contact, a common point or
+    |            \\__/ \\__/          |         a common arc [s1, s2] of both soft rods
+  mid A          J_A=====J_B       mid B  --> u      ===: the seam, straight, width e
+    |            /  u=0  u=e \\      |
+     \\  stiff A /             \\stiff B/
+      '-~~~~~~-'               '-~~~~'
+     (W_A, B+_A, r_A)         (W_B, B+_B, r_B)
+
+Opposite stiff faces (alternating patterns: the soft sheet of one tube faces
+the stiff sheet of the other) are not modelled here; :mod:`tubenet_cli.network.
+contact_model` keeps its per-tube mirror approximation for them.
 
 Each half section keeps its own units (lengths W, forces B+/W^2, moments B+/W,
 :mod:`.equations`) and its own frame (mid cut at the origin, theta(0) = 0,
