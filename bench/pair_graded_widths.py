@@ -1,6 +1,16 @@
 """graded-widths.yaml: junction angles after contact, former per-tube approximation vs pair solution.
 
-Run: .venv/bin/python bench/pair_graded_widths.py   (issue 20, item 4; numbers in the report)
+Run: .venv/bin/python bench/pair_graded_widths.py   (issue 20, item 4)
+
+Measured (2026-12-24, shared 2-core machine): the design's own sweep (10-80 kPa)
+stays below every first contact (seams 1, 2, 3, 5 touch from 3.22, 1.35, 0.70,
+0.26 MPa; seam 4, opposite faces, never), so old and pair agree there
+exactly. On the extended sweep max |dphi| (old - pair) = 0.0149, 0.0243,
+0.0291, 0.0334 rad at seams 1, 2, 3, 5 (at 8 MPa), growing with pressure; the
+pair puts the narrower tube's junction higher and the wider one's lower, K with
+contact differs by up to 12 %. Time per pair solve: onset 0.1-0.3 s, then
+0.24-0.28 s per continuation point (one Newton iteration 25 ms on ~680
+nodes), opening angle 0.2-0.3 s per point.
 """
 
 from __future__ import annotations

@@ -171,7 +171,7 @@ def _dense_soft(free: Solution, n: int = 2001):
 
 
 def start_pair(key: PairKey, p_guess: float, refine: float = 1.0) -> PairState:
-    """Onset of the pair contact near P*_A = ``p_guess``: point system, F = 0 (docstring)."""
+    """Onset of the pair contact near P*_A = ``p_guess``: point system, F = 0 (module docstring)."""
     free_a = continue_to([p_guess], key.ratio_a, refine=refine)[0]
     free_b = continue_to([key.p_scale * p_guess], key.ratio_b, refine=refine)[0]
     sa, ya, ja = _dense_soft(free_a)
