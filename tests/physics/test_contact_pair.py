@@ -152,3 +152,15 @@ def test_the_pair_seen_from_either_side_is_the_same():
             assert mine.opening_angle == pytest.approx(theirs.opening_angle, abs=1e-10)
         assert x.contact_length == pytest.approx(y.contact_length * key.lam, abs=1e-10)
         assert x.onset_p_star * key.p_scale == pytest.approx(y.onset_p_star, rel=1e-9)
+
+
+def test_junction_angles_converge_under_mesh_refinement():
+    """phi of both tubes at an arc contact: refine 1, 2, 4 differ by the scheme's h^4."""
+    key = DIFFERING[1]
+    phis = [
+        (c.a.phi, c.b.phi)
+        for c in (pair_curve([3000.0], key, refine=f)[0] for f in (1.0, 2.0, 4.0))
+    ]
+    d1 = max(abs(x - y) for x, y in zip(phis[0], phis[1], strict=True))
+    d2 = max(abs(x - y) for x, y in zip(phis[1], phis[2], strict=True))
+    assert d1 < 1e-6 and d2 < d1 / 8.0, (d1, d2)
