@@ -2,13 +2,16 @@
 # The grab-and-release gripper (paper Fig. 3d inset): driven past the contact
 # pressure, neighbouring tubes touch, the junction angle drops and the
 # network uncurls, releasing what it grabbed at lower pressure.
-# Contact at 64.7 kPa (P* = 103.5). `tubenet predict --contact-model reduced`
-# (the paper's reduced model, which matches its experiments and FEM) shows the
-# release: mean curvature 98.3 1/m at 65 kPa, 91.6 1/m at 200 kPa. The rod
-# model with contact (default) keeps it nearly level instead (98.2 -> 101.6
-# 1/m; junction angle 49.0 -> 50.6 deg against 55.0 deg free at 166 kPa) and
-# stiffens the seams (K seam 2.47 N*m/rad/m at 166 kPa, 1.50 without contact);
-# opening_turn_deg in the JSON: the seam turn at which a torque breaks the contact.
+# Neighbours first touch at 129.4 kPa (P* = 103.5). Beyond it the wall of
+# each neighbour pushes the junction back (the counter-torque of the paper's
+# contact model) and the network uncurls: in the rod model with contact
+# (default) the mean curvature peaks at 98.1 1/m at 132 kPa and falls to
+# 93.2 1/m at 400 kPa (5 % less curl; junction angle 48.9 -> 43.2 deg against
+# 55.9 deg for a free tube at 400 kPa), while the seams stiffen (K seam 18.9
+# N*m/rad/m at 400 kPa, 3.2 without contact). The paper's reduced model
+# (`--contact-model reduced`) gives 98.3 1/m at 130 kPa and 91.6 1/m at
+# 400 kPa. opening_turn_deg in the JSON: the seam turn at which a torque
+# breaks the contact.
 format: 1
 name: grab-release
 description: Eight 20 mm tubes, PET 100 um patches, swept through contact.

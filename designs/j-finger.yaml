@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../tubenet-design.schema.json
-# Solved by `tubenet design` from designs/goals/j-finger.yaml (482 candidates).
-# J profile: profile at 40 kPa: wanted 26 pts, RMS ≤ 1.5 mm; achieved RMS 0.7176 mm, max 2 mm; margin 0.7824 mm
+# Solved by `tubenet design` from designs/goals/j-finger.yaml (490 candidates).
+# J profile: profile at 40 kPa: wanted 26 pts, RMS ≤ 1.5 mm; achieved RMS 0.7353 mm, max 2.007 mm; margin 0.7647 mm
 # Goal: a J-shaped finger (a straight 25 mm shank, then a 200 deg hook of
 # 15 mm radius) at 40 kPa, fitted by the width of each of its 12 tubes:
 # narrow tubes stay nearly straight (small P* = P W^3 / B+), wide ones curl.
@@ -22,18 +22,18 @@ network:
   seam_width: "1 mm"
   tubes:
     width:
-      - "8.62 mm"
-      - "8.07 mm"
-      - "7.62 mm"
-      - "9.43 mm"
-      - "12.43 mm"
-      - "15.23 mm"
-      - "14.21 mm"
-      - "10.9 mm"
-      - "6.21 mm"
-      - "5.92 mm"
-      - "7.35 mm"
-      - "8.97 mm"
+      - "8.42 mm"
+      - "8.01 mm"
+      - "7.59 mm"
+      - "9.44 mm"
+      - "12.35 mm"
+      - "14.99 mm"
+      - "14.52 mm"
+      - "10.66 mm"
+      - "6.26 mm"
+      - "5.88 mm"
+      - "7.6 mm"
+      - "9.15 mm"
   stiffening: {patch: pet100, faces: recto}
 inlet: {connector: luer-3/32, side: right}
 pressures:
