@@ -27,6 +27,7 @@ from tubenet_cli.design.materials import (
     merge_catalog,
     read_materials_file,
 )
+from tubenet_cli.design.radial_spec import is_radial
 from tubenet_cli.design.resolve import Finding, resolve
 from tubenet_cli.design.targets import resolve_targets
 from tubenet_cli.design.yaml_source import Positions, dotted, read_yaml
@@ -215,6 +216,13 @@ def load_design_data(data: Any, pos: Positions, source: str) -> tuple[Design, li
                 )
             ]
         )
+    if is_radial(data):
+        line, col = pos.locate(("network", "layout"))
+        message = (
+            "a radial layout (docs/radial.md): `tubenet validate`, `predict`, `svg` and"
+            " `gcode` read it; this command works on strip layouts only"
+        )
+        raise DesignError([Problem(source, "network.layout", message, line, col)])
     try:
         spec = schema.DesignSpec.model_validate(data)
     except ValidationError as error:
