@@ -26,7 +26,12 @@ def check_file(path: str, targets: bool = False) -> tuple[list[Problem], tuple]:
     """
     from tubenet_cli.design.goal import default_values, goal_design, read_goal, read_goal_text
     from tubenet_cli.design.loader import load_design_data
+    from tubenet_cli.design.radial import is_radial_file
 
+    if is_radial_file(path):  # network.layout: radial (issue 26)
+        from tubenet_cli.cli.radial_cmds import radial_check
+
+        return radial_check(path), ()
     try:
         goal = read_goal_text(sys.stdin.read(), STDIN) if path == "-" else read_goal(path)
         if goal.free:  # warnings depend on the values: they are checked on the solved design

@@ -44,6 +44,12 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
             raise click.BadParameter(
                 f"{preview}: the preview is an .svg or a .png file", param_hint="--preview"
             )
+    from tubenet_cli.design.radial import is_radial_file
+
+    if is_radial_file(design_file):  # network.layout: radial (issue 26)
+        from tubenet_cli.cli.radial_cmds import radial_gcode
+
+        return radial_gcode(design_file, output, preview, kind)
     design = load_or_exit(design_file)
     checked = checked_or_exit(design, "G-code")  # the same checks as `tubenet validate`
     plan, text = checked.plan, checked.gcode

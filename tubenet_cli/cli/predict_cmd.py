@@ -156,6 +156,13 @@ def predict_command(
 
     check_shape_options(export_file, plot3d_file)
     chosen = _parse_pressures(pressures)
+    from tubenet_cli.design.radial import is_radial_file
+
+    if is_radial_file(design_file):  # network.layout: radial (issue 26)
+        from tubenet_cli.cli.radial_cmds import radial_predict
+
+        options = dict(locals())
+        return radial_predict(design_file, chosen, options)
     click.get_current_context().meta[MODEL_RANGE_ERRORS] = True  # refuse r outside the model
     design = load_or_exit(design_file)
     fabrication_warnings(design)  # what `validate` and `gcode` would refuse, as warnings

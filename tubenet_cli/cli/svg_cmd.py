@@ -35,8 +35,13 @@ def svg_command(design_file: str, output: str | None, layer: str | None) -> None
     pocket, narrow channel, crossing seams, off the bed...) is refused with
     exit status 1 and nothing is written.
     """
+    from tubenet_cli.design.radial import is_radial_file
     from tubenet_cli.fabrication.svg import write_svg
 
+    if is_radial_file(design_file):  # network.layout: radial (issue 26)
+        from tubenet_cli.cli.radial_cmds import radial_svg
+
+        return radial_svg(design_file, output, layer)
     design = load_or_exit(design_file)
     pattern = checked_pattern_or_exit(design, "SVG")
     buffer = io.StringIO()

@@ -157,6 +157,12 @@ def _strip_spec(spec: RadialDesignSpec) -> Any:
     return DesignSpec.model_construct(**fields, network=strip_net)
 
 
+def _widened(strip: Design, width: float) -> Design:
+    """The spoke strip with every tube ``width`` wide (seam centre lines), m."""
+    tubes = tuple(dataclasses.replace(t, width=width) for t in strip.network.tubes)
+    return dataclasses.replace(strip, network=dataclasses.replace(strip.network, tubes=tubes))
+
+
 def _to_problems(findings: list[Any], pos: Positions, source: str) -> list[Problem]:
     from tubenet_cli.design.loader import _located
 
@@ -196,7 +202,12 @@ def load_radial_data(data: Any, pos: Positions, source: str) -> tuple[RadialDesi
         findings += more
         if not any(f.severity == "error" for f in findings):
             flat = "both sheets are equally stiff"  # a strip's warning; radial spokes still shrink
-            findings += [f for f in check_design(strip, catalog) if not f.message.startswith(flat)]
+            seen = set()
+            for width in (radial.width(radial.rho_a), radial.width(radial.rho_b)):
+                for f in check_design(_widened(strip, width + radial.seam_width), catalog):
+                    if not f.message.startswith(flat) and f.message not in seen:
+                        seen.add(f.message)
+                        findings.append(f)
     if spec.targets:
         from tubenet_cli.design.resolve import Finding
 

@@ -1,0 +1,175 @@
+"""The radial layout (``network.layout: radial``) in ``validate``, ``predict``, ``svg``, ``gcode``.
+
+Each strip command hands a radial file to the function here of the same
+name; options mean the same. Errors print as ``file:line:col: key: message``
+on stderr (exit 1) and nothing is written.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import sys
+
+import click
+
+from tubenet_cli.cli.common import emit, output_format, warn, write_file
+from tubenet_cli.design.errors import DesignError, Problem
+from tubenet_cli.design.radial import RadialDesign, is_radial_file
+
+__all__ = ["is_radial_file", "radial_check", "radial_predict", "radial_svg", "radial_gcode"]
+
+
+def _fabrication(design: RadialDesign, text: bool):
+    from tubenet_cli.design.loader import locate_problems
+    from tubenet_cli.fabrication.radial_preflight import radial_preflight
+
+    result = radial_preflight(design, text=text)
+    return result, locate_problems(list(result.problems))
+
+
+def radial_check(path: str) -> list[Problem]:
+    """Every problem of a radial design file: the loader's, then the fabrication checks'."""
+    from tubenet_cli.design.radial import load_radial
+
+    try:
+        design, warnings = load_radial(path)
+    except DesignError as error:
+        return error.problems
+    return warnings + _fabrication(design, text=False)[1]
+
+
+def _load_or_exit(path: str) -> RadialDesign:
+    from tubenet_cli.design.radial import load_radial
+
+    try:
+        design, warnings = load_radial(path)
+    except DesignError as error:
+        for problem in error.problems:
+            warn(str(problem))
+        sys.exit(1)
+    for problem in warnings:
+        warn(str(problem))
+    return design
+
+
+def _checked_or_exit(design: RadialDesign, what: str, text: bool):
+    result, problems = _fabrication(design, text)
+    for problem in problems:
+        warn(str(problem))
+    errors = sum(p.severity == "error" for p in problems)
+    if errors:
+        warn(f"{design.source}: {errors} error(s); no {what} written")
+        sys.exit(1)
+    return result
+
+
+def radial_predict(
+    design_file: str,
+    pressures: list[float] | None,
+    options: dict,
+) -> None:
+    """``tubenet predict`` of a radial design: table, JSON or CSV; plot; 3-D export."""
+    from tubenet_cli.cli.tables import destination, render
+    from tubenet_cli.network.cone import predict_cone
+    from tubenet_cli.network.cone_report import cone_csv, cone_dict, cone_tables
+    from tubenet_cli.physics import SolverError
+
+    output = options.get("output")
+    fmt = output_format(output, options.get("as_json", False), options.get("as_csv", False))
+    design = _load_or_exit(design_file)
+    from tubenet_cli.fabrication.preflight import as_warnings
+
+    for problem in as_warnings(_fabrication(design, text=False)[1]):
+        warn(str(problem))
+    chosen = pressures if pressures is not None else list(design.pressures)
+    export_file, plot3d = options.get("export_file"), options.get("plot3d_file")
+    if export_file and len(chosen) != 1:
+        raise click.UsageError(
+            f"--export writes one shape: give exactly one --pressure (got {len(chosen)} pressures)"
+        )
+    try:
+        prediction = predict_cone(design, chosen, contact_model=options.get("contact_model", "rod"))
+    except SolverError as error:
+        raise click.ClickException(f"the cross-section solver failed: {error}") from None
+    _write_figures(prediction, design, options.get("plot_file"), export_file, plot3d)
+    if fmt == "json":
+        text = json.dumps(cone_dict(prediction, design), indent=2) + "\n"
+    elif fmt == "csv":
+        text = cone_csv(prediction)
+    else:
+        text = render(cone_tables(prediction), destination(output, options.get("wide", False)))
+    emit(text, output)
+
+
+def _write_figures(prediction, design, plot_file, export_file, plot3d_file) -> None:  # type: ignore[no-untyped-def]
+    from tubenet_cli.network.cone_mesh import cone_mesh, write_profile_plot
+
+    if plot_file:
+        kind = os.path.splitext(plot_file)[1].lower().lstrip(".")
+        write_file(plot_file, write_profile_plot(list(prediction.states), design.name, kind))
+        warn(f"wrote {plot_file}")
+    if not (export_file or plot3d_file):
+        return
+    state = prediction.states[-1]
+    mesh = cone_mesh(state)
+    kpa = f"{state.pressure / 1e3:.4g} kPa"
+    if export_file:
+        from tubenet_cli.network.surface import EXPORT_FORMATS, export_bytes
+
+        kind = EXPORT_FORMATS[os.path.splitext(export_file)[1].lower()]
+        write_file(export_file, export_bytes([mesh], kind))
+        warn(f"wrote {export_file} (the cone at {kpa})")
+    if plot3d_file:
+        from tubenet_cli.network.view3d import render_3d
+
+        kind = os.path.splitext(plot3d_file)[1].lower().lstrip(".")
+        write_file(plot3d_file, render_3d([mesh], f"{design.name} at {kpa}", kind))
+        warn(f"wrote {plot3d_file}: 3-D view at {kpa}")
+
+
+def radial_svg(design_file: str, output: str | None, layer: str | None) -> None:
+    """``tubenet svg`` of a radial design (the same layers as a strip's)."""
+    from tubenet_cli.fabrication.svg import write_svg
+
+    design = _load_or_exit(design_file)
+    pattern = _checked_or_exit(design, "SVG", text=False).pattern
+    buffer = io.StringIO()
+    notes = (
+        f"recto (top, facing the iron): {design.strip.recto.name}",
+        f"verso (bottom, on the bed): {design.strip.verso.name}",
+        "cross at the centre: the pattern's (0, 0)",
+    )
+    write_svg(buffer, pattern, layers=[layer] if layer else None, title=design.name, notes=notes)
+    emit(buffer.getvalue(), output)
+    if output:
+        warn(f"wrote {output}")
+
+
+def radial_gcode(design_file: str, output: str | None, preview: str | None, kind: str | None) -> None:
+    """``tubenet gcode`` of a radial design (circles as polylines, chord error <= 0.05 mm)."""
+    from tubenet_cli.fabrication.gcode import format_duration
+    from tubenet_cli.fabrication.preview import preview_svg
+
+    design = _load_or_exit(design_file)
+    checked = _checked_or_exit(design, "G-code", text=True)
+    plan, text = checked.plan, checked.gcode
+    assert plan is not None and text is not None
+    image: str | bytes | None = None
+    if kind == "svg":
+        image = preview_svg(plan, title=f"{design.name}: toolpath")
+    elif kind == "png":
+        from tubenet_cli.fabrication.preview_png import preview_png
+
+        image = preview_png(plan, title=design.name)
+    emit(text, output)
+    if image is not None and preview is not None:
+        write_file(preview, image)
+    warn(
+        f"{design.name}: {len(plan.strokes)} strokes x {plan.settings.passes} pass(es), "
+        f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "
+        f"estimated {format_duration(plan.estimated_time)}"
+    )
+    if output:
+        warn(f"wrote {output}" + (f" and {preview}" if preview else ""))
