@@ -29,4 +29,4 @@ network:
     faces: {alternate: 2, start: recto}
 inlet: {connector: luer-3/32}
 pressures:
-  values: ["20 kPa", "50 kPa"]
+  values: ["20 kPa", "50 kPa", "100 kPa"]

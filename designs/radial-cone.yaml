@@ -24,4 +24,4 @@ network:
   manifold: {width: "4 mm"}
 inlet: {connector: luer-3/32}
 pressures:
-  values: ["20 kPa", "50 kPa"]
+  values: ["20 kPa", "50 kPa", "100 kPa"]

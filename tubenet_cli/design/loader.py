@@ -57,9 +57,9 @@ def _read(path: str) -> str:
         raise DesignError([Problem(path, "", f"not UTF-8 text (byte {error.start})")]) from None
 
 
-def _model_for(loc: tuple[Any, ...]) -> Any:
+def _model_for(loc: tuple[Any, ...], root: Any = None) -> Any:
     """The pydantic model that holds the key at ``loc`` (for suggestions)."""
-    model: Any = schema.DesignSpec
+    model: Any = schema.DesignSpec if root is None else root
     for part in loc[:-1]:
         if isinstance(part, int) or model is None:
             continue
@@ -113,7 +113,7 @@ def _data_path(loc: tuple[Any, ...], data: Any) -> tuple[tuple[Any, ...], tuple[
 
 
 def _schema_problems(
-    errors: list[dict[str, Any]], data: Any, pos: Positions, source: str
+    errors: list[dict[str, Any]], data: Any, pos: Positions, source: str, root: Any = None
 ) -> list[Problem]:
     """One problem per field: of a union's branch errors, the most specific."""
     best: dict[tuple[Any, ...], tuple[int, tuple[Any, ...], dict[str, Any]]] = {}
@@ -121,16 +121,21 @@ def _schema_problems(
         path, group = _data_path(error["loc"], data)
         if group not in best or len(path) > best[group][0]:
             best[group] = (len(path), path, error)
-    return [_schema_problem(e, path, data, pos, source) for _, path, e in best.values()]
+    return [_schema_problem(e, path, data, pos, source, root) for _, path, e in best.values()]
 
 
 def _schema_problem(
-    error: dict[str, Any], loc: tuple[Any, ...], data: Any, pos: Positions, source: str
+    error: dict[str, Any],
+    loc: tuple[Any, ...],
+    data: Any,
+    pos: Positions,
+    source: str,
+    root: Any = None,
 ) -> Problem:
     kind, message = error["type"], error["msg"]
     message = message.removeprefix("Value error, ")
     if kind == "extra_forbidden":
-        model = _model_for(loc)
+        model = _model_for(loc, root)
         names = [f.alias or n for n, f in model.model_fields.items()] if model else []
         close = difflib.get_close_matches(str(loc[-1]), names, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""

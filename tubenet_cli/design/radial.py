@@ -190,7 +190,8 @@ def load_radial_data(data: Any, pos: Positions, source: str) -> tuple[RadialDesi
     try:
         spec = RadialDesignSpec.model_validate(data)
     except ValidationError as error:
-        problems = _schema_problems(list(error.errors()), data, pos, source)  # type: ignore[arg-type]
+        errors = list(error.errors())
+        problems = _schema_problems(errors, data, pos, source, RadialDesignSpec)  # type: ignore[arg-type]
         raise DesignError(sorted(problems, key=lambda p: (p.line or 0, p.column or 0))) from None
     except (RecursionError, OverflowError, ValueError, TypeError) as error:
         raise DesignError([Problem(source, "", f"unusable value: {error}")]) from None

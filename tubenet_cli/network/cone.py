@@ -37,7 +37,15 @@ from tubenet_cli.design.layout import Zone
 from tubenet_cli.design.radial import RadialDesign
 from tubenet_cli.network.predict import predict_network
 
-__all__ = ["ConeState", "ConePrediction", "predict_cone", "meridian", "UNIFORM", "GRID"]
+__all__ = [
+    "ConeState",
+    "ConePrediction",
+    "predict_cone",
+    "cone_state",
+    "meridian",
+    "UNIFORM",
+    "GRID",
+]
 
 GRID = 33
 """Radial grid points over the spokes (plus the two seal circles)."""
@@ -156,8 +164,9 @@ def _spoke_row(design: RadialDesign, width: float, pressures, contact_model: str
     return rows
 
 
-def _state(pressure: float, rho: np.ndarray, cols) -> ConeState:
-    lam, p_star, h_eff, touch = (np.asarray(c) for c in cols)
+def cone_state(pressure: float, rho: np.ndarray, cols) -> ConeState:
+    """The :class:`ConeState` of columns (lambda, P*, H_eff m, contact) along ``rho`` (m)."""
+    lam, p_star, h_eff, touch = (np.asarray(c, dtype=float) for c in cols)
     radius, z, steep = meridian(rho, lam)
     slope = np.clip(np.diff(radius) / np.diff(rho), -1.0, 1.0)
     local = np.degrees(2.0 * np.arcsin(slope))
@@ -211,5 +220,5 @@ def predict_cone(
     states = []
     for k, pressure in enumerate(chosen):
         cols = list(zip(*(rows[float(net.width(r))][k] for r in spoke_rho), strict=True))
-        states.append(_state(pressure, rho, cols))
+        states.append(cone_state(pressure, rho, cols))
     return ConePrediction(design.name, tuple(states), contact_model)

@@ -38,7 +38,7 @@ def cone_mesh(state: ConeState, segments: int = SEGMENTS) -> TubeMesh:
     """The closed surface of revolution at ``state`` (vertices in m, faces outward)."""
     loop = _profile(state)
     nxt = np.roll(loop, -1, axis=0)
-    if np.sum(loop[:, 0] * nxt[:, 1] - nxt[:, 0] * loop[:, 1]) > 0:  # one orientation: outward
+    if np.sum(loop[:, 0] * nxt[:, 1] - nxt[:, 0] * loop[:, 1]) < 0:  # counter-clockwise: outward
         loop = loop[::-1]
     n, m = len(loop), segments
     t = np.linspace(0.0, 2.0 * np.pi, m, endpoint=False)
@@ -60,13 +60,15 @@ def cone_mesh(state: ConeState, segments: int = SEGMENTS) -> TubeMesh:
 
 
 def fit_apex_deg(vertices: np.ndarray) -> float:
-    """Apex angle of the cone fitted to ``vertices`` (least squares of r = a + b z), deg.
+    """Apex angle of the cone fitted to ``vertices`` (orthogonal regression in (r, z)), deg.
 
-    Independent of the model: only the mesh's points are used.
+    Independent of the model: only the mesh's points are used; the fitted
+    generator is the principal axis of the points (r, z), r = sqrt(x^2 + y^2).
     """
-    r = np.hypot(vertices[:, 0], vertices[:, 1])
-    b = np.polyfit(vertices[:, 2], r, 1)[0]
-    return float(np.degrees(2.0 * np.arctan(abs(b))))
+    rz = np.column_stack([np.hypot(vertices[:, 0], vertices[:, 1]), vertices[:, 2]])
+    _, _, vt = np.linalg.svd(rz - rz.mean(axis=0), full_matrices=False)
+    dr, dz = vt[0]
+    return float(np.degrees(2.0 * np.arctan2(abs(dr), abs(dz))))
 
 
 def write_profile_plot(states: list[ConeState], title: str, file_type: str) -> bytes:

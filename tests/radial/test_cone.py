@@ -1,0 +1,150 @@
+"""The cone model (issue 26): limits, conservation, closed forms, mesh fit.
+
+Each check is independent of how ``predict_cone`` computes lambda: a direct
+table query of the cross-section, the closed-form shrink ratio of an
+alternating chain (PHYSICS-NOTES: L/L0 = (W_eff/(nW)) sin(n phi)/sin(phi)),
+the meridian's length measured on the returned polyline, and a cone fitted
+to the exported mesh's vertices.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+
+from tubenet_cli.design.radial import load_radial
+from tubenet_cli.network.cone import cone_state, meridian, predict_cone
+from tubenet_cli.network.cone_mesh import cone_mesh, fit_apex_deg
+from tubenet_cli.network.surface import export_bytes
+from tubenet_cli.physics import cross_section
+
+ROOT = Path(__file__).resolve().parents[2]
+LIMIT_DEG = math.degrees(2 * math.asin(2 / math.pi))  # 79.08 deg
+
+
+def _shipped(name: str):
+    return load_radial(str(ROOT / "designs" / f"{name}.yaml"))[0]
+
+
+@pytest.fixture(scope="module")
+def symmetric():
+    design = _shipped("radial-cone")
+    return design, predict_cone(design)
+
+
+@pytest.fixture(scope="module")
+def alternating():
+    design = _shipped("radial-cone-alternating")
+    return design, predict_cone(design, contact_model="reduced")
+
+
+def test_limit_value():
+    assert LIMIT_DEG == pytest.approx(79.0804, abs=1e-4)
+
+
+@pytest.mark.parametrize("which", ["symmetric", "alternating"])
+def test_meridian_keeps_its_length(which, request):
+    design, prediction = request.getfixturevalue(which)
+    length = design.radial.rho_out - design.radial.rho_in
+    for state in prediction.states:
+        measured = np.sum(np.hypot(np.diff(state.radius), np.diff(state.z)))
+        assert abs(measured - length) <= 1e-9 * length
+        assert not state.steep
+
+
+def test_symmetric_lambda_is_w_eff_over_w_from_the_table(symmetric):
+    design, prediction = symmetric
+    net = design.radial
+    for state in prediction.states:
+        for rho, lam, touch in zip(state.rho, state.lam, state.in_contact, strict=True):
+            width = net.width(min(max(rho, net.rho_a), net.rho_b))
+            p_star = state.pressure * width**3 / design.strip.network.tubes[0].b_plus
+            if not touch:
+                assert lam == pytest.approx(cross_section(p_star, 1.0).w_eff, rel=1e-6)
+
+
+def test_alternating_lambda_is_the_closed_form_shrink_ratio(alternating):
+    design, prediction = alternating
+    net = design.radial
+    n = net.period // 2
+    tube = design.strip.network.tubes[0]
+    assert tube.ratio > 1.5
+    checked = 0
+    for state in prediction.states:
+        for rho, lam, touch in zip(state.rho, state.lam, state.in_contact, strict=True):
+            width = net.width(min(max(rho, net.rho_a), net.rho_b))
+            sec = cross_section(state.pressure * width**3 / tube.b_plus, tube.ratio)
+            if touch or sec.phi < 1e-6:
+                continue
+            closed = sec.w_eff / n * math.sin(n * sec.phi) / math.sin(sec.phi)
+            assert lam == pytest.approx(closed, rel=1e-6)
+            checked += 1
+    assert checked > 20
+
+
+def test_alternating_stiffening_gives_a_smaller_apex(symmetric, alternating):
+    sym, alt = symmetric[1], alternating[1]
+    for s, a in zip(sym.states[1:], alt.states[1:], strict=True):  # 50 and 100 kPa
+        assert a.apex_deg < s.apex_deg - 2.0
+        assert a.lam.min() < s.lam.min()
+
+
+def test_lambda_one_is_a_flat_disc():
+    rho = np.linspace(0.04, 0.16, 25)
+    radius, z, steep = meridian(rho, np.ones_like(rho))
+    assert np.array_equal(radius, rho) and np.all(z == 0.0) and not steep
+    state = cone_state(1.0, rho, (np.ones_like(rho), rho * 0, rho * 0, rho * 0))
+    assert state.apex_deg == 180.0 and state.height == 0.0 and state.uniform
+
+
+def test_low_pressure_tends_to_the_flat_disc():
+    design = _shipped("radial-cone")
+    states = predict_cone(design, [100.0, 2e3, 20e3]).states
+    assert states[0].apex_deg > 179.0 and states[0].height < 1e-3
+    apexes = [s.apex_deg for s in states]
+    heights = [s.height for s in states]
+    assert apexes == sorted(apexes, reverse=True) and heights == sorted(heights)
+
+
+@pytest.mark.parametrize("lam", [0.3, 2 / math.pi, 0.9])
+def test_uniform_lambda_is_a_cone_of_apex_two_arcsin_lambda(lam):
+    rho = np.linspace(0.03, 0.15, 33)
+    state = cone_state(1e4, rho, (np.full(33, lam), rho * 0, np.full(33, 4e-3), rho * 0))
+    expected = math.degrees(2 * math.asin(lam))
+    assert state.uniform and state.apex_deg == pytest.approx(expected, abs=1e-9)
+    half = math.asin(lam)  # closed form: z = (rho_out - rho) cos(half), R = lam rho
+    assert np.allclose(state.z, (rho[-1] - rho) * math.cos(half), atol=1e-12)
+    assert state.height == pytest.approx(0.12 * math.cos(half))
+    mesh = cone_mesh(state)
+    assert abs(fit_apex_deg(mesh.vertices) - expected) < 0.5
+
+
+def test_high_p_star_tends_to_two_arcsin_two_over_pi(write_radial):
+    """Symmetric sheets, rod contact model (no contact found between the spokes)."""
+    design, _ = load_radial(
+        write_radial(
+            inner_radius='"100 mm"', outer_radius='"110 mm"', spokes="12",
+            manifold='{width: "3 mm"}',
+        )
+    )
+    states = predict_cone(design, [1e3, 3e4, 3e5]).states
+    local = [math.degrees(2 * math.asin(float(s.lam.max()))) for s in states]
+    assert local == sorted(local, reverse=True) and local[-1] > LIMIT_DEG
+    last = states[-1]
+    assert last.p_star.min() > 5e5 and not last.in_contact.any()
+    assert last.uniform and LIMIT_DEG < last.apex_deg < LIMIT_DEG + 1.0
+    assert abs(float(last.lam.mean()) - 2 / math.pi) < 0.006
+
+
+def test_exported_mesh_is_watertight_and_fits_its_cone(symmetric, tmp_path):
+    state = symmetric[1].states[-1]
+    mesh = cone_mesh(state)
+    solid = trimesh.Trimesh(mesh.vertices, mesh.faces, process=True)
+    assert solid.is_watertight and solid.is_winding_consistent and solid.volume > 0
+    stl = trimesh.load(trimesh.util.wrap_as_stream(export_bytes([mesh], "stl")), file_type="stl")
+    r_max = np.hypot(stl.vertices[:, 0], stl.vertices[:, 1]).max()  # mm
+    assert state.base_radius * 1e3 < r_max < state.base_radius * 1e3 + state.h_eff.max() * 1e3
