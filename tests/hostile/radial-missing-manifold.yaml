@@ -1,0 +1,11 @@
+# expect: 1 network: nothing feeds the spokes
+format: 1
+name: hostile-radial
+sheets: {recto: tpu-nylon-90, verso: tpu-nylon-90}
+network:
+  layout: radial
+  inner_radius: "42 mm"
+  outer_radius: "160 mm"
+  spokes: 96
+inlet: {connector: luer-3/32}
+pressures: {values: ["50 kPa"]}
