@@ -19,13 +19,15 @@ from shapely.geometry import Point
 from tubenet_cli.cli import main
 from tubenet_cli.cli.design_cmds import validate_file
 from tubenet_cli.design.loader import load_design
+from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.fabrication.seams import seam_pattern
 from tubenet_cli.fabrication.strokes import merge_seams
 from tubenet_cli.fabrication.svg import TITLE_BLOCK, page_frame
 from tubenet_cli.fabrication.toolpath import plan_toolpath
 
 ROOT = Path(__file__).resolve().parent.parent
-DESIGNS = sorted((ROOT / "designs").glob("*.yaml"))
+DESIGNS = [p for p in sorted((ROOT / "designs").glob("*.yaml")) if not is_radial_file(str(p))]
+"""Strip designs; the radial ones (issue 26) are tested in tests/radial."""
 PAPER_RATIOS = {
     "textile-ratio-8": 8.0,
     "paper-12-tubes": 10.0,

@@ -18,6 +18,7 @@ from tests.fabrication.test_rrf_checker import tokenise
 from tests.fabrication.test_toolpath import pattern_from_lines
 from tests.factories import default_rig, make_design
 from tubenet_cli.design.loader import load_design
+from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.fabrication.gcode import gcode_text
 from tubenet_cli.fabrication.rrf_dialect import quote
 from tubenet_cli.fabrication.seams import seam_pattern
@@ -99,7 +100,7 @@ def test_overlap_read_back_at_a_t_junction(overlap_mm):
     assert end.distance(Point(20, 0)) == pytest.approx(overlap_mm, abs=1e-3)
 
 
-SHIPPED = sorted((ROOT / "designs").glob("*.yaml"))
+SHIPPED = [p for p in sorted((ROOT / "designs").glob("*.yaml")) if not is_radial_file(str(p))]
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)

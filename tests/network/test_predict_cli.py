@@ -15,9 +15,14 @@ from click.testing import CliRunner
 import tubenet_cli.cli.predict_cmd as predict_cmd
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.cli import main
+from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.network.report import cell
 
-DESIGNS = sorted((Path(__file__).resolve().parents[2] / "designs").glob("*.yaml"))
+DESIGNS = [
+    p
+    for p in sorted((Path(__file__).resolve().parents[2] / "designs").glob("*.yaml"))
+    if not is_radial_file(str(p))  # radial designs: tests/radial
+]
 
 
 @pytest.fixture

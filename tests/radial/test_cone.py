@@ -127,7 +127,9 @@ def test_high_p_star_tends_to_two_arcsin_two_over_pi(write_radial):
     """Symmetric sheets, rod contact model (no contact found between the spokes)."""
     design, _ = load_radial(
         write_radial(
-            inner_radius='"100 mm"', outer_radius='"110 mm"', spokes="12",
+            inner_radius='"100 mm"',
+            outer_radius='"110 mm"',
+            spokes="12",
             manifold='{width: "3 mm"}',
         )
     )

@@ -98,9 +98,7 @@ def test_manifold_that_does_not_reach_every_spoke(write_radial):
 
 
 def test_a_hub_feeds_what_a_partial_manifold_does_not(write_radial):
-    design, _ = load_radial(
-        write_radial(manifold='{width: "4 mm", span: "90 deg"}', hub='"3 mm"')
-    )
+    design, _ = load_radial(write_radial(manifold='{width: "4 mm", span: "90 deg"}', hub='"3 mm"'))
     assert design.radial.hub == pytest.approx(3e-3)
     assert 0 < len(design.radial.manifold_seams()) < 96
 

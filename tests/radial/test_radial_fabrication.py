@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
+from tests.fabrication.test_gcode_readback import read_program
+from tests.fabrication.test_svg import parse_paths
 from tubenet_cli.cli import main
 from tubenet_cli.design.radial import load_radial
 from tubenet_cli.fabrication.airtight import air_problems
@@ -18,8 +20,6 @@ from tubenet_cli.fabrication.radial_preflight import radial_preflight
 from tubenet_cli.fabrication.radial_seams import CHORD, radial_pattern
 from tubenet_cli.fabrication.seams import inlet_point, polygons_of
 from tubenet_cli.fabrication.strokes import merge_seams
-from tests.fabrication.test_gcode_readback import read_program
-from tests.fabrication.test_svg import parse_paths
 
 ROOT = Path(__file__).resolve().parents[2]
 DESIGNS = [ROOT / "designs" / f"{n}.yaml" for n in ("radial-cone", "radial-cone-alternating")]
@@ -84,7 +84,12 @@ def test_alternating_svg_has_patches_on_both_faces(tmp_path):
     text = CliRunner().invoke(main, ["svg", str(DESIGNS[1])]).output
     recto = re.findall(r'id="patch-(\d+)-recto"', text)
     verso = re.findall(r'id="patch-(\d+)-verso"', text)
-    assert [int(k) for k in recto][:4] == [0, 1, 4, 5] and [int(k) for k in verso][:4] == [2, 3, 6, 7]
+    assert [int(k) for k in recto][:4] == [0, 1, 4, 5] and [int(k) for k in verso][:4] == [
+        2,
+        3,
+        6,
+        7,
+    ]
     assert len(recto) + len(verso) == 96
 
 

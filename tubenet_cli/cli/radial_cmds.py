@@ -147,7 +147,9 @@ def radial_svg(design_file: str, output: str | None, layer: str | None) -> None:
         warn(f"wrote {output}")
 
 
-def radial_gcode(design_file: str, output: str | None, preview: str | None, kind: str | None) -> None:
+def radial_gcode(
+    design_file: str, output: str | None, preview: str | None, kind: str | None
+) -> None:
     """``tubenet gcode`` of a radial design (circles as polylines, chord error <= 0.05 mm)."""
     from tubenet_cli.fabrication.gcode import format_duration
     from tubenet_cli.fabrication.preview import preview_svg

@@ -23,14 +23,14 @@ __all__ = ["design_json_schema"]
 _BOUND_NAMES = ("gt", "ge", "lt", "le")
 
 
-def _field_bounds(schema: dict[str, Any]) -> dict[str, Any]:
+def _field_bounds(schema: dict[str, Any], extra: tuple[Any, ...] = ()) -> dict[str, Any]:
     """Put each model field's numeric bounds on its quantity strings (as ``gt``... for now).
 
     pydantic keeps ``Field(gt=0)`` of a quantity string only on optional fields;
     this puts every field's bounds on all the quantity strings of its schema, in
     place, for ``quantities.standard_schema`` to turn into patterns and words.
     """
-    models = {m.__name__: m for m in _MODELS}
+    models: dict[str, Any] = {m.__name__: m for m in (*_MODELS, *extra)}
     for name, node in [*schema.get("$defs", {}).items(), ("DesignSpec", schema)]:
         model = models.get(name)
         if model is None:
@@ -74,6 +74,27 @@ def _add_bounds(node: Any, bounds: dict[str, Any]) -> None:
             _add_bounds(value, bounds)
 
 
+def _radial_network(schema: dict[str, Any]) -> None:
+    """``network`` is a strip network or a radial one (``layout: radial``), in place."""
+    from tubenet_cli.design.radial_spec import RADIAL_MODELS, RadialNetworkSpec
+
+    radial = standard_schema(_field_bounds(RadialNetworkSpec.model_json_schema(), RADIAL_MODELS))
+    defs = schema["$defs"]
+    for name, node in radial.pop("$defs", {}).items():
+        defs.setdefault(name, node)
+    radial["allOf"] = [
+        {"oneOf": [{"required": ["inner_radius"]}, {"required": ["inner_diameter"]}]},
+        {"oneOf": [{"required": ["outer_radius"]}, {"required": ["outer_diameter"]}]},
+        {"anyOf": [{"required": ["spokes"]}, {"required": ["spoke_angle"]}]},
+    ]
+    defs["RadialNetworkSpec"] = radial
+    network = schema["properties"]["network"]
+    schema["properties"]["network"] = {
+        "anyOf": [network, {"$ref": "#/$defs/RadialNetworkSpec"}],
+        "description": "a strip network (tubes or zones) or a radial one (layout: radial)",
+    }
+
+
 def design_json_schema() -> dict[str, Any]:
     """JSON Schema (draft 2020-12) of the design format, for editors and CI.
 
@@ -94,6 +115,7 @@ def design_json_schema() -> dict[str, Any]:
     defs["InletSpec"]["then"] = {"required": ["width"]}
     defs["NetworkSpec"]["oneOf"] = [{"required": ["tubes"]}, {"required": ["zones"]}]
     defs["TubesSpec"]["oneOf"] = [{"required": ["width"]}, {"required": ["repeat"]}]
+    _radial_network(schema)  # network.layout: radial (issue 26)
     target_json_schema_fix(schema)  # targets: exactly one quantity
     free_json_schema_fix(schema)  # goals: `between` / `choose` where a value may be free
     defs["MaterialEntrySpec"]["oneOf"] = [

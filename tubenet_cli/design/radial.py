@@ -201,9 +201,9 @@ def load_radial_data(data: Any, pos: Positions, source: str) -> tuple[RadialDesi
     if strip is not None:
         radial, more = radial_findings(spec, strip)
         findings += more
-        if not any(f.severity == "error" for f in findings):
+        if radial is not None and not any(f.severity == "error" for f in findings):
             flat = "both sheets are equally stiff"  # a strip's warning; radial spokes still shrink
-            seen = set()
+            seen: set[str] = set()
             for width in (radial.width(radial.rho_a), radial.width(radial.rho_b)):
                 for f in check_design(_widened(strip, width + radial.seam_width), catalog):
                     if not f.message.startswith(flat) and f.message not in seen:

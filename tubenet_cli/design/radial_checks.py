@@ -159,8 +159,10 @@ def _face_findings(spec: RadialDesignSpec, strip: Design) -> tuple[list[Finding]
     if not isinstance(faces, Alternate):
         what = f"`{faces}` on every spoke" if isinstance(faces, str) else "a list of faces"
         return [
-            Finding(path, f"{what}: a stiffening that does not alternate {_NOT_A_CONE}; use"
-                    " {alternate: n}")
+            Finding(
+                path,
+                f"{what}: a stiffening that does not alternate {_NOT_A_CONE}; use {{alternate: n}}",
+            )
         ], 1
     period = 2 * faces.alternate
     if n % period:
@@ -175,7 +177,9 @@ def _face_findings(spec: RadialDesignSpec, strip: Design) -> tuple[list[Finding]
     return [], period
 
 
-def radial_findings(spec: RadialDesignSpec, strip: Design) -> tuple[RadialNetwork | None, list[Any]]:
+def radial_findings(
+    spec: RadialDesignSpec, strip: Design
+) -> tuple[RadialNetwork | None, list[Any]]:
     """The radial network of ``spec`` (None on errors) and every finding of its rules."""
     net_spec = spec.network
     out = _count_findings(spec)

@@ -142,9 +142,7 @@ def radial_pattern(design: RadialDesign) -> SeamPattern:
     if hole > CUT_MARGIN:
         outline = outline.difference(Point(0.0, 0.0).buffer(hole, quad_segs=64))
     angles = seam_angles(design)
-    regions = tuple(
-        _sector(net.rho_in * MM, net.rho_out * MM, a, a + net.dtheta) for a in angles
-    )
+    regions = tuple(_sector(net.rho_in * MM, net.rho_out * MM, a, a + net.dtheta) for a in angles)
     zero = (
         LineString([(-MARK_ARM, 0.0), (MARK_ARM, 0.0)]),
         LineString([(0.0, -MARK_ARM), (0.0, MARK_ARM)]),
@@ -153,7 +151,9 @@ def radial_pattern(design: RadialDesign) -> SeamPattern:
         seams=tuple(seams),
         seam_width=sw,
         welded=_as_area(welded),
-        outline=outline if isinstance(outline, Polygon) else max(outline.geoms, key=lambda g: g.area),
+        outline=outline
+        if isinstance(outline, Polygon)
+        else max(outline.geoms, key=lambda g: g.area),
         air=_as_area(air),
         inlet_mouth=mouth,
         patches=tuple(_patches(design, angles, sw)),

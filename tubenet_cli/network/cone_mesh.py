@@ -54,8 +54,12 @@ def cone_mesh(state: ConeState, segments: int = SEGMENTS) -> TubeMesh:
     b = ((i + 1) % m) * n + j
     c = ((i + 1) % m) * n + (j + 1) % n
     d = i * n + (j + 1) % n
-    faces = np.vstack([np.column_stack([a.ravel(), b.ravel(), c.ravel()]),
-                       np.column_stack([a.ravel(), c.ravel(), d.ravel()])])
+    faces = np.vstack(
+        [
+            np.column_stack([a.ravel(), b.ravel(), c.ravel()]),
+            np.column_stack([a.ravel(), c.ravel(), d.ravel()]),
+        ]
+    )
     return TubeMesh(0, "cone", vertices, faces)
 
 

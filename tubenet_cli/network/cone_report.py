@@ -19,7 +19,9 @@ __all__ = ["cone_dict", "cone_tables", "cone_csv"]
 
 def _contact_span(state: ConeState) -> list[float] | None:
     touching = state.rho[state.in_contact]
-    return None if touching.size == 0 else [float(touching.min()) * 1e3, float(touching.max()) * 1e3]
+    return (
+        None if touching.size == 0 else [float(touching.min()) * 1e3, float(touching.max()) * 1e3]
+    )
 
 
 def _cone(state: ConeState) -> dict:
