@@ -1,14 +1,18 @@
 # yaml-language-server: $schema=../tubenet-design.schema.json
-# A symmetric radial network (paper Fig. 5e; docs/radial.md): 96 spokes of
+# An alternating radial network (paper Fig. 5e; docs/radial.md): 96 spokes of
 # 3.75 deg between two seal circles, fed by a ring manifold by the outer seal.
-# Equal sheets: each spoke contracts the circle at its radius by
-# lambda = W_eff/W, and the sheet rises into a cone of apex angle
-# 2 arcsin(lambda) (tending to 2 arcsin(2/pi) = 79.1 deg at high P*).
+# Equal sheets, PET patches on the recto of two spokes, then on the verso of
+# the next two: the curls cancel over a period of 4 spokes and the circle at
+# each radius contracts by the chain's L/L0 over that period,
+# lambda = (W_eff/(2W)) sin(2 phi)/sin(phi), below W_eff/W: a smaller apex
+# than the symmetric radial-cone.yaml.
 # Spokes widen outwards (W = rho dtheta - seam), so P* and the contraction
 # grow with rho: the meridian curves.
-# Predicted (tubenet predict, rod contact model, this version): at 50 kPa
-# apex 112.4 deg (the cone through the two seal circles; local 94.6..177.3
-# deg), height 90.3 mm, base radius 103.0 mm.
+# Predicted by the model (tubenet predict, rod contact model; the spokes do
+# not touch): at 100 kPa an apex angle of 57.4 deg (the cone through the two
+# seal circles; the local angle runs from 170 deg near the inner seal to
+# 3 deg where lambda falls fastest), height 90.6 mm, base radius 91.6 mm;
+# at 50 kPa 84.4 deg (radial-cone.yaml: 89.3), at 20 kPa 124.6 deg.
 format: 1
 name: radial-cone-alternating
 description: the radial-cone spokes with PET 100 um patches alternating every 2 spokes.

@@ -6,9 +6,11 @@
 # 2 arcsin(lambda) (tending to 2 arcsin(2/pi) = 79.1 deg at high P*).
 # Spokes widen outwards (W = rho dtheta - seam), so P* and the contraction
 # grow with rho: the meridian curves.
-# Predicted (tubenet predict, rod contact model, this version): at 50 kPa
-# apex 112.4 deg (the cone through the two seal circles; local 94.6..177.3
-# deg), height 90.3 mm, base radius 103.0 mm.
+# Predicted by the model (tubenet predict, rod contact model; the spokes do
+# not touch): at 100 kPa an apex angle of 80.0 deg (the cone through the two
+# seal circles; the local angle runs from 153 deg near the inner seal, where
+# P* is about 11, to 64 deg at the outer one, P* about 1500), height 88.5 mm,
+# base radius 116.2 mm; at 50 kPa 89.3 deg, at 20 kPa 107.4 deg.
 format: 1
 name: radial-cone
 description: 96 spokes of 3.75 deg, 42 to 160 mm, equal TPU-nylon 90 um sheets.

@@ -6,15 +6,15 @@ feeds every spoke. Seen from the iron, pattern zero at the centre::
 
               outer seal circle (rho_out)
            .-~~~~~~~~~~-.         manifold ring (clear width m)
-         .'  \\   |   /  '.       spoke seams at theta_k = k dtheta
+         .'  \\   |   /  '.       spoke seams at theta_k = (k - 1/2) dtheta
         /  \\  \\  |  /  /  \\      hub ring (clear width h)
-       |----- ( o ) -------|=== inlet (through the outer seal at dtheta/2)
+       |----- ( o ) -------|=== inlet (along +x, mid spoke 0)
         \\  /  /  |  \\  \\  /
          '.  /   |   \\  .'       inner seal circle (rho_in)
            '-..........-'
 
 Semantic checks (tip widths, feeds, alternation) live in
-``tubenet_cli.design.radial``.
+``tubenet_cli.design.radial_checks``.
 """
 
 from __future__ import annotations
