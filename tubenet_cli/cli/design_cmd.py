@@ -65,6 +65,12 @@ def design_command(goal_file: str, output: str | None, quiet: bool) -> None:
 
     try:
         goal = read_goal(goal_file)
+        from tubenet_cli.design.radial_spec import is_radial
+
+        if is_radial(goal.data):  # network.layout: radial (issue 26)
+            from tubenet_cli.cli.radial_cmds import radial_design
+
+            return radial_design(goal, output, say)
         say(f"{len(goal.free)} free parameter(s): " + ", ".join(p.key for p in goal.free))
         solution = solve_goal(goal, progress=say)
     except (DesignError, GoalError) as error:

@@ -31,7 +31,7 @@ def check_file(path: str, targets: bool = False) -> tuple[list[Problem], tuple]:
     if is_radial_file(path):  # network.layout: radial (issue 26)
         from tubenet_cli.cli.radial_cmds import radial_check
 
-        return radial_check(path), ()
+        return radial_check(path, targets)
     try:
         goal = read_goal_text(sys.stdin.read(), STDIN) if path == "-" else read_goal(path)
         if goal.free:  # warnings depend on the values: they are checked on the solved design

@@ -18,7 +18,14 @@ from tubenet_cli.cli.common import emit, output_format, warn, write_file
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.radial import RadialDesign, is_radial_file
 
-__all__ = ["is_radial_file", "radial_check", "radial_predict", "radial_svg", "radial_gcode"]
+__all__ = [
+    "is_radial_file",
+    "radial_check",
+    "radial_design",
+    "radial_predict",
+    "radial_svg",
+    "radial_gcode",
+]
 
 
 def _fabrication(design: RadialDesign, text: bool):
@@ -29,15 +36,32 @@ def _fabrication(design: RadialDesign, text: bool):
     return result, locate_problems(list(result.problems))
 
 
-def radial_check(path: str) -> list[Problem]:
-    """Every problem of a radial design file: the loader's, then the fabrication checks'."""
-    from tubenet_cli.design.radial import load_radial
+def radial_check(path: str, targets: bool = False) -> tuple[list[Problem], tuple]:
+    """Every problem of a radial design file and its free parameters (as ``check_file``).
+
+    The loader's problems, the fabrication checks', and with ``targets`` one error
+    per missed target. A goal is checked with the representative value of each free
+    parameter (``design.goal.default_values``).
+    """
+    from tubenet_cli.design.free import substitute
+    from tubenet_cli.design.goal import default_values, read_goal
+    from tubenet_cli.design.radial import load_radial_data
 
     try:
-        design, warnings = load_radial(path)
+        goal = read_goal(path)
+        data = substitute(goal.data, goal.free, default_values(goal)) if goal.free else goal.data
+        design, warnings = load_radial_data(data, goal.positions, goal.source)
     except DesignError as error:
-        return error.problems
-    return warnings + _fabrication(design, text=False)[1]
+        return error.problems, ()
+    if goal.free:
+        return [], goal.free
+    problems = warnings + _fabrication(design, text=False)[1]
+    if targets and design.strip.targets:
+        from tubenet_cli.intent.radial_targets import cone_targets
+        from tubenet_cli.intent.report import missed_problems
+
+        problems += missed_problems(cone_targets(design), goal)
+    return problems, ()
 
 
 def _load_or_exit(path: str) -> RadialDesign:
@@ -93,13 +117,24 @@ def radial_predict(
         prediction = predict_cone(design, chosen, contact_model=options.get("contact_model", "rod"))
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
+    from tubenet_cli.intent.radial_targets import cone_targets
+    from tubenet_cli.intent.report import TARGET_HEADERS, target_rows, targets_to_dicts
+    from tubenet_cli.network.report import TableSpec
+
+    results = cone_targets(design, contact_model=options.get("contact_model", "rod"))
     _write_figures(prediction, design, options.get("plot_file"), export_file, plot3d)
     if fmt == "json":
-        text = json.dumps(cone_dict(prediction, design), indent=2) + "\n"
+        data = cone_dict(prediction, design)
+        data["targets"] = targets_to_dicts(results)
+        text = json.dumps(data, indent=2) + "\n"
     elif fmt == "csv":
         text = cone_csv(prediction)
     else:
-        text = render(cone_tables(prediction), destination(output, options.get("wide", False)))
+        tables = cone_tables(prediction)
+        if results:
+            rows = target_rows(results)
+            tables.append(TableSpec("targets", TARGET_HEADERS, rows, keys=1, left=(0, 2, 3, 4)))
+        text = render(tables, destination(output, options.get("wide", False)))
     emit(text, output)
 
 
@@ -175,3 +210,35 @@ def radial_gcode(
     )
     if output:
         warn(f"wrote {output}" + (f" and {preview}" if preview else ""))
+
+
+def radial_design(goal, output: str | None, say) -> None:  # type: ignore[no-untyped-def]
+    """``tubenet design`` of a radial goal: write the solved design, or exit 1 if a target is missed."""
+    from tubenet_cli.design.goal import solved_text
+    from tubenet_cli.intent.radial_targets import solve_radial_goal
+    from tubenet_cli.intent.report import header_comment, target_rows, with_header
+    from tubenet_cli.physics import SolverError
+
+    say(f"{len(goal.free)} free parameter(s): " + ", ".join(p.key for p in goal.free))
+    try:
+        values, results, count = solve_radial_goal(goal, progress=say)
+    except DesignError as error:
+        for problem in error.problems:
+            warn(str(problem))
+        sys.exit(1)
+    except SolverError as error:
+        raise click.ClickException(f"the cross-section solver failed: {error}") from None
+    for row in target_rows(results):
+        say(f"{row[0]}: {row[2]}; achieved {row[3]}, margin {row[4]}")
+    if not all(r.ok for r in results):
+        from tubenet_cli.intent.report import missed_problems
+
+        for problem in missed_problems(results, goal):
+            warn(str(problem))
+        warn(f"{goal.source}: no design written")
+        sys.exit(1)
+    text = with_header(solved_text(goal, values), header_comment(results, goal.source, count))
+    emit(text, output)
+    say(f"all {len(results)} target(s) met; {count} candidates")
+    if output:
+        warn(f"wrote {output}")

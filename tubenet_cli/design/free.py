@@ -53,6 +53,11 @@ def _allowed() -> dict[tuple[Any, ...], str]:
         ("sheets", "recto"): "name",
         ("sheets", "verso"): "name",
     }
+    for key in ("inner_radius", "inner_diameter", "outer_radius", "outer_diameter", "hub"):
+        out[("network", key)] = "length"  # a radial layout (docs/radial.md)
+    out[("network", "manifold", "width")] = "length"
+    out[("network", "spokes")] = "integer"
+    out[("network", "spoke_angle")] = "angle"
     for prefix in (("network",), ("network", "zones", INT)):
         out.update({(*prefix, "tubes", *k): v for k, v in _TUBES.items()})
         out.update({(*prefix, "stiffening", *k): v for k, v in _STIFF.items()})

@@ -209,10 +209,12 @@ def load_radial_data(data: Any, pos: Positions, source: str) -> tuple[RadialDesi
                     if not f.message.startswith(flat) and f.message not in seen:
                         seen.add(f.message)
                         findings.append(f)
-    if spec.targets:
-        from tubenet_cli.design.resolve import Finding
+    if strip is not None:
+        from tubenet_cli.design.targets import resolve_targets
 
-        findings.append(Finding(("targets",), "targets are not supported for radial layouts yet"))
+        targets, target_findings = resolve_targets(spec.targets, [], layout="radial")
+        findings += target_findings
+        strip = dataclasses.replace(strip, targets=targets)
     problems = _to_problems(findings, pos, source)
     if any(p.severity == "error" for p in problems) or strip is None or radial is None:
         raise DesignError(problems)
@@ -229,9 +231,9 @@ def load_radial(path: str) -> tuple[RadialDesign, list[Problem]]:
 
     goal = read_goal(path)
     if goal.free:
-        first = goal.free[0]
-        message = "free parameters are not supported for radial layouts yet"
-        raise DesignError([Problem(goal.source, first.key, message, first.line, first.column)])
+        from tubenet_cli.design.loader import _goal_error
+
+        raise _goal_error(goal.free, goal.source)
     return load_radial_data(goal.data, goal.positions, goal.source)
 
 

@@ -40,8 +40,13 @@ QUANTITIES = (
     "end_to_end",
     "first_contact",
     "load",
+    "cone_angle",
+    "height",
 )
 """The target quantities; a target gives exactly one of them."""
+
+RADIAL_QUANTITIES = ("cone_angle", "height")
+"""The quantities of a radial layout's cone (docs/radial.md); strips take the others."""
 
 _CURVATURE_UNITS = {"1/m": 1.0, "1/cm": 1e2, "1/mm": 1e3}
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -91,6 +96,8 @@ TOLERANCE_KIND = {
     "first_contact": "pressure",
     "shrink_ratio": "number",
     "load": "length",
+    "cone_angle": "angle",
+    "height": "length",
 }
 """Units of an absolute tolerance, per quantity."""
 
@@ -183,6 +190,10 @@ class TargetSpec(_Strict):
         None, gt=0, description="pressure at which neighbours first touch"
     )
     load: LoadTargetSpec | None = Field(None, description="span under an end force")
+    cone_angle: Angle | None = Field(
+        None, gt=0, description="apex angle of a radial layout's cone (pressures[].cone)"
+    )
+    height: Length | None = Field(None, gt=0, description="height of a radial layout's cone")
     tolerance: _Tolerance
 
     @model_validator(mode="after")
@@ -217,4 +228,4 @@ def target_json_schema_fix(schema: dict[str, Any]) -> None:
         spec["required"] = sorted(set(spec.get("required", [])) | {"tolerance"})
 
 
-__all__ += ["target_json_schema_fix", "Curvature", "TOLERANCE_KIND"]
+__all__ += ["target_json_schema_fix", "Curvature", "TOLERANCE_KIND", "RADIAL_QUANTITIES"]

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from tubenet_cli.design.resolve import Finding
-from tubenet_cli.design.target_spec import TargetSpec, parse_tolerance
+from tubenet_cli.design.target_spec import RADIAL_QUANTITIES, TargetSpec, parse_tolerance
 
 __all__ = ["Target", "resolve_targets", "UNITS"]
 
@@ -27,6 +27,8 @@ UNITS = {
     "first_contact": ("kPa", 1e-3),
     "shrink_ratio": ("", 1.0),
     "load": ("mm", 1e3),
+    "cone_angle": ("deg", 180.0 / math.pi),
+    "height": ("mm", 1e3),
 }
 """Display unit and factor from SI, per quantity (tables and JSON)."""
 
@@ -73,7 +75,7 @@ def _polyline_length(points: list[tuple[float, float]]) -> float:
 
 
 def resolve_targets(
-    specs: list[TargetSpec], zones: list[tuple[str, float]]
+    specs: list[TargetSpec], zones: list[tuple[str, float]], layout: str = "strips"
 ) -> tuple[tuple[Target, ...], list[Finding]]:
     """Targets in SI, with findings for what the schema alone cannot see.
 
@@ -85,6 +87,14 @@ def resolve_targets(
     findings: list[Finding] = []
     for i, spec in enumerate(specs):
         quantity = spec.quantity
+        if (quantity in RADIAL_QUANTITIES) != (layout == "radial"):
+            message = (
+                f"a {quantity} target needs `network.layout: radial` (a cone)"
+                if layout != "radial"
+                else f"a radial layout takes {' and '.join(RADIAL_QUANTITIES)} targets only"
+            )
+            findings.append(Finding(("targets", i, quantity), message))
+            continue
         value, relative = parse_tolerance(spec.tolerance, quantity)
         wanted: Any = getattr(spec, quantity)
         zone = None
