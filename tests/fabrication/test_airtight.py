@@ -12,11 +12,16 @@ from shapely.geometry import Point
 
 from tests.factories import MM, default_rig, make_design
 from tubenet_cli.design.errors import DesignError
+from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.fabrication.airtight import build_checked_pattern, check_pattern
 from tubenet_cli.fabrication.seams import inlet_point, seam_pattern
 
 RIG = default_rig(origin=(40 * MM, 40 * MM))
-DESIGNS = sorted(glob.glob(str(Path(__file__).parents[2] / "designs" / "*.yaml")))
+DESIGNS = [
+    p
+    for p in sorted(glob.glob(str(Path(__file__).parents[2] / "designs" / "*.yaml")))
+    if not is_radial_file(p)  # radial designs: tests/radial
+]
 
 
 def design_with(extra=(), **kw):

@@ -28,6 +28,7 @@ from tests.fabrication.test_toolpath import pattern_from_lines, serpentine_patte
 from tests.factories import default_rig, make_design
 from tubenet_cli.design.errors import DesignError
 from tubenet_cli.design.loader import load_design
+from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.fabrication.gcode import fmt, gcode_text
 from tubenet_cli.fabrication.pattern import bed_origin
 from tubenet_cli.fabrication.preview import preview_svg
@@ -163,7 +164,9 @@ def plan_for(design):
     return plan_toolpath(pattern_for(design), design.rig, source=design.source)
 
 
-SHIPPED = sorted(glob.glob(str(ROOT / "designs" / "*.yaml")))
+SHIPPED = [
+    p for p in sorted(glob.glob(str(ROOT / "designs" / "*.yaml"))) if not is_radial_file(p)
+]  # radial designs: tests/radial
 
 
 def test_designs_are_shipped():

@@ -10,6 +10,7 @@ to the exported mesh's vertices.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -150,3 +151,20 @@ def test_exported_mesh_is_watertight_and_fits_its_cone(symmetric, tmp_path):
     stl = trimesh.load(trimesh.util.wrap_as_stream(export_bytes([mesh], "stl")), file_type="stl")
     r_max = np.hypot(stl.vertices[:, 0], stl.vertices[:, 1]).max()  # mm
     assert state.base_radius * 1e3 < r_max < state.base_radius * 1e3 + state.h_eff.max() * 1e3
+
+
+@pytest.mark.parametrize("name", ["radial-cone", "radial-cone-alternating"])
+def test_the_design_comments_quote_the_model(name):
+    """The shipped files' comments give the model's figures at 100 kPa: they must stay true."""
+    text = (ROOT / "designs" / f"{name}.yaml").read_text()
+    flat = " ".join(line.lstrip("# ") for line in text.splitlines() if line.startswith("#"))
+    found = re.search(
+        r"at 100 kPa an apex angle of ([\d.]+) deg .*? height ([\d.]+) mm,\s+base radius ([\d.]+) mm",
+        flat,
+    )
+    assert found, flat
+    state = predict_cone(_shipped(name), [100e3]).states[0]
+    apex, height, base = map(float, found.groups())
+    assert state.apex_deg == pytest.approx(apex, abs=0.05)
+    assert state.height * 1e3 == pytest.approx(height, abs=0.05)
+    assert state.base_radius * 1e3 == pytest.approx(base, abs=0.05)

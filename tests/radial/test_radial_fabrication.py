@@ -131,3 +131,15 @@ def test_merged_strokes_join_spokes_to_the_circles_exactly():
             assert inner.distance(type(inner)([seam.coords[0], seam.coords[0]])) < 1e-9
     strokes = merge_seams(pattern.seams)
     assert sum(s.closed for s in strokes) == 1  # the inner ring
+
+
+@pytest.mark.parametrize("path", DESIGNS, ids=lambda p: p.stem)
+def test_the_rrf_checker_accepts_the_gcode_and_it_reproduces_the_pattern(path):
+    from tests.fabrication.test_gcode import assert_reproduces
+    from tests.fabrication.test_rrf_checker import check_rrf
+
+    design = _design(path)
+    result = radial_preflight(design)
+    assert result.gcode is not None
+    assert check_rrf(result.gcode, seal_z=design.strip.rig.seal_height * 1e3) == []
+    assert_reproduces(result.gcode, result.pattern, design.strip.rig)
