@@ -168,3 +168,29 @@ def test_the_design_comments_quote_the_model(name):
     assert state.apex_deg == pytest.approx(apex, abs=0.05)
     assert state.height * 1e3 == pytest.approx(height, abs=0.05)
     assert state.base_radius * 1e3 == pytest.approx(base, abs=0.05)
+
+
+def test_contact_between_spokes_is_found_outwards(write_radial):
+    """Stiff patches alternating every 3 spokes: neighbours of a block touch, wide spokes first.
+
+    Below contact the two post-contact models give the same lambda; no post-contact number
+    is pinned (the contact model is being revised).
+    """
+    extra = "patches: {pet: {material: pet-250}}\n"
+    path = write_radial(
+        extra=extra,
+        spokes="24",
+        inner_radius='"60 mm"',
+        outer_radius='"120 mm"',
+        stiffening="{patch: pet, faces: {alternate: 3}}",
+    )
+    design, _ = load_radial(path)
+    rod = predict_cone(design, [5e3, 80e3]).states
+    reduced = predict_cone(design, [5e3, 80e3], contact_model="reduced").states
+    assert not rod[0].in_contact.any()
+    touching = rod[1].in_contact
+    assert touching.any() and touching[-1] and not touching[0]
+    assert np.array_equal(touching, np.sort(touching))  # one outer band: P* grows with rho
+    assert np.array_equal(rod[0].lam, reduced[0].lam)
+    assert np.array_equal(rod[1].lam[~touching], reduced[1].lam[~touching])
+    assert rod[1].folds_back  # lambda falls faster than 1/rho here: reported, not hidden

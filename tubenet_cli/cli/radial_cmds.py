@@ -136,6 +136,14 @@ def radial_predict(
             tables.append(TableSpec("targets", TARGET_HEADERS, rows, keys=1, left=(0, 2, 3, 4)))
         text = render(tables, destination(output, options.get("wide", False)))
     emit(text, output)
+    for state in prediction.states:
+        if state.folds_back or state.steep:
+            warn(
+                f"{design.source}: warning: at {state.pressure / 1e3:.4g} kPa the contraction grows"
+                " so fast outwards that the circles shrink with rho (dR/drho < 0): the surface"
+                " turns back beyond a cylinder, outside the cone picture"
+                + (" (|dR/drho| > 1: the meridian cannot keep its length)" if state.steep else "")
+            )
 
 
 def _write_figures(prediction, design, plot_file, export_file, plot3d_file) -> None:  # type: ignore[no-untyped-def]

@@ -221,6 +221,11 @@ def load_design_data(data: Any, pos: Positions, source: str) -> tuple[Design, li
                 )
             ]
         )
+    layout = data["network"].get("layout") if isinstance(data.get("network"), dict) else None
+    if layout is not None and not is_radial(data):
+        line, col = pos.locate(("network", "layout"))
+        message = f"unknown layout {layout!r}: 'radial' (docs/radial.md), or no `layout` for strips"
+        raise DesignError([Problem(source, "network.layout", message, line, col)])
     if is_radial(data):
         line, col = pos.locate(("network", "layout"))
         message = (

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from dataclasses import dataclass
 from typing import Any
 
@@ -203,12 +204,12 @@ def load_radial_data(data: Any, pos: Positions, source: str) -> tuple[RadialDesi
         findings += more
         if radial is not None and not any(f.severity == "error" for f in findings):
             flat = "both sheets are equally stiff"  # a strip's warning; radial spokes still shrink
-            seen: set[str] = set()
+            kept: dict[tuple[Any, ...], Any] = {}  # the wide end's finding replaces the narrow's
             for width in (radial.width(radial.rho_a), radial.width(radial.rho_b)):
                 for f in check_design(_widened(strip, width + radial.seam_width), catalog):
-                    if not f.message.startswith(flat) and f.message not in seen:
-                        seen.add(f.message)
-                        findings.append(f)
+                    if not f.message.startswith(flat):
+                        kept[(f.path, f.severity, re.sub(r"[-+.\de]+", "#", f.message))] = f
+            findings += list(kept.values())
     if strip is not None:
         from tubenet_cli.design.targets import resolve_targets
 

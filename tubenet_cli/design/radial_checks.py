@@ -25,6 +25,8 @@ from tubenet_cli.notices import span
 
 __all__ = ["radial_findings"]
 
+WIDE_SPOKE = math.radians(15.0)
+"""Spoke angle above which the locally-uniform-tube model (dtheta << 1) is warned about."""
 _NOT_A_CONE = (
     "curls every spoke the same way (towards its softer sheet): the surface rolls up,"
     " it is not a cone"
@@ -79,6 +81,16 @@ def _width_findings(spec: RadialDesignSpec, net: RadialNetwork, tip: float) -> l
                 f" {net.rho_b * 1e3:.2f} mm (hub and manifold rings take the rest)",
             )
         ]
+    if net.dtheta > WIDE_SPOKE:
+        out.append(
+            Finding(
+                key,
+                f"spokes of {math.degrees(net.dtheta):.4g} deg: the model treats each spoke as a"
+                f" locally uniform tube, valid while the spoke angle is small (below about"
+                f" {math.degrees(WIDE_SPOKE):.0f} deg); expect a different cone",
+                "warning",
+            )
+        )
     pitch = 2.0 * net.rho_a * math.sin(0.5 * net.dtheta)  # seam centre lines at rho_a
     clear = net.width(net.rho_a)
     if pitch <= net.seam_width:

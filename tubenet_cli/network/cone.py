@@ -75,6 +75,8 @@ class ConeState:
         meridian_length: length of the (R, z) polyline, m (= rho_out - rho_in).
         steep: the contraction changes faster than the meridian allows
             (|dR/drho| > 1 somewhere; z clipped flat there).
+        folds_back: R decreases outwards somewhere (dR/drho < 0): the surface
+            turns back beyond a cylinder, and a negative apex angle says so.
     """
 
     pressure: float
@@ -92,6 +94,7 @@ class ConeState:
     base_radius: float
     meridian_length: float
     steep: bool
+    folds_back: bool = False
 
 
 @dataclass(frozen=True)
@@ -192,6 +195,7 @@ def cone_state(pressure: float, rho: np.ndarray, cols) -> ConeState:
         base_radius=float(radius[-1]),
         meridian_length=length,
         steep=steep,
+        folds_back=bool(np.any(np.diff(radius) < 0.0)),
     )
 
 

@@ -39,6 +39,7 @@ def _cone(state: ConeState) -> dict:
         "h_eff_mm": [h * 1e3 for h in state.h_eff.tolist()],
         "contact_rho_mm": _contact_span(state),
         "steep": state.steep,
+        "folds_back": state.folds_back,
     }
 
 
@@ -71,7 +72,9 @@ def cone_tables(prediction: ConePrediction) -> list[TableSpec]:
         rows.append(
             (
                 _g(s.pressure * 1e-3),
-                _g(s.apex_deg) + ("" if s.uniform else " (secant)"),
+                _g(s.apex_deg)
+                + ("" if s.uniform else " (secant)")
+                + (" folds" if s.folds_back else ""),
                 f"{_g(s.apex_range_deg[0])}..{_g(s.apex_range_deg[1])}",
                 _g(s.height * 1e3),
                 _g(s.base_radius * 1e3),
