@@ -20,7 +20,7 @@ sheets:
   recto: tpu-nylon-90
   verso: tpu-nylon-90
 patches:
-  pet100: {material: pet-100}
+  pet100: {material: pet-100, margin: "0.5 mm"}  # patches reach the inner end of every spoke
 network:
   layout: radial
   inner_radius: "42 mm"

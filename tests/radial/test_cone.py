@@ -194,3 +194,33 @@ def test_contact_between_spokes_is_found_outwards(write_radial):
     assert np.array_equal(rod[0].lam, reduced[0].lam)
     assert np.array_equal(rod[1].lam[~touching], reduced[1].lam[~touching])
     assert rod[1].folds_back  # lambda falls faster than 1/rho here: reported, not hidden
+
+
+def test_spokes_are_bare_where_the_drawn_patches_do_not_reach(write_radial):
+    """Patches inset by their margin vanish near the inner seal: the model and the SVG agree."""
+    from tubenet_cli.fabrication.radial_seams import radial_pattern
+    from tubenet_cli.network.cone import patched
+
+    path = write_radial(
+        extra="patches: {pet: {material: pet-100}}\n",  # margin 1.5 mm
+        stiffening="{patch: pet, faces: {alternate: 2}}",
+    )
+    design, _ = load_radial(path)
+    net = design.radial
+    start = (2 * 1.5e-3 + net.seam_width) / net.dtheta  # W(rho) = 2 margin
+    assert net.rho_a < start < net.rho_b
+    drawn = min(
+        np.hypot(*np.asarray(p.outline.exterior.coords).T).min()
+        for p in radial_pattern(design).patches
+    )
+    assert drawn * 1e-3 == pytest.approx(start, abs=0.5e-3)
+    state = predict_cone(design, [50e3]).states[0]
+    bare = [
+        k for k, rho in enumerate(state.rho) if not patched(design, net.width(max(rho, net.rho_a)))
+    ]
+    assert bare and len(bare) < len(state.rho) - 5
+    for k in bare:
+        width = net.width(max(state.rho[k], net.rho_a))
+        sec = cross_section(50e3 * width**3 / design.strip.recto.bending_stiffness, 1.0)
+        assert state.lam[k] == pytest.approx(sec.w_eff, rel=1e-6)
+    assert state.steep or state.folds_back  # the step in lambda at the patch ends is flagged

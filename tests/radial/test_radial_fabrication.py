@@ -143,3 +143,55 @@ def test_the_rrf_checker_accepts_the_gcode_and_it_reproduces_the_pattern(path):
     assert result.gcode is not None
     assert check_rrf(result.gcode, seal_z=design.strip.rig.seal_height * 1e3) == []
     assert_reproduces(result.gcode, result.pattern, design.strip.rig)
+
+
+@pytest.mark.parametrize(("ext", "scale"), [(".glb", 1.0), (".stl", 1e3), (".obj", 1e3)])
+def test_predict_exports_the_cone_watertight_in_its_units(ext, scale, tmp_path):
+    import trimesh
+
+    out = tmp_path / f"cone{ext}"
+    args = ["predict", str(DESIGNS[0]), "-p", "100kPa", "--export", str(out), "--json"]
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.output
+    import json
+
+    cone = json.loads(result.stdout)["pressures"][0]["cone"]
+    loaded = trimesh.load(str(out), force="mesh")
+    assert loaded.is_watertight
+    r_max = np.hypot(loaded.vertices[:, 0], loaded.vertices[:, 1]).max() / scale  # m
+    assert cone["base_radius_mm"] * 1e-3 < r_max < cone["base_radius_mm"] * 1e-3 + 0.02
+    z_span = np.ptp(loaded.vertices[:, 2]) / scale
+    assert z_span == pytest.approx(cone["height_mm"] * 1e-3, abs=0.02)
+
+
+def test_predict_json_contract_at_full_precision():
+    import json
+
+    from tubenet_cli.network.cone import predict_cone
+
+    result = CliRunner().invoke(main, ["predict", str(DESIGNS[1]), "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    states = predict_cone(_design(DESIGNS[1])).states
+    assert [p["pressure_kpa"] for p in data["pressures"]] == [20.0, 50.0, 100.0]
+    for entry, state in zip(data["pressures"], states, strict=True):
+        cone = entry["cone"]
+        assert cone["apex_angle_deg"] == state.apex_deg  # exactly: no rounding
+        assert cone["height_mm"] == state.height * 1e3
+        assert cone["base_radius_mm"] == state.base_radius * 1e3
+        assert cone["meridian_mm"][0] == [state.radius[0] * 1e3, state.z[0] * 1e3]
+        assert len(cone["meridian_mm"]) == len(state.rho)
+        assert cone["meridian_mm"][-1][1] == 0.0  # z = 0 on the outer seal
+    assert data["targets"] == []
+
+
+def test_predict_table_and_csv_and_plot(tmp_path):
+    table = CliRunner().invoke(main, ["predict", str(DESIGNS[0])])
+    assert table.exit_code == 0 and "apex" in table.stdout and "base R" in table.stdout
+    csv_out = CliRunner().invoke(main, ["predict", str(DESIGNS[0]), "--csv", "-p", "50kPa"])
+    rows = csv_out.stdout.strip().splitlines()
+    # 33 spoke points from the inner seal (no hub) to the manifold, then the outer seal
+    assert rows[0].startswith("pressure_kpa,rho_mm,lambda") and len(rows) == 1 + 34
+    plot = tmp_path / "profile.svg"
+    result = CliRunner().invoke(main, ["predict", str(DESIGNS[0]), "--plot", str(plot)])
+    assert result.exit_code == 0 and plot.read_text().lstrip().startswith("<?xml")

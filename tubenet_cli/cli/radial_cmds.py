@@ -159,11 +159,13 @@ def _write_figures(prediction, design, plot_file, export_file, plot3d_file) -> N
     mesh = cone_mesh(state)
     kpa = f"{state.pressure / 1e3:.4g} kPa"
     if export_file:
-        from tubenet_cli.network.surface import EXPORT_FORMATS, export_bytes
+        from tubenet_cli.network.cone_mesh import cone_export
+        from tubenet_cli.network.surface import EXPORT_FORMATS
 
         kind = EXPORT_FORMATS[os.path.splitext(export_file)[1].lower()]
-        write_file(export_file, export_bytes([mesh], kind))
-        warn(f"wrote {export_file} (the cone at {kpa})")
+        unit = "m" if kind == "glb" else "mm"
+        write_file(export_file, cone_export(mesh, kind))
+        warn(f"wrote {export_file} (the cone at {kpa}, {unit})")
     if plot3d_file:
         from tubenet_cli.network.view3d import render_3d
 

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.design.layout import Zone
+from tubenet_cli.design.layout import Tube, Zone
 from tubenet_cli.design.radial import RadialDesign
 from tubenet_cli.network.predict import predict_network
 
@@ -42,6 +42,7 @@ __all__ = [
     "ConePrediction",
     "predict_cone",
     "cone_state",
+    "patched",
     "meridian",
     "UNIFORM",
     "GRID",
@@ -132,10 +133,27 @@ def _grid(design: RadialDesign, points: int) -> np.ndarray:
     return np.unique(np.concatenate([[net.rho_in], inner, [net.rho_out]]))
 
 
+def patched(design: RadialDesign, width: float) -> bool:
+    """A patch is there at spoke width ``width`` (m): W - 2 margin > 0, as drawn (inset)."""
+    patches = [t.patch for t in design.strip.network.tubes if t.patch is not None]
+    return bool(patches) and width - 2.0 * patches[0].margin > 0.0
+
+
+def _bare(tube: Tube, strip) -> Tube:  # type: ignore[no-untyped-def]
+    b_r, b_v = strip.recto.bending_stiffness, strip.verso.bending_stiffness
+    return dataclasses.replace(tube, b_recto=b_r, b_verso=b_v, patch=None)
+
+
 def _period_design(design: RadialDesign, width: float):
-    """The spoke strip cut to three periods of faces, every tube ``width`` wide."""
+    """The spoke strip cut to three periods of faces, every tube ``width`` wide.
+
+    Where the patches do not reach (a spoke narrower than twice their margin, near
+    the inner seal) the spokes are bare: one symmetric tube per period.
+    """
     strip, p = design.strip, design.radial.period
     spokes = strip.network.tubes
+    if not patched(design, width):
+        spokes, p = tuple(_bare(t, strip) for t in spokes), 1
     tubes = tuple(
         dataclasses.replace(spokes[i % len(spokes)], index=i, zone="main", width=width)
         for i in range(3 * p)
@@ -146,7 +164,7 @@ def _period_design(design: RadialDesign, width: float):
 
 def _spoke_row(design: RadialDesign, width: float, pressures, contact_model: str):
     """Per pressure (lambda, max P*, mean H_eff, contact) at one spoke width."""
-    p = design.radial.period
+    p = design.radial.period if patched(design, width) else 1
     prediction = predict_network(
         _period_design(design, width), pressures, contact_model=contact_model, opening=False
     )

@@ -15,7 +15,14 @@ import numpy as np
 from tubenet_cli.network.cone import ConeState
 from tubenet_cli.network.surface import TubeMesh
 
-__all__ = ["cone_mesh", "fit_apex_deg", "write_profile_plot", "MIN_WALL", "SEGMENTS"]
+__all__ = [
+    "cone_mesh",
+    "cone_export",
+    "fit_apex_deg",
+    "write_profile_plot",
+    "MIN_WALL",
+    "SEGMENTS",
+]
 
 MIN_WALL = 0.2e-3
 """Thinnest wall of the exported solid, m (a flat sheet still has a volume)."""
@@ -61,6 +68,20 @@ def cone_mesh(state: ConeState, segments: int = SEGMENTS) -> TubeMesh:
         ]
     )
     return TubeMesh(0, "cone", vertices, faces)
+
+
+def cone_export(mesh: TubeMesh, file_type: str) -> bytes:
+    """The cone as ``glb`` (glTF's unit, metres, one node ``cone``), or ``stl`` / ``obj`` in mm."""
+    if file_type != "glb":
+        from tubenet_cli.network.surface import export_bytes
+
+        return export_bytes([mesh], file_type)
+    import trimesh
+
+    scene = trimesh.Scene()
+    solid = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=False)
+    scene.add_geometry(solid, node_name="cone", geom_name="cone")
+    return bytes(scene.export(file_type="glb"))
 
 
 def fit_apex_deg(vertices: np.ndarray) -> float:
