@@ -195,3 +195,12 @@ def test_predict_table_and_csv_and_plot(tmp_path):
     plot = tmp_path / "profile.svg"
     result = CliRunner().invoke(main, ["predict", str(DESIGNS[0]), "--plot", str(plot)])
     assert result.exit_code == 0 and plot.read_text().lstrip().startswith("<?xml")
+
+
+def test_a_hub_alone_feeds_every_spoke_through_spoke_0(write_radial):
+    design, _ = load_radial(write_radial(manifold=None, hub='"3 mm"'))
+    pattern = radial_pattern(design)
+    pieces = [p for p in polygons_of(pattern.air) if p.area > 0.5]
+    assert len(pieces) == 1 and air_problems(design.strip, pattern) == []
+    result = radial_preflight(design)
+    assert result.errors == [] and result.gcode is not None
