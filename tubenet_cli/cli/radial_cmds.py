@@ -64,8 +64,16 @@ def radial_check(path: str, targets: bool = False) -> tuple[list[Problem], tuple
     return problems, ()
 
 
-def _load_or_exit(path: str) -> RadialDesign:
-    from tubenet_cli.design.radial import load_radial
+def _load_or_exit(path: str, model_range_errors: bool = False) -> RadialDesign:
+    """The design, its warnings on stderr; on errors print them and exit 1.
+
+    With ``model_range_errors`` (``predict``) stiffness outside the cross-section
+    model is an error, as for strips (``common.load_or_exit``).
+    """
+    import dataclasses
+
+    from tubenet_cli.design.checks import model_range_findings
+    from tubenet_cli.design.radial import load_radial, spoke_words
 
     try:
         design, warnings = load_radial(path)
@@ -73,8 +81,18 @@ def _load_or_exit(path: str) -> RadialDesign:
         for problem in error.problems:
             warn(str(problem))
         sys.exit(1)
+    outside = set()
+    if model_range_errors:
+        outside = {spoke_words(f.message) for f in model_range_findings(design.strip)}
+    refused = 0
     for problem in warnings:
+        if problem.message in outside:
+            problem = dataclasses.replace(problem, severity="error")
+            refused += 1
         warn(str(problem))
+    if refused:
+        warn(f"{design.source}: outside the cross-section model; nothing predicted")
+        sys.exit(1)
     return design
 
 
@@ -102,7 +120,7 @@ def radial_predict(
 
     output = options.get("output")
     fmt = output_format(output, options.get("as_json", False), options.get("as_csv", False))
-    design = _load_or_exit(design_file)
+    design = _load_or_exit(design_file, model_range_errors=True)
     from tubenet_cli.fabrication.preflight import as_warnings
 
     for problem in as_warnings(_fabrication(design, text=False)[1]):
@@ -114,7 +132,12 @@ def radial_predict(
             f"--export writes one shape: give exactly one --pressure (got {len(chosen)} pressures)"
         )
     try:
-        prediction = predict_cone(design, chosen, contact_model=options.get("contact_model", "rod"))
+        prediction = predict_cone(
+            design,
+            chosen,
+            contact_model=options.get("contact_model", "rod"),
+            direct=bool(options.get("direct", False)),
+        )
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     from tubenet_cli.intent.radial_targets import cone_targets

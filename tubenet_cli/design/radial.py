@@ -24,7 +24,7 @@ from pydantic import ValidationError
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
 from tubenet_cli.design.radial_spec import RadialDesignSpec, RadialNetworkSpec
-from tubenet_cli.design.schema import NetworkSpec, TubesSpec
+from tubenet_cli.design.schema import DesignSpec, NetworkSpec, TubesSpec
 from tubenet_cli.design.yaml_source import Positions
 
 __all__ = [
@@ -34,6 +34,7 @@ __all__ = [
     "load_radial_data",
     "is_radial_file",
     "spoke_count",
+    "spoke_words",
 ]
 
 TWO_PI = 2.0 * math.pi
@@ -153,8 +154,6 @@ def _strip_spec(spec: RadialDesignSpec) -> Any:
         stiffening=net.stiffening,
     )
     fields = {k: getattr(spec, k) for k in type(spec).model_fields if k != "network"}
-    from tubenet_cli.design.schema import DesignSpec
-
     return DesignSpec.model_construct(**fields, network=strip_net)
 
 
@@ -162,6 +161,11 @@ def _widened(strip: Design, width: float) -> Design:
     """The spoke strip with every tube ``width`` wide (seam centre lines), m."""
     tubes = tuple(dataclasses.replace(t, width=width) for t in strip.network.tubes)
     return dataclasses.replace(strip, network=dataclasses.replace(strip.network, tubes=tubes))
+
+
+def spoke_words(message: str) -> str:
+    """A strip check's message about tubes, worded for spokes."""
+    return message.replace("tubes ", "spokes ", 1).replace("tube ", "spoke ", 1)
 
 
 def _to_problems(findings: list[Any], pos: Positions, source: str) -> list[Problem]:
@@ -172,7 +176,7 @@ def _to_problems(findings: list[Any], pos: Positions, source: str) -> list[Probl
         path = tuple(f.path)
         if path[:2] == ("network", "tubes"):
             path = ("network", "spokes")
-        message = f.message.replace("tubes ", "spokes ", 1).replace("tube ", "spoke ", 1)
+        message = spoke_words(f.message)
         out.append(_located(dataclasses.replace(f, path=path, message=message), pos, source))
     return out
 

@@ -162,11 +162,15 @@ def _period_design(design: RadialDesign, width: float):
     return dataclasses.replace(strip, network=network)
 
 
-def _spoke_row(design: RadialDesign, width: float, pressures, contact_model: str):
+def _spoke_row(design: RadialDesign, width: float, pressures, contact_model: str, direct: bool):
     """Per pressure (lambda, max P*, mean H_eff, contact) at one spoke width."""
     p = design.radial.period if patched(design, width) else 1
     prediction = predict_network(
-        _period_design(design, width), pressures, contact_model=contact_model, opening=False
+        _period_design(design, width),
+        pressures,
+        contact_model=contact_model,
+        opening=False,
+        direct=direct,
     )
     rows = []
     for state in prediction.states:
@@ -223,6 +227,7 @@ def predict_cone(
     *,
     contact_model: str = "rod",
     points: int = GRID,
+    direct: bool = False,
 ) -> ConePrediction:
     """The meridian, apex angle, height and base radius at every pressure.
 
@@ -232,13 +237,14 @@ def predict_cone(
         contact_model: after neighbouring spokes touch, "rod" or "reduced"
             (as :func:`tubenet_cli.network.predict.predict_network`).
         points: radial grid points over the spokes.
+        direct: solve every contact point directly (``predict_network``'s ``direct``).
     """
     chosen = sorted(float(p) for p in (design.pressures if pressures is None else pressures))
     net = design.radial
     rho = _grid(design, points)
     spoke_rho = np.clip(rho, net.rho_a, net.rho_b)  # rings: lambda of the nearest spoke end
     widths = sorted({float(net.width(r)) for r in spoke_rho})
-    rows = {w: _spoke_row(design, w, chosen, contact_model) for w in widths}
+    rows = {w: _spoke_row(design, w, chosen, contact_model, direct) for w in widths}
     states = []
     for k, pressure in enumerate(chosen):
         cols = list(zip(*(rows[float(net.width(r))][k] for r in spoke_rho), strict=True))
