@@ -100,7 +100,9 @@ def test_every_gcode_circle_replays_onto_its_circle(path, tmp_path):
     result = CliRunner().invoke(main, ["gcode", str(path), "-o", str(out)])
     assert result.exit_code == 0, result.output
     text = out.read_text()
-    ox, oy = map(float, re.search(r"pattern origin on the bed X([\d.]+) Y([\d.]+)", text).groups())
+    plan = radial_preflight(_design(path), text=False).plan
+    assert plan is not None
+    ox, oy = plan.origin  # the bed position of the pattern's (0, 0), the circles' centre
     strokes, _ = read_program(text, seal_z=0.0)
     design = _design(path)
     worst_vertex = worst_chord = 0.0
