@@ -34,7 +34,7 @@ from tubenet_cli.fabrication.seams import CUT_MARGIN, MARK_ARM, MM, _air, _as_ar
 __all__ = ["CHORD", "radial_pattern", "ring_points", "seam_angles"]
 
 CHORD = 0.02
-"""Largest distance, mm, between a circle and its polyline (stated bound: <= 0.05 mm)."""
+"""Largest distance, mm, between a circle and its polyline (the G-code adds its 0.001 mm rounding; bound 0.05 mm)."""
 TWO_PI = 2.0 * math.pi
 
 
