@@ -2,7 +2,12 @@
 # The period-3 alternating lifter (paper Fig. 5a): PET patches on the recto
 # of three tubes, then on the verso of the next three, and so on. The
 # surface undulates and the part shrinks along its length:
-# L/L0 = (W_eff / (n W)) cos(phi) sin(n phi) / sin(phi), n = 3.
+# L/L0 = (W_eff / (n W)) cos(phi) sin(n phi) / sin(phi), n = 3 (as printed;
+# tubenet's chain of chords drops the cos(phi) factor, see the README).
+# Stroke after contact (Supp. G): L/L0 falls to 0.159 at 800 kPa, just past
+# first contact (745 kPa), and rises again to 0.176 at 1 MPa in the rod model
+# with contact: no more stroke beyond contact (and seams of these sheets are
+# not expected to hold such pressures: see the seam-pressure warning).
 format: 1
 name: alternating-lifter
 description: Twelve 12 mm tubes, PET 100 um patches alternating every 3 tubes.

@@ -5,6 +5,10 @@
 # pull case). The tube width and the alternation period are free;
 # `tubenet design` picks them:
 #   tubenet design designs/goals/lifter.yaml -o designs/lifter.yaml
+# After contact the stroke plateaus (Supp. G): for the solved design the rod
+# model with contact gives L/L0 = 0.510 at 266 kPa, first contact at 270 kPa,
+# then 0.513 at 332 kPa and 0.534 at 1 MPa (the junction angles fall once
+# the neighbours push back), so pressure beyond contact buys no more stroke.
 format: 1
 name: lifter
 description: Alternating lifter (paper Fig. 5a) with a 30 % stroke at 60 kPa.
