@@ -27,6 +27,10 @@ Two resultants are returned:
   (0, 0, M*): the torque travels along the network (PHYSICS-NOTES, "The
   junction after contact"). A solution that forgets the wall's counter-torque
   fails it by -M_wall.
+
+The primitives (:func:`dense_piece`, :func:`pressure_load`, :func:`internal_load`,
+:func:`point_load`, :func:`centre_cut_load`) also serve the pair balance of
+:mod:`.contact_pair_balance`.
 """
 
 from __future__ import annotations
@@ -37,12 +41,19 @@ import numpy as np
 
 from tubenet_cli.physics.collocation import hermite_resample
 from tubenet_cli.physics.contact_path import PathState
-from tubenet_cli.physics.pieces import KA, TH, N, T, X, Y, rod_rhs
+from tubenet_cli.physics.pieces import KA, TH, N, Piece, T, X, Y, rod_rhs
 
-__all__ = ["HalfSectionBalance", "half_section_balance"]
+__all__ = [
+    "HalfSectionBalance",
+    "half_section_balance",
+    "dense_piece",
+    "pressure_load",
+    "internal_load",
+    "point_load",
+    "centre_cut_load",
+]
 
 _SUB = 8  # Simpson sub-intervals per mesh interval (even)
-_SIMPSON = np.array([1.0] + [4.0, 2.0] * (_SUB // 2 - 1) + [4.0, 1.0]) / (3.0 * _SUB)
 
 
 @dataclass(frozen=True)
@@ -54,73 +65,82 @@ class HalfSectionBalance:
     loads: dict[str, np.ndarray]
 
 
+def dense_piece(piece: Piece, y: np.ndarray, q: np.ndarray, p_star: float):
+    """(s, states) on the Hermite interpolant, ``_SUB`` equal steps per mesh interval."""
+    lo, hi = piece.bounds(q)
+    fine = np.linspace(0.0, 1.0, _SUB + 1)[:-1]
+    tau = np.concatenate(
+        [(piece.tau[:-1, None] + np.diff(piece.tau)[:, None] * fine).ravel(), [1.0]]
+    )
+    slopes = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
+    return lo + (hi - lo) * tau, hermite_resample(piece.tau, y, tau, slopes)
+
+
 def _moment(arm_x, arm_y, fx, fy):
     return arm_x * fy - arm_y * fx
 
 
-def _pressure(state: PathState, junction: np.ndarray) -> np.ndarray:
-    """-sigma P* n integrated along every piece of rod (Simpson on the Hermite interpolant)."""
-    total = np.zeros(3)
-    fine = np.linspace(0.0, 1.0, _SUB + 1)
-    for piece, y in zip(state.system.pieces, state.sol.states, strict=True):
-        lo, hi = piece.bounds(state.q)
-        tau = piece.tau
-        dtau = np.diff(tau)
-        points = tau[:-1, None] + dtau[:, None] * fine  # (intervals, SUB + 1)
-        slopes = (hi - lo) * rod_rhs(y, state.p_star, piece.sign, piece.stiff)
-        dense = hermite_resample(tau, y, points.ravel(), slopes).reshape(6, *points.shape)
-        th = dense[TH]
-        fx = -piece.sign * state.p_star * -np.sin(th)
-        fy = -piece.sign * state.p_star * np.cos(th)
-        mz = _moment(dense[X] - junction[0], dense[Y] - junction[1], fx, fy)
-        weights = (hi - lo) * dtau[:, None] * _SIMPSON
-        total += [np.sum(weights * fx), np.sum(weights * fy), np.sum(weights * mz)]
-    return total
+def pressure_load(s: np.ndarray, y: np.ndarray, density: float, junction) -> np.ndarray:
+    """(F_x, F_y, M about ``junction``) of the normal load ``density`` * n along (s, y).
+
+    Composite Simpson over consecutive pairs of steps of :func:`dense_piece`'s samples.
+    """
+    fx, fy = -density * np.sin(y[TH]), density * np.cos(y[TH])
+    values = np.vstack([fx, fy, _moment(y[X] - junction[0], y[Y] - junction[1], fx, fy)])
+    h = np.diff(s)[::2]
+    return np.sum(h / 3.0 * (values[:, :-2:2] + 4.0 * values[:, 1:-1:2] + values[:, 2::2]), axis=1)
 
 
-def _point_load(force: np.ndarray, at: np.ndarray, junction: np.ndarray) -> np.ndarray:
-    return np.array([force[0], force[1], _moment(*(at - junction), *force)])
-
-
-def _internal(y: np.ndarray) -> np.ndarray:
-    """Internal force F = N t + T n of a rod state (6,)."""
+def internal_load(y: np.ndarray, stiff: float) -> np.ndarray:
+    """(F_x, F_y, M) of a rod state (6,): F = N t + T n, M = kappa B/B+ = kappa / stiff."""
     c, s = np.cos(y[TH]), np.sin(y[TH])
-    return np.array([y[N] * c - y[T] * s, y[N] * s + y[T] * c])
+    return np.array([y[N] * c - y[T] * s, y[N] * s + y[T] * c, y[KA] / stiff])
+
+
+def point_load(force, at, junction) -> np.ndarray:
+    """(F_x, F_y, M about ``junction``) of the force ``force`` applied at ``at``."""
+    return np.array([force[0], force[1], _moment(at[0] - junction[0], at[1] - junction[1], *force)])
+
+
+def _at(y: np.ndarray) -> np.ndarray:
+    return np.array([y[X], y[Y]])
+
+
+def centre_cut_load(plus0, minus0, ratio: float, p_star: float, junction):
+    """(rods, passed on): the centre cut's load on the half section from the rods'
+    mid-point states, and the net load (rods and gas) it passes on across the cut."""
+    rods = np.zeros(3)
+    for y, stiff in ((plus0, 1.0), (minus0, ratio)):
+        load = internal_load(y, stiff)
+        rods -= point_load(load[:2], _at(y), junction) + [0.0, 0.0, load[2]]
+    chord = _at(minus0) - _at(plus0)  # the cut line, stiff to soft mid point
+    gas = p_star * np.array([chord[1], -chord[0]])  # pushes into the half section
+    return rods, -(rods + point_load(gas, 0.5 * (_at(plus0) + _at(minus0)), junction))
 
 
 def half_section_balance(state: PathState) -> HalfSectionBalance:
     """Resultants of the loads on the half section of a contact solution (module docstring)."""
     plus, first, last = state.sol.states
-    stiff_plus, stiff_minus = (p.stiff for p in (state.system.pieces[0], state.system.pieces[1]))
-    junction = np.array([plus[X, -1], plus[Y, -1]])
+    ratio = state.system.pieces[1].stiff
+    junction = _at(plus[:, -1])
     phi = float(plus[TH, -1])
     e_u = np.array([np.cos(phi), np.sin(phi)])
-    loads = {"pressure": _pressure(state, junction)}
-    cut = np.zeros(3)
-    for y, stiff in ((plus[:, 0], stiff_plus), (first[:, 0], stiff_minus)):
-        cut += _point_load(-_internal(y), y[[X, Y]], junction) - [0.0, 0.0, y[KA] / stiff]
-    loads["centre_cut"] = cut
-    seam = np.zeros(3)
-    for y, stiff in ((plus[:, -1], stiff_plus), (last[:, -1], stiff_minus)):
-        seam += [*_internal(y), y[KA] / stiff]
-    loads["seam"] = seam
-    start, end = first[[X, Y], -1], last[[X, Y], 0]
+    pressure = np.zeros(3)
+    for piece, y in zip(state.system.pieces, state.sol.states, strict=True):
+        s, dense = dense_piece(piece, y, state.q, state.p_star)
+        pressure += pressure_load(s, dense, -piece.sign * state.p_star, junction)
+    cut, passed_on = centre_cut_load(plus[:, 0], first[:, 0], ratio, state.p_star, junction)
+    seam = internal_load(plus[:, -1], 1.0) + internal_load(last[:, -1], ratio)
+    start, end = _at(first[:, -1]), _at(last[:, 0])
     if state.kind == "point":
-        wall = _point_load(-state.q[1] * e_u, start, junction)
+        wall = point_load(-state.q[1] * e_u, start, junction)
     else:
         f1, f2 = -first[T, -1], state.q[2]
         length = float(state.q[1] - state.q[0])
         middle = 0.5 * (start + end)
-        wall = _point_load(-f1 * e_u, start, junction) + _point_load(-f2 * e_u, end, junction)
-        wall += _point_load(-state.p_star * length * e_u, middle, junction)
+        wall = point_load(-f1 * e_u, start, junction) + point_load(-f2 * e_u, end, junction)
+        wall += point_load(-state.p_star * length * e_u, middle, junction)
         # the gas pushes the straight segment outwards (n = e_u) as hard as the wall pushes back
-        loads["pressure"] = loads["pressure"] + _point_load(
-            state.p_star * length * e_u, middle, junction
-        )
-    loads["wall"] = wall
-    rods = loads["pressure"] + cut + seam + wall
-    chord = first[[X, Y], 0] - plus[[X, Y], 0]  # centre cut line, stiff to soft mid point
-    gas = state.p_star * np.array([chord[1], -chord[0]])  # pushes into the half section
-    mid = 0.5 * (first[[X, Y], 0] + plus[[X, Y], 0])
-    centre_cut = cut + _point_load(gas, mid, junction)
-    return HalfSectionBalance(rods=rods, centre_cut=-centre_cut, loads=loads)
+        pressure += point_load(state.p_star * length * e_u, middle, junction)
+    loads = {"pressure": pressure, "centre_cut": cut, "seam": seam, "wall": wall}
+    return HalfSectionBalance(rods=pressure + cut + seam + wall, centre_cut=passed_on, loads=loads)

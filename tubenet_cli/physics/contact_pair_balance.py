@@ -25,43 +25,17 @@ from typing import Any
 
 import numpy as np
 
-from tubenet_cli.physics.collocation import hermite_resample
+from tubenet_cli.physics.contact_balance import (
+    centre_cut_load,
+    dense_piece,
+    internal_load,
+    pressure_load,
+)
 from tubenet_cli.physics.contact_pair import to_common
 from tubenet_cli.physics.contact_pair_path import PairState, reactions
-from tubenet_cli.physics.pieces import KA, TH, N, T, X, Y, rod_rhs
+from tubenet_cli.physics.pieces import TH, T, X, Y
 
 __all__ = ["pair_balance", "pair_penetration"]
-
-_SUB = 8
-
-
-def _dense(piece, y, q, p_star):
-    lo, hi = piece.bounds(q)
-    fine = np.linspace(0.0, 1.0, _SUB + 1)[:-1]
-    tau = np.concatenate(
-        [(piece.tau[:-1, None] + np.diff(piece.tau)[:, None] * fine).ravel(), [1.0]]
-    )
-    dy = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
-    return lo + (hi - lo) * tau, hermite_resample(piece.tau, y, tau, dy)
-
-
-def _simpson(s, f):
-    """Composite Simpson over consecutive pairs of sub-intervals (``_SUB`` even)."""
-    h = np.diff(s)[::2]
-    return np.sum(h / 3.0 * (f[..., :-2:2] + 4.0 * f[..., 1:-1:2] + f[..., 2::2]), axis=-1)
-
-
-def _gas(s, y, load, p_star, junction):
-    """Force (2,) and moment about the junction of the load ``load`` * P* n along (s, y)."""
-    nx, ny = -np.sin(y[TH]), np.cos(y[TH])
-    fx, fy = load * p_star * nx, load * p_star * ny
-    px, py = y[X] - junction[X], y[Y] - junction[Y]
-    return _simpson(s, np.vstack([fx, fy, px * fy - py * fx]))
-
-
-def _cut(st, stiff):
-    c, sn = np.cos(st[TH]), np.sin(st[TH])
-    return st[N] * c - st[T] * sn, st[N] * sn + st[T] * c, st[KA] / stiff
 
 
 def _mapped_arc(a_s, a_y, state: PairState):
@@ -81,51 +55,31 @@ def _mapped_arc(a_s, a_y, state: PairState):
 
 
 def _half(state: PairState, tube: str) -> dict[str, Any]:
+    """One half's resultants, with the primitives of :mod:`.contact_balance`."""
     key, st, q = state.key, state.sol.states, state.q
     arc = state.kind == "arc"
-    b0 = state.b0
-    first = 0 if tube == "a" else b0
-    n_rod = 3 if (tube == "a" and arc) else 2
-    idx = list(range(first, first + 1 + n_rod))
+    first = 0 if tube == "a" else state.b0
+    idx = list(range(first, first + 1 + (3 if (tube == "a" and arc) else 2)))
     p_star = state.p_star * (1.0 if tube == "a" else key.p_scale)
     ratio = key.ratio_a if tube == "a" else key.ratio_b
-    junction = st[first][:, -1]
+    junction = st[first][[X, Y], -1]
     pressure = np.zeros(3)
-    for k in idx:
-        piece = state.system.pieces[k]
-        s, y = _dense(piece, st[k], q, state.p_star)
-        load = -1.0 if k == first else 1.0  # stiff rod -P* n, soft rod (incl. arc) +P* n
-        pressure += _gas(s, y, load, p_star, junction)
+    for k in idx:  # stiff rod -P* n, soft rod (the common arc included) +P* n
+        s, y = dense_piece(state.system.pieces[k], st[k], q, state.p_star)
+        pressure += pressure_load(s, y, (-1.0 if k == first else 1.0) * p_star, junction)
     if tube == "b" and arc:
-        s, y = _dense(state.system.pieces[2], st[2], q, state.p_star)
-        s, y = _mapped_arc(s, y, state)
-        pressure += _gas(s, y, 1.0, p_star, junction)
-    force, moment = pressure[:2].copy(), float(pressure[2])
-    for rod, stiff in ((st[first][:, 0], 1.0), (st[first + 1][:, 0], ratio)):
-        fx, fy, m = _cut(rod, stiff)
-        force -= (fx, fy)
-        moment -= m + (rod[X] - junction[X]) * fy - (rod[Y] - junction[Y]) * fx
+        s, y = dense_piece(state.system.pieces[2], st[2], q, state.p_star)
+        pressure += pressure_load(*_mapped_arc(s, y, state), p_star, junction)
+    cut, passed_on = centre_cut_load(st[first][:, 0], st[first + 1][:, 0], ratio, p_star, junction)
     ends = (st[first][:, -1], st[idx[-1]][:, -1])
-    for rod, stiff in zip(ends, (1.0, ratio), strict=True):
-        fx, fy, m = _cut(rod, stiff)
-        force += (fx, fy)
-        moment += m
+    seam = internal_load(ends[0], 1.0) + internal_load(ends[1], ratio)
     react = reactions(state)[0 if tube == "a" else 1]
-    rods = np.array([*(force + react[:2]), moment + react[2]])
-    p0, m0 = st[first][:, 0], st[first + 1][:, 0]
-    cut = np.zeros(3)  # what the other half of the tube exerts across the cut, about J
-    for rod, stiff in ((p0, 1.0), (m0, ratio)):
-        fx, fy, m = _cut(rod, stiff)
-        cut -= (fx, fy, m + (rod[X] - junction[X]) * fy - (rod[Y] - junction[Y]) * fx)
-    gx, gy = p_star * (m0[Y] - p0[Y]), -p_star * (m0[X] - p0[X])  # gas across the cut line
-    mx, my = 0.5 * (m0[X] + p0[X]) - junction[X], 0.5 * (m0[Y] + p0[Y]) - junction[Y]
-    cut += (gx, gy, mx * gy - my * gx)
-    t_sum = ends[0][T] + ends[1][T] - react[0] * np.sin(junction[TH])
+    t_sum = ends[0][T] + ends[1][T] - react[0] * np.sin(st[first][TH, -1])
     return {
-        "rods": rods,
-        "centre_cut": -cut,
+        "rods": pressure + cut + seam + np.asarray(react),
+        "centre_cut": passed_on,
         "scale": float(np.max(np.abs(pressure))),
-        "t_sum": float(abs(t_sum + react[1] * np.cos(junction[TH]))),
+        "t_sum": float(abs(t_sum + react[1] * np.cos(st[first][TH, -1]))),
     }
 
 
@@ -165,7 +119,7 @@ def pair_penetration(state: PairState) -> float:
     curves: dict[str, list[np.ndarray]] = {"a": [], "b": []}
     for k, piece in enumerate(state.system.pieces):
         tube = "a" if k < b0 else "b"
-        _, y = _dense(piece, st[k], q, state.p_star)
+        _, y = dense_piece(piece, st[k], q, state.p_star)
         u, v, _ = to_common(y, st[0 if tube == "a" else b0][:, -1], key, tube)
         curves[tube].append(np.vstack([u, v]))
     levels = np.unique(np.concatenate([c[1] for c in curves["a"] + curves["b"]]))
