@@ -69,7 +69,8 @@ def _half(state: PairState, tube: str) -> dict[str, Any]:
         pressure += pressure_load(s, y, (-1.0 if k == first else 1.0) * p_star, junction)
     if tube == "b" and arc:
         s, y = dense_piece(state.system.pieces[2], st[2], q, state.p_star)
-        pressure += pressure_load(*_mapped_arc(s, y, state), p_star, junction)
+        s_b, y_b = _mapped_arc(s, y, state)
+        pressure += pressure_load(s_b, y_b, p_star, junction)
     cut, passed_on = centre_cut_load(st[first][:, 0], st[first + 1][:, 0], ratio, p_star, junction)
     ends = (st[first][:, -1], st[idx[-1]][:, -1])
     seam = internal_load(ends[0], 1.0) + internal_load(ends[1], ratio)
