@@ -1,4 +1,4 @@
-"""What the ``tubenet`` entry point sets for its process (README, "Start-up")."""
+"""What the ``tubenet`` entry point sets for its process (docs/development.md, "Start-up")."""
 
 import json
 import os

@@ -1,4 +1,4 @@
-"""The rig plausibility table: every ranged key checked, the README in sync, the paper inside."""
+"""The rig plausibility table: every ranged key checked, docs/fabrication.md in sync, the paper inside."""
 
 from __future__ import annotations
 
@@ -12,8 +12,8 @@ from tubenet_cli.fabrication.rig_limits import RIG_LIMITS, limits_table, rig_pro
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_the_readme_prints_the_table():
-    readme = (ROOT / "README.md").read_text()
+def test_the_fabrication_doc_prints_the_table():
+    readme = (ROOT / "docs" / "fabrication.md").read_text()
     for key, hard, typical, source in limits_table():
         assert f"| `{key}` | {hard} | {typical} | {source} |" in readme
 

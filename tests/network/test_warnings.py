@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[2]
 W = 15 * MM
 B_PATCH = 10e-3
 # the slenderness limit of each sheet (radius of curvature of the rod model >= 10 t,
-# physics/slenderness.py, README "Slenderness"): recto is the soft face, verso the stiff one
+# physics/slenderness.py, docs/model.md "Slenderness"): recto is the soft face, verso the stiff one
 RECTO_LIMIT = model_face_limit(B_PATCH, NYLON_160.bending_stiffness, NYLON_160.thickness, W, "soft")
 VERSO_LIMIT = model_face_limit(
     B_PATCH, NYLON_160.bending_stiffness, NYLON_160.thickness, W, "stiff"

@@ -1,4 +1,4 @@
-"""Slenderness limit (Supp. D, decision in the README): against the rod model's curvature."""
+"""Slenderness limit (Supp. D, decision in docs/model.md): against the rod model's curvature."""
 
 import math
 

@@ -85,13 +85,13 @@ def run() -> None:
     # OpenBLAS (numpy's and scipy's) starts one thread per core when numpy is imported:
     # 0.1 s of CPU per command for nothing, the linear algebra here being small (banded
     # LAPACK, dense systems of a few dozen unknowns). Set before numpy is imported; an
-    # explicit OPENBLAS_NUM_THREADS is respected (README, "Start-up").
+    # explicit OPENBLAS_NUM_THREADS is respected (docs/development.md, "Start-up").
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     # One command is one short process that allocates many long-lived objects (the modules
     # at start-up, a toolpath's moves) and next to no cyclic garbage: the cyclic collector's
     # passes re-scanned all of them (20 ms of `validate`, 0.2 s of a 1000-tube `svg`, 2.6 s
     # of a 5000-tube one). Reference counting still frees everything; peak memory measured
-    # unchanged (README, "Start-up").
+    # unchanged (docs/development.md, "Start-up").
     gc.disable()
     try:
         main(standalone_mode=True)

@@ -6,7 +6,7 @@ range and where it comes from. The paper's rig (Supp. B, "Soldering
 process"): v = 300 mm/min (of the order of 100 mm/min without the Teflon
 cover), T = 450 C, m = 300 g (about 3 N), a Weller WEETA 1.6 mm conical tip,
 one pass. Ranges that the paper does not give are tubenet's judgement and
-say so. README "Rig plausibility" prints the same table.
+say so. docs/fabrication.md "Rig plausibility" prints the same table.
 
 Units in the table are the display units (mm, mm/min, s, g, C); ``scale``
 converts the Rig's SI value to them. ``relative_to`` makes a range apply
@@ -155,7 +155,7 @@ def rig_problems(design: Design) -> list[Problem]:
 
 
 def limits_table() -> list[tuple[str, str, str, str]]:
-    """(key, hard range, typical range, source) rows, for the README and tests."""
+    """(key, hard range, typical range, source) rows, for docs/fabrication.md and tests."""
     rows = []
     for limit in RIG_LIMITS:
         key = limit.key + (f" - {limit.relative_to}" if limit.relative_to else "")

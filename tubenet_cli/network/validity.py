@@ -38,7 +38,7 @@ SheetLimit = tuple[int, str, float]
 def sheet_limits(tubes: Sequence[Tube]) -> tuple[SheetLimit, ...]:
     """The slenderness threshold of each face of each tube (faces of unknown thickness skipped).
 
-    The rod model's own curvature (``physics.slenderness``, README "Slenderness").
+    The rod model's own curvature (``physics.slenderness``, docs/model.md "Slenderness").
     """
     from tubenet_cli.physics.slenderness import model_face_limit
 

@@ -1,4 +1,4 @@
-"""Slenderness limit from the rod model's own curvature (Supp. D, decided in the README).
+"""Slenderness limit from the rod model's own curvature (Supp. D, decided in docs/model.md).
 
 Supp. D: rod theory holds while the smallest radius of curvature of each
 sheet stays at least 10 of its thicknesses (the text's "ratio of 10"). The
