@@ -4,18 +4,28 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 
 .DEFAULT_GOAL := help
-.PHONY: help system-deps install test lint format validate bench table contact-table opening-table mutate clean
+.PHONY: help system-deps install dev test lint format validate bench table contact-table opening-table mutate clean
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-12s %s\n", $$1, $$2}'
 
-install: system-deps ## create .venv and install tubenet with its dev tools (no root needed)
+install: ## create .venv and install tubenet with what a user needs (no root needed)
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 10))' 2>/dev/null || { \
 	  echo "tubenet needs Python >= 3.10 (with venv: python3-venv on Debian/Ubuntu); set PYTHON=..." >&2; exit 1; }
 	$(PYTHON) -m venv $(VENV)
+	rm -f $(VENV)/.dev-installed
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[dev]'
-	$(BIN)/python -m compileall -q tubenet_cli  # bytecode, as pip compiles a wheel's (README, Start-up)
+	$(BIN)/pip install --quiet --no-cache-dir .
+	@rm -rf build  # setuptools' wheel staging, not needed once installed
+
+dev: $(VENV)/.dev-installed ## add the development tools to .venv (pytest, ruff, mypy, ...); editable install
+
+$(VENV)/.dev-installed: pyproject.toml
+	@test -x $(BIN)/python || $(MAKE) --no-print-directory install
+	$(MAKE) --no-print-directory system-deps
+	$(BIN)/pip install --quiet -e '.[dev]' >/dev/null
+	$(BIN)/python -m compileall -q tubenet_cli  # bytecode, as pip compiles a wheel's (docs/development.md, Start-up)
+	@touch $@
 
 system-deps: ## optional Debian package for the SVG scale tests (rsvg-convert); never fails
 	@command -v rsvg-convert >/dev/null 2>&1 || { \
@@ -24,10 +34,10 @@ system-deps: ## optional Debian package for the SVG scale tests (rsvg-convert); 
 	      || echo "could not install librsvg2-bin: the SVG scale tests will be skipped (CI requires them)" >&2; \
 	  else echo "optional: sudo apt install librsvg2-bin (rsvg-convert) to run the SVG scale tests; skipped without it" >&2; fi; }
 
-test: ## run the test suite
+test: dev ## run the test suite (installs the dev tools first)
 	$(BIN)/pytest
 
-lint: ## ruff (lint + format check) and mypy on the package
+lint: dev ## ruff (lint + format check) and mypy on the package
 	$(BIN)/ruff check tubenet_cli tests bench
 	$(BIN)/ruff format --check tubenet_cli tests bench
 	$(BIN)/mypy tubenet_cli
@@ -49,7 +59,7 @@ bench: ## run the benchmarks (results go to bench/RESULTS.md by hand)
 	$(BIN)/python bench/load_bench.py
 	$(BIN)/python bench/contact_bench.py
 
-mutate: ## mutation testing with mutmut, module by module, niced, one worker (slow; not in CI). MODULE=a.b SAMPLE=n
+mutate: dev ## mutation testing with mutmut, module by module, niced, one worker (slow; not in CI). MODULE=a.b SAMPLE=n
 	nice -n 15 $(BIN)/python bench/mutate.py $(MODULE) $(if $(SAMPLE),--sample $(SAMPLE))
 
 table: ## regenerate the shipped cross-section and slenderness tables (slow)
