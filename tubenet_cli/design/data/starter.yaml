@@ -58,8 +58,8 @@ inlet:
   side: right                     # the end of the network where the inlet is
 
 pressures:                        # gauge pressures to predict
-  values: ["10 kPa", "30 kPa"]
-  sweep: {{from: "5 kPa", to: "100 kPa", steps: 8, spacing: log}}
+  values: ["10 kPa", "20 kPa"]
+  sweep: {{from: "5 kPa", to: "25 kPa", steps: 5, spacing: log}}
 
 rig:                              # the soldering rig (paper Supp. B defaults)
   seam_speed: "300 mm/min"
