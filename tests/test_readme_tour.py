@@ -25,8 +25,13 @@ STEPS = tour_steps(README)
 
 
 @pytest.fixture(scope="module")
-def runs(tmp_path_factory) -> list[Run]:
-    return run_tour(STEPS, tmp_path_factory.mktemp("tour"))
+def workdir(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("tour")
+
+
+@pytest.fixture(scope="module")
+def runs(workdir) -> list[Run]:
+    return run_tour(STEPS, workdir)
 
 
 def test_the_readme_starts_with_the_two_commands():
@@ -66,9 +71,16 @@ def test_the_tour_prints_no_warning(runs):
         assert "warning [" not in run.stderr, (run.step.command, run.stderr)
 
 
-def test_the_tour_writes_the_files_it_names(runs, tmp_path_factory):
-    written = [line for r in runs for line in r.stderr.split("\n") if line.startswith("wrote ")]
-    assert {w.split()[1] for w in written} >= {"my-net.yaml", "shape.png", "shape.glb", "paper.svg"}
+def test_the_tour_writes_the_files_it_names(runs, workdir):
+    written = [
+        w.split()[1].rstrip(";")
+        for r in runs
+        for w in r.stderr.split("\n")
+        if w.startswith("wrote ")
+    ]
+    assert set(written) >= {"my-net.yaml", "shape.png", "shape.glb", "paper.svg", "lifter.yaml"}
+    for name in written:
+        assert (workdir / name).stat().st_size > 0, name
 
 
 def test_the_checker_finds_a_changed_figure():
