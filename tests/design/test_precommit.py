@@ -64,7 +64,9 @@ def test_the_targets_hook_fails_a_missed_target(tmp_path):
 
 
 def test_documented_rev_is_not_an_invented_tag():
-    text = (ROOT / "docs" / "development.md").read_text() + (ROOT / ".pre-commit-hooks.yaml").read_text()
+    text = (ROOT / "docs" / "development.md").read_text() + (
+        ROOT / ".pre-commit-hooks.yaml"
+    ).read_text()
     revs = re.findall(r"rev:\s*(\S+)", text)
     assert revs and all(r.startswith("<") for r in revs), revs  # a placeholder: pin your commit
     assert "v0.1.0" not in text

@@ -27,13 +27,12 @@ def _export(tmp_path, design: str, pressure: str, name: str):
     return out
 
 
-def test_stl_is_one_closed_tube_per_tube_and_the_predicted_size(tmp_path):
+def test_stl_is_one_closed_body_of_the_predicted_size(tmp_path):
     design = load_design(DESIGNS / "paper-12-tubes.yaml")
     state = predict_network(design, [10e3]).states[0]
     mesh = trimesh.load(_export(tmp_path, "paper-12-tubes.yaml", "10kPa", "s.stl"), force="mesh")
-    parts = mesh.split(only_watertight=False)
-    assert len(parts) == len(design.network.tubes)
-    assert all(p.is_watertight and p.is_winding_consistent and p.volume > 0 for p in parts)
+    assert mesh.body_count == 1 and mesh.is_watertight and mesh.is_winding_consistent
+    assert mesh.volume > 0
     lo, hi = mesh.bounds
     length = design.network.length * 1e3
     assert hi[0] - lo[0] == pytest.approx(length, rel=1e-9)  # straight tubes: the tube length
@@ -81,18 +80,20 @@ def test_pitched_zone_staggers_the_tubes_into_a_helix(tmp_path):
     lo, hi = mesh.bounds
     stagger = sum(t.width * math.tan(t.pitch_angle) for t in tubes[:-1])
     assert hi[0] - lo[0] == pytest.approx((design.network.length + stagger) * 1e3, rel=1e-6)
-    parts = mesh.split(only_watertight=False)
-    starts = sorted(p.bounds[0][0] for p in parts)
+    scene = trimesh.load(_export(tmp_path, "helix.yaml", "20kPa", "h.glb"))
+    starts = sorted(g.bounds[0][0] * 1e3 for g in scene.geometry.values())  # glb: metres
     steps = np.diff(starts)
     assert steps == pytest.approx(tubes[0].width * math.tan(tubes[0].pitch_angle) * 1e3, rel=1e-6)
 
 
-def test_glb_has_a_named_node_per_tube(tmp_path):
+def test_glb_has_a_named_node_per_tube_and_closes_as_a_whole(tmp_path):
     scene = trimesh.load(_export(tmp_path, "muscle-finger-gripper.yaml", "40kPa", "m.glb"))
     design = load_design(DESIGNS / "muscle-finger-gripper.yaml")
     assert len(scene.geometry) == len(design.network.tubes)
     assert "tube-0" in scene.geometry
-    assert all(g.is_watertight for g in scene.geometry.values())
+    whole = trimesh.util.concatenate(list(scene.geometry.values()))
+    whole.merge_vertices()
+    assert whole.is_watertight and whole.body_count == 1
 
 
 def test_export_refuses_formats_and_pressure_lists_without_writing(tmp_path):

@@ -44,11 +44,13 @@ def test_both_views_are_true_to_scale_around_the_meshes(meshes, monkeypatch):
     assert data.startswith(b"\x89PNG")
     points = np.vstack([m.vertices for m in meshes]) * 1e3
     lo, hi = points.min(axis=0), points.max(axis=0)
-    centre = (lo + hi) / 2
     perspective, end = fig.axes
-    for ax, span in ((perspective, np.max(hi - lo) / 2), (end, 0.6 * np.max((hi - lo)[1:]))):
+    extent = hi - lo
+    for ax, depth in ((perspective, extent[0]), (end, np.max(extent[1:]))):
         limits = [ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d()]
-        assert np.array(limits) == pytest.approx(np.column_stack([centre - span, centre + span]))
+        assert np.array(limits) == pytest.approx(np.column_stack([lo, hi]))  # framed on the shape
+        box = np.array(ax.get_box_aspect())  # the shape's proportions: equal scales
+        assert box / box[1] == pytest.approx(np.array([depth, *extent[1:]]) / extent[1])
         assert len(ax.collections) == len(meshes)
         for coll, mesh, colour in zip(ax.collections, meshes, plt.get_cmap("viridis")(
             np.linspace(0.15, 0.85, len(meshes))), strict=True):  # fmt: skip
@@ -65,6 +67,16 @@ def test_both_views_are_true_to_scale_around_the_meshes(meshes, monkeypatch):
     assert list(end.get_xticks()) == [] and len(perspective.get_xticks()) > 0
     assert (perspective._focal_length, end._focal_length) == (1, np.inf)  # end view: ortho
     assert fig.get_suptitle() == "a title" and fig._suptitle.get_fontsize() == 10
+
+
+def test_an_unreachable_shape_is_marked(meshes, monkeypatch):
+    caught = []
+    close = plt.close
+    monkeypatch.setattr(plt, "close", lambda fig=None: (caught.append(fig), close(fig)))
+    render_3d(meshes, "a title", "png", unreachable=["closes on itself"])
+    (fig,) = caught
+    assert "NOT REACHABLE: closes on itself" in fig.get_suptitle()
+    assert to_rgba(fig._suptitle.get_color()) == to_rgba("red")
 
 
 def test_svg_too(meshes, monkeypatch):

@@ -113,7 +113,8 @@ def _wrapped(line: str) -> str:
     "--export",
     "export_file",
     type=click.Path(dir_okay=False),
-    help="Write the inflated 3-D surface (.glb, .stl or .obj, mm) at the one pressure given.",
+    help="Write the inflated 3-D surface at the one pressure given, one closed (watertight) "
+    "surface: .glb in metres (glTF's unit), .stl or .obj in mm.",
 )
 @click.option(
     "--plot-3d",

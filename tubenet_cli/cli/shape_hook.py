@@ -36,7 +36,8 @@ def write_shapes(prediction, design, export_file: str | None, plot3d_file: str |
     """Build the surface at the export pressure and write the requested files (atomically)."""
     if not (export_file or plot3d_file):
         return
-    from tubenet_cli.network.surface import EXPORT_FORMATS, export_bytes, tube_meshes
+    from tubenet_cli.network.surface import EXPORT_FORMATS, EXPORT_UNITS, export_bytes, tube_meshes
+    from tubenet_cli.network.watertight import network_surface
 
     states = prediction.states
     if export_file and len(states) != 1:
@@ -50,16 +51,25 @@ def write_shapes(prediction, design, export_file: str | None, plot3d_file: str |
 
     try:
         meshes = tube_meshes(design, state)
+        surface = network_surface(design, state) if export_file else None
     except SolverError as error:
         raise click.ClickException(f"the cross-section profile failed: {error}") from None
+    except ValueError as error:
+        raise click.ClickException(f"the 3-D surface cannot be joined: {error}") from None
     kpa = f"{state.pressure / 1e3:.4g} kPa"
     if export_file:
-        write_file(export_file, export_bytes(meshes, EXPORT_FORMATS[_ext(export_file)]))
-        warn(f"wrote {export_file} ({len(meshes)} tubes at {kpa}, mm)")
+        file_type = EXPORT_FORMATS[_ext(export_file)]
+        assert surface is not None
+        write_file(export_file, export_bytes(surface, file_type))
+        units = "metres" if EXPORT_UNITS[file_type] == "m" else "millimetres"
+        warn(f"wrote {export_file} ({len(meshes)} tubes at {kpa}, one closed surface, {units})")
     if plot3d_file:
+        from tubenet_cli.network.plot import unreachable_notes
         from tubenet_cli.network.view3d import render_3d
 
         title = f"{design.name} at {kpa}"
-        write_file(plot3d_file, render_3d(meshes, title, _VIEW_FORMATS[_ext(plot3d_file)]))
+        notes = unreachable_notes(design, state)
+        view = render_3d(meshes, title, _VIEW_FORMATS[_ext(plot3d_file)], unreachable=notes)
+        write_file(plot3d_file, view)
         note = "" if len(states) == 1 else " (the highest pressure)"
         warn(f"wrote {plot3d_file}: 3-D view at {kpa}{note}")

@@ -27,7 +27,14 @@ from tubenet_cli.io import save_figure
 from tubenet_cli.network.overlap import Overlap, find_overlaps
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, TubeState
 
-__all__ = ["write_plot", "build_figure", "tube_sheets", "profile_sheets", "placed_sheets"]
+__all__ = [
+    "write_plot",
+    "build_figure",
+    "tube_sheets",
+    "profile_sheets",
+    "placed_sheets",
+    "unreachable_notes",
+]
 
 MAX_PANELS = 6
 SWEEP_POINTS = 60
@@ -128,15 +135,26 @@ def placed_sheets(design: Design, state: PressureState) -> list[tuple[np.ndarray
     return out  # type: ignore[return-value]
 
 
-def _mark_impossible(ax, state: PressureState, overlap: Overlap) -> str | None:
-    """Red frame, red overlap areas and a note when the drawing is not a reachable shape."""
+def _unreachable(state: PressureState, overlap: Overlap) -> list[str]:
     notes = []
     if state.chain.closed:
         notes.append("closes on itself")
     if overlap.chain_crosses:
         notes.append("centre line crosses itself")
     if overlap.pairs:
-        notes.append(f"tubes overlap (red, {len(overlap.pairs)} pairs)")
+        notes.append(f"tubes overlap ({len(overlap.pairs)} pairs)")
+    return notes
+
+
+def unreachable_notes(design: Design, state: PressureState) -> list[str]:
+    """Why the predicted shape at ``state`` cannot be reached (tubes through each other), or []."""
+    sections = placed_sheets(design, state)
+    return _unreachable(state, find_overlaps(state.chain.vertices, sections))
+
+
+def _mark_impossible(ax, state: PressureState, overlap: Overlap) -> str | None:
+    """Red frame, red overlap areas and a note when the drawing is not a reachable shape."""
+    notes = [n.replace("overlap (", "overlap (red, ") for n in _unreachable(state, overlap)]
     if not notes:
         return None
     region = overlap.region

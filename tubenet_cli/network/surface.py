@@ -22,8 +22,9 @@ Construction (the models of ``predict``, nothing new):
   carry on across zone boundaries so that zones stay joined.
 - *Ends*: each tube is closed by two flat caps (fans from the outline's
   centroid): the real ends flatten over about one width, which the mesh does
-  not model. After contact the outlines are the contact-free ones and may
-  overlap their neighbours slightly (the chain itself uses the contact rule).
+  not model. After contact the outlines are the contact-free ones, stretched
+  along their chords to end on the seams (the chain uses the contact W_eff),
+  and may overlap their neighbours slightly.
 
 Coordinates: X along the tubes (from the first tube's start), Y = u, Z = z.
 """
@@ -33,18 +34,25 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from tubenet_cli.design.layout import Design
 from tubenet_cli.network.predict import PressureState
 
+if TYPE_CHECKING:
+    from tubenet_cli.network.watertight import NetworkSurface
+
 __all__ = [
     "TubeMesh",
+    "PlacedRing",
+    "placed_rings",
     "tube_meshes",
     "section_outline",
     "export_bytes",
     "EXPORT_FORMATS",
+    "EXPORT_UNITS",
     "OUTLINE_POINTS",
 ]
 
@@ -126,10 +134,22 @@ def _prism(ring: np.ndarray, x0: float, x1: float) -> tuple[np.ndarray, np.ndarr
     return vertices, np.vstack([side, cap0, cap1])
 
 
-def tube_meshes(
+@dataclass(frozen=True)
+class PlacedRing:
+    """One tube's section outline placed in the (Y, Z) plane (m, counter-clockwise), swept X0..X1."""
+
+    index: int
+    zone: str
+    width: float
+    ring: np.ndarray
+    x0: float
+    x1: float
+
+
+def placed_rings(
     design: Design, state: PressureState, points: int = OUTLINE_POINTS
-) -> list[TubeMesh]:
-    """Closed meshes of every tube of ``design`` at the predicted ``state`` (module docstring)."""
+) -> list[PlacedRing]:
+    """Every tube's outline on its chord, and where along the axis it starts and ends."""
     tubes = design.network.tubes
     verts2d = np.asarray(state.chain.vertices)
     length = design.network.length
@@ -146,20 +166,35 @@ def tube_meshes(
         n_hat = np.array([-t_hat[1], t_hat[0]])
         side = -1.0 if ts.curl < 0 else 1.0
         local = ring - np.array([0.0, y_j])
-        placed = 0.5 * (a + b) + tube.width * (local[:, :1] * t_hat + side * local[:, 1:] * n_hat)
+        # end on the seams: after contact the chord is the contact W_eff, the outline the free one
+        stretch = float(np.linalg.norm(chord)) / (tube.width * float(np.ptp(local[:, 0])))
+        placed = 0.5 * (a + b) + tube.width * (
+            stretch * local[:, :1] * t_hat + side * local[:, 1:] * n_hat
+        )
         if side < 0:  # mirrored: keep the ring counter-clockwise (outward normals)
             placed = placed[::-1]
-        vertices, faces = _prism(placed, offset, offset + length)
-        out.append(TubeMesh(tube.index, tube.zone, vertices, faces))
+        out.append(PlacedRing(tube.index, tube.zone, tube.width, placed, offset, offset + length))
         offset += tube.width * math.tan(tube.pitch_angle)
     return out
 
 
+def tube_meshes(
+    design: Design, state: PressureState, points: int = OUTLINE_POINTS
+) -> list[TubeMesh]:
+    """Closed meshes of every tube of ``design`` at the predicted ``state`` (module docstring)."""
+    out = []
+    for placed in placed_rings(design, state, points):
+        vertices, faces = _prism(placed.ring, placed.x0, placed.x1)
+        out.append(TubeMesh(placed.index, placed.zone, vertices, faces))
+    return out
+
+
 EXPORT_FORMATS = {".glb": "glb", ".stl": "stl", ".obj": "obj"}
+EXPORT_UNITS = {"glb": "m", "stl": "mm", "obj": "mm"}  # glTF's unit is the metre
 
 
-def export_bytes(meshes: list[TubeMesh], file_type: str) -> bytes:
-    """The meshes as a ``glb`` (one named node per tube), ``stl`` or ``obj`` file, in mm.
+def export_bytes(surface: NetworkSurface, file_type: str) -> bytes:
+    """One closed surface as ``glb`` (metres; one named node per tube's part), ``stl`` or ``obj`` (mm).
 
     Raises:
         ValueError: an unsupported ``file_type``.
@@ -168,15 +203,23 @@ def export_bytes(meshes: list[TubeMesh], file_type: str) -> bytes:
 
     if file_type not in EXPORT_FORMATS.values():
         raise ValueError(f"unsupported 3-D format {file_type!r} (use .glb, .stl or .obj)")
-    parts = [
-        trimesh.Trimesh(vertices=m.vertices * 1e3, faces=m.faces, process=False) for m in meshes
-    ]
+    scale = 1.0 if EXPORT_UNITS[file_type] == "m" else 1e3
     if file_type == "glb":
         scene = trimesh.Scene()
-        for mesh, part in zip(meshes, parts, strict=True):
-            scene.add_geometry(part, node_name=f"tube-{mesh.index}", geom_name=f"tube-{mesh.index}")
+        for tube in np.unique(surface.face_tube):
+            faces = surface.faces[surface.face_tube == tube]
+            used, local = np.unique(faces, return_inverse=True)
+            part = trimesh.Trimesh(
+                vertices=surface.vertices[used] * scale,
+                faces=local.reshape(faces.shape),
+                process=False,
+            )
+            name = f"tube-{int(tube)}"
+            scene.add_geometry(part, node_name=name, geom_name=name)
         data = scene.export(file_type="glb")
     else:
-        combined: trimesh.Trimesh = trimesh.util.concatenate(parts)  # type: ignore[assignment]
-        data = combined.export(file_type=file_type)
+        whole = trimesh.Trimesh(
+            vertices=surface.vertices * scale, faces=surface.faces, process=False
+        )
+        data = whole.export(file_type=file_type)
     return data.encode() if isinstance(data, str) else bytes(data)

@@ -1,7 +1,10 @@
 """A 3-D view (PNG or SVG) of the inflated surface at one pressure (matplotlib mplot3d).
 
 Draws the meshes of :func:`tubenet_cli.network.surface.tube_meshes`, in mm, with
-equal axis scales (a true shape, not stretched to the box).
+equal axis scales (a true shape, not stretched to the box), framed on the
+shape's own extent: the box has the shape's proportions, so a long helix fills
+the panel's width instead of shrinking into a cube sized by its length. A shape
+that cannot be reached (tubes through each other) has a red title naming why.
 """
 
 from __future__ import annotations
@@ -15,8 +18,10 @@ from tubenet_cli.network.surface import TubeMesh
 __all__ = ["render_3d"]
 
 
-def render_3d(meshes: list[TubeMesh], title: str, file_type: str) -> bytes:
-    """The figure as ``png`` or ``svg`` bytes."""
+def render_3d(
+    meshes: list[TubeMesh], title: str, file_type: str, unreachable: list[str] | None = None
+) -> bytes:
+    """The figure as ``png`` or ``svg`` bytes; ``unreachable``: why the shape is not reached."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -29,7 +34,7 @@ def render_3d(meshes: list[TubeMesh], title: str, file_type: str) -> bytes:
     for mesh in meshes:
         lo = np.minimum(lo, mesh.vertices.min(axis=0) * 1e3)
         hi = np.maximum(hi, mesh.vertices.max(axis=0) * 1e3)
-    centre, half = 0.5 * (lo + hi), 0.5 * float(np.max(hi - lo))
+    extent = np.maximum(hi - lo, 1e-3 * float(np.max(hi - lo)))  # a flat sheet keeps a box
     views = (("perspective", 25, -60), ("along the tubes", 0, 0))
     for k, (name, elev, azim) in enumerate(views, start=1):
         ax = fig.add_subplot(1, 2, k, projection="3d")
@@ -40,11 +45,16 @@ def render_3d(meshes: list[TubeMesh], title: str, file_type: str) -> bytes:
                     v[mesh.faces], facecolor=colour, edgecolor="none", alpha=0.9, linewidth=0
                 )
             )
-        # the end view zooms on the cross-section (the tube length does not show)
-        span = half if k == 1 else 0.6 * float(np.max(hi[1:] - lo[1:]))
-        for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre, strict=True):
-            setter(c - span, c + span)
-        ax.set_box_aspect((1, 1, 1))
+        # framed on the shape: limits at its extent, the box in its proportions
+        # (equal scales); the end view looks along X, its depth, kept short so
+        # that the cross-section fills the panel
+        box = extent if k == 1 else np.array([float(np.max(extent[1:])), *extent[1:]])
+        for setter, a, b in zip(
+            (ax.set_xlim, ax.set_ylim, ax.set_zlim), lo, lo + extent, strict=True
+        ):
+            setter(a, b)
+        ax.set_box_aspect(tuple(box))
+        ax.locator_params(nbins=4)  # short axes of a long shape keep legible ticks
         ax.set_xlabel("along the tubes (mm)" if k == 1 else "")
         if k == 2:
             ax.set_xticks([])
@@ -54,7 +64,13 @@ def render_3d(meshes: list[TubeMesh], title: str, file_type: str) -> bytes:
         ax.view_init(elev=elev, azim=azim)
         if k == 2:
             ax.set_proj_type("ortho")
-    fig.suptitle(title, fontsize=10)
+    if unreachable:
+        title += (
+            "\nNOT REACHABLE: "
+            + "; ".join(unreachable)
+            + " (the drawing passes tubes through each other)"
+        )
+    fig.suptitle(title, fontsize=10, color="red" if unreachable else "black")
     buffer = io.BytesIO()
     fig.savefig(buffer, format=file_type, bbox_inches="tight")
     plt.close(fig)
