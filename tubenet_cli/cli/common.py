@@ -25,6 +25,7 @@ __all__ = [
     "emit",
     "parse_file_value",
     "fabrication_warnings",
+    "pressure_range_warnings",
     "warn",
     "write_file",
     "output_format",
@@ -129,6 +130,14 @@ def parse_file_value(text: str, annotation: object, option: str) -> float:
     except ValidationError as error:
         message = "; ".join(e["msg"].removeprefix("Value error, ") for e in error.errors())
         raise click.BadParameter(f"{text!r}: {message}", param_hint=option) from None
+
+
+def pressure_range_warnings(design: Design, pressures, option: str = "--pressure") -> None:  # type: ignore[no-untyped-def]
+    """The design file's P* range check for pressures given on the command line (stderr)."""
+    from tubenet_cli.design.checks import pressure_range_findings
+
+    for finding in pressure_range_findings(design, pressures, ()):
+        warn(f"warning: {option}: {finding.message}")
 
 
 def fabrication_warnings(design: Design) -> None:

@@ -13,7 +13,7 @@ import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, load_or_exit, output_format, warn
+from tubenet_cli.cli.common import emit, load_or_exit, output_format, pressure_range_warnings, warn
 
 __all__ = ["load_command", "COMMANDS"]
 
@@ -207,6 +207,7 @@ def load_command(
         raise click.UsageError("--gravity needs --self-weight")
     gravity = -90.0 if gravity is None else gravity
     design = load_or_exit(design_file)
+    pressure_range_warnings(design, [p])
     try:
         result = load_network(
             design,

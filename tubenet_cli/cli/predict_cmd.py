@@ -18,6 +18,7 @@ from tubenet_cli.cli.common import (
     load_or_exit,
     output_format,
     parse_file_value,
+    pressure_range_warnings,
     warn,
 )
 
@@ -160,6 +161,8 @@ def predict_command(
     click.get_current_context().meta[MODEL_RANGE_ERRORS] = True  # refuse r outside the model
     design = load_or_exit(design_file)
     fabrication_warnings(design)  # what `validate` and `gcode` would refuse, as warnings
+    if chosen is not None:  # the file's own pressures were checked as it loaded
+        pressure_range_warnings(design, chosen)
     if not (chosen if chosen is not None else design.pressures):
         raise click.UsageError("no pressures: give --pressure or list pressures in the design")
     count = len(chosen if chosen is not None else design.pressures)

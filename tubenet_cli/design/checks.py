@@ -7,7 +7,7 @@ fit) is checked by ``tubenet_cli.fabrication.airtight``.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any
 
 from tubenet_cli.design.layout import Design, Tube
@@ -17,6 +17,7 @@ from tubenet_cli.notices import SHORT, Notice, describe
 
 __all__ = [
     "check_design",
+    "pressure_range_findings",
     "length_ratio_warning",
     "model_range_findings",
     "MIN_SLENDER_LENGTH",
@@ -174,6 +175,33 @@ def model_range_findings(design: Design) -> list[Finding]:
     return out
 
 
+def pressure_range_findings(
+    design: Design, pressures: Sequence[float], path: tuple[str | int, ...], where: str = ""
+) -> list[Finding]:
+    """A warning for each pressure beyond the model's P* range, however it was given.
+
+    The one check for the design's ``pressures`` (values and sweep), ``-p`` and
+    a sweep alike: ``path`` locates it (``("pressures",)`` in the file), ``where``
+    names its origin in the message (``"--pressure "``).
+    """
+    tubes = design.network.tubes
+    out = []
+    for p in pressures:
+        high = [t for t in tubes if t.p_star(p) > P_STAR_RANGE[1]]
+        if high:
+            out.append(
+                Finding(
+                    path,
+                    f"{where}{p / 1e3:.4g} kPa gives P* = "
+                    f"{max(t.p_star(p) for t in high):.3g} on "
+                    f"{_span([t.index for t in high])}, beyond the model's "
+                    f"P* <= {P_STAR_RANGE[1]:g}: the numbers there are extrapolated",
+                    "warning",
+                )
+            )
+    return out
+
+
 def check_design(design: Design, catalog: Mapping[str, Any] | None = None) -> list[Finding]:
     """All geometry-free checks: widths vs seams and tip, L/W, symmetry, model range.
 
@@ -198,19 +226,7 @@ def check_design(design: Design, catalog: Mapping[str, Any] | None = None) -> li
                 "warning",
             )
         )
-    for p in design.pressures:
-        high = [t for t in tubes if t.p_star(p) > P_STAR_RANGE[1]]
-        if high:
-            findings.append(
-                Finding(
-                    ("pressures",),
-                    f"{p / 1e3:.4g} kPa gives P* = "
-                    f"{max(t.p_star(p) for t in high):.3g} on "
-                    f"{_span([t.index for t in high])}, beyond the model's "
-                    f"P* <= {P_STAR_RANGE[1]:g}",
-                    "warning",
-                )
-            )
+    findings += pressure_range_findings(design, design.pressures, ("pressures",))
     for face, sheet in (("recto", design.recto), ("verso", design.verso)):
         entry = (library() if catalog is None else catalog).get(sheet.name)
         if entry is not None and not entry.weldable:

@@ -130,6 +130,8 @@ class _Resolver:
 
 
 def _pressures(spec: DesignSpec) -> tuple[float, ...]:
+    if spec.pressures is None:
+        return ()
     values = list(spec.pressures.values)
     sweep = spec.pressures.sweep
     if sweep is not None:

@@ -323,7 +323,9 @@ class DesignSpec(_Strict):
     patches: dict[str, PatchSpec] = Field(default_factory=dict)
     network: NetworkSpec
     inlet: InletSpec = Field(default_factory=InletSpec)
-    pressures: PressuresSpec
+    pressures: PressuresSpec | None = Field(
+        None, description="gauge pressures to predict; optional when `predict -p` gives them"
+    )
     rig: RigSpec = Field(default_factory=RigSpec)
     targets: list[TargetSpec] = Field(
         default_factory=list, description="what the network should do (tubenet design)"
