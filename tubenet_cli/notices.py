@@ -123,7 +123,8 @@ def describe(notice: Notice, subject: bool = True) -> str:
 
 
 def as_dict(notice: Notice) -> dict:
-    """JSON form: code, fields (threshold in SI and, for pressures, in kPa), message."""
+    """JSON form: code, fields, message; ``threshold_kpa`` / ``value_kpa`` (pressures) or
+    ``threshold_length_over_width`` / ``value_length_over_width`` (short tubes)."""
     out: dict = {
         "code": notice.code,
         "tubes": list(notice.tubes),
@@ -132,10 +133,18 @@ def as_dict(notice: Notice) -> dict:
         "threshold": notice.threshold,
         "value": notice.value,
     }
-    if notice.code in (SLENDER, CONTACT) and notice.threshold is not None:
-        out["threshold_kpa"] = notice.threshold / 1e3
+    # the same numbers under keys that carry their unit ("threshold" and "value",
+    # unit-less, are kept for this release only)
+    if notice.code in (SLENDER, CONTACT):
+        for key in ("threshold", "value"):
+            if out[key] is not None:
+                out[f"{key}_kpa"] = out[key] / 1e3
+    elif notice.code == SHORT:
+        for key in ("threshold", "value"):
+            if out[key] is not None:
+                out[f"{key}_length_over_width"] = out[key]
     out["message"] = describe(notice)
-    for key in ("threshold", "value"):
+    for key in list(out):
         if isinstance(out[key], float) and not math.isfinite(out[key]):
             out[key] = None
     return out

@@ -45,7 +45,7 @@ def test_json_contract_for_pull():
     )
     assert out.exit_code == 0, out.output
     data = json.loads(out.stdout)
-    for key in ("design", "pressure_kpa", "case", "rows", "linear_stiffness_n_per_mm", "b_eff_nm"):
+    for key in ("design", "pressure_kpa", "case", "rows", "linear_stiffness_n_per_mm", "b_eff_n_m"):
         assert key in data
     assert data["design"] == "alternating-lifter" and data["case"] == "pull"
     assert data["pressure_kpa"] == 100.0
@@ -63,7 +63,7 @@ def test_json_contract_for_pull():
     # full precision: the JSON carries the computed floats unrounded
     result = load_network(load_design(LIFTER), 100e3, "pull", [2.0])
     assert data["rows"][0]["span_mm"] == result.rows[0].span * 1e3
-    assert data["stroke_force_n"] > 0 and data["b_eff_nm"] is None  # alternating: no single curl
+    assert data["stroke_force_n"] > 0 and data["b_eff_n_m"] is None  # alternating: no single curl
 
 
 def test_cantilever_tip_and_csv():

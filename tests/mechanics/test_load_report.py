@@ -20,11 +20,11 @@ from tubenet_cli.mechanics import load_network
 from tubenet_cli.mechanics.report import summary_lines, table_rows, to_csv, to_dict, to_json
 
 SUFFIX = {"_mm": 1e3, "_kpa": 1e-3, "_n": 1.0, "_mj": 1e3, "_g": 1e3, "_n_per_mm": 1e-3,
-          "_nm": 1.0, "_per_m": 1.0, "_nm_per_rad_m": 1.0}  # fmt: skip
+          "_n_m": 1.0, "_per_m": 1.0, "_n_m_per_rad_m": 1.0}  # fmt: skip
 TOP = {"pressure_kpa": "pressure", "flat_length_mm": "flat_length", "arc_length_mm": "arc_length",
        "rest_span_mm": "rest_span", "tube_length_mm": "tube_length", "mass_g": "mass",
        "kappa0_per_m": "kappa0", "linear_stiffness_n_per_mm": "linear_stiffness",
-       "b_eff_nm": "b_eff", "b_eff_seams_nm": "b_eff_seams", "stroke_force_n": "stroke_force",
+       "b_eff_n_m": "b_eff", "b_eff_seams_n_m": "b_eff_seams", "stroke_force_n": "stroke_force",
        "stroke_fraction": "stroke_fraction", "direction_deg": "direction"}  # fmt: skip
 ROW = {"force_n": "force", "span_mm": "span", "extension_mm": "extension", "work_mj": "work",
        "energy_mj": "energy", "stroke_mm": "stroke", "displacement_mm": "displacement"}  # fmt: skip
@@ -57,7 +57,11 @@ def test_json_figures_are_the_result_in_the_units_of_their_keys(result):
         else:
             assert data[key] == pytest.approx(value * _scale(key), rel=1e-15), key
     assert data["linear_stiffness_n_per_mm"] is not None and data["mass_g"] is None
-    assert data["b_eff_nm"] is not None and data["b_eff_seams_nm"] is not None
+    assert data["b_eff_n_m"] is not None and data["b_eff_seams_n_m"] is not None
+    assert (data["b_eff_nm"], data["b_eff_seams_nm"]) == (
+        data["b_eff_n_m"],
+        data["b_eff_seams_n_m"],
+    )
     for got, row in zip(data["rows"], result.rows, strict=True):
         for key, field in ROW.items():
             assert got[key] == pytest.approx(getattr(row, field) * _scale(key), rel=1e-15), key
@@ -69,10 +73,12 @@ def test_json_figures_are_the_result_in_the_units_of_their_keys(result):
         assert got == {
             "seam": seam.seam,
             "rest_turn_deg": pytest.approx(math.degrees(seam.rest_turn), rel=1e-15),
-            "k_seam_nm_per_rad_m": seam.stiffness,
-            "k_free_nm_per_rad_m": seam.stiffness_free,
+            "k_seam_n_m_per_rad_m": seam.stiffness,
+            "k_free_n_m_per_rad_m": seam.stiffness_free,
             "opening_turn_deg": None,
             "model": "linear",
+            "k_seam_nm_per_rad_m": seam.stiffness,  # the old names, kept this release
+            "k_free_nm_per_rad_m": seam.stiffness_free,
         }
 
 
@@ -80,7 +86,7 @@ def test_missing_values_are_null_in_json_empty_in_csv_and_a_dash_in_the_table(re
     bare = replace(result, linear_stiffness=None, b_eff=math.nan, stroke_fraction=0.9,
                    stroke_force=None, rows=(replace(result.rows[1], displacement=math.inf),))  # fmt: skip
     data = to_dict(bare)
-    assert data["linear_stiffness_n_per_mm"] is None and data["b_eff_nm"] is None
+    assert data["linear_stiffness_n_per_mm"] is None and data["b_eff_n_m"] is None
     assert data["rows"][0]["displacement_mm"] is None
     (row,) = list(csv.DictReader(io.StringIO(to_csv(bare))))
     assert row["displacement_mm"] == ""

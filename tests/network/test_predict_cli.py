@@ -43,8 +43,8 @@ TUBE_KEYS = [
     "curls_to",
     "w_eff_mm",
     "h_eff_mm",
-    "kappa0_per_m",
-    "k_junction_nm_per_rad_m",
+    "curvature_per_m",
+    "k_junction_n_m_per_rad_m",
 ]
 NET_KEYS = [
     "curvature_per_m",
@@ -52,7 +52,7 @@ NET_KEYS = [
     "max_curvature_per_m",
     "shrink_ratio",
     "end_to_end_mm",
-    "k_seam_min_nm_per_rad_m",
+    "k_seam_min_n_m_per_rad_m",
 ]
 
 

@@ -109,8 +109,10 @@ def test_tubes_round_trip(prediction, data):
                 ("h_eff_used_mm", t.h_eff_used),
             ):
                 assert got[key] == pytest.approx(_mm(value), rel=1e-15), key
-            assert got["kappa0_per_m"] == pytest.approx(t.kappa0, rel=1e-15)
-            assert got["k_junction_nm_per_rad_m"] == pytest.approx(t.stiffness, rel=1e-15)
+            assert got["curvature_per_m"] == pytest.approx(t.curl * abs(t.kappa0), rel=1e-15)
+            assert got["k_junction_n_m_per_rad_m"] == pytest.approx(t.stiffness, rel=1e-15)
+            assert got["kappa0_per_m"] == pytest.approx(t.kappa0, rel=1e-15)  # old key
+            assert got["k_junction_nm_per_rad_m"] == got["k_junction_n_m_per_rad_m"]
             assert got["regime"] == t.regime
     assert [t["curls_to"] for t in data["pressures"][0]["tubes"]] == [
         "recto",
@@ -144,7 +146,8 @@ def test_network_and_seams_round_trip(prediction, data):
         assert net["seams_in_contact"] == sum(s.in_contact for s in state.seams)
         assert net["seams"] == len(state.seams) == 3
         k_min = min(s.stiffness for s in state.seams)
-        assert net["k_seam_min_nm_per_rad_m"] == pytest.approx(k_min, rel=1e-15)
+        assert net["k_seam_min_n_m_per_rad_m"] == pytest.approx(k_min, rel=1e-15)
+        assert net["k_seam_min_nm_per_rad_m"] == net["k_seam_min_n_m_per_rad_m"]  # old key
         flat = [x for point in net["centre_line_mm"] for x in point]
         assert len(flat) == 2 * len(chain.vertices)
         assert flat == pytest.approx([float(x) * 1000.0 for x in chain.vertices.ravel()], 1e-15)
@@ -153,8 +156,10 @@ def test_network_and_seams_round_trip(prediction, data):
             assert got["turn_deg"] == pytest.approx(_deg(s.turn), rel=1e-15)
             assert got["curvature_per_m"] == pytest.approx(s.curvature, rel=1e-15)
             assert got["in_contact"] is s.in_contact
-            assert got["k_seam_nm_per_rad_m"] == pytest.approx(s.stiffness, rel=1e-15)
-            assert got["k_seam_free_nm_per_rad_m"] == pytest.approx(s.stiffness_free, rel=1e-15)
+            assert got["k_seam_n_m_per_rad_m"] == pytest.approx(s.stiffness, rel=1e-15)
+            assert got["k_seam_free_n_m_per_rad_m"] == pytest.approx(s.stiffness_free, rel=1e-15)
+            assert got["k_seam_nm_per_rad_m"] == got["k_seam_n_m_per_rad_m"]  # old keys
+            assert got["k_seam_free_nm_per_rad_m"] == got["k_seam_free_n_m_per_rad_m"]
             if s.opening_turn is None:
                 assert got["opening_turn_deg"] is None
             else:
@@ -225,7 +230,7 @@ def test_table_specs(prediction, data):
     last = net_spec.rows[-1]
     assert last[0] == "2000" and last[-2:] == ("1/3", "no")
     net = data["pressures"][-1]["network"]
-    assert last[2] == _cell(net["radius_mm"]) and last[6] == _cell(net["k_seam_min_nm_per_rad_m"])
+    assert last[2] == _cell(net["radius_mm"]) and last[6] == _cell(net["k_seam_min_n_m_per_rad_m"])
 
 
 def test_identical_neighbours_share_a_row_and_helices_get_a_table():

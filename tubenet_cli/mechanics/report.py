@@ -63,7 +63,9 @@ def to_dict(result: LoadResult) -> dict:
         "mass_g": _v(result.mass, 1e3),
         "kappa0_per_m": _v(result.kappa0),
         "linear_stiffness_n_per_mm": _v(result.linear_stiffness, 1e-3),
-        "b_eff_nm": _v(result.b_eff),
+        "b_eff_n_m": _v(result.b_eff),
+        "b_eff_seams_n_m": _v(result.b_eff_seams),
+        "b_eff_nm": _v(result.b_eff),  # old names (read as nanometres): this release only
         "b_eff_seams_nm": _v(result.b_eff_seams),
         "stroke_fraction": _v(result.stroke_fraction),
         "stroke_force_n": _v(result.stroke_force),
@@ -71,10 +73,12 @@ def to_dict(result: LoadResult) -> dict:
             {
                 "seam": s.seam,
                 "rest_turn_deg": _deg(s.rest_turn),
-                "k_seam_nm_per_rad_m": _v(s.stiffness),
-                "k_free_nm_per_rad_m": _v(s.stiffness_free),
+                "k_seam_n_m_per_rad_m": _v(s.stiffness),
+                "k_free_n_m_per_rad_m": _v(s.stiffness_free),
                 "opening_turn_deg": _deg(s.opening_turn),
                 "model": s.model,
+                "k_seam_nm_per_rad_m": _v(s.stiffness),  # old names: this release only
+                "k_free_nm_per_rad_m": _v(s.stiffness_free),
             }
             for s in result.seams
         ],
@@ -148,8 +152,8 @@ def summary_lines(result: LoadResult) -> list[str]:
         f"flat length {_cell(d['flat_length_mm'])} mm; span at F = 0: "
         f"{_cell(d['rest_span_mm'])} mm; tubes {_cell(d['tube_length_mm'])} mm long",
         f"linear stiffness dF/dx (F -> 0): {_cell(d['linear_stiffness_n_per_mm'])} N/mm",
-        f"B_eff per m of tube: {_cell(d['b_eff_nm'])} N*m (Supp. F), "
-        f"{_cell(d['b_eff_seams_nm'])} N*m (K_seam*W_eff)",
+        f"B_eff per m of tube: {_cell(d['b_eff_n_m'])} N*m (Supp. F), "
+        f"{_cell(d['b_eff_seams_n_m'])} N*m (K_seam*W_eff)",
     ]
     if d["mass_g"] is not None:
         lines.append(

@@ -4,8 +4,14 @@ JSON and CSV carry every number at full float precision (``repr``: parsing
 gives back the same double); only the table cells are rounded, to
 ``SIGNIFICANT`` digits (``cell``). Units (carried by the keys and headers):
 pressure kPa, lengths mm, angles deg, curvature 1/m, stiffness N*m/rad per m
-of seam (``_nm_per_rad_m``). Values that do not exist (no contact, a flat
+of seam (``_n_m_per_rad_m``). Values that do not exist (no contact, a flat
 network's radius) are ``null`` in JSON, empty in CSV and "-" in the table.
+
+One sign convention: every curvature is positive when the network curls
+towards the recto (top) sheet (``tubes[].curvature_per_m`` as
+``network.curvature_per_m``). Kept for one release, with their old values:
+``tubes[].kappa0_per_m`` (unsigned) and the ``_nm_per_rad_m`` keys
+(:data:`RENAMED`).
 """
 
 from __future__ import annotations
@@ -20,9 +26,26 @@ from tubenet_cli.network.predict import NetworkPrediction, PressureState
 from tubenet_cli.network.warning_report import run_warnings
 from tubenet_cli.notices import as_dict
 
-__all__ = ["SIGNIFICANT", "TableSpec", "to_dict", "to_json", "to_csv", "tables", "cell"]
+__all__ = [
+    "SIGNIFICANT",
+    "RENAMED",
+    "TableSpec",
+    "to_dict",
+    "to_json",
+    "to_csv",
+    "tables",
+    "cell",
+]
 
 SIGNIFICANT = 4
+# old key -> its replacement; the old keys are still written, for this release only
+RENAMED = {
+    "kappa0_per_m": "curvature_per_m",
+    "k_junction_nm_per_rad_m": "k_junction_n_m_per_rad_m",
+    "k_seam_min_nm_per_rad_m": "k_seam_min_n_m_per_rad_m",
+    "k_seam_nm_per_rad_m": "k_seam_n_m_per_rad_m",
+    "k_seam_free_nm_per_rad_m": "k_seam_free_n_m_per_rad_m",
+}
 
 
 @dataclass(frozen=True)
@@ -83,9 +106,11 @@ def _tube_row(state: PressureState, i: int) -> dict:
         "h_eff_mm": _r(t.h_eff, 1e3),
         "w_eff_used_mm": _r(t.w_eff_used, 1e3),
         "h_eff_used_mm": _r(t.h_eff_used, 1e3),
-        "kappa0_per_m": _r(t.kappa0),
-        "k_junction_nm_per_rad_m": _r(t.stiffness),
+        "curvature_per_m": _r(t.curl * abs(t.kappa0)),  # > 0 towards recto
+        "k_junction_n_m_per_rad_m": _r(t.stiffness),
         "regime": t.regime,
+        "kappa0_per_m": _r(t.kappa0),  # old, unsigned: this release only
+        "k_junction_nm_per_rad_m": _r(t.stiffness),  # old name: this release only
     }
 
 
@@ -101,7 +126,8 @@ def _network_row(state: PressureState) -> dict:
         "closes_on_itself": chain.closed,
         "seams_in_contact": sum(s.in_contact for s in seams),
         "seams": len(seams),
-        "k_seam_min_nm_per_rad_m": _r(min((s.stiffness for s in seams), default=None)),
+        "k_seam_min_n_m_per_rad_m": _r(min((s.stiffness for s in seams), default=None)),
+        "k_seam_min_nm_per_rad_m": _r(min((s.stiffness for s in seams), default=None)),  # old
         "centre_line_mm": [[float(u) * 1e3, float(z) * 1e3] for u, z in chain.vertices],
     }
 
@@ -128,11 +154,13 @@ def to_dict(prediction: NetworkPrediction) -> dict:
                         "turn_deg": _r(math.degrees(s.turn)),
                         "curvature_per_m": _r(s.curvature),
                         "in_contact": s.in_contact,
-                        "k_seam_nm_per_rad_m": _r(s.stiffness),
-                        "k_seam_free_nm_per_rad_m": _r(s.stiffness_free),
+                        "k_seam_n_m_per_rad_m": _r(s.stiffness),
+                        "k_seam_free_n_m_per_rad_m": _r(s.stiffness_free),
                         "opening_turn_deg": (
                             None if s.opening_turn is None else _r(math.degrees(s.opening_turn))
                         ),
+                        "k_seam_nm_per_rad_m": _r(s.stiffness),  # old names: this release
+                        "k_seam_free_nm_per_rad_m": _r(s.stiffness_free),
                     }
                     for s in state.seams
                 ],
@@ -184,8 +212,8 @@ TUBE_COLUMNS = (
     ("curls_to", "curls\nto"),
     ("w_eff_mm", "W_eff\n(mm)"),
     ("h_eff_mm", "H_eff\n(mm)"),
-    ("kappa0_per_m", "κ0\n(1/m)"),
-    ("k_junction_nm_per_rad_m", "K junct.\n(N·m/rad/m)"),
+    ("curvature_per_m", "κ0\n(1/m)"),
+    ("k_junction_n_m_per_rad_m", "K junct.\n(N·m/rad/m)"),
 )
 NETWORK_COLUMNS = (
     ("curvature_per_m", "κ mean\n(1/m)"),
@@ -193,7 +221,7 @@ NETWORK_COLUMNS = (
     ("max_curvature_per_m", "|κ| max\n(1/m)"),
     ("shrink_ratio", "L/L0"),
     ("end_to_end_mm", "L\n(mm)"),
-    ("k_seam_min_nm_per_rad_m", "K seam min\n(N·m/rad/m)"),
+    ("k_seam_min_n_m_per_rad_m", "K seam min\n(N·m/rad/m)"),
 )
 HELIX_COLUMNS = (
     ("alpha_deg", "α\n(deg)"),
@@ -298,6 +326,8 @@ def to_csv(prediction: NetworkPrediction) -> str:
     """CSV text: one row per pressure and tube, network columns repeated on each row.
 
     Full precision; ``edge_u0_mm``... give the centre line at the tube's two edges.
+    A tube column named as a network column is prefixed ``tube_``
+    (``tube_curvature_per_m``; ``curvature_per_m`` is the network's).
     """
     data = to_dict(prediction)
     out = io.StringIO()
@@ -312,7 +342,8 @@ def to_csv(prediction: NetworkPrediction) -> str:
                 "edge_u1_mm": line[i + 1][0],
                 "edge_z1_mm": line[i + 1][1],
             }
-            record = {"pressure_kpa": entry["pressure_kpa"], **row, **edges, **net}
+            own = {(f"tube_{k}" if k in net else k): v for k, v in row.items()}
+            record = {"pressure_kpa": entry["pressure_kpa"], **own, **edges, **net}
             if writer is None:
                 writer = csv.DictWriter(out, fieldnames=list(record), lineterminator="\n")
                 writer.writeheader()
