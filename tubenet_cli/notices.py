@@ -39,6 +39,8 @@ class Notice:
         threshold: the limit crossed, in SI (Pa for ``slender-sheet`` and for
             ``tubes-touch``, its first contact; the L/W ratio for ``short-tubes``), or None.
         value: the design's value compared with the threshold (same unit), or None.
+        measured: the sheet concerned is the user's own (not a library entry): the
+            advice is then not to measure it.
     """
 
     code: str
@@ -47,6 +49,7 @@ class Notice:
     sheet: str | None = None
     threshold: float | None = None
     value: float | None = None
+    measured: bool = False
 
 
 def span(indices: Sequence[int], noun: str = "tube") -> str:
@@ -83,12 +86,17 @@ def describe(notice: Notice, subject: bool = True) -> str:
     head = f"{', '.join(who)}: " if subject and who else ""
     code, limit, value = notice.code, notice.threshold, notice.value
     if code == SLENDER and limit is not None:
+        advice = (
+            "stay below that pressure, or use narrower tubes or a sheet stiffer for its "
+            "thickness (the limit grows as B/(W t^2))"
+            if notice.measured
+            else "measure B and t of this sheet (library values are typical, not yours) or "
+            "stay below that pressure"
+        )
         body = (
             f"the pressure exceeds this sheet's slenderness limit, {_kpa(limit)} (Supp. D): "
             "the sheet bends at the seams more sharply than the rod model allows for its "
-            "thickness, so expect less curl than predicted and possible creases; measure B "
-            "and t of this sheet (library values are typical, not yours) or stay below that "
-            "pressure"
+            f"thickness, so expect less curl than predicted and possible creases; {advice}"
         )
     elif code == CONTACT:
         start = f" from {_kpa(limit)}" if limit is not None else ""

@@ -144,7 +144,7 @@ def test_cli_entries_load_as_design_materials(tmp_path):
         "--overhang",
         "130 mm +- 2 mm",
         "--areal-density",
-        "150 gsm",
+        "150 gsm +- 0 gsm",
         "--thickness",
         "160 um",
         "--name",

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import click
 
@@ -19,14 +20,23 @@ from tubenet_cli.cli.common import emit
 
 __all__ = ["measure_group", "COMMANDS"]
 
+_SIGMA = re.compile(r"\+-|±|\+/-")
+_OVERFLOW = "B is beyond any floating-point number: check the measured values and their units"
+
 
 class MeasuredParam(click.ParamType):
-    """A click type for ``"VALUE UNIT [+- SIGMA]"`` of a given kind."""
+    """A click type for ``"VALUE UNIT [+- SIGMA]"`` of a given kind, above zero.
+
+    ``uncertain``: the value enters B's uncertainty, so its own must be given
+    (``+- 0`` states an exact value); without it B's uncertainty would be
+    written as 0 without a word.
+    """
 
     name = "measured"
 
-    def __init__(self, kind: str) -> None:
+    def __init__(self, kind: str, uncertain: bool = False) -> None:
         self.kind = kind
+        self.uncertain = uncertain
 
     def convert(self, value, param, ctx):  # type: ignore[no-untyped-def]
         from tubenet_cli.measure.values import Measured, parse_measured
@@ -35,9 +45,21 @@ class MeasuredParam(click.ParamType):
         if isinstance(value, Measured):
             return value
         try:
-            return parse_measured(str(value), self.kind)
+            measured = parse_measured(str(value), self.kind)
         except (QuantityError, ValueError) as error:
             self.fail(str(error), param, ctx)
+        if not (math.isfinite(measured.value) and measured.value > 0):
+            self.fail(f"{value!r}: a {self.kind.replace('_', ' ')} must be above 0", param, ctx)
+        if not math.isfinite(measured.sigma):
+            self.fail(f"{value!r}: the uncertainty must be a finite number", param, ctx)
+        if self.uncertain and not _SIGMA.search(str(value)):
+            self.fail(
+                f"{value!r} has no uncertainty, and B's would be written as 0: give it "
+                f"('{str(value).strip()} +- SIGMA UNIT' or '+- N %'; '+- 0' for an exact value)",
+                param,
+                ctx,
+            )
+        return measured
 
 
 def _entry_options(func):  # type: ignore[no-untyped-def]
@@ -72,8 +94,8 @@ def _density_option(func):  # type: ignore[no-untyped-def]
     return click.option(
         "--areal-density",
         required=True,
-        type=MeasuredParam("areal_density"),
-        help='Mass per area, e.g. "220 g/m^2 +- 2 %".',
+        type=MeasuredParam("areal_density", uncertain=True),
+        help='Mass per area with its uncertainty, e.g. "220 g/m^2 +- 2 %".',
     )(func)
 
 
@@ -84,6 +106,11 @@ def _measured_json(m) -> dict[str, float]:  # type: ignore[no-untyped-def]
 def _emit_result(result, inputs, thickness, name, description, weldable, as_json, output, source):  # type: ignore[no-untyped-def]
     from tubenet_cli.measure.entry import entry_dict, material_entry_yaml
 
+    if not (math.isfinite(result.bending_stiffness) and math.isfinite(result.sigma)):
+        raise click.UsageError(
+            f"B = {result.bending_stiffness:.3g} N*m +- {result.sigma:.3g} N*m is not a finite "
+            "number: check the measured values and their units"
+        )
     entry = entry_dict(
         result.bending_stiffness,
         result.sigma,
@@ -103,7 +130,11 @@ def _emit_result(result, inputs, thickness, name, description, weldable, as_json
             "details_si": result.details,
             "entry": {name: entry},
         }
-        emit(json.dumps(payload, indent=2) + "\n", output)
+        try:
+            text = json.dumps(payload, indent=2, allow_nan=False) + "\n"
+        except ValueError:  # an intermediate value overflowed: not JSON
+            raise click.UsageError(_OVERFLOW) from None
+        emit(text, output)
     else:
         emit(material_entry_yaml({name: entry}, f"tubenet measure {result.method}"), output)
 
@@ -129,7 +160,7 @@ def measure_group() -> None:
 @click.option(
     "--overhang",
     required=True,
-    type=MeasuredParam("length"),
+    type=MeasuredParam("length", uncertain=True),
     help='Overhang O when the tip meets the 41.5 deg plane, e.g. "52 mm +- 1 mm".',
 )
 @_density_option
@@ -158,6 +189,8 @@ def cantilever_command(
         )
     except ValueError as error:
         raise click.UsageError(str(error)) from None
+    except OverflowError:
+        raise click.UsageError(_OVERFLOW) from None
     c = result.details["bending_length"]
     source = (
         f"cantilever (ASTM D1388 A): overhang {overhang.value * 1e3:.6g} +- "
@@ -172,13 +205,13 @@ def cantilever_command(
 @click.option(
     "--frequency",
     required=True,
-    type=MeasuredParam("frequency"),
+    type=MeasuredParam("frequency", uncertain=True),
     help='First natural frequency f1, e.g. "9.8 Hz +- 0.1 Hz".',
 )
 @click.option(
     "--length",
     required=True,
-    type=MeasuredParam("length"),
+    type=MeasuredParam("length", uncertain=True),
     help='Free (clamp to tip) length L, e.g. "40 mm +- 0.5 mm".',
 )
 @_density_option
@@ -199,6 +232,8 @@ def ribbon_command(
         result = ribbon_stiffness(frequency, length, areal_density)
     except ValueError as error:
         raise click.UsageError(str(error)) from None
+    except OverflowError:
+        raise click.UsageError(_OVERFLOW) from None
     source = (
         f"vibrating ribbon (clamped-free, mode 1): f1 {frequency.value:.6g} +- "
         f"{frequency.sigma:.3g} Hz, L {length.value * 1e3:.6g} +- {length.sigma * 1e3:.3g} mm, "
@@ -248,19 +283,25 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
     except ValueError as error:
         raise click.ClickException(str(error)) from None
     _warn_beyond_contact(data, fit)
+    _warn_undetermined(fit)
     what = "junction angles" if fit.observable == "phi" else "network curvatures"
     source = (
         f"fit of the cross-section model to {fit.points} {what} in {data_file}: "
         f"B+ = {fit.b_plus * 1e3:.5g} mN*m (95 % CI {fit.ci_b_plus[0] * 1e3:.4g}-"
         f"{fit.ci_b_plus[1] * 1e3:.4g}), B+/B- = {fit.ratio:.5g} (95 % CI "
-        f"{fit.ci_ratio[0]:.4g}-{fit.ci_ratio[1]:.4g}); uncertainty = standard error"
+        f"{fit.ci_ratio[0]:.4g}-{fit.ci_ratio[1]:.4g}); uncertainty = upper side of "
+        "the 68 % interval"
     )
     entries = {
         f"{name}-plus": entry_dict(
-            fit.b_plus, fit.sigma_b_plus, thickness_plus.value, source, "stiff sheet (fit)"
+            fit.b_plus, fit.uncertainty_b_plus, thickness_plus.value, source, "stiff sheet (fit)"
         ),
         f"{name}-minus": entry_dict(
-            fit.b_minus, fit.sigma_b_minus, thickness_minus.value, source, "soft sheet (fit)"
+            fit.b_minus,
+            fit.uncertainty_b_minus,
+            thickness_minus.value,
+            source,
+            "soft sheet (fit)",
         ),
     }
     if as_json:
@@ -273,6 +314,9 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
             "ratio": fit.ratio,
             "b_plus_sigma_mNm": fit.sigma_b_plus * 1e3,
             "b_minus_sigma_mNm": fit.sigma_b_minus * 1e3,
+            "b_plus_uncertainty_mNm": fit.uncertainty_b_plus * 1e3,
+            "b_minus_uncertainty_mNm": fit.uncertainty_b_minus * 1e3,
+            "determined": fit.determined,
             "ratio_sigma": fit.sigma_ratio,
             "b_plus_ci95_mNm": [x * 1e3 for x in fit.ci_b_plus],
             "b_minus_ci95_mNm": [x * 1e3 for x in fit.ci_b_minus],
@@ -286,6 +330,26 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
         emit(json.dumps(payload, indent=2) + "\n", output)
     else:
         emit(material_entry_yaml(entries, f"tubenet measure fit {data_file}"), output)
+
+
+def _warn_undetermined(fit) -> None:  # type: ignore[no-untyped-def]
+    """Name each parameter whose 95 % interval is too wide to mean a value."""
+    from tubenet_cli.cli.common import warn
+    from tubenet_cli.measure.fit import DETERMINED_SPAN
+
+    intervals = {
+        "b_plus": ("B+", fit.ci_b_plus, 1e3, " mN*m"),
+        "b_minus": ("B-", fit.ci_b_minus, 1e3, " mN*m"),
+        "ratio": ("B+/B-", fit.ci_ratio, 1.0, ""),
+    }
+    for key, (label, (lo, hi), scale, unit) in intervals.items():
+        if not fit.determined.get(key, True):
+            warn(
+                f"warning: {label} is not determined by these data: its 95 % interval, "
+                f"{lo * scale:.3g}-{hi * scale:.3g}{unit}, spans more than a factor "
+                f"{DETERMINED_SPAN:g}; the entry's uncertainty says so, but measure more "
+                "points (a wider range of pressures) before trusting it"
+            )
 
 
 def _warn_beyond_contact(data, fit) -> None:  # type: ignore[no-untyped-def]

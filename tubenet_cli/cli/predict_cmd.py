@@ -148,6 +148,7 @@ def predict_command(
     from tubenet_cli.intent.report import targets_to_dicts
     from tubenet_cli.network.predict import predict_network
     from tubenet_cli.network.report import to_csv, to_dict
+    from tubenet_cli.network.validity import with_measured_sheets
     from tubenet_cli.network.warning_report import warning_lines
     from tubenet_cli.physics import SolverError
 
@@ -183,6 +184,7 @@ def predict_command(
         else:
             prediction = predict_network(design, chosen, contact_model=contact_model, direct=direct)
         results = evaluate_targets(design, contact_model=contact_model)
+        prediction = with_measured_sheets(prediction, design)  # the advice fits the sheet
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     if plot_file:

@@ -14,6 +14,16 @@ optimum, times the reduced chi-square when the data give no sigma column
 n - 2 degrees of freedom: B+ in exp(ln B+ +- t s), likewise r and B- = B+/r.
 Only pre-contact data fit this model (after contact the angle falls, Supp. E).
 
+What the data determine: the model depends on each row through P W^3 only
+(P* for phi; W_eff W scales with it for kappa), so rows at one P W^3 give
+one number, and B+ and r, two unknowns, are *not determined* by them: the fit
+refuses (as it does for a Jacobian of rank < 2). A parameter whose 95 %
+interval spans more than a factor :data:`DETERMINED_SPAN` is reported as not
+determined (``FitResult.determined``). The uncertainty written into a
+material entry is the upper one-standard-uncertainty deviation of the same
+log-normal interval, B (exp(t68 s) - 1) with t68 Student's 84.1 % quantile
+(``uncertainty_*``): the entry and the reported interval agree, however wide.
+
 CSV (comma separated, ``#`` lines are comments), one row per measurement,
 units in the header::
 
@@ -32,11 +42,20 @@ from __future__ import annotations
 import csv
 import io
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["FitData", "FitResult", "read_fit_data", "fit_sheets", "model_values"]
+__all__ = [
+    "FitData",
+    "FitResult",
+    "read_fit_data",
+    "fit_sheets",
+    "model_values",
+    "DETERMINED_SPAN",
+]
+
+DETERMINED_SPAN = 10.0  # a 95 % interval wider than this factor: "not determined"
 
 _PRESSURE = {"Pa": 1.0, "kPa": 1e3, "bar": 1e5}
 _WIDTH = {"m": 1.0, "mm": 1e-3}
@@ -70,6 +89,9 @@ class FitResult:
         rms: root mean square of the (unweighted) residuals, rad or 1/m.
         chi2_reduced: weighted sum of squares / dof.
         observable: "phi" or "curvature".
+        uncertainty_b_plus, uncertainty_b_minus: what an entry writes (module docstring).
+        determined: per parameter ("b_plus", "b_minus", "ratio"), whether its 95 %
+            interval spans at most a factor DETERMINED_SPAN.
     """
 
     b_plus: float
@@ -87,6 +109,9 @@ class FitResult:
     rms: float
     chi2_reduced: float
     observable: str
+    uncertainty_b_plus: float = math.nan
+    uncertainty_b_minus: float = math.nan
+    determined: dict[str, bool] = field(default_factory=dict)
 
 
 def _column(header: list[str], stem: str, units: dict[str, float]) -> tuple[int, float] | None:
@@ -174,6 +199,12 @@ def fit_sheets(data: FitData) -> FitResult:
     from scipy.stats import t as student_t
 
     pw3 = data.pressure * data.width**3
+    conditions = len(np.unique(np.round(np.log(pw3), 9)))
+    if conditions < 2:
+        raise ValueError(
+            f"B+ and B+/B- are not determined: all {len(pw3)} rows are at one P*W^3, where "
+            "the model fixes one combination of the two; measure at two or more pressures"
+        )
     lo_b = math.log(float(pw3.max()) / _P_STAR_RANGE[1]) + 1e-9
     hi_b = math.log(float(pw3.min()) / _P_STAR_RANGE[0]) - 1e-9
     if lo_b >= hi_b:
@@ -196,6 +227,12 @@ def fit_sheets(data: FitData) -> FitResult:
     start = min(starts, key=lambda x: float(np.sum(residuals(x) ** 2)))
     result = least_squares(residuals, start, bounds=(lo, hi), jac="3-point", x_scale=1.0)
     jac = result.jac
+    singular = np.linalg.svd(jac, compute_uv=False)
+    if not singular[-1] > 1e-8 * singular[0]:
+        raise ValueError(
+            "B+ and B+/B- are not determined: the data fix one combination of the two "
+            "(rank-1 Jacobian); measure over a wider range of pressures"
+        )
     n, dof = len(data.value), len(data.value) - 2
     chi2 = float(np.sum(result.fun**2))
     try:
@@ -214,6 +251,9 @@ def fit_sheets(data: FitData) -> FitResult:
     b_plus, ratio = math.exp(ln_b), math.exp(ln_r)
     b_minus = b_plus / ratio
     raw = result.fun / weights
+    t68 = float(student_t.ppf(0.5 + 0.6826894921370859 / 2, max(dof, 1)))
+    spans = {"b_plus": s_b, "b_minus": s_bm, "ratio": s_r}
+    determined = {k: math.exp(2 * quantile * v) <= DETERMINED_SPAN for k, v in spans.items()}
     return FitResult(
         b_plus=b_plus,
         b_minus=b_minus,
@@ -230,4 +270,7 @@ def fit_sheets(data: FitData) -> FitResult:
         rms=float(np.sqrt(np.mean(raw**2))),
         chi2_reduced=chi2_reduced,
         observable=data.observable,
+        uncertainty_b_plus=b_plus * math.expm1(t68 * s_b),
+        uncertainty_b_minus=b_minus * math.expm1(t68 * s_bm),
+        determined=determined,
     )

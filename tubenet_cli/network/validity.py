@@ -16,8 +16,10 @@ Units: pressures Pa.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from tubenet_cli.design.layout import Design, Tube
 from tubenet_cli.notices import (
@@ -29,7 +31,17 @@ from tubenet_cli.notices import (
     Notice,
 )
 
-__all__ = ["SheetLimit", "sheet_limits", "pressure_notices", "design_notices"]
+if TYPE_CHECKING:  # predict imports this module
+    from tubenet_cli.network.predict import NetworkPrediction
+
+__all__ = [
+    "SheetLimit",
+    "sheet_limits",
+    "pressure_notices",
+    "design_notices",
+    "measured_faces",
+    "with_measured_sheets",
+]
 
 SheetLimit = tuple[int, str, float]
 """(tube index, face 'recto'/'verso', slenderness threshold of that face's sheet, Pa)."""
@@ -102,3 +114,35 @@ def _complete(limits: Sequence[SheetLimit]) -> set[int]:
         if math.isfinite(limit):
             faces[tube] = faces.get(tube, 0) + 1
     return {t for t, n in faces.items() if n == 2}
+
+
+def measured_faces(design: Design) -> frozenset[str]:
+    """The faces whose sheet is the user's own: not a library entry with its library values."""
+    from tubenet_cli.design.materials import library
+
+    catalog = library()
+    out = set()
+    for face, sheet in (("recto", design.recto), ("verso", design.verso)):
+        entry = catalog.get(sheet.name)
+        typical = (
+            entry is not None
+            and entry.bending_stiffness == sheet.bending_stiffness
+            and entry.thickness == sheet.thickness
+        )
+        if not typical:
+            out.add(face)
+    return frozenset(out)
+
+
+def with_measured_sheets(prediction: NetworkPrediction, design: Design) -> NetworkPrediction:
+    """The prediction with each slender-sheet warning told whether its sheet was measured."""
+    faces = measured_faces(design)
+
+    def mark(notices: tuple[Notice, ...]) -> tuple[Notice, ...]:
+        return tuple(
+            dataclasses.replace(n, measured=n.sheet in faces) if n.code == SLENDER else n
+            for n in notices
+        )
+
+    states = tuple(dataclasses.replace(s, warnings=mark(s.warnings)) for s in prediction.states)
+    return dataclasses.replace(prediction, states=states, warnings=mark(prediction.warnings))
