@@ -44,7 +44,7 @@ def design_command(goal_file: str, output: str | None, quiet: bool) -> None:
     patches, then the widest tubes). The solved design is the goal's text
     with the values written in, and a header comment giving each target,
     the value achieved and the margin. Deterministic.
-      tubenet design designs/lifter-goal.yaml -o designs/lifter.yaml
+      tubenet design designs/goals/lifter.yaml -o designs/lifter.yaml
     Infeasible goals exit 1 with the nearest achievable value of each target
     and what limits it.
     """
@@ -102,15 +102,19 @@ def design_command(goal_file: str, output: str | None, quiet: bool) -> None:
 
 
 def _rebase_schema(text: str, goal_file: str, output: str | None) -> str:
-    """Keep a relative ``$schema=`` comment pointing at the same file from the output's folder."""
+    """Keep a relative ``$schema=`` comment pointing at the same file from the output's folder.
+
+    On stdout the folder is the current one (where ``> design.yaml`` writes it).
+    """
     import os
     import re
 
     match = re.match(r"(# yaml-language-server: \$schema=)(\S+)", text)
-    if output is None or match is None or "://" in match.group(2):
+    if match is None or "://" in match.group(2) or os.path.isabs(match.group(2)):
         return text
     schema = os.path.join(os.path.dirname(os.path.abspath(goal_file)), match.group(2))
-    moved = os.path.relpath(schema, os.path.dirname(os.path.abspath(output)))
+    folder = os.getcwd() if output in (None, "-") else os.path.dirname(os.path.abspath(output))
+    moved = os.path.relpath(schema, folder)
     return match.group(1) + moved.replace(os.sep, "/") + text[match.end() :]
 
 
