@@ -253,3 +253,15 @@ def test_flat_tube_falls_back_to_arcs():
     stiff, soft = tube_sheets(tube, state)
     assert _length(stiff) == pytest.approx(W, rel=1e-3) and _length(soft) == pytest.approx(W, 1e-3)
     assert stiff[len(stiff) // 2, 1] < 0 < soft[len(soft) // 2, 1]
+
+
+def test_the_sections_have_a_key(case):
+    """The first panel names its lines; the key's colours are the lines' own."""
+    _, _, fig = case
+    first = fig.axes[0]
+    legend = first.get_legend()
+    labels = [t.get_text() for t in legend.get_texts()]
+    assert labels == ["stiff sheet", "soft sheet", "seams"]
+    for handle, label in zip(legend.legend_handles, labels, strict=True):
+        drawn = _lines(first, handle.get_color())
+        assert drawn, label  # the key's colour is a colour the panel draws

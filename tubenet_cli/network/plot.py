@@ -38,6 +38,7 @@ __all__ = [
 
 MAX_PANELS = 6
 SWEEP_POINTS = 60
+STIFF_COLOUR, SOFT_COLOUR, SEAM_COLOUR = "#222222", "#d08020", "#3060c0"
 PHI_COLOURS = ["#b03030", "#30a050", "#8040b0", "#c08000"]
 
 
@@ -175,9 +176,9 @@ def _draw_network(ax, design: Design, state: PressureState) -> str | None:
     vertices = state.chain.vertices
     sections = placed_sheets(design, state)
     for stiff, soft in sections:
-        for sheet, colour in ((stiff, "#222222"), (soft, "#d08020")):
+        for sheet, colour in ((stiff, STIFF_COLOUR), (soft, SOFT_COLOUR)):
             ax.plot(sheet[:, 0] * 1e3, sheet[:, 1] * 1e3, color=colour, lw=1.0)
-    ax.plot(vertices[:, 0] * 1e3, vertices[:, 1] * 1e3, "o", ms=2, color="#3060c0")
+    ax.plot(vertices[:, 0] * 1e3, vertices[:, 1] * 1e3, "o", ms=2, color=SEAM_COLOUR)
     ax.set_aspect("equal")
     ax.tick_params(labelsize=7)
     ax.set_xlabel("across tubes (mm)", fontsize=7)
@@ -185,6 +186,18 @@ def _draw_network(ax, design: Design, state: PressureState) -> str | None:
     title = f"{state.pressure / 1e3:.4g} kPa"
     ax.set_title(title, fontsize=9, color="red" if note else "black")
     return note
+
+
+def _key(ax) -> None:  # type: ignore[no-untyped-def]
+    """The cross-sections' key: which line is which sheet, and the seams."""
+    from matplotlib.lines import Line2D
+
+    handles = [
+        Line2D([], [], color=STIFF_COLOUR, lw=1.0, label="stiff sheet"),
+        Line2D([], [], color=SOFT_COLOUR, lw=1.0, label="soft sheet"),
+        Line2D([], [], color=SEAM_COLOUR, marker="o", ms=2, lw=0, label="seams"),
+    ]
+    ax.legend(handles=handles, fontsize=6, loc="best", frameon=False)
 
 
 def _panels(states: tuple[PressureState, ...]) -> list[PressureState]:
@@ -219,6 +232,7 @@ def build_figure(prediction: NetworkPrediction, design: Design):
         _draw_network(ax, design, state)
         if i == 0:
             ax.set_ylabel("normal to sheet, recto up (mm)", fontsize=7)
+            _key(ax)
     top = max(prediction.pressures)
     contact = prediction.first_contact
     if contact is not None and contact < 3 * top:
