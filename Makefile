@@ -23,7 +23,7 @@ dev: $(VENV)/.dev-installed ## add the development tools to .venv (pytest, ruff,
 $(VENV)/.dev-installed: pyproject.toml
 	@test -x $(BIN)/python || $(MAKE) --no-print-directory install
 	$(MAKE) --no-print-directory system-deps
-	$(BIN)/pip install --quiet -e '.[dev]' >/dev/null
+	PYTHONWARNINGS=ignore $(BIN)/pip install --quiet -e '.[dev]' >/dev/null  # no editable-install banner
 	$(BIN)/python -m compileall -q tubenet_cli  # bytecode, as pip compiles a wheel's (docs/development.md, Start-up)
 	@touch $@
 

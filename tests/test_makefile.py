@@ -48,3 +48,33 @@ def test_as_root_a_failed_install_is_not_fatal(tmp_path):
     assert result.returncode == 0, result.stderr
     assert "could not install librsvg2-bin" in result.stderr
     assert "update" in (tmp_path / "apt-calls").read_text()  # as root it did try
+
+
+def _dry(target: str, tmp_path: Path) -> str:
+    """What `make TARGET` would run for a venv that does not exist yet (nothing is run)."""
+    assert MAKE is not None
+    venv = tmp_path / "venv"
+    result = subprocess.run(
+        [MAKE, "-n", "-C", str(ROOT), target, f"VENV={venv}"],
+        capture_output=True,
+        text=True,
+    )
+    assert result.returncode == 0, result.stderr
+    return result.stdout
+
+
+def test_install_is_the_users_dependencies_only(tmp_path):
+    """`make install`: tubenet itself, no dev extra, no editable install (no banner)."""
+    text = _dry("install", tmp_path)
+    assert "pip install --quiet --no-cache-dir ." in text
+    assert "[dev]" not in text and " -e " not in text and "system-deps" not in text
+
+
+def test_test_and_lint_bring_the_dev_tools(tmp_path):
+    for target, tool in (("test", "pytest"), ("lint", "ruff")):
+        text = _dry(target, tmp_path)
+        lines = text.splitlines()
+        dev = next(i for i, line in enumerate(lines) if "'.[dev]'" in line)
+        run = next(i for i, line in enumerate(lines) if f"/bin/{tool}" in line)
+        assert dev < run, target  # the tools are installed before they are used
+        assert "PYTHONWARNINGS=ignore" in lines[dev]  # the editable banner stays quiet
