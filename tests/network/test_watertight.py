@@ -30,10 +30,12 @@ def _read(data: bytes, file_type: str) -> trimesh.Trimesh:
     return mesh
 
 
+@pytest.mark.parametrize("end", [min, max], ids=["lowest", "highest"])
 @pytest.mark.parametrize("path", DESIGNS, ids=lambda p: p.stem)
-def test_every_shipped_design_exports_one_watertight_body(path):
+def test_every_shipped_design_exports_one_watertight_body(path, end):
+    """At each design's lowest and highest pressure (the flattest and the most curled)."""
     design = load_design(path)
-    state = predict_network(design, [max(design.pressures)]).states[0]
+    state = predict_network(design, [end(design.pressures)]).states[0]
     surface = network_surface(design, state)
     separate = sum(
         trimesh.Trimesh(m.vertices, m.faces, process=False).volume
@@ -43,7 +45,7 @@ def test_every_shipped_design_exports_one_watertight_body(path):
     necks = _necks(placed_rings(design, state), np.asarray(state.chain.vertices))
     added = sum(4 * 0.5 * np.linalg.norm(up - lo) * spacing for lo, up in necks)
     added *= design.network.length
-    for file_type, scale in (("stl", 1e3), ("glb", 1.0)):
+    for file_type, scale in (("stl", 1e3), ("obj", 1e3), ("glb", 1.0)):
         mesh = _read(export_bytes(surface, file_type), file_type)
         assert mesh.is_watertight and mesh.is_winding_consistent, file_type
         assert mesh.body_count == 1, file_type  # joined, not a heap of tubes
