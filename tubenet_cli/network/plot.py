@@ -27,10 +27,18 @@ from tubenet_cli.io import save_figure
 from tubenet_cli.network.overlap import Overlap, find_overlaps
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, TubeState
 
-__all__ = ["write_plot", "build_figure", "tube_sheets", "profile_sheets", "placed_sheets"]
+__all__ = [
+    "write_plot",
+    "build_figure",
+    "tube_sheets",
+    "profile_sheets",
+    "placed_sheets",
+    "unreachable_notes",
+]
 
 MAX_PANELS = 6
 SWEEP_POINTS = 60
+STIFF_COLOUR, SOFT_COLOUR, SEAM_COLOUR = "#222222", "#d08020", "#3060c0"
 PHI_COLOURS = ["#b03030", "#30a050", "#8040b0", "#c08000"]
 
 
@@ -128,15 +136,26 @@ def placed_sheets(design: Design, state: PressureState) -> list[tuple[np.ndarray
     return out  # type: ignore[return-value]
 
 
-def _mark_impossible(ax, state: PressureState, overlap: Overlap) -> str | None:
-    """Red frame, red overlap areas and a note when the drawing is not a reachable shape."""
+def _unreachable(state: PressureState, overlap: Overlap) -> list[str]:
     notes = []
     if state.chain.closed:
         notes.append("closes on itself")
     if overlap.chain_crosses:
         notes.append("centre line crosses itself")
     if overlap.pairs:
-        notes.append(f"tubes overlap (red, {len(overlap.pairs)} pairs)")
+        notes.append(f"tubes overlap ({len(overlap.pairs)} pairs)")
+    return notes
+
+
+def unreachable_notes(design: Design, state: PressureState) -> list[str]:
+    """Why the predicted shape at ``state`` cannot be reached (tubes through each other), or []."""
+    sections = placed_sheets(design, state)
+    return _unreachable(state, find_overlaps(state.chain.vertices, sections))
+
+
+def _mark_impossible(ax, state: PressureState, overlap: Overlap) -> str | None:
+    """Red frame, red overlap areas and a note when the drawing is not a reachable shape."""
+    notes = [n.replace("overlap (", "overlap (red, ") for n in _unreachable(state, overlap)]
     if not notes:
         return None
     region = overlap.region
@@ -157,9 +176,9 @@ def _draw_network(ax, design: Design, state: PressureState) -> str | None:
     vertices = state.chain.vertices
     sections = placed_sheets(design, state)
     for stiff, soft in sections:
-        for sheet, colour in ((stiff, "#222222"), (soft, "#d08020")):
+        for sheet, colour in ((stiff, STIFF_COLOUR), (soft, SOFT_COLOUR)):
             ax.plot(sheet[:, 0] * 1e3, sheet[:, 1] * 1e3, color=colour, lw=1.0)
-    ax.plot(vertices[:, 0] * 1e3, vertices[:, 1] * 1e3, "o", ms=2, color="#3060c0")
+    ax.plot(vertices[:, 0] * 1e3, vertices[:, 1] * 1e3, "o", ms=2, color=SEAM_COLOUR)
     ax.set_aspect("equal")
     ax.tick_params(labelsize=7)
     ax.set_xlabel("across tubes (mm)", fontsize=7)
@@ -167,6 +186,18 @@ def _draw_network(ax, design: Design, state: PressureState) -> str | None:
     title = f"{state.pressure / 1e3:.4g} kPa"
     ax.set_title(title, fontsize=9, color="red" if note else "black")
     return note
+
+
+def _key(ax) -> None:  # type: ignore[no-untyped-def]
+    """The cross-sections' key: which line is which sheet, and the seams."""
+    from matplotlib.lines import Line2D
+
+    handles = [
+        Line2D([], [], color=STIFF_COLOUR, lw=1.0, label="stiff sheet"),
+        Line2D([], [], color=SOFT_COLOUR, lw=1.0, label="soft sheet"),
+        Line2D([], [], color=SEAM_COLOUR, marker="o", ms=2, lw=0, label="seams"),
+    ]
+    ax.legend(handles=handles, fontsize=6, loc="best", frameon=False)
 
 
 def _panels(states: tuple[PressureState, ...]) -> list[PressureState]:
@@ -201,6 +232,7 @@ def build_figure(prediction: NetworkPrediction, design: Design):
         _draw_network(ax, design, state)
         if i == 0:
             ax.set_ylabel("normal to sheet, recto up (mm)", fontsize=7)
+            _key(ax)
     top = max(prediction.pressures)
     contact = prediction.first_contact
     if contact is not None and contact < 3 * top:
