@@ -17,11 +17,16 @@ import pytest
 import trimesh
 
 from tubenet_cli.design import load_design
+from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.network.surface import OUTLINE_POINTS, export_bytes, placed_rings, tube_meshes
 from tubenet_cli.network.watertight import _necks, network_surface
 
-DESIGNS = sorted((Path(__file__).resolve().parents[2] / "designs").glob("*.yaml"))
+DESIGNS = [
+    p
+    for p in sorted((Path(__file__).resolve().parents[2] / "designs").glob("*.yaml"))
+    if not is_radial_file(str(p))  # radial cones: tests/radial/test_cone.py
+]
 
 
 def _read(data: bytes, file_type: str) -> trimesh.Trimesh:

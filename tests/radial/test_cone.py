@@ -19,8 +19,7 @@ import trimesh
 
 from tubenet_cli.design.radial import load_radial
 from tubenet_cli.network.cone import cone_state, meridian, predict_cone
-from tubenet_cli.network.cone_mesh import cone_mesh, fit_apex_deg
-from tubenet_cli.network.surface import export_bytes
+from tubenet_cli.network.cone_mesh import cone_export, cone_mesh, fit_apex_deg
 from tubenet_cli.physics import cross_section
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -148,7 +147,7 @@ def test_exported_mesh_is_watertight_and_fits_its_cone(symmetric, tmp_path):
     mesh = cone_mesh(state)
     solid = trimesh.Trimesh(mesh.vertices, mesh.faces, process=True)
     assert solid.is_watertight and solid.is_winding_consistent and solid.volume > 0
-    stl = trimesh.load(trimesh.util.wrap_as_stream(export_bytes([mesh], "stl")), file_type="stl")
+    stl = trimesh.load(trimesh.util.wrap_as_stream(cone_export(mesh, "stl")), file_type="stl")
     r_max = np.hypot(stl.vertices[:, 0], stl.vertices[:, 1]).max()  # mm
     assert state.base_radius * 1e3 < r_max < state.base_radius * 1e3 + state.h_eff.max() * 1e3
 

@@ -67,7 +67,8 @@ def test_svg_is_true_to_scale(tmp_path):
     paths = parse_paths(text)
     pattern = radial_pattern(_design(DESIGNS[0]))
     labels = pattern.seam_labels
-    (arm,) = paths["mark-0"]  # the pattern zero's cross: its arm's middle is the centre
+    # the zero mark (layer ``zero``: two arms, then its circle) is centred on the pattern zero
+    arm = paths["zero-mark"][0]
     centre = np.mean(np.asarray(arm), axis=0)
     for label, radius in (("inner seal circle", 42.0), ("outer seal circle", 160.0)):
         (points,) = paths[f"seam-{labels.index(label)}"]
@@ -76,7 +77,7 @@ def test_svg_is_true_to_scale(tmp_path):
         assert np.all(np.abs(r - radius) < 1e-3)
     spoke = np.asarray(paths["seam-0"][0])
     assert math.dist(spoke[0], spoke[1]) == pytest.approx(160.0 - 5.0 - 42.0, abs=1e-3)
-    assert re.search(r'id="mark-0"', text) and "pattern's (0, 0)" in text
+    assert re.search(r'id="zero-mark"', text) and 'id="mark-0"' not in text
     assert 'id="patch-' not in text  # the symmetric design carries no patch
 
 

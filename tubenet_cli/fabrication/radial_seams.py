@@ -1,7 +1,7 @@
 """The SeamPattern of a radial design: spokes, seal circles, manifold, inlet (mm).
 
-Frame: the pattern zero (0, 0) is the centre of the circles, marked by a
-registration cross; x points along the inlet, which leaves through the
+Frame: the pattern zero (0, 0) is the centre of the circles, marked by the
+zero mark of every pattern (SVG layer ``zero``); x points along the inlet, which leaves through the
 outer seal in the middle of spoke 0; seen from the iron (recto up)::
 
         y ^        seam k at theta_k = (k - 1/2) dtheta, k = 0 .. N-1
@@ -29,7 +29,7 @@ from shapely.ops import unary_union
 
 from tubenet_cli.design.radial import RadialDesign
 from tubenet_cli.fabrication.pattern import PatchShape, SeamPattern
-from tubenet_cli.fabrication.seams import CUT_MARGIN, MARK_ARM, MM, _air, _as_area, _outline
+from tubenet_cli.fabrication.seams import CUT_MARGIN, MM, _air, _as_area, _outline
 
 __all__ = ["CHORD", "radial_pattern", "ring_points", "seam_angles"]
 
@@ -143,10 +143,6 @@ def radial_pattern(design: RadialDesign) -> SeamPattern:
         outline = outline.difference(Point(0.0, 0.0).buffer(hole, quad_segs=64))
     angles = seam_angles(design)
     regions = tuple(_sector(net.rho_in * MM, net.rho_out * MM, a, a + net.dtheta) for a in angles)
-    zero = (
-        LineString([(-MARK_ARM, 0.0), (MARK_ARM, 0.0)]),
-        LineString([(0.0, -MARK_ARM), (0.0, MARK_ARM)]),
-    )
     return SeamPattern(
         seams=tuple(seams),
         seam_width=sw,
@@ -157,7 +153,7 @@ def radial_pattern(design: RadialDesign) -> SeamPattern:
         air=_as_area(air),
         inlet_mouth=mouth,
         patches=tuple(_patches(design, angles, sw)),
-        marks=zero,
+        marks=(),  # the centre is the zero mark (svg layer ``zero``)
         seam_kinds=tuple(kinds),
         seam_labels=tuple(labels),
         tube_regions=regions,

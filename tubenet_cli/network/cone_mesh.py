@@ -71,17 +71,22 @@ def cone_mesh(state: ConeState, segments: int = SEGMENTS) -> TubeMesh:
 
 
 def cone_export(mesh: TubeMesh, file_type: str) -> bytes:
-    """The cone as ``glb`` (glTF's unit, metres, one node ``cone``), or ``stl`` / ``obj`` in mm."""
-    if file_type != "glb":
-        from tubenet_cli.network.surface import export_bytes
-
-        return export_bytes([mesh], file_type)
+    """The cone (one closed mesh, vertices in m) as ``glb`` (glTF's unit, metres, one node
+    ``cone``), or ``stl`` / ``obj`` in mm (``surface.EXPORT_UNITS``)."""
     import trimesh
 
-    scene = trimesh.Scene()
-    solid = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=False)
-    scene.add_geometry(solid, node_name="cone", geom_name="cone")
-    return bytes(scene.export(file_type="glb"))
+    from tubenet_cli.network.surface import EXPORT_FORMATS, EXPORT_UNITS
+
+    if file_type not in EXPORT_FORMATS.values():
+        raise ValueError(f"unsupported 3-D format {file_type!r} (use .glb, .stl or .obj)")
+    scale = 1.0 if EXPORT_UNITS[file_type] == "m" else 1e3
+    solid = trimesh.Trimesh(vertices=mesh.vertices * scale, faces=mesh.faces, process=False)
+    if file_type == "glb":
+        scene = trimesh.Scene()
+        scene.add_geometry(solid, node_name="cone", geom_name="cone")
+        return bytes(scene.export(file_type="glb"))
+    data = solid.export(file_type=file_type)
+    return data.encode() if isinstance(data, str) else bytes(data)
 
 
 def fit_apex_deg(vertices: np.ndarray) -> float:
