@@ -56,6 +56,8 @@ __all__ = [
 ]
 
 DETERMINED_SPAN = 10.0  # a 95 % interval wider than this factor: "not determined"
+START_ROWS = 5000
+"""Above this many rows the fit starts from a fit to that many evenly spaced rows."""
 
 _PRESSURE = {"Pa": 1.0, "kPa": 1e3, "bar": 1e5}
 _WIDTH = {"m": 1.0, "mm": 1e-3}
@@ -179,14 +181,23 @@ def read_fit_data(text: str, source: str = "<data>", width: float | None = None)
 def model_values(
     observable: str, pressure: np.ndarray, width: np.ndarray, b_plus: float, ratio: float
 ) -> np.ndarray:
-    """phi (rad) or kappa0 (1/m) of the cross-section model at each (P, W)."""
-    from tubenet_cli.physics import cross_section
+    """phi (rad) or kappa0 (1/m) of the cross-section model at each (P, W).
 
-    out = np.empty(len(pressure))
-    for i, (p, w) in enumerate(zip(pressure, width, strict=True)):
-        sec = cross_section(float(p * w**3 / b_plus), ratio)
-        out[i] = sec.phi if observable == "phi" else 2 * math.sin(sec.phi) / (sec.w_eff * w)
-    return out
+    One vectorised table query for the points inside the shipped table (about 1 us a
+    point); the others solved one by one (:func:`tubenet_cli.physics.cross_section`).
+    """
+    from tubenet_cli.physics import cross_section, table
+
+    p_star = np.asarray(pressure, dtype=float) * np.asarray(width, dtype=float) ** 3 / b_plus
+    phi, w_eff = np.empty(p_star.size), np.empty(p_star.size)
+    inside = table.in_table_arrays(p_star, ratio)
+    if np.any(inside):
+        v = table.query_arrays(p_star[inside], ratio)
+        phi[inside], w_eff[inside] = v["phi"], v["w_eff"]
+    for i in np.nonzero(~inside)[0].tolist():
+        sec = cross_section(float(p_star[i]), ratio)
+        phi[i], w_eff[i] = sec.phi, sec.w_eff
+    return phi if observable == "phi" else 2 * np.sin(phi) / (w_eff * width)
 
 
 def fit_sheets(data: FitData) -> FitResult:
@@ -211,11 +222,18 @@ def fit_sheets(data: FitData) -> FitResult:
         raise ValueError("the pressures span more than the model's P* range (1e-3 to 1e4)")
     weights = 1.0 / data.sigma if data.sigma is not None else np.ones(len(data.value))
 
-    def residuals(x: np.ndarray) -> np.ndarray:
-        model = model_values(
-            data.observable, data.pressure, data.width, math.exp(x[0]), math.exp(x[1])
-        )
-        return (data.value - model) * weights
+    def residuals_of(rows: np.ndarray | slice):
+        def residuals(x: np.ndarray) -> np.ndarray:
+            model = model_values(
+                data.observable,
+                data.pressure[rows],
+                data.width[rows],
+                math.exp(x[0]),
+                math.exp(x[1]),
+            )
+            return (data.value[rows] - model) * weights[rows]
+
+        return residuals
 
     lo = np.array([lo_b, 0.0])
     hi = np.array([hi_b, math.log(_R_RANGE[1])])
@@ -224,7 +242,14 @@ def fit_sheets(data: FitData) -> FitResult:
         for b in np.linspace(lo_b, hi_b, 9)[1:-1]
         for lr in np.log([1.5, 4.0, 15.0, 60.0, 300.0])
     ]
-    start = min(starts, key=lambda x: float(np.sum(residuals(x) ** 2)))
+    every: slice = slice(None)
+    residuals = residuals_of(every)
+    if len(data.value) > START_ROWS:  # start from a fit to evenly spaced rows (issue 24)
+        sample = residuals_of(np.linspace(0, len(data.value) - 1, START_ROWS).astype(int))
+        start = min(starts, key=lambda x: float(np.sum(sample(x) ** 2)))
+        start = least_squares(sample, start, bounds=(lo, hi), jac="3-point", x_scale=1.0).x
+    else:
+        start = min(starts, key=lambda x: float(np.sum(residuals(x) ** 2)))
     result = least_squares(residuals, start, bounds=(lo, hi), jac="3-point", x_scale=1.0)
     jac = result.jac
     singular = np.linalg.svd(jac, compute_uv=False)
