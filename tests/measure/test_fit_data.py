@@ -18,9 +18,20 @@ def test_model_values_are_the_cross_section_at_p_star():
     kappas = model_values("curvature", p, w, b_plus, ratio)
     for k in range(2):
         sec = cross_section(float(p[k] * w[k] ** 3 / b_plus), ratio)
-        assert phis[k] == sec.phi
-        assert kappas[k] == pytest.approx(2 * math.sin(sec.phi) / (sec.w_eff * w[k]), rel=1e-15)
+        # one vectorised table query against one scalar query: the same spline, to round-off
+        assert phis[k] == pytest.approx(sec.phi, rel=1e-14)
+        assert kappas[k] == pytest.approx(2 * math.sin(sec.phi) / (sec.w_eff * w[k]), rel=1e-14)
     assert kappas[0] != pytest.approx(phis[0])
+
+
+def test_model_values_outside_the_table_are_solved():
+    """A point beyond the table's P* range is solved directly, the others read from it."""
+    p, w, b_plus, ratio = np.array([5e3, 5e3]), np.array([0.015, 0.4]), 4e-3, 10.0
+    phis = model_values("phi", p, w, b_plus, ratio)
+    big = float(p[1] * w[1] ** 3 / b_plus)
+    assert big > 1e4  # outside the shipped table
+    assert phis[1] == pytest.approx(cross_section(big, ratio).phi, rel=1e-12)
+    assert phis[0] == pytest.approx(cross_section(float(p[0] * w[0] ** 3 / b_plus), ratio).phi)
 
 
 def test_curvatures_are_magnitudes_with_their_sigma_column():

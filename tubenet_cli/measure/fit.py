@@ -190,7 +190,7 @@ def model_values(
 
     p_star = np.asarray(pressure, dtype=float) * np.asarray(width, dtype=float) ** 3 / b_plus
     phi, w_eff = np.empty(p_star.size), np.empty(p_star.size)
-    inside = table.in_table_arrays(p_star, ratio)
+    inside = table.in_table_arrays(p_star, np.asarray(ratio))
     if np.any(inside):
         v = table.query_arrays(p_star[inside], ratio)
         phi[inside], w_eff[inside] = v["phi"], v["w_eff"]
