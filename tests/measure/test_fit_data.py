@@ -69,3 +69,21 @@ def test_b_minus_error_is_the_propagated_covariance():
     assert fit.ci_b_minus[1] / fit.b_minus == pytest.approx(
         fit.b_minus / fit.ci_b_minus[0], rel=1e-12
     )
+
+
+def test_a_large_fit_started_from_a_subsample_reaches_the_same_optimum(monkeypatch):
+    """Above START_ROWS rows the start comes from a fit to evenly spaced rows (speed)."""
+    from tubenet_cli.measure import fit
+
+    rng = np.random.default_rng(5)
+    p = rng.uniform(2e3, 60e3, 400)
+    w = np.full(p.size, 0.015)
+    phi = model_values("phi", p, w, 4e-3, 10.0) + rng.normal(0.0, 0.01, p.size)
+    data = fit.FitData("phi", p, w, phi, None)
+    full = fit.fit_sheets(data)
+    monkeypatch.setattr(fit, "START_ROWS", 40)
+    quick = fit.fit_sheets(data)
+    assert quick.b_plus == pytest.approx(full.b_plus, rel=1e-6)
+    assert quick.ratio == pytest.approx(full.ratio, rel=1e-6)
+    assert quick.ci_b_plus == pytest.approx(full.ci_b_plus, rel=1e-5)
+    assert full.b_plus == pytest.approx(4e-3, rel=0.05)  # the data's own sheet
