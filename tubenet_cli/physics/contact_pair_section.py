@@ -127,7 +127,9 @@ def _free(p_star: float, key: PairKey, onset: float | None) -> PairSection:
     return PairSection(p_star, key, "none", sides[0], sides[1], 0.0, 0.0, onset)
 
 
-def pair_onset_estimate(key: PairKey, lo: float = 1.0, hi: float = 1e4) -> float | None:
+def pair_onset_estimate(
+    key: PairKey, lo: float = 1.0, hi: float = 1e4, *, same_side: bool = True
+) -> float | None:
     """P*_A of first contact from the free profiles (:func:`.contact.pair_contact_gap`)."""
     from tubenet_cli.physics.api import cross_section
     from tubenet_cli.physics.contact import pair_contact_gap
@@ -137,7 +139,7 @@ def pair_onset_estimate(key: PairKey, lo: float = 1.0, hi: float = 1e4) -> float
         p = math.exp(log_p)
         sa = cross_section(p, key.ratio_a, direct=True, profile=True)
         sb = cross_section(key.p_scale * p, key.ratio_b, direct=True, profile=True)
-        return pair_contact_gap(sa, 1.0, sb, key.lam, key.seam_a, True)
+        return pair_contact_gap(sa, 1.0, sb, key.lam, key.seam_a, same_side)
 
     grid = np.linspace(math.log(lo), math.log(hi), int(4 * math.log10(hi / lo)) + 1)
     prev = None

@@ -1,0 +1,261 @@
+"""Continuation of the site contact problem of :mod:`.contact_pair_sites` in ln P*_A.
+
+Start as :func:`.contact_pair_path.start_pair`: both free sections at an
+onset estimate, cut at the closest points of each candidate site (for
+opposite faces the upper site, A's soft rod against B's stiff one, and the
+lower, A's stiff against B's soft); every site within 1e-9 W_A of the closest
+is kept (both, for point-symmetric pairs: identical tubes on opposite faces),
+F = 0, then Newton on F(ln P*) = 0 so that phi is continuous at the onset.
+The path climbs in ln P*_A; it stops (:class:`SolverError`) where a site
+would need a common arc (:func:`.contact_pair_sites.gap_kappa` > 0) or a
+force turns negative. :func:`sites_balance` checks each half section as a
+free body from its shape (the primitives of :mod:`.contact_balance`) and
+Newton's third law across every site.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from tubenet_cli.physics import equations as eq
+from tubenet_cli.physics.collocation import hermite_resample
+from tubenet_cli.physics.contact_balance import (
+    centre_cut_load,
+    dense_piece,
+    internal_load,
+    pressure_load,
+)
+from tubenet_cli.physics.contact_pair import PairKey, reaction
+from tubenet_cli.physics.contact_pair_sites import (
+    OPPOSITE,
+    Layout,
+    Site,
+    common_point,
+    gap_kappa,
+    sites_mesh,
+    sites_system,
+)
+from tubenet_cli.physics.continuation import continue_to
+from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.pieces import KA, TH, PieceFailure, PieceSolution, PieceSystem, T, X, Y
+from tubenet_cli.physics.pieces import rod_rhs
+
+__all__ = ["SitesState", "start_sites", "advance_sites", "solve_sites_at", "sites_balance"]
+
+_STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
+
+
+@dataclass
+class SitesState:
+    """One converged site solution at P*_A (and applied M*_A)."""
+
+    p_star: float
+    layout: Layout
+    refine: float
+    system: PieceSystem
+    sol: PieceSolution
+    torque: float = 0.0
+
+    @property
+    def key(self) -> PairKey:
+        return self.layout.key
+
+    def ends(self, tube: str, k: int, states=None):
+        """(soft-or-stiff rod state just before site k, junction state) of ``tube``."""
+        states = self.sol.states if states is None else states
+        rod = self.layout.sites[k].rod_a if tube == "a" else self.layout.sites[k].rod_b
+        first = self.layout.indices(tube, rod)[0]
+        return states[first][:, -1], states[self.layout.indices(tube, 0)[-1]][:, -1]
+
+    def value(self, name: str, which: str = "state") -> float:
+        """phi_a, phi_b, force<k>, gap<k>; or d/dlnP*, d/dM*_A (linear in the states)."""
+        z = {"state": None, "logp": self.sol.dz_dlogp, "torque": self.sol.dz_dtorque}[which]
+        states, q = (self.sol.states, self.sol.q) if z is None else self.system.unpack(z)
+        if name in ("phi_a", "phi_b"):
+            return float(states[self.layout.indices(name[-1], 0)[-1]][TH, -1])
+        k = int(name[-1])
+        if name.startswith("force"):
+            return float(q[3 * k + 2])
+        ka = self.ends("a", k, states)[0][KA]
+        kb = self.ends("b", k, states)[0][KA]
+        return gap_kappa(self.layout, self.layout.sites[k], ka, kb)
+
+    @property
+    def phi_a(self) -> float:
+        return self.value("phi_a")
+
+    @property
+    def phi_b(self) -> float:
+        return self.value("phi_b")
+
+
+def _resample(system: PieceSystem, states, q, p_star, taus_new):
+    out = []
+    for piece, y, tau in zip(system.pieces, states, taus_new, strict=True):
+        lo, hi = piece.bounds(q)
+        dy = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
+        out.append(hermite_resample(piece.tau, y, tau, dy))
+    return out
+
+
+def solve_sites_at(old: SitesState, p_star: float, torque: float) -> SitesState:
+    """Predict from ``old`` to (P*_A, M*_A), re-mesh, correct by Newton."""
+    z = (
+        old.system.pack(old.sol.states, old.sol.q)
+        + math.log(p_star / old.p_star) * old.sol.dz_dlogp
+        + (torque - old.torque) * old.sol.dz_dtorque
+    )
+    states, q = old.system.unpack(z)
+    if not all(0.0 < q[3 * k + j] < 0.5 for k in range(len(old.layout.sites)) for j in (0, 1)):
+        raise PieceFailure("contact left the rods")
+    taus = sites_mesh(old.layout, q, p_star, old.refine)
+    states = _resample(old.system, states, q, p_star, taus)
+    system = sites_system(taus, old.layout)
+    sol = system.solve(system.pack(states, q), p_star, torque)
+    return SitesState(p_star, old.layout, old.refine, system, sol, torque)
+
+
+def _dense(free, n: int = 2001):
+    s = np.linspace(0.0, 0.5, n)
+    y = eq.to_physical(
+        s, hermite_resample(free.s, free.y, s, eq.rhs(free.y, free.p_star, free.ratio))
+    )
+    return s, y
+
+
+def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1.0) -> SitesState:
+    """Onset near P*_A = ``p_guess`` (module docstring)."""
+    free = (continue_to([p_guess], key.ratio_a, refine=refine)[0],
+            continue_to([key.p_scale * p_guess], key.ratio_b, refine=refine)[0])  # fmt: skip
+    dense = [_dense(f) for f in free]
+    candidates = ((1, 1),) if same_side else OPPOSITE
+    probe = Layout(key, -1 if same_side else 1, ())
+    band = 0.05 * min(1.0, key.lam)
+    found = []
+    for rod_a, rod_b in candidates:
+        pts = []
+        for (s, y), tube, rod in ((dense[0], "a", rod_a), (dense[1], "b", rod_b)):
+            u, v, a = common_point(y[6 * rod : 6 * rod + 6], y[:6, -1], probe, tube)
+            keep = np.nonzero(np.abs(v) > band)[0][::2]
+            pts.append((s[keep], u[keep], v[keep], a[keep]))
+        (sa, ua, va, aa), (sb, ub, vb, ab) = pts
+        dist = (ua[:, None] - ub[None, :]) ** 2 + (va[:, None] - vb[None, :]) ** 2
+        i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
+        turns = round((aa[i] - ab[j]) / (2.0 * math.pi))
+        found.append((math.sqrt(float(dist[i, j])), Site(rod_a, rod_b, turns), sa[i], sb[j]))
+    closest = min(d for d, *_ in found)
+    chosen = [f for f in found if f[0] <= closest + 1e-9]
+    layout = Layout(key, probe.orient, tuple(f[1] for f in chosen))
+    q = np.concatenate([[f[2], f[3], 0.0] for f in chosen])
+    taus = sites_mesh(layout, q, p_guess, refine)
+    system = sites_system(taus, layout)
+    states = []
+    for piece, tau in zip(system.pieces, taus, strict=True):
+        k = system.pieces.index(piece)
+        tube = "a" if k < sum(len(layout.indices("a", r)) for r in (0, 1)) else "b"
+        rod = 0 if k in layout.indices(tube, 0) else 1
+        fr = free[0 if tube == "a" else 1]
+        lo, hi = piece.bounds(q)
+        s_new = lo + (hi - lo) * tau
+        y = eq.to_physical(s_new, hermite_resample(fr.s, fr.y, s_new, eq.rhs(fr.y, fr.p_star, fr.ratio)))
+        states.append(y[6 * rod : 6 * rod + 6])
+    try:
+        sol = system.solve(system.pack(states, q), p_guess)
+        state = SitesState(p_guess, layout, refine, system, sol)
+        for _ in range(10):  # Newton in ln P* on F = 0 at the first site
+            dlog = -state.value("force0") / state.value("force0", "logp")
+            if abs(dlog) < 1e-12:
+                break
+            state = solve_sites_at(state, state.p_star * math.exp(dlog), 0.0)
+    except PieceFailure as exc:
+        raise SolverError(p_guess, key.ratio_a, f"site contact onset not converged ({exc})") from exc
+    return state
+
+
+def advance_sites(state: SitesState, target: float) -> SitesState:
+    """Continue in ln P*_A from ``state`` (M* fixed) up to ``target`` (point contacts only)."""
+    step, n_sites = _STEP_INIT, len(state.layout.sites)
+    while state.p_star < target * (1 - 1e-13):
+        dlog = min(step, math.log(target / state.p_star))
+        p_new = target if dlog >= math.log(target / state.p_star) else state.p_star * math.exp(dlog)
+        try:
+            new = solve_sites_at(state, p_new, state.torque)
+            for name in ("phi_a", "phi_b"):
+                pred = state.value(name) + dlog * state.value(name, "logp")
+                if abs(new.value(name) - pred) > 0.02:
+                    raise PieceFailure("junction angle far from prediction")
+        except PieceFailure as exc:
+            step *= 0.5
+            if step < _STEP_MIN:
+                raise SolverError(target, state.key.ratio_a,
+                                  f"site contact stalled at P*_A = {state.p_star:.6g} ({exc})") from exc  # fmt: skip
+            continue
+        for k in range(n_sites):
+            if new.value(f"gap{k}") > 0.0:
+                raise SolverError(target, state.key.ratio_a,
+                                  f"site {k} needs a common arc past P*_A ~ {state.p_star:.6g}: not modelled")  # fmt: skip
+            if new.value(f"force{k}") < -1e-8:
+                raise SolverError(target, state.key.ratio_a, f"site {k} pulls: not modelled")
+        state = new
+        step = min(step * 1.5, _STEP_MAX) if state.sol.iterations <= 3 else step * 0.8
+    return state
+
+
+def _reactions(state: SitesState, tube: str):
+    """[(Rx, Ry, m_R)] per site on ``tube`` (own frame and units, from the rod's jumps)."""
+    scale, ratio, _, _ = state.layout.tube(tube)
+    st, out = state.sol.states, []
+    for k, site in enumerate(state.layout.sites):
+        rod = site.rod_a if tube == "a" else site.rod_b
+        first = state.layout.indices(tube, rod)[0]
+        junction = st[state.layout.indices(tube, 0)[-1]][:, -1]
+        r = reaction(st[first][:, -1], st[first + 1][:, 0], junction, scale * state.p_star,
+                     ratio if rod == 1 else 1.0)  # fmt: skip
+        out.append(np.asarray(r, dtype=float))
+    return out
+
+
+def _half(state: SitesState, tube: str) -> dict[str, Any]:
+    layout, st, q = state.layout, state.sol.states, state.sol.q
+    scale, ratio, _, _ = layout.tube(tube)
+    p_tube = scale * state.p_star
+    plus, minus = layout.indices(tube, 0), layout.indices(tube, 1)
+    junction = st[plus[-1]][[X, Y], -1]
+    pressure = np.zeros(3)
+    for k in plus + minus:  # stiff rod -P* n, soft rod +P* n
+        s, y = dense_piece(state.system.pieces[k], st[k], q, state.p_star)
+        pressure += pressure_load(s, y, (-1.0 if k in plus else 1.0) * p_tube, junction)
+    cut, passed_on = centre_cut_load(st[plus[0]][:, 0], st[minus[0]][:, 0], ratio, p_tube, junction)
+    end_p, end_m = st[plus[-1]][:, -1], st[minus[-1]][:, -1]
+    seam = internal_load(end_p, 1.0) + internal_load(end_m, ratio)
+    react = np.sum(_reactions(state, tube), axis=0)
+    phi = end_p[TH]
+    t_sum = end_p[T] + end_m[T] - react[0] * np.sin(phi) + react[1] * np.cos(phi)
+    return {"rods": pressure + cut + seam + react, "centre_cut": passed_on,
+            "scale": float(np.max(np.abs(pressure))), "t_sum": float(abs(t_sum))}  # fmt: skip
+
+
+def _third_law(state: SitesState) -> float:
+    """max over sites of |R_A + R_B'| (force, and moment about J_A), A's units."""
+    key, o, st = state.key, state.layout.orient, state.sol.states
+    ja = st[state.layout.indices("a", 0)[-1]][:, -1]
+    jb = st[state.layout.indices("b", 0)[-1]][:, -1]
+    worst = 0.0
+    for ra, rb in zip(_reactions(state, "a"), _reactions(state, "b"), strict=True):
+        ru = rb[0] * np.cos(jb[TH]) + rb[1] * np.sin(jb[TH])
+        rv = -rb[0] * np.sin(jb[TH]) + rb[1] * np.cos(jb[TH])
+        ru, rv = -key.mu * ru, -o * key.mu * rv  # mapped into the common frame, A's units
+        rx = ru * np.cos(ja[TH]) - rv * np.sin(ja[TH])
+        ry = ru * np.sin(ja[TH]) + rv * np.cos(ja[TH])
+        moment = o * key.nu * rb[2] + key.seam_a * rv  # about J_B, then moved to J_A
+        worst = max(worst, abs(ra[0] + rx), abs(ra[1] + ry), abs(ra[2] + moment))
+    return float(worst)
+
+
+def sites_balance(state: SitesState) -> dict[str, Any]:
+    """{"a": half, "b": half, "third_law": residual}, as :func:`.contact_pair_balance.pair_balance`."""
+    return {"a": _half(state, "a"), "b": _half(state, "b"), "third_law": _third_law(state)}
