@@ -39,12 +39,12 @@ common arc of two such rods is not modelled here (the caller is told).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from tubenet_cli.physics.collocation import layer_sizes
-from tubenet_cli.physics.contact_pair import PairKey, _junction, _mid, reaction
+from tubenet_cli.physics.contact_pair import COMP_TAU, PairKey, _junction, _mid, reaction
 from tubenet_cli.physics.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y, tau_mesh
 from tubenet_cli.physics.section import seam_coordinates
 
@@ -60,11 +60,16 @@ class Site:
     rod_a: int
     rod_b: int
     turns: int = 0  # tangent branch m: a_A = a_B' + 2 pi m
+    arc: bool = False  # a common arc [s1, s2] instead of a point
+
+    @property
+    def n_params(self) -> int:
+        return 4 if self.arc else 3
 
 
 @dataclass(frozen=True)
 class Layout:
-    """Pieces of a site system: per (tube, rod) the piece indices (1, or 2 if split)."""
+    """Pieces of a site system: per (tube, rod) the piece indices (1, 2, or 3 with an arc)."""
 
     key: PairKey
     orient: int  # +1 rotation (opposite faces), -1 reflection (same side)
@@ -76,15 +81,21 @@ class Layout:
                 return k
         return None
 
+    def count(self, tube: str, rod: int) -> int:
+        k = self.split(tube, rod)
+        return 1 if k is None else (3 if tube == "a" and self.sites[k].arc else 2)
+
     def indices(self, tube: str, rod: int) -> list[int]:
-        count = 0
-        for t in ("a", "b"):
-            for r in (0, 1):
-                n = 1 if self.split(t, r) is None else 2
-                if (t, r) == (tube, rod):
-                    return list(range(count, count + n))
-                count += n
+        start = 0
+        for t, r in (("a", 0), ("a", 1), ("b", 0), ("b", 1)):
+            if (t, r) == (tube, rod):
+                return list(range(start, start + self.count(t, r)))
+            start += self.count(t, r)
         raise ValueError(tube)
+
+    def q0(self, k: int) -> int:
+        """Index of site k's first parameter: (s_A, s_B, F) or (s1A, s2A, s1B, s2B)."""
+        return sum(site.n_params for site in self.sites[:k])
 
     def tube(self, tube: str):
         """(P* factor, r, torque factor, force unit factor) of a tube, in A's terms."""
@@ -92,6 +103,20 @@ class Layout:
         if tube == "a":
             return 1.0, k.ratio_a, 1.0, 1.0
         return k.p_scale, k.ratio_b, 1.0 / k.nu, 1.0 / k.mu
+
+    def stiffs(self, site: Site) -> tuple[float, float]:
+        """Curvature factors c (1 stiff, r soft) of the site's rods, each in its tube's units."""
+        return ((1.0, self.key.ratio_a)[site.rod_a], (1.0, self.key.ratio_b)[site.rod_b])
+
+    def stiff_comp(self, site: Site) -> float:
+        """B+_A / (B_A + B_B) of the two contacting sheets: the common arc's c (A's units)."""
+        c_a, c_b = self.stiffs(site)
+        return 1.0 / (1.0 / c_a + self.key.beta / c_b)
+
+    def with_arc(self, k: int) -> Layout:
+        sites = list(self.sites)
+        sites[k] = replace(sites[k], arc=True)
+        return Layout(self.key, self.orient, tuple(sites))
 
 
 def common_point(st, junction, layout: Layout, tube: str):
@@ -121,9 +146,18 @@ def _pieces(layout: Layout, taus) -> list[Piece]:
             k = layout.split(tube, rod)
             if k is None:
                 out.append(Piece(sign, stiff, 0.0, 0.5, next(it)))
-            else:
-                j = 3 * k + (0 if tube == "a" else 1)
+                continue
+            j, site = layout.q0(k), layout.sites[k]
+            if not site.arc:
+                j += 0 if tube == "a" else 1
                 out += [Piece(sign, stiff, 0.0, j, next(it)), Piece(sign, stiff, j, 0.5, next(it))]
+            elif tube == "a":
+                out += [Piece(sign, stiff, 0.0, j, next(it)),
+                        Piece(0.0, layout.stiff_comp(site), j, j + 1, next(it)),
+                        Piece(sign, stiff, j + 1, 0.5, next(it))]  # fmt: skip
+            else:
+                out += [Piece(sign, stiff, 0.0, j + 2, next(it)),
+                        Piece(sign, stiff, j + 3, 0.5, next(it))]  # fmt: skip
     return out
 
 
@@ -138,14 +172,41 @@ def sites_mesh(layout: Layout, q: np.ndarray, p_star: float, refine: float) -> l
             if k is None:
                 out.append(tau_mesh(0.5, [(1, lm), (1, lp)], refine))
                 continue
-            s, layer = float(q[3 * k + (0 if tube == "a" else 1)]), (lp, lm)[rod]
-            out.append(tau_mesh(s, [(1, layer)], refine))
-            out.append(tau_mesh(0.5 - s, [(0, layer), (1, lm), (1, lp)], refine))
+            j, site, layer = layout.q0(k), layout.sites[k], (lp, lm)[rod]
+            if site.arc:
+                s1, s2 = (q[j], q[j + 1]) if tube == "a" else (q[j + 2], q[j + 3])
+            else:
+                s1 = s2 = q[j + (0 if tube == "a" else 1)]
+            out.append(tau_mesh(float(s1), [(1, layer)], refine))
+            if site.arc and tube == "a":
+                out.append(COMP_TAU)
+            out.append(tau_mesh(0.5 - float(s2), [(0, layer), (1, lm), (1, lp)], refine))
     return out
 
 
+def _arc(layout: Layout, k: int, at_a, at_b, q) -> list:
+    """The 12 + 10 coupling equations of a common arc (:mod:`.contact_pair`, generalised)."""
+    site, key, o = layout.sites[k], layout.key, layout.orient
+    mu, lam, j = key.mu, key.lam, layout.q0(k)
+    w_a = layout.stiff_comp(site) / layout.stiffs(site)[0]
+    (a1, a2, ja, (c1, c2)), (b1, b2, jb, _) = at_a, at_b
+
+    def touch(sa, sb):
+        ua, va, aa = common_point(sa, ja, layout, "a")
+        ub, vb, ab = common_point(sb, jb, layout, "b")
+        return [ua - ub, va - vb, aa - ab - 2.0 * math.pi * site.turns]
+
+    out = [c1[i] - a1[i] for i in (TH, KA, X, Y)]  # s1: the arc starts from A, B joins it
+    out += [c1[N] - a1[N] - mu * b1[N], c1[T] - a1[T] - o * mu * b1[T]]
+    out += touch(a1, b1) + [b1[KA] - o * lam * a1[KA]]
+    out += [a2[i] - c2[i] for i in (TH, KA, X, Y)]  # s2: both rods leave it
+    out += touch(c2, b2) + [b2[KA] - o * lam * c2[KA]]
+    out += [a2[N] + mu * b2[N] - c2[N], a2[T] + o * mu * b2[T] - c2[T]]
+    return out + [a2[N] - a1[N] - w_a * (c2[N] - c1[N]), (q[j + 1] - q[j]) - lam * (q[j + 3] - q[j + 2])]
+
+
 def sites_system(taus, layout: Layout) -> PieceSystem:
-    """Point contacts at every site of ``layout`` (24 + 15 n equations, module docstring)."""
+    """Contacts at every site of ``layout`` (24 + 15 n_point + 22 n_arc equations)."""
     index = {(t, r): layout.indices(t, r) for t in ("a", "b") for r in (0, 1)}
 
     def bc(ends, q, p_star, torque):
@@ -161,18 +222,25 @@ def sites_system(taus, layout: Layout) -> PieceSystem:
                 k = layout.split(tube, rod)
                 if k is None:
                     continue
-                before, after = ends[pcs[0]][1], ends[pcs[1]][0]
+                before, after = ends[pcs[0]][1], ends[pcs[-1]][0]
                 omega = 1.0 if rod == 1 else -1.0
-                out += [after[j] - before[j] for j in (TH, KA, N, X, Y)]
-                out.append(after[T] - before[T] - omega * f_unit * q[3 * k + 2])
-                r = reaction(before, after, p1, scale * p_star, ratio if rod == 1 else 1.0)
+                if not layout.sites[k].arc:
+                    out += [after[j] - before[j] for j in (TH, KA, N, X, Y)]
+                    out.append(after[T] - before[T] - omega * f_unit * q[layout.q0(k) + 2])
+                comp = ends[pcs[1]] if len(pcs) == 3 else None
+                c = ratio if rod == 1 else 1.0
+                r = reaction(before, after, p1, omega * scale * p_star, c)
                 react = [react[i] + r[i] for i in range(3)]
-                at[(tube, k)] = (before, p1)
+                at[(tube, k)] = (before, after, p1, comp)
             out += _junction(p1, m1, ratio, m_unit * torque, react)
         for k, site in enumerate(layout.sites):
-            ua, va, aa = common_point(*at[("a", k)], layout, "a")
-            ub, vb, ab = common_point(*at[("b", k)], layout, "b")
+            if site.arc:
+                out += _arc(layout, k, at[("a", k)], at[("b", k)], q)
+                continue
+            ua, va, aa = common_point(at[("a", k)][0], at[("a", k)][2], layout, "a")
+            ub, vb, ab = common_point(at[("b", k)][0], at[("b", k)][2], layout, "b")
             out += [ua - ub, va - vb, aa - ab - 2.0 * math.pi * site.turns]
         return out
 
-    return PieceSystem(_pieces(layout, taus), 3 * len(layout.sites), bc)
+    n_params = sum(site.n_params for site in layout.sites)
+    return PieceSystem(_pieces(layout, taus), n_params, bc)

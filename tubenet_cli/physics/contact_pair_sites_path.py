@@ -29,7 +29,7 @@ from tubenet_cli.physics.contact_balance import (
     internal_load,
     pressure_load,
 )
-from tubenet_cli.physics.contact_pair import PairKey, reaction
+from tubenet_cli.physics.contact_pair import COMP_TAU, PairKey, reaction
 from tubenet_cli.physics.contact_pair_sites import (
     OPPOSITE,
     Layout,
@@ -41,10 +41,10 @@ from tubenet_cli.physics.contact_pair_sites import (
 )
 from tubenet_cli.physics.continuation import continue_to
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import KA, TH, PieceFailure, PieceSolution, PieceSystem, T, X, Y
+from tubenet_cli.physics.pieces import KA, TH, N, PieceFailure, PieceSolution, PieceSystem, T, X, Y
 from tubenet_cli.physics.pieces import rod_rhs
 
-__all__ = ["SitesState", "start_sites", "advance_sites", "solve_sites_at", "sites_balance"]
+__all__ = ["SitesState", "start_sites", "advance_sites", "solve_sites_at", "to_arc"]
 
 _STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
 
@@ -72,17 +72,39 @@ class SitesState:
         return states[first][:, -1], states[self.layout.indices(tube, 0)[-1]][:, -1]
 
     def value(self, name: str, which: str = "state") -> float:
-        """phi_a, phi_b, force<k>, gap<k>; or d/dlnP*, d/dM*_A (linear in the states)."""
+        """phi_a, phi_b; per site k: force<k>, gap<k> (point), length<k>, f1<k>, f2<k> (arc);
+        or their d/dlnP*, d/dM*_A (all linear in the states)."""
         z = {"state": None, "logp": self.sol.dz_dlogp, "torque": self.sol.dz_dtorque}[which]
         states, q = (self.sol.states, self.sol.q) if z is None else self.system.unpack(z)
+        layout = self.layout
         if name in ("phi_a", "phi_b"):
-            return float(states[self.layout.indices(name[-1], 0)[-1]][TH, -1])
+            return float(states[layout.indices(name[-1], 0)[-1]][TH, -1])
         k = int(name[-1])
+        site, j = layout.sites[k], layout.q0(k)
         if name.startswith("force"):
-            return float(q[3 * k + 2])
+            return float(q[j + 2])
+        if name.startswith("length"):
+            return float(q[j + 1] - q[j])
+        pcs = layout.indices("a", site.rod_a)
+        if name.startswith("f"):  # end forces of an arc: omega_A times the jumps of T_A
+            omega = 1.0 if site.rod_a == 1 else -1.0
+            w_a = layout.stiff_comp(site) / layout.stiffs(site)[0]
+            a1, c1 = states[pcs[0]][:, -1], states[pcs[1]][:, 0]
+            c2, a2 = states[pcs[1]][:, -1], states[pcs[2]][:, 0]
+            jump = w_a * c1[T] - a1[T] if name.startswith("f1") else a2[T] - w_a * c2[T]
+            return float(omega * jump)
         ka = self.ends("a", k, states)[0][KA]
         kb = self.ends("b", k, states)[0][KA]
-        return gap_kappa(self.layout, self.layout.sites[k], ka, kb)
+        return gap_kappa(layout, site, ka, kb)
+
+    def contact_ok(self) -> str | None:
+        """Why the contacts are not physical (a pulling force, a negative arc), or None."""
+        for k, site in enumerate(self.layout.sites):
+            names = ("f1", "f2") if site.arc else ("force",)
+            for name in names:
+                if self.value(f"{name}{k}") < -1e-8:
+                    return f"site {k} pulls ({name} = {self.value(f'{name}{k}'):.3g})"
+        return None
 
     @property
     def phi_a(self) -> float:
@@ -102,21 +124,59 @@ def _resample(system: PieceSystem, states, q, p_star, taus_new):
     return out
 
 
-def solve_sites_at(old: SitesState, p_star: float, torque: float) -> SitesState:
-    """Predict from ``old`` to (P*_A, M*_A), re-mesh, correct by Newton."""
-    z = (
-        old.system.pack(old.sol.states, old.sol.q)
-        + math.log(p_star / old.p_star) * old.sol.dz_dlogp
-        + (torque - old.torque) * old.sol.dz_dtorque
-    )
-    states, q = old.system.unpack(z)
-    if not all(0.0 < q[3 * k + j] < 0.5 for k in range(len(old.layout.sites)) for j in (0, 1)):
+def _valid(layout: Layout, q: np.ndarray) -> bool:
+    for k, site in enumerate(layout.sites):
+        j = layout.q0(k)
+        ends = q[j : j + site.n_params] if site.arc else q[j : j + 2]
+        if not all(0.0 < v < 0.5 for v in ends) or (site.arc and q[j + 1] - q[j] < -0.05):
+            return False
+    return True
+
+
+def solve_sites_at(old: SitesState, p_star: float, torque: float, guess=None) -> SitesState:
+    """Predict from ``old`` to (P*_A, M*_A) (or start from ``guess`` = (layout, system,
+    states, q)), re-mesh, correct by Newton."""
+    if guess is None:
+        z = (
+            old.system.pack(old.sol.states, old.sol.q)
+            + math.log(p_star / old.p_star) * old.sol.dz_dlogp
+            + (torque - old.torque) * old.sol.dz_dtorque
+        )
+        states, q = old.system.unpack(z)
+        layout, src = old.layout, old.system
+    else:
+        layout, src, states, q = guess
+    if not _valid(old.layout, q):
         raise PieceFailure("contact left the rods")
-    taus = sites_mesh(old.layout, q, p_star, old.refine)
-    states = _resample(old.system, states, q, p_star, taus)
-    system = sites_system(taus, old.layout)
+    taus = sites_mesh(layout, q, p_star, old.refine)
+    states = _resample(src, states, q, p_star, taus)
+    system = sites_system(taus, layout)
     sol = system.solve(system.pack(states, q), p_star, torque)
-    return SitesState(p_star, old.layout, old.refine, system, sol, torque)
+    return SitesState(p_star, layout, old.refine, system, sol, torque)
+
+
+def to_arc(prev: SitesState, k: int) -> SitesState:
+    """Point k -> common arc where gap<k> = 0, by Newton in ln P* from ``prev`` (exact there)."""
+    state = prev
+    for _ in range(10):
+        g, dg = state.value(f"gap{k}"), state.value(f"gap{k}", "logp")
+        if abs(g) < 1e-11:
+            break
+        state = solve_sites_at(state, state.p_star * math.exp(-g / dg), state.torque)
+    layout, st, q = state.layout, state.sol.states, state.sol.q
+    site, key, j = layout.sites[k], layout.key, layout.q0(k)
+    first_a = layout.indices("a", site.rod_a)[0]
+    a1, b1 = st[first_a][:, -1], state.ends("b", k)[0]
+    comp = a1.copy()
+    comp[N] = a1[N] + key.mu * b1[N]
+    comp[T] = a1[T] + layout.orient * key.mu * b1[T]
+    zero = np.repeat(comp[:, None], COMP_TAU.size, axis=1)
+    states = st[: first_a + 1] + [zero] + st[first_a + 1 :]
+    q_arc = np.concatenate([q[:j], [q[j], q[j], q[j + 1], q[j + 1]], q[j + 3 :]])
+    new = layout.with_arc(k)
+    taus = [p.tau for p in state.system.pieces]
+    src = sites_system(taus[: first_a + 1] + [COMP_TAU] + taus[first_a + 1 :], new)
+    return solve_sites_at(state, state.p_star, state.torque, (new, src, states, q_arc))
 
 
 def _dense(free, n: int = 2001):
@@ -177,8 +237,9 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
 
 
 def advance_sites(state: SitesState, target: float) -> SitesState:
-    """Continue in ln P*_A from ``state`` (M* fixed) up to ``target`` (point contacts only)."""
-    step, n_sites = _STEP_INIT, len(state.layout.sites)
+    """Continue in ln P*_A from ``state`` (M* fixed) up to ``target``; a point turns into an
+    arc where its gap<k> crosses 0 (Newton to that P*, where the zero-length arc is exact)."""
+    step = _STEP_INIT
     while state.p_star < target * (1 - 1e-13):
         dlog = min(step, math.log(target / state.p_star))
         p_new = target if dlog >= math.log(target / state.p_star) else state.p_star * math.exp(dlog)
@@ -188,18 +249,21 @@ def advance_sites(state: SitesState, target: float) -> SitesState:
                 pred = state.value(name) + dlog * state.value(name, "logp")
                 if abs(new.value(name) - pred) > 0.02:
                     raise PieceFailure("junction angle far from prediction")
+            for k, site in enumerate(new.layout.sites):
+                if not site.arc and new.value(f"gap{k}") > 0.0:
+                    new = to_arc(state, k)
+                    break
+                if site.arc and new.value(f"length{k}") < 0.0:
+                    raise PieceFailure("arc length negative")
         except PieceFailure as exc:
             step *= 0.5
             if step < _STEP_MIN:
                 raise SolverError(target, state.key.ratio_a,
                                   f"site contact stalled at P*_A = {state.p_star:.6g} ({exc})") from exc  # fmt: skip
             continue
-        for k in range(n_sites):
-            if new.value(f"gap{k}") > 0.0:
-                raise SolverError(target, state.key.ratio_a,
-                                  f"site {k} needs a common arc past P*_A ~ {state.p_star:.6g}: not modelled")  # fmt: skip
-            if new.value(f"force{k}") < -1e-8:
-                raise SolverError(target, state.key.ratio_a, f"site {k} pulls: not modelled")
+        why = new.contact_ok()
+        if why is not None:
+            raise SolverError(target, state.key.ratio_a, f"{why}: configuration not modelled")
         state = new
         step = min(step * 1.5, _STEP_MAX) if state.sol.iterations <= 3 else step * 0.8
     return state
@@ -209,14 +273,33 @@ def _reactions(state: SitesState, tube: str):
     """[(Rx, Ry, m_R)] per site on ``tube`` (own frame and units, from the rod's jumps)."""
     scale, ratio, _, _ = state.layout.tube(tube)
     st, out = state.sol.states, []
-    for k, site in enumerate(state.layout.sites):
+    junction = st[state.layout.indices(tube, 0)[-1]][:, -1]
+    for site in state.layout.sites:
         rod = site.rod_a if tube == "a" else site.rod_b
-        first = state.layout.indices(tube, rod)[0]
-        junction = st[state.layout.indices(tube, 0)[-1]][:, -1]
-        r = reaction(st[first][:, -1], st[first + 1][:, 0], junction, scale * state.p_star,
-                     ratio if rod == 1 else 1.0)  # fmt: skip
+        pcs = state.layout.indices(tube, rod)
+        omega = 1.0 if rod == 1 else -1.0
+        r = reaction(st[pcs[0]][:, -1], st[pcs[-1]][:, 0], junction,
+                     omega * scale * state.p_star, ratio if rod == 1 else 1.0)  # fmt: skip
         out.append(np.asarray(r, dtype=float))
     return out
+
+
+def _mapped_arc(state: SitesState, k: int):
+    """(s, states) of A's common arc k seen as B's rod (B's frame and units)."""
+    layout, st, q = state.layout, state.sol.states, state.sol.q
+    key, j = layout.key, layout.q0(k)
+    piece = layout.indices("a", layout.sites[k].rod_a)[1]
+    s, y = dense_piece(state.system.pieces[piece], st[piece], q, state.p_star)
+    ja = st[layout.indices("a", 0)[-1]][:, -1]
+    jb = st[layout.indices("b", 0)[-1]][:, -1]
+    u, v, a = common_point(y, ja, layout, "a")
+    ub, vb = (key.seam_a - u) / key.lam, -layout.orient * v / key.lam
+    a_b = -np.pi - a if layout.orient < 0 else a + np.pi
+    cb, sb = np.cos(jb[TH]), np.sin(jb[TH])
+    out = np.zeros_like(y)
+    out[X], out[Y] = jb[X] + ub * cb - vb * sb, jb[Y] + ub * sb + vb * cb
+    out[TH] = jb[TH] + a_b
+    return q[j + 2] + (s - q[j]) / key.lam, out
 
 
 def _half(state: SitesState, tube: str) -> dict[str, Any]:
@@ -226,9 +309,13 @@ def _half(state: SitesState, tube: str) -> dict[str, Any]:
     plus, minus = layout.indices(tube, 0), layout.indices(tube, 1)
     junction = st[plus[-1]][[X, Y], -1]
     pressure = np.zeros(3)
-    for k in plus + minus:  # stiff rod -P* n, soft rod +P* n
+    for k in plus + minus:  # stiff rod -P* n, soft rod +P* n (A's common arcs included)
         s, y = dense_piece(state.system.pieces[k], st[k], q, state.p_star)
         pressure += pressure_load(s, y, (-1.0 if k in plus else 1.0) * p_tube, junction)
+    for k, site in enumerate(layout.sites):
+        if tube == "b" and site.arc:
+            s, y = _mapped_arc(state, k)
+            pressure += pressure_load(s, y, (-1.0, 1.0)[site.rod_b] * p_tube, junction)
     cut, passed_on = centre_cut_load(st[plus[0]][:, 0], st[minus[0]][:, 0], ratio, p_tube, junction)
     end_p, end_m = st[plus[-1]][:, -1], st[minus[-1]][:, -1]
     seam = internal_load(end_p, 1.0) + internal_load(end_m, ratio)
