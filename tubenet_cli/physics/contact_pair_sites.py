@@ -180,7 +180,11 @@ def sites_mesh(layout: Layout, q: np.ndarray, p_star: float, refine: float) -> l
             out.append(tau_mesh(float(s1), [(1, layer)], refine))
             if site.arc and tube == "a":
                 out.append(COMP_TAU)
-            out.append(tau_mesh(0.5 - float(s2), [(0, layer), (1, lm), (1, lp)], refine))
+            # opposite faces: the soft rod's junction cusp (theta turns by ~2.4 rad within
+            # 2 l-) carries the balance residual; twice the nodes on that piece
+            dense = 2.0 if layout.orient > 0 and rod == 1 else 1.0
+            layers = [(0, layer), (1, lm), (1, lp)]
+            out.append(tau_mesh(0.5 - float(s2), layers, dense * refine))
     return out
 
 
@@ -202,7 +206,10 @@ def _arc(layout: Layout, k: int, at_a, at_b, q) -> list:
     out += [a2[i] - c2[i] for i in (TH, KA, X, Y)]  # s2: both rods leave it
     out += touch(c2, b2) + [b2[KA] - o * lam * c2[KA]]
     out += [a2[N] + mu * b2[N] - c2[N], a2[T] + o * mu * b2[T] - c2[T]]
-    return out + [a2[N] - a1[N] - w_a * (c2[N] - c1[N]), (q[j + 1] - q[j]) - lam * (q[j + 3] - q[j + 2])]
+    return out + [
+        a2[N] - a1[N] - w_a * (c2[N] - c1[N]),
+        (q[j + 1] - q[j]) - lam * (q[j + 3] - q[j + 2]),
+    ]
 
 
 def sites_system(taus, layout: Layout) -> PieceSystem:

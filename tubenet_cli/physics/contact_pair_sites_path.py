@@ -6,30 +6,21 @@ opposite faces the upper site, A's soft rod against B's stiff one, and the
 lower, A's stiff against B's soft); every site within 1e-9 W_A of the closest
 is kept (both, for point-symmetric pairs: identical tubes on opposite faces),
 F = 0, then Newton on F(ln P*) = 0 so that phi is continuous at the onset.
-The path climbs in ln P*_A; it stops (:class:`SolverError`) where a site
-would need a common arc (:func:`.contact_pair_sites.gap_kappa` > 0) or a
-force turns negative. :func:`sites_balance` checks each half section as a
-free body from its shape (the primitives of :mod:`.contact_balance`) and
-Newton's third law across every site.
+The path climbs in ln P*_A; a point turns into a common arc where its
+:func:`.contact_pair_sites.gap_kappa` crosses 0, and the path stops
+(:class:`SolverError`) where a contact force turns negative (a pull).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from tubenet_cli.physics import equations as eq
 from tubenet_cli.physics.collocation import hermite_resample
-from tubenet_cli.physics.contact_balance import (
-    centre_cut_load,
-    dense_piece,
-    internal_load,
-    pressure_load,
-)
-from tubenet_cli.physics.contact_pair import COMP_TAU, PairKey, reaction
+from tubenet_cli.physics.contact_pair import COMP_TAU, PairKey
 from tubenet_cli.physics.contact_pair_sites import (
     OPPOSITE,
     Layout,
@@ -41,8 +32,16 @@ from tubenet_cli.physics.contact_pair_sites import (
 )
 from tubenet_cli.physics.continuation import continue_to
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import KA, TH, N, PieceFailure, PieceSolution, PieceSystem, T, X, Y
-from tubenet_cli.physics.pieces import rod_rhs
+from tubenet_cli.physics.pieces import (
+    KA,
+    TH,
+    N,
+    PieceFailure,
+    PieceSolution,
+    PieceSystem,
+    T,
+    rod_rhs,
+)
 
 __all__ = ["SitesState", "start_sites", "advance_sites", "solve_sites_at", "to_arc"]
 
@@ -221,7 +220,9 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
         fr = free[0 if tube == "a" else 1]
         lo, hi = piece.bounds(q)
         s_new = lo + (hi - lo) * tau
-        y = eq.to_physical(s_new, hermite_resample(fr.s, fr.y, s_new, eq.rhs(fr.y, fr.p_star, fr.ratio)))
+        y = eq.to_physical(
+            s_new, hermite_resample(fr.s, fr.y, s_new, eq.rhs(fr.y, fr.p_star, fr.ratio))
+        )
         states.append(y[6 * rod : 6 * rod + 6])
     try:
         sol = system.solve(system.pack(states, q), p_guess)
@@ -232,7 +233,9 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
                 break
             state = solve_sites_at(state, state.p_star * math.exp(dlog), 0.0)
     except PieceFailure as exc:
-        raise SolverError(p_guess, key.ratio_a, f"site contact onset not converged ({exc})") from exc
+        raise SolverError(
+            p_guess, key.ratio_a, f"site contact onset not converged ({exc})"
+        ) from exc
     return state
 
 
@@ -267,82 +270,3 @@ def advance_sites(state: SitesState, target: float) -> SitesState:
         state = new
         step = min(step * 1.5, _STEP_MAX) if state.sol.iterations <= 3 else step * 0.8
     return state
-
-
-def _reactions(state: SitesState, tube: str):
-    """[(Rx, Ry, m_R)] per site on ``tube`` (own frame and units, from the rod's jumps)."""
-    scale, ratio, _, _ = state.layout.tube(tube)
-    st, out = state.sol.states, []
-    junction = st[state.layout.indices(tube, 0)[-1]][:, -1]
-    for site in state.layout.sites:
-        rod = site.rod_a if tube == "a" else site.rod_b
-        pcs = state.layout.indices(tube, rod)
-        omega = 1.0 if rod == 1 else -1.0
-        r = reaction(st[pcs[0]][:, -1], st[pcs[-1]][:, 0], junction,
-                     omega * scale * state.p_star, ratio if rod == 1 else 1.0)  # fmt: skip
-        out.append(np.asarray(r, dtype=float))
-    return out
-
-
-def _mapped_arc(state: SitesState, k: int):
-    """(s, states) of A's common arc k seen as B's rod (B's frame and units)."""
-    layout, st, q = state.layout, state.sol.states, state.sol.q
-    key, j = layout.key, layout.q0(k)
-    piece = layout.indices("a", layout.sites[k].rod_a)[1]
-    s, y = dense_piece(state.system.pieces[piece], st[piece], q, state.p_star)
-    ja = st[layout.indices("a", 0)[-1]][:, -1]
-    jb = st[layout.indices("b", 0)[-1]][:, -1]
-    u, v, a = common_point(y, ja, layout, "a")
-    ub, vb = (key.seam_a - u) / key.lam, -layout.orient * v / key.lam
-    a_b = -np.pi - a if layout.orient < 0 else a + np.pi
-    cb, sb = np.cos(jb[TH]), np.sin(jb[TH])
-    out = np.zeros_like(y)
-    out[X], out[Y] = jb[X] + ub * cb - vb * sb, jb[Y] + ub * sb + vb * cb
-    out[TH] = jb[TH] + a_b
-    return q[j + 2] + (s - q[j]) / key.lam, out
-
-
-def _half(state: SitesState, tube: str) -> dict[str, Any]:
-    layout, st, q = state.layout, state.sol.states, state.sol.q
-    scale, ratio, _, _ = layout.tube(tube)
-    p_tube = scale * state.p_star
-    plus, minus = layout.indices(tube, 0), layout.indices(tube, 1)
-    junction = st[plus[-1]][[X, Y], -1]
-    pressure = np.zeros(3)
-    for k in plus + minus:  # stiff rod -P* n, soft rod +P* n (A's common arcs included)
-        s, y = dense_piece(state.system.pieces[k], st[k], q, state.p_star)
-        pressure += pressure_load(s, y, (-1.0 if k in plus else 1.0) * p_tube, junction)
-    for k, site in enumerate(layout.sites):
-        if tube == "b" and site.arc:
-            s, y = _mapped_arc(state, k)
-            pressure += pressure_load(s, y, (-1.0, 1.0)[site.rod_b] * p_tube, junction)
-    cut, passed_on = centre_cut_load(st[plus[0]][:, 0], st[minus[0]][:, 0], ratio, p_tube, junction)
-    end_p, end_m = st[plus[-1]][:, -1], st[minus[-1]][:, -1]
-    seam = internal_load(end_p, 1.0) + internal_load(end_m, ratio)
-    react = np.sum(_reactions(state, tube), axis=0)
-    phi = end_p[TH]
-    t_sum = end_p[T] + end_m[T] - react[0] * np.sin(phi) + react[1] * np.cos(phi)
-    return {"rods": pressure + cut + seam + react, "centre_cut": passed_on,
-            "scale": float(np.max(np.abs(pressure))), "t_sum": float(abs(t_sum))}  # fmt: skip
-
-
-def _third_law(state: SitesState) -> float:
-    """max over sites of |R_A + R_B'| (force, and moment about J_A), A's units."""
-    key, o, st = state.key, state.layout.orient, state.sol.states
-    ja = st[state.layout.indices("a", 0)[-1]][:, -1]
-    jb = st[state.layout.indices("b", 0)[-1]][:, -1]
-    worst = 0.0
-    for ra, rb in zip(_reactions(state, "a"), _reactions(state, "b"), strict=True):
-        ru = rb[0] * np.cos(jb[TH]) + rb[1] * np.sin(jb[TH])
-        rv = -rb[0] * np.sin(jb[TH]) + rb[1] * np.cos(jb[TH])
-        ru, rv = -key.mu * ru, -o * key.mu * rv  # mapped into the common frame, A's units
-        rx = ru * np.cos(ja[TH]) - rv * np.sin(ja[TH])
-        ry = ru * np.sin(ja[TH]) + rv * np.cos(ja[TH])
-        moment = o * key.nu * rb[2] + key.seam_a * rv  # about J_B, then moved to J_A
-        worst = max(worst, abs(ra[0] + rx), abs(ra[1] + ry), abs(ra[2] + moment))
-    return float(worst)
-
-
-def sites_balance(state: SitesState) -> dict[str, Any]:
-    """{"a": half, "b": half, "third_law": residual}, as :func:`.contact_pair_balance.pair_balance`."""
-    return {"a": _half(state, "a"), "b": _half(state, "b"), "third_law": _third_law(state)}
