@@ -1,0 +1,133 @@
+"""Junction states of two neighbours in contact at one or two sites (:mod:`.contact_pair_sites`).
+
+:func:`sites_curve` answers, at every P*_A, both tubes of a pair whose stiff
+faces lie on opposite sheets (or, with ``same_side``, on the same one): before
+the pair's first contact their free sections, after it the site solution
+continued from the onset (:mod:`.contact_pair_sites_path`). Units and the
+stiffness with contact as :mod:`.contact_pair_section` (the same physical
+torque at both junctions: K_A = dM*_A/dphi_A, K_B = dM*_B/dphi_B at M = 0).
+Opening angles are not computed for these pairs (None).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from tubenet_cli.physics.api import cross_section
+from tubenet_cli.physics.contact_pair import PairKey
+from tubenet_cli.physics.contact_pair_section import PairSide, pair_onset_estimate
+from tubenet_cli.physics.contact_pair_sites_balance import sites_penetration
+from tubenet_cli.physics.contact_pair_sites_path import SitesState, advance_sites, start_sites
+from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.pieces import TH, X, Y
+
+__all__ = ["SitesSection", "sites_curve", "PENETRATION_TOL"]
+
+PENETRATION_TOL = 1e-7  # W_A: allowed crossing of the two tubes' rods (dense Hermite check)
+
+
+@dataclass(frozen=True)
+class SitesSection:
+    """Both tubes at P*_A: ``a``, ``b`` (:class:`.PairSide`); ``kinds`` per site ("point",
+    "arc"; empty before contact); ``contact_force``: sum of |R| on A (B+_A/W_A^2);
+    ``contact_length``: total arc length over W_A; ``state``: the raw solution."""
+
+    p_star: float
+    key: PairKey
+    kinds: tuple[str, ...]
+    a: PairSide
+    b: PairSide
+    contact_force: float
+    contact_length: float
+    onset_p_star: float | None
+    penetration: float = -math.inf
+    state: SitesState | None = None
+
+    @property
+    def in_contact(self) -> bool:
+        return bool(self.kinds)
+
+
+def _side(state: SitesState, tube: str, scale: float) -> PairSide:
+    layout, st = state.layout, state.sol.states
+    plus, minus = layout.indices(tube, 0), layout.indices(tube, 1)
+    end = int(state.system.offsets[plus[-1] + 1]) - 6
+    return PairSide(
+        phi=float(st[plus[-1]][TH, -1]),
+        w_eff=2.0 * float(st[plus[-1]][X, -1]),
+        h_eff=float(st[minus[0]][Y, 0] - st[plus[0]][Y, 0]),
+        stiffness=scale / float(state.sol.dz_dtorque[end + TH]),
+    )
+
+
+def _from_state(state: SitesState, onset: float) -> SitesSection:
+    from tubenet_cli.physics.contact_pair_sites_balance import _reactions
+
+    pen = sites_penetration(state)
+    if pen > PENETRATION_TOL:
+        raise SolverError(state.p_star, state.key.ratio_a,
+                          f"site contact solution crosses the neighbour by {pen:.2e} W")  # fmt: skip
+    sites = state.layout.sites
+    return SitesSection(
+        p_star=state.p_star,
+        key=state.key,
+        kinds=tuple("arc" if s.arc else "point" for s in sites),
+        a=_side(state, "a", 1.0),
+        b=_side(state, "b", 1.0 / state.key.nu),  # dM*_B = dM*_A / nu
+        contact_force=float(sum(math.hypot(r[0], r[1]) for r in _reactions(state, "a"))),
+        contact_length=sum(state.value(f"length{k}") for k, s in enumerate(sites) if s.arc),
+        onset_p_star=onset,
+        penetration=pen,
+        state=state,
+    )
+
+
+def _free(p_star: float, key: PairKey, onset: float | None) -> SitesSection:
+    sides = []
+    for p, r in ((p_star, key.ratio_a), (key.p_scale * p_star, key.ratio_b)):
+        sec = cross_section(p, r)
+        sides.append(PairSide(sec.phi, sec.w_eff, sec.h_eff, sec.stiffness))
+    return SitesSection(p_star, key, (), sides[0], sides[1], 0.0, 0.0, onset)
+
+
+@lru_cache(maxsize=64)
+def _onset(key: PairKey, same_side: bool, guess: float | None, refine: float) -> SitesState | None:
+    p0 = guess if guess is not None else pair_onset_estimate(key, same_side=same_side)
+    return None if p0 is None else start_sites(key, same_side, p0, refine)
+
+
+def sites_curve(
+    p_stars: Sequence[float] | np.ndarray,
+    key: PairKey,
+    *,
+    same_side: bool = False,
+    onset_guess: float | None = None,
+    refine: float = 1.0,
+) -> list[SitesSection]:
+    """Site sections at every P*_A (any order) for the pair type ``key``.
+
+    ``onset_guess``: P*_A of first contact from elsewhere (the network's pair search),
+    else found from the free profiles.
+
+    Raises:
+        SolverError: a point cannot be solved, a contact pulls, or the rods cross
+            where no site holds them apart (a second site closing later).
+    """
+    guess = None if onset_guess is None else float(onset_guess)
+    start = _onset(key, bool(same_side), guess, float(refine))
+    onset = None if start is None else start.p_star
+    out: list[SitesSection | None] = [None] * len(p_stars)
+    state = start
+    for k in sorted(range(len(p_stars)), key=lambda i: float(p_stars[i])):
+        p = float(p_stars[k])
+        if state is None or onset is None or p <= onset:
+            out[k] = _free(p, key, onset)
+            continue
+        state = advance_sites(state, p)
+        out[k] = _from_state(state, onset)
+    return [c for c in out if c is not None]
