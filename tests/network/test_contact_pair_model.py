@@ -49,10 +49,52 @@ def test_differing_neighbours_share_one_contact_in_predict():
     assert abs(approx[(1, 0, pressures[1])].phi - ref[1].a.phi) > 1e-3
 
 
-def test_opposite_faces_keep_the_per_tube_approximation():
-    design = _design(("verso", "recto"))
+def _opposite_design():
+    """r = 1000 (stiff face verso, 15 mm) next to r = 2 (stiff face recto, 10.5 mm), the
+    same B+, no seam width: they touch at P*_A ~ 840, inside the pair search."""
+    from tests.factories import Sheet
+
+    thin, thick = Sheet("thin", 1e-4, 50e-6), Sheet("thick", 0.05, 1e-3)
+    tubes = make_tubes(
+        [W], recto=thin, verso=thin, patch_faces=["verso"], patch_b=0.1
+    ) + make_tubes([0.7 * W], recto=thick, verso=thick, patch_faces=["recto"], patch_b=0.1, start=1)
+    return make_design(tubes=tubes, seam_width=0.0)
+
+
+def test_opposite_faces_use_the_site_solver():
+    from tubenet_cli.physics.contact_pair_sites_section import sites_curve
+
+    design = _opposite_design()
     tubes, seam = design.network.tubes, design.network.seam_width
-    contact = seam_contacts(tubes, seam)[0]
-    if contact.pressure is None:  # no contact found: nothing to model
-        contact = cm.SeamContact(1, p_of(300.0), 0.7, 0.6, 300.0, 150.0, "pair", 1e9)
-    assert cm._pair_joints(contact, tubes, seam, [contact.pressure * 2], False) is None
+    (contact,) = seam_contacts(tubes, seam)
+    assert contact.method == "pair" and contact.pressure is not None
+    pressures = (contact.pressure * 2.0, contact.pressure * 6.0)
+    joints = cm.junction_contacts(tubes, seam, (contact,), pressures)
+    key = cm.pair_key(tubes[0], tubes[1], seam)
+    ref = sites_curve([tubes[0].p_star(p) for p in pressures], key)
+    assert ref[-1].kinds == ("arc",)
+    for p, sec in zip(pressures, ref, strict=True):
+        for tube, side in ((tubes[0], sec.a), (tubes[1], sec.b)):
+            joint = joints[(1, tube.index, p)]
+            assert joint.source == "sites" and joint.in_contact
+            assert joint.phi == pytest.approx(side.phi, abs=1e-8)
+            assert joint.k_star == pytest.approx(side.stiffness, rel=1e-7)
+            assert joint.opening_angle is None
+    state = predict_network(design, [pressures[1]]).states[0]
+    assert state.tubes[0].phi_top == pytest.approx(ref[1].a.phi)
+    assert state.tubes[1].phi_bottom == pytest.approx(ref[1].b.phi)
+
+
+def test_opposite_faces_fall_back_visibly_where_the_solver_raises(monkeypatch):
+    from tubenet_cli.physics import SolverError
+
+    design = _opposite_design()
+    tubes, seam = design.network.tubes, design.network.seam_width
+    (contact,) = seam_contacts(tubes, seam)
+
+    def fails(*args, **kwargs):
+        raise SolverError(1.0, 1.0, "test")
+
+    monkeypatch.setattr(cm, "_site_sections", fails)
+    joints = cm.junction_contacts(tubes, seam, (contact,), (contact.pressure * 2.0,))
+    assert {j.source for j in joints.values()} == {"approximation"}

@@ -18,14 +18,24 @@ nothing changes there; past contact (to 8 MPa) the former per-tube
 approximation below was off by up to 0.015, 0.024, 0.029, 0.033 rad at seams
 1, 2, 3, 5 (the wider tube turned too far, the narrower not far enough).
 
-Neighbours with opposite stiff faces (alternating patterns), and any pair the
-pair solver cannot follow, keep the former approximation (documented, not
-measured): each tube against its *own* mirror wall, with an effective seam
-ratio e_eff/W chosen so that this mirror problem touches exactly at the
-tube's P* at the pair's first contact (:func:`effective_seam_ratio`); the
-contact starts from zero force at the right pressure on both sides, but the
-two tubes share neither the contact nor its moment. If even e_eff = 0
-touches later than the pair, e_eff = 0 is used.
+Neighbours with opposite stiff faces (alternating patterns): both half
+sections as one problem again, B mapped by the rotation by pi about the
+seam's midpoint, A's soft rod against B's stiff one (or the reverse), a
+point then a common arc of those two sheets
+(:func:`tubenet_cli.physics.contact_pair_sites_section.sites_curve`); no
+opening angle (None). On the shipped designs no opposite-face seam touches
+(alternating-lifter, graded-widths: searched to 5.8 and 10 MPa), so nothing
+changes there (bench/RESULTS.md, "Issue 20, opposite faces").
+
+Any pair the solvers cannot follow (a contact that would pull, a second
+site closing later, a stalled continuation) keeps the former approximation,
+and says so in :attr:`JunctionContact.source` ("approximation"): each tube
+against its *own* mirror wall, with an effective seam ratio e_eff/W chosen
+so that this mirror problem touches exactly at the tube's P* at the pair's
+first contact (:func:`effective_seam_ratio`); the contact starts from zero
+force at the right pressure on both sides, but the two tubes share neither
+the contact nor its moment. If even e_eff = 0 touches later than the pair,
+e_eff = 0 is used.
 """
 
 from __future__ import annotations
@@ -50,6 +60,9 @@ class JunctionContact:
         phi: junction angle, rad.  w_eff, h_eff: over W (dimensionless).
         k_star: K* with contact (B+/W per unit length).
         opening_angle: phi(0) - phi(M*_open), rad, or None.
+        source: the model behind it: "mirror" (identical neighbours), "pair" (same-side
+            pair solver), "sites" (opposite-face solver), "approximation" (per-tube
+            mirror wall with an effective seam: the fallback where a solver raises).
     """
 
     in_contact: bool
@@ -58,6 +71,7 @@ class JunctionContact:
     h_eff: float
     k_star: float
     opening_angle: float | None
+    source: str = "mirror"
 
 
 @lru_cache(maxsize=256)
@@ -173,17 +187,38 @@ def _pair_sections(key: Any, stars: tuple[float, ...], onset: float, opening: bo
     return [_PAIRS[(key, k, opening)] for k in keys]
 
 
+_SITES: dict[tuple[Any, float], Any] = {}  # (PairKey, P*_A key) -> SitesSection, per run
+
+
+def _site_sections(key: Any, stars: tuple[float, ...], onset: float) -> list[Any]:
+    """Opposite-face pair sections at every P*_A, each (key, p_star_key) solved once per run."""
+    from tubenet_cli.physics.contact_pair_sites_section import sites_curve
+    from tubenet_cli.physics.warm import p_star_key
+
+    keys = [p_star_key(p) for p in stars]
+    todo = sorted({k for k in keys if (key, k) not in _SITES})
+    if todo:
+        for k, sec in zip(todo, sites_curve(todo, key, onset_guess=onset), strict=True):
+            _SITES[(key, k)] = sec
+    return [_SITES[(key, k)] for k in keys]
+
+
 def _pair_joints(c: SeamContact, tubes: tuple[Tube, ...], seam_width: float,
                  after: list[float], opening: bool) -> dict | None:  # fmt: skip
     """JunctionContacts of both tubes at seam ``c`` from the pair solution, or None (fallback)."""
     from tubenet_cli.physics import SolverError
 
     below, above = tubes[c.seam - 1], tubes[c.seam]
-    if c.p_star_below is None or curl_sign(below) * curl_sign(above) < 0:
-        return None  # opposite stiff faces: not modelled by the pair solver
+    if c.p_star_below is None:
+        return None
     key = pair_key(below, above, seam_width)
+    stars = tuple(below.p_star(p) for p in after)
+    opposite = curl_sign(below) * curl_sign(above) < 0
     try:
-        secs = _pair_sections(key, tuple(below.p_star(p) for p in after), c.p_star_below, opening)
+        if opposite:
+            secs = _site_sections(key, stars, c.p_star_below)
+        else:
+            secs = _pair_sections(key, stars, c.p_star_below, opening)
     except SolverError:
         return None
     out = {}
@@ -192,6 +227,7 @@ def _pair_joints(c: SeamContact, tubes: tuple[Tube, ...], seam_width: float,
             out[(c.seam, tube.index, p)] = JunctionContact(
                 in_contact=sec.in_contact, phi=side.phi, w_eff=side.w_eff, h_eff=side.h_eff,
                 k_star=side.stiffness, opening_angle=side.opening_angle if opening else None,
+                source="sites" if opposite else "pair",
             )  # fmt: skip
     return out
 
@@ -243,5 +279,6 @@ def junction_contacts(
                     h_eff=sec.h_eff,
                     k_star=sec.stiffness,
                     opening_angle=sec.opening_angle,
+                    source="mirror" if c.method == "identical" else "approximation",
                 )
     return out
