@@ -147,3 +147,17 @@ def test_point_symmetric_neighbours_do_not_touch(ratio):
     key = PairKey(ratio, ratio, 1.0, 1.0, 0.0)
     assert pair_onset_estimate(key, same_side=False) is None
     assert pair_onset_estimate(key, same_side=True) is not None or ratio < 2.0
+
+
+def test_a_seam_moment_crosses_both_centre_cuts_with_opposite_signs(curve):
+    """M*_A on A, -M*_A/nu on B (own frames; opposite faces): each centre cut carries it."""
+    from tubenet_cli.physics.contact_pair_sites_path import solve_sites_at
+
+    sec = curve[1]
+    assert sec.state is not None
+    state = solve_sites_at(sec.state, sec.p_star, -0.5)
+    b = sites_balance(state)
+    for tube, torque in (("a", -0.5), ("b", 0.5 / sec.key.nu)):
+        scale = b[tube]["scale"]
+        np.testing.assert_allclose(b[tube]["centre_cut"], [0, 0, torque], atol=1e-8 * scale)
+    assert sec.a.stiffness > 0 and sec.b.stiffness > 0

@@ -98,11 +98,17 @@ class Layout:
         return sum(site.n_params for site in self.sites[:k])
 
     def tube(self, tube: str):
-        """(P* factor, r, torque factor, force unit factor) of a tube, in A's terms."""
+        """(P* factor, r, torque factor M*/M*_A, force unit factor) of a tube, in A's terms.
+
+        One physical seam moment: in the common frame its couples on A and B are opposite;
+        B's own frame is the mirror image (same side: the same sign in own frames, as the
+        symmetric torque of the mirror problem) or the rotated one (opposite faces: the
+        opposite sign, as the network's seam turn s_A phi_A + s_B phi_B with s_B = -s_A).
+        """
         k = self.key
         if tube == "a":
             return 1.0, k.ratio_a, 1.0, 1.0
-        return k.p_scale, k.ratio_b, 1.0 / k.nu, 1.0 / k.mu
+        return k.p_scale, k.ratio_b, -self.orient / k.nu, 1.0 / k.mu
 
     def stiffs(self, site: Site) -> tuple[float, float]:
         """Curvature factors c (1 stiff, r soft) of the site's rods, each in its tube's units."""

@@ -5,7 +5,9 @@ faces lie on opposite sheets (or, with ``same_side``, on the same one): before
 the pair's first contact their free sections, after it the site solution
 continued from the onset (:mod:`.contact_pair_sites_path`). Units and the
 stiffness with contact as :mod:`.contact_pair_section` (the same physical
-torque at both junctions: K_A = dM*_A/dphi_A, K_B = dM*_B/dphi_B at M = 0).
+seam moment at both junctions, of opposite signs in the two own frames for
+opposite faces, :meth:`.contact_pair_sites.Layout.tube`: K_A = dM*_A/dphi_A,
+K_B = dM*_B/dphi_B at M = 0).
 Opening angles are not computed for these pairs (None).
 """
 
@@ -78,7 +80,7 @@ def _from_state(state: SitesState, onset: float) -> SitesSection:
         key=state.key,
         kinds=tuple("arc" if s.arc else "point" for s in sites),
         a=_side(state, "a", 1.0),
-        b=_side(state, "b", 1.0 / state.key.nu),  # dM*_B = dM*_A / nu
+        b=_side(state, "b", state.layout.tube("b")[2]),  # dM*_B = +-dM*_A / nu
         contact_force=float(sum(math.hypot(r[0], r[1]) for r in _reactions(state, "a"))),
         contact_length=sum(state.value(f"length{k}") for k, s in enumerate(sites) if s.arc),
         onset_p_star=onset,
