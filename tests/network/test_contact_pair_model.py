@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tests.factories import MM, make_design, make_tubes
-from tests.network.test_predict import B_PLUS, W, p_of
+from tests.network.test_predict import B_PLUS, W
 from tubenet_cli.network import contact_model as cm
 from tubenet_cli.network.contact import seam_contacts
 from tubenet_cli.network.predict import predict_network
