@@ -32,8 +32,16 @@ per half 7 (mid cut) + 5 (junction: tangent, position, N and moment balance)
 per site (u, v, tangent) = 24 + 15 n. One site 39, two sites 54.
 
 Beyond a point contact the rods would cross where the relative curvature
-omega_A (kappa_A - o kappa_B / lam) turns positive (:func:`gap_kappa`); the
-common arc of two such rods is not modelled here (the caller is told).
+omega_A (kappa_A - o kappa_B / lam) turns positive (:func:`gap_kappa`); from
+there the two contacting sheets share an arc [s1, s2], as in
+:mod:`.contact_pair`: A's rod carries a composite piece (zero load: the gas
+of both tubes cancels; c = B+_A / (B_A + B_B) of those two sheets), B's rod
+is cut out, q_k = (s1A, s2A, s1B, s2B). Unknowns +3 pieces (18) + 4 = 22.
+Equations: at s1 the composite from A (theta, kappa, x, y), N and T summed
+(B's T enters as o mu T_B: its normal maps to o times A's), B on it (u, v,
+tangent, kappa_B = o lam kappa_A); at s2 the same four, three and one, the
+sums 2, A's share of N 1 (dN_A = w_A dN_comp, w_A = c_comp / c_A), equal
+lengths 1: 22. The reactions follow from each rod's own jumps, gas sign omega.
 """
 
 from __future__ import annotations

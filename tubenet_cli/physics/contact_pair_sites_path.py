@@ -3,9 +3,12 @@
 Start as :func:`.contact_pair_path.start_pair`: both free sections at an
 onset estimate, cut at the closest points of each candidate site (for
 opposite faces the upper site, A's soft rod against B's stiff one, and the
-lower, A's stiff against B's soft); every site within 1e-9 W_A of the closest
-is kept (both, for point-symmetric pairs: identical tubes on opposite faces),
-F = 0, then Newton on F(ln P*) = 0 so that phi is continuous at the onset.
+lower, A's stiff against B's soft); the closest site is coupled, F = 0, then
+Newton on F(ln P*) = 0 so that phi is continuous at the onset. Two sites
+closing together (within 1e-9 W_A: point-symmetric pairs, identical tubes on
+opposite faces) raise :class:`SolverError`: the system takes any number of
+sites, but no such pair touches up to P* = 1e4 (nor r = 2 up to 1e7), so the
+two-site case could not be checked on a real contact.
 The path climbs in ln P*_A; a point turns into a common arc where its
 :func:`.contact_pair_sites.gap_kappa` crosses 0, and the path stops
 (:class:`SolverError`) where a contact force turns negative (a pull).
@@ -208,6 +211,8 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
         found.append((math.sqrt(float(dist[i, j])), Site(rod_a, rod_b, turns), sa[i], sb[j]))
     closest = min(d for d, *_ in found)
     chosen = [f for f in found if f[0] <= closest + 1e-9]
+    if len(chosen) > 1:
+        raise SolverError(p_guess, key.ratio_a, "two contact sites close together: not modelled")
     layout = Layout(key, probe.orient, tuple(f[1] for f in chosen))
     q = np.concatenate([[f[2], f[3], 0.0] for f in chosen])
     taus = sites_mesh(layout, q, p_guess, refine)
