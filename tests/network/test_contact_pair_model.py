@@ -71,7 +71,7 @@ def test_opposite_faces_use_the_site_solver():
     pressures = (contact.pressure * 2.0, contact.pressure * 6.0)
     joints = cm.junction_contacts(tubes, seam, (contact,), pressures)
     key = cm.pair_key(tubes[0], tubes[1], seam)
-    ref = sites_curve([tubes[0].p_star(p) for p in pressures], key)
+    ref = sites_curve([tubes[0].p_star(p) for p in pressures], key, opening=True)
     assert ref[-1].kinds == ("arc",)
     for p, sec in zip(pressures, ref, strict=True):
         for tube, side in ((tubes[0], sec.a), (tubes[1], sec.b)):
@@ -79,10 +79,12 @@ def test_opposite_faces_use_the_site_solver():
             assert joint.source == "sites" and joint.in_contact
             assert joint.phi == pytest.approx(side.phi, abs=1e-8)
             assert joint.k_star == pytest.approx(side.stiffness, rel=1e-7)
-            assert joint.opening_angle is None
+            assert joint.opening_angle == pytest.approx(side.opening_angle, abs=1e-8)
     state = predict_network(design, [pressures[1]]).states[0]
     assert state.tubes[0].phi_top == pytest.approx(ref[1].a.phi)
     assert state.tubes[1].phi_bottom == pytest.approx(ref[1].b.phi)
+    opened = ref[1].a.opening_angle + ref[1].b.opening_angle
+    assert state.seams[0].opening_turn == pytest.approx(opened) and opened > 0
 
 
 def test_opposite_faces_fall_back_visibly_where_the_solver_raises(monkeypatch):

@@ -161,3 +161,46 @@ def test_a_seam_moment_crosses_both_centre_cuts_with_opposite_signs(curve):
         scale = b[tube]["scale"]
         np.testing.assert_allclose(b[tube]["centre_cut"], [0, 0, torque], atol=1e-8 * scale)
     assert sec.a.stiffness > 0 and sec.b.stiffness > 0
+
+
+def _free_phi(p_star: float, ratio: float, torque: float) -> float:
+    """phi of a free half section under the junction torque M* (contact_bvp.free_system),
+    continued in M* from the free solution: no contact, no pair code."""
+    from tubenet_cli.physics import equations as eq
+    from tubenet_cli.physics.collocation import hermite_resample, layer_sizes
+    from tubenet_cli.physics.contact_bvp import free_system
+    from tubenet_cli.physics.continuation import continue_to
+    from tubenet_cli.physics.pieces import TH, tau_mesh
+
+    start = continue_to([p_star], ratio)[0]
+    lm, lp = layer_sizes(p_star, ratio)
+    taus = (tau_mesh(0.5, [(1, lm), (1, lp)], 2.0), tau_mesh(0.5, [(1, lm), (1, lp)], 2.0))
+    slopes = eq.rhs(start.y, start.p_star, ratio)
+    states = []
+    for rod, tau in enumerate(taus):
+        y = eq.to_physical(0.5 * tau, hermite_resample(start.s, start.y, 0.5 * tau, slopes))
+        states.append(y[6 * rod : 6 * rod + 6])
+    system = free_system(taus, ratio)
+    z = system.pack(states, np.zeros(0))
+    sol = system.solve(z, p_star, 0.0)
+    for m in np.linspace(0.0, torque, 11)[1:]:
+        z = system.pack(sol.states, sol.q) + (torque / 10) * sol.dz_dtorque  # predictor
+        sol = system.solve(z, p_star, m)
+    return float(sol.states[0][TH, -1])
+
+
+def test_at_the_opening_moment_each_tube_is_a_free_tube_under_its_torque(curve):
+    """Opening: the seam moment that brings the contact force to 0; there each tube is
+    the free half section under its own M* (A: M*_A, B: -M*_A/nu), solved without contact."""
+    from tubenet_cli.physics.contact_pair_sites_opening import sites_opening
+
+    sec = curve[2]  # an arc: shrinks to a point, then the force falls to 0
+    assert sec.state is not None and sec.kinds == ("arc",)
+    open_a, open_b, torque = sites_opening(sec.state)
+    key = sec.key
+    # the seam opens (one tube, held back by the contact, may spring forward as it releases)
+    assert open_a + open_b > 0 and torque < 0
+    phi_a = _free_phi(sec.p_star, key.ratio_a, torque)
+    phi_b = _free_phi(key.p_scale * sec.p_star, key.ratio_b, -torque / key.nu)
+    assert open_a == pytest.approx(sec.a.phi - phi_a, abs=1e-6)
+    assert open_b == pytest.approx(phi_b - sec.b.phi, abs=1e-6)

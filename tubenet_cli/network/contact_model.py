@@ -22,10 +22,11 @@ Neighbours with opposite stiff faces (alternating patterns): both half
 sections as one problem again, B mapped by the rotation by pi about the
 seam's midpoint, A's soft rod against B's stiff one (or the reverse), a
 point then a common arc of those two sheets
-(:func:`tubenet_cli.physics.contact_pair_sites_section.sites_curve`); no
-opening angle (None). On the shipped designs no opposite-face seam touches
-(alternating-lifter, graded-widths: searched to 5.8 and 10 MPa), so nothing
-changes there (bench/RESULTS.md, "Issue 20, opposite faces").
+(:func:`tubenet_cli.physics.contact_pair_sites_section.sites_curve`), the
+opening angles from the seam moment that releases the contact. No
+opposite-face seam of the shipped designs touches (alternating-lifter,
+lifter, graded-widths: searched to 5.79, 1.17, 0.99 MPa), so nothing changes
+there (bench/RESULTS.md, "Issue 20, opposite faces").
 
 Any pair the solvers cannot follow (a contact that would pull, a second
 site closing later, a stalled continuation) keeps the former approximation,
@@ -187,20 +188,21 @@ def _pair_sections(key: Any, stars: tuple[float, ...], onset: float, opening: bo
     return [_PAIRS[(key, k, opening)] for k in keys]
 
 
-_SITES: dict[tuple[Any, float], Any] = {}  # (PairKey, P*_A key) -> SitesSection, per run
+_SITES: dict[tuple[Any, float, bool], Any] = {}  # (PairKey, P*_A key, opening) -> section
 
 
-def _site_sections(key: Any, stars: tuple[float, ...], onset: float) -> list[Any]:
-    """Opposite-face pair sections at every P*_A, each (key, p_star_key) solved once per run."""
+def _site_sections(key: Any, stars: tuple[float, ...], onset: float, opening: bool) -> list[Any]:
+    """Opposite-face pair sections at every P*_A, each (key, P* key, opening) solved once."""
     from tubenet_cli.physics.contact_pair_sites_section import sites_curve
     from tubenet_cli.physics.warm import p_star_key
 
     keys = [p_star_key(p) for p in stars]
-    todo = sorted({k for k in keys if (key, k) not in _SITES})
+    todo = sorted({k for k in keys if (key, k, opening) not in _SITES})
     if todo:
-        for k, sec in zip(todo, sites_curve(todo, key, onset_guess=onset), strict=True):
-            _SITES[(key, k)] = sec
-    return [_SITES[(key, k)] for k in keys]
+        found = sites_curve(todo, key, onset_guess=onset, opening=opening)
+        for k, sec in zip(todo, found, strict=True):
+            _SITES[(key, k, opening)] = sec
+    return [_SITES[(key, k, opening)] for k in keys]
 
 
 def _pair_joints(c: SeamContact, tubes: tuple[Tube, ...], seam_width: float,
@@ -216,7 +218,7 @@ def _pair_joints(c: SeamContact, tubes: tuple[Tube, ...], seam_width: float,
     opposite = curl_sign(below) * curl_sign(above) < 0
     try:
         if opposite:
-            secs = _site_sections(key, stars, c.p_star_below)
+            secs = _site_sections(key, stars, c.p_star_below, opening)
         else:
             secs = _pair_sections(key, stars, c.p_star_below, opening)
     except SolverError:

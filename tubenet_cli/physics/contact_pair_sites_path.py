@@ -148,7 +148,7 @@ def solve_sites_at(old: SitesState, p_star: float, torque: float, guess=None) ->
         layout, src = old.layout, old.system
     else:
         layout, src, states, q = guess
-    if not _valid(old.layout, q):
+    if not _valid(layout, q):
         raise PieceFailure("contact left the rods")
     taus = sites_mesh(layout, q, p_star, old.refine)
     states = _resample(src, states, q, p_star, taus)

@@ -8,7 +8,8 @@ stiffness with contact as :mod:`.contact_pair_section` (the same physical
 seam moment at both junctions, of opposite signs in the two own frames for
 opposite faces, :meth:`.contact_pair_sites.Layout.tube`: K_A = dM*_A/dphi_A,
 K_B = dM*_B/dphi_B at M = 0).
-Opening angles are not computed for these pairs (None).
+With ``opening`` each tube's opening angle, its junction's turn under the seam
+moment that releases the contact (:mod:`.contact_pair_sites_opening`).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.contact_pair import PairKey
 from tubenet_cli.physics.contact_pair_section import PairSide, pair_onset_estimate
 from tubenet_cli.physics.contact_pair_sites_balance import sites_penetration
+from tubenet_cli.physics.contact_pair_sites_opening import sites_opening
 from tubenet_cli.physics.contact_pair_sites_path import SitesState, advance_sites, start_sites
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.pieces import TH, X, Y
@@ -110,11 +112,12 @@ def sites_curve(
     same_side: bool = False,
     onset_guess: float | None = None,
     refine: float = 1.0,
+    opening: bool = False,
 ) -> list[SitesSection]:
     """Site sections at every P*_A (any order) for the pair type ``key``.
 
     ``onset_guess``: P*_A of first contact from elsewhere (the network's pair search),
-    else found from the free profiles.
+    else found from the free profiles. ``opening``: also the opening angles.
 
     Raises:
         SolverError: a point cannot be solved, a contact pulls, or the rods cross
@@ -131,5 +134,12 @@ def sites_curve(
             out[k] = _free(p, key, onset)
             continue
         state = advance_sites(state, p)
-        out[k] = _from_state(state, onset)
+        sec = _from_state(state, onset)
+        if opening:
+            from dataclasses import replace
+
+            open_a, open_b, _ = sites_opening(state)
+            sec = replace(sec, a=replace(sec.a, opening_angle=open_a),
+                          b=replace(sec.b, opening_angle=open_b))  # fmt: skip
+        out[k] = sec
     return [c for c in out if c is not None]
