@@ -8,7 +8,7 @@ and its tangent angle a_B (in its seam frame) maps to a_B - pi (mod 2 pi).
 A's soft bulge (+v) then meets B's *stiff* rod, and B's soft bulge (-v) A's
 stiff rod: two possible contact *sites* (rod_a, rod_b), rod 0 the stiff rod
 (+), 1 the soft rod (-). Same-side pairs have the one site (1, 1) (this
-module then reproduces :func:`.contact_pair.point_pair_system`).
+module then reproduces :mod:`.contact_pair`'s point and arc systems, tested).
 
 Coupling at a site (positions, tangents, forces). The orientation o = +1
 (rotation) or -1 (reflection): curvature maps to o kappa_B / lam, B's normal
@@ -21,7 +21,7 @@ section: gas load +P* n), -1 on a stiff rod (load -P* n); with R = -[T] n the
 rod's T jumps by omega F (F > 0 in compression, A's units; F/mu in B's).
 Outward normals are opposite at a contact, so R_A + R_B' = 0 (third law) and
 its moment about J_A balance without further equations (checked:
-:mod:`.contact_pair_sites_path`). Each half section is a free body: its
+:mod:`.contact_pair_sites_balance`). Each half section is a free body: its
 junction carries the sum of its sites' reactions (``_junction`` of
 :mod:`.contact_pair`).
 
