@@ -9,7 +9,7 @@ from tests.network.test_predict import B_PLUS, W
 from tubenet_cli.network import contact_model as cm
 from tubenet_cli.network.contact import seam_contacts
 from tubenet_cli.network.predict import predict_network
-from tubenet_cli.physics.contact_pair_section import pair_curve
+from tubenet_cli.physics.contact_pair_sites_section import sites_curve
 
 
 def _design(faces):
@@ -26,11 +26,12 @@ def test_differing_neighbours_share_one_contact_in_predict():
     joints = cm.junction_contacts(tubes, seam, (contact,), pressures)
     key = cm.pair_key(tubes[0], tubes[1], seam)
     assert key.lam == pytest.approx(0.8)
-    ref = pair_curve([tubes[0].p_star(p) for p in pressures], key, opening=True)
+    ref = sites_curve([tubes[0].p_star(p) for p in pressures], key, same_side=True, opening=True)
     for p, sec in zip(pressures, ref, strict=True):
         assert sec.in_contact
         for tube, side in ((tubes[0], sec.a), (tubes[1], sec.b)):
             joint = joints[(1, tube.index, p)]
+            assert joint.source == "pair"
             # same solution up to the P* key rounding and the path's steps
             assert joint.phi == pytest.approx(side.phi, abs=1e-8)
             assert joint.k_star == pytest.approx(side.stiffness, rel=1e-7)
@@ -62,8 +63,6 @@ def _opposite_design():
 
 
 def test_opposite_faces_use_the_site_solver():
-    from tubenet_cli.physics.contact_pair_sites_section import sites_curve
-
     design = _opposite_design()
     tubes, seam = design.network.tubes, design.network.seam_width
     (contact,) = seam_contacts(tubes, seam)
@@ -97,6 +96,6 @@ def test_opposite_faces_fall_back_visibly_where_the_solver_raises(monkeypatch):
     def fails(*args, **kwargs):
         raise SolverError(1.0, 1.0, "test")
 
-    monkeypatch.setattr(cm, "_site_sections", fails)
+    monkeypatch.setattr(cm, "_pair_sections", fails)
     joints = cm.junction_contacts(tubes, seam, (contact,), (contact.pressure * 2.0,))
     assert {j.source for j in joints.values()} == {"approximation"}

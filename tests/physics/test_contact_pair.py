@@ -3,7 +3,7 @@
 * Identical neighbours through the pair path equal the mirror solution
   (:func:`contact_curve`, direct), point and segment contacts.
 * Both halves of every returned pair solution are free bodies in balance,
-  checked from the shapes (:mod:`tubenet_cli.physics.contact_pair_balance`),
+  checked from the shapes (:mod:`tubenet_cli.physics.contact_pair_sites_balance`),
   with the scheme's fourth order; the check fails without the contact moment.
 * After contact, phi of both tubes of a pair of different widths falls.
 """
@@ -13,13 +13,28 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_pair
+from tubenet_cli.physics import contact_pair_sites
 from tubenet_cli.physics.contact import contact_onset
 from tubenet_cli.physics.contact_pair import PairKey
-from tubenet_cli.physics.contact_pair_balance import pair_balance
-from tubenet_cli.physics.contact_pair_path import advance_pair, start_pair
-from tubenet_cli.physics.contact_pair_section import pair_curve, pair_onset_estimate, pair_opening
+from tubenet_cli.physics.contact_pair_sites_balance import sites_balance as pair_balance
+from tubenet_cli.physics.contact_pair_sites_opening import sites_opening
+from tubenet_cli.physics.contact_pair_sites_path import advance_sites, solve_sites_at, start_sites
+from tubenet_cli.physics.contact_pair_sites_section import pair_onset_estimate, sites_curve
 from tubenet_cli.physics.contact_section import contact_curve
+
+
+def pair_curve(p_stars, key, **kw):
+    """The same-side pair: soft sheets on one face, B reflected (site (soft, soft))."""
+    return sites_curve(p_stars, key, same_side=True, **kw)
+
+
+def start_pair(key, p_star, refine=1.0):
+    return start_sites(key, True, p_star, refine)
+
+
+def kind(sec) -> str:
+    return sec.kinds[0] if sec.kinds else "none"
+
 
 IDENTICAL = [  # (r, e/W, P*/P*_contact): point (r = 10, 30) and segment (r = 100, 1000) contacts
     (10.0, 0.02, (1.5, 4.0)),
@@ -36,7 +51,7 @@ def test_identical_neighbours_through_the_pair_equal_the_mirror_solution(r, e, f
     pair = pair_curve(p_stars, PairKey(r, r, 1.0, 1.0, e), onset_guess=onset, opening=True)
     mirror = contact_curve(p_stars, r, e, direct=True)
     for got, ref in zip(pair, mirror, strict=True):
-        assert ref.in_contact and got.kind == {"point": "point", "segment": "arc"}[ref.kind]
+        assert ref.in_contact and kind(got) == {"point": "point", "segment": "arc"}[ref.kind]
         for side in (got.a, got.b):
             assert abs(side.phi - ref.phi) < 1e-7
             assert side.w_eff == pytest.approx(ref.w_eff, abs=1e-9)
@@ -72,7 +87,7 @@ def curve(request):
 
 
 def test_every_pair_solution_has_both_halves_in_balance(curve):
-    assert {"point", "arc"} <= {c.kind for c in curve}
+    assert {"point", "arc"} <= {kind(c) for c in curve}
     for sec in curve:
         b = pair_balance(sec.state)
         for tube in ("a", "b"):
@@ -96,12 +111,10 @@ def test_balance_residual_is_discretisation_error_of_fourth_order():
 def test_an_applied_torque_crosses_both_centre_cuts(curve):
     """At the opening torque each centre cut carries (0, 0, M*) in its own units (Supp. F)."""
     sec = curve[1]
-    opened = pair_opening(sec)
-    assert opened.a.opening_angle > 0 and opened.b.opening_angle > 0
-    # the opened state itself is not returned; re-open by hand to read the torque
-    from tubenet_cli.physics.contact_pair_path import solve_at
-
-    state = solve_at(sec.state, sec.p_star, -1.0)
+    open_a, open_b, _ = sites_opening(sec.state)
+    assert open_a > 0 and open_b > 0
+    # under an applied torque (the contact still closed) the cut carries it
+    state = solve_sites_at(sec.state, sec.p_star, -1.0)
     b = pair_balance(state)
     for tube, torque in (("a", -1.0), ("b", -1.0 / sec.key.nu)):
         scale = b[tube]["scale"]
@@ -110,13 +123,13 @@ def test_an_applied_torque_crosses_both_centre_cuts(curve):
 
 def test_the_check_catches_a_seam_without_the_contact_moment(monkeypatch):
     key = DIFFERING[0]
-    original = contact_pair._junction
+    original = contact_pair_sites._junction
 
     def no_moment(p1, m1, ratio, torque, react):
         return original(p1, m1, ratio, torque, (react[0], react[1], 0.0 * react[2]))
 
-    monkeypatch.setattr(contact_pair, "_junction", no_moment)
-    state = advance_pair(start_pair(key, 320.0, refine=2.0), 640.0)  # F_c > 0
+    monkeypatch.setattr(contact_pair_sites, "_junction", no_moment)
+    state = advance_sites(start_pair(key, 320.0, refine=2.0), 640.0)  # F_c > 0
     b = pair_balance(state)
     for tube in ("a", "b"):
         rods, cut, _ = _relative(b[tube])
@@ -134,7 +147,7 @@ def test_after_contact_phi_of_both_tubes_falls():
     for side in ("a", "b"):
         phi = np.array([getattr(c, side).phi for c in curve])
         assert np.all(np.diff(phi) < 0), phi
-    assert curve[-1].kind == "arc" and curve[0].a.phi > curve[0].b.phi  # wider tube turns more
+    assert kind(curve[-1]) == "arc" and curve[0].a.phi > curve[0].b.phi  # wider tube turns more
 
 
 def test_the_pair_seen_from_either_side_is_the_same():
@@ -143,9 +156,9 @@ def test_the_pair_seen_from_either_side_is_the_same():
     p_stars = [200.0, 600.0, 3000.0]
     one = pair_curve(p_stars, key, opening=True)
     other = pair_curve([p * key.p_scale for p in p_stars], key.swapped(), opening=True)
-    assert {"point", "arc"} <= {c.kind for c in one}
+    assert {"point", "arc"} <= {kind(c) for c in one}
     for x, y in zip(one, other, strict=True):
-        assert x.kind == y.kind
+        assert kind(x) == kind(y)
         for mine, theirs in ((x.a, y.b), (x.b, y.a)):
             assert mine.phi == pytest.approx(theirs.phi, abs=1e-10)
             assert mine.stiffness == pytest.approx(theirs.stiffness, rel=1e-9)

@@ -1,7 +1,7 @@
 """Neighbours with their stiff faces on opposite sheets, in contact (issue 20, item 4).
 
-* The site system with the same-side orientation reproduces the pair code
-  (:mod:`tubenet_cli.physics.contact_pair`), point and arc.
+* (The same-side orientation is the pair solver of tests/physics/test_contact_pair.py,
+  where identical tubes reproduce the mirror solution.)
 * A limit that does not use the rotation: a neighbour with r_B = 1 (both
   sheets alike) is its own flip, so with opposite faces the solution is the
   same-side one with phi_B -> -phi_B (B's junction angle changes sign with v).
@@ -20,11 +20,9 @@ import pytest
 
 from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.contact_pair import PairKey
-from tubenet_cli.physics.contact_pair_path import advance_pair, start_pair
-from tubenet_cli.physics.contact_pair_section import pair_onset_estimate
 from tubenet_cli.physics.contact_pair_sites_balance import sites_balance
 from tubenet_cli.physics.contact_pair_sites_path import advance_sites, start_sites
-from tubenet_cli.physics.contact_pair_sites_section import sites_curve
+from tubenet_cli.physics.contact_pair_sites_section import pair_onset_estimate, sites_curve
 
 OPPOSITE = [  # (r_A, r_B, W_B/W_A, B+_B/B+_A, e/W_A): pairs that touch before P*_A = 1e4
     PairKey(100.0, 2.0, 1.0, 1.0, 0.0),
@@ -32,41 +30,29 @@ OPPOSITE = [  # (r_A, r_B, W_B/W_A, B+_B/B+_A, e/W_A): pairs that touch before P
 ]
 
 
-def test_same_side_sites_reproduce_the_pair_code():
-    key = PairKey(20.0, 30.0, 0.9, 1.7, 0.03)
-    onset = pair_onset_estimate(key)
-    pair, sites = start_pair(key, onset), start_sites(key, True, onset)
-    assert sites.p_star == pytest.approx(pair.p_star, rel=1e-12)
-    for p in (600.0, 3000.0):  # a point, then an arc
-        pair, sites = advance_pair(pair, p), advance_sites(sites, p)
-        assert sites.layout.sites[0].arc == (pair.kind == "arc")
-        assert abs(sites.phi_a - pair.phi_a) < 1e-12 and abs(sites.phi_b - pair.phi_b) < 1e-12
-    assert sites.layout.sites[0].arc
-
-
 def test_a_symmetric_neighbour_is_its_own_flip():
     """r_B = 1: opposite faces = same side with phi_B -> -phi_B, force and contact alike.
 
-    The two solvers mesh the soft rod's junction piece differently, so they agree to
-    the discretisation error (phi ~ 1e-7 rad at refine 1), not to round-off; a sign or
-    mapping error would show as 1e-2.
+    The two orientations mesh the soft rod's junction piece differently, so they agree
+    to the discretisation error (phi ~ 1e-7 rad at refine 1), not to round-off; a sign
+    or mapping error would show as 1e-2.
     """
     key = PairKey(100.0, 1.0, 1.0, 1.0, 0.0)
-    same = start_pair(key, pair_onset_estimate(key))
+    same = start_sites(key, True, pair_onset_estimate(key))
     opp = start_sites(key, False, pair_onset_estimate(key, same_side=False))
     site = opp.layout.sites[0]
     assert (site.rod_a, site.rod_b) == (1, 0)  # A's soft rod on B's stiff one
     assert opp.p_star == pytest.approx(same.p_star, rel=1e-5)
     for factor in (2.0, 5.0):  # a point, then an arc
         p = factor * same.p_star
-        same, opp = advance_pair(same, p), advance_sites(opp, p)
+        same, opp = advance_sites(same, p), advance_sites(opp, p)
         assert abs(opp.phi_a - same.phi_a) < 1e-6
         assert abs(opp.phi_b + same.phi_b) < 1e-6 and abs(opp.phi_b) > 0.03
-        if same.kind == "point":
-            assert opp.value("force0") == pytest.approx(same.value("force"), rel=1e-5)
+        if not same.layout.sites[0].arc:
+            assert opp.value("force0") == pytest.approx(same.value("force0"), rel=1e-5)
         else:
-            assert opp.value("length0") == pytest.approx(same.value("length"), abs=1e-6)
-    assert same.kind == "arc"
+            assert opp.value("length0") == pytest.approx(same.value("length0"), abs=1e-6)
+    assert same.layout.sites[0].arc
 
 
 def _relative(half) -> tuple[float, float, float]:

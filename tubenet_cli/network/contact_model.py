@@ -5,28 +5,24 @@ junction state (angle, W_eff, H_eff, stiffness with contact, opening angle)
 comes from :func:`tubenet_cli.physics.contact_section.contact_curve`: the tube
 between mirror walls (Supp. E, exact for identical neighbours).
 
-Neighbours that differ (width, r, B+) with their soft sheets on the same face:
-both half sections solved as one problem
-(:func:`tubenet_cli.physics.contact_pair_section.pair_curve`: a shared contact
-point, then a shared arc; each half a free body), started from the pair's
-first contact found by :mod:`.contact`, cached per pair type (the
-dimensionless :class:`~tubenet_cli.physics.contact_pair.PairKey`) and P*.
-Stiffness with contact and opening angles come from the same pair solution.
+Neighbours that differ (width, r, B+, stiff face): both half sections solved
+as one problem (:func:`tubenet_cli.physics.contact_pair_sites_section.sites_curve`:
+a shared contact point, then a shared arc; each half a free body), B mapped
+into A's seam frame by the reflection across the seam's perpendicular
+bisector when their soft sheets are on the same face, by the rotation by pi
+about its midpoint when the stiff faces are on opposite sheets (alternating
+patterns: A's soft rod against B's stiff one, or the reverse). Started from
+the pair's first contact found by :mod:`.contact`, cached per pair type (the
+dimensionless :class:`~tubenet_cli.physics.contact_pair.PairKey`), side and
+P*; stiffness with contact and opening angles come from the same solution.
 Measured on designs/graded-widths.yaml (bench/pair_graded_widths.py): its
 sweep (10-80 kPa) stays below every first contact (256 kPa and up), so
 nothing changes there; past contact (to 8 MPa) the former per-tube
 approximation below was off by up to 0.015, 0.024, 0.029, 0.033 rad at seams
-1, 2, 3, 5 (the wider tube turned too far, the narrower not far enough).
-
-Neighbours with opposite stiff faces (alternating patterns): both half
-sections as one problem again, B mapped by the rotation by pi about the
-seam's midpoint, A's soft rod against B's stiff one (or the reverse), a
-point then a common arc of those two sheets
-(:func:`tubenet_cli.physics.contact_pair_sites_section.sites_curve`), the
-opening angles from the seam moment that releases the contact. No
+1, 2, 3, 5 (the wider tube turned too far, the narrower not far enough). No
 opposite-face seam of the shipped designs touches (alternating-lifter,
-lifter, graded-widths: searched to 5.79, 1.17, 0.99 MPa), so nothing changes
-there (bench/RESULTS.md, "Issue 20, opposite faces").
+lifter, graded-widths: searched to 5.79, 1.17, 0.99 MPa; bench/RESULTS.md,
+"Issue 20, opposite faces").
 
 Any pair the solvers cannot follow (a contact that would pull, a second
 site closing later, a stalled continuation) keeps the former approximation,
@@ -171,38 +167,23 @@ def pair_key(below: Tube, above: Tube, seam_width: float) -> Any:
                    key(above.b_plus / below.b_plus), key(seam_width / below.width))  # fmt: skip
 
 
-_PAIRS: dict[tuple[Any, float, bool], Any] = {}  # (PairKey, P*_A key, opening) -> PairSection
+_PAIRS: dict[tuple[Any, bool, float, bool], Any] = {}  # (PairKey, same side, P*_A, opening)
 
 
-def _pair_sections(key: Any, stars: tuple[float, ...], onset: float, opening: bool) -> list[Any]:
-    """Pair sections at every P*_A, each (key, p_star_key, opening) solved once per run."""
-    from tubenet_cli.physics.contact_pair_section import pair_curve
-    from tubenet_cli.physics.warm import p_star_key
-
-    keys = [p_star_key(p) for p in stars]
-    todo = sorted({k for k in keys if (key, k, opening) not in _PAIRS})
-    if todo:
-        for k, sec in zip(todo, pair_curve(todo, key, onset_guess=onset, opening=opening),
-                          strict=True):  # fmt: skip
-            _PAIRS[(key, k, opening)] = sec
-    return [_PAIRS[(key, k, opening)] for k in keys]
-
-
-_SITES: dict[tuple[Any, float, bool], Any] = {}  # (PairKey, P*_A key, opening) -> section
-
-
-def _site_sections(key: Any, stars: tuple[float, ...], onset: float, opening: bool) -> list[Any]:
-    """Opposite-face pair sections at every P*_A, each (key, P* key, opening) solved once."""
+def _pair_sections(
+    key: Any, same_side: bool, stars: tuple[float, ...], onset: float, opening: bool
+) -> list[Any]:
+    """Pair sections at every P*_A, each (key, side, P* key, opening) solved once per run."""
     from tubenet_cli.physics.contact_pair_sites_section import sites_curve
     from tubenet_cli.physics.warm import p_star_key
 
     keys = [p_star_key(p) for p in stars]
-    todo = sorted({k for k in keys if (key, k, opening) not in _SITES})
+    todo = sorted({k for k in keys if (key, same_side, k, opening) not in _PAIRS})
     if todo:
-        found = sites_curve(todo, key, onset_guess=onset, opening=opening)
+        found = sites_curve(todo, key, same_side=same_side, onset_guess=onset, opening=opening)
         for k, sec in zip(todo, found, strict=True):
-            _SITES[(key, k, opening)] = sec
-    return [_SITES[(key, k, opening)] for k in keys]
+            _PAIRS[(key, same_side, k, opening)] = sec
+    return [_PAIRS[(key, same_side, k, opening)] for k in keys]
 
 
 def _pair_joints(c: SeamContact, tubes: tuple[Tube, ...], seam_width: float,
@@ -217,10 +198,7 @@ def _pair_joints(c: SeamContact, tubes: tuple[Tube, ...], seam_width: float,
     stars = tuple(below.p_star(p) for p in after)
     opposite = curl_sign(below) * curl_sign(above) < 0
     try:
-        if opposite:
-            secs = _site_sections(key, stars, c.p_star_below, opening)
-        else:
-            secs = _pair_sections(key, stars, c.p_star_below, opening)
+        secs = _pair_sections(key, not opposite, stars, c.p_star_below, opening)
     except SolverError:
         return None
     out = {}

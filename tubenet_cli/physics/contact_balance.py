@@ -30,7 +30,7 @@ Two resultants are returned:
 
 The primitives (:func:`dense_piece`, :func:`pressure_load`, :func:`internal_load`,
 :func:`point_load`, :func:`centre_cut_load`) also serve the pair balance of
-:mod:`.contact_pair_balance`.
+:mod:`.contact_pair_sites_balance`.
 """
 
 from __future__ import annotations

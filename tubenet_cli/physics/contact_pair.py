@@ -1,4 +1,12 @@
-"""Two neighbouring half sections that differ, in contact, solved as one problem (Supp. C + E).
+"""Two neighbouring half sections that differ, in contact: the pair, its units, its free bodies.
+
+The shared pieces of the pair problem (Supp. C + E): :class:`PairKey` (the
+dimensionless pair type and its unit conversions), the contact reaction read
+from a rod's own jumps (:func:`reaction`) and the mid-cut and junction
+conditions of each half section (:func:`_mid`, :func:`_junction`). The systems
+themselves are built by :mod:`.contact_pair_sites`, for either orientation of
+the neighbour; this docstring derives the same-side case (site (soft, soft),
+B reflected), which it reproduces.
 
 Geometry (common seam frame: A's junction J_A at the origin, u along the seam
 towards B, v normal; both soft sheets on the +v side, i.e. same-side pairs)::
@@ -15,8 +23,8 @@ towards B, v normal; both soft sheets on the +v side, i.e. same-side pairs)::
      (W_A, B+_A, r_A)         (W_B, B+_B, r_B)
 
 Opposite stiff faces (alternating patterns: the soft sheet of one tube faces
-the stiff sheet of the other) are not modelled here; :mod:`tubenet_cli.network.
-contact_model` keeps its per-tube mirror approximation for them.
+the stiff sheet of the other): B rotated by pi about the seam's midpoint
+instead, :mod:`.contact_pair_sites`.
 
 Each half section keeps its own units (lengths W, forces B+/W^2, moments B+/W,
 :mod:`.equations`) and its own frame (mid cut at the origin, theta(0) = 0,
@@ -65,22 +73,13 @@ straight.) End point forces and the contact pressure follow from the states.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y
-from tubenet_cli.physics.section import seam_coordinates
+from tubenet_cli.physics.pieces import KA, TH, N, T, X, Y
 
-__all__ = [
-    "PairKey",
-    "point_pair_system",
-    "arc_pair_system",
-    "reaction",
-    "to_common",
-    "COMP_TAU",
-]
+__all__ = ["PairKey", "reaction", "COMP_TAU"]
 
 COMP_TAU = np.linspace(0.0, 1.0, 25)  # nodes of the composite piece (short, smooth)
 
@@ -163,84 +162,3 @@ def _junction(p1, m1, ratio, torque, react):
         p1[N] + m1[N] + react[0] * c + react[1] * s,
         p1[KA] + m1[KA] / ratio - torque + react[2],
     ]
-
-
-def to_common(st, junction, key: PairKey, tube: str):
-    """(u, v, tangent angle) of a soft-rod state in the common seam frame, A's units."""
-    u, v = seam_coordinates(st[X], st[Y], junction[X], junction[Y], junction[TH])
-    a = st[TH] - junction[TH]
-    if tube == "a":
-        return u, v, a
-    return key.seam_a - key.lam * u, key.lam * v, -math.pi - a
-
-
-def _touch(sa, ja, sb, jb, key):
-    """Same point, parallel tangents: u_A + lam u_B = e_A, v_A = lam v_B, a_A + a_B + pi = 0."""
-    ua, va, aa = to_common(sa, ja, key, "a")
-    ub, vb, ab = to_common(sb, jb, key, "b")
-    return [ua - ub, va - vb, aa - ab]
-
-
-def _pieces(key: PairKey, taus, arc: bool):
-    ka, kb, sc = key.ratio_a, key.ratio_b, key.p_scale
-    if not arc:
-        return [
-            Piece(1.0, 1.0, 0.0, 0.5, taus[0]),
-            Piece(-1.0, ka, 0.0, 0, taus[1]),
-            Piece(-1.0, ka, 0, 0.5, taus[2]),
-            Piece(sc, 1.0, 0.0, 0.5, taus[3]),
-            Piece(-sc, kb, 0.0, 1, taus[4]),
-            Piece(-sc, kb, 1, 0.5, taus[5]),
-        ]
-    return [
-        Piece(1.0, 1.0, 0.0, 0.5, taus[0]),
-        Piece(-1.0, ka, 0.0, 0, taus[1]),
-        Piece(0.0, key.stiff_comp, 0, 1, taus[2]),
-        Piece(-1.0, ka, 1, 0.5, taus[3]),
-        Piece(sc, 1.0, 0.0, 0.5, taus[4]),
-        Piece(-sc, kb, 0.0, 2, taus[5]),
-        Piece(-sc, kb, 3, 0.5, taus[6]),
-    ]
-
-
-def point_pair_system(taus, key: PairKey) -> PieceSystem:
-    """Point contact (39 x 39, module docstring); ``torque`` is M*_A, M*_B = M*_A / nu."""
-
-    def bc(ends, q, p_star, torque):
-        (ap0, ap1), (am0, ac), (ac2, am1), (bp0, bp1), (bm0, bc_), (bc2, bm1) = ends
-        force = q[2]
-        out = _mid(ap0, am0) + _mid(bp0, bm0)
-        out += [ac2[k] - ac[k] for k in (TH, KA, N, X, Y)] + [ac2[T] - ac[T] - force]
-        out += [bc2[k] - bc_[k] for k in (TH, KA, N, X, Y)] + [bc2[T] - bc_[T] - force / key.mu]
-        ra = reaction(ac, ac2, ap1, p_star, key.ratio_a)
-        rb = reaction(bc_, bc2, bp1, key.p_scale * p_star, key.ratio_b)
-        out += _junction(ap1, am1, key.ratio_a, torque, ra)
-        out += _junction(bp1, bm1, key.ratio_b, torque / key.nu, rb)
-        return out + _touch(ac, ap1, bc_, bp1, key)
-
-    return PieceSystem(_pieces(key, taus, False), 3, bc)
-
-
-def arc_pair_system(taus, key: PairKey) -> PieceSystem:
-    """Common arc (46 x 46, module docstring); q = (s1A, s2A, s1B, s2B)."""
-    mu, lam, w_a = key.mu, key.lam, key.stiff_comp / key.ratio_a
-
-    def bc(ends, q, p_star, torque):
-        (ap0, ap1), (am0, a1), (c1, c2), (a2, am1), (bp0, bp1), (bm0, b1), (b2, bm1) = ends
-        out = _mid(ap0, am0) + _mid(bp0, bm0)
-        # s1: the composite starts from A; B joins it (Newton's third law inside)
-        out += [c1[k] - a1[k] for k in (TH, KA, X, Y)]
-        out += [c1[N] - a1[N] - mu * b1[N], c1[T] - a1[T] + mu * b1[T]]
-        out += _touch(a1, ap1, b1, bp1, key) + [b1[KA] + lam * a1[KA]]
-        # s2: both rods leave it
-        out += [a2[k] - c2[k] for k in (TH, KA, X, Y)]
-        out += _touch(c2, ap1, b2, bp1, key) + [b2[KA] + lam * c2[KA]]
-        out += [a2[N] + mu * b2[N] - c2[N], a2[T] - mu * b2[T] - c2[T]]
-        out += [a2[N] - a1[N] - w_a * (c2[N] - c1[N]), (q[1] - q[0]) - lam * (q[3] - q[2])]
-        ra = reaction(a1, a2, ap1, p_star, key.ratio_a)
-        rb = reaction(b1, b2, bp1, key.p_scale * p_star, key.ratio_b)
-        out += _junction(ap1, am1, key.ratio_a, torque, ra)
-        out += _junction(bp1, bm1, key.ratio_b, torque / key.nu, rb)
-        return out
-
-    return PieceSystem(_pieces(key, taus, True), 4, bc)

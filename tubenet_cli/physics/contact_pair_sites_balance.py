@@ -1,6 +1,6 @@
 """Free-body check of a site contact solution (:mod:`.contact_pair_sites`), from the shapes.
 
-As :mod:`.contact_pair_balance`, for any sites and either orientation. Each
+With the primitives of :mod:`.contact_balance`, for any sites and either orientation. Each
 half section (own frame and units): gas on both rods (Simpson on the Hermite
 interpolant; -P* n stiff, +P* n soft; on a common arc B's rod is A's
 composite piece mapped into B's frame), the mid cut's -F(0), -m(0), the
@@ -108,7 +108,12 @@ def _third_law(state: SitesState) -> float:
 
 
 def sites_balance(state: SitesState) -> dict[str, Any]:
-    """{"a": half, "b": half, "third_law": residual}, as :func:`.contact_pair_balance.pair_balance`."""
+    """{"a": half, "b": half, "third_law": residual} (module docstring).
+
+    Each half: ``rods`` (F_x, F_y, M about J) of all loads, ``centre_cut`` the net load
+    (rods and gas) passed on across the mid cut, ``scale`` the largest component of the
+    pressure resultant, ``t_sum`` |T+ + T- + R.e_v| at the junction.
+    """
     return {"a": _half(state, "a"), "b": _half(state, "b"), "third_law": _third_law(state)}
 
 

@@ -1,7 +1,8 @@
 """Continuation of the site contact problem of :mod:`.contact_pair_sites` in ln P*_A.
 
-Start as :func:`.contact_pair_path.start_pair`: both free sections at an
-onset estimate, cut at the closest points of each candidate site (for
+Start: both free sections at an onset estimate
+(:func:`.contact_pair_sites_section.pair_onset_estimate` or the network's pair
+search), cut at the closest points of each candidate site (for
 opposite faces the upper site, A's soft rod against B's stiff one, and the
 lower, A's stiff against B's soft); the closest site is coupled, F = 0, then
 Newton on F(ln P*) = 0 so that phi is continuous at the onset. Two sites
@@ -218,8 +219,7 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
     taus = sites_mesh(layout, q, p_guess, refine)
     system = sites_system(taus, layout)
     states = []
-    for piece, tau in zip(system.pieces, taus, strict=True):
-        k = system.pieces.index(piece)
+    for k, (piece, tau) in enumerate(zip(system.pieces, taus, strict=True)):
         tube = "a" if k < sum(len(layout.indices("a", r)) for r in (0, 1)) else "b"
         rod = 0 if k in layout.indices(tube, 0) else 1
         fr = free[0 if tube == "a" else 1]

@@ -3,11 +3,13 @@
 :func:`sites_curve` answers, at every P*_A, both tubes of a pair whose stiff
 faces lie on opposite sheets (or, with ``same_side``, on the same one): before
 the pair's first contact their free sections, after it the site solution
-continued from the onset (:mod:`.contact_pair_sites_path`). Units and the
-stiffness with contact as :mod:`.contact_pair_section` (the same physical
-seam moment at both junctions, of opposite signs in the two own frames for
-opposite faces, :meth:`.contact_pair_sites.Layout.tube`: K_A = dM*_A/dphi_A,
-K_B = dM*_B/dphi_B at M = 0).
+continued from the onset (:mod:`.contact_pair_sites_path`). Units: each tube
+in its own (lengths over its W, torques and stiffnesses over its B+/W);
+P*_B = (lam^3/beta) P*_A. Stiffness with contact: the same physical seam
+moment M at both junctions (of opposite signs in the two own frames for
+opposite faces, :meth:`.contact_pair_sites.Layout.tube`), K_A = dM*_A/dphi_A,
+K_B = dM*_B/dphi_B at M = 0 (exact linear response of the Newton Jacobian;
+for identical same-side tubes the symmetric torque of the mirror problem).
 With ``opening`` each tube's opening angle, its junction's turn under the seam
 moment that releases the contact (:mod:`.contact_pair_sites_opening`).
 """
@@ -23,16 +25,49 @@ import numpy as np
 
 from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.contact_pair import PairKey
-from tubenet_cli.physics.contact_pair_section import PairSide, pair_onset_estimate
 from tubenet_cli.physics.contact_pair_sites_balance import sites_penetration
 from tubenet_cli.physics.contact_pair_sites_opening import sites_opening
 from tubenet_cli.physics.contact_pair_sites_path import SitesState, advance_sites, start_sites
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.pieces import TH, X, Y
 
-__all__ = ["SitesSection", "sites_curve", "PENETRATION_TOL"]
+__all__ = ["PairSide", "SitesSection", "sites_curve", "pair_onset_estimate", "PENETRATION_TOL"]
 
 PENETRATION_TOL = 1e-7  # W_A: allowed crossing of the two tubes' rods (dense Hermite check)
+
+
+@dataclass(frozen=True)
+class PairSide:
+    """One tube of the pair: phi (rad), w_eff, h_eff (over its W), K* (its B+/W), opening angle."""
+
+    phi: float
+    w_eff: float
+    h_eff: float
+    stiffness: float
+    opening_angle: float | None = None
+
+
+def pair_onset_estimate(
+    key: PairKey, lo: float = 1.0, hi: float = 1e4, *, same_side: bool = True
+) -> float | None:
+    """P*_A of first contact from the free profiles (:func:`.contact.pair_contact_gap`)."""
+    from tubenet_cli.physics.contact import pair_contact_gap
+    from tubenet_cli.physics.roots import brentq
+
+    def gap(log_p: float) -> float:
+        p = math.exp(log_p)
+        sa = cross_section(p, key.ratio_a, direct=True, profile=True)
+        sb = cross_section(key.p_scale * p, key.ratio_b, direct=True, profile=True)
+        return pair_contact_gap(sa, 1.0, sb, key.lam, key.seam_a, same_side)
+
+    grid = np.linspace(math.log(lo), math.log(hi), int(4 * math.log10(hi / lo)) + 1)
+    prev = None
+    for g in grid:
+        val = gap(float(g))
+        if val <= 0.0:
+            return math.exp(g) if prev is None else math.exp(brentq(gap, prev, g, xtol=1e-8))
+        prev = float(g)
+    return None
 
 
 @dataclass(frozen=True)
