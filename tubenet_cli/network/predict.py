@@ -34,6 +34,7 @@ from tubenet_cli.design.layout import Design, Tube
 from tubenet_cli.network.chain import ChainShape, HelixFigures, chain_shape, helix_figures
 from tubenet_cli.network.contact import SeamContact, curl_sign, junction_phi, seam_contacts
 from tubenet_cli.network.contact_model import JunctionContact, junction_contacts
+from tubenet_cli.network.rolled import SelfContact
 from tubenet_cli.network.validity import SheetLimit, design_notices, pressure_notices, sheet_limits
 from tubenet_cli.notices import Notice
 
@@ -131,6 +132,8 @@ class PressureState:
         helices: (zone name, helix figures) for zones with alpha != 0.
         warnings: validity warnings at this pressure, as codes with data
             (worded by ``tubenet_cli.notices.describe``).
+        self_contact: the rolled shape's contacts (``network.rolled``), or None when
+            self-contact was not computed (``mechanics.roll_up`` computes it).
     """
 
     pressure: float
@@ -139,6 +142,7 @@ class PressureState:
     chain: ChainShape
     helices: tuple[tuple[str, HelixFigures], ...]
     warnings: tuple[Notice, ...]
+    self_contact: SelfContact | None = None
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,67 @@
+"""The rolled shape's contacts, as data (the model is ``mechanics.self_contact``; SI).
+
+A network that curls past a full turn does not pass through itself: it rolls
+up, tubes pressing on the non-neighbouring tubes they meet. ``predict``
+attaches a :class:`SelfContact` to each :class:`~.predict.PressureState`; its
+chain is then the rolled one. Each tube is a capsule of radius ``radii[i]``
+around its chord (the drawn outline's largest distance from the chord)::
+
+      tube a  ( =====o===== )          contact: capsules touch,
+                    | f                gap = |p_b - p_a| - r_a - r_b = 0,
+      tube b  ( =====o===== )          force f >= 0 along p_b - p_a
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tubenet_cli.network.chain import ChainShape
+
+__all__ = ["TubeContact", "SelfContact"]
+
+
+@dataclass(frozen=True)
+class TubeContact:
+    """One contact between two non-neighbouring tubes (tube_a < tube_b).
+
+    Attributes:
+        tube_a, tube_b: the tubes (0-based, tube_b >= tube_a + 2).
+        force: contact force per metre of tube length, N/m (>= 0; on tube_b along
+            point_b - point_a, on tube_a opposite).
+        point_a, point_b: closest points of the two chords, (u, z) m, network frame.
+        gap: distance between the capsules, m (0 to tolerance).
+    """
+
+    tube_a: int
+    tube_b: int
+    force: float
+    point_a: np.ndarray
+    point_b: np.ndarray
+    gap: float
+
+
+@dataclass(frozen=True)
+class SelfContact:
+    """Self-contact of the network at one pressure.
+
+    Attributes:
+        rolled: the predicted chain would pass through itself; the state's chain
+            is the rolled one.
+        contacts: the touching pairs (empty when not rolled).
+        radii: capsule radius of every tube, m.
+        unrolled: the chain as predicted without self-contact (the state's
+            chain when not rolled).
+        first_pressure: lowest pressure at which non-neighbouring tubes touch, Pa
+            (None when not searched or not rolled).
+        balance_residual: largest free-body moment residual over the seams,
+            spring moment minus the contact forces' moment, N*m per m of tube.
+    """
+
+    rolled: bool
+    contacts: tuple[TubeContact, ...]
+    radii: tuple[float, ...]
+    unrolled: ChainShape
+    first_pressure: float | None = None
+    balance_residual: float = 0.0
