@@ -1,0 +1,139 @@
+"""A prediction with its rolled shapes: self-contact wired into ``NetworkPrediction`` (SI).
+
+For every pressure state: the chain of chords with its seam springs
+(``chain_model.seam_springs``: K_seam x tube length, at rest at the predicted
+turn), a capsule around every chord whose radius is the drawn outline's
+largest distance from the chord (``network.plot.tube_sheets``), so outlines
+of capsules that do not overlap do not overlap either; then
+``self_contact.solve_rolled``. A state whose chain would pass through itself
+gets the rolled chain (turns, centre line, curvature, L/L0, wrap) and a
+:class:`~tubenet_cli.network.rolled.SelfContact` with the contacts; the others
+are unchanged but for ``self_contact.rolled = False``. The ``network-closes``
+notice then carries the tube at the spiral's inside end and the pressure from
+which non-neighbours touch (found by bisection in the pressure).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+
+from tubenet_cli.design.layout import Design
+from tubenet_cli.mechanics.chain_model import seam_springs
+from tubenet_cli.mechanics.self_contact import pair_gaps, solve_rolled, vertices_of
+from tubenet_cli.mechanics.self_contact_check import seam_balance
+from tubenet_cli.network.chain import chain_shape
+from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
+from tubenet_cli.network.rolled import SelfContact, TubeContact
+from tubenet_cli.notices import CLOSED, Notice
+
+__all__ = ["capsule_radii", "rolled_state", "roll_up", "first_self_contact"]
+
+BISECTION_STEPS = 14  # first self-contact pressure to about 1e-4 of the bracket
+
+
+def capsule_radii(design: Design, state: PressureState) -> np.ndarray:
+    """Largest distance of each tube's drawn outline from its chord, m."""
+    from tubenet_cli.network.plot import tube_sheets
+
+    out = []
+    for tube, ts in zip(design.network.tubes, state.tubes, strict=True):
+        half = 0.5 * ts.w_eff_used  # the outline is drawn centred on the chord W_eff,used
+        reach = 0.0
+        for sheet in tube_sheets(tube, ts):  # own frame: chord along x, centred at 0
+            beyond = np.maximum(np.abs(sheet[:, 0]) - half, 0.0)
+            reach = max(reach, float(np.max(np.hypot(beyond, sheet[:, 1]))))
+        out.append(reach)
+    return np.asarray(out)
+
+
+def _touches(design: Design, state: PressureState) -> bool:
+    """The predicted chain's capsules overlap somewhere (it would pass through itself)."""
+    chords = np.asarray([t.w_eff_used for t in state.tubes])
+    if chords.size < 3:
+        return False
+    radii = capsule_radii(design, state)
+    return bool(pair_gaps(vertices_of(chords, np.asarray(state.chain.turns)), radii)[1].min() < 0)
+
+
+def first_self_contact(
+    design: Design, below: float, above: float, contact_model: str = "rod"
+) -> float:
+    """Lowest pressure (Pa) in [below, above] at which non-neighbours touch (bisection).
+
+    ``below`` does not touch, ``above`` does; the answer is to ~1e-4 of the bracket.
+    """
+    lo, hi = below, above
+    for _ in range(BISECTION_STEPS):
+        mid = 0.5 * (lo + hi)
+        state = predict_network(design, [mid], contact_model=contact_model, opening=False)
+        if _touches(design, state.states[0]):
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+def rolled_state(
+    design: Design, state: PressureState, first_pressure: float | None = None
+) -> PressureState:
+    """The state with its rolled chain and ``self_contact`` (module docstring)."""
+    length = design.network.length
+    radii = capsule_radii(design, state)
+    springs = seam_springs(state.seams, length)[0]
+    chords = np.asarray([t.w_eff_used for t in state.tubes])
+    solved = solve_rolled(chords, springs, radii) if chords.size >= 3 else None
+    if solved is None:
+        return dataclasses.replace(
+            state, self_contact=SelfContact(False, (), tuple(map(float, radii)), state.chain)
+        )
+    chain = chain_shape(
+        chords, solved.turns, [t.width for t in design.network.tubes], state.chain.end_turns
+    )
+    pairs, gaps, p_i, p_j = pair_gaps(chain.vertices, radii)
+    where = {(int(i), int(j)): row for row, (i, j) in enumerate(pairs)}
+    contacts = tuple(
+        TubeContact(i, j, float(f) / length, p_i[where[i, j]], p_j[where[i, j]], float(gaps[where[i, j]]))
+        for (i, j), f in zip(solved.pairs, solved.forces, strict=True)
+    )
+    moments = springs.moment(solved.turns) / length  # N*m per m of tube
+    residual = float(np.max(np.abs(seam_balance(chain.vertices, moments, contacts))))
+    seams = tuple(
+        dataclasses.replace(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
+        for k, s in enumerate(state.seams)
+    )
+    inside = len(chords) - 1 if solved.inside == "last" else 0
+    notices = [n for n in state.warnings if n.code != CLOSED]
+    notices.append(Notice(CLOSED, tubes=(inside,), threshold=first_pressure))
+    contact = SelfContact(
+        True, contacts, tuple(map(float, radii)), state.chain, first_pressure, residual
+    )
+    return dataclasses.replace(
+        state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
+    )
+
+
+def roll_up(
+    prediction: NetworkPrediction, design: Design, contact_model: str = "rod"
+) -> NetworkPrediction:
+    """Every state of ``prediction`` with self-contact (rolled where it would pass through)."""
+    touching = [_touches(design, s) for s in prediction.states]
+    first: float | None = None
+    if any(touching):
+        k = touching.index(True)
+        below = prediction.states[k - 1].pressure if k > 0 else 0.0
+        first = first_self_contact(design, below, prediction.states[k].pressure, contact_model)
+    states = tuple(
+        rolled_state(design, s, first) if t else rolled_state(design, s)
+        for s, t in zip(prediction.states, touching, strict=True)
+    )
+    return dataclasses.replace(prediction, states=states)
+
+
+def rolled_pressures(prediction: NetworkPrediction) -> Sequence[float]:
+    """The pressures (Pa) at which the network rolls up."""
+    return [
+        s.pressure for s in prediction.states if s.self_contact is not None and s.self_contact.rolled
+    ]
