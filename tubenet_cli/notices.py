@@ -33,11 +33,13 @@ class Notice:
 
     Attributes:
         code: one of :data:`CODES`.
-        tubes: 0-based indices of the tubes concerned (empty: the whole network).
+        tubes: 0-based indices of the tubes concerned (empty: the whole network;
+            for ``network-closes``, the tube at the inside end of the rolled spiral).
         seams: interior seams concerned (seam k between tubes k - 1 and k).
         sheet: ``"recto"`` or ``"verso"`` when one sheet is concerned.
-        threshold: the limit crossed, in SI (Pa for ``slender-sheet`` and for
-            ``tubes-touch``, its first contact; the L/W ratio for ``short-tubes``), or None.
+        threshold: the limit crossed, in SI (Pa for ``slender-sheet``, for
+            ``tubes-touch`` its first contact, for ``network-closes`` the first contact
+            between non-neighbours; the L/W ratio for ``short-tubes``), or None.
         value: the design's value compared with the threshold (same unit), or None.
         measured: the sheet concerned is the user's own (not a library entry): the
             advice is then not to measure it.
@@ -106,11 +108,21 @@ def describe(notice: Notice, subject: bool = True) -> str:
             "(rod model with contact, as the paper measures, Supp. E); for more curl, keep "
             "below that pressure or space the tubes (wider seams)"
         )
+    elif code == CLOSED and notice.tubes:
+        head = ""  # the tube is named in the sentence
+        start = f" from {_kpa(limit)}" if limit is not None else ""
+        body = (
+            f"the network curls past a full turn and rolls up{start}: tube "
+            f"{notice.tubes[0]}, at the inside end of the spiral, presses on the tubes of "
+            "the turn outside it (frictionless contact between rigid chords; which tubes "
+            "touch and how hard: `self_contact` in --json); the shape shown is the rolled "
+            "one; for an open curl, lower the pressure or use fewer or narrower tubes"
+        )
     elif code == CLOSED:
         body = (
-            "the network curls past a full turn and closes on itself: its edges touch and "
-            "the shape shown (tubes passing through each other) is not reached; lower the "
-            "pressure or use fewer or narrower tubes"
+            "the network curls past a full turn: it rolls up, its end tube pressing on the "
+            "tubes it meets (the rolled shape is computed by `tubenet predict`); for an "
+            "open curl, lower the pressure or use fewer or narrower tubes"
         )
     elif code == SHORT and limit is not None and value is not None:
         body = (
@@ -143,7 +155,7 @@ def as_dict(notice: Notice) -> dict:
     }
     # the same numbers under keys that carry their unit ("threshold" and "value",
     # unit-less, are kept for this release only)
-    if notice.code in (SLENDER, CONTACT):
+    if notice.code in (SLENDER, CONTACT, CLOSED):
         for key in ("threshold", "value"):
             if out[key] is not None:
                 out[f"{key}_kpa"] = out[key] / 1e3

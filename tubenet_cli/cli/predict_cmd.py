@@ -146,6 +146,7 @@ def predict_command(
     """
     from tubenet_cli.intent.evaluate import evaluate_targets
     from tubenet_cli.intent.report import targets_to_dicts
+    from tubenet_cli.mechanics.roll_up import roll_up
     from tubenet_cli.network.predict import predict_network
     from tubenet_cli.network.report import to_csv, to_dict
     from tubenet_cli.network.validity import with_measured_sheets
@@ -190,6 +191,7 @@ def predict_command(
                 )
         else:
             prediction = predict_network(design, chosen, contact_model=contact_model, direct=direct)
+        prediction = roll_up(prediction, design, contact_model)  # self-contact past a full turn
         results = evaluate_targets(design, contact_model=contact_model)
         prediction = with_measured_sheets(prediction, design)  # the advice fits the sheet
     except SolverError as error:

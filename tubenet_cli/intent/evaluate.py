@@ -4,7 +4,8 @@ Each target is measured on ``predict_network`` at its pressure (one call for
 all targets of a design), from the same figures ``tubenet predict`` prints:
 
 - ``radius`` 1/|kappa mean|, ``curvature`` kappa mean (signed), ``end_to_end``
-  and ``shrink_ratio`` L/L0 of the chain of chords (``network.chain``);
+  and ``shrink_ratio`` L/L0 of the chain of chords (``network.chain``), rolled
+  where the network curls past a full turn (``mechanics.roll_up``);
 - ``profile``: RMS (and max) distance from the wanted points, best rigidly
   aligned, to the centre line (``intent.align``);
 - ``helix``: radius and pitch of the target's zone;
@@ -191,11 +192,19 @@ def evaluate_targets(
         contact_up_to=None if first or not pressures else pressures[-1],
         contact_model=contact_model,
     )
+    prediction = _rolled(prediction, design, contact_model)
     poses = poses or {}
     return tuple(
         _load(t, design) if t.quantity == "load" else measure(t, prediction, poses.get(t.index))
         for t in chosen
     )
+
+
+def _rolled(prediction: NetworkPrediction, design: Design, contact_model: str) -> NetworkPrediction:
+    """The prediction with the rolled shape where the network would pass through itself."""
+    from tubenet_cli.mechanics.roll_up import roll_up
+
+    return roll_up(prediction, design, contact_model, first=False)
 
 
 def _load(target: Target, design: Design) -> TargetResult:

@@ -116,17 +116,21 @@ def rolled_state(
 
 
 def roll_up(
-    prediction: NetworkPrediction, design: Design, contact_model: str = "rod"
+    prediction: NetworkPrediction, design: Design, contact_model: str = "rod", first: bool = True
 ) -> NetworkPrediction:
-    """Every state of ``prediction`` with self-contact (rolled where it would pass through)."""
+    """Every state of ``prediction`` with self-contact (rolled where it would pass through).
+
+    Args:
+        first: also find the pressure of first self-contact (a bisection in the pressure).
+    """
     touching = [_touches(design, s) for s in prediction.states]
-    first: float | None = None
-    if any(touching):
+    start: float | None = None
+    if any(touching) and first:
         k = touching.index(True)
         below = prediction.states[k - 1].pressure if k > 0 else 0.0
-        first = first_self_contact(design, below, prediction.states[k].pressure, contact_model)
+        start = first_self_contact(design, below, prediction.states[k].pressure, contact_model)
     states = tuple(
-        rolled_state(design, s, first) if t else rolled_state(design, s)
+        rolled_state(design, s, start) if t else rolled_state(design, s)
         for s, t in zip(prediction.states, touching, strict=True)
     )
     return dataclasses.replace(prediction, states=states)

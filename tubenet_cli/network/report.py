@@ -132,6 +132,31 @@ def _network_row(state: PressureState) -> dict:
     }
 
 
+def _self_contact_row(state: PressureState) -> dict | None:
+    """``self_contact``: rolled or not, the touching pairs and their forces (None: not computed)."""
+    sc = state.self_contact
+    if sc is None:
+        return None
+    return {
+        "rolled": sc.rolled,
+        "first_self_contact_kpa": _r(sc.first_pressure, 1e-3),
+        "contacts": [
+            {
+                "tube_a": c.tube_a,
+                "tube_b": c.tube_b,
+                "force_n_per_m": _r(c.force),
+                "gap_mm": _r(c.gap, 1e3),
+                "point_a_mm": [float(x) * 1e3 for x in c.point_a],
+                "point_b_mm": [float(x) * 1e3 for x in c.point_b],
+            }
+            for c in sc.contacts
+        ],
+        "capsule_radius_mm": [r * 1e3 for r in sc.radii],
+        "balance_residual_n_m_per_m": _r(sc.balance_residual),
+        "unrolled_centre_line_mm": [[float(u) * 1e3, float(z) * 1e3] for u, z in sc.unrolled.vertices],
+    }
+
+
 def to_dict(prediction: NetworkPrediction) -> dict:
     """The whole prediction as plain JSON-able data (full precision, units in the keys).
 
@@ -139,7 +164,9 @@ def to_dict(prediction: NetworkPrediction) -> dict:
     ``pressures_kpa`` where it holds, message); each pressure's ``warnings``
     lists those holding there (code, fields, message). ``network.centre_line_mm``
     is the centre line at every tube edge (seams 0..n), [u, z] in mm in the
-    cross-section plane (``network.chain``).
+    cross-section plane (``network.chain``); for a network that rolls up, the
+    rolled one (``self_contact``: the touching pairs, their forces per metre of
+    tube, and the centre line as it would be without self-contact).
     """
     pressures = []
     for state in prediction.states:
@@ -175,6 +202,7 @@ def to_dict(prediction: NetworkPrediction) -> dict:
                     for name, h in state.helices
                 ],
                 "warnings": [as_dict(n) for n in state.warnings],
+                "self_contact": _self_contact_row(state),
             }
         )
     contacts = [
@@ -316,10 +344,22 @@ def contact_lines(prediction: NetworkPrediction) -> tuple[str, ...]:
                 f"(P* = {c['p_star_below']}/{c['p_star_above']}, "
                 f"φ = {c['phi_below_deg']}/{c['phi_above_deg']} deg)"
             )
+    return tuple(lines) + self_contact_lines(prediction)
+
+
+def self_contact_lines(prediction: NetworkPrediction) -> tuple[str, ...]:
+    """One short line per pressure at which the network rolls up: which tubes touch, how hard."""
+    lines = []
+    for state in prediction.states:
+        sc = state.self_contact
+        if sc is None or not sc.rolled:
+            continue
+        pairs = ", ".join(f"{c.tube_a}/{c.tube_b} {cell(c.force)} N/m" for c in sc.contacts)
+        lines.append(f"{cell(state.pressure / 1e3)} kPa: rolls up, tubes touching {pairs}")
     return tuple(lines)
 
 
-__all__ += ["contact_lines"]
+__all__ += ["contact_lines", "self_contact_lines"]
 
 
 def to_csv(prediction: NetworkPrediction) -> str:
