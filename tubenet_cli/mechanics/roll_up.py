@@ -89,13 +89,14 @@ def rolled_state(
         return dataclasses.replace(
             state, self_contact=SelfContact(False, (), tuple(map(float, radii)), state.chain)
         )
-    chain = chain_shape(
-        chords, solved.turns, [t.width for t in design.network.tubes], state.chain.end_turns
-    )
+    widths = [t.width for t in design.network.tubes]
+    chain = chain_shape(chords.tolist(), solved.turns.tolist(), widths, state.chain.end_turns)
     pairs, gaps, p_i, p_j = pair_gaps(chain.vertices, radii)
     where = {(int(i), int(j)): row for row, (i, j) in enumerate(pairs)}
     contacts = tuple(
-        TubeContact(i, j, float(f) / length, p_i[where[i, j]], p_j[where[i, j]], float(gaps[where[i, j]]))
+        TubeContact(
+            i, j, float(f) / length, p_i[where[i, j]], p_j[where[i, j]], float(gaps[where[i, j]])
+        )
         for (i, j), f in zip(solved.pairs, solved.forces, strict=True)
     )
     moments = springs.moment(solved.turns) / length  # N*m per m of tube
@@ -139,5 +140,7 @@ def roll_up(
 def rolled_pressures(prediction: NetworkPrediction) -> Sequence[float]:
     """The pressures (Pa) at which the network rolls up."""
     return [
-        s.pressure for s in prediction.states if s.self_contact is not None and s.self_contact.rolled
+        s.pressure
+        for s in prediction.states
+        if s.self_contact is not None and s.self_contact.rolled
     ]

@@ -150,9 +150,10 @@ def _polish(chords, springs, radii, turns, a_ref):
     nt = turns.size
     for _ in range(30):
         f = _kkt(chords, springs, radii, z[:nt], active, z[nt:])
-        if np.max(np.abs(f[:nt])) < 1e-13 * np.max(np.abs(springs.k_contact)) and np.max(
-            np.abs(f[nt:])
-        ) < 1e-13 * a_ref:
+        if (
+            np.max(np.abs(f[:nt])) < 1e-13 * np.max(np.abs(springs.k_contact))
+            and np.max(np.abs(f[nt:])) < 1e-13 * a_ref
+        ):
             break
         jac_f = np.empty((f.size, z.size))
         for col in range(nt):

@@ -26,9 +26,7 @@ __all__ = ["seam_balance", "capsule_gaps", "complementarity"]
 
 
 def _closest(vertices: np.ndarray, a: int, b: int) -> tuple[np.ndarray, np.ndarray]:
-    pa, pb = nearest_points(
-        LineString(vertices[a : a + 2]), LineString(vertices[b : b + 2])
-    )
+    pa, pb = nearest_points(LineString(vertices[a : a + 2]), LineString(vertices[b : b + 2]))
     return np.array(pa.coords[0]), np.array(pb.coords[0])
 
 
@@ -64,8 +62,6 @@ def capsule_gaps(vertices: np.ndarray, radii: Sequence[float]) -> dict[tuple[int
     }
 
 
-def complementarity(
-    gaps: dict[tuple[int, int], float], contacts: Sequence[TubeContact]
-) -> float:
+def complementarity(gaps: dict[tuple[int, int], float], contacts: Sequence[TubeContact]) -> float:
     """Largest |force x gap| over the contacts, N (0: a force only where the gap is closed)."""
     return max((abs(c.force * gaps[(c.tube_a, c.tube_b)]) for c in contacts), default=0.0)

@@ -5,13 +5,15 @@ tubes, true to scale (mm), both sheets of every tube (stiff sheet dark, soft
 sheet light) placed on the chain of chords. The sheet shapes are the directly
 solved single-tube profiles (paper Supp. C) scaled by W; after contact the
 chain uses the reduced junction angles while each tube keeps its free shape.
-A panel whose drawing is not a reachable shape says so: a network that
-closes on itself, a centre line that crosses itself or tubes drawn passing
-through each other (``overlap.find_overlaps``) get a red frame, a red note and
-the overlapping areas filled red. Middle row: junction angle and mean network
+A network that curls past a full turn is drawn rolled up
+(``state.self_contact``, from ``mechanics.roll_up``), its contacts marked with
+crosses. A panel whose drawing is not a reachable shape says so: a network
+that closes on itself without a computed roll-up, a centre line that crosses
+itself or tubes drawn passing through each other (``overlap.find_overlaps``)
+get a red frame, a red note and the overlapping areas filled red. Middle row: junction angle and mean network
 curvature against pressure, with the pressure of first contact marked. Bottom
-row: shrink ratio L/L0, drawn only up to the pressure where the network
-closes (beyond it L/L0 describes no real shape). Legends sit outside the
+row: shrink ratio L/L0 of the sweep (without self-contact), drawn only up to
+the pressure where the network rolls up or closes. Legends sit outside the
 axes, never on the data. Matplotlib, Agg backend, no state kept.
 """
 
@@ -39,6 +41,7 @@ __all__ = [
 MAX_PANELS = 6
 SWEEP_POINTS = 60
 STIFF_COLOUR, SOFT_COLOUR, SEAM_COLOUR = "#222222", "#d08020", "#3060c0"
+CONTACT_COLOUR = "#008080"  # self-contact of a rolled network
 PHI_COLOURS = ["#b03030", "#30a050", "#8040b0", "#c08000"]
 
 
@@ -136,9 +139,13 @@ def placed_sheets(design: Design, state: PressureState) -> list[tuple[np.ndarray
     return out  # type: ignore[return-value]
 
 
+def _rolled(state: PressureState) -> bool:
+    return state.self_contact is not None and state.self_contact.rolled
+
+
 def _unreachable(state: PressureState, overlap: Overlap) -> list[str]:
     notes = []
-    if state.chain.closed:
+    if state.chain.closed and state.self_contact is None:  # not solved: drawn passing through
         notes.append("closes on itself")
     if overlap.chain_crosses:
         notes.append("centre line crosses itself")
@@ -183,9 +190,26 @@ def _draw_network(ax, design: Design, state: PressureState) -> str | None:
     ax.tick_params(labelsize=7)
     ax.set_xlabel("across tubes (mm)", fontsize=7)
     note = _mark_impossible(ax, state, find_overlaps(vertices, sections))
+    if note is None and _rolled(state):
+        _mark_contacts(ax, state)
     title = f"{state.pressure / 1e3:.4g} kPa"
     ax.set_title(title, fontsize=9, color="red" if note else "black")
     return note
+
+
+def _mark_contacts(ax, state: PressureState) -> None:  # type: ignore[no-untyped-def]
+    """A rolled network: a cross where capsules touch, and what the panel shows."""
+    sc = state.self_contact
+    assert sc is not None
+    for c in sc.contacts:
+        d = c.point_b - c.point_a
+        where = c.point_a + d * sc.radii[c.tube_a] / (sc.radii[c.tube_a] + sc.radii[c.tube_b])
+        ax.plot(where[0] * 1e3, where[1] * 1e3, "x", ms=5, mew=1.5, color=CONTACT_COLOUR)
+    ax.set_xlabel(
+        f"across tubes (mm)\nrolled up: {len(sc.contacts)} contacts (x)",
+        fontsize=7,
+        color=CONTACT_COLOUR,
+    )
 
 
 def _key(ax) -> None:  # type: ignore[no-untyped-def]
@@ -295,24 +319,41 @@ def build_figure(prediction: NetworkPrediction, design: Design):
             va="bottom",
         )
     closing = next((s.pressure for s in sweep.states if s.chain.closed), None)
+    rolling = next(
+        (
+            s.self_contact.first_pressure
+            for s in prediction.states
+            if s.self_contact is not None and s.self_contact.first_pressure is not None
+        ),
+        None,
+    )
+    if rolling is not None:  # tubes touch across the spiral from here: the sweep is unrolled
+        closing = rolling if closing is None else min(closing, rolling)
     ax_l = fig.add_subplot(grid[2, :], sharex=ax_phi)
     shrink = [
         s.chain.shrink_ratio if closing is None or s.pressure < closing else np.nan
         for s in sweep.states
     ]
-    ax_l.plot(p_kpa, shrink, color="#505050", lw=1.8, label="L/L0 (until the network closes)")
+    label = "L/L0 (until the network closes)" if rolling is None else "L/L0 (until it rolls up)"
+    ax_l.plot(p_kpa, shrink, color="#505050", lw=1.8, label=label)
     ax_l.set_ylabel("L/L0")
     ax_l.set_xlabel("pressure (kPa)")
     ax_phi.set_xlabel("")
     if closing is not None:
+        colour = "red" if rolling is None else CONTACT_COLOUR
         for ax in (ax_phi, ax_l):
-            ax.axvspan(closing / 1e3, p_kpa[-1], color="red", alpha=0.08, lw=0)
-        ax_l.axvline(closing / 1e3, color="red", lw=1.0)
+            ax.axvspan(closing / 1e3, p_kpa[-1], color=colour, alpha=0.08, lw=0)
+        ax_l.axvline(closing / 1e3, color=colour, lw=1.0)
+        text = (
+            f"closes on itself at {closing / 1e3:.4g} kPa: beyond, no real shape"
+            if rolling is None
+            else f"rolls up from {closing / 1e3:.4g} kPa: the rolled shapes are drawn above"
+        )
         ax_l.annotate(
-            f"closes on itself at {closing / 1e3:.4g} kPa: beyond, no real shape",
+            text,
             (closing / 1e3, 0.5),
             xycoords=("data", "axes fraction"),
-            color="red",
+            color=colour,
             fontsize=8,
             ha="left",
             va="center",

@@ -153,7 +153,9 @@ def _self_contact_row(state: PressureState) -> dict | None:
         ],
         "capsule_radius_mm": [r * 1e3 for r in sc.radii],
         "balance_residual_n_m_per_m": _r(sc.balance_residual),
-        "unrolled_centre_line_mm": [[float(u) * 1e3, float(z) * 1e3] for u, z in sc.unrolled.vertices],
+        "unrolled_centre_line_mm": [
+            [float(u) * 1e3, float(z) * 1e3] for u, z in sc.unrolled.vertices
+        ],
     }
 
 
@@ -355,7 +357,7 @@ def self_contact_lines(prediction: NetworkPrediction) -> tuple[str, ...]:
         if sc is None or not sc.rolled:
             continue
         pairs = ", ".join(f"{c.tube_a}/{c.tube_b} {cell(c.force)} N/m" for c in sc.contacts)
-        lines.append(f"{cell(state.pressure / 1e3)} kPa: rolls up, tubes touching {pairs}")
+        lines.append(f"rolls up at {cell(state.pressure / 1e3)} kPa: tubes touching {pairs}")
     return tuple(lines)
 
 
