@@ -1,26 +1,29 @@
 # yaml-language-server: $schema=../tubenet-design.schema.json
-# Solved by `tubenet design` from designs/goals/gripper.yaml (15 candidates).
-# grab: first_contact: wanted 80 kPa ± 3 %; achieved 80.43 kPa; margin 1.965 kPa
-# wrap: radius at 40 kPa: wanted 14 mm ± 10 %; achieved 13.95 mm; margin 1.347 mm
+# Solved by `tubenet design` from designs/goals/gripper.yaml (49 candidates).
+# grab: first_contact: wanted 80 kPa ± 3 %; achieved 79.98 kPa; margin 2.385 kPa
+# wrap: radius at 40 kPa: wanted 18 mm ± 10 %; achieved 19.26 mm; margin 0.5427 mm
 # Goal: a gripper that grabs at 80 kPa. Neighbouring tubes touch at the
 # grab pressure (first contact, paper Supp. E), and the curl then stops
-# growing; at half that pressure it must already wrap an object of 14 mm
-# radius. The tube width and the patch (PET 100 or 200 um, measured B+) are free:
+# growing; at half that pressure it must already wrap an object of 18 mm
+# radius. It curls past a full turn from about 7 kPa and rolls up (its end
+# tube pressing on the turn outside it): 18 mm is the rolled shape's mean
+# radius (the 14 mm of earlier releases was the chain passing through
+# itself). The tube width and the patch (PET 100 or 200 um, measured B+) are free:
 #   tubenet design designs/goals/gripper.yaml -o designs/gripper.yaml
 format: 1
 name: gripper
-description: Eight tubes that wrap a 14 mm radius at 40 kPa and grab at 80 kPa.
+description: Eight tubes that wrap an 18 mm radius at 40 kPa and grab at 80 kPa.
 sheets:
   recto: tpu-nylon-160
   verso: tpu-nylon-160
 patches:
   pet:
     material: pet-100
-    measured_stiffness: "5 mN*m"   # PET 100 um or 200 um
+    measured_stiffness: "10 mN*m"   # PET 100 um or 200 um
 network:
   length: "300 mm"
   seam_width: "1 mm"
-  tubes: {count: 8, width: "23.12 mm"}
+  tubes: {count: 8, width: "23.15 mm"}
   stiffening: {patch: pet, faces: recto}
 inlet: {connector: luer-3/32, side: right}
 pressures:
@@ -31,5 +34,5 @@ targets:
     tolerance: "3 %"
   - name: wrap
     pressure: "40 kPa"
-    radius: "14 mm"
+    radius: "18 mm"
     tolerance: "10 %"

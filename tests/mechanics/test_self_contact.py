@@ -156,3 +156,13 @@ def test_a_synthetic_chain_balances_and_touches_nowhere_else():
     # thinner capsules roll tighter: the energy falls with the radius
     thinner = solve_rolled(chords, springs, radii / 2)
     assert thinner.energy < rolled.energy
+
+
+def test_the_quick_bound_holds_the_capsules(paper):
+    design, before, _ = paper
+    for state in before.states:
+        widths = np.asarray([t.width for t in design.network.tubes])
+        own = np.asarray([t.w_eff for t in state.tubes])
+        used = np.asarray([t.w_eff_used for t in state.tubes])
+        bound = 0.5 * np.sqrt(widths**2 - own**2) + 0.5 * np.abs(own - used)
+        assert np.all(capsule_radii(design, state) <= bound)

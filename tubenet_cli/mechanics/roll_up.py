@@ -54,8 +54,15 @@ def _touches(design: Design, state: PressureState) -> bool:
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     if chords.size < 3:
         return False
-    radii = capsule_radii(design, state)
-    return bool(pair_gaps(vertices_of(chords, np.asarray(state.chain.turns)), radii)[1].min() < 0)
+    vertices = vertices_of(chords, np.asarray(state.chain.turns))
+    # first with a bound that needs no profile: a sheet of length W between ends W_eff
+    # apart lies within the ellipse of those foci, 0.5 sqrt(W^2 - W_eff^2) from their chord
+    widths = np.asarray([t.width for t in design.network.tubes])
+    own = np.asarray([t.w_eff for t in state.tubes])
+    bound = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
+    if pair_gaps(vertices, 1.01 * bound)[1].min() >= 0:
+        return False
+    return bool(pair_gaps(vertices, capsule_radii(design, state))[1].min() < 0)
 
 
 def first_self_contact(
