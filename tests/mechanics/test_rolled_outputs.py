@@ -43,8 +43,9 @@ def test_json_reports_the_rolled_shape_and_its_contacts():
     assert {"tube_a", "tube_b", "gap_mm", "point_a_mm", "point_b_mm"} <= set(sc["contacts"][0])
     assert all(c["tube_b"] >= c["tube_a"] + 2 for c in sc["contacts"])
     assert sc["balance_residual_n_m_per_m"] < 1e-8
-    rolled, unrolled = np.array(high["network"]["centre_line_mm"]), np.array(
-        sc["unrolled_centre_line_mm"]
+    rolled, unrolled = (
+        np.array(high["network"]["centre_line_mm"]),
+        np.array(sc["unrolled_centre_line_mm"]),
     )
     assert rolled.shape == unrolled.shape and np.max(np.abs(rolled - unrolled)) > 1.0  # mm
     (closes,) = [w for w in high["warnings"] if w["code"] == "network-closes"]
