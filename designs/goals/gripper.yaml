@@ -2,7 +2,7 @@
 # Goal: a gripper that grabs at 80 kPa. Neighbouring tubes touch at the
 # grab pressure (first contact, paper Supp. E), and the curl then stops
 # growing; at half that pressure it must already wrap an object of 18 mm
-# radius. It curls past a full turn from about 7 kPa and rolls up (its end
+# radius. It curls past a full turn from about 10 kPa and rolls up (its end
 # tube pressing on the turn outside it): 18 mm is the rolled shape's mean
 # radius (the 14 mm of earlier releases was the chain passing through
 # itself). The tube width and the patch (PET 100 or 200 um, measured B+) are free:

@@ -31,20 +31,20 @@ def _design(tmp_path, text, name="goal.yaml"):
 def test_round_trip_of_a_shipped_design_width(tmp_path):
     # predict the shipped design, free its width around the value, design back
     shipped = ROOT / "designs" / "patch-ratio-25.yaml"
-    state = predict_network(load_design(shipped), [50e3]).states[0]
+    state = predict_network(load_design(shipped), [20e3]).states[0]  # open: rolls from 27 kPa
     radius_mm = state.chain.radius * 1e3
     text = shipped.read_text().replace(
         'tubes: {count: 10, width: "15 mm"}',
         'tubes: {count: 10, width: {between: ["11 mm", "19 mm"]}}',
     )
     text += (
-        f'targets:\n  - {{pressure: "50 kPa", radius: "{radius_mm!r} mm", tolerance: "0.5 %"}}\n'
+        f'targets:\n  - {{pressure: "20 kPa", radius: "{radius_mm!r} mm", tolerance: "0.5 %"}}\n'
     )
     result, out = _design(tmp_path, text)
     assert result.exit_code == 0, result.output
     design = load_design(out)
     assert [t.width for t in design.network.tubes] == pytest.approx([0.015] * 10, abs=1e-4)
-    assert "# targets[0]: radius at 50 kPa: wanted" in out.read_text()
+    assert "# targets[0]: radius at 20 kPa: wanted" in out.read_text()
     check = CliRunner().invoke(main, ["validate", "--targets", str(out)])
     assert check.exit_code == 0, check.output
 

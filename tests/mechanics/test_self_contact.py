@@ -60,7 +60,7 @@ def test_no_tube_passes_through_another_and_forces_only_where_closed(paper, k):
     assert min(gaps.values()) > -1e-12  # m
     assert all(c.force > 0 for c in sc.contacts)
     assert all(abs(gaps[(c.tube_a, c.tube_b)]) < 1e-12 for c in sc.contacts)
-    assert complementarity(gaps, sc.contacts) < 1e-12
+    assert complementarity(state.chain.vertices, sc.radii, sc.contacts) < 1e-12
     # before rolling, the same capsules overlapped (the chain passed through itself)
     assert min(capsule_gaps(sc.unrolled.vertices, sc.radii).values()) < -1e-3
 
@@ -145,14 +145,14 @@ def test_a_synthetic_chain_balances_and_touches_nowhere_else():
     chords, springs, radii = _uniform()
     rolled = solve_rolled(chords, springs, radii)
     contacts = [
-        TubeContact(a, b, f, np.zeros(2), np.zeros(2), 0.0)
-        for (a, b), f in zip(rolled.pairs, rolled.forces, strict=True)
+        TubeContact(min(o, j), max(o, j), f, np.zeros(2), np.zeros(2), 0.0, m)
+        for (m, j, o), f in zip(rolled.witnesses, rolled.forces, strict=True)
     ]
     vertices = vertices_of(chords, rolled.turns)
     moments = springs.moment(rolled.turns)
     assert np.max(np.abs(seam_balance(vertices, moments, contacts))) < 1e-9
     gaps = capsule_gaps(vertices, radii)
-    assert min(gaps.values()) > -1e-12 and complementarity(gaps, contacts) < 1e-12
+    assert min(gaps.values()) > -1e-12 and complementarity(vertices, radii, contacts) < 1e-12
     # thinner capsules roll tighter: the energy falls with the radius
     thinner = solve_rolled(chords, springs, radii / 2)
     assert thinner.energy < rolled.energy

@@ -16,13 +16,13 @@ which non-neighbours touch (found by bisection in the pressure).
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
 
 import numpy as np
 
 from tubenet_cli.design.layout import Design
+from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps
 from tubenet_cli.mechanics.chain_model import seam_springs
-from tubenet_cli.mechanics.self_contact import pair_gaps, solve_rolled, vertices_of
+from tubenet_cli.mechanics.self_contact import solve_rolled, vertices_of
 from tubenet_cli.mechanics.self_contact_check import seam_balance
 from tubenet_cli.network.chain import chain_shape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
@@ -98,16 +98,19 @@ def rolled_state(
         )
     widths = [t.width for t in design.network.tubes]
     chain = chain_shape(chords.tolist(), solved.turns.tolist(), widths, state.chain.end_turns)
-    pairs, gaps, p_i, p_j = pair_gaps(chain.vertices, radii)
-    where = {(int(i), int(j)): row for row, (i, j) in enumerate(pairs)}
-    contacts = tuple(
-        TubeContact(
-            i, j, float(f) / length, p_i[where[i, j]], p_j[where[i, j]], float(gaps[where[i, j]])
+    rows = np.asarray(solved.witnesses, dtype=int).reshape(-1, 3)
+    gaps, _, nearest = witness_gaps(chain.vertices, radii, rows)
+    contacts = []
+    for (m, j, o), f, gap, q in zip(rows, solved.forces, gaps, nearest, strict=True):
+        at_seam, other = chain.vertices[m], q
+        a, b = (o, j) if o < j else (j, o)
+        p_a, p_b = (at_seam, other) if o < j else (other, at_seam)
+        contacts.append(
+            TubeContact(int(a), int(b), float(f) / length, p_a, p_b, float(gap), int(m))
         )
-        for (i, j), f in zip(solved.pairs, solved.forces, strict=True)
-    )
     moments = springs.moment(solved.turns) / length  # N*m per m of tube
     residual = float(np.max(np.abs(seam_balance(chain.vertices, moments, contacts))))
+    contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
     seams = tuple(
         dataclasses.replace(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
         for k, s in enumerate(state.seams)
@@ -116,7 +119,7 @@ def rolled_state(
     notices = [n for n in state.warnings if n.code != CLOSED]
     notices.append(Notice(CLOSED, tubes=(inside,), threshold=first_pressure))
     contact = SelfContact(
-        True, contacts, tuple(map(float, radii)), state.chain, first_pressure, residual
+        True, tuple(contacts), tuple(map(float, radii)), state.chain, first_pressure, residual
     )
     return dataclasses.replace(
         state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
@@ -142,12 +145,3 @@ def roll_up(
         for s, t in zip(prediction.states, touching, strict=True)
     )
     return dataclasses.replace(prediction, states=states)
-
-
-def rolled_pressures(prediction: NetworkPrediction) -> Sequence[float]:
-    """The pressures (Pa) at which the network rolls up."""
-    return [
-        s.pressure
-        for s in prediction.states
-        if s.self_contact is not None and s.self_contact.rolled
-    ]

@@ -8,17 +8,13 @@ capsule of radius R_i; non-neighbouring capsules (|i - j| >= 2) may touch but
 not overlap (unilateral, frictionless)::
 
     minimise  E(tau) = sum_k int M_k dtau          (seam springs' energy)
-    subject to g_ij(tau) = d_ij(tau) - R_i - R_j >= 0   for all j >= i + 2
+    subject to g_w(tau) >= 0   for every witness w = (seam m, chord j)
 
-with d_ij the distance between chords i and j. Turning seam k rotates the
-chain beyond it about seam k, so (closest points p_i, p_j, n = (p_j - p_i)/d)
-
-    dg_ij/dtau_k = (p_j - r_k) x n    for i < k <= j, else 0.
-
-The KKT conditions M_k = sum lambda_ij dg_ij/dtau_k (lambda >= 0, lambda g = 0)
-say that the spring moment at every seam balances the moment of the contact
-forces lambda n on the chain beyond it (checked independently in
-``self_contact_check``).
+the gap between seam m's capsule end and chord j's capsule, whose derivative
+in the turns is a moment arm (``capsules``). The KKT conditions
+M_k = sum lambda_w dg_w/dtau_k (lambda >= 0, lambda g = 0) say that the spring
+moment at every seam balances the moment of the contact forces on the chain
+beyond it (checked independently in ``self_contact_check``).
 
 Method: continuation in the rest turns from a shape that does not touch, the
 predicted turns scaled down (and biased so that the last tube goes inside: the
@@ -32,13 +28,15 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import minimize, nnls
 
+from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps, witnesses
 from tubenet_cli.mechanics.springs import SeamSprings
 
-__all__ = ["RolledChain", "vertices_of", "pair_gaps", "solve_rolled", "ACTIVE_GAP", "FORCE_FLOOR"]
+__all__ = ["RolledChain", "vertices_of", "solve_rolled", "ACTIVE_GAP", "FORCE_FLOOR"]
 
 ACTIVE_GAP = 1e-7
 """Gap, as a fraction of the mean chord, under which a pair counts as touching."""
@@ -46,7 +44,8 @@ ACTIVE_GAP = 1e-7
 FORCE_FLOOR = 1e-6
 """Contact forces below this fraction of the largest are round-off, not contacts."""
 
-STEP = 0.02  # rad: largest change of a rest turn per continuation step
+STEP = 0.05  # rad: largest change of a rest turn per continuation step
+NEAR = 0.5  # chords: witnesses farther apart than this are left out of a step
 
 
 @dataclass(frozen=True)
@@ -56,13 +55,14 @@ class RolledChain:
     Attributes:
         turns: seam turns tau_k, rad. vertices: (n + 1, 2) seam positions, m
             (chord 0 along +x from the origin).
-        pairs: (i, j) touching pairs. forces: their contact forces lambda, N.
+        witnesses: (seam m, chord j, tube o at the seam) of every touching witness
+            (``capsules``). forces: their contact forces lambda, N.
         energy: spring energy, J. inside: 'last' or 'first', the end inside the spiral.
     """
 
     turns: np.ndarray
     vertices: np.ndarray
-    pairs: tuple[tuple[int, int], ...]
+    witnesses: tuple[tuple[int, int, int], ...]
     forces: np.ndarray
     energy: float
     inside: str
@@ -75,63 +75,49 @@ def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
     return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
 
 
-def _pairs(n: int) -> np.ndarray:
-    return np.array([(i, j) for i in range(n) for j in range(i + 2, n)], dtype=int).reshape(-1, 2)
-
-
-def _closest(p1, q1, p2, q2):
-    """Closest points of segments p1-q1 and p2-q2 (rows), vectorised (Ericson, 5.1.9)."""
-    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
-    a, e = np.sum(d1 * d1, 1), np.sum(d2 * d2, 1)
-    b, c, f = np.sum(d1 * d2, 1), np.sum(d1 * r, 1), np.sum(d2 * r, 1)
-    denom = a * e - b * b
-    safe = np.where(denom > 1e-14 * a * e, denom, 1.0)
-    s = np.where(denom > 1e-14 * a * e, np.clip((b * f - c * e) / safe, 0.0, 1.0), 0.0)
-    t = (b * s + f) / e
-    low, high = t < 0.0, t > 1.0
-    s = np.where(low, np.clip(-c / a, 0.0, 1.0), np.where(high, np.clip((b - c) / a, 0.0, 1.0), s))
-    t = np.clip(t, 0.0, 1.0)
-    return p1 + s[:, None] * d1, p2 + t[:, None] * d2
-
-
-def pair_gaps(vertices: np.ndarray, radii: np.ndarray):
-    """Gaps of all non-neighbouring pairs, m: (pairs (m, 2), gaps, p_i, p_j)."""
-    pairs = _pairs(len(vertices) - 1)
-    i, j = pairs[:, 0], pairs[:, 1]
-    p_i, p_j = _closest(vertices[i], vertices[i + 1], vertices[j], vertices[j + 1])
-    gaps = np.linalg.norm(p_j - p_i, axis=1) - radii[i] - radii[j]
-    return pairs, gaps, p_i, p_j
+@lru_cache(maxsize=32)
+def _rows(radii: tuple[float, ...]) -> np.ndarray:
+    return witnesses(np.asarray(radii))
 
 
 def _gap_jacobian(vertices: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(gaps, d gaps / d turns): (p_j - r_k) x n for i < k <= j (module docstring)."""
-    pairs, gaps, p_i, p_j = pair_gaps(vertices, radii)
-    d = p_j - p_i
-    n = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
-    seams = np.arange(1, len(vertices) - 1)
-    arm = p_j[:, None, :] - vertices[seams][None, :, :]  # (m, n - 1, 2)
-    moment = arm[..., 0] * n[:, None, 1] - arm[..., 1] * n[:, None, 0]
-    inside = (pairs[:, :1] < seams[None, :]) & (seams[None, :] <= pairs[:, 1:])
-    return gaps, np.where(inside, moment, 0.0)
+    """(gaps, d gaps / d turns) of all witnesses, ``capsules.witness_gaps``."""
+    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii)))
+    return gaps, jac
 
 
-def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref):
-    """SLSQP from ``start`` with the given springs (energy scaled by k_ref, gaps by a_ref)."""
+def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows):
+    """SLSQP from ``start`` with the given springs (energy scaled by k_ref, gaps by a_ref),
+    constrained by the witnesses ``rows``."""
+
+    def gaps(t):
+        return witness_gaps(vertices_of(chords, t), radii, rows)[0] / a_ref
+
+    def jac(t):
+        return witness_gaps(vertices_of(chords, t), radii, rows)[1] / a_ref
+
     result = minimize(
         lambda t: springs.energy(t) / k_ref,
         start,
         jac=lambda t: springs.moment(t) / k_ref,
-        constraints=[
-            {
-                "type": "ineq",
-                "fun": lambda t: _gap_jacobian(vertices_of(chords, t), radii)[0] / a_ref,
-                "jac": lambda t: _gap_jacobian(vertices_of(chords, t), radii)[1] / a_ref,
-            }
-        ],
+        constraints=[{"type": "ineq", "fun": gaps, "jac": jac}],
         method="SLSQP",
         options={"ftol": 1e-14, "maxiter": 500},
     )
     return np.asarray(result.x, dtype=float)
+
+
+def _step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows):
+    """One continuation step with the witnesses within NEAR chords, all of them if one closes."""
+    near = rows[_gaps(chords, radii, start, rows) < NEAR * a_ref]
+    turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, near)
+    if _gaps(chords, radii, turns, rows).min() < -ACTIVE_GAP * a_ref:
+        turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, rows)
+    return turns
+
+
+def _gaps(chords, radii, turns, rows):
+    return witness_gaps(vertices_of(chords, turns), radii, rows)[0]
 
 
 def _kkt(chords, springs, radii, turns, active, forces):
@@ -139,36 +125,54 @@ def _kkt(chords, springs, radii, turns, active, forces):
     return np.concatenate([springs.moment(turns) - jac[active].T @ forces, gaps[active]])
 
 
-def _polish(chords, springs, radii, turns, a_ref):
-    """Active-set Newton on the KKT equations, forces from NNLS first; (turns, active, forces)."""
-    gaps, jac = _gap_jacobian(vertices_of(chords, turns), radii)
-    active = np.flatnonzero(gaps < ACTIVE_GAP * a_ref * 1e3)
-    if active.size == 0:
-        return turns, active, np.zeros(0)
-    forces = nnls(jac[active].T, springs.moment(turns))[0]
+def _newton(chords, springs, radii, turns, active, forces, a_ref):
+    """Newton on the KKT equations of one active set; (turns, forces) or None."""
     z = np.concatenate([turns, forces])
-    nt = turns.size
+    nt, k_ref = turns.size, float(np.max(np.abs(springs.k_contact)))
     for _ in range(30):
         f = _kkt(chords, springs, radii, z[:nt], active, z[nt:])
-        if (
-            np.max(np.abs(f[:nt])) < 1e-13 * np.max(np.abs(springs.k_contact))
-            and np.max(np.abs(f[nt:])) < 1e-13 * a_ref
+        if np.max(np.abs(f[:nt])) < 1e-13 * k_ref and np.max(np.abs(f[nt:]), initial=0.0) < (
+            1e-13 * a_ref
         ):
-            break
-        jac_f = np.empty((f.size, z.size))
-        for col in range(nt):
+            return z[:nt], z[nt:]
+        jac_f = np.zeros((f.size, z.size))
+        for col in range(nt):  # d/dturns by differences, d/dforces exact
             h = 1e-7 * max(1.0, abs(z[col]))
             dz = z.copy()
             dz[col] += h
             jac_f[:, col] = (_kkt(chords, springs, radii, dz[:nt], active, dz[nt:]) - f) / h
         jac_f[:nt, nt:] = -_gap_jacobian(vertices_of(chords, z[:nt]), radii)[1][active].T
-        jac_f[nt:, nt:] = 0.0
         z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
-    turns_p, forces_p = z[:nt], z[nt:]
-    gaps_p = _gap_jacobian(vertices_of(chords, turns_p), radii)[0]
-    if forces_p.min() < 0.0 or gaps_p.min() < -ACTIVE_GAP * a_ref:  # left the active set
-        return turns, active, forces
-    return turns_p, active, forces_p
+    return None
+
+
+def _polish(chords, springs, radii, turns, a_ref):
+    """Active-set Newton, forces from NNLS on the near-closed gaps first; (turns, active, forces).
+
+    A contact whose force turns negative leaves the set, a pair that overlaps joins it;
+    if no set converges, the SLSQP state and its NNLS forces are returned.
+    """
+    gaps, jac = _gap_jacobian(vertices_of(chords, turns), radii)
+    near = np.flatnonzero(gaps < 1e-4 * a_ref)
+    if near.size == 0:
+        return turns, near, np.zeros(0)
+    first = nnls(jac[near].T, springs.moment(turns))[0]
+    active, forces = near[first > 0], first[first > 0]
+    for _ in range(2 * gaps.size + 1):
+        solved = _newton(chords, springs, radii, turns, active, forces, a_ref)
+        if solved is None:
+            break
+        turns_p, forces_p = solved
+        gaps_p = _gap_jacobian(vertices_of(chords, turns_p), radii)[0]
+        if forces_p.size and forces_p.min() < 0.0:  # this contact lets go
+            keep = np.arange(active.size) != int(np.argmin(forces_p))
+            active, forces = active[keep], forces_p[keep]
+        elif gaps_p.min() < -ACTIVE_GAP * a_ref:  # a pair closes
+            active = np.append(active, int(np.argmin(gaps_p)))
+            forces = np.append(forces_p, 0.0)
+        else:
+            return turns_p, active, forces_p
+    return turns, near, first
 
 
 def _start(chords, rest, radii, bias, a_ref):
@@ -188,21 +192,27 @@ def _roll(chords, springs: SeamSprings, radii, inside: str) -> RolledChain:
     bias = 0.15 if inside == "last" else -0.15
     turns = _start(chords, rest, radii, bias, a_ref)
     start = turns.copy()
+    rows = _rows(tuple(float(r) for r in radii))
     steps = max(1, int(np.ceil(np.max(np.abs(rest - start)) / STEP)))
     for t in np.linspace(0.0, 1.0, steps + 1)[1:]:
         moved = dataclasses.replace(springs, rest=start + t * (rest - start))
-        turns = _solve_step(chords, moved if t < 1.0 else springs, radii, turns, k_ref, a_ref)
+        turns = _step(chords, moved if t < 1.0 else springs, radii, turns, k_ref, a_ref, rows)
     turns, active, forces = _polish(chords, springs, radii, turns, a_ref)
-    pairs = _pairs(chords.size)
     keep = forces > FORCE_FLOOR * float(forces.max(initial=0.0))
     return RolledChain(
         turns,
         vertices_of(chords, turns),
-        tuple((int(pairs[a, 0]), int(pairs[a, 1])) for a in active[keep]),
+        tuple((int(rows[a, 0]), int(rows[a, 1]), int(rows[a, 2])) for a in active[keep]),
         forces[keep],
         springs.energy(turns),
         inside,
     )
+
+
+def _symmetric(chords, springs: SeamSprings, radii) -> bool:
+    """The chain reads the same from either end (chords, radii, springs)."""
+    fields = (springs.rest, springs.k_contact, springs.k_free, springs.opening, springs.sign)
+    return all(np.array_equal(x, x[::-1]) for x in (chords, radii, *fields))
 
 
 def solve_rolled(chords, springs: SeamSprings, radii) -> RolledChain | None:
@@ -217,5 +227,7 @@ def solve_rolled(chords, springs: SeamSprings, radii) -> RolledChain | None:
     if free.size == 0 or free.min() >= 0.0:
         return None
     last = _roll(chords_a, springs, radii_a, "last")
+    if _symmetric(chords_a, springs, radii_a):  # the mirror image has the same energy
+        return last
     first = _roll(chords_a, springs, radii_a, "first")
     return first if first.energy < last.energy * (1.0 - 1e-6) else last  # mirror images tie

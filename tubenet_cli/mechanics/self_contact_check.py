@@ -1,15 +1,17 @@
 """Independent checks of a rolled chain: free-body balance, gaps, complementarity (SI).
 
 Computed from the returned shape and forces only, not from the solver's
-equations: the closest points are found again with shapely, and at every
-interior seam k the part of the chain beyond it (tubes k .. n - 1) is cut
-free. Its spring moment about seam k must equal the moment of the contact
-forces acting on that part from the rest of the chain::
+equations: each contact acts at a seam point r_m of one tube (the owner) and
+at its nearest point q on the other tube's chord, found again with shapely;
+at every interior seam k the part of the chain beyond it (tubes k .. n - 1) is
+cut free. Its spring moment about seam k must equal the moment of the contact
+forces acting on that part::
 
-    M_k = sum over contacts (a < k <= b) of (p_b - r_k) x (f n),  n = (p_b - p_a)/|p_b - p_a|
+    M_k = sum over contacts of  [owner >= k] (r_m - r_k) x (f n) - [other >= k] (q - r_k) x (f n)
 
-(the force f n acts on tube b, -f n on tube a; contacts within the part
-cancel). Units: moments N*m per m of tube, forces N/m, lengths m.
+with n = (r_m - q)/|r_m - q| (f n pushes the owner away, -f n the other tube;
+a contact within the part cancels). Units: moments N*m per m of tube,
+forces N/m, lengths m.
 """
 
 from __future__ import annotations
@@ -17,17 +19,20 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from shapely.geometry import LineString
-from shapely.ops import nearest_points
+from shapely.geometry import LineString, Point
 
 from tubenet_cli.network.rolled import TubeContact
 
 __all__ = ["seam_balance", "capsule_gaps", "complementarity"]
 
 
-def _closest(vertices: np.ndarray, a: int, b: int) -> tuple[np.ndarray, np.ndarray]:
-    pa, pb = nearest_points(LineString(vertices[a : a + 2]), LineString(vertices[b : b + 2]))
-    return np.array(pa.coords[0]), np.array(pb.coords[0])
+def _sides(vertices: np.ndarray, c: TubeContact) -> tuple[int, int, np.ndarray, np.ndarray]:
+    """(owner, other, seam point r_m, nearest point q on the other chord)."""
+    owner = c.tube_a if c.seam in (c.tube_a, c.tube_a + 1) else c.tube_b
+    other = c.tube_b if owner == c.tube_a else c.tube_a
+    line = LineString(vertices[other : other + 2])
+    q = line.interpolate(line.project(Point(vertices[c.seam])))
+    return owner, other, np.asarray(vertices[c.seam], float), np.array(q.coords[0])
 
 
 def seam_balance(
@@ -38,16 +43,17 @@ def seam_balance(
     Args:
         vertices: (n + 1, 2) seam positions, m.
         moments: spring moment M_k at seams 1..n-1, N*m per m (> 0 resisting a larger turn).
-        contacts: the contacts (tubes and force; the points are found again here).
+        contacts: the contacts (tubes, seam and force; the other point is found again here).
     """
     out = np.asarray(moments, dtype=float).copy()
     for c in contacts:
-        pa, pb = _closest(vertices, c.tube_a, c.tube_b)
-        n = (pb - pa) / np.linalg.norm(pb - pa)
+        owner, other, r_m, q = _sides(vertices, c)
+        n = (r_m - q) / np.linalg.norm(r_m - q)
         for k in range(1, len(vertices) - 1):
-            if c.tube_a < k <= c.tube_b:  # the force f n on tube b, beyond the cut
-                arm = pb - vertices[k]
-                out[k - 1] -= c.force * (arm[0] * n[1] - arm[1] * n[0])
+            for point, sense, tube in ((r_m, 1.0, owner), (q, -1.0, other)):
+                if tube >= k:
+                    arm = point - vertices[k]
+                    out[k - 1] -= sense * c.force * (arm[0] * n[1] - arm[1] * n[0])
     return out
 
 
@@ -62,6 +68,13 @@ def capsule_gaps(vertices: np.ndarray, radii: Sequence[float]) -> dict[tuple[int
     }
 
 
-def complementarity(gaps: dict[tuple[int, int], float], contacts: Sequence[TubeContact]) -> float:
+def complementarity(
+    vertices: np.ndarray, radii: Sequence[float], contacts: Sequence[TubeContact]
+) -> float:
     """Largest |force x gap| over the contacts, N (0: a force only where the gap is closed)."""
-    return max((abs(c.force * gaps[(c.tube_a, c.tube_b)]) for c in contacts), default=0.0)
+    out = 0.0
+    for c in contacts:
+        _, _, r_m, q = _sides(vertices, c)
+        gap = float(np.linalg.norm(r_m - q)) - radii[c.tube_a] - radii[c.tube_b]
+        out = max(out, abs(c.force * gap))
+    return out

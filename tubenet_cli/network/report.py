@@ -144,6 +144,7 @@ def _self_contact_row(state: PressureState) -> dict | None:
             {
                 "tube_a": c.tube_a,
                 "tube_b": c.tube_b,
+                "seam": c.seam,
                 "force_n_per_m": _r(c.force),
                 "gap_mm": _r(c.gap, 1e3),
                 "point_a_mm": [float(x) * 1e3 for x in c.point_a],

@@ -30,8 +30,11 @@ class TubeContact:
         tube_a, tube_b: the tubes (0-based, tube_b >= tube_a + 2).
         force: contact force per metre of tube length, N/m (>= 0; on tube_b along
             point_b - point_a, on tube_a opposite).
-        point_a, point_b: closest points of the two chords, (u, z) m, network frame.
-        gap: distance between the capsules, m (0 to tolerance).
+        point_a, point_b: where the force acts on each chord, (u, z) m, network frame:
+            one of them is the seam ``seam``, the other its nearest point on the
+            other chord (chords lying flat on each other touch at two such points).
+        gap: distance between the capsules there, m (0 to tolerance).
+        seam: the seam (0..n, an end of tube_a or tube_b) at which the contact acts.
     """
 
     tube_a: int
@@ -40,6 +43,7 @@ class TubeContact:
     point_a: np.ndarray
     point_b: np.ndarray
     gap: float
+    seam: int = -1
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,85 @@
+"""Gaps between the capsules of a chain of chords, and their derivatives in the turns (SI, m).
+
+Tube i is a capsule of radius R_i around its chord, from seam i to seam i + 1.
+Two non-neighbouring capsules (|i - j| >= 2) are apart when the distance of
+their chords exceeds R_i + R_j. For chords that do not cross, that distance is
+the least of the four distances of an end of one chord to the other chord, so
+the constraint is written as one smooth *witness* per (seam m, chord j)::
+
+    g_mj = |r_m - q_mj| - R_o - R_j >= 0,   q_mj = nearest point of chord j to r_m
+
+with o the tube at seam m (m - 1 or m, whichever has |o - j| >= 2 and the larger
+radius). Two chords lying flat on each other then touch at two witnesses, the
+ends of their common stretch, each carrying a force. Turning seam k rotates
+everything beyond it about r_k; with n = (r_m - q)/|r_m - q|::
+
+    dg/dtau_k = [m > k] (r_m - r_k) x n  -  [j >= k] (q - r_k) x n
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["segment_pairs", "pair_gaps", "witnesses", "witness_gaps"]
+
+
+def segment_pairs(n: int) -> np.ndarray:
+    """(i, j) for every non-neighbouring pair of n tubes, j >= i + 2."""
+    return np.array([(i, j) for i in range(n) for j in range(i + 2, n)], dtype=int).reshape(-1, 2)
+
+
+def _closest(p1, q1, p2, q2):
+    """Closest points of segments p1-q1 and p2-q2 (rows), vectorised (Ericson, 5.1.9)."""
+    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
+    a, e = np.sum(d1 * d1, 1), np.sum(d2 * d2, 1)
+    b, c, f = np.sum(d1 * d2, 1), np.sum(d1 * r, 1), np.sum(d2 * r, 1)
+    denom = a * e - b * b
+    ok = denom > 1e-14 * a * e
+    s = np.where(ok, np.clip((b * f - c * e) / np.where(ok, denom, 1.0), 0.0, 1.0), 0.0)
+    t = (b * s + f) / e
+    low, high = t < 0.0, t > 1.0
+    s = np.where(low, np.clip(-c / a, 0.0, 1.0), np.where(high, np.clip((b - c) / a, 0.0, 1.0), s))
+    t = np.clip(t, 0.0, 1.0)
+    return p1 + s[:, None] * d1, p2 + t[:, None] * d2
+
+
+def pair_gaps(vertices: np.ndarray, radii: np.ndarray):
+    """Chord-to-chord gaps of all non-neighbouring pairs, m: (pairs, gaps, p_i, p_j)."""
+    pairs = segment_pairs(len(vertices) - 1)
+    i, j = pairs[:, 0], pairs[:, 1]
+    p_i, p_j = _closest(vertices[i], vertices[i + 1], vertices[j], vertices[j + 1])
+    gaps = np.linalg.norm(p_j - p_i, axis=1) - radii[i] - radii[j]
+    return pairs, gaps, p_i, p_j
+
+
+def witnesses(radii: np.ndarray) -> np.ndarray:
+    """Rows (seam m, chord j, tube o at the seam) of every witness (module docstring)."""
+    n = len(radii)
+    rows = []
+    for m in range(n + 1):
+        for j in range(n):
+            owners = [o for o in (m - 1, m) if 0 <= o < n and abs(o - j) >= 2]
+            if owners:
+                rows.append((m, j, max(owners, key=lambda o: (radii[o], -o))))
+    return np.array(rows, dtype=int).reshape(-1, 3)
+
+
+def witness_gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray):
+    """(gaps (w,), d gaps / d turns (w, n - 1), nearest points q (w, 2)) of the witnesses."""
+    m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
+    point, start, end = vertices[m], vertices[j], vertices[j + 1]
+    d = end - start
+    s = np.clip(np.sum((point - start) * d, 1) / np.sum(d * d, 1), 0.0, 1.0)
+    q = start + s[:, None] * d
+    gap_vec = point - q
+    dist = np.linalg.norm(gap_vec, axis=1)
+    n = gap_vec / np.maximum(dist, 1e-300)[:, None]
+    seams = np.arange(1, len(vertices) - 1)
+
+    def moment(x):  # (x - r_k) x n, per witness and seam
+        arm = x[:, None, :] - vertices[seams][None, :, :]
+        return arm[..., 0] * n[:, None, 1] - arm[..., 1] * n[:, None, 0]
+
+    jac = np.where(m[:, None] > seams[None, :], moment(point), 0.0)
+    jac -= np.where(j[:, None] >= seams[None, :], moment(q), 0.0)
+    return dist - radii[o] - radii[j], jac, q
