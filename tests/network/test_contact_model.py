@@ -93,8 +93,11 @@ def test_predict_cli_contact_model_option():
     # both models release: less curl at 200 kPa than just before first contact (129.4 kPa)
     before = run(pressure="125kPa")
     assert before["network"]["seams_in_contact"] == 0
+    # (the junction angle at the seams: the network itself is rolled up at both pressures,
+    # its mean curvature set by self-contact as much as by the junctions)
+    assert before["self_contact"]["rolled"] and rod["self_contact"]["rolled"]
     for after in (rod, reduced):
-        assert abs(after["network"]["curvature_per_m"]) < abs(before["network"]["curvature_per_m"])
+        assert after["tubes"][3]["phi_used_deg"] < before["tubes"][3]["phi_used_deg"]
     res = CliRunner().invoke(main, ["predict", path, "--contact-model", "fem"])
     assert res.exit_code == 2 and "fem" in res.output
 
