@@ -94,7 +94,9 @@ def test_every_shipped_design_that_rolls_exports_one_watertight_body(path):
     )
     mesh.merge_vertices()
     assert mesh.is_watertight and mesh.is_winding_consistent and mesh.body_count == 1
-    # no tube passes through a non-neighbour (neighbours pressed at a seam that closes
-    # further than predicted may overlap: contact in the closing sense is not modelled)
+    # rolling makes no tube pass through another: the only overlaps drawn are those of
+    # neighbours already touching in the unrolled prediction (drawn with their free shapes)
+    unrolled = predict_network(design, [max(design.pressures)]).states[0]
     pairs = find_overlaps(state.chain.vertices, placed_sheets(design, state)).pairs
-    assert [p for p in pairs if p[1] - p[0] >= 2] == []
+    before = find_overlaps(unrolled.chain.vertices, placed_sheets(design, unrolled)).pairs
+    assert set(pairs) <= {p for p in before if p[1] == p[0] + 1}

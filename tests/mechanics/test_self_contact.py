@@ -45,7 +45,9 @@ def test_every_seam_balances_the_contact_forces_beyond_it(paper, k):
     sc = state.self_contact
     assert sc.rolled and sc.contacts
     moments = _moments(design, dataclasses.replace(state, seams=before.states[k].seams))
-    residual = seam_balance(state.chain.vertices, moments, sc.contacts)
+    residual = seam_balance(
+        state.chain.vertices, moments - np.asarray(sc.seam_reactions), sc.contacts
+    )
     assert np.max(np.abs(moments)) > 1e-3  # the springs do carry moments, N*m/m
     assert np.max(np.abs(residual)) < 1e-8 * np.max(np.abs(moments))
     assert sc.balance_residual == pytest.approx(np.max(np.abs(residual)), abs=1e-12)
@@ -72,6 +74,8 @@ def test_the_balance_check_sees_a_wrong_force(paper):
     moments = _moments(design, dataclasses.replace(state, seams=before.states[1].seams))
     first = sc.contacts[0]
     wrong = (dataclasses.replace(first, force=first.force * 1.01), *sc.contacts[1:])
+    moments = moments - np.asarray(sc.seam_reactions)
+    assert np.max(np.abs(seam_balance(state.chain.vertices, moments, sc.contacts))) < 1e-12
     assert np.max(np.abs(seam_balance(state.chain.vertices, moments, wrong))) > 1e-4
 
 
@@ -127,7 +131,8 @@ def _uniform(n=12, turn=-0.8, radius=0.12):
 
 def test_mirror_images_have_the_same_energy():
     chords, springs, radii = _uniform()
-    last, first = (_roll(chords, springs, radii, side) for side in ("last", "first"))
+    none = np.full(len(chords) - 1, np.nan)
+    last, first = (_roll(chords, springs, radii, side, none) for side in ("last", "first"))
     assert last.energy == pytest.approx(first.energy, rel=1e-8)
     assert np.allclose(last.turns, first.turns[::-1], atol=1e-6)
 
@@ -166,3 +171,27 @@ def test_the_quick_bound_holds_the_capsules(paper):
         used = np.asarray([t.w_eff_used for t in state.tubes])
         bound = 0.5 * np.sqrt(widths**2 - own**2) + 0.5 * np.abs(own - used)
         assert np.all(capsule_radii(design, state) <= bound)
+
+
+@pytest.mark.parametrize("name", ["grab-release", "gripper", "patch-ratio-50"])
+def test_neighbours_hold_a_seam_only_at_its_limit_and_only_against_closing(name):
+    design = load_design(DESIGNS / f"{name}.yaml")
+    before = predict_network(design)
+    after = roll_up(before, design, first=False)
+    held = 0
+    for old, state in zip(before.states, after.states, strict=True):
+        sc = state.self_contact
+        if not sc.rolled:
+            continue
+        reactions, limits = np.asarray(sc.seam_reactions), np.asarray(sc.closing_limits)
+        turns = np.asarray(state.chain.turns)
+        closing = -np.sign(limits) * (turns - limits)  # >= 0: not past the limit
+        assert np.nanmin(closing, initial=np.inf) > -1e-9
+        at = reactions != 0
+        held += int(at.sum())
+        assert np.all(np.abs(turns[at] - limits[at]) < 1e-9)  # only where held
+        assert np.all(reactions[at] * np.sign(limits[at]) < 0)  # resisting further closing
+        moments = _moments(design, dataclasses.replace(state, seams=old.seams))
+        residual = seam_balance(state.chain.vertices, moments - reactions, sc.contacts)
+        assert np.max(np.abs(residual)) < 1e-9 * np.max(np.abs(moments))
+    assert held > 0  # the case is exercised

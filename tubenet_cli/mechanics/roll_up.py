@@ -22,6 +22,7 @@ import numpy as np
 from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps
 from tubenet_cli.mechanics.chain_model import seam_springs
+from tubenet_cli.mechanics.neighbour_limits import closing_limits
 from tubenet_cli.mechanics.self_contact import solve_rolled, vertices_of
 from tubenet_cli.mechanics.self_contact_check import seam_balance
 from tubenet_cli.network.chain import chain_shape
@@ -91,7 +92,8 @@ def rolled_state(
     radii = capsule_radii(design, state)
     springs = seam_springs(state.seams, length)[0]
     chords = np.asarray([t.w_eff_used for t in state.tubes])
-    solved = solve_rolled(chords, springs, radii) if chords.size >= 3 else None
+    limits = closing_limits(design, state) if chords.size >= 3 else None
+    solved = solve_rolled(chords, springs, radii, limits) if chords.size >= 3 else None
     if solved is None:
         return dataclasses.replace(
             state, self_contact=SelfContact(False, (), tuple(map(float, radii)), state.chain)
@@ -109,7 +111,8 @@ def rolled_state(
             TubeContact(int(a), int(b), float(f) / length, p_a, p_b, float(gap), int(m))
         )
     moments = springs.moment(solved.turns) / length  # N*m per m of tube
-    residual = float(np.max(np.abs(seam_balance(chain.vertices, moments, contacts))))
+    reactions = solved.reactions / length  # neighbours pressed together at a held seam
+    residual = float(np.max(np.abs(seam_balance(chain.vertices, moments - reactions, contacts))))
     contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
     seams = tuple(
         dataclasses.replace(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
@@ -119,7 +122,14 @@ def rolled_state(
     notices = [n for n in state.warnings if n.code != CLOSED]
     notices.append(Notice(CLOSED, tubes=(inside,), threshold=first_pressure))
     contact = SelfContact(
-        True, tuple(contacts), tuple(map(float, radii)), state.chain, first_pressure, residual
+        True,
+        tuple(contacts),
+        tuple(map(float, radii)),
+        state.chain,
+        first_pressure,
+        residual,
+        tuple(map(float, reactions)),
+        tuple(map(float, limits)) if limits is not None else (),
     )
     return dataclasses.replace(
         state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact

@@ -58,6 +58,8 @@ class RolledChain:
         witnesses: (seam m, chord j, tube o at the seam) of every touching witness
             (``capsules``). forces: their contact forces lambda, N.
         energy: spring energy, J. inside: 'last' or 'first', the end inside the spiral.
+        reactions: per seam, the moment of the neighbours pressed together at a seam
+            held at its closing limit, N*m (0 elsewhere; M_k = contacts' moment + this).
     """
 
     turns: np.ndarray
@@ -66,6 +68,7 @@ class RolledChain:
     forces: np.ndarray
     energy: float
     inside: str
+    reactions: np.ndarray
 
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
@@ -86,7 +89,7 @@ def _gap_jacobian(vertices: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, 
     return gaps, jac
 
 
-def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows):
+def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits):
     """SLSQP from ``start`` with the given springs (energy scaled by k_ref, gaps by a_ref),
     constrained by the witnesses ``rows``."""
 
@@ -101,18 +104,21 @@ def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows):
         start,
         jac=lambda t: springs.moment(t) / k_ref,
         constraints=[{"type": "ineq", "fun": gaps, "jac": jac}],
+        bounds=[
+            (None, None) if np.isnan(x) else ((x, None) if x < 0 else (None, x)) for x in limits
+        ],
         method="SLSQP",
         options={"ftol": 1e-14, "maxiter": 500},
     )
     return np.asarray(result.x, dtype=float)
 
 
-def _step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows):
+def _step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits):
     """One continuation step with the witnesses within NEAR chords, all of them if one closes."""
     near = rows[_gaps(chords, radii, start, rows) < NEAR * a_ref]
-    turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, near)
+    turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, near, limits)
     if _gaps(chords, radii, turns, rows).min() < -ACTIVE_GAP * a_ref:
-        turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, rows)
+        turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, rows, limits)
     return turns
 
 
@@ -120,59 +126,88 @@ def _gaps(chords, radii, turns, rows):
     return witness_gaps(vertices_of(chords, turns), radii, rows)[0]
 
 
-def _kkt(chords, springs, radii, turns, active, forces):
+def _kkt(chords, springs, radii, turns, active, forces, fixed, nus, limits):
+    """Equilibrium residuals: moments, closed gaps, turns held at their closing limit."""
     gaps, jac = _gap_jacobian(vertices_of(chords, turns), radii)
-    return np.concatenate([springs.moment(turns) - jac[active].T @ forces, gaps[active]])
+    sigma = -np.sign(limits[fixed])
+    moment = springs.moment(turns) - jac[active].T @ forces
+    moment[fixed] -= sigma * nus
+    return np.concatenate([moment, gaps[active], sigma * (turns[fixed] - limits[fixed])])
 
 
-def _newton(chords, springs, radii, turns, active, forces, a_ref):
-    """Newton on the KKT equations of one active set; (turns, forces) or None."""
-    z = np.concatenate([turns, forces])
-    nt, k_ref = turns.size, float(np.max(np.abs(springs.k_contact)))
+def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a_ref):
+    """Newton on the KKT equations of one active set; (turns, forces, nus) or None."""
+    z = np.concatenate([turns, forces, nus])
+    nt, nf, k_ref = turns.size, forces.size, float(np.max(np.abs(springs.k_contact)))
+
+    def residual(z):
+        return _kkt(
+            chords, springs, radii, z[:nt], active, z[nt : nt + nf], fixed, z[nt + nf :], limits
+        )
+
     for _ in range(30):
-        f = _kkt(chords, springs, radii, z[:nt], active, z[nt:])
+        f = residual(z)
         if np.max(np.abs(f[:nt])) < 1e-13 * k_ref and np.max(np.abs(f[nt:]), initial=0.0) < (
             1e-13 * a_ref
         ):
-            return z[:nt], z[nt:]
+            return z[:nt], z[nt : nt + nf], z[nt + nf :]
         jac_f = np.zeros((f.size, z.size))
-        for col in range(nt):  # d/dturns by differences, d/dforces exact
+        for col in range(nt):  # d/dturns by differences, d/dforces and d/dnus exact
             h = 1e-7 * max(1.0, abs(z[col]))
             dz = z.copy()
             dz[col] += h
-            jac_f[:, col] = (_kkt(chords, springs, radii, dz[:nt], active, dz[nt:]) - f) / h
-        jac_f[:nt, nt:] = -_gap_jacobian(vertices_of(chords, z[:nt]), radii)[1][active].T
+            jac_f[:, col] = (residual(dz) - f) / h
+        jac_f[:nt, nt : nt + nf] = -_gap_jacobian(vertices_of(chords, z[:nt]), radii)[1][active].T
+        jac_f[fixed, nt + nf + np.arange(fixed.size)] = np.sign(limits[fixed])
         z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
     return None
 
 
-def _polish(chords, springs, radii, turns, a_ref):
-    """Active-set Newton, forces from NNLS on the near-closed gaps first; (turns, active, forces).
+def _polish(chords, springs, radii, turns, a_ref, limits):
+    """Active-set Newton, forces from NNLS on the near-closed gaps first.
 
-    A contact whose force turns negative leaves the set, a pair that overlaps joins it;
-    if no set converges, the SLSQP state and its NNLS forces are returned.
+    Returns (turns, active witnesses, forces, seam reactions M_k - contact moment).
+    A contact or a held seam whose force turns negative lets go, a pair that overlaps or
+    a seam past its limit joins; if no set converges, the SLSQP state is returned.
     """
     gaps, jac = _gap_jacobian(vertices_of(chords, turns), radii)
     near = np.flatnonzero(gaps < 1e-4 * a_ref)
-    if near.size == 0:
-        return turns, near, np.zeros(0)
-    first = nnls(jac[near].T, springs.moment(turns))[0]
-    active, forces = near[first > 0], first[first > 0]
-    for _ in range(2 * gaps.size + 1):
-        solved = _newton(chords, springs, radii, turns, active, forces, a_ref)
+    held = np.flatnonzero(np.abs(turns - limits) < 1e-9)
+    sigma = -np.sign(limits[held])
+    basis = np.hstack([jac[near].T, np.eye(turns.size)[:, held] * sigma])
+    first = nnls(basis, springs.moment(turns))[0] if basis.size else np.zeros(0)
+    start_f, start_n = first[: near.size], first[near.size :]
+    active, forces = near[start_f > 0], start_f[start_f > 0]
+    fixed, nus = held, start_n
+    for _ in range(2 * (gaps.size + turns.size) + 1):
+        solved = _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a_ref)
         if solved is None:
             break
-        turns_p, forces_p = solved
+        turns_p, forces_p, nus_p = solved
         gaps_p = _gap_jacobian(vertices_of(chords, turns_p), radii)[0]
+        past = -np.sign(limits) * (turns_p - limits)  # < 0: closed past the limit
+        past[fixed] = 0.0
         if forces_p.size and forces_p.min() < 0.0:  # this contact lets go
             keep = np.arange(active.size) != int(np.argmin(forces_p))
-            active, forces = active[keep], forces_p[keep]
+            active, forces, nus = active[keep], forces_p[keep], nus_p
+        elif nus_p.size and nus_p.min() < 0.0:  # the neighbours let go
+            keep = np.arange(fixed.size) != int(np.argmin(nus_p))
+            fixed, nus, forces = fixed[keep], nus_p[keep], forces_p
         elif gaps_p.min() < -ACTIVE_GAP * a_ref:  # a pair closes
-            active = np.append(active, int(np.argmin(gaps_p)))
-            forces = np.append(forces_p, 0.0)
+            active, forces = np.append(active, int(np.argmin(gaps_p))), np.append(forces_p, 0.0)
+            nus = nus_p
+        elif np.nanmin(past, initial=0.0) < -1e-10:  # a seam closes past its limit
+            fixed, nus = np.append(fixed, int(np.nanargmin(past))), np.append(nus_p, 0.0)
+            forces = forces_p
         else:
-            return turns_p, active, forces_p
-    return turns, near, first
+            return turns_p, active, forces_p, _reactions(turns.size, fixed, nus_p, limits)
+    return turns, near, start_f, _reactions(turns.size, held, start_n, limits)
+
+
+def _reactions(n: int, fixed, nus, limits) -> np.ndarray:
+    out = np.zeros(n)
+    out[fixed] = -np.sign(limits[fixed]) * nus
+    return out
 
 
 def _start(chords, rest, radii, bias, a_ref):
@@ -185,7 +220,7 @@ def _start(chords, rest, radii, bias, a_ref):
     return np.zeros_like(rest)
 
 
-def _roll(chords, springs: SeamSprings, radii, inside: str) -> RolledChain:
+def _roll(chords, springs: SeamSprings, radii, inside: str, limits) -> RolledChain:
     rest = springs.rest
     a_ref = float(np.mean(chords))
     k_ref = float(np.mean(springs.k_contact))
@@ -196,8 +231,10 @@ def _roll(chords, springs: SeamSprings, radii, inside: str) -> RolledChain:
     steps = max(1, int(np.ceil(np.max(np.abs(rest - start)) / STEP)))
     for t in np.linspace(0.0, 1.0, steps + 1)[1:]:
         moved = dataclasses.replace(springs, rest=start + t * (rest - start))
-        turns = _step(chords, moved if t < 1.0 else springs, radii, turns, k_ref, a_ref, rows)
-    turns, active, forces = _polish(chords, springs, radii, turns, a_ref)
+        turns = _step(
+            chords, moved if t < 1.0 else springs, radii, turns, k_ref, a_ref, rows, limits
+        )
+    turns, active, forces, reactions = _polish(chords, springs, radii, turns, a_ref, limits)
     keep = forces > FORCE_FLOOR * float(forces.max(initial=0.0))
     return RolledChain(
         turns,
@@ -206,6 +243,7 @@ def _roll(chords, springs: SeamSprings, radii, inside: str) -> RolledChain:
         forces[keep],
         springs.energy(turns),
         inside,
+        reactions,
     )
 
 
@@ -215,19 +253,25 @@ def _symmetric(chords, springs: SeamSprings, radii) -> bool:
     return all(np.array_equal(x, x[::-1]) for x in (chords, radii, *fields))
 
 
-def solve_rolled(chords, springs: SeamSprings, radii) -> RolledChain | None:
+def solve_rolled(chords, springs: SeamSprings, radii, limits=None) -> RolledChain | None:
     """The rolled chain of lowest energy (last or first end inside), or None if it does not touch.
 
     Args:
         chords: chord lengths a_i, m. springs: the seam springs (N*m/rad).
         radii: capsule radius of every chord, m.
+        limits: per seam, the turn at which its neighbours press together (rad, the sign
+            of the rest turn, at least as far; NaN: none); the seam closes no further.
     """
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
+    n = springs.rest.size
+    limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
     free = pair_gaps(vertices_of(chords_a, springs.rest), radii_a)[1]
     if free.size == 0 or free.min() >= 0.0:
         return None
-    last = _roll(chords_a, springs, radii_a, "last")
-    if _symmetric(chords_a, springs, radii_a):  # the mirror image has the same energy
+    last = _roll(chords_a, springs, radii_a, "last", limits_a)
+    if _symmetric(chords_a, springs, radii_a) and np.array_equal(
+        limits_a, limits_a[::-1], equal_nan=True
+    ):  # the mirror image has the same energy
         return last
-    first = _roll(chords_a, springs, radii_a, "first")
+    first = _roll(chords_a, springs, radii_a, "first", limits_a)
     return first if first.energy < last.energy * (1.0 - 1e-6) else last  # mirror images tie

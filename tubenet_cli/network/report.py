@@ -154,6 +154,7 @@ def _self_contact_row(state: PressureState) -> dict | None:
         ],
         "capsule_radius_mm": [r * 1e3 for r in sc.radii],
         "balance_residual_n_m_per_m": _r(sc.balance_residual),
+        "neighbour_moment_n_m_per_m": [_r(m) for m in sc.seam_reactions],
         "unrolled_centre_line_mm": [
             [float(u) * 1e3, float(z) * 1e3] for u, z in sc.unrolled.vertices
         ],

@@ -60,7 +60,12 @@ class SelfContact:
         first_pressure: lowest pressure at which non-neighbouring tubes touch, Pa
             (None when not searched or not rolled).
         balance_residual: largest free-body moment residual over the seams,
-            spring moment minus the contact forces' moment, N*m per m of tube.
+            spring moment minus the contact forces' and the neighbours' moments,
+            N*m per m of tube.
+        seam_reactions: per interior seam, the moment of its neighbours pressed
+            together where the rolling closes it to its limit, N*m per m (0 elsewhere).
+        closing_limits: per interior seam, the turn at which its neighbours' outlines
+            meet, rad (NaN: none within a half turn more).
     """
 
     rolled: bool
@@ -69,3 +74,5 @@ class SelfContact:
     unrolled: ChainShape
     first_pressure: float | None = None
     balance_residual: float = 0.0
+    seam_reactions: tuple[float, ...] = ()
+    closing_limits: tuple[float, ...] = ()
