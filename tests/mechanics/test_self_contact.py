@@ -195,3 +195,13 @@ def test_neighbours_hold_a_seam_only_at_its_limit_and_only_against_closing(name)
         residual = seam_balance(state.chain.vertices, moments - reactions, sc.contacts)
         assert np.max(np.abs(residual)) < 1e-9 * np.max(np.abs(moments))
     assert held > 0  # the case is exercised
+
+
+def test_the_closes_notice_states_what_happens():
+    from tubenet_cli.notices import CLOSED, Notice, describe
+
+    rolled = describe(Notice(CLOSED, tubes=(11,), threshold=14.78e3))
+    assert rolled.startswith("the network curls past a full turn and rolls up from 14.78 kPa")
+    assert "tube 11" in rolled and "not reached" not in rolled
+    plain = describe(Notice(CLOSED))  # predict_network alone: no rolled shape computed
+    assert "rolls up" in plain and "not reached" not in plain

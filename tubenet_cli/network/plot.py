@@ -190,21 +190,23 @@ def _draw_network(ax, design: Design, state: PressureState) -> str | None:
     ax.tick_params(labelsize=7)
     ax.set_xlabel("across tubes (mm)", fontsize=7)
     note = _mark_impossible(ax, state, find_overlaps(vertices, sections))
-    if note is None and _rolled(state):
-        _mark_contacts(ax, state)
+    if _rolled(state):
+        _mark_contacts(ax, state, labelled=note is None)
     title = f"{state.pressure / 1e3:.4g} kPa"
     ax.set_title(title, fontsize=9, color="red" if note else "black")
     return note
 
 
-def _mark_contacts(ax, state: PressureState) -> None:  # type: ignore[no-untyped-def]
-    """A rolled network: a cross where capsules touch, and what the panel shows."""
+def _mark_contacts(ax, state: PressureState, labelled: bool = True) -> None:  # type: ignore[no-untyped-def]
+    """A rolled network: a cross where capsules touch, and (``labelled``) what the panel shows."""
     sc = state.self_contact
     assert sc is not None
     for c in sc.contacts:
         d = c.point_b - c.point_a
         where = c.point_a + d * sc.radii[c.tube_a] / (sc.radii[c.tube_a] + sc.radii[c.tube_b])
         ax.plot(where[0] * 1e3, where[1] * 1e3, "x", ms=5, mew=1.5, color=CONTACT_COLOUR)
+    if not labelled:  # the panel's note says why the drawing is not reached
+        return
     ax.set_xlabel(
         f"across tubes (mm)\nrolled up: {len(sc.contacts)} contacts (x)",
         fontsize=7,
