@@ -1,0 +1,157 @@
+"""A prediction with its rolled shapes: self-contact wired into ``NetworkPrediction`` (SI).
+
+For every pressure state: the chain of chords with its seam springs
+(``chain_model.seam_springs``: K_seam x tube length, at rest at the predicted
+turn), a capsule around every chord whose radius is the drawn outline's
+largest distance from the chord (``network.plot.tube_sheets``), so outlines
+of capsules that do not overlap do not overlap either; then
+``self_contact.solve_rolled``. A state whose chain would pass through itself
+gets the rolled chain (turns, centre line, curvature, L/L0, wrap) and a
+:class:`~tubenet_cli.network.rolled.SelfContact` with the contacts; the others
+are unchanged but for ``self_contact.rolled = False``. The ``network-closes``
+notice then carries the tube at the spiral's inside end and the pressure from
+which non-neighbours touch (found by bisection in the pressure).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from tubenet_cli.design.layout import Design
+from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps
+from tubenet_cli.mechanics.chain_model import seam_springs
+from tubenet_cli.mechanics.neighbour_limits import closing_limits
+from tubenet_cli.mechanics.self_contact import solve_rolled, vertices_of
+from tubenet_cli.mechanics.self_contact_check import seam_balance
+from tubenet_cli.network.chain import chain_shape
+from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
+from tubenet_cli.network.rolled import SelfContact, TubeContact
+from tubenet_cli.notices import CLOSED, Notice
+
+__all__ = ["capsule_radii", "rolled_state", "roll_up", "first_self_contact"]
+
+BISECTION_STEPS = 14  # first self-contact pressure to about 1e-4 of the bracket
+
+
+def capsule_radii(design: Design, state: PressureState) -> np.ndarray:
+    """Largest distance of each tube's drawn outline from its chord, m."""
+    from tubenet_cli.network.plot import tube_sheets
+
+    out = []
+    for tube, ts in zip(design.network.tubes, state.tubes, strict=True):
+        half = 0.5 * ts.w_eff_used  # the outline is drawn centred on the chord W_eff,used
+        reach = 0.0
+        for sheet in tube_sheets(tube, ts):  # own frame: chord along x, centred at 0
+            beyond = np.maximum(np.abs(sheet[:, 0]) - half, 0.0)
+            reach = max(reach, float(np.max(np.hypot(beyond, sheet[:, 1]))))
+        out.append(reach)
+    return np.asarray(out)
+
+
+def _touches(design: Design, state: PressureState) -> bool:
+    """The predicted chain's capsules overlap somewhere (it would pass through itself)."""
+    chords = np.asarray([t.w_eff_used for t in state.tubes])
+    if chords.size < 3:
+        return False
+    vertices = vertices_of(chords, np.asarray(state.chain.turns))
+    # first with a bound that needs no profile: a sheet of length W between ends W_eff
+    # apart lies within the ellipse of those foci, 0.5 sqrt(W^2 - W_eff^2) from their chord
+    widths = np.asarray([t.width for t in design.network.tubes])
+    own = np.asarray([t.w_eff for t in state.tubes])
+    bound = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
+    if pair_gaps(vertices, 1.01 * bound)[1].min() >= 0:
+        return False
+    return bool(pair_gaps(vertices, capsule_radii(design, state))[1].min() < 0)
+
+
+def first_self_contact(
+    design: Design, below: float, above: float, contact_model: str = "rod"
+) -> float:
+    """Lowest pressure (Pa) in [below, above] at which non-neighbours touch (bisection).
+
+    ``below`` does not touch, ``above`` does; the answer is to ~1e-4 of the bracket.
+    """
+    lo, hi = below, above
+    for _ in range(BISECTION_STEPS):
+        mid = 0.5 * (lo + hi)
+        state = predict_network(design, [mid], contact_model=contact_model, opening=False)
+        if _touches(design, state.states[0]):
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+def rolled_state(
+    design: Design, state: PressureState, first_pressure: float | None = None
+) -> PressureState:
+    """The state with its rolled chain and ``self_contact`` (module docstring)."""
+    length = design.network.length
+    radii = capsule_radii(design, state)
+    springs = seam_springs(state.seams, length)[0]
+    chords = np.asarray([t.w_eff_used for t in state.tubes])
+    limits = closing_limits(design, state) if chords.size >= 3 else None
+    solved = solve_rolled(chords, springs, radii, limits) if chords.size >= 3 else None
+    if solved is None:
+        return dataclasses.replace(
+            state, self_contact=SelfContact(False, (), tuple(map(float, radii)), state.chain)
+        )
+    widths = [t.width for t in design.network.tubes]
+    chain = chain_shape(chords.tolist(), solved.turns.tolist(), widths, state.chain.end_turns)
+    rows = np.asarray(solved.witnesses, dtype=int).reshape(-1, 3)
+    gaps, _, nearest = witness_gaps(chain.vertices, radii, rows)
+    contacts = []
+    for (m, j, o), f, gap, q in zip(rows, solved.forces, gaps, nearest, strict=True):
+        at_seam, other = chain.vertices[m], q
+        a, b = (o, j) if o < j else (j, o)
+        p_a, p_b = (at_seam, other) if o < j else (other, at_seam)
+        contacts.append(
+            TubeContact(int(a), int(b), float(f) / length, p_a, p_b, float(gap), int(m))
+        )
+    moments = springs.moment(solved.turns) / length  # N*m per m of tube
+    reactions = solved.reactions / length  # neighbours pressed together at a held seam
+    residual = float(np.max(np.abs(seam_balance(chain.vertices, moments - reactions, contacts))))
+    contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
+    seams = tuple(
+        dataclasses.replace(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
+        for k, s in enumerate(state.seams)
+    )
+    inside = len(chords) - 1 if solved.inside == "last" else 0
+    notices = [n for n in state.warnings if n.code != CLOSED]
+    notices.append(Notice(CLOSED, tubes=(inside,), threshold=first_pressure))
+    contact = SelfContact(
+        True,
+        tuple(contacts),
+        tuple(map(float, radii)),
+        state.chain,
+        first_pressure,
+        residual,
+        tuple(map(float, reactions)),
+        tuple(map(float, limits)) if limits is not None else (),
+    )
+    return dataclasses.replace(
+        state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
+    )
+
+
+def roll_up(
+    prediction: NetworkPrediction, design: Design, contact_model: str = "rod", first: bool = True
+) -> NetworkPrediction:
+    """Every state of ``prediction`` with self-contact (rolled where it would pass through).
+
+    Args:
+        first: also find the pressure of first self-contact (a bisection in the pressure).
+    """
+    touching = [_touches(design, s) for s in prediction.states]
+    start: float | None = None
+    if any(touching) and first:
+        k = touching.index(True)
+        below = prediction.states[k - 1].pressure if k > 0 else 0.0
+        start = first_self_contact(design, below, prediction.states[k].pressure, contact_model)
+    states = tuple(
+        rolled_state(design, s, start) if t else rolled_state(design, s)
+        for s, t in zip(prediction.states, touching, strict=True)
+    )
+    return dataclasses.replace(prediction, states=states)

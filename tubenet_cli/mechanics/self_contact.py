@@ -1,0 +1,277 @@
+"""Self-contact of the chain of chords: the rolled shape of a network past a full turn (SI).
+
+The chain (``chain_model``): chord i of length a_i at angle theta_i, seam k
+(between chords k - 1 and k) turning by tau_k = theta_k - theta_(k-1), with a
+rotational spring M_k(tau_k) at rest at the predicted turn tau0_k
+(``springs.SeamSprings``, N*m for the whole tube length). Every chord is a
+capsule of radius R_i; non-neighbouring capsules (|i - j| >= 2) may touch but
+not overlap (unilateral, frictionless)::
+
+    minimise  E(tau) = sum_k int M_k dtau          (seam springs' energy)
+    subject to g_w(tau) >= 0   for every witness w = (seam m, chord j)
+
+the gap between seam m's capsule end and chord j's capsule, whose derivative
+in the turns is a moment arm (``capsules``). The KKT conditions
+M_k = sum lambda_w dg_w/dtau_k (lambda >= 0, lambda g = 0) say that the spring
+moment at every seam balances the moment of the contact forces on the chain
+beyond it (checked independently in ``self_contact_check``).
+
+Method: continuation in the rest turns from a shape that does not touch, the
+predicted turns scaled down (and biased so that the last tube goes inside: the
+spiral has one end in and one out, and a symmetric chain must choose) to the
+predicted ones, each step an SLSQP minimisation from the last state; then an
+active-set Newton polish of the KKT equations with the contact forces as
+unknowns (first guess: non-negative least squares on the active gaps).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from scipy.optimize import minimize, nnls
+
+from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps, witnesses
+from tubenet_cli.mechanics.springs import SeamSprings
+
+__all__ = ["RolledChain", "vertices_of", "solve_rolled", "ACTIVE_GAP", "FORCE_FLOOR"]
+
+ACTIVE_GAP = 1e-7
+"""Gap, as a fraction of the mean chord, under which a pair counts as touching."""
+
+FORCE_FLOOR = 1e-6
+"""Contact forces below this fraction of the largest are round-off, not contacts."""
+
+STEP = 0.05  # rad: largest change of a rest turn per continuation step
+NEAR = 0.5  # chords: witnesses farther apart than this are left out of a step
+
+
+@dataclass(frozen=True)
+class RolledChain:
+    """A solved chain with self-contact.
+
+    Attributes:
+        turns: seam turns tau_k, rad. vertices: (n + 1, 2) seam positions, m
+            (chord 0 along +x from the origin).
+        witnesses: (seam m, chord j, tube o at the seam) of every touching witness
+            (``capsules``). forces: their contact forces lambda, N.
+        energy: spring energy, J. inside: 'last' or 'first', the end inside the spiral.
+        reactions: per seam, the moment of the neighbours pressed together at a seam
+            held at its closing limit, N*m (0 elsewhere; M_k = contacts' moment + this).
+    """
+
+    turns: np.ndarray
+    vertices: np.ndarray
+    witnesses: tuple[tuple[int, int, int], ...]
+    forces: np.ndarray
+    energy: float
+    inside: str
+    reactions: np.ndarray
+
+
+def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
+    """Seam positions, m: chord 0 along +x from the origin, then turning by ``turns``."""
+    theta = np.concatenate([[0.0], np.cumsum(turns)])
+    steps = chords[:, None] * np.column_stack([np.cos(theta), np.sin(theta)])
+    return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+
+
+@lru_cache(maxsize=32)
+def _rows(radii: tuple[float, ...]) -> np.ndarray:
+    return witnesses(np.asarray(radii))
+
+
+def _gap_jacobian(vertices: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(gaps, d gaps / d turns) of all witnesses, ``capsules.witness_gaps``."""
+    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii)))
+    return gaps, jac
+
+
+def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits):
+    """SLSQP from ``start`` with the given springs (energy scaled by k_ref, gaps by a_ref),
+    constrained by the witnesses ``rows``."""
+
+    def gaps(t):
+        return witness_gaps(vertices_of(chords, t), radii, rows)[0] / a_ref
+
+    def jac(t):
+        return witness_gaps(vertices_of(chords, t), radii, rows)[1] / a_ref
+
+    result = minimize(
+        lambda t: springs.energy(t) / k_ref,
+        start,
+        jac=lambda t: springs.moment(t) / k_ref,
+        constraints=[{"type": "ineq", "fun": gaps, "jac": jac}],
+        bounds=[
+            (None, None) if np.isnan(x) else ((x, None) if x < 0 else (None, x)) for x in limits
+        ],
+        method="SLSQP",
+        options={"ftol": 1e-14, "maxiter": 500},
+    )
+    return np.asarray(result.x, dtype=float)
+
+
+def _step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits):
+    """One continuation step with the witnesses within NEAR chords, all of them if one closes."""
+    near = rows[_gaps(chords, radii, start, rows) < NEAR * a_ref]
+    turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, near, limits)
+    if _gaps(chords, radii, turns, rows).min() < -ACTIVE_GAP * a_ref:
+        turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, rows, limits)
+    return turns
+
+
+def _gaps(chords, radii, turns, rows):
+    return witness_gaps(vertices_of(chords, turns), radii, rows)[0]
+
+
+def _kkt(chords, springs, radii, turns, active, forces, fixed, nus, limits):
+    """Equilibrium residuals: moments, closed gaps, turns held at their closing limit."""
+    gaps, jac = _gap_jacobian(vertices_of(chords, turns), radii)
+    sigma = -np.sign(limits[fixed])
+    moment = springs.moment(turns) - jac[active].T @ forces
+    moment[fixed] -= sigma * nus
+    return np.concatenate([moment, gaps[active], sigma * (turns[fixed] - limits[fixed])])
+
+
+def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a_ref):
+    """Newton on the KKT equations of one active set; (turns, forces, nus) or None."""
+    z = np.concatenate([turns, forces, nus])
+    nt, nf, k_ref = turns.size, forces.size, float(np.max(np.abs(springs.k_contact)))
+
+    def residual(z):
+        return _kkt(
+            chords, springs, radii, z[:nt], active, z[nt : nt + nf], fixed, z[nt + nf :], limits
+        )
+
+    for _ in range(30):
+        f = residual(z)
+        if np.max(np.abs(f[:nt])) < 1e-13 * k_ref and np.max(np.abs(f[nt:]), initial=0.0) < (
+            1e-13 * a_ref
+        ):
+            return z[:nt], z[nt : nt + nf], z[nt + nf :]
+        jac_f = np.zeros((f.size, z.size))
+        for col in range(nt):  # d/dturns by differences, d/dforces and d/dnus exact
+            h = 1e-7 * max(1.0, abs(z[col]))
+            dz = z.copy()
+            dz[col] += h
+            jac_f[:, col] = (residual(dz) - f) / h
+        jac_f[:nt, nt : nt + nf] = -_gap_jacobian(vertices_of(chords, z[:nt]), radii)[1][active].T
+        jac_f[fixed, nt + nf + np.arange(fixed.size)] = np.sign(limits[fixed])
+        z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
+    return None
+
+
+def _polish(chords, springs, radii, turns, a_ref, limits):
+    """Active-set Newton, forces from NNLS on the near-closed gaps first.
+
+    Returns (turns, active witnesses, forces, seam reactions M_k - contact moment).
+    A contact or a held seam whose force turns negative lets go, a pair that overlaps or
+    a seam past its limit joins; if no set converges, the SLSQP state is returned.
+    """
+    gaps, jac = _gap_jacobian(vertices_of(chords, turns), radii)
+    near = np.flatnonzero(gaps < 1e-4 * a_ref)
+    held = np.flatnonzero(np.abs(turns - limits) < 1e-9)
+    sigma = -np.sign(limits[held])
+    basis = np.hstack([jac[near].T, np.eye(turns.size)[:, held] * sigma])
+    first = nnls(basis, springs.moment(turns))[0] if basis.size else np.zeros(0)
+    start_f, start_n = first[: near.size], first[near.size :]
+    active, forces = near[start_f > 0], start_f[start_f > 0]
+    fixed, nus = held, start_n
+    for _ in range(2 * (gaps.size + turns.size) + 1):
+        solved = _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a_ref)
+        if solved is None:
+            break
+        turns_p, forces_p, nus_p = solved
+        gaps_p = _gap_jacobian(vertices_of(chords, turns_p), radii)[0]
+        past = -np.sign(limits) * (turns_p - limits)  # < 0: closed past the limit
+        past[fixed] = 0.0
+        if forces_p.size and forces_p.min() < 0.0:  # this contact lets go
+            keep = np.arange(active.size) != int(np.argmin(forces_p))
+            active, forces, nus = active[keep], forces_p[keep], nus_p
+        elif nus_p.size and nus_p.min() < 0.0:  # the neighbours let go
+            keep = np.arange(fixed.size) != int(np.argmin(nus_p))
+            fixed, nus, forces = fixed[keep], nus_p[keep], forces_p
+        elif gaps_p.min() < -ACTIVE_GAP * a_ref:  # a pair closes
+            active, forces = np.append(active, int(np.argmin(gaps_p))), np.append(forces_p, 0.0)
+            nus = nus_p
+        elif np.nanmin(past, initial=0.0) < -1e-10:  # a seam closes past its limit
+            fixed, nus = np.append(fixed, int(np.nanargmin(past))), np.append(nus_p, 0.0)
+            forces = forces_p
+        else:
+            return turns_p, active, forces_p, _reactions(turns.size, fixed, nus_p, limits)
+    return turns, near, start_f, _reactions(turns.size, held, start_n, limits)
+
+
+def _reactions(n: int, fixed, nus, limits) -> np.ndarray:
+    out = np.zeros(n)
+    out[fixed] = -np.sign(limits[fixed]) * nus
+    return out
+
+
+def _start(chords, rest, radii, bias, a_ref):
+    """Scaled, biased rest turns whose unconstrained chain touches nowhere."""
+    ramp = np.linspace(-1.0, 1.0, rest.size) * bias
+    for scale in np.linspace(1.0, 0.0, 101)[1:]:
+        turns = scale * rest * (1.0 + ramp)
+        if pair_gaps(vertices_of(chords, turns), radii)[1].min(initial=np.inf) > 1e-3 * a_ref:
+            return turns
+    return np.zeros_like(rest)
+
+
+def _roll(chords, springs: SeamSprings, radii, inside: str, limits) -> RolledChain:
+    rest = springs.rest
+    a_ref = float(np.mean(chords))
+    k_ref = float(np.mean(springs.k_contact))
+    bias = 0.15 if inside == "last" else -0.15
+    turns = _start(chords, rest, radii, bias, a_ref)
+    start = turns.copy()
+    rows = _rows(tuple(float(r) for r in radii))
+    steps = max(1, int(np.ceil(np.max(np.abs(rest - start)) / STEP)))
+    for t in np.linspace(0.0, 1.0, steps + 1)[1:]:
+        moved = dataclasses.replace(springs, rest=start + t * (rest - start))
+        turns = _step(
+            chords, moved if t < 1.0 else springs, radii, turns, k_ref, a_ref, rows, limits
+        )
+    turns, active, forces, reactions = _polish(chords, springs, radii, turns, a_ref, limits)
+    keep = forces > FORCE_FLOOR * float(forces.max(initial=0.0))
+    return RolledChain(
+        turns,
+        vertices_of(chords, turns),
+        tuple((int(rows[a, 0]), int(rows[a, 1]), int(rows[a, 2])) for a in active[keep]),
+        forces[keep],
+        springs.energy(turns),
+        inside,
+        reactions,
+    )
+
+
+def _symmetric(chords, springs: SeamSprings, radii) -> bool:
+    """The chain reads the same from either end (chords, radii, springs)."""
+    fields = (springs.rest, springs.k_contact, springs.k_free, springs.opening, springs.sign)
+    return all(np.array_equal(x, x[::-1]) for x in (chords, radii, *fields))
+
+
+def solve_rolled(chords, springs: SeamSprings, radii, limits=None) -> RolledChain | None:
+    """The rolled chain of lowest energy (last or first end inside), or None if it does not touch.
+
+    Args:
+        chords: chord lengths a_i, m. springs: the seam springs (N*m/rad).
+        radii: capsule radius of every chord, m.
+        limits: per seam, the turn at which its neighbours press together (rad, the sign
+            of the rest turn, at least as far; NaN: none); the seam closes no further.
+    """
+    chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
+    n = springs.rest.size
+    limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
+    free = pair_gaps(vertices_of(chords_a, springs.rest), radii_a)[1]
+    if free.size == 0 or free.min() >= 0.0:
+        return None
+    last = _roll(chords_a, springs, radii_a, "last", limits_a)
+    if _symmetric(chords_a, springs, radii_a) and np.array_equal(
+        limits_a, limits_a[::-1], equal_nan=True
+    ):  # the mirror image has the same energy
+        return last
+    first = _roll(chords_a, springs, radii_a, "first", limits_a)
+    return first if first.energy < last.energy * (1.0 - 1e-6) else last  # mirror images tie
