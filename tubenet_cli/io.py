@@ -4,47 +4,162 @@ from __future__ import annotations
 
 import io
 import os
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-__all__ = ["write_atomic", "save_figure"]
+__all__ = [
+    "OutputWriteError",
+    "all_or_nothing",
+    "after_commit",
+    "figure_bytes",
+    "save_figure",
+    "write_all",
+    "write_atomic",
+    "write_stdout",
+]
+
+
+class _Pending:
+    """What a command has produced so far: files, stdout text, messages for after the write."""
+
+    def __init__(self) -> None:
+        self.files: list[tuple[str | os.PathLike[str], str | bytes]] = []
+        self.stdout: list[str | bytes] = []
+        self.after: list[Callable[[], None]] = []
+
+
+_PENDING: list[_Pending] = []
+
+
+@contextmanager
+def all_or_nothing() -> Iterator[None]:
+    """Hold every output produced inside (files, stdout) and write them all at the end.
+
+    Leaving normally (or by ``sys.exit(0)``) writes every held file (:func:`write_all`:
+    all or none), then the stdout text, then runs the :func:`after_commit` callbacks.
+    Leaving by an exception (an error, ``sys.exit(1)``) writes nothing at all: no
+    output of a failed command exists, not even the first of several.
+    """
+    pending = _Pending()
+    _PENDING.append(pending)
+    try:
+        yield
+    except SystemExit as done:
+        _PENDING.remove(pending)
+        if done.code in (0, None):
+            _commit(pending)
+        raise
+    except BaseException:
+        _PENDING.remove(pending)
+        raise
+    else:
+        _PENDING.remove(pending)
+        _commit(pending)
+
+
+class OutputWriteError(OSError):
+    """An output of :func:`all_or_nothing` that could not be written (none was)."""
+
+
+def _commit(pending: _Pending) -> None:
+    try:
+        write_all(pending.files)
+    except OSError as error:
+        raise OutputWriteError(error.errno, error.strerror, error.filename) from None
+    for text in pending.stdout:
+        _to_stdout(text)
+    for callback in pending.after:
+        callback()
+
+
+def _to_stdout(text: str | bytes) -> None:
+    import sys
+
+    if isinstance(text, bytes):
+        sys.stdout.buffer.write(text)
+    else:
+        sys.stdout.write(text)
+    sys.stdout.flush()
+
+
+def write_stdout(text: str | bytes) -> None:
+    """Print the requested output on stdout (held until the end inside :func:`all_or_nothing`)."""
+    if _PENDING:
+        _PENDING[-1].stdout.append(text)
+    else:
+        _to_stdout(text)
+
+
+def after_commit(callback: Callable[[], None]) -> None:
+    """Run ``callback`` once the outputs are written (now, outside :func:`all_or_nothing`)."""
+    if _PENDING:
+        _PENDING[-1].after.append(callback)
+    else:
+        callback()
 
 
 def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file and a rename.
+    """Write ``data`` to ``path`` through a temporary file and a rename (:func:`write_all`).
 
     The target is either left untouched or replaced by the complete content;
     a failure never leaves a partial file behind. A target that exists and is
     not a regular file (``/dev/null``, a FIFO, a terminal) is written in place:
     renaming over it would replace the device itself.
     """
-    target = Path(path)
-    mode = "wb" if isinstance(data, bytes) else "w"
-    if target.exists() and not target.is_file():
-        with open(target, mode) as handle:
-            handle.write(data)
+    if _PENDING:  # inside all_or_nothing: written with the command's other outputs
+        _PENDING[-1].files.append((path, data))
         return
-    import tempfile  # here, not at the top: 4 ms of every command's start-up (issue 12)
+    write_all([(path, data)])
 
+
+def write_all(files: Sequence[tuple[str | os.PathLike[str], str | bytes]]) -> None:
+    """Write every (path, data) or none: all to temporary files first, then every rename.
+
+    A failure while writing (a read-only folder, a full disk) removes the
+    temporary files and leaves every target untouched. Targets that are not
+    regular files (``/dev/null``) are written in place, last.
+    """
+    import tempfile
+
+    staged: list[tuple[str, Path]] = []
+    devices: list[tuple[Path, str | bytes]] = []
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
-    except OSError as error:
-        raise OSError(error.errno, error.strerror, str(target)) from None
-    try:
-        with os.fdopen(fd, mode) as handle:
-            handle.write(data)
+        for path, data in files:
+            target = Path(path)
+            if target.exists() and not target.is_file():
+                devices.append((target, data))
+                continue
+            try:
+                fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+                staged.append((tmp, target))
+                with os.fdopen(fd, "wb" if isinstance(data, bytes) else "w") as handle:
+                    handle.write(data)
+            except OSError as error:  # named by its target, not by the temporary file
+                raise OSError(error.errno, error.strerror, str(target)) from None
         umask = os.umask(0)
         os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # as a plain open() would, not mkstemp's 0600
-        os.replace(tmp, target)
+        for tmp, target in staged:
+            os.chmod(tmp, 0o666 & ~umask)  # as a plain open() would, not mkstemp's 0600
+            os.replace(tmp, target)
     except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        for tmp, _ in staged:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
         raise
+    for target, data in devices:
+        with open(target, "wb" if isinstance(data, bytes) else "w") as handle:
+            handle.write(data)
+
+
+def figure_bytes(figure: Any, file_type: str, **options: Any) -> bytes:
+    """A matplotlib figure rendered in memory as ``file_type`` (``"svg"``, ``"png"``)."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=file_type, **options)
+    return buffer.getvalue()
 
 
 def save_figure(figure: Any, path: str | os.PathLike[str], **options: Any) -> None:
     """Render a matplotlib figure in memory (format from the extension), then write it atomically."""
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format=Path(path).suffix.lstrip(".").lower(), **options)
-    write_atomic(path, buffer.getvalue())
+    write_atomic(path, figure_bytes(figure, Path(path).suffix.lstrip(".").lower(), **options))

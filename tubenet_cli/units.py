@@ -91,6 +91,18 @@ def _normalise_unit(unit: str) -> str:
     return unit.replace("·", "*").replace("N.m", "N*m").replace("Nm", "N*m")
 
 
+def _did_you_mean(unit: str, kind: str) -> str:
+    """The unit of ``kind`` that ``unit`` was probably meant to be (``kpa`` -> ``kPa``), or "".
+
+    Units stay case-sensitive (mN is not MN): the suggestion only names the spelling.
+    """
+    import difflib
+
+    names = {name.lower(): name for name in KINDS[kind]}
+    close = difflib.get_close_matches(unit.lower(), list(names), n=1, cutoff=0.6)
+    return names[close[0]] if close else ""
+
+
 def parse_quantity(value: object, kind: str) -> float:
     """Parse ``value`` (``"15 mm"``) as a quantity of ``kind``; return SI.
 
@@ -123,10 +135,12 @@ def parse_quantity(value: object, kind: str) -> float:
     unit = _normalise_unit(unit)
     factors = KINDS[kind]
     if unit not in factors:
+        hint = _did_you_mean(unit, kind)
         raise QuantityError(
-            f"unknown unit {unit!r} for {article} {noun} in {value!r}; "
-            f"use one of: {format_units(kind)}"
-        )
+            f"unknown unit {unit!r} for {article} {noun} in {value!r}: "
+            + (f"did you mean {hint!r}? (units: {format_units(kind)})" if hint else
+               f"use one of: {format_units(kind)}")
+        )  # fmt: skip
     magnitude = float(number)
     if not math.isfinite(magnitude) or abs(magnitude) > 1e12:
         raise QuantityError(f"{value!r} is not a usable {noun}")

@@ -7,10 +7,11 @@ from typing import TYPE_CHECKING
 
 import click
 
+from tubenet_cli.cli.paths import PathError
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication.pattern import SeamPattern
-from tubenet_cli.io import write_atomic
+from tubenet_cli.io import after_commit, write_atomic, write_stdout
 
 if TYPE_CHECKING:
     from tubenet_cli.fabrication.preflight import Preflight
@@ -27,6 +28,9 @@ __all__ = [
     "fabrication_warnings",
     "warn",
     "write_file",
+    "write_files",
+    "written_error",
+    "wrote",
     "output_format",
 ]
 
@@ -144,22 +148,43 @@ def emit(text: str | bytes, output: str | None) -> None:
 
     Call only once generation has succeeded, so nothing is half-written.
     """
-    if output is None or output == "-":
-        if isinstance(text, bytes):
-            sys.stdout.buffer.write(text)
-        else:
-            sys.stdout.write(text)
-        sys.stdout.flush()
-    else:
-        write_file(output, text)
+    write_files([], (text, output))
+
+
+def write_files(
+    files: list[tuple[str, str | bytes]], main: tuple[str | bytes, str | None] | None = None
+) -> None:
+    """Write every file (and ``main``, the requested output: to its file or stdout).
+
+    Inside a command (``paths.CheckedCommand``) the files are held and written
+    with every other output once the command has succeeded (all or none,
+    ``tubenet_cli.io.all_or_nothing``); stdout last.
+    """
+    to_stdout = main is not None and (main[1] is None or main[1] == "-")
+    if main is not None and not to_stdout:
+        files = [(str(main[1]), main[0]), *files]
+    try:
+        for path, data in files:
+            write_atomic(path, data)
+    except OSError as error:
+        raise PathError(written_error(error)) from None
+    if main is not None and to_stdout:
+        write_stdout(main[0])
+
+
+def written_error(error: OSError) -> str:
+    """The one-line message of an output that could not be written."""
+    return f"{error.filename or 'output'}: cannot write the file: {error.strerror or error}"
+
+
+def wrote(message: str) -> None:
+    """A ``wrote FILE`` note on stderr, printed once the file really is written."""
+    after_commit(lambda: warn(message))
 
 
 def write_file(path: str, data: str | bytes) -> None:
     """Write ``path`` atomically; a failure is a clean error naming the file."""
-    try:
-        write_atomic(path, data)
-    except OSError as error:
-        raise click.ClickException(f"cannot write {path}: {error.strerror or error}") from None
+    write_files([(path, data)])
 
 
 _EXTENSIONS = {".json": "json", ".csv": "csv", ".txt": "text"}

@@ -11,7 +11,8 @@ import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, pattern_problems, warn
+from tubenet_cli.cli.common import emit, pattern_problems, warn, wrote
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 from tubenet_cli.design.errors import DesignError
 
 __all__ = ["design_command", "COMMANDS"]
@@ -23,12 +24,12 @@ def _fail(problems) -> None:
     sys.exit(1)
 
 
-@click.command("design")
-@click.argument("goal_file", type=click.Path(exists=True, dir_okay=False))
+@click.command("design", cls=CheckedCommand)
+@click.argument("goal_file", type=InputPath("goal file"))
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("solved design", ("yaml",), None),
     default=None,
     help="Write the solved design to FILE (atomically) instead of stdout.",
 )
@@ -98,7 +99,7 @@ def design_command(goal_file: str, output: str | None, quiet: bool) -> None:
     emit(text, output)
     say(f"all {len(solution.results)} target(s) met; {solution.evaluations} candidates")
     if output:
-        warn(f"wrote {output}")
+        wrote(f"wrote {output}")
 
 
 def _rebase_schema(text: str, goal_file: str, output: str | None) -> str:

@@ -10,7 +10,8 @@ from typing import Any
 
 import click
 
-from tubenet_cli.cli.common import emit, pattern_problems, warn
+from tubenet_cli.cli.common import emit, pattern_problems, warn, wrote
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 from tubenet_cli.design.errors import DesignError, Problem
 
 __all__ = ["COMMANDS", "validate_file", "check_file"]
@@ -57,8 +58,8 @@ def validate_file(path: str) -> list[Problem]:
     return check_file(path)[0]
 
 
-@click.command("validate")
-@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.command("validate", cls=CheckedCommand)
+@click.argument("files", nargs=-1, required=True)  # each file's problems, unreadable ones too
 @click.option("--strict", is_flag=True, help="Treat warnings as errors.")
 @click.option(
     "--targets",
@@ -164,8 +165,8 @@ def _looks_like_a_design(path: str) -> bool:
     return False
 
 
-@click.command("schema")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE.")
+@click.command("schema", cls=CheckedCommand)
+@click.option("-o", "--output", type=OutputPath("schema", ("json",), "json"), help="Write to FILE.")
 def schema_command(output: str | None) -> None:
     """Print the JSON Schema of the design format (for editors and CI)."""
     from tubenet_cli.design.schema import design_json_schema
@@ -173,7 +174,7 @@ def schema_command(output: str | None) -> None:
     emit(json.dumps(design_json_schema(), indent=2, sort_keys=True) + "\n", output)
 
 
-@click.command("init")
+@click.command("init", cls=CheckedCommand)
 @click.argument("name")
 @click.option("--force", is_flag=True, help="Overwrite an existing file.")
 def init_command(name: str, force: bool) -> None:
@@ -187,7 +188,7 @@ def init_command(name: str, force: bool) -> None:
     if os.path.exists(file) and not force:
         raise click.ClickException(f"{file} exists; use --force to overwrite it")
     emit(starter_text(stem, file), file)
-    warn(f"wrote {file}; next: tubenet validate {file}")
+    wrote(f"wrote {file}; next: tubenet validate {file}")
 
 
 def _material_rows(entries) -> list[dict[str, Any]]:
@@ -235,19 +236,19 @@ def _materials_text(rows: list[dict[str, Any]], output: str | None, wide: bool) 
     return render([spec], destination(output, wide), notes)
 
 
-@click.command("materials")
+@click.command("materials", cls=CheckedCommand)
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of a table.")
 @click.option("--wide", is_flag=True, help="Descriptions and sources in the table, however wide.")
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("output", ("json", "text"), "text"),
     help="Write to FILE: .json gives JSON, else the table (plain, 100 columns).",
 )
 @click.option(
     "--file",
     "materials_file",
-    type=click.Path(exists=True, dir_okay=False),
+    type=InputPath("materials file"),
     help="Also list (and check) a materials file, as a design's `materials_file` would.",
 )
 def materials_command(

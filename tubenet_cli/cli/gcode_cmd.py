@@ -4,23 +4,24 @@ from __future__ import annotations
 
 import click
 
-from tubenet_cli.cli.common import checked_or_exit, emit, load_or_exit, warn, write_file
+from tubenet_cli.cli.common import checked_or_exit, emit, load_or_exit, warn, write_file, wrote
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
 __all__ = ["gcode_command", "COMMANDS"]
 
 
-@click.command("gcode")
-@click.argument("design_file", type=click.Path(exists=True, dir_okay=False))
+@click.command("gcode", cls=CheckedCommand)
+@click.argument("design_file", type=InputPath("design file"))
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("G-code", ("gcode",), "gcode"),
     default=None,
     help="Write the G-code to FILE (atomically) instead of stdout.",
 )
 @click.option(
     "--preview",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("preview", ("svg", "png"), None, allow_dash=False),
     default=None,
     metavar="FILE.svg|FILE.png",
     help="Also draw the strokes (solid, numbered) and travel moves (dashed): .svg true to "
@@ -64,7 +65,7 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
         f"estimated {format_duration(plan.estimated_time)}"
     )
     if output:
-        warn(f"wrote {output}" + (f" and {preview}" if preview else ""))
+        wrote(f"wrote {output}" + (f" and {preview}" if preview else ""))
 
 
 COMMANDS = [gcode_command]

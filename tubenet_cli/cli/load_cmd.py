@@ -13,7 +13,8 @@ import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, load_or_exit, output_format, warn
+from tubenet_cli.cli.common import emit, load_or_exit, output_format, warn, wrote
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
 __all__ = ["load_command", "COMMANDS"]
 
@@ -76,8 +77,8 @@ def _table(result) -> str:
     return "\n".join(line.rstrip() for line in buffer.getvalue().splitlines()) + "\n"
 
 
-@click.command("load")
-@click.argument("design_file", type=click.Path(exists=True, dir_okay=False))
+@click.command("load", cls=CheckedCommand)
+@click.argument("design_file", type=InputPath("design file"))
 @click.option(
     "-p",
     "--pressure",
@@ -139,13 +140,13 @@ def _table(result) -> str:
 @click.option(
     "--plot",
     "plot_file",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
     help="Also draw the loaded shapes and the force-displacement curve (.svg/.png).",
 )
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("output", ("json", "csv", "text"), "text"),
     default=None,
     help="Write to this file instead of stdout: .json gives JSON, .csv CSV, any other "
     "name the table.",
@@ -182,8 +183,6 @@ def load_command(
     from tubenet_cli.units import QuantityError, parse_quantity
 
     fmt = output_format(output, as_json, as_csv)
-    if plot_file and not plot_file.lower().endswith((".svg", ".png")):
-        raise click.BadParameter("the plot file must end in .svg or .png", param_hint="--plot")
     try:
         p = parse_quantity(pressure, "pressure")
     except QuantityError as error:
@@ -234,7 +233,7 @@ def load_command(
         from tubenet_cli.mechanics.plot import write_load_plot
 
         write_load_plot(result, plot_file)
-        warn(f"wrote {plot_file}")
+        wrote(f"wrote {plot_file}")
     text = to_json(result) if fmt == "json" else to_csv(result) if fmt == "csv" else _table(result)
     emit(text, output)
     for note in result.notes:

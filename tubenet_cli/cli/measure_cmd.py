@@ -16,6 +16,7 @@ import math
 import click
 
 from tubenet_cli.cli.common import emit
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
 __all__ = ["measure_group", "COMMANDS"]
 
@@ -52,7 +53,12 @@ def _entry_options(func):  # type: ignore[no-untyped-def]
                 help="Heat-sealable sheet, or a patch material.",
             ),
             click.option("--json", "as_json", is_flag=True, help="Print JSON instead of YAML."),
-            click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE."),
+            click.option(
+                "-o",
+                "--output",
+                type=OutputPath("material entry", ("yaml", "json"), "yaml"),
+                help="Write to FILE (.yaml, or .json with --json).",
+            ),
         ]
     ):
         func = option(func)
@@ -77,6 +83,16 @@ def _density_option(func):  # type: ignore[no-untyped-def]
     )(func)
 
 
+def _as_json(as_json: bool, output: str | None) -> bool:
+    """JSON when asked for or when ``-o`` ends in .json; YAML otherwise (a .yaml name and --json clash)."""
+    from tubenet_cli.cli.paths import extension_format
+
+    implied = extension_format(output) if output and output != "-" else None
+    if as_json and implied == "yaml":
+        raise click.UsageError(f"--json contradicts -o {output}: use a .json name or drop --json")
+    return as_json or implied == "json"
+
+
 def _measured_json(m) -> dict[str, float]:  # type: ignore[no-untyped-def]
     return {"value": m.value, "sigma": m.sigma}
 
@@ -93,7 +109,7 @@ def _emit_result(result, inputs, thickness, name, description, weldable, as_json
         weldable,
         areal_density=inputs["areal_density"]["value"],
     )
-    if as_json:
+    if _as_json(as_json, output):
         payload = {
             "method": result.method,
             "bending_stiffness_mNm": result.bending_stiffness * 1e3,
@@ -125,7 +141,7 @@ def measure_group() -> None:
     """
 
 
-@measure_group.command("cantilever")
+@measure_group.command("cantilever", cls=CheckedCommand)
 @click.option(
     "--overhang",
     required=True,
@@ -168,7 +184,7 @@ def cantilever_command(
     _emit_result(result, inputs, thickness, name, description, weldable, as_json, output, source)
 
 
-@measure_group.command("ribbon")
+@measure_group.command("ribbon", cls=CheckedCommand)
 @click.option(
     "--frequency",
     required=True,
@@ -213,8 +229,8 @@ def ribbon_command(
     _emit_result(result, inputs, thickness, name, description, weldable, as_json, output, source)
 
 
-@measure_group.command("fit")
-@click.argument("data_file", type=click.Path(exists=True, dir_okay=False, allow_dash=True))
+@measure_group.command("fit", cls=CheckedCommand)
+@click.argument("data_file", type=InputPath("data file", allow_dash=True))
 @click.option("--width", type=MeasuredParam("length"), help="Tube width W for every row.")
 @click.option(
     "--thickness-plus", type=MeasuredParam("length"), required=True, help="Stiff sheet thickness."
@@ -226,7 +242,12 @@ def ribbon_command(
     "--name", default="my-sheet", show_default=True, help="Entries NAME-plus, NAME-minus."
 )
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of YAML.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE.")
+@click.option(
+    "-o",
+    "--output",
+    type=OutputPath("material entries", ("yaml", "json"), "yaml"),
+    help="Write to FILE (.yaml, or .json with --json).",
+)
 def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json, output):  # type: ignore[no-untyped-def]
     """Fit B+ and B+/B- to junction angles or curvatures measured at several pressures.
 
@@ -263,7 +284,7 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
             fit.b_minus, fit.sigma_b_minus, thickness_minus.value, source, "soft sheet (fit)"
         ),
     }
-    if as_json:
+    if _as_json(as_json, output):
         payload = {
             "observable": fit.observable,
             "points": fit.points,

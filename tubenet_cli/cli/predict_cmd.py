@@ -19,7 +19,9 @@ from tubenet_cli.cli.common import (
     output_format,
     parse_file_value,
     warn,
+    wrote,
 )
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
 __all__ = ["predict_command", "COMMANDS"]
 
@@ -61,8 +63,8 @@ def _wrapped(line: str) -> str:
     return textwrap.fill(line, width=max(width, 40), subsequent_indent="    ")
 
 
-@click.command("predict")
-@click.argument("design_file", type=click.Path(exists=True, dir_okay=False))
+@click.command("predict", cls=CheckedCommand)
+@click.argument("design_file", type=InputPath("design file"))
 @click.option(
     "-p",
     "--pressure",
@@ -77,14 +79,14 @@ def _wrapped(line: str) -> str:
 @click.option(
     "--plot",
     "plot_file",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
     help="Also draw the cross-sections (shapes that cannot be reached marked in red) and "
     "phi, curvature and L/L0 against pressure (.svg or .png).",
 )
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("output", ("json", "csv", "text"), "text"),
     default=None,
     help="Write to this file instead of stdout: .json gives JSON, .csv CSV, .txt (or any "
     "other name) the tables, plain and 100 columns wide.",
@@ -112,13 +114,13 @@ def _wrapped(line: str) -> str:
 @click.option(
     "--export",
     "export_file",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("3-D export", ("glb", "stl", "obj"), None, allow_dash=False),
     help="Write the inflated 3-D surface (.glb, .stl or .obj, mm) at the one pressure given.",
 )
 @click.option(
     "--plot-3d",
     "plot3d_file",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("3-D view", ("png", "svg"), None, allow_dash=False),
     help="Draw the inflated 3-D surface (.png or .svg) at the one (or highest) pressure.",
 )
 def predict_command(
@@ -150,8 +152,6 @@ def predict_command(
     from tubenet_cli.physics import SolverError
 
     fmt = output_format(output, as_json, as_csv)
-    if plot_file and not plot_file.lower().endswith((".svg", ".png")):
-        raise click.BadParameter("the plot file must end in .svg or .png", param_hint="--plot")
     from tubenet_cli.cli.shape_hook import check_shape_options, write_shapes
 
     check_shape_options(export_file, plot3d_file)
@@ -162,6 +162,10 @@ def predict_command(
     if not (chosen if chosen is not None else design.pressures):
         raise click.UsageError("no pressures: give --pressure or list pressures in the design")
     count = len(chosen if chosen is not None else design.pressures)
+    if export_file and count != 1:  # before any work: nothing is written on a refusal
+        raise click.UsageError(
+            f"--export writes one shape: give exactly one --pressure (got {count} pressures)"
+        )
     try:
         if count >= PROGRESS_FROM and sys.stderr.isatty():
             from rich.console import Console
@@ -184,8 +188,8 @@ def predict_command(
     if plot_file:
         from tubenet_cli.network.plot import write_plot
 
-        write_plot(prediction, design, plot_file)
-        warn(f"wrote {plot_file}")
+        write_plot(prediction, design, plot_file)  # held: written with the other outputs
+        wrote(f"wrote {plot_file}")
     write_shapes(prediction, design, export_file, plot3d_file)
     if fmt == "json":
         data = to_dict(prediction)

@@ -8,6 +8,7 @@ import math
 import click
 import numpy as np
 
+from tubenet_cli.cli.paths import CheckedCommand, OutputPath
 from tubenet_cli.io import save_figure
 from tubenet_cli.physics import SolverError, contact_onset, cross_section, section_curve
 
@@ -88,7 +89,7 @@ def _plot(path: str, sections, ratio: float, contacts=None) -> None:
     plt.close(fig)
 
 
-@click.command("section")
+@click.command("section", cls=CheckedCommand)
 @click.option("--ratio", "-r", type=float, required=True, help="stiffness ratio r = B+/B- (>= 1)")
 @click.option("--p-star", "p_stars", type=float, multiple=True, help="P* = P W^3/B+ (repeatable)")
 @click.option("--p-star-range", help="log-spaced LO:HI:N, e.g. 1e-3:1e4:200")
@@ -107,7 +108,12 @@ def _plot(path: str, sections, ratio: float, contacts=None) -> None:
     help="add the rotational stiffness K_eff* = dM*/dphi (B+/W); with --contact also "
     "stiffness_with_contact and the contact opening angle (rad)",
 )
-@click.option("--plot", "plot_path", type=click.Path(dir_okay=False), help="SVG or PNG figure")
+@click.option(
+    "--plot",
+    "plot_path",
+    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
+    help="SVG or PNG figure",
+)
 @click.option("--json", "as_json", is_flag=True, help="print a JSON list instead of a table")
 @click.option(
     "--direct",
@@ -118,7 +124,7 @@ def _plot(path: str, sections, ratio: float, contacts=None) -> None:
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("output", ("json", "text"), "text"),
     help="write to FILE: .json gives JSON, else the table (plain, 100 columns)",
 )
 def section_command(
@@ -167,7 +173,9 @@ def section_command(
         raise click.ClickException(str(exc)) from None
     if plot_path:
         _plot(plot_path, sections, ratio, contacts)
-        click.echo(f"wrote {plot_path}", err=True)
+        from tubenet_cli.cli.common import wrote
+
+        wrote(f"wrote {plot_path}")
     rows = []
     for k, s in enumerate(sections):
         row = {

@@ -6,7 +6,7 @@ import os
 
 import click
 
-from tubenet_cli.cli.common import warn, write_file
+from tubenet_cli.cli.common import write_file, wrote
 
 __all__ = ["check_shape_options", "write_shapes"]
 
@@ -55,11 +55,11 @@ def write_shapes(prediction, design, export_file: str | None, plot3d_file: str |
     kpa = f"{state.pressure / 1e3:.4g} kPa"
     if export_file:
         write_file(export_file, export_bytes(meshes, EXPORT_FORMATS[_ext(export_file)]))
-        warn(f"wrote {export_file} ({len(meshes)} tubes at {kpa}, mm)")
+        wrote(f"wrote {export_file} ({len(meshes)} tubes at {kpa}, mm)")
     if plot3d_file:
         from tubenet_cli.network.view3d import render_3d
 
         title = f"{design.name} at {kpa}"
         write_file(plot3d_file, render_3d(meshes, title, _VIEW_FORMATS[_ext(plot3d_file)]))
         note = "" if len(states) == 1 else " (the highest pressure)"
-        warn(f"wrote {plot3d_file}: 3-D view at {kpa}{note}")
+        wrote(f"wrote {plot3d_file}: 3-D view at {kpa}{note}")

@@ -6,7 +6,8 @@ import io
 
 import click
 
-from tubenet_cli.cli.common import checked_pattern_or_exit, emit, load_or_exit, warn
+from tubenet_cli.cli.common import checked_pattern_or_exit, emit, load_or_exit, wrote
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 from tubenet_cli.fabrication.svg import LAYERS
 
 __all__ = ["COMMANDS", "svg_command"]
@@ -14,10 +15,13 @@ __all__ = ["COMMANDS", "svg_command"]
 _LAYER_HELP = "Write only this layer: " + ", ".join(f"{k} ({v})" for k, v in LAYERS.items()) + "."
 
 
-@click.command("svg")
-@click.argument("design_file", type=click.Path(dir_okay=False))
+@click.command("svg", cls=CheckedCommand)
+@click.argument("design_file", type=InputPath("design file"))
 @click.option(
-    "-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE instead of stdout."
+    "-o",
+    "--output",
+    type=OutputPath("SVG", ("svg",), "svg"),
+    help="Write to FILE (.svg) instead of stdout.",
 )
 @click.option("--layer", type=click.Choice(list(LAYERS)), help=_LAYER_HELP)
 def svg_command(design_file: str, output: str | None, layer: str | None) -> None:
@@ -47,7 +51,7 @@ def svg_command(design_file: str, output: str | None, layer: str | None) -> None
     write_svg(buffer, pattern, layers=[layer] if layer else None, title=design.name, notes=notes)
     emit(buffer.getvalue(), output)
     if output:
-        warn(f"wrote {output}")
+        wrote(f"wrote {output}")
 
 
 COMMANDS = [svg_command]
