@@ -15,6 +15,7 @@ import click
 
 from tubenet_cli.cli.common import emit, load_or_exit, output_format, warn, wrote
 from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.values import AngleDegrees, check_count
 
 __all__ = ["load_command", "COMMANDS"]
 
@@ -48,9 +49,41 @@ def _force_range(text: str) -> list[float]:
         raise click.BadParameter(
             f"N must be a whole number >= 1, got {parts[2]!r}", param_hint="--force-range"
         )
+    check_count(count, "forces", "--force-range")
     if count == 1:
         return [lo]
     return [lo + (hi - lo) * k / (count - 1) for k in range(count)]
+
+
+STRAIGHT = 0.01
+"""A chain within this fraction of its rest slack (arc length - rest span) of straight."""
+
+
+def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
+    """The result with a note where the model stops meaning anything; a stroke fraction
+    the network meets at rest is refused (nothing is written)."""
+    import dataclasses
+
+    if stroke_fraction is not None and stroke_fraction * result.flat_length <= result.rest_span:
+        raise click.BadParameter(
+            f"{stroke_fraction:g} x flat length = {stroke_fraction * result.flat_length * 1e3:.4g}"
+            f" mm is below the span at F = 0 ({result.rest_span * 1e3:.4g} mm): use a fraction"
+            f" above {result.rest_span / result.flat_length:.4g}",
+            param_hint="--stroke-fraction",
+        )
+    slack = result.arc_length - result.rest_span
+    straight = [
+        r.force for r in result.rows if slack > 0 and r.span >= result.arc_length - STRAIGHT * slack
+    ]
+    if not straight:
+        return result
+    note = (
+        f"from F = {min(straight):.4g} N the chain is straight (span within {100 * STRAIGHT:g} %"
+        f" of its slack of the arc length, {result.arc_length * 1e3:.4g} mm): the rows beyond"
+        " repeat the straight chain; seams and sheets are not modelled to stretch or fail, so"
+        " the network may tear before such a force"
+    )
+    return dataclasses.replace(result, notes=(*result.notes, note))
 
 
 def _table(result) -> str:
@@ -82,9 +115,11 @@ def _table(result) -> str:
 @click.option(
     "-p",
     "--pressure",
+    "pressures",
     required=True,
+    multiple=True,
     metavar="PRESSURE",
-    help="Gauge pressure with its unit, e.g. 50kPa.",
+    help="Gauge pressure with its unit, e.g. 50kPa (one: a load case is solved at one pressure).",
 )
 @click.option(
     "--case",
@@ -109,10 +144,10 @@ def _table(result) -> str:
 )
 @click.option(
     "--direction",
-    type=float,
+    type=AngleDegrees(),
     default=None,
-    metavar="DEG",
-    help="cantilever: force direction in degrees from the clamped chord "
+    metavar="ANGLE",
+    help="cantilever: force direction (90deg, 1.5rad; a bare number is degrees) from the clamped chord "
     "(counter-clockwise; +90 points to the recto side)  [default: -90]",
 )
 @click.option(
@@ -122,10 +157,11 @@ def _table(result) -> str:
 )
 @click.option(
     "--gravity",
-    type=float,
+    type=AngleDegrees(),
     default=None,
-    metavar="DEG",
-    help="with --self-weight: direction of gravity in the load frame, degrees from +x "
+    metavar="ANGLE",
+    help="with --self-weight: direction of gravity in the load frame (-90deg; a bare number "
+    "is degrees) from +x "
     "(pull: from the first edge to the last)  [default: -90]",
 )
 @click.option(
@@ -153,7 +189,7 @@ def _table(result) -> str:
 )
 def load_command(
     design_file,
-    pressure,
+    pressures,
     case,
     forces,
     force_range,
@@ -183,6 +219,12 @@ def load_command(
     from tubenet_cli.units import QuantityError, parse_quantity
 
     fmt = output_format(output, as_json, as_csv)
+    if len(pressures) > 1:
+        raise click.BadParameter(
+            f"one pressure per run (got {', '.join(pressures)}): a load case is solved at one",
+            param_hint="--pressure",
+        )
+    pressure = pressures[0]
     try:
         p = parse_quantity(pressure, "pressure")
     except QuantityError as error:
@@ -195,6 +237,7 @@ def load_command(
     values += _force_range(force_range) if force_range else []
     if not values:
         raise click.UsageError("give --force (repeatable) and/or --force-range")
+    check_count(len(values), "forces", "--force")
     if stroke_fraction is not None and not 0 < stroke_fraction <= 1:
         raise click.BadParameter("use a fraction in (0, 1]", param_hint="--stroke-fraction")
     if stroke_fraction is not None and case != "pull":
@@ -206,17 +249,20 @@ def load_command(
         raise click.UsageError("--gravity needs --self-weight")
     gravity = -90.0 if gravity is None else gravity
     design = load_or_exit(design_file)
+    from tubenet_cli.cli.progress import progress
+
     try:
-        result = load_network(
-            design,
-            p,
-            case,
-            values,
-            direction=math.radians(direction),
-            self_weight=self_weight,
-            gravity=math.radians(gravity),
-            stroke_fraction=stroke_fraction,
-        )
+        with progress(f"solving {len(values)} forces", 0, 0 if len(values) >= 1000 else 1):
+            result = load_network(
+                design,
+                p,
+                case,
+                values,
+                direction=math.radians(direction),
+                self_weight=self_weight,
+                gravity=math.radians(gravity),
+                stroke_fraction=stroke_fraction,
+            )
     except LoadError as error:
         if error.problems:
             from tubenet_cli.design.errors import Problem
@@ -234,6 +280,7 @@ def load_command(
 
         write_load_plot(result, plot_file)
         wrote(f"wrote {plot_file}")
+    result = _checked(result, stroke_fraction)
     text = to_json(result) if fmt == "json" else to_csv(result) if fmt == "csv" else _table(result)
     emit(text, output)
     for note in result.notes:

@@ -9,10 +9,18 @@ import click
 import numpy as np
 
 from tubenet_cli.cli.paths import CheckedCommand, OutputPath
+from tubenet_cli.cli.values import BoundedFloat, check_count
 from tubenet_cli.io import save_figure
 from tubenet_cli.physics import SolverError, contact_onset, cross_section, section_curve
 
 __all__ = ["COMMANDS", "section_command"]
+
+
+RATIO = BoundedFloat("r", 1.0, 1e5)
+"""r = B+/B-: the direct solver converges up to 1e5 (the table covers 1-1000)."""
+P_STAR = BoundedFloat("P*", 1e-6, 1e4)
+"""P* = P W^3/B+: from the solver's start (1e-6, below it the linear limit) to its verified 1e4."""
+SEAM_RATIO = BoundedFloat("e_seam/W", 0.0, 0.5)
 
 
 def _parse_range(text: str) -> list[float]:
@@ -20,9 +28,18 @@ def _parse_range(text: str) -> list[float]:
         lo, hi, n = text.split(":")
         lo_f, hi_f, count = float(lo), float(hi), int(n)
     except ValueError as exc:
-        raise click.BadParameter(f"expected LO:HI:N such as 1e-3:1e4:200, got {text!r}") from exc
-    if lo_f <= 0 or hi_f <= 0 or count < 1:
-        raise click.BadParameter("LO and HI must be positive and N >= 1")
+        raise click.BadParameter(
+            f"expected LO:HI:N such as 1e-3:1e4:200, got {text!r}", param_hint="--p-star-range"
+        ) from exc
+    if count < 1:
+        raise click.BadParameter("N must be >= 1", param_hint="--p-star-range")
+    check_count(count, "P* values", "--p-star-range")
+    for value in (lo_f, hi_f):
+        if not (math.isfinite(value) and 1e-6 <= value <= 1e4):
+            raise click.BadParameter(
+                f"P* = {value:g} is outside the supported 1e-06 <= P* <= 10000",
+                param_hint="--p-star-range",
+            )
     if count == 1:
         return [lo_f]
     step = (math.log(hi_f) - math.log(lo_f)) / (count - 1)
@@ -90,8 +107,16 @@ def _plot(path: str, sections, ratio: float, contacts=None) -> None:
 
 
 @click.command("section", cls=CheckedCommand)
-@click.option("--ratio", "-r", type=float, required=True, help="stiffness ratio r = B+/B- (>= 1)")
-@click.option("--p-star", "p_stars", type=float, multiple=True, help="P* = P W^3/B+ (repeatable)")
+@click.option(
+    "--ratio", "-r", type=RATIO, required=True, help="stiffness ratio r = B+/B- (1 to 1e5)"
+)
+@click.option(
+    "--p-star",
+    "p_stars",
+    type=P_STAR,
+    multiple=True,
+    help="P* = P W^3/B+, 1e-6 to 1e4 (repeatable)",
+)
 @click.option("--p-star-range", help="log-spaced LO:HI:N, e.g. 1e-3:1e4:200")
 @click.option(
     "--contact",
@@ -101,7 +126,13 @@ def _plot(path: str, sections, ratio: float, contacts=None) -> None:
     "contact_force in B+/W^2 per unit tube length; from the contact table inside "
     "its range, solved directly outside it or with --direct, --stiffness or --plot)",
 )
-@click.option("--seam-ratio", type=float, default=0.0, show_default=True, help="e_seam / W")
+@click.option(
+    "--seam-ratio",
+    type=SEAM_RATIO,
+    default=0.0,
+    show_default=True,
+    help="e_seam / W, 0 to 0.5 (with --contact)",
+)
 @click.option(
     "--stiffness",
     is_flag=True,
@@ -154,12 +185,21 @@ def section_command(
     points = list(p_stars) + (_parse_range(p_star_range) if p_star_range else [])
     if not points:
         raise click.UsageError("give --p-star (repeatable) or --p-star-range")
+    check_count(len(points), "P* values", "--p-star")
+    if seam_ratio and not contact:
+        raise click.UsageError("--seam-ratio sets the seam of --contact: add --contact or drop it")
     need_profile = plot_path is not None
     try:
         if direct or need_profile:
             sections = section_curve(points, ratio, profile=need_profile)
         else:
-            sections = [cross_section(p, ratio) for p in points]
+            from tubenet_cli.cli.progress import progress
+
+            sections = []
+            with progress("cross-sections", len(points), 2000) as update:
+                for k, p in enumerate(points):
+                    sections.append(cross_section(p, ratio))
+                    update(k + 1)
         onset = contact_onset(ratio, seam_ratio, direct=direct) if contact else None
         contacts = None
         if contact:
