@@ -262,12 +262,17 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
     from tubenet_cli.measure.entry import entry_dict, material_entry_yaml
     from tubenet_cli.measure.fit import fit_sheets, read_fit_data
 
-    text = click.open_file(data_file).read()
+    text = _read_text(data_file)
     try:
         data = read_fit_data(text, data_file, None if width is None else width.value)
         fit = fit_sheets(data)
     except ValueError as error:
         raise click.ClickException(str(error)) from None
+    except (OverflowError, FloatingPointError, ZeroDivisionError):
+        raise click.ClickException(
+            f"{data_file}: the cross-section model cannot be fitted to these values "
+            "(check the units of the header)"
+        ) from None
     _warn_beyond_contact(data, fit)
     what = "junction angles" if fit.observable == "phi" else "network curvatures"
     source = (
@@ -307,6 +312,32 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
         emit(json.dumps(payload, indent=2) + "\n", output)
     else:
         emit(material_entry_yaml(entries, f"tubenet measure fit {data_file}"), output)
+
+
+def _read_text(path: str) -> str:
+    """The CSV's text (``-``: stdin); binary or non-UTF-8 data is one clear error."""
+    import sys
+
+    from tubenet_cli.cli.paths import PathError
+
+    try:
+        if path == "-":
+            raw = sys.stdin.buffer.read(20_000_001)
+        else:
+            with open(path, "rb") as handle:
+                raw = handle.read(20_000_001)
+    except OSError as error:
+        raise PathError(f"{path}: cannot read the data file: {error.strerror or error}") from None
+    if len(raw) > 20_000_000:
+        raise click.ClickException(f"{path}: larger than 20 MB: not a table of measurements")
+    if b"\x00" in raw:
+        raise click.ClickException(f"{path}: not a text file (contains NUL bytes): expected a CSV")
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise click.ClickException(
+            f"{path}: not UTF-8 text (byte {error.start}): expected a CSV of numbers"
+        ) from None
 
 
 def _warn_beyond_contact(data, fit) -> None:  # type: ignore[no-untyped-def]

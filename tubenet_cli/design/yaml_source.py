@@ -53,6 +53,12 @@ class _TooBig(Exception):
     pass
 
 
+_TOO_BIG = (
+    f"document too large or too deep (over {MAX_NODES} nodes or {MAX_DEPTH} levels,"
+    " anchors expanded)"
+)
+
+
 _TAGS = {"str", "int", "float", "bool", "null", "map", "seq", "merge", "timestamp"}
 """Standard YAML tags a design may use (implicitly or as ``!!int`` and friends)."""
 
@@ -66,7 +72,20 @@ def _tag_problem(node: yaml.Node) -> str | None:
 
 
 class _Loader(yaml.SafeLoader):
-    """SafeLoader whose value errors (``!!int abc``, huge dates) carry the node's position."""
+    """SafeLoader whose value errors (``!!int abc``, huge dates) carry the node's position,
+    and whose composer stops at ``MAX_DEPTH`` levels (``[[[...]]]`` 20 000 deep would
+    otherwise exhaust Python's recursion before ``_walk`` could locate it)."""
+
+    _depth = 0
+
+    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH + 1:
+                raise _TooBig(*_mark(self.peek_event()))
+            return super().compose_node(parent, index)  # type: ignore[misc]
+        finally:
+            self._depth -= 1
 
     def construct_object(self, node: yaml.Node, deep: bool = False) -> Any:
         try:
@@ -156,6 +175,8 @@ def read_yaml(text: str, source: str) -> tuple[Any, Positions]:
     try:
         loader = _Loader(text)
         node = loader.get_single_node()
+    except _TooBig as where:
+        raise DesignError([Problem(source, "", _TOO_BIG, *where.args)]) from None
     except yaml.MarkedYAMLError as error:
         raise DesignError([_marked(error, source)]) from None
     except yaml.reader.ReaderError as error:
@@ -173,11 +194,7 @@ def read_yaml(text: str, source: str) -> tuple[Any, Positions]:
     try:
         _walk(node, (), positions, problems, source)
     except _TooBig as where:
-        message = (
-            f"document too large or too deep (over {MAX_NODES} nodes or {MAX_DEPTH} levels,"
-            " anchors expanded)"
-        )
-        raise DesignError([Problem(source, "", message, *where.args)]) from None
+        raise DesignError([Problem(source, "", _TOO_BIG, *where.args)]) from None
     if problems:
         raise DesignError(problems)
     try:

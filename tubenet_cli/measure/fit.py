@@ -97,6 +97,24 @@ def _column(header: list[str], stem: str, units: dict[str, float]) -> tuple[int,
     return None
 
 
+MAX_ROWS = 2000
+"""The most measurements one fit reads (each row costs about 2 ms of every fit step)."""
+
+
+def _check_value(observable: str, value: float, width: float, where: str) -> None:
+    """A junction angle within +-90 deg; a curvature within the model's largest, pi/W."""
+    if observable == "phi" and not abs(value) < math.pi / 2:
+        raise ValueError(
+            f"{where}: phi = {math.degrees(value):.4g} deg: a junction angle lies between "
+            "-90 and 90 deg"
+        )
+    if observable == "curvature" and value * width > 1.2 * math.pi:
+        raise ValueError(
+            f"{where}: curvature {value:.4g} 1/m is beyond the model's largest for this width,"
+            f" pi/W = {math.pi / width:.4g} 1/m (kappa0 = 2 sin(phi)/W_eff): check the unit"
+        )
+
+
 def read_fit_data(text: str, source: str = "<data>", width: float | None = None) -> FitData:
     """Parse the CSV of the module docstring.
 
@@ -138,6 +156,14 @@ def read_fit_data(text: str, source: str = "<data>", width: float | None = None)
             raise ValueError(f"{source}:{line}: expected {len(header)} numbers") from None
         if not (p > 0 and w > 0 and s > 0 and math.isfinite(v)):
             raise ValueError(f"{source}:{line}: pressure, width and sigma must be positive")
+        if not all(math.isfinite(x) for x in (p, w, s)):
+            raise ValueError(f"{source}:{line}: pressure, width and sigma must be finite")
+        _check_value(observable, v, w, f"{source}:{line}")
+        if len(table["p"]) >= MAX_ROWS:
+            raise ValueError(
+                f"{source}:{line}: more than {MAX_ROWS} measurements; fit at most {MAX_ROWS} "
+                "(about 4 s); average repeated measurements first"
+            )
         for key, x in zip("pwvs", (p, w, v, s), strict=True):
             table[key].append(x)
     if len(table["p"]) < 3:
