@@ -25,6 +25,7 @@ __all__ = [
     "pattern_problems",
     "emit",
     "parse_file_value",
+    "check_option_pressures",
     "fabrication_warnings",
     "warn",
     "write_file",
@@ -133,6 +134,17 @@ def parse_file_value(text: str, annotation: object, option: str) -> float:
     except ValidationError as error:
         message = "; ".join(e["msg"].removeprefix("Value error, ") for e in error.errors())
         raise click.BadParameter(f"{text!r}: {message}", param_hint=option) from None
+
+
+def check_option_pressures(design: Design, pressures: list[float], option: str) -> None:
+    """The design file's pressure limits (``design.pressure_limits``) for ``-p`` values:
+    a pressure the model cannot answer is a usage error, an implausible one a warning."""
+    from tubenet_cli.design.pressure_limits import pressure_findings
+
+    for finding in pressure_findings(design, pressures):
+        if finding.severity == "error":
+            raise click.BadParameter(finding.message, param_hint=option)
+        warn(f"warning: {option}: {finding.message}")
 
 
 def fabrication_warnings(design: Design) -> None:

@@ -13,7 +13,14 @@ import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, load_or_exit, output_format, warn, wrote
+from tubenet_cli.cli.common import (
+    check_option_pressures,
+    emit,
+    load_or_exit,
+    output_format,
+    warn,
+    wrote,
+)
 from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 from tubenet_cli.cli.values import AngleDegrees, check_count
 
@@ -249,6 +256,7 @@ def load_command(
         raise click.UsageError("--gravity needs --self-weight")
     gravity = -90.0 if gravity is None else gravity
     design = load_or_exit(design_file)
+    check_option_pressures(design, [p], "--pressure")
     from tubenet_cli.cli.progress import progress
 
     try:

@@ -13,6 +13,7 @@ import click
 
 from tubenet_cli.cli.common import (
     MODEL_RANGE_ERRORS,
+    check_option_pressures,
     emit,
     fabrication_warnings,
     load_or_exit,
@@ -158,6 +159,8 @@ def predict_command(
     chosen = _parse_pressures(pressures)
     click.get_current_context().meta[MODEL_RANGE_ERRORS] = True  # refuse r outside the model
     design = load_or_exit(design_file)
+    if chosen:
+        check_option_pressures(design, chosen, "--pressure")
     fabrication_warnings(design)  # what `validate` and `gcode` would refuse, as warnings
     if not (chosen if chosen is not None else design.pressures):
         raise click.UsageError("no pressures: give --pressure or list pressures in the design")

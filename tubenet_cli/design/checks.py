@@ -179,7 +179,10 @@ def check_design(design: Design, catalog: Mapping[str, Any] | None = None) -> li
 
     ``catalog``: materials by name (default: the library), for the weldability check.
     """
+    from tubenet_cli.design.pressure_limits import pressure_findings
+
     findings: list[Finding] = model_range_findings(design)
+    findings += pressure_findings(design, design.pressures)
     tubes = design.network.tubes
     rules = _tube_rules(design)
     for path, group in _groups(design):

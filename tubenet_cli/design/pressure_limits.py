@@ -1,0 +1,64 @@
+"""Pressures the model cannot answer, or no heat-sealed sheet holds, however they arrive.
+
+The same findings for a design's ``pressures:`` and for ``predict -p`` / ``load -p``:
+
+- below P* = 1e-6 on some tube (``1e-12 Pa``) the cross-section solver cannot start
+  (the axial forces are an O(P*^2) condition lost in round-off; physics.continuation):
+  an error that names the smallest pressure that works;
+- above 1 MPa (10 bar) a warning: heat-sealed thin sheets are inflated at tens of
+  kPa (the paper's networks run below 100 kPa); seams give way long before.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from tubenet_cli.design.layout import Design
+from tubenet_cli.design.resolve import Finding
+
+__all__ = ["P_STAR_MIN", "HIGH_PRESSURE", "pressure_findings", "lowest_pressure"]
+
+P_STAR_MIN = 1e-6
+"""The smallest P* = P W^3/B+ the solver starts from (``physics.continuation.P_MIN``)."""
+
+HIGH_PRESSURE = 1e6
+"""Pa: a gauge pressure above which no heat-sealed thin-sheet network is plausible."""
+
+
+def lowest_pressure(design: Design) -> float:
+    """The smallest gauge pressure (Pa) at which every tube has P* >= :data:`P_STAR_MIN`."""
+    return max(tube.pressure(P_STAR_MIN) for tube in design.network.tubes)
+
+
+def _kpa(pressure: float) -> str:
+    return f"{pressure / 1e3:.4g} kPa"
+
+
+def pressure_findings(
+    design: Design, pressures: Sequence[float], path: tuple[Any, ...] = ("pressures",)
+) -> list[Finding]:
+    """One finding per pressure outside what the model answers or a sheet holds."""
+    out: list[Finding] = []
+    lowest = lowest_pressure(design)
+    for p in pressures:
+        if 0 < p < lowest:
+            out.append(
+                Finding(
+                    path,
+                    f"{p:.3g} Pa gives P* below {P_STAR_MIN:g} on some tube, where the model"
+                    f" cannot start (the network is flat there): use at least {lowest:.3g} Pa",
+                    "error",
+                )
+            )
+        elif p > HIGH_PRESSURE:
+            out.append(
+                Finding(
+                    path,
+                    f"{_kpa(p)} is far above what heat-sealed thin sheets hold (networks run"
+                    f" at tens of kPa; above {_kpa(HIGH_PRESSURE)} seams give way): check the"
+                    " unit",
+                    "warning",
+                )
+            )
+    return out
