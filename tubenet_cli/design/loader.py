@@ -120,7 +120,27 @@ def _schema_problems(
         path, group = _data_path(error["loc"], data)
         if group not in best or len(path) > best[group][0]:
             best[group] = (len(path), path, error)
-    return [_schema_problem(e, path, data, pos, source) for _, path, e in best.values()]
+    misspelt = {  # `lenght`: its did-you-mean says it all; no "missing 'length'" beside it
+        (*path[:-1], hint)
+        for _, path, e in best.values()
+        if e["type"] == "extra_forbidden" and (hint := _suggestion(path)) is not None
+    }
+    return [
+        _schema_problem(e, path, data, pos, source)
+        for _, path, e in best.values()
+        if not (e["type"] == "missing" and tuple(path) in misspelt)
+    ]
+
+
+def _key_names(loc: tuple[Any, ...]) -> list[str]:
+    """The keys the model holding ``loc`` accepts (aliases first)."""
+    model = _model_for(loc)
+    return [f.alias or n for n, f in model.model_fields.items()] if model else []
+
+
+def _suggestion(loc: tuple[Any, ...]) -> str | None:
+    close = difflib.get_close_matches(str(loc[-1]), _key_names(loc), n=1)
+    return close[0] if close else None
 
 
 def _schema_problem(
@@ -128,17 +148,22 @@ def _schema_problem(
 ) -> Problem:
     kind, message = error["type"], error["msg"]
     message = message.removeprefix("Value error, ")
+    message = re.sub(r" or instance of \w+", "", message)  # no pydantic class names
     if kind == "extra_forbidden":
-        model = _model_for(loc)
-        names = [f.alias or n for n, f in model.model_fields.items()] if model else []
-        close = difflib.get_close_matches(str(loc[-1]), names, n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
+        names = _key_names(loc)
+        close = _suggestion(loc)
+        hint = f"; did you mean {close!r}?" if close else ""
         valid = f" (valid keys: {', '.join(names)})" if names else ""
         message = f"unknown key{hint}{valid}"
         line, col = pos.locate(loc, key=True)
     elif kind == "missing":
         message = f"missing required key {loc[-1]!r}"
         line, col = pos.locate(loc[:-1])
+    elif kind in ("model_type", "dict_type", "model_attributes_type"):
+        names = _key_names((*loc, "_"))
+        keys = f" ({', '.join(names)})" if names else ""
+        message = f"expected a mapping of keys{keys}, got {_lookup(data, loc)!r}"
+        line, col = pos.locate(loc)
     else:
         raw = _lookup(data, loc)
         if raw is not None and kind not in ("value_error",) and not isinstance(raw, (dict, list)):
