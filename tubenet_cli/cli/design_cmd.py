@@ -96,10 +96,35 @@ def design_command(goal_file: str, output: str | None, quiet: bool) -> None:
     errors = [p for p in problems if p.severity == "error"]
     if errors:
         _fail(errors + [_nothing(goal_file)])
+    _warn_straight_loads(design, goal_file)
     emit(text, output)
     say(f"all {len(solution.results)} target(s) met; {solution.evaluations} candidates")
     if output:
         wrote(f"wrote {output}")
+
+
+def _warn_straight_loads(design, goal_file: str) -> None:  # type: ignore[no-untyped-def]
+    """A load target met only by a chain pulled straight is met by the model, not the network."""
+    import math
+
+    from tubenet_cli.mechanics import LoadError, load_network, straight_from
+
+    for target in design.targets:
+        if target.load is None or target.pressure is None:
+            continue
+        case, force, direction = target.load
+        try:
+            result = load_network(design, target.pressure, case, [force], direction=direction)
+        except LoadError:
+            continue
+        if straight_from(result) is not None:
+            warn(
+                f"{goal_file}: warning: targets[{target.index}] ({target.name}): at"
+                f" {force:.4g} N ({case}"
+                + (f", {math.degrees(direction):.4g} deg" if case == "cantilever" else "")
+                + ") the chain is pulled straight: the span is its full length whatever the"
+                " design, and seams and sheets are not modelled to stretch or fail"
+            )
 
 
 def _rebase_schema(text: str, goal_file: str, output: str | None) -> str:

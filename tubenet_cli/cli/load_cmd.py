@@ -62,10 +62,6 @@ def _force_range(text: str) -> list[float]:
     return [lo + (hi - lo) * k / (count - 1) for k in range(count)]
 
 
-STRAIGHT = 0.01
-"""A chain within this fraction of its rest slack (arc length - rest span) of straight."""
-
-
 def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
     """The result with a note where the model stops meaning anything; a stroke fraction
     the network meets at rest is refused (nothing is written)."""
@@ -78,17 +74,16 @@ def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
             f" above {result.rest_span / result.flat_length:.4g}",
             param_hint="--stroke-fraction",
         )
-    slack = result.arc_length - result.rest_span
-    straight = [
-        r.force for r in result.rows if slack > 0 and r.span >= result.arc_length - STRAIGHT * slack
-    ]
-    if not straight:
+    from tubenet_cli.mechanics import straight_from
+
+    force = straight_from(result)
+    if force is None:
         return result
     note = (
-        f"from F = {min(straight):.4g} N the chain is straight (span within {100 * STRAIGHT:g} %"
-        f" of its slack of the arc length, {result.arc_length * 1e3:.4g} mm): the rows beyond"
-        " repeat the straight chain; seams and sheets are not modelled to stretch or fail, so"
-        " the network may tear before such a force"
+        f"from F = {force:.4g} N the chain is straight (its span is its arc length,"
+        f" {result.arc_length * 1e3:.4g} mm): the rows beyond repeat the straight chain;"
+        " seams and sheets are not modelled to stretch or fail, so the network may tear"
+        " before such a force"
     )
     return dataclasses.replace(result, notes=(*result.notes, note))
 

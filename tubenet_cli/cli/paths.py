@@ -129,8 +129,10 @@ class OutputPath(click.ParamType):
         self.allow_dash = allow_dash
 
     def _names(self) -> str:
-        exts = [ext for ext, fmt in FORMATS.items() if fmt in self.formats]
-        return ", ".join(exts)
+        """``an .svg or a .png file`` (the first extension of each format)."""
+        exts = [next(e for e, f in FORMATS.items() if f == fmt) for fmt in self.formats]
+        words = [f"{'an' if e[1] in 'aeiosx' else 'a'} {e}" for e in exts]
+        return (", ".join(words[:-1]) + " or " if len(words) > 1 else "") + words[-1] + " file"
 
     def convert(self, value, param, ctx):  # type: ignore[no-untyped-def]
         path = os.fsdecode(value)
@@ -138,12 +140,12 @@ class OutputPath(click.ParamType):
             return path
         fmt = extension_format(path)
         if fmt is None and self.other is None:
-            self.fail(f"{path!r}: the {self.what} format comes from the extension: {self._names()}")
+            self.fail(f"{path!r}: the format comes from the extension: the {self.what} is "
+                      f"{self._names()}", param, ctx)  # fmt: skip
         if fmt is not None and fmt not in self.formats:
-            self.fail(
-                f"{path!r}: a .{path.rsplit('.', 1)[-1]} name promises {fmt}, but the "
-                f"{self.what} is written as {' or '.join(self.formats)}: use {self._names()}",
-            )
+            ext = os.path.splitext(path)[1]
+            self.fail(f"{path!r}: a {ext} name promises {fmt.upper()}, but the {self.what} is "
+                      f"{self._names()}", param, ctx)  # fmt: skip
         if os.path.isdir(path):
             raise PathError(f"{path}: cannot write the {self.what}: {_reason(errno.EISDIR)}")
         if not (os.path.exists(path) and not os.path.isfile(path)):  # devices are written in place

@@ -90,6 +90,16 @@ def resolve_targets(
         zone = None
         if quantity == "profile":
             wanted = tuple(spec.profile.points_m())  # type: ignore[union-attr]
+            bad = [k for k, xy in enumerate(wanted) if not all(map(math.isfinite, xy))]
+            if bad:
+                findings.append(
+                    Finding(
+                        ("targets", i, "profile", "points", bad[0]),
+                        f"point {bad[0]} is {list(spec.profile.points[bad[0]])}: "  # type: ignore[union-attr]
+                        "every point needs finite x and y (no .nan, no .inf)",
+                    )
+                )
+                continue
             scales = [_polyline_length(list(wanted))]
             if scales[0] <= 0:
                 findings.append(Finding(("targets", i, "profile"), "the profile has no length"))
@@ -135,6 +145,15 @@ def resolve_targets(
             )
             continue
         text = spec.tolerance if isinstance(spec.tolerance, str) else f"{spec.tolerance:g}"
+        if quantity != "curvature" and any(t >= w for t, w in zip(tolerances, scales, strict=True)):
+            findings.append(
+                Finding(
+                    ("targets", i, "tolerance"),
+                    f"a tolerance of {text} is as large as the wanted value itself: any network"
+                    " meets this target; give a tighter one (such as '2 %')",
+                    "warning",
+                )
+            )
         load = (
             (spec.load.case, spec.load.force, spec.load.direction)
             if spec.load is not None

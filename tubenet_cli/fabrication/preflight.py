@@ -77,6 +77,30 @@ def seam_rule_problems(design: Design) -> list[Problem]:
     return out
 
 
+def outline_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
+    """Extra seams that run outside the sheet's outline: welded in the air (a warning)."""
+    from shapely.geometry import Point
+
+    out = []
+    extra = [k for k, kind in enumerate(pattern.seam_kinds) if kind == "extra"]
+    for i, k in enumerate(extra):
+        seam = pattern.seams[k]
+        outside = seam.difference(pattern.outline).length
+        if outside <= pattern.seam_width:
+            continue
+        beyond = max(Point(xy).distance(pattern.outline) for xy in seam.coords)
+        out.append(
+            Problem(
+                design.source,
+                f"network.extra_seams[{i}]",
+                f"{outside:.4g} mm of this weld lies outside the sheet's outline (up to"
+                f" {beyond:.4g} mm beyond it): that part is welded where there is no sheet",
+                severity="warning",
+            )
+        )
+    return out
+
+
 def preflight(design: Design, dialect: Dialect = RRF, *, text: bool = True) -> Preflight:
     """Run every fabrication check of ``design``; see the module docstring.
 
@@ -86,7 +110,7 @@ def preflight(design: Design, dialect: Dialect = RRF, *, text: bool = True) -> P
     """
     problems = rig_problems(design) + seam_rule_problems(design)
     pattern = seam_pattern(design)
-    problems += check_pattern(design, pattern)
+    problems += check_pattern(design, pattern) + outline_problems(design, pattern)
     plan = program = None
     if not any(p.severity == "error" for p in problems):
         try:

@@ -9,6 +9,14 @@ from tubenet_cli.mechanics.network_load import (
     LoadRow,
     load_network,
     span_under_load,
+    straight_from,
 )
 
-__all__ = ["LoadError", "LoadResult", "LoadRow", "load_network", "span_under_load"]
+__all__ = [
+    "LoadError",
+    "LoadResult",
+    "LoadRow",
+    "load_network",
+    "span_under_load",
+    "straight_from",
+]

@@ -56,6 +56,8 @@ __all__ = [
     "network_chain",
     "load_network",
     "span_under_load",
+    "STRAIGHT",
+    "straight_from",
 ]
 
 
@@ -305,3 +307,18 @@ def span_under_load(
     For design targets (issue 11): a pure function of its arguments.
     """
     return load_network(design, pressure, case, [force], direction=direction).rows[0].span
+
+
+STRAIGHT = 0.01
+"""A chain within this fraction of its rest slack (arc length - rest span) of its arc
+length is straight: more force changes nothing the model knows (seams and sheets are
+not modelled to stretch or fail)."""
+
+
+def straight_from(result: LoadResult) -> float | None:
+    """The smallest force (N) of ``result`` at which the chain is straight, or None."""
+    slack = result.arc_length - result.rest_span
+    if slack <= 0:
+        return None
+    straight = [r.force for r in result.rows if r.span >= result.arc_length - STRAIGHT * slack]
+    return min(straight) if straight else None
