@@ -15,12 +15,19 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
+from shapely import STRtree
 from shapely.geometry import LineString, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import unary_union
 from shapely.validation import make_valid
 
-__all__ = ["AREA_TOLERANCE", "Overlap", "find_overlaps"]
+__all__ = ["AREA_TOLERANCE", "MAX_PAIRS", "Overlap", "find_overlaps"]
+
+MAX_PAIRS = 200
+"""Overlapping pairs after which the search stops (a network of thousands of tubes
+curled over many turns has millions; the first 200 show the drawing impossible)."""
+_CHUNK = 5_000
 
 AREA_TOLERANCE = 0.02
 """Overlap area, as a fraction of the smaller tube's area, counted as tubes passing through."""
@@ -34,11 +41,13 @@ class Overlap:
         chain_crosses: the centre line crosses itself.
         pairs: (i, j) tubes whose cross-sections overlap.
         region: the union of the overlapping areas (shapely geometry, m), possibly empty.
+        complete: False when the search stopped at ``MAX_PAIRS`` pairs (more overlap).
     """
 
     chain_crosses: bool
     pairs: tuple[tuple[int, int], ...]
     region: object
+    complete: bool = True
 
     @property
     def any(self) -> bool:
@@ -63,14 +72,26 @@ def find_overlaps(
     """
     crosses = len(vertices) > 2 and not LineString(vertices).is_simple
     polys = [_polygon(stiff, soft) for stiff, soft in sections]
-    pairs, parts = [], []  # a flat tube (area 0) shares no area above the tolerance
-    for i, a in enumerate(polys):
-        for j in range(i + 1, len(polys)):
-            b = polys[j]
-            if not a.intersects(b):  # a shortcut: apart (or flat) tubes share no area
-                continue
-            common = a.intersection(b)
-            if common.area > AREA_TOLERANCE * min(a.area, b.area):
-                pairs.append((i, j))
-                parts.append(common)
+    # a flat tube (area 0) shares no area above the tolerance
+    # only the pairs that intersect (an STR tree of their boxes, then the exact test):
+    # apart (or flat) tubes share no area; the pairs in (i, j) order, as a double loop
+    # (vectorised: thousands of tubes curled over many turns give millions of pairs)
+    first, second = STRtree(polys).query(polys)  # boxes only: the exact test is chunked below
+    keep = second > first
+    order = np.lexsort((second[keep], first[keep]))
+    first, second = first[keep][order], second[keep][order]
+    shapes = np.asarray(polys, dtype=object)
+    areas = shapely.area(shapes)
+    pairs: list[tuple[int, int]] = []
+    parts: list[BaseGeometry] = []
+    for start in range(0, len(first), _CHUNK):
+        if len(pairs) >= MAX_PAIRS:  # enough to show the drawing impossible
+            return Overlap(crosses, tuple(pairs), unary_union(parts), complete=False)
+        i, j = first[start : start + _CHUNK], second[start : start + _CHUNK]
+        touch = shapely.intersects(shapes[i], shapes[j])
+        i, j = i[touch], j[touch]
+        common = shapely.intersection(shapes[i], shapes[j])
+        big = shapely.area(common) > AREA_TOLERANCE * np.minimum(areas[i], areas[j])
+        pairs += [(int(a), int(b)) for a, b in zip(i[big], j[big], strict=True)]
+        parts += list(common[big])
     return Overlap(crosses, tuple(pairs), unary_union(parts))

@@ -136,7 +136,8 @@ def _mark_impossible(ax, state: PressureState, overlap: Overlap) -> str | None:
     if overlap.chain_crosses:
         notes.append("centre line crosses itself")
     if overlap.pairs:
-        notes.append(f"tubes overlap (red, {len(overlap.pairs)} pairs)")
+        more = "" if overlap.complete else " or more"
+        notes.append(f"tubes overlap (red, {len(overlap.pairs)}{more} pairs)")
     if not notes:
         return None
     region = overlap.region
