@@ -76,6 +76,8 @@ def find_overlaps(
     # only the pairs that intersect (an STR tree of their boxes, then the exact test):
     # apart (or flat) tubes share no area; the pairs in (i, j) order, as a double loop
     # (vectorised: thousands of tubes curled over many turns give millions of pairs)
+    if len(polys) < 2:
+        return Overlap(crosses, (), unary_union([]))
     first, second = STRtree(polys).query(polys)  # boxes only: the exact test is chunked below
     keep = second > first
     order = np.lexsort((second[keep], first[keep]))
