@@ -27,6 +27,10 @@ from tubenet_cli.cli.values import AngleDegrees, check_count
 __all__ = ["load_command", "COMMANDS"]
 
 
+MAX_SELF_WEIGHT_TUBES = 500
+"""The most tubes ``--self-weight`` solves (500: about 10 s; 1000: a minute)."""
+
+
 def _force(text: str, hint: str) -> float:
     from tubenet_cli.units import QuantityError, parse_quantity
 
@@ -252,6 +256,13 @@ def load_command(
     gravity = -90.0 if gravity is None else gravity
     design = load_or_exit(design_file)
     check_option_pressures(design, [p], "--pressure")
+    tubes = len(design.network.tubes)
+    if self_weight and tubes > MAX_SELF_WEIGHT_TUBES:
+        raise click.UsageError(
+            f"--self-weight: {design_file} has {tubes} tubes; the weighted chain is solved for"
+            f" at most {MAX_SELF_WEIGHT_TUBES} (its solve grows as the cube of the tube count"
+            " near a fold: minutes for a thousand)"
+        )
     from tubenet_cli.cli.progress import progress
 
     try:

@@ -2,6 +2,8 @@
 
 The same findings for a design's ``pressures:`` and for ``predict -p`` / ``load -p``:
 
+- more than 10 000 pressures (the largest sweep): an error;
+
 - below P* = 1e-6 on some tube (``1e-12 Pa``) the cross-section solver cannot start
   (the axial forces are an O(P*^2) condition lost in round-off; physics.continuation):
   an error that names the smallest pressure that works;
@@ -17,10 +19,14 @@ from typing import Any
 from tubenet_cli.design.layout import Design
 from tubenet_cli.design.resolve import Finding
 
-__all__ = ["P_STAR_MIN", "HIGH_PRESSURE", "pressure_findings", "lowest_pressure"]
+__all__ = ["P_STAR_MIN", "MAX_PRESSURES", "HIGH_PRESSURE", "pressure_findings", "lowest_pressure"]
 
 P_STAR_MIN = 1e-6
 """The smallest P* = P W^3/B+ the solver starts from (``physics.continuation.P_MIN``)."""
+
+MAX_PRESSURES = 10_000
+"""The most pressures one design (values and sweep together) or one ``-p`` list holds:
+each costs a prediction and a JSON block (100 000 took 83 s and 3.7 GB)."""
 
 HIGH_PRESSURE = 1e6
 """Pa: a gauge pressure above which no heat-sealed thin-sheet network is plausible."""
@@ -40,6 +46,16 @@ def pressure_findings(
 ) -> list[Finding]:
     """One finding per pressure outside what the model answers or a sheet holds."""
     out: list[Finding] = []
+    if len(pressures) > MAX_PRESSURES:
+        out.append(
+            Finding(
+                path,
+                f"{len(pressures)} pressures: one run predicts at most {MAX_PRESSURES} (about"
+                " as many as a sweep's steps allow); use a sweep with fewer steps",
+                "error",
+            )
+        )
+        return out
     lowest = lowest_pressure(design)
     for p in pressures:
         if 0 < p < lowest:
