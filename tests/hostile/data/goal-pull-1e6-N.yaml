@@ -1,0 +1,36 @@
+# yaml-language-server: $schema=../../../tubenet-design.schema.json
+# Goal: a lifter whose stroke is set by intent. Inflated to 60 kPa it must
+# shrink to 70 % of its flat length (L/L0 = 0.7, a 30 % stroke), and keep
+# its span within 1 % of 140 mm while it pulls a 2 N load (`tubenet load`,
+# pull case). The tube width and the alternation period are free;
+# `tubenet design` picks them:
+#   tubenet design designs/goals/lifter.yaml -o designs/lifter.yaml
+format: 1
+name: lifter
+description: Alternating lifter (paper Fig. 5a) with a 30 % stroke at 60 kPa.
+sheets:
+  recto: tpu-nylon-160
+  verso: tpu-nylon-160
+patches:
+  pet100:
+    material: pet-100
+    measured_stiffness: "5 mN*m"
+network:
+  length: "200 mm"
+  seam_width: "1 mm"
+  tubes: {count: 12, width: {between: ["8 mm", "20 mm"]}}
+  stiffening:
+    patch: pet100
+    faces: {alternate: {choose: [2, 3, 4]}, start: recto}
+inlet: {connector: luer-3/32, side: right}
+pressures:
+  values: ["20 kPa", "60 kPa"]
+targets:
+  - name: stroke
+    pressure: "60 kPa"
+    shrink_ratio: 0.7
+    tolerance: 0.01
+  - name: under load
+    pressure: "60 kPa"
+    load: {case: pull, force: "1e6 N", span: "140 mm"}
+    tolerance: "1 %"

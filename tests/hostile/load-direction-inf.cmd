@@ -1,0 +1,2 @@
+# expect: 2 'inf': expected an angle such as 90deg
+load designs/finger.yaml -p 30kPa --case cantilever -f 0.1N --direction inf

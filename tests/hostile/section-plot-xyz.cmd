@@ -1,0 +1,3 @@
+# expect: 2 the format comes from the extension: the plot is an .svg or a .png file
+section --ratio 2 --p-star 1 --plot {tmp}/p.xyz
+# absent: p.xyz

@@ -1,0 +1,2 @@
+# expect: 1 tests/hostile: cannot read the design file: Is a directory
+svg tests/hostile
