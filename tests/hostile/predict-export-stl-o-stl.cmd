@@ -1,3 +1,3 @@
-# expect: 2 a .stl name promises STL, but the output is a .json, a .csv or a .txt file
+# expect: 2 a .stl name promises STL, but the output is written as .json, .csv or .txt
 predict designs/finger.yaml -p 20kPa --export {tmp}/s.stl -o {tmp}/s.stl
 # absent: s.stl

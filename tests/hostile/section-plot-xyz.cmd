@@ -1,3 +1,3 @@
-# expect: 2 the format comes from the extension: the plot is an .svg or a .png file
+# expect: 2 the format comes from the extension: the plot is written as .svg or .png
 section --ratio 2 --p-star 1 --plot {tmp}/p.xyz
 # absent: p.xyz

@@ -1,3 +1,3 @@
-# expect: 2 a .png name promises PNG, but the SVG is an .svg file
+# expect: 2 a .png name promises PNG, but the SVG is written as .svg
 svg designs/finger.yaml -o {tmp}/o.png
 # absent: o.png

@@ -21,7 +21,9 @@ __all__ = ["gcode_command", "COMMANDS"]
 )
 @click.option(
     "--preview",
-    type=OutputPath("preview", ("svg", "png"), None, allow_dash=False),
+    type=OutputPath(
+        "preview", ("svg", "png"), None, allow_dash=False, names="an .svg or a .png file"
+    ),
     default=None,
     metavar="FILE.svg|FILE.png",
     help="Also draw the strokes (solid, numbered) and travel moves (dashed): .svg true to "

@@ -116,23 +116,31 @@ class OutputPath(click.ParamType):
         formats: the formats this option writes (values of ``FORMATS``).
         other: what an unknown extension (or none) gives: a format, or None to refuse it.
         allow_dash: ``-`` means stdout.
+        names: the files that work, in words (default: ``.svg or .png``).
     """
 
     name = "file"
 
     def __init__(
-        self, what: str, formats: tuple[str, ...], other: str | None, allow_dash: bool = True
+        self,
+        what: str,
+        formats: tuple[str, ...],
+        other: str | None,
+        allow_dash: bool = True,
+        names: str | None = None,
     ) -> None:
         self.what = what
+        self.names = names
         self.formats = formats
         self.other = other
         self.allow_dash = allow_dash
 
     def _names(self) -> str:
-        """``an .svg or a .png file`` (the first extension of each format)."""
+        """``.glb, .stl or .obj`` (the first extension of each format), or ``names``."""
+        if self.names:
+            return self.names
         exts = [next(e for e, f in FORMATS.items() if f == fmt) for fmt in self.formats]
-        words = [f"{'an' if e[1] in 'aeiosx' else 'a'} {e}" for e in exts]
-        return (", ".join(words[:-1]) + " or " if len(words) > 1 else "") + words[-1] + " file"
+        return (", ".join(exts[:-1]) + " or " if len(exts) > 1 else "") + exts[-1]
 
     def convert(self, value, param, ctx):  # type: ignore[no-untyped-def]
         path = os.fsdecode(value)
@@ -141,11 +149,11 @@ class OutputPath(click.ParamType):
         fmt = extension_format(path)
         if fmt is None and self.other is None:
             self.fail(f"{path!r}: the format comes from the extension: the {self.what} is "
-                      f"{self._names()}", param, ctx)  # fmt: skip
+                      f"written as {self._names()}", param, ctx)  # fmt: skip
         if fmt is not None and fmt not in self.formats:
             ext = os.path.splitext(path)[1]
             self.fail(f"{path!r}: a {ext} name promises {fmt.upper()}, but the {self.what} is "
-                      f"{self._names()}", param, ctx)  # fmt: skip
+                      f"written as {self._names()}", param, ctx)  # fmt: skip
         if os.path.isdir(path):
             raise PathError(f"{path}: cannot write the {self.what}: {_reason(errno.EISDIR)}")
         if not (os.path.exists(path) and not os.path.isfile(path)):  # devices are written in place
