@@ -27,6 +27,7 @@ from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 __all__ = ["predict_command", "COMMANDS"]
 
 PROGRESS_FROM = 8  # pressures: show a progress bar (stderr, terminals only) from this many
+DRAW_SPINNER_FROM = 500  # tubes: a spinner while the plots and 3-D files are drawn (seconds)
 
 
 def _parse_pressures(values: tuple[str, ...]) -> list[float] | None:
@@ -188,12 +189,17 @@ def predict_command(
         results = evaluate_targets(design, contact_model=contact_model)
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
-    if plot_file:
-        from tubenet_cli.network.plot import write_plot
+    from tubenet_cli.cli.progress import progress
 
-        write_plot(prediction, design, plot_file)  # held: written with the other outputs
-        wrote(f"wrote {plot_file}")
-    write_shapes(prediction, design, export_file, plot3d_file)
+    drawing = bool(plot_file or export_file or plot3d_file)
+    big = drawing and len(design.network.tubes) >= DRAW_SPINNER_FROM
+    with progress(f"drawing {len(design.network.tubes)} tubes", 0, 0 if big else 1):
+        if plot_file:
+            from tubenet_cli.network.plot import write_plot
+
+            write_plot(prediction, design, plot_file)  # held: written with the other outputs
+            wrote(f"wrote {plot_file}")
+        write_shapes(prediction, design, export_file, plot3d_file)
     if fmt == "json":
         data = to_dict(prediction)
         data["targets"] = targets_to_dicts(results)

@@ -114,7 +114,14 @@ def _follow(system: EquilibriumEquations, z, start: float, stop: float, param: s
             step *= 0.25
             depth += 1
             if depth > 40:
-                raise ConvergenceError(f"no equilibrium found beyond {param} = {value:.6g}")
+                where = (
+                    f"F = {value:.6g} N" if param == "force"
+                    else f"{100 * value:.3g} % of the network's own weight"
+                )  # fmt: skip
+                raise ConvergenceError(
+                    f"no equilibrium found beyond {where}: the chain folds or snaps through "
+                    "there (the model follows one quasi-static branch)"
+                )
     return z
 
 
