@@ -11,6 +11,7 @@ that fails leaves no output file (nor a temporary one) behind. In-process
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 from click.testing import CliRunner
@@ -25,9 +26,11 @@ FINGER = str(ROOT / "designs" / "finger.yaml")
 DATA = ROOT / "tests" / "hostile" / "data"
 
 FUZZ = settings(
-    max_examples=100,
+    # 100 examples per command keep this file at a few seconds; TUBENET_FUZZ_EXAMPLES=2000
+    # (with derandomize off, below) searches deeper by hand
+    max_examples=int(os.environ.get("TUBENET_FUZZ_EXAMPLES", "100")),
     deadline=None,
-    derandomize=True,
+    derandomize="TUBENET_FUZZ_EXAMPLES" not in os.environ,
     database=None,
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
 )

@@ -265,7 +265,11 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
     text = _read_text(data_file)
     try:
         data = read_fit_data(text, data_file, None if width is None else width.value)
-        fit = fit_sheets(data)
+        from tubenet_cli.cli.progress import progress
+
+        rows = len(data.pressure)
+        with progress(f"fitting {rows} measurements", 0, 0 if rows >= 500 else 1):
+            fit = fit_sheets(data)
     except ValueError as error:
         raise click.ClickException(str(error)) from None
     except (OverflowError, FloatingPointError, ZeroDivisionError):
