@@ -46,7 +46,7 @@ def expectation(path: Path, tmp: Path | None = None) -> tuple[int, str, list[str
 
 
 def test_the_corpus_covers_the_issue():
-    assert len(HOSTILE) >= 35
+    assert len(HOSTILE) >= 120  # issue 21 (and 22's error style) added 75
 
 
 def _directives(path: Path, name: str) -> list[list[str]]:
