@@ -1,4 +1,4 @@
-# expect: 0 warning: network.extra_seams[0]: 10 mm of this weld lies outside the sheet's outline (up to 482.6 mm beyond it)
+# expect: 0 warning: network.extra_seams[0]: extra seam 0 (x 600.0..610.0 mm, y 0.0..0.0 mm) lies outside every sheet outline
 # A finger (paper Fig. 4 gripper, Supp. G "finger-like part"): straight 10 mm
 # tubes with a PET patch on the recto of every tube, so it curls towards the
 # verso as it inflates. `tubenet load --case cantilever` clamps its first tube

@@ -1,4 +1,4 @@
-# expect: 0 warning: pressures: 1e+04 kPa is far above what heat-sealed thin sheets hold
+# expect: 0 warning: pressures: 1e+04 kPa is above 100 kPa, about what heat-sealed seams
 # A finger (paper Fig. 4 gripper, Supp. G "finger-like part"): straight 10 mm
 # tubes with a PET patch on the recto of every tube, so it curls towards the
 # verso as it inflates. `tubenet load --case cantilever` clamps its first tube

@@ -45,8 +45,8 @@ def test_junctions_after_contact_come_from_the_contact_solution():
     assert reduced.seams[1].stiffness == reduced.seams[1].stiffness_free
 
 
-def test_differing_neighbour_approximation_on_identical_tubes():
-    """The effective-seam mirror construction, driven by the pair search, on identical tubes."""
+def test_differing_neighbour_path_on_identical_tubes():
+    """The path of differing neighbours (the pair solver, started from the pair search)."""
     design = r10_design(n=2)
     tube, seam = design.network.tubes[0], design.network.seam_width
     found = _pair(tube, tube, seam, True)
@@ -58,9 +58,10 @@ def test_differing_neighbour_approximation_on_identical_tubes():
     for p_star in p_stars:
         exact = contact_section(p_star, 10.0, seam / W, opening=False)
         approx = found[(1, 0, p_of(p_star))]
-        # measured 4.8e-7 rad at P* = 350 (the pair search's onset precision)
-        assert approx.phi == pytest.approx(exact.phi, abs=5e-6)
-        assert approx.w_eff == pytest.approx(exact.w_eff, abs=5e-6)
+        # measured 1e-12 rad (the former per-tube approximation: 4.8e-7, the pair
+        # search's onset precision; the pair solver finds the onset itself)
+        assert approx.phi == pytest.approx(exact.phi, abs=1e-9)
+        assert approx.w_eff == pytest.approx(exact.w_eff, abs=1e-9)
 
 
 def test_unknown_contact_model_is_refused():
@@ -78,8 +79,8 @@ def test_predict_cli_contact_model_option():
 
     path = str(Path(__file__).resolve().parents[2] / "designs" / "grab-release.yaml")
 
-    def run(*extra):
-        res = CliRunner().invoke(main, ["predict", path, "-p", "200kPa", "--json", *extra])
+    def run(*extra, pressure="200kPa"):
+        res = CliRunner().invoke(main, ["predict", path, "-p", pressure, "--json", *extra])
         assert res.exit_code == 0, res.output
         return json.loads(res.stdout)["pressures"][0]
 
@@ -89,8 +90,11 @@ def test_predict_cli_contact_model_option():
     assert seam_rod["k_seam_nm_per_rad_m"] > seam_rod["k_seam_free_nm_per_rad_m"]
     assert seam_red["k_seam_nm_per_rad_m"] == seam_red["k_seam_free_nm_per_rad_m"]
     assert seam_rod["opening_turn_deg"] > 0 and seam_red["opening_turn_deg"] is None
-    # the reduced model releases (less curl than at contact), the rod model does not
-    assert abs(reduced["network"]["curvature_per_m"]) < abs(rod["network"]["curvature_per_m"])
+    # both models release: less curl at 200 kPa than just before first contact (129.4 kPa)
+    before = run(pressure="125kPa")
+    assert before["network"]["seams_in_contact"] == 0
+    for after in (rod, reduced):
+        assert abs(after["network"]["curvature_per_m"]) < abs(before["network"]["curvature_per_m"])
     res = CliRunner().invoke(main, ["predict", path, "--contact-model", "fem"])
     assert res.exit_code == 2 and "fem" in res.output
 

@@ -15,9 +15,14 @@ from click.testing import CliRunner
 import tubenet_cli.cli.predict_cmd as predict_cmd
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.cli import main
+from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.network.report import cell
 
-DESIGNS = sorted((Path(__file__).resolve().parents[2] / "designs").glob("*.yaml"))
+DESIGNS = [
+    p
+    for p in sorted((Path(__file__).resolve().parents[2] / "designs").glob("*.yaml"))
+    if not is_radial_file(str(p))  # radial designs: tests/radial
+]
 
 
 @pytest.fixture
@@ -43,8 +48,8 @@ TUBE_KEYS = [
     "curls_to",
     "w_eff_mm",
     "h_eff_mm",
-    "kappa0_per_m",
-    "k_junction_nm_per_rad_m",
+    "curvature_per_m",
+    "k_junction_n_m_per_rad_m",
 ]
 NET_KEYS = [
     "curvature_per_m",
@@ -52,7 +57,7 @@ NET_KEYS = [
     "max_curvature_per_m",
     "shrink_ratio",
     "end_to_end_mm",
-    "k_seam_min_nm_per_rad_m",
+    "k_seam_min_n_m_per_rad_m",
 ]
 
 

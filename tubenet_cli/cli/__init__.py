@@ -43,6 +43,8 @@ COMMANDS = (
                 "Write the seam pattern of DESIGN_FILE as SVG (1 user unit = 1 mm)."),
     LazyCommand("gcode", f"{_PKG}.gcode_cmd:gcode_command",
                 "Write Duet/RepRapFirmware G-code that seals DESIGN_FILE."),
+    LazyCommand("rig-macros", f"{_PKG}.rig_cmd:rig_macros_command",
+                "Write pause.g, resume.g, cancel.g and stop.g for the rig into DIRECTORY."),
     LazyCommand("load", f"{_PKG}.load_cmd:load_command",
                 "The network at a pressure under an end force: span, extension, seam turns,"
                 " contact opening, linear stiffness, B_eff (Supp. F), work, lifter stroke."),
@@ -85,13 +87,13 @@ def run() -> None:
     # OpenBLAS (numpy's and scipy's) starts one thread per core when numpy is imported:
     # 0.1 s of CPU per command for nothing, the linear algebra here being small (banded
     # LAPACK, dense systems of a few dozen unknowns). Set before numpy is imported; an
-    # explicit OPENBLAS_NUM_THREADS is respected (README, "Start-up").
+    # explicit OPENBLAS_NUM_THREADS is respected (docs/development.md, "Start-up").
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     # One command is one short process that allocates many long-lived objects (the modules
     # at start-up, a toolpath's moves) and next to no cyclic garbage: the cyclic collector's
     # passes re-scanned all of them (20 ms of `validate`, 0.2 s of a 1000-tube `svg`, 2.6 s
     # of a 5000-tube one). Reference counting still frees everything; peak memory measured
-    # unchanged (README, "Start-up").
+    # unchanged (docs/development.md, "Start-up").
     gc.disable()
     try:
         main(standalone_mode=True)

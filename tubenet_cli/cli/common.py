@@ -27,6 +27,7 @@ __all__ = [
     "parse_file_value",
     "check_option_pressures",
     "fabrication_warnings",
+    "pressure_range_warnings",
     "warn",
     "write_file",
     "write_files",
@@ -136,15 +137,19 @@ def parse_file_value(text: str, annotation: object, option: str) -> float:
         raise click.BadParameter(f"{text!r}: {message}", param_hint=option) from None
 
 
-def check_option_pressures(design: Design, pressures: list[float], option: str) -> None:
-    """The design file's pressure limits (``design.pressure_limits``) for ``-p`` values:
-    a pressure the model cannot answer is a usage error, an implausible one a warning."""
-    from tubenet_cli.design.pressure_limits import pressure_findings
+def check_option_pressures(design: Design, pressures, option: str = "--pressure") -> None:  # type: ignore[no-untyped-def]
+    """The design file's one pressure check (``checks.pressure_range_findings``) for
+    pressures given on the command line: a pressure the model cannot answer is a usage
+    error (exit 2), one beyond its range or implausible a warning (stderr)."""
+    from tubenet_cli.design.checks import pressure_range_findings
 
-    for finding in pressure_findings(design, pressures):
+    for finding in pressure_range_findings(design, pressures, ()):
         if finding.severity == "error":
             raise click.BadParameter(finding.message, param_hint=option)
         warn(f"warning: {option}: {finding.message}")
+
+
+pressure_range_warnings = check_option_pressures  # the name main's commands call
 
 
 def fabrication_warnings(design: Design) -> None:

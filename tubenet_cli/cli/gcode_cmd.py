@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from tubenet_cli.cli.common import checked_or_exit, emit, load_or_exit, warn, write_file, wrote
+from tubenet_cli.cli.common import checked_or_exit, load_or_exit, warn, write_files, wrote
 from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
 __all__ = ["gcode_command", "COMMANDS"]
@@ -17,7 +17,8 @@ __all__ = ["gcode_command", "COMMANDS"]
     "--output",
     type=OutputPath("G-code", ("gcode",), "gcode"),
     default=None,
-    help="Write the G-code to FILE (atomically) instead of stdout.",
+    help="Write the G-code to FILE (atomically) instead of stdout; with --preview, both or"
+    " neither are written.",
 )
 @click.option(
     "--preview",
@@ -47,6 +48,12 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
             raise click.BadParameter(
                 f"{preview}: the preview is an .svg or a .png file", param_hint="--preview"
             )
+    from tubenet_cli.design.radial import is_radial_file
+
+    if is_radial_file(design_file):  # network.layout: radial (issue 26)
+        from tubenet_cli.cli.radial_cmds import radial_gcode
+
+        return radial_gcode(design_file, output, preview, kind)
     design = load_or_exit(design_file)
     checked = checked_or_exit(design, "G-code")  # the same checks as `tubenet validate`
     plan, text = checked.plan, checked.gcode
@@ -58,9 +65,10 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
         from tubenet_cli.fabrication.preview_png import preview_png
 
         image = preview_png(plan, title=design.name)
-    emit(text, output)
+    files: list[tuple[str, str | bytes]] = []  # every output computed: now write them all
     if image is not None and preview is not None:
-        write_file(preview, image)
+        files.append((preview, image))
+    write_files(files, (text, output))  # every file or none (io.write_all); stdout after them
     warn(
         f"{design.name}: {len(plan.strokes)} strokes x {plan.settings.passes} pass(es), "
         f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "

@@ -19,6 +19,7 @@ from tubenet_cli.cli.common import (
     load_or_exit,
     output_format,
     parse_file_value,
+    pressure_range_warnings,
     warn,
     wrote,
 )
@@ -117,7 +118,8 @@ def _wrapped(line: str) -> str:
     "--export",
     "export_file",
     type=OutputPath("3-D export", ("glb", "stl", "obj"), None, allow_dash=False),
-    help="Write the inflated 3-D surface (.glb, .stl or .obj, mm) at the one pressure given.",
+    help="Write the inflated 3-D surface at the one pressure given, one closed (watertight) "
+    "surface: .glb in metres (glTF's unit), .stl or .obj in mm.",
 )
 @click.option(
     "--plot-3d",
@@ -150,6 +152,7 @@ def predict_command(
     from tubenet_cli.intent.report import targets_to_dicts
     from tubenet_cli.network.predict import predict_network
     from tubenet_cli.network.report import to_csv, to_dict
+    from tubenet_cli.network.validity import with_measured_sheets
     from tubenet_cli.network.warning_report import warning_lines
     from tubenet_cli.physics import SolverError
 
@@ -158,11 +161,20 @@ def predict_command(
 
     check_shape_options(export_file, plot3d_file)
     chosen = _parse_pressures(pressures)
+    from tubenet_cli.design.radial import is_radial_file
+
+    if is_radial_file(design_file):  # network.layout: radial (issue 26)
+        from tubenet_cli.cli.radial_cmds import radial_predict
+
+        options = dict(locals())
+        return radial_predict(design_file, chosen, options)
     click.get_current_context().meta[MODEL_RANGE_ERRORS] = True  # refuse r outside the model
     design = load_or_exit(design_file)
     if chosen:
         check_option_pressures(design, chosen, "--pressure")
     fabrication_warnings(design)  # what `validate` and `gcode` would refuse, as warnings
+    if chosen is not None:  # the file's own pressures were checked as it loaded
+        pressure_range_warnings(design, chosen)
     if not (chosen if chosen is not None else design.pressures):
         raise click.UsageError("no pressures: give --pressure or list pressures in the design")
     count = len(chosen if chosen is not None else design.pressures)
@@ -187,6 +199,7 @@ def predict_command(
         else:
             prediction = predict_network(design, chosen, contact_model=contact_model, direct=direct)
         results = evaluate_targets(design, contact_model=contact_model)
+        prediction = with_measured_sheets(prediction, design)  # the advice fits the sheet
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     from tubenet_cli.cli.progress import progress

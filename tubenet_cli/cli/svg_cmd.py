@@ -29,7 +29,8 @@ def svg_command(design_file: str, output: str | None, layer: str | None) -> None
 
     \b
     Inkscape layers: seams to weld (centre lines stroked at the seam width),
-    outline to cut, patches recto, patches verso, registration marks, and a
+    outline to cut, patches recto, patches verso, registration marks, the
+    zero mark (the design's 0,0, where the G-code job starts the iron), and a
     10 mm scale bar with the title block (design name, recto and verso sheets).
     Seen from the iron, design y axis pointing up the page.
       tubenet svg my-gripper.yaml -o my-gripper.svg
@@ -39,8 +40,13 @@ def svg_command(design_file: str, output: str | None, layer: str | None) -> None
     pocket, narrow channel, crossing seams, off the bed...) is refused with
     exit status 1 and nothing is written.
     """
+    from tubenet_cli.design.radial import is_radial_file
     from tubenet_cli.fabrication.svg import write_svg
 
+    if is_radial_file(design_file):  # network.layout: radial (issue 26)
+        from tubenet_cli.cli.radial_cmds import radial_svg
+
+        return radial_svg(design_file, output, layer)
     design = load_or_exit(design_file)
     pattern = checked_pattern_or_exit(design, "SVG")
     buffer = io.StringIO()

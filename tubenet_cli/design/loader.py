@@ -27,6 +27,7 @@ from tubenet_cli.design.materials import (
     merge_catalog,
     read_materials_file,
 )
+from tubenet_cli.design.radial_spec import is_radial
 from tubenet_cli.design.resolve import Finding, resolve
 from tubenet_cli.design.targets import resolve_targets
 from tubenet_cli.design.yaml_source import Positions, dotted, read_yaml
@@ -56,9 +57,9 @@ def _read(path: str) -> str:
         raise DesignError([Problem(path, "", f"not UTF-8 text (byte {error.start})")]) from None
 
 
-def _model_for(loc: tuple[Any, ...]) -> Any:
+def _model_for(loc: tuple[Any, ...], root: Any = None) -> Any:
     """The pydantic model that holds the key at ``loc`` (for suggestions)."""
-    model: Any = schema.DesignSpec
+    model: Any = schema.DesignSpec if root is None else root
     for part in loc[:-1]:
         if isinstance(part, int) or model is None:
             continue
@@ -112,7 +113,7 @@ def _data_path(loc: tuple[Any, ...], data: Any) -> tuple[tuple[Any, ...], tuple[
 
 
 def _schema_problems(
-    errors: list[dict[str, Any]], data: Any, pos: Positions, source: str
+    errors: list[dict[str, Any]], data: Any, pos: Positions, source: str, root: Any = None
 ) -> list[Problem]:
     """One problem per field: of a union's branch errors, the most specific."""
     best: dict[tuple[Any, ...], tuple[int, tuple[Any, ...], dict[str, Any]]] = {}
@@ -123,35 +124,40 @@ def _schema_problems(
     misspelt = {  # `lenght`: its did-you-mean says it all; no "missing 'length'" beside it
         (*path[:-1], hint)
         for _, path, e in best.values()
-        if e["type"] == "extra_forbidden" and (hint := _suggestion(path)) is not None
+        if e["type"] == "extra_forbidden" and (hint := _suggestion(path, root)) is not None
     }
     return [
-        _schema_problem(e, path, data, pos, source)
+        _schema_problem(e, path, data, pos, source, root)
         for _, path, e in best.values()
         if not (e["type"] == "missing" and tuple(path) in misspelt)
     ]
 
 
-def _key_names(loc: tuple[Any, ...]) -> list[str]:
+def _key_names(loc: tuple[Any, ...], root: Any = None) -> list[str]:
     """The keys the model holding ``loc`` accepts (aliases first)."""
-    model = _model_for(loc)
+    model = _model_for(loc, root)
     return [f.alias or n for n, f in model.model_fields.items()] if model else []
 
 
-def _suggestion(loc: tuple[Any, ...]) -> str | None:
-    close = difflib.get_close_matches(str(loc[-1]), _key_names(loc), n=1)
+def _suggestion(loc: tuple[Any, ...], root: Any = None) -> str | None:
+    close = difflib.get_close_matches(str(loc[-1]), _key_names(loc, root), n=1)
     return close[0] if close else None
 
 
 def _schema_problem(
-    error: dict[str, Any], loc: tuple[Any, ...], data: Any, pos: Positions, source: str
+    error: dict[str, Any],
+    loc: tuple[Any, ...],
+    data: Any,
+    pos: Positions,
+    source: str,
+    root: Any = None,
 ) -> Problem:
     kind, message = error["type"], error["msg"]
     message = message.removeprefix("Value error, ")
     message = re.sub(r" or instance of \w+", "", message)  # no pydantic class names
     if kind == "extra_forbidden":
-        names = _key_names(loc)
-        close = _suggestion(loc)
+        names = _key_names(loc, root)
+        close = _suggestion(loc, root)
         hint = f"; did you mean {close!r}?" if close else ""
         valid = f" (valid keys: {', '.join(names)})" if names else ""
         message = f"unknown key{hint}{valid}"
@@ -240,6 +246,18 @@ def load_design_data(data: Any, pos: Positions, source: str) -> tuple[Design, li
                 )
             ]
         )
+    layout = data["network"].get("layout") if isinstance(data.get("network"), dict) else None
+    if layout is not None and not is_radial(data):
+        line, col = pos.locate(("network", "layout"))
+        message = f"unknown layout {layout!r}: 'radial' (docs/radial.md), or no `layout` for strips"
+        raise DesignError([Problem(source, "network.layout", message, line, col)])
+    if is_radial(data):
+        line, col = pos.locate(("network", "layout"))
+        message = (
+            "a radial layout (docs/radial.md): `tubenet validate`, `predict`, `svg` and"
+            " `gcode` read it; this command works on strip layouts only"
+        )
+        raise DesignError([Problem(source, "network.layout", message, line, col)])
     try:
         spec = schema.DesignSpec.model_validate(data)
     except ValidationError as error:

@@ -1,14 +1,13 @@
-"""Pressures the model cannot answer, or no heat-sealed sheet holds, however they arrive.
+"""Pressures the model cannot answer, however they arrive.
 
-The same findings for a design's ``pressures:`` and for ``predict -p`` / ``load -p``:
+The same findings for a design's ``pressures:`` and for ``predict -p`` / ``load -p``
+(through ``checks.pressure_range_findings``, the one pressure check):
 
 - more than 10 000 pressures (the largest sweep): an error;
-
 - below P* = 1e-6 on some tube (``1e-12 Pa``) the cross-section solver cannot start
   (the axial forces are an O(P*^2) condition lost in round-off; physics.continuation):
   an error that names the smallest pressure that works;
-- above 1 MPa (10 bar) a warning: heat-sealed thin sheets are inflated at tens of
-  kPa (the paper's networks run below 100 kPa); seams give way long before.
+- what seams plausibly hold is ``fabrication.plausibility`` (a warning above 100 kPa).
 """
 
 from __future__ import annotations
@@ -19,7 +18,7 @@ from typing import Any
 from tubenet_cli.design.layout import Design
 from tubenet_cli.design.resolve import Finding
 
-__all__ = ["P_STAR_MIN", "MAX_PRESSURES", "HIGH_PRESSURE", "pressure_findings", "lowest_pressure"]
+__all__ = ["P_STAR_MIN", "MAX_PRESSURES", "pressure_findings", "lowest_pressure"]
 
 P_STAR_MIN = 1e-6
 """The smallest P* = P W^3/B+ the solver starts from (``physics.continuation.P_MIN``)."""
@@ -28,23 +27,16 @@ MAX_PRESSURES = 10_000
 """The most pressures one design (values and sweep together) or one ``-p`` list holds:
 each costs a prediction and a JSON block (100 000 took 83 s and 3.7 GB)."""
 
-HIGH_PRESSURE = 1e6
-"""Pa: a gauge pressure above which no heat-sealed thin-sheet network is plausible."""
-
 
 def lowest_pressure(design: Design) -> float:
     """The smallest gauge pressure (Pa) at which every tube has P* >= :data:`P_STAR_MIN`."""
     return max(tube.pressure(P_STAR_MIN) for tube in design.network.tubes)
 
 
-def _kpa(pressure: float) -> str:
-    return f"{pressure / 1e3:.4g} kPa"
-
-
 def pressure_findings(
     design: Design, pressures: Sequence[float], path: tuple[Any, ...] = ("pressures",)
 ) -> list[Finding]:
-    """One finding per pressure outside what the model answers or a sheet holds."""
+    """One finding per pressure the model cannot answer (see the module docstring)."""
     out: list[Finding] = []
     if len(pressures) > MAX_PRESSURES:
         out.append(
@@ -65,16 +57,6 @@ def pressure_findings(
                     f"{p:.3g} Pa gives P* below {P_STAR_MIN:g} on some tube, where the model"
                     f" cannot start (the network is flat there): use at least {lowest:.3g} Pa",
                     "error",
-                )
-            )
-        elif p > HIGH_PRESSURE:
-            out.append(
-                Finding(
-                    path,
-                    f"{_kpa(p)} is far above what heat-sealed thin sheets hold (networks run"
-                    f" at tens of kPa; above {_kpa(HIGH_PRESSURE)} seams give way): check the"
-                    " unit",
-                    "warning",
                 )
             )
     return out

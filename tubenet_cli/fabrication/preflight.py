@@ -6,7 +6,9 @@
    errors, typical ranges warnings; travel height above the seal height,
    park height above the travel height, firmware temperature below the
    board's heater limit);
-2. rules on the design's own seams (zero-length extra seams);
+2. rules on the design's own seams (zero-length extra seams) and the
+   plausibility warnings (``plausibility``: a pressure above what heat-sealed
+   seams hold, a weld outside every sheet outline);
 3. the seam pattern's geometry and airtightness (``airtight.check_pattern``:
    channels, crossings, tip spacing, pockets, narrow passages, bed fit of
    the whole job, leads included);
@@ -31,6 +33,7 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication.airtight import check_pattern
 from tubenet_cli.fabrication.gcode import check_gcode, gcode_text
 from tubenet_cli.fabrication.pattern import SeamPattern
+from tubenet_cli.fabrication.plausibility import pressure_problems, weld_problems
 from tubenet_cli.fabrication.rig_limits import rig_problems
 from tubenet_cli.fabrication.rrf_dialect import RRF, Dialect
 from tubenet_cli.fabrication.seams import seam_pattern
@@ -77,30 +80,6 @@ def seam_rule_problems(design: Design) -> list[Problem]:
     return out
 
 
-def outline_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
-    """Extra seams that run outside the sheet's outline: welded in the air (a warning)."""
-    from shapely.geometry import Point
-
-    out = []
-    extra = [k for k, kind in enumerate(pattern.seam_kinds) if kind == "extra"]
-    for i, k in enumerate(extra):
-        seam = pattern.seams[k]
-        outside = seam.difference(pattern.outline).length
-        if outside <= pattern.seam_width:
-            continue
-        beyond = max(Point(xy).distance(pattern.outline) for xy in seam.coords)
-        out.append(
-            Problem(
-                design.source,
-                f"network.extra_seams[{i}]",
-                f"{outside:.4g} mm of this weld lies outside the sheet's outline (up to"
-                f" {beyond:.4g} mm beyond it): that part is welded where there is no sheet",
-                severity="warning",
-            )
-        )
-    return out
-
-
 def preflight(design: Design, dialect: Dialect = RRF, *, text: bool = True) -> Preflight:
     """Run every fabrication check of ``design``; see the module docstring.
 
@@ -110,7 +89,8 @@ def preflight(design: Design, dialect: Dialect = RRF, *, text: bool = True) -> P
     """
     problems = rig_problems(design) + seam_rule_problems(design)
     pattern = seam_pattern(design)
-    problems += check_pattern(design, pattern) + outline_problems(design, pattern)
+    problems += pressure_problems(design) + weld_problems(design, pattern)
+    problems += check_pattern(design, pattern)
     plan = program = None
     if not any(p.severity == "error" for p in problems):
         try:

@@ -1,0 +1,277 @@
+"""The radial layout (``network.layout: radial``) in ``validate``, ``predict``, ``svg``, ``gcode``.
+
+Each strip command hands a radial file to the function here of the same
+name; options mean the same. Errors print as ``file:line:col: key: message``
+on stderr (exit 1) and nothing is written.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import sys
+
+import click
+
+from tubenet_cli.cli.common import emit, output_format, warn, write_file
+from tubenet_cli.design.errors import DesignError, Problem
+from tubenet_cli.design.radial import RadialDesign, is_radial_file
+
+__all__ = [
+    "is_radial_file",
+    "radial_check",
+    "radial_design",
+    "radial_predict",
+    "radial_svg",
+    "radial_gcode",
+]
+
+
+def _fabrication(design: RadialDesign, text: bool):
+    from tubenet_cli.design.loader import locate_problems
+    from tubenet_cli.fabrication.radial_preflight import radial_preflight
+
+    result = radial_preflight(design, text=text)
+    return result, locate_problems(list(result.problems))
+
+
+def radial_check(path: str, targets: bool = False) -> tuple[list[Problem], tuple]:
+    """Every problem of a radial design file and its free parameters (as ``check_file``).
+
+    The loader's problems, the fabrication checks', and with ``targets`` one error
+    per missed target. A goal is checked with the representative value of each free
+    parameter (``design.goal.default_values``).
+    """
+    from tubenet_cli.design.free import substitute
+    from tubenet_cli.design.goal import default_values, read_goal
+    from tubenet_cli.design.radial import load_radial_data
+
+    try:
+        goal = read_goal(path)
+        data = substitute(goal.data, goal.free, default_values(goal)) if goal.free else goal.data
+        design, warnings = load_radial_data(data, goal.positions, goal.source)
+    except DesignError as error:
+        return error.problems, ()
+    if goal.free:
+        return [], goal.free
+    problems = warnings + _fabrication(design, text=False)[1]
+    if targets and design.strip.targets:
+        from tubenet_cli.intent.radial_targets import cone_targets
+        from tubenet_cli.intent.report import missed_problems
+
+        problems += missed_problems(cone_targets(design), goal)
+    return problems, ()
+
+
+def _load_or_exit(path: str, model_range_errors: bool = False) -> RadialDesign:
+    """The design, its warnings on stderr; on errors print them and exit 1.
+
+    With ``model_range_errors`` (``predict``) stiffness outside the cross-section
+    model is an error, as for strips (``common.load_or_exit``).
+    """
+    import dataclasses
+
+    from tubenet_cli.design.checks import model_range_findings
+    from tubenet_cli.design.radial import load_radial, spoke_words
+
+    try:
+        design, warnings = load_radial(path)
+    except DesignError as error:
+        for problem in error.problems:
+            warn(str(problem))
+        sys.exit(1)
+    outside = set()
+    if model_range_errors:
+        outside = {spoke_words(f.message) for f in model_range_findings(design.strip)}
+    refused = 0
+    for problem in warnings:
+        if problem.message in outside:
+            problem = dataclasses.replace(problem, severity="error")
+            refused += 1
+        warn(str(problem))
+    if refused:
+        warn(f"{design.source}: outside the cross-section model; nothing predicted")
+        sys.exit(1)
+    return design
+
+
+def _checked_or_exit(design: RadialDesign, what: str, text: bool):
+    result, problems = _fabrication(design, text)
+    for problem in problems:
+        warn(str(problem))
+    errors = sum(p.severity == "error" for p in problems)
+    if errors:
+        warn(f"{design.source}: {errors} error(s); no {what} written")
+        sys.exit(1)
+    return result
+
+
+def radial_predict(
+    design_file: str,
+    pressures: list[float] | None,
+    options: dict,
+) -> None:
+    """``tubenet predict`` of a radial design: table, JSON or CSV; plot; 3-D export."""
+    from tubenet_cli.cli.tables import destination, render
+    from tubenet_cli.network.cone import predict_cone
+    from tubenet_cli.network.cone_report import cone_csv, cone_dict, cone_tables
+    from tubenet_cli.physics import SolverError
+
+    output = options.get("output")
+    fmt = output_format(output, options.get("as_json", False), options.get("as_csv", False))
+    design = _load_or_exit(design_file, model_range_errors=True)
+    from tubenet_cli.fabrication.preflight import as_warnings
+
+    for problem in as_warnings(_fabrication(design, text=False)[1]):
+        warn(str(problem))
+    chosen = pressures if pressures is not None else list(design.pressures)
+    export_file, plot3d = options.get("export_file"), options.get("plot3d_file")
+    if export_file and len(chosen) != 1:
+        raise click.UsageError(
+            f"--export writes one shape: give exactly one --pressure (got {len(chosen)} pressures)"
+        )
+    try:
+        prediction = predict_cone(
+            design,
+            chosen,
+            contact_model=options.get("contact_model", "rod"),
+            direct=bool(options.get("direct", False)),
+        )
+    except SolverError as error:
+        raise click.ClickException(f"the cross-section solver failed: {error}") from None
+    from tubenet_cli.intent.radial_targets import cone_targets
+    from tubenet_cli.intent.report import TARGET_HEADERS, target_rows, targets_to_dicts
+    from tubenet_cli.network.report import TableSpec
+
+    results = cone_targets(design, contact_model=options.get("contact_model", "rod"))
+    _write_figures(prediction, design, options.get("plot_file"), export_file, plot3d)
+    if fmt == "json":
+        data = cone_dict(prediction, design)
+        data["targets"] = targets_to_dicts(results)
+        text = json.dumps(data, indent=2) + "\n"
+    elif fmt == "csv":
+        text = cone_csv(prediction)
+    else:
+        tables = cone_tables(prediction)
+        if results:
+            rows = target_rows(results)
+            tables.append(TableSpec("targets", TARGET_HEADERS, rows, keys=1, left=(0, 2, 3, 4)))
+        text = render(tables, destination(output, options.get("wide", False)))
+    emit(text, output)
+    for state in prediction.states:
+        if state.folds_back or state.steep:
+            warn(
+                f"{design.source}: warning: at {state.pressure / 1e3:.4g} kPa the contraction grows"
+                " so fast outwards that the circles shrink with rho (dR/drho < 0): the surface"
+                " turns back beyond a cylinder, outside the cone picture"
+                + (" (|dR/drho| > 1: the meridian cannot keep its length)" if state.steep else "")
+            )
+
+
+def _write_figures(prediction, design, plot_file, export_file, plot3d_file) -> None:  # type: ignore[no-untyped-def]
+    from tubenet_cli.network.cone_mesh import cone_mesh, write_profile_plot
+
+    if plot_file:
+        kind = os.path.splitext(plot_file)[1].lower().lstrip(".")
+        write_file(plot_file, write_profile_plot(list(prediction.states), design.name, kind))
+        warn(f"wrote {plot_file}")
+    if not (export_file or plot3d_file):
+        return
+    state = prediction.states[-1]
+    mesh = cone_mesh(state)
+    kpa = f"{state.pressure / 1e3:.4g} kPa"
+    if export_file:
+        from tubenet_cli.network.cone_mesh import cone_export
+        from tubenet_cli.network.surface import EXPORT_FORMATS
+
+        kind = EXPORT_FORMATS[os.path.splitext(export_file)[1].lower()]
+        unit = "m" if kind == "glb" else "mm"
+        write_file(export_file, cone_export(mesh, kind))
+        warn(f"wrote {export_file} (the cone at {kpa}, {unit})")
+    if plot3d_file:
+        from tubenet_cli.network.view3d import render_3d
+
+        kind = os.path.splitext(plot3d_file)[1].lower().lstrip(".")
+        write_file(plot3d_file, render_3d([mesh], f"{design.name} at {kpa}", kind))
+        warn(f"wrote {plot3d_file}: 3-D view at {kpa}")
+
+
+def radial_svg(design_file: str, output: str | None, layer: str | None) -> None:
+    """``tubenet svg`` of a radial design (the same layers as a strip's)."""
+    from tubenet_cli.fabrication.svg import write_svg
+
+    design = _load_or_exit(design_file)
+    pattern = _checked_or_exit(design, "SVG", text=False).pattern
+    buffer = io.StringIO()
+    notes = (
+        f"recto (top, facing the iron): {design.strip.recto.name}",
+        f"verso (bottom, on the bed): {design.strip.verso.name}",
+        "cross at the centre: the pattern's (0, 0)",
+    )
+    write_svg(buffer, pattern, layers=[layer] if layer else None, title=design.name, notes=notes)
+    emit(buffer.getvalue(), output)
+    if output:
+        warn(f"wrote {output}")
+
+
+def radial_gcode(
+    design_file: str, output: str | None, preview: str | None, kind: str | None
+) -> None:
+    """``tubenet gcode`` of a radial design (circles as polylines, chord error <= 0.05 mm)."""
+    from tubenet_cli.fabrication.gcode import format_duration
+    from tubenet_cli.fabrication.preview import preview_svg
+
+    design = _load_or_exit(design_file)
+    checked = _checked_or_exit(design, "G-code", text=True)
+    plan, text = checked.plan, checked.gcode
+    assert plan is not None and text is not None
+    image: str | bytes | None = None
+    if kind == "svg":
+        image = preview_svg(plan, title=f"{design.name}: toolpath")
+    elif kind == "png":
+        from tubenet_cli.fabrication.preview_png import preview_png
+
+        image = preview_png(plan, title=design.name)
+    emit(text, output)
+    if image is not None and preview is not None:
+        write_file(preview, image)
+    warn(
+        f"{design.name}: {len(plan.strokes)} strokes x {plan.settings.passes} pass(es), "
+        f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "
+        f"estimated {format_duration(plan.estimated_time)}"
+    )
+    if output:
+        warn(f"wrote {output}" + (f" and {preview}" if preview else ""))
+
+
+def radial_design(goal, output: str | None, say) -> None:  # type: ignore[no-untyped-def]
+    """``tubenet design`` of a radial goal: write the solved design, or exit 1 if a target is missed."""
+    from tubenet_cli.design.goal import solved_text
+    from tubenet_cli.intent.radial_targets import solve_radial_goal
+    from tubenet_cli.intent.report import header_comment, target_rows, with_header
+    from tubenet_cli.physics import SolverError
+
+    say(f"{len(goal.free)} free parameter(s): " + ", ".join(p.key for p in goal.free))
+    try:
+        values, results, count = solve_radial_goal(goal, progress=say)
+    except DesignError as error:
+        for problem in error.problems:
+            warn(str(problem))
+        sys.exit(1)
+    except SolverError as error:
+        raise click.ClickException(f"the cross-section solver failed: {error}") from None
+    for row in target_rows(results):
+        say(f"{row[0]}: {row[2]}; achieved {row[3]}, margin {row[4]}")
+    if not all(r.ok for r in results):
+        from tubenet_cli.intent.report import missed_problems
+
+        for problem in missed_problems(results, goal):
+            warn(str(problem))
+        warn(f"{goal.source}: no design written")
+        sys.exit(1)
+    text = with_header(solved_text(goal, values), header_comment(results, goal.source, count))
+    emit(text, output)
+    say(f"all {len(results)} target(s) met; {count} candidates")
+    if output:
+        warn(f"wrote {output}")
