@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import io
 import os
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 __all__ = [
+    "Data",
     "OutputWriteError",
     "all_or_nothing",
     "after_commit",
@@ -21,12 +22,37 @@ __all__ = [
 ]
 
 
+Data = str | bytes | Iterable[str]
+"""What an output holds: text, bytes, or text in chunks (written as they come: a
+large JSON document streamed by ``json.JSONEncoder.iterencode``, never one string)."""
+
+
+def _write(handle: Any, data: Data) -> None:
+    if isinstance(data, (str, bytes)):
+        handle.write(data)
+        return
+    pending: list[str] = []  # chunks joined into 64 kB writes (an encoder yields tiny ones)
+    size = 0
+    for chunk in data:
+        pending.append(chunk)
+        size += len(chunk)
+        if size >= 1 << 16:
+            handle.write("".join(pending))
+            pending.clear()
+            size = 0
+    handle.write("".join(pending))
+
+
+def _mode(data: Data) -> str:
+    return "wb" if isinstance(data, bytes) else "w"
+
+
 class _Pending:
     """What a command has produced so far: files, stdout text, messages for after the write."""
 
     def __init__(self) -> None:
-        self.files: list[tuple[str | os.PathLike[str], str | bytes]] = []
-        self.stdout: list[str | bytes] = []
+        self.files: list[tuple[str | os.PathLike[str], Data]] = []
+        self.stdout: list[Data] = []
         self.after: list[Callable[[], None]] = []
 
 
@@ -74,17 +100,14 @@ def _commit(pending: _Pending) -> None:
         callback()
 
 
-def _to_stdout(text: str | bytes) -> None:
+def _to_stdout(text: Data) -> None:
     import sys
 
-    if isinstance(text, bytes):
-        sys.stdout.buffer.write(text)
-    else:
-        sys.stdout.write(text)
+    _write(sys.stdout.buffer if isinstance(text, bytes) else sys.stdout, text)
     sys.stdout.flush()
 
 
-def write_stdout(text: str | bytes) -> None:
+def write_stdout(text: Data) -> None:
     """Print the requested output on stdout (held until the end inside :func:`all_or_nothing`)."""
     if _PENDING:
         _PENDING[-1].stdout.append(text)
@@ -100,7 +123,7 @@ def after_commit(callback: Callable[[], None]) -> None:
         callback()
 
 
-def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
+def write_atomic(path: str | os.PathLike[str], data: Data) -> None:
     """Write ``data`` to ``path`` through a temporary file and a rename (:func:`write_all`).
 
     The target is either left untouched or replaced by the complete content;
@@ -114,7 +137,7 @@ def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
     write_all([(path, data)])
 
 
-def write_all(files: Sequence[tuple[str | os.PathLike[str], str | bytes]]) -> None:
+def write_all(files: Sequence[tuple[str | os.PathLike[str], Data]]) -> None:
     """Write every (path, data) or none: all to temporary files first, then every rename.
 
     A failure while writing (a read-only folder, a full disk) removes the
@@ -124,7 +147,7 @@ def write_all(files: Sequence[tuple[str | os.PathLike[str], str | bytes]]) -> No
     import tempfile
 
     staged: list[tuple[str, Path]] = []
-    devices: list[tuple[Path, str | bytes]] = []
+    devices: list[tuple[Path, Data]] = []
     try:
         for path, data in files:
             target = Path(path)
@@ -134,8 +157,8 @@ def write_all(files: Sequence[tuple[str | os.PathLike[str], str | bytes]]) -> No
             try:
                 fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
                 staged.append((tmp, target))
-                with os.fdopen(fd, "wb" if isinstance(data, bytes) else "w") as handle:
-                    handle.write(data)
+                with os.fdopen(fd, _mode(data)) as handle:
+                    _write(handle, data)
             except OSError as error:  # named by its target, not by the temporary file
                 raise OSError(error.errno, error.strerror, str(target)) from None
         umask = os.umask(0)
@@ -149,8 +172,8 @@ def write_all(files: Sequence[tuple[str | os.PathLike[str], str | bytes]]) -> No
                 os.unlink(tmp)
         raise
     for target, data in devices:
-        with open(target, "wb" if isinstance(data, bytes) else "w") as handle:
-            handle.write(data)
+        with open(target, _mode(data)) as handle:
+            _write(handle, data)
 
 
 def figure_bytes(figure: Any, file_type: str, **options: Any) -> bytes:

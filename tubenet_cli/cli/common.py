@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import click
@@ -11,7 +12,7 @@ from tubenet_cli.cli.paths import PathError
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication.pattern import SeamPattern
-from tubenet_cli.io import after_commit, write_atomic, write_stdout
+from tubenet_cli.io import Data, after_commit, write_atomic, write_stdout
 
 if TYPE_CHECKING:
     from tubenet_cli.fabrication.preflight import Preflight
@@ -160,7 +161,7 @@ def fabrication_warnings(design: Design) -> None:
         warn(str(problem))
 
 
-def emit(text: str | bytes, output: str | None) -> None:
+def emit(text: Data, output: str | None) -> None:
     """Write generated output to ``output`` atomically, or to stdout if None.
 
     Call only once generation has succeeded, so nothing is half-written.
@@ -169,7 +170,7 @@ def emit(text: str | bytes, output: str | None) -> None:
 
 
 def write_files(
-    files: list[tuple[str, str | bytes]], main: tuple[str | bytes, str | None] | None = None
+    files: Sequence[tuple[str, Data]], main: tuple[Data, str | None] | None = None
 ) -> None:
     """Write every file (and ``main``, the requested output: to its file or stdout).
 

@@ -6,6 +6,7 @@ progress bar of long sweeps go to stderr.
 
 from __future__ import annotations
 
+import itertools
 import json
 import sys
 
@@ -24,6 +25,7 @@ from tubenet_cli.cli.common import (
     wrote,
 )
 from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.io import Data
 
 __all__ = ["predict_command", "COMMANDS"]
 
@@ -213,19 +215,23 @@ def predict_command(
             write_plot(prediction, design, plot_file)  # held: written with the other outputs
             wrote(f"wrote {plot_file}")
         write_shapes(prediction, design, export_file, plot3d_file)
+    body: Data
     if fmt == "json":
         data = to_dict(prediction)
         data["targets"] = targets_to_dicts(results)
-        text = json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+        # streamed: chunks written as they come (a 10 000-pressure sweep is 70 MB of JSON)
+        encoder = json.JSONEncoder(indent=2, ensure_ascii=False)
+        body = itertools.chain(encoder.iterencode(data), ["\n"])
     elif fmt == "csv":
-        text = to_csv(prediction)
+        body = to_csv(prediction)
     else:
         text = _render_tables(prediction, output, wide)
         if results:
             from tubenet_cli.cli.tables import destination, render
 
             text += render([_targets_table(results)], destination(output, wide))
-    emit(text, output)
+        body = text
+    emit(body, output)
     # short tubes were reported by the loader's checks, with their line (same wording)
     for line in warning_lines(prediction, skip=("short-tubes",)):
         warn(_wrapped(line))
