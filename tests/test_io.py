@@ -1,5 +1,6 @@
 import os
 import stat
+from pathlib import Path
 
 import pytest
 
@@ -47,3 +48,44 @@ def test_a_special_file_is_written_in_place_not_replaced(tmp_path):
     assert received == ["through the pipe\n"]
     assert stat.S_ISFIFO(fifo.stat().st_mode)  # still the FIFO, not a regular file
     assert [p.name for p in tmp_path.iterdir()] == ["pipe"]  # no temporary left
+
+
+def test_write_all_writes_every_file_or_none(tmp_path):
+    from tubenet_cli.io import write_all
+
+    first, second = tmp_path / "a.txt", tmp_path / "missing" / "b.txt"
+    first.write_text("old\n")
+    with pytest.raises(OSError) as error:
+        write_all([(first, "new\n"), (second, "b\n")])
+    assert error.value.filename == str(second)  # named by its target, not the temporary
+    assert first.read_text() == "old\n"  # the first target untouched: none was renamed
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.txt"]  # no temporary left
+    write_all([(first, "new\n"), (tmp_path / "c.txt", (c for c in ["x" * 70_000, "y\n"]))])
+    assert first.read_text() == "new\n"
+    assert (tmp_path / "c.txt").read_text() == "x" * 70_000 + "y\n"  # chunks, in order
+
+
+def test_all_or_nothing_holds_outputs_until_the_command_succeeds(tmp_path):
+    from tubenet_cli.io import all_or_nothing
+
+    target = tmp_path / "out.txt"
+    with pytest.raises(RuntimeError), all_or_nothing():
+        write_atomic(target, "half\n")
+        assert not target.exists()  # held, not written
+        raise RuntimeError("the command fails after its first output")
+    assert not target.exists()
+    with all_or_nothing():
+        write_atomic(target, "whole\n")
+    assert target.read_text() == "whole\n"
+
+
+def test_predict_json_streamed_is_json_dumps(tmp_path):
+    import json
+
+    from click.testing import CliRunner
+
+    from tubenet_cli.cli import main
+
+    design = Path(__file__).resolve().parent.parent / "designs" / "finger.yaml"
+    out = CliRunner().invoke(main, ["predict", str(design), "--json"]).stdout
+    assert out == json.dumps(json.loads(out), indent=2, ensure_ascii=False) + "\n"
