@@ -238,6 +238,11 @@ def load_network(
         b_eff = _b_eff(chain, arc, kappa0, design.network.length, notes)
     except ConvergenceError as error:
         raise LoadError(str(error)) from None
+    except (np.linalg.LinAlgError, FloatingPointError):
+        raise LoadError(
+            "no equilibrium found: the chain's stiffness is singular at this pressure (seams"
+            " without bending stiffness to resist the load); try a lower pressure"
+        ) from None
     rows = tuple(_row(eq, base, chain.springs, flat, loading.direction) for eq in solved)
     crossing = [r.force for r in rows if chain.n > 2 and not LineString(r.vertices).is_simple]
     if crossing and not state.chain.closed:
