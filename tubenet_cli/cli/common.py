@@ -3,14 +3,16 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import click
 
+from tubenet_cli.cli.paths import PathError
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication.pattern import SeamPattern
-from tubenet_cli.io import write_atomic
+from tubenet_cli.io import Data, after_commit, write_atomic, write_stdout
 
 if TYPE_CHECKING:
     from tubenet_cli.fabrication.preflight import Preflight
@@ -24,10 +26,14 @@ __all__ = [
     "pattern_problems",
     "emit",
     "parse_file_value",
+    "check_option_pressures",
     "fabrication_warnings",
     "pressure_range_warnings",
     "warn",
     "write_file",
+    "write_files",
+    "written_error",
+    "wrote",
     "output_format",
 ]
 
@@ -132,12 +138,19 @@ def parse_file_value(text: str, annotation: object, option: str) -> float:
         raise click.BadParameter(f"{text!r}: {message}", param_hint=option) from None
 
 
-def pressure_range_warnings(design: Design, pressures, option: str = "--pressure") -> None:  # type: ignore[no-untyped-def]
-    """The design file's P* range check for pressures given on the command line (stderr)."""
+def check_option_pressures(design: Design, pressures, option: str = "--pressure") -> None:  # type: ignore[no-untyped-def]
+    """The design file's one pressure check (``checks.pressure_range_findings``) for
+    pressures given on the command line: a pressure the model cannot answer is a usage
+    error (exit 2), one beyond its range or implausible a warning (stderr)."""
     from tubenet_cli.design.checks import pressure_range_findings
 
     for finding in pressure_range_findings(design, pressures, ()):
+        if finding.severity == "error":
+            raise click.BadParameter(finding.message, param_hint=option)
         warn(f"warning: {option}: {finding.message}")
+
+
+pressure_range_warnings = check_option_pressures  # the name main's commands call
 
 
 def fabrication_warnings(design: Design) -> None:
@@ -148,27 +161,48 @@ def fabrication_warnings(design: Design) -> None:
         warn(str(problem))
 
 
-def emit(text: str | bytes, output: str | None) -> None:
+def emit(text: Data, output: str | None) -> None:
     """Write generated output to ``output`` atomically, or to stdout if None.
 
     Call only once generation has succeeded, so nothing is half-written.
     """
-    if output is None or output == "-":
-        if isinstance(text, bytes):
-            sys.stdout.buffer.write(text)
-        else:
-            sys.stdout.write(text)
-        sys.stdout.flush()
-    else:
-        write_file(output, text)
+    write_files([], (text, output))
+
+
+def write_files(
+    files: Sequence[tuple[str, Data]], main: tuple[Data, str | None] | None = None
+) -> None:
+    """Write every file (and ``main``, the requested output: to its file or stdout).
+
+    Inside a command (``paths.CheckedCommand``) the files are held and written
+    with every other output once the command has succeeded (all or none,
+    ``tubenet_cli.io.all_or_nothing``); stdout last.
+    """
+    to_stdout = main is not None and (main[1] is None or main[1] == "-")
+    if main is not None and not to_stdout:
+        files = [(str(main[1]), main[0]), *files]
+    try:
+        for path, data in files:
+            write_atomic(path, data)
+    except OSError as error:
+        raise PathError(written_error(error)) from None
+    if main is not None and to_stdout:
+        write_stdout(main[0])
+
+
+def written_error(error: OSError) -> str:
+    """The one-line message of an output that could not be written."""
+    return f"{error.filename or 'output'}: cannot write the file: {error.strerror or error}"
+
+
+def wrote(message: str) -> None:
+    """A ``wrote FILE`` note on stderr, printed once the file really is written."""
+    after_commit(lambda: warn(message))
 
 
 def write_file(path: str, data: str | bytes) -> None:
     """Write ``path`` atomically; a failure is a clean error naming the file."""
-    try:
-        write_atomic(path, data)
-    except OSError as error:
-        raise click.ClickException(f"cannot write {path}: {error.strerror or error}") from None
+    write_files([(path, data)])
 
 
 _EXTENSIONS = {".json": "json", ".csv": "csv", ".txt": "text"}

@@ -11,7 +11,8 @@ import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, pattern_problems, warn
+from tubenet_cli.cli.common import emit, pattern_problems, warn, wrote
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 from tubenet_cli.design.errors import DesignError
 
 __all__ = ["design_command", "COMMANDS"]
@@ -23,12 +24,12 @@ def _fail(problems) -> None:
     sys.exit(1)
 
 
-@click.command("design")
-@click.argument("goal_file", type=click.Path(exists=True, dir_okay=False))
+@click.command("design", cls=CheckedCommand)
+@click.argument("goal_file", type=InputPath("goal file"))
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("solved design", ("yaml",), None),
     default=None,
     help="Write the solved design to FILE (atomically) instead of stdout.",
 )
@@ -101,10 +102,35 @@ def design_command(goal_file: str, output: str | None, quiet: bool) -> None:
     errors = [p for p in problems if p.severity == "error"]
     if errors:
         _fail(errors + [_nothing(goal_file)])
+    _warn_straight_loads(design, goal_file)
     emit(text, output)
     say(f"all {len(solution.results)} target(s) met; {solution.evaluations} candidates")
     if output:
-        warn(f"wrote {output}")
+        wrote(f"wrote {output}")
+
+
+def _warn_straight_loads(design, goal_file: str) -> None:  # type: ignore[no-untyped-def]
+    """A load target met only by a chain pulled straight is met by the model, not the network."""
+    import math
+
+    from tubenet_cli.mechanics import LoadError, load_network, straight_from
+
+    for target in design.targets:
+        if target.load is None or target.pressure is None:
+            continue
+        case, force, direction = target.load
+        try:
+            result = load_network(design, target.pressure, case, [force], direction=direction)
+        except LoadError:
+            continue
+        if straight_from(result) is not None:
+            warn(
+                f"{goal_file}: warning: targets[{target.index}] ({target.name}): at"
+                f" {force:.4g} N ({case}"
+                + (f", {math.degrees(direction):.4g} deg" if case == "cantilever" else "")
+                + ") the chain is pulled straight: the span is its full length whatever the"
+                " design, and seams and sheets are not modelled to stretch or fail"
+            )
 
 
 def _rebase_schema(text: str, goal_file: str, output: str | None) -> str:

@@ -13,9 +13,22 @@ import sys
 
 import click
 
-from tubenet_cli.cli.common import emit, load_or_exit, output_format, pressure_range_warnings, warn
+from tubenet_cli.cli.common import (
+    check_option_pressures,
+    emit,
+    load_or_exit,
+    output_format,
+    warn,
+    wrote,
+)
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.values import AngleDegrees, check_count
 
 __all__ = ["load_command", "COMMANDS"]
+
+
+MAX_SELF_WEIGHT_TUBES = 500
+"""The most tubes ``--self-weight`` solves (500: about 10 s; 1000: a minute)."""
 
 
 def _force(text: str, hint: str) -> float:
@@ -47,9 +60,36 @@ def _force_range(text: str) -> list[float]:
         raise click.BadParameter(
             f"N must be a whole number >= 1, got {parts[2]!r}", param_hint="--force-range"
         )
+    check_count(count, "forces", "--force-range")
     if count == 1:
         return [lo]
     return [lo + (hi - lo) * k / (count - 1) for k in range(count)]
+
+
+def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
+    """The result with a note where the model stops meaning anything; a stroke fraction
+    the network meets at rest is refused (nothing is written)."""
+    import dataclasses
+
+    if stroke_fraction is not None and stroke_fraction * result.flat_length <= result.rest_span:
+        raise click.BadParameter(
+            f"{stroke_fraction:g} x flat length = {stroke_fraction * result.flat_length * 1e3:.4g}"
+            f" mm is below the span at F = 0 ({result.rest_span * 1e3:.4g} mm): use a fraction"
+            f" above {result.rest_span / result.flat_length:.4g}",
+            param_hint="--stroke-fraction",
+        )
+    from tubenet_cli.mechanics import straight_from
+
+    force = straight_from(result)
+    if force is None:
+        return result
+    note = (
+        f"from F = {force:.4g} N the chain is straight (its span is its arc length,"
+        f" {result.arc_length * 1e3:.4g} mm): the rows beyond repeat the straight chain;"
+        " seams and sheets are not modelled to stretch or fail, so the network may tear"
+        " before such a force"
+    )
+    return dataclasses.replace(result, notes=(*result.notes, note))
 
 
 def _table(result) -> str:
@@ -76,14 +116,16 @@ def _table(result) -> str:
     return "\n".join(line.rstrip() for line in buffer.getvalue().splitlines()) + "\n"
 
 
-@click.command("load")
-@click.argument("design_file", type=click.Path(exists=True, dir_okay=False))
+@click.command("load", cls=CheckedCommand)
+@click.argument("design_file", type=InputPath("design file"))
 @click.option(
     "-p",
     "--pressure",
+    "pressures",
     required=True,
+    multiple=True,
     metavar="PRESSURE",
-    help="Gauge pressure with its unit, e.g. 50kPa.",
+    help="Gauge pressure with its unit, e.g. 50kPa (one: a load case is solved at one pressure).",
 )
 @click.option(
     "--case",
@@ -108,10 +150,10 @@ def _table(result) -> str:
 )
 @click.option(
     "--direction",
-    type=float,
+    type=AngleDegrees(),
     default=None,
-    metavar="DEG",
-    help="cantilever: force direction in degrees from the clamped chord "
+    metavar="ANGLE",
+    help="cantilever: force direction (90deg, 1.5rad; a bare number is degrees) from the clamped chord "
     "(counter-clockwise; +90 points to the recto side)  [default: -90]",
 )
 @click.option(
@@ -121,10 +163,11 @@ def _table(result) -> str:
 )
 @click.option(
     "--gravity",
-    type=float,
+    type=AngleDegrees(),
     default=None,
-    metavar="DEG",
-    help="with --self-weight: direction of gravity in the load frame, degrees from +x "
+    metavar="ANGLE",
+    help="with --self-weight: direction of gravity in the load frame (-90deg; a bare number "
+    "is degrees) from +x "
     "(pull: from the first edge to the last)  [default: -90]",
 )
 @click.option(
@@ -139,20 +182,20 @@ def _table(result) -> str:
 @click.option(
     "--plot",
     "plot_file",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
     help="Also draw the loaded shapes and the force-displacement curve (.svg/.png).",
 )
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("output", ("json", "csv", "text"), "text"),
     default=None,
     help="Write to this file instead of stdout: .json gives JSON, .csv CSV, any other "
     "name the table.",
 )
 def load_command(
     design_file,
-    pressure,
+    pressures,
     case,
     forces,
     force_range,
@@ -182,8 +225,12 @@ def load_command(
     from tubenet_cli.units import QuantityError, parse_quantity
 
     fmt = output_format(output, as_json, as_csv)
-    if plot_file and not plot_file.lower().endswith((".svg", ".png")):
-        raise click.BadParameter("the plot file must end in .svg or .png", param_hint="--plot")
+    if len(pressures) > 1:
+        raise click.BadParameter(
+            f"one pressure per run (got {', '.join(pressures)}): a load case is solved at one",
+            param_hint="--pressure",
+        )
+    pressure = pressures[0]
     try:
         p = parse_quantity(pressure, "pressure")
     except QuantityError as error:
@@ -196,6 +243,7 @@ def load_command(
     values += _force_range(force_range) if force_range else []
     if not values:
         raise click.UsageError("give --force (repeatable) and/or --force-range")
+    check_count(len(values), "forces", "--force")
     if stroke_fraction is not None and not 0 < stroke_fraction <= 1:
         raise click.BadParameter("use a fraction in (0, 1]", param_hint="--stroke-fraction")
     if stroke_fraction is not None and case != "pull":
@@ -207,18 +255,28 @@ def load_command(
         raise click.UsageError("--gravity needs --self-weight")
     gravity = -90.0 if gravity is None else gravity
     design = load_or_exit(design_file)
-    pressure_range_warnings(design, [p])
-    try:
-        result = load_network(
-            design,
-            p,
-            case,
-            values,
-            direction=math.radians(direction),
-            self_weight=self_weight,
-            gravity=math.radians(gravity),
-            stroke_fraction=stroke_fraction,
+    check_option_pressures(design, [p], "--pressure")
+    tubes = len(design.network.tubes)
+    if self_weight and tubes > MAX_SELF_WEIGHT_TUBES:
+        raise click.UsageError(
+            f"--self-weight: {design_file} has {tubes} tubes; the weighted chain is solved for"
+            f" at most {MAX_SELF_WEIGHT_TUBES} (its solve grows as the cube of the tube count"
+            " near a fold: minutes for a thousand)"
         )
+    from tubenet_cli.cli.progress import progress
+
+    try:
+        with progress(f"solving {len(values)} forces", 0, 0 if len(values) >= 1000 else 1):
+            result = load_network(
+                design,
+                p,
+                case,
+                values,
+                direction=math.radians(direction),
+                self_weight=self_weight,
+                gravity=math.radians(gravity),
+                stroke_fraction=stroke_fraction,
+            )
     except LoadError as error:
         if error.problems:
             from tubenet_cli.design.errors import Problem
@@ -235,7 +293,8 @@ def load_command(
         from tubenet_cli.mechanics.plot import write_load_plot
 
         write_load_plot(result, plot_file)
-        warn(f"wrote {plot_file}")
+        wrote(f"wrote {plot_file}")
+    result = _checked(result, stroke_fraction)
     text = to_json(result) if fmt == "json" else to_csv(result) if fmt == "csv" else _table(result)
     emit(text, output)
     for note in result.notes:

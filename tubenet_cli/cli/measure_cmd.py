@@ -17,6 +17,7 @@ import re
 import click
 
 from tubenet_cli.cli.common import emit
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
 __all__ = ["measure_group", "COMMANDS"]
 
@@ -74,7 +75,12 @@ def _entry_options(func):  # type: ignore[no-untyped-def]
                 help="Heat-sealable sheet, or a patch material.",
             ),
             click.option("--json", "as_json", is_flag=True, help="Print JSON instead of YAML."),
-            click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE."),
+            click.option(
+                "-o",
+                "--output",
+                type=OutputPath("material entry", ("yaml", "json"), "yaml"),
+                help="Write to FILE (.yaml, or .json with --json).",
+            ),
         ]
     ):
         func = option(func)
@@ -99,6 +105,16 @@ def _density_option(func):  # type: ignore[no-untyped-def]
     )(func)
 
 
+def _as_json(as_json: bool, output: str | None) -> bool:
+    """JSON when asked for or when ``-o`` ends in .json; YAML otherwise (a .yaml name and --json clash)."""
+    from tubenet_cli.cli.paths import extension_format
+
+    implied = extension_format(output) if output and output != "-" else None
+    if as_json and implied == "yaml":
+        raise click.UsageError(f"--json contradicts -o {output}: use a .json name or drop --json")
+    return as_json or implied == "json"
+
+
 def _measured_json(m) -> dict[str, float]:  # type: ignore[no-untyped-def]
     return {"value": m.value, "sigma": m.sigma}
 
@@ -120,7 +136,7 @@ def _emit_result(result, inputs, thickness, name, description, weldable, as_json
         weldable,
         areal_density=inputs["areal_density"]["value"],
     )
-    if as_json:
+    if _as_json(as_json, output):
         payload = {
             "method": result.method,
             "bending_stiffness_mNm": result.bending_stiffness * 1e3,
@@ -156,7 +172,7 @@ def measure_group() -> None:
     """
 
 
-@measure_group.command("cantilever")
+@measure_group.command("cantilever", cls=CheckedCommand)
 @click.option(
     "--overhang",
     required=True,
@@ -201,7 +217,7 @@ def cantilever_command(
     _emit_result(result, inputs, thickness, name, description, weldable, as_json, output, source)
 
 
-@measure_group.command("ribbon")
+@measure_group.command("ribbon", cls=CheckedCommand)
 @click.option(
     "--frequency",
     required=True,
@@ -248,8 +264,8 @@ def ribbon_command(
     _emit_result(result, inputs, thickness, name, description, weldable, as_json, output, source)
 
 
-@measure_group.command("fit")
-@click.argument("data_file", type=click.Path(exists=True, dir_okay=False, allow_dash=True))
+@measure_group.command("fit", cls=CheckedCommand)
+@click.argument("data_file", type=InputPath("data file", allow_dash=True))
 @click.option("--width", type=MeasuredParam("length"), help="Tube width W for every row.")
 @click.option(
     "--thickness-plus", type=MeasuredParam("length"), required=True, help="Stiff sheet thickness."
@@ -261,7 +277,12 @@ def ribbon_command(
     "--name", default="my-sheet", show_default=True, help="Entries NAME-plus, NAME-minus."
 )
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of YAML.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write to FILE.")
+@click.option(
+    "-o",
+    "--output",
+    type=OutputPath("material entries", ("yaml", "json"), "yaml"),
+    help="Write to FILE (.yaml, or .json with --json).",
+)
 def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json, output):  # type: ignore[no-untyped-def]
     """Fit B+ and B+/B- to junction angles or curvatures measured at several pressures.
 
@@ -276,12 +297,21 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
     from tubenet_cli.measure.entry import entry_dict, material_entry_yaml
     from tubenet_cli.measure.fit import fit_sheets, read_fit_data
 
-    text = click.open_file(data_file).read()
+    text = _read_text(data_file)
     try:
         data = read_fit_data(text, data_file, None if width is None else width.value)
-        fit = fit_sheets(data)
+        from tubenet_cli.cli.progress import progress
+
+        rows = len(data.pressure)
+        with progress(f"fitting {rows} measurements", 0, 0 if rows >= 500 else 1):
+            fit = fit_sheets(data)
     except ValueError as error:
         raise click.ClickException(str(error)) from None
+    except (OverflowError, FloatingPointError, ZeroDivisionError):
+        raise click.ClickException(
+            f"{data_file}: the cross-section model cannot be fitted to these values "
+            "(check the units of the header)"
+        ) from None
     _warn_beyond_contact(data, fit)
     _warn_undetermined(fit)
     what = "junction angles" if fit.observable == "phi" else "network curvatures"
@@ -304,7 +334,7 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
             "soft sheet (fit)",
         ),
     }
-    if as_json:
+    if _as_json(as_json, output):
         payload = {
             "observable": fit.observable,
             "points": fit.points,
@@ -330,6 +360,32 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
         emit(json.dumps(payload, indent=2) + "\n", output)
     else:
         emit(material_entry_yaml(entries, f"tubenet measure fit {data_file}"), output)
+
+
+def _read_text(path: str) -> str:
+    """The CSV's text (``-``: stdin); binary or non-UTF-8 data is one clear error."""
+    import sys
+
+    from tubenet_cli.cli.paths import PathError
+
+    try:
+        if path == "-":
+            raw = sys.stdin.buffer.read(20_000_001)
+        else:
+            with open(path, "rb") as handle:
+                raw = handle.read(20_000_001)
+    except OSError as error:
+        raise PathError(f"{path}: cannot read the data file: {error.strerror or error}") from None
+    if len(raw) > 20_000_000:
+        raise click.ClickException(f"{path}: larger than 20 MB: not a table of measurements")
+    if b"\x00" in raw:
+        raise click.ClickException(f"{path}: not a text file (contains NUL bytes): expected a CSV")
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise click.ClickException(
+            f"{path}: not UTF-8 text (byte {error.start}): expected a CSV of numbers"
+        ) from None
 
 
 def _warn_undetermined(fit) -> None:  # type: ignore[no-untyped-def]

@@ -6,6 +6,7 @@ progress bar of long sweeps go to stderr.
 
 from __future__ import annotations
 
+import itertools
 import json
 import sys
 
@@ -13,6 +14,7 @@ import click
 
 from tubenet_cli.cli.common import (
     MODEL_RANGE_ERRORS,
+    check_option_pressures,
     emit,
     fabrication_warnings,
     load_or_exit,
@@ -20,11 +22,15 @@ from tubenet_cli.cli.common import (
     parse_file_value,
     pressure_range_warnings,
     warn,
+    wrote,
 )
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.io import Data
 
 __all__ = ["predict_command", "COMMANDS"]
 
 PROGRESS_FROM = 8  # pressures: show a progress bar (stderr, terminals only) from this many
+DRAW_SPINNER_FROM = 500  # tubes: a spinner while the plots and 3-D files are drawn (seconds)
 
 
 def _parse_pressures(values: tuple[str, ...]) -> list[float] | None:
@@ -62,8 +68,8 @@ def _wrapped(line: str) -> str:
     return textwrap.fill(line, width=max(width, 40), subsequent_indent="    ")
 
 
-@click.command("predict")
-@click.argument("design_file", type=click.Path(exists=True, dir_okay=False))
+@click.command("predict", cls=CheckedCommand)
+@click.argument("design_file", type=InputPath("design file"))
 @click.option(
     "-p",
     "--pressure",
@@ -78,14 +84,14 @@ def _wrapped(line: str) -> str:
 @click.option(
     "--plot",
     "plot_file",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
     help="Also draw the cross-sections (shapes that cannot be reached marked in red) and "
     "phi, curvature and L/L0 against pressure (.svg or .png).",
 )
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("output", ("json", "csv", "text"), "text"),
     default=None,
     help="Write to this file instead of stdout: .json gives JSON, .csv CSV, .txt (or any "
     "other name) the tables, plain and 100 columns wide.",
@@ -113,14 +119,14 @@ def _wrapped(line: str) -> str:
 @click.option(
     "--export",
     "export_file",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("3-D export", ("glb", "stl", "obj"), None, allow_dash=False),
     help="Write the inflated 3-D surface at the one pressure given, one closed (watertight) "
     "surface: .glb in metres (glTF's unit), .stl or .obj in mm.",
 )
 @click.option(
     "--plot-3d",
     "plot3d_file",
-    type=click.Path(dir_okay=False),
+    type=OutputPath("3-D view", ("png", "svg"), None, allow_dash=False),
     help="Draw the inflated 3-D surface (.png or .svg) at the one (or highest) pressure.",
 )
 def predict_command(
@@ -154,8 +160,6 @@ def predict_command(
     from tubenet_cli.physics import SolverError
 
     fmt = output_format(output, as_json, as_csv)
-    if plot_file and not plot_file.lower().endswith((".svg", ".png")):
-        raise click.BadParameter("the plot file must end in .svg or .png", param_hint="--plot")
     from tubenet_cli.cli.shape_hook import check_shape_options, write_shapes
 
     check_shape_options(export_file, plot3d_file)
@@ -169,12 +173,18 @@ def predict_command(
         return radial_predict(design_file, chosen, options)
     click.get_current_context().meta[MODEL_RANGE_ERRORS] = True  # refuse r outside the model
     design = load_or_exit(design_file)
+    if chosen:
+        check_option_pressures(design, chosen, "--pressure")
     fabrication_warnings(design)  # what `validate` and `gcode` would refuse, as warnings
     if chosen is not None:  # the file's own pressures were checked as it loaded
         pressure_range_warnings(design, chosen)
     if not (chosen if chosen is not None else design.pressures):
         raise click.UsageError("no pressures: give --pressure or list pressures in the design")
     count = len(chosen if chosen is not None else design.pressures)
+    if export_file and count != 1:  # before any work: nothing is written on a refusal
+        raise click.UsageError(
+            f"--export writes one shape: give exactly one --pressure (got {count} pressures)"
+        )
     try:
         if count >= PROGRESS_FROM and sys.stderr.isatty():
             from rich.console import Console
@@ -196,25 +206,34 @@ def predict_command(
         prediction = with_measured_sheets(prediction, design)  # the advice fits the sheet
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
-    if plot_file:
-        from tubenet_cli.network.plot import write_plot
+    from tubenet_cli.cli.progress import progress
 
-        write_plot(prediction, design, plot_file)
-        warn(f"wrote {plot_file}")
-    write_shapes(prediction, design, export_file, plot3d_file)
+    drawing = bool(plot_file or export_file or plot3d_file)
+    big = drawing and len(design.network.tubes) >= DRAW_SPINNER_FROM
+    with progress(f"drawing {len(design.network.tubes)} tubes", 0, 0 if big else 1):
+        if plot_file:
+            from tubenet_cli.network.plot import write_plot
+
+            write_plot(prediction, design, plot_file)  # held: written with the other outputs
+            wrote(f"wrote {plot_file}")
+        write_shapes(prediction, design, export_file, plot3d_file)
+    body: Data
     if fmt == "json":
         data = to_dict(prediction)
         data["targets"] = targets_to_dicts(results)
-        text = json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+        # streamed: chunks written as they come (a 10 000-pressure sweep is 70 MB of JSON)
+        encoder = json.JSONEncoder(indent=2, ensure_ascii=False)
+        body = itertools.chain(encoder.iterencode(data), ["\n"])
     elif fmt == "csv":
-        text = to_csv(prediction)
+        body = to_csv(prediction)
     else:
         text = _render_tables(prediction, output, wide)
         if results:
             from tubenet_cli.cli.tables import destination, render
 
             text += render([_targets_table(results)], destination(output, wide))
-    emit(text, output)
+        body = text
+    emit(body, output)
     # short tubes were reported by the loader's checks, with their line (same wording)
     for line in warning_lines(prediction, skip=("short-tubes",)):
         warn(_wrapped(line))

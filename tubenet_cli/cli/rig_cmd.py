@@ -6,14 +6,15 @@ import os
 
 import click
 
-from tubenet_cli.cli.common import load_or_exit, warn
+from tubenet_cli.cli.common import load_or_exit, warn, wrote
+from tubenet_cli.cli.paths import CheckedCommand, InputPath
 
 __all__ = ["rig_macros_command", "COMMANDS"]
 
 
-@click.command("rig-macros")
+@click.command("rig-macros", cls=CheckedCommand)
 @click.argument("directory", type=click.Path(file_okay=False))
-@click.argument("design_file", required=False, type=click.Path(exists=True, dir_okay=False))
+@click.argument("design_file", required=False, type=InputPath("design file"))
 def rig_macros_command(directory: str, design_file: str | None) -> None:
     """Write pause.g, resume.g, cancel.g and stop.g for the rig into DIRECTORY.
 
@@ -56,7 +57,7 @@ def rig_macros_command(directory: str, design_file: str | None) -> None:
         raise click.ClickException(
             f"cannot write {error.filename or directory}: {error.strerror or error}"
         ) from None
-    warn(f"wrote {', '.join(os.path.join(directory, f) for f in macros)}: copy them to /sys")
+    wrote(f"wrote {', '.join(os.path.join(directory, f) for f in macros)}: copy them to /sys")
 
 
 COMMANDS = [rig_macros_command]

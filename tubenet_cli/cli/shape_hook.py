@@ -6,7 +6,7 @@ import os
 
 import click
 
-from tubenet_cli.cli.common import warn, write_file
+from tubenet_cli.cli.common import write_file, wrote
 
 __all__ = ["check_shape_options", "write_shapes"]
 
@@ -62,7 +62,7 @@ def write_shapes(prediction, design, export_file: str | None, plot3d_file: str |
         assert surface is not None
         write_file(export_file, export_bytes(surface, file_type))
         units = "metres" if EXPORT_UNITS[file_type] == "m" else "millimetres"
-        warn(f"wrote {export_file} ({len(meshes)} tubes at {kpa}, one closed surface, {units})")
+        wrote(f"wrote {export_file} ({len(meshes)} tubes at {kpa}, one closed surface, {units})")
     if plot3d_file:
         from tubenet_cli.network.plot import unreachable_notes
         from tubenet_cli.network.view3d import render_3d
@@ -72,4 +72,4 @@ def write_shapes(prediction, design, export_file: str | None, plot3d_file: str |
         view = render_3d(meshes, title, _VIEW_FORMATS[_ext(plot3d_file)], unreachable=notes)
         write_file(plot3d_file, view)
         note = "" if len(states) == 1 else " (the highest pressure)"
-        warn(f"wrote {plot3d_file}: 3-D view at {kpa}{note}")
+        wrote(f"wrote {plot3d_file}: 3-D view at {kpa}{note}")

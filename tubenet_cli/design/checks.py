@@ -178,14 +178,20 @@ def model_range_findings(design: Design) -> list[Finding]:
 def pressure_range_findings(
     design: Design, pressures: Sequence[float], path: tuple[str | int, ...], where: str = ""
 ) -> list[Finding]:
-    """A warning for each pressure beyond the model's P* range, however it was given.
+    """A warning for each pressure beyond the model's P* range, however it was given,
+    after the limits of ``pressure_limits`` (too many, below P* = 1e-6: errors; above
+    1 MPa: a warning).
 
     The one check for the design's ``pressures`` (values and sweep), ``-p`` and
     a sweep alike: ``path`` locates it (``("pressures",)`` in the file), ``where``
     names its origin in the message (``"--pressure "``).
     """
+    from tubenet_cli.design.pressure_limits import pressure_findings
+
     tubes = design.network.tubes
-    out = []
+    out = pressure_findings(design, pressures, path)  # too many, too low, implausible
+    if any(f.severity == "error" for f in out):
+        return out
     for p in pressures:
         high = [t for t in tubes if t.p_star(p) > P_STAR_RANGE[1]]
         if high:

@@ -56,6 +56,8 @@ __all__ = [
     "network_chain",
     "load_network",
     "span_under_load",
+    "STRAIGHT",
+    "straight_from",
 ]
 
 
@@ -236,6 +238,11 @@ def load_network(
         b_eff = _b_eff(chain, arc, kappa0, design.network.length, notes)
     except ConvergenceError as error:
         raise LoadError(str(error)) from None
+    except (np.linalg.LinAlgError, FloatingPointError):
+        raise LoadError(
+            "no equilibrium found: the chain's stiffness is singular at this pressure (seams"
+            " without bending stiffness to resist the load); try a lower pressure"
+        ) from None
     rows = tuple(_row(eq, base, chain.springs, flat, loading.direction) for eq in solved)
     crossing = [r.force for r in rows if chain.n > 2 and not LineString(r.vertices).is_simple]
     if crossing and not state.chain.closed:
@@ -305,3 +312,18 @@ def span_under_load(
     For design targets (issue 11): a pure function of its arguments.
     """
     return load_network(design, pressure, case, [force], direction=direction).rows[0].span
+
+
+STRAIGHT = 0.01
+"""A chain within this fraction of its rest slack (arc length - rest span) of its arc
+length is straight: more force changes nothing the model knows (seams and sheets are
+not modelled to stretch or fail)."""
+
+
+def straight_from(result: LoadResult) -> float | None:
+    """The smallest force (N) of ``result`` at which the chain is straight, or None."""
+    slack = result.arc_length - result.rest_span
+    if slack <= 0:
+        return None
+    straight = [r.force for r in result.rows if r.span >= result.arc_length - STRAIGHT * slack]
+    return min(straight) if straight else None
