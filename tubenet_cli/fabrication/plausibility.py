@@ -15,6 +15,8 @@ preflight): the design may be right, but a maker should look twice.
 
 from __future__ import annotations
 
+import shapely
+
 from tubenet_cli.design.errors import Problem
 from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication.pattern import SeamPattern
@@ -61,11 +63,15 @@ def weld_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
     kinds = pattern.seam_kinds or ("",) * len(pattern.seams)
     labels = pattern.seam_labels or tuple(f"seam {i}" for i in range(len(pattern.seams)))
     extra = 0
-    for seam, kind, label in zip(pattern.seams, kinds, labels, strict=False):
+    # one prepared test for all seams: per seam, GEOS re-indexed the whole outline
+    # (0.47 ms a seam on a 3000-tube network); prepare() caches, it changes no answer
+    shapely.prepare(pattern.outline)
+    welds = shapely.intersects(pattern.outline, list(pattern.seams))  # prepared side first
+    for seam, kind, label, welds_part in zip(pattern.seams, kinds, labels, welds, strict=False):
         path = "network"
         if kind == "extra":
             path, extra = f"network.extra_seams[{extra}]", extra + 1
-        if not seam.intersects(pattern.outline):
+        if not welds_part:
             x0, y0, x1, y1 = seam.bounds
             out.append(
                 Problem(
