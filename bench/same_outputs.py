@@ -2,7 +2,8 @@
 
 ``python bench/same_outputs.py generate OUT [--tree DIR]`` runs (in ``DIR``, with
 the designs' relative paths), for every shipped
-design (``designs/*.yaml``), ``predict --json``, ``svg`` and ``gcode``, and for every
+design (``designs/*.yaml``) ``predict --json``, ``svg``, ``gcode`` and ``load --json``
+(pull and cantilever at 30 kPa, with and without ``--self-weight``), and for every
 goal (``designs/goals/*.yaml``) ``design``, with the package of ``DIR`` (a worktree
 or a ``git worktree``/export of another revision; default: this checkout) on
 ``PYTHONPATH``, and writes stdout, stderr and the exit status into ``OUT``.
@@ -10,9 +11,8 @@ or a ``git worktree``/export of another revision; default: this checkout) on
 ``python bench/same_outputs.py compare BEFORE AFTER [--rtol R]`` compares the two
 folders file by file: byte-identical files pass; a ``.json`` file that differs is
 parsed and compared number by number with relative tolerance ``R`` (default 0:
-report every difference) and absolute floor ``1e-12`` times the largest magnitude
-of that key's numbers, so that round-off in the last digits is told apart from a
-changed answer. Exit status 1 when anything differs beyond that.
+report every difference), so that round-off in the last digits is told apart from
+a changed answer. Exit status 1 when anything differs beyond that.
 """
 
 from __future__ import annotations
@@ -41,14 +41,30 @@ def _commands(tree: Path) -> list[tuple[str, list[str]]]:
     for goal in sorted((tree / "designs" / "goals").glob("*.yaml")):
         rel = str(goal.relative_to(tree))
         jobs.append((f"goal-{goal.stem}.design.yaml", ["design", "-q", rel]))
+    for design in sorted((tree / "designs").glob("*.yaml")):
+        stem, rel = design.stem, str(design.relative_to(tree))
+        for case, forces in LOAD_CASES:
+            for weight in ([], ["--self-weight"]):
+                name = f"{stem}.load-{case}{'-weight' if weight else ''}.json"
+                args = ["load", rel, "-p", "30kPa", "--case", case, "--force-range", forces]
+                jobs.append((name, [*args, *weight, "--json"]))
     return jobs
 
 
-def generate(out: Path, tree: Path) -> None:
-    """Write every command's stdout, stderr and exit status into ``out``."""
+LOAD_CASES = (("pull", "0N:2N:5"), ("cantilever", "0N:0.2N:5"))
+"""``load`` runs of every design (with and without self-weight, where the sheets allow)."""
+
+
+def generate(out: Path, tree: Path, only: str | None = None) -> None:
+    """Write every command's stdout, stderr and exit status into ``out``.
+
+    ``only``: run just the commands whose output name contains this text.
+    """
     out.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, PYTHONPATH=str(tree))
     for name, args in _commands(tree):
+        if only is not None and only not in name:
+            continue
         proc = subprocess.run(
             [sys.executable, "-m", "tubenet_cli", *args],
             capture_output=True,
@@ -127,13 +143,14 @@ def main(argv: list[str] | None = None) -> int:
     gen = sub.add_parser("generate")
     gen.add_argument("out", type=Path)
     gen.add_argument("--tree", type=Path, default=ROOT)
+    gen.add_argument("--only", help="just the outputs whose name contains this text")
     cmp_ = sub.add_parser("compare")
     cmp_.add_argument("before", type=Path)
     cmp_.add_argument("after", type=Path)
     cmp_.add_argument("--rtol", type=float, default=0.0)
     args = parser.parse_args(argv)
     if args.verb == "generate":
-        generate(args.out, args.tree.resolve())
+        generate(args.out, args.tree.resolve(), args.only)
         return 0
     return compare(args.before, args.after, args.rtol)
 

@@ -212,6 +212,13 @@ class EquilibriumEquations:
             scale = float(np.max(np.abs(rhs), initial=0.0)) + 1e-300
             if np.all(np.isfinite(x)) and float(np.max(np.abs(back - rhs))) <= 1e-9 * scale:
                 return x
+            if not self.pull and np.all(np.isfinite(x)):
+                # ill-conditioned (near a fold of the path): one step of iterative
+                # refinement, O(n); the dense solve that was here cost O(n^3) for the
+                # same precision (3000 tubes: 0.5 s a solve, thousands of solves)
+                x = x + solve_banded((1, 1), band, rhs - back, check_finite=False)
+                if np.all(np.isfinite(x)):
+                    return x
         except (np.linalg.LinAlgError, FloatingPointError, ValueError, ZeroDivisionError):
             pass
         return np.linalg.solve(self.jacobian(z, force, gamma), rhs)

@@ -31,6 +31,8 @@ __all__ = [
 ]
 
 MAX_STEP = 0.2  # rad: largest predicted rotation of a chord per continuation step
+_DESCENT_TURN = 3.0  # rad: largest chord rotation of one downhill step past a fold
+_DESCENT_STEPS = 20000  # downhill steps at most (a 3000-tube coil unwinding: about 6600)
 
 
 class ConvergenceError(RuntimeError):
@@ -88,6 +90,54 @@ def _newton(
     return z if norm <= 10 * tol else None
 
 
+def _descend(
+    system: EquilibriumEquations, z: np.ndarray, force: float, gamma: float
+) -> np.ndarray | None:
+    """A local minimum of the potential at (force, gamma), downhill from ``z`` (cantilever).
+
+    Past a fold of the path (the smallest eigenvalue of the Hessian reaches zero: a long
+    coil under its own weight snaps through), no equilibrium continues the branch and the
+    chain snaps, quasi-statically, to a stable state downhill. Levenberg-damped Newton
+    steps (H + mu I) dz = -R, with the tridiagonal H of ``equations.py`` shifted until
+    positive definite (banded Cholesky, O(n)), accepted when the potential decreases,
+    then polished by :func:`_newton`. None for ``pull`` (a constrained saddle, not a
+    minimum) or when no minimum is found.
+    """
+    from scipy.linalg import solveh_banded
+
+    if system.pull:
+        return None
+    tol = 1e-11 * system.scale(force)
+    energy = system.lagrangian(z, force, gamma)
+    r = system.residual(z, force, gamma)
+    mu = 0.0
+    for _ in range(_DESCENT_STEPS):
+        if float(np.max(np.abs(r))) <= 1e3 * tol:
+            return _newton(system, z, force, gamma)
+        diag, off, _border = system.parts(z, force, gamma)
+        diag, off = diag[1:], off[1:]
+        floor = 1e-12 * float(np.max(np.abs(diag), initial=1.0))
+        try:
+            band = np.vstack([np.append(0.0, off), diag + mu])
+            step = solveh_banded(band, -r, check_finite=False)
+        except np.linalg.LinAlgError:
+            mu = max(4.0 * mu, floor * 1e6)
+            continue
+        biggest = float(np.max(np.abs(step), initial=0.0))
+        if biggest > _DESCENT_TURN:  # rad: no chord turns more than this in one step
+            step *= _DESCENT_TURN / biggest
+        trial = z + step
+        e_trial = system.lagrangian(trial, force, gamma)
+        if e_trial < energy:
+            z, energy, mu = trial, e_trial, mu / 3.0
+            r = system.residual(z, force, gamma)
+        else:
+            mu = max(4.0 * mu, floor * 1e6)
+            if mu > 1e30:
+                return None
+    return None
+
+
 def _follow(system: EquilibriumEquations, z, start: float, stop: float, param: str, fixed: float):
     """Continuation from start to stop (either way) in the force (param 'force', the gravity
     factor held at ``fixed``) or in the gravity factor (param 'gamma', the force at ``fixed``)."""
@@ -113,8 +163,13 @@ def _follow(system: EquilibriumEquations, z, start: float, stop: float, param: s
                 break
             step *= 0.25
             depth += 1
-            if depth > 40:
-                raise ConvergenceError(f"no equilibrium found beyond {param} = {value:.6g}")
+            if depth > 40:  # the branch ends (a fold): snap downhill under the full load
+                f_end, g_end = (stop, fixed) if param == "force" else (fixed, stop)
+                solved = _descend(system, z, f_end, g_end)
+                if solved is None:
+                    raise ConvergenceError(f"no equilibrium found beyond {param} = {value:.6g}")
+                z, value = solved, stop
+                break
     return z
 
 

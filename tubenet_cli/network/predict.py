@@ -183,12 +183,19 @@ def _section(p_star: float, ratio: float):
     return _SECTIONS[key]
 
 
-def _prefetch(tubes: Sequence[Tube], pressure: float) -> None:
-    """Cache the sections of every tube at ``pressure`` with one vectorised table query."""
+def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
+    """Cache the sections of every distinct tube at every pressure: one vectorised table query.
+
+    The key is the section's own (``p_star_key(P*)``, r): identical tubes share it, and
+    a 10 000-step sweep makes one query of all its points instead of one per pressure.
+    """
     from tubenet_cli.physics import cross_sections
     from tubenet_cli.physics.warm import p_star_key
 
-    keys = {(p_star_key(t.p_star(pressure)), t.ratio) for t in tubes if t.p_star(pressure) > 0.0}
+    kinds = {(t.width, t.b_plus, t.ratio): t for t in tubes}.values()  # P* = P W^3 / B+
+    keys = {
+        (p_star_key(t.p_star(p)), t.ratio) for t in kinds for p in pressures if t.p_star(p) > 0.0
+    }
     missing = sorted(k for k in keys if k not in _SECTIONS)
     if missing:
         found = cross_sections([k[0] for k in missing], [k[1] for k in missing])
@@ -243,7 +250,7 @@ def _state(
     joints: dict[tuple[int, int, float], JunctionContact] | None = None,
 ) -> PressureState:
     tubes = design.network.tubes
-    _prefetch(tubes, pressure)
+    _prefetch(tubes, [pressure])
     states = [_tube_state(t, pressure) for t in tubes]
     free_k = [s.stiffness for s in states]
     k_junction = {}  # (seam, tube index) -> junction stiffness as it is now, N m/rad per m
@@ -374,6 +381,7 @@ def predict_network(
     )
     failed = [c.seam for c in contacts if c.method == "failed"]
     warnings = design_notices(design, limits, failed)
+    _prefetch(tubes, chosen)
     states = []
     for done, pressure in enumerate(chosen, start=1):
         states.append(_state(design, pressure, contacts, limits, joints))
