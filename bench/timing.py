@@ -36,6 +36,12 @@ class Runs:
     def cpu_median(self) -> float:
         return statistics.median(self.cpu)
 
+    def merged(self, other: Runs) -> Runs:
+        """These runs and ``other``'s together."""
+        return Runs(
+            self.wall + other.wall, self.cpu + other.cpu, max(self.peak_kib, other.peak_kib)
+        )
+
 
 def run_process(argv: Sequence[str], n: int = 5, *, cwd: str | None = None) -> Runs:
     """Run ``argv`` ``n`` times as a cold process (stdout/stderr discarded)."""

@@ -8,6 +8,7 @@ Duplicate keys, which ``safe_load`` silently merges, are reported.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -144,13 +145,30 @@ def _marked(error: yaml.MarkedYAMLError, source: str) -> Problem:
     return Problem(source, "", f"{kind}: {text}", line, col)
 
 
+_LAST: list[tuple[str, str, Any, Positions]] = []  # the last (text, source) read, parsed
+
+
 def read_yaml(text: str, source: str) -> tuple[Any, Positions]:
     """Parse ``text``; return (data, positions).
+
+    The last document read is kept, keyed by its text and source (issue 24: a command
+    reads a design up to three times: the radial dispatch, the loader, the location
+    of later problems; pure-Python YAML of a 3000-tube design is 0.3 s a read); the
+    data returned is always a fresh copy.
 
     Raises:
         DesignError: YAML syntax errors (with line), duplicate keys, anchors
             that expand into huge documents, or an empty document.
     """
+    for known, known_source, data, positions in _LAST:
+        if known == text and known_source == source:
+            return copy.deepcopy(data), positions
+    data, positions = _read_yaml(text, source)
+    _LAST[:] = [(text, source, copy.deepcopy(data), positions)]
+    return data, positions
+
+
+def _read_yaml(text: str, source: str) -> tuple[Any, Positions]:
     if len(text) > MAX_BYTES:
         raise DesignError([Problem(source, "", f"file is larger than {MAX_BYTES} bytes")])
     try:

@@ -216,6 +216,9 @@ def junction_contacts(
         direct: solve every point directly instead of reading the contact table.
     """
     out: dict[tuple[int, int, float], JunctionContact] = {}
+    # identical junctions (same r, e/W and P* along the sweep) are built once: a network
+    # of 3000 identical tubes has 5998 junctions in contact and one kind of them
+    built: dict[tuple[float, float, tuple[float, ...]], list[JunctionContact]] = {}
     for c in contacts:
         if c.pressure is None:
             continue
@@ -233,15 +236,19 @@ def junction_contacts(
             else:
                 e_ratio = effective_seam_ratio(tube.ratio, float(f"{star_c:.9g}"))
             stars = tuple(tube.p_star(p) for p in after)
-            for p, sec in zip(
-                after, _curve(tube.ratio, e_ratio, stars, opening, direct), strict=True
-            ):
-                out[(c.seam, tube.index, p)] = JunctionContact(
-                    in_contact=sec.in_contact,
-                    phi=sec.phi,
-                    w_eff=sec.w_eff,
-                    h_eff=sec.h_eff,
-                    k_star=sec.stiffness,
-                    opening_angle=sec.opening_angle,
-                )
+            kind = (tube.ratio, e_ratio, stars)
+            if kind not in built:
+                built[kind] = [
+                    JunctionContact(
+                        in_contact=sec.in_contact,
+                        phi=sec.phi,
+                        w_eff=sec.w_eff,
+                        h_eff=sec.h_eff,
+                        k_star=sec.stiffness,
+                        opening_angle=sec.opening_angle,
+                    )
+                    for sec in _curve(tube.ratio, e_ratio, stars, opening, direct)
+                ]
+            for p, joint in zip(after, built[kind], strict=True):
+                out[(c.seam, tube.index, p)] = joint
     return out

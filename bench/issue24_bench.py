@@ -1,0 +1,190 @@
+"""Issue 24 benchmarks: sweeps, 3000-tube networks, geometry, start-up, design, solver.
+
+One table, the figures of issue 24's own table: wall and CPU medians (user + sys of
+the process, which the load of a shared machine does not stretch) and peak memory of
+cold whole processes (``timing.run_process``), and whether each target is met on the
+wall median and on the CPU median. Inputs are written to a temporary directory:
+
+- the 4-tube sweep: ``designs/grab-release.yaml`` with 4 tubes and its log sweep at
+  10 000 steps (5 -> 400 kPa: through first contact, the rod model with contact);
+- 3000-tube networks: ``big_design.py 3000`` (identical tubes, a patch on every third,
+  neighbour pairs of 3 kinds) and ``graded`` (widths 10/12/14 mm and faces
+  recto/recto/verso repeating: 3 tube kinds, 3 kinds of differing neighbours);
+- the cantilever under self-weight: ``designs/finger.yaml`` with 3000 tubes (a coil of
+  many turns that snaps under its weight) and ``alternating-lifter.yaml`` with 3000
+  tubes and patch areal density (turns that cancel, a straight chain).
+
+``--tree DIR`` times the package of another checkout (``PYTHONPATH=DIR``, ``python -m
+tubenet_cli``), for before/after tables with the same inputs. Run from the repository
+root: ``.venv/bin/python bench/issue24_bench.py`` (``make bench``); ``--quick`` skips
+the 5000-tube networks and the slow rows; ``--only TEXT`` runs the rows whose name
+contains TEXT.
+"""
+
+from __future__ import annotations
+
+import argparse
+import compileall
+import os
+import sys
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+
+from big_design import write_big_design  # noqa: E402
+from timing import HEADER, row, run_process  # noqa: E402
+
+PY = sys.executable
+
+
+def _graded_text(n: int) -> str:
+    widths = ", ".join(f'"{w} mm"' for w in ([10, 12, 14] * n)[:n])
+    faces = ", ".join((["recto", "recto", "verso"] * n)[:n])
+    return f"""format: 1
+name: graded-{n}
+description: {n} tubes of three widths (bench/issue24_bench.py)
+sheets: {{recto: tpu-nylon-160, verso: tpu-nylon-160}}
+patches:
+  pet: {{material: pet-100, measured_stiffness: "10 mN*m", areal_density: "140 g/m2"}}
+network:
+  length: "200 mm"
+  seam_width: "1 mm"
+  connection: serpentine
+  tubes:
+    width: [{widths}]
+  stiffening: {{patch: pet, faces: [{faces}]}}
+inlet: {{connector: luer-3/32, side: right}}
+pressures:
+  values: ["20 kPa", "60 kPa", "150 kPa"]
+rig:
+  bed_size: ["1 m", "{(n * 13 + 200) / 1000:g} m"]
+"""
+
+
+def _inputs(folder: Path) -> dict[str, Path]:
+    """Write every input design; returns name -> path."""
+    out = {}
+    grab = (ROOT / "designs" / "grab-release.yaml").read_text()
+    sweep = grab.replace("count: 8", "count: 4").replace("steps: 16", "steps: 10000")
+    out["sweep"] = folder / "sweep-4-tubes.yaml"
+    out["sweep"].write_text(sweep)
+    for n in (1000, 3000, 5000):
+        out[f"big{n}"] = write_big_design(n, folder / f"big-{n}.yaml")
+    out["graded3000"] = folder / "graded-3000.yaml"
+    out["graded3000"].write_text(_graded_text(3000))
+    finger = (ROOT / "designs" / "finger.yaml").read_text()
+    out["coil3000"] = folder / "finger-3000.yaml"
+    out["coil3000"].write_text(finger.replace("count: 7", "count: 3000"))
+    lifter = (ROOT / "designs" / "alternating-lifter.yaml").read_text()
+    lifter = lifter.replace("count: 12", "count: 3000").replace(
+        '    measured_stiffness: "10 mN*m"',
+        '    measured_stiffness: "10 mN*m"\n    areal_density: "140 g/m2"',
+    )
+    out["straight3000"] = folder / "alternating-3000.yaml"
+    out["straight3000"].write_text(lifter)
+    return out
+
+
+def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], str, float | None]]:
+    """(name, tubenet arguments, target text, limit in s) of every row."""
+    d = ROOT / "designs"
+    cantilever = ["--case", "cantilever", "--self-weight", "-p", "20kPa", "-f", "0.01N"]
+    rows = [
+        ("validate designs/paper-12-tubes.yaml", ["validate", str(d / "paper-12-tubes.yaml")],
+         "< 0.30 s", 0.30),
+        ("predict --json designs/j-finger.yaml", ["predict", "--json", str(d / "j-finger.yaml")],
+         "< 0.8 s", 0.8),
+        ("gcode, 1000 tubes", ["gcode", str(inputs["big1000"])], "< 2 s", 2.0),
+        ("svg, 1000 tubes", ["svg", str(inputs["big1000"])], "< 2 s", 2.0),
+        ("predict --json, 4 tubes, 10 000-step sweep", ["predict", "--json", str(inputs["sweep"])],
+         "< 2 s", 2.0),
+        ("predict --json, 3000 tubes (big_design)", ["predict", "--json", str(inputs["big3000"])],
+         "< 3 s", 3.0),
+        ("predict --json, 3000 tubes (graded)", ["predict", "--json", str(inputs["graded3000"])],
+         "< 3 s", 3.0),
+        ("load cantilever self-weight, 3000 (straight)",
+         ["load", str(inputs["straight3000"]), *cantilever], "< 3 s", 3.0),
+        ("load cantilever self-weight, 3000 (coil)",
+         ["load", str(inputs["coil3000"]), *cantilever], "< 3 s", 3.0),
+        ("design designs/goals/j-finger.yaml", ["design", "-q", str(d / "goals" / "j-finger.yaml")],
+         "< 1.5 s CPU", 1.5),
+        ("section --direct, 200 points", ["section", "--direct", "--ratio", "2",
+         "--p-star-range", "1e-3:1e4:200", "--json"], "", None),
+    ]  # fmt: skip
+    if not quick:
+        rows += [
+            ("gcode, 5000 tubes", ["gcode", str(inputs["big5000"])], "< 10 s, < 1 GiB", 10.0),
+            ("svg, 5000 tubes", ["svg", str(inputs["big5000"])], "< 10 s, < 1 GiB", 10.0),
+        ]
+    return rows
+
+
+def _runner(tree: Path | None) -> Callable[[list[str], int], object]:
+    env_tree = None if tree is None else str(tree.resolve())
+
+    def run(args: list[str], n: int):
+        argv = [PY, "-m", "tubenet_cli", *args]
+        if env_tree is None:
+            return run_process(argv, n, cwd=str(ROOT))
+        old = os.environ.get("PYTHONPATH")
+        os.environ["PYTHONPATH"] = env_tree
+        try:
+            return run_process(argv, n, cwd=str(ROOT))
+        finally:
+            if old is None:
+                del os.environ["PYTHONPATH"]
+            else:
+                os.environ["PYTHONPATH"] = old
+
+    return run
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="bench/issue24_bench.py")
+    parser.add_argument("--quick", action="store_true", help="skip the 5000-tube networks")
+    parser.add_argument("-n", type=int, default=5, help="runs per figure (default 5)")
+    parser.add_argument("--n-slow", type=int, default=3, help="runs of rows over 5 s")
+    parser.add_argument("--tree", type=Path, help="time the package of this checkout")
+    parser.add_argument("--only", help="run the rows whose name contains this text")
+    args = parser.parse_args(argv)
+    tree = args.tree or ROOT
+    compileall.compile_dir(str(tree / "tubenet_cli"), quiet=1)
+    load = os.getloadavg()
+    print(f"tree {tree}; {os.cpu_count()} cores, load average {load[0]:.2f} {load[1]:.2f}")
+    run = _runner(args.tree)
+    with tempfile.TemporaryDirectory() as tmp:
+        inputs = _inputs(Path(tmp))
+        print(HEADER)
+        section = None
+        for name, tubenet_args, target, limit in _rows(inputs, args.quick):
+            if args.only and args.only not in name:
+                continue
+            try:
+                first = run(tubenet_args, 1)
+            except RuntimeError as error:
+                print(f"{name:<46} failed: {error}"[:160], flush=True)
+                continue
+            more = run(tubenet_args, (args.n if first.median < 5 else args.n_slow) - 1)
+            runs = first.merged(more)
+            section = runs if name.startswith("section") else section
+            print(row(name, runs, target, limit), flush=True)
+        if section is not None:
+            paper = run_process([PY, str(HERE / "paper_script.py")], args.n)
+            print(row("paper's script (Supp. H), 100 steps", paper, ""))
+            ratio, ratio_cpu = paper.median / section.median, paper.cpu_median / section.cpu_median
+            print(
+                f"{'  paper / tubenet, whole processes':<46} {ratio:>8.2f}x "
+                f"{'(CPU: ' + format(ratio_cpu, '.2f') + 'x)':>28}  {'>= 10x':<18} "
+                f"{'yes' if ratio >= 10 else 'NO':<4} {'yes' if ratio_cpu >= 10 else 'NO'}"
+            )
+    load = os.getloadavg()
+    print(f"load average at the end {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
