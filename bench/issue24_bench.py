@@ -14,8 +14,8 @@ wall median and on the CPU median. Inputs are written to a temporary directory:
   many turns that snaps under its weight) and ``alternating-lifter.yaml`` with 3000
   tubes and patch areal density (turns that cancel, a straight chain).
 
-``--tree DIR`` times the package of another checkout (``PYTHONPATH=DIR``, ``python -m
-tubenet_cli``), for before/after tables with the same inputs. Run from the repository
+``--tree DIR`` times the package of another checkout (``python -m tubenet_cli`` run in
+``DIR``), for before/after tables with the same inputs. Run from the repository
 root: ``.venv/bin/python bench/issue24_bench.py`` (``make bench``); ``--quick`` skips
 the 5000-tube networks and the slow rows; ``--only TEXT`` runs the rows whose name
 contains TEXT.
@@ -36,7 +36,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
 from big_design import write_big_design  # noqa: E402
-from timing import HEADER, row, run_process  # noqa: E402
+from timing import HEADER, Runs, row, run_process  # noqa: E402
 
 PY = sys.executable
 
@@ -123,22 +123,12 @@ def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], st
     return rows
 
 
-def _runner(tree: Path | None) -> Callable[[list[str], int], object]:
-    env_tree = None if tree is None else str(tree.resolve())
+def _runner(tree: Path | None) -> Callable[[list[str], int], Runs]:
+    """Run ``python -m tubenet_cli ARGS`` from ``tree`` (its package first on the path)."""
+    cwd = str((tree or ROOT).resolve())  # python -m puts the working directory first
 
-    def run(args: list[str], n: int):
-        argv = [PY, "-m", "tubenet_cli", *args]
-        if env_tree is None:
-            return run_process(argv, n, cwd=str(ROOT))
-        old = os.environ.get("PYTHONPATH")
-        os.environ["PYTHONPATH"] = env_tree
-        try:
-            return run_process(argv, n, cwd=str(ROOT))
-        finally:
-            if old is None:
-                del os.environ["PYTHONPATH"]
-            else:
-                os.environ["PYTHONPATH"] = old
+    def run(args: list[str], n: int) -> Runs:
+        return run_process([PY, "-m", "tubenet_cli", *args], n, cwd=cwd)
 
     return run
 

@@ -8,11 +8,11 @@ from typing import TYPE_CHECKING
 import click
 
 from tubenet_cli.design.errors import DesignError, Problem
-from tubenet_cli.design.layout import Design
-from tubenet_cli.fabrication.pattern import SeamPattern
 from tubenet_cli.io import write_atomic
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # annotations only: `section` needs neither shapely nor the design model
+    from tubenet_cli.design.layout import Design
+    from tubenet_cli.fabrication.pattern import SeamPattern
     from tubenet_cli.fabrication.preflight import Preflight
 
 __all__ = [
