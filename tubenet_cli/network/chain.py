@@ -120,14 +120,24 @@ def chain_vertices(chords: Sequence[float], turns: Sequence[float]) -> np.ndarra
     return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
 
 
-def _menger(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> float:
-    """Signed curvature of the circle through a, b, c (> 0 counter-clockwise), 1/m."""
+def _menger(vertices: np.ndarray) -> tuple[float, ...]:
+    """Signed curvature of the circle through every three consecutive vertices, 1/m.
+
+    > 0 counter-clockwise; one per interior vertex, all at once (issue 24: one call per
+    seam and pressure was a third of a sweep's chain).
+    """
+    a, b, c = vertices[:-2], vertices[1:-1], vertices[2:]
     ab, bc, ac = b - a, c - b, c - a
-    cross = ab[0] * bc[1] - ab[1] * bc[0]
-    denominator = np.linalg.norm(ab) * np.linalg.norm(bc) * np.linalg.norm(ac)
-    if denominator == 0.0:  # two coincident points: then cross = 0 too, no bend
-        return 0.0
-    return float(2.0 * cross / denominator)
+    cross = ab[:, 0] * bc[:, 1] - ab[:, 1] * bc[:, 0]
+
+    def norm(v: np.ndarray) -> np.ndarray:
+        return np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1])
+
+    denominator = norm(ab) * norm(bc) * norm(ac)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # two coincident points: then cross = 0 too, no bend
+        curvature = np.where(denominator == 0.0, 0.0, 2.0 * cross / denominator)
+    return tuple(curvature.tolist())
 
 
 def chain_shape(
@@ -153,9 +163,7 @@ def chain_shape(
         c, s = span / np.hypot(*span)
         vertices = vertices @ np.array([[c, -s], [s, c]])
     vertices.setflags(write=False)
-    local = tuple(
-        _menger(vertices[k - 1], vertices[k], vertices[k + 1]) for k in range(1, len(chords))
-    )
+    local = _menger(vertices)
     if local:
         weights = np.add(chords[:-1], chords[1:])
         mean = float(np.dot(weights, local) / weights.sum())

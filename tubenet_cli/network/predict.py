@@ -202,7 +202,8 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
         _SECTIONS.update(zip(missing, found, strict=True))
 
 
-def _tube_state(tube: Tube, pressure: float) -> TubeState:
+def _tube_values(tube: Tube, pressure: float) -> tuple:
+    """The fields of a :class:`TubeState` after ``index`` and ``zone``, in their order."""
     from tubenet_cli.physics.derived import network_curvature
     from tubenet_cli.physics.warm import p_star_key
 
@@ -213,20 +214,35 @@ def _tube_state(tube: Tube, pressure: float) -> TubeState:
     else:
         sec = _section(p_star_key(p_star), tube.ratio)
         phi, w_eff, h_eff, k_star, regime = sec.phi, sec.w_eff, sec.h_eff, sec.stiffness, sec.regime
-    return TubeState(
-        index=tube.index,
-        zone=tube.zone,
-        p_star=p_star,
-        phi=phi,
-        phi_bottom=phi,
-        phi_top=phi,
-        curl=curl_sign(tube),
-        w_eff=w_eff * tube.width,
-        h_eff=h_eff * tube.width,
-        kappa0=network_curvature(phi, w_eff * tube.width),
-        stiffness=k_star * tube.b_plus / tube.width,
-        regime=str(regime),
+    return (
+        p_star,
+        phi,
+        phi,
+        phi,
+        curl_sign(tube),
+        w_eff * tube.width,
+        h_eff * tube.width,
+        network_curvature(phi, w_eff * tube.width),
+        k_star * tube.b_plus / tube.width,
+        str(regime),
     )
+
+
+def _tube_kind(tube: Tube) -> tuple[float, float, float, int]:
+    """What a tube's state depends on besides the pressure: W, B+, r and the curl side."""
+    return (tube.width, tube.b_plus, tube.ratio, curl_sign(tube))
+
+
+def _tube_states(tubes: Sequence[Tube], kinds: Sequence[tuple], pressure: float) -> list[TubeState]:
+    """The state of every tube at ``pressure``, computed once per kind of tube (issue 24)."""
+    values: dict[tuple, tuple] = {}
+    out = []
+    for tube, kind in zip(tubes, kinds, strict=True):
+        found = values.get(kind)
+        if found is None:
+            found = values[kind] = _tube_values(tube, pressure)
+        out.append(TubeState(tube.index, tube.zone, *found))
+    return out
 
 
 def _series(k_a: float, k_b: float) -> float:
@@ -248,10 +264,11 @@ def _state(
     contacts: tuple[SeamContact, ...],
     limits: tuple[SheetLimit, ...],
     joints: dict[tuple[int, int, float], JunctionContact] | None = None,
+    kinds: Sequence[tuple] | None = None,
 ) -> PressureState:
     tubes = design.network.tubes
     _prefetch(tubes, [pressure])
-    states = [_tube_state(t, pressure) for t in tubes]
+    states = _tube_states(tubes, kinds or [_tube_kind(t) for t in tubes], pressure)
     free_k = [s.stiffness for s in states]
     k_junction = {}  # (seam, tube index) -> junction stiffness as it is now, N m/rad per m
     opening: dict[int, list[float | None]] = {}
@@ -321,9 +338,8 @@ def _state(
 
 
 def _replace(state: TubeState, **changes) -> TubeState:
-    from dataclasses import replace
-
-    return replace(state, **changes)
+    """``dataclasses.replace`` for a TubeState (all its fields are init fields), faster."""
+    return TubeState(**{**state.__dict__, **changes})
 
 
 def predict_network(
@@ -382,9 +398,10 @@ def predict_network(
     failed = [c.seam for c in contacts if c.method == "failed"]
     warnings = design_notices(design, limits, failed)
     _prefetch(tubes, chosen)
+    kinds = [_tube_kind(t) for t in tubes]
     states = []
     for done, pressure in enumerate(chosen, start=1):
-        states.append(_state(design, pressure, contacts, limits, joints))
+        states.append(_state(design, pressure, contacts, limits, joints, kinds))
         if progress is not None:
             progress(done, len(chosen))
     return NetworkPrediction(
