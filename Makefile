@@ -40,6 +40,8 @@ validate: ## validate every shipped design
 	$(BIN)/tubenet validate --targets designs/*.yaml designs/goals/*.yaml
 
 bench: ## run the benchmarks (results go to bench/RESULTS.md by hand)
+	$(BIN)/python bench/issue24_bench.py
+	$(BIN)/python bench/geometry_stages.py
 	$(BIN)/python bench/issue12_bench.py
 	$(BIN)/python bench/onset_bench.py
 	$(BIN)/python bench/section_bench.py
