@@ -18,6 +18,7 @@ from tubenet_cli.cli.common import (
     load_or_exit,
     output_format,
     parse_file_value,
+    pressure_range_warnings,
     warn,
 )
 
@@ -113,7 +114,8 @@ def _wrapped(line: str) -> str:
     "--export",
     "export_file",
     type=click.Path(dir_okay=False),
-    help="Write the inflated 3-D surface (.glb, .stl or .obj, mm) at the one pressure given.",
+    help="Write the inflated 3-D surface at the one pressure given, one closed (watertight) "
+    "surface: .glb in metres (glTF's unit), .stl or .obj in mm.",
 )
 @click.option(
     "--plot-3d",
@@ -146,6 +148,7 @@ def predict_command(
     from tubenet_cli.intent.report import targets_to_dicts
     from tubenet_cli.network.predict import predict_network
     from tubenet_cli.network.report import to_csv, to_dict
+    from tubenet_cli.network.validity import with_measured_sheets
     from tubenet_cli.network.warning_report import warning_lines
     from tubenet_cli.physics import SolverError
 
@@ -166,6 +169,8 @@ def predict_command(
     click.get_current_context().meta[MODEL_RANGE_ERRORS] = True  # refuse r outside the model
     design = load_or_exit(design_file)
     fabrication_warnings(design)  # what `validate` and `gcode` would refuse, as warnings
+    if chosen is not None:  # the file's own pressures were checked as it loaded
+        pressure_range_warnings(design, chosen)
     if not (chosen if chosen is not None else design.pressures):
         raise click.UsageError("no pressures: give --pressure or list pressures in the design")
     count = len(chosen if chosen is not None else design.pressures)
@@ -186,6 +191,7 @@ def predict_command(
         else:
             prediction = predict_network(design, chosen, contact_model=contact_model, direct=direct)
         results = evaluate_targets(design, contact_model=contact_model)
+        prediction = with_measured_sheets(prediction, design)  # the advice fits the sheet
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     if plot_file:

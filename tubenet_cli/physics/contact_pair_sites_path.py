@@ -1,0 +1,277 @@
+"""Continuation of the site contact problem of :mod:`.contact_pair_sites` in ln P*_A.
+
+Start as :func:`.contact_pair_path.start_pair`: both free sections at an
+onset estimate, cut at the closest points of each candidate site (for
+opposite faces the upper site, A's soft rod against B's stiff one, and the
+lower, A's stiff against B's soft); the closest site is coupled, F = 0, then
+Newton on F(ln P*) = 0 so that phi is continuous at the onset. Two sites
+closing together (within 1e-9 W_A: point-symmetric pairs, identical tubes on
+opposite faces) raise :class:`SolverError`: the system takes any number of
+sites, but no such pair touches up to P* = 1e4 (nor r = 2 up to 1e7), so the
+two-site case could not be checked on a real contact.
+The path climbs in ln P*_A; a point turns into a common arc where its
+:func:`.contact_pair_sites.gap_kappa` crosses 0, and the path stops
+(:class:`SolverError`) where a contact force turns negative (a pull).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from tubenet_cli.physics import equations as eq
+from tubenet_cli.physics.collocation import hermite_resample
+from tubenet_cli.physics.contact_pair import COMP_TAU, PairKey
+from tubenet_cli.physics.contact_pair_sites import (
+    OPPOSITE,
+    Layout,
+    Site,
+    common_point,
+    gap_kappa,
+    sites_mesh,
+    sites_system,
+)
+from tubenet_cli.physics.continuation import continue_to
+from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.pieces import (
+    KA,
+    TH,
+    N,
+    PieceFailure,
+    PieceSolution,
+    PieceSystem,
+    T,
+    rod_rhs,
+)
+
+__all__ = ["SitesState", "start_sites", "advance_sites", "solve_sites_at", "to_arc"]
+
+_STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
+
+
+@dataclass
+class SitesState:
+    """One converged site solution at P*_A (and applied M*_A)."""
+
+    p_star: float
+    layout: Layout
+    refine: float
+    system: PieceSystem
+    sol: PieceSolution
+    torque: float = 0.0
+
+    @property
+    def key(self) -> PairKey:
+        return self.layout.key
+
+    def ends(self, tube: str, k: int, states=None):
+        """(soft-or-stiff rod state just before site k, junction state) of ``tube``."""
+        states = self.sol.states if states is None else states
+        rod = self.layout.sites[k].rod_a if tube == "a" else self.layout.sites[k].rod_b
+        first = self.layout.indices(tube, rod)[0]
+        return states[first][:, -1], states[self.layout.indices(tube, 0)[-1]][:, -1]
+
+    def value(self, name: str, which: str = "state") -> float:
+        """phi_a, phi_b; per site k: force<k>, gap<k> (point), length<k>, f1<k>, f2<k> (arc);
+        or their d/dlnP*, d/dM*_A (all linear in the states)."""
+        z = {"state": None, "logp": self.sol.dz_dlogp, "torque": self.sol.dz_dtorque}[which]
+        states, q = (self.sol.states, self.sol.q) if z is None else self.system.unpack(z)
+        layout = self.layout
+        if name in ("phi_a", "phi_b"):
+            return float(states[layout.indices(name[-1], 0)[-1]][TH, -1])
+        k = int(name[-1])
+        site, j = layout.sites[k], layout.q0(k)
+        if name.startswith("force"):
+            return float(q[j + 2])
+        if name.startswith("length"):
+            return float(q[j + 1] - q[j])
+        pcs = layout.indices("a", site.rod_a)
+        if name.startswith("f"):  # end forces of an arc: omega_A times the jumps of T_A
+            omega = 1.0 if site.rod_a == 1 else -1.0
+            w_a = layout.stiff_comp(site) / layout.stiffs(site)[0]
+            a1, c1 = states[pcs[0]][:, -1], states[pcs[1]][:, 0]
+            c2, a2 = states[pcs[1]][:, -1], states[pcs[2]][:, 0]
+            jump = w_a * c1[T] - a1[T] if name.startswith("f1") else a2[T] - w_a * c2[T]
+            return float(omega * jump)
+        ka = self.ends("a", k, states)[0][KA]
+        kb = self.ends("b", k, states)[0][KA]
+        return gap_kappa(layout, site, ka, kb)
+
+    def contact_ok(self) -> str | None:
+        """Why the contacts are not physical (a pulling force, a negative arc), or None."""
+        for k, site in enumerate(self.layout.sites):
+            names = ("f1", "f2") if site.arc else ("force",)
+            for name in names:
+                if self.value(f"{name}{k}") < -1e-8:
+                    return f"site {k} pulls ({name} = {self.value(f'{name}{k}'):.3g})"
+        return None
+
+    @property
+    def phi_a(self) -> float:
+        return self.value("phi_a")
+
+    @property
+    def phi_b(self) -> float:
+        return self.value("phi_b")
+
+
+def _resample(system: PieceSystem, states, q, p_star, taus_new):
+    out = []
+    for piece, y, tau in zip(system.pieces, states, taus_new, strict=True):
+        lo, hi = piece.bounds(q)
+        dy = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
+        out.append(hermite_resample(piece.tau, y, tau, dy))
+    return out
+
+
+def _valid(layout: Layout, q: np.ndarray) -> bool:
+    for k, site in enumerate(layout.sites):
+        j = layout.q0(k)
+        ends = q[j : j + site.n_params] if site.arc else q[j : j + 2]
+        if not all(0.0 < v < 0.5 for v in ends) or (site.arc and q[j + 1] - q[j] < -0.05):
+            return False
+    return True
+
+
+def solve_sites_at(old: SitesState, p_star: float, torque: float, guess=None) -> SitesState:
+    """Predict from ``old`` to (P*_A, M*_A) (or start from ``guess`` = (layout, system,
+    states, q)), re-mesh, correct by Newton."""
+    if guess is None:
+        z = (
+            old.system.pack(old.sol.states, old.sol.q)
+            + math.log(p_star / old.p_star) * old.sol.dz_dlogp
+            + (torque - old.torque) * old.sol.dz_dtorque
+        )
+        states, q = old.system.unpack(z)
+        layout, src = old.layout, old.system
+    else:
+        layout, src, states, q = guess
+    if not _valid(layout, q):
+        raise PieceFailure("contact left the rods")
+    taus = sites_mesh(layout, q, p_star, old.refine)
+    states = _resample(src, states, q, p_star, taus)
+    system = sites_system(taus, layout)
+    sol = system.solve(system.pack(states, q), p_star, torque)
+    return SitesState(p_star, layout, old.refine, system, sol, torque)
+
+
+def to_arc(prev: SitesState, k: int) -> SitesState:
+    """Point k -> common arc where gap<k> = 0, by Newton in ln P* from ``prev`` (exact there)."""
+    state = prev
+    for _ in range(10):
+        g, dg = state.value(f"gap{k}"), state.value(f"gap{k}", "logp")
+        if abs(g) < 1e-11:
+            break
+        state = solve_sites_at(state, state.p_star * math.exp(-g / dg), state.torque)
+    layout, st, q = state.layout, state.sol.states, state.sol.q
+    site, key, j = layout.sites[k], layout.key, layout.q0(k)
+    first_a = layout.indices("a", site.rod_a)[0]
+    a1, b1 = st[first_a][:, -1], state.ends("b", k)[0]
+    comp = a1.copy()
+    comp[N] = a1[N] + key.mu * b1[N]
+    comp[T] = a1[T] + layout.orient * key.mu * b1[T]
+    zero = np.repeat(comp[:, None], COMP_TAU.size, axis=1)
+    states = st[: first_a + 1] + [zero] + st[first_a + 1 :]
+    q_arc = np.concatenate([q[:j], [q[j], q[j], q[j + 1], q[j + 1]], q[j + 3 :]])
+    new = layout.with_arc(k)
+    taus = [p.tau for p in state.system.pieces]
+    src = sites_system(taus[: first_a + 1] + [COMP_TAU] + taus[first_a + 1 :], new)
+    return solve_sites_at(state, state.p_star, state.torque, (new, src, states, q_arc))
+
+
+def _dense(free, n: int = 2001):
+    s = np.linspace(0.0, 0.5, n)
+    y = eq.to_physical(
+        s, hermite_resample(free.s, free.y, s, eq.rhs(free.y, free.p_star, free.ratio))
+    )
+    return s, y
+
+
+def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1.0) -> SitesState:
+    """Onset near P*_A = ``p_guess`` (module docstring)."""
+    free = (continue_to([p_guess], key.ratio_a, refine=refine)[0],
+            continue_to([key.p_scale * p_guess], key.ratio_b, refine=refine)[0])  # fmt: skip
+    dense = [_dense(f) for f in free]
+    candidates = ((1, 1),) if same_side else OPPOSITE
+    probe = Layout(key, -1 if same_side else 1, ())
+    band = 0.05 * min(1.0, key.lam)
+    found = []
+    for rod_a, rod_b in candidates:
+        pts = []
+        for (s, y), tube, rod in ((dense[0], "a", rod_a), (dense[1], "b", rod_b)):
+            u, v, a = common_point(y[6 * rod : 6 * rod + 6], y[:6, -1], probe, tube)
+            keep = np.nonzero(np.abs(v) > band)[0][::2]
+            pts.append((s[keep], u[keep], v[keep], a[keep]))
+        (sa, ua, va, aa), (sb, ub, vb, ab) = pts
+        dist = (ua[:, None] - ub[None, :]) ** 2 + (va[:, None] - vb[None, :]) ** 2
+        i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
+        turns = round((aa[i] - ab[j]) / (2.0 * math.pi))
+        found.append((math.sqrt(float(dist[i, j])), Site(rod_a, rod_b, turns), sa[i], sb[j]))
+    closest = min(d for d, *_ in found)
+    chosen = [f for f in found if f[0] <= closest + 1e-9]
+    if len(chosen) > 1:
+        raise SolverError(p_guess, key.ratio_a, "two contact sites close together: not modelled")
+    layout = Layout(key, probe.orient, tuple(f[1] for f in chosen))
+    q = np.concatenate([[f[2], f[3], 0.0] for f in chosen])
+    taus = sites_mesh(layout, q, p_guess, refine)
+    system = sites_system(taus, layout)
+    states = []
+    for piece, tau in zip(system.pieces, taus, strict=True):
+        k = system.pieces.index(piece)
+        tube = "a" if k < sum(len(layout.indices("a", r)) for r in (0, 1)) else "b"
+        rod = 0 if k in layout.indices(tube, 0) else 1
+        fr = free[0 if tube == "a" else 1]
+        lo, hi = piece.bounds(q)
+        s_new = lo + (hi - lo) * tau
+        y = eq.to_physical(
+            s_new, hermite_resample(fr.s, fr.y, s_new, eq.rhs(fr.y, fr.p_star, fr.ratio))
+        )
+        states.append(y[6 * rod : 6 * rod + 6])
+    try:
+        sol = system.solve(system.pack(states, q), p_guess)
+        state = SitesState(p_guess, layout, refine, system, sol)
+        for _ in range(10):  # Newton in ln P* on F = 0 at the first site
+            dlog = -state.value("force0") / state.value("force0", "logp")
+            if abs(dlog) < 1e-12:
+                break
+            state = solve_sites_at(state, state.p_star * math.exp(dlog), 0.0)
+    except PieceFailure as exc:
+        raise SolverError(
+            p_guess, key.ratio_a, f"site contact onset not converged ({exc})"
+        ) from exc
+    return state
+
+
+def advance_sites(state: SitesState, target: float) -> SitesState:
+    """Continue in ln P*_A from ``state`` (M* fixed) up to ``target``; a point turns into an
+    arc where its gap<k> crosses 0 (Newton to that P*, where the zero-length arc is exact)."""
+    step = _STEP_INIT
+    while state.p_star < target * (1 - 1e-13):
+        dlog = min(step, math.log(target / state.p_star))
+        p_new = target if dlog >= math.log(target / state.p_star) else state.p_star * math.exp(dlog)
+        try:
+            new = solve_sites_at(state, p_new, state.torque)
+            for name in ("phi_a", "phi_b"):
+                pred = state.value(name) + dlog * state.value(name, "logp")
+                if abs(new.value(name) - pred) > 0.02:
+                    raise PieceFailure("junction angle far from prediction")
+            for k, site in enumerate(new.layout.sites):
+                if not site.arc and new.value(f"gap{k}") > 0.0:
+                    new = to_arc(state, k)
+                    break
+                if site.arc and new.value(f"length{k}") < 0.0:
+                    raise PieceFailure("arc length negative")
+        except PieceFailure as exc:
+            step *= 0.5
+            if step < _STEP_MIN:
+                raise SolverError(target, state.key.ratio_a,
+                                  f"site contact stalled at P*_A = {state.p_star:.6g} ({exc})") from exc  # fmt: skip
+            continue
+        why = new.contact_ok()
+        if why is not None:
+            raise SolverError(target, state.key.ratio_a, f"{why}: configuration not modelled")
+        state = new
+        step = min(step * 1.5, _STEP_MAX) if state.sol.iterations <= 3 else step * 0.8
+    return state
