@@ -1,2 +1,2 @@
-# expect: 2 --self-weight: tests/hostile/data/finger-3000.yaml has 3000 tubes; the weighted chain is solved for at most 500
+# expect: 0 self-weight 1770 g, gravity at -90 deg
 load tests/hostile/data/finger-3000.yaml -p 30kPa --case cantilever -f 0N --self-weight

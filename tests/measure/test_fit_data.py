@@ -87,3 +87,13 @@ def test_a_large_fit_started_from_a_subsample_reaches_the_same_optimum(monkeypat
     assert quick.ratio == pytest.approx(full.ratio, rel=1e-6)
     assert quick.ci_b_plus == pytest.approx(full.ci_b_plus, rel=1e-5)
     assert full.b_plus == pytest.approx(4e-3, rel=0.05)  # the data's own sheet
+
+
+def test_more_rows_than_a_fit_reads_are_refused_at_the_first_row_beyond(monkeypatch):
+    """The stated cap (``MAX_ROWS``; 200 000 shipped), named with the line it stops at."""
+    from tubenet_cli.measure import fit
+
+    monkeypatch.setattr(fit, "MAX_ROWS", 4)
+    rows = "".join(f"{p},15,{p / 10}\n" for p in (5, 10, 20, 30, 40))
+    with pytest.raises(ValueError, match=r"data\.csv:6: more than 4 measurements"):
+        fit.read_fit_data("pressure_kPa,width_mm,phi_deg\n" + rows, "data.csv")

@@ -27,8 +27,9 @@ from tubenet_cli.cli.values import AngleDegrees, check_count
 __all__ = ["load_command", "COMMANDS"]
 
 
-MAX_SELF_WEIGHT_TUBES = 500
-"""The most tubes ``--self-weight`` solves (500: about 10 s; 1000: a minute)."""
+MAX_SELF_WEIGHT_TUBES = 5000
+"""The most tubes ``--self-weight`` solves (its Newton steps are O(n), banded; a 3000-tube
+coil that snaps under its own weight takes about 5 s of CPU, bench/RESULTS.md issue 24)."""
 
 
 def _force(text: str, hint: str) -> float:
@@ -260,8 +261,7 @@ def load_command(
     if self_weight and tubes > MAX_SELF_WEIGHT_TUBES:
         raise click.UsageError(
             f"--self-weight: {design_file} has {tubes} tubes; the weighted chain is solved for"
-            f" at most {MAX_SELF_WEIGHT_TUBES} (its solve grows as the cube of the tube count"
-            " near a fold: minutes for a thousand)"
+            f" at most {MAX_SELF_WEIGHT_TUBES} (about 5 s of CPU for 3000)"
         )
     from tubenet_cli.cli.progress import progress
 

@@ -124,8 +124,9 @@ def _column(header: list[str], stem: str, units: dict[str, float]) -> tuple[int,
     return None
 
 
-MAX_ROWS = 2000
-"""The most measurements one fit reads (each row costs about 2 ms of every fit step)."""
+MAX_ROWS = 200_000
+"""The most measurements one fit reads (the model is evaluated on arrays: 100 000 rows fit
+in about 2 s of CPU, bench/RESULTS.md issue 24)."""
 
 
 def _check_value(observable: str, value: float, width: float, where: str) -> None:
@@ -189,7 +190,7 @@ def read_fit_data(text: str, source: str = "<data>", width: float | None = None)
         if len(table["p"]) >= MAX_ROWS:
             raise ValueError(
                 f"{source}:{line}: more than {MAX_ROWS} measurements; fit at most {MAX_ROWS} "
-                "(about 4 s); average repeated measurements first"
+                "(about 4 s of CPU); average repeated measurements first"
             )
         for key, x in zip("pwvs", (p, w, v, s), strict=True):
             table[key].append(x)

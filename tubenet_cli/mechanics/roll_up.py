@@ -23,7 +23,7 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps
 from tubenet_cli.mechanics.chain_model import seam_springs
 from tubenet_cli.mechanics.neighbour_limits import closing_limits
-from tubenet_cli.mechanics.self_contact import solve_rolled, vertices_of
+from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
 from tubenet_cli.mechanics.self_contact_check import seam_balance
 from tubenet_cli.network.chain import chain_shape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
@@ -85,19 +85,29 @@ def first_self_contact(
 
 
 def rolled_state(
-    design: Design, state: PressureState, first_pressure: float | None = None
+    design: Design,
+    state: PressureState,
+    first_pressure: float | None = None,
+    previous: RolledChain | None = None,
 ) -> PressureState:
-    """The state with its rolled chain and ``self_contact`` (module docstring)."""
+    """The state with its rolled chain and ``self_contact`` (module docstring).
+
+    ``previous``: the rolled chain of the neighbouring lower pressure of a sweep, the
+    start of this one (:func:`.self_contact.solve_rolled`).
+    """
+    return _rolled(design, state, first_pressure, previous)[0]
+
+
+def _rolled(design, state, first_pressure=None, previous=None):
+    """(state, the rolled chain or None): :func:`rolled_state` and what the next starts from."""
     length = design.network.length
     radii = capsule_radii(design, state)
     springs = seam_springs(state.seams, length)[0]
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     limits = closing_limits(design, state) if chords.size >= 3 else None
-    solved = solve_rolled(chords, springs, radii, limits) if chords.size >= 3 else None
+    solved = solve_rolled(chords, springs, radii, limits, previous) if chords.size >= 3 else None
     if solved is None:
-        return dataclasses.replace(
-            state, self_contact=SelfContact(False, (), tuple(map(float, radii)), state.chain)
-        )
+        return _unrolled(state, radii), None
     widths = [t.width for t in design.network.tubes]
     chain = chain_shape(chords.tolist(), solved.turns.tolist(), widths, state.chain.end_turns)
     rows = np.asarray(solved.witnesses, dtype=int).reshape(-1, 3)
@@ -131,8 +141,15 @@ def rolled_state(
         tuple(map(float, reactions)),
         tuple(map(float, limits)) if limits is not None else (),
     )
-    return dataclasses.replace(
+    rolled = dataclasses.replace(
         state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
+    )
+    return rolled, solved
+
+
+def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:
+    return dataclasses.replace(
+        state, self_contact=SelfContact(False, (), tuple(map(float, radii)), state.chain)
     )
 
 
@@ -150,8 +167,12 @@ def roll_up(
         k = touching.index(True)
         below = prediction.states[k - 1].pressure if k > 0 else 0.0
         start = first_self_contact(design, below, prediction.states[k].pressure, contact_model)
-    states = tuple(
-        rolled_state(design, s, start) if t else rolled_state(design, s)
-        for s, t in zip(prediction.states, touching, strict=True)
-    )
-    return dataclasses.replace(prediction, states=states)
+    states: list[PressureState | None] = [None] * len(touching)
+    previous: RolledChain | None = None  # a sweep: each rolled pressure starts from the last
+    for k in sorted(range(len(touching)), key=lambda i: prediction.states[i].pressure):
+        state = prediction.states[k]
+        if not touching[k]:  # no capsules overlap: nothing to roll
+            states[k], previous = _unrolled(state, capsule_radii(design, state)), None
+            continue
+        states[k], previous = _rolled(design, state, start, previous)
+    return dataclasses.replace(prediction, states=tuple(s for s in states if s is not None))

@@ -69,6 +69,7 @@ class RolledChain:
     energy: float
     inside: str
     reactions: np.ndarray
+    rest: np.ndarray | None = None  # the springs' rest turns it was solved for, rad
 
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
@@ -220,15 +221,21 @@ def _start(chords, rest, radii, bias, a_ref):
     return np.zeros_like(rest)
 
 
-def _roll(chords, springs: SeamSprings, radii, inside: str, limits) -> RolledChain:
+def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) -> RolledChain:
+    """The rolled chain with ``inside`` end in: continuation in the rest turns from a
+    shape that does not touch, or from the turns ``start`` of a neighbouring solution
+    (its rest turns differ by less than STEP: one step)."""
     rest = springs.rest
     a_ref = float(np.mean(chords))
     k_ref = float(np.mean(springs.k_contact))
-    bias = 0.15 if inside == "last" else -0.15
-    turns = _start(chords, rest, radii, bias, a_ref)
-    start = turns.copy()
     rows = _rows(tuple(float(r) for r in radii))
-    steps = max(1, int(np.ceil(np.max(np.abs(rest - start)) / STEP)))
+    if start is None:
+        bias = 0.15 if inside == "last" else -0.15
+        turns = _start(chords, rest, radii, bias, a_ref)
+        start = turns.copy()
+        steps = max(1, int(np.ceil(np.max(np.abs(rest - start)) / STEP)))
+    else:
+        turns, steps = np.array(start, dtype=float), 1
     for t in np.linspace(0.0, 1.0, steps + 1)[1:]:
         moved = dataclasses.replace(springs, rest=start + t * (rest - start))
         turns = _step(
@@ -244,6 +251,7 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits) -> RolledCha
         springs.energy(turns),
         inside,
         reactions,
+        springs.rest,
     )
 
 
@@ -253,7 +261,9 @@ def _symmetric(chords, springs: SeamSprings, radii) -> bool:
     return all(np.array_equal(x, x[::-1]) for x in (chords, radii, *fields))
 
 
-def solve_rolled(chords, springs: SeamSprings, radii, limits=None) -> RolledChain | None:
+def solve_rolled(
+    chords, springs: SeamSprings, radii, limits=None, previous: RolledChain | None = None
+) -> RolledChain | None:
     """The rolled chain of lowest energy (last or first end inside), or None if it does not touch.
 
     Args:
@@ -261,6 +271,10 @@ def solve_rolled(chords, springs: SeamSprings, radii, limits=None) -> RolledChai
         radii: capsule radius of every chord, m.
         limits: per seam, the turn at which its neighbours press together (rad, the sign
             of the rest turn, at least as far; NaN: none); the seam closes no further.
+        previous: the solution at a neighbouring pressure (a sweep): when every rest turn
+            is within STEP of the rest turns it was solved for, the chain continues from
+            its turns, on its side (the same end inside), instead of from a shape that
+            does not touch.
     """
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
@@ -268,6 +282,16 @@ def solve_rolled(chords, springs: SeamSprings, radii, limits=None) -> RolledChai
     free = pair_gaps(vertices_of(chords_a, springs.rest), radii_a)[1]
     if free.size == 0 or free.min() >= 0.0:
         return None
+    if (
+        previous is not None
+        and previous.rest is not None
+        and previous.rest.size == n
+        and float(np.max(np.abs(springs.rest - previous.rest))) < STEP
+    ):
+        warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
+        a_ref = float(np.mean(chords_a))
+        if pair_gaps(warm.vertices, radii_a)[1].min() >= -ACTIVE_GAP * a_ref:
+            return warm
     last = _roll(chords_a, springs, radii_a, "last", limits_a)
     if _symmetric(chords_a, springs, radii_a) and np.array_equal(
         limits_a, limits_a[::-1], equal_nan=True

@@ -20,7 +20,6 @@ axes, never on the data. Matplotlib, Agg backend, no state kept.
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 
 import numpy as np
 
@@ -102,11 +101,12 @@ def _arc(chord: float, length: float, bulge: int, k: int = 41) -> np.ndarray:
     return pts * [1, bulge]
 
 
-@lru_cache(maxsize=256)
 def _profile(p_star: float, ratio: float):
-    from tubenet_cli.physics import cross_section
+    """The direct profile at P*, continued from the nearest solved P* below (a sweep costs
+    a step per pressure, not a continuation from P* = 1e-3; cached per key)."""
+    from tubenet_cli.physics.warm import warm_solver
 
-    return cross_section(p_star, ratio, direct=True, profile=True).profile
+    return warm_solver(ratio).section(p_star).profile
 
 
 def tube_sheets(tube: Tube, state: TubeState) -> tuple[np.ndarray, np.ndarray]:
