@@ -57,8 +57,6 @@ def load_or_exit(path: str) -> Design:
     """
     ctx = click.get_current_context(silent=True)
     model_range_errors = bool(ctx is not None and ctx.meta.get(MODEL_RANGE_ERRORS))
-    import dataclasses
-
     from tubenet_cli.design.loader import load_design_with_warnings
 
     try:
@@ -72,6 +70,15 @@ def load_or_exit(path: str) -> Design:
         from tubenet_cli.design.checks import model_range_findings
 
         outside = {f.message for f in model_range_findings(design)}
+    warn_or_refuse(design.source, warnings, outside)
+    return design
+
+
+def warn_or_refuse(source: str, warnings: Sequence[Problem], outside: set[str]) -> None:
+    """Print ``warnings`` on stderr; those whose message is in ``outside`` (stiffness outside
+    the cross-section model, for ``predict``) are errors: then exit 1, nothing predicted."""
+    import dataclasses
+
     refused = 0
     for problem in warnings:
         if problem.message in outside:
@@ -79,9 +86,8 @@ def load_or_exit(path: str) -> Design:
             refused += 1
         warn(str(problem))
     if refused:
-        warn(f"{design.source}: outside the cross-section model; nothing predicted")
+        warn(f"{source}: outside the cross-section model; nothing predicted")
         sys.exit(1)
-    return design
 
 
 def fabrication_check(design: Design, text: bool = True) -> tuple[Preflight, list[Problem]]:

@@ -70,8 +70,7 @@ def _load_or_exit(path: str, model_range_errors: bool = False) -> RadialDesign:
     With ``model_range_errors`` (``predict``) stiffness outside the cross-section
     model is an error, as for strips (``common.load_or_exit``).
     """
-    import dataclasses
-
+    from tubenet_cli.cli.common import warn_or_refuse
     from tubenet_cli.design.checks import model_range_findings
     from tubenet_cli.design.radial import load_radial, spoke_words
 
@@ -84,15 +83,7 @@ def _load_or_exit(path: str, model_range_errors: bool = False) -> RadialDesign:
     outside = set()
     if model_range_errors:
         outside = {spoke_words(f.message) for f in model_range_findings(design.strip)}
-    refused = 0
-    for problem in warnings:
-        if problem.message in outside:
-            problem = dataclasses.replace(problem, severity="error")
-            refused += 1
-        warn(str(problem))
-    if refused:
-        warn(f"{design.source}: outside the cross-section model; nothing predicted")
-        sys.exit(1)
+    warn_or_refuse(design.source, warnings, outside)
     return design
 
 
