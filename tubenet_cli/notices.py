@@ -22,8 +22,9 @@ CLOSED = "network-closes"
 SHORT = "short-tubes"
 NO_THICKNESS = "thickness-unknown"
 CONTACT_FAILED = "contact-failed"
+ROLL_UP_NOT_SOLVED = "roll-up-not-solved"
 
-CODES = (SLENDER, CONTACT, CLOSED, SHORT, NO_THICKNESS, CONTACT_FAILED)
+CODES = (SLENDER, CONTACT, CLOSED, SHORT, NO_THICKNESS, CONTACT_FAILED, ROLL_UP_NOT_SOLVED)
 """Every warning code, stable names for scripts (JSON ``code``)."""
 
 
@@ -39,7 +40,8 @@ class Notice:
         sheet: ``"recto"`` or ``"verso"`` when one sheet is concerned.
         threshold: the limit crossed, in SI (Pa for ``slender-sheet``, for
             ``tubes-touch`` its first contact, for ``network-closes`` the first contact
-            between non-neighbours; the L/W ratio for ``short-tubes``), or None.
+            between non-neighbours; the L/W ratio for ``short-tubes``; the most tubes
+            rolled for ``roll-up-not-solved``), or None.
         value: the design's value compared with the threshold (same unit), or None.
         measured: the sheet concerned is the user's own (not a library entry): the
             advice is then not to measure it.
@@ -124,6 +126,13 @@ def describe(notice: Notice, subject: bool = True) -> str:
             "tubes it meets (the rolled shape is computed by `tubenet predict`); for an "
             "open curl, lower the pressure or use fewer or narrower tubes"
         )
+    elif code == ROLL_UP_NOT_SOLVED and limit is not None and value is not None:
+        body = (
+            "the network curls past a full turn: it rolls up, its end tube pressing on the "
+            f"tubes it meets, but tubenet solves the rolled shape only for networks of at most "
+            f"{limit:.0f} tubes (this one has {value:.0f}); the shape shown passes through "
+            "itself; for an open curl, lower the pressure or use fewer or narrower tubes"
+        )
     elif code == SHORT and limit is not None and value is not None:
         body = (
             f"only {value:.3g} widths long (the model assumes L/W > {limit:g}, "
@@ -143,8 +152,9 @@ def describe(notice: Notice, subject: bool = True) -> str:
 
 
 def as_dict(notice: Notice) -> dict:
-    """JSON form: code, fields, message; ``threshold_kpa`` / ``value_kpa`` (pressures) or
-    ``threshold_length_over_width`` / ``value_length_over_width`` (short tubes)."""
+    """JSON form: code, fields, message; ``threshold_kpa`` / ``value_kpa`` (pressures),
+    ``threshold_length_over_width`` / ``value_length_over_width`` (short tubes) or
+    ``threshold_tubes`` / ``value_tubes`` (a roll-up not solved)."""
     out: dict = {
         "code": notice.code,
         "tubes": list(notice.tubes),
@@ -163,6 +173,10 @@ def as_dict(notice: Notice) -> dict:
         for key in ("threshold", "value"):
             if out[key] is not None:
                 out[f"{key}_length_over_width"] = out[key]
+    elif notice.code == ROLL_UP_NOT_SOLVED:
+        for key in ("threshold", "value"):
+            if out[key] is not None:
+                out[f"{key}_tubes"] = out[key]
     out["message"] = describe(notice)
     for key in list(out):
         if isinstance(out[key], float) and not math.isfinite(out[key]):

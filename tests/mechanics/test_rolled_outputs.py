@@ -100,3 +100,32 @@ def test_every_shipped_design_that_rolls_exports_one_watertight_body(path):
     pairs = find_overlaps(state.chain.vertices, placed_sheets(design, state)).pairs
     before = find_overlaps(unrolled.chain.vertices, placed_sheets(design, unrolled)).pairs
     assert set(pairs) <= {p for p in before if p[1] == p[0] + 1}
+
+
+def test_a_network_beyond_the_roll_up_cap_says_its_roll_is_not_solved(monkeypatch):
+    """Above ROLL_UP_MAX_TUBES the chain stays as predicted and the notice says why."""
+    from tubenet_cli.mechanics import roll_up as ru
+    from tubenet_cli.notices import CLOSED, ROLL_UP_NOT_SOLVED, as_dict
+
+    design = load_design(PAPER)
+    prediction = predict_network(design, [30e3])
+    assert any(n.code == CLOSED for n in prediction.states[0].warnings)
+    monkeypatch.setattr(ru, "ROLL_UP_MAX_TUBES", 11)  # paper-12-tubes has 12
+    (state,) = roll_up(prediction, design).states
+    assert state.self_contact is None and state.chain == prediction.states[0].chain
+    (notice,) = [n for n in state.warnings if n.code == ROLL_UP_NOT_SOLVED]
+    assert not any(n.code == CLOSED for n in state.warnings)
+    row = as_dict(notice)
+    assert row["threshold_tubes"] == 11 and row["value_tubes"] == 12
+    assert "at most 11 tubes (this one has 12)" in row["message"]
+    monkeypatch.setattr(ru, "ROLL_UP_MAX_TUBES", 12)
+    assert roll_up(prediction, design).states[0].self_contact.rolled  # at the cap: solved
+
+
+def test_a_3d_view_of_many_tubes_draws_fewer_outline_points():
+    from tubenet_cli.network.surface import OUTLINE_POINTS
+    from tubenet_cli.network.view3d import view_points
+
+    assert view_points(1) == view_points(12) == OUTLINE_POINTS
+    assert view_points(24) == OUTLINE_POINTS // 2
+    assert view_points(3000) == 8  # the floor: a tube of that view is under a pixel wide

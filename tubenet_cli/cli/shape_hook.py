@@ -47,10 +47,12 @@ def write_shapes(prediction, design, export_file: str | None, plot3d_file: str |
     state = states[-1]
     if state.pressure <= 0:
         raise click.UsageError("the 3-D shape needs a pressure above 0")
+    from tubenet_cli.network.view3d import view_points
     from tubenet_cli.physics import SolverError
 
+    tubes = len(design.network.tubes)
     try:
-        meshes = tube_meshes(design, state)
+        meshes = tube_meshes(design, state, view_points(tubes)) if plot3d_file else []
         surface = network_surface(design, state) if export_file else None
     except SolverError as error:
         raise click.ClickException(f"the cross-section profile failed: {error}") from None
@@ -62,7 +64,7 @@ def write_shapes(prediction, design, export_file: str | None, plot3d_file: str |
         assert surface is not None
         write_file(export_file, export_bytes(surface, file_type))
         units = "metres" if EXPORT_UNITS[file_type] == "m" else "millimetres"
-        wrote(f"wrote {export_file} ({len(meshes)} tubes at {kpa}, one closed surface, {units})")
+        wrote(f"wrote {export_file} ({tubes} tubes at {kpa}, one closed surface, {units})")
     if plot3d_file:
         from tubenet_cli.network.plot import unreachable_notes
         from tubenet_cli.network.view3d import render_3d

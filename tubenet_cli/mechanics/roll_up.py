@@ -28,11 +28,15 @@ from tubenet_cli.mechanics.self_contact_check import seam_balance
 from tubenet_cli.network.chain import chain_shape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
 from tubenet_cli.network.rolled import SelfContact, TubeContact
-from tubenet_cli.notices import CLOSED, Notice
+from tubenet_cli.notices import CLOSED, ROLL_UP_NOT_SOLVED, Notice
 
 __all__ = ["capsule_radii", "rolled_state", "roll_up", "first_self_contact"]
 
 BISECTION_STEPS = 14  # first self-contact pressure to about 1e-4 of the bracket
+ROLL_UP_MAX_TUBES = 200
+"""The most tubes whose rolled shape is solved: its gaps are all pairs of tubes (O(n^2) a
+step), about 2 s a step at 3000 tubes. Beyond, the chain is left as predicted, its
+``self_contact`` None and its ``network-closes`` notice ``roll-up-not-solved``."""
 
 
 def capsule_radii(design: Design, state: PressureState) -> np.ndarray:
@@ -161,6 +165,9 @@ def roll_up(
     Args:
         first: also find the pressure of first self-contact (a bisection in the pressure).
     """
+    if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
+        big = tuple(_not_solved(s) for s in prediction.states)
+        return dataclasses.replace(prediction, states=big)
     touching = [_touches(design, s) for s in prediction.states]
     start: float | None = None
     if any(touching) and first:
@@ -176,3 +183,16 @@ def roll_up(
             continue
         states[k], previous = _rolled(design, state, start, previous)
     return dataclasses.replace(prediction, states=tuple(s for s in states if s is not None))
+
+
+def _not_solved(state: PressureState) -> PressureState:
+    """A state of a network too large to roll: its closing notice says so."""
+    if not any(n.code == CLOSED for n in state.warnings):
+        return state
+    notices = tuple(
+        Notice(ROLL_UP_NOT_SOLVED, value=float(len(state.tubes)), threshold=ROLL_UP_MAX_TUBES)
+        if n.code == CLOSED
+        else n
+        for n in state.warnings
+    )
+    return dataclasses.replace(state, warnings=notices)

@@ -15,7 +15,18 @@ import numpy as np
 
 from tubenet_cli.network.surface import TubeMesh
 
-__all__ = ["render_3d"]
+__all__ = ["render_3d", "view_points"]
+
+FACE_BUDGET = 12 * 96
+"""Outline points over all tubes of a 3-D view: 12 tubes keep the full 96 (see view_points)."""
+
+
+def view_points(tubes: int) -> int:
+    """Outline points per tube for a 3-D view of ``tubes`` tubes: every point up to 12
+    tubes, fewer beyond (at least 8; a tube of a 3000-tube view is under a pixel wide)."""
+    from tubenet_cli.network.surface import OUTLINE_POINTS
+
+    return max(8, min(OUTLINE_POINTS, FACE_BUDGET // max(tubes, 1)))
 
 
 def render_3d(
@@ -35,16 +46,18 @@ def render_3d(
         lo = np.minimum(lo, mesh.vertices.min(axis=0) * 1e3)
         hi = np.maximum(hi, mesh.vertices.max(axis=0) * 1e3)
     extent = np.maximum(hi - lo, 1e-3 * float(np.max(hi - lo)))  # a flat sheet keeps a box
+    polygons = np.concatenate([mesh.vertices[mesh.faces] * 1e3 for mesh in meshes])
+    face_colours = np.repeat(colours[: len(meshes)], [m.faces.shape[0] for m in meshes], axis=0)
     views = (("perspective", 25, -60), ("along the tubes", 0, 0))
     for k, (name, elev, azim) in enumerate(views, start=1):
         ax = fig.add_subplot(1, 2, k, projection="3d")
-        for mesh, colour in zip(meshes, colours, strict=False):
-            v = mesh.vertices * 1e3
-            ax.add_collection3d(
-                Poly3DCollection(
-                    v[mesh.faces], facecolor=colour, edgecolor="none", alpha=0.9, linewidth=0
-                )
+        # one collection for all tubes (one artist, depth-sorted together): a 3000-tube
+        # network draws in seconds, not a minute
+        ax.add_collection3d(
+            Poly3DCollection(
+                polygons, facecolor=face_colours, edgecolor="none", alpha=0.9, linewidth=0
             )
+        )
         # framed on the shape: limits at its extent, the box in its proportions
         # (equal scales); the end view looks along X, its depth, kept short so
         # that the cross-section fills the panel
