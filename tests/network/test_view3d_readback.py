@@ -51,12 +51,19 @@ def test_both_views_are_true_to_scale_around_the_meshes(meshes, monkeypatch):
         assert np.array(limits) == pytest.approx(np.column_stack([lo, hi]))  # framed on the shape
         box = np.array(ax.get_box_aspect())  # the shape's proportions: equal scales
         assert box / box[1] == pytest.approx(np.array([depth, *extent[1:]]) / extent[1])
-        assert len(ax.collections) == len(meshes)
-        for coll, mesh, colour in zip(ax.collections, meshes, plt.get_cmap("viridis")(
+        (coll,) = ax.collections  # every tube in one collection, depth-sorted together
+        assert coll.get_alpha() == 0.9 and len(coll.get_edgecolor()) == 0
+        faces = np.asarray(coll._faces)  # the 3-D faces mplot3d projects, tube after tube
+        colours = coll._facecolor3d  # per face, in the faces' order (get_facecolor: depth-sorted)
+        assert len(faces) == len(colours) == sum(m.faces.shape[0] for m in meshes)
+        first = 0
+        for mesh, colour in zip(meshes, plt.get_cmap("viridis")(
             np.linspace(0.15, 0.85, len(meshes))), strict=True):  # fmt: skip
-            assert to_rgba(coll.get_facecolor()[0])[:3] == pytest.approx(tuple(colour[:3]))
-            assert coll.get_alpha() == 0.9 and len(coll.get_edgecolor()) == 0
-            vec = np.asarray(coll._faces).reshape(-1, 3)  # the 3-D faces mplot3d projects
+            block = slice(first, first + mesh.faces.shape[0])
+            first = block.stop
+            for c in colours[block]:
+                assert to_rgba(c)[:3] == pytest.approx(tuple(colour[:3]))
+            vec = faces[block].reshape(-1, 3)
             assert vec.min(axis=0) == pytest.approx(mesh.vertices.min(axis=0) * 1e3)
             assert vec.max(axis=0) == pytest.approx(mesh.vertices.max(axis=0) * 1e3)
         assert ax.get_ylabel() == "across (mm)" and ax.get_zlabel() == "towards recto (mm)"
