@@ -115,13 +115,18 @@ def checked_or_exit(design: Design, what: str, text: bool = True) -> Preflight:
     ``text=False`` checks the G-code without rendering it.
     """
     result, problems = fabrication_check(design, text)
+    problems_or_exit(design.source, problems, what)
+    return result
+
+
+def problems_or_exit(source: str, problems: Sequence[Problem], what: str) -> None:
+    """Print ``problems`` on stderr; if any is an error, exit 1: no ``what`` written."""
     for problem in problems:
         warn(str(problem))
     errors = sum(problem.severity == "error" for problem in problems)
     if errors:
-        warn(f"{design.source}: {errors} error(s); no {what} written")
+        warn(f"{source}: {errors} error(s); no {what} written")
         sys.exit(1)
-    return result
 
 
 def checked_pattern_or_exit(design: Design, what: str) -> SeamPattern:

@@ -7,7 +7,7 @@ import click
 from tubenet_cli.cli.common import checked_or_exit, load_or_exit, warn, write_files, wrote
 from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
-__all__ = ["gcode_command", "COMMANDS"]
+__all__ = ["gcode_command", "write_job", "COMMANDS"]
 
 
 @click.command("gcode", cls=CheckedCommand)
@@ -38,9 +38,6 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
       tubenet gcode my-gripper.yaml > my-gripper.gcode
       tubenet gcode my-gripper.yaml -o my-gripper.gcode --preview path.svg
     """
-    from tubenet_cli.fabrication.gcode import format_duration
-    from tubenet_cli.fabrication.preview import preview_svg
-
     kind = None
     if preview is not None:
         kind = preview.lower().rsplit(".", 1)[-1] if "." in preview else ""
@@ -58,19 +55,29 @@ def gcode_command(design_file: str, output: str | None, preview: str | None) -> 
     checked = checked_or_exit(design, "G-code")  # the same checks as `tubenet validate`
     plan, text = checked.plan, checked.gcode
     assert plan is not None and text is not None  # no errors: planned and written
+    write_job(design.name, plan, text, output, preview, kind)
+
+
+def write_job(name: str, plan, text: str, output: str | None, preview: str | None,
+              kind: str | None) -> None:  # fmt: skip
+    """Render the preview (``kind`` "svg" or "png"), write the G-code and it, every file or
+    none (io.write_all; stdout after them), and the job's summary on stderr."""
+    from tubenet_cli.fabrication.gcode import format_duration
+    from tubenet_cli.fabrication.preview import preview_svg
+
     image: str | bytes | None = None
     if kind == "svg":
-        image = preview_svg(plan, title=f"{design.name}: toolpath")
+        image = preview_svg(plan, title=f"{name}: toolpath")
     elif kind == "png":
         from tubenet_cli.fabrication.preview_png import preview_png
 
-        image = preview_png(plan, title=design.name)
+        image = preview_png(plan, title=name)
     files: list[tuple[str, str | bytes]] = []  # every output computed: now write them all
     if image is not None and preview is not None:
         files.append((preview, image))
-    write_files(files, (text, output))  # every file or none (io.write_all); stdout after them
+    write_files(files, (text, output))
     warn(
-        f"{design.name}: {len(plan.strokes)} strokes x {plan.settings.passes} pass(es), "
+        f"{name}: {len(plan.strokes)} strokes x {plan.settings.passes} pass(es), "
         f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "
         f"estimated {format_duration(plan.estimated_time)}"
     )

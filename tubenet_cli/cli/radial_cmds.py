@@ -88,13 +88,10 @@ def _load_or_exit(path: str, model_range_errors: bool = False) -> RadialDesign:
 
 
 def _checked_or_exit(design: RadialDesign, what: str, text: bool):
+    from tubenet_cli.cli.common import problems_or_exit
+
     result, problems = _fabrication(design, text)
-    for problem in problems:
-        warn(str(problem))
-    errors = sum(p.severity == "error" for p in problems)
-    if errors:
-        warn(f"{design.source}: {errors} error(s); no {what} written")
-        sys.exit(1)
+    problems_or_exit(design.source, problems, what)
     return result
 
 
@@ -210,30 +207,13 @@ def radial_gcode(
     design_file: str, output: str | None, preview: str | None, kind: str | None
 ) -> None:
     """``tubenet gcode`` of a radial design (circles as polylines, chord error <= 0.05 mm)."""
-    from tubenet_cli.fabrication.gcode import format_duration
-    from tubenet_cli.fabrication.preview import preview_svg
+    from tubenet_cli.cli.gcode_cmd import write_job
 
     design = _load_or_exit(design_file)
     checked = _checked_or_exit(design, "G-code", text=True)
     plan, text = checked.plan, checked.gcode
     assert plan is not None and text is not None
-    image: str | bytes | None = None
-    if kind == "svg":
-        image = preview_svg(plan, title=f"{design.name}: toolpath")
-    elif kind == "png":
-        from tubenet_cli.fabrication.preview_png import preview_png
-
-        image = preview_png(plan, title=design.name)
-    emit(text, output)
-    if image is not None and preview is not None:
-        write_file(preview, image)
-    warn(
-        f"{design.name}: {len(plan.strokes)} strokes x {plan.settings.passes} pass(es), "
-        f"sealing {plan.seal_length:.0f} mm, travel {plan.travel_length:.0f} mm, "
-        f"estimated {format_duration(plan.estimated_time)}"
-    )
-    if output:
-        warn(f"wrote {output}" + (f" and {preview}" if preview else ""))
+    write_job(design.name, plan, text, output, preview, kind)
 
 
 def radial_design(goal, output: str | None, say) -> None:  # type: ignore[no-untyped-def]
