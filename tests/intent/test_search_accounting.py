@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from tests.intent.helpers import design_text
+from tubenet_cli.design.checks import TIP_MARGIN, narrowest_width, tip_fits
 from tubenet_cli.design.goal import read_goal_text
 from tubenet_cli.intent import search as search_module
 from tubenet_cli.intent.search import PENALTY, GoalError, Search
@@ -158,7 +159,7 @@ def test_a_free_width_in_a_repeat_pattern_is_a_width_for_the_tip_rule():
     search = Search(read_goal_text(text, "g.yaml"), None, None)
     assert search_module.is_width(search.goal.free[0])
     assert search.reason == {0: "tip"}
-    assert search.low[0] == pytest.approx(2.6e-3 * (1 + 1e-6) + 1e-7, rel=1e-12)
+    assert search.low[0] == pytest.approx(2.6e-3 + TIP_MARGIN, rel=1e-12)
 
 
 def test_a_range_starting_at_the_tip_counts_as_cut_at_the_tip():
@@ -167,6 +168,16 @@ def test_a_range_starting_at_the_tip_counts_as_cut_at_the_tip():
     search = Search(_goal(TWO, width='{between: ["2.6 mm", "20 mm"]}'), None, None)
     assert search.reason == {0: "tip"}
     assert search.low[0] > 2.6e-3
+    low = Search(_goal(TWO, width='{between: ["2.60005 mm", "20 mm"]}'), None, None)
+    assert low.reason == {0: "tip"} and low.low[0] == pytest.approx(2.6e-3 + TIP_MARGIN)
+    above = Search(_goal(TWO, width='{between: ["2.6002 mm", "20 mm"]}'), None, None)
+    assert above.reason == {} and above.low[0] == pytest.approx(2.6002e-3, rel=1e-12)
+
+
+def test_the_tip_rule_is_width_minus_seam_at_least_the_tip():
+    assert tip_fits(3.61e-3, 2e-3, 1.6e-3) and not tip_fits(3.59e-3, 2e-3, 1.6e-3)
+    assert narrowest_width(2e-3, 1.6e-3) == pytest.approx(3.6e-3, rel=1e-15)
+    assert tip_fits(narrowest_width(2e-3, 1.6e-3) + TIP_MARGIN, 2e-3, 1.6e-3)
 
 
 def test_no_valid_candidate_costs_more_than_an_invalid_one():

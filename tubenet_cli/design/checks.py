@@ -20,6 +20,9 @@ __all__ = [
     "pressure_range_findings",
     "length_ratio_warning",
     "model_range_findings",
+    "tip_fits",
+    "narrowest_width",
+    "TIP_MARGIN",
     "MIN_SLENDER_LENGTH",
     "RATIO_RANGE",
     "P_STAR_RANGE",
@@ -32,6 +35,24 @@ P_STAR_RANGE = (1e-3, 1e4)  # P* = P W^3 / B+ covered by the model
 STIFFNESS_RANGE = (1e-6, 1.0)
 """Plausible B of a sheet or laminate, N*m: from a 20 um film (about 1 uN*m) to a
 1 mm plastic plate (about 0.3 N*m); the paper's sheets are 0.2-4 mN*m (Methods)."""
+
+TIP_MARGIN = 1e-7
+"""m (0.1 um): how far above :func:`narrowest_width` the design search keeps a free width,
+so that a candidate's unit conversions and rounding never bring it under the rule."""
+
+
+def tip_fits(width: float, seam_width: float, tip_diameter: float) -> bool:
+    """The iron-tip rule, its one home: a tube of ``width`` between seams of ``seam_width``
+    leaves ``width - seam_width`` for the tip to pass, at least ``tip_diameter`` (all m).
+    ``validate`` refuses tubes that break it."""
+    return width - seam_width >= tip_diameter
+
+
+def narrowest_width(seam_width: float, tip_diameter: float) -> float:
+    """The narrowest width :func:`tip_fits` allows, m; the design search raises a free
+    width's lower bound to this plus :data:`TIP_MARGIN`."""
+    return tip_diameter + seam_width
+
 
 Rule = Callable[[Tube], bool]
 Message = Callable[[list[Tube]], str]
@@ -87,7 +108,7 @@ def _tube_rules(design: Design) -> list[tuple[Rule, str, Message]]:
     mm = 1e3
     return [
         (
-            lambda t: t.width - net.seam_width < rig.tip_diameter,
+            lambda t: not tip_fits(t.width, net.seam_width, rig.tip_diameter),
             "error",
             lambda ts: (
                 f"width {min(t.width for t in ts) * mm:.3g} mm leaves less than the iron "

@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from tubenet_cli.design.checks import TIP_MARGIN, narrowest_width
 from tubenet_cli.design.errors import DesignError
 from tubenet_cli.design.free import FreeParameter
 from tubenet_cli.design.goal import Goal, default_values, goal_design
@@ -76,7 +77,7 @@ class Search:
 
             raise GoalError([Problem(goal.source, "targets", "the goal has no targets to meet")])
         self.size = len(residuals(evaluate_targets(design, chosen, contact=False)))
-        tip = design.rig.tip_diameter + design.network.seam_width
+        tip = narrowest_width(design.network.seam_width, design.rig.tip_diameter)
         self.tip_width = tip
         self.low: dict[int, float] = {}
         self.high: dict[int, float] = {}
@@ -85,8 +86,8 @@ class Search:
             p = goal.free[i]
             assert p.low is not None and p.high is not None
             low = p.low
-            if is_width(p) and low < tip * (1 + 1e-9):
-                low, self.reason[i] = min(tip * (1 + 1e-6) + 1e-7, p.high), "tip"
+            if is_width(p) and low < tip + TIP_MARGIN:
+                low, self.reason[i] = min(tip + TIP_MARGIN, p.high), "tip"
             self.low[i], self.high[i] = low, p.high
 
     def _baseline(self) -> Design:
