@@ -15,7 +15,16 @@ from __future__ import annotations
 import math
 import re
 
-__all__ = ["KINDS", "EXAMPLES", "QuantityError", "parse_quantity", "format_units", "PATTERN"]
+__all__ = [
+    "KINDS",
+    "EXAMPLES",
+    "QuantityError",
+    "parse_quantity",
+    "format_units",
+    "PATTERN",
+    "scaled",
+    "display",
+]
 
 
 class QuantityError(ValueError):
@@ -147,3 +156,27 @@ def parse_quantity(value: object, kind: str) -> float:
     if kind == "temperature" and unit == "K":
         return magnitude - 273.15
     return magnitude * factors[unit]
+
+
+def scaled(value: float, factor: float) -> float:
+    """An SI value in a display unit, ``value * factor`` in one correctly rounded step.
+
+    The one SI-to-display rule of every report (predict, load, targets): a factor
+    below 1 that is the reciprocal of a whole number (``1e-3``: Pa -> kPa, N/m ->
+    N/mm) divides by that number, so 30000 Pa is 30.0 kPa exactly and every value is
+    the double nearest its true quotient (multiplying by the double ``1e-3``, itself
+    rounded, is off by one unit in the last place for about one value in seven);
+    other factors (``1e3``: m -> mm, 180/pi) multiply.
+    """
+    if 0.0 < factor < 1.0:
+        divisor = round(1.0 / factor)
+        if divisor * factor == 1.0:
+            return float(value / divisor)
+    return float(value * factor)
+
+
+def display(value: float | None, factor: float = 1.0) -> float | None:
+    """:func:`scaled` at full precision, None for a missing or non-finite value."""
+    if value is None or not math.isfinite(value):
+        return None
+    return scaled(value, factor)

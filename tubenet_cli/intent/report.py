@@ -14,6 +14,7 @@ from tubenet_cli.design.errors import Problem
 from tubenet_cli.design.goal import Goal
 from tubenet_cli.design.targets import UNITS, Target
 from tubenet_cli.intent.evaluate import UNREACHED, TargetResult
+from tubenet_cli.units import display, scaled
 
 __all__ = [
     "TARGET_HEADERS",
@@ -38,7 +39,7 @@ def _scale(target: Target) -> tuple[str, float]:
 
 def _with_unit(value: float, target: Target) -> str:
     unit, factor = _scale(target)
-    return f"{_g(value * factor)} {unit}".strip()
+    return f"{_g(scaled(value, factor))} {unit}".strip()
 
 
 def _tol(target: Target) -> str:
@@ -104,11 +105,9 @@ def target_rows(results: tuple[TargetResult, ...]) -> tuple[tuple[str, ...], ...
 
 
 def _si(value: Any, factor: float) -> Any:
-    if value is None:
-        return None
     if isinstance(value, tuple):
-        return [v * factor for v in value]
-    return float(value) * factor if math.isfinite(float(value)) else None
+        return [display(v, factor) for v in value]
+    return display(None if value is None else float(value), factor)
 
 
 def targets_to_dicts(results: tuple[TargetResult, ...]) -> list[dict[str, Any]]:
@@ -123,17 +122,19 @@ def targets_to_dicts(results: tuple[TargetResult, ...]) -> list[dict[str, Any]]:
                 "target": t.index,
                 "name": t.name,
                 "quantity": t.quantity,
-                "pressure_kpa": None if t.pressure is None else t.pressure / 1e3,
+                "pressure_kpa": display(t.pressure, 1e-3),
                 "units": unit,
                 "wanted": wanted,
                 "wanted_points_mm": (
-                    [[x * 1e3, y * 1e3] for x, y in t.wanted] if t.quantity == "profile" else None
+                    [[scaled(x, 1e3), scaled(y, 1e3)] for x, y in t.wanted]
+                    if t.quantity == "profile"
+                    else None
                 ),
-                "tolerance": [v * factor for v in t.tolerances]
+                "tolerance": [scaled(v, factor) for v in t.tolerances]
                 if t.quantity == "helix"
-                else t.tolerance * factor,
+                else scaled(t.tolerance, factor),
                 "achieved": _si(r.achieved, factor),
-                "max_distance_mm": None if r.max_distance is None else r.max_distance * 1e3,
+                "max_distance_mm": display(r.max_distance, 1e3),
                 "margin": _si(r.margin, factor),
                 "normalised_miss": r.miss if r.miss < UNREACHED else None,
                 "seams_in_contact": r.in_contact,

@@ -15,17 +15,14 @@ import json
 import math
 
 from tubenet_cli.mechanics.network_load import LoadResult, LoadRow
+from tubenet_cli.units import display
 
 __all__ = ["SIGNIFICANT", "to_dict", "to_json", "to_csv", "table_rows", "summary_lines"]
 
 SIGNIFICANT = 4
 
 
-def _v(x: float | None, scale: float = 1.0) -> float | None:
-    """x * scale at full precision; None for missing or non-finite values."""
-    if x is None or not math.isfinite(x):
-        return None
-    return float(x) * scale
+_v = display  # SI -> the output unit at full precision; None for missing or non-finite values
 
 
 def _deg(x: float | None) -> float | None:

@@ -13,6 +13,7 @@ import math
 from tubenet_cli.design.radial import RadialDesign
 from tubenet_cli.network.cone import ConePrediction, ConeState
 from tubenet_cli.network.report import TableSpec
+from tubenet_cli.units import scaled
 
 __all__ = ["cone_dict", "cone_tables", "cone_csv"]
 
@@ -55,7 +56,7 @@ def cone_dict(prediction: ConePrediction, design: RadialDesign) -> dict:
         "inner_radius_mm": net.rho_in * 1e3,
         "outer_radius_mm": net.rho_out * 1e3,
         "pressures": [
-            {"pressure_kpa": s.pressure * 1e-3, "cone": _cone(s)} for s in prediction.states
+            {"pressure_kpa": scaled(s.pressure, 1e-3), "cone": _cone(s)} for s in prediction.states
         ],
     }
 
@@ -71,7 +72,7 @@ def cone_tables(prediction: ConePrediction) -> list[TableSpec]:
         span = _contact_span(s)
         rows.append(
             (
-                _g(s.pressure * 1e-3),
+                _g(scaled(s.pressure, 1e-3)),
                 _g(s.apex_deg)
                 + ("" if s.uniform else " (secant)")
                 + (" folds" if s.folds_back else ""),
@@ -108,7 +109,7 @@ def cone_csv(prediction: ConePrediction) -> str:
         for k in range(len(s.rho)):
             out.writerow(
                 [
-                    repr(s.pressure * 1e-3),
+                    repr(scaled(s.pressure, 1e-3)),
                     repr(float(s.rho[k]) * 1e3),
                     repr(float(s.lam[k])),
                     repr(float(s.p_star[k])),

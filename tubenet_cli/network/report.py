@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from tubenet_cli.network.predict import NetworkPrediction, PressureState
 from tubenet_cli.network.warning_report import run_warnings
 from tubenet_cli.notices import as_dict
+from tubenet_cli.units import display
 
 __all__ = [
     "SIGNIFICANT",
@@ -68,13 +69,7 @@ class TableSpec:
     left: tuple[int, ...] = ()
 
 
-def _r(x: float | None, scale: float = 1.0) -> float | None:
-    """Scale to the output unit at full precision; None for missing or infinite values."""
-    if x is None or not math.isfinite(x):
-        return None
-    if scale < 1.0:  # divide by 1000, not multiply by 1e-3 (30000 Pa is 30.0 kPa exactly)
-        return float(x / round(1.0 / scale))
-    return float(x * scale)
+_r = display  # SI -> the output unit at full precision; None for missing or infinite values
 
 
 def cell(value: object) -> str:
