@@ -5,16 +5,19 @@ that triggered it: which tubes, seams or sheet, the threshold and the value);
 the report layers (``network/report.py`` for predict, ``design/checks.py``
 for validate) word them with :func:`describe`, so a rule has one wording
 wherever it is reported, and JSON carries the code and the fields next to
-the words. No click, no rich. Units: pressures Pa, lengths m, ratios bare.
+the words. The load model (``mechanics``) and the design search (``intent``)
+return notices of their own codes (:data:`LOAD_CODES`), worded here too; no
+layer below the CLI names a command-line option. No click, no rich. Units:
+pressures Pa, lengths m, forces N, masses kg, angles rad, ratios bare.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-__all__ = ["Notice", "CODES", "describe", "span", "as_dict"]
+__all__ = ["Notice", "CODES", "LOAD_CODES", "OUTSIDE_MODEL", "describe", "span", "as_dict"]
 
 SLENDER = "slender-sheet"
 CONTACT = "tubes-touch"
@@ -25,7 +28,40 @@ CONTACT_FAILED = "contact-failed"
 ROLL_UP_NOT_SOLVED = "roll-up-not-solved"
 
 CODES = (SLENDER, CONTACT, CLOSED, SHORT, NO_THICKNESS, CONTACT_FAILED, ROLL_UP_NOT_SOLVED)
-"""Every warning code, stable names for scripts (JSON ``code``)."""
+"""Every warning code of a prediction, stable names for scripts (JSON ``code``)."""
+
+OUTSIDE_MODEL = "stiffness-outside-model"
+"""The code of the design checks' stiffness findings beyond the cross-section model
+(``design.checks.model_range_findings``): warnings for ``validate``, errors for ``predict``."""
+
+# the load model's notes (``mechanics``) and the design search's (``intent``)
+CONTACT_NO_OPENING = "contact-without-opening"  # seams: the touching seams
+PITCH_IN_PLANE = "pitch-loaded-in-plane"
+CHAIN_CLOSED = "chain-closes"
+STROKE_UNREACHABLE = "stroke-unreachable"  # value: the span fraction; threshold: the straight one
+CHAIN_CROSSES = "chain-crosses"  # count: forces at which it crosses; value: the first, N
+STRAIGHT_ALONG_LOAD = "straight-along-load"
+SELF_WEIGHT = "self-weight"  # value: the mass, kg; angle: gravity in the load frame
+B_EFF_ONE_WAY = "b-eff-needs-one-curl"
+B_EFF_OPEN = "b-eff-needs-open-curl"
+PULLED_STRAIGHT = "pulled-straight"  # value: the first force, N; threshold: the arc length, m
+TARGET_PULLED_STRAIGHT = "target-pulled-straight"  # value: force, N; angle: cantilever direction
+
+LOAD_CODES = (
+    CONTACT_NO_OPENING,
+    PITCH_IN_PLANE,
+    CHAIN_CLOSED,
+    STROKE_UNREACHABLE,
+    CHAIN_CROSSES,
+    STRAIGHT_ALONG_LOAD,
+    SELF_WEIGHT,
+    B_EFF_ONE_WAY,
+    B_EFF_OPEN,
+    PULLED_STRAIGHT,
+    TARGET_PULLED_STRAIGHT,
+)
+"""The codes of the load model's notes (``tubenet load``) and of a load target the design
+search meets only with a chain pulled straight (``tubenet design``)."""
 
 
 @dataclass(frozen=True)
@@ -45,6 +81,10 @@ class Notice:
         value: the design's value compared with the threshold (same unit), or None.
         measured: the sheet concerned is the user's own (not a library entry): the
             advice is then not to measure it.
+        count: how many (``chain-crosses``: the forces at which the chain crosses
+            itself), or None.
+        angle: rad (``self-weight``: gravity in the load frame; ``target-pulled-straight``:
+            the cantilever force direction, None for a pull), or None.
     """
 
     code: str
@@ -54,6 +94,8 @@ class Notice:
     threshold: float | None = None
     value: float | None = None
     measured: bool = False
+    count: int | None = None
+    angle: float | None = None
 
 
 def span(indices: Sequence[int], noun: str = "tube") -> str:
@@ -80,6 +122,8 @@ def describe(notice: Notice, subject: bool = True) -> str:
         subject: start with the tubes/seams/sheet concerned ("tubes 0-11, verso
             sheet: ..."); False when the caller names them itself.
     """
+    if notice.code in _LOAD_WORDS:
+        return _LOAD_WORDS[notice.code](notice)
     who = []
     if notice.tubes:
         who.append(span(notice.tubes))
@@ -149,6 +193,57 @@ def describe(notice: Notice, subject: bool = True) -> str:
     else:
         body = code
     return head + body
+
+
+def _num(x: float | None) -> float:
+    assert x is not None, "a load notice without its figure"
+    return x
+
+
+def _target_straight(n: Notice) -> str:
+    how = "pull" if n.angle is None else f"cantilever, {math.degrees(n.angle):.4g} deg"
+    return (
+        f"at {_num(n.value):.4g} N ({how}) the chain is pulled straight: the span is its full"
+        " length whatever the design, and seams and sheets are not modelled to stretch or fail"
+    )
+
+
+_LOAD_WORDS: dict[str, Callable[[Notice], str]] = {
+    CONTACT_NO_OPENING: lambda n: (
+        f"seams {list(n.seams)} touch but the contact model gives no opening angle: their "
+        "contact-free stiffness K_eff is used (contact stiffening not modelled)"
+    ),
+    PITCH_IN_PLANE: lambda n: (
+        "zones with a pitch angle are loaded in the plane across their tubes (the helix "
+        "is not modelled)"
+    ),
+    CHAIN_CLOSED: lambda n: "the network curls past a full turn: self-contact is not modelled",
+    STROKE_UNREACHABLE: lambda n: (
+        f"a span of {_num(n.value):g} x the flat length is beyond the straight "
+        f"chain ({_num(n.threshold):.4g} x): no force reaches it"
+    ),
+    CHAIN_CROSSES: lambda n: (
+        f"the loaded chain crosses itself at {n.count} of the forces (from "
+        f"{_num(n.value):.4g} N): self-contact is not modelled"
+    ),
+    STRAIGHT_ALONG_LOAD: lambda n: "the network is straight along the load: no extension at F -> 0",
+    SELF_WEIGHT: lambda n: (
+        f"self-weight: {_num(n.value) * 1e3:.4g} g under gravity at "
+        f"{math.degrees(_num(n.angle)):.4g} deg in the load frame"
+    ),
+    B_EFF_ONE_WAY: lambda n: "B_eff (Supp. F) needs a network curled one way: not defined here",
+    B_EFF_OPEN: lambda n: (
+        "B_eff (Supp. F) needs kappa0 L < 2 pi (no self-contact): not defined here"
+    ),
+    PULLED_STRAIGHT: lambda n: (
+        f"from F = {_num(n.value):.4g} N the chain is straight (its span is its arc length,"
+        f" {_num(n.threshold) * 1e3:.4g} mm): the rows beyond repeat the straight chain;"
+        " seams and sheets are not modelled to stretch or fail, so the network may tear"
+        " before such a force"
+    ),
+    TARGET_PULLED_STRAIGHT: _target_straight,
+}
+"""The words of each load code (:data:`LOAD_CODES`); the notice names its own seams."""
 
 
 def as_dict(notice: Notice) -> dict:

@@ -14,6 +14,7 @@ from tubenet_cli.mechanics.equations import EquilibriumEquations
 from tubenet_cli.mechanics.equilibrium import Chain, Loading, solve_path
 from tubenet_cli.mechanics.network_load import _stroke_force
 from tubenet_cli.mechanics.springs import SeamSprings
+from tubenet_cli.notices import describe
 
 A, B, TAU0, K_C, K_F = 0.012, 0.009, 1.2, 8e-3, 1e-3
 
@@ -105,7 +106,7 @@ def test_self_weight_names_every_missing_density_once():
     expected = 0.15 * (3 * 12 * MM * 2 * 0.185 + 2 * patch_width * 0.139)
     assert ok.mass == pytest.approx(expected, rel=1e-12)
     note = f"self-weight: {expected * 1e3:.4g} g under gravity at -90 deg in the load frame"
-    assert note in ok.notes
+    assert note in [describe(n) for n in ok.notes]
 
 
 @pytest.mark.parametrize("n", [2, 3, 6])

@@ -10,6 +10,7 @@ import pytest
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.mechanics import load_network
 from tubenet_cli.network.predict import predict_network
+from tubenet_cli.notices import CHAIN_CROSSES, CONTACT_NO_OPENING, Notice, describe
 
 
 def _crosses(vertices: np.ndarray) -> bool:
@@ -39,15 +40,19 @@ def test_a_chain_pushed_through_itself_is_noted_from_the_first_crossing_force():
     assert crossing == [5.0, 2.0]
     assert (
         "the loaded chain crosses itself at 2 of the forces (from 2 N): self-contact is not modelled"
-        in result.notes
+        in [describe(n) for n in result.notes]
     )
+    (crosses,) = [n for n in result.notes if n.code == CHAIN_CROSSES]
+    assert (crosses.count, crosses.value) == (2, 2.0)
 
 
 def test_a_straight_network_has_no_linear_stiffness_and_says_why():
     design = make_design(tubes=make_tubes([12 * MM] * 4))  # identical sheets: phi = 0
     result = load_network(design, 20e3, "pull", [0.0, 1.0], direction=1.0)
     assert result.linear_stiffness is None and result.kappa0 == 0.0
-    assert "the network is straight along the load: no extension at F -> 0" in result.notes
+    assert "the network is straight along the load: no extension at F -> 0" in [
+        describe(n) for n in result.notes
+    ]
     assert result.rows[1].span == pytest.approx(result.arc_length, rel=1e-12)
     assert result.direction == 0.0  # a pull is along +x whatever direction is given
 
@@ -63,7 +68,9 @@ def test_kappa0_is_predicts_and_b_eff_needs_one_curl():
     )
     alternating = load_network(both, 30e3, "pull", [0.0])
     assert alternating.b_eff is None
-    assert "B_eff (Supp. F) needs a network curled one way: not defined here" in alternating.notes
+    assert "B_eff (Supp. F) needs a network curled one way: not defined here" in [
+        describe(n) for n in alternating.notes
+    ]
 
 
 def test_chain_notes_name_what_the_model_leaves_out(monkeypatch):
@@ -75,12 +82,14 @@ def test_chain_notes_name_what_the_model_leaves_out(monkeypatch):
     closed = make_design(tubes=make_tubes([12 * MM] * 12, patch_faces=["verso"], patch_b=10e-3))
     _, state, _, notes = chain_model.network_chain(closed, 100e3)
     assert state.chain.closed
-    assert notes == ["the network curls past a full turn: self-contact is not modelled"]
+    assert [describe(n) for n in notes] == [
+        "the network curls past a full turn: self-contact is not modelled"
+    ]
     pitched = make_design(
         tubes=make_tubes([12 * MM] * 4, patch_faces=["verso"], patch_b=10e-3, alpha=0.3),
         alpha_deg=math.degrees(0.3),
     )
-    assert chain_model.network_chain(pitched, 20e3)[3] == [
+    assert [describe(n) for n in chain_model.network_chain(pitched, 20e3)[3]] == [
         "zones with a pitch angle are loaded in the plane across their tubes (the helix "
         "is not modelled)"
     ]
@@ -94,7 +103,8 @@ def test_chain_notes_name_what_the_model_leaves_out(monkeypatch):
     fake = replace(real, states=(replace(real.states[0], seams=seams),))
     monkeypatch.setattr(predict, "predict_network", lambda design, pressures: fake)
     chain, _, infos, notes = chain_model.network_chain(flat, 20e3)
-    assert notes == [
+    assert notes == [Notice(CONTACT_NO_OPENING, seams=(2,))]
+    assert [describe(n) for n in notes] == [
         "seams [2] touch but the contact model gives no opening angle: their contact-free "
         "stiffness K_eff is used (contact stiffening not modelled)"
     ]

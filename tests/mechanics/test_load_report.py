@@ -18,6 +18,7 @@ import pytest
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.mechanics import load_network
 from tubenet_cli.mechanics.report import summary_lines, table_rows, to_csv, to_dict, to_json
+from tubenet_cli.notices import describe
 
 SUFFIX = {"_mm": 1e3, "_kpa": 1e-3, "_n": 1.0, "_mj": 1e3, "_g": 1e3, "_n_per_mm": 1e-3,
           "_n_m": 1.0, "_per_m": 1.0, "_n_m_per_rad_m": 1.0}  # fmt: skip
@@ -49,7 +50,7 @@ def test_json_figures_are_the_result_in_the_units_of_their_keys(result):
     assert data == to_dict(result)
     assert data["design"] == result.design and data["case"] == "cantilever"
     assert data["self_weight"] is False and data["gravity_deg"] is None
-    assert data["notes"] == list(result.notes)
+    assert data["notes"] == [describe(n) for n in result.notes]
     for key, field in TOP.items():
         value = getattr(result, field)
         if value is None:

@@ -15,6 +15,7 @@ from tubenet_cli.mechanics import LoadError, load_network, network_load, span_un
 from tubenet_cli.mechanics.equilibrium import Chain, Loading, solve_path
 from tubenet_cli.mechanics.network_load import seam_springs
 from tubenet_cli.network.predict import SeamState, predict_network
+from tubenet_cli.notices import describe
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -68,7 +69,7 @@ def test_stroke_force_reaches_the_fraction():
     (row,) = load_network(design, 60e3, "pull", [result.stroke_force]).rows
     assert row.span == pytest.approx(0.85 * result.flat_length, rel=1e-9)
     beyond = load_network(design, 60e3, "pull", [0.0], stroke_fraction=0.99)
-    assert beyond.stroke_force is None and any("beyond" in n for n in beyond.notes)
+    assert beyond.stroke_force is None and any("beyond" in describe(n) for n in beyond.notes)
     already = load_network(design, 60e3, "pull", [0.0], stroke_fraction=0.3)
     assert already.stroke_force == 0.0
 
@@ -94,7 +95,7 @@ def test_self_weight_needs_areal_densities_and_sags():
     expected = 0.15 * sum(12 * MM * 2 * 0.185 + (12 - 3) * MM * 0.139 for _ in range(10))
     assert sag.mass == pytest.approx(expected, rel=1e-12)
     assert sag.rows[0].tip[1] < bare.rows[0].tip[1]  # gravity -y pulls the tip down
-    assert any("self-weight" in n for n in sag.notes)
+    assert [n.code for n in sag.notes] == ["self-weight"] and sag.notes[0].value == sag.mass
 
 
 def test_touching_seam_uses_the_contact_stiffness_and_opening_angle():
@@ -104,7 +105,7 @@ def test_touching_seam_uses_the_contact_stiffness_and_opening_angle():
     state = predict_network(design, [200e3]).states[0]
     assert any(s.in_contact for s in state.seams)
     result = load_network(design, 200e3, "cantilever", [0.1])
-    assert not any("no opening angle" in n for n in result.notes)
+    assert not any("no opening angle" in describe(n) for n in result.notes)
     touching = {x.seam for x in state.seams if x.in_contact}
     assert {s.model for s in result.seams if s.seam in touching} == {"contact"}
     used = [x.stiffness * design.network.length for x in state.seams]

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import sys
-from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, TypeVar
 
 import click
 
@@ -14,11 +14,14 @@ from tubenet_cli.io import Data, after_commit, write_atomic, write_stdout
 
 if TYPE_CHECKING:  # annotations only: `section` needs neither shapely nor the design model
     from tubenet_cli.design.layout import Design
+    from tubenet_cli.design.radial import RadialDesign
     from tubenet_cli.fabrication.pattern import SeamPattern
     from tubenet_cli.fabrication.preflight import Preflight
 
 __all__ = [
     "load_or_exit",
+    "loaded_or_exit",
+    "warn_or_refuse",
     "MODEL_RANGE_ERRORS",
     "checked_pattern_or_exit",
     "checked_or_exit",
@@ -52,36 +55,45 @@ def load_or_exit(path: str) -> Design:
 
     Warnings are printed on stderr and do not stop the command. When the
     command sets ``ctx.meta[MODEL_RANGE_ERRORS]`` (``predict``), the warnings
-    about stiffness outside the cross-section model
-    (``checks.model_range_findings``) are errors, printed once.
+    about stiffness outside the cross-section model (code ``notices.OUTSIDE_MODEL``,
+    ``checks.model_range_findings``) are errors, printed once.
     """
-    ctx = click.get_current_context(silent=True)
-    model_range_errors = bool(ctx is not None and ctx.meta.get(MODEL_RANGE_ERRORS))
     from tubenet_cli.design.loader import load_design_with_warnings
 
+    ctx = click.get_current_context(silent=True)
+    refuse = bool(ctx is not None and ctx.meta.get(MODEL_RANGE_ERRORS))
+    return loaded_or_exit(load_design_with_warnings, path, refuse)
+
+
+Loaded = TypeVar("Loaded", bound="Design | RadialDesign")
+
+
+def loaded_or_exit(
+    load: Callable[[str], tuple[Loaded, list[Problem]]], path: str, refuse_outside: bool
+) -> Loaded:
+    """``load(path)`` (a strip or radial loader: the design and its warnings); on errors
+    print them on stderr and exit 1; the warnings then, through :func:`warn_or_refuse`."""
     try:
-        design, warnings = load_design_with_warnings(path)
+        design, warnings = load(path)
     except DesignError as error:
         for problem in error.problems:
             warn(str(problem))
         sys.exit(1)
-    outside: set[str] = set()
-    if model_range_errors:
-        from tubenet_cli.design.checks import model_range_findings
-
-        outside = {f.message for f in model_range_findings(design)}
-    warn_or_refuse(design.source, warnings, outside)
+    warn_or_refuse(design.source, warnings, refuse_outside)
     return design
 
 
-def warn_or_refuse(source: str, warnings: Sequence[Problem], outside: set[str]) -> None:
-    """Print ``warnings`` on stderr; those whose message is in ``outside`` (stiffness outside
-    the cross-section model, for ``predict``) are errors: then exit 1, nothing predicted."""
+def warn_or_refuse(source: str, warnings: Sequence[Problem], refuse_outside: bool) -> None:
+    """Print ``warnings`` on stderr; with ``refuse_outside`` (``predict``) those of code
+    ``notices.OUTSIDE_MODEL`` (stiffness outside the cross-section model) are errors: then
+    exit 1, nothing predicted."""
     import dataclasses
+
+    from tubenet_cli.notices import OUTSIDE_MODEL
 
     refused = 0
     for problem in warnings:
-        if problem.message in outside:
+        if refuse_outside and problem.code == OUTSIDE_MODEL:
             problem = dataclasses.replace(problem, severity="error")
             refused += 1
         warn(str(problem))

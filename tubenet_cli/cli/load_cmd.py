@@ -70,8 +70,6 @@ def _force_range(text: str) -> list[float]:
 def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
     """The result with a note where the model stops meaning anything; a stroke fraction
     the network meets at rest is refused (nothing is written)."""
-    import dataclasses
-
     if stroke_fraction is not None and stroke_fraction * result.flat_length <= result.rest_span:
         raise click.BadParameter(
             f"{stroke_fraction:g} x flat length = {stroke_fraction * result.flat_length * 1e3:.4g}"
@@ -79,18 +77,9 @@ def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
             f" above {result.rest_span / result.flat_length:.4g}",
             param_hint="--stroke-fraction",
         )
-    from tubenet_cli.mechanics import straight_from
+    from tubenet_cli.mechanics import with_straight_note
 
-    force = straight_from(result)
-    if force is None:
-        return result
-    note = (
-        f"from F = {force:.4g} N the chain is straight (its span is its arc length,"
-        f" {result.arc_length * 1e3:.4g} mm): the rows beyond repeat the straight chain;"
-        " seams and sheets are not modelled to stretch or fail, so the network may tear"
-        " before such a force"
-    )
-    return dataclasses.replace(result, notes=(*result.notes, note))
+    return with_straight_note(result)
 
 
 def _table(result) -> str:
@@ -297,8 +286,10 @@ def load_command(
     result = _checked(result, stroke_fraction)
     text = to_json(result) if fmt == "json" else to_csv(result) if fmt == "csv" else _table(result)
     emit(text, output)
+    from tubenet_cli.notices import describe
+
     for note in result.notes:
-        warn(f"note: {note}")
+        warn(f"note: {describe(note)}")
 
 
 COMMANDS = [load_command]

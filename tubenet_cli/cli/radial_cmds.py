@@ -70,21 +70,10 @@ def _load_or_exit(path: str, model_range_errors: bool = False) -> RadialDesign:
     With ``model_range_errors`` (``predict``) stiffness outside the cross-section
     model is an error, as for strips (``common.load_or_exit``).
     """
-    from tubenet_cli.cli.common import warn_or_refuse
-    from tubenet_cli.design.checks import model_range_findings
-    from tubenet_cli.design.radial import load_radial, spoke_words
+    from tubenet_cli.cli.common import loaded_or_exit
+    from tubenet_cli.design.radial import load_radial
 
-    try:
-        design, warnings = load_radial(path)
-    except DesignError as error:
-        for problem in error.problems:
-            warn(str(problem))
-        sys.exit(1)
-    outside = set()
-    if model_range_errors:
-        outside = {spoke_words(f.message) for f in model_range_findings(design.strip)}
-    warn_or_refuse(design.source, warnings, outside)
-    return design
+    return loaded_or_exit(load_radial, path, model_range_errors)
 
 
 def _checked_or_exit(design: RadialDesign, what: str, text: bool):

@@ -13,7 +13,7 @@ from typing import Any
 from tubenet_cli.design.layout import Design, Tube
 from tubenet_cli.design.materials import library
 from tubenet_cli.design.resolve import Finding
-from tubenet_cli.notices import SHORT, Notice, describe
+from tubenet_cli.notices import OUTSIDE_MODEL, SHORT, Notice, describe
 
 __all__ = [
     "check_design",
@@ -180,6 +180,7 @@ def model_range_findings(design: Design) -> list[Finding]:
                         f"{lo * 1e3:g}..{hi * 1e3:g} mN*m; it makes B+/B- = {tube.ratio:.3g},"
                         f" the model covers 1..{RATIO_RANGE[1]:g}): check the value and its unit",
                         "warning",
+                        OUTSIDE_MODEL,
                     )
                 )
                 break
@@ -191,6 +192,7 @@ def model_range_findings(design: Design) -> list[Finding]:
                     f"tube {tube.index}: B+/B- = {tube.ratio:.4g} from {source} is beyond the "
                     f"cross-section model's range (1..{RATIO_RANGE[1]:g})",
                     "warning",
+                    OUTSIDE_MODEL,
                 )
             )
     return out

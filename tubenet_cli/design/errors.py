@@ -19,6 +19,8 @@ class Problem:
         message: what is wrong and, where possible, how to fix it.
         line, column: 1-based position in the file, when known.
         severity: ``"error"`` or ``"warning"``.
+        code: the code of the rule (``notices.OUTSIDE_MODEL``) where a command decides
+            on it, else None; not printed.
     """
 
     file: str
@@ -27,6 +29,7 @@ class Problem:
     line: int | None = None
     column: int | None = None
     severity: Literal["error", "warning"] = "error"
+    code: str | None = None
 
     def __str__(self) -> str:
         where = self.file

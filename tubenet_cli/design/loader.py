@@ -196,6 +196,7 @@ def _located(finding: Finding, pos: Positions, source: str) -> Problem:
         line,
         col,
         "warning" if finding.severity == "warning" else "error",
+        finding.code,
     )
 
 

@@ -29,11 +29,13 @@ INLETS = {"luer-3/32": (6.75e-3, 7.5e-3), "luer-1/8": (9.0e-3, 7.5e-3)}
 
 @dataclass(frozen=True)
 class Finding:
-    """A problem found while resolving: key path, message, severity."""
+    """A problem found while resolving: key path, message, severity, and the code of its
+    rule where a caller decides on it (``notices.OUTSIDE_MODEL``), else None."""
 
     path: tuple[Any, ...]
     message: str
     severity: str = "error"
+    code: str | None = None
 
 
 @dataclass(frozen=True)

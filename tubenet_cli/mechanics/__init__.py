@@ -10,6 +10,7 @@ from tubenet_cli.mechanics.network_load import (
     load_network,
     span_under_load,
     straight_from,
+    with_straight_note,
 )
 
 __all__ = [
@@ -19,4 +20,5 @@ __all__ = [
     "load_network",
     "span_under_load",
     "straight_from",
+    "with_straight_note",
 ]

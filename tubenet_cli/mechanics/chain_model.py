@@ -22,6 +22,7 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.equations import Chain
 from tubenet_cli.mechanics.springs import SeamSprings
 from tubenet_cli.network.predict import SeamState
+from tubenet_cli.notices import CHAIN_CLOSED, CONTACT_NO_OPENING, PITCH_IN_PLANE, Notice
 
 __all__ = ["G", "LoadError", "SeamSpringInfo", "seam_springs", "network_chain"]
 
@@ -125,7 +126,7 @@ def seam_springs(seams: Sequence[SeamState], tube_length: float):
 
 
 def network_chain(design: Design, pressure: float, *, self_weight: bool = False):
-    """The chain at a pressure: (Chain, PressureState, seam infos, notes).
+    """The chain at a pressure: (Chain, PressureState, seam infos, notes as coded notices).
 
     Springs are the ``SeamState`` stiffnesses times the tube length (N*m/rad).
     """
@@ -133,19 +134,13 @@ def network_chain(design: Design, pressure: float, *, self_weight: bool = False)
 
     state = predict_network(design, [pressure]).states[0]
     springs, infos, k_eff_only = seam_springs(state.seams, design.network.length)
-    notes = []
+    notes: list[Notice] = []
     if k_eff_only:
-        notes.append(
-            f"seams {k_eff_only} touch but the contact model gives no opening angle: their "
-            "contact-free stiffness K_eff is used (contact stiffening not modelled)"
-        )
+        notes.append(Notice(CONTACT_NO_OPENING, seams=tuple(k_eff_only)))
     if any(z.pitch_angle != 0.0 for z in design.network.zones):
-        notes.append(
-            "zones with a pitch angle are loaded in the plane across their tubes (the helix "
-            "is not modelled)"
-        )
+        notes.append(Notice(PITCH_IN_PLANE))
     if state.chain.closed:
-        notes.append("the network curls past a full turn: self-contact is not modelled")
+        notes.append(Notice(CHAIN_CLOSED))
     chords = np.asarray([t.w_eff for t in state.tubes], float)
     masses = _masses(design) if self_weight else None
     return Chain(chords, springs, masses), state, tuple(infos), notes

@@ -45,6 +45,16 @@ from tubenet_cli.mechanics.equilibrium import (
     solve_path,
 )
 from tubenet_cli.mechanics.springs import SeamSprings
+from tubenet_cli.notices import (
+    B_EFF_ONE_WAY,
+    B_EFF_OPEN,
+    CHAIN_CROSSES,
+    PULLED_STRAIGHT,
+    SELF_WEIGHT,
+    STRAIGHT_ALONG_LOAD,
+    STROKE_UNREACHABLE,
+    Notice,
+)
 
 __all__ = [
     "G",
@@ -58,6 +68,7 @@ __all__ = [
     "span_under_load",
     "STRAIGHT",
     "straight_from",
+    "with_straight_note",
 ]
 
 
@@ -103,7 +114,8 @@ class LoadResult:
         b_eff: Supp. F B_eff per unit tube length, N*m (None when undefined).
         b_eff_seams: sum of seam spacings / sum of 1/K_seam, N*m (per unit length).
         stroke_fraction, stroke_force: target span / flat length, force to reach it (N).
-        seams: the seam springs used. notes: plain-word notes on the model.
+        seams: the seam springs used. notes: notes on the model, as coded notices
+            (``notices.LOAD_CODES``, worded by ``notices.describe``).
     """
 
     design: str
@@ -124,7 +136,7 @@ class LoadResult:
     stroke_fraction: float | None
     stroke_force: float | None
     seams: tuple[SeamSpringInfo, ...]
-    notes: tuple[str, ...]
+    notes: tuple[Notice, ...]
 
 
 def _loading(case: Case, direction: float, gravity: float | None) -> Loading:
@@ -226,13 +238,11 @@ def load_network(
         stroke_force = None
         if stroke_fraction is not None:
             if case != "pull":
-                raise LoadError("--stroke-fraction needs the pull case")
+                raise LoadError("a stroke fraction needs the pull case")
             stroke_force = _stroke_force(chain, loading, base, stroke_fraction * flat)
             if stroke_force is None:
-                notes.append(
-                    f"a span of {stroke_fraction:g} x the flat length is beyond the straight "
-                    f"chain ({chain.chords.sum() / flat:.4g} x): no force reaches it"
-                )
+                straight = float(chain.chords.sum() / flat)
+                notes.append(Notice(STROKE_UNREACHABLE, threshold=straight, value=stroke_fraction))
         arc = float(chain.chords.sum())
         kappa0 = state.chain.mean_curvature
         b_eff = _b_eff(chain, arc, kappa0, design.network.length, notes)
@@ -246,21 +256,16 @@ def load_network(
     rows = tuple(_row(eq, base, chain.springs, flat, loading.direction) for eq in solved)
     crossing = [r.force for r in rows if chain.n > 2 and not LineString(r.vertices).is_simple]
     if crossing and not state.chain.closed:
-        notes.append(
-            f"the loaded chain crosses itself at {len(crossing)} of the forces (from "
-            f"{min(crossing):.4g} N): self-contact is not modelled"
-        )
+        notes.append(Notice(CHAIN_CROSSES, count=len(crossing), value=min(crossing)))
     stiff = slope * float(np.max(chain.springs.k_contact, initial=0.0)) > 1e-12 * arc**2
     if not stiff:
-        notes.append("the network is straight along the load: no extension at F -> 0")
+        notes.append(Notice(STRAIGHT_ALONG_LOAD))
     spacing = 0.5 * (chain.chords[:-1] + chain.chords[1:])
     with np.errstate(divide="ignore"):
         compliance = float(np.sum(1.0 / chain.springs.k_contact))
     if self_weight:
-        notes.append(
-            f"self-weight: {chain.masses.sum() * 1e3:.4g} g under gravity at "  # type: ignore[union-attr]
-            f"{math.degrees(gravity):.4g} deg in the load frame"
-        )
+        mass = float(chain.masses.sum())  # type: ignore[union-attr]
+        notes.append(Notice(SELF_WEIGHT, value=mass, angle=gravity))
     return LoadResult(
         design=design.name,
         pressure=pressure,
@@ -286,15 +291,15 @@ def load_network(
     )
 
 
-def _b_eff(chain: Chain, arc: float, kappa0: float, tube_length: float, notes: list[str]):
+def _b_eff(chain: Chain, arc: float, kappa0: float, tube_length: float, notes: list[Notice]):
     """Supp. F B_eff per unit tube length from the chain's traction test, N*m, or None."""
     rest = chain.springs.rest
     k = kappa0 * arc
     if chain.n < 2 or not (np.all(rest > 0) or np.all(rest < 0)):
-        notes.append("B_eff (Supp. F) needs a network curled one way: not defined here")
+        notes.append(Notice(B_EFF_ONE_WAY))
         return None
     if abs(k) >= 2.0 * math.pi:
-        notes.append("B_eff (Supp. F) needs kappa0 L < 2 pi (no self-contact): not defined here")
+        notes.append(Notice(B_EFF_OPEN))
         return None
     bare = Chain(chain.chords, chain.springs)
     pull = Loading("pull")
@@ -327,3 +332,15 @@ def straight_from(result: LoadResult) -> float | None:
         return None
     straight = [r.force for r in result.rows if r.span >= result.arc_length - STRAIGHT * slack]
     return min(straight) if straight else None
+
+
+def with_straight_note(result: LoadResult) -> LoadResult:
+    """``result`` with a ``pulled-straight`` note from the first force at which the chain is
+    straight (:func:`straight_from`), where the model stops meaning anything; else itself."""
+    import dataclasses
+
+    force = straight_from(result)
+    if force is None:
+        return result
+    note = Notice(PULLED_STRAIGHT, threshold=result.arc_length, value=force)
+    return dataclasses.replace(result, notes=(*result.notes, note))

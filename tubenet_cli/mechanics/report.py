@@ -15,6 +15,7 @@ import json
 import math
 
 from tubenet_cli.mechanics.network_load import LoadResult, LoadRow
+from tubenet_cli.notices import describe
 from tubenet_cli.units import display
 
 __all__ = ["SIGNIFICANT", "to_dict", "to_json", "to_csv", "table_rows", "summary_lines"]
@@ -79,7 +80,7 @@ def to_dict(result: LoadResult) -> dict:
             }
             for s in result.seams
         ],
-        "notes": list(result.notes),
+        "notes": [describe(n) for n in result.notes],
         "rows": [_row(r) for r in result.rows],
     }
 
