@@ -65,3 +65,21 @@ def test_never_crashes(text):
     except QuantityError:
         return
     assert math.isfinite(result)
+
+
+def test_si_to_display_divides_by_the_whole_number_of_a_small_factor():
+    from fractions import Fraction
+
+    from tubenet_cli.units import display, scaled
+
+    # the correctly rounded quotient: the double nearest the exact x / 1000
+    for x in (30000.0, 12345.678, 0.1, 64712.34567, 1e-7, 98765.4321e3):
+        assert Fraction(scaled(x, 1e-3)) == min(
+            (Fraction(x / 1000), Fraction(x * 1e-3)), key=lambda q: abs(q - Fraction(x) / 1000)
+        )
+    assert scaled(30000.0, 1e-3) == 30.0
+    assert any(scaled(x, 1e-3) != x * 1e-3 for x in (12345.678 + k for k in range(50)))
+    assert scaled(0.0123, 1e3) == 0.0123 * 1e3  # an exact whole factor multiplies
+    assert scaled(1.0, 180 / 3.141592653589793) == 180 / 3.141592653589793
+    assert display(None, 1e3) is None and display(float("nan")) is None
+    assert display(float("inf"), 1e-3) is None and display(2.5, 1e-3) == 0.0025
