@@ -48,3 +48,12 @@ def test_direct_json_reports_solver_diagnostics():
     diagnostics = json.loads(res.stdout)[0]["diagnostics"]
     assert diagnostics["residual"] < 1e-8
     assert diagnostics["nodes"] > 20 and diagnostics["continuation_steps"] > 1
+
+
+def test_contact_plot_writes_a_png_with_the_contact_outlines(tmp_path):
+    out = tmp_path / "c.png"
+    args = ["section", "-r", "10", "--p-star", "1", "--p-star", "300", "--contact"]
+    res = CliRunner().invoke(main, [*args, "--plot", str(out)])
+    assert res.exit_code == 0, res.output
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert f"wrote {out}" in res.stderr

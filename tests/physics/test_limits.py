@@ -96,3 +96,19 @@ def test_full_outline_is_the_mirrored_half_section():
     assert outline.bounds == pytest.approx(
         (-prof.x_plus[-1], prof.y_plus[0], prof.x_plus[-1], prof.y_minus[0]), abs=1e-9
     )
+
+
+def test_the_outline_from_rods_is_the_profiles_full_outline():
+    """``section --plot`` draws contact solutions from their rods through the one outline."""
+    from tubenet_cli.physics.section_plot import rods_outline
+
+    prof = cross_section(80.0, 10.0, direct=True).profile
+    x, y = rods_outline(((prof.x_plus, prof.y_plus), (prof.x_minus, prof.y_minus)))
+    fx, fy = prof.full_outline()
+    assert np.array_equal(x, fx) and np.array_equal(y, fy)
+    # the closed outline passes the junction on both sides and both mid points
+    assert (x.max(), x.min()) == pytest.approx((prof.x_plus[-1], -prof.x_plus[-1]))
+    assert {float(y[0]), float(y[len(prof.x_plus) + len(prof.x_minus) - 1])} == {
+        float(prof.y_plus[0]),
+        float(prof.y_minus[0]),
+    }

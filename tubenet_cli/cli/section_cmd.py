@@ -6,11 +6,9 @@ import json
 import math
 
 import click
-import numpy as np
 
 from tubenet_cli.cli.paths import CheckedCommand, OutputPath
 from tubenet_cli.cli.values import BoundedFloat, check_count
-from tubenet_cli.io import save_figure
 from tubenet_cli.physics import SolverError, contact_onset, cross_section, section_curve
 
 __all__ = ["COMMANDS", "section_command"]
@@ -44,66 +42,6 @@ def _parse_range(text: str) -> list[float]:
         return [lo_f]
     step = (math.log(hi_f) - math.log(lo_f)) / (count - 1)
     return [math.exp(math.log(lo_f) + k * step) for k in range(count)]
-
-
-def _outline(ax, rods, shift: float, **kw) -> None:
-    """Whole section from the half-section rods (mirrored about the mid line)."""
-    (xp, yp), (xm, ym) = rods
-    x = np.concatenate([xp, xm[::-1], -xm[1:], -xp[::-1][1:]])
-    y = np.concatenate([yp, ym[::-1], ym[1:], yp[::-1][1:]])
-    ax.plot(x, y - shift, **kw)
-
-
-def _wall(ax, c, shift: float, color) -> None:
-    """Mirror walls u = e/(2W) on both sides and the contact point/segment (thick)."""
-    xj, yj = c.junction
-    e = np.array([math.cos(c.phi), math.sin(c.phi)])
-    n = np.array([-e[1], e[0]])
-    base = np.array([xj, yj]) + 0.5 * c.seam_ratio * e
-    line = base[:, None] + n[:, None] * np.array([-0.15, 0.6])[None, :]
-    for sign in (1.0, -1.0):
-        ax.plot(sign * line[0], line[1] - shift, color=color, lw=0.6, ls=":")
-        pts = np.array(c.contact_xy).T
-        ax.plot(sign * pts[0], pts[1] - shift, color="red", lw=3, marker="o", ms=3)
-
-
-def _plot(path: str, sections, ratio: float, contacts=None) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.5), layout="constrained")
-    p = [s.p_star for s in sections]
-    ax1.semilogx(p, [math.degrees(s.phi) / 90 for s in sections], label="phi / 90 deg")
-    ax1.semilogx(p, [s.w_eff for s in sections], label="W_eff / W")
-    ax1.semilogx(p, [s.h_eff for s in sections], label="H_eff / W")
-    if contacts is not None:
-        ax1.semilogx(
-            p, [math.degrees(c.phi) / 90 for c in contacts], "--", label="phi / 90 deg, contact"
-        )
-    ax1.axhline(2 / math.pi, color="grey", lw=0.5, ls="--")
-    ax1.set_xlabel("P* = P W^3 / B+")
-    ax1.set_title(f"r = B+/B- = {ratio:g}")
-    ax1.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)  # outside: no data hidden
-    step = 1 if len(sections) <= 8 else max(1, len(sections) // 8)
-    for k in range(0, len(sections), step):
-        s = sections[k]
-        c = None if contacts is None else contacts[k]
-        if c is not None and c.in_contact:
-            line = ax2.plot([], [])[0]
-            _outline(ax2, c.rods, c.h_eff / 2, lw=1, color=line.get_color(),
-                     label=f"P* = {s.p_star:.3g} (contact)")  # fmt: skip
-            _wall(ax2, c, c.h_eff / 2, line.get_color())
-        else:
-            x, y = s.profile.full_outline()
-            ax2.plot(x, y - s.h_eff / 2, lw=1, label=f"P* = {s.p_star:.3g}")
-    ax2.set_aspect("equal")
-    ax2.set_xlabel("x / W")
-    ax2.set_ylabel("y / W")
-    ax2.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
-    save_figure(fig, path)
-    plt.close(fig)
 
 
 @click.command("section", cls=CheckedCommand)
@@ -212,7 +150,9 @@ def section_command(
     except (SolverError, ValueError) as exc:
         raise click.ClickException(str(exc)) from None
     if plot_path:
-        _plot(plot_path, sections, ratio, contacts)
+        from tubenet_cli.physics.section_plot import write_section_plot
+
+        write_section_plot(plot_path, sections, ratio, contacts)
         from tubenet_cli.cli.common import wrote
 
         wrote(f"wrote {plot_path}")
