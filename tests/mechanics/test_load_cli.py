@@ -191,3 +191,20 @@ def test_output_file_format_from_its_extension(tmp_path):
     out = run(LIFTER, "-p", "50kPa", "-f", "1N", "-o", str(target))
     assert out.exit_code == 0 and out.stdout == ""
     assert json.loads(target.read_text())["rows"][0]["force_n"] == 1.0
+
+
+def test_the_table_splits_to_fit_the_width_and_wide_draws_it_whole():
+    args = ["load", FINGER, "-p", "30kPa", "--case", "cantilever", "--force-range", "0N:0.2N:3"]
+    narrow = CliRunner().invoke(main, args, env={"COLUMNS": "40"})
+    assert narrow.exit_code == 0, narrow.output
+    table = narrow.stdout.split("flat length")[0]
+    assert max(len(line) for line in narrow.stdout.splitlines()) <= 40
+    assert "(1/2)" in table and "(2/2)" in table and "(3/" not in table
+    assert table.count("(N)") == 2  # the force column repeated in every part
+    assert "work" in table.split("(2/2)")[1] and "span" in table.split("(2/2)")[0]
+    wide = CliRunner().invoke(main, [*args, "--wide"], env={"COLUMNS": "40"})
+    assert wide.exit_code == 0, wide.output
+    (title,) = [line for line in wide.stdout.splitlines() if line.startswith("finger: 30 kPa")]
+    assert title == "finger: 30 kPa, cantilever at -90 deg"
+    header = wide.stdout.splitlines()[2]
+    assert header.split() == ["F", "span", "extension", "tip", "x", "tip", "y", "work", "opened"]

@@ -7,7 +7,6 @@ stderr as ``note:`` lines and into the JSON ``notes``.
 
 from __future__ import annotations
 
-import io
 import math
 import sys
 
@@ -82,28 +81,11 @@ def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
     return with_straight_note(result)
 
 
-def _table(result) -> str:
-    from rich import box
-    from rich.console import Console
-    from rich.table import Table
+def _table(result, output: str | None, wide: bool) -> str:  # type: ignore[no-untyped-def]
+    from tubenet_cli.cli.tables import destination, render
+    from tubenet_cli.mechanics.report import load_table, summary_lines
 
-    from tubenet_cli.mechanics.report import summary_lines, table_rows
-
-    buffer = io.StringIO()
-    console = Console(file=buffer, width=80, color_system=None, highlight=False, soft_wrap=False)
-    headers, rows = table_rows(result)
-    where = f"{result.pressure / 1e3:.4g} kPa, {result.case}"
-    if result.case == "cantilever":
-        where += f" at {math.degrees(result.direction):.4g} deg"
-    table = Table(title=f"{result.design}: {where}", box=box.SIMPLE_HEAD, title_justify="left")
-    for i, header in enumerate(headers):
-        table.add_column(header, justify="right", no_wrap=i < len(headers) - 1)
-    for row in rows:
-        table.add_row(*row)
-    console.print(table)
-    for line in summary_lines(result):
-        console.print(line)
-    return "\n".join(line.rstrip() for line in buffer.getvalue().splitlines()) + "\n"
+    return render([load_table(result)], destination(output, wide), summary_lines(result))
 
 
 @click.command("load", cls=CheckedCommand)
@@ -181,7 +163,12 @@ def _table(result) -> str:
     type=OutputPath("output", ("json", "csv", "text"), "text"),
     default=None,
     help="Write to this file instead of stdout: .json gives JSON, .csv CSV, any other "
-    "name the table.",
+    "name the table (plain, 100 columns wide).",
+)
+@click.option(
+    "--wide",
+    is_flag=True,
+    help="Draw the table in one piece, however wide (default: split to fit the terminal).",
 )
 def load_command(
     design_file,
@@ -197,6 +184,7 @@ def load_command(
     as_csv,
     plot_file,
     output,
+    wide,
 ) -> None:
     """The network at a pressure under an end force: span, extension, seam turns,
     contact opening, linear stiffness, B_eff (Supp. F), work, lifter stroke.
@@ -284,7 +272,13 @@ def load_command(
         write_load_plot(result, plot_file)
         wrote(f"wrote {plot_file}")
     result = _checked(result, stroke_fraction)
-    text = to_json(result) if fmt == "json" else to_csv(result) if fmt == "csv" else _table(result)
+    text = (
+        to_json(result)
+        if fmt == "json"
+        else to_csv(result)
+        if fmt == "csv"
+        else _table(result, output, wide)
+    )
     emit(text, output)
     from tubenet_cli.notices import describe
 

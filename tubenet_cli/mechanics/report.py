@@ -15,10 +15,19 @@ import json
 import math
 
 from tubenet_cli.mechanics.network_load import LoadResult, LoadRow
+from tubenet_cli.network.report import TableSpec
 from tubenet_cli.notices import describe
 from tubenet_cli.units import display
 
-__all__ = ["SIGNIFICANT", "to_dict", "to_json", "to_csv", "table_rows", "summary_lines"]
+__all__ = [
+    "SIGNIFICANT",
+    "to_dict",
+    "to_json",
+    "to_csv",
+    "table_rows",
+    "load_table",
+    "summary_lines",
+]
 
 SIGNIFICANT = 4
 
@@ -141,6 +150,16 @@ def table_rows(result: LoadResult) -> tuple[tuple[str, ...], list[tuple[str, ...
         cells += [_cell(r["work_mj"]), _ranges(r["opened_seams"])]
         rows.append(tuple(cells))
     return tuple(headers), rows
+
+
+def load_table(result: LoadResult) -> TableSpec:
+    """The force table (``table_rows``) under its title: design, pressure, case (and the
+    cantilever's force direction); the force is the key column."""
+    headers, rows = table_rows(result)
+    where = f"{_cell(_v(result.pressure, 1e-3))} kPa, {result.case}"
+    if result.case == "cantilever":
+        where += f" at {math.degrees(result.direction):.4g} deg"
+    return TableSpec(f"{result.design}: {where}", headers, tuple(rows), keys=1)
 
 
 def summary_lines(result: LoadResult) -> list[str]:
