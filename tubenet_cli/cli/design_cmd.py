@@ -12,7 +12,11 @@ import sys
 import click
 
 from tubenet_cli.cli.common import emit, pattern_problems, warn, wrote
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.paths import (
+    CheckedCommand,
+    InputPath,
+    output_option,
+)
 from tubenet_cli.design.errors import DesignError
 
 __all__ = ["design_command", "COMMANDS"]
@@ -26,12 +30,11 @@ def _fail(problems) -> None:
 
 @click.command("design", cls=CheckedCommand)
 @click.argument("goal_file", type=InputPath("goal file"))
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("solved design", ("yaml",), None),
-    default=None,
-    help="Write the solved design to FILE (atomically) instead of stdout.",
+@output_option(
+    "solved design",
+    ("yaml",),
+    None,
+    "Write the solved design to FILE (atomically) instead of stdout.",
 )
 @click.option("-q", "--quiet", is_flag=True, help="No progress messages on stderr.")
 def design_command(goal_file: str, output: str | None, quiet: bool) -> None:

@@ -11,7 +11,12 @@ from typing import Any
 import click
 
 from tubenet_cli.cli.common import emit, pattern_problems, warn, wrote
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.paths import (
+    CheckedCommand,
+    InputPath,
+    output_option,
+    wide_option,
+)
 from tubenet_cli.design.errors import DesignError, Problem
 
 __all__ = ["COMMANDS", "validate_file", "check_file"]
@@ -171,7 +176,7 @@ def _looks_like_a_design(path: str) -> bool:
 
 
 @click.command("schema", cls=CheckedCommand)
-@click.option("-o", "--output", type=OutputPath("schema", ("json",), "json"), help="Write to FILE.")
+@output_option("schema", ("json",), "json", "Write to FILE.")
 def schema_command(output: str | None) -> None:
     """Print the JSON Schema of the design format (for editors and CI)."""
     from tubenet_cli.design.schema import design_json_schema
@@ -243,12 +248,12 @@ def _materials_text(rows: list[dict[str, Any]], output: str | None, wide: bool) 
 
 @click.command("materials", cls=CheckedCommand)
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of a table.")
-@click.option("--wide", is_flag=True, help="Descriptions and sources in the table, however wide.")
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("output", ("json", "text"), "text"),
-    help="Write to FILE: .json gives JSON, else the table (plain, 100 columns).",
+@wide_option("Descriptions and sources in the table, however wide.")
+@output_option(
+    "output",
+    ("json", "text"),
+    "text",
+    "Write to FILE: .json gives JSON, else the table (plain, 100 columns).",
 )
 @click.option(
     "--file",

@@ -5,19 +5,23 @@ from __future__ import annotations
 import click
 
 from tubenet_cli.cli.common import checked_or_exit, load_or_exit, warn, write_files, wrote
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.paths import (
+    CheckedCommand,
+    InputPath,
+    OutputPath,
+    output_option,
+)
 
 __all__ = ["gcode_command", "write_job", "COMMANDS"]
 
 
 @click.command("gcode", cls=CheckedCommand)
 @click.argument("design_file", type=InputPath("design file"))
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("G-code", ("gcode",), "gcode"),
-    default=None,
-    help="Write the G-code to FILE (atomically) instead of stdout; with --preview, both or"
+@output_option(
+    "G-code",
+    ("gcode",),
+    "gcode",
+    "Write the G-code to FILE (atomically) instead of stdout; with --preview, both or"
     " neither are written.",
 )
 @click.option(

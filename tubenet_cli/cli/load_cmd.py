@@ -20,7 +20,14 @@ from tubenet_cli.cli.common import (
     warn,
     wrote,
 )
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.paths import (
+    CheckedCommand,
+    InputPath,
+    figure_option,
+    format_options,
+    output_option,
+    wide_option,
+)
 from tubenet_cli.cli.values import AngleDegrees, check_count
 
 __all__ = ["load_command", "COMMANDS"]
@@ -149,27 +156,21 @@ def _table(result, output: str | None, wide: bool) -> str:  # type: ignore[no-un
     help="pull: also find the force at which the span is back to this fraction "
     "of the flat length (e.g. 0.8).",
 )
-@click.option("--json", "as_json", is_flag=True, help="Print JSON (keys carry the units).")
-@click.option("--csv", "as_csv", is_flag=True, help="Print CSV, one row per force.")
-@click.option(
+@format_options("force")
+@figure_option(
     "--plot",
     "plot_file",
-    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
-    help="Also draw the loaded shapes and the force-displacement curve (.svg/.png).",
+    "plot",
+    "Also draw the loaded shapes and the force-displacement curve (.svg/.png).",
 )
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("output", ("json", "csv", "text"), "text"),
-    default=None,
-    help="Write to this file instead of stdout: .json gives JSON, .csv CSV, any other "
+@output_option(
+    "output",
+    ("json", "csv", "text"),
+    "text",
+    "Write to this file instead of stdout: .json gives JSON, .csv CSV, any other "
     "name the table (plain, 100 columns wide).",
 )
-@click.option(
-    "--wide",
-    is_flag=True,
-    help="Draw the table in one piece, however wide (default: split to fit the terminal).",
-)
+@wide_option("Draw the table in one piece, however wide (default: split to fit the terminal).")
 def load_command(
     design_file,
     pressures,

@@ -17,7 +17,11 @@ import re
 import click
 
 from tubenet_cli.cli.common import emit
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.paths import (
+    CheckedCommand,
+    InputPath,
+    output_option,
+)
 
 __all__ = ["measure_group", "COMMANDS"]
 
@@ -75,11 +79,11 @@ def _entry_options(func):  # type: ignore[no-untyped-def]
                 help="Heat-sealable sheet, or a patch material.",
             ),
             click.option("--json", "as_json", is_flag=True, help="Print JSON instead of YAML."),
-            click.option(
-                "-o",
-                "--output",
-                type=OutputPath("material entry", ("yaml", "json"), "yaml"),
-                help="Write to FILE (.yaml, or .json with --json).",
+            output_option(
+                "material entry",
+                ("yaml", "json"),
+                "yaml",
+                "Write to FILE (.yaml, or .json with --json).",
             ),
         ]
     ):
@@ -172,6 +176,17 @@ def measure_group() -> None:
     """
 
 
+def _measured(method, *values):  # type: ignore[no-untyped-def]
+    """``method(*values)`` (a ``measure.sheet`` test); a value it refuses or an overflow is a
+    usage error."""
+    try:
+        return method(*values)
+    except ValueError as error:
+        raise click.UsageError(str(error)) from None
+    except OverflowError:
+        raise click.UsageError(_OVERFLOW) from None
+
+
 @measure_group.command("cantilever", cls=CheckedCommand)
 @click.option(
     "--overhang",
@@ -199,14 +214,8 @@ def cantilever_command(
     """
     from tubenet_cli.measure.sheet import ASTM_ANGLE, cantilever_stiffness
 
-    try:
-        result = cantilever_stiffness(
-            overhang, areal_density, ASTM_ANGLE if angle is None else angle.value
-        )
-    except ValueError as error:
-        raise click.UsageError(str(error)) from None
-    except OverflowError:
-        raise click.UsageError(_OVERFLOW) from None
+    angle_value = ASTM_ANGLE if angle is None else angle.value
+    result = _measured(cantilever_stiffness, overhang, areal_density, angle_value)
     c = result.details["bending_length"]
     source = (
         f"cantilever (ASTM D1388 A): overhang {overhang.value * 1e3:.6g} +- "
@@ -244,12 +253,7 @@ def ribbon_command(
     """
     from tubenet_cli.measure.sheet import ribbon_stiffness
 
-    try:
-        result = ribbon_stiffness(frequency, length, areal_density)
-    except ValueError as error:
-        raise click.UsageError(str(error)) from None
-    except OverflowError:
-        raise click.UsageError(_OVERFLOW) from None
+    result = _measured(ribbon_stiffness, frequency, length, areal_density)
     source = (
         f"vibrating ribbon (clamped-free, mode 1): f1 {frequency.value:.6g} +- "
         f"{frequency.sigma:.3g} Hz, L {length.value * 1e3:.6g} +- {length.sigma * 1e3:.3g} mm, "
@@ -277,11 +281,8 @@ def ribbon_command(
     "--name", default="my-sheet", show_default=True, help="Entries NAME-plus, NAME-minus."
 )
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of YAML.")
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("material entries", ("yaml", "json"), "yaml"),
-    help="Write to FILE (.yaml, or .json with --json).",
+@output_option(
+    "material entries", ("yaml", "json"), "yaml", "Write to FILE (.yaml, or .json with --json)."
 )
 def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json, output):  # type: ignore[no-untyped-def]
     """Fit B+ and B+/B- to junction angles or curvatures measured at several pressures.

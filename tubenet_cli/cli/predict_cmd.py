@@ -24,7 +24,15 @@ from tubenet_cli.cli.common import (
     warn,
     wrote,
 )
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.paths import (
+    CheckedCommand,
+    InputPath,
+    OutputPath,
+    figure_option,
+    format_options,
+    output_option,
+    wide_option,
+)
 from tubenet_cli.io import Data
 
 __all__ = ["predict_command", "COMMANDS"]
@@ -79,28 +87,22 @@ def _wrapped(line: str) -> str:
     help="Gauge pressure with its unit, e.g. 80kPa or 1.2bar (repeatable); "
     "replaces the design's pressures.",
 )
-@click.option("--json", "as_json", is_flag=True, help="Print JSON (keys carry the units).")
-@click.option("--csv", "as_csv", is_flag=True, help="Print CSV, one row per pressure and tube.")
-@click.option(
+@format_options("pressure and tube")
+@figure_option(
     "--plot",
     "plot_file",
-    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
-    help="Also draw the cross-sections (shapes that cannot be reached marked in red) and "
+    "plot",
+    "Also draw the cross-sections (shapes that cannot be reached marked in red) and "
     "phi, curvature and L/L0 against pressure (.svg or .png).",
 )
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("output", ("json", "csv", "text"), "text"),
-    default=None,
-    help="Write to this file instead of stdout: .json gives JSON, .csv CSV, .txt (or any "
+@output_option(
+    "output",
+    ("json", "csv", "text"),
+    "text",
+    "Write to this file instead of stdout: .json gives JSON, .csv CSV, .txt (or any "
     "other name) the tables, plain and 100 columns wide.",
 )
-@click.option(
-    "--wide",
-    is_flag=True,
-    help="Draw every table in one piece, however wide (default: split to fit the terminal).",
-)
+@wide_option("Draw every table in one piece, however wide (default: split to fit the terminal).")
 @click.option(
     "--contact-model",
     type=click.Choice(["rod", "reduced"]),
@@ -123,11 +125,11 @@ def _wrapped(line: str) -> str:
     help="Write the inflated 3-D surface at the one pressure given, one closed (watertight) "
     "surface: .glb in metres (glTF's unit), .stl or .obj in mm.",
 )
-@click.option(
+@figure_option(
     "--plot-3d",
     "plot3d_file",
-    type=OutputPath("3-D view", ("png", "svg"), None, allow_dash=False),
-    help="Draw the inflated 3-D surface (.png or .svg) at the one (or highest) pressure.",
+    "3-D view",
+    "Draw the inflated 3-D surface (.png or .svg) at the one (or highest) pressure.",
 )
 def predict_command(
     design_file: str,

@@ -7,7 +7,12 @@ import math
 
 import click
 
-from tubenet_cli.cli.paths import CheckedCommand, OutputPath
+from tubenet_cli.cli.paths import (
+    CheckedCommand,
+    figure_option,
+    output_option,
+    wide_option,
+)
 from tubenet_cli.cli.values import BoundedFloat, check_count
 from tubenet_cli.physics import SolverError, contact_onset, cross_section, section_curve
 
@@ -77,24 +82,19 @@ def _parse_range(text: str) -> list[float]:
     help="add the rotational stiffness K_eff* = dM*/dphi (B+/W); with --contact also "
     "stiffness_with_contact and the contact opening angle (rad)",
 )
-@click.option(
-    "--plot",
-    "plot_path",
-    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
-    help="SVG or PNG figure",
-)
+@figure_option("--plot", "plot_path", "plot", "SVG or PNG figure")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON list instead of a table")
 @click.option(
     "--direct",
     is_flag=True,
     help="solve every point (and with --contact every contact point) instead of reading the tables",
 )
-@click.option("--wide", is_flag=True, help="one table however wide (default: fit the terminal)")
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("output", ("json", "text"), "text"),
-    help="write to FILE: .json gives JSON, else the table (plain, 100 columns)",
+@wide_option("one table however wide (default: fit the terminal)")
+@output_option(
+    "output",
+    ("json", "text"),
+    "text",
+    "write to FILE: .json gives JSON, else the table (plain, 100 columns)",
 )
 def section_command(
     ratio,

@@ -7,7 +7,11 @@ import io
 import click
 
 from tubenet_cli.cli.common import checked_pattern_or_exit, emit, load_or_exit, wrote
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.paths import (
+    CheckedCommand,
+    InputPath,
+    output_option,
+)
 from tubenet_cli.fabrication.svg import LAYERS
 
 __all__ = ["COMMANDS", "svg_command"]
@@ -17,12 +21,7 @@ _LAYER_HELP = "Write only this layer: " + ", ".join(f"{k} ({v})" for k, v in LAY
 
 @click.command("svg", cls=CheckedCommand)
 @click.argument("design_file", type=InputPath("design file"))
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("SVG", ("svg",), "svg"),
-    help="Write to FILE (.svg) instead of stdout.",
-)
+@output_option("SVG", ("svg",), "svg", "Write to FILE (.svg) instead of stdout.")
 @click.option("--layer", type=click.Choice(list(LAYERS)), help=_LAYER_HELP)
 def svg_command(design_file: str, output: str | None, layer: str | None) -> None:
     """Write the seam pattern of DESIGN_FILE as SVG (1 user unit = 1 mm).
