@@ -8,7 +8,7 @@ from pathlib import Path
 from click.testing import CliRunner
 
 from tubenet_cli.cli import main
-from tubenet_cli.cli.design_cmd import _rebase_schema
+from tubenet_cli.intent.document import rebase_schema
 
 ROOT = Path(__file__).resolve().parents[2]
 LINE = "# yaml-language-server: $schema=../../tubenet-design.schema.json\nformat: 1\n"
@@ -27,12 +27,10 @@ def _target(text: str, folder: Path) -> Path:
     return (folder / found).resolve()
 
 
-def test_schema_line_points_at_the_schema_from_the_output(tmp_path, monkeypatch):
+def test_schema_line_points_at_the_schema_from_the_output(tmp_path):
     goal = ROOT / "designs" / "goals" / "lifter.yaml"
     schema = (ROOT / "tubenet-design.schema.json").resolve()
     out = tmp_path / "sub" / "d.yaml"
-    assert _target(_rebase_schema(LINE, str(goal), str(out)), out.parent) == schema
-    monkeypatch.chdir(tmp_path)  # on stdout: from where `> d.yaml` would write it
-    assert _target(_rebase_schema(LINE, str(goal), None), tmp_path) == schema
+    assert _target(rebase_schema(LINE, str(goal), str(out.parent)), out.parent) == schema
     url = "# yaml-language-server: $schema=https://x/s.json\n"
-    assert _rebase_schema(url, str(goal), None) == url
+    assert rebase_schema(url, str(goal), str(tmp_path)) == url

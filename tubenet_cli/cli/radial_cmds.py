@@ -10,7 +10,6 @@ from __future__ import annotations
 import io
 import json
 import os
-import sys
 
 import click
 
@@ -21,7 +20,6 @@ from tubenet_cli.design.radial import RadialDesign, is_radial_file
 __all__ = [
     "is_radial_file",
     "radial_check",
-    "radial_design",
     "radial_predict",
     "radial_svg",
     "radial_gcode",
@@ -203,35 +201,3 @@ def radial_gcode(
     plan, text = checked.plan, checked.gcode
     assert plan is not None and text is not None
     write_job(design.name, plan, text, output, preview, kind)
-
-
-def radial_design(goal, output: str | None, say) -> None:  # type: ignore[no-untyped-def]
-    """``tubenet design`` of a radial goal: write the solved design, or exit 1 if a target is missed."""
-    from tubenet_cli.design.goal import solved_text
-    from tubenet_cli.intent.radial_targets import solve_radial_goal
-    from tubenet_cli.intent.report import header_comment, target_rows, with_header
-    from tubenet_cli.physics import SolverError
-
-    say(f"{len(goal.free)} free parameter(s): " + ", ".join(p.key for p in goal.free))
-    try:
-        values, results, count = solve_radial_goal(goal, progress=say)
-    except DesignError as error:
-        for problem in error.problems:
-            warn(str(problem))
-        sys.exit(1)
-    except SolverError as error:
-        raise click.ClickException(f"the cross-section solver failed: {error}") from None
-    for row in target_rows(results):
-        say(f"{row[0]}: {row[2]}; achieved {row[3]}, margin {row[4]}")
-    if not all(r.ok for r in results):
-        from tubenet_cli.intent.report import missed_problems
-
-        for problem in missed_problems(results, goal):
-            warn(str(problem))
-        warn(f"{goal.source}: no design written")
-        sys.exit(1)
-    text = with_header(solved_text(goal, values), header_comment(results, goal.source, count))
-    emit(text, output)
-    say(f"all {len(results)} target(s) met; {count} candidates")
-    if output:
-        warn(f"wrote {output}")

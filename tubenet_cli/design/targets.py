@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 from tubenet_cli.design.resolve import Finding
 from tubenet_cli.design.target_spec import RADIAL_QUANTITIES, TargetSpec, parse_tolerance
 
-__all__ = ["Target", "resolve_targets", "UNITS"]
+__all__ = ["Target", "resolve_targets", "UNITS", "LoadCase"]
+
+LoadCase = Literal["pull", "cantilever"]
+"""The load case of a load target (``tubenet load --case``)."""
 
 UNITS = {
     "radius": ("mm", 1e3),
@@ -62,7 +65,7 @@ class Target:
     tolerances: tuple[float, ...]
     tolerance_text: str
     zone: str | None = None
-    load: tuple[str, float, float] | None = None
+    load: tuple[LoadCase, float, float] | None = None
 
     @property
     def tolerance(self) -> float:

@@ -214,7 +214,7 @@ def _load(target: Target, design: Design) -> TargetResult:
     assert target.load is not None and target.pressure is not None
     case, force, direction = target.load
     try:
-        span = span_under_load(design, target.pressure, case, force, direction)  # type: ignore[arg-type]
+        span = span_under_load(design, target.pressure, case, force, direction)
     except LoadError:
         return TargetResult(target, None, UNREACHED, -math.inf, residuals=(UNREACHED,))
     return _scalar(target, span)
