@@ -100,7 +100,7 @@ def solved_document(goal: Goal, folder: str, name: str, progress: Say) -> Solved
     header = header_comment(solution.results, goal.source, solution.evaluations)
     text = with_header(solved_text(goal, solution.values), header)
     text = rebase_schema(text, goal.source, folder)
-    design, errors = _loaded_back(text, name)
+    design, errors = _loaded_back(text, name, solution.fabricable)
     if design is None or errors:
         return _refused(errors + [_nothing(goal.source)])
     warnings = tuple(
@@ -121,8 +121,9 @@ def _say_targets(results, progress: Say) -> None:  # type: ignore[no-untyped-def
         progress(f"{row[0]}: {row[2]}; achieved {row[3]}, margin {row[4]}")
 
 
-def _loaded_back(text: str, name: str) -> tuple[Design | None, list[Problem]]:
-    """The solved text loaded back (strict loader) and its fabrication errors, with lines."""
+def _loaded_back(text: str, name: str, checked: bool) -> tuple[Design | None, list[Problem]]:
+    """The solved text loaded back (strict loader) and, unless the search ``checked`` it
+    already, its fabrication errors, with lines."""
     from tubenet_cli.design.loader import load_design_text, locate_problems
     from tubenet_cli.fabrication.preflight import preflight
 
@@ -130,6 +131,8 @@ def _loaded_back(text: str, name: str) -> tuple[Design | None, list[Problem]]:
         design, _ = load_design_text(text, name)
     except DesignError as error:  # cannot happen for a candidate that loaded; kept honest
         return None, list(error.problems)
+    if checked:
+        return design, []
     problems = locate_problems(list(preflight(design, text=False).problems))
     return design, [p for p in problems if p.severity == "error"]
 

@@ -34,7 +34,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from tubenet_cli.design.errors import DesignError
@@ -88,6 +88,8 @@ class Solution:
         bounds: continuous parameters that end on a bound.
         evaluations: candidate designs predicted.
         tip_width: the narrowest width the iron tip allows, m.
+        fabricable: the design passed the fabrication checks ``validate`` runs (False:
+            not checked, or failed them: the best candidate none of which passed).
     """
 
     values: list[Any]
@@ -96,7 +98,7 @@ class Solution:
     bounds: tuple[Bound, ...]
     evaluations: int
     tip_width: float
-    notes: tuple[str, ...] = field(default=())
+    fabricable: bool = False
 
     @property
     def feasible(self) -> bool:
@@ -197,6 +199,7 @@ def solve_goal(
         entries.append((values, *search.evaluate(values, False)))
         entries.sort(key=_rank)
     best = None
+    fabricable = False
     checked = 0
     for values, design, _ in entries:
         if design is None or checked >= CONTACT_CHECKS:
@@ -221,7 +224,7 @@ def solve_goal(
         candidate = (values, design, results)
         if design is not None and worst_miss(results) <= 1.0:
             if _fabricable(design):
-                best = candidate
+                best, fabricable = candidate, True
                 break
             say("a candidate fails the fabrication checks; trying the next")
             if best is None:
@@ -246,4 +249,6 @@ def solve_goal(
             bounds.append(Bound(p, "lower", search.low[i], search.reason.get(i, "range")))
         elif values[i] >= search.high[i] - _AT_BOUND * span:
             bounds.append(Bound(p, "upper", search.high[i], "range"))
-    return Solution(values, design, results, tuple(bounds), search.count, search.tip_width)
+    return Solution(
+        values, design, results, tuple(bounds), search.count, search.tip_width, fabricable
+    )
