@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tests.intent.helpers import design_text
+from tubenet_cli.design.checks import TIP_MARGIN
 from tubenet_cli.design.goal import read_goal_text
 from tubenet_cli.intent.search import Search
 from tubenet_cli.intent.solve import Bound, solve_goal
@@ -21,7 +22,7 @@ def test_widths_below_the_tip_are_cut_and_tied_widths_share_the_common_range():
     search = Search(read_goal_text(text, "g.yaml"), None, None)
     tip = 1.6e-3 + 1e-3  # the factory rig's iron tip + the seam width (validate's rule)
     assert search.tip_width == pytest.approx(tip, rel=1e-12)
-    assert search.low[0] == pytest.approx(tip * (1 + 1e-6) + 1e-7, rel=1e-12)
+    assert search.low[0] == pytest.approx(tip + TIP_MARGIN, rel=1e-12)
     assert search.reason == {0: "tip"}
     assert (search.low[1], search.high[0], search.high[1]) == (0.008, 0.02, 0.016)
     # tied: one value u moves both widths together over [max of lows, min of highs]

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, get_args
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, WithJsonSchema, model_validator
 
@@ -24,6 +24,7 @@ from tubenet_cli.units import QuantityError, parse_quantity
 __all__ = [
     "LoadTargetSpec",
     "QUANTITIES",
+    "Quantity",
     "ProfileSpec",
     "HelixTargetSpec",
     "TargetSpec",
@@ -31,7 +32,7 @@ __all__ = [
     "parse_tolerance",
 ]
 
-QUANTITIES = (
+Quantity = Literal[
     "radius",
     "curvature",
     "profile",
@@ -42,10 +43,13 @@ QUANTITIES = (
     "load",
     "cone_angle",
     "height",
-)
+]
+"""A target quantity (the key a target gives)."""
+
+QUANTITIES: tuple[Quantity, ...] = get_args(Quantity)
 """The target quantities; a target gives exactly one of them."""
 
-RADIAL_QUANTITIES = ("cone_angle", "height")
+RADIAL_QUANTITIES: tuple[Quantity, ...] = ("cone_angle", "height")
 """The quantities of a radial layout's cone (docs/radial.md); strips take the others."""
 
 _CURVATURE_UNITS = {"1/m": 1.0, "1/cm": 1e2, "1/mm": 1e3}
@@ -87,7 +91,7 @@ Curvature = Annotated[
     ),
 ]
 
-TOLERANCE_KIND = {
+TOLERANCE_KIND: dict[Quantity, str] = {
     "radius": "length",
     "end_to_end": "length",
     "profile": "length",
@@ -102,7 +106,7 @@ TOLERANCE_KIND = {
 """Units of an absolute tolerance, per quantity."""
 
 
-def parse_tolerance(value: object, quantity: str) -> tuple[float, bool]:
+def parse_tolerance(value: object, quantity: Quantity) -> tuple[float, bool]:
     """A tolerance -> (value, relative): ``"2 %"`` -> (0.02, True), ``"1 mm"`` -> (0.001, False).
 
     Raises:
@@ -215,7 +219,7 @@ class TargetSpec(_Strict):
         return self
 
     @property
-    def quantity(self) -> str:
+    def quantity(self) -> Quantity:
         """The quantity this target sets."""
         return next(q for q in QUANTITIES if getattr(self, q) is not None)
 

@@ -11,17 +11,31 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Literal
 
 from tubenet_cli.design.resolve import Finding
-from tubenet_cli.design.target_spec import RADIAL_QUANTITIES, TargetSpec, parse_tolerance
+from tubenet_cli.design.target_spec import (
+    RADIAL_QUANTITIES,
+    Quantity,
+    TargetSpec,
+    parse_tolerance,
+)
 
-__all__ = ["Target", "resolve_targets", "UNITS", "LoadCase"]
+__all__ = [
+    "Target",
+    "resolve_targets",
+    "UNITS",
+    "LoadCase",
+    "Quantity",
+    "Point",
+    "HelixWanted",
+    "Wanted",
+]
 
 LoadCase = Literal["pull", "cantilever"]
 """The load case of a load target (``tubenet load --case``)."""
 
-UNITS = {
+UNITS: dict[Quantity, tuple[str, float]] = {
     "radius": ("mm", 1e3),
     "end_to_end": ("mm", 1e3),
     "profile": ("mm", 1e3),
@@ -36,6 +50,23 @@ UNITS = {
 """Display unit and factor from SI, per quantity (tables and JSON)."""
 
 
+Point = tuple[float, float]
+"""(x, y) of a profile point, m."""
+
+
+@dataclass(frozen=True)
+class HelixWanted:
+    """A helix target's wanted radius and pitch, m."""
+
+    radius: float
+    pitch: float
+
+
+Wanted = float | HelixWanted | tuple[Point, ...]
+"""What a target wants, by quantity: a float (SI) for every scalar quantity, a
+:class:`HelixWanted` for ``helix``, the points for ``profile``."""
+
+
 @dataclass(frozen=True)
 class Target:
     """One target of the design.
@@ -47,8 +78,9 @@ class Target:
             ``end_to_end`` or ``first_contact``.
         pressure: gauge pressure, Pa (None for ``first_contact``).
         wanted: SI value (radius m, curvature 1/m, end_to_end m, first_contact Pa,
-            shrink_ratio 1); for ``helix`` (radius, pitch), m; for ``profile`` the
-            points ((x, y), ...), m.
+            shrink_ratio 1, load span m, cone_angle rad, height m), read as
+            :attr:`value`; for ``helix`` a :class:`HelixWanted` (:attr:`helix`); for
+            ``profile`` the points ((x, y), ...), m (:attr:`points`).
         tolerance: allowed |achieved - wanted| in SI (helix: per component, as
             ``tolerances``); for ``profile`` the allowed RMS distance, m.
         tolerances: per compared component (helix: radius, pitch; else one).
@@ -59,9 +91,9 @@ class Target:
 
     index: int
     name: str
-    quantity: str
+    quantity: Quantity
     pressure: float | None
-    wanted: Any
+    wanted: Wanted
     tolerances: tuple[float, ...]
     tolerance_text: str
     zone: str | None = None
@@ -71,6 +103,24 @@ class Target:
     def tolerance(self) -> float:
         """The (first) absolute tolerance, SI."""
         return self.tolerances[0]
+
+    @property
+    def value(self) -> float:
+        """The wanted value of a scalar quantity (not ``helix`` or ``profile``), SI."""
+        assert isinstance(self.wanted, float), f"a {self.quantity} target has no scalar value"
+        return self.wanted
+
+    @property
+    def helix(self) -> HelixWanted:
+        """The wanted radius and pitch of a ``helix`` target, m."""
+        assert isinstance(self.wanted, HelixWanted), f"a {self.quantity} target is no helix"
+        return self.wanted
+
+    @property
+    def points(self) -> tuple[Point, ...]:
+        """The wanted points of a ``profile`` target, m."""
+        assert isinstance(self.wanted, tuple), f"a {self.quantity} target has no points"
+        return self.wanted
 
 
 def _polyline_length(points: list[tuple[float, float]]) -> float:
@@ -99,11 +149,13 @@ def resolve_targets(
             findings.append(Finding(("targets", i, quantity), message))
             continue
         value, relative = parse_tolerance(spec.tolerance, quantity)
-        wanted: Any = getattr(spec, quantity)
+        wanted: Wanted
         zone = None
         if quantity == "profile":
-            wanted = tuple(spec.profile.points_m())  # type: ignore[union-attr]
-            bad = [k for k, xy in enumerate(wanted) if not all(map(math.isfinite, xy))]
+            assert spec.profile is not None
+            points = tuple(spec.profile.points_m())
+            wanted = points
+            bad = [k for k, xy in enumerate(points) if not all(map(math.isfinite, xy))]
             if bad:
                 findings.append(
                     Finding(
@@ -113,14 +165,14 @@ def resolve_targets(
                     )
                 )
                 continue
-            scales = [_polyline_length(list(wanted))]
+            scales = [_polyline_length(list(points))]
             if scales[0] <= 0:
                 findings.append(Finding(("targets", i, "profile"), "the profile has no length"))
                 continue
         elif quantity == "helix":
             helix = spec.helix
             assert helix is not None
-            wanted = (helix.radius, helix.pitch)
+            wanted = HelixWanted(helix.radius, helix.pitch)
             scales = [helix.radius, helix.pitch]
             pitched = [name for name, alpha in zones if alpha != 0.0]
             zone = helix.zone
@@ -147,7 +199,8 @@ def resolve_targets(
             assert spec.load is not None
             wanted, scales = spec.load.span, [spec.load.span]
         else:
-            scales = [abs(float(wanted))]
+            wanted = float(getattr(spec, quantity))
+            scales = [abs(wanted)]
         tolerances = tuple(value * s if relative else value for s in scales)
         if relative and quantity == "curvature" and wanted == 0:
             findings.append(

@@ -20,18 +20,20 @@ tolerance - |achieved - wanted|, in the target's units (> 0: inside).
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from tubenet_cli.design.layout import Design
-from tubenet_cli.design.targets import Target
+from tubenet_cli.design.targets import Quantity, Target
 from tubenet_cli.intent.align import align_profile, moved, point_polyline_distances
+from tubenet_cli.network.chain import ChainShape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
 
-__all__ = ["TargetResult", "evaluate_targets", "measure", "residuals", "worst_miss"]
+__all__ = ["TargetResult", "MEASURES", "evaluate_targets", "measure", "residuals", "worst_miss"]
 
 UNREACHED = 1e3
 """Normalised miss of a quantity that does not exist (no contact, flat network)."""
@@ -79,10 +81,82 @@ def _scalar(target: Target, achieved: float | None) -> TargetResult:
     tol = target.tolerance
     if achieved is None or not math.isfinite(achieved):
         return TargetResult(target, None, UNREACHED, -math.inf, residuals=(UNREACHED,))
-    error = achieved - float(target.wanted)
+    error = achieved - target.value
     return TargetResult(
         target, achieved, abs(error) / tol, tol - abs(error), residuals=(error / tol,)
     )
+
+
+Pose = Sequence[float] | None
+Measure = Callable[[Target, PressureState, Pose], TargetResult]
+
+
+def _chain_figure(figure: Callable[[ChainShape], float | None]) -> Measure:
+    """A scalar target read off the chain of chords at the target's pressure."""
+    return lambda target, state, pose: _scalar(target, figure(state.chain))
+
+
+def _profile(target: Target, state: PressureState, pose: Pose) -> TargetResult:
+    points = np.asarray(target.points)
+    vertices = state.chain.vertices
+    pose_found: tuple[float, float, float]
+    if pose is None:
+        fit = align_profile(points, vertices)
+        distances, pose_found = fit.distances, (fit.theta, float(fit.shift[0]), float(fit.shift[1]))
+    else:
+        distances = point_polyline_distances(moved(points, np.asarray(pose)), vertices)
+        pose_found = (float(pose[0]), float(pose[1]), float(pose[2]))
+    tol = target.tolerance
+    rms = float(np.sqrt(np.mean(distances**2)))
+    scaled = distances / (tol * math.sqrt(len(distances)))
+    return TargetResult(
+        target,
+        rms,
+        rms / tol,
+        tol - rms,
+        float(distances.max()),
+        residuals=tuple(scaled),
+        pose=pose_found,
+    )
+
+
+def _helix(target: Target, state: PressureState, pose: Pose) -> TargetResult:
+    helix = dict(state.helices).get(target.zone or "")
+    if helix is None or not math.isfinite(helix.radius) or not math.isfinite(helix.pitch):
+        return TargetResult(target, None, UNREACHED, -math.inf, residuals=(UNREACHED, UNREACHED))
+    wanted = target.helix
+    errors = (helix.radius - wanted.radius, helix.pitch - wanted.pitch)
+    tols = target.tolerances
+    misses = [abs(e) / t for e, t in zip(errors, tols, strict=True)]
+    return TargetResult(
+        target,
+        (helix.radius, helix.pitch),
+        max(misses),
+        min(t - abs(e) for e, t in zip(errors, tols, strict=True)),
+        residuals=tuple(e / t for e, t in zip(errors, tols, strict=True)),
+    )
+
+
+MEASURES: dict[Quantity, Measure] = {
+    "radius": _chain_figure(lambda c: c.radius if c.mean_curvature != 0 else None),
+    "curvature": _chain_figure(lambda c: c.mean_curvature),
+    "end_to_end": _chain_figure(lambda c: c.end_to_end),
+    "shrink_ratio": _chain_figure(lambda c: c.shrink_ratio),
+    "profile": _profile,
+    "helix": _helix,
+}
+"""How each quantity measured at one pressure is read off the prediction there
+(``first_contact`` is over all pressures, ``load`` on the load model, ``cone_angle``
+and ``height`` on the cone: ``intent.radial_targets``)."""
+
+
+def _first_contact(target: Target, prediction: NetworkPrediction) -> TargetResult:
+    found = prediction.first_contact
+    if found is None and prediction.contacts:  # no contact up to the searched pressure
+        reach = max(c.searched_up_to for c in prediction.contacts)
+        miss = max((reach - target.value) / target.tolerance, 0.0) + UNREACHED
+        return TargetResult(target, None, miss, -math.inf, residuals=(miss,))
+    return _scalar(target, found)
 
 
 def measure(
@@ -95,72 +169,14 @@ def measure(
             (the optimiser fits the pose together with the design).
     """
     if target.quantity == "first_contact":
-        found = prediction.first_contact
-        if found is None and prediction.contacts:  # no contact up to the searched pressure
-            reach = max(c.searched_up_to for c in prediction.contacts)
-            miss = max((reach - target.wanted) / target.tolerance, 0.0) + UNREACHED
-            return TargetResult(target, None, miss, -math.inf, residuals=(miss,))
-        return _scalar(target, found)
+        return _first_contact(target, prediction)
     assert target.pressure is not None
     state = _state(prediction, target.pressure)
-    chain = state.chain
+    result = MEASURES[target.quantity](target, state, pose)
+    if target.quantity == "helix" and result.achieved is None:
+        return result  # no helix in that zone: no contact count or curvature reported
     touching = sum(s.in_contact for s in state.seams)
-    if target.quantity == "radius":
-        result = _scalar(target, chain.radius if chain.mean_curvature != 0 else None)
-    elif target.quantity == "curvature":
-        result = _scalar(target, chain.mean_curvature)
-    elif target.quantity == "end_to_end":
-        result = _scalar(target, chain.end_to_end)
-    elif target.quantity == "shrink_ratio":
-        result = _scalar(target, chain.shrink_ratio)
-    elif target.quantity == "profile":
-        points = np.asarray(target.wanted)
-        pose_found: tuple[float, ...]
-        if pose is None:
-            fit = align_profile(points, chain.vertices)
-            distances, pose_found = fit.distances, (fit.theta, *fit.shift)
-        else:
-            distances = point_polyline_distances(moved(points, np.asarray(pose)), chain.vertices)
-            pose_found = tuple(pose)
-        tol = target.tolerance
-        rms = float(np.sqrt(np.mean(distances**2)))
-        scaled = distances / (tol * math.sqrt(len(distances)))
-        result = TargetResult(
-            target,
-            rms,
-            rms / tol,
-            tol - rms,
-            float(distances.max()),
-            residuals=tuple(scaled),
-            pose=pose_found,  # type: ignore[arg-type]
-        )
-    else:  # helix
-        helix = dict(state.helices).get(target.zone or "")
-        if helix is None or not math.isfinite(helix.radius) or not math.isfinite(helix.pitch):
-            return TargetResult(
-                target, None, UNREACHED, -math.inf, residuals=(UNREACHED, UNREACHED)
-            )
-        errors = (helix.radius - target.wanted[0], helix.pitch - target.wanted[1])
-        tols = target.tolerances
-        misses = [abs(e) / t for e, t in zip(errors, tols, strict=True)]
-        result = TargetResult(
-            target,
-            (helix.radius, helix.pitch),
-            max(misses),
-            min(t - abs(e) for e, t in zip(errors, tols, strict=True)),
-            residuals=tuple(e / t for e, t in zip(errors, tols, strict=True)),
-        )
-    return TargetResult(
-        result.target,
-        result.achieved,
-        result.miss,
-        result.margin,
-        result.max_distance,
-        touching,
-        result.residuals,
-        chain.mean_curvature,
-        result.pose,
-    )
+    return dataclasses.replace(result, in_contact=touching, curvature=state.chain.mean_curvature)
 
 
 def evaluate_targets(

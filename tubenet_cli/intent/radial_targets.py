@@ -17,7 +17,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -25,13 +25,24 @@ from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.free import substitute
 from tubenet_cli.design.goal import Goal, default_values
 from tubenet_cli.design.radial import RadialDesign, load_radial_data
+from tubenet_cli.design.targets import Quantity
 from tubenet_cli.intent.evaluate import TargetResult, _scalar, residuals, worst_miss
 
-__all__ = ["cone_targets", "solve_radial_goal", "MAX_RADIAL_COMBINATIONS"]
+if TYPE_CHECKING:  # the cone model is imported when a cone is predicted
+    from tubenet_cli.network.cone import ConeState
+
+__all__ = ["CONE_FIGURES", "cone_targets", "solve_radial_goal", "MAX_RADIAL_COMBINATIONS"]
 
 MAX_RADIAL_COMBINATIONS = 200
 """At most this many combinations of discrete values are searched."""
 _PENALTY = 1e3
+
+
+CONE_FIGURES: dict[Quantity, Callable[[ConeState], float]] = {
+    "cone_angle": lambda state: math.radians(state.apex_deg),
+    "height": lambda state: state.height,
+}
+"""How each radial quantity is read off the cone at the target's pressure (SI)."""
 
 
 def cone_targets(
@@ -50,11 +61,7 @@ def cone_targets(
     for target in targets:
         assert target.pressure is not None
         state = by_pressure[float(target.pressure)]
-        if target.quantity == "cone_angle":
-            achieved = math.radians(state.apex_deg)
-        else:
-            achieved = state.height
-        out.append(_scalar(target, achieved))
+        out.append(_scalar(target, CONE_FIGURES[target.quantity](state)))
     return tuple(out)
 
 

@@ -8,11 +8,12 @@ and comments are rounded to 4 significant digits.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 from tubenet_cli.design.errors import Problem
 from tubenet_cli.design.goal import Goal
-from tubenet_cli.design.targets import UNITS, Target
+from tubenet_cli.design.targets import UNITS, HelixWanted, Quantity, Target
 from tubenet_cli.intent.evaluate import UNREACHED, TargetResult
 from tubenet_cli.units import display, scaled
 
@@ -27,6 +28,9 @@ __all__ = [
 ]
 
 TARGET_HEADERS = ("target", "P (kPa)", "wanted", "achieved", "margin", "ok")
+
+Achieved = float | tuple[float, float]
+"""An achieved value that exists (``TargetResult.achieved`` not None)."""
 
 
 def _g(x: float) -> str:
@@ -47,18 +51,60 @@ def _tol(target: Target) -> str:
     return text if text.endswith("%") else _with_unit(target.tolerance, target)
 
 
+def _wanted_profile(target: Target) -> str:
+    return f"{len(target.points)} pts, RMS ≤ {_with_unit(target.tolerance, target)}"
+
+
+def _wanted_helix(target: Target) -> str:
+    h = target.helix
+    return f"R {_with_unit(h.radius, target)}, pitch {_with_unit(h.pitch, target)} ± {_tol(target)}"
+
+
+def _wanted_load(target: Target) -> str:
+    assert target.load is not None
+    case, force, _ = target.load
+    return f"span {_with_unit(target.value, target)} ± {_tol(target)} ({case}, {_g(force)} N)"
+
+
+def _wanted_scalar(target: Target) -> str:
+    return f"{_with_unit(target.value, target)} ± {_tol(target)}"
+
+
+_WANTED: dict[Quantity, Callable[[Target], str]] = {
+    "profile": _wanted_profile,
+    "helix": _wanted_helix,
+    "load": _wanted_load,
+}
+"""The wanted-value words of the quantities that are not one scalar (``_wanted_scalar``)."""
+
+
 def wanted_text(target: Target) -> str:
     """The wanted value with its tolerance, rounded."""
-    if target.quantity == "profile":
-        return f"{len(target.wanted)} pts, RMS ≤ {_with_unit(target.tolerance, target)}"
-    if target.quantity == "helix":
-        radius, pitch = target.wanted
-        return f"R {_with_unit(radius, target)}, pitch {_with_unit(pitch, target)} ± {_tol(target)}"
-    if target.quantity == "load":
-        assert target.load is not None
-        case, force, _ = target.load
-        return f"span {_with_unit(float(target.wanted), target)} ± {_tol(target)} ({case}, {_g(force)} N)"
-    return f"{_with_unit(float(target.wanted), target)} ± {_tol(target)}"
+    return _WANTED.get(target.quantity, _wanted_scalar)(target)
+
+
+def _achieved_profile(result: TargetResult, achieved: Achieved) -> str:
+    assert isinstance(achieved, float) and result.max_distance is not None
+    target = result.target
+    return f"RMS {_with_unit(achieved, target)}, max {_with_unit(result.max_distance, target)}"
+
+
+def _achieved_helix(result: TargetResult, achieved: Achieved) -> str:
+    assert isinstance(achieved, tuple)
+    radius, pitch = achieved
+    return f"R {_with_unit(radius, result.target)}, pitch {_with_unit(pitch, result.target)}"
+
+
+def _achieved_scalar(result: TargetResult, achieved: Achieved) -> str:
+    assert not isinstance(achieved, tuple)
+    return _with_unit(float(achieved), result.target)
+
+
+_ACHIEVED: dict[Quantity, Callable[[TargetResult, Achieved], str]] = {
+    "profile": _achieved_profile,
+    "helix": _achieved_helix,
+}
+"""The achieved-value words of the quantities that are not one scalar."""
 
 
 def achieved_text(result: TargetResult) -> str:
@@ -66,16 +112,7 @@ def achieved_text(result: TargetResult) -> str:
     target, achieved = result.target, result.achieved
     if achieved is None:
         return "none" if target.quantity == "first_contact" else "-"
-    if target.quantity == "profile":
-        assert result.max_distance is not None
-        return (
-            f"RMS {_with_unit(float(achieved), target)}, "  # type: ignore[arg-type]
-            f"max {_with_unit(result.max_distance, target)}"
-        )
-    if target.quantity == "helix":
-        radius, pitch = achieved  # type: ignore[misc]
-        return f"R {_with_unit(radius, target)}, pitch {_with_unit(pitch, target)}"
-    return _with_unit(float(achieved), target)  # type: ignore[arg-type]
+    return _ACHIEVED.get(target.quantity, _achieved_scalar)(result, achieved)
 
 
 def margin_text(result: TargetResult) -> str:
@@ -104,7 +141,9 @@ def target_rows(results: tuple[TargetResult, ...]) -> tuple[tuple[str, ...], ...
     )
 
 
-def _si(value: Any, factor: float) -> Any:
+def _si(value: Achieved | HelixWanted | None, factor: float) -> float | list[float | None] | None:
+    if isinstance(value, HelixWanted):
+        value = (value.radius, value.pitch)
     if isinstance(value, tuple):
         return [display(v, factor) for v in value]
     return display(None if value is None else float(value), factor)
@@ -116,7 +155,11 @@ def targets_to_dicts(results: tuple[TargetResult, ...]) -> list[dict[str, Any]]:
     for r in results:
         t = r.target
         unit, factor = _scale(t)
-        wanted = None if t.quantity == "profile" else _si(t.wanted, factor)
+        wanted = (
+            None
+            if t.quantity == "profile"
+            else _si(t.helix if t.quantity == "helix" else t.value, factor)
+        )
         out.append(
             {
                 "target": t.index,
@@ -126,7 +169,7 @@ def targets_to_dicts(results: tuple[TargetResult, ...]) -> list[dict[str, Any]]:
                 "units": unit,
                 "wanted": wanted,
                 "wanted_points_mm": (
-                    [[scaled(x, 1e3), scaled(y, 1e3)] for x, y in t.wanted]
+                    [[scaled(x, 1e3), scaled(y, 1e3)] for x, y in t.points]
                     if t.quantity == "profile"
                     else None
                 ),
@@ -196,6 +239,10 @@ def missed_problems(results: tuple[TargetResult, ...], goal: Goal) -> list[Probl
     return out
 
 
+CONTACT_CAPS: frozenset[Quantity] = frozenset({"radius", "curvature", "profile", "helix"})
+"""The quantities whose reach contact between neighbours caps (their curvature)."""
+
+
 def infeasible_problems(
     goal: Goal,
     solution: Any,
@@ -231,7 +278,7 @@ def infeasible_problems(
         if r.ok:
             continue
         reasons = list(limits)
-        if r.in_contact and r.target.quantity in ("radius", "curvature", "profile", "helix"):
+        if r.in_contact and r.target.quantity in CONTACT_CAPS:
             ratios = sorted({round(t.ratio, 4) for t in solution.design.network.tubes})
             reasons.insert(
                 0,

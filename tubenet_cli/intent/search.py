@@ -164,7 +164,7 @@ class Search:
         design, results = self.evaluate(self.values(start, combo, tied), contact)
         profiles = [r for r in results if r.pose is not None]
         pose0 = [v for r in profiles for v in r.pose]  # type: ignore[union-attr]
-        sizes = [float(np.ptp(np.asarray(r.target.wanted), axis=0).max()) for r in profiles]
+        sizes = [float(np.ptp(np.asarray(r.target.points), axis=0).max()) for r in profiles]
 
         def fun(x: np.ndarray) -> np.ndarray:
             poses = {
