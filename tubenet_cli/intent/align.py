@@ -15,6 +15,7 @@ target). Deterministic.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,12 +60,14 @@ def _nearest(points: np.ndarray, polyline: np.ndarray) -> np.ndarray:
     s = np.clip(np.einsum("kij,ij->ki", ap, ab) / length2, 0.0, 1.0)
     nearest = a[None, :, :] + s[..., None] * ab[None, :, :]
     d2 = np.sum((points[:, None, :] - nearest) ** 2, axis=2)
-    return nearest[np.arange(len(points)), d2.argmin(axis=1)]
+    found: np.ndarray = nearest[np.arange(len(points)), d2.argmin(axis=1)]
+    return found
 
 
 def point_polyline_distances(points: np.ndarray, polyline: np.ndarray) -> np.ndarray:
     """Distance from every point (k, 2) to the polyline (m, 2), same units."""
-    return np.hypot(*(points - _nearest(points, polyline)).T)
+    distances: np.ndarray = np.hypot(*(points - _nearest(points, polyline)).T)
+    return distances
 
 
 def _resample(polyline: np.ndarray, fractions: np.ndarray) -> np.ndarray:
@@ -91,7 +94,9 @@ def _rotation(theta: float) -> np.ndarray:
 
 
 def moved(points: np.ndarray, x: np.ndarray) -> np.ndarray:
-    return points @ _rotation(float(x[0])).T + x[1:]
+    """The points rotated by x[0] (rad) about the origin, then shifted by x[1:]."""
+    out: np.ndarray = points @ _rotation(float(x[0])).T + x[1:]
+    return out
 
 
 def pose_jacobian(points: np.ndarray, line: np.ndarray, x: np.ndarray) -> np.ndarray:
@@ -167,7 +172,12 @@ def refine_pose(
     return x, cost
 
 
-def align_profile(wanted, polyline, *, refine: bool = True) -> Alignment:
+def align_profile(
+    wanted: np.ndarray | Sequence[Sequence[float]],
+    polyline: np.ndarray | Sequence[Sequence[float]],
+    *,
+    refine: bool = True,
+) -> Alignment:
     """Best rigid alignment of ``wanted`` points onto ``polyline`` (both (n, 2), m).
 
     Args:

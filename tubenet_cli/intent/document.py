@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.goal import Goal, solved_text
 from tubenet_cli.design.layout import Design
+from tubenet_cli.intent.evaluate import TargetResult
 from tubenet_cli.intent.report import (
     header_comment,
     infeasible_problems,
@@ -116,7 +117,7 @@ def solved_document(goal: Goal, folder: str, name: str, progress: Say) -> Solved
     return SolvedDocument(text, (), warnings, done)
 
 
-def _say_targets(results, progress: Say) -> None:  # type: ignore[no-untyped-def]
+def _say_targets(results: tuple[TargetResult, ...], progress: Say) -> None:
     for row in target_rows(results):
         progress(f"{row[0]}: {row[2]}; achieved {row[3]}, margin {row[4]}")
 

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from tubenet_cli.design.checks import TIP_MARGIN, narrowest_width
-from tubenet_cli.design.errors import DesignError
+from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.free import FreeParameter
 from tubenet_cli.design.goal import Goal, default_values, goal_design
 from tubenet_cli.design.layout import Design
@@ -39,7 +39,7 @@ class _GoodEnough(Exception):
 class GoalError(Exception):
     """A goal that cannot be searched (no targets, no valid candidate, too many choices)."""
 
-    def __init__(self, problems):
+    def __init__(self, problems: list[Problem]) -> None:
         self.problems = problems
         super().__init__("\n".join(str(p) for p in problems))
 
@@ -127,7 +127,7 @@ class Search:
 
     def evaluate(
         self, values: list[Any], contact: bool, poses: dict[int, Any] | None = None
-    ) -> tuple[Design | None, tuple]:
+    ) -> tuple[Design | None, tuple[TargetResult, ...]]:
         key = (
             contact,
             *(round(v, 12) if isinstance(v, float) else repr(v) for v in values),
@@ -150,7 +150,8 @@ class Search:
         if design is None:
             return np.full(self.size, PENALTY)
         vec = residuals(results)
-        return np.clip(np.nan_to_num(vec, nan=PENALTY), -PENALTY, PENALTY)
+        clipped: np.ndarray = np.clip(np.nan_to_num(vec, nan=PENALTY), -PENALTY, PENALTY)
+        return clipped
 
     def fit(
         self, combo: Sequence[Any], start: Sequence[float], contact: bool, tied: bool, nfev: int
@@ -163,7 +164,7 @@ class Search:
         n = len(start)
         design, results = self.evaluate(self.values(start, combo, tied), contact)
         profiles = [r for r in results if r.pose is not None]
-        pose0 = [v for r in profiles for v in r.pose]  # type: ignore[union-attr]
+        pose0 = [v for r in profiles for v in r.pose or ()]
         sizes = [float(np.ptp(np.asarray(r.target.points), axis=0).max()) for r in profiles]
 
         def fun(x: np.ndarray) -> np.ndarray:

@@ -130,7 +130,11 @@ def _fabricable(design: Design) -> bool:
     return not preflight(design).errors
 
 
-def _rank(entry: tuple[list[Any], Design | None, tuple]) -> tuple:
+Entry = tuple[list[Any], Design | None, tuple[TargetResult, ...]]
+"""A candidate: its values, its design (None: refused by the loader), its results."""
+
+
+def _rank(entry: Entry) -> tuple[float, ...]:
     values, design, results = entry
     if design is None:
         return (2, math.inf)
@@ -179,7 +183,7 @@ def solve_goal(
     tie = len(widths) >= 2 and max(search.low[i] for i in widths) < min(
         search.high[i] for i in widths
     )
-    entries: list[tuple[list[Any], Design | None, tuple]] = []
+    entries: list[Entry] = []
     for n, combo in enumerate(combos, start=1):
         say(f"combination {n}/{len(combos)}" if len(combos) > 1 else "fitting")
         for tied in [True, False] if tie else [False]:
