@@ -17,7 +17,7 @@ from click.testing import CliRunner
 from shapely.geometry import Point
 
 from tubenet_cli.cli import main
-from tubenet_cli.cli.design_cmds import validate_file
+from tubenet_cli.cli.design_cmds import check_file
 from tubenet_cli.design.loader import load_design
 from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.fabrication.seams import seam_pattern
@@ -48,7 +48,7 @@ def test_the_paper_devices_are_shipped():
 
 @pytest.mark.parametrize("path", DESIGNS, ids=lambda p: p.stem)
 def test_validates_without_errors(path):
-    assert [p for p in validate_file(str(path)) if p.severity == "error"] == []
+    assert [p for p in check_file(str(path))[0] if p.severity == "error"] == []
 
 
 @pytest.mark.parametrize("name", sorted(PAPER_RATIOS))

@@ -21,7 +21,6 @@ __all__ = [
     "QuantityError",
     "parse_quantity",
     "format_units",
-    "PATTERN",
     "scaled",
     "display",
 ]
@@ -87,7 +86,6 @@ EXAMPLES: dict[str, str] = {
 
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 _QUANTITY = re.compile(rf"^\s*({_NUMBER})\s*([^\d\s].*?)?\s*$")
-PATTERN = rf"^\s*{_NUMBER}\s*\S+\s*$"
 
 
 def format_units(kind: str) -> str:

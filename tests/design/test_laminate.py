@@ -2,7 +2,12 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from tubenet_cli.design.laminate import laminate_stiffness, plate_stiffness
+from tubenet_cli.design.laminate import laminate_stiffness
+
+
+def plate_stiffness(youngs_modulus: float, poisson_ratio: float, thickness: float) -> float:
+    """B = E t^3 / (12 (1 - nu^2)), N*m (E in Pa, t in m): a plate's bending stiffness."""
+    return youngs_modulus * thickness**3 / (12.0 * (1.0 - poisson_ratio**2))
 
 
 def test_single_layer_is_plate():

@@ -11,9 +11,8 @@ import pytest
 from shapely.geometry import Point
 
 from tests.factories import MM, default_rig, make_design
-from tubenet_cli.design.errors import DesignError
 from tubenet_cli.design.radial import is_radial_file
-from tubenet_cli.fabrication.airtight import build_checked_pattern, check_pattern
+from tubenet_cli.fabrication.airtight import check_pattern
 from tubenet_cli.fabrication.seams import inlet_point, seam_pattern
 
 RIG = default_rig(origin=(40 * MM, 40 * MM))
@@ -62,11 +61,13 @@ def test_a_seam_closing_a_tube_off_traps_a_named_pocket():
     assert 5 * 14 * 150 + 0.5 * 14 * 150 < area < 5 * 14 * 150 + 0.5 * 14 * 150 + 2500
 
 
-def test_build_checked_pattern_refuses_a_pocket():
+def test_check_pattern_refuses_a_pocket():
     closing = ((75 * MM, 75 * MM), (75 * MM, 90 * MM))
-    with pytest.raises(DesignError, match="trapped air pocket"):
-        build_checked_pattern(design_with([closing]))
-    assert build_checked_pattern(make_design(rig=RIG)).seam_width == 1.0
+    pocket = design_with([closing])
+    errors = [p for p in check_pattern(pocket, seam_pattern(pocket)) if p.severity == "error"]
+    assert errors and any("trapped air pocket" in p.message for p in errors)
+    plain = make_design(rig=RIG)
+    assert not [p for p in check_pattern(plain, seam_pattern(plain)) if p.severity == "error"]
 
 
 def test_a_spot_weld_inside_a_tube_is_fine():

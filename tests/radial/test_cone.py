@@ -19,11 +19,23 @@ import trimesh
 
 from tubenet_cli.design.radial import load_radial
 from tubenet_cli.network.cone import cone_state, meridian, predict_cone
-from tubenet_cli.network.cone_mesh import cone_export, cone_mesh, fit_apex_deg
+from tubenet_cli.network.cone_mesh import cone_export, cone_mesh
 from tubenet_cli.physics import cross_section
 
 ROOT = Path(__file__).resolve().parents[2]
 LIMIT_DEG = math.degrees(2 * math.asin(2 / math.pi))  # 79.08 deg
+
+
+def fit_apex_deg(vertices: np.ndarray) -> float:
+    """Apex angle of the cone fitted to ``vertices`` (orthogonal regression in (r, z)), deg.
+
+    Independent of the model: only the mesh's points are used; the fitted
+    generator is the principal axis of the points (r, z), r = sqrt(x^2 + y^2).
+    """
+    rz = np.column_stack([np.hypot(vertices[:, 0], vertices[:, 1]), vertices[:, 2]])
+    _, _, vt = np.linalg.svd(rz - rz.mean(axis=0), full_matrices=False)
+    dr, dz = vt[0]
+    return float(np.degrees(2.0 * np.arctan2(abs(dr), abs(dz))))
 
 
 def _shipped(name: str):

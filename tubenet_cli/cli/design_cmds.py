@@ -19,7 +19,7 @@ from tubenet_cli.cli.paths import (
 )
 from tubenet_cli.design.errors import DesignError, Problem
 
-__all__ = ["COMMANDS", "validate_file", "check_file"]
+__all__ = ["COMMANDS", "check_file"]
 
 
 def check_file(path: str, targets: bool = False) -> tuple[list[Problem], tuple]:
@@ -61,11 +61,6 @@ DESIGN_MARK = re.compile(r"^format:\s*1\b|\$schema=\S*tubenet-design\.schema\.js
 
 STDIN = "<stdin>"
 """The name of the design read from standard input (``tubenet validate -``) in messages."""
-
-
-def validate_file(path: str) -> list[Problem]:
-    """Every problem (errors and warnings) of one design file; ``-`` reads stdin."""
-    return check_file(path)[0]
 
 
 @click.command("validate", cls=CheckedCommand)

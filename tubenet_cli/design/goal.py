@@ -95,15 +95,3 @@ def solved_text(goal: Goal, values: list[Any], header: str = "") -> str:
     if first.startswith("# yaml-language-server"):
         return first + sep + header + rest
     return header + text
-
-
-def check_values(goal: Goal, values: list[Any]) -> list[Problem]:
-    """Problems of a candidate (empty when it loads); never raises."""
-    try:
-        goal_design(goal, values)
-    except DesignError as error:
-        return error.problems
-    return []
-
-
-__all__ += ["check_values"]

@@ -16,12 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-__all__ = ["plate_stiffness", "plate_modulus_from_b", "laminate_stiffness"]
-
-
-def plate_stiffness(youngs_modulus: float, poisson_ratio: float, thickness: float) -> float:
-    """B = E t^3 / (12 (1 - nu^2)), N*m (E in Pa, t in m)."""
-    return youngs_modulus * thickness**3 / (12.0 * (1.0 - poisson_ratio**2))
+__all__ = ["plate_modulus_from_b", "laminate_stiffness"]
 
 
 def plate_modulus_from_b(bending_stiffness: float, thickness: float) -> float:

@@ -27,7 +27,6 @@ from tubenet_cli.design.material_entry import MaterialEntrySpec, parse_uncertain
 __all__ = [
     "LibraryMaterial",
     "library",
-    "material_names",
     "material_from_spec",
     "materials_from_mapping",
     "read_materials_file",
@@ -181,8 +180,3 @@ def library() -> dict[str, LibraryMaterial]:
     if problems:  # a broken shipped library is a bug: the tests load it
         raise RuntimeError(f"materials.yaml: {problems}")
     return entries
-
-
-def material_names() -> list[str]:
-    """Library names, sorted."""
-    return sorted(library())

@@ -35,15 +35,15 @@ import shapely
 from shapely.geometry import Point, Polygon
 from shapely.ops import nearest_points
 
-from tubenet_cli.design.errors import DesignError, Problem
+from tubenet_cli.design.errors import Problem
 from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication import seam_checks
 from tubenet_cli.fabrication.pattern import SeamPattern
-from tubenet_cli.fabrication.seams import MM, inlet_point, polygons_of, seam_pattern, wedge_tubes
+from tubenet_cli.fabrication.seams import MM, inlet_point, polygons_of, wedge_tubes
 from tubenet_cli.fabrication.spatial import areas_within
 from tubenet_cli.notices import span
 
-__all__ = ["check_pattern", "build_checked_pattern", "air_problems"]
+__all__ = ["check_pattern", "air_problems"]
 
 _WHOLE = 0.99
 """Share of a tube's air that makes it 'whole' in a pocket."""
@@ -219,15 +219,3 @@ def check_pattern(design: Design, pattern: SeamPattern) -> list[Problem]:
     out += seam_checks.patch_problems(design, pattern)
     out += seam_checks.bed_problems(design, pattern)
     return out
-
-
-def build_checked_pattern(design: Design) -> SeamPattern:
-    """``seam_pattern(design)``, refused with ``DesignError`` if any check fails.
-
-    Warnings do not stop it; call ``check_pattern`` to report them.
-    """
-    pattern = seam_pattern(design)
-    errors = [p for p in check_pattern(design, pattern) if p.severity == "error"]
-    if errors:
-        raise DesignError(errors)
-    return pattern

@@ -67,8 +67,6 @@ RIG_LIMITS: tuple[Limit, ...] = (
 )  # fmt: skip
 """Every ranged rig key. ``bed_size`` > 0 is enforced by the schema."""
 
-_BY_KEY = {limit.key: limit for limit in RIG_LIMITS}
-
 
 def _fmt(value: float) -> str:
     return f"{value:.4g}"
@@ -177,8 +175,3 @@ def limits_table() -> list[tuple[str, str, str, str]]:
             (key, _range(*limit.hard, limit.unit), _range(*limit.typical, limit.unit), limit.source)
         )
     return rows
-
-
-def limit_of(key: str) -> Limit:
-    """The table row of rig key ``key``."""
-    return _BY_KEY[key]

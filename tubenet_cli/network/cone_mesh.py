@@ -18,7 +18,6 @@ from tubenet_cli.network.surface import TubeMesh
 __all__ = [
     "cone_mesh",
     "cone_export",
-    "fit_apex_deg",
     "write_profile_plot",
     "MIN_WALL",
     "SEGMENTS",
@@ -87,18 +86,6 @@ def cone_export(mesh: TubeMesh, file_type: str) -> bytes:
         return bytes(scene.export(file_type="glb"))
     data = solid.export(file_type=file_type)
     return data.encode() if isinstance(data, str) else bytes(data)
-
-
-def fit_apex_deg(vertices: np.ndarray) -> float:
-    """Apex angle of the cone fitted to ``vertices`` (orthogonal regression in (r, z)), deg.
-
-    Independent of the model: only the mesh's points are used; the fitted
-    generator is the principal axis of the points (r, z), r = sqrt(x^2 + y^2).
-    """
-    rz = np.column_stack([np.hypot(vertices[:, 0], vertices[:, 1]), vertices[:, 2]])
-    _, _, vt = np.linalg.svd(rz - rz.mean(axis=0), full_matrices=False)
-    dr, dz = vt[0]
-    return float(np.degrees(2.0 * np.arctan2(abs(dr), abs(dz))))
 
 
 def write_profile_plot(states: list[ConeState], title: str, file_type: str) -> bytes:
