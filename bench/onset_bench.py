@@ -20,7 +20,7 @@ from scipy.optimize import brentq  # noqa: E402
 
 from tests.network.test_pair_onset import MM, _reference_gap, _tubes  # noqa: E402
 from tubenet_cli import physics  # noqa: E402
-from tubenet_cli.network.contact import _pair  # noqa: E402
+from tubenet_cli.network.neighbour_contact import _pair  # noqa: E402
 from tubenet_cli.physics import contact_onset  # noqa: E402
 
 

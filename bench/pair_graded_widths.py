@@ -20,7 +20,7 @@ from pathlib import Path
 
 from tubenet_cli.design.loader import load_design_text
 from tubenet_cli.network import contact_model as cm
-from tubenet_cli.network.contact import curl_sign, seam_contacts
+from tubenet_cli.network.neighbour_contact import curl_sign, seam_contacts
 
 design, _ = load_design_text(Path("designs/graded-widths.yaml").read_text())
 tubes, seam = design.network.tubes, design.network.seam_width

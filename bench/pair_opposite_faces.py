@@ -18,7 +18,7 @@ from pathlib import Path
 from tubenet_cli.design.layout import Sheet
 from tubenet_cli.design.loader import load_design_text
 from tubenet_cli.network import contact_model as cm
-from tubenet_cli.network.contact import curl_sign, seam_contacts
+from tubenet_cli.network.neighbour_contact import curl_sign, seam_contacts
 
 for path in sorted(Path("designs").glob("*.yaml")):
     try:

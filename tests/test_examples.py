@@ -17,7 +17,7 @@ from click.testing import CliRunner
 from shapely.geometry import Point
 
 from tubenet_cli.cli import main
-from tubenet_cli.cli.design_cmds import check_file
+from tubenet_cli.cli.authoring_cmds import check_file
 from tubenet_cli.design.loader import load_design
 from tubenet_cli.design.radial import is_radial_file
 from tubenet_cli.fabrication.seams import seam_pattern

@@ -2,7 +2,7 @@
 
 The network and design code emit :class:`Notice` values (a code and the data
 that triggered it: which tubes, seams or sheet, the threshold and the value);
-the report layers (``network/report.py`` for predict, ``design/checks.py``
+the report layers (``network/prediction_report.py`` for predict, ``design/checks.py``
 for validate) word them with :func:`describe`, so a rule has one wording
 wherever it is reported, and JSON carries the code and the fields next to
 the words. The load model (``mechanics``) and the design search (``intent``)

@@ -73,7 +73,7 @@ def test_round_trip_of_the_shipped_helix(tmp_path):
 def test_round_trip_of_a_graded_profile_from_predict_json(tmp_path):
     # the wanted profile is predict's own centre_line_mm (JSON data) of the shipped graded
     # design (contact searched up to 40 kPa only, to keep the test fast)
-    from tubenet_cli.network.report import to_dict
+    from tubenet_cli.network.prediction_report import to_dict
 
     shipped = ROOT / "designs" / "graded-widths.yaml"
     prediction = predict_network(load_design(shipped), [40e3], contact_up_to=40e3)
@@ -92,7 +92,7 @@ def test_round_trip_of_a_graded_profile_from_predict_json(tmp_path):
     result, out = _design(tmp_path, text)
     assert result.exit_code == 0, result.output
     from tubenet_cli.intent.evaluate import evaluate_targets
-    from tubenet_cli.intent.report import targets_to_dicts
+    from tubenet_cli.intent.target_report import targets_to_dicts
 
     (target,) = targets_to_dicts(evaluate_targets(load_design(out)))
     assert target["ok"] and target["achieved"] <= 0.3

@@ -1,4 +1,4 @@
-"""intent.report: located misses, the contact reason with its number, header replacement."""
+"""intent.target_report: located misses, the contact reason with its number, header replacement."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from tests.intent.helpers import design_text
 from tubenet_cli.design.goal import read_goal_text
 from tubenet_cli.design.loader import load_design_text
 from tubenet_cli.intent.evaluate import TargetResult
-from tubenet_cli.intent.report import (
+from tubenet_cli.intent.target_report import (
     HEADER_START,
     infeasible_problems,
     missed_problems,
@@ -63,7 +63,7 @@ def test_a_new_header_replaces_the_old_one_and_its_target_lines():
 
 def test_predict_json_targets_carry_the_result_in_the_target_units():
     """helix in mm: (radius, pitch) and the margin x 1e3; seams in contact as counted."""
-    from tubenet_cli.intent.report import targets_to_dicts
+    from tubenet_cli.intent.target_report import targets_to_dicts
 
     text = design_text(alpha='"25 deg"', targets=HELIX)
     _, result = _missed(text)
@@ -77,7 +77,7 @@ def test_predict_json_targets_carry_the_result_in_the_target_units():
 def test_wanted_and_achieved_texts_name_the_load_case_and_the_missing_value():
     from dataclasses import replace
 
-    from tubenet_cli.intent.report import achieved_text, wanted_text
+    from tubenet_cli.intent.target_report import achieved_text, wanted_text
 
     load = '  - {pressure: "20 kPa", load: {case: pull, force: "1 N", span: "50 mm"}, tolerance: "2 %"}\n'
     design, _ = load_design_text(design_text(targets=load), "g.yaml")

@@ -179,7 +179,7 @@ def test_self_weight_without_densities_names_the_key(tmp_path):
 
 
 def test_opened_seams_are_shown_as_ranges():
-    from tubenet_cli.mechanics.report import _ranges
+    from tubenet_cli.mechanics.load_report import _ranges
 
     assert _ranges([1, 2, 3, 7]) == "1-3, 7"
     assert _ranges([1, 3, 4, 5, 9, 10]) == "1, 3-5, 9-10"

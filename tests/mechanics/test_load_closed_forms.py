@@ -10,7 +10,7 @@ import pytest
 
 from tests.factories import MM, NYLON_160, PET_100, make_design, make_tubes
 from tubenet_cli.mechanics import LoadError, load_network
-from tubenet_cli.mechanics.equations import EquilibriumEquations
+from tubenet_cli.mechanics.chain_equations import EquilibriumEquations
 from tubenet_cli.mechanics.equilibrium import Chain, Loading, solve_path
 from tubenet_cli.mechanics.network_load import _stroke_force
 from tubenet_cli.mechanics.springs import SeamSprings

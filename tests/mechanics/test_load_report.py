@@ -1,7 +1,7 @@
 """`tubenet load`'s JSON, CSV and table against the LoadResult, key by key, unit by unit.
 
 The unit of every JSON figure is in its key (module docstring of
-``mechanics.report``): the expected value is recomputed here from the result's SI
+``mechanics.load_report``): the expected value is recomputed here from the result's SI
 field and the key's suffix, independently of the report code.
 """
 
@@ -17,7 +17,7 @@ import pytest
 
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.mechanics import load_network
-from tubenet_cli.mechanics.report import summary_lines, table_rows, to_csv, to_dict, to_json
+from tubenet_cli.mechanics.load_report import summary_lines, table_rows, to_csv, to_dict, to_json
 from tubenet_cli.notices import describe
 
 SUFFIX = {"_mm": 1e3, "_kpa": 1e-3, "_n": 1.0, "_mj": 1e3, "_g": 1e3, "_n_per_mm": 1e-3,

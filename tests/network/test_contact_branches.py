@@ -6,7 +6,7 @@ import pytest
 
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.design.layout import Zone
-from tubenet_cli.network.contact import P_STAR_SEARCH, seam_contacts
+from tubenet_cli.network.neighbour_contact import P_STAR_SEARCH, seam_contacts
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.physics import contact_onset, cross_section
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from tests.network.test_predict import B_PLUS, W, p_of, r10_design
-from tubenet_cli.network.contact import SeamContact, _pair
 from tubenet_cli.network.contact_model import junction_contacts
+from tubenet_cli.network.neighbour_contact import SeamContact, _pair
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.physics import contact_onset, cross_section
 from tubenet_cli.physics.contact_section import contact_section

@@ -7,7 +7,7 @@ import pytest
 from tests.factories import MM, make_design, make_tubes
 from tests.network.test_predict import B_PLUS, W
 from tubenet_cli.network import contact_model as cm
-from tubenet_cli.network.contact import seam_contacts
+from tubenet_cli.network.neighbour_contact import seam_contacts
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.physics.contact_pair_sites_section import sites_curve
 

@@ -15,7 +15,7 @@ import pytest
 
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.network.predict import predict_network
-from tubenet_cli.network.report import RENAMED, tables, to_csv, to_dict
+from tubenet_cli.network.prediction_report import RENAMED, tables, to_csv, to_dict
 
 
 @pytest.mark.parametrize("stiff, sign", [("verso", 1), ("recto", -1)])

@@ -13,8 +13,8 @@ from dataclasses import replace
 import pytest
 
 from tests.network.test_predict import W, p_of, r10_design
-from tubenet_cli.network.contact import seam_contacts
 from tubenet_cli.network.contact_model import junction_contacts
+from tubenet_cli.network.neighbour_contact import seam_contacts
 from tubenet_cli.physics import contact_table, cross_section, opening_table
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 
 from tests.factories import MM, make_tubes
-from tubenet_cli.network.contact import _pair, seam_contacts
+from tubenet_cli.network.neighbour_contact import _pair, seam_contacts
 
 SEAM = 1.0 * MM
 

@@ -14,7 +14,7 @@ from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
 
 from tests.factories import MM, make_tubes
-from tubenet_cli.network.contact import _pair
+from tubenet_cli.network.neighbour_contact import _pair
 from tubenet_cli.physics import contact_onset
 from tubenet_cli.physics.continuation import continue_to
 from tubenet_cli.physics.equations import to_physical

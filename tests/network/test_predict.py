@@ -10,7 +10,7 @@ import pytest
 
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.design.layout import Zone
-from tubenet_cli.network.contact import _pair, seam_contacts
+from tubenet_cli.network.neighbour_contact import _pair, seam_contacts
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.physics import contact_onset, cross_section, post_contact_phi
 

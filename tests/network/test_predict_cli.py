@@ -16,7 +16,7 @@ import tubenet_cli.cli.predict_cmd as predict_cmd
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.cli import main
 from tubenet_cli.design.radial import is_radial_file
-from tubenet_cli.network.report import cell
+from tubenet_cli.network.prediction_report import cell
 
 DESIGNS = [
     p

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.network.predict import predict_network
-from tubenet_cli.network.report import cell, contact_lines, to_csv
+from tubenet_cli.network.prediction_report import cell, contact_lines, to_csv
 
 
 def test_identical_seams_share_one_contact_line():

@@ -18,7 +18,14 @@ from tests.factories import MM, make_design, make_tubes
 from tests.network.test_predict_cli import TUBE_KEYS  # the table's tube columns, in order
 from tubenet_cli.design.layout import Zone
 from tubenet_cli.network.predict import predict_network
-from tubenet_cli.network.report import cell, contact_lines, tables, to_csv, to_dict, to_json
+from tubenet_cli.network.prediction_report import (
+    cell,
+    contact_lines,
+    tables,
+    to_csv,
+    to_dict,
+    to_json,
+)
 from tubenet_cli.notices import as_dict
 
 # four unequal tubes (one curling the other way) and three pressures; seam 1 touches at

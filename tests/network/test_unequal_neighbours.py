@@ -15,7 +15,7 @@ import pytest
 
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.design.layout import Zone
-from tubenet_cli.network.contact import seam_contacts
+from tubenet_cli.network.neighbour_contact import seam_contacts
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.physics import cross_section, pair_contact_gap, post_contact_phi
 

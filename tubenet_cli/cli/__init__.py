@@ -23,13 +23,13 @@ _PKG = "tubenet_cli.cli"
 COMMANDS = (
     # one line per sub-command: name, "module:attribute", the first paragraph of its help
     # (listed by `tubenet --help` without importing the module)
-    LazyCommand("validate", f"{_PKG}.design_cmds:validate_command",
+    LazyCommand("validate", f"{_PKG}.authoring_cmds:validate_command",
                 "Check design files: schema, physics sanity, airtightness, rig plausibility."),
-    LazyCommand("schema", f"{_PKG}.design_cmds:schema_command",
+    LazyCommand("schema", f"{_PKG}.authoring_cmds:schema_command",
                 "Print the JSON Schema of the design format (for editors and CI)."),
-    LazyCommand("init", f"{_PKG}.design_cmds:init_command",
+    LazyCommand("init", f"{_PKG}.authoring_cmds:init_command",
                 "Write NAME.yaml, a commented starter design that validates."),
-    LazyCommand("materials", f"{_PKG}.design_cmds:materials_command",
+    LazyCommand("materials", f"{_PKG}.authoring_cmds:materials_command",
                 "List the material library (B with its uncertainty, thickness, source)."),
     LazyCommand("section", f"{_PKG}.section_cmd:section_command",
                 "Junction angle, effective width and height of a tube cross-section (Supp. C)."),

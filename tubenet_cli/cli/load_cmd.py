@@ -90,7 +90,7 @@ def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
 
 def _table(result, output: str | None, wide: bool) -> str:  # type: ignore[no-untyped-def]
     from tubenet_cli.cli.tables import destination, render
-    from tubenet_cli.mechanics.report import load_table, summary_lines
+    from tubenet_cli.mechanics.load_report import load_table, summary_lines
 
     return render([load_table(result)], destination(output, wide), summary_lines(result))
 
@@ -199,7 +199,7 @@ def load_command(
     B_eff N*m per metre of tube.
     """
     from tubenet_cli.mechanics import LoadError, load_network
-    from tubenet_cli.mechanics.report import to_csv, to_json
+    from tubenet_cli.mechanics.load_report import to_csv, to_json
     from tubenet_cli.physics import SolverError
     from tubenet_cli.units import QuantityError, parse_quantity
 

@@ -52,15 +52,15 @@ def _parse_pressures(values: tuple[str, ...]) -> list[float] | None:
 
 def _targets_table(results):
     """The targets block (wanted, achieved, margin, ok) as a table of its own."""
-    from tubenet_cli.intent.report import TARGET_HEADERS, target_rows
-    from tubenet_cli.network.report import TableSpec
+    from tubenet_cli.intent.target_report import TARGET_HEADERS, target_rows
+    from tubenet_cli.network.prediction_report import TableSpec
 
     return TableSpec("targets", TARGET_HEADERS, target_rows(results), keys=1, left=(0, 2, 3, 4))
 
 
 def _render_tables(prediction, output: str | None, wide: bool) -> str:
     from tubenet_cli.cli.tables import destination, render
-    from tubenet_cli.network.report import contact_lines, tables
+    from tubenet_cli.network.prediction_report import contact_lines, tables
 
     return render(tables(prediction), destination(output, wide), contact_lines(prediction))
 
@@ -153,10 +153,10 @@ def predict_command(
     stiffness N*m/rad per metre of seam.
     """
     from tubenet_cli.intent.evaluate import evaluate_targets
-    from tubenet_cli.intent.report import targets_to_dicts
+    from tubenet_cli.intent.target_report import targets_to_dicts
     from tubenet_cli.mechanics.roll_up import roll_up
     from tubenet_cli.network.predict import predict_network
-    from tubenet_cli.network.report import to_csv, to_dict
+    from tubenet_cli.network.prediction_report import to_csv, to_dict
     from tubenet_cli.network.validity import with_measured_sheets
     from tubenet_cli.network.warning_report import warning_lines
     from tubenet_cli.physics import SolverError

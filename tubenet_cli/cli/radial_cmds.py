@@ -56,7 +56,7 @@ def radial_check(path: str, targets: bool = False) -> tuple[list[Problem], tuple
     problems = warnings + _fabrication(design, text=False)[1]
     if targets and design.strip.targets:
         from tubenet_cli.intent.radial_targets import cone_targets
-        from tubenet_cli.intent.report import missed_problems
+        from tubenet_cli.intent.target_report import missed_problems
 
         problems += missed_problems(cone_targets(design), goal)
     return problems, ()
@@ -116,8 +116,8 @@ def radial_predict(
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     from tubenet_cli.intent.radial_targets import cone_targets
-    from tubenet_cli.intent.report import TARGET_HEADERS, target_rows, targets_to_dicts
-    from tubenet_cli.network.report import TableSpec
+    from tubenet_cli.intent.target_report import TARGET_HEADERS, target_rows, targets_to_dicts
+    from tubenet_cli.network.prediction_report import TableSpec
 
     results = cone_targets(design, contact_model=options.get("contact_model", "rod"))
     _write_figures(prediction, design, options.get("plot_file"), export_file, plot3d)

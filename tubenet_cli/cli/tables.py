@@ -1,6 +1,6 @@
 """Tables rendered for their destination: a terminal of any width, a pipe, a file.
 
-A :class:`~tubenet_cli.network.report.TableSpec` is drawn with rich at its
+A :class:`~tubenet_cli.network.prediction_report.TableSpec` is drawn with rich at its
 natural width, never shrunk: when it does not fit the width it is split into
 parts that each repeat the key columns (pressure, tubes...), so every number
 is shown whole at 80 columns. ``width=None`` (``--wide``) draws every table in
@@ -24,7 +24,7 @@ from rich.measure import Measurement
 from rich.table import Table
 from rich.text import Text
 
-from tubenet_cli.network.report import TableSpec
+from tubenet_cli.network.prediction_report import TableSpec
 
 __all__ = ["FILE_WIDTH", "Destination", "destination", "render", "split_to_fit"]
 

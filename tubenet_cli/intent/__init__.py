@@ -2,5 +2,6 @@
 
 Above ``network`` (it calls only ``predict_network``) and below the CLI:
 ``align`` (profile alignment), ``evaluate`` (targets on a prediction),
-``solve`` (the deterministic search), ``report`` (rows, JSON, comments).
+``solve`` (the deterministic search), ``target_report`` (rows, JSON, comments),
+``document`` (the solved design `tubenet design` writes).
 """

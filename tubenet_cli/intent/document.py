@@ -22,7 +22,7 @@ from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.goal import Goal, solved_text
 from tubenet_cli.design.layout import Design
 from tubenet_cli.intent.evaluate import TargetResult
-from tubenet_cli.intent.report import (
+from tubenet_cli.intent.target_report import (
     header_comment,
     infeasible_problems,
     missed_problems,

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from tubenet_cli.design.layout import Design
-from tubenet_cli.mechanics.equations import Chain
+from tubenet_cli.mechanics.chain_equations import Chain
 from tubenet_cli.mechanics.springs import SeamSprings
 from tubenet_cli.network.predict import SeamState
 from tubenet_cli.notices import CHAIN_CLOSED, CONTACT_NO_OPENING, PITCH_IN_PLANE, Notice

@@ -1,6 +1,6 @@
 """Equilibrium paths of the loaded chain: damped Newton with continuation in the load (SI).
 
-The equations (potential, gradient, Hessian, O(n) solve) are in ``equations.py``.
+The equations (potential, gradient, Hessian, O(n) solve) are in ``chain_equations.py``.
 Newton steps use the branch slope of piecewise seam springs (a semismooth
 Newton step, ``springs.py``) and backtrack on the residual; continuation
 predicts each step with the exact tangent dz/dF = -J^-1 dR/dF and limits the
@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.mechanics.equations import Case, Chain, EquilibriumEquations, Loading
+from tubenet_cli.mechanics.chain_equations import Case, Chain, EquilibriumEquations, Loading
 
 __all__ = [
     "Case",
@@ -98,7 +98,7 @@ def _descend(
     Past a fold of the path (the smallest eigenvalue of the Hessian reaches zero: a long
     coil under its own weight snaps through), no equilibrium continues the branch and the
     chain snaps, quasi-statically, to a stable state downhill. Levenberg-damped Newton
-    steps (H + mu I) dz = -R, with the tridiagonal H of ``equations.py`` shifted until
+    steps (H + mu I) dz = -R, with the tridiagonal H of ``chain_equations.py`` shifted until
     positive definite (banded Cholesky, O(n)), accepted when the potential decreases,
     then polished by :func:`_newton`. None for ``pull`` (a constrained saddle, not a
     minimum) or when no minimum is found.

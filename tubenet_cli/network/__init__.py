@@ -2,7 +2,7 @@
 
 ``predict_network(design, pressures)`` (``predict.py``) returns an immutable
 ``NetworkPrediction``; ``chain.py`` is the pure chord-and-turn geometry,
-``contact.py`` the seam contact states, ``report.py`` the table/JSON/CSV rows
+``neighbour_contact.py`` the seam contact states, ``prediction_report.py`` the table/JSON/CSV rows
 and ``plot.py`` the matplotlib figure. Physics comes from ``tubenet_cli.physics``.
 """
 

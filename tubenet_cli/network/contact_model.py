@@ -43,7 +43,7 @@ from functools import lru_cache
 from typing import Any
 
 from tubenet_cli.design.layout import Tube
-from tubenet_cli.network.contact import SeamContact, curl_sign
+from tubenet_cli.network.neighbour_contact import SeamContact, curl_sign
 
 __all__ = ["JunctionContact", "junction_contacts", "effective_seam_ratio", "pair_key"]
 

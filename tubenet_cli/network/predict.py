@@ -4,7 +4,7 @@ Pipeline per pressure P (one table look-up per tube, no direct solve):
 
 1. every tube i: P*_i = P W_i^3 / B+_i (paper eq. 1), cross-section (phi_i,
    W_eff,i, H_eff,i, K*_i) at (P*_i, r_i);
-2. every interior seam: contact state (``contact.py``) and, past first
+2. every interior seam: contact state (``neighbour_contact.py``) and, past first
    contact, the junction states from the rod model with contact
    (``contact_model.py``, default ``contact_model="rod"``; from the contact
    table inside its range, solved directly outside it or with ``direct``): junction angles,
@@ -32,8 +32,13 @@ from typing import Any
 
 from tubenet_cli.design.layout import Design, Tube
 from tubenet_cli.network.chain import ChainShape, HelixFigures, chain_shape, helix_figures
-from tubenet_cli.network.contact import SeamContact, curl_sign, junction_phi, seam_contacts
 from tubenet_cli.network.contact_model import JunctionContact, junction_contacts
+from tubenet_cli.network.neighbour_contact import (
+    SeamContact,
+    curl_sign,
+    junction_phi,
+    seam_contacts,
+)
 from tubenet_cli.network.rolled import SelfContact
 from tubenet_cli.network.validity import SheetLimit, design_notices, pressure_notices, sheet_limits
 from tubenet_cli.notices import Notice

@@ -49,7 +49,7 @@ def check_file(path: str, targets: bool = False) -> tuple[list[Problem], tuple]:
     problems = warnings + pattern_problems(design)[1]
     if targets and design.targets:
         from tubenet_cli.intent.evaluate import evaluate_targets
-        from tubenet_cli.intent.report import missed_problems
+        from tubenet_cli.intent.target_report import missed_problems
 
         problems += missed_problems(evaluate_targets(design), goal)
     return problems, ()
@@ -217,7 +217,7 @@ def _material_rows(entries) -> list[dict[str, Any]]:
 def _materials_text(rows: list[dict[str, Any]], output: str | None, wide: bool) -> str:
     """The numbers in a table; descriptions and sources below it (or in it, with --wide)."""
     from tubenet_cli.cli.tables import destination, render
-    from tubenet_cli.network.report import TableSpec
+    from tubenet_cli.network.prediction_report import TableSpec
 
     headers: tuple[str, ...] = ("name", "weldable", "B\n(mN·m)", "±1σ\n(%)", "t\n(µm)")
     cells: list[tuple[str, ...]] = [

@@ -15,7 +15,7 @@ import json
 import math
 
 from tubenet_cli.mechanics.network_load import LoadResult, LoadRow
-from tubenet_cli.network.report import TableSpec
+from tubenet_cli.network.prediction_report import TableSpec
 from tubenet_cli.notices import describe
 from tubenet_cli.units import display
 
