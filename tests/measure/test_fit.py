@@ -120,3 +120,18 @@ def test_fit_warns_about_points_beyond_contact(tmp_path):
     assert result.exit_code == 0, result.output
     assert "3 of 10 points lie beyond the contact onset" in result.stderr
     assert json.loads(result.stdout)["ratio"] == pytest.approx(RATIO, rel=1e-3)
+
+
+def test_a_missing_width_names_the_option_only_on_the_command_line(tmp_path):
+    text = "pressure_kPa,phi_deg\n10,3\n20,5\n30,7\n"
+    with pytest.raises(ValueError) as caught:
+        read_fit_data(text, "d.csv")
+    assert str(caught.value) == "d.csv:1: need a column width_mm or width_m"  # no CLI flag
+    path = tmp_path / "d.csv"
+    path.write_text(text)
+    args = ["measure", "fit", str(path), "--thickness-plus", "250 um", "--thickness-minus"]
+    result = CliRunner().invoke(main, [*args, "160 um"])
+    assert result.exit_code == 1
+    assert (
+        result.stderr == f"Error: {path}:1: need a column width_mm or width_m (or give --width)\n"
+    )

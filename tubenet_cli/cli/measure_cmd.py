@@ -296,7 +296,7 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
     from the Jacobian; use pre-contact data only.
     """
     from tubenet_cli.measure.entry import entry_dict, material_entry_yaml
-    from tubenet_cli.measure.fit import fit_sheets, read_fit_data
+    from tubenet_cli.measure.fit import MissingWidth, fit_sheets, read_fit_data
 
     text = _read_text(data_file)
     try:
@@ -306,6 +306,8 @@ def fit_command(data_file, width, thickness_plus, thickness_minus, name, as_json
         rows = len(data.pressure)
         with progress(f"fitting {rows} measurements", 0, 0 if rows >= 500 else 1):
             fit = fit_sheets(data)
+    except MissingWidth as error:
+        raise click.ClickException(f"{error} (or give --width)") from None
     except ValueError as error:
         raise click.ClickException(str(error)) from None
     except (OverflowError, FloatingPointError, ZeroDivisionError):

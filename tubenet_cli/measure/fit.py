@@ -49,6 +49,7 @@ import numpy as np
 __all__ = [
     "FitData",
     "FitResult",
+    "MissingWidth",
     "read_fit_data",
     "fit_sheets",
     "model_values",
@@ -116,6 +117,11 @@ class FitResult:
     determined: dict[str, bool] = field(default_factory=dict)
 
 
+class MissingWidth(ValueError):
+    """Data without a width column and no width given for every row (the caller names
+    how to give one)."""
+
+
 def _column(header: list[str], stem: str, units: dict[str, float]) -> tuple[int, float] | None:
     for i, name in enumerate(header):
         name = name.strip()
@@ -165,7 +171,7 @@ def read_fit_data(text: str, source: str = "<data>", width: float | None = None)
     if pressure is None:
         raise ValueError(f"{where}: need a column pressure_Pa, pressure_kPa or pressure_bar")
     if widths is None and width is None:
-        raise ValueError(f"{where}: need a column width_mm or width_m (or give --width)")
+        raise MissingWidth(f"{where}: need a column width_mm or width_m")
     if (phi is None) == (curvature is None):
         raise ValueError(f"{where}: need one of phi_deg/phi_rad or curvature_1/m/curvature_1/mm")
     observable = "phi" if phi is not None else "curvature"
