@@ -11,12 +11,8 @@ from typing import Any
 import click
 
 from tubenet_cli.cli.common import emit, pattern_problems, warn, wrote
-from tubenet_cli.cli.paths import (
-    CheckedCommand,
-    InputPath,
-    output_option,
-    wide_option,
-)
+from tubenet_cli.cli.options import output_option, wide_option
+from tubenet_cli.cli.paths import CheckedCommand, InputPath
 from tubenet_cli.design.errors import DesignError, Problem
 
 __all__ = ["COMMANDS", "check_file"]

@@ -12,11 +12,8 @@ import sys
 import click
 
 from tubenet_cli.cli.common import emit, warn, wrote
-from tubenet_cli.cli.paths import (
-    CheckedCommand,
-    InputPath,
-    output_option,
-)
+from tubenet_cli.cli.options import output_option
+from tubenet_cli.cli.paths import CheckedCommand, InputPath
 from tubenet_cli.design.errors import DesignError
 
 __all__ = ["design_command", "COMMANDS"]

@@ -5,12 +5,8 @@ from __future__ import annotations
 import click
 
 from tubenet_cli.cli.common import checked_or_exit, load_or_exit, warn, write_files, wrote
-from tubenet_cli.cli.paths import (
-    CheckedCommand,
-    InputPath,
-    OutputPath,
-    output_option,
-)
+from tubenet_cli.cli.options import output_option
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
 __all__ = ["gcode_command", "write_job", "COMMANDS"]
 

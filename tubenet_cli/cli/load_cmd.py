@@ -20,14 +20,14 @@ from tubenet_cli.cli.common import (
     warn,
     wrote,
 )
-from tubenet_cli.cli.paths import (
-    CheckedCommand,
-    InputPath,
+from tubenet_cli.cli.options import (
     figure_option,
     format_options,
     output_option,
+    pressure_option,
     wide_option,
 )
+from tubenet_cli.cli.paths import CheckedCommand, InputPath
 from tubenet_cli.cli.values import AngleDegrees, check_count
 
 __all__ = ["load_command", "COMMANDS"]
@@ -97,14 +97,9 @@ def _table(result, output: str | None, wide: bool) -> str:  # type: ignore[no-un
 
 @click.command("load", cls=CheckedCommand)
 @click.argument("design_file", type=InputPath("design file"))
-@click.option(
-    "-p",
-    "--pressure",
-    "pressures",
+@pressure_option(
+    "Gauge pressure with its unit, e.g. 50kPa (one: a load case is solved at one pressure).",
     required=True,
-    multiple=True,
-    metavar="PRESSURE",
-    help="Gauge pressure with its unit, e.g. 50kPa (one: a load case is solved at one pressure).",
 )
 @click.option(
     "--case",

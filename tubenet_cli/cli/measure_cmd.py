@@ -17,11 +17,8 @@ import re
 import click
 
 from tubenet_cli.cli.common import emit
-from tubenet_cli.cli.paths import (
-    CheckedCommand,
-    InputPath,
-    output_option,
-)
+from tubenet_cli.cli.options import output_option
+from tubenet_cli.cli.paths import CheckedCommand, InputPath
 
 __all__ = ["measure_group", "COMMANDS"]
 

@@ -24,15 +24,14 @@ from tubenet_cli.cli.common import (
     warn,
     wrote,
 )
-from tubenet_cli.cli.paths import (
-    CheckedCommand,
-    InputPath,
-    OutputPath,
+from tubenet_cli.cli.options import (
     figure_option,
     format_options,
     output_option,
+    pressure_option,
     wide_option,
 )
+from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 from tubenet_cli.io import Data
 
 __all__ = ["predict_command", "COMMANDS"]
@@ -78,14 +77,9 @@ def _wrapped(line: str) -> str:
 
 @click.command("predict", cls=CheckedCommand)
 @click.argument("design_file", type=InputPath("design file"))
-@click.option(
-    "-p",
-    "--pressure",
-    "pressures",
-    multiple=True,
-    metavar="PRESSURE",
-    help="Gauge pressure with its unit, e.g. 80kPa or 1.2bar (repeatable); "
-    "replaces the design's pressures.",
+@pressure_option(
+    "Gauge pressure with its unit, e.g. 80kPa or 1.2bar (repeatable); "
+    "replaces the design's pressures."
 )
 @format_options("pressure and tube")
 @figure_option(

@@ -7,12 +7,8 @@ import math
 
 import click
 
-from tubenet_cli.cli.paths import (
-    CheckedCommand,
-    figure_option,
-    output_option,
-    wide_option,
-)
+from tubenet_cli.cli.options import figure_option, output_option, wide_option
+from tubenet_cli.cli.paths import CheckedCommand
 from tubenet_cli.cli.values import BoundedFloat, check_count
 from tubenet_cli.physics import SolverError, contact_onset, cross_section, section_curve
 

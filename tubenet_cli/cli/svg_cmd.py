@@ -7,11 +7,8 @@ import io
 import click
 
 from tubenet_cli.cli.common import checked_pattern_or_exit, emit, load_or_exit, wrote
-from tubenet_cli.cli.paths import (
-    CheckedCommand,
-    InputPath,
-    output_option,
-)
+from tubenet_cli.cli.options import output_option
+from tubenet_cli.cli.paths import CheckedCommand, InputPath
 from tubenet_cli.fabrication.svg import LAYERS
 
 __all__ = ["COMMANDS", "svg_command"]
