@@ -5,6 +5,7 @@ from __future__ import annotations
 import click
 
 from tubenet_cli.cli.common import checked_or_exit, load_or_exit, warn, write_files, wrote
+from tubenet_cli.cli.options import output_option
 from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 
 __all__ = ["gcode_command", "write_job", "COMMANDS"]
@@ -12,12 +13,11 @@ __all__ = ["gcode_command", "write_job", "COMMANDS"]
 
 @click.command("gcode", cls=CheckedCommand)
 @click.argument("design_file", type=InputPath("design file"))
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("G-code", ("gcode",), "gcode"),
-    default=None,
-    help="Write the G-code to FILE (atomically) instead of stdout; with --preview, both or"
+@output_option(
+    "G-code",
+    ("gcode",),
+    "gcode",
+    "Write the G-code to FILE (atomically) instead of stdout; with --preview, both or"
     " neither are written.",
 )
 @click.option(

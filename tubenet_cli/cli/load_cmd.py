@@ -7,7 +7,6 @@ stderr as ``note:`` lines and into the JSON ``notes``.
 
 from __future__ import annotations
 
-import io
 import math
 import sys
 
@@ -21,7 +20,14 @@ from tubenet_cli.cli.common import (
     warn,
     wrote,
 )
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.options import (
+    figure_option,
+    format_options,
+    output_option,
+    pressure_option,
+    wide_option,
+)
+from tubenet_cli.cli.paths import CheckedCommand, InputPath
 from tubenet_cli.cli.values import AngleDegrees, check_count
 
 __all__ = ["load_command", "COMMANDS"]
@@ -70,8 +76,6 @@ def _force_range(text: str) -> list[float]:
 def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
     """The result with a note where the model stops meaning anything; a stroke fraction
     the network meets at rest is refused (nothing is written)."""
-    import dataclasses
-
     if stroke_fraction is not None and stroke_fraction * result.flat_length <= result.rest_span:
         raise click.BadParameter(
             f"{stroke_fraction:g} x flat length = {stroke_fraction * result.flat_length * 1e3:.4g}"
@@ -79,54 +83,23 @@ def _checked(result, stroke_fraction):  # type: ignore[no-untyped-def]
             f" above {result.rest_span / result.flat_length:.4g}",
             param_hint="--stroke-fraction",
         )
-    from tubenet_cli.mechanics import straight_from
+    from tubenet_cli.mechanics import with_straight_note
 
-    force = straight_from(result)
-    if force is None:
-        return result
-    note = (
-        f"from F = {force:.4g} N the chain is straight (its span is its arc length,"
-        f" {result.arc_length * 1e3:.4g} mm): the rows beyond repeat the straight chain;"
-        " seams and sheets are not modelled to stretch or fail, so the network may tear"
-        " before such a force"
-    )
-    return dataclasses.replace(result, notes=(*result.notes, note))
+    return with_straight_note(result)
 
 
-def _table(result) -> str:
-    from rich import box
-    from rich.console import Console
-    from rich.table import Table
+def _table(result, output: str | None, wide: bool) -> str:  # type: ignore[no-untyped-def]
+    from tubenet_cli.cli.tables import destination, render
+    from tubenet_cli.mechanics.load_report import load_table, summary_lines
 
-    from tubenet_cli.mechanics.report import summary_lines, table_rows
-
-    buffer = io.StringIO()
-    console = Console(file=buffer, width=80, color_system=None, highlight=False, soft_wrap=False)
-    headers, rows = table_rows(result)
-    where = f"{result.pressure / 1e3:.4g} kPa, {result.case}"
-    if result.case == "cantilever":
-        where += f" at {math.degrees(result.direction):.4g} deg"
-    table = Table(title=f"{result.design}: {where}", box=box.SIMPLE_HEAD, title_justify="left")
-    for i, header in enumerate(headers):
-        table.add_column(header, justify="right", no_wrap=i < len(headers) - 1)
-    for row in rows:
-        table.add_row(*row)
-    console.print(table)
-    for line in summary_lines(result):
-        console.print(line)
-    return "\n".join(line.rstrip() for line in buffer.getvalue().splitlines()) + "\n"
+    return render([load_table(result)], destination(output, wide), summary_lines(result))
 
 
 @click.command("load", cls=CheckedCommand)
 @click.argument("design_file", type=InputPath("design file"))
-@click.option(
-    "-p",
-    "--pressure",
-    "pressures",
+@pressure_option(
+    "Gauge pressure with its unit, e.g. 50kPa (one: a load case is solved at one pressure).",
     required=True,
-    multiple=True,
-    metavar="PRESSURE",
-    help="Gauge pressure with its unit, e.g. 50kPa (one: a load case is solved at one pressure).",
 )
 @click.option(
     "--case",
@@ -178,22 +151,21 @@ def _table(result) -> str:
     help="pull: also find the force at which the span is back to this fraction "
     "of the flat length (e.g. 0.8).",
 )
-@click.option("--json", "as_json", is_flag=True, help="Print JSON (keys carry the units).")
-@click.option("--csv", "as_csv", is_flag=True, help="Print CSV, one row per force.")
-@click.option(
+@format_options("force")
+@figure_option(
     "--plot",
     "plot_file",
-    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
-    help="Also draw the loaded shapes and the force-displacement curve (.svg/.png).",
+    "plot",
+    "Also draw the loaded shapes and the force-displacement curve (.svg/.png).",
 )
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("output", ("json", "csv", "text"), "text"),
-    default=None,
-    help="Write to this file instead of stdout: .json gives JSON, .csv CSV, any other "
-    "name the table.",
+@output_option(
+    "output",
+    ("json", "csv", "text"),
+    "text",
+    "Write to this file instead of stdout: .json gives JSON, .csv CSV, any other "
+    "name the table (plain, 100 columns wide).",
 )
+@wide_option("Draw the table in one piece, however wide (default: split to fit the terminal).")
 def load_command(
     design_file,
     pressures,
@@ -208,6 +180,7 @@ def load_command(
     as_csv,
     plot_file,
     output,
+    wide,
 ) -> None:
     """The network at a pressure under an end force: span, extension, seam turns,
     contact opening, linear stiffness, B_eff (Supp. F), work, lifter stroke.
@@ -221,7 +194,7 @@ def load_command(
     B_eff N*m per metre of tube.
     """
     from tubenet_cli.mechanics import LoadError, load_network
-    from tubenet_cli.mechanics.report import to_csv, to_json
+    from tubenet_cli.mechanics.load_report import to_csv, to_json
     from tubenet_cli.physics import SolverError
     from tubenet_cli.units import QuantityError, parse_quantity
 
@@ -295,10 +268,18 @@ def load_command(
         write_load_plot(result, plot_file)
         wrote(f"wrote {plot_file}")
     result = _checked(result, stroke_fraction)
-    text = to_json(result) if fmt == "json" else to_csv(result) if fmt == "csv" else _table(result)
+    text = (
+        to_json(result)
+        if fmt == "json"
+        else to_csv(result)
+        if fmt == "csv"
+        else _table(result, output, wide)
+    )
     emit(text, output)
+    from tubenet_cli.notices import describe
+
     for note in result.notes:
-        warn(f"note: {note}")
+        warn(f"note: {describe(note)}")
 
 
 COMMANDS = [load_command]

@@ -24,6 +24,13 @@ from tubenet_cli.cli.common import (
     warn,
     wrote,
 )
+from tubenet_cli.cli.options import (
+    figure_option,
+    format_options,
+    output_option,
+    pressure_option,
+    wide_option,
+)
 from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
 from tubenet_cli.io import Data
 
@@ -44,15 +51,15 @@ def _parse_pressures(values: tuple[str, ...]) -> list[float] | None:
 
 def _targets_table(results):
     """The targets block (wanted, achieved, margin, ok) as a table of its own."""
-    from tubenet_cli.intent.report import TARGET_HEADERS, target_rows
-    from tubenet_cli.network.report import TableSpec
+    from tubenet_cli.intent.target_report import TARGET_HEADERS, target_rows
+    from tubenet_cli.network.prediction_report import TableSpec
 
     return TableSpec("targets", TARGET_HEADERS, target_rows(results), keys=1, left=(0, 2, 3, 4))
 
 
 def _render_tables(prediction, output: str | None, wide: bool) -> str:
     from tubenet_cli.cli.tables import destination, render
-    from tubenet_cli.network.report import contact_lines, tables
+    from tubenet_cli.network.prediction_report import contact_lines, tables
 
     return render(tables(prediction), destination(output, wide), contact_lines(prediction))
 
@@ -70,37 +77,26 @@ def _wrapped(line: str) -> str:
 
 @click.command("predict", cls=CheckedCommand)
 @click.argument("design_file", type=InputPath("design file"))
-@click.option(
-    "-p",
-    "--pressure",
-    "pressures",
-    multiple=True,
-    metavar="PRESSURE",
-    help="Gauge pressure with its unit, e.g. 80kPa or 1.2bar (repeatable); "
-    "replaces the design's pressures.",
+@pressure_option(
+    "Gauge pressure with its unit, e.g. 80kPa or 1.2bar (repeatable); "
+    "replaces the design's pressures."
 )
-@click.option("--json", "as_json", is_flag=True, help="Print JSON (keys carry the units).")
-@click.option("--csv", "as_csv", is_flag=True, help="Print CSV, one row per pressure and tube.")
-@click.option(
+@format_options("pressure and tube")
+@figure_option(
     "--plot",
     "plot_file",
-    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
-    help="Also draw the cross-sections (shapes that cannot be reached marked in red) and "
+    "plot",
+    "Also draw the cross-sections (shapes that cannot be reached marked in red) and "
     "phi, curvature and L/L0 against pressure (.svg or .png).",
 )
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("output", ("json", "csv", "text"), "text"),
-    default=None,
-    help="Write to this file instead of stdout: .json gives JSON, .csv CSV, .txt (or any "
+@output_option(
+    "output",
+    ("json", "csv", "text"),
+    "text",
+    "Write to this file instead of stdout: .json gives JSON, .csv CSV, .txt (or any "
     "other name) the tables, plain and 100 columns wide.",
 )
-@click.option(
-    "--wide",
-    is_flag=True,
-    help="Draw every table in one piece, however wide (default: split to fit the terminal).",
-)
+@wide_option("Draw every table in one piece, however wide (default: split to fit the terminal).")
 @click.option(
     "--contact-model",
     type=click.Choice(["rod", "reduced"]),
@@ -123,11 +119,11 @@ def _wrapped(line: str) -> str:
     help="Write the inflated 3-D surface at the one pressure given, one closed (watertight) "
     "surface: .glb in metres (glTF's unit), .stl or .obj in mm.",
 )
-@click.option(
+@figure_option(
     "--plot-3d",
     "plot3d_file",
-    type=OutputPath("3-D view", ("png", "svg"), None, allow_dash=False),
-    help="Draw the inflated 3-D surface (.png or .svg) at the one (or highest) pressure.",
+    "3-D view",
+    "Draw the inflated 3-D surface (.png or .svg) at the one (or highest) pressure.",
 )
 def predict_command(
     design_file: str,
@@ -151,10 +147,10 @@ def predict_command(
     stiffness N*m/rad per metre of seam.
     """
     from tubenet_cli.intent.evaluate import evaluate_targets
-    from tubenet_cli.intent.report import targets_to_dicts
+    from tubenet_cli.intent.target_report import targets_to_dicts
     from tubenet_cli.mechanics.roll_up import roll_up
     from tubenet_cli.network.predict import predict_network
-    from tubenet_cli.network.report import to_csv, to_dict
+    from tubenet_cli.network.prediction_report import to_csv, to_dict
     from tubenet_cli.network.validity import with_measured_sheets
     from tubenet_cli.network.warning_report import warning_lines
     from tubenet_cli.physics import SolverError

@@ -10,7 +10,6 @@ from __future__ import annotations
 import io
 import json
 import os
-import sys
 
 import click
 
@@ -21,7 +20,6 @@ from tubenet_cli.design.radial import RadialDesign, is_radial_file
 __all__ = [
     "is_radial_file",
     "radial_check",
-    "radial_design",
     "radial_predict",
     "radial_svg",
     "radial_gcode",
@@ -58,7 +56,7 @@ def radial_check(path: str, targets: bool = False) -> tuple[list[Problem], tuple
     problems = warnings + _fabrication(design, text=False)[1]
     if targets and design.strip.targets:
         from tubenet_cli.intent.radial_targets import cone_targets
-        from tubenet_cli.intent.report import missed_problems
+        from tubenet_cli.intent.target_report import missed_problems
 
         problems += missed_problems(cone_targets(design), goal)
     return problems, ()
@@ -70,21 +68,10 @@ def _load_or_exit(path: str, model_range_errors: bool = False) -> RadialDesign:
     With ``model_range_errors`` (``predict``) stiffness outside the cross-section
     model is an error, as for strips (``common.load_or_exit``).
     """
-    from tubenet_cli.cli.common import warn_or_refuse
-    from tubenet_cli.design.checks import model_range_findings
-    from tubenet_cli.design.radial import load_radial, spoke_words
+    from tubenet_cli.cli.common import loaded_or_exit
+    from tubenet_cli.design.radial import load_radial
 
-    try:
-        design, warnings = load_radial(path)
-    except DesignError as error:
-        for problem in error.problems:
-            warn(str(problem))
-        sys.exit(1)
-    outside = set()
-    if model_range_errors:
-        outside = {spoke_words(f.message) for f in model_range_findings(design.strip)}
-    warn_or_refuse(design.source, warnings, outside)
-    return design
+    return loaded_or_exit(load_radial, path, model_range_errors)
 
 
 def _checked_or_exit(design: RadialDesign, what: str, text: bool):
@@ -129,8 +116,8 @@ def radial_predict(
     except SolverError as error:
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     from tubenet_cli.intent.radial_targets import cone_targets
-    from tubenet_cli.intent.report import TARGET_HEADERS, target_rows, targets_to_dicts
-    from tubenet_cli.network.report import TableSpec
+    from tubenet_cli.intent.target_report import TARGET_HEADERS, target_rows, targets_to_dicts
+    from tubenet_cli.network.prediction_report import TableSpec
 
     results = cone_targets(design, contact_model=options.get("contact_model", "rod"))
     _write_figures(prediction, design, options.get("plot_file"), export_file, plot3d)
@@ -214,35 +201,3 @@ def radial_gcode(
     plan, text = checked.plan, checked.gcode
     assert plan is not None and text is not None
     write_job(design.name, plan, text, output, preview, kind)
-
-
-def radial_design(goal, output: str | None, say) -> None:  # type: ignore[no-untyped-def]
-    """``tubenet design`` of a radial goal: write the solved design, or exit 1 if a target is missed."""
-    from tubenet_cli.design.goal import solved_text
-    from tubenet_cli.intent.radial_targets import solve_radial_goal
-    from tubenet_cli.intent.report import header_comment, target_rows, with_header
-    from tubenet_cli.physics import SolverError
-
-    say(f"{len(goal.free)} free parameter(s): " + ", ".join(p.key for p in goal.free))
-    try:
-        values, results, count = solve_radial_goal(goal, progress=say)
-    except DesignError as error:
-        for problem in error.problems:
-            warn(str(problem))
-        sys.exit(1)
-    except SolverError as error:
-        raise click.ClickException(f"the cross-section solver failed: {error}") from None
-    for row in target_rows(results):
-        say(f"{row[0]}: {row[2]}; achieved {row[3]}, margin {row[4]}")
-    if not all(r.ok for r in results):
-        from tubenet_cli.intent.report import missed_problems
-
-        for problem in missed_problems(results, goal):
-            warn(str(problem))
-        warn(f"{goal.source}: no design written")
-        sys.exit(1)
-    text = with_header(solved_text(goal, values), header_comment(results, goal.source, count))
-    emit(text, output)
-    say(f"all {len(results)} target(s) met; {count} candidates")
-    if output:
-        warn(f"wrote {output}")

@@ -6,11 +6,10 @@ import json
 import math
 
 import click
-import numpy as np
 
-from tubenet_cli.cli.paths import CheckedCommand, OutputPath
+from tubenet_cli.cli.options import figure_option, output_option, wide_option
+from tubenet_cli.cli.paths import CheckedCommand
 from tubenet_cli.cli.values import BoundedFloat, check_count
-from tubenet_cli.io import save_figure
 from tubenet_cli.physics import SolverError, contact_onset, cross_section, section_curve
 
 __all__ = ["COMMANDS", "section_command"]
@@ -46,66 +45,6 @@ def _parse_range(text: str) -> list[float]:
     return [math.exp(math.log(lo_f) + k * step) for k in range(count)]
 
 
-def _outline(ax, rods, shift: float, **kw) -> None:
-    """Whole section from the half-section rods (mirrored about the mid line)."""
-    (xp, yp), (xm, ym) = rods
-    x = np.concatenate([xp, xm[::-1], -xm[1:], -xp[::-1][1:]])
-    y = np.concatenate([yp, ym[::-1], ym[1:], yp[::-1][1:]])
-    ax.plot(x, y - shift, **kw)
-
-
-def _wall(ax, c, shift: float, color) -> None:
-    """Mirror walls u = e/(2W) on both sides and the contact point/segment (thick)."""
-    xj, yj = c.junction
-    e = np.array([math.cos(c.phi), math.sin(c.phi)])
-    n = np.array([-e[1], e[0]])
-    base = np.array([xj, yj]) + 0.5 * c.seam_ratio * e
-    line = base[:, None] + n[:, None] * np.array([-0.15, 0.6])[None, :]
-    for sign in (1.0, -1.0):
-        ax.plot(sign * line[0], line[1] - shift, color=color, lw=0.6, ls=":")
-        pts = np.array(c.contact_xy).T
-        ax.plot(sign * pts[0], pts[1] - shift, color="red", lw=3, marker="o", ms=3)
-
-
-def _plot(path: str, sections, ratio: float, contacts=None) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.5), layout="constrained")
-    p = [s.p_star for s in sections]
-    ax1.semilogx(p, [math.degrees(s.phi) / 90 for s in sections], label="phi / 90 deg")
-    ax1.semilogx(p, [s.w_eff for s in sections], label="W_eff / W")
-    ax1.semilogx(p, [s.h_eff for s in sections], label="H_eff / W")
-    if contacts is not None:
-        ax1.semilogx(
-            p, [math.degrees(c.phi) / 90 for c in contacts], "--", label="phi / 90 deg, contact"
-        )
-    ax1.axhline(2 / math.pi, color="grey", lw=0.5, ls="--")
-    ax1.set_xlabel("P* = P W^3 / B+")
-    ax1.set_title(f"r = B+/B- = {ratio:g}")
-    ax1.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)  # outside: no data hidden
-    step = 1 if len(sections) <= 8 else max(1, len(sections) // 8)
-    for k in range(0, len(sections), step):
-        s = sections[k]
-        c = None if contacts is None else contacts[k]
-        if c is not None and c.in_contact:
-            line = ax2.plot([], [])[0]
-            _outline(ax2, c.rods, c.h_eff / 2, lw=1, color=line.get_color(),
-                     label=f"P* = {s.p_star:.3g} (contact)")  # fmt: skip
-            _wall(ax2, c, c.h_eff / 2, line.get_color())
-        else:
-            x, y = s.profile.full_outline()
-            ax2.plot(x, y - s.h_eff / 2, lw=1, label=f"P* = {s.p_star:.3g}")
-    ax2.set_aspect("equal")
-    ax2.set_xlabel("x / W")
-    ax2.set_ylabel("y / W")
-    ax2.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
-    save_figure(fig, path)
-    plt.close(fig)
-
-
 @click.command("section", cls=CheckedCommand)
 @click.option(
     "--ratio", "-r", type=RATIO, required=True, help="stiffness ratio r = B+/B- (1 to 1e5)"
@@ -139,24 +78,19 @@ def _plot(path: str, sections, ratio: float, contacts=None) -> None:
     help="add the rotational stiffness K_eff* = dM*/dphi (B+/W); with --contact also "
     "stiffness_with_contact and the contact opening angle (rad)",
 )
-@click.option(
-    "--plot",
-    "plot_path",
-    type=OutputPath("plot", ("svg", "png"), None, allow_dash=False),
-    help="SVG or PNG figure",
-)
+@figure_option("--plot", "plot_path", "plot", "SVG or PNG figure")
 @click.option("--json", "as_json", is_flag=True, help="print a JSON list instead of a table")
 @click.option(
     "--direct",
     is_flag=True,
     help="solve every point (and with --contact every contact point) instead of reading the tables",
 )
-@click.option("--wide", is_flag=True, help="one table however wide (default: fit the terminal)")
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("output", ("json", "text"), "text"),
-    help="write to FILE: .json gives JSON, else the table (plain, 100 columns)",
+@wide_option("one table however wide (default: fit the terminal)")
+@output_option(
+    "output",
+    ("json", "text"),
+    "text",
+    "write to FILE: .json gives JSON, else the table (plain, 100 columns)",
 )
 def section_command(
     ratio,
@@ -212,7 +146,9 @@ def section_command(
     except (SolverError, ValueError) as exc:
         raise click.ClickException(str(exc)) from None
     if plot_path:
-        _plot(plot_path, sections, ratio, contacts)
+        from tubenet_cli.physics.section_plot import write_section_plot
+
+        write_section_plot(plot_path, sections, ratio, contacts)
         from tubenet_cli.cli.common import wrote
 
         wrote(f"wrote {plot_path}")
@@ -274,7 +210,7 @@ def _contact_keys(c, stiffness: bool) -> dict:
 def _table_text(rows, ratio, contact, onset, seam_ratio, stiffness, output, wide) -> str:
     """The table (split to fit the destination's width) and the contact-onset line."""
     from tubenet_cli.cli.tables import destination, render
-    from tubenet_cli.network.report import TableSpec
+    from tubenet_cli.network.prediction_report import TableSpec
 
     headers = ["P*", "φ\n(deg)", "W_eff/W", "H_eff/W", "κ0·W", "regime"]
     if stiffness:

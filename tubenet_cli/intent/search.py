@@ -15,7 +15,8 @@ from typing import Any
 
 import numpy as np
 
-from tubenet_cli.design.errors import DesignError
+from tubenet_cli.design.checks import TIP_MARGIN, narrowest_width
+from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.free import FreeParameter
 from tubenet_cli.design.goal import Goal, default_values, goal_design
 from tubenet_cli.design.layout import Design
@@ -38,7 +39,7 @@ class _GoodEnough(Exception):
 class GoalError(Exception):
     """A goal that cannot be searched (no targets, no valid candidate, too many choices)."""
 
-    def __init__(self, problems):
+    def __init__(self, problems: list[Problem]) -> None:
         self.problems = problems
         super().__init__("\n".join(str(p) for p in problems))
 
@@ -76,7 +77,7 @@ class Search:
 
             raise GoalError([Problem(goal.source, "targets", "the goal has no targets to meet")])
         self.size = len(residuals(evaluate_targets(design, chosen, contact=False)))
-        tip = design.rig.tip_diameter + design.network.seam_width
+        tip = narrowest_width(design.network.seam_width, design.rig.tip_diameter)
         self.tip_width = tip
         self.low: dict[int, float] = {}
         self.high: dict[int, float] = {}
@@ -85,8 +86,8 @@ class Search:
             p = goal.free[i]
             assert p.low is not None and p.high is not None
             low = p.low
-            if is_width(p) and low < tip * (1 + 1e-9):
-                low, self.reason[i] = min(tip * (1 + 1e-6) + 1e-7, p.high), "tip"
+            if is_width(p) and low < tip + TIP_MARGIN:
+                low, self.reason[i] = min(tip + TIP_MARGIN, p.high), "tip"
             self.low[i], self.high[i] = low, p.high
 
     def _baseline(self) -> Design:
@@ -126,7 +127,7 @@ class Search:
 
     def evaluate(
         self, values: list[Any], contact: bool, poses: dict[int, Any] | None = None
-    ) -> tuple[Design | None, tuple]:
+    ) -> tuple[Design | None, tuple[TargetResult, ...]]:
         key = (
             contact,
             *(round(v, 12) if isinstance(v, float) else repr(v) for v in values),
@@ -149,7 +150,8 @@ class Search:
         if design is None:
             return np.full(self.size, PENALTY)
         vec = residuals(results)
-        return np.clip(np.nan_to_num(vec, nan=PENALTY), -PENALTY, PENALTY)
+        clipped: np.ndarray = np.clip(np.nan_to_num(vec, nan=PENALTY), -PENALTY, PENALTY)
+        return clipped
 
     def fit(
         self, combo: Sequence[Any], start: Sequence[float], contact: bool, tied: bool, nfev: int
@@ -162,8 +164,8 @@ class Search:
         n = len(start)
         design, results = self.evaluate(self.values(start, combo, tied), contact)
         profiles = [r for r in results if r.pose is not None]
-        pose0 = [v for r in profiles for v in r.pose]  # type: ignore[union-attr]
-        sizes = [float(np.ptp(np.asarray(r.target.wanted), axis=0).max()) for r in profiles]
+        pose0 = [v for r in profiles for v in r.pose or ()]
+        sizes = [float(np.ptp(np.asarray(r.target.points), axis=0).max()) for r in profiles]
 
         def fun(x: np.ndarray) -> np.ndarray:
             poses = {

@@ -11,10 +11,11 @@ from typing import Any
 import click
 
 from tubenet_cli.cli.common import emit, pattern_problems, warn, wrote
-from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
+from tubenet_cli.cli.options import output_option, wide_option
+from tubenet_cli.cli.paths import CheckedCommand, InputPath
 from tubenet_cli.design.errors import DesignError, Problem
 
-__all__ = ["COMMANDS", "validate_file", "check_file"]
+__all__ = ["COMMANDS", "check_file"]
 
 
 def check_file(path: str, targets: bool = False) -> tuple[list[Problem], tuple]:
@@ -44,7 +45,7 @@ def check_file(path: str, targets: bool = False) -> tuple[list[Problem], tuple]:
     problems = warnings + pattern_problems(design)[1]
     if targets and design.targets:
         from tubenet_cli.intent.evaluate import evaluate_targets
-        from tubenet_cli.intent.report import missed_problems
+        from tubenet_cli.intent.target_report import missed_problems
 
         problems += missed_problems(evaluate_targets(design), goal)
     return problems, ()
@@ -56,11 +57,6 @@ DESIGN_MARK = re.compile(r"^format:\s*1\b|\$schema=\S*tubenet-design\.schema\.js
 
 STDIN = "<stdin>"
 """The name of the design read from standard input (``tubenet validate -``) in messages."""
-
-
-def validate_file(path: str) -> list[Problem]:
-    """Every problem (errors and warnings) of one design file; ``-`` reads stdin."""
-    return check_file(path)[0]
 
 
 @click.command("validate", cls=CheckedCommand)
@@ -171,7 +167,7 @@ def _looks_like_a_design(path: str) -> bool:
 
 
 @click.command("schema", cls=CheckedCommand)
-@click.option("-o", "--output", type=OutputPath("schema", ("json",), "json"), help="Write to FILE.")
+@output_option("schema", ("json",), "json", "Write to FILE.")
 def schema_command(output: str | None) -> None:
     """Print the JSON Schema of the design format (for editors and CI)."""
     from tubenet_cli.design.schema import design_json_schema
@@ -217,7 +213,7 @@ def _material_rows(entries) -> list[dict[str, Any]]:
 def _materials_text(rows: list[dict[str, Any]], output: str | None, wide: bool) -> str:
     """The numbers in a table; descriptions and sources below it (or in it, with --wide)."""
     from tubenet_cli.cli.tables import destination, render
-    from tubenet_cli.network.report import TableSpec
+    from tubenet_cli.network.prediction_report import TableSpec
 
     headers: tuple[str, ...] = ("name", "weldable", "B\n(mN·m)", "±1σ\n(%)", "t\n(µm)")
     cells: list[tuple[str, ...]] = [
@@ -243,12 +239,12 @@ def _materials_text(rows: list[dict[str, Any]], output: str | None, wide: bool) 
 
 @click.command("materials", cls=CheckedCommand)
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of a table.")
-@click.option("--wide", is_flag=True, help="Descriptions and sources in the table, however wide.")
-@click.option(
-    "-o",
-    "--output",
-    type=OutputPath("output", ("json", "text"), "text"),
-    help="Write to FILE: .json gives JSON, else the table (plain, 100 columns).",
+@wide_option("Descriptions and sources in the table, however wide.")
+@output_option(
+    "output",
+    ("json", "text"),
+    "text",
+    "Write to FILE: .json gives JSON, else the table (plain, 100 columns).",
 )
 @click.option(
     "--file",
