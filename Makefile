@@ -65,14 +65,14 @@ mutate: dev ## mutation testing with mutmut, module by module, niced, one worker
 	nice -n 15 $(BIN)/python bench/mutate.py $(MODULE) $(if $(SAMPLE),--sample $(SAMPLE))
 
 table: ## regenerate the shipped cross-section and slenderness tables (slow)
-	$(BIN)/python -m tubenet_cli.physics.table build
-	$(BIN)/python -m tubenet_cli.physics.slenderness build
+	$(BIN)/python -m tubenet_cli.physics.tables.section_table build
+	$(BIN)/python -m tubenet_cli.physics.tables.slender_table build
 
 contact-table: ## regenerate the shipped contact-branch table (about 16 min of CPU, 2 processes)
-	$(BIN)/python -m tubenet_cli.physics.contact_table build --jobs 2
+	$(BIN)/python -m tubenet_cli.physics.tables.contact_table build --jobs 2
 
 opening-table: ## regenerate the shipped opening-branch table, after contact-table (about 14 min of CPU, 2 processes)
-	$(BIN)/python -m tubenet_cli.physics.opening_table build --jobs 2
+	$(BIN)/python -m tubenet_cli.physics.tables.opening_table build --jobs 2
 
 clean: ## remove the virtual environment and caches
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache build *.egg-info mutants

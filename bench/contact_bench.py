@@ -20,7 +20,7 @@ import time
 import numpy as np
 import scipy
 
-from tubenet_cli.physics import contact_section as cs
+from tubenet_cli.physics.contact import curve as cs
 
 CASES = [(10.0, 0.0), (100.0, 0.0), (1000.0, 0.0), (10.0, 0.05), (100.0, 0.05), (1000.0, 0.25)]
 
@@ -49,7 +49,7 @@ def main() -> None:
               f"{t_curve * 1e3:6.1f} ms per point ({kinds}); with K_contact + opening "
               f"{t_open * 1e3:6.0f} ms per point; max |dphi| vs 4x mesh {err:.1e} rad")  # fmt: skip
     print(f"worst |dphi| against the 4x mesh: {worst:.1e} rad")
-    from tubenet_cli.physics import contact_table
+    from tubenet_cli.physics.tables import contact_table
 
     pts = [(float(p), r, e) for r, e in CASES for p in np.geomspace(300.0, 9e3, 20)]
     contact_table.query(*pts[0])
@@ -113,8 +113,8 @@ def opening_errors(n: int = 40) -> None:
     at one P* per (r, e/W), the continuation in M* at that P* (``torque_to_opening``).
     """
 
-    from tubenet_cli.physics import contact_path as cp
-    from tubenet_cli.physics import contact_table, opening_table
+    from tubenet_cli.physics.contact import path as cp
+    from tubenet_cli.physics.tables import contact_table, opening_table
 
     rng = np.random.default_rng(1215)
     worst = {

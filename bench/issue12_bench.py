@@ -127,7 +127,8 @@ def networks(sizes: list[int], n: int, n_big: int) -> list[str]:
 
 
 def solver(n: int) -> list[str]:
-    from tubenet_cli.physics import section_curve, table
+    from tubenet_cli.physics import section_curve
+    from tubenet_cli.physics.tables import section_table as table
 
     out = []
     rng = np.random.default_rng(0)

@@ -20,7 +20,7 @@ from paper_script import RATIO, baseline, paper_system
 from scipy.integrate import solve_bvp
 
 from tubenet_cli.physics import cross_section, section_curve
-from tubenet_cli.physics.continuation import continue_to
+from tubenet_cli.physics.rods.continuation import continue_to
 
 
 def reference_phi(p_stars, ratio: float = RATIO) -> np.ndarray:

@@ -50,7 +50,7 @@ def test_help_imports_no_heavy_library():
 
 def test_section_from_the_table_imports_neither_scipy_nor_pydantic():
     modules = _modules_after(["section", "--ratio", "10", "--p-star", "100"])
-    assert "tubenet_cli.physics.table" in modules
+    assert "tubenet_cli.physics.tables.section_table" in modules
     assert [n for n in ("scipy", "pydantic", "matplotlib") if _loaded(modules, n)] == []
 
 
@@ -83,7 +83,7 @@ def test_a_lazy_command_runs_and_has_its_own_help():
 
 def test_a_direct_solve_loads_lapack_without_the_scipy_linalg_package():
     modules = _modules_after(["section", "--direct", "--ratio", "3", "--p-star", "10"])
-    assert "tubenet_cli.physics.continuation" in modules
+    assert "tubenet_cli.physics.rods.continuation" in modules
     assert "scipy.linalg" not in modules and "scipy.optimize" not in modules
 
 
@@ -91,6 +91,6 @@ def test_the_lapack_routine_is_scipys_own():
     import numpy as np
     from scipy.linalg import get_lapack_funcs
 
-    from tubenet_cli.physics.lapack import gbsv as _gbsv
+    from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 
     assert _gbsv() is get_lapack_funcs("gbsv", dtype=np.float64)

@@ -9,7 +9,7 @@ from tubenet_cli.network.contact import SeamContact, _pair
 from tubenet_cli.network.contact_model import junction_contacts
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.physics import contact_onset, cross_section
-from tubenet_cli.physics.contact_section import contact_section
+from tubenet_cli.physics.contact.curve import contact_section
 
 
 def test_junctions_after_contact_come_from_the_contact_solution():
@@ -128,7 +128,7 @@ def test_default_reads_the_contact_table_and_agrees_with_direct_solves():
 
 def test_contact_solutions_are_solved_once_per_p_star_r_and_seam(monkeypatch):
     from tubenet_cli.network import contact_model
-    from tubenet_cli.physics import contact_section as cs
+    from tubenet_cli.physics.contact import curve as cs
 
     calls = []
     real = cs.contact_curve
@@ -153,8 +153,8 @@ def test_contact_solutions_are_solved_once_per_p_star_r_and_seam(monkeypatch):
 
 def test_opening_angles_outside_the_opening_table_come_from_one_branch(monkeypatch):
     from tubenet_cli.network import contact_model
-    from tubenet_cli.physics import contact_section as cs
-    from tubenet_cli.physics import opening_table
+    from tubenet_cli.physics.contact import curve as cs
+    from tubenet_cli.physics.tables import opening_table
 
     calls = []
     real = cs.opening_angles

@@ -16,8 +16,8 @@ from tubenet_cli.network.predict import predict_network
 
 def test_opening_angles_inside_the_tables_need_no_direct_solve(monkeypatch):
     from tubenet_cli.network import contact_model
-    from tubenet_cli.physics import contact_section as cs
-    from tubenet_cli.physics import contact_table, opening_table
+    from tubenet_cli.physics.contact import curve as cs
+    from tubenet_cli.physics.tables import contact_table, opening_table
 
     solved = []
 

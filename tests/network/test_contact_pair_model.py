@@ -9,7 +9,7 @@ from tests.network.test_predict import B_PLUS, W
 from tubenet_cli.network import contact_model as cm
 from tubenet_cli.network.contact import seam_contacts
 from tubenet_cli.network.predict import predict_network
-from tubenet_cli.physics.contact_pair_sites_section import sites_curve
+from tubenet_cli.physics.contact.sites_curve import sites_curve
 
 
 def _design(faces):

@@ -15,7 +15,8 @@ import pytest
 from tests.network.test_predict import W, p_of, r10_design
 from tubenet_cli.network.contact import seam_contacts
 from tubenet_cli.network.contact_model import junction_contacts
-from tubenet_cli.physics import contact_table, cross_section, opening_table
+from tubenet_cli.physics import cross_section
+from tubenet_cli.physics.tables import contact_table, opening_table
 
 
 @pytest.fixture
@@ -73,7 +74,7 @@ def test_the_contact_pressure_itself_gets_the_junction_of_the_free_tube(fresh):
 
 
 def test_direct_solutions_are_reused_and_skip_the_opening_when_not_asked(fresh):
-    from tubenet_cli.physics import contact_section as cs
+    from tubenet_cli.physics.contact import curve as cs
 
     calls = []
     real = cs.contact_curve
@@ -93,7 +94,7 @@ def test_direct_solutions_are_reused_and_skip_the_opening_when_not_asked(fresh):
 
 
 def test_an_opening_branch_that_is_not_found_gives_no_opening_angle(fresh):
-    from tubenet_cli.physics import contact_section as cs
+    from tubenet_cli.physics.contact import curve as cs
 
     fresh.setattr(opening_table, "query", lambda *a: None)
     fresh.setattr(cs, "opening_angles", lambda p_stars, *a: [None] * len(p_stars))

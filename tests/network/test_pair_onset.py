@@ -16,8 +16,8 @@ from scipy.optimize import brentq
 from tests.factories import MM, make_tubes
 from tubenet_cli.network.contact import _pair
 from tubenet_cli.physics import contact_onset
-from tubenet_cli.physics.continuation import continue_to
-from tubenet_cli.physics.equations import to_physical
+from tubenet_cli.physics.rods.continuation import continue_to
+from tubenet_cli.physics.rods.equations import to_physical
 
 B_PLUS = 10e-3  # r = 10 patch laminate on 1 mN*m sheets, as test_predict.py
 

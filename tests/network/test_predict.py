@@ -210,7 +210,7 @@ def test_zero_pressure_is_flat():
 def test_slenderness_warning_from_the_model_threshold():
     """Supp. D: the lowest face threshold over every tube (model_face_limit per face and role;
     its values are checked against direct solves in tests/physics/test_slenderness.py)."""
-    from tubenet_cli.physics.slenderness import model_face_limit
+    from tubenet_cli.physics.tables.slender_table import model_face_limit
 
     tubes = make_tubes([15 * MM] * 3, patch_faces=["verso"], patch_b=B_PLUS) + make_tubes(
         [10 * MM] * 3, patch_faces=["recto"], patch_b=3e-3, start=3

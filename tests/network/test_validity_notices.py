@@ -15,7 +15,7 @@ from tubenet_cli.network.validity import design_notices, pressure_notices, sheet
 
 
 def limit(tube, b, t):
-    from tubenet_cli.physics.slenderness import model_face_limit
+    from tubenet_cli.physics.tables.slender_table import model_face_limit
 
     role = "stiff" if b == tube.b_plus else "soft"
     return model_face_limit(tube.b_plus, tube.b_minus, t, tube.width, role)

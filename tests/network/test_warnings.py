@@ -15,13 +15,13 @@ from tubenet_cli.cli import main
 from tubenet_cli.network.predict import predict_network
 from tubenet_cli.network.warning_report import pressure_span, run_warnings, warning_lines
 from tubenet_cli.notices import CODES, Notice, describe
-from tubenet_cli.physics.slenderness import model_face_limit
+from tubenet_cli.physics.tables.slender_table import model_face_limit
 
 ROOT = Path(__file__).resolve().parents[2]
 W = 15 * MM
 B_PATCH = 10e-3
 # the slenderness limit of each sheet (radius of curvature of the rod model >= 10 t,
-# physics/slenderness.py, docs/model.md "Slenderness"): recto is the soft face, verso the stiff one
+# physics/tables/slender_table.py, docs/model.md "Slenderness"): recto is the soft face, verso the stiff one
 RECTO_LIMIT = model_face_limit(B_PATCH, NYLON_160.bending_stiffness, NYLON_160.thickness, W, "soft")
 VERSO_LIMIT = model_face_limit(
     B_PATCH, NYLON_160.bending_stiffness, NYLON_160.thickness, W, "stiff"

@@ -13,11 +13,11 @@ import math
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import collocation as col
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.band_layout import BLOCK, layout
-from tubenet_cli.physics.continuation import continue_to
-from tubenet_cli.physics.section import _contact_margin, seam_coordinates
+from tubenet_cli.physics.rods import collocation as col
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.band_layout import BLOCK, layout
+from tubenet_cli.physics.rods.continuation import continue_to
+from tubenet_cli.physics.rods.section import _contact_margin, seam_coordinates
 
 
 @pytest.fixture(scope="module")

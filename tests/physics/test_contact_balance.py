@@ -2,7 +2,7 @@
 
 The balance is computed from the returned shape alone (pressure integrated
 along both rods, the centre cut's forces and moments, the wall's reaction,
-the seam's load: :mod:`tubenet_cli.physics.contact_balance`), not from the
+the seam's load: :mod:`tubenet_cli.physics.contact.balance`), not from the
 boundary conditions. Its residuals are the collocation's own discretisation
 error, so they are checked against the largest load, with the scheme's
 fourth order under refinement.
@@ -15,10 +15,10 @@ import math
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_bvp
-from tubenet_cli.physics import contact_path as cp
-from tubenet_cli.physics.contact_balance import half_section_balance
-from tubenet_cli.physics.contact_section import contact_state
+from tubenet_cli.physics.contact import bvp as contact_bvp
+from tubenet_cli.physics.contact import path as cp
+from tubenet_cli.physics.contact.balance import half_section_balance
+from tubenet_cli.physics.contact.curve import contact_state
 
 CASES = [  # (P*, r, e/W): point and segment contacts, small and large r, seams
     (300.0, 10.0, 0.0),

@@ -16,8 +16,9 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact, cross_section
-from tubenet_cli.physics.contact import contact_onset, seam_frame
+from tubenet_cli.physics import cross_section
+from tubenet_cli.physics.contact import onset as contact
+from tubenet_cli.physics.contact.onset import contact_onset, seam_frame
 
 WIDTH = 0.02
 

@@ -18,7 +18,7 @@ import pytest
 from scipy.optimize import brentq
 
 from tubenet_cli.physics import contact_onset, cross_section, pair_contact_gap
-from tubenet_cli.physics.contact import _extreme_u, _monotone_pieces, seam_frame
+from tubenet_cli.physics.contact.onset import _extreme_u, _monotone_pieces, seam_frame
 
 WIDTH = 0.02
 

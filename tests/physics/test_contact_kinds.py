@@ -9,9 +9,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_path as cp
-from tubenet_cli.physics.collocation import layer_sizes
-from tubenet_cli.physics.pieces import tau_mesh
+from tubenet_cli.physics.contact import path as cp
+from tubenet_cli.physics.contact.pieces import tau_mesh
+from tubenet_cli.physics.rods.collocation import layer_sizes
 
 Q = np.array([0.2, 0.3])
 P_STAR, RATIO, REFINE = 300.0, 10.0, 1.0

@@ -21,8 +21,8 @@ import pytest
 from scipy.integrate import solve_bvp
 
 from tubenet_cli.physics import cross_section
-from tubenet_cli.physics.contact_section import contact_curve, contact_section, contact_state
-from tubenet_cli.physics.stiffness import torque_response
+from tubenet_cli.physics.contact.curve import contact_curve, contact_section, contact_state
+from tubenet_cli.physics.rods.stiffness import torque_response
 
 
 def _rod(y, p, sign, stiff):
@@ -201,7 +201,7 @@ def test_complementarity_and_force_balance(corners, key):
 
 
 def test_stiffness_with_contact_is_the_linear_torque_response(corners):
-    from tubenet_cli.physics.contact_path import _solve_at
+    from tubenet_cli.physics.contact.path import _solve_at
 
     state = corners[(60.0, 100.0, 0.0)]
     c = contact_section(60.0, 100.0, 0.0)

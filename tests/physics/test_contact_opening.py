@@ -14,11 +14,11 @@ import math
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_path as cp
-from tubenet_cli.physics import contact_table, opening_table
-from tubenet_cli.physics.contact_opening import find_openings, opening_branch
-from tubenet_cli.physics.contact_section import _onset, contact_state
-from tubenet_cli.physics.stiffness import torque_response
+from tubenet_cli.physics.contact import path as cp
+from tubenet_cli.physics.contact.curve import _onset, contact_state
+from tubenet_cli.physics.contact.opening import find_openings, opening_branch
+from tubenet_cli.physics.rods.stiffness import torque_response
+from tubenet_cli.physics.tables import contact_table, opening_table
 
 # off the table's grid in ln r and sqrt(e/W); a point contact, then segments
 CASE = (23.7, 0.061, (125.0, 400.0, 3000.0))

@@ -3,7 +3,7 @@
 * Identical neighbours through the pair path equal the mirror solution
   (:func:`contact_curve`, direct), point and segment contacts.
 * Both halves of every returned pair solution are free bodies in balance,
-  checked from the shapes (:mod:`tubenet_cli.physics.contact_pair_sites_balance`),
+  checked from the shapes (:mod:`tubenet_cli.physics.contact.sites_balance`),
   with the scheme's fourth order; the check fails without the contact moment.
 * After contact, phi of both tubes of a pair of different widths falls.
 """
@@ -13,14 +13,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_pair_sites
-from tubenet_cli.physics.contact import contact_onset
-from tubenet_cli.physics.contact_pair import PairKey
-from tubenet_cli.physics.contact_pair_sites_balance import sites_balance as pair_balance
-from tubenet_cli.physics.contact_pair_sites_opening import sites_opening
-from tubenet_cli.physics.contact_pair_sites_path import advance_sites, solve_sites_at, start_sites
-from tubenet_cli.physics.contact_pair_sites_section import pair_onset_estimate, sites_curve
-from tubenet_cli.physics.contact_section import contact_curve
+from tubenet_cli.physics.contact import sites as contact_pair_sites
+from tubenet_cli.physics.contact.curve import contact_curve
+from tubenet_cli.physics.contact.onset import contact_onset
+from tubenet_cli.physics.contact.pair import PairKey
+from tubenet_cli.physics.contact.sites_balance import sites_balance as pair_balance
+from tubenet_cli.physics.contact.sites_curve import pair_onset_estimate, sites_curve
+from tubenet_cli.physics.contact.sites_opening import sites_opening
+from tubenet_cli.physics.contact.sites_path import advance_sites, solve_sites_at, start_sites
 
 
 def pair_curve(p_stars, key, **kw):

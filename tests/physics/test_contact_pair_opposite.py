@@ -19,10 +19,10 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics.api import cross_section
-from tubenet_cli.physics.contact_pair import PairKey
-from tubenet_cli.physics.contact_pair_sites_balance import sites_balance
-from tubenet_cli.physics.contact_pair_sites_path import advance_sites, start_sites
-from tubenet_cli.physics.contact_pair_sites_section import pair_onset_estimate, sites_curve
+from tubenet_cli.physics.contact.pair import PairKey
+from tubenet_cli.physics.contact.sites_balance import sites_balance
+from tubenet_cli.physics.contact.sites_curve import pair_onset_estimate, sites_curve
+from tubenet_cli.physics.contact.sites_path import advance_sites, start_sites
 
 OPPOSITE = [  # (r_A, r_B, W_B/W_A, B+_B/B+_A, e/W_A): pairs that touch before P*_A = 1e4
     PairKey(100.0, 2.0, 1.0, 1.0, 0.0),
@@ -137,7 +137,7 @@ def test_point_symmetric_neighbours_do_not_touch(ratio):
 
 def test_a_seam_moment_crosses_both_centre_cuts_with_opposite_signs(curve):
     """M*_A on A, -M*_A/nu on B (own frames; opposite faces): each centre cut carries it."""
-    from tubenet_cli.physics.contact_pair_sites_path import solve_sites_at
+    from tubenet_cli.physics.contact.sites_path import solve_sites_at
 
     sec = curve[1]
     assert sec.state is not None
@@ -152,11 +152,11 @@ def test_a_seam_moment_crosses_both_centre_cuts_with_opposite_signs(curve):
 def _free_phi(p_star: float, ratio: float, torque: float) -> float:
     """phi of a free half section under the junction torque M* (contact_bvp.free_system),
     continued in M* from the free solution: no contact, no pair code."""
-    from tubenet_cli.physics import equations as eq
-    from tubenet_cli.physics.collocation import hermite_resample, layer_sizes
-    from tubenet_cli.physics.contact_bvp import free_system
-    from tubenet_cli.physics.continuation import continue_to
-    from tubenet_cli.physics.pieces import TH, tau_mesh
+    from tubenet_cli.physics.contact.bvp import free_system
+    from tubenet_cli.physics.contact.pieces import TH, tau_mesh
+    from tubenet_cli.physics.rods import equations as eq
+    from tubenet_cli.physics.rods.collocation import hermite_resample, layer_sizes
+    from tubenet_cli.physics.rods.continuation import continue_to
 
     start = continue_to([p_star], ratio)[0]
     lm, lp = layer_sizes(p_star, ratio)
@@ -178,7 +178,7 @@ def _free_phi(p_star: float, ratio: float, torque: float) -> float:
 def test_at_the_opening_moment_each_tube_is_a_free_tube_under_its_torque(curve):
     """Opening: the seam moment that brings the contact force to 0; there each tube is
     the free half section under its own M* (A: M*_A, B: -M*_A/nu), solved without contact."""
-    from tubenet_cli.physics.contact_pair_sites_opening import sites_opening
+    from tubenet_cli.physics.contact.sites_opening import sites_opening
 
     sec = curve[2]  # an arc: shrinks to a point, then the force falls to 0
     assert sec.state is not None and sec.kinds == ("arc",)

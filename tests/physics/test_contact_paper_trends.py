@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics import post_contact_phi
-from tubenet_cli.physics.contact_section import _onset, contact_curve
+from tubenet_cli.physics.contact.curve import _onset, contact_curve
 
 RATIOS = (3.0, 10.0, 100.0, 1000.0)
 SEAMS = (0.0, 0.05, 0.25)

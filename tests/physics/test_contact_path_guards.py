@@ -16,9 +16,9 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_path as cp
+from tubenet_cli.physics.contact import path as cp
+from tubenet_cli.physics.contact.pieces import PieceFailure
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import PieceFailure
 
 # an old state is only read after the guard: these guesses never get that far
 _OLD = SimpleNamespace(kind="point", ratio=10.0, refine=1.0, a=0.02)

@@ -13,7 +13,7 @@ import math
 import pytest
 
 from tubenet_cli.physics import cross_section
-from tubenet_cli.physics.contact_section import contact_curve, contact_section
+from tubenet_cli.physics.contact.curve import contact_curve, contact_section
 from tubenet_cli.physics.errors import SolverError
 
 RATIO, SEAM = 23.7, 0.061  # inside the contact table; onset near P* = 116

@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from tubenet_cli.physics.contact_section import contact_section, contact_state
-from tubenet_cli.physics.section import seam_coordinates
+from tubenet_cli.physics.contact.curve import contact_section, contact_state
+from tubenet_cli.physics.rods.section import seam_coordinates
 
 
 @pytest.mark.parametrize("key", [(3000.0, 10.0, 0.0), (3000.0, 1000.0, 0.05)])

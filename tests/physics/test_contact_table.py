@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_table
-from tubenet_cli.physics.contact_section import contact_curve
+from tubenet_cli.physics.contact.curve import contact_curve
+from tubenet_cli.physics.tables import contact_table
 
 # off-grid in all three axes (r, e/W, P*), across the range; seeded, reproducible
 rng = np.random.default_rng(9)

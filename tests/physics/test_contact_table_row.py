@@ -14,8 +14,9 @@ import math
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_onset, contact_table, cross_section
-from tubenet_cli.physics.contact_section import contact_section
+from tubenet_cli.physics import contact_onset, cross_section
+from tubenet_cli.physics.contact.curve import contact_section
+from tubenet_cli.physics.tables import contact_table
 
 
 def test_a_table_row_is_the_direct_branch_at_its_nodes(monkeypatch):

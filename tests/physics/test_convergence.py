@@ -9,7 +9,7 @@ from scipy.integrate import solve_bvp, solve_ivp
 from scipy.optimize import fsolve
 
 from tubenet_cli.physics import cross_section
-from tubenet_cli.physics.continuation import continue_to
+from tubenet_cli.physics.rods.continuation import continue_to
 
 
 @pytest.mark.parametrize("ratio", [2.0, 800.0])

@@ -1,11 +1,11 @@
-"""The convention of tubenet_cli.physics.equations, and the analytic Jacobians."""
+"""The convention of tubenet_cli.physics.rods.equations, and the analytic Jacobians."""
 
 import numpy as np
 import pytest
 
 from tubenet_cli.physics import cross_section
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.continuation import continue_to
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.continuation import continue_to
 
 
 def test_state_jacobian_matches_finite_differences():

@@ -13,7 +13,7 @@ import pytest
 from scipy.optimize import brentq
 
 from tubenet_cli.physics import cross_section
-from tubenet_cli.physics.contact import contact_onset
+from tubenet_cli.physics.contact.onset import contact_onset
 
 SEAM_RATIO = 0.05
 

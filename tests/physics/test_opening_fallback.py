@@ -15,10 +15,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_opening as co
-from tubenet_cli.physics.contact_section import _onset
+from tubenet_cli.physics.contact import opening as co
+from tubenet_cli.physics.contact.curve import _onset
+from tubenet_cli.physics.contact.pieces import PieceFailure
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import PieceFailure
 
 RATIO, SEAM = 23.7, 0.061  # as tests/physics/test_contact_opening.py (the onset is cached)
 P_STARS = [125.0, 400.0]

@@ -16,9 +16,10 @@ import math
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_onset, contact_table, opening_table
-from tubenet_cli.physics import contact_path as cp
-from tubenet_cli.physics.contact_section import contact_state
+from tubenet_cli.physics import contact_onset
+from tubenet_cli.physics.contact import path as cp
+from tubenet_cli.physics.contact.curve import contact_state
+from tubenet_cli.physics.tables import contact_table, opening_table
 
 RATIO, SEAM = 23.7, 0.061  # as tests/physics/test_contact_opening.py (the onset is cached)
 U = np.array([0.0, 0.25, 0.5])
@@ -110,5 +111,5 @@ def test_main_builds_the_opening_table(monkeypatch, capsys, tmp_path):
     with pytest.raises(SystemExit):
         opening_table.main(["--help"])
     usage = capsys.readouterr().out
-    assert "python -m tubenet_cli.physics.opening_table" in usage
+    assert "python -m tubenet_cli.physics.tables.opening_table" in usage
     assert "regenerate the opening table" in usage

@@ -16,11 +16,11 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics import cross_section
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.collocation import hermite_resample, layer_sizes
-from tubenet_cli.physics.contact_bvp import free_system
-from tubenet_cli.physics.continuation import continue_to
-from tubenet_cli.physics.pieces import TH, X, Y, tau_mesh
+from tubenet_cli.physics.contact.bvp import free_system
+from tubenet_cli.physics.contact.pieces import TH, X, Y, tau_mesh
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import hermite_resample, layer_sizes
+from tubenet_cli.physics.rods.continuation import continue_to
 
 
 def _solve(p_star: float, ratio: float, guess_p: float, refine: float = 1.0, soft=None):

@@ -8,7 +8,7 @@ B- = B+/r, W = 20 mm) with ``boundary_layer_lengths``, not with the P* threshold
 import pytest
 
 from tubenet_cli.physics import boundary_layer_lengths, cross_section
-from tubenet_cli.physics.section import regime
+from tubenet_cli.physics.rods.section import regime
 
 B_PLUS, WIDTH = 1e-3, 0.02
 

@@ -5,7 +5,7 @@ import math
 import pytest
 from scipy.optimize import brentq as scipy_brentq
 
-from tubenet_cli.physics.roots import brentq
+from tubenet_cli.physics.rods.roots import brentq
 
 CASES = [
     (lambda x: x**3 - 2 * x - 5, 2.0, 3.0),  # Brent's own test

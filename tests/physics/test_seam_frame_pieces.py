@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics import cross_section
-from tubenet_cli.physics.contact import _extreme_u, _monotone_pieces, seam_frame
+from tubenet_cli.physics.contact.onset import _extreme_u, _monotone_pieces, seam_frame
 
 
 def test_pieces_run_upwards_in_v_and_extremes_by_hand():

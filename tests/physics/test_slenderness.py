@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics import cross_section, slender_pressure
-from tubenet_cli.physics.contact import contact_onset
+from tubenet_cli.physics.contact.onset import contact_onset
 from tubenet_cli.physics.derived import JUNCTION_RADIUS_FACTOR, PRINTED_SLENDER_FACTOR
-from tubenet_cli.physics.slenderness import junction_radii, model_slender_pressure
+from tubenet_cli.physics.tables.slender_table import junction_radii, model_slender_pressure
 
 # the paper's textiles (library, derived from its methods section and Supp. B)
 B250, B160, T250, T160 = 4e-3, 0.4e-3, 250e-6, 160e-6
@@ -83,7 +83,7 @@ def test_unknown_thickness_is_not_checked():
 
 
 def test_limit_names_the_sheet_that_bends_too_sharply():
-    from tubenet_cli.physics.slenderness import model_slender_limit
+    from tubenet_cli.physics.tables.slender_table import model_slender_limit
 
     # the paper's couples: the soft textile's boundary layer is the sharper one
     assert model_slender_limit(B250, B160, T250, T160, 0.02)[1] == "soft"

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics import cross_section, section_curve
-from tubenet_cli.physics.table import in_table
+from tubenet_cli.physics.tables.section_table import in_table
 
 
 @pytest.mark.parametrize("ratio", [1.0, 1.3, 7.7, 143.0, 870.0])
@@ -32,7 +32,7 @@ def test_numpy_spline_is_scipys_rect_bivariate_spline():
     """The numpy evaluation (no scipy at import) is FITPACK's interpolating spline."""
     from scipy.interpolate import RectBivariateSpline
 
-    from tubenet_cli.physics.table import FIELDS, query, query_arrays, table_path
+    from tubenet_cli.physics.tables.section_table import FIELDS, query, query_arrays, table_path
 
     data = np.load(table_path())
     rng = np.random.default_rng(12)
@@ -54,7 +54,7 @@ def test_numpy_spline_is_scipys_rect_bivariate_spline():
 
 
 def test_query_arrays_broadcasts_and_in_table_arrays():
-    from tubenet_cli.physics.table import in_table_arrays, query_arrays
+    from tubenet_cli.physics.tables.section_table import in_table_arrays, query_arrays
 
     p = np.geomspace(1e-2, 1e3, 7)
     out = query_arrays(p[:, None], np.array([1.0, 10.0, 300.0])[None, :])

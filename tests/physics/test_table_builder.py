@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_table
+from tubenet_cli.physics.tables import contact_table
 
 
 def _row(lr: float) -> tuple[np.ndarray, np.ndarray]:

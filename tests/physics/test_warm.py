@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics import SolverError
-from tubenet_cli.physics.continuation import continue_from, continue_to
-from tubenet_cli.physics.warm import KEY_DIGITS, WarmSolver, p_star_key
+from tubenet_cli.physics.rods.continuation import continue_from, continue_to
+from tubenet_cli.physics.rods.warm import KEY_DIGITS, WarmSolver, p_star_key
 
 
 @pytest.mark.parametrize("ratio", [1.0, 10.0, 400.0])

@@ -203,7 +203,7 @@ def section_command(
         onset = contact_onset(ratio, seam_ratio, direct=direct) if contact else None
         contacts = None
         if contact:
-            from tubenet_cli.physics.contact_section import contact_curve  # scipy.sparse: lazily
+            from tubenet_cli.physics.contact.curve import contact_curve  # scipy.sparse: lazily
 
             # the contact table answers unless asked for --direct, --stiffness (opening angles)
             # or --plot (the rods); outside it, solved directly

@@ -213,7 +213,8 @@ def model_values(
     One vectorised table query for the points inside the shipped table (about 1 us a
     point); the others solved one by one (:func:`tubenet_cli.physics.cross_section`).
     """
-    from tubenet_cli.physics import cross_section, table
+    from tubenet_cli.physics import cross_section
+    from tubenet_cli.physics.tables import section_table as table
 
     p_star = np.asarray(pressure, dtype=float) * np.asarray(width, dtype=float) ** 3 / b_plus
     phi, w_eff = np.empty(p_star.size), np.empty(p_star.size)

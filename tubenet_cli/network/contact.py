@@ -223,8 +223,8 @@ def _pair(
     ``up_to`` (Pa) lowers the top of the search (``seam_contacts``).
     """
     from tubenet_cli.physics import SolverError, pair_contact_gap
-    from tubenet_cli.physics.roots import brentq
-    from tubenet_cli.physics.warm import warm_solver
+    from tubenet_cli.physics.rods.roots import brentq
+    from tubenet_cli.physics.rods.warm import warm_solver
 
     wide = a if a.width >= b.width else b
     lo, hi = wide.pressure(P_STAR_SEARCH[0]), wide.pressure(P_STAR_SEARCH[1])

@@ -2,18 +2,18 @@
 
 For every interior seam past first contact and each of its two tubes, the
 junction state (angle, W_eff, H_eff, stiffness with contact, opening angle)
-comes from :func:`tubenet_cli.physics.contact_section.contact_curve`: the tube
+comes from :func:`tubenet_cli.physics.contact.curve.contact_curve`: the tube
 between mirror walls (Supp. E, exact for identical neighbours).
 
 Neighbours that differ (width, r, B+, stiff face): both half sections solved
-as one problem (:func:`tubenet_cli.physics.contact_pair_sites_section.sites_curve`:
+as one problem (:func:`tubenet_cli.physics.contact.sites_curve.sites_curve`:
 a shared contact point, then a shared arc; each half a free body), B mapped
 into A's seam frame by the reflection across the seam's perpendicular
 bisector when their soft sheets are on the same face, by the rotation by pi
 about its midpoint when the stiff faces are on opposite sheets (alternating
 patterns: A's soft rod against B's stiff one, or the reverse). Started from
 the pair's first contact found by :mod:`.contact`, cached per pair type (the
-dimensionless :class:`~tubenet_cli.physics.contact_pair.PairKey`), side and
+dimensionless :class:`~tubenet_cli.physics.contact.pair.PairKey`), side and
 P*; stiffness with contact and opening angles come from the same solution.
 Measured on designs/graded-widths.yaml (bench/pair_graded_widths.py): its
 sweep (10-80 kPa) stays below every first contact (256 kPa and up), so
@@ -75,7 +75,7 @@ class JunctionContact:
 def effective_seam_ratio(ratio: float, p_star_contact: float) -> float:
     """e_eff/W >= 0 such that mirror neighbours of r = ``ratio`` first touch at P*_contact."""
     from tubenet_cli.physics import contact_onset
-    from tubenet_cli.physics.roots import brentq
+    from tubenet_cli.physics.rods.roots import brentq
 
     def late(e: float) -> float:
         onset = contact_onset(ratio, e)
@@ -105,9 +105,9 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
     direct continuation of the opening branch per (r, e/W)
     (:mod:`...physics.contact_opening`); for points solved directly, solved directly.
     """
-    from tubenet_cli.physics import contact_table
-    from tubenet_cli.physics.contact_section import contact_curve
-    from tubenet_cli.physics.warm import p_star_key
+    from tubenet_cli.physics.contact.curve import contact_curve
+    from tubenet_cli.physics.rods.warm import p_star_key
+    from tubenet_cli.physics.tables import contact_table
 
     keys = [p_star_key(p) for p in p_stars]
     chosen: dict[float, Any] = {}
@@ -137,8 +137,8 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
 
 def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
     """Put the opening angle into each section of ``chosen`` {P* key: section} in contact."""
-    from tubenet_cli.physics import opening_table
-    from tubenet_cli.physics.contact_section import opening_angles
+    from tubenet_cli.physics.contact.curve import opening_angles
+    from tubenet_cli.physics.tables import opening_table
 
     need = sorted(k for k, sec in chosen.items()
                   if sec.in_contact and (k, ratio, seam_ratio) not in _OPENING)  # fmt: skip
@@ -158,7 +158,7 @@ def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
 
 def pair_key(below: Tube, above: Tube, seam_width: float) -> Any:
     """The dimensionless pair type of two neighbours (A below, B above)."""
-    from tubenet_cli.physics.contact_pair import PairKey
+    from tubenet_cli.physics.contact.pair import PairKey
 
     def key(x: float) -> float:
         return float(f"{x:.12g}")
@@ -174,8 +174,8 @@ def _pair_sections(
     key: Any, same_side: bool, stars: tuple[float, ...], onset: float, opening: bool
 ) -> list[Any]:
     """Pair sections at every P*_A, each (key, side, P* key, opening) solved once per run."""
-    from tubenet_cli.physics.contact_pair_sites_section import sites_curve
-    from tubenet_cli.physics.warm import p_star_key
+    from tubenet_cli.physics.contact.sites_curve import sites_curve
+    from tubenet_cli.physics.rods.warm import p_star_key
 
     keys = [p_star_key(p) for p in stars]
     todo = sorted({k for k in keys if (key, same_side, k, opening) not in _PAIRS})

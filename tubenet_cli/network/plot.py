@@ -104,7 +104,7 @@ def _arc(chord: float, length: float, bulge: int, k: int = 41) -> np.ndarray:
 def _profile(p_star: float, ratio: float):
     """The direct profile at P*, continued from the nearest solved P* below (a sweep costs
     a step per pressure, not a continuation from P* = 1e-3; cached per key)."""
-    from tubenet_cli.physics.warm import warm_solver
+    from tubenet_cli.physics.rods.warm import warm_solver
 
     return warm_solver(ratio).section(p_star).profile
 

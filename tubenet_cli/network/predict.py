@@ -194,7 +194,7 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
     a 10 000-step sweep makes one query of all its points instead of one per pressure.
     """
     from tubenet_cli.physics import cross_sections
-    from tubenet_cli.physics.warm import p_star_key
+    from tubenet_cli.physics.rods.warm import p_star_key
 
     kinds = {(t.width, t.b_plus, t.ratio): t for t in tubes}.values()  # P* = P W^3 / B+
     keys = {
@@ -209,7 +209,7 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
 def _tube_values(tube: Tube, pressure: float) -> tuple:
     """The fields of a :class:`TubeState` after ``index`` and ``zone``, in their order."""
     from tubenet_cli.physics.derived import network_curvature
-    from tubenet_cli.physics.warm import p_star_key
+    from tubenet_cli.physics.rods.warm import p_star_key
 
     p_star = tube.p_star(pressure)
     if p_star <= 0.0:  # flat sheet: no look-up at zero pressure

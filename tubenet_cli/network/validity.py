@@ -52,7 +52,7 @@ def sheet_limits(tubes: Sequence[Tube]) -> tuple[SheetLimit, ...]:
 
     The rod model's own curvature (``physics.slenderness``, docs/model.md "Slenderness").
     """
-    from tubenet_cli.physics.slenderness import model_face_limit
+    from tubenet_cli.physics.tables.slender_table import model_face_limit
 
     out = []
     for t in tubes:

@@ -14,11 +14,11 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from tubenet_cli.physics import table
-from tubenet_cli.physics.continuation import continue_to
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.section import CrossSection, from_solution, regime
+from tubenet_cli.physics.rods.continuation import continue_to
+from tubenet_cli.physics.rods.section import CrossSection, from_solution, regime
+from tubenet_cli.physics.tables import section_table as table
 
 __all__ = ["cross_section", "cross_sections", "section_curve"]
 

@@ -79,7 +79,7 @@ def slender_pressure(
     pi B/(1000 W t^2), is 2.5 times lower (l = 31.6 t, R ~ 16 t); pass
     ``factor=PRINTED_SLENDER_FACTOR`` for it. In the rod regime (l > W) this
     estimate is far too pessimistic: ``predict`` uses the model's curvature
-    (:mod:`tubenet_cli.physics.slenderness`). Reasoning in docs/model.md.
+    (:mod:`tubenet_cli.physics.tables.slender_table`). Reasoning in docs/model.md.
 
     Args:
         b_plus, b_minus: bending stiffnesses per unit width, N*m.

@@ -24,12 +24,12 @@ from functools import lru_cache
 import numpy as np
 
 from tubenet_cli.physics.api import cross_section
-from tubenet_cli.physics.contact_pair import PairKey
-from tubenet_cli.physics.contact_pair_sites_balance import sites_penetration
-from tubenet_cli.physics.contact_pair_sites_opening import sites_opening
-from tubenet_cli.physics.contact_pair_sites_path import SitesState, advance_sites, start_sites
+from tubenet_cli.physics.contact.pair import PairKey
+from tubenet_cli.physics.contact.pieces import TH, X, Y
+from tubenet_cli.physics.contact.sites_balance import sites_penetration
+from tubenet_cli.physics.contact.sites_opening import sites_opening
+from tubenet_cli.physics.contact.sites_path import SitesState, advance_sites, start_sites
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import TH, X, Y
 
 __all__ = ["PairSide", "SitesSection", "sites_curve", "pair_onset_estimate", "PENETRATION_TOL"]
 
@@ -51,8 +51,8 @@ def pair_onset_estimate(
     key: PairKey, lo: float = 1.0, hi: float = 1e4, *, same_side: bool = True
 ) -> float | None:
     """P*_A of first contact from the free profiles (:func:`.contact.pair_contact_gap`)."""
-    from tubenet_cli.physics.contact import pair_contact_gap
-    from tubenet_cli.physics.roots import brentq
+    from tubenet_cli.physics.contact.onset import pair_contact_gap
+    from tubenet_cli.physics.rods.roots import brentq
 
     def gap(log_p: float) -> float:
         p = math.exp(log_p)
@@ -105,7 +105,7 @@ def _side(state: SitesState, tube: str, scale: float) -> PairSide:
 
 
 def _from_state(state: SitesState, onset: float) -> SitesSection:
-    from tubenet_cli.physics.contact_pair_sites_balance import _reactions
+    from tubenet_cli.physics.contact.sites_balance import _reactions
 
     pen = sites_penetration(state)
     if pen > PENETRATION_TOL:

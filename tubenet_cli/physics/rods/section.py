@@ -26,9 +26,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.continuation import Solution
 from tubenet_cli.physics.derived import network_curvature
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.continuation import Solution
 
 __all__ = [
     "CrossSection",

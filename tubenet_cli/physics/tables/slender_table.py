@@ -12,7 +12,7 @@ shipped table holds min over each rod of 1/|kappa*| (units of W) on a grid of
     min( W R+*(P*, r) / t+ ,  W R-*(P*, r) / t- ) = 10,   P* = P W^3 / B+.
 
 Table: ``data/slender_table.npz`` (57 x 19 nodes, P* in [1e-3, 1e4], r in
-[1, 1000]); rebuild with ``python -m tubenet_cli.physics.slenderness build``
+[1, 1000]); rebuild with ``python -m tubenet_cli.physics.tables.slender_table build``
 (about 10 s). Beyond P* = 1e4 the string-regime closed form takes over.
 """
 
@@ -43,7 +43,7 @@ _P_NODES, _R_NODES = 57, 19
 
 def slender_table_path() -> Path:
     """Location of ``slender_table.npz`` inside the package."""
-    return Path(str(resources.files("tubenet_cli.physics") / "data" / "slender_table.npz"))
+    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "slender_table.npz"))
 
 
 @lru_cache(maxsize=1)

@@ -35,16 +35,16 @@ from functools import lru_cache
 
 import numpy as np
 
-from tubenet_cli.physics import contact_path as cp
 from tubenet_cli.physics.api import cross_section
-from tubenet_cli.physics.collocation import hermite_resample
-from tubenet_cli.physics.contact import contact_onset
-from tubenet_cli.physics.contact_opening import Opening, find_openings
-from tubenet_cli.physics.continuation import continue_to
+from tubenet_cli.physics.contact import path as cp
+from tubenet_cli.physics.contact.onset import contact_onset
+from tubenet_cli.physics.contact.opening import Opening, find_openings
+from tubenet_cli.physics.contact.pieces import TH, PieceFailure, T, X, Y, rod_rhs
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import TH, PieceFailure, T, X, Y, rod_rhs
-from tubenet_cli.physics.section import CrossSection, seam_coordinates
+from tubenet_cli.physics.rods.collocation import hermite_resample
+from tubenet_cli.physics.rods.continuation import continue_to
+from tubenet_cli.physics.rods.section import CrossSection, seam_coordinates
 
 __all__ = [
     "ContactSection",
@@ -270,7 +270,7 @@ def opening_angles(
 
 def _from_table(p_stars, ratio, seam_ratio, free) -> list[ContactSection] | None:
     """All points from :mod:`.contact_table`, or None if it cannot answer one of them."""
-    from tubenet_cli.physics import contact_table
+    from tubenet_cli.physics.tables import contact_table
 
     values = [contact_table.query(float(p), ratio, seam_ratio) for p in p_stars]
     if any(v is None for v in values):

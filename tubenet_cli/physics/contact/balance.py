@@ -39,9 +39,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics.collocation import hermite_resample
-from tubenet_cli.physics.contact_path import PathState
-from tubenet_cli.physics.pieces import KA, TH, N, Piece, T, X, Y, rod_rhs
+from tubenet_cli.physics.contact.path import PathState
+from tubenet_cli.physics.contact.pieces import KA, TH, N, Piece, T, X, Y, rod_rhs
+from tubenet_cli.physics.rods.collocation import hermite_resample
 
 __all__ = [
     "HalfSectionBalance",

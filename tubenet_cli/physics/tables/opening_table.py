@@ -14,7 +14,7 @@ caller solves directly); so is a point where the estimated error of phi_open
 bench/RESULTS.md ("Issue 12", perfcontact), measured by
 ``bench/contact_bench.py --opening``.
 
-Regenerate with ``python -m tubenet_cli.physics.opening_table build [--jobs 2]``
+Regenerate with ``python -m tubenet_cli.physics.tables.opening_table build [--jobs 2]``
 (``make opening-table``: about 14 min of CPU), after the contact table.
 """
 
@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tubenet_cli.physics import contact_table
+from tubenet_cli.physics.tables import contact_table
 
 __all__ = ["OPENING_FIELDS", "query", "build", "table_path"]
 
@@ -44,7 +44,7 @@ PHI_TOL = 1e-6
 
 def table_path() -> Path:
     """Location of ``opening_table.npz`` inside the package."""
-    return Path(str(resources.files("tubenet_cli.physics") / "data" / "opening_table.npz"))
+    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "opening_table.npz"))
 
 
 @lru_cache(maxsize=1)
@@ -98,8 +98,8 @@ def grid() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def _row(lr: float, sqrt_seam: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """One ln r row: (log_onset (e,), values (field, e, u)); NaN where left out."""
-    from tubenet_cli.physics.contact_opening import opening_branch
-    from tubenet_cli.physics.contact_section import _onset
+    from tubenet_cli.physics.contact.curve import _onset
+    from tubenet_cli.physics.contact.opening import opening_branch
 
     ratio = float(np.exp(lr))
     _, all_seams, u = grid()
@@ -132,7 +132,7 @@ def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> P
 
 def main(argv: list[str] | None = None) -> int:
     return contact_table.build_main(
-        "tubenet_cli.physics.opening_table", "opening table", build, argv
+        "tubenet_cli.physics.tables.opening_table", "opening table", build, argv
     )
 
 

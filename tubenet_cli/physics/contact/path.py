@@ -17,12 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.collocation import hermite_resample, layer_sizes
-from tubenet_cli.physics.contact_bvp import contact_force, point_system, segment_system
-from tubenet_cli.physics.continuation import Solution
-from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import (
+from tubenet_cli.physics.contact.bvp import contact_force, point_system, segment_system
+from tubenet_cli.physics.contact.pieces import (
     KA,
     TH,
     PieceFailure,
@@ -32,7 +28,11 @@ from tubenet_cli.physics.pieces import (
     rod_rhs,
     tau_mesh,
 )
-from tubenet_cli.physics.section import seam_coordinates
+from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import hermite_resample, layer_sizes
+from tubenet_cli.physics.rods.continuation import Solution
+from tubenet_cli.physics.rods.section import seam_coordinates
 
 __all__ = [
     "PathState",

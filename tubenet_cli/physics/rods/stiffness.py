@@ -20,10 +20,10 @@ from __future__ import annotations
 
 import math
 
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.collocation import NewtonFailure, newton
-from tubenet_cli.physics.continuation import continue_to
 from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import NewtonFailure, newton
+from tubenet_cli.physics.rods.continuation import continue_to
 
 __all__ = ["boundary_layer_stiffness", "torque_response"]
 

@@ -22,21 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.collocation import hermite_resample
-from tubenet_cli.physics.contact_pair import COMP_TAU, PairKey
-from tubenet_cli.physics.contact_pair_sites import (
-    OPPOSITE,
-    Layout,
-    Site,
-    common_point,
-    gap_kappa,
-    sites_mesh,
-    sites_system,
-)
-from tubenet_cli.physics.continuation import continue_to
-from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import (
+from tubenet_cli.physics.contact.pair import COMP_TAU, PairKey
+from tubenet_cli.physics.contact.pieces import (
     KA,
     TH,
     N,
@@ -46,6 +33,19 @@ from tubenet_cli.physics.pieces import (
     T,
     rod_rhs,
 )
+from tubenet_cli.physics.contact.sites import (
+    OPPOSITE,
+    Layout,
+    Site,
+    common_point,
+    gap_kappa,
+    sites_mesh,
+    sites_system,
+)
+from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import hermite_resample
+from tubenet_cli.physics.rods.continuation import continue_to
 
 __all__ = ["SitesState", "start_sites", "advance_sites", "solve_sites_at", "to_arc"]
 

@@ -19,16 +19,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.collocation import (
+from tubenet_cli.physics.errors import SolverError
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import (
     NewtonFailure,
     NewtonResult,
     hermite_resample,
     make_mesh,
     newton,
 )
-from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.linear import linear_guess
+from tubenet_cli.physics.rods.linear import linear_guess
 
 __all__ = ["Solution", "continue_to", "continue_from", "P_MIN", "START_P"]
 

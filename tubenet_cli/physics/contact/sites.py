@@ -51,10 +51,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from tubenet_cli.physics.collocation import layer_sizes
-from tubenet_cli.physics.contact_pair import COMP_TAU, PairKey, _junction, _mid, reaction
-from tubenet_cli.physics.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y, tau_mesh
-from tubenet_cli.physics.section import seam_coordinates
+from tubenet_cli.physics.contact.pair import COMP_TAU, PairKey, _junction, _mid, reaction
+from tubenet_cli.physics.contact.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y, tau_mesh
+from tubenet_cli.physics.rods.collocation import layer_sizes
+from tubenet_cli.physics.rods.section import seam_coordinates
 
 __all__ = ["Site", "Layout", "sites_system", "common_point", "gap_kappa", "sites_mesh", "OPPOSITE"]
 

@@ -19,16 +19,16 @@ from typing import Any
 
 import numpy as np
 
-from tubenet_cli.physics.contact_balance import (
+from tubenet_cli.physics.contact.balance import (
     centre_cut_load,
     dense_piece,
     internal_load,
     pressure_load,
 )
-from tubenet_cli.physics.contact_pair import reaction
-from tubenet_cli.physics.contact_pair_sites import common_point
-from tubenet_cli.physics.contact_pair_sites_path import SitesState
-from tubenet_cli.physics.pieces import TH, T, X, Y
+from tubenet_cli.physics.contact.pair import reaction
+from tubenet_cli.physics.contact.pieces import TH, T, X, Y
+from tubenet_cli.physics.contact.sites import common_point
+from tubenet_cli.physics.contact.sites_path import SitesState
 
 __all__ = ["sites_balance", "sites_penetration"]
 
@@ -119,7 +119,7 @@ def sites_balance(state: SitesState) -> dict[str, Any]:
 
 def sites_penetration(state: SitesState) -> float:
     """Largest crossing of B's rods into A's along the seam line, in W_A (<= 0: none)."""
-    from tubenet_cli.physics.contact import JUNCTION_BAND, _extreme_u
+    from tubenet_cli.physics.contact.onset import JUNCTION_BAND, _extreme_u
 
     layout, st, q = state.layout, state.sol.states, state.sol.q
     n_a = sum(layout.count("a", r) for r in (0, 1))

@@ -77,7 +77,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics.pieces import KA, TH, N, T, X, Y
+from tubenet_cli.physics.contact.pieces import KA, TH, N, T, X, Y
 
 __all__ = ["PairKey", "reaction", "COMP_TAU"]
 

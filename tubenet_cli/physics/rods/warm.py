@@ -15,8 +15,8 @@ import bisect
 from collections.abc import Sequence
 from functools import lru_cache
 
-from tubenet_cli.physics.continuation import Solution, continue_from, continue_to
-from tubenet_cli.physics.section import CrossSection, from_solution
+from tubenet_cli.physics.rods.continuation import Solution, continue_from, continue_to
+from tubenet_cli.physics.rods.section import CrossSection, from_solution
 
 __all__ = ["KEY_DIGITS", "p_star_key", "WarmSolver", "warm_solver"]
 

@@ -59,8 +59,8 @@ import math
 
 import numpy as np
 
-from tubenet_cli.physics.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y
-from tubenet_cli.physics.section import seam_coordinates
+from tubenet_cli.physics.contact.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y
+from tubenet_cli.physics.rods.section import seam_coordinates
 
 __all__ = [
     "free_system",

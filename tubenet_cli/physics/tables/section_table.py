@@ -10,7 +10,7 @@ s = 0) evaluated in numpy by :mod:`.bspline` (no scipy import at start-up):
 1 us per point). ``tests/physics/test_table.py`` checks off-grid points against
 direct solves (|dphi| <= 1e-5 rad) and the evaluation against scipy.
 
-Regenerate with ``python -m tubenet_cli.physics.table build`` (``make table``).
+Regenerate with ``python -m tubenet_cli.physics.tables.section_table build`` (``make table``).
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tubenet_cli.physics.bspline import BicubicSpline
+from tubenet_cli.physics.tables.bspline import BicubicSpline
 
 __all__ = [
     "TABLE_P_RANGE",
@@ -47,7 +47,7 @@ _P_PER_DECADE, _R_PER_DECADE, _REFINE = 25, 16, 2.0
 
 def table_path() -> Path:
     """Location of ``section_table.npz`` inside the package."""
-    return Path(str(resources.files("tubenet_cli.physics") / "data" / "section_table.npz"))
+    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "section_table.npz"))
 
 
 def in_table(p_star: float, ratio: float) -> bool:
@@ -72,7 +72,7 @@ def _spline() -> BicubicSpline:
     path = table_path()
     if not path.exists():
         raise FileNotFoundError(
-            f"{path} is missing: run `python -m tubenet_cli.physics.table build`"
+            f"{path} is missing: run `python -m tubenet_cli.physics.tables.section_table build`"
         )
     data = np.load(path)
     values = np.stack([data[name] for name in FIELDS])
@@ -101,8 +101,8 @@ def query_arrays(p_star: np.ndarray, ratio: np.ndarray | float) -> dict[str, np.
 
 def build(path: Path | None = None, *, verbose: bool = True) -> Path:
     """Solve the whole grid by continuation and write the table (about a minute)."""
-    from tubenet_cli.physics.continuation import continue_to
-    from tubenet_cli.physics.section import from_solution
+    from tubenet_cli.physics.rods.continuation import continue_to
+    from tubenet_cli.physics.rods.section import from_solution
 
     lo, hi = (math.log10(v) for v in TABLE_P_RANGE)
     log_p = np.log(np.logspace(lo, hi, int(round((hi - lo) * _P_PER_DECADE)) + 1))
@@ -129,7 +129,7 @@ def build(path: Path | None = None, *, verbose: bool = True) -> Path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m tubenet_cli.physics.table")
+    parser = argparse.ArgumentParser(prog="python -m tubenet_cli.physics.tables.section_table")
     parser.add_argument("command", choices=["build"], help="build: regenerate the shipped table")
     parser.add_argument("--output", type=Path, default=None, help="write here instead")
     args = parser.parse_args(argv)

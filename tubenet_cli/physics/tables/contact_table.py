@@ -17,7 +17,7 @@ at fixed off-grid (r, e) was a near-constant offset, not a peak at the onset or
 at the point -> segment switch); refining r and e by 4/3 and 3/2 cut it by
 about (3/4)^4 and (2/3)^4.
 
-Regenerate with ``python -m tubenet_cli.physics.contact_table build [--jobs 2]``
+Regenerate with ``python -m tubenet_cli.physics.tables.contact_table build [--jobs 2]``
 (``make contact-table``: about 16 min of CPU).
 """
 
@@ -56,7 +56,7 @@ ONSET_SPREAD = 1.5
 
 def table_path() -> Path:
     """Location of ``contact_table.npz`` inside the package."""
-    return Path(str(resources.files("tubenet_cli.physics") / "data" / "contact_table.npz"))
+    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "contact_table.npz"))
 
 
 @lru_cache(maxsize=1)
@@ -151,7 +151,7 @@ def _log_onset(ratio: float, seam_ratio: float) -> float | None:
     along the branch, an onset off by d ln P* shifts every answer by about
     (d phi / d ln P*) d ln P* (bench/RESULTS.md, issue 20).
     """
-    from tubenet_cli.physics.contact import contact_onset
+    from tubenet_cli.physics.contact.onset import contact_onset
 
     onset = contact_onset(ratio, seam_ratio)
     return None if onset is None else math.log(onset.p_star)
@@ -189,7 +189,7 @@ def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | 
 
 def _row(lr: float) -> tuple[np.ndarray, np.ndarray]:
     """One ln r row of the grid: (log_onset (e,), values (field, e, u)); NaN where left out."""
-    from tubenet_cli.physics.contact_section import _onset, contact_curve
+    from tubenet_cli.physics.contact.curve import _onset, contact_curve
     from tubenet_cli.physics.errors import SolverError
 
     ratio = float(np.exp(lr))
@@ -281,7 +281,7 @@ def build_main(prog: str, what: str, build_table, argv: list[str] | None) -> int
 
 
 def main(argv: list[str] | None = None) -> int:
-    return build_main("tubenet_cli.physics.contact_table", "contact table", build, argv)
+    return build_main("tubenet_cli.physics.tables.contact_table", "contact table", build, argv)
 
 
 if __name__ == "__main__":

@@ -26,10 +26,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics import contact_path as cp
-from tubenet_cli.physics.contact_bvp import point_system
+from tubenet_cli.physics.contact import path as cp
+from tubenet_cli.physics.contact.bvp import point_system
+from tubenet_cli.physics.contact.pieces import TH, PieceFailure, PieceSystem
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import TH, PieceFailure, PieceSystem
 
 __all__ = ["Opening", "opening_system", "opening_branch", "find_openings"]
 

@@ -20,10 +20,10 @@ import math
 
 import numpy as np
 
-from tubenet_cli.physics.contact_pair_sites import Layout, sites_system
-from tubenet_cli.physics.contact_pair_sites_path import SitesState, solve_sites_at
+from tubenet_cli.physics.contact.pieces import PieceFailure, T
+from tubenet_cli.physics.contact.sites import Layout, sites_system
+from tubenet_cli.physics.contact.sites_path import SitesState, solve_sites_at
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import PieceFailure, T
 
 __all__ = ["arc_to_point", "sites_opening"]
 

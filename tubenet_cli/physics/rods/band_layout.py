@@ -23,7 +23,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from tubenet_cli.physics import equations as eq
+from tubenet_cli.physics.rods import equations as eq
 
 __all__ = [
     "ROD",

@@ -15,10 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tubenet_cli.physics import table
 from tubenet_cli.physics.api import cross_section, section_curve
-from tubenet_cli.physics.roots import brentq
-from tubenet_cli.physics.section import CrossSection, seam_coordinates
+from tubenet_cli.physics.rods.roots import brentq
+from tubenet_cli.physics.rods.section import CrossSection, seam_coordinates
+from tubenet_cli.physics.tables import section_table as table
 
 __all__ = ["ContactOnset", "contact_onset", "pair_contact_gap", "post_contact_phi", "seam_frame"]
 
@@ -87,7 +87,7 @@ def _dense(s: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray, sub: 
     Every ``sub``-th sample is a node, where the Hermite basis is exactly (1, 0, 0, 0) or
     (0, 0, 1, 0): the nodes (``sub = 1``: all of them) and the junction come back exactly.
     """
-    from tubenet_cli.physics.collocation import hermite_resample
+    from tubenet_cli.physics.rods.collocation import hermite_resample
 
     fine = np.linspace(0.0, 1.0, sub + 1)[:-1]
     s_fine = np.concatenate([(s[:-1, None] + np.diff(s)[:, None] * fine[None, :]).ravel(), [s[-1]]])

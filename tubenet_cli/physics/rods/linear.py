@@ -26,8 +26,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.roots import brentq
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.roots import brentq
 
 __all__ = ["LinearLimit", "linear_limit", "linear_guess"]
 

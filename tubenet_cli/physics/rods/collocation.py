@@ -26,10 +26,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from tubenet_cli.physics import equations as eq
-from tubenet_cli.physics.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
-from tubenet_cli.physics.lapack import gbsv as _gbsv
-from tubenet_cli.physics.linear import linear_limit
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
+from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
+from tubenet_cli.physics.rods.linear import linear_limit
 
 __all__ = [
     "Mesh",

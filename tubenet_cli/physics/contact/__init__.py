@@ -1,0 +1,11 @@
+"""Contact between neighbouring tubes (Supp. E, F with contact).
+
+Where contact starts (:mod:`.onset`); the multi-piece collocation with unknown
+contact points (:mod:`.pieces`); identical neighbours against a mirror wall
+(:mod:`.bvp` systems, :mod:`.path` continuation, :mod:`.opening` branch,
+:mod:`.balance` checks, :mod:`.curve` results); two different neighbours
+(:mod:`.pair` key and free bodies, :mod:`.sites` systems, :mod:`.sites_path`,
+:mod:`.sites_opening`, :mod:`.sites_balance`, :mod:`.sites_curve`). Builds on the
+free solver (``rods``), the free cross-section (``physics.api``) and the shipped
+tables (``tables``).
+"""
