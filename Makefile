@@ -38,13 +38,13 @@ test: dev ## run the test suite (installs the dev tools first)
 	$(BIN)/pytest
 
 lint: dev ## ruff (lint + format check) and mypy on the package
-	$(BIN)/ruff check tubenet_cli tests bench
-	$(BIN)/ruff format --check tubenet_cli tests bench
+	$(BIN)/ruff check tubenet_cli tests bench tools
+	$(BIN)/ruff format --check tubenet_cli tests bench tools
 	$(BIN)/mypy tubenet_cli
 
 format: ## apply ruff formatting and safe fixes
-	$(BIN)/ruff check --fix tubenet_cli tests bench
-	$(BIN)/ruff format tubenet_cli tests bench
+	$(BIN)/ruff check --fix tubenet_cli tests bench tools
+	$(BIN)/ruff format tubenet_cli tests bench tools
 
 validate: ## validate every shipped design
 	$(BIN)/tubenet validate --targets designs/*.yaml designs/goals/*.yaml
@@ -65,14 +65,14 @@ mutate: dev ## mutation testing with mutmut, module by module, niced, one worker
 	nice -n 15 $(BIN)/python bench/mutate.py $(MODULE) $(if $(SAMPLE),--sample $(SAMPLE))
 
 table: ## regenerate the shipped cross-section and slenderness tables (slow)
-	$(BIN)/python -m tubenet_cli.physics.tables.section_table build
-	$(BIN)/python -m tubenet_cli.physics.tables.slender_table build
+	$(BIN)/python tools/build_tables.py section
+	$(BIN)/python tools/build_tables.py slenderness
 
 contact-table: ## regenerate the shipped contact-branch table (about 16 min of CPU, 2 processes)
-	$(BIN)/python -m tubenet_cli.physics.tables.contact_table build --jobs 2
+	$(BIN)/python tools/build_tables.py contact --jobs 2
 
 opening-table: ## regenerate the shipped opening-branch table, after contact-table (about 14 min of CPU, 2 processes)
-	$(BIN)/python -m tubenet_cli.physics.tables.opening_table build --jobs 2
+	$(BIN)/python tools/build_tables.py opening --jobs 2
 
 clean: ## remove the virtual environment and caches
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache build *.egg-info mutants

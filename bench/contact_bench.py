@@ -21,6 +21,7 @@ import numpy as np
 import scipy
 
 from tubenet_cli.physics.contact import curve as cs
+from tubenet_cli.physics.contact import tabled
 
 CASES = [(10.0, 0.0), (100.0, 0.0), (1000.0, 0.0), (10.0, 0.05), (100.0, 0.05), (1000.0, 0.25)]
 
@@ -30,9 +31,9 @@ def main() -> None:
           f"numpy {np.__version__}, scipy {scipy.__version__}")  # fmt: skip
     worst = 0.0
     for ratio, seam in CASES:
-        cs._onset.cache_clear()
+        cs.onset_solution.cache_clear()
         t0 = time.process_time()
-        start = cs._onset(ratio, seam, 1.0)
+        start = cs.onset_solution(ratio, seam, 1.0)
         t_onset = time.process_time() - t0
         p_stars = np.geomspace(1.05 * start.p_star, 1e4, 12)
         t0 = time.process_time()
@@ -49,26 +50,24 @@ def main() -> None:
               f"{t_curve * 1e3:6.1f} ms per point ({kinds}); with K_contact + opening "
               f"{t_open * 1e3:6.0f} ms per point; max |dphi| vs 4x mesh {err:.1e} rad")  # fmt: skip
     print(f"worst |dphi| against the 4x mesh: {worst:.1e} rad")
-    from tubenet_cli.physics.tables import contact_table
-
     pts = [(float(p), r, e) for r, e in CASES for p in np.geomspace(300.0, 9e3, 20)]
-    contact_table.query(*pts[0])
+    tabled.branch(*pts[0])
     t0 = time.process_time()
     for _ in range(5):
         for p in pts:
-            contact_table.query(*p)
+            tabled.branch(*p)
     t_q = (time.process_time() - t0) / (5 * len(pts))
     print(f"contact table query: {t_q * 1e6:.1f} us CPU per (P*, r, e/W)")
-    table_errors(contact_table)
+    table_errors()
 
 
-def _samples(rng, n: int, contact_table, per: int, near: float):
+def _samples(rng, n: int, per: int, near: float):
     """Up to ``n`` random (r, e/W) in the tables' range that touch below P* = 1e4, each
     with ``per`` P* spread from the onset to 1e4 and one at ``near`` x the onset."""
     for _ in range(n):
         ratio = float(np.exp(rng.uniform(math.log(2.0), math.log(1000.0))))
         seam = float(rng.uniform(0.0, 0.25))
-        onset = contact_table.query(1.0, ratio, seam)
+        onset = tabled.branch(1.0, ratio, seam)
         if onset is None:
             continue
         p_on = onset["onset_p_star"]
@@ -76,7 +75,7 @@ def _samples(rng, n: int, contact_table, per: int, near: float):
         yield ratio, seam, np.append(p_stars, p_on * near)
 
 
-def table_errors(contact_table, n: int = 24) -> None:
+def table_errors(n: int = 24) -> None:
     """Max |table - direct| over n seeded random off-grid (r, e/W), 5 P* each (onset to 1e4)."""
 
     rng = np.random.default_rng(2026)
@@ -87,7 +86,7 @@ def table_errors(contact_table, n: int = 24) -> None:
         "stiffness": (0.0, None),
     }
     count = 0
-    for ratio, seam, p_stars in _samples(rng, n, contact_table, 5, 1.01):
+    for ratio, seam, p_stars in _samples(rng, n, 5, 1.01):
         table = cs.contact_curve(p_stars, ratio, seam, opening=False, table=True)
         direct = cs.contact_curve(p_stars, ratio, seam, opening=False)
         for t, d in zip(table, direct, strict=True):
@@ -114,7 +113,6 @@ def opening_errors(n: int = 40) -> None:
     """
 
     from tubenet_cli.physics.contact import path as cp
-    from tubenet_cli.physics.tables import contact_table, opening_table
 
     rng = np.random.default_rng(1215)
     worst = {
@@ -124,15 +122,15 @@ def opening_errors(n: int = 40) -> None:
         "m_star_path": (0.0, None),
     }
     count = refused = 0
-    for ratio, seam, p_stars in _samples(rng, n, contact_table, 3, 1.02):
+    for ratio, seam, p_stars in _samples(rng, n, 3, 1.02):
         try:
             direct = cs.contact_curve(p_stars, ratio, seam)
         except cs.SolverError:
             continue
         for p, d in zip(p_stars, direct, strict=True):
             row, cont = (
-                opening_table.query(float(p), ratio, seam),
-                contact_table.query(float(p), ratio, seam),
+                tabled.opening(float(p), ratio, seam),
+                tabled.branch(float(p), ratio, seam),
             )
             if cont is None or d.opening_angle is None:
                 continue

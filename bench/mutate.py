@@ -115,7 +115,7 @@ HAND_MUTANTS = [
     ("design/checks.py", "MIN_SLENDER_LENGTH = 10.0", "MIN_SLENDER_LENGTH = 5.0",
      ["tests/network/test_predict.py"]),
     # session 4 (mutphys): bodies of lru_cache-decorated functions, which mutmut 3 skips
-    # (band_layout.layout, contact_section._onset)
+    # (band_layout.layout, contact.curve.onset_solution)
     ("physics/rods/band_layout.py", "rows=2 * kl + ku + 1,", "rows=2 * kl + ku,",
      ["tests/physics/test_band_layout.py"]),
     ("physics/rods/band_layout.py", "row_perm = np.lexsort((np.arange(n_unk), hi, lo + hi))",

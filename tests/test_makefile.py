@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -78,3 +79,32 @@ def test_test_and_lint_bring_the_dev_tools(tmp_path):
         run = next(i for i, line in enumerate(lines) if f"/bin/{tool}" in line)
         assert dev < run, target  # the tools are installed before they are used
         assert "PYTHONWARNINGS=ignore" in lines[dev]  # the editable banner stays quiet
+
+
+def test_the_table_targets_run_the_offline_builder():
+    """`make table`, `contact-table`, `opening-table`: the builder script outside the library,
+    which answers ``--help`` for each table it names (dry run: nothing is solved)."""
+    assert MAKE is not None
+    dry = subprocess.run(
+        [MAKE, "-n", "-C", str(ROOT), "table", "contact-table", "opening-table"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.splitlines()
+    runs = [
+        line.split("tools/build_tables.py", 1)[1].split() for line in dry if "build_tables" in line
+    ]
+    assert runs == [
+        ["section"],
+        ["slenderness"],
+        ["contact", "--jobs", "2"],
+        ["opening", "--jobs", "2"],
+    ]
+    for args in runs:
+        result = subprocess.run(
+            [sys.executable, str(ROOT / "tools" / "build_tables.py"), args[0], "--help"],
+            capture_output=True,
+            text=True,
+            env={**os.environ, "PYTHONPATH": str(ROOT)},
+        )
+        assert result.returncode == 0 and "--output" in result.stdout

@@ -17,7 +17,7 @@ from tubenet_cli.network.predict import predict_network
 def test_opening_angles_inside_the_tables_need_no_direct_solve(monkeypatch):
     from tubenet_cli.network import contact_model
     from tubenet_cli.physics.contact import curve as cs
-    from tubenet_cli.physics.tables import contact_table, opening_table
+    from tubenet_cli.physics.contact import tabled
 
     solved = []
 
@@ -34,8 +34,8 @@ def test_opening_angles_inside_the_tables_need_no_direct_solve(monkeypatch):
     states = predict_network(design, [p_of(p) for p in p_stars]).states
     assert solved == []
     for p_star, state in zip(p_stars, states, strict=True):
-        phi = contact_table.query(p_star, 10.0, e)["phi"]
-        phi_open = opening_table.query(p_star, 10.0, e)["phi_open"]
+        phi = tabled.branch(p_star, 10.0, e)["phi"]
+        phi_open = tabled.opening(p_star, 10.0, e)["phi_open"]
         assert len(state.seams) == 2  # the two interior seams, both in contact
         for seam in state.seams:
             assert seam.opening_turn == pytest.approx(2 * (phi - phi_open), rel=1e-12)

@@ -16,7 +16,8 @@ from tests.network.test_predict import W, p_of, r10_design
 from tubenet_cli.network.contact import seam_contacts
 from tubenet_cli.network.contact_model import junction_contacts
 from tubenet_cli.physics import cross_section
-from tubenet_cli.physics.tables import contact_table, opening_table
+from tubenet_cli.physics.contact import tabled
+from tubenet_cli.physics.tables import opening_table
 
 
 @pytest.fixture
@@ -42,8 +43,8 @@ def test_by_default_the_tables_answer_with_opening_angles(fresh):
     found = junction_contacts(tubes, seam, contacts, tuple(map(p_of, p_stars)))
     assert len(found) == 2 * 2 * 2  # 2 seams x 2 tubes x 2 pressures
     for p_star in p_stars:
-        phi = contact_table.query(p_star, 10.0, e)["phi"]
-        phi_open = opening_table.query(p_star, 10.0, e)["phi_open"]
+        phi = tabled.branch(p_star, 10.0, e)["phi"]
+        phi_open = tabled.opening(p_star, 10.0, e)["phi_open"]
         for k, i in ((1, 0), (1, 1), (2, 1), (2, 2)):
             j = found[(k, i, p_of(p_star))]
             assert j.in_contact

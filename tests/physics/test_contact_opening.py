@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics.contact import path as cp
-from tubenet_cli.physics.contact.curve import _onset, contact_state
+from tubenet_cli.physics.contact import tabled
+from tubenet_cli.physics.contact.curve import contact_state, onset_solution
 from tubenet_cli.physics.contact.opening import find_openings, opening_branch
 from tubenet_cli.physics.rods.stiffness import torque_response
 from tubenet_cli.physics.tables import contact_table, opening_table
@@ -27,7 +28,7 @@ CASE = (23.7, 0.061, (125.0, 400.0, 3000.0))
 @pytest.fixture(scope="module")
 def branch():
     ratio, seam, p_stars = CASE
-    start = _onset(ratio, seam, 1.0)
+    start = onset_solution(ratio, seam, 1.0)
     assert start is not None
     return start, opening_branch(start, p_stars)
 
@@ -81,8 +82,8 @@ def test_opening_table_matches_direct_solves_off_grid(branch):
     for p, opened in zip(p_stars, found, strict=True):
         state = contact_state(p, ratio, seam)
         assert state is not None and opened is not None
-        row = opening_table.query(p, ratio, seam)
-        phi = contact_table.query(p, ratio, seam)
+        row = tabled.opening(p, ratio, seam)
+        phi = tabled.branch(p, ratio, seam)
         assert row is not None and phi is not None
         assert row["phi_open"] == pytest.approx(opened.phi, abs=opening_table.PHI_TOL)
         angle = phi["phi"] - row["phi_open"]  # with the contact table's own phi error
@@ -94,9 +95,9 @@ def test_opening_table_refuses_where_its_error_estimate_is_large():
     # small e/W at high P*: phi_open varies like sqrt(e + e0) there (e0 of order the
     # boundary layer); on the table it was off by 1.1e-5 rad, the estimate refuses it
     ratio, seam, p_star = 300.0, 0.003, 9000.0
-    assert contact_table.query(p_star, ratio, seam) is not None
-    assert opening_table.query(p_star, ratio, seam) is None
-    start = _onset(ratio, seam, 1.0)
+    assert tabled.branch(p_star, ratio, seam) is not None
+    assert tabled.opening(p_star, ratio, seam) is None
+    start = onset_solution(ratio, seam, 1.0)
     assert start is not None
     (opened,) = opening_branch(start, [p_star])  # what the caller solves instead
     assert opened is not None and opened.torque < 0
@@ -104,10 +105,10 @@ def test_opening_table_refuses_where_its_error_estimate_is_large():
 
 def test_opening_table_answers_only_past_the_onset_inside_the_contact_table():
     ratio, seam, _ = CASE
-    on = contact_table.query(1.0, ratio, seam)
+    on = tabled.branch(1.0, ratio, seam)
     assert on is not None
-    assert opening_table.query(0.99 * on["onset_p_star"], ratio, seam) is None
-    assert opening_table.query(2e4, ratio, seam) is None  # above the table's P* = 1e4
-    assert opening_table.query(500.0, 2.0, 0.0) is None  # no contact at r = 2, e = 0
-    row = opening_table.query(1.01 * on["onset_p_star"], ratio, seam)
+    assert tabled.opening(0.99 * on["onset_p_star"], ratio, seam) is None
+    assert tabled.opening(2e4, ratio, seam) is None  # above the table's P* = 1e4
+    assert tabled.opening(500.0, 2.0, 0.0) is None  # no contact at r = 2, e = 0
+    row = tabled.opening(1.01 * on["onset_p_star"], ratio, seam)
     assert row is not None and row["opening_torque"] < 0 and math.isfinite(row["phi_open"])

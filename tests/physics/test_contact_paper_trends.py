@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics import post_contact_phi
-from tubenet_cli.physics.contact.curve import _onset, contact_curve
+from tubenet_cli.physics.contact.curve import contact_curve, onset_solution
 
 RATIOS = (3.0, 10.0, 100.0, 1000.0)
 SEAMS = (0.0, 0.05, 0.25)
@@ -26,7 +26,7 @@ TOP = 1e4
 @cache
 def _branch(ratio: float, seam: float):
     """(onset, P* from twice the onset to 1e4, sections) or None without contact below 5e3."""
-    start = _onset(ratio, seam, 1.0)
+    start = onset_solution(ratio, seam, 1.0)
     if start is None or start.p_star > TOP / 2:
         return None
     stars = np.geomspace(2.0 * start.p_star, TOP, 14)
@@ -44,7 +44,7 @@ def test_most_of_the_range_touches():
 
 def test_phi_is_continuous_at_onset():
     for ratio, seam in ((10.0, 0.0), (100.0, 0.05), (1000.0, 0.25)):
-        start = _onset(ratio, seam, 1.0)
+        start = onset_solution(ratio, seam, 1.0)
         just = contact_curve([start.p_star * (1 + 1e-6)], ratio, seam, direct=True, opening=False)
         assert just[0].in_contact
         assert just[0].phi == pytest.approx(start.phi, abs=1e-5)

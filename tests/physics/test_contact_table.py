@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
+from tubenet_cli.physics.contact import tabled
 from tubenet_cli.physics.contact.curve import contact_curve
-from tubenet_cli.physics.tables import contact_table
 
 # off-grid in all three axes (r, e/W, P*), across the range; seeded, reproducible
 rng = np.random.default_rng(9)
@@ -18,7 +18,7 @@ POINTS = [
 
 @pytest.mark.parametrize(("ratio", "seam"), POINTS)
 def test_table_matches_direct_solves(ratio, seam):
-    onset = contact_table.query(1.0, ratio, seam)
+    onset = tabled.branch(1.0, ratio, seam)
     if onset is None:  # edge of the contact region (ONSET_SPREAD): solved directly
         c = contact_curve([0.9e4], ratio, seam, opening=False, table=True)[0]
         assert c.source == "direct" and c.in_contact
@@ -41,7 +41,7 @@ def test_table_matches_direct_solves(ratio, seam):
 
 
 def test_outside_the_table_solves_directly():
-    assert contact_table.query(2e4, 100.0, 0.05) is None  # above P* = 1e4
-    assert contact_table.query(100.0, 100.0, 0.3) is None  # e/W beyond 0.25
+    assert tabled.branch(2e4, 100.0, 0.05) is None  # above P* = 1e4
+    assert tabled.branch(100.0, 100.0, 0.3) is None  # e/W beyond 0.25
     c = contact_curve([2e4], 100.0, 0.05, opening=False, table=True)[0]
     assert c.source == "direct" and c.in_contact

@@ -1,6 +1,6 @@
 """One row of the contact-table builder against the contact-free solver and direct solves.
 
-The builder (``contact_table._row``, run offline by ``make contact-table``) on a
+The builder (``tools/build_tables.py``'s ``contact_row``, run offline by ``make contact-table``) on a
 2 x 3 grid at one r: its onset column must be the free section at the onset
 (phi continuous there, no force, no contact length; the onset itself where the
 contact-free scan ``contact_onset`` puts it), and its branch nodes the direct
@@ -14,20 +14,21 @@ import math
 import numpy as np
 import pytest
 
+from tools import build_tables
 from tubenet_cli.physics import contact_onset, cross_section
 from tubenet_cli.physics.contact.curve import contact_section
 from tubenet_cli.physics.tables import contact_table
 
 
 def test_a_table_row_is_the_direct_branch_at_its_nodes(monkeypatch):
-    monkeypatch.setattr(contact_table, "_E_NODES", 2)
-    monkeypatch.setattr(contact_table, "_U_NODES", 3)
+    monkeypatch.setattr(build_tables, "_E_NODES", 2)
+    monkeypatch.setattr(build_tables, "_U_NODES", 3)
     ratio = 50.0
-    log_on, values = contact_table._row(math.log(ratio))
+    log_on, values = build_tables.contact_row(math.log(ratio))
     assert log_on.dtype == np.float64 and values.dtype == np.float64  # NaN where no contact
     assert values.shape == (len(contact_table.FIELDS), 2, 3)
     assert contact_table.FIELDS[-1] == "log_stiffness"
-    for j, seam in enumerate([0.0, contact_table._E_MAX]):
+    for j, seam in enumerate([0.0, build_tables._E_MAX]):
         p_on = math.exp(log_on[j])
         assert p_on == pytest.approx(contact_onset(ratio, seam).p_star, rel=2e-3)
         free = cross_section(p_on, ratio, direct=True)

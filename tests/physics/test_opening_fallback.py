@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics.contact import opening as co
-from tubenet_cli.physics.contact.curve import _onset
+from tubenet_cli.physics.contact.curve import onset_solution
 from tubenet_cli.physics.contact.pieces import PieceFailure
 from tubenet_cli.physics.errors import SolverError
 
@@ -26,7 +26,7 @@ P_STARS = [125.0, 400.0]
 
 @pytest.fixture(scope="module")
 def start():
-    state = _onset(RATIO, SEAM, 1.0)
+    state = onset_solution(RATIO, SEAM, 1.0)
     assert state is not None and state.p_star < P_STARS[0]
     return state
 

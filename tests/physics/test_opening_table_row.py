@@ -1,6 +1,6 @@
 """One row of the opening-table builder, the builder's output and CLI, the table's grid.
 
-References: ``opening_table._row`` (run offline by ``make opening-table``) on a 1 x 3
+References: ``tools/build_tables.py``'s ``opening_row`` (run offline by ``make opening-table``) on a 1 x 3
 grid at one (r, e/W) against the continuation in M* at fixed P* from the contact
 state (``contact_path.torque_to_opening``: a different path through different
 systems) at P* = P*_on exp(u^2 ln(1e4 / P*_on)); its onset column against the
@@ -16,6 +16,7 @@ import math
 import numpy as np
 import pytest
 
+from tools import build_tables
 from tubenet_cli.physics import contact_onset
 from tubenet_cli.physics.contact import path as cp
 from tubenet_cli.physics.contact.curve import contact_state
@@ -27,12 +28,12 @@ U = np.array([0.0, 0.25, 0.5])
 
 @pytest.fixture
 def small_grid(monkeypatch):
-    log_r, sqrt_seam, _ = contact_table.grid()
-    monkeypatch.setattr(opening_table, "grid", lambda: (log_r, sqrt_seam, U))
+    log_r, sqrt_seam, _ = build_tables.contact_grid()
+    monkeypatch.setattr(build_tables, "opening_grid", lambda: (log_r, sqrt_seam, U))
 
 
 def test_an_opening_row_is_the_torque_continuation_at_its_nodes(small_grid):
-    log_on, values = opening_table._row(math.log(RATIO), np.array([math.sqrt(SEAM)]))
+    log_on, values = build_tables.opening_row(math.log(RATIO), np.array([math.sqrt(SEAM)]))
     assert log_on.dtype == np.float64 and values.dtype == np.float64
     assert values.shape == (len(opening_table.OPENING_FIELDS), 1, U.size)
     p_on = math.exp(log_on[0])
@@ -52,7 +53,7 @@ def test_an_opening_row_is_the_torque_continuation_at_its_nodes(small_grid):
 
 
 def test_an_opening_row_without_contact_is_nan(small_grid):
-    log_on, values = opening_table._row(math.log(2.0), np.array([0.0]))
+    log_on, values = build_tables.opening_row(math.log(2.0), np.array([0.0]))
     assert np.all(np.isnan(log_on)) and np.all(np.isnan(values))
     assert values.shape == (2, 1, U.size)
 
@@ -60,10 +61,11 @@ def test_an_opening_row_without_contact_is_nan(small_grid):
 def test_the_opening_grid_is_the_shipped_tables():
     data = opening_table._data()
     assert data is not None
-    for name, axis in zip(("log_r", "sqrt_seam", "u"), opening_table.grid(), strict=True):
+    for name, axis in zip(("log_r", "sqrt_seam", "u"), build_tables.opening_grid(), strict=True):
         assert np.array_equal(data[name], axis)
     # the contact table's axes, with twice as many sqrt(e/W) nodes
-    assert opening_table.grid()[1].size == 2 * (contact_table.grid()[1].size - 1) + 1
+    opening_seams, contact_seams = build_tables.opening_grid()[1], build_tables.contact_grid()[1]
+    assert opening_seams.size == 2 * (contact_seams.size - 1) + 1
 
 
 @pytest.fixture
@@ -77,8 +79,8 @@ def fake_table(tmp_path, monkeypatch):
                            for k in range(2)])  # fmt: skip
         return lr + e, values
 
-    monkeypatch.setattr(opening_table, "_row", row)
-    monkeypatch.setattr(opening_table, "grid", lambda: axes)
+    monkeypatch.setattr(build_tables, "opening_row", row)
+    monkeypatch.setattr(build_tables, "opening_grid", lambda: axes)
     monkeypatch.setattr(opening_table, "table_path", lambda: tmp_path / "default.npz")
     opening_table._data.cache_clear()  # the shipped table may be cached by an earlier test
     yield tmp_path
@@ -87,7 +89,7 @@ def fake_table(tmp_path, monkeypatch):
 
 def test_build_writes_the_fields_where_asked_and_drops_the_cached_table(fake_table):
     assert opening_table._data() is None  # no default file yet
-    assert opening_table.build(verbose=False) == fake_table / "default.npz"
+    assert build_tables.build_opening(verbose=False) == fake_table / "default.npz"
     data = opening_table._data()  # the cache was cleared: the new file is read
     assert data is not None and sorted(data) == sorted(
         ["log_r", "sqrt_seam", "u", "log_onset", "stack", *opening_table.OPENING_FIELDS]
@@ -95,21 +97,21 @@ def test_build_writes_the_fields_where_asked_and_drops_the_cached_table(fake_tab
     assert data["opening_torque"][2, 1, 3] == -(1.5 + 1 + 3)
     assert data["phi_open"][2, 1, 3] == -2 * (1.5 + 1 + 3)
     given = fake_table / "given.npz"
-    assert opening_table.build(given, verbose=False) == given and given.exists()
+    assert build_tables.build_opening(given, verbose=False) == given and given.exists()
 
 
 def test_main_builds_the_opening_table(monkeypatch, capsys, tmp_path):
+    with pytest.raises(SystemExit):
+        build_tables.main(["--help"])
+    usage = capsys.readouterr().out
+    assert "python tools/build_tables.py" in usage
+    assert "regenerate the opening-branch table" in usage
     seen = {}
 
     def fake_build(path, *, jobs):
         seen.update(path=path, jobs=jobs)
         return path
 
-    monkeypatch.setattr(opening_table, "build", fake_build)
-    assert opening_table.main(["build", "--output", str(tmp_path / "o.npz"), "--jobs", "2"]) == 0
+    monkeypatch.setitem(build_tables._BUILDERS, "opening", (fake_build, True, "x"))
+    assert build_tables.main(["opening", "--output", str(tmp_path / "o.npz"), "--jobs", "2"]) == 0
     assert seen == {"path": tmp_path / "o.npz", "jobs": 2}
-    with pytest.raises(SystemExit):
-        opening_table.main(["--help"])
-    usage = capsys.readouterr().out
-    assert "python -m tubenet_cli.physics.tables.opening_table" in usage
-    assert "regenerate the opening table" in usage

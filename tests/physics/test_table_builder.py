@@ -1,4 +1,4 @@
-"""The offline builder shared by the contact and opening tables (``build_grid``, ``build_main``).
+"""The offline builder shared by the contact and opening tables (``tools/build_tables.py``).
 
 A row function with known values stands in for the 16-minute solves: the saved ``.npz``
 must hold the axes as given and every (field, ln r, e, u) value where it belongs.
@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from tools import build_tables
 from tubenet_cli.physics.tables import contact_table
 
 
@@ -26,7 +27,7 @@ AXES = (np.array([0.0, 0.5, 1.5]), np.linspace(0.0, 0.5, 3), np.linspace(0.0, 1.
 
 @pytest.mark.parametrize("jobs", [1, 2])
 def test_every_value_lands_at_its_grid_point(tmp_path, jobs):
-    path = contact_table.build_grid(_row, AXES, ("a", "b"), tmp_path / "t.npz", False, jobs)
+    path = build_tables.build_grid(_row, AXES, ("a", "b"), tmp_path / "t.npz", False, jobs)
     data = np.load(path)
     for name, axis in zip(("log_r", "sqrt_seam", "u"), AXES, strict=True):
         assert np.array_equal(data[name], axis)
@@ -38,33 +39,36 @@ def test_every_value_lands_at_its_grid_point(tmp_path, jobs):
 
 
 def test_progress_goes_to_stderr(tmp_path, capsys):
-    contact_table.build_grid(_row, AXES, ("a", "b"), tmp_path / "sub" / "t.npz", True, 1)
+    build_tables.build_grid(_row, AXES, ("a", "b"), tmp_path / "sub" / "t.npz", True, 1)
     out, err = capsys.readouterr()
     assert out == ""
     assert err.count("r = ") == 3 and "1.000" in err and "4.482" in err  # e^0, e^1.5
 
 
-def test_build_main_writes_where_asked(tmp_path, capsys):
+def test_main_writes_where_asked(tmp_path, capsys, monkeypatch):
     seen = {}
 
     def fake_build(path, *, jobs):
         seen.update(path=path, jobs=jobs)
         return path
 
+    monkeypatch.setitem(build_tables._BUILDERS, "contact", (fake_build, True, "test table"))
     target = tmp_path / "x.npz"
-    argv = ["build", "--output", str(target), "--jobs", "3"]
-    assert contact_table.build_main("m", "test table", fake_build, argv) == 0
+    argv = ["contact", "--output", str(target), "--jobs", "3"]
+    assert build_tables.main(argv) == 0
     assert seen == {"path": target, "jobs": 3}
     assert capsys.readouterr().out.strip() == str(target)
     with pytest.raises(SystemExit):
-        contact_table.build_main("m", "test table", fake_build, ["rebuild"])
+        build_tables.main(["rebuild"])
+    with pytest.raises(SystemExit):  # the section table is solved in one process
+        build_tables.main(["section", "--jobs", "2"])
 
 
 def test_the_builders_grid_is_the_shipped_tables():
     # the grid the builder solves on is the grid the shipped table was built on
     data = contact_table._data()
     assert data is not None
-    for name, axis in zip(("log_r", "sqrt_seam", "u"), contact_table.grid(), strict=True):
+    for name, axis in zip(("log_r", "sqrt_seam", "u"), build_tables.contact_grid(), strict=True):
         assert np.array_equal(data[name], axis)
     assert data["log_onset"].dtype == np.float64  # NaN (not None) where nothing touches
 
@@ -72,12 +76,17 @@ def test_the_builders_grid_is_the_shipped_tables():
 def test_build_writes_the_default_path_or_the_one_given(tmp_path, monkeypatch):
     fields = len(contact_table.FIELDS)
     monkeypatch.setattr(
-        contact_table, "_row", lambda lr: (lr + np.arange(3.0), np.full((fields, 3, 4), lr))
+        build_tables, "contact_row", lambda lr: (lr + np.arange(3.0), np.full((fields, 3, 4), lr))
     )
-    monkeypatch.setattr(contact_table, "grid", lambda: AXES)
+    monkeypatch.setattr(build_tables, "contact_grid", lambda: AXES)
     monkeypatch.setattr(contact_table, "table_path", lambda: tmp_path / "default.npz")
-    assert contact_table.build(verbose=False) == tmp_path / "default.npz"
-    assert contact_table.build(tmp_path / "given.npz", verbose=False) == tmp_path / "given.npz"
+    contact_table._data.cache_clear()
+    assert build_tables.build_contact(verbose=False) == tmp_path / "default.npz"
+    assert contact_table._data()["log_onset"].shape == (3, 3)  # the cache was dropped
+    given = tmp_path / "given.npz"
+    assert build_tables.build_contact(given, verbose=False) == given
+    monkeypatch.undo()
+    contact_table._data.cache_clear()  # the shipped table again
     data = np.load(tmp_path / "given.npz")
     assert sorted(data.files) == sorted(
         ["log_r", "sqrt_seam", "u", "log_onset", *contact_table.FIELDS]

@@ -101,13 +101,13 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
     W_eff, H_eff, K_contact, F_c); points it cannot answer, and all with ``direct``,
     are solved directly in one continuation per (r, e/W). With ``opening`` the
     opening angles are phi - phi_open: for tabulated points phi_open from the
-    opening table (:mod:`...physics.opening_table`) where it answers, else from one
+    opening table (:mod:`...physics.tables.opening_table`) where it answers, else from one
     direct continuation of the opening branch per (r, e/W)
-    (:mod:`...physics.contact_opening`); for points solved directly, solved directly.
+    (:mod:`...physics.contact.opening`); for points solved directly, solved directly.
     """
+    from tubenet_cli.physics.contact import tabled
     from tubenet_cli.physics.contact.curve import contact_curve
     from tubenet_cli.physics.rods.warm import p_star_key
-    from tubenet_cli.physics.tables import contact_table
 
     keys = [p_star_key(p) for p in p_stars]
     chosen: dict[float, Any] = {}
@@ -115,7 +115,7 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
         chosen = {k: _SOLVED[(k, ratio, seam_ratio, "table")] for k in keys
                   if (k, ratio, seam_ratio, "table") in _SOLVED}  # fmt: skip
         todo = sorted({k for k in keys if k not in chosen
-                       and contact_table.query(k, ratio, seam_ratio) is not None})  # fmt: skip
+                       and tabled.branch(k, ratio, seam_ratio) is not None})  # fmt: skip
         if todo:
             found = contact_curve(todo, ratio, seam_ratio, opening=False, table=True)
             for k, sec in zip(todo, found, strict=True):
@@ -137,13 +137,13 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
 
 def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
     """Put the opening angle into each section of ``chosen`` {P* key: section} in contact."""
+    from tubenet_cli.physics.contact import tabled
     from tubenet_cli.physics.contact.curve import opening_angles
-    from tubenet_cli.physics.tables import opening_table
 
     need = sorted(k for k, sec in chosen.items()
                   if sec.in_contact and (k, ratio, seam_ratio) not in _OPENING)  # fmt: skip
     for k in need:  # tabulated points: phi_open from the opening table where it answers
-        row = opening_table.query(k, ratio, seam_ratio)
+        row = tabled.opening(k, ratio, seam_ratio)
         if row is not None:
             _OPENING[(k, ratio, seam_ratio)] = chosen[k].phi - row["phi_open"]
     need = [k for k in need if (k, ratio, seam_ratio) not in _OPENING]

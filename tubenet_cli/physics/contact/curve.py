@@ -39,7 +39,7 @@ from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.contact import path as cp
 from tubenet_cli.physics.contact.onset import contact_onset
 from tubenet_cli.physics.contact.opening import Opening, find_openings
-from tubenet_cli.physics.contact.pieces import TH, PieceFailure, T, X, Y, rod_rhs
+from tubenet_cli.physics.contact.pieces import PieceFailure, T, X, Y, rod_rhs
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods.collocation import hermite_resample
@@ -51,6 +51,7 @@ __all__ = [
     "contact_curve",
     "contact_section",
     "contact_state",
+    "onset_solution",
     "opening_angles",
     "PENETRATION_TOL",
 ]
@@ -128,11 +129,11 @@ def _dense(state: cp.PathState) -> list[np.ndarray]:
 def _from_state(state: cp.PathState, free: CrossSection, onset: float, opened: Opening | None):
     dense = _dense(state)
     plus, m1, m2 = state.sol.states
-    phi = float(plus[TH, -1])
+    seen = cp.observables(state)
     xj, yj = float(plus[X, -1]), float(plus[Y, -1])
     pen = -math.inf
     for y in dense:
-        u, _ = seam_coordinates(y[X], y[Y], xj, yj, phi)
+        u, _ = seam_coordinates(y[X], y[Y], xj, yj, seen.phi)
         pen = max(pen, float(np.max(u)) - state.a)
     ends: tuple[float, ...]
     if state.kind == "segment":
@@ -148,18 +149,16 @@ def _from_state(state: cp.PathState, free: CrossSection, onset: float, opened: O
             f"contact solution violates complementarity (penetration {pen:.2e} W, "
             f"end forces {ends}): configuration not modelled",
         )
-    comp = state.sol.dz_dtorque[state.system.offsets[1] - 6 + TH]
     m_open = a_open = None
     if opened is not None:
-        m_open, a_open = opened.torque, phi - opened.phi
-    w_eff = 2.0 * xj
+        m_open, a_open = opened.torque, seen.phi - opened.phi
     rods = ((np.concatenate([dense[0][X]]), np.concatenate([dense[0][Y]])),
             (np.concatenate([dense[1][X], dense[2][X]]), np.concatenate([dense[1][Y], dense[2][Y]])))  # fmt: skip
     return ContactSection(
         p_star=state.p_star, ratio=state.ratio, seam_ratio=2 * state.a, free=free,
-        in_contact=True, kind=state.kind, phi=phi, w_eff=w_eff,
-        h_eff=float(m1[Y, 0] - plus[Y, 0]), kappa0=network_curvature(phi, w_eff),
-        contact_length=length, contact_force=force, end_forces=ends, stiffness=1.0 / comp,
+        in_contact=True, kind=state.kind, phi=seen.phi, w_eff=seen.w_eff,
+        h_eff=seen.h_eff, kappa0=network_curvature(seen.phi, seen.w_eff),
+        contact_length=length, contact_force=force, end_forces=ends, stiffness=seen.stiffness,
         opening_torque=m_open, opening_angle=a_open, onset_p_star=onset, penetration=pen,
         junction_t=float(plus[T, -1] + m2[T, -1]), rods=rods, junction=(xj, yj),
         contact_xy=tuple((float(m[X, k]), float(m[Y, k])) for m, k in
@@ -186,7 +185,9 @@ def _free_result(free: CrossSection, seam_ratio: float, onset: float | None) -> 
 
 
 @lru_cache(maxsize=64)
-def _onset(ratio: float, seam_ratio: float, refine: float) -> cp.PathState | None:
+def onset_solution(ratio: float, seam_ratio: float, refine: float = 1.0) -> cp.PathState | None:
+    """The point-contact solution at the discrete onset (F_c = 0), or None: no contact up to
+    P* = 1e4 (cached; the start of the contact and opening branches)."""
     est = contact_onset(ratio, seam_ratio)
     if est is None:
         return None
@@ -227,7 +228,7 @@ def contact_curve(
         found = _from_table(p_stars, ratio, seam_ratio, free)
         if found is not None:
             return found
-    start = _onset(ratio, seam_ratio, float(refine))
+    start = onset_solution(ratio, seam_ratio, float(refine))
     onset = None if start is None else start.p_star
     out: list[ContactSection | None] = [None] * len(p_stars)
     above = [float(p) for p in p_stars if onset is not None and float(p) > onset]
@@ -258,7 +259,7 @@ def opening_angles(
     contact table); M*_open and phi_open solved directly by
     :func:`.contact_opening.find_openings`. None: not in contact, or not found.
     """
-    start = _onset(float(ratio), float(seam_ratio), 1.0)
+    start = onset_solution(float(ratio), float(seam_ratio), 1.0)
     if start is None:
         return [None] * len(p_stars)
     found = find_openings(start, [float(p) for p in p_stars])
@@ -270,9 +271,9 @@ def opening_angles(
 
 def _from_table(p_stars, ratio, seam_ratio, free) -> list[ContactSection] | None:
     """All points from :mod:`.contact_table`, or None if it cannot answer one of them."""
-    from tubenet_cli.physics.tables import contact_table
+    from tubenet_cli.physics.contact import tabled
 
-    values = [contact_table.query(float(p), ratio, seam_ratio) for p in p_stars]
+    values = [tabled.branch(float(p), ratio, seam_ratio) for p in p_stars]
     if any(v is None for v in values):
         return None
     out = []
@@ -321,7 +322,7 @@ def contact_state(
     p_star: float, ratio: float, seam_ratio: float, *, refine: float = 1.0
 ) -> cp.PathState | None:
     """The raw contact solution (pieces, parameters) at P*, or None before the onset."""
-    start = _onset(float(ratio), float(seam_ratio), float(refine))
+    start = onset_solution(float(ratio), float(seam_ratio), float(refine))
     if start is None or p_star <= start.p_star:
         return None
     return cp.advance(start, float(p_star))

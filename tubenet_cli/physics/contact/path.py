@@ -25,6 +25,8 @@ from tubenet_cli.physics.contact.pieces import (
     PieceSolution,
     PieceSystem,
     T,
+    X,
+    Y,
     rod_rhs,
     tau_mesh,
 )
@@ -36,6 +38,8 @@ from tubenet_cli.physics.rods.section import seam_coordinates
 
 __all__ = [
     "PathState",
+    "Observables",
+    "observables",
     "CONTACT_KINDS",
     "checked_kind",
     "start_from_free",
@@ -111,6 +115,39 @@ class PathState:
         if name == "phi":
             return float(states[0][TH, -1])
         raise KeyError(name)
+
+
+@dataclass(frozen=True)
+class Observables:
+    """What a contact solution answers at its junction (units of :mod:`.curve`).
+
+    Attributes:
+        phi: junction angle theta+(1/2), rad.  w_eff: W_eff/W = 2 x_j.
+        h_eff: H_eff/W = y-(0) - y+(0).  compliance: dphi/dM* of the solution (the
+            exact linear response, Supp. F with contact), W/B+; ``stiffness`` its inverse.
+    """
+
+    phi: float
+    w_eff: float
+    h_eff: float
+    compliance: float
+
+    @property
+    def stiffness(self) -> float:
+        """K* = dM*/dphi, B+/W per unit length."""
+        return 1.0 / self.compliance
+
+
+def observables(state: PathState) -> Observables:
+    """The junction angle, W_eff, H_eff and compliance of a contact solution (the one
+    reader: :mod:`.curve` and the table builder read them here)."""
+    plus, soft = state.sol.states[0], state.sol.states[1]
+    return Observables(
+        phi=float(plus[TH, -1]),
+        w_eff=2.0 * float(plus[X, -1]),
+        h_eff=float(soft[Y, 0] - plus[Y, 0]),
+        compliance=float(state.sol.dz_dtorque[state.system.offsets[1] - 6 + TH]),
+    )
 
 
 def mesh(kind: str, q: np.ndarray, p_star: float, ratio: float, refine: float):

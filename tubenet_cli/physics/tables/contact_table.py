@@ -17,16 +17,16 @@ at fixed off-grid (r, e) was a near-constant offset, not a peak at the onset or
 at the point -> segment switch); refining r and e by 4/3 and 3/2 cut it by
 about (3/4)^4 and (2/3)^4.
 
-Regenerate with ``python -m tubenet_cli.physics.tables.contact_table build [--jobs 2]``
-(``make contact-table``: about 16 min of CPU).
+The P* axis is placed by the onset P*_on(r, e) of the free model, which the caller
+passes in (:func:`tubenet_cli.physics.contact.tabled.log_onset`: this wing reads data
+only). Built offline by ``tools/build_tables.py contact [--jobs 2]`` (``make
+contact-table``: about 16 min of CPU).
 """
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
-import time
+from collections.abc import Callable
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -35,19 +35,22 @@ import numpy as np
 
 __all__ = [
     "FIELDS",
+    "P_TOP",
+    "Onset",
+    "Stencil",
     "query",
-    "build",
-    "build_grid",
-    "build_main",
     "read_table",
     "table_path",
     "stencil",
     "interpolate",
-    "grid",
 ]
 
 FIELDS = ("phi", "w_eff", "h_eff", "contact_length", "contact_force", "log_stiffness")
-_R_PER_DECADE, _E_NODES, _E_MAX, _U_NODES, P_TOP = 16, 16, 0.25, 41, 1e4
+P_TOP = 1e4  # top of the branch axis, u = 1
+Onset = Callable[[float, float], "float | None"]
+"""ln P*_on(r, e/W) of the free model, or None where it finds no contact below P* = 1e4."""
+Stencil = tuple[int, int, int, np.ndarray, np.ndarray, np.ndarray]
+"""(ir, ie, iu, w_r, w_e, w_u): first indices and cubic Lagrange weights on the three axes."""
 # largest spread of ln P*_on over a query's 4 x 4 (r, e) stencil: beyond it (near the
 # edge of the region where the tubes touch, onset rising steeply) the table measured
 # 1.4e-5 rad (r = 14.6, e/W = 0.174, spread 2.3), so the caller solves directly
@@ -65,8 +68,8 @@ def _data() -> dict[str, np.ndarray] | None:
 
 
 def read_table(path: Path, fields: tuple[str, ...]) -> dict[str, np.ndarray] | None:
-    """A table built by ``build_grid``: its arrays and ``stack`` (r, e, u, field), or None
-    if the file is missing (shared with ``opening_table``)."""
+    """A table on the (ln r, sqrt(e/W), u) grid (``tools/build_tables.py``): its arrays and
+    ``stack`` (r, e, u, field), or None if the file is missing (shared with ``opening_table``)."""
     if not path.exists():
         return None
     with np.load(path) as data:
@@ -101,19 +104,20 @@ def stencil(
     p_star: float,
     ratio: float,
     seam_ratio: float,
+    onset: Onset | None = None,
     data: dict[str, np.ndarray] | None = None,
     shift: tuple[int, int, int] = (0, 0, 0),
-) -> tuple[float, tuple[int, int, int, np.ndarray, np.ndarray, np.ndarray] | None] | None:
+) -> tuple[float, Stencil | None] | None:
     """Where (P*, r, e/W) falls on the grid: (ln P*_on, stencil), stencil None before the onset.
 
-    The stencil is (ir, ie, iu, w_r, w_e, w_u): first indices and cubic Lagrange weights
-    on the three axes. None when the table cannot answer (module docstring). ``data``:
-    the axes and ``log_onset`` of another table on the same kind of grid (default: this
-    one, whose onset comes from the free model, :func:`_log_onset`).
+    None when the table cannot answer (module docstring). ``onset``: the free model's
+    ln P*_on(r, e/W), called only once the (r, e) stencil is inside the table; None: the
+    onset interpolated from the table's own ``log_onset`` (as the opening table, which
+    follows the branch from the same onsets, is read). ``data``: the axes and
+    ``log_onset`` of another table on the same kind of grid (default: this one).
     ``shift``: stencils moved by that many nodes along (r, e, u) (:func:`_weights`).
     """
-    own = data is None
-    data = _data() if own else data
+    data = _data() if data is None else data
     if data is None or p_star <= 0:
         return None
     wr = _weights(math.log(ratio), data["log_r"], shift[0])
@@ -124,9 +128,12 @@ def stencil(
     onset_block = data["log_onset"][ir : ir + 4, ie : ie + 4]
     if not np.all(np.isfinite(onset_block)) or np.ptp(onset_block) > ONSET_SPREAD:
         return None  # no contact at some node, or the onset rises steeply (region edge)
-    # this table: the onset of the free model (:func:`_log_onset`); another table on the
-    # same grid (the opening table, whose branch it follows): its own interpolated onset
-    log_on = _log_onset(float(ratio), float(seam_ratio)) if own else float(w_r @ onset_block @ w_e)
+    # the onset of the free model where the caller gives it (five times closer to the
+    # discrete onset, :func:`tubenet_cli.physics.contact.tabled.log_onset`); otherwise
+    # the table's own, interpolated
+    log_on = (
+        float(w_r @ onset_block @ w_e) if onset is None else onset(float(ratio), float(seam_ratio))
+    )
     if log_on is None:  # the free model finds no contact below P* = 1e4: region edge
         return None
     span = math.log(P_TOP) - log_on
@@ -142,35 +149,23 @@ def stencil(
     return log_on, (ir, ie, iu, w_r, w_e, w_u)
 
 
-@lru_cache(maxsize=256)
-def _log_onset(ratio: float, seam_ratio: float) -> float | None:
-    """ln P*_on of :func:`.contact.contact_onset` (the free table's margin root), cached.
-
-    Five times closer to the discrete onset than interpolating ``log_onset`` across the
-    stencil (max 3e-5 against 1.4e-4 in ln P*, 29 random (r, e/W)); since phi changes
-    along the branch, an onset off by d ln P* shifts every answer by about
-    (d phi / d ln P*) d ln P* (bench/RESULTS.md, issue 20).
-    """
-    from tubenet_cli.physics.contact.onset import contact_onset
-
-    onset = contact_onset(ratio, seam_ratio)
-    return None if onset is None else math.log(onset.p_star)
-
-
-def interpolate(stack: np.ndarray, where: tuple) -> np.ndarray:
+def interpolate(stack: np.ndarray, where: Stencil) -> np.ndarray:
     """Tricubic interpolation of ``stack`` (r, e, u, field) on the stencil ``where``."""
     ir, ie, iu, w_r, w_e, w_u = where
     block = stack[ir : ir + 4, ie : ie + 4, iu : iu + 4]
     return np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
 
 
-def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | None:
+def query(
+    p_star: float, ratio: float, seam_ratio: float, onset: Onset
+) -> dict[str, float] | None:
     """Interpolated contact branch at (P*, r, e/W); None when the table cannot answer.
 
-    Returns the fields of :data:`FIELDS` (``stiffness`` instead of ``log_stiffness``)
-    and ``onset_p_star``; before the onset only ``{"onset_p_star": ...}`` (free section).
+    ``onset``: the free model's ln P*_on(r, e/W) (:func:`stencil`). Returns the fields of
+    :data:`FIELDS` (``stiffness`` instead of ``log_stiffness``) and ``onset_p_star``;
+    before the onset only ``{"onset_p_star": ...}`` (free section).
     """
-    found = stencil(p_star, ratio, seam_ratio)
+    found = stencil(p_star, ratio, seam_ratio, onset)
     if found is None:
         return None
     log_on, where = found
@@ -185,104 +180,3 @@ def query(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] | 
     out["onset_p_star"] = math.exp(log_on)
     out["stiffness"] = math.exp(out.pop("log_stiffness"))
     return out
-
-
-def _row(lr: float) -> tuple[np.ndarray, np.ndarray]:
-    """One ln r row of the grid: (log_onset (e,), values (field, e, u)); NaN where left out."""
-    from tubenet_cli.physics.contact.curve import _onset, contact_curve
-    from tubenet_cli.physics.errors import SolverError
-
-    ratio = float(np.exp(lr))
-    seam = np.linspace(0.0, math.sqrt(_E_MAX), _E_NODES) ** 2
-    u = np.linspace(0.0, 1.0, _U_NODES)
-    values = np.full((len(FIELDS), seam.size, u.size), np.nan)
-    log_onset = np.full(seam.size, np.nan)
-    for j, e in enumerate(seam):
-        state = _onset(ratio, float(e), 1.0)
-        if state is None or state.p_star >= P_TOP:
-            continue
-        log_on = math.log(state.p_star)
-        span = math.log(P_TOP) - log_on
-        try:
-            curve = contact_curve(state.p_star * np.exp(span * u[1:] ** 2), ratio, float(e),
-                                  opening=False)  # fmt: skip
-        except SolverError as exc:
-            print(f"r = {ratio:g}, e/W = {e:g}: left out ({exc})", file=sys.stderr)
-            continue
-        if not all(c.in_contact for c in curve):
-            continue
-        log_onset[j] = log_on
-        rows = [(state.phi, 2 * float(state.sol.states[0][4, -1]),
-                 float(state.sol.states[1][5, 0] - state.sol.states[0][5, 0]), 0.0, 0.0,
-                 -math.log(state.sol.dz_dtorque[state.system.offsets[1] - 6]))]  # fmt: skip
-        rows += [(c.phi, c.w_eff, c.h_eff, c.contact_length, c.contact_force,
-                  math.log(c.stiffness)) for c in curve]  # fmt: skip
-        values[:, j, :] = np.array(rows).T
-    return log_onset, values
-
-
-def grid() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The axes (ln r, sqrt(e/W), u) of the table (module docstring)."""
-    r_hi = math.log10(1000.0)
-    n_r = int(round((r_hi - math.log10(2.0)) * _R_PER_DECADE)) + 1
-    log_r = np.linspace(math.log(2.0), math.log(1000.0), n_r)
-    sqrt_seam = np.linspace(0.0, math.sqrt(_E_MAX), _E_NODES)
-    u = np.linspace(0.0, 1.0, _U_NODES)
-    return log_r, sqrt_seam, u
-
-
-def build(path: Path | None = None, *, verbose: bool = True, jobs: int = 1) -> Path:
-    """Solve the contact branch on the whole grid by continuation and write the table.
-
-    ``jobs`` > 1 solves the ln r rows in that many worker processes.
-    """
-    path = build_grid(_row, grid(), FIELDS, table_path() if path is None else path, verbose, jobs)
-    _data.cache_clear()
-    return path
-
-
-def build_grid(row, axes: tuple, fields: tuple, path: Path, verbose: bool, jobs: int) -> Path:
-    """Solve ``row(ln r)`` -> (ln onset (e), values (field, e, u)) for every ln r of
-    ``axes`` = (ln r, sqrt(e/W), u), in ``jobs`` processes, and save the ``.npz`` table.
-
-    Shared by this table and ``opening_table``.
-    """
-    log_r, sqrt_seam, u = axes
-    start = time.process_time()
-    if jobs > 1:
-        from multiprocessing import Pool
-
-        with Pool(jobs) as pool:
-            rows = pool.map(row, [float(x) for x in log_r], chunksize=1)
-    else:
-        rows = []
-        for lr in log_r:
-            rows.append(row(float(lr)))
-            if verbose:
-                print(f"r = {math.exp(lr):8.3f}  ({time.process_time() - start:6.1f} s CPU)",
-                      file=sys.stderr)  # fmt: skip
-    log_onset = np.stack([r[0] for r in rows])
-    stacked = np.stack([r[1] for r in rows], axis=1)  # (field, r, e, u)
-    values = {name: stacked[k] for k, name in enumerate(fields)}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, log_r=log_r, sqrt_seam=sqrt_seam, u=u, log_onset=log_onset, **values)  # type: ignore[arg-type]
-    return path
-
-
-def build_main(prog: str, what: str, build_table, argv: list[str] | None) -> int:
-    """``python -m <prog> build [--output F] [--jobs N]``: rebuild a shipped table."""
-    parser = argparse.ArgumentParser(prog=f"python -m {prog}")
-    parser.add_argument("command", choices=["build"], help=f"build: regenerate the {what}")
-    parser.add_argument("--output", type=Path, default=None, help="write here instead")
-    parser.add_argument("--jobs", type=int, default=1, help="worker processes (ln r rows)")
-    args = parser.parse_args(argv)
-    print(build_table(args.output, jobs=args.jobs))
-    return 0
-
-
-def main(argv: list[str] | None = None) -> int:
-    return build_main("tubenet_cli.physics.tables.contact_table", "contact table", build, argv)
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -10,15 +10,12 @@ s = 0) evaluated in numpy by :mod:`.bspline` (no scipy import at start-up):
 1 us per point). ``tests/physics/test_table.py`` checks off-grid points against
 direct solves (|dphi| <= 1e-5 rad) and the evaluation against scipy.
 
-Regenerate with ``python -m tubenet_cli.physics.tables.section_table build`` (``make table``).
+Built offline by ``tools/build_tables.py section`` (``make table``).
 """
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
-import time
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -35,14 +32,12 @@ __all__ = [
     "in_table_arrays",
     "query",
     "query_arrays",
-    "build",
     "table_path",
 ]
 
 TABLE_P_RANGE = (1e-3, 1e4)
 TABLE_R_RANGE = (1.0, 1000.0)
 FIELDS = ("phi", "w_eff", "h_eff", "log_stiffness", "contact_margin")
-_P_PER_DECADE, _R_PER_DECADE, _REFINE = 25, 16, 2.0
 
 
 def table_path() -> Path:
@@ -72,7 +67,7 @@ def _spline() -> BicubicSpline:
     path = table_path()
     if not path.exists():
         raise FileNotFoundError(
-            f"{path} is missing: run `python -m tubenet_cli.physics.tables.section_table build`"
+            f"{path} is missing: run `make table` (tools/build_tables.py section)"
         )
     data = np.load(path)
     values = np.stack([data[name] for name in FIELDS])
@@ -97,45 +92,3 @@ def query_arrays(p_star: np.ndarray, ratio: np.ndarray | float) -> dict[str, np.
     out = {name: v[k] for k, name in enumerate(FIELDS)}
     out["stiffness"] = np.exp(out.pop("log_stiffness"))
     return out
-
-
-def build(path: Path | None = None, *, verbose: bool = True) -> Path:
-    """Solve the whole grid by continuation and write the table (about a minute)."""
-    from tubenet_cli.physics.rods.continuation import continue_to
-    from tubenet_cli.physics.rods.section import from_solution
-
-    lo, hi = (math.log10(v) for v in TABLE_P_RANGE)
-    log_p = np.log(np.logspace(lo, hi, int(round((hi - lo) * _P_PER_DECADE)) + 1))
-    r_hi = math.log10(TABLE_R_RANGE[1])
-    log_r = np.log(np.logspace(0.0, r_hi, int(round(r_hi * _R_PER_DECADE)) + 1))
-    values = {name: np.empty((log_p.size, log_r.size)) for name in FIELDS}
-    start = time.perf_counter()
-    for j, lr in enumerate(log_r):
-        ratio = float(np.exp(lr))
-        for i, sol in enumerate(continue_to(np.exp(log_p), ratio, refine=_REFINE)):
-            sec = from_solution(sol, with_profile=False)
-            values["phi"][i, j] = sec.phi
-            values["w_eff"][i, j] = sec.w_eff
-            values["h_eff"][i, j] = sec.h_eff
-            values["log_stiffness"][i, j] = math.log(sec.stiffness)
-            values["contact_margin"][i, j] = sec.contact_margin
-        if verbose:
-            print(f"r = {ratio:8.3f}  ({time.perf_counter() - start:5.1f} s)", file=sys.stderr)
-    path = table_path() if path is None else path
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, log_p=log_p, log_r=log_r, **values)  # type: ignore[arg-type]
-    _spline.cache_clear()
-    return path
-
-
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m tubenet_cli.physics.tables.section_table")
-    parser.add_argument("command", choices=["build"], help="build: regenerate the shipped table")
-    parser.add_argument("--output", type=Path, default=None, help="write here instead")
-    args = parser.parse_args(argv)
-    print(build(args.output))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -12,14 +12,13 @@ shipped table holds min over each rod of 1/|kappa*| (units of W) on a grid of
     min( W R+*(P*, r) / t+ ,  W R-*(P*, r) / t- ) = 10,   P* = P W^3 / B+.
 
 Table: ``data/slender_table.npz`` (57 x 19 nodes, P* in [1e-3, 1e4], r in
-[1, 1000]); rebuild with ``python -m tubenet_cli.physics.tables.slender_table build``
-(about 10 s). Beyond P* = 1e4 the string-regime closed form takes over.
+[1, 1000]); built offline by ``tools/build_tables.py slenderness`` (``make table``,
+about 10 s). Beyond P* = 1e4 the string-regime closed form takes over.
 """
 
 from __future__ import annotations
 
 import math
-import sys
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -33,12 +32,8 @@ __all__ = [
     "model_face_limit",
     "model_slender_limit",
     "model_slender_pressure",
-    "build",
     "slender_table_path",
 ]
-
-_P_RANGE, _R_RANGE = (1e-3, 1e4), (1.0, 1000.0)
-_P_NODES, _R_NODES = 57, 19
 
 
 def slender_table_path() -> Path:
@@ -150,26 +145,3 @@ def model_slender_pressure(
     See :func:`model_slender_limit` (inf when a thickness is unknown).
     """
     return model_slender_limit(b_plus, b_minus, t_plus, t_minus, width)[0]
-
-
-def build(path: Path | None = None) -> Path:
-    """Solve the grid (one continuation with profiles per r) and write the table."""
-    from tubenet_cli.physics.api import section_curve
-
-    log_p = np.linspace(math.log(_P_RANGE[0]), math.log(_P_RANGE[1]), _P_NODES)
-    log_r = np.linspace(math.log(_R_RANGE[0]), math.log(_R_RANGE[1]), _R_NODES)
-    plus = np.empty((_P_NODES, _R_NODES))
-    minus = np.empty((_P_NODES, _R_NODES))
-    for j, lr in enumerate(log_r):
-        sections = section_curve(np.exp(log_p), math.exp(lr), profile=True)
-        for i, sec in enumerate(sections):
-            assert sec.profile is not None
-            plus[i, j] = -math.log(float(np.abs(sec.profile.kappa_plus).max()))
-            minus[i, j] = -math.log(float(np.abs(sec.profile.kappa_minus).max()))
-    out = path or slender_table_path()
-    np.savez_compressed(out, log_p=log_p, log_r=log_r, log_radius_plus=plus, log_radius_minus=minus)
-    return out
-
-
-if __name__ == "__main__" and sys.argv[1:] == ["build"]:  # pragma: no cover
-    print(f"wrote {build()}")

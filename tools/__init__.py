@@ -1,0 +1,1 @@
+"""Offline scripts of the repository (not part of the installed package)."""
