@@ -133,8 +133,8 @@ HAND_MUTANTS = [
      ["tests/physics/test_contact_section_table_path.py"]),
     # ... and properties (contact_path.PathState.force, .phi)
     ("physics/contact/path.py",
-     'return contact_force(self.q, t_before, self.p_star, self.kind == "segment")',
-     'return contact_force(self.q, t_before, self.p_star, self.kind == "point")',
+     "return contact_force(self.kind, self.q, t_before, self.p_star)",
+     'return contact_force("point", self.q, t_before, self.p_star)',
      ["tests/physics/test_contact_model.py"]),
     ("physics/contact/path.py", "        return float(self.sol.states[0][TH, -1])\n",
      "        return float(self.sol.states[1][TH, -1])\n",

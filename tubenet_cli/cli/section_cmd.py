@@ -218,7 +218,7 @@ def section_command(
         wrote(f"wrote {plot_path}")
     rows = []
     for k, s in enumerate(sections):
-        row = {
+        row: dict[str, object] = {
             "ratio": s.ratio, "p_star": s.p_star, "phi": s.phi, "w_eff": s.w_eff,
             "h_eff": s.h_eff, "kappa0": s.kappa0, "regime": s.regime, "source": s.source,
             # units in the keys (README); phi, w_eff, h_eff, kappa0 kept for one release

@@ -40,12 +40,21 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 from functools import lru_cache
-from typing import Any
+from typing import Any, Literal
 
 from tubenet_cli.design.layout import Tube
 from tubenet_cli.network.contact import SeamContact, curl_sign
 
-__all__ = ["JunctionContact", "junction_contacts", "effective_seam_ratio", "pair_key"]
+__all__ = [
+    "JunctionContact",
+    "ContactSource",
+    "junction_contacts",
+    "effective_seam_ratio",
+    "pair_key",
+]
+
+ContactSource = Literal["mirror", "pair", "sites", "approximation"]
+"""The model behind a junction with contact (:attr:`JunctionContact.source`)."""
 
 
 @dataclass(frozen=True)
@@ -68,7 +77,7 @@ class JunctionContact:
     h_eff: float
     k_star: float
     opening_angle: float | None
-    source: str = "mirror"
+    source: ContactSource = "mirror"
 
 
 @lru_cache(maxsize=256)
@@ -252,7 +261,7 @@ def junction_contacts(
             else:
                 e_ratio = effective_seam_ratio(tube.ratio, float(f"{star_c:.9g}"))
             stars = tuple(tube.p_star(p) for p in after)
-            source = "mirror" if c.method == "identical" else "approximation"
+            source: ContactSource = "mirror" if c.method == "identical" else "approximation"
             kind = (tube.ratio, e_ratio, stars, source)
             if kind not in built:
                 built[kind] = [

@@ -28,7 +28,7 @@ Two resultants are returned:
   junction after contact"). A solution that forgets the wall's counter-torque
   fails it by -M_wall.
 
-The primitives (:func:`dense_piece`, :func:`pressure_load`, :func:`internal_load`,
+The primitives (:func:`.pieces.dense_piece`, :func:`pressure_load`, :func:`internal_load`,
 :func:`point_load`, :func:`centre_cut_load`) also serve the pair balance of
 :mod:`.contact_pair_sites_balance`.
 """
@@ -40,20 +40,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from tubenet_cli.physics.contact.path import PathState
-from tubenet_cli.physics.contact.pieces import KA, TH, N, Piece, T, X, Y, rod_rhs
-from tubenet_cli.physics.rods.collocation import hermite_resample
+from tubenet_cli.physics.contact.pieces import KA, TH, N, T, X, Y, dense_piece
 
 __all__ = [
     "HalfSectionBalance",
     "half_section_balance",
-    "dense_piece",
     "pressure_load",
     "internal_load",
     "point_load",
     "centre_cut_load",
 ]
-
-_SUB = 8  # Simpson sub-intervals per mesh interval (even)
 
 
 @dataclass(frozen=True)
@@ -65,17 +61,6 @@ class HalfSectionBalance:
     loads: dict[str, np.ndarray]
 
 
-def dense_piece(piece: Piece, y: np.ndarray, q: np.ndarray, p_star: float):
-    """(s, states) on the Hermite interpolant, ``_SUB`` equal steps per mesh interval."""
-    lo, hi = piece.bounds(q)
-    fine = np.linspace(0.0, 1.0, _SUB + 1)[:-1]
-    tau = np.concatenate(
-        [(piece.tau[:-1, None] + np.diff(piece.tau)[:, None] * fine).ravel(), [1.0]]
-    )
-    slopes = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
-    return lo + (hi - lo) * tau, hermite_resample(piece.tau, y, tau, slopes)
-
-
 def _moment(arm_x, arm_y, fx, fy):
     return arm_x * fy - arm_y * fx
 
@@ -83,7 +68,7 @@ def _moment(arm_x, arm_y, fx, fy):
 def pressure_load(s: np.ndarray, y: np.ndarray, density: float, junction) -> np.ndarray:
     """(F_x, F_y, M about ``junction``) of the normal load ``density`` * n along (s, y).
 
-    Composite Simpson over consecutive pairs of steps of :func:`dense_piece`'s samples.
+    Composite Simpson over consecutive pairs of steps of :func:`.pieces.dense_piece`'s samples.
     """
     fx, fy = -density * np.sin(y[TH]), density * np.cos(y[TH])
     values = np.vstack([fx, fy, _moment(y[X] - junction[0], y[Y] - junction[1], fx, fy)])

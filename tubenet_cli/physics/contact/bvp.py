@@ -56,6 +56,8 @@ alone (pressure integrated along the rods).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
+from typing import Any, Literal, get_args
 
 import numpy as np
 
@@ -63,13 +65,22 @@ from tubenet_cli.physics.contact.pieces import KA, TH, N, Piece, PieceSystem, T,
 from tubenet_cli.physics.rods.section import seam_coordinates
 
 __all__ = [
+    "ContactKind",
+    "CONTACT_KINDS",
+    "SYSTEMS",
     "free_system",
     "point_system",
     "segment_system",
     "contact_force",
+    "segment_force",
     "wall_distance",
     "wall_moment",
 ]
+
+
+ContactKind = Literal["point", "segment"]
+"""A point contact (a line force F_c at s_c) or a contact segment [s1, s2] on the wall."""
+CONTACT_KINDS: tuple[ContactKind, ...] = get_args(ContactKind)
 
 
 def _left(p0, m0):
@@ -140,11 +151,19 @@ def point_system(taus, ratio: float, a: float) -> PieceSystem:
     return PieceSystem(pieces, 2, bc)
 
 
-def contact_force(q: np.ndarray, t_before: float, p_star: float, segment: bool) -> float:
-    """Total wall force F_c (B+/W^2 per unit length) from the parameters."""
-    if not segment:
+def segment_force(f1: Any, f2: Any, p_star: Any, length: Any) -> Any:
+    """F_c = F1 + F2 + P* (s2 - s1): the end forces and the wall pressure P* along the
+    segment (Supp. E(2)), B+/W^2 per unit length; the one place the total is written
+    (the systems, the path and its sensitivities; complex-safe, linear in F1, F2, s2 - s1)."""
+    return f1 + f2 + p_star * length
+
+
+def contact_force(kind: ContactKind, q: np.ndarray, t_before: float, p_star: float) -> float:
+    """Total wall force F_c (B+/W^2 per unit length) from the parameters ``q`` of ``kind``:
+    q[1] for a point, :func:`segment_force` for a segment (F1 = -T-(s1^-) = -``t_before``)."""
+    if kind == "point":
         return float(q[1])
-    return float(-t_before + q[2] + p_star * (q[1] - q[0]))
+    return float(segment_force(-t_before, q[2], p_star, q[1] - q[0]))
 
 
 def segment_system(taus, ratio: float, a: float) -> PieceSystem:
@@ -157,7 +176,7 @@ def segment_system(taus, ratio: float, a: float) -> PieceSystem:
         wall = phi - 0.5 * math.pi
         length = s2 - s1
         f1 = -m_1[T]
-        force = f1 + f2 + p_star * length
+        force = segment_force(f1, f2, p_star, length)
         t1 = wall_distance(m_1, p1)
         moment = wall_moment((f1, f2), (t1, t1 + length), p_star, t1, t1 + length)
         at_s1 = [m_1[TH] - wall, m_1[KA], _seam_u(m_1, p1, a)]
@@ -177,3 +196,10 @@ def segment_system(taus, ratio: float, a: float) -> PieceSystem:
         Piece(-1.0, ratio, 1, 0.5, taus[2]),
     ]
     return PieceSystem(pieces, 3, bc)
+
+
+SYSTEMS: dict[ContactKind, Callable[[Sequence[np.ndarray], float, float], PieceSystem]] = {
+    "point": point_system,
+    "segment": segment_system,
+}
+"""The piece system of each contact kind, from (tau meshes, r, a = e_seam/(2W))."""

@@ -32,6 +32,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from functools import lru_cache
+from typing import Literal
 
 import numpy as np
 
@@ -39,15 +40,15 @@ from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.contact import path as cp
 from tubenet_cli.physics.contact.onset import contact_onset
 from tubenet_cli.physics.contact.opening import Opening, find_openings
-from tubenet_cli.physics.contact.pieces import PieceFailure, T, X, Y, rod_rhs
+from tubenet_cli.physics.contact.pieces import PieceFailure, T, X, Y, dense_piece
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.rods.collocation import hermite_resample
 from tubenet_cli.physics.rods.continuation import continue_to
-from tubenet_cli.physics.rods.section import CrossSection, seam_coordinates
+from tubenet_cli.physics.rods.section import CrossSection, Source, seam_coordinates
 
 __all__ = [
     "ContactSection",
+    "SectionKind",
     "contact_curve",
     "contact_section",
     "contact_state",
@@ -55,6 +56,9 @@ __all__ = [
     "opening_angles",
     "PENETRATION_TOL",
 ]
+
+SectionKind = Literal["none", "point", "segment"]
+"""No contact (the free section), or the :data:`.bvp.ContactKind` of the contact."""
 
 PENETRATION_TOL = 1e-8  # W: allowed crossing of the wall on the dense check
 FORCE_TOL = 1e-8  # B+/W^2: allowed negative contact force
@@ -91,7 +95,7 @@ class ContactSection:
     seam_ratio: float
     free: CrossSection
     in_contact: bool
-    kind: str
+    kind: SectionKind
     phi: float
     w_eff: float
     h_eff: float
@@ -110,20 +114,14 @@ class ContactSection:
     contact_xy: tuple[tuple[float, float], ...] = ()
     residual: float = math.nan
     nodes: int = 0
-    source: str = "direct"
+    source: Source = "direct"
 
 
 def _dense(state: cp.PathState) -> list[np.ndarray]:
-    out = []
-    for piece, y in zip(state.system.pieces, state.sol.states, strict=True):
-        lo, hi = piece.bounds(state.q)
-        fine = np.linspace(0.0, 1.0, 9)[:-1]
-        tau = np.concatenate(
-            [(piece.tau[:-1, None] + np.diff(piece.tau)[:, None] * fine).ravel(), [1.0]]
-        )
-        dy = (hi - lo) * rod_rhs(y, state.p_star, piece.sign, piece.stiff)
-        out.append(hermite_resample(piece.tau, y, tau, dy))
-    return out
+    return [
+        dense_piece(piece, y, state.q, state.p_star)[1]
+        for piece, y in zip(state.system.pieces, state.sol.states, strict=True)
+    ]
 
 
 def _from_state(state: cp.PathState, free: CrossSection, onset: float, opened: Opening | None):

@@ -28,7 +28,8 @@ import numpy as np
 
 from tubenet_cli.physics.contact import path as cp
 from tubenet_cli.physics.contact.bvp import point_system
-from tubenet_cli.physics.contact.pieces import TH, PieceFailure, PieceSystem
+from tubenet_cli.physics.contact.pieces import TH, PieceFailure, PieceSystem, resample
+from tubenet_cli.physics.contact.stepping import climb
 from tubenet_cli.physics.errors import SolverError
 
 __all__ = ["Opening", "opening_system", "opening_branch", "find_openings"]
@@ -62,7 +63,7 @@ def _solve(old: cp.PathState, p_star: float) -> cp.PathState:
     if not 0.0 < q[0] < 0.5:
         raise PieceFailure("contact point left the rod")
     taus = cp.mesh("point", q, p_star, old.ratio, old.refine)
-    states = cp.resample(old, states, q, p_star, taus)
+    states = resample(old.system, states, q, p_star, taus)
     system = opening_system(taus, old.ratio, old.a)
     sol = system.solve(system.pack(states, q), p_star)
     return cp.PathState("point", p_star, old.ratio, old.a, old.refine, system, sol, float(q[1]))
@@ -101,21 +102,19 @@ def opening_branch(onset: cp.PathState, p_stars: Sequence[float]) -> list[Openin
 
 def _advance(state: cp.PathState, target: float, step: float) -> tuple[cp.PathState, float]:
     """Continue the opening branch in ln P* up to ``target``; (state, next step)."""
-    while state.p_star < target * (1 - 1e-13):
-        left = math.log(target / state.p_star)
-        p_new = target if step >= left else state.p_star * math.exp(step)
-        try:
-            new = _solve(state, p_new)
-            if new.value("kappa") > 0.0:  # the rod would cross the wall beside s_c
-                raise PieceFailure("curvature at the contact point positive")
-        except PieceFailure as exc:
-            step *= 0.5
-            if step < _STEP_MIN:
-                raise SolverError(target, state.ratio, f"opening branch stalled ({exc})") from exc
-            continue
-        state = new
-        step = min(step * 1.5, _STEP_MAX) if state.sol.iterations <= 3 else step * 0.8
-    return state, step
+
+    def correct(old: cp.PathState, p_new: float, dlog: float) -> cp.PathState:
+        new = _solve(old, p_new)
+        if new.value("kappa") > 0.0:  # the rod would cross the wall beside s_c
+            raise PieceFailure("curvature at the contact point positive")
+        return new
+
+    def stalled(old: cp.PathState, exc: PieceFailure) -> SolverError:
+        return SolverError(target, old.ratio, f"opening branch stalled ({exc})")
+
+    return climb(
+        state, target, correct, step=step, step_max=_STEP_MAX, step_min=_STEP_MIN, stalled=stalled
+    )
 
 
 def find_openings(start: cp.PathState | None, p_stars: Sequence[float]) -> list[Opening | None]:

@@ -13,11 +13,13 @@ the switch is made at that P*, where the zero-length segment is exact.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
-from tubenet_cli.physics.contact.bvp import contact_force, point_system, segment_system
+from tubenet_cli.physics.contact.bvp import CONTACT_KINDS, SYSTEMS, ContactKind, contact_force
 from tubenet_cli.physics.contact.pieces import (
     KA,
     TH,
@@ -27,9 +29,10 @@ from tubenet_cli.physics.contact.pieces import (
     T,
     X,
     Y,
-    rod_rhs,
+    resample,
     tau_mesh,
 )
+from tubenet_cli.physics.contact.stepping import climb, newton_in_logp
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import hermite_resample, layer_sizes
@@ -47,27 +50,30 @@ __all__ = [
     "onset_state",
     "torque_to_opening",
     "mesh",
-    "resample",
 ]
 
 _STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
 
 
-CONTACT_KINDS = ("point", "segment")  # a point contact (a line force F_c) or a contact segment
+Which = Literal["state", "logp", "torque"]
+"""A solution's value itself, or its derivative d/dlnP* or d/dM* (linear in the tangents)."""
+Quantity = Literal["force", "kappa", "length", "phi"]
+"""F_c, kappa- at the contact (at s1 for a segment), the segment length, the junction angle."""
 
 
-def checked_kind(kind: str) -> str:
+def checked_kind(kind: str) -> ContactKind:
     """``kind`` itself if it is one of :data:`CONTACT_KINDS`; a ValueError otherwise."""
-    if kind not in CONTACT_KINDS:
-        raise ValueError(f"contact kind must be 'point' or 'segment', not {kind!r}")
-    return kind
+    for known in CONTACT_KINDS:
+        if kind == known:
+            return known
+    raise ValueError(f"contact kind must be 'point' or 'segment', not {kind!r}")
 
 
 @dataclass
 class PathState:
     """One converged contact solution: kind "point" or "segment", its system and solution."""
 
-    kind: str
+    kind: ContactKind
     p_star: float
     ratio: float
     a: float  # e_seam / (2 W)
@@ -86,35 +92,32 @@ class PathState:
     @property
     def force(self) -> float:
         t_before = float(self.sol.states[1][T, -1])
-        return contact_force(self.q, t_before, self.p_star, self.kind == "segment")
+        return contact_force(self.kind, self.q, t_before, self.p_star)
 
     @property
     def phi(self) -> float:
         return float(self.sol.states[0][TH, -1])
 
-    def value(self, name: str, which: str = "state") -> float:
-        """F_c, kappa at the contact, or segment length; or their d/dlnP* / d/dM*."""
+    def value(self, name: Quantity, which: Which = "state") -> float:
+        """F_c, kappa at the contact, segment length or phi; or their d/dlnP* / d/dM*."""
         z = {"state": None, "logp": self.sol.dz_dlogp, "torque": self.sol.dz_dtorque}[which]
-        sys_ = self.system
-        if z is None:
-            states, q = self.sol.states, self.q
-        else:
-            states, q = sys_.unpack(z)
-        t_before = float(states[1][T, -1])
-        if name == "force":
-            if self.kind == "point":
-                return float(q[1])
-            dp = 0.0 if which != "logp" else self.p_star * (self.q[1] - self.q[0])
-            return float(
-                -t_before + q[2] + self.p_star * (q[1] - q[0]) + (dp if z is not None else 0.0)
-            )
-        if name == "kappa":
-            return float(states[1][KA, -1])
-        if name == "length":
-            return float(q[1] - q[0])
-        if name == "phi":
-            return float(states[0][TH, -1])
-        raise KeyError(name)
+        states, q = (self.sol.states, self.q) if z is None else self.system.unpack(z)
+        return _READERS[name](self, states, q, which)
+
+
+def _force(state: PathState, states: list[np.ndarray], q: np.ndarray, which: Which) -> float:
+    force = contact_force(state.kind, q, float(states[1][T, -1]), state.p_star)  # linear
+    if which == "logp" and state.kind == "segment":  # and d/dlnP* of the factor P*
+        force += state.p_star * float(state.q[1] - state.q[0])
+    return force
+
+
+_READERS: dict[Quantity, Callable[[PathState, list[np.ndarray], np.ndarray, Which], float]] = {
+    "force": _force,
+    "kappa": lambda state, states, q, which: float(states[1][KA, -1]),
+    "length": lambda state, states, q, which: float(q[1] - q[0]),
+    "phi": lambda state, states, q, which: float(states[0][TH, -1]),
+}
 
 
 @dataclass(frozen=True)
@@ -162,23 +165,23 @@ def mesh(kind: str, q: np.ndarray, p_star: float, ratio: float, refine: float):
     )
 
 
-def _system(kind, taus, ratio, a):
-    return (point_system if kind == "point" else segment_system)(taus, ratio, a)
+_ON_ROD: dict[ContactKind, Callable[[np.ndarray], bool]] = {
+    "point": lambda q: bool(0.0 < q[0] < 0.5),
+    "segment": lambda q: bool(0.0 < q[0] < 0.5 and 0.0 < q[1] < 0.5 and q[1] - q[0] > -0.05),
+}
+"""Whether predicted parameters still lie on the soft rod (a segment may be slightly
+negative in length: the Newton correction decides)."""
 
 
-def resample(old: PathState, states, q, p_star, taus_new):
-    """Hermite resampling of piece states onto new tau meshes (slopes L f)."""
-    out = []
-    for piece, y, tau in zip(old.system.pieces, states, taus_new, strict=True):
-        lo, hi = piece.bounds(q)
-        dy = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
-        out.append(hermite_resample(piece.tau, y, tau, dy))
-    return out
-
-
-def _solve_at(old: PathState, p_star: float, torque: float, kind: str | None = None, guess=None):
+def _solve_at(
+    old: PathState,
+    p_star: float,
+    torque: float,
+    kind: ContactKind | None = None,
+    guess: tuple[list[np.ndarray], np.ndarray] | None = None,
+) -> PathState:
     """Predict from ``old`` to (P*, M*), re-mesh, correct by Newton; PathState or PieceFailure."""
-    kind = kind or old.kind
+    kind = old.kind if kind is None else kind
     if guess is None:
         dlog = math.log(p_star / old.p_star)
         z = (
@@ -189,13 +192,11 @@ def _solve_at(old: PathState, p_star: float, torque: float, kind: str | None = N
         states, q = old.system.unpack(z)
     else:
         states, q = guess
-    if kind == "point" and not 0.0 < q[0] < 0.5:
-        raise PieceFailure("contact point left the rod")
-    if kind == "segment" and not (0.0 < q[0] < 0.5 and 0.0 < q[1] < 0.5 and q[1] - q[0] > -0.05):
-        raise PieceFailure("contact segment left the rod")
+    if not _ON_ROD[kind](q):
+        raise PieceFailure(f"contact {kind} left the rod")
     taus = mesh(kind, q, p_star, old.ratio, old.refine)
-    states = resample(old, states, q, p_star, taus)
-    system = _system(kind, taus, old.ratio, old.a)
+    states = resample(old.system, states, q, p_star, taus)
+    system = SYSTEMS[kind](taus, old.ratio, old.a)
     sol = system.solve(system.pack(states, q), p_star, torque)
     return PathState(kind, p_star, old.ratio, old.a, old.refine, system, sol, torque)
 
@@ -219,61 +220,72 @@ def start_from_free(free: Solution, a: float, refine: float = 1.0) -> PathState:
     for rod, s_new in zip((0, 1, 1), pieces_s, strict=True):
         y = eq.to_physical(s_new, hermite_resample(free.s, free.y, s_new, slopes))
         states.append(y[6 * rod : 6 * rod + 6])
-    system = _system("point", taus, r, a)
+    system = SYSTEMS["point"](taus, r, a)
     sol = system.solve(system.pack(states, q), p)
     return PathState("point", p, r, a, refine, system, sol)
 
 
 def onset_state(state: PathState) -> PathState:
     """Newton in ln P* on F_c = 0 (point contact): the onset of the discrete problem."""
-    for _ in range(8):
-        f, df = state.value("force"), state.value("force", "logp")
-        dlog = -f / df
-        if abs(dlog) < 1e-12:
-            break
-        state = _solve_at(state, state.p_star * math.exp(dlog), state.torque)
-    return state
+    return newton_in_logp(
+        state,
+        lambda st: (st.value("force"), st.value("force", "logp")),
+        _at_p_star,
+        iterations=8,
+        step_tol=1e-12,
+    )
+
+
+def _at_p_star(state: PathState, p_star: float) -> PathState:
+    return _solve_at(state, p_star, state.torque)
 
 
 def _to_segment(prev: PathState) -> PathState:
     """Point -> segment where kappa(s_c) = 0, by Newton in ln P* from ``prev`` (kappa < 0)."""
-    state = prev
-    for _ in range(8):
-        k, dk = state.value("kappa"), state.value("kappa", "logp")
-        if abs(k) < 1e-11:
-            break
-        state = _solve_at(state, state.p_star * math.exp(-k / dk), state.torque)
+    state = newton_in_logp(
+        prev,
+        lambda st: (st.value("kappa"), st.value("kappa", "logp")),
+        _at_p_star,
+        iterations=8,
+        value_tol=1e-11,
+    )
     states, q = state.sol.states, state.q
     q_seg = np.array([q[0], q[0], states[2][T, 0]])
     return _solve_at(state, state.p_star, state.torque, "segment", (states, q_seg))
 
 
+def _corrected(state: PathState, p_new: float, dlog: float) -> PathState:
+    """The next state of :func:`advance`: a point turns into a segment where kappa(s_c) > 0."""
+    new = _solve_at(state, p_new, state.torque)
+    if abs(new.phi - state.phi - dlog * state.value("phi", "logp")) > 0.02:
+        raise PieceFailure("junction angle far from prediction")
+    if new.kind == "point" and new.value("kappa") > 0.0:
+        new = _to_segment(state)
+    elif new.kind == "segment" and (new.value("length") < 0.0):
+        raise PieceFailure("segment length negative")
+    return new
+
+
+def _stalled(state: PathState, target: float, exc: PieceFailure) -> SolverError:
+    message = f"contact continuation stalled at P* = {state.p_star:.6g} ({exc})"
+    return SolverError(target, state.ratio, message)
+
+
 def advance(state: PathState, target: float) -> PathState:
-    """Continue in ln P* from ``state`` (M* fixed) up to ``target``."""
-    step = _STEP_INIT
-    while state.p_star < target * (1 - 1e-13):
-        dlog = min(step, math.log(target / state.p_star))
-        p_new = target if dlog >= math.log(target / state.p_star) else state.p_star * math.exp(dlog)
-        try:
-            new = _solve_at(state, p_new, state.torque)
-            if abs(new.phi - state.phi - dlog * state.value("phi", "logp")) > 0.02:
-                raise PieceFailure("junction angle far from prediction")
-            if new.kind == "point" and new.value("kappa") > 0.0:
-                new = _to_segment(state)
-            elif new.kind == "segment" and (new.value("length") < 0.0):
-                raise PieceFailure("segment length negative")
-        except PieceFailure as exc:
-            step *= 0.5
-            if step < _STEP_MIN:
-                raise SolverError(
-                    target,
-                    state.ratio,
-                    f"contact continuation stalled at P* = {state.p_star:.6g} ({exc})",
-                ) from exc
-            continue
-        state = new
-        step = min(step * 1.5, _STEP_MAX) if state.sol.iterations <= 3 else step * 0.8
-    return state
+    """Continue in ln P* from ``state`` (M* fixed) up to ``target`` (:func:`.stepping.climb`)."""
+    return climb(
+        state,
+        target,
+        _corrected,
+        step=_STEP_INIT,
+        step_max=_STEP_MAX,
+        step_min=_STEP_MIN,
+        stalled=lambda st, exc: _stalled(st, target, exc),
+    )[0]
+
+
+_SHRINKING: dict[ContactKind, Quantity] = {"segment": "length", "point": "force"}
+"""What an opening torque drives to zero: a segment's length, then the point force."""
 
 
 def torque_to_opening(state: PathState) -> PathState:
@@ -285,13 +297,13 @@ def torque_to_opening(state: PathState) -> PathState:
     """
     limit = 0.02
     for _ in range(200):
-        name = "length" if state.kind == "segment" else "force"
+        name = _SHRINKING[state.kind]
         g, dg = state.value(name), state.value(name, "torque")
         if abs(g) < 1e-11:
             if state.kind == "point":
                 return state
             states, q = state.sol.states, state.q
-            force = contact_force(q, states[1][T, -1], state.p_star, True)
+            force = contact_force("segment", q, states[1][T, -1], state.p_star)
             state = _solve_at(
                 state, state.p_star, state.torque, "point", (states, np.array([q[0], force]))
             )

@@ -7,13 +7,14 @@ the unknown ends become parameters q of the problem::
 
     dY/dtau = (s_b - s_a) f(Y),   Y = [theta, kappa, N, T, x, y]   (one rod, 6 states)
 
-Rod equations (dimensionless Supp. C, same signs as :mod:`.equations`, but x
-stored as x itself): theta' = kappa, kappa' = -c T, N' = T kappa,
+Rod equations: :func:`tubenet_cli.physics.rods.equations.rod_rhs` (dimensionless
+Supp. C, x stored as x itself): theta' = kappa, kappa' = -c T, N' = T kappa,
 T' = sigma P* - N kappa, x' = cos theta, y' = sin theta, with (sigma, c) =
-(+1, 1) for the stiff rod and (-1, r) for the soft rod.
+(+1, 1) for the stiff rod and (-1, r) for the soft rod. Mesh and scheme: those of
+:mod:`tubenet_cli.physics.rods.collocation` (:func:`~.collocation.graded_nodes`,
+:func:`~.collocation.simpson_step`).
 
-The collocation equations of every piece (the scheme of :mod:`.collocation`)
-are stacked with boundary/interface conditions given by a complex-safe
+The collocation equations of every piece are stacked with boundary/interface conditions given by a complex-safe
 function ``bc(ends, q, p_star, torque)`` (its Jacobian is taken by complex
 step, exact to round-off). The sparse Jacobian is factorised by SuperLU; each
 solve also returns dz/dln P* and dz/dM* (continuation tangent and linear
@@ -22,13 +23,33 @@ torque response).
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
-__all__ = ["Piece", "PieceSystem", "PieceSolution", "rod_rhs", "tau_mesh", "PieceFailure"]
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import (
+    SOFT_LAYER,
+    STIFF_LAYER,
+    graded_nodes,
+    hermite_resample,
+    simpson_step,
+)
+
+__all__ = [
+    "Piece",
+    "PieceSystem",
+    "PieceSolution",
+    "rod_rhs",
+    "tau_mesh",
+    "PieceFailure",
+    "CONTACT_LAYER",
+    "piece_slopes",
+    "resample",
+    "dense_piece",
+]
 
 TH, KA, N, T, X, Y = range(6)
 
@@ -38,39 +59,38 @@ class PieceFailure(RuntimeError):
 
 
 def rod_rhs(y: np.ndarray, p_star: float, sign: float, stiff: float) -> np.ndarray:
-    """dY/ds of one rod (6, n): Supp. C, eqs. (kirchhoff +/-), x stored directly."""
-    th, ka, nn, tt = y[TH], y[KA], y[N], y[T]
-    return np.array([ka, -stiff * tt, tt * ka, sign * p_star - nn * ka, np.cos(th), np.sin(th)])
+    """dY/ds of one rod (6, n): :func:`.equations.rod_rhs` with x stored directly."""
+    return eq.rod_rhs(y, sign * p_star, stiff, shortening=False)
 
 
 def _rod_jac(y: np.ndarray, stiff: float) -> np.ndarray:
-    n = y.shape[1]
-    jac = np.zeros((n, 6, 6))
-    jac[:, TH, KA] = 1.0
-    jac[:, KA, T] = -stiff
-    jac[:, N, KA], jac[:, N, T] = y[T], y[KA]
-    jac[:, T, KA], jac[:, T, N] = -y[N], -y[KA]
-    jac[:, X, TH], jac[:, Y, TH] = -np.sin(y[TH]), np.cos(y[TH])
+    """d(rod_rhs)/dY, shape (n, 6, 6), from :func:`.equations.rod_jac_entries`."""
+    jac = np.zeros((y.shape[1], 6, 6))
+    jac[:, _JAC_ROWS, _JAC_COLS] = eq.rod_jac_entries(y, stiff).T
     return jac
+
+
+_JAC_ROWS = np.array([r for r, _ in eq.ROD_JAC_ENTRIES])
+_JAC_COLS = np.array([c for _, c in eq.ROD_JAC_ENTRIES])
+
+CONTACT_LAYER = (SOFT_LAYER, STIFF_LAYER)
+"""Gradings of every boundary layer of a contact piece: both rules of the free mesh
+(:mod:`.collocation` grades l- by the soft rule and l+ by the stiff one). Each layer
+gets the envelope of the two, the numbers the shipped contact and opening tables were
+built with: kept so as not to change them."""
+_SAMPLES = 4001  # samples of the node density over one piece
 
 
 def tau_mesh(length: float, layers: Sequence[tuple[int, float]], refine: float = 1.0) -> np.ndarray:
     """Nodes tau in [0, 1] for a piece of arc length ``length`` (units of W).
 
-    ``layers`` lists (end, l): a boundary layer of size l at tau = end (0 or 1); the
-    node density (per unit s) is max(48, 32/l exp(-d/(2 l))), d the distance to that
-    end, as in :mod:`.collocation`, times ``refine``.
+    ``layers`` lists (end, l): a boundary layer of size l at tau = end (0 or 1), graded
+    by :data:`CONTACT_LAYER` (:func:`.collocation.graded_nodes`: density per unit s
+    max(48, 32/l exp(-d/(2 l)), 6/l exp(-d/(4 l))), d the distance to that end, times
+    ``refine``).
     """
-    d = np.linspace(0.0, length, 4001)
-    rho = np.full_like(d, 48.0)
-    for end, layer in layers:
-        dist = d if end == 0 else length - d
-        rho = np.maximum(rho, 32.0 / layer * np.exp(-dist / (2.0 * layer)))
-        rho = np.maximum(rho, 6.0 / layer * np.exp(-dist / (4.0 * layer)))
-    rho *= refine
-    count = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(d))])
-    n_int = max(int(math.ceil(count[-1])), 8)
-    tau = np.interp(np.linspace(0.0, count[-1], n_int + 1), count, d) / length
+    graded = [(end == 1, layer, g) for end, layer in layers for g in CONTACT_LAYER]
+    tau = graded_nodes(length, graded, samples=_SAMPLES, refine=refine) / length
     tau[0], tau[-1] = 0.0, 1.0
     return tau
 
@@ -89,6 +109,47 @@ class Piece:
         a = q[self.start] if isinstance(self.start, int) else self.start
         b = q[self.end] if isinstance(self.end, int) else self.end
         return float(a), float(b)
+
+
+def _piece_rhs(piece: Piece, p_star: float, y: np.ndarray) -> np.ndarray:
+    return rod_rhs(y, p_star, piece.sign, piece.stiff)
+
+
+def piece_slopes(piece: Piece, y: np.ndarray, q: np.ndarray, p_star: float) -> np.ndarray:
+    """dY/dtau = (s_b - s_a) f(Y) at the nodes ``y`` (6, n) of ``piece``."""
+    lo, hi = piece.bounds(q)
+    return (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
+
+
+def resample(
+    system: PieceSystem,
+    states: Sequence[np.ndarray],
+    q: np.ndarray,
+    p_star: float,
+    taus_new: Sequence[np.ndarray],
+) -> list[np.ndarray]:
+    """Cubic Hermite resampling of piece states onto new tau meshes (exact slopes)."""
+    return [
+        hermite_resample(piece.tau, y, tau, piece_slopes(piece, y, q, p_star))
+        for piece, y, tau in zip(system.pieces, states, taus_new, strict=True)
+    ]
+
+
+DENSE_SUB = 8  # samples per mesh interval of :func:`dense_piece` (even: Simpson pairs)
+
+
+def dense_piece(
+    piece: Piece, y: np.ndarray, q: np.ndarray, p_star: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """(s, states) on the Hermite interpolant, :data:`DENSE_SUB` equal steps per interval."""
+    lo, hi = piece.bounds(q)
+    fine = np.linspace(0.0, 1.0, DENSE_SUB + 1)[:-1]
+    tau = np.concatenate(
+        [(piece.tau[:-1, None] + np.diff(piece.tau)[:, None] * fine).ravel(), [1.0]]
+    )
+    return lo + (hi - lo) * tau, hermite_resample(
+        piece.tau, y, tau, piece_slopes(piece, y, q, p_star)
+    )
 
 
 @dataclass
@@ -150,11 +211,9 @@ class PieceSystem:
             a, b = piece.bounds(q)
             length = b - a
             h = np.diff(piece.tau) * length
-            f = rod_rhs(y, p_star, piece.sign, piece.stiff)
-            y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - (h / 8.0) * (f[:, 1:] - f[:, :-1])
-            f_mid = rod_rhs(y_mid, p_star, piece.sign, piece.stiff)
-            simpson = f[:, :-1] + 4.0 * f_mid + f[:, 1:]
-            res.append((y[:, 1:] - y[:, :-1] - (h / 6.0) * simpson).T.ravel())
+            step = simpson_step(y, h / 8.0, h / 6.0, partial(_piece_rhs, piece, p_star))
+            f, y_mid, simpson = step.f, step.y_mid, step.simpson
+            res.append(step.residual.T.ravel())
             jn = _rod_jac(y, piece.stiff)
             jm = _rod_jac(y_mid, piece.stiff)
             hh = h[:, None, None]

@@ -19,14 +19,9 @@ from typing import Any
 
 import numpy as np
 
-from tubenet_cli.physics.contact.balance import (
-    centre_cut_load,
-    dense_piece,
-    internal_load,
-    pressure_load,
-)
+from tubenet_cli.physics.contact.balance import centre_cut_load, internal_load, pressure_load
 from tubenet_cli.physics.contact.pair import reaction
-from tubenet_cli.physics.contact.pieces import TH, T, X, Y
+from tubenet_cli.physics.contact.pieces import TH, T, X, Y, dense_piece
 from tubenet_cli.physics.contact.sites import common_point
 from tubenet_cli.physics.contact.sites_path import SitesState
 

@@ -20,6 +20,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Literal
 
 import numpy as np
 
@@ -31,7 +32,17 @@ from tubenet_cli.physics.contact.sites_opening import sites_opening
 from tubenet_cli.physics.contact.sites_path import SitesState, advance_sites, start_sites
 from tubenet_cli.physics.errors import SolverError
 
-__all__ = ["PairSide", "SitesSection", "sites_curve", "pair_onset_estimate", "PENETRATION_TOL"]
+__all__ = [
+    "PairSide",
+    "SitesSection",
+    "SiteKind",
+    "sites_curve",
+    "pair_onset_estimate",
+    "PENETRATION_TOL",
+]
+
+SiteKind = Literal["point", "arc"]
+"""A shared contact point of the two tubes, or a common arc of their rods."""
 
 PENETRATION_TOL = 1e-7  # W_A: allowed crossing of the two tubes' rods (dense Hermite check)
 
@@ -78,7 +89,7 @@ class SitesSection:
 
     p_star: float
     key: PairKey
-    kinds: tuple[str, ...]
+    kinds: tuple[SiteKind, ...]
     a: PairSide
     b: PairSide
     contact_force: float

@@ -31,7 +31,7 @@ from tubenet_cli.physics.contact.pieces import (
     PieceSolution,
     PieceSystem,
     T,
-    rod_rhs,
+    resample,
 )
 from tubenet_cli.physics.contact.sites import (
     OPPOSITE,
@@ -42,6 +42,7 @@ from tubenet_cli.physics.contact.sites import (
     sites_mesh,
     sites_system,
 )
+from tubenet_cli.physics.contact.stepping import climb, newton_in_logp
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import hermite_resample
@@ -118,15 +119,6 @@ class SitesState:
         return self.value("phi_b")
 
 
-def _resample(system: PieceSystem, states, q, p_star, taus_new):
-    out = []
-    for piece, y, tau in zip(system.pieces, states, taus_new, strict=True):
-        lo, hi = piece.bounds(q)
-        dy = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
-        out.append(hermite_resample(piece.tau, y, tau, dy))
-    return out
-
-
 def _valid(layout: Layout, q: np.ndarray) -> bool:
     for k, site in enumerate(layout.sites):
         j = layout.q0(k)
@@ -152,7 +144,7 @@ def solve_sites_at(old: SitesState, p_star: float, torque: float, guess=None) ->
     if not _valid(layout, q):
         raise PieceFailure("contact left the rods")
     taus = sites_mesh(layout, q, p_star, old.refine)
-    states = _resample(src, states, q, p_star, taus)
+    states = resample(src, states, q, p_star, taus)
     system = sites_system(taus, layout)
     sol = system.solve(system.pack(states, q), p_star, torque)
     return SitesState(p_star, layout, old.refine, system, sol, torque)
@@ -160,12 +152,13 @@ def solve_sites_at(old: SitesState, p_star: float, torque: float, guess=None) ->
 
 def to_arc(prev: SitesState, k: int) -> SitesState:
     """Point k -> common arc where gap<k> = 0, by Newton in ln P* from ``prev`` (exact there)."""
-    state = prev
-    for _ in range(10):
-        g, dg = state.value(f"gap{k}"), state.value(f"gap{k}", "logp")
-        if abs(g) < 1e-11:
-            break
-        state = solve_sites_at(state, state.p_star * math.exp(-g / dg), state.torque)
+    state = newton_in_logp(
+        prev,
+        lambda st: (st.value(f"gap{k}"), st.value(f"gap{k}", "logp")),
+        _at_p_star,
+        iterations=10,
+        value_tol=1e-11,
+    )
     layout, st, q = state.layout, state.sol.states, state.sol.q
     site, key, j = layout.sites[k], layout.key, layout.q0(k)
     first_a = layout.indices("a", site.rod_a)[0]
@@ -231,12 +224,13 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
         states.append(y[6 * rod : 6 * rod + 6])
     try:
         sol = system.solve(system.pack(states, q), p_guess)
-        state = SitesState(p_guess, layout, refine, system, sol)
-        for _ in range(10):  # Newton in ln P* on F = 0 at the first site
-            dlog = -state.value("force0") / state.value("force0", "logp")
-            if abs(dlog) < 1e-12:
-                break
-            state = solve_sites_at(state, state.p_star * math.exp(dlog), 0.0)
+        state = newton_in_logp(  # on F = 0 at the first site
+            SitesState(p_guess, layout, refine, system, sol),
+            lambda st: (st.value("force0"), st.value("force0", "logp")),
+            _at_p_star,
+            iterations=10,
+            step_tol=1e-12,
+        )
     except PieceFailure as exc:
         raise SolverError(
             p_guess, key.ratio_a, f"site contact onset not converged ({exc})"
@@ -244,34 +238,47 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
     return state
 
 
+def _at_p_star(state: SitesState, p_star: float) -> SitesState:
+    return solve_sites_at(state, p_star, state.torque)
+
+
+def _corrected(state: SitesState, p_new: float, dlog: float) -> SitesState:
+    """The next state of :func:`advance_sites` (a point turns into an arc where its gap
+    crosses 0)."""
+    new = solve_sites_at(state, p_new, state.torque)
+    for name in ("phi_a", "phi_b"):
+        pred = state.value(name) + dlog * state.value(name, "logp")
+        if abs(new.value(name) - pred) > 0.02:
+            raise PieceFailure("junction angle far from prediction")
+    for k, site in enumerate(new.layout.sites):
+        if not site.arc and new.value(f"gap{k}") > 0.0:
+            new = to_arc(state, k)
+            break
+        if site.arc and new.value(f"length{k}") < 0.0:
+            raise PieceFailure("arc length negative")
+    return new
+
+
 def advance_sites(state: SitesState, target: float) -> SitesState:
     """Continue in ln P*_A from ``state`` (M* fixed) up to ``target``; a point turns into an
     arc where its gap<k> crosses 0 (Newton to that P*, where the zero-length arc is exact)."""
-    step = _STEP_INIT
-    while state.p_star < target * (1 - 1e-13):
-        dlog = min(step, math.log(target / state.p_star))
-        p_new = target if dlog >= math.log(target / state.p_star) else state.p_star * math.exp(dlog)
-        try:
-            new = solve_sites_at(state, p_new, state.torque)
-            for name in ("phi_a", "phi_b"):
-                pred = state.value(name) + dlog * state.value(name, "logp")
-                if abs(new.value(name) - pred) > 0.02:
-                    raise PieceFailure("junction angle far from prediction")
-            for k, site in enumerate(new.layout.sites):
-                if not site.arc and new.value(f"gap{k}") > 0.0:
-                    new = to_arc(state, k)
-                    break
-                if site.arc and new.value(f"length{k}") < 0.0:
-                    raise PieceFailure("arc length negative")
-        except PieceFailure as exc:
-            step *= 0.5
-            if step < _STEP_MIN:
-                raise SolverError(target, state.key.ratio_a,
-                                  f"site contact stalled at P*_A = {state.p_star:.6g} ({exc})") from exc  # fmt: skip
-            continue
+
+    def stalled(st: SitesState, exc: PieceFailure) -> SolverError:
+        message = f"site contact stalled at P*_A = {st.p_star:.6g} ({exc})"
+        return SolverError(target, st.key.ratio_a, message)
+
+    def accept(new: SitesState) -> None:
         why = new.contact_ok()
         if why is not None:
-            raise SolverError(target, state.key.ratio_a, f"{why}: configuration not modelled")
-        state = new
-        step = min(step * 1.5, _STEP_MAX) if state.sol.iterations <= 3 else step * 0.8
-    return state
+            raise SolverError(target, new.key.ratio_a, f"{why}: configuration not modelled")
+
+    return climb(
+        state,
+        target,
+        _corrected,
+        step=_STEP_INIT,
+        step_max=_STEP_MAX,
+        step_min=_STEP_MIN,
+        stalled=stalled,
+        accept=accept,
+    )[0]

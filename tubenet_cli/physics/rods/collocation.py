@@ -21,8 +21,10 @@ the solution (for the contact margin).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -32,6 +34,13 @@ from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 from tubenet_cli.physics.rods.linear import linear_limit
 
 __all__ = [
+    "H_BULK",
+    "Grading",
+    "SOFT_LAYER",
+    "STIFF_LAYER",
+    "graded_nodes",
+    "simpson_step",
+    "SimpsonStep",
     "Mesh",
     "make_mesh",
     "NewtonResult",
@@ -41,9 +50,23 @@ __all__ = [
     "NewtonFailure",
 ]
 
-_H_BULK = 1.0 / 48.0  # largest interval, units of W
-_PER_LAYER = (32.0, 6.0)  # node density c/l at the junction for the layers (l-, l+)
-_DECAY = (2.0, 4.0)  # the density of a layer decays as exp(-d / (decay l)) from the junction
+H_BULK = 1.0 / 48.0  # largest interval, units of W
+
+
+@dataclass(frozen=True)
+class Grading:
+    """Node density ``per``/l exp(-d / (``decay`` l)) at distance d from a layer of size l.
+
+    Equidistributes the h^4 error of a boundary layer decaying as exp(-d/l).
+    """
+
+    per: float
+    decay: float
+
+
+SOFT_LAYER = Grading(32.0, 2.0)  # the soft rod's layer l-: dense at the junction
+STIFF_LAYER = Grading(6.0, 4.0)  # the stiff rod's layer l+: wider, sparser
+_SAMPLES = 20001  # samples of the density over [0, 1/2] (the cumulated count is interpolated)
 
 
 class NewtonFailure(RuntimeError):
@@ -78,22 +101,68 @@ def make_mesh(p_star: float, ratio: float, refine: float = 1.0) -> Mesh:
     return _mesh(layer_sizes(p_star, ratio), float(refine))
 
 
-@lru_cache(maxsize=128)
-def _mesh(layers: tuple[float, float], refine: float) -> Mesh:
-    # node density rho(d), d = 1/2 - s the distance to the junction: equidistributes the
-    # h^4 error of layers decaying as exp(-d/l)
-    d = np.linspace(0.0, 0.5, 20001)
-    rho = np.full_like(d, 1.0 / _H_BULK)
-    for layer, per, decay in zip(layers, _PER_LAYER, _DECAY, strict=True):
-        rho = np.maximum(rho, per / layer * np.exp(-d / (decay * layer)))
+def graded_nodes(
+    length: float,
+    layers: Sequence[tuple[bool, float, Grading]],
+    *,
+    samples: int,
+    refine: float,
+) -> np.ndarray:
+    """Nodes in [0, ``length``] (units of W) for boundary layers ``layers`` = (at_end, l, grading).
+
+    The one mesh rule (the free mesh and the contact pieces): node density
+    rho(d) = ``refine`` max(1/H_BULK, grading.per/l exp(-dist/(grading.decay l))) over
+    the layers, dist the distance from the layer's end (``length`` if ``at_end``, else 0);
+    n = max(ceil(integral of rho), 8) intervals, each holding the same share of the
+    integral (evaluated on ``samples`` points by the trapezoid rule).
+    """
+    d = np.linspace(0.0, length, samples)
+    rho = np.full_like(d, 1.0 / H_BULK)
+    for at_end, layer, grading in layers:
+        dist = length - d if at_end else d
+        rho = np.maximum(rho, grading.per / layer * np.exp(-dist / (grading.decay * layer)))
     rho *= refine
     count = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(d))])
     n_int = max(int(math.ceil(count[-1])), 8)
-    d_nodes = np.interp(np.linspace(0.0, count[-1], n_int + 1), count, d)
+    return np.asarray(np.interp(np.linspace(0.0, count[-1], n_int + 1), count, d))
+
+
+@lru_cache(maxsize=128)
+def _mesh(layers: tuple[float, float], refine: float) -> Mesh:
+    # d = 1/2 - s, the distance to the junction, where both layers sit (l- graded by the
+    # soft rule, l+ by the stiff one)
+    soft, stiff = layers
+    d_nodes = graded_nodes(
+        0.5,
+        [(False, soft, SOFT_LAYER), (False, stiff, STIFF_LAYER)],
+        samples=_SAMPLES,
+        refine=refine,
+    )
     s = np.sort(0.5 - d_nodes)
     s[0], s[-1] = 0.0, 0.5
     s.setflags(write=False)
     return Mesh(s=s, layers=layers, refine=refine)
+
+
+class SimpsonStep(NamedTuple):
+    """One Hermite-Simpson step over every mesh interval (module docstring)."""
+
+    residual: np.ndarray  # R_i = y_i+1 - y_i - h/6 (f_i + 4 f(y_m) + f_i+1), shape (m, n - 1)
+    y_mid: np.ndarray  # y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
+    f: np.ndarray  # f at the nodes, (m, n)
+    simpson: np.ndarray  # f_i + 4 f(y_m) + f_i+1
+
+
+def simpson_step(
+    y: np.ndarray, h8: np.ndarray, h6: np.ndarray, rhs: Callable[[np.ndarray], np.ndarray]
+) -> SimpsonStep:
+    """The collocation equations of nodal states ``y`` (m, n) for dy/ds = ``rhs(y)``, with
+    ``h8``, ``h6`` = h/8, h/6 of the intervals: the one place the scheme is coded (the free
+    solver here and the contact pieces)."""
+    f = rhs(y)
+    y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - h8 * (f[:, 1:] - f[:, :-1])
+    simpson = f[:, :-1] + 4.0 * rhs(y_mid) + f[:, 1:]
+    return SimpsonStep(y[:, 1:] - y[:, :-1] - h6 * simpson, y_mid, f, simpson)
 
 
 def _residual_parts(y, p_star, ratio, torque, steps):
@@ -102,12 +171,9 @@ def _residual_parts(y, p_star, ratio, torque, steps):
     ``steps`` = (h/8, h/6) of the mesh intervals.
     """
     h8, h6 = steps
-    f = eq.rhs(y, p_star, ratio)
-    y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - h8 * (f[:, 1:] - f[:, :-1])
-    f_mid = eq.rhs(y_mid, p_star, ratio)
-    res_int = y[:, 1:] - y[:, :-1] - h6 * (f[:, :-1] + 4.0 * f_mid + f[:, 1:])
+    step = simpson_step(y, h8, h6, lambda z: eq.rhs(z, p_star, ratio))
     left, right = eq.bc_left(y[:, 0]), eq.bc_right(y[:, -1], ratio, torque)
-    return res_int, left, right, y_mid, f
+    return step.residual, left, right, step.y_mid, step.f
 
 
 def residual(s, y, p_star, ratio, torque=0.0, h=None):

@@ -60,9 +60,11 @@ __all__ = [
     "N_LEFT",
     "N_RIGHT",
     "TORQUE_ROW",
+    "rod_rhs",
     "rhs",
     "rhs_jac",
     "ROD_JAC_ENTRIES",
+    "rod_jac_entries",
     "rod_jac_values",
     "rhs_dp",
     "bc_left",
@@ -82,11 +84,46 @@ N_RIGHT = N_STATE - N_LEFT  # junction conditions at s* = 1/2 (bc_right): 12 ODE
 TORQUE_ROW = 4  # row of the torque balance within bc_right
 
 
+def rod_rhs(
+    rod: np.ndarray,
+    load: float | np.ndarray,
+    stiff: float | np.ndarray,
+    *,
+    shortening: bool = True,
+    out: np.ndarray | None = None,
+) -> np.ndarray:
+    """dY/ds* of rod states Y = [theta, kappa, N, T, x or u, y], shape (6, ...) (Supp. C,
+    eqs. (kirchhoff +/-)): the one place the rod equations are coded.
+
+    ``load`` is the pressure term of the normal-force balance (+P* on the stiff rod, -P*
+    on the soft one; the pair pieces scale it) and ``stiff`` = B+/B of the rod (1 or r);
+    both may be arrays that broadcast against one component (several rods at once).
+    ``shortening``: component 4 is u = x - s* (du/ds = cos theta - 1, this module's
+    internal state) or x itself (dx/ds = cos theta, the contact pieces of
+    :mod:`tubenet_cli.physics.contact.pieces`).
+    """
+    out = np.empty_like(rod) if out is None else out
+    th, ka, nn, tt = rod[0], rod[1], rod[2], rod[3]
+    out[0] = ka  # dtheta/ds = kappa
+    np.multiply(tt, -stiff, out=out[1])  # dkappa/ds = -(B+/B) T   (torque balance)
+    np.multiply(tt, ka, out=out[2])  # dN/ds = T kappa     (tangential force)
+    np.subtract(load, nn * ka, out=out[3])  # dT/ds = +-P* - N kappa (normal force)
+    if shortening:
+        half = np.sin(
+            0.5 * th
+        )  # d(x - s)/ds = cos theta - 1 = -2 sin^2(theta/2) (exact x2 scaling)
+        np.multiply(half, -2.0 * half, out=out[4])
+    else:
+        np.cos(th, out=out[4])  # dx/ds = cos theta
+    np.sin(th, out=out[5])  # dy/ds = sin theta
+    return out
+
+
 def rhs(y: np.ndarray, p_star: float, ratio: float) -> np.ndarray:
     """dy/ds* for states ``y`` of shape (12, ...) (Supp. C, eqs. (kirchhoff +/-)).
 
-    Both rods at once, ``y`` seen as (rod, 6, ...): the stiff rod carries +P* and
-    the stiffness factor 1, the soft rod -P* and r.
+    Both rods at once (:func:`rod_rhs` on y seen as (6, rod, ...)): the stiff rod
+    carries +P* and the stiffness factor 1, the soft rod -P* and r.
     """
     y = np.asarray(y)
     shape = y.shape
@@ -94,17 +131,13 @@ def rhs(y: np.ndarray, p_star: float, ratio: float) -> np.ndarray:
         return rhs(y.reshape(N_STATE, 1), p_star, ratio)[:, 0]
     rods = y.reshape((2, 6) + shape[1:])
     out = np.empty_like(rods)
-    th, ka, nn, tt = rods[:, 0], rods[:, 1], rods[:, 2], rods[:, 3]
-    out[:, 0] = ka  # dtheta/ds = kappa
-    np.negative(tt[0], out=out[0, 1])  # dkappa/ds = -(B+/B) T   (torque balance)
-    np.multiply(tt[1], -ratio, out=out[1, 1])
-    np.multiply(tt, ka, out=out[:, 2])  # dN/ds = T kappa     (tangential force)
-    n_ka = nn * ka
-    np.subtract(p_star, n_ka[0], out=out[0, 3])  # dT/ds = +-P* - N kappa (normal force)
-    np.subtract(-p_star, n_ka[1], out=out[1, 3])
-    half = np.sin(0.5 * th)  # d(x - s)/ds = cos theta - 1 = -2 sin^2(theta/2) (exact x2 scaling)
-    np.multiply(half, -2.0 * half, out=out[:, 4])
-    np.sin(th, out=out[:, 5])  # dy/ds = sin theta
+    column = (2,) + (1,) * (len(shape) - 1)
+    rod_rhs(
+        np.moveaxis(rods, 0, 1),
+        np.array([p_star, -p_star]).reshape(column),
+        np.array([1.0, ratio]).reshape(column),
+        out=np.moveaxis(out, 0, 1),
+    )
     return out.reshape(shape)
 
 
@@ -112,24 +145,29 @@ ROD_JAC_ENTRIES = ((0, 1), (1, 3), (2, 1), (2, 3), (3, 1), (3, 2), (4, 0), (5, 0
 """Nonzero entries (row, col) of one rod's 6 x 6 block of d(rhs)/dy (the rods decouple)."""
 
 
-def rod_jac_values(y: np.ndarray, ratio: float) -> np.ndarray:
-    """Values of :data:`ROD_JAC_ENTRIES`, shape (8, 2 rods, n), for states of shape (12, n).
+def rod_jac_entries(rod: np.ndarray, stiff: float | np.ndarray) -> np.ndarray:
+    """Values of :data:`ROD_JAC_ENTRIES` for rod states of shape (6, ...): shape (8, ...).
 
-    In entry order: 1, -stiff, T, kappa, -N, -kappa, -sin theta, cos theta (stiff = 1
-    for the stiff rod, r for the soft one).
+    In entry order: 1, -stiff, T, kappa, -N, -kappa, -sin theta, cos theta (``stiff`` as
+    in :func:`rod_rhs`; the same for both forms of component 4).
     """
-    rods = np.reshape(y, (2, 6, -1))
-    th = rods[:, 0]
+    th = rod[0]
     out = np.empty((8,) + th.shape)
     out[0] = 1.0
-    out[1] = np.array([[-1.0], [-float(ratio)]])
-    out[2] = rods[:, 3]
-    out[3] = rods[:, 1]
-    out[4] = -rods[:, 2]
-    out[5] = -rods[:, 1]
+    out[1] = -np.asarray(stiff, dtype=float)
+    out[2] = rod[3]
+    out[3] = rod[1]
+    out[4] = -rod[2]
+    out[5] = -rod[1]
     out[6] = -np.sin(th)
     out[7] = np.cos(th)
     return out
+
+
+def rod_jac_values(y: np.ndarray, ratio: float) -> np.ndarray:
+    """:func:`rod_jac_entries` of both rods, shape (8, 2 rods, n), for states of shape (12, n)."""
+    rods = np.moveaxis(np.reshape(y, (2, 6, -1)), 0, 1)
+    return rod_jac_entries(rods, np.array([[1.0], [float(ratio)]]))
 
 
 def rhs_jac(y: np.ndarray, ratio: float) -> np.ndarray:

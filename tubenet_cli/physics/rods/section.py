@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -34,6 +35,8 @@ __all__ = [
     "CrossSection",
     "SectionProfile",
     "regime",
+    "Regime",
+    "Source",
     "STRING_PRESSURE",
     "from_solution",
     "seam_coordinates",
@@ -41,8 +44,13 @@ __all__ = [
 
 STRING_PRESSURE = 100.0 * math.pi  # P W^3 / B above which a rod is a string (l < W/10)
 
+Regime = Literal["rod-rod", "rod-string", "string-string"]
+"""Which rods act as strings (criterion in the module docstring)."""
+Source = Literal["table", "direct"]
+"""Where a section's values come from: a shipped table, or a direct solve."""
 
-def regime(p_star: float, ratio: float) -> str:
+
+def regime(p_star: float, ratio: float) -> Regime:
     """ "rod-rod", "rod-string" or "string-string" (criterion in the module docstring)."""
     stiff_string = p_star > STRING_PRESSURE
     soft_string = ratio * p_star > STRING_PRESSURE
@@ -112,9 +120,9 @@ class CrossSection:
     kappa0: float
     stiffness: float
     contact_margin: float
-    regime: str
+    regime: Regime
     profile: SectionProfile | None
-    source: str
+    source: Source
     residual: float = math.nan
     nodes: int = 0
     steps: int = 0

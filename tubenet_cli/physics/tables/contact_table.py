@@ -156,9 +156,7 @@ def interpolate(stack: np.ndarray, where: Stencil) -> np.ndarray:
     return np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
 
 
-def query(
-    p_star: float, ratio: float, seam_ratio: float, onset: Onset
-) -> dict[str, float] | None:
+def query(p_star: float, ratio: float, seam_ratio: float, onset: Onset) -> dict[str, float] | None:
     """Interpolated contact branch at (P*, r, e/W); None when the table cannot answer.
 
     ``onset``: the free model's ln P*_on(r, e/W) (:func:`stencil`). Returns the fields of
