@@ -61,7 +61,19 @@ from typing import Any, Literal, get_args
 
 import numpy as np
 
-from tubenet_cli.physics.contact.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y
+from tubenet_cli.physics.contact.pieces import (
+    JUNCTION,
+    KA,
+    MID,
+    TH,
+    N,
+    Piece,
+    PieceSystem,
+    T,
+    Unknown,
+    X,
+    Y,
+)
 from tubenet_cli.physics.rods.section import seam_coordinates
 
 __all__ = [
@@ -127,7 +139,7 @@ def free_system(taus: tuple[np.ndarray, np.ndarray], ratio: float) -> PieceSyste
         (p0, p1), (m0, m1) = ends
         return _left(p0, m0) + _junction(p1, m1, 0.0, ratio, torque)
 
-    pieces = [Piece(1.0, 1.0, 0.0, 0.5, taus[0]), Piece(-1.0, ratio, 0.0, 0.5, taus[1])]
+    pieces = [Piece(1.0, 1.0, MID, JUNCTION, taus[0]), Piece(-1.0, ratio, MID, JUNCTION, taus[1])]
     return PieceSystem(pieces, 0, bc)
 
 
@@ -144,9 +156,9 @@ def point_system(taus, ratio: float, a: float) -> PieceSystem:
         return _left(p0, m0) + junction + interface + contact
 
     pieces = [
-        Piece(1.0, 1.0, 0.0, 0.5, taus[0]),
-        Piece(-1.0, ratio, 0.0, 0, taus[1]),
-        Piece(-1.0, ratio, 0, 0.5, taus[2]),
+        Piece(1.0, 1.0, MID, JUNCTION, taus[0]),
+        Piece(-1.0, ratio, MID, Unknown(0), taus[1]),
+        Piece(-1.0, ratio, Unknown(0), JUNCTION, taus[2]),
     ]
     return PieceSystem(pieces, 2, bc)
 
@@ -191,9 +203,9 @@ def segment_system(taus, ratio: float, a: float) -> PieceSystem:
         return _left(p0, m0) + _junction(p1, m1, force, ratio, torque, moment) + at_s1 + at_s2
 
     pieces = [
-        Piece(1.0, 1.0, 0.0, 0.5, taus[0]),
-        Piece(-1.0, ratio, 0.0, 0, taus[1]),
-        Piece(-1.0, ratio, 1, 0.5, taus[2]),
+        Piece(1.0, 1.0, MID, JUNCTION, taus[0]),
+        Piece(-1.0, ratio, MID, Unknown(0), taus[1]),
+        Piece(-1.0, ratio, Unknown(1), JUNCTION, taus[2]),
     ]
     return PieceSystem(pieces, 3, bc)
 

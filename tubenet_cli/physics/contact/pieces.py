@@ -40,6 +40,11 @@ from tubenet_cli.physics.rods.collocation import (
 
 __all__ = [
     "Piece",
+    "Fixed",
+    "Unknown",
+    "End",
+    "MID",
+    "JUNCTION",
     "PieceSystem",
     "PieceSolution",
     "rod_rhs",
@@ -96,19 +101,42 @@ def tau_mesh(length: float, layers: Sequence[tuple[int, float]], refine: float =
 
 
 @dataclass(frozen=True)
+class Fixed:
+    """A piece end at a fixed arc length s (units of W): the mid cut 0, the junction 1/2."""
+
+    position: float
+
+
+@dataclass(frozen=True)
+class Unknown:
+    """A piece end whose arc length is the parameter q[index] (a contact point, a segment end)."""
+
+    index: int
+
+
+End = Fixed | Unknown
+
+MID, JUNCTION = Fixed(0.0), Fixed(0.5)
+
+
+def _at(end: End, q: np.ndarray) -> float:
+    return float(q[end.index]) if isinstance(end, Unknown) else end.position
+
+
+@dataclass(frozen=True)
 class Piece:
-    """One piece of rod: ``sign``/``stiff`` of its rod, ends as constants or parameter indices."""
+    """One piece of rod: ``sign``/``stiff`` of its rod (the load factor of P* and B+/B), its
+    ends, its tau mesh."""
 
     sign: float
     stiff: float
-    start: float | int  # float: fixed s; int: index into the parameters q
-    end: float | int
+    start: End
+    end: End
     tau: np.ndarray
 
     def bounds(self, q: np.ndarray) -> tuple[float, float]:
-        a = q[self.start] if isinstance(self.start, int) else self.start
-        b = q[self.end] if isinstance(self.end, int) else self.end
-        return float(a), float(b)
+        """(s_a, s_b) of the piece for the parameters ``q``."""
+        return _at(self.start, q), _at(self.end, q)
 
 
 def _piece_rhs(piece: Piece, p_star: float, y: np.ndarray) -> np.ndarray:
@@ -237,9 +265,9 @@ class PieceSystem:
             dym = -(dtau / 8.0) * (f[:, 1:] - f[:, :-1])
             dlen = -(dtau / 6.0) * simpson - (2 * h / 3.0) * np.einsum("nij,jn->in", jm, dym)
             for end, sgn in ((piece.end, 1.0), (piece.start, -1.0)):
-                if isinstance(end, int):
+                if isinstance(end, Unknown):
                     rows.append(row0 + np.arange(6 * n_int))
-                    cols.append(np.full(6 * n_int, self.offsets[-1] + end))
+                    cols.append(np.full(6 * n_int, self.offsets[-1] + end.index))
                     vals.append(sgn * dlen.T.ravel())
             fp = np.zeros(6)
             fp[T] = piece.sign

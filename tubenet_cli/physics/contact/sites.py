@@ -52,7 +52,20 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from tubenet_cli.physics.contact.pair import COMP_TAU, PairKey, _junction, _mid, reaction
-from tubenet_cli.physics.contact.pieces import KA, TH, N, Piece, PieceSystem, T, X, Y, tau_mesh
+from tubenet_cli.physics.contact.pieces import (
+    JUNCTION,
+    KA,
+    MID,
+    TH,
+    N,
+    Piece,
+    PieceSystem,
+    T,
+    Unknown,
+    X,
+    Y,
+    tau_mesh,
+)
 from tubenet_cli.physics.rods.collocation import layer_sizes
 from tubenet_cli.physics.rods.section import seam_coordinates
 
@@ -159,19 +172,22 @@ def _pieces(layout: Layout, taus) -> list[Piece]:
             sign, stiff = (scale, 1.0) if rod == 0 else (-scale, ratio)
             k = layout.split(tube, rod)
             if k is None:
-                out.append(Piece(sign, stiff, 0.0, 0.5, next(it)))
+                out.append(Piece(sign, stiff, MID, JUNCTION, next(it)))
                 continue
             j, site = layout.q0(k), layout.sites[k]
             if not site.arc:
-                j += 0 if tube == "a" else 1
-                out += [Piece(sign, stiff, 0.0, j, next(it)), Piece(sign, stiff, j, 0.5, next(it))]
+                at = Unknown(j if tube == "a" else j + 1)
+                out += [
+                    Piece(sign, stiff, MID, at, next(it)),
+                    Piece(sign, stiff, at, JUNCTION, next(it)),
+                ]
             elif tube == "a":
-                out += [Piece(sign, stiff, 0.0, j, next(it)),
-                        Piece(0.0, layout.stiff_comp(site), j, j + 1, next(it)),
-                        Piece(sign, stiff, j + 1, 0.5, next(it))]  # fmt: skip
+                out += [Piece(sign, stiff, MID, Unknown(j), next(it)),
+                        Piece(0.0, layout.stiff_comp(site), Unknown(j), Unknown(j + 1), next(it)),
+                        Piece(sign, stiff, Unknown(j + 1), JUNCTION, next(it))]  # fmt: skip
             else:
-                out += [Piece(sign, stiff, 0.0, j + 2, next(it)),
-                        Piece(sign, stiff, j + 3, 0.5, next(it))]  # fmt: skip
+                out += [Piece(sign, stiff, MID, Unknown(j + 2), next(it)),
+                        Piece(sign, stiff, Unknown(j + 3), JUNCTION, next(it))]  # fmt: skip
     return out
 
 
