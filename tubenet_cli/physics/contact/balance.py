@@ -35,7 +35,9 @@ The primitives (:func:`.pieces.dense_piece`, :func:`pressure_load`, :func:`inter
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -61,11 +63,11 @@ class HalfSectionBalance:
     loads: dict[str, np.ndarray]
 
 
-def _moment(arm_x, arm_y, fx, fy):
+def _moment(arm_x: Any, arm_y: Any, fx: Any, fy: Any) -> Any:
     return arm_x * fy - arm_y * fx
 
 
-def pressure_load(s: np.ndarray, y: np.ndarray, density: float, junction) -> np.ndarray:
+def pressure_load(s: np.ndarray, y: np.ndarray, density: float, junction: np.ndarray) -> np.ndarray:
     """(F_x, F_y, M about ``junction``) of the normal load ``density`` * n along (s, y).
 
     Composite Simpson over consecutive pairs of steps of :func:`.pieces.dense_piece`'s samples.
@@ -73,7 +75,10 @@ def pressure_load(s: np.ndarray, y: np.ndarray, density: float, junction) -> np.
     fx, fy = -density * np.sin(y[TH]), density * np.cos(y[TH])
     values = np.vstack([fx, fy, _moment(y[X] - junction[0], y[Y] - junction[1], fx, fy)])
     h = np.diff(s)[::2]
-    return np.sum(h / 3.0 * (values[:, :-2:2] + 4.0 * values[:, 1:-1:2] + values[:, 2::2]), axis=1)
+    total: np.ndarray = np.sum(
+        h / 3.0 * (values[:, :-2:2] + 4.0 * values[:, 1:-1:2] + values[:, 2::2]), axis=1
+    )
+    return total
 
 
 def internal_load(y: np.ndarray, stiff: float) -> np.ndarray:
@@ -82,7 +87,9 @@ def internal_load(y: np.ndarray, stiff: float) -> np.ndarray:
     return np.array([y[N] * c - y[T] * s, y[N] * s + y[T] * c, y[KA] / stiff])
 
 
-def point_load(force, at, junction) -> np.ndarray:
+def point_load(
+    force: np.ndarray | Sequence[Any], at: np.ndarray, junction: np.ndarray
+) -> np.ndarray:
     """(F_x, F_y, M about ``junction``) of the force ``force`` applied at ``at``."""
     return np.array([force[0], force[1], _moment(at[0] - junction[0], at[1] - junction[1], *force)])
 
@@ -91,7 +98,9 @@ def _at(y: np.ndarray) -> np.ndarray:
     return np.array([y[X], y[Y]])
 
 
-def centre_cut_load(plus0, minus0, ratio: float, p_star: float, junction):
+def centre_cut_load(
+    plus0: np.ndarray, minus0: np.ndarray, ratio: float, p_star: float, junction: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """(rods, passed on): the centre cut's load on the half section from the rods'
     mid-point states, and the net load (rods and gas) it passes on across the cut."""
     rods = np.zeros(3)

@@ -66,6 +66,7 @@ from tubenet_cli.physics.contact.pieces import (
     KA,
     MID,
     TH,
+    Ends,
     N,
     Piece,
     PieceSystem,
@@ -95,12 +96,14 @@ ContactKind = Literal["point", "segment"]
 CONTACT_KINDS: tuple[ContactKind, ...] = get_args(ContactKind)
 
 
-def _left(p0, m0):
+def _left(p0: np.ndarray, m0: np.ndarray) -> list[Any]:
     """Supp. C midpoint BCs, with x-(0) = 0 for T+ + T- = 0 (module docstring)."""
     return [p0[TH], p0[T], p0[X], p0[Y], m0[TH], m0[T], m0[X]]
 
 
-def _junction(p1, m1, force, ratio, torque, wall_moment=0.0):
+def _junction(
+    p1: np.ndarray, m1: np.ndarray, force: Any, ratio: float, torque: Any, wall_moment: Any = 0.0
+) -> list[Any]:
     """Junction BCs: same tangent and position, N+ + N- = F_c, ka+ + ka-/r = M* + M_wall.
 
     Supp. C junction BCs with the seam force and the point torque M* of Supp. F;
@@ -115,17 +118,23 @@ def _junction(p1, m1, force, ratio, torque, wall_moment=0.0):
     ]
 
 
-def _seam_u(point, p1, a):
+def _seam_u(point: np.ndarray, p1: np.ndarray, a: float) -> Any:
     """u - a of ``point`` in the seam frame of the junction state ``p1``."""
     return seam_coordinates(point[X], point[Y], p1[X], p1[Y], p1[TH])[0] - a
 
 
-def wall_distance(point, p1):
+def wall_distance(point: np.ndarray, p1: np.ndarray) -> Any:
     """t = -v: distance of ``point`` from the junction ``p1`` along the wall (sin phi, -cos phi)."""
     return -seam_coordinates(point[X], point[Y], p1[X], p1[Y], p1[TH])[1]
 
 
-def wall_moment(forces, distances, p_star=0.0, t1=0.0, t2=0.0):
+def wall_moment(
+    forces: Sequence[Any],
+    distances: Sequence[Any],
+    p_star: Any = 0.0,
+    t1: Any = 0.0,
+    t2: Any = 0.0,
+) -> Any:
     """M_wall = sum F_i t_i + P* (t2^2 - t1^2)/2 (module docstring; units B+/W)."""
     return sum(f * t for f, t in zip(forces, distances, strict=True)) + 0.5 * p_star * (
         t2 * t2 - t1 * t1
@@ -135,7 +144,7 @@ def wall_moment(forces, distances, p_star=0.0, t1=0.0, t2=0.0):
 def free_system(taus: tuple[np.ndarray, np.ndarray], ratio: float) -> PieceSystem:
     """The contact-free problem on pieces (rod+, rod-), for checks against :mod:`.collocation`."""
 
-    def bc(ends, q, p_star, torque):
+    def bc(ends: Ends, q: np.ndarray, p_star: Any, torque: Any) -> list[Any]:
         (p0, p1), (m0, m1) = ends
         return _left(p0, m0) + _junction(p1, m1, 0.0, ratio, torque)
 
@@ -143,10 +152,10 @@ def free_system(taus: tuple[np.ndarray, np.ndarray], ratio: float) -> PieceSyste
     return PieceSystem(pieces, 0, bc)
 
 
-def point_system(taus, ratio: float, a: float) -> PieceSystem:
+def point_system(taus: Sequence[np.ndarray], ratio: float, a: float) -> PieceSystem:
     """Pieces rod+ [0, 1/2], rod- [0, s_c], rod- [s_c, 1/2]; parameters q = (s_c, F_c)."""
 
-    def bc(ends, q, p_star, torque):
+    def bc(ends: Ends, q: np.ndarray, p_star: Any, torque: Any) -> list[Any]:
         (p0, p1), (m0, mc), (mc2, m1) = ends
         force = q[1]
         interface = [mc2[k] - mc[k] for k in (TH, KA, N, X, Y)] + [mc2[T] - mc[T] - force]
@@ -178,10 +187,10 @@ def contact_force(kind: ContactKind, q: np.ndarray, t_before: float, p_star: flo
     return float(segment_force(-t_before, q[2], p_star, q[1] - q[0]))
 
 
-def segment_system(taus, ratio: float, a: float) -> PieceSystem:
+def segment_system(taus: Sequence[np.ndarray], ratio: float, a: float) -> PieceSystem:
     """Pieces rod+ [0, 1/2], rod- [0, s1], rod- [s2, 1/2]; q = (s1, s2, F2)."""
 
-    def bc(ends, q, p_star, torque):
+    def bc(ends: Ends, q: np.ndarray, p_star: Any, torque: Any) -> list[Any]:
         (p0, p1), (m0, m_1), (m_2, m1) = ends
         s1, s2, f2 = q[0], q[1], q[2]
         phi = p1[TH]

@@ -32,7 +32,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from functools import lru_cache
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -124,7 +124,9 @@ def _dense(state: cp.PathState) -> list[np.ndarray]:
     ]
 
 
-def _from_state(state: cp.PathState, free: CrossSection, onset: float, opened: Opening | None):
+def _from_state(
+    state: cp.PathState, free: CrossSection, onset: float, opened: Opening | None
+) -> ContactSection:
     dense = _dense(state)
     plus, m1, m2 = state.sol.states
     seen = cp.observables(state)
@@ -267,7 +269,12 @@ def opening_angles(
     ]
 
 
-def _from_table(p_stars, ratio, seam_ratio, free) -> list[ContactSection] | None:
+def _from_table(
+    p_stars: Sequence[float] | np.ndarray,
+    ratio: float,
+    seam_ratio: float,
+    free: Sequence[CrossSection] | None,
+) -> list[ContactSection] | None:
     """All points from :mod:`.contact_table`, or None if it cannot answer one of them."""
     from tubenet_cli.physics.contact import tabled
 
@@ -311,7 +318,9 @@ def _from_table(p_stars, ratio, seam_ratio, free) -> list[ContactSection] | None
     return out
 
 
-def contact_section(p_star: float, ratio: float, seam_ratio: float = 0.0, **kw) -> ContactSection:
+def contact_section(
+    p_star: float, ratio: float, seam_ratio: float = 0.0, **kw: Any
+) -> ContactSection:
     """One point of :func:`contact_curve`."""
     return contact_curve([p_star], ratio, seam_ratio, **kw)[0]
 

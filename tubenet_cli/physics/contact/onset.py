@@ -79,7 +79,9 @@ SUBDIVISIONS = 8
 interpolant of the profiles (as ``section._contact_margin`` does)."""
 
 
-def _dense(s: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray, sub: int):
+def _dense(
+    s: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray, sub: int
+) -> tuple[np.ndarray, np.ndarray]:
     """(x, y) of one rod on its cubic Hermite interpolant, ``sub`` points per interval.
 
     The slopes are exact: dx/ds = cos theta, dy/ds = sin theta (Supp. C), so this is the

@@ -23,12 +23,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from tubenet_cli.physics.contact import path as cp
 from tubenet_cli.physics.contact.bvp import point_system
-from tubenet_cli.physics.contact.pieces import TH, PieceFailure, PieceSystem, resample
+from tubenet_cli.physics.contact.pieces import TH, Ends, PieceFailure, PieceSystem, resample
 from tubenet_cli.physics.contact.stepping import climb
 from tubenet_cli.physics.errors import SolverError
 
@@ -46,12 +47,12 @@ class Opening:
     phi: float
 
 
-def opening_system(taus, ratio: float, a: float) -> PieceSystem:
+def opening_system(taus: Sequence[np.ndarray], ratio: float, a: float) -> PieceSystem:
     """Point-contact pieces of :func:`.point_system` with F_c = 0; q = (s_c, M*_open)."""
     point = point_system(taus, ratio, a)
 
-    def bc(ends, q, p_star, torque):
-        return point.bc(ends, (q[0], 0.0), p_star, q[1])
+    def bc(ends: Ends, q: np.ndarray, p_star: Any, torque: Any) -> list[Any]:
+        return point.bc(ends, np.array([q[0], 0.0]), p_star, q[1])
 
     return PieceSystem(point.pieces, 2, bc)
 

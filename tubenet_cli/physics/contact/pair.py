@@ -73,7 +73,9 @@ straight.) End point forces and the contact pressure follow from the states.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -120,13 +122,15 @@ class PairKey:
                        self.seam_a / self.lam)  # fmt: skip
 
 
-def _force(st):
+def _force(st: np.ndarray) -> tuple[Any, Any]:
     """Internal force N t + T n of a rod state, own frame (complex-safe)."""
     c, s = np.cos(st[TH]), np.sin(st[TH])
     return st[N] * c - st[T] * s, st[N] * s + st[T] * c
 
 
-def reaction(before, after, junction, p_star, ratio):
+def reaction(
+    before: np.ndarray, after: np.ndarray, junction: np.ndarray, p_star: Any, ratio: float
+) -> tuple[Any, Any, Any]:
     """Contact reaction on one soft rod between states ``before`` and ``after``: (Rx, Ry, m_R).
 
     R = F(s1-) - F(s2+) - P* rot90(x(s2) - x(s1)) (the gas load on the rod between,
@@ -138,7 +142,7 @@ def reaction(before, after, junction, p_star, ratio):
     rx = fb[0] - fa[0] + p_star * dy
     ry = fb[1] - fa[1] - p_star * dx
 
-    def moment(st, f):
+    def moment(st: np.ndarray, f: tuple[Any, Any]) -> tuple[Any, Any]:
         px, py = st[X] - junction[X], st[Y] - junction[Y]
         return st[KA] / ratio + px * f[1] - py * f[0], px * px + py * py
 
@@ -147,12 +151,14 @@ def reaction(before, after, junction, p_star, ratio):
     return rx, ry, hb - ha - 0.5 * p_star * (ra - rb)
 
 
-def _mid(p0, m0):
+def _mid(p0: np.ndarray, m0: np.ndarray) -> list[Any]:
     """Supp. C midpoint BCs with x-(0) = 0 for T+ + T- = 0 (:mod:`.equations`)."""
     return [p0[TH], p0[T], p0[X], p0[Y], m0[TH], m0[T], m0[X]]
 
 
-def _junction(p1, m1, ratio, torque, react):
+def _junction(
+    p1: np.ndarray, m1: np.ndarray, ratio: float, torque: Any, react: Sequence[Any]
+) -> list[Any]:
     """Junction: tangent, position; N+ + N- = -R.e_u, ka+ + ka-/r = M* - m_R (docstring)."""
     c, s = np.cos(p1[TH]), np.sin(p1[TH])
     return [

@@ -153,7 +153,9 @@ def observables(state: PathState) -> Observables:
     )
 
 
-def mesh(kind: str, q: np.ndarray, p_star: float, ratio: float, refine: float):
+def mesh(
+    kind: str, q: np.ndarray, p_star: float, ratio: float, refine: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """tau meshes of the three pieces for the contact at ``q`` (boundary layers at P*, r)."""
     lm, lp = layer_sizes(p_star, ratio)
     first = float(q[0])

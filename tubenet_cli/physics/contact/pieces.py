@@ -26,6 +26,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import partial
+from typing import Any
 
 import numpy as np
 
@@ -95,7 +96,7 @@ def tau_mesh(length: float, layers: Sequence[tuple[int, float]], refine: float =
     ``refine``).
     """
     graded = [(end == 1, layer, g) for end, layer in layers for g in CONTACT_LAYER]
-    tau = graded_nodes(length, graded, samples=_SAMPLES, refine=refine) / length
+    tau: np.ndarray = graded_nodes(length, graded, samples=_SAMPLES, refine=refine) / length
     tau[0], tau[-1] = 0.0, 1.0
     return tau
 
@@ -146,7 +147,8 @@ def _piece_rhs(piece: Piece, p_star: float, y: np.ndarray) -> np.ndarray:
 def piece_slopes(piece: Piece, y: np.ndarray, q: np.ndarray, p_star: float) -> np.ndarray:
     """dY/dtau = (s_b - s_a) f(Y) at the nodes ``y`` (6, n) of ``piece``."""
     lo, hi = piece.bounds(q)
-    return (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
+    slopes: np.ndarray = (hi - lo) * rod_rhs(y, p_star, piece.sign, piece.stiff)
+    return slopes
 
 
 def resample(
@@ -192,7 +194,10 @@ class PieceSolution:
     residual: float
 
 
-BcFunction = Callable[[list[tuple[np.ndarray, np.ndarray]], np.ndarray, complex, complex], list]
+Ends = list[tuple[np.ndarray, np.ndarray]]
+"""(first node, last node) states of every piece, in order."""
+BcFunction = Callable[[Ends, np.ndarray, Any, Any], list[Any]]
+"""bc(ends, q, P*, M*): the boundary and interface residuals, complex-safe (complex step)."""
 
 
 class PieceSystem:
@@ -215,18 +220,22 @@ class PieceSystem:
         ]
         return states, z[self.offsets[-1] :]
 
-    def _bc_vector(self, states, q, p_star, torque):
+    def _bc_vector(
+        self, states: Sequence[np.ndarray], q: np.ndarray, p_star: float, torque: float
+    ) -> np.ndarray:
         ends = [(s[:, 0], s[:, -1]) for s in states]
         flat = np.concatenate([np.concatenate([a, b]) for a, b in ends] + [q, [p_star, torque]])
         return flat
 
-    def _bc_eval(self, flat):
+    def _bc_eval(self, flat: np.ndarray) -> np.ndarray:
         n_p = len(self.pieces)
         ends = [(flat[12 * k : 12 * k + 6], flat[12 * k + 6 : 12 * k + 12]) for k in range(n_p)]
         q = flat[12 * n_p : 12 * n_p + self.n_params]
         return np.array(self.bc(ends, q, flat[-2], flat[-1]))
 
-    def assemble(self, z: np.ndarray, p_star: float, torque: float):
+    def assemble(
+        self, z: np.ndarray, p_star: float, torque: float
+    ) -> tuple[np.ndarray, Any, np.ndarray, np.ndarray]:
         """Residual, sparse Jacobian, dR/dP* and dR/dM* at ``z``."""
         from scipy.sparse import csc_matrix  # here: importing scipy.sparse costs 0.15-0.3 s
 

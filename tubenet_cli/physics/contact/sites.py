@@ -47,7 +47,9 @@ lengths 1: 22. The reactions follow from each rod's own jumps, gas sign omega.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import Any, Literal, get_args
 
 import numpy as np
 
@@ -57,6 +59,7 @@ from tubenet_cli.physics.contact.pieces import (
     KA,
     MID,
     TH,
+    Ends,
     N,
     Piece,
     PieceSystem,
@@ -69,7 +72,21 @@ from tubenet_cli.physics.contact.pieces import (
 from tubenet_cli.physics.rods.collocation import layer_sizes
 from tubenet_cli.physics.rods.section import seam_coordinates
 
-__all__ = ["Site", "Layout", "sites_system", "common_point", "gap_kappa", "sites_mesh", "OPPOSITE"]
+__all__ = [
+    "Tube",
+    "TUBES",
+    "Site",
+    "Layout",
+    "sites_system",
+    "common_point",
+    "gap_kappa",
+    "sites_mesh",
+    "OPPOSITE",
+]
+
+Tube = Literal["a", "b"]
+"""Tube A (its units and seam frame are the pair's, :class:`.pair.PairKey`) or tube B."""
+TUBES: tuple[Tube, ...] = get_args(Tube)
 
 OPPOSITE = ((1, 0), (0, 1))  # candidate sites of opposite faces: upper (soft A), lower (soft B)
 
@@ -96,29 +113,30 @@ class Layout:
     orient: int  # +1 rotation (opposite faces), -1 reflection (same side)
     sites: tuple[Site, ...]
 
-    def split(self, tube: str, rod: int) -> int | None:
+    def split(self, tube: Tube, rod: int) -> int | None:
         for k, site in enumerate(self.sites):
             if (site.rod_a if tube == "a" else site.rod_b) == rod:
                 return k
         return None
 
-    def count(self, tube: str, rod: int) -> int:
+    def count(self, tube: Tube, rod: int) -> int:
         k = self.split(tube, rod)
         return 1 if k is None else (3 if tube == "a" and self.sites[k].arc else 2)
 
-    def indices(self, tube: str, rod: int) -> list[int]:
+    def indices(self, tube: Tube, rod: int) -> list[int]:
         start = 0
-        for t, r in (("a", 0), ("a", 1), ("b", 0), ("b", 1)):
-            if (t, r) == (tube, rod):
-                return list(range(start, start + self.count(t, r)))
-            start += self.count(t, r)
+        for t in TUBES:
+            for r in (0, 1):
+                if (t, r) == (tube, rod):
+                    return list(range(start, start + self.count(t, r)))
+                start += self.count(t, r)
         raise ValueError(tube)
 
     def q0(self, k: int) -> int:
         """Index of site k's first parameter: (s_A, s_B, F) or (s1A, s2A, s1B, s2B)."""
         return sum(site.n_params for site in self.sites[:k])
 
-    def tube(self, tube: str):
+    def tube(self, tube: Tube) -> tuple[float, float, float, float]:
         """(P* factor, r, torque factor M*/M*_A, force unit factor) of a tube, in A's terms.
 
         One physical seam moment: in the common frame its couples on A and B are opposite;
@@ -146,7 +164,9 @@ class Layout:
         return Layout(self.key, self.orient, tuple(sites))
 
 
-def common_point(st, junction, layout: Layout, tube: str):
+def common_point(
+    st: np.ndarray, junction: np.ndarray, layout: Layout, tube: Tube
+) -> tuple[Any, Any, Any]:
     """(u, v, tangent angle) of a rod state in the common seam frame, A's units."""
     u, v = seam_coordinates(st[X], st[Y], junction[X], junction[Y], junction[TH])
     a = st[TH] - junction[TH]
@@ -164,9 +184,9 @@ def gap_kappa(layout: Layout, site: Site, kappa_a: float, kappa_b: float) -> flo
     return omega * (kappa_a - layout.orient * kappa_b / layout.key.lam)
 
 
-def _pieces(layout: Layout, taus) -> list[Piece]:
+def _pieces(layout: Layout, taus: Sequence[np.ndarray]) -> list[Piece]:
     out, it = [], iter(taus)
-    for tube in ("a", "b"):
+    for tube in TUBES:
         scale, ratio, _, _ = layout.tube(tube)
         for rod in (0, 1):
             sign, stiff = (scale, 1.0) if rod == 0 else (-scale, ratio)
@@ -194,7 +214,7 @@ def _pieces(layout: Layout, taus) -> list[Piece]:
 def sites_mesh(layout: Layout, q: np.ndarray, p_star: float, refine: float) -> list[np.ndarray]:
     """tau meshes of all pieces (boundary layers of each tube at its own P*, r)."""
     out = []
-    for tube in ("a", "b"):
+    for tube in TUBES:
         scale, ratio, _, _ = layout.tube(tube)
         lm, lp = layer_sizes(scale * p_star, ratio)
         for rod in (0, 1):
@@ -218,14 +238,20 @@ def sites_mesh(layout: Layout, q: np.ndarray, p_star: float, refine: float) -> l
     return out
 
 
-def _arc(layout: Layout, k: int, at_a, at_b, q) -> list:
+_At = tuple[np.ndarray, np.ndarray, np.ndarray, "tuple[np.ndarray, np.ndarray] | None"]
+"""A site seen from one tube: states before and after it, the junction, the common arc's ends."""
+
+
+def _arc(layout: Layout, k: int, at_a: _At, at_b: _At, q: np.ndarray) -> list[Any]:
     """The 12 + 10 coupling equations of a common arc (:mod:`.contact_pair`, generalised)."""
     site, key, o = layout.sites[k], layout.key, layout.orient
     mu, lam, j = key.mu, key.lam, layout.q0(k)
     w_a = layout.stiff_comp(site) / layout.stiffs(site)[0]
-    (a1, a2, ja, (c1, c2)), (b1, b2, jb, _) = at_a, at_b
+    (a1, a2, ja, comp), (b1, b2, jb, _) = at_a, at_b
+    assert comp is not None  # A carries the common arc's piece
+    c1, c2 = comp
 
-    def touch(sa, sb):
+    def touch(sa: np.ndarray, sb: np.ndarray) -> list[Any]:
         ua, va, aa = common_point(sa, ja, layout, "a")
         ub, vb, ab = common_point(sb, jb, layout, "b")
         return [ua - ub, va - vb, aa - ab - 2.0 * math.pi * site.turns]
@@ -242,13 +268,14 @@ def _arc(layout: Layout, k: int, at_a, at_b, q) -> list:
     ]
 
 
-def sites_system(taus, layout: Layout) -> PieceSystem:
+def sites_system(taus: Sequence[np.ndarray], layout: Layout) -> PieceSystem:
     """Contacts at every site of ``layout`` (24 + 15 n_point + 22 n_arc equations)."""
-    index = {(t, r): layout.indices(t, r) for t in ("a", "b") for r in (0, 1)}
+    index = {(t, r): layout.indices(t, r) for t in TUBES for r in (0, 1)}
 
-    def bc(ends, q, p_star, torque):
-        out, at = [], {}
-        for tube in ("a", "b"):
+    def bc(ends: Ends, q: np.ndarray, p_star: Any, torque: Any) -> list[Any]:
+        out: list[Any] = []
+        at: dict[tuple[Tube, int], _At] = {}
+        for tube in TUBES:
             scale, ratio, m_unit, f_unit = layout.tube(tube)
             plus, minus = index[(tube, 0)], index[(tube, 1)]
             p0, p1 = ends[plus[0]][0], ends[plus[-1]][1]

@@ -22,13 +22,13 @@ import numpy as np
 from tubenet_cli.physics.contact.balance import centre_cut_load, internal_load, pressure_load
 from tubenet_cli.physics.contact.pair import reaction
 from tubenet_cli.physics.contact.pieces import TH, T, X, Y, dense_piece
-from tubenet_cli.physics.contact.sites import common_point
+from tubenet_cli.physics.contact.sites import Tube, common_point
 from tubenet_cli.physics.contact.sites_path import SitesState
 
 __all__ = ["sites_balance", "sites_penetration"]
 
 
-def _reactions(state: SitesState, tube: str):
+def _reactions(state: SitesState, tube: Tube) -> list[np.ndarray]:
     """[(Rx, Ry, m_R)] per site on ``tube`` (own frame and units, from the rod's jumps)."""
     scale, ratio, _, _ = state.layout.tube(tube)
     st, out = state.sol.states, []
@@ -43,7 +43,7 @@ def _reactions(state: SitesState, tube: str):
     return out
 
 
-def _mapped_arc(state: SitesState, k: int):
+def _mapped_arc(state: SitesState, k: int) -> tuple[np.ndarray, np.ndarray]:
     """(s, states) of A's common arc k seen as B's rod (B's frame and units)."""
     layout, st, q = state.layout, state.sol.states, state.sol.q
     key, j = layout.key, layout.q0(k)
@@ -61,7 +61,7 @@ def _mapped_arc(state: SitesState, k: int):
     return q[j + 2] + (s - q[j]) / key.lam, out
 
 
-def _half(state: SitesState, tube: str) -> dict[str, Any]:
+def _half(state: SitesState, tube: Tube) -> dict[str, Any]:
     layout, st, q = state.layout, state.sol.states, state.sol.q
     scale, ratio, _, _ = layout.tube(tube)
     p_tube = scale * state.p_star
@@ -120,7 +120,7 @@ def sites_penetration(state: SitesState) -> float:
     n_a = sum(layout.count("a", r) for r in (0, 1))
     curves: dict[str, list[np.ndarray]] = {"a": [], "b": []}
     for k, piece in enumerate(state.system.pieces):
-        tube = "a" if k < n_a else "b"
+        tube: Tube = "a" if k < n_a else "b"
         _, y = dense_piece(piece, st[k], q, state.p_star)
         junction = st[layout.indices(tube, 0)[-1]][:, -1]
         u, v, _ = common_point(y, junction, layout, tube)

@@ -27,6 +27,7 @@ import numpy as np
 from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.contact.pair import PairKey
 from tubenet_cli.physics.contact.pieces import TH, X, Y
+from tubenet_cli.physics.contact.sites import Tube
 from tubenet_cli.physics.contact.sites_balance import sites_penetration
 from tubenet_cli.physics.contact.sites_opening import sites_opening
 from tubenet_cli.physics.contact.sites_path import SitesState, advance_sites, start_sites
@@ -103,7 +104,7 @@ class SitesSection:
         return bool(self.kinds)
 
 
-def _side(state: SitesState, tube: str, scale: float) -> PairSide:
+def _side(state: SitesState, tube: Tube, scale: float) -> PairSide:
     layout, st = state.layout, state.sol.states
     plus, minus = layout.indices(tube, 0), layout.indices(tube, 1)
     end = int(state.system.offsets[plus[-1] + 1]) - 6

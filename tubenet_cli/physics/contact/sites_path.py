@@ -35,8 +35,10 @@ from tubenet_cli.physics.contact.pieces import (
 )
 from tubenet_cli.physics.contact.sites import (
     OPPOSITE,
+    TUBES,
     Layout,
     Site,
+    Tube,
     common_point,
     gap_kappa,
     sites_mesh,
@@ -46,7 +48,7 @@ from tubenet_cli.physics.contact.stepping import climb, newton_in_logp
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import hermite_resample
-from tubenet_cli.physics.rods.continuation import continue_to
+from tubenet_cli.physics.rods.continuation import Solution, continue_to
 
 __all__ = ["SitesState", "start_sites", "advance_sites", "solve_sites_at", "to_arc"]
 
@@ -68,7 +70,9 @@ class SitesState:
     def key(self) -> PairKey:
         return self.layout.key
 
-    def ends(self, tube: str, k: int, states=None):
+    def ends(
+        self, tube: Tube, k: int, states: list[np.ndarray] | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """(soft-or-stiff rod state just before site k, junction state) of ``tube``."""
         states = self.sol.states if states is None else states
         rod = self.layout.sites[k].rod_a if tube == "a" else self.layout.sites[k].rod_b
@@ -82,7 +86,8 @@ class SitesState:
         states, q = (self.sol.states, self.sol.q) if z is None else self.system.unpack(z)
         layout = self.layout
         if name in ("phi_a", "phi_b"):
-            return float(states[layout.indices(name[-1], 0)[-1]][TH, -1])
+            tube: Tube = "a" if name == "phi_a" else "b"
+            return float(states[layout.indices(tube, 0)[-1]][TH, -1])
         k = int(name[-1])
         site, j = layout.sites[k], layout.q0(k)
         if name.startswith("force"):
@@ -128,7 +133,12 @@ def _valid(layout: Layout, q: np.ndarray) -> bool:
     return True
 
 
-def solve_sites_at(old: SitesState, p_star: float, torque: float, guess=None) -> SitesState:
+def solve_sites_at(
+    old: SitesState,
+    p_star: float,
+    torque: float,
+    guess: tuple[Layout, PieceSystem, list[np.ndarray], np.ndarray] | None = None,
+) -> SitesState:
     """Predict from ``old`` to (P*_A, M*_A) (or start from ``guess`` = (layout, system,
     states, q)), re-mesh, correct by Newton."""
     if guess is None:
@@ -175,7 +185,7 @@ def to_arc(prev: SitesState, k: int) -> SitesState:
     return solve_sites_at(state, state.p_star, state.torque, (new, src, states, q_arc))
 
 
-def _dense(free, n: int = 2001):
+def _dense(free: Solution, n: int = 2001) -> tuple[np.ndarray, np.ndarray]:
     s = np.linspace(0.0, 0.5, n)
     y = eq.to_physical(
         s, hermite_resample(free.s, free.y, s, eq.rhs(free.y, free.p_star, free.ratio))
@@ -194,8 +204,8 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
     found = []
     for rod_a, rod_b in candidates:
         pts = []
-        for (s, y), tube, rod in ((dense[0], "a", rod_a), (dense[1], "b", rod_b)):
-            u, v, a = common_point(y[6 * rod : 6 * rod + 6], y[:6, -1], probe, tube)
+        for (s, y), side, rod in zip(dense, TUBES, (rod_a, rod_b), strict=True):
+            u, v, a = common_point(y[6 * rod : 6 * rod + 6], y[:6, -1], probe, side)
             keep = np.nonzero(np.abs(v) > band)[0][::2]
             pts.append((s[keep], u[keep], v[keep], a[keep]))
         (sa, ua, va, aa), (sb, ub, vb, ab) = pts
@@ -213,9 +223,9 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
     system = sites_system(taus, layout)
     states = []
     for k, (piece, tau) in enumerate(zip(system.pieces, taus, strict=True)):
-        tube = "a" if k < sum(len(layout.indices("a", r)) for r in (0, 1)) else "b"
-        rod = 0 if k in layout.indices(tube, 0) else 1
-        fr = free[0 if tube == "a" else 1]
+        owner: Tube = "a" if k < sum(len(layout.indices("a", r)) for r in (0, 1)) else "b"
+        rod = 0 if k in layout.indices(owner, 0) else 1
+        fr = free[0 if owner == "a" else 1]
         lo, hi = piece.bounds(q)
         s_new = lo + (hi - lo) * tau
         y = eq.to_physical(

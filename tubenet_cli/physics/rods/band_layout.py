@@ -104,7 +104,8 @@ def _new_column(n: int) -> np.ndarray:
     rod, local = comp // ROD, comp % ROD
     position = np.where(rod == 0, node, 2 * n - 1 - node)
     slot = np.argsort(_ORDER)[local]
-    return ROD * position + slot
+    column: np.ndarray = ROD * position + slot
+    return column
 
 
 @lru_cache(maxsize=64)

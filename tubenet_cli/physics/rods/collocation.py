@@ -29,7 +29,7 @@ from typing import NamedTuple
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
+from tubenet_cli.physics.rods.band_layout import BLOCK, J_ENTRIES, PAIRS, Layout, layout
 from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 from tubenet_cli.physics.rods.linear import linear_limit
 
@@ -165,7 +165,13 @@ def simpson_step(
     return SimpsonStep(y[:, 1:] - y[:, :-1] - h6 * simpson, y_mid, f, simpson)
 
 
-def _residual_parts(y, p_star, ratio, torque, steps):
+def _residual_parts(
+    y: np.ndarray,
+    p_star: float,
+    ratio: float,
+    torque: float,
+    steps: tuple[np.ndarray, np.ndarray],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Interval residuals (12, n - 1), bc_left, bc_right, y_mid and f = dy/ds* at the nodes.
 
     ``steps`` = (h/8, h/6) of the mesh intervals.
@@ -176,7 +182,14 @@ def _residual_parts(y, p_star, ratio, torque, steps):
     return step.residual, left, right, step.y_mid, step.f
 
 
-def residual(s, y, p_star, ratio, torque=0.0, h=None):
+def residual(
+    s: np.ndarray,
+    y: np.ndarray,
+    p_star: float,
+    ratio: float,
+    torque: float = 0.0,
+    h: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """Residual vector (length 12 n) of the collocation system; also y_mid.
 
     Order: the N_LEFT conditions at s* = 0, the 12 equations of each interval, the
@@ -225,7 +238,14 @@ def _band_template(n: int, ratio: float) -> np.ndarray:
     return storage
 
 
-def _assemble(y, p_star, ratio, torque, steps, lay):
+def _assemble(
+    y: np.ndarray,
+    p_star: float,
+    ratio: float,
+    torque: float,
+    steps: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+    lay: Layout,
+) -> tuple[np.ndarray, np.ndarray]:
     """Residual and LAPACK band storage of the Jacobian, both in the folded order of ``lay``.
 
     Interval i couples y_i and y_i+1 through A_i = dR_i/dy_i and B_i = dR_i/dy_i+1.
@@ -352,9 +372,10 @@ def hermite_resample(
     h10 = t * (1 - t) ** 2
     h01 = t**2 * (3 - 2 * t)
     h11 = t**2 * (t - 1)
-    return (
+    out: np.ndarray = (
         h00 * y_old[:, idx]
         + h10 * h * dy_old[:, idx]
         + h01 * y_old[:, idx + 1]
         + h11 * h * dy_old[:, idx + 1]
     )
+    return out

@@ -82,12 +82,16 @@ def _predict(sol: Solution, prev: Solution | None, dlog: float) -> np.ndarray:
     """
     tangent = sol.newton.dy_dlogp
     if prev is None or prev.s is not sol.s:
-        return sol.y + dlog * tangent
+        first: np.ndarray = sol.y + dlog * tangent
+        return first
     span = math.log(sol.p_star / prev.p_star)
     x = 1.0 + dlog / span
     h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
     h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
-    return h00 * prev.y + h10 * span * prev.newton.dy_dlogp + h01 * sol.y + h11 * span * tangent
+    cubic: np.ndarray = (
+        h00 * prev.y + h10 * span * prev.newton.dy_dlogp + h01 * sol.y + h11 * span * tangent
+    )
+    return cubic
 
 
 def _advance(

@@ -15,6 +15,8 @@ import importlib.machinery
 import importlib.util
 import sys
 from functools import lru_cache
+from types import ModuleType
+from typing import Any
 
 import numpy as np
 
@@ -24,7 +26,7 @@ _EXT_SUFFIXES = tuple(importlib.machinery.EXTENSION_SUFFIXES)
 
 
 @lru_cache(maxsize=1)
-def gbsv():
+def gbsv() -> Any:
     """LAPACK ``dgbsv``: ``gbsv(kl, ku, ab, b, overwrite_ab=...)`` as in scipy (module docstring)."""
     try:
         return _flapack().dgbsv
@@ -34,7 +36,7 @@ def gbsv():
         return get_lapack_funcs("gbsv", dtype=np.float64)
 
 
-def _flapack():
+def _flapack() -> ModuleType:
     import glob
     import os
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any
 
 __all__ = ["brentq"]
 
@@ -22,7 +23,7 @@ def brentq(
     f: Callable[..., float],
     a: float,
     b: float,
-    args: tuple = (),
+    args: tuple[Any, ...] = (),
     xtol: float = 2e-12,
     rtol: float = 4 * _EPS,
     maxiter: int = 200,

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -129,7 +129,7 @@ class CrossSection:
     newton_iterations: int = 0
 
 
-def seam_coordinates(x, y, x_j: float | np.ndarray, y_j: float | np.ndarray, phi: float):
+def seam_coordinates(x: Any, y: Any, x_j: Any, y_j: Any, phi: Any) -> tuple[Any, Any]:
     """Seam frame of Supp. E(1): (u, v) of points (x, y) for the junction (x_j, y_j), angle phi.
 
     u = (x - x_j) cos phi + (y - y_j) sin phi runs along the seam (away from the tube),

@@ -142,11 +142,13 @@ class BicubicSpline:
         fy, vy = basis(self.ty, np.ravel(y))
         a = np.arange(_K + 1)
         block = self.coef[:, (fx[:, None] + a)[:, :, None], (fy[:, None] + a)[:, None, :]]
-        return np.einsum("fqab,qa,qb->fq", block, vx, vy)
+        out: np.ndarray = np.einsum("fqab,qa,qb->fq", block, vx, vy)
+        return out
 
     def at(self, x: float, y: float) -> np.ndarray:
         """Values of every field at one point (x, y), shape (fields,)."""
         fx, vx = _basis_scalar(self._knots[0], x)
         fy, vy = _basis_scalar(self._knots[1], y)
         block = self.coef[:, fx : fx + _K + 1, fy : fy + _K + 1]
-        return (block @ np.array(vy)) @ np.array(vx)
+        out: np.ndarray = (block @ np.array(vy)) @ np.array(vx)
+        return out

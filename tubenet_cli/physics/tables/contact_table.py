@@ -153,7 +153,8 @@ def interpolate(stack: np.ndarray, where: Stencil) -> np.ndarray:
     """Tricubic interpolation of ``stack`` (r, e, u, field) on the stencil ``where``."""
     ir, ie, iu, w_r, w_e, w_u = where
     block = stack[ir : ir + 4, ie : ie + 4, iu : iu + 4]
-    return np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
+    out: np.ndarray = np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
+    return out
 
 
 def query(p_star: float, ratio: float, seam_ratio: float, onset: Onset) -> dict[str, float] | None:
