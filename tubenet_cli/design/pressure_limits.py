@@ -5,7 +5,7 @@ The same findings for a design's ``pressures:`` and for ``predict -p`` / ``load 
 
 - more than 10 000 pressures (the largest sweep): an error;
 - below P* = 1e-6 on some tube (``1e-12 Pa``) the cross-section solver cannot start
-  (the axial forces are an O(P*^2) condition lost in round-off; physics.continuation):
+  (the axial forces are an O(P*^2) condition lost in round-off; physics.rods.continuation):
   an error that names the smallest pressure that works;
 - what seams plausibly hold is ``fabrication.plausibility`` (a warning above 100 kPa).
 """
@@ -21,7 +21,7 @@ from tubenet_cli.design.resolve import Finding
 __all__ = ["P_STAR_MIN", "MAX_PRESSURES", "pressure_findings", "lowest_pressure"]
 
 P_STAR_MIN = 1e-6
-"""The smallest P* = P W^3/B+ the solver starts from (``physics.continuation.P_MIN``)."""
+"""The smallest P* = P W^3/B+ the solver starts from (``physics.rods.continuation.P_MIN``)."""
 
 MAX_PRESSURES = 10_000
 """The most pressures one design (values and sweep together) or one ``-p`` list holds:

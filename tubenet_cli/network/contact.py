@@ -12,7 +12,7 @@ contact is found
   ``pair_contact_gap`` between the two tubes' directly solved profiles
   (Supp. E(1), "neighbouring tubes differing in width"), measured on the
   profiles' cubic Hermite interpolants -- the only direct solves of a
-  prediction; they continue from solved states (``physics.warm``) and are
+  prediction; they continue from solved states (``physics.rods.warm``) and are
   cached per pair type.
 
 After contact, ``predict`` uses the rod model with contact by default
@@ -219,7 +219,7 @@ def _pair(
     over ``P_STAR_SEARCH`` (the wider tube's P*); no contact when the gap is still
     positive at the top. The first sign change is then refined by Brent's method in
     ln P to ``_LOG_P_TOL``. Every direct solve continues from the nearest solved state
-    below it (``physics.warm``): one continuation per tube along increasing pressure.
+    below it (``physics.rods.warm``): one continuation per tube along increasing pressure.
     ``up_to`` (Pa) lowers the top of the search (``seam_contacts``).
     """
     from tubenet_cli.physics import SolverError, pair_contact_gap

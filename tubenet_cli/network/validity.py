@@ -50,7 +50,7 @@ SheetLimit = tuple[int, str, float]
 def sheet_limits(tubes: Sequence[Tube]) -> tuple[SheetLimit, ...]:
     """The slenderness threshold of each face of each tube (faces of unknown thickness skipped).
 
-    The rod model's own curvature (``physics.slenderness``, docs/model.md "Slenderness").
+    The rod model's own curvature (``physics.tables.slender_table``, docs/model.md "Slenderness").
     """
     from tubenet_cli.physics.tables.slender_table import model_face_limit
 

@@ -1,6 +1,6 @@
 """Force and moment balance of a half section with contact, from its shape alone.
 
-A check that does not share the boundary conditions of :mod:`.contact_bvp`
+A check that does not share the boundary conditions of :mod:`.bvp`
 (issue 20, item 2). Free body: both rods of the half section, from the centre
 cut (s* = 0) to the junction (s* = 1/2), loaded by (units B+/W^2 per unit
 length for forces, B+/W for moments, taken about the junction)::
@@ -30,7 +30,7 @@ Two resultants are returned:
 
 The primitives (:func:`.pieces.dense_piece`, :func:`pressure_load`, :func:`internal_load`,
 :func:`point_load`, :func:`centre_cut_load`) also serve the pair balance of
-:mod:`.contact_pair_sites_balance`.
+:mod:`.sites_balance`.
 """
 
 from __future__ import annotations

@@ -41,7 +41,7 @@ and the seam's load, and they balance:
 As in :mod:`.equations` we impose the equivalent closure x-(0) = 0 instead of
 T+ + T- = 0 (the vertical balance of the half section reads
 P* x-(0) = (F_c - F_seam) sin phi = 0), and check T+ + T- = 0 on the solutions.
-:mod:`.contact_balance` checks both balances on every solution from the shape
+:mod:`.balance` checks both balances on every solution from the shape
 alone (pressure integrated along the rods).
 
 * Point contact at s_c (unknowns s_c, F_c): u(s_c) = a, theta-(s_c) = phi - pi/2

@@ -1,13 +1,13 @@
 """Cross-section of a tube between identical neighbours, with contact (Supp. C + E + F).
 
 :func:`contact_curve` answers, for every P*, the rod model with unilateral
-contact against the mirror wall of :mod:`.contact_bvp`: before the onset it is
+contact against the mirror wall of :mod:`.bvp`: before the onset it is
 the contact-free :class:`.CrossSection` (``in_contact`` False, every
 ``*_with_contact`` value equal to the free one); after it, the contact
-solution followed by continuation from the onset (:mod:`.contact_path`).
+solution followed by continuation from the onset (:mod:`.path`).
 
 Policy: solved directly here. With ``table=True`` (and no ``profile`` or ``opening``)
-the points are read from the contact-branch table (:mod:`.contact_table`) when it
+the points are read from the contact-branch table (:mod:`tubenet_cli.physics.tables.contact_table`, through :mod:`.tabled`) when it
 covers all of them (time per query and error against direct solves: bench/RESULTS.md,
 measured by bench/contact_bench.py); ``predict`` and ``section --contact`` use it by
 default (:mod:`tubenet_cli.network.contact_model`) and solve directly outside it.
@@ -23,7 +23,7 @@ symmetric torque). A torque in the opening direction (M* < 0, phi smaller)
 lowers F_c; at M*_open it reaches 0 and the neighbours separate; beyond,
 the response is the contact-free K_eff. ``opening_angle`` is
 phi(0) - phi(M*_open) > 0 (rad); M*_open(P*) is followed along its own branch
-from the onset (:mod:`.contact_opening`).
+from the onset (:mod:`.opening`).
 """
 
 from __future__ import annotations
@@ -86,7 +86,7 @@ class ContactSection:
         junction: (x_j, y_j) of the junction, units of W (y measured from y+(0) = 0).
         contact_xy: the contact point, or both ends of the segment, (x, y) over W.
         residual, nodes: collocation residual and node count (0 when not in contact).
-        source: "direct" (solved) or "table" (:mod:`.contact_table`; no profile, no
+        source: "direct" (solved) or "table" (:mod:`tubenet_cli.physics.tables.contact_table`; no profile, no
             end forces, no opening angle).
     """
 
@@ -215,7 +215,7 @@ def contact_curve(
     ``direct``/``profile`` are passed to :func:`.cross_section` for the free part, unless
     the free sections at the same P* are given as ``free``. ``opening=False`` skips the
     opening torque and angle (one continuation of the opening branch from the onset,
-    :mod:`.contact_opening`). ``table=True``: read the contact table where it answers
+    :mod:`.opening`). ``table=True``: read the contact table where it answers
     (module policy).
 
     Raises:
@@ -257,7 +257,7 @@ def opening_angles(
 
     For points whose junction angle with contact ``phi`` comes from elsewhere (the
     contact table); M*_open and phi_open solved directly by
-    :func:`.contact_opening.find_openings`. None: not in contact, or not found.
+    :func:`.opening.find_openings`. None: not in contact, or not found.
     """
     start = onset_solution(float(ratio), float(seam_ratio), 1.0)
     if start is None:
@@ -275,7 +275,7 @@ def _from_table(
     seam_ratio: float,
     free: Sequence[CrossSection] | None,
 ) -> list[ContactSection] | None:
-    """All points from :mod:`.contact_table`, or None if it cannot answer one of them."""
+    """All points from the contact table (:func:`.tabled.branch`), or None if it cannot answer one of them."""
     from tubenet_cli.physics.contact import tabled
 
     values = [tabled.branch(float(p), ratio, seam_ratio) for p in p_stars]

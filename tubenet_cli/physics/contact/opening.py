@@ -1,10 +1,10 @@
 """The opening branch: the torque M*_open(P*) at which identical neighbours separate.
 
 At the opening torque the contact force has fallen to zero (Supp. F with contact;
-:func:`.contact_path.torque_to_opening` reaches it by a continuation in M* at one
+:func:`.path.torque_to_opening` reaches it by a continuation in M* at one
 P*): the soft rod touches the mirror wall u = a at one point s_c, tangentially
 (theta-(s_c) = phi - pi/2), with F_c = 0. Those are the point-contact equations
-of :mod:`.contact_bvp` with F_c fixed to 0 and M* unknown instead, so the
+of :mod:`.bvp` with F_c fixed to 0 and M* unknown instead, so the
 parameters are q = (s_c, M*_open)::
 
     u(s_c) = a,  theta-(s_c) = phi - pi/2,  ka+ + ka-/r = M*_open (junction, Supp. F)
@@ -122,8 +122,8 @@ def find_openings(start: cp.PathState | None, p_stars: Sequence[float]) -> list[
     """:class:`Opening` at every P* from the onset state ``start``; None at or below the onset.
 
     The opening branch; where it stalls, the contact state is solved at that P*
-    (:func:`.contact_path.advance`) and continued in M* to F_c = 0
-    (:func:`.contact_path.torque_to_opening`); None if that fails too, or if the
+    (:func:`.path.advance`) and continued in M* to F_c = 0
+    (:func:`.path.torque_to_opening`); None if that fails too, or if the
     contact has released there.
     """
     if start is None:

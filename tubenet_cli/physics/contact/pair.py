@@ -4,7 +4,7 @@ The shared pieces of the pair problem (Supp. C + E): :class:`PairKey` (the
 dimensionless pair type and its unit conversions), the contact reaction read
 from a rod's own jumps (:func:`reaction`) and the mid-cut and junction
 conditions of each half section (:func:`_mid`, :func:`_junction`). The systems
-themselves are built by :mod:`.contact_pair_sites`, for either orientation of
+themselves are built by :mod:`.sites`, for either orientation of
 the neighbour; this docstring derives the same-side case (site (soft, soft),
 B reflected), which it reproduces.
 
@@ -24,7 +24,7 @@ towards B, v normal; both soft sheets on the +v side, i.e. same-side pairs)::
 
 Opposite stiff faces (alternating patterns: the soft sheet of one tube faces
 the stiff sheet of the other): B rotated by pi about the seam's midpoint
-instead, :mod:`.contact_pair_sites`.
+instead, :mod:`.sites`.
 
 Each half section keeps its own units (lengths W, forces B+/W^2, moments B+/W,
 :mod:`.equations`) and its own frame (mid cut at the origin, theta(0) = 0,

@@ -1,7 +1,7 @@
-"""Continuation of the contact problem of :mod:`.contact_bvp` in ln P* and in M*.
+"""Continuation of the contact problem of :mod:`.bvp` in ln P* and in M*.
 
 Path: the contact-free solution (:mod:`.continuation`) at the onset estimate of
-:func:`.contact.contact_onset` is cut at the soft rod's bulge (largest interior
+:func:`.onset.contact_onset` is cut at the soft rod's bulge (largest interior
 u) and is the point-contact solution with F_c = 0 there; Newton on F_c(ln P*)
 then gives the onset of the discrete problem itself, so phi is continuous at
 onset by construction. The path then climbs in ln P* (tangent predictor,

@@ -1,6 +1,6 @@
 """Pair contact at one or two *sites*, for either orientation of the neighbour (Supp. C + E).
 
-:mod:`.contact_pair` couples the two soft rods of same-side neighbours. With
+:mod:`.pair` couples the two soft rods of same-side neighbours. With
 opposite stiff faces (alternating patterns) B's half section is A-frame-mapped
 by a rotation by pi about the seam's midpoint instead of a reflection: a point
 of B with own seam coordinates (u_B, v_B) sits at (e_A - lam u_B, -lam v_B)
@@ -8,7 +8,7 @@ and its tangent angle a_B (in its seam frame) maps to a_B - pi (mod 2 pi).
 A's soft bulge (+v) then meets B's *stiff* rod, and B's soft bulge (-v) A's
 stiff rod: two possible contact *sites* (rod_a, rod_b), rod 0 the stiff rod
 (+), 1 the soft rod (-). Same-side pairs have the one site (1, 1) (this
-module then reproduces :mod:`.contact_pair`'s point and arc systems, tested).
+module then reproduces :mod:`.pair`'s point and arc systems, tested).
 
 Coupling at a site (positions, tangents, forces). The orientation o = +1
 (rotation) or -1 (reflection): curvature maps to o kappa_B / lam, B's normal
@@ -21,9 +21,9 @@ section: gas load +P* n), -1 on a stiff rod (load -P* n); with R = -[T] n the
 rod's T jumps by omega F (F > 0 in compression, A's units; F/mu in B's).
 Outward normals are opposite at a contact, so R_A + R_B' = 0 (third law) and
 its moment about J_A balance without further equations (checked:
-:mod:`.contact_pair_sites_balance`). Each half section is a free body: its
+:mod:`.sites_balance`). Each half section is a free body: its
 junction carries the sum of its sites' reactions (``_junction`` of
-:mod:`.contact_pair`).
+:mod:`.pair`).
 
 A site's rods are each split at the contact, q_k = (s_A, s_B, F). With n
 sites, pieces 2 (2 + n); unknowns 6 * 2 (2 + n) + 3 n = 24 + 15 n. Equations:
@@ -34,7 +34,7 @@ per site (u, v, tangent) = 24 + 15 n. One site 39, two sites 54.
 Beyond a point contact the rods would cross where the relative curvature
 omega_A (kappa_A - o kappa_B / lam) turns positive (:func:`gap_kappa`); from
 there the two contacting sheets share an arc [s1, s2], as in
-:mod:`.contact_pair`: A's rod carries a composite piece (zero load: the gas
+:mod:`.pair`: A's rod carries a composite piece (zero load: the gas
 of both tubes cancels; c = B+_A / (B_A + B_B) of those two sheets), B's rod
 is cut out, q_k = (s1A, s2A, s1B, s2B). Unknowns +3 pieces (18) + 4 = 22.
 Equations: at s1 the composite from A (theta, kappa, x, y), N and T summed
@@ -243,7 +243,7 @@ _At = tuple[np.ndarray, np.ndarray, np.ndarray, "tuple[np.ndarray, np.ndarray] |
 
 
 def _arc(layout: Layout, k: int, at_a: _At, at_b: _At, q: np.ndarray) -> list[Any]:
-    """The 12 + 10 coupling equations of a common arc (:mod:`.contact_pair`, generalised)."""
+    """The 12 + 10 coupling equations of a common arc (:mod:`.pair`, generalised)."""
     site, key, o = layout.sites[k], layout.key, layout.orient
     mu, lam, j = key.mu, key.lam, layout.q0(k)
     w_a = layout.stiff_comp(site) / layout.stiffs(site)[0]

@@ -1,16 +1,16 @@
-"""Free-body check of a site contact solution (:mod:`.contact_pair_sites`), from the shapes.
+"""Free-body check of a site contact solution (:mod:`.sites`), from the shapes.
 
-With the primitives of :mod:`.contact_balance`, for any sites and either orientation. Each
+With the primitives of :mod:`.balance`, for any sites and either orientation. Each
 half section (own frame and units): gas on both rods (Simpson on the Hermite
 interpolant; -P* n stiff, +P* n soft; on a common arc B's rod is A's
 composite piece mapped into B's frame), the mid cut's -F(0), -m(0), the
-reactions R, m_R of its sites (:func:`.contact_pair.reaction`, from the rod's
+reactions R, m_R of its sites (:func:`.pair.reaction`, from the rod's
 own jumps, gas sign omega), the seam's load F(1/2), m(1/2): ``rods`` is their
 resultant, ``centre_cut`` the net load (rods and gas) passed on across the
 mid cut (zero in a free network; (0, 0, M*) under an applied torque). Third
 law per site: R_A + R_B' = 0 in force and moment about J_A (B mapped by the
 rotation or the reflection). :func:`sites_penetration`: the crossing of the
-two tubes' rods along the seam line, as :func:`.contact.pair_contact_gap`.
+two tubes' rods along the seam line, as :func:`.onset.pair_contact_gap`.
 """
 
 from __future__ import annotations

@@ -1,17 +1,17 @@
-"""Junction states of two neighbours in contact at one or two sites (:mod:`.contact_pair_sites`).
+"""Junction states of two neighbours in contact at one or two sites (:mod:`.sites`).
 
 :func:`sites_curve` answers, at every P*_A, both tubes of a pair whose stiff
 faces lie on opposite sheets (or, with ``same_side``, on the same one): before
 the pair's first contact their free sections, after it the site solution
-continued from the onset (:mod:`.contact_pair_sites_path`). Units: each tube
+continued from the onset (:mod:`.sites_path`). Units: each tube
 in its own (lengths over its W, torques and stiffnesses over its B+/W);
 P*_B = (lam^3/beta) P*_A. Stiffness with contact: the same physical seam
 moment M at both junctions (of opposite signs in the two own frames for
-opposite faces, :meth:`.contact_pair_sites.Layout.tube`), K_A = dM*_A/dphi_A,
+opposite faces, :meth:`.sites.Layout.tube`), K_A = dM*_A/dphi_A,
 K_B = dM*_B/dphi_B at M = 0 (exact linear response of the Newton Jacobian;
 for identical same-side tubes the symmetric torque of the mirror problem).
 With ``opening`` each tube's opening angle, its junction's turn under the seam
-moment that releases the contact (:mod:`.contact_pair_sites_opening`).
+moment that releases the contact (:mod:`.sites_opening`).
 """
 
 from __future__ import annotations
@@ -62,7 +62,7 @@ class PairSide:
 def pair_onset_estimate(
     key: PairKey, lo: float = 1.0, hi: float = 1e4, *, same_side: bool = True
 ) -> float | None:
-    """P*_A of first contact from the free profiles (:func:`.contact.pair_contact_gap`)."""
+    """P*_A of first contact from the free profiles (:func:`.onset.pair_contact_gap`)."""
     from tubenet_cli.physics.contact.onset import pair_contact_gap
     from tubenet_cli.physics.rods.roots import brentq
 

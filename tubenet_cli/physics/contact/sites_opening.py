@@ -1,8 +1,8 @@
-"""Opening of a site contact under a seam moment (:mod:`.contact_pair_sites`, Supp. F).
+"""Opening of a site contact under a seam moment (:mod:`.sites`, Supp. F).
 
 A seam moment M acts on both junctions, M*_A on A and M*_B = m_B M*_A on B
 (own frames and units; m_B = 1/nu same side, -1/nu opposite faces,
-:meth:`.contact_pair_sites.Layout.tube`). Its sign is the one that unloads the
+:meth:`.sites.Layout.tube`). Its sign is the one that unloads the
 contact (-sign of d(force or arc length)/dM*_A). Continuation in M*_A: an arc
 first shrinks to a point (:func:`arc_to_point` there), then Newton on the
 point force to 0, steps limited to 0.02 rad of predicted turn of either
@@ -11,7 +11,7 @@ rotation in the sense of its own torque, sign(M*) (phi(M_open) - phi(0)), so
 that the seam's opening turn is their sum, as for same-side pairs; the sum is
 > 0, one of them may be < 0 (a tube held back by the contact springs forward
 as it releases). At M_open each tube is the free half section under its own
-M* (tested against :func:`.contact_bvp.free_system`).
+M* (tested against :func:`.bvp.free_system`).
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
-"""Continuation of the site contact problem of :mod:`.contact_pair_sites` in ln P*_A.
+"""Continuation of the site contact problem of :mod:`.sites` in ln P*_A.
 
 Start: both free sections at an onset estimate
-(:func:`.contact_pair_sites_section.pair_onset_estimate` or the network's pair
+(:func:`.sites_curve.pair_onset_estimate` or the network's pair
 search), cut at the closest points of each candidate site (for
 opposite faces the upper site, A's soft rod against B's stiff one, and the
 lower, A's stiff against B's soft); the closest site is coupled, F = 0, then
@@ -11,7 +11,7 @@ opposite faces) raise :class:`SolverError`: the system takes any number of
 sites, but no such pair touches up to P* = 1e4 (nor r = 2 up to 1e7), so the
 two-site case could not be checked on a real contact.
 The path climbs in ln P*_A; a point turns into a common arc where its
-:func:`.contact_pair_sites.gap_kappa` crosses 0, and the path stops
+:func:`.sites.gap_kappa` crosses 0, and the path stops
 (:class:`SolverError`) where a contact force turns negative (a pull).
 """
 

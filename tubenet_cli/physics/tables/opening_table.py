@@ -1,7 +1,7 @@
 """Table of the opening branch (identical neighbours): build it, and answer queries from it.
 
 The opening torque M*_open (< 0, B+/W per unit length) and the junction angle
-phi_open (rad) at which the contact opens (:mod:`.contact_opening`, Supp. F
+phi_open (rad) at which the contact opens (:mod:`tubenet_cli.physics.contact.opening`, Supp. F
 with contact), on the grid of the contact-branch table (:mod:`.contact_table`:
 ln r, sqrt(e/W), u along the branch from the same onsets) but twice as fine
 in sqrt(e/W) (31 nodes), interpolated by the same tricubic stencil. The opening angle at P* is phi - phi_open, phi the
