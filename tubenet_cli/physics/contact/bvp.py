@@ -81,6 +81,8 @@ __all__ = [
     "ContactKind",
     "CONTACT_KINDS",
     "SYSTEMS",
+    "mid_cut",
+    "joined",
     "free_system",
     "point_system",
     "segment_system",
@@ -96,9 +98,15 @@ ContactKind = Literal["point", "segment"]
 CONTACT_KINDS: tuple[ContactKind, ...] = get_args(ContactKind)
 
 
-def _left(p0: np.ndarray, m0: np.ndarray) -> list[Any]:
-    """Supp. C midpoint BCs, with x-(0) = 0 for T+ + T- = 0 (module docstring)."""
+def mid_cut(p0: np.ndarray, m0: np.ndarray) -> list[Any]:
+    """Supp. C midpoint BCs, with x-(0) = 0 for T+ + T- = 0 (module docstring): the mid cut
+    of every half section (mirror wall and pairs)."""
     return [p0[TH], p0[T], p0[X], p0[Y], m0[TH], m0[T], m0[X]]
+
+
+def joined(p1: np.ndarray, m1: np.ndarray) -> list[Any]:
+    """The rods meet at the junction: same tangent, same position (Supp. C junction BCs)."""
+    return [p1[TH] - m1[TH], p1[X] - m1[X], p1[Y] - m1[Y]]
 
 
 def _junction(
@@ -109,10 +117,7 @@ def _junction(
     Supp. C junction BCs with the seam force and the point torque M* of Supp. F;
     M_wall is the wall's counter-torque carried by the seam (module docstring).
     """
-    return [
-        p1[TH] - m1[TH],
-        p1[X] - m1[X],
-        p1[Y] - m1[Y],
+    return joined(p1, m1) + [
         p1[N] + m1[N] - force,
         p1[KA] + m1[KA] / ratio - torque - wall_moment,
     ]
@@ -146,7 +151,7 @@ def free_system(taus: tuple[np.ndarray, np.ndarray], ratio: float) -> PieceSyste
 
     def bc(ends: Ends, q: np.ndarray, p_star: Any, torque: Any) -> list[Any]:
         (p0, p1), (m0, m1) = ends
-        return _left(p0, m0) + _junction(p1, m1, 0.0, ratio, torque)
+        return mid_cut(p0, m0) + _junction(p1, m1, 0.0, ratio, torque)
 
     pieces = [Piece(1.0, 1.0, MID, JUNCTION, taus[0]), Piece(-1.0, ratio, MID, JUNCTION, taus[1])]
     return PieceSystem(pieces, 0, bc)
@@ -162,7 +167,7 @@ def point_system(taus: Sequence[np.ndarray], ratio: float, a: float) -> PieceSys
         contact = [_seam_u(mc, p1, a), mc[TH] - (p1[TH] - 0.5 * math.pi)]
         moment = force * wall_distance(mc, p1)
         junction = _junction(p1, m1, force, ratio, torque, moment)
-        return _left(p0, m0) + junction + interface + contact
+        return mid_cut(p0, m0) + junction + interface + contact
 
     pieces = [
         Piece(1.0, 1.0, MID, JUNCTION, taus[0]),
@@ -209,7 +214,7 @@ def segment_system(taus: Sequence[np.ndarray], ratio: float, a: float) -> PieceS
             m_2[Y] - m_1[Y] + length * np.cos(phi),
             m_2[T] - f2,
         ]
-        return _left(p0, m0) + _junction(p1, m1, force, ratio, torque, moment) + at_s1 + at_s2
+        return mid_cut(p0, m0) + _junction(p1, m1, force, ratio, torque, moment) + at_s1 + at_s2
 
     pieces = [
         Piece(1.0, 1.0, MID, JUNCTION, taus[0]),

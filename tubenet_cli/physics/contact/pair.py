@@ -3,7 +3,7 @@
 The shared pieces of the pair problem (Supp. C + E): :class:`PairKey` (the
 dimensionless pair type and its unit conversions), the contact reaction read
 from a rod's own jumps (:func:`reaction`) and the mid-cut and junction
-conditions of each half section (:func:`_mid`, :func:`_junction`). The systems
+conditions of each half section (:func:`.bvp.mid_cut`, :func:`_junction`). The systems
 themselves are built by :mod:`.sites`, for either orientation of
 the neighbour; this docstring derives the same-side case (site (soft, soft),
 B reflected), which it reproduces.
@@ -79,6 +79,7 @@ from typing import Any
 
 import numpy as np
 
+from tubenet_cli.physics.contact.bvp import joined
 from tubenet_cli.physics.contact.pieces import KA, TH, N, T, X, Y
 
 __all__ = ["PairKey", "reaction", "COMP_TAU"]
@@ -151,20 +152,12 @@ def reaction(
     return rx, ry, hb - ha - 0.5 * p_star * (ra - rb)
 
 
-def _mid(p0: np.ndarray, m0: np.ndarray) -> list[Any]:
-    """Supp. C midpoint BCs with x-(0) = 0 for T+ + T- = 0 (:mod:`.equations`)."""
-    return [p0[TH], p0[T], p0[X], p0[Y], m0[TH], m0[T], m0[X]]
-
-
 def _junction(
     p1: np.ndarray, m1: np.ndarray, ratio: float, torque: Any, react: Sequence[Any]
 ) -> list[Any]:
     """Junction: tangent, position; N+ + N- = -R.e_u, ka+ + ka-/r = M* - m_R (docstring)."""
     c, s = np.cos(p1[TH]), np.sin(p1[TH])
-    return [
-        p1[TH] - m1[TH],
-        p1[X] - m1[X],
-        p1[Y] - m1[Y],
+    return joined(p1, m1) + [
         p1[N] + m1[N] + react[0] * c + react[1] * s,
         p1[KA] + m1[KA] / ratio - torque + react[2],
     ]

@@ -32,7 +32,7 @@ from tubenet_cli.physics.contact.pieces import (
     resample,
     tau_mesh,
 )
-from tubenet_cli.physics.contact.stepping import climb, newton_in_logp
+from tubenet_cli.physics.contact.stepping import climb, newton_in_logp, newton_in_torque
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import hermite_resample, layer_sizes
@@ -297,27 +297,22 @@ def torque_to_opening(state: PathState) -> PathState:
     there), then the point force falls to 0. Newton steps on the length / the
     force, limited to 0.02 rad of predicted junction rotation, halved on failure.
     """
-    limit = 0.02
-    for _ in range(200):
-        name = _SHRINKING[state.kind]
-        g, dg = state.value(name), state.value(name, "torque")
-        if abs(g) < 1e-11:
-            if state.kind == "point":
-                return state
-            states, q = state.sol.states, state.q
-            force = contact_force("segment", q, states[1][T, -1], state.p_star)
-            state = _solve_at(
-                state, state.p_star, state.torque, "point", (states, np.array([q[0], force]))
-            )
-            continue
-        delta = -g / dg
-        dphi = abs(delta * state.value("phi", "torque"))
-        if dphi > limit:
-            delta *= limit / dphi
-        try:
-            state = _solve_at(state, state.p_star, state.torque + delta)
-        except PieceFailure:
-            limit *= 0.5
-            if limit < 1e-6:
-                raise
-    raise SolverError(state.p_star, state.ratio, "no opening torque found")
+
+    def residual(st: PathState) -> tuple[float, float, bool]:
+        name = _SHRINKING[st.kind]
+        return st.value(name), st.value(name, "torque"), st.kind == "point"
+
+    def to_point(st: PathState) -> PathState:
+        states, q = st.sol.states, st.q
+        force = contact_force("segment", q, states[1][T, -1], st.p_star)
+        return _solve_at(st, st.p_star, st.torque, "point", (states, np.array([q[0], force])))
+
+    return newton_in_torque(
+        state,
+        residual,
+        lambda st: [st.value("phi", "torque")],
+        lambda st, torque: _solve_at(st, st.p_star, torque),
+        to_point,
+        failed=lambda st, exc: exc,
+        not_found=lambda st: SolverError(st.p_star, st.ratio, "no opening torque found"),
+    )

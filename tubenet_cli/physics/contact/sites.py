@@ -53,7 +53,8 @@ from typing import Any, Literal, get_args
 
 import numpy as np
 
-from tubenet_cli.physics.contact.pair import COMP_TAU, PairKey, _junction, _mid, reaction
+from tubenet_cli.physics.contact.bvp import mid_cut
+from tubenet_cli.physics.contact.pair import COMP_TAU, PairKey, _junction, reaction
 from tubenet_cli.physics.contact.pieces import (
     JUNCTION,
     KA,
@@ -280,7 +281,7 @@ def sites_system(taus: Sequence[np.ndarray], layout: Layout) -> PieceSystem:
             plus, minus = index[(tube, 0)], index[(tube, 1)]
             p0, p1 = ends[plus[0]][0], ends[plus[-1]][1]
             m0, m1 = ends[minus[0]][0], ends[minus[-1]][1]
-            out += _mid(p0, m0)
+            out += mid_cut(p0, m0)
             react = [0.0, 0.0, 0.0]
             for rod, pcs in ((0, plus), (1, minus)):
                 k = layout.split(tube, rod)

@@ -23,6 +23,7 @@ import numpy as np
 from tubenet_cli.physics.contact.pieces import PieceFailure, T
 from tubenet_cli.physics.contact.sites import Layout, sites_system
 from tubenet_cli.physics.contact.sites_path import SitesState, solve_sites_at
+from tubenet_cli.physics.contact.stepping import newton_in_torque
 from tubenet_cli.physics.errors import SolverError
 
 __all__ = ["arc_to_point", "sites_opening"]
@@ -52,31 +53,29 @@ def sites_opening(state: SitesState) -> tuple[float, float, float]:
     """(opening angle of A, of B (rad), M*_A at the opening) of a one-site contact state."""
     if len(state.layout.sites) != 1:
         raise SolverError(state.p_star, state.key.ratio_a, "opening of several sites not modelled")
-    start, limit = state, 0.02
+    start = state
     name = "length0" if state.layout.sites[0].arc else "force0"
     direction = -math.copysign(1.0, state.value(name, "torque"))
-    for _ in range(200):
-        name = "length0" if state.layout.sites[0].arc else "force0"
-        g, dg = state.value(name), state.value(name, "torque")
-        if abs(g) < 1e-11:
-            if name == "force0":
-                m_b = state.layout.tube("b")[2]
-                sign_a = math.copysign(1.0, direction)
-                open_a = sign_a * (state.phi_a - start.phi_a)
-                open_b = math.copysign(1.0, direction * m_b) * (state.phi_b - start.phi_b)
-                return open_a, open_b, float(state.torque)
-            state = arc_to_point(state, 0)
-            continue
-        delta = -g / dg
-        turn = max(abs(delta * state.value(n, "torque")) for n in ("phi_a", "phi_b"))
-        if turn > limit:
-            delta *= limit / turn
-        try:
-            state = solve_sites_at(state, state.p_star, state.torque + delta)
-        except PieceFailure:
-            limit *= 0.5
-            if limit < 1e-6:
-                raise SolverError(
-                    state.p_star, state.key.ratio_a, "pair opening not found"
-                ) from None
-    raise SolverError(state.p_star, state.key.ratio_a, "no pair opening torque found")
+
+    def residual(st: SitesState) -> tuple[float, float, bool]:
+        arc = st.layout.sites[0].arc
+        name = "length0" if arc else "force0"
+        return st.value(name), st.value(name, "torque"), not arc
+
+    def failed(st: SitesState, exc: PieceFailure) -> SolverError:
+        return SolverError(st.p_star, st.key.ratio_a, "pair opening not found")
+
+    state = newton_in_torque(
+        state,
+        residual,
+        lambda st: [st.value(n, "torque") for n in ("phi_a", "phi_b")],
+        lambda st, torque: solve_sites_at(st, st.p_star, torque),
+        lambda st: arc_to_point(st, 0),
+        failed=failed,
+        not_found=lambda st: SolverError(st.p_star, st.key.ratio_a, "no pair opening torque found"),
+    )
+    m_b = state.layout.tube("b")[2]
+    sign_a = math.copysign(1.0, direction)
+    open_a = sign_a * (state.phi_a - start.phi_a)
+    open_b = math.copysign(1.0, direction * m_b) * (state.phi_b - start.phi_b)
+    return open_a, open_b, float(state.torque)

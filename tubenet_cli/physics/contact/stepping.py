@@ -1,6 +1,6 @@
 """The steps shared by the contact paths (mirror wall :mod:`.path`, opening :mod:`.opening`,
-pair sites :mod:`.sites_path`): Newton in ln P* on one scalar, and the continuation in
-ln P* with adaptive steps.
+pair sites :mod:`.sites_path`, :mod:`.sites_opening`): Newton in ln P* on one scalar, the
+continuation in ln P* with adaptive steps, and Newton in M* to the opening torque.
 
 Both act on any converged contact state with a P*, an applied M* and a piece solution
 (:class:`ContactState`); the caller supplies the correction at a new P* (predict, re-mesh,
@@ -16,7 +16,7 @@ from typing import Protocol, TypeVar
 from tubenet_cli.physics.contact.pieces import PieceFailure, PieceSolution
 from tubenet_cli.physics.errors import SolverError
 
-__all__ = ["ContactState", "newton_in_logp", "climb"]
+__all__ = ["ContactState", "newton_in_logp", "climb", "newton_in_torque"]
 
 
 class ContactState(Protocol):
@@ -95,3 +95,43 @@ def climb(
         state = new
         step = min(step * 1.5, step_max) if state.sol.iterations <= 3 else step * 0.8
     return state, step
+
+
+def newton_in_torque(
+    state: S,
+    residual: Callable[[S], tuple[float, float, bool]],
+    turn_rates: Callable[[S], list[float]],
+    at_torque: Callable[[S, float], S],
+    to_point: Callable[[S], S],
+    *,
+    failed: Callable[[S, PieceFailure], Exception],
+    not_found: Callable[[S], SolverError],
+) -> S:
+    """Newton's method in M* (P* fixed) to the torque at which a contact opens.
+
+    ``residual(state)`` = (g, dg/dM*, is the point force): a segment's (arc's) length
+    first, which at 0 turns the contact into a point (``to_point``), then the point
+    force, which at 0 is the answer. Each step is limited to 0.02 rad of predicted turn
+    of any junction (``turn_rates``: d phi/dM* of each), the limit halved on a
+    :class:`PieceFailure`; below 1e-6 rad, ``failed`` is raised; after 200 steps,
+    ``not_found``.
+    """
+    limit = 0.02
+    for _ in range(200):
+        g, dg, point = residual(state)
+        if abs(g) < 1e-11:
+            if point:
+                return state
+            state = to_point(state)
+            continue
+        delta = -g / dg
+        turn = max(abs(delta * rate) for rate in turn_rates(state))
+        if turn > limit:
+            delta *= limit / turn
+        try:
+            state = at_torque(state, state.torque + delta)
+        except PieceFailure as exc:
+            limit *= 0.5
+            if limit < 1e-6:
+                raise failed(state, exc) from None
+    raise not_found(state)
