@@ -123,12 +123,12 @@ def test_an_applied_torque_crosses_both_centre_cuts(curve):
 
 def test_the_check_catches_a_seam_without_the_contact_moment(monkeypatch):
     key = DIFFERING[0]
-    original = contact_pair_sites._junction
+    original = contact_pair_sites.pair_junction
 
     def no_moment(p1, m1, ratio, torque, react):
         return original(p1, m1, ratio, torque, (react[0], react[1], 0.0 * react[2]))
 
-    monkeypatch.setattr(contact_pair_sites, "_junction", no_moment)
+    monkeypatch.setattr(contact_pair_sites, "pair_junction", no_moment)
     state = advance_sites(start_pair(key, 320.0, refine=2.0), 640.0)  # F_c > 0
     b = pair_balance(state)
     for tube in ("a", "b"):

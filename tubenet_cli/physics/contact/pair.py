@@ -2,9 +2,9 @@
 
 The shared pieces of the pair problem (Supp. C + E): :class:`PairKey` (the
 dimensionless pair type and its unit conversions), the contact reaction read
-from a rod's own jumps (:func:`reaction`) and the mid-cut and junction
-conditions of each half section (:func:`.bvp.mid_cut`, :func:`_junction`). The systems
-themselves are built by :mod:`.sites`, for either orientation of
+from a rod's own jumps (:func:`reaction`); the mid-cut and junction conditions
+of each half section are those of :func:`.bvp.mid_cut` and :func:`.sites.pair_junction`.
+The systems themselves are built by :mod:`.sites`, for either orientation of
 the neighbour; this docstring derives the same-side case (site (soft, soft),
 B reflected), which it reproduces.
 
@@ -73,13 +73,11 @@ straight.) End point forces and the contact pressure follow from the states.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from tubenet_cli.physics.contact.bvp import joined
 from tubenet_cli.physics.contact.pieces import KA, TH, N, T, X, Y
 
 __all__ = ["PairKey", "reaction", "COMP_TAU"]
@@ -150,14 +148,3 @@ def reaction(
     hb, rb = moment(before, fb)
     ha, ra = moment(after, fa)
     return rx, ry, hb - ha - 0.5 * p_star * (ra - rb)
-
-
-def _junction(
-    p1: np.ndarray, m1: np.ndarray, ratio: float, torque: Any, react: Sequence[Any]
-) -> list[Any]:
-    """Junction: tangent, position; N+ + N- = -R.e_u, ka+ + ka-/r = M* - m_R (docstring)."""
-    c, s = np.cos(p1[TH]), np.sin(p1[TH])
-    return joined(p1, m1) + [
-        p1[N] + m1[N] + react[0] * c + react[1] * s,
-        p1[KA] + m1[KA] / ratio - torque + react[2],
-    ]

@@ -22,8 +22,7 @@ rod's T jumps by omega F (F > 0 in compression, A's units; F/mu in B's).
 Outward normals are opposite at a contact, so R_A + R_B' = 0 (third law) and
 its moment about J_A balance without further equations (checked:
 :mod:`.sites_balance`). Each half section is a free body: its
-junction carries the sum of its sites' reactions (``_junction`` of
-:mod:`.pair`).
+junction carries the sum of its sites' reactions (:func:`pair_junction`).
 
 A site's rods are each split at the contact, q_k = (s_A, s_B, F). With n
 sites, pieces 2 (2 + n); unknowns 6 * 2 (2 + n) + 3 n = 24 + 15 n. Equations:
@@ -53,8 +52,8 @@ from typing import Any, Literal, get_args
 
 import numpy as np
 
-from tubenet_cli.physics.contact.bvp import mid_cut
-from tubenet_cli.physics.contact.pair import COMP_TAU, PairKey, _junction, reaction
+from tubenet_cli.physics.contact.bvp import joined, mid_cut
+from tubenet_cli.physics.contact.pair import COMP_TAU, PairKey, reaction
 from tubenet_cli.physics.contact.pieces import (
     JUNCTION,
     KA,
@@ -163,6 +162,19 @@ class Layout:
         sites = list(self.sites)
         sites[k] = replace(sites[k], arc=True)
         return Layout(self.key, self.orient, tuple(sites))
+
+
+def pair_junction(
+    p1: np.ndarray, m1: np.ndarray, ratio: float, torque: Any, react: Sequence[Any]
+) -> list[Any]:
+    """Junction of one half section: tangent, position (:func:`.bvp.joined`); N+ + N- =
+    -R.e_u, ka+ + ka-/r = M* - m_R with the sum R, m_R of its sites' reactions
+    (:mod:`.pair`'s docstring)."""
+    c, s = np.cos(p1[TH]), np.sin(p1[TH])
+    return joined(p1, m1) + [
+        p1[N] + m1[N] + react[0] * c + react[1] * s,
+        p1[KA] + m1[KA] / ratio - torque + react[2],
+    ]
 
 
 def common_point(
@@ -297,7 +309,7 @@ def sites_system(taus: Sequence[np.ndarray], layout: Layout) -> PieceSystem:
                 r = reaction(before, after, p1, omega * scale * p_star, c)
                 react = [react[i] + r[i] for i in range(3)]
                 at[(tube, k)] = (before, after, p1, comp)
-            out += _junction(p1, m1, ratio, m_unit * torque, react)
+            out += pair_junction(p1, m1, ratio, m_unit * torque, react)
         for k, site in enumerate(layout.sites):
             if site.arc:
                 out += _arc(layout, k, at[("a", k)], at[("b", k)], q)
