@@ -49,9 +49,9 @@ def test_a_symmetric_neighbour_is_its_own_flip():
         assert abs(opp.phi_a - same.phi_a) < 1e-6
         assert abs(opp.phi_b + same.phi_b) < 1e-6 and abs(opp.phi_b) > 0.03
         if not same.layout.sites[0].arc:
-            assert opp.value("force0") == pytest.approx(same.value("force0"), rel=1e-5)
+            assert opp.value("force") == pytest.approx(same.value("force"), rel=1e-5)
         else:
-            assert opp.value("length0") == pytest.approx(same.value("length0"), abs=1e-6)
+            assert opp.value("length") == pytest.approx(same.value("length"), abs=1e-6)
     assert same.layout.sites[0].arc
 
 
@@ -104,14 +104,14 @@ def test_opposite_balance_residual_is_discretisation_error_of_fourth_order():
 def test_phi_is_continuous_at_the_opposite_onset(key):
     """At the discrete onset F = 0 and both phi equal the free ones; just past it, close."""
     state = start_sites(key, False, pair_onset_estimate(key, same_side=False))
-    assert abs(state.value("force0")) < 1e-10
+    assert abs(state.value("force")) < 1e-10
     p_b = key.p_scale * state.p_star
     free = (cross_section(state.p_star, key.ratio_a, direct=True).phi,
             cross_section(p_b, key.ratio_b, direct=True).phi)  # fmt: skip
     assert abs(state.phi_a - free[0]) < 1e-6 and abs(state.phi_b - free[1]) < 1e-6
     after = advance_sites(state, state.p_star * (1 + 1e-4))
     free_a = cross_section(after.p_star, key.ratio_a, direct=True).phi
-    assert 0 < after.value("force0") and abs(after.phi_a - free_a) < 1e-4
+    assert 0 < after.value("force") and abs(after.phi_a - free_a) < 1e-4
 
 
 def test_after_contact_phi_a_falls_and_phi_b_rises():

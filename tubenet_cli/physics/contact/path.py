@@ -32,7 +32,7 @@ from tubenet_cli.physics.contact.pieces import (
     resample,
     tau_mesh,
 )
-from tubenet_cli.physics.contact.stepping import climb, newton_in_logp, newton_in_torque
+from tubenet_cli.physics.contact.stepping import Which, climb, newton_in_logp, newton_in_torque
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import hermite_resample, layer_sizes
@@ -55,8 +55,6 @@ __all__ = [
 _STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
 
 
-Which = Literal["state", "logp", "torque"]
-"""A solution's value itself, or its derivative d/dlnP* or d/dM* (linear in the tangents)."""
 Quantity = Literal["force", "kappa", "length", "phi"]
 """F_c, kappa- at the contact (at s1 for a segment), the segment length, the junction angle."""
 

@@ -131,7 +131,7 @@ def _from_state(state: SitesState, onset: float) -> SitesSection:
         a=_side(state, "a", 1.0),
         b=_side(state, "b", state.layout.tube("b")[2]),  # dM*_B = +-dM*_A / nu
         contact_force=float(sum(math.hypot(r[0], r[1]) for r in _reactions(state, "a"))),
-        contact_length=sum(state.value(f"length{k}") for k, s in enumerate(sites) if s.arc),
+        contact_length=sum(state.value("length", site=k) for k, s in enumerate(sites) if s.arc),
         onset_p_star=onset,
         penetration=pen,
         state=state,

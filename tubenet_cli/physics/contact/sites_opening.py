@@ -22,7 +22,7 @@ import numpy as np
 
 from tubenet_cli.physics.contact.pieces import PieceFailure, T
 from tubenet_cli.physics.contact.sites import Layout, sites_system
-from tubenet_cli.physics.contact.sites_path import SitesState, solve_sites_at
+from tubenet_cli.physics.contact.sites_path import SiteQuantity, SitesState, solve_sites_at
 from tubenet_cli.physics.contact.stepping import newton_in_torque
 from tubenet_cli.physics.errors import SolverError
 
@@ -54,12 +54,12 @@ def sites_opening(state: SitesState) -> tuple[float, float, float]:
     if len(state.layout.sites) != 1:
         raise SolverError(state.p_star, state.key.ratio_a, "opening of several sites not modelled")
     start = state
-    name = "length0" if state.layout.sites[0].arc else "force0"
-    direction = -math.copysign(1.0, state.value(name, "torque"))
+    first: SiteQuantity = "length" if state.layout.sites[0].arc else "force"
+    direction = -math.copysign(1.0, state.value(first, "torque"))
 
     def residual(st: SitesState) -> tuple[float, float, bool]:
         arc = st.layout.sites[0].arc
-        name = "length0" if arc else "force0"
+        name: SiteQuantity = "length" if arc else "force"
         return st.value(name), st.value(name, "torque"), not arc
 
     def failed(st: SitesState, exc: PieceFailure) -> SolverError:
@@ -68,7 +68,7 @@ def sites_opening(state: SitesState) -> tuple[float, float, float]:
     state = newton_in_torque(
         state,
         residual,
-        lambda st: [st.value(n, "torque") for n in ("phi_a", "phi_b")],
+        lambda st: [st.value("phi_a", "torque"), st.value("phi_b", "torque")],
         lambda st, torque: solve_sites_at(st, st.p_star, torque),
         lambda st: arc_to_point(st, 0),
         failed=failed,

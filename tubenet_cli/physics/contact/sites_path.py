@@ -18,7 +18,9 @@ The path climbs in ln P*_A; a point turns into a common arc where its
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -44,15 +46,19 @@ from tubenet_cli.physics.contact.sites import (
     sites_mesh,
     sites_system,
 )
-from tubenet_cli.physics.contact.stepping import climb, newton_in_logp
+from tubenet_cli.physics.contact.stepping import Which, climb, newton_in_logp
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import hermite_resample
 from tubenet_cli.physics.rods.continuation import Solution, continue_to
 
-__all__ = ["SitesState", "start_sites", "advance_sites", "solve_sites_at", "to_arc"]
+__all__ = ["SitesState", "SiteQuantity", "start_sites", "advance_sites", "solve_sites_at", "to_arc"]
 
 _STEP_INIT, _STEP_MAX, _STEP_MIN = 0.05, 0.4, 1e-5
+
+SiteQuantity = Literal["phi_a", "phi_b", "force", "gap", "length", "f1", "f2"]
+"""The junction angles, or at one site: the point force F, the curvature gap that turns a
+point into an arc (:func:`.sites.gap_kappa`), an arc's length and its end forces."""
 
 
 @dataclass
@@ -79,40 +85,20 @@ class SitesState:
         first = self.layout.indices(tube, rod)[0]
         return states[first][:, -1], states[self.layout.indices(tube, 0)[-1]][:, -1]
 
-    def value(self, name: str, which: str = "state") -> float:
-        """phi_a, phi_b; per site k: force<k>, gap<k> (point), length<k>, f1<k>, f2<k> (arc);
+    def value(self, name: SiteQuantity, which: Which = "state", *, site: int = 0) -> float:
+        """phi_a, phi_b; at site k = ``site``: force, gap (point), length, f1, f2 (arc);
         or their d/dlnP*, d/dM*_A (all linear in the states)."""
         z = {"state": None, "logp": self.sol.dz_dlogp, "torque": self.sol.dz_dtorque}[which]
         states, q = (self.sol.states, self.sol.q) if z is None else self.system.unpack(z)
-        layout = self.layout
-        if name in ("phi_a", "phi_b"):
-            tube: Tube = "a" if name == "phi_a" else "b"
-            return float(states[layout.indices(tube, 0)[-1]][TH, -1])
-        k = int(name[-1])
-        site, j = layout.sites[k], layout.q0(k)
-        if name.startswith("force"):
-            return float(q[j + 2])
-        if name.startswith("length"):
-            return float(q[j + 1] - q[j])
-        pcs = layout.indices("a", site.rod_a)
-        if name.startswith("f"):  # end forces of an arc: omega_A times the jumps of T_A
-            omega = 1.0 if site.rod_a == 1 else -1.0
-            w_a = layout.stiff_comp(site) / layout.stiffs(site)[0]
-            a1, c1 = states[pcs[0]][:, -1], states[pcs[1]][:, 0]
-            c2, a2 = states[pcs[1]][:, -1], states[pcs[2]][:, 0]
-            jump = w_a * c1[T] - a1[T] if name.startswith("f1") else a2[T] - w_a * c2[T]
-            return float(omega * jump)
-        ka = self.ends("a", k, states)[0][KA]
-        kb = self.ends("b", k, states)[0][KA]
-        return gap_kappa(layout, site, ka, kb)
+        return _READERS[name](self, states, q, site)
 
     def contact_ok(self) -> str | None:
         """Why the contacts are not physical (a pulling force, a negative arc), or None."""
         for k, site in enumerate(self.layout.sites):
-            names = ("f1", "f2") if site.arc else ("force",)
+            names: tuple[SiteQuantity, ...] = ("f1", "f2") if site.arc else ("force",)
             for name in names:
-                if self.value(f"{name}{k}") < -1e-8:
-                    return f"site {k} pulls ({name} = {self.value(f'{name}{k}'):.3g})"
+                if self.value(name, site=k) < -1e-8:
+                    return f"site {k} pulls ({name} = {self.value(name, site=k):.3g})"
         return None
 
     @property
@@ -122,6 +108,49 @@ class SitesState:
     @property
     def phi_b(self) -> float:
         return self.value("phi_b")
+
+
+def _phi(tube: Tube) -> Callable[[SitesState, list[np.ndarray], np.ndarray, int], float]:
+    def read(state: SitesState, states: list[np.ndarray], q: np.ndarray, k: int) -> float:
+        return float(states[state.layout.indices(tube, 0)[-1]][TH, -1])
+
+    return read
+
+
+def _end_force(first: bool) -> Callable[[SitesState, list[np.ndarray], np.ndarray, int], float]:
+    """F1 (``first``) or F2 of an arc: omega_A times the jumps of T_A at its ends."""
+
+    def read(state: SitesState, states: list[np.ndarray], q: np.ndarray, k: int) -> float:
+        layout = state.layout
+        site = layout.sites[k]
+        pcs = layout.indices("a", site.rod_a)
+        omega = 1.0 if site.rod_a == 1 else -1.0
+        w_a = layout.stiff_comp(site) / layout.stiffs(site)[0]
+        a1, c1 = states[pcs[0]][:, -1], states[pcs[1]][:, 0]
+        c2, a2 = states[pcs[1]][:, -1], states[pcs[2]][:, 0]
+        jump = w_a * c1[T] - a1[T] if first else a2[T] - w_a * c2[T]
+        return float(omega * jump)
+
+    return read
+
+
+def _gap(state: SitesState, states: list[np.ndarray], q: np.ndarray, k: int) -> float:
+    ka = state.ends("a", k, states)[0][KA]
+    kb = state.ends("b", k, states)[0][KA]
+    return gap_kappa(state.layout, state.layout.sites[k], ka, kb)
+
+
+_PHIS: tuple[SiteQuantity, ...] = ("phi_a", "phi_b")
+
+_READERS: dict[SiteQuantity, Callable[[SitesState, list[np.ndarray], np.ndarray, int], float]] = {
+    "phi_a": _phi("a"),
+    "phi_b": _phi("b"),
+    "force": lambda state, states, q, k: float(q[state.layout.q0(k) + 2]),
+    "length": lambda state, states, q, k: float(q[state.layout.q0(k) + 1] - q[state.layout.q0(k)]),
+    "f1": _end_force(True),
+    "f2": _end_force(False),
+    "gap": _gap,
+}
 
 
 def _valid(layout: Layout, q: np.ndarray) -> bool:
@@ -164,7 +193,7 @@ def to_arc(prev: SitesState, k: int) -> SitesState:
     """Point k -> common arc where gap<k> = 0, by Newton in ln P* from ``prev`` (exact there)."""
     state = newton_in_logp(
         prev,
-        lambda st: (st.value(f"gap{k}"), st.value(f"gap{k}", "logp")),
+        lambda st: (st.value("gap", site=k), st.value("gap", "logp", site=k)),
         _at_p_star,
         iterations=10,
         value_tol=1e-11,
@@ -236,7 +265,7 @@ def start_sites(key: PairKey, same_side: bool, p_guess: float, refine: float = 1
         sol = system.solve(system.pack(states, q), p_guess)
         state = newton_in_logp(  # on F = 0 at the first site
             SitesState(p_guess, layout, refine, system, sol),
-            lambda st: (st.value("force0"), st.value("force0", "logp")),
+            lambda st: (st.value("force"), st.value("force", "logp")),
             _at_p_star,
             iterations=10,
             step_tol=1e-12,
@@ -256,15 +285,15 @@ def _corrected(state: SitesState, p_new: float, dlog: float) -> SitesState:
     """The next state of :func:`advance_sites` (a point turns into an arc where its gap
     crosses 0)."""
     new = solve_sites_at(state, p_new, state.torque)
-    for name in ("phi_a", "phi_b"):
+    for name in _PHIS:
         pred = state.value(name) + dlog * state.value(name, "logp")
         if abs(new.value(name) - pred) > 0.02:
             raise PieceFailure("junction angle far from prediction")
     for k, site in enumerate(new.layout.sites):
-        if not site.arc and new.value(f"gap{k}") > 0.0:
+        if not site.arc and new.value("gap", site=k) > 0.0:
             new = to_arc(state, k)
             break
-        if site.arc and new.value(f"length{k}") < 0.0:
+        if site.arc and new.value("length", site=k) < 0.0:
             raise PieceFailure("arc length negative")
     return new
 

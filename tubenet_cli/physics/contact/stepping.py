@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Protocol, TypeVar
+from typing import Literal, Protocol, TypeVar
 
 from tubenet_cli.physics.contact.pieces import PieceFailure, PieceSolution
 from tubenet_cli.physics.errors import SolverError
 
-__all__ = ["ContactState", "newton_in_logp", "climb", "newton_in_torque"]
+__all__ = ["ContactState", "Which", "newton_in_logp", "climb", "newton_in_torque"]
+
+Which = Literal["state", "logp", "torque"]
+"""A solution's value itself, or its derivative d/dlnP* or d/dM* (linear in the tangents)."""
 
 
 class ContactState(Protocol):
