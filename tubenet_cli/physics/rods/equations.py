@@ -133,10 +133,10 @@ def rhs(y: np.ndarray, p_star: float, ratio: float) -> np.ndarray:
     out = np.empty_like(rods)
     column = (2,) + (1,) * (len(shape) - 1)
     rod_rhs(
-        np.moveaxis(rods, 0, 1),
+        rods.swapaxes(0, 1),
         np.array([p_star, -p_star]).reshape(column),
         np.array([1.0, ratio]).reshape(column),
-        out=np.moveaxis(out, 0, 1),
+        out=out.swapaxes(0, 1),
     )
     return out.reshape(shape)
 
@@ -166,7 +166,7 @@ def rod_jac_entries(rod: np.ndarray, stiff: float | np.ndarray) -> np.ndarray:
 
 def rod_jac_values(y: np.ndarray, ratio: float) -> np.ndarray:
     """:func:`rod_jac_entries` of both rods, shape (8, 2 rods, n), for states of shape (12, n)."""
-    rods = np.moveaxis(np.reshape(y, (2, 6, -1)), 0, 1)
+    rods = np.reshape(y, (2, 6, -1)).swapaxes(0, 1)
     return rod_jac_entries(rods, np.array([[1.0], [float(ratio)]]))
 
 
