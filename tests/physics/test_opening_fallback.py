@@ -98,7 +98,7 @@ def test_a_predicted_contact_point_off_the_rod_is_refused(s_c):
         p_star=100.0,
         q=np.array([0.3, -0.01]),
         system=SimpleNamespace(pack=lambda states, q: np.zeros(1), unpack=lambda z: ([], q_new)),
-        sol=SimpleNamespace(states=[], dz_dlogp=np.zeros(1)),
+        sol=SimpleNamespace(states=[], q=np.array([0.3, -0.01]), dz_dlogp=np.zeros(1)),
     )
     q_new = np.array([s_c, -0.02])
     with pytest.raises(PieceFailure, match=r"^contact point left the rod$"):

@@ -20,7 +20,6 @@ Units: torques over B+/W (per unit tube length), angles in rad, lengths over W.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -30,7 +29,7 @@ import numpy as np
 from tubenet_cli.physics.contact import path as cp
 from tubenet_cli.physics.contact.bvp import point_system
 from tubenet_cli.physics.contact.pieces import TH, Ends, PieceFailure, PieceSystem, resample
-from tubenet_cli.physics.contact.stepping import climb
+from tubenet_cli.physics.contact.stepping import climb, predict
 from tubenet_cli.physics.errors import SolverError
 
 __all__ = ["Opening", "opening_system", "opening_branch", "find_openings"]
@@ -59,8 +58,7 @@ def opening_system(taus: Sequence[np.ndarray], ratio: float, a: float) -> PieceS
 
 def _solve(old: cp.PathState, p_star: float) -> cp.PathState:
     """Predict from ``old`` (an opening state) to ``p_star``, re-mesh, correct by Newton."""
-    z = old.system.pack(old.sol.states, old.q) + math.log(p_star / old.p_star) * old.sol.dz_dlogp
-    states, q = old.system.unpack(z)
+    states, q = predict(old, p_star)  # along dz/dlnP*, M*_open being one of the unknowns
     if not 0.0 < q[0] < 0.5:
         raise PieceFailure("contact point left the rod")
     taus = cp.mesh("point", q, p_star, old.ratio, old.refine)

@@ -12,7 +12,6 @@ the switch is made at that P*, where the zero-length segment is exact.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -32,7 +31,13 @@ from tubenet_cli.physics.contact.pieces import (
     resample,
     tau_mesh,
 )
-from tubenet_cli.physics.contact.stepping import Which, climb, newton_in_logp, newton_in_torque
+from tubenet_cli.physics.contact.stepping import (
+    Which,
+    climb,
+    newton_in_logp,
+    newton_in_torque,
+    predict,
+)
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import hermite_resample, layer_sizes
@@ -182,16 +187,7 @@ def _solve_at(
 ) -> PathState:
     """Predict from ``old`` to (P*, M*), re-mesh, correct by Newton; PathState or PieceFailure."""
     kind = old.kind if kind is None else kind
-    if guess is None:
-        dlog = math.log(p_star / old.p_star)
-        z = (
-            old.system.pack(old.sol.states, old.q)
-            + dlog * old.sol.dz_dlogp
-            + (torque - old.torque) * old.sol.dz_dtorque
-        )
-        states, q = old.system.unpack(z)
-    else:
-        states, q = guess
+    states, q = predict(old, p_star, torque) if guess is None else guess
     if not _ON_ROD[kind](q):
         raise PieceFailure(f"contact {kind} left the rod")
     taus = mesh(kind, q, p_star, old.ratio, old.refine)

@@ -46,7 +46,7 @@ from tubenet_cli.physics.contact.sites import (
     sites_mesh,
     sites_system,
 )
-from tubenet_cli.physics.contact.stepping import Which, climb, newton_in_logp
+from tubenet_cli.physics.contact.stepping import Which, climb, newton_in_logp, predict
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import hermite_resample
@@ -171,12 +171,7 @@ def solve_sites_at(
     """Predict from ``old`` to (P*_A, M*_A) (or start from ``guess`` = (layout, system,
     states, q)), re-mesh, correct by Newton."""
     if guess is None:
-        z = (
-            old.system.pack(old.sol.states, old.sol.q)
-            + math.log(p_star / old.p_star) * old.sol.dz_dlogp
-            + (torque - old.torque) * old.sol.dz_dtorque
-        )
-        states, q = old.system.unpack(z)
+        states, q = predict(old, p_star, torque)
         layout, src = old.layout, old.system
     else:
         layout, src, states, q = guess

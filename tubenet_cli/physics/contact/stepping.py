@@ -13,10 +13,12 @@ import math
 from collections.abc import Callable
 from typing import Literal, Protocol, TypeVar
 
-from tubenet_cli.physics.contact.pieces import PieceFailure, PieceSolution
+import numpy as np
+
+from tubenet_cli.physics.contact.pieces import PieceFailure, PieceSolution, PieceSystem
 from tubenet_cli.physics.errors import SolverError
 
-__all__ = ["ContactState", "Which", "newton_in_logp", "climb", "newton_in_torque"]
+__all__ = ["ContactState", "Which", "predict", "newton_in_logp", "climb", "newton_in_torque"]
 
 Which = Literal["state", "logp", "torque"]
 """A solution's value itself, or its derivative d/dlnP* or d/dM* (linear in the tangents)."""
@@ -34,8 +36,23 @@ class ContactState(Protocol):
     @property
     def sol(self) -> PieceSolution: ...
 
+    @property
+    def system(self) -> PieceSystem: ...
+
 
 S = TypeVar("S", bound=ContactState)
+
+
+def predict(
+    state: ContactState, p_star: float, torque: float | None = None
+) -> tuple[list[np.ndarray], np.ndarray]:
+    """Tangent predictor: (piece states, parameters) of ``state`` moved to P* along dz/dlnP*
+    and, with ``torque``, to M* along dz/dM* (the exact sensitivities of the solution)."""
+    sol = state.sol
+    z = state.system.pack(sol.states, sol.q) + math.log(p_star / state.p_star) * sol.dz_dlogp
+    if torque is not None:
+        z = z + (torque - state.torque) * sol.dz_dtorque
+    return state.system.unpack(z)
 
 
 def newton_in_logp(
