@@ -1,4 +1,4 @@
-"""Contact between neighbouring tubes (Supp. E).
+"""Where contact between neighbouring tubes starts, and the reduced model after it (Supp. E).
 
 * :func:`contact_onset`: identical neighbours (Supp. E(1)). The seam line is an
   axis of symmetry; contact occurs when a point of the section crosses it, i.e.

@@ -1,4 +1,4 @@
-"""Table of the contact branch (identical neighbours): build it, and answer queries from it.
+"""Table of the contact branch (identical neighbours): queries of the shipped table.
 
 Axes: ln r in [ln 2, ln 1000] (16 nodes per decade), sqrt(e_seam/W) in
 [0, 0.5] (16 nodes: the branch varies like sqrt(e) near e = 0, where the wall

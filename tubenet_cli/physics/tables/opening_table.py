@@ -1,4 +1,4 @@
-"""Table of the opening branch (identical neighbours): build it, and answer queries from it.
+"""Table of the opening branch (identical neighbours): queries of the shipped table.
 
 The opening torque M*_open (< 0, B+/W per unit length) and the junction angle
 phi_open (rad) at which the contact opens (:mod:`tubenet_cli.physics.contact.opening`, Supp. F

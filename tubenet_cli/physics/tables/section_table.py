@@ -1,4 +1,4 @@
-"""The shipped cross-section table: build it, and answer (P*, r) queries from it.
+"""The shipped cross-section table: (P*, r) queries of it.
 
 Grid: ln P* in [ln 1e-3, ln 1e4] (25 nodes per decade) x ln r in [0, ln 1000]
 (16 nodes per decade), each column one continuation (:mod:`.continuation`) on
