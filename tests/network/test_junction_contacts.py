@@ -15,7 +15,9 @@ import pytest
 from tests.network.test_predict import W, p_of, r10_design
 from tubenet_cli.network.contact_model import junction_contacts
 from tubenet_cli.network.neighbour_contact import seam_contacts
-from tubenet_cli.physics import contact_table, cross_section, opening_table
+from tubenet_cli.physics import cross_section
+from tubenet_cli.physics.contact import tabled
+from tubenet_cli.physics.tables import opening_table
 
 
 @pytest.fixture
@@ -41,8 +43,8 @@ def test_by_default_the_tables_answer_with_opening_angles(fresh):
     found = junction_contacts(tubes, seam, contacts, tuple(map(p_of, p_stars)))
     assert len(found) == 2 * 2 * 2  # 2 seams x 2 tubes x 2 pressures
     for p_star in p_stars:
-        phi = contact_table.query(p_star, 10.0, e)["phi"]
-        phi_open = opening_table.query(p_star, 10.0, e)["phi_open"]
+        phi = tabled.branch(p_star, 10.0, e)["phi"]
+        phi_open = tabled.opening(p_star, 10.0, e)["phi_open"]
         for k, i in ((1, 0), (1, 1), (2, 1), (2, 2)):
             j = found[(k, i, p_of(p_star))]
             assert j.in_contact
@@ -73,7 +75,7 @@ def test_the_contact_pressure_itself_gets_the_junction_of_the_free_tube(fresh):
 
 
 def test_direct_solutions_are_reused_and_skip_the_opening_when_not_asked(fresh):
-    from tubenet_cli.physics import contact_section as cs
+    from tubenet_cli.physics.contact import curve as cs
 
     calls = []
     real = cs.contact_curve
@@ -93,7 +95,7 @@ def test_direct_solutions_are_reused_and_skip_the_opening_when_not_asked(fresh):
 
 
 def test_an_opening_branch_that_is_not_found_gives_no_opening_angle(fresh):
-    from tubenet_cli.physics import contact_section as cs
+    from tubenet_cli.physics.contact import curve as cs
 
     fresh.setattr(opening_table, "query", lambda *a: None)
     fresh.setattr(cs, "opening_angles", lambda p_stars, *a: [None] * len(p_stars))

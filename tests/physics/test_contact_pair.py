@@ -3,7 +3,7 @@
 * Identical neighbours through the pair path equal the mirror solution
   (:func:`contact_curve`, direct), point and segment contacts.
 * Both halves of every returned pair solution are free bodies in balance,
-  checked from the shapes (:mod:`tubenet_cli.physics.contact_pair_sites_balance`),
+  checked from the shapes (:mod:`tubenet_cli.physics.contact.sites_balance`),
   with the scheme's fourth order; the check fails without the contact moment.
 * After contact, phi of both tubes of a pair of different widths falls.
 """
@@ -13,14 +13,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_pair_sites
-from tubenet_cli.physics.contact import contact_onset
-from tubenet_cli.physics.contact_pair import PairKey
-from tubenet_cli.physics.contact_pair_sites_balance import sites_balance as pair_balance
-from tubenet_cli.physics.contact_pair_sites_opening import sites_opening
-from tubenet_cli.physics.contact_pair_sites_path import advance_sites, solve_sites_at, start_sites
-from tubenet_cli.physics.contact_pair_sites_section import pair_onset_estimate, sites_curve
-from tubenet_cli.physics.contact_section import contact_curve
+from tubenet_cli.physics.contact import sites as contact_pair_sites
+from tubenet_cli.physics.contact.curve import contact_curve
+from tubenet_cli.physics.contact.onset import contact_onset
+from tubenet_cli.physics.contact.pair import PairKey
+from tubenet_cli.physics.contact.sites_balance import sites_balance as pair_balance
+from tubenet_cli.physics.contact.sites_curve import pair_onset_estimate, sites_curve
+from tubenet_cli.physics.contact.sites_opening import sites_opening
+from tubenet_cli.physics.contact.sites_path import advance_sites, solve_sites_at, start_sites
 
 
 def pair_curve(p_stars, key, **kw):
@@ -123,12 +123,12 @@ def test_an_applied_torque_crosses_both_centre_cuts(curve):
 
 def test_the_check_catches_a_seam_without_the_contact_moment(monkeypatch):
     key = DIFFERING[0]
-    original = contact_pair_sites._junction
+    original = contact_pair_sites.pair_junction
 
     def no_moment(p1, m1, ratio, torque, react):
         return original(p1, m1, ratio, torque, (react[0], react[1], 0.0 * react[2]))
 
-    monkeypatch.setattr(contact_pair_sites, "_junction", no_moment)
+    monkeypatch.setattr(contact_pair_sites, "pair_junction", no_moment)
     state = advance_sites(start_pair(key, 320.0, refine=2.0), 640.0)  # F_c > 0
     b = pair_balance(state)
     for tube in ("a", "b"):

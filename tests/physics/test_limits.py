@@ -100,7 +100,7 @@ def test_full_outline_is_the_mirrored_half_section():
 
 def test_the_outline_from_rods_is_the_profiles_full_outline():
     """``section --plot`` draws contact solutions from their rods through the one outline."""
-    from tubenet_cli.physics.section_plot import rods_outline
+    from tubenet_cli.physics.rods.section_plot import rods_outline
 
     prof = cross_section(80.0, 10.0, direct=True).profile
     x, y = rods_outline(((prof.x_plus, prof.y_plus), (prof.x_minus, prof.y_minus)))

@@ -15,10 +15,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from tubenet_cli.physics import contact_opening as co
-from tubenet_cli.physics.contact_section import _onset
+from tubenet_cli.physics.contact import opening as co
+from tubenet_cli.physics.contact.curve import onset_solution
+from tubenet_cli.physics.contact.pieces import PieceFailure
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.pieces import PieceFailure
 
 RATIO, SEAM = 23.7, 0.061  # as tests/physics/test_contact_opening.py (the onset is cached)
 P_STARS = [125.0, 400.0]
@@ -26,7 +26,7 @@ P_STARS = [125.0, 400.0]
 
 @pytest.fixture(scope="module")
 def start():
-    state = _onset(RATIO, SEAM, 1.0)
+    state = onset_solution(RATIO, SEAM, 1.0)
     assert state is not None and state.p_star < P_STARS[0]
     return state
 
@@ -98,7 +98,7 @@ def test_a_predicted_contact_point_off_the_rod_is_refused(s_c):
         p_star=100.0,
         q=np.array([0.3, -0.01]),
         system=SimpleNamespace(pack=lambda states, q: np.zeros(1), unpack=lambda z: ([], q_new)),
-        sol=SimpleNamespace(states=[], dz_dlogp=np.zeros(1)),
+        sol=SimpleNamespace(states=[], q=np.array([0.3, -0.01]), dz_dlogp=np.zeros(1)),
     )
     q_new = np.array([s_c, -0.02])
     with pytest.raises(PieceFailure, match=r"^contact point left the rod$"):

@@ -137,7 +137,7 @@ def section_command(
         onset = contact_onset(ratio, seam_ratio, direct=direct) if contact else None
         contacts = None
         if contact:
-            from tubenet_cli.physics.contact_section import contact_curve  # scipy.sparse: lazily
+            from tubenet_cli.physics.contact.curve import contact_curve  # scipy.sparse: lazily
 
             # the contact table answers unless asked for --direct, --stiffness (opening angles)
             # or --plot (the rods); outside it, solved directly
@@ -146,7 +146,7 @@ def section_command(
     except (SolverError, ValueError) as exc:
         raise click.ClickException(str(exc)) from None
     if plot_path:
-        from tubenet_cli.physics.section_plot import write_section_plot
+        from tubenet_cli.physics.rods.section_plot import write_section_plot
 
         write_section_plot(plot_path, sections, ratio, contacts)
         from tubenet_cli.cli.common import wrote
@@ -154,7 +154,7 @@ def section_command(
         wrote(f"wrote {plot_path}")
     rows = []
     for k, s in enumerate(sections):
-        row = {
+        row: dict[str, object] = {
             "ratio": s.ratio, "p_star": s.p_star, "phi": s.phi, "w_eff": s.w_eff,
             "h_eff": s.h_eff, "kappa0": s.kappa0, "regime": s.regime, "source": s.source,
             # units in the keys (README); phi, w_eff, h_eff, kappa0 kept for one release

@@ -1,0 +1,381 @@
+"""Newton solver for the cross-section BVP: Hermite-Simpson collocation.
+
+The 12 ODEs of :mod:`.equations` are discretised on a mesh graded towards the
+junction (s* = 1/2), where the boundary layers of size
+l+- = sqrt(pi B+-/(P W)) (Supp. D) develop, with the fourth-order
+Hermite-Simpson (Lobatto IIIA) scheme also used by ``scipy.integrate.solve_bvp``::
+
+    y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
+    R_i = y_i+1 - y_i - h/6 (f_i + 4 f(y_m) + f_i+1) = 0
+
+The analytic Jacobian of the 12 n equations is banded: with the unknowns in the
+folded order of :mod:`.band_layout` (stiff rod out to the junction, soft rod back)
+its bandwidths are (6, 6), against (18, 16) node by node. It is assembled on its
+structural entries only, for all intervals at once, and solved by LAPACK ``gbsv``
+(:mod:`.lapack`). Each Newton solve returns, from the same factorisation, the
+sensitivities dy/dlnP* (the continuation tangent) and dy/dM* (the point-torque
+response of Supp. F, i.e. the rotational compliance), and dy/ds* at the nodes of
+the solution (for the contact margin).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import NamedTuple
+
+import numpy as np
+
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.band_layout import BLOCK, J_ENTRIES, PAIRS, Layout, layout
+from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
+from tubenet_cli.physics.rods.linear import linear_limit
+
+__all__ = [
+    "H_BULK",
+    "Grading",
+    "SOFT_LAYER",
+    "STIFF_LAYER",
+    "graded_nodes",
+    "simpson_step",
+    "SimpsonStep",
+    "Mesh",
+    "make_mesh",
+    "NewtonResult",
+    "newton",
+    "residual",
+    "hermite_resample",
+    "NewtonFailure",
+]
+
+H_BULK = 1.0 / 48.0  # largest interval, units of W
+
+
+@dataclass(frozen=True)
+class Grading:
+    """Node density ``per``/l exp(-d / (``decay`` l)) at distance d from a layer of size l.
+
+    Equidistributes the h^4 error of a boundary layer decaying as exp(-d/l).
+    """
+
+    per: float
+    decay: float
+
+
+SOFT_LAYER = Grading(32.0, 2.0)  # the soft rod's layer l-: dense at the junction
+STIFF_LAYER = Grading(6.0, 4.0)  # the stiff rod's layer l+: wider, sparser
+_SAMPLES = 20001  # samples of the density over [0, 1/2] (the cumulated count is interpolated)
+
+
+class NewtonFailure(RuntimeError):
+    """Newton iteration did not converge (internal; continuation retries)."""
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """Nodes s* in [0, 1/2] for the boundary layers (l-, l+) that produced them."""
+
+    s: np.ndarray
+    layers: tuple[float, float]
+    refine: float
+
+
+def layer_sizes(p_star: float, ratio: float) -> tuple[float, float]:
+    """Boundary-layer sizes (l-, l+)/W used for the mesh, quantised in quarter octaves.
+
+    l = sqrt(B/N) (Supp. D) with the tension N = max(P W/pi, m B+/W^2): at small P*
+    the soft rod still carries the finite tension m of :mod:`.linear`.
+    """
+    tension = max(p_star / math.pi, linear_limit(ratio).m)
+    out = []
+    for layer in (1.0 / math.sqrt(ratio * tension), math.sqrt(math.pi / p_star)):
+        level = math.floor(-4.0 * math.log2(min(layer, 1.0)))
+        out.append(2.0 ** (-level / 4.0))
+    return out[0], out[1]
+
+
+def make_mesh(p_star: float, ratio: float, refine: float = 1.0) -> Mesh:
+    """Mesh graded towards the junction for (P*, r); ``refine`` multiplies the node density."""
+    return _mesh(layer_sizes(p_star, ratio), float(refine))
+
+
+def graded_nodes(
+    length: float,
+    layers: Sequence[tuple[bool, float, Grading]],
+    *,
+    samples: int,
+    refine: float,
+) -> np.ndarray:
+    """Nodes in [0, ``length``] (units of W) for boundary layers ``layers`` = (at_end, l, grading).
+
+    The one mesh rule (the free mesh and the contact pieces): node density
+    rho(d) = ``refine`` max(1/H_BULK, grading.per/l exp(-dist/(grading.decay l))) over
+    the layers, dist the distance from the layer's end (``length`` if ``at_end``, else 0);
+    n = max(ceil(integral of rho), 8) intervals, each holding the same share of the
+    integral (evaluated on ``samples`` points by the trapezoid rule).
+    """
+    d = np.linspace(0.0, length, samples)
+    rho = np.full_like(d, 1.0 / H_BULK)
+    for at_end, layer, grading in layers:
+        dist = length - d if at_end else d
+        rho = np.maximum(rho, grading.per / layer * np.exp(-dist / (grading.decay * layer)))
+    rho *= refine
+    count = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(d))])
+    n_int = max(int(math.ceil(count[-1])), 8)
+    return np.asarray(np.interp(np.linspace(0.0, count[-1], n_int + 1), count, d))
+
+
+@lru_cache(maxsize=128)
+def _mesh(layers: tuple[float, float], refine: float) -> Mesh:
+    # d = 1/2 - s, the distance to the junction, where both layers sit (l- graded by the
+    # soft rule, l+ by the stiff one)
+    soft, stiff = layers
+    d_nodes = graded_nodes(
+        0.5,
+        [(False, soft, SOFT_LAYER), (False, stiff, STIFF_LAYER)],
+        samples=_SAMPLES,
+        refine=refine,
+    )
+    s = np.sort(0.5 - d_nodes)
+    s[0], s[-1] = 0.0, 0.5
+    s.setflags(write=False)
+    return Mesh(s=s, layers=layers, refine=refine)
+
+
+class SimpsonStep(NamedTuple):
+    """One Hermite-Simpson step over every mesh interval (module docstring)."""
+
+    residual: np.ndarray  # R_i = y_i+1 - y_i - h/6 (f_i + 4 f(y_m) + f_i+1), shape (m, n - 1)
+    y_mid: np.ndarray  # y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
+    f: np.ndarray  # f at the nodes, (m, n)
+    simpson: np.ndarray  # f_i + 4 f(y_m) + f_i+1
+
+
+def simpson_step(
+    y: np.ndarray, h8: np.ndarray, h6: np.ndarray, rhs: Callable[[np.ndarray], np.ndarray]
+) -> SimpsonStep:
+    """The collocation equations of nodal states ``y`` (m, n) for dy/ds = ``rhs(y)``, with
+    ``h8``, ``h6`` = h/8, h/6 of the intervals: the one place the scheme is coded (the free
+    solver here and the contact pieces)."""
+    f = rhs(y)
+    y_mid = 0.5 * (y[:, 1:] + y[:, :-1]) - h8 * (f[:, 1:] - f[:, :-1])
+    simpson = f[:, :-1] + 4.0 * rhs(y_mid) + f[:, 1:]
+    return SimpsonStep(y[:, 1:] - y[:, :-1] - h6 * simpson, y_mid, f, simpson)
+
+
+def _residual_parts(
+    y: np.ndarray,
+    p_star: float,
+    ratio: float,
+    torque: float,
+    steps: tuple[np.ndarray, np.ndarray],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Interval residuals (12, n - 1), bc_left, bc_right, y_mid and f = dy/ds* at the nodes.
+
+    ``steps`` = (h/8, h/6) of the mesh intervals.
+    """
+    h8, h6 = steps
+    step = simpson_step(y, h8, h6, lambda z: eq.rhs(z, p_star, ratio))
+    left, right = eq.bc_left(y[:, 0]), eq.bc_right(y[:, -1], ratio, torque)
+    return step.residual, left, right, step.y_mid, step.f
+
+
+def residual(
+    s: np.ndarray,
+    y: np.ndarray,
+    p_star: float,
+    ratio: float,
+    torque: float = 0.0,
+    h: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Residual vector (length 12 n) of the collocation system; also y_mid.
+
+    Order: the N_LEFT conditions at s* = 0, the 12 equations of each interval, the
+    N_RIGHT junction conditions.
+    """
+    h = np.diff(s) if h is None else h
+    res_int, left, right, y_mid, _ = _residual_parts(y, p_star, ratio, torque, (h / 8.0, h / 6.0))
+    return np.concatenate([left, res_int.T.ravel(), right]), y_mid
+
+
+def _combination() -> np.ndarray:
+    """Matrix M with [A-entries; B-entries] = M X + [-diag; diag] (see :func:`_assemble`).
+
+    X stacks, per rod and interval, h/6 J_i + h/3 J_m (8 rows), h/6 J_i+1 + h/3 J_m (8),
+    h^2/12 J_m[a] J_i[b] (one row per pair of :data:`.band_layout.PAIRS`) and the same
+    with J_i+1. Entries in the order of :data:`.band_layout.BLOCK`.
+    """
+    n_e, n_j, n_p = len(BLOCK), len(J_ENTRIES), len(PAIRS)
+    lin = np.zeros((n_e, n_j))
+    quad = np.zeros((n_e, n_p))
+    for e, entry in enumerate(BLOCK):
+        for a, j_entry in enumerate(J_ENTRIES):
+            lin[e, a] = float(entry == j_entry)
+        for q, (a, b) in enumerate(PAIRS):
+            quad[e, q] = float(entry == (J_ENTRIES[a][0], J_ENTRIES[b][1]))
+    zl, zq = np.zeros_like(lin), np.zeros_like(quad)
+    return np.block([[-lin, zl, -quad, zq], [zl, -lin, zq, quad]])
+
+
+_MIX = _combination()
+_PAIR_A = np.array([a for a, _ in PAIRS])
+_PAIR_B = np.array([b for _, b in PAIRS])
+_DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
+
+
+@lru_cache(maxsize=64)
+def _band_template(n: int, ratio: float) -> np.ndarray:
+    """Band storage, transposed (n_unknowns, rows), read-only: the boundary-condition
+    entries filled, the rest zero (the pins of bc_left and bc_right_jac depend on (n, r))."""
+    lay = layout(n)
+    storage = np.zeros((eq.N_STATE * n, lay.rows))
+    flat = storage.reshape(-1)
+    flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
+    flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
+    storage.setflags(write=False)
+    return storage
+
+
+def _assemble(
+    y: np.ndarray,
+    p_star: float,
+    ratio: float,
+    torque: float,
+    steps: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+    lay: Layout,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Residual and LAPACK band storage of the Jacobian, both in the folded order of ``lay``.
+
+    Interval i couples y_i and y_i+1 through A_i = dR_i/dy_i and B_i = dR_i/dy_i+1.
+    With d y_mid / d y_i = I/2 + h/8 J_i and d y_mid / d y_i+1 = I/2 - h/8 J_i+1::
+
+        A_i = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
+        B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
+
+    computed on the 18 structural entries of each rod block (:mod:`.band_layout`)
+    for all rods and intervals at once, then scattered into a fresh copy of the
+    band (``gbsv`` overwrites it with its LU factors). ``steps`` = (h/8, h/6, h/3, h^2/12).
+    """
+    res_int, left, right, y_mid, _ = _residual_parts(y, p_star, ratio, torque, steps[:2])
+    n = y.shape[1]
+    res = np.empty(eq.N_STATE * n)
+    res[lay.interval_rows] = res_int
+    res[lay.left_rows] = left
+    res[lay.right_rows] = right
+    _, h6, h3, h12 = steps
+    vals = eq.rod_jac_values(np.concatenate([y, y_mid], axis=1), ratio)  # (8, 2, 2n - 1)
+    n_j, n_p = vals.shape[0], _PAIR_A.size
+    mix = np.empty((_MIX.shape[1], 2, n - 1))
+    mid_h3 = h3 * vals[:, :, n:]
+    np.add(h6 * vals[:, :, : n - 1], mid_h3, out=mix[:n_j])
+    np.add(h6 * vals[:, :, 1:n], mid_h3, out=mix[n_j : 2 * n_j])
+    mid_pairs = h12 * vals[_PAIR_A, :, n:]
+    second = vals[_PAIR_B, :, :n]
+    np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * n_j : 2 * n_j + n_p])
+    np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * n_j + n_p :])
+    entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
+    entries[_DIAG] -= 1.0  # -I in A_i
+    entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
+    storage = _band_template(n, float(ratio)).copy()
+    storage.reshape(-1)[lay.interval_index.reshape(entries.shape)] = entries
+    return res, storage.T  # (rows, n_unknowns), column-major as LAPACK wants it
+
+
+@dataclass
+class NewtonResult:
+    """Converged collocation solution with its sensitivities."""
+
+    y: np.ndarray  # (12, n)
+    dy_dlogp: np.ndarray  # (12, n), d y / d ln P*
+    dy_dtorque: np.ndarray  # (12, n), d y / d M*
+    iterations: int
+    residual: float  # max |R| of the discrete equations at the solution
+    step: float  # last scaled Newton step
+    slopes: np.ndarray  # (12, n), dy/ds* at the nodes of the solution
+    history: tuple[float, ...] = ()  # scaled Newton steps, first to last
+
+
+def newton(
+    s: np.ndarray,
+    y: np.ndarray,
+    p_star: float,
+    ratio: float,
+    *,
+    torque: float = 0.0,
+    tol: float = 1e-7,
+    quadratic_tol: float = 1e-5,
+    max_iter: int = 12,
+) -> NewtonResult:
+    """Solve the collocation equations by Newton's method from the guess ``y``.
+
+    Raises:
+        NewtonFailure: no convergence in ``max_iter`` iterations, or non-finite values.
+    """
+    n = s.size
+    h = np.diff(s)
+    steps = (h / 8.0, h / 6.0, h / 3.0, h * h / 12.0)
+    lay = layout(n)
+    # right-hand sides, folded order: -R (per iteration), then -P* dR/dP* and -dR/dM* for the
+    # tangents: only the interval equations depend on P* (through -h f_P, Simpson weights),
+    # only the junction torque balance on M*. All three share one LU factorisation.
+    rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
+    rhs_cols[lay.dp_rows, 1] = -p_star * (-h[None, :] * lay.dp_values[:, None])
+    rhs_cols[lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
+    y = np.array(y, dtype=float)
+    step = math.inf
+    history = []
+    for it in range(1, max_iter + 1):
+        res, band = _assemble(y, p_star, ratio, torque, steps, lay)
+        np.negative(res, out=rhs_cols[:, 0])
+        _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
+        if info != 0 or not math.isfinite(sol.sum()):
+            raise NewtonFailure("non-finite Newton step")
+        # back to states (12, n), C-contiguous: the step, then the two tangents
+        states = sol.T.take(lay.state_cols, axis=1).reshape(3, eq.N_STATE, n)
+        delta = states[0]
+        scale = 1.0 + np.abs(y).max(axis=1, keepdims=True)
+        step = float((np.abs(delta) / scale).max())
+        y = y + delta
+        history.append(step)
+        # converged (quadratic convergence: the next step would be ~ step^2)
+        # quadratic_tol: a Newton step that small leaves an error ~ C step^2 <~ 1e-10 (C = O(1-10)
+        # measured on this problem, see tests), far below the discretisation error
+        if step < tol or step < quadratic_tol:
+            res_int, left, right, _, slopes = _residual_parts(y, p_star, ratio, torque, steps[:2])
+            worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
+            return NewtonResult(
+                y=y,
+                dy_dlogp=states[1],
+                dy_dtorque=states[2],
+                iterations=it,
+                residual=float(worst),
+                step=step,
+                history=tuple(history),
+                slopes=slopes,
+            )
+        if step > 1e3 or not np.all(np.isfinite(y)):
+            break
+    raise NewtonFailure(f"Newton did not converge (last scaled step {step:.2e})")
+
+
+def hermite_resample(
+    s_old: np.ndarray, y_old: np.ndarray, s_new: np.ndarray, dy_old: np.ndarray
+) -> np.ndarray:
+    """Cubic Hermite interpolation of nodal values ``y_old`` with slopes ``dy_old``."""
+    idx = np.clip(np.searchsorted(s_old, s_new, side="right") - 1, 0, s_old.size - 2)
+    s0, s1 = s_old[idx], s_old[idx + 1]
+    h = s1 - s0
+    t = (s_new - s0) / h
+    h00 = (1 + 2 * t) * (1 - t) ** 2
+    h10 = t * (1 - t) ** 2
+    h01 = t**2 * (3 - 2 * t)
+    h11 = t**2 * (t - 1)
+    out: np.ndarray = (
+        h00 * y_old[:, idx]
+        + h10 * h * dy_old[:, idx]
+        + h01 * y_old[:, idx + 1]
+        + h11 * h * dy_old[:, idx + 1]
+    )
+    return out

@@ -1,0 +1,181 @@
+"""Table of the contact branch (identical neighbours): queries of the shipped table.
+
+Axes: ln r in [ln 2, ln 1000] (16 nodes per decade), sqrt(e_seam/W) in
+[0, 0.5] (16 nodes: the branch varies like sqrt(e) near e = 0, where the wall
+passes through the junction), and u in [0, 1] along the branch, P* = P*_on exp(u^2 ln(1e4/P*_on))
+(P*_on(r, e) the onset, u = 0; denser near the onset where the point contact
+turns into a segment). Stored per node: phi, w_eff, h_eff, contact_length,
+contact_force, ln K_contact*, and ln P*_on per (r, e) (NaN: no contact up to
+P* = 1e4). Queries interpolate with cubic Lagrange weights in all three axes
+(4 x 4 x 4 nodes); a stencil touching a NaN node, or whose onsets spread by more
+than :data:`ONSET_SPREAD` in ln P*, is outside the table (the caller solves directly). Opening angles: :mod:`.opening_table`.
+
+Accuracy: the interpolation error of the first grid (12 per decade x 11) was
+dominated by the r and e axes, not by the branch axis (leave-one-out fourth
+differences along u were about 7x smaller than along e and r; the error along the branch
+at fixed off-grid (r, e) was a near-constant offset, not a peak at the onset or
+at the point -> segment switch); refining r and e by 4/3 and 3/2 cut it by
+about (3/4)^4 and (2/3)^4.
+
+The P* axis is placed by the onset P*_on(r, e) of the free model, which the caller
+passes in (:func:`tubenet_cli.physics.contact.tabled.log_onset`: this wing reads data
+only). Built offline by ``tools/build_tables.py contact [--jobs 2]`` (``make
+contact-table``: about 16 min of CPU).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+__all__ = [
+    "FIELDS",
+    "P_TOP",
+    "Onset",
+    "Stencil",
+    "query",
+    "read_table",
+    "table_path",
+    "stencil",
+    "interpolate",
+]
+
+FIELDS = ("phi", "w_eff", "h_eff", "contact_length", "contact_force", "log_stiffness")
+P_TOP = 1e4  # top of the branch axis, u = 1
+Onset = Callable[[float, float], "float | None"]
+"""ln P*_on(r, e/W) of the free model, or None where it finds no contact below P* = 1e4."""
+Stencil = tuple[int, int, int, np.ndarray, np.ndarray, np.ndarray]
+"""(ir, ie, iu, w_r, w_e, w_u): first indices and cubic Lagrange weights on the three axes."""
+# largest spread of ln P*_on over a query's 4 x 4 (r, e) stencil: beyond it (near the
+# edge of the region where the tubes touch, onset rising steeply) the table measured
+# 1.4e-5 rad (r = 14.6, e/W = 0.174, spread 2.3), so the caller solves directly
+ONSET_SPREAD = 1.5
+
+
+def table_path() -> Path:
+    """Location of ``contact_table.npz`` inside the package."""
+    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "contact_table.npz"))
+
+
+@lru_cache(maxsize=1)
+def _data() -> dict[str, np.ndarray] | None:
+    return read_table(table_path(), FIELDS)
+
+
+def read_table(path: Path, fields: tuple[str, ...]) -> dict[str, np.ndarray] | None:
+    """A table on the (ln r, sqrt(e/W), u) grid (``tools/build_tables.py``): its arrays and
+    ``stack`` (r, e, u, field), or None if the file is missing (shared with ``opening_table``)."""
+    if not path.exists():
+        return None
+    with np.load(path) as data:
+        out = {k: data[k] for k in data.files}
+    out["stack"] = np.stack([out[name] for name in fields], axis=-1)
+    return out
+
+
+def _weights(x: float, grid: np.ndarray, shift: int = 0) -> tuple[int, np.ndarray] | None:
+    """First index and cubic Lagrange weights of the 4-node stencil around x (uniform grid).
+
+    ``shift`` moves the stencil by that many nodes (x stays inside it: an error check).
+    """
+    h = grid[1] - grid[0]
+    pos = (x - grid[0]) / h
+    if pos < -1e-12 or pos > grid.size - 1 + 1e-12:
+        return None
+    i = min(max(int(math.floor(pos)) - 1 + shift, 0), grid.size - 4)
+    t = pos - i
+    w = np.array(
+        [
+            -(t - 1) * (t - 2) * (t - 3) / 6,
+            t * (t - 2) * (t - 3) / 2,
+            -t * (t - 1) * (t - 3) / 2,
+            t * (t - 1) * (t - 2) / 6,
+        ]
+    )
+    return i, w
+
+
+def stencil(
+    p_star: float,
+    ratio: float,
+    seam_ratio: float,
+    onset: Onset | None = None,
+    data: dict[str, np.ndarray] | None = None,
+    shift: tuple[int, int, int] = (0, 0, 0),
+) -> tuple[float, Stencil | None] | None:
+    """Where (P*, r, e/W) falls on the grid: (ln P*_on, stencil), stencil None before the onset.
+
+    None when the table cannot answer (module docstring). ``onset``: the free model's
+    ln P*_on(r, e/W), called only once the (r, e) stencil is inside the table; None: the
+    onset interpolated from the table's own ``log_onset`` (as the opening table, which
+    follows the branch from the same onsets, is read). ``data``: the axes and
+    ``log_onset`` of another table on the same kind of grid (default: this one).
+    ``shift``: stencils moved by that many nodes along (r, e, u) (:func:`_weights`).
+    """
+    data = _data() if data is None else data
+    if data is None or p_star <= 0:
+        return None
+    wr = _weights(math.log(ratio), data["log_r"], shift[0])
+    we = _weights(math.sqrt(max(seam_ratio, 0.0)), data["sqrt_seam"], shift[1])
+    if wr is None or we is None:
+        return None
+    (ir, w_r), (ie, w_e) = wr, we
+    onset_block = data["log_onset"][ir : ir + 4, ie : ie + 4]
+    if not np.all(np.isfinite(onset_block)) or np.ptp(onset_block) > ONSET_SPREAD:
+        return None  # no contact at some node, or the onset rises steeply (region edge)
+    # the onset of the free model where the caller gives it (five times closer to the
+    # discrete onset, :func:`tubenet_cli.physics.contact.tabled.log_onset`); otherwise
+    # the table's own, interpolated
+    log_on = (
+        float(w_r @ onset_block @ w_e) if onset is None else onset(float(ratio), float(seam_ratio))
+    )
+    if log_on is None:  # the free model finds no contact below P* = 1e4: region edge
+        return None
+    span = math.log(P_TOP) - log_on
+    t = math.log(p_star) - log_on
+    if t <= 0.0:
+        return log_on, None
+    if t > span:
+        return None
+    wu = _weights(math.sqrt(t / span), data["u"], shift[2])
+    if wu is None:
+        return None
+    iu, w_u = wu
+    return log_on, (ir, ie, iu, w_r, w_e, w_u)
+
+
+def interpolate(stack: np.ndarray, where: Stencil) -> np.ndarray:
+    """Tricubic interpolation of ``stack`` (r, e, u, field) on the stencil ``where``."""
+    ir, ie, iu, w_r, w_e, w_u = where
+    block = stack[ir : ir + 4, ie : ie + 4, iu : iu + 4]
+    out: np.ndarray = np.einsum("i,j,k,ijkf->f", w_r, w_e, w_u, block)
+    return out
+
+
+def query(p_star: float, ratio: float, seam_ratio: float, onset: Onset) -> dict[str, float] | None:
+    """Interpolated contact branch at (P*, r, e/W); None when the table cannot answer.
+
+    ``onset``: the free model's ln P*_on(r, e/W) (:func:`stencil`). Returns the fields of
+    :data:`FIELDS` (``stiffness`` instead of ``log_stiffness``) and ``onset_p_star``;
+    before the onset only ``{"onset_p_star": ...}`` (free section).
+    """
+    found = stencil(p_star, ratio, seam_ratio, onset)
+    if found is None:
+        return None
+    log_on, where = found
+    if where is None:
+        return {"onset_p_star": math.exp(log_on)}
+    data = _data()
+    assert data is not None
+    vals = interpolate(data["stack"], where)
+    if not np.all(np.isfinite(vals)):  # a NaN node in the stencil: not tabulated here
+        return None
+    out = dict(zip(FIELDS, vals.tolist(), strict=True))
+    out["onset_p_star"] = math.exp(log_on)
+    out["stiffness"] = math.exp(out.pop("log_stiffness"))
+    return out
