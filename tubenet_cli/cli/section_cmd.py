@@ -146,9 +146,10 @@ def section_command(
     except (SolverError, ValueError) as exc:
         raise click.ClickException(str(exc)) from None
     if plot_path:
+        from tubenet_cli.io import save_figure
         from tubenet_cli.physics.rods.section_plot import write_section_plot
 
-        write_section_plot(plot_path, sections, ratio, contacts)
+        write_section_plot(lambda fig: save_figure(fig, plot_path), sections, ratio, contacts)
         from tubenet_cli.cli.common import wrote
 
         wrote(f"wrote {plot_path}")

@@ -5,19 +5,19 @@ the contact solution's phi when given. Right: up to 8 whole cross-sections
 (units of W), each shifted down by H_eff / 2 so that its mid line is at y = 0;
 a section in contact with its identical neighbour is drawn from its contact
 solution, with the mirror walls u = e/(2W) (dotted) and the contact (red).
-matplotlib is imported only when a figure is drawn (Agg backend), written
-atomically (``tubenet_cli.io.save_figure``).
+matplotlib is imported only when a figure is drawn (Agg backend); the caller's
+``save`` writes it (the CLI: atomically, ``tubenet_cli.io.save_figure``), so
+physics imports nothing above it.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
 
-from tubenet_cli.io import save_figure
 from tubenet_cli.physics.rods.section import CrossSection, SectionProfile
 
 __all__ = ["write_section_plot", "rods_outline"]
@@ -52,12 +52,15 @@ def _wall(ax: Any, c: Any, shift: float, color: Any) -> None:
 
 
 def write_section_plot(
-    path: str, sections: Sequence[CrossSection], ratio: float, contacts: Sequence[Any] | None = None
+    save: Callable[[Any], None],
+    sections: Sequence[CrossSection],
+    ratio: float,
+    contacts: Sequence[Any] | None = None,
 ) -> None:
-    """Draw the figure (see the module docstring) and write it to ``path`` (.svg/.png).
+    """Draw the figure (see the module docstring) and hand it to ``save``.
 
     Args:
-        path: the figure file; its extension gives the format.
+        save: writes the matplotlib figure (e.g. ``lambda fig: save_figure(fig, path)``).
         sections: the free cross-sections, with their profiles, in the order of P*.
         ratio: r = B+/B-.
         contacts: the contact solutions at the same P* (``contact_curve``), or None.
@@ -98,5 +101,7 @@ def write_section_plot(
     ax2.set_xlabel("x / W")
     ax2.set_ylabel("y / W")
     ax2.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
-    save_figure(fig, path)
-    plt.close(fig)
+    try:
+        save(fig)
+    finally:
+        plt.close(fig)
