@@ -4,7 +4,9 @@
 ``DIR/tubenet_cli`` (default: this checkout) with ``ast`` and prints:
 
 - **rooms**: the package's sub-packages (a top-level module such as ``io.py`` is in
-  the room ``base``; the package's ``__init__`` and ``__main__`` are ``entry``); for ``physics`` also its wings (sub-packages of physics);
+  the room ``base``; the package's ``__init__`` and ``__main__`` are ``entry``); for
+  ``physics`` also its wings (its sub-packages; each top-level module of physics,
+  ``__init__``, ``api.py``, ``errors.py``..., counted as one of its own);
 - per room: **files**, **arrows** (imports from one file of the room to another,
   module level and inside functions alike), **circles** (strongly connected groups
   of more than one file), **upward arrows** (the arrows a depth-first search finds
@@ -15,7 +17,9 @@
 With ``--goal``, it runs ``tubenet design GOAL`` in this process under a profiler
 and prints the goal's **walk**: every call from a function of one room into a
 function of another, as distinct room-to-room steps, the number of rooms it
-enters and the deepest chain of room changes on one call stack (a *climb*).
+enters and the deepest chain of room changes on one call stack (a *climb*). A
+callback that a room passes down (``tubenet design``'s progress messages) is
+counted where it is called, as a step back up.
 """
 
 from __future__ import annotations
@@ -198,12 +202,14 @@ def house(tree: Path) -> None:
     print(f"house of {tree}: {len(modules)} modules in {len(rooms)} rooms")
     for room in sorted(rooms):
         _print(room, describe(rooms[room], graph))
-    physics = [m for m in modules if m.startswith(f"{PACKAGE}.physics.")]
+    physics = [m for m in modules if m.startswith(f"{PACKAGE}.physics")]
+    _WINGS.clear()
+    _WINGS.update(
+        p.name for p in (tree / PACKAGE / "physics").iterdir() if (p / "__init__.py").exists()
+    )
     wings: dict[str, list[str]] = defaultdict(list)
     for m in physics:
-        parts = m.split(".")
-        wing = parts[2] if len(parts) > 3 else "(physics itself)"
-        wings[wing].append(m)
+        wings[_wing(m)].append(m)
     if len(wings) > 1:
         wing_graph = {
             w: {_wing(t) for m in ms for t in graph[m] if t in physics} - {w}
@@ -217,8 +223,17 @@ def house(tree: Path) -> None:
 
 
 def _wing(module: str) -> str:
+    """A physics module's wing: its sub-package; a top-level module of physics stands
+    alone (``__init__``, ``api.py``, ``errors.py``, ...)."""
     parts = module.split(".")
-    return parts[2] if len(parts) > 3 else "(physics itself)"
+    if len(parts) > 3:
+        return parts[2]
+    if len(parts) == 2:
+        return "__init__"
+    return parts[2] if parts[2] in _WINGS else f"{parts[2]}.py"
+
+
+_WINGS: set[str] = set()
 
 
 def walk(tree: Path, goal: Path) -> None:
