@@ -40,7 +40,8 @@ class Overlap:
     Attributes:
         chain_crosses: the centre line crosses itself.
         pairs: (i, j) tubes whose cross-sections overlap.
-        region: the union of the overlapping areas (shapely geometry, m), possibly empty.
+        region: the union of the overlapping areas (shapely geometry, m), possibly empty;
+            None when not asked for (``find_overlaps(..., region=False)``).
         complete: False when the search stopped at ``MAX_PAIRS`` pairs (more overlap).
     """
 
@@ -61,7 +62,7 @@ def _polygon(stiff: np.ndarray, soft: np.ndarray) -> BaseGeometry:
 
 
 def find_overlaps(
-    vertices: np.ndarray, sections: Sequence[tuple[np.ndarray, np.ndarray]]
+    vertices: np.ndarray, sections: Sequence[tuple[np.ndarray, np.ndarray]], *, region: bool = True
 ) -> Overlap:
     """Self-crossing of the chain and overlapping tubes.
 
@@ -69,7 +70,14 @@ def find_overlaps(
         vertices: (n + 1, 2) chain vertices (the seams), m.
         sections: per tube, its (stiff, soft) sheet polylines placed in the
             network frame, m, each running from one seam to the next.
+        region: also the union of the overlapping areas (what a plot draws in red); the
+            notes need only the pairs, and the union of the thousands of overlaps of a
+            coiled 3000-tube network is a second of GEOS.
     """
+
+    def union(parts: list[BaseGeometry]) -> BaseGeometry | None:
+        return unary_union(parts) if region else None
+
     crosses = len(vertices) > 2 and not LineString(vertices).is_simple
     polys = [_polygon(stiff, soft) for stiff, soft in sections]
     # a flat tube (area 0) shares no area above the tolerance
@@ -77,7 +85,7 @@ def find_overlaps(
     # apart (or flat) tubes share no area; the pairs in (i, j) order, as a double loop
     # (vectorised: thousands of tubes curled over many turns give millions of pairs)
     if len(polys) < 2:
-        return Overlap(crosses, (), unary_union([]))
+        return Overlap(crosses, (), union([]))
     first, second = STRtree(polys).query(polys)  # boxes only: the exact test is chunked below
     keep = second > first
     order = np.lexsort((second[keep], first[keep]))
@@ -88,7 +96,7 @@ def find_overlaps(
     parts: list[BaseGeometry] = []
     for start in range(0, len(first), _CHUNK):
         if len(pairs) >= MAX_PAIRS:  # enough to show the drawing impossible
-            return Overlap(crosses, tuple(pairs), unary_union(parts), complete=False)
+            return Overlap(crosses, tuple(pairs), union(parts), complete=False)
         i, j = first[start : start + _CHUNK], second[start : start + _CHUNK]
         touch = shapely.intersects(shapes[i], shapes[j])
         i, j = i[touch], j[touch]
@@ -96,4 +104,4 @@ def find_overlaps(
         big = shapely.area(common) > AREA_TOLERANCE * np.minimum(areas[i], areas[j])
         pairs += [(int(a), int(b)) for a, b in zip(i[big], j[big], strict=True)]
         parts += list(common[big])
-    return Overlap(crosses, tuple(pairs), unary_union(parts))
+    return Overlap(crosses, tuple(pairs), union(parts))

@@ -157,7 +157,7 @@ def _unreachable(state: PressureState, overlap: Overlap) -> list[str]:
 def unreachable_notes(design: Design, state: PressureState) -> list[str]:
     """Why the predicted shape at ``state`` cannot be reached (tubes through each other), or []."""
     sections = placed_sheets(design, state)
-    return _unreachable(state, find_overlaps(state.chain.vertices, sections))
+    return _unreachable(state, find_overlaps(state.chain.vertices, sections, region=False))
 
 
 def _mark_impossible(ax, state: PressureState, overlap: Overlap) -> str | None:
