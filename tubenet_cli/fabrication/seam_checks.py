@@ -186,10 +186,41 @@ def candidate_pairs(seams, predicate: str, distance: float | None = None) -> lis
     return list(zip(left[first].tolist(), right[first].tolist(), strict=True))
 
 
+def _reported(seams, pairs: list[tuple[int, int]]) -> list[bool]:
+    """Per pair, whether :func:`crossing_problems` reports it, for all pairs at once.
+
+    The same GEOS operations as the per-pair test (intersection, its length, the
+    distance of each of its points to the four seam ends), on arrays: a 3000-tube
+    network has 9000 pairs that meet at their ends and are not reported.
+    """
+    if not pairs:
+        return []
+    geoms = np.asarray(seams, dtype=object)
+    left, right = (np.asarray(side) for side in zip(*pairs, strict=True))
+    inters = shapely.intersection(geoms[left], geoms[right])
+    overlap = shapely.length(inters) > JOIN_TOL
+    # _points(inter): the coordinates of its points and lines, part by part
+    coords, row = shapely.get_coordinates(inters, return_index=True)
+    ends = np.stack(
+        [shapely.get_point(geoms[left], 0), shapely.get_point(geoms[left], -1),
+         shapely.get_point(geoms[right], 0), shapely.get_point(geoms[right], -1)], axis=1
+    )  # fmt: skip
+    points = shapely.points(coords)
+    at_end = np.zeros(len(row), dtype=bool)
+    for k in range(4):
+        at_end |= shapely.distance(points, ends[row, k]) <= JOIN_TOL
+    crossing = np.zeros(len(pairs), dtype=bool)
+    crossing[row[~at_end]] = True
+    return (overlap | crossing).tolist()
+
+
 def crossing_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
     """Seams whose centre lines cross or overlap (a junction at an end point is fine)."""
     out = []
-    for i, j in candidate_pairs(pattern.seams, "intersects"):
+    pairs = candidate_pairs(pattern.seams, "intersects")
+    for (i, j), reported in zip(pairs, _reported(pattern.seams, pairs), strict=True):
+        if not reported:
+            continue
         a, b = pattern.seams[i], pattern.seams[j]
         inter = a.intersection(b)
         overlap = inter.length > JOIN_TOL
