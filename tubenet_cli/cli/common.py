@@ -90,15 +90,18 @@ def warn_or_refuse(source: str, warnings: Sequence[Problem], outside: set[str]) 
         sys.exit(1)
 
 
-def fabrication_check(design: Design, text: bool = True) -> tuple[Preflight, list[Problem]]:
+def fabrication_check(
+    design: Design, text: bool = True, plan: bool = True
+) -> tuple[Preflight, list[Problem]]:
     """Every fabrication check (``fabrication.preflight``) and its problems, with lines.
 
-    ``text=False``: the G-code is checked but not rendered (``Preflight.gcode`` is None).
+    ``text=False``: the G-code is checked but not rendered (``Preflight.gcode`` is None);
+    ``plan=False``: the plan skipped where it cannot add a problem (the problems only).
     """
     from tubenet_cli.design.loader import locate_problems
     from tubenet_cli.fabrication.preflight import preflight
 
-    result = preflight(design, text=text)
+    result = preflight(design, text=text, plan=plan)
     return result, locate_problems(list(result.problems))
 
 
@@ -168,7 +171,7 @@ def fabrication_warnings(design: Design) -> None:
     """Every fabrication problem as a warning on stderr (for ``predict``)."""
     from tubenet_cli.fabrication.preflight import as_warnings
 
-    for problem in as_warnings(fabrication_check(design, text=False)[1]):
+    for problem in as_warnings(fabrication_check(design, text=False, plan=False)[1]):
         warn(str(problem))
 
 

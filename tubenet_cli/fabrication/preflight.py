@@ -33,6 +33,7 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication.airtight import check_pattern
 from tubenet_cli.fabrication.gcode import check_gcode, gcode_text
 from tubenet_cli.fabrication.pattern import SeamPattern
+from tubenet_cli.fabrication.plan_bound import plan_cannot_refuse
 from tubenet_cli.fabrication.plausibility import pressure_problems, weld_problems
 from tubenet_cli.fabrication.rig_limits import rig_problems
 from tubenet_cli.fabrication.rrf_dialect import RRF, Dialect
@@ -80,29 +81,36 @@ def seam_rule_problems(design: Design) -> list[Problem]:
     return out
 
 
-def preflight(design: Design, dialect: Dialect = RRF, *, text: bool = True) -> Preflight:
+def preflight(
+    design: Design, dialect: Dialect = RRF, *, text: bool = True, plan: bool = True
+) -> Preflight:
     """Run every fabrication check of ``design``; see the module docstring.
 
     With ``text=False`` (``validate``, ``svg``, ``predict``) the G-code is checked
     by :func:`~tubenet_cli.fabrication.gcode.check_gcode` (the writer's refusals,
-    exactly) and not rendered: ``Preflight.gcode`` is then None.
+    exactly) and not rendered: ``Preflight.gcode`` is then None. With ``plan=False``
+    (``predict``: the problems only) the plan is skipped where
+    :func:`~tubenet_cli.fabrication.plan_bound.plan_cannot_refuse` shows that it
+    adds no problem: ``Preflight.plan`` is then None, the problems the same.
     """
     problems = rig_problems(design) + seam_rule_problems(design)
     pattern = seam_pattern(design)
     problems += pressure_problems(design) + weld_problems(design, pattern)
     problems += check_pattern(design, pattern)
-    plan = program = None
-    if not any(p.severity == "error" for p in problems):
+    planned = program = None
+    if not any(p.severity == "error" for p in problems) and (
+        plan or not plan_cannot_refuse(design, pattern, dialect)
+    ):
         try:
-            plan = plan_toolpath(pattern, design.rig, source=design.source)
+            planned = plan_toolpath(pattern, design.rig, source=design.source)
             if text:
-                program = gcode_text(design, plan, dialect)
+                program = gcode_text(design, planned, dialect)
             else:
-                check_gcode(design, plan, dialect)
+                check_gcode(design, planned, dialect)
         except DesignError as error:
             problems += error.problems
-            plan = program = None
-    return Preflight(pattern, plan, program, tuple(problems))
+            planned = program = None
+    return Preflight(pattern, planned, program, tuple(problems))
 
 
 def as_warnings(problems: list[Problem] | tuple[Problem, ...]) -> list[Problem]:
