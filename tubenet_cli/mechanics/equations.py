@@ -94,6 +94,20 @@ class EquilibriumEquations:
         self.w = _weights(chain)
         self.pull = loading.case == "pull"
         self.first = 0 if self.pull else 1  # first free chord angle
+        # Newton, its backtracking and the descent evaluate the same angles and loads
+        # several times over: the last cos/sin and load vectors are kept (same values)
+        self._trig_of: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._q_of: tuple[tuple[str, str, str], np.ndarray, np.ndarray] | None = None
+
+    def _trig(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """cos and sin of ``theta``, kept for the last angles (compared bit for bit)."""
+        last = self._trig_of
+        if last is not None and last[0].shape == theta.shape:
+            if np.array_equal(last[0].view(np.int64), theta.view(np.int64)):
+                return last[1], last[2]
+        cos, sin = np.cos(theta), np.sin(theta)
+        self._trig_of = (np.array(theta, dtype=float), cos, sin)
+        return cos, sin
 
     def split(self, z: np.ndarray) -> tuple[np.ndarray, float]:
         """Full theta and lam from the unknowns."""
@@ -102,10 +116,15 @@ class EquilibriumEquations:
         return np.concatenate([[0.0], z]), 0.0
 
     def _q(self, theta: np.ndarray, lam: float, force: float, gamma: float):
+        key = (float(lam).hex(), float(force).hex(), float(gamma).hex())  # -0.0 is not 0.0
+        last = self._q_of
+        if last is not None and last[0] == key:
+            return last[1], last[2]
         dx, dy = self.loading.direction
         gx, gy = self.loading.gravity
         qx = self.a * force * dx + gamma * self.w * gx
         qy = self.a * (force * dy - lam) + gamma * self.w * gy
+        self._q_of = (key, qx, qy)
         return qx, qy
 
     def gradient(self, theta: np.ndarray, lam: float, force: float, gamma: float) -> np.ndarray:
@@ -116,14 +135,15 @@ class EquilibriumEquations:
         g[:-1] -= moment
         g[1:] += moment
         qx, qy = self._q(theta, lam, force, gamma)
-        return g + qx * np.sin(theta) - qy * np.cos(theta)
+        cos, sin = self._trig(theta)
+        return g + qx * sin - qy * cos
 
     def lagrangian(self, z: np.ndarray, force: float, gamma: float) -> float:
         """L = sum U_k - f . r_n - gamma sum m G . c + lam y_n (module docstring), J."""
         theta, lam = self.split(z)
         dx, dy = self.loading.direction
         gx, gy = self.loading.gravity
-        cos, sin = np.cos(theta), np.sin(theta)
+        cos, sin = self._trig(theta)
         value = self.chain.springs.energy(np.diff(theta))
         value -= force * float(np.dot(self.a, dx * cos + dy * sin))
         value -= gamma * float(np.dot(self.w, gx * cos + gy * sin))
@@ -133,7 +153,7 @@ class EquilibriumEquations:
         theta, lam = self.split(z)
         r = self.gradient(theta, lam, force, gamma)[self.first :]
         if self.pull:
-            r = np.append(r, np.dot(self.a, np.sin(theta)))
+            r = np.append(r, np.dot(self.a, self._trig(theta)[1]))
         return r
 
     def parts(self, z: np.ndarray, force: float, gamma: float):
@@ -141,10 +161,11 @@ class EquilibriumEquations:
         theta, lam = self.split(z)
         k = self.chain.springs.tangent(np.diff(theta))
         qx, qy = self._q(theta, lam, force, gamma)
-        diag = qx * np.cos(theta) + qy * np.sin(theta)
+        cos, sin = self._trig(theta)
+        diag = qx * cos + qy * sin
         diag[:-1] += k
         diag[1:] += k
-        return diag, -k, self.a * np.cos(theta)
+        return diag, -k, self.a * cos
 
     def _unloaded(self, z: np.ndarray, force: float, gamma: float) -> bool:
         theta, lam = self.split(z)
@@ -227,14 +248,16 @@ class EquilibriumEquations:
         """dR/dF at fixed unknowns."""
         theta, _ = self.split(z)
         dx, dy = self.loading.direction
-        r = (self.a * (dx * np.sin(theta) - dy * np.cos(theta)))[self.first :]
+        cos, sin = self._trig(theta)
+        r = (self.a * (dx * sin - dy * cos))[self.first :]
         return np.append(r, 0.0) if self.pull else r
 
     def d_gamma(self, z: np.ndarray) -> np.ndarray:
         """dR/dgamma (gravity factor) at fixed unknowns."""
         theta, _ = self.split(z)
         gx, gy = self.loading.gravity
-        r = (self.w * (gx * np.sin(theta) - gy * np.cos(theta)))[self.first :]
+        cos, sin = self._trig(theta)
+        r = (self.w * (gx * sin - gy * cos))[self.first :]
         return np.append(r, 0.0) if self.pull else r
 
     def scale(self, force: float) -> float:
