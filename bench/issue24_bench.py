@@ -12,7 +12,9 @@ wall median and on the CPU median. Inputs are written to a temporary directory:
   recto/recto/verso repeating: 3 tube kinds, 3 kinds of differing neighbours);
 - the cantilever under self-weight: ``designs/finger.yaml`` with 3000 tubes (a coil of
   many turns that snaps under its weight) and ``alternating-lifter.yaml`` with 3000
-  tubes and patch areal density (turns that cancel, a straight chain).
+  tubes and patch areal density (turns that cancel, a straight chain);
+- the 3-D outputs of that coil at 20 kPa: ``--export .stl`` and ``--plot-3d`` (.png and
+  .svg), written to the temporary directory.
 
 ``--tree DIR`` times the package of another checkout (``python -m tubenet_cli`` run in
 ``DIR``), for before/after tables with the same inputs. Run from the repository
@@ -86,6 +88,8 @@ def _inputs(folder: Path) -> dict[str, Path]:
     )
     out["straight3000"] = folder / "alternating-3000.yaml"
     out["straight3000"].write_text(lifter)
+    for kind in ("stl", "png", "svg"):  # the 3-D outputs of the 3000-tube coil
+        out[kind] = folder / f"finger-3000.{kind}"
     return out
 
 
@@ -110,6 +114,15 @@ def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], st
          ["load", str(inputs["straight3000"]), *cantilever], "< 3 s", 3.0),
         ("load cantilever self-weight, 3000 (coil)",
          ["load", str(inputs["coil3000"]), *cantilever], "< 3 s", 3.0),
+        ("predict --export .stl, 3000 tubes (coil)",
+         ["predict", "-p", "20kPa", "--export", str(inputs["stl"]), str(inputs["coil3000"])],
+         "< 5 s", 5.0),
+        ("predict --plot-3d .png, 3000 tubes (coil)",
+         ["predict", "-p", "20kPa", "--plot-3d", str(inputs["png"]), str(inputs["coil3000"])],
+         "< 5 s", 5.0),
+        ("predict --plot-3d .svg, 3000 tubes (coil)",
+         ["predict", "-p", "20kPa", "--plot-3d", str(inputs["svg"]), str(inputs["coil3000"])],
+         "< 5 s", 5.0),
         ("design designs/goals/j-finger.yaml", ["design", "-q", str(d / "goals" / "j-finger.yaml")],
          "< 1.5 s CPU", 1.5),
         ("section --direct, 200 points", ["section", "--direct", "--ratio", "2",

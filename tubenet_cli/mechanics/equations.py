@@ -38,7 +38,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 from tubenet_cli.mechanics.springs import SeamSprings
 
@@ -174,6 +173,8 @@ class EquilibriumEquations:
 
     @staticmethod
     def _solve_free_rotation(diag, off, border, rhs) -> np.ndarray:
+        from scipy.linalg import solve_banded
+
         d_lam = float(np.sum(rhs[:-1])) / float(np.sum(border))
         x = np.zeros(diag.size)
         if diag.size > 1:
@@ -207,6 +208,8 @@ class EquilibriumEquations:
         x_0 = 0 and the rotation e fixed by the constraint row. Any other singular
         case falls back to a dense solve.
         """
+        from scipy.linalg import solve_banded  # 60 ms of imports: not for every predict
+
         diag, off, border = self.parts(z, force, gamma)
         if self.pull and self._unloaded(z, force, gamma):
             return self._solve_free_rotation(diag, off, border, rhs)

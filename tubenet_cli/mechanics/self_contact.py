@@ -31,7 +31,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import minimize, nnls
 
 from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps, witnesses
 from tubenet_cli.mechanics.springs import SeamSprings
@@ -99,6 +98,8 @@ def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, 
 
     def jac(t):
         return witness_gaps(vertices_of(chords, t), radii, rows)[1] / a_ref
+
+    from scipy.optimize import minimize  # 80 ms of imports: only where a network rolls
 
     result = minimize(
         lambda t: springs.energy(t) / k_ref,
@@ -176,6 +177,8 @@ def _polish(chords, springs, radii, turns, a_ref, limits):
     held = np.flatnonzero(np.abs(turns - limits) < 1e-9)
     sigma = -np.sign(limits[held])
     basis = np.hstack([jac[near].T, np.eye(turns.size)[:, held] * sigma])
+    from scipy.optimize import nnls
+
     first = nnls(basis, springs.moment(turns))[0] if basis.size else np.zeros(0)
     start_f, start_n = first[: near.size], first[near.size :]
     active, forces = near[start_f > 0], start_f[start_f > 0]
