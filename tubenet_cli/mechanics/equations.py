@@ -173,14 +173,12 @@ class EquilibriumEquations:
 
     @staticmethod
     def _solve_free_rotation(diag, off, border, rhs) -> np.ndarray:
-        from scipy.linalg import solve_banded
-
         d_lam = float(np.sum(rhs[:-1])) / float(np.sum(border))
         x = np.zeros(diag.size)
         if diag.size > 1:
             band = np.zeros((3, diag.size - 1))
             band[0, 1:], band[1], band[2, :-1] = off[1:], diag[1:], off[1:]
-            x[1:] = solve_banded((1, 1), band, (rhs[:-1] - border * d_lam)[1:], check_finite=False)
+            x[1:] = solve_banded(band, (rhs[:-1] - border * d_lam)[1:])
         x += (rhs[-1] - float(np.dot(border, x))) / float(np.sum(border))
         return np.append(x, d_lam)
 
@@ -208,8 +206,6 @@ class EquilibriumEquations:
         x_0 = 0 and the rotation e fixed by the constraint row. Any other singular
         case falls back to a dense solve.
         """
-        from scipy.linalg import solve_banded  # 60 ms of imports: not for every predict
-
         diag, off, border = self.parts(z, force, gamma)
         if self.pull and self._unloaded(z, force, gamma):
             return self._solve_free_rotation(diag, off, border, rhs)
@@ -220,12 +216,10 @@ class EquilibriumEquations:
         try:
             with np.errstate(all="raise"):
                 if not self.pull:
-                    x = solve_banded((1, 1), band, rhs, check_finite=False)
+                    x = solve_banded(band, rhs)
                     back = _tridiag_times(diag, off, x)
                 else:
-                    uv = solve_banded(
-                        (1, 1), band, np.column_stack([rhs[:-1], border]), check_finite=False
-                    )
+                    uv = solve_banded(band, np.column_stack([rhs[:-1], border]))
                     u, v = uv[:, 0], uv[:, 1]
                     d_lam = (float(np.dot(border, u)) - rhs[-1]) / float(np.dot(border, v))
                     x = np.append(u - v * d_lam, d_lam)
@@ -240,7 +234,7 @@ class EquilibriumEquations:
                 # ill-conditioned (near a fold of the path): one step of iterative
                 # refinement, O(n); the dense solve that was here cost O(n^3) for the
                 # same precision (3000 tubes: 0.5 s a solve, thousands of solves)
-                x = x + solve_banded((1, 1), band, rhs - back, check_finite=False)
+                x = x + solve_banded(band, rhs - back)
                 if np.all(np.isfinite(x)):
                     return x
         except (np.linalg.LinAlgError, FloatingPointError, ValueError, ZeroDivisionError):
@@ -270,6 +264,33 @@ class EquilibriumEquations:
             np.max(self.chain.springs.k_contact, initial=0.0)
             + (abs(force) * self.a.max() + g * self.w.max())
         )
+
+
+def solve_banded(band: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``scipy.linalg.solve_banded((1, 1), band, b, check_finite=False)``, its LAPACK call direct.
+
+    The same steps and the same ``?gtsv`` call with the same arguments (so the same
+    bits), without the wrapper's validation and batching: thousands of calls per load
+    path, each about as long in the wrapper as in LAPACK at 3000 tubes (issue 24).
+    """
+    from scipy.linalg.lapack import dgtsv  # 60 ms of imports: not for every predict
+
+    if band.shape[-1] != b.shape[0]:
+        raise ValueError("shapes of ab and b are not compatible.")
+    if b.size == 0:
+        return np.empty_like(b, dtype=float)
+    if band.shape[-1] == 1:
+        out = np.array(b, dtype=float, copy=True)
+        out /= band[1, 0]
+        return out
+    _du2, _d, _du, x, info = dgtsv(
+        band[2, :-1], band[1, :], band[0, 1:], b, False, False, False, False
+    )
+    if info > 0:
+        raise np.linalg.LinAlgError("singular matrix")
+    if info < 0:
+        raise ValueError(f"illegal value in {-info}-th argument of internal gbsv/gtsv")
+    return x
 
 
 def _tridiag_times(diag: np.ndarray, off: np.ndarray, x: np.ndarray) -> np.ndarray:

@@ -103,7 +103,7 @@ def _descend(
     then polished by :func:`_newton`. None for ``pull`` (a constrained saddle, not a
     minimum) or when no minimum is found.
     """
-    from scipy.linalg import solveh_banded
+    from scipy.linalg.lapack import dptsv
 
     if system.pull:
         return None
@@ -117,12 +117,13 @@ def _descend(
         diag, off, _border = system.parts(z, force, gamma)
         diag, off = diag[1:], off[1:]
         floor = 1e-12 * float(np.max(np.abs(diag), initial=1.0))
-        try:
-            band = np.vstack([np.append(0.0, off), diag + mu])
-            step = solveh_banded(band, -r, check_finite=False)
-        except np.linalg.LinAlgError:
+        # solveh_banded([[0, off], [diag + mu]], -r, check_finite=False): its ?ptsv call
+        _d, _e, step, info = dptsv(diag + mu, off.conj(), -r, False, False, False)
+        if info > 0:  # not positive definite: shift further
             mu = max(4.0 * mu, floor * 1e6)
             continue
+        if info < 0:
+            raise ValueError(f"illegal value in {-info}th argument of internal pbsv")
         biggest = float(np.max(np.abs(step), initial=0.0))
         if biggest > _DESCENT_TURN:  # rad: no chord turns more than this in one step
             step *= _DESCENT_TURN / biggest
