@@ -79,6 +79,10 @@ def stages(n: int, folder: Path) -> dict[str, float]:
             setattr(mod, name, fn)
     assert checked.plan is not None
     start = time.process_time()
+    quick = preflight.preflight(design, text=False, plan=False)  # a new pattern: no cache
+    totals["predict's preflight (plan skipped)"] = time.process_time() - start
+    assert quick.plan is None and quick.problems == checked.problems
+    start = time.process_time()
     gcode_text(design, checked.plan, RRF)
     totals["G-code text (gcode)"] = time.process_time() - start
     start = time.process_time()
@@ -93,6 +97,7 @@ def main(argv: list[str] | None = None) -> int:
         found = {n: stages(n, Path(tmp)) for n in sizes}
     labels = [label for _, _, label in STAGES] + [
         "preflight, total",
+        "predict's preflight (plan skipped)",
         "G-code text (gcode)",
         "SVG text (svg)",
     ]
