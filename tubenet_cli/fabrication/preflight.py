@@ -20,7 +20,9 @@
    (``tests/fabrication/test_check_gcode.py``) without formatting every move.
 
 So ``validate`` refuses exactly what ``gcode`` refuses: both read the same
-result. ``predict`` reports the errors as warnings (:func:`as_warnings`).
+result. ``predict`` reports the errors as warnings (:func:`as_warnings`), and skips
+step 4 where ``plan_bound.plan_cannot_refuse`` shows it can add no problem
+(``plan=False``: the same problems, no plan).
 """
 
 from __future__ import annotations
