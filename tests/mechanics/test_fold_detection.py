@@ -1,13 +1,13 @@
 """The fold of the gravity continuation is recognised at the first failed step (issue 24).
 
 Natural continuation cannot pass a fold: the old code shrank its step 40 times (each a
-failed Newton of 60 iterations) before descending. ``_fold_ahead`` (pseudo-arclength
-steps: the load turning back and the Hessian turning indefinite) recognises it at the
-first failure. Checked here: where failed steps recover (a near-fold of a 1000-tube
-coil, the smallest eigenvalue dipping to 3e-9 and rising again) the path is the one
-taken without the test, state for state, bit for bit; at a fold the descent starts at
-the first failure; and the test itself on the branch of a 100-tube coil: a fold just
-beyond the end of the branch, none on the branch well before it.
+failed Newton of 60 iterations) before descending. ``fold_ahead`` (``mechanics/fold.py``:
+pseudo-arclength steps, the load turning back and the Hessian turning indefinite)
+recognises it at the first failure. Checked here: where failed steps recover (a
+near-fold of a 1000-tube coil, the smallest eigenvalue dipping to 3e-9 and rising again)
+the path is the one taken without the test, state for state, bit for bit; at a fold the
+descent starts at the first failure; and the test itself on the branch of a 100-tube
+coil: a fold just beyond the end of the branch, none on the branch well before it.
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ import numpy as np
 
 from tubenet_cli.design.loader import load_design_text
 from tubenet_cli.mechanics import equilibrium as eq
+from tubenet_cli.mechanics.fold import fold_ahead
 from tubenet_cli.mechanics.network_load import _loading, network_chain
 
 FINGER = Path(__file__).resolve().parents[2] / "designs" / "finger.yaml"
@@ -91,6 +92,6 @@ def test_the_fold_test_on_the_branch():
     chain, loading = _coiled_finger(100)
     # the fold of this coil lies just above gamma = 0.742 (the first failed step)
     system, z, tangent = _branch_state(chain, loading, 0.742)
-    assert eq._fold_ahead(system, z, 0.742, 1.0, "gamma", 0.0, tangent)
+    assert fold_ahead(system, z, 0.742, 1.0, "gamma", 0.0, tangent, eq.MAX_STEP)
     system, z, tangent = _branch_state(chain, loading, 0.3)
-    assert not eq._fold_ahead(system, z, 0.3, 1.0, "gamma", 0.0, tangent)
+    assert not fold_ahead(system, z, 0.3, 1.0, "gamma", 0.0, tangent, eq.MAX_STEP)

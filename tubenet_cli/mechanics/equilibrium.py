@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from tubenet_cli.mechanics.equations import Case, Chain, EquilibriumEquations, Loading
+from tubenet_cli.mechanics.fold import fold_ahead as _fold_ahead
 
 __all__ = [
     "Case",
@@ -139,78 +140,6 @@ def _descend(
     return None
 
 
-_FOLD_STEPS = 4  # pseudo-arclength steps of the fold test, each turning a chord by MAX_STEP
-
-
-def _fold_ahead(
-    system: EquilibriumEquations, z, value: float, sense: float, param: str, fixed: float, tangent
-) -> bool:
-    """True when the branch through the converged ``(z, value)`` turns back just ahead.
-
-    Natural continuation in the load cannot pass a fold (the load has a maximum along
-    the branch there): it shrinks its step towards the fold until it gives up. A few
-    pseudo-arclength steps along the branch (unknowns z and the load, each step along
-    the unit tangent, turning a chord by ``MAX_STEP`` at most; each corrector iteration
-    two O(n) solves of the bordered system) show it: past a fold the tangent's load
-    component has changed sign (the branch runs back) and the Hessian is no longer
-    positive definite (the banded Cholesky fails: the branch beyond is unstable). Both
-    are required; False when a step does not converge (no conclusion) or the branch
-    runs on, stable, for ``_FOLD_STEPS`` steps.
-    """
-    from scipy.linalg import cholesky_banded
-
-    def loads(p: float) -> tuple[float, float]:
-        return (p, fixed) if param == "force" else (fixed, p)
-
-    def d_load(zz: np.ndarray) -> np.ndarray:
-        return system.d_force(zz) if param == "force" else system.d_gamma(zz)
-
-    t = np.append(sense * tangent, sense)  # along the branch, the way the load goes
-    t /= float(np.linalg.norm(t))
-    p = value
-    tol = 1e3 * 1e-11 * system.scale(loads(value)[0])
-    try:
-        for _ in range(_FOLD_STEPS):
-            biggest = float(np.max(np.abs(t[:-1]), initial=0.0))
-            if not np.isfinite(biggest) or biggest == 0.0:
-                return False
-            ds = MAX_STEP / biggest
-            z_pred, p_pred = z + ds * t[:-1], p + ds * t[-1]
-            z, p = z_pred.copy(), p_pred
-            for _ in range(30):  # corrector on the plane normal to t through the prediction
-                f, g = loads(p)
-                r = system.residual(z, f, g)
-                c = float(t[:-1] @ (z - z_pred) + t[-1] * (p - p_pred))
-                a = system.solve(z, f, g, -r)
-                b = system.solve(z, f, g, d_load(z))
-                dp = (-c - float(t[:-1] @ a)) / (t[-1] - float(t[:-1] @ b))
-                dz = a - b * dp
-                z, p = z + dz, p + dp
-                if not (np.all(np.isfinite(z)) and np.isfinite(p)):
-                    return False
-                if float(np.max(np.abs(dz))) < 1e-9:
-                    break
-            else:
-                return False
-            f, g = loads(p)
-            if float(np.max(np.abs(system.residual(z, f, g)))) > tol:
-                return False
-            b = system.solve(z, f, g, d_load(z))  # dz/dp = -b along the branch here
-            ahead = np.append(-b, 1.0)
-            ahead /= float(np.linalg.norm(ahead))
-            if float(ahead @ t) < 0:  # oriented as the branch runs (continuity)
-                ahead = -ahead
-            if ahead[-1] * t[-1] < 0:  # the load turned back: a fold, if unstable beyond
-                diag, off, _border = system.parts(z, f, g)
-                band = np.vstack([np.append(0.0, off[1:]), diag[1:]])
-                cholesky_banded(band, check_finite=False)
-                return False  # still positive definite: not a fold
-            t = ahead
-    except np.linalg.LinAlgError:
-        return True  # the load turned back and the Hessian is indefinite: a fold
-    return False
-
-
 def _follow(system: EquilibriumEquations, z, start: float, stop: float, param: str, fixed: float):
     """Continuation from start to stop (either way) in the force (param 'force', the gravity
     factor held at ``fixed``) or in the gravity factor (param 'gamma', the force at ``fixed``)."""
@@ -242,7 +171,7 @@ def _follow(system: EquilibriumEquations, z, start: float, stop: float, param: s
                 # a fold ahead: descend now rather than after 40 smaller steps (each a full
                 # failed Newton); a path that recovers sees no fold and goes on unchanged
                 tested = True
-                if _fold_ahead(system, z, value, sense, param, fixed, tangent):
+                if _fold_ahead(system, z, value, sense, param, fixed, tangent, MAX_STEP):
                     solved = _descend(system, z, f_end, g_end)
                     if solved is not None:
                         z, value = solved, stop
