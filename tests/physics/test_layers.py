@@ -132,7 +132,7 @@ def test_there_is_no_import_circle_in_physics():
     [
         ("tubenet_cli.physics.rods.section", "tubenet_cli.physics.tables.section_table"),
         ("tubenet_cli.physics.tables.contact_table", "tubenet_cli.physics.contact.onset"),
-        ("tubenet_cli.physics.rods.warm", "tubenet_cli.network.contact"),
+        ("tubenet_cli.physics.rods.warm", "tubenet_cli.network.neighbour_contact"),
     ],
 )
 def test_a_planted_upward_edge_is_found(src, dst):

@@ -38,7 +38,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 from tubenet_cli.mechanics.springs import SeamSprings
 
@@ -94,6 +93,20 @@ class EquilibriumEquations:
         self.w = _weights(chain)
         self.pull = loading.case == "pull"
         self.first = 0 if self.pull else 1  # first free chord angle
+        # Newton, its backtracking and the descent evaluate the same angles and loads
+        # several times over: the last cos/sin and load vectors are kept (same values)
+        self._trig_of: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._q_of: tuple[tuple[str, str, str], np.ndarray, np.ndarray] | None = None
+
+    def _trig(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """cos and sin of ``theta``, kept for the last angles (compared bit for bit)."""
+        last = self._trig_of
+        if last is not None and last[0].shape == theta.shape:
+            if np.array_equal(last[0].view(np.int64), theta.view(np.int64)):
+                return last[1], last[2]
+        cos, sin = np.cos(theta), np.sin(theta)
+        self._trig_of = (np.array(theta, dtype=float), cos, sin)
+        return cos, sin
 
     def split(self, z: np.ndarray) -> tuple[np.ndarray, float]:
         """Full theta and lam from the unknowns."""
@@ -102,10 +115,15 @@ class EquilibriumEquations:
         return np.concatenate([[0.0], z]), 0.0
 
     def _q(self, theta: np.ndarray, lam: float, force: float, gamma: float):
+        key = (float(lam).hex(), float(force).hex(), float(gamma).hex())  # -0.0 is not 0.0
+        last = self._q_of
+        if last is not None and last[0] == key:
+            return last[1], last[2]
         dx, dy = self.loading.direction
         gx, gy = self.loading.gravity
         qx = self.a * force * dx + gamma * self.w * gx
         qy = self.a * (force * dy - lam) + gamma * self.w * gy
+        self._q_of = (key, qx, qy)
         return qx, qy
 
     def gradient(self, theta: np.ndarray, lam: float, force: float, gamma: float) -> np.ndarray:
@@ -116,14 +134,15 @@ class EquilibriumEquations:
         g[:-1] -= moment
         g[1:] += moment
         qx, qy = self._q(theta, lam, force, gamma)
-        return g + qx * np.sin(theta) - qy * np.cos(theta)
+        cos, sin = self._trig(theta)
+        return g + qx * sin - qy * cos
 
     def lagrangian(self, z: np.ndarray, force: float, gamma: float) -> float:
         """L = sum U_k - f . r_n - gamma sum m G . c + lam y_n (module docstring), J."""
         theta, lam = self.split(z)
         dx, dy = self.loading.direction
         gx, gy = self.loading.gravity
-        cos, sin = np.cos(theta), np.sin(theta)
+        cos, sin = self._trig(theta)
         value = self.chain.springs.energy(np.diff(theta))
         value -= force * float(np.dot(self.a, dx * cos + dy * sin))
         value -= gamma * float(np.dot(self.w, gx * cos + gy * sin))
@@ -133,7 +152,7 @@ class EquilibriumEquations:
         theta, lam = self.split(z)
         r = self.gradient(theta, lam, force, gamma)[self.first :]
         if self.pull:
-            r = np.append(r, np.dot(self.a, np.sin(theta)))
+            r = np.append(r, np.dot(self.a, self._trig(theta)[1]))
         return r
 
     def parts(self, z: np.ndarray, force: float, gamma: float):
@@ -141,10 +160,11 @@ class EquilibriumEquations:
         theta, lam = self.split(z)
         k = self.chain.springs.tangent(np.diff(theta))
         qx, qy = self._q(theta, lam, force, gamma)
-        diag = qx * np.cos(theta) + qy * np.sin(theta)
+        cos, sin = self._trig(theta)
+        diag = qx * cos + qy * sin
         diag[:-1] += k
         diag[1:] += k
-        return diag, -k, self.a * np.cos(theta)
+        return diag, -k, self.a * cos
 
     def _unloaded(self, z: np.ndarray, force: float, gamma: float) -> bool:
         theta, lam = self.split(z)
@@ -158,7 +178,7 @@ class EquilibriumEquations:
         if diag.size > 1:
             band = np.zeros((3, diag.size - 1))
             band[0, 1:], band[1], band[2, :-1] = off[1:], diag[1:], off[1:]
-            x[1:] = solve_banded((1, 1), band, (rhs[:-1] - border * d_lam)[1:], check_finite=False)
+            x[1:] = solve_banded(band, (rhs[:-1] - border * d_lam)[1:])
         x += (rhs[-1] - float(np.dot(border, x))) / float(np.sum(border))
         return np.append(x, d_lam)
 
@@ -196,12 +216,10 @@ class EquilibriumEquations:
         try:
             with np.errstate(all="raise"):
                 if not self.pull:
-                    x = solve_banded((1, 1), band, rhs, check_finite=False)
+                    x = solve_banded(band, rhs)
                     back = _tridiag_times(diag, off, x)
                 else:
-                    uv = solve_banded(
-                        (1, 1), band, np.column_stack([rhs[:-1], border]), check_finite=False
-                    )
+                    uv = solve_banded(band, np.column_stack([rhs[:-1], border]))
                     u, v = uv[:, 0], uv[:, 1]
                     d_lam = (float(np.dot(border, u)) - rhs[-1]) / float(np.dot(border, v))
                     x = np.append(u - v * d_lam, d_lam)
@@ -216,7 +234,7 @@ class EquilibriumEquations:
                 # ill-conditioned (near a fold of the path): one step of iterative
                 # refinement, O(n); the dense solve that was here cost O(n^3) for the
                 # same precision (3000 tubes: 0.5 s a solve, thousands of solves)
-                x = x + solve_banded((1, 1), band, rhs - back, check_finite=False)
+                x = x + solve_banded(band, rhs - back)
                 if np.all(np.isfinite(x)):
                     return x
         except (np.linalg.LinAlgError, FloatingPointError, ValueError, ZeroDivisionError):
@@ -227,14 +245,16 @@ class EquilibriumEquations:
         """dR/dF at fixed unknowns."""
         theta, _ = self.split(z)
         dx, dy = self.loading.direction
-        r = (self.a * (dx * np.sin(theta) - dy * np.cos(theta)))[self.first :]
+        cos, sin = self._trig(theta)
+        r = (self.a * (dx * sin - dy * cos))[self.first :]
         return np.append(r, 0.0) if self.pull else r
 
     def d_gamma(self, z: np.ndarray) -> np.ndarray:
         """dR/dgamma (gravity factor) at fixed unknowns."""
         theta, _ = self.split(z)
         gx, gy = self.loading.gravity
-        r = (self.w * (gx * np.sin(theta) - gy * np.cos(theta)))[self.first :]
+        cos, sin = self._trig(theta)
+        r = (self.w * (gx * sin - gy * cos))[self.first :]
         return np.append(r, 0.0) if self.pull else r
 
     def scale(self, force: float) -> float:
@@ -244,6 +264,33 @@ class EquilibriumEquations:
             np.max(self.chain.springs.k_contact, initial=0.0)
             + (abs(force) * self.a.max() + g * self.w.max())
         )
+
+
+def solve_banded(band: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``scipy.linalg.solve_banded((1, 1), band, b, check_finite=False)``, its LAPACK call direct.
+
+    The same steps and the same ``?gtsv`` call with the same arguments (so the same
+    bits), without the wrapper's validation and batching: thousands of calls per load
+    path, each about as long in the wrapper as in LAPACK at 3000 tubes (issue 24).
+    """
+    from scipy.linalg.lapack import dgtsv  # 60 ms of imports: not for every predict
+
+    if band.shape[-1] != b.shape[0]:
+        raise ValueError("shapes of ab and b are not compatible.")
+    if b.size == 0:
+        return np.empty_like(b, dtype=float)
+    if band.shape[-1] == 1:
+        out = np.array(b, dtype=float, copy=True)
+        out /= band[1, 0]
+        return out
+    _du2, _d, _du, x, info = dgtsv(
+        band[2, :-1], band[1, :], band[0, 1:], b, False, False, False, False
+    )
+    if info > 0:
+        raise np.linalg.LinAlgError("singular matrix")
+    if info < 0:
+        raise ValueError(f"illegal value in {-info}-th argument of internal gbsv/gtsv")
+    return x
 
 
 def _tridiag_times(diag: np.ndarray, off: np.ndarray, x: np.ndarray) -> np.ndarray:

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from tubenet_cli.mechanics.chain_equations import Case, Chain, EquilibriumEquations, Loading
+from tubenet_cli.mechanics.fold import fold_ahead as _fold_ahead
 
 __all__ = [
     "Case",
@@ -103,7 +104,7 @@ def _descend(
     then polished by :func:`_newton`. None for ``pull`` (a constrained saddle, not a
     minimum) or when no minimum is found.
     """
-    from scipy.linalg import solveh_banded
+    from scipy.linalg.lapack import dptsv
 
     if system.pull:
         return None
@@ -117,12 +118,13 @@ def _descend(
         diag, off, _border = system.parts(z, force, gamma)
         diag, off = diag[1:], off[1:]
         floor = 1e-12 * float(np.max(np.abs(diag), initial=1.0))
-        try:
-            band = np.vstack([np.append(0.0, off), diag + mu])
-            step = solveh_banded(band, -r, check_finite=False)
-        except np.linalg.LinAlgError:
+        # solveh_banded([[0, off], [diag + mu]], -r, check_finite=False): its ?ptsv call
+        _d, _e, step, info = dptsv(diag + mu, off.conj(), -r, False, False, False)
+        if info > 0:  # not positive definite: shift further
             mu = max(4.0 * mu, floor * 1e6)
             continue
+        if info < 0:
+            raise ValueError(f"illegal value in {-info}th argument of internal pbsv")
         biggest = float(np.max(np.abs(step), initial=0.0))
         if biggest > _DESCENT_TURN:  # rad: no chord turns more than this in one step
             step *= _DESCENT_TURN / biggest
@@ -143,6 +145,7 @@ def _follow(system: EquilibriumEquations, z, start: float, stop: float, param: s
     factor held at ``fixed``) or in the gravity factor (param 'gamma', the force at ``fixed``)."""
     value, depth = start, 0
     sense = 1.0 if stop >= start else -1.0
+    tested = False  # the fold test of this converged state (once, at its first failure)
     while sense * (stop - value) > 0:
         force, gamma = (value, fixed) if param == "force" else (fixed, value)
         rhs = system.d_force(z) if param == "force" else system.d_gamma(z)
@@ -159,12 +162,21 @@ def _follow(system: EquilibriumEquations, z, start: float, stop: float, param: s
             f1, g1 = (nxt, fixed) if param == "force" else (fixed, nxt)
             solved = _newton(system, z + (nxt - value) * tangent, f1, g1)
             if solved is not None:
-                z, value = solved, nxt
+                z, value, tested = solved, nxt, False
                 break
             step *= 0.25
             depth += 1
+            f_end, g_end = (stop, fixed) if param == "force" else (fixed, stop)
+            if not (tested or system.pull):
+                # a fold ahead: descend now rather than after 40 smaller steps (each a full
+                # failed Newton); a path that recovers sees no fold and goes on unchanged
+                tested = True
+                if _fold_ahead(system, z, value, sense, param, fixed, tangent, MAX_STEP):
+                    solved = _descend(system, z, f_end, g_end)
+                    if solved is not None:
+                        z, value = solved, stop
+                        break
             if depth > 40:  # the branch ends (a fold): snap downhill under the full load
-                f_end, g_end = (stop, fixed) if param == "force" else (fixed, stop)
                 solved = _descend(system, z, f_end, g_end)
                 if solved is None:
                     where = (
