@@ -177,9 +177,18 @@ def write_all(files: Sequence[tuple[str | os.PathLike[str], Data]]) -> None:
 
 
 def figure_bytes(figure: Any, file_type: str, **options: Any) -> bytes:
-    """A matplotlib figure rendered in memory as ``file_type`` (``"svg"``, ``"png"``)."""
+    """A matplotlib figure rendered in memory as ``file_type`` (``"svg"``, ``"png"``).
+
+    Deterministic: an SVG carries no date and its clip-path ids come from a fixed salt
+    (matplotlib's default salt is random), so the same figure gives the same bytes.
+    """
+    import matplotlib
+
     buffer = io.BytesIO()
-    figure.savefig(buffer, format=file_type, **options)
+    if file_type == "svg":
+        options.setdefault("metadata", {"Date": None})
+    with matplotlib.rc_context({"svg.hashsalt": "tubenet"}):
+        figure.savefig(buffer, format=file_type, **options)
     return buffer.getvalue()
 
 

@@ -89,3 +89,10 @@ def test_an_unreachable_shape_is_marked(meshes, monkeypatch):
 def test_svg_too(meshes, monkeypatch):
     data, _ = _drawn(meshes, monkeypatch, "svg")
     assert b"<svg" in data[:500]
+
+
+def test_the_svg_is_the_same_bytes_each_time(meshes):
+    """No date and no random clip-path ids (matplotlib salts them randomly by default)."""
+    first = render_3d(meshes, "a title", "svg")
+    assert b"<dc:date>" not in first
+    assert render_3d(meshes, "a title", "svg") == first

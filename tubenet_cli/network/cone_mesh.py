@@ -8,10 +8,9 @@ written with ``network.surface.export_bytes``).
 
 from __future__ import annotations
 
-import io
-
 import numpy as np
 
+from tubenet_cli.io import figure_bytes
 from tubenet_cli.network.cone import ConeState
 from tubenet_cli.network.surface import TubeMesh
 
@@ -104,7 +103,7 @@ def write_profile_plot(states: list[ConeState], title: str, file_type: str) -> b
     ax.set_ylabel("z (mm)")
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format=file_type, bbox_inches="tight")
-    plt.close(fig)
-    return buffer.getvalue()
+    try:
+        return figure_bytes(fig, file_type, bbox_inches="tight")
+    finally:
+        plt.close(fig)

@@ -9,10 +9,9 @@ that cannot be reached (tubes through each other) has a red title naming why.
 
 from __future__ import annotations
 
-import io
-
 import numpy as np
 
+from tubenet_cli.io import figure_bytes
 from tubenet_cli.network.surface import TubeMesh
 
 __all__ = ["render_3d", "view_points"]
@@ -84,7 +83,7 @@ def render_3d(
             + " (the drawing passes tubes through each other)"
         )
     fig.suptitle(title, fontsize=10, color="red" if unreachable else "black")
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format=file_type, bbox_inches="tight")
-    plt.close(fig)
-    return buffer.getvalue()
+    try:
+        return figure_bytes(fig, file_type, bbox_inches="tight")
+    finally:
+        plt.close(fig)
