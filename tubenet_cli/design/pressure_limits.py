@@ -3,7 +3,7 @@
 The same findings for a design's ``pressures:`` and for ``predict -p`` / ``load -p``
 (through ``checks.pressure_range_findings``, the one pressure check):
 
-- more than 10 000 pressures (the largest sweep): an error;
+- more than 100 000 pressures (the largest sweep): an error;
 - below P* = 1e-6 on some tube (``1e-12 Pa``) the cross-section solver cannot start
   (the axial forces are an O(P*^2) condition lost in round-off; physics.continuation):
   an error that names the smallest pressure that works;
@@ -23,9 +23,11 @@ __all__ = ["P_STAR_MIN", "MAX_PRESSURES", "pressure_findings", "lowest_pressure"
 P_STAR_MIN = 1e-6
 """The smallest P* = P W^3/B+ the solver starts from (``physics.continuation.P_MIN``)."""
 
-MAX_PRESSURES = 10_000
+MAX_PRESSURES = 100_000
 """The most pressures one design (values and sweep together) or one ``-p`` list holds:
-each costs a prediction and a JSON block (100 000 took 83 s and 3.7 GB)."""
+each costs a prediction and a JSON block of about 4 kB (streamed, row by row: the
+memory is the prediction's, not the document's); a 100 000-step sweep is the largest
+``pressures.sweep.steps`` the schema takes."""
 
 
 def lowest_pressure(design: Design) -> float:

@@ -256,7 +256,7 @@ class SweepSpec(_Strict):
 
     start: Pressure = Field(alias="from", gt=0)
     stop: Pressure = Field(alias="to", gt=0)
-    steps: Int = Field(ge=2, le=10000)
+    steps: Int = Field(ge=2, le=100_000)  # design.pressure_limits.MAX_PRESSURES
     spacing: Literal["linear", "log"] = "linear"
 
 
