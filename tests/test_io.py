@@ -89,3 +89,23 @@ def test_predict_json_streamed_is_json_dumps(tmp_path):
     design = Path(__file__).resolve().parent.parent / "designs" / "finger.yaml"
     out = CliRunner().invoke(main, ["predict", str(design), "--json"]).stdout
     assert out == json.dumps(json.loads(out), indent=2, ensure_ascii=False) + "\n"
+
+
+def test_streamed_stdout_goes_through_a_spool_that_spills_to_disk(monkeypatch, capsys):
+    import tubenet_cli.io as io_module
+
+    monkeypatch.setattr(io_module, "SPOOL", 16)  # past 16 bytes: a temporary file
+    io_module.write_stdout(iter(["x" * 40, "é\n", "y" * 70000]))
+    assert capsys.readouterr().out == "x" * 40 + "é\n" + "y" * 70000
+
+
+def test_a_stream_that_fails_prints_nothing(capsys):
+    import tubenet_cli.io as io_module
+
+    def chunks():
+        yield "{\n"
+        raise ValueError("half-way")
+
+    with pytest.raises(ValueError):
+        io_module.write_stdout(chunks())
+    assert capsys.readouterr().out == ""

@@ -23,8 +23,12 @@ __all__ = [
 
 
 Data = str | bytes | Iterable[str]
-"""What an output holds: text, bytes, or text in chunks (written as they come: a
-large JSON document streamed by ``json.JSONEncoder.iterencode``, never one string)."""
+"""What an output holds: text, bytes, or text in chunks (made as they are written: a
+large JSON document streamed row by row by ``json_text.iter_json``, never one string).
+Chunks for a file go to its temporary file, renamed into place once the last chunk is
+written; chunks for stdout go to a spool first (memory, then a temporary file), copied
+to stdout only once complete. Either way a stream that fails half-way (an error while a
+row is made) leaves no output at all, and the error is reported as any other."""
 
 
 def _write(handle: Any, data: Data) -> None:
@@ -89,21 +93,57 @@ class OutputWriteError(OSError):
     """An output of :func:`all_or_nothing` that could not be written (none was)."""
 
 
+SPOOL = 1 << 24
+"""Bytes of streamed stdout text held in memory before the rest goes to a temporary file."""
+
+
 def _commit(pending: _Pending) -> None:
+    spools: list[Any] = []
     try:
-        write_all(pending.files)
-    except OSError as error:
-        raise OutputWriteError(error.errno, error.strerror, error.filename) from None
-    for text in pending.stdout:
-        _to_stdout(text)
+        for text in pending.stdout:  # stdout's chunks made in full before any file is written
+            spools.append(_spooled(text))
+        try:
+            write_all(pending.files)
+        except OSError as error:
+            raise OutputWriteError(error.errno, error.strerror, error.filename) from None
+        for spool in spools:
+            _to_stdout(spool)
+    finally:
+        for spool in spools:
+            if not isinstance(spool, (str, bytes)):
+                spool.close()
     for callback in pending.after:
         callback()
 
 
-def _to_stdout(text: Data) -> None:
+def _spooled(text: Data) -> Any:
+    """Text in chunks written to a spool (memory up to :data:`SPOOL`, then a temporary
+    file) and rewound: a stream that fails half-way has put nothing on stdout yet, and a
+    large one is not held in memory. Text and bytes are returned as they are."""
+    if isinstance(text, (str, bytes)):
+        return text
+    import tempfile
+
+    spool = tempfile.SpooledTemporaryFile(max_size=SPOOL, mode="w+", encoding="utf-8", newline="")
+    try:
+        _write(spool, text)
+        spool.seek(0)
+    except BaseException:
+        spool.close()
+        raise
+    return spool
+
+
+def _to_stdout(text: Any) -> None:
+    """Write text, bytes or a rewound spool (:func:`_spooled`) to stdout."""
     import sys
 
-    _write(sys.stdout.buffer if isinstance(text, bytes) else sys.stdout, text)
+    if isinstance(text, (str, bytes)):
+        _write(sys.stdout.buffer if isinstance(text, bytes) else sys.stdout, text)
+    else:
+        import shutil
+
+        shutil.copyfileobj(text, sys.stdout, 1 << 16)
     sys.stdout.flush()
 
 
@@ -111,8 +151,13 @@ def write_stdout(text: Data) -> None:
     """Print the requested output on stdout (held until the end inside :func:`all_or_nothing`)."""
     if _PENDING:
         _PENDING[-1].stdout.append(text)
-    else:
-        _to_stdout(text)
+        return
+    spool = _spooled(text)  # made in full first: a failure prints nothing
+    try:
+        _to_stdout(spool)
+    finally:
+        if not isinstance(spool, (str, bytes)):
+            spool.close()
 
 
 def after_commit(callback: Callable[[], None]) -> None:

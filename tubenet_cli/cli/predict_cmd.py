@@ -7,7 +7,6 @@ progress bar of long sweeps go to stderr.
 from __future__ import annotations
 
 import itertools
-import json
 import sys
 
 import click
@@ -154,7 +153,7 @@ def predict_command(
     from tubenet_cli.intent.report import targets_to_dicts
     from tubenet_cli.mechanics.roll_up import roll_up
     from tubenet_cli.network.predict import predict_network
-    from tubenet_cli.network.report import to_csv, to_dict
+    from tubenet_cli.network.report import iter_csv
     from tubenet_cli.network.validity import with_measured_sheets
     from tubenet_cli.network.warning_report import warning_lines
     from tubenet_cli.physics import SolverError
@@ -219,13 +218,15 @@ def predict_command(
         write_shapes(prediction, design, export_file, plot3d_file)
     body: Data
     if fmt == "json":
-        data = to_dict(prediction)
-        data["targets"] = targets_to_dicts(results)
-        # streamed: chunks written as they come (a 10 000-pressure sweep is 70 MB of JSON)
-        encoder = json.JSONEncoder(indent=2, ensure_ascii=False)
-        body = itertools.chain(encoder.iterencode(data), ["\n"])
+        from tubenet_cli.json_text import iter_json
+        from tubenet_cli.network.report import json_document
+
+        # streamed: each pressure's row made and written as the text goes out (a 100 000-
+        # pressure sweep is about 700 MB of JSON), the same text as json.dumps(indent=2)
+        document = json_document(prediction, targets=targets_to_dicts(results))
+        body = itertools.chain(iter_json(document), ["\n"])
     elif fmt == "csv":
-        body = to_csv(prediction)
+        body = iter_csv(prediction)
     else:
         text = _render_tables(prediction, output, wide)
         if results:

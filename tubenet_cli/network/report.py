@@ -20,6 +20,7 @@ import csv
 import io
 import json
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 from tubenet_cli.network.predict import NetworkPrediction, PressureState
@@ -33,6 +34,9 @@ __all__ = [
     "to_dict",
     "to_json",
     "to_csv",
+    "iter_csv",
+    "pressure_row",
+    "json_document",
     "tables",
     "cell",
 ]
@@ -161,54 +165,45 @@ def _self_contact_row(state: PressureState) -> dict | None:
     }
 
 
-def to_dict(prediction: NetworkPrediction) -> dict:
-    """The whole prediction as plain JSON-able data (full precision, units in the keys).
-
-    ``warnings`` lists every warning of the run once (code, fields,
-    ``pressures_kpa`` where it holds, message); each pressure's ``warnings``
-    lists those holding there (code, fields, message). ``network.centre_line_mm``
-    is the centre line at every tube edge (seams 0..n), [u, z] in mm in the
-    cross-section plane (``network.chain``); for a network that rolls up, the
-    rolled one (``self_contact``: the touching pairs, their forces per metre of
-    tube, and the centre line as it would be without self-contact).
-    """
-    pressures = []
-    for state in prediction.states:
-        pressures.append(
+def pressure_row(state: PressureState) -> dict:
+    """One entry of ``pressures`` in the JSON (:func:`to_dict`)."""
+    return {
+        "pressure_kpa": _r(state.pressure, 1e-3),
+        "network": _network_row(state),
+        "tubes": [_tube_row(state, i) for i in range(len(state.tubes))],
+        "seams": [
             {
-                "pressure_kpa": _r(state.pressure, 1e-3),
-                "network": _network_row(state),
-                "tubes": [_tube_row(state, i) for i in range(len(state.tubes))],
-                "seams": [
-                    {
-                        "seam": s.seam,
-                        "turn_deg": _r(math.degrees(s.turn)),
-                        "curvature_per_m": _r(s.curvature),
-                        "in_contact": s.in_contact,
-                        "k_seam_n_m_per_rad_m": _r(s.stiffness),
-                        "k_seam_free_n_m_per_rad_m": _r(s.stiffness_free),
-                        "opening_turn_deg": (
-                            None if s.opening_turn is None else _r(math.degrees(s.opening_turn))
-                        ),
-                        "k_seam_nm_per_rad_m": _r(s.stiffness),  # old names: this release
-                        "k_seam_free_nm_per_rad_m": _r(s.stiffness_free),
-                    }
-                    for s in state.seams
-                ],
-                "helices": [
-                    {
-                        "zone": name,
-                        "alpha_deg": _r(math.degrees(h.alpha)),
-                        "radius_mm": _r(h.radius, 1e3),
-                        "pitch_mm": _r(h.pitch, 1e3),
-                        "contraction": _r(h.contraction),
-                    }
-                    for name, h in state.helices
-                ],
-                "warnings": [as_dict(n) for n in state.warnings],
-                "self_contact": _self_contact_row(state),
+                "seam": s.seam,
+                "turn_deg": _r(math.degrees(s.turn)),
+                "curvature_per_m": _r(s.curvature),
+                "in_contact": s.in_contact,
+                "k_seam_n_m_per_rad_m": _r(s.stiffness),
+                "k_seam_free_n_m_per_rad_m": _r(s.stiffness_free),
+                "opening_turn_deg": (
+                    None if s.opening_turn is None else _r(math.degrees(s.opening_turn))
+                ),
+                "k_seam_nm_per_rad_m": _r(s.stiffness),  # old names: this release
+                "k_seam_free_nm_per_rad_m": _r(s.stiffness_free),
             }
-        )
+            for s in state.seams
+        ],
+        "helices": [
+            {
+                "zone": name,
+                "alpha_deg": _r(math.degrees(h.alpha)),
+                "radius_mm": _r(h.radius, 1e3),
+                "pitch_mm": _r(h.pitch, 1e3),
+                "contraction": _r(h.contraction),
+            }
+            for name, h in state.helices
+        ],
+        "warnings": [as_dict(n) for n in state.warnings],
+        "self_contact": _self_contact_row(state),
+    }
+
+
+def _head(prediction: NetworkPrediction) -> dict:
+    """Every entry of :func:`to_dict` but ``pressures``, in its order."""
     contacts = [
         {
             "seam": c.seam,
@@ -228,8 +223,34 @@ def to_dict(prediction: NetworkPrediction) -> dict:
         "first_contact_kpa": _r(prediction.first_contact, 1e-3),
         "contacts": contacts,
         "warnings": run_warnings(prediction),
-        "pressures": pressures,
     }
+
+
+def to_dict(prediction: NetworkPrediction) -> dict:
+    """The whole prediction as plain JSON-able data (full precision, units in the keys).
+
+    ``warnings`` lists every warning of the run once (code, fields,
+    ``pressures_kpa`` where it holds, message); each pressure's ``warnings``
+    lists those holding there (code, fields, message). ``network.centre_line_mm``
+    is the centre line at every tube edge (seams 0..n), [u, z] in mm in the
+    cross-section plane (``network.chain``); for a network that rolls up, the
+    rolled one (``self_contact``: the touching pairs, their forces per metre of
+    tube, and the centre line as it would be without self-contact).
+    """
+    return {**_head(prediction), "pressures": [pressure_row(s) for s in prediction.states]}
+
+
+def json_document(prediction: NetworkPrediction, **more: object) -> dict:
+    """:func:`to_dict` with ``pressures`` as :class:`~tubenet_cli.json_text.Rows`, made
+    while the text is written (``json_text.iter_json``: one row in memory at a time), and
+    the entries ``more`` after it (``targets``). The same JSON value as
+    ``{**to_dict(prediction), **more}``, and the same text."""
+    from tubenet_cli.json_text import Rows
+
+    head = _head(prediction)
+    head["pressures"] = Rows(pressure_row(state) for state in prediction.states)
+    head.update(more)
+    return head
 
 
 def to_json(prediction: NetworkPrediction) -> str:
@@ -373,10 +394,15 @@ def to_csv(prediction: NetworkPrediction) -> str:
     A tube column named as a network column is prefixed ``tube_``
     (``tube_curvature_per_m``; ``curvature_per_m`` is the network's).
     """
-    data = to_dict(prediction)
+    return "".join(iter_csv(prediction))
+
+
+def iter_csv(prediction: NetworkPrediction) -> Iterator[str]:
+    """:func:`to_csv` in chunks, one pressure's rows each (made as they are written)."""
     out = io.StringIO()
     writer = None
-    for entry in data["pressures"]:
+    for state in prediction.states:
+        entry = pressure_row(state)
         net = {k: v for k, v in entry["network"].items() if k != "centre_line_mm"}
         line = entry["network"]["centre_line_mm"]
         for i, row in enumerate(entry["tubes"]):
@@ -392,4 +418,6 @@ def to_csv(prediction: NetworkPrediction) -> str:
                 writer = csv.DictWriter(out, fieldnames=list(record), lineterminator="\n")
                 writer.writeheader()
             writer.writerow({k: ("" if v is None else v) for k, v in record.items()})  # repr floats
-    return out.getvalue()
+        yield out.getvalue()
+        out.seek(0)
+        out.truncate()
