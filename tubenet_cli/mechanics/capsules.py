@@ -18,14 +18,23 @@ everything beyond it about r_k; with n = (r_m - q)/|r_m - q|::
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 __all__ = ["segment_pairs", "pair_gaps", "witnesses", "witness_gaps"]
 
 
 def segment_pairs(n: int) -> np.ndarray:
-    """(i, j) for every non-neighbouring pair of n tubes, j >= i + 2."""
-    return np.array([(i, j) for i in range(n) for j in range(i + 2, n)], dtype=int).reshape(-1, 2)
+    """(i, j) for every non-neighbouring pair of n tubes, j >= i + 2 (a fresh copy)."""
+    return _segment_pairs(n).copy()
+
+
+@lru_cache(maxsize=16)
+def _segment_pairs(n: int) -> np.ndarray:
+    pairs = np.array([(i, j) for i in range(n) for j in range(i + 2, n)], dtype=int).reshape(-1, 2)
+    pairs.setflags(write=False)  # shared by every call: read only
+    return pairs
 
 
 def _closest(p1, q1, p2, q2):
@@ -45,7 +54,7 @@ def _closest(p1, q1, p2, q2):
 
 def pair_gaps(vertices: np.ndarray, radii: np.ndarray):
     """Chord-to-chord gaps of all non-neighbouring pairs, m: (pairs, gaps, p_i, p_j)."""
-    pairs = segment_pairs(len(vertices) - 1)
+    pairs = _segment_pairs(len(vertices) - 1)  # read only
     i, j = pairs[:, 0], pairs[:, 1]
     p_i, p_j = _closest(vertices[i], vertices[i + 1], vertices[j], vertices[j + 1])
     gaps = np.linalg.norm(p_j - p_i, axis=1) - radii[i] - radii[j]

@@ -22,7 +22,7 @@ import numpy as np
 from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps
 from tubenet_cli.mechanics.chain_model import seam_springs
-from tubenet_cli.mechanics.neighbour_limits import closing_limits
+from tubenet_cli.mechanics.neighbour_limits import Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
 from tubenet_cli.mechanics.self_contact_check import seam_balance
 from tubenet_cli.network.chain import chain_shape
@@ -39,26 +39,38 @@ step), about 2 s a step at 3000 tubes. Beyond, the chain is left as predicted, i
 ``self_contact`` None and its ``network-closes`` notice ``roll-up-not-solved``."""
 
 
-def capsule_radii(design: Design, state: PressureState) -> np.ndarray:
-    """Largest distance of each tube's drawn outline from its chord, m."""
-    from tubenet_cli.network.plot import tube_sheets
+def capsule_radii(design: Design, state: PressureState, sheets: Sheets | None = None) -> np.ndarray:
+    """Largest distance of each tube's drawn outline from its chord, m.
 
+    ``sheets``: the tubes' drawn sheets (:func:`.neighbour_limits.state_sheets`), if known.
+    """
+    if sheets is None:
+        sheets = state_sheets(design, state)
     out = []
-    for tube, ts in zip(design.network.tubes, state.tubes, strict=True):
-        half = 0.5 * ts.w_eff_used  # the outline is drawn centred on the chord W_eff,used
-        reach = 0.0
-        for sheet in tube_sheets(tube, ts):  # own frame: chord along x, centred at 0
-            beyond = np.maximum(np.abs(sheet[:, 0]) - half, 0.0)
-            reach = max(reach, float(np.max(np.hypot(beyond, sheet[:, 1]))))
-        out.append(reach)
+    memo: dict[tuple[float, int], float] = {}  # identical tubes at one pressure: once
+    for own, ts in zip(sheets, state.tubes, strict=True):
+        key = (ts.w_eff_used, id(own))
+        if key not in memo:
+            half = 0.5 * ts.w_eff_used  # the outline is drawn centred on the chord W_eff,used
+            reach = 0.0
+            for sheet in own:  # own frame: chord along x, centred at 0
+                beyond = np.maximum(np.abs(sheet[:, 0]) - half, 0.0)
+                reach = max(reach, float(np.max(np.hypot(beyond, sheet[:, 1]))))
+            memo[key] = reach
+        out.append(memo[key])
     return np.asarray(out)
 
 
 def _touches(design: Design, state: PressureState) -> bool:
     """The predicted chain's capsules overlap somewhere (it would pass through itself)."""
+    return _touching(design, state)[0]
+
+
+def _touching(design: Design, state: PressureState):
+    """(:func:`_touches`, the tubes' sheets and capsule radii if drawn to find out, else None)."""
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     if chords.size < 3:
-        return False
+        return False, None, None
     vertices = vertices_of(chords, np.asarray(state.chain.turns))
     # first with a bound that needs no profile: a sheet of length W between ends W_eff
     # apart lies within the ellipse of those foci, 0.5 sqrt(W^2 - W_eff^2) from their chord
@@ -66,8 +78,10 @@ def _touches(design: Design, state: PressureState) -> bool:
     own = np.asarray([t.w_eff for t in state.tubes])
     bound = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
     if pair_gaps(vertices, 1.01 * bound)[1].min() >= 0:
-        return False
-    return bool(pair_gaps(vertices, capsule_radii(design, state))[1].min() < 0)
+        return False, None, None
+    sheets = state_sheets(design, state)
+    radii = capsule_radii(design, state, sheets)
+    return bool(pair_gaps(vertices, radii)[1].min() < 0), sheets, radii
 
 
 def first_self_contact(
@@ -102,13 +116,19 @@ def rolled_state(
     return _rolled(design, state, first_pressure, previous)[0]
 
 
-def _rolled(design, state, first_pressure=None, previous=None):
-    """(state, the rolled chain or None): :func:`rolled_state` and what the next starts from."""
+def _rolled(design, state, first_pressure=None, previous=None, sheets=None, near=None, radii=None):
+    """(state, the rolled chain or None): :func:`rolled_state` and what the next starts from.
+
+    ``near``: guessed closing limits (``closing_limits``), from the pressures below.
+    """
     length = design.network.length
-    radii = capsule_radii(design, state)
+    if sheets is None:
+        sheets = state_sheets(design, state)
+    if radii is None:
+        radii = capsule_radii(design, state, sheets)
     springs = seam_springs(state.seams, length)[0]
     chords = np.asarray([t.w_eff_used for t in state.tubes])
-    limits = closing_limits(design, state) if chords.size >= 3 else None
+    limits = closing_limits(design, state, sheets, near) if chords.size >= 3 else None
     solved = solve_rolled(chords, springs, radii, limits, previous) if chords.size >= 3 else None
     if solved is None:
         return _unrolled(state, radii), None
@@ -168,7 +188,8 @@ def roll_up(
     if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
         big = tuple(_not_solved(s) for s in prediction.states)
         return dataclasses.replace(prediction, states=big)
-    touching = [_touches(design, s) for s in prediction.states]
+    found = [_touching(design, s)[::2] for s in prediction.states]  # (touches, radii)
+    touching = [t for t, _ in found]
     start: float | None = None
     if any(touching) and first:
         k = touching.index(True)
@@ -176,13 +197,34 @@ def roll_up(
         start = first_self_contact(design, below, prediction.states[k].pressure, contact_model)
     states: list[PressureState | None] = [None] * len(touching)
     previous: RolledChain | None = None  # a sweep: each rolled pressure starts from the last
+    seen: list[np.ndarray] = []  # the closing limits of the rolled pressures just below
     for k in sorted(range(len(touching)), key=lambda i: prediction.states[i].pressure):
         state = prediction.states[k]
+        radii = found[k][1]  # the sheets are not kept: drawn again (cached profiles) if rolled
+        if radii is None:
+            radii = capsule_radii(design, state)
         if not touching[k]:  # no capsules overlap: nothing to roll
-            states[k], previous = _unrolled(state, capsule_radii(design, state)), None
+            states[k], previous = _unrolled(state, radii), None
+            seen.clear()
             continue
-        states[k], previous = _rolled(design, state, start, previous)
+        near = _extrapolated(seen)
+        rolled, previous = _rolled(design, state, start, previous, None, near, radii)
+        states[k], sc = rolled, rolled.self_contact
+        if sc is not None and sc.closing_limits:  # guesses for the next: a parabola through three
+            seen[:] = [*seen[-2:], np.asarray(sc.closing_limits)]
+        else:
+            seen.clear()
     return dataclasses.replace(prediction, states=tuple(s for s in states if s is not None))
+
+
+def _extrapolated(seen: list[np.ndarray]) -> np.ndarray | None:
+    """The next closing limits guessed from those of the pressures just below (a sweep's
+    steps taken as even): they only spare tests (``neighbour_limits._limit``)."""
+    if len(seen) == 3:
+        return 3.0 * seen[2] - 3.0 * seen[1] + seen[0]
+    if len(seen) == 2:
+        return 2.0 * seen[1] - seen[0]
+    return seen[0] if seen else None
 
 
 def _not_solved(state: PressureState) -> PressureState:

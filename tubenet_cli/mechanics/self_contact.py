@@ -34,6 +34,7 @@ import numpy as np
 from scipy.optimize import minimize, nnls
 
 from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps, witnesses
+from tubenet_cli.mechanics.kkt_newton import solve_active_set
 from tubenet_cli.mechanics.springs import SeamSprings
 
 __all__ = ["RolledChain", "vertices_of", "solve_rolled", "ACTIVE_GAP", "FORCE_FLOOR"]
@@ -70,6 +71,9 @@ class RolledChain:
     inside: str
     reactions: np.ndarray
     rest: np.ndarray | None = None  # the springs' rest turns it was solved for, rad
+    kkt: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
+    """(active witnesses as rows of ``capsules.witnesses``, their forces, seams held at
+    their closing limit, their moments): the active set the next pressure starts from."""
 
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
@@ -167,7 +171,8 @@ def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a
 def _polish(chords, springs, radii, turns, a_ref, limits):
     """Active-set Newton, forces from NNLS on the near-closed gaps first.
 
-    Returns (turns, active witnesses, forces, seam reactions M_k - contact moment).
+    Returns (turns, active witnesses, forces, held seams, their moments); the seam
+    reactions M_k - contact moment are :func:`_reactions` of the last two.
     A contact or a held seam whose force turns negative lets go, a pair that overlaps or
     a seam past its limit joins; if no set converges, the SLSQP state is returned.
     """
@@ -201,8 +206,8 @@ def _polish(chords, springs, radii, turns, a_ref, limits):
             fixed, nus = np.append(fixed, int(np.nanargmin(past))), np.append(nus_p, 0.0)
             forces = forces_p
         else:
-            return turns_p, active, forces_p, _reactions(turns.size, fixed, nus_p, limits)
-    return turns, near, start_f, _reactions(turns.size, held, start_n, limits)
+            return turns_p, active, forces_p, fixed, nus_p
+    return turns, near, start_f, held, start_n
 
 
 def _reactions(n: int, fixed, nus, limits) -> np.ndarray:
@@ -241,7 +246,13 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
         turns = _step(
             chords, moved if t < 1.0 else springs, radii, turns, k_ref, a_ref, rows, limits
         )
-    turns, active, forces, reactions = _polish(chords, springs, radii, turns, a_ref, limits)
+    turns, active, forces, fixed, nus = _polish(chords, springs, radii, turns, a_ref, limits)
+    return _chain(chords, springs, turns, rows, (active, forces, fixed, nus), inside, limits)
+
+
+def _chain(chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits) -> RolledChain:
+    """The :class:`RolledChain` of a solved state: contacts below FORCE_FLOOR dropped."""
+    active, forces, fixed, nus = kkt
     keep = forces > FORCE_FLOOR * float(forces.max(initial=0.0))
     return RolledChain(
         turns,
@@ -250,8 +261,47 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
         forces[keep],
         springs.energy(turns),
         inside,
-        reactions,
+        _reactions(turns.size, fixed, nus, limits),
         springs.rest,
+        (active, forces, fixed, nus),
+    )
+
+
+def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChain):
+    """The fast path of a sweep: Newton on the KKT equations of ``previous``'s active set
+    (same contacts touching, same seams held) from its turns, or None
+    (``kkt_newton.solve_active_set``: the same equations and tolerance as :func:`_newton`,
+    its difference quotients in one batched pass).
+
+    Accepted only where :func:`_polish` would accept its own last Newton solve: every
+    force and every held seam's moment >= 0, no witness gap below -ACTIVE_GAP (mean
+    chord), no seam closed past its limit. Anything else (a contact that lets go or a
+    pair that closes, an active set that changed) returns None: the caller solves
+    by SLSQP as before.
+    """
+    if previous.kkt is None:
+        return None
+    active, forces, fixed, nus = previous.kkt
+    a_ref = float(np.mean(chords))
+    rows = _rows(tuple(float(r) for r in radii))
+    solved = solve_active_set(
+        chords, springs, radii, rows[active], previous.turns, forces, fixed, nus, limits
+    )
+    if solved is None:
+        return None
+    turns, forces, nus = solved
+    gaps = _gap_jacobian(vertices_of(chords, turns), radii)[0]
+    past = -np.sign(limits) * (turns - limits)
+    past[fixed] = 0.0
+    if (
+        (forces.size and forces.min() < 0.0)
+        or (nus.size and nus.min() < 0.0)
+        or gaps.min(initial=np.inf) < -ACTIVE_GAP * a_ref
+        or np.nanmin(past, initial=0.0) < -1e-10
+    ):
+        return None
+    return _chain(
+        chords, springs, turns, rows, (active, forces, fixed, nus), previous.inside, limits
     )
 
 
@@ -274,7 +324,8 @@ def solve_rolled(
         previous: the solution at a neighbouring pressure (a sweep): when every rest turn
             is within STEP of the rest turns it was solved for, the chain continues from
             its turns, on its side (the same end inside), instead of from a shape that
-            does not touch.
+            does not touch: first by Newton on its active set (:func:`_continued`), then,
+            if the active set changed, by one SLSQP step and the polish.
     """
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
@@ -288,8 +339,11 @@ def solve_rolled(
         and previous.rest.size == n
         and float(np.max(np.abs(springs.rest - previous.rest))) < STEP
     ):
-        warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
         a_ref = float(np.mean(chords_a))
+        fast = _continued(chords_a, springs, radii_a, limits_a, previous)
+        if fast is not None and pair_gaps(fast.vertices, radii_a)[1].min() >= -ACTIVE_GAP * a_ref:
+            return fast
+        warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
         if pair_gaps(warm.vertices, radii_a)[1].min() >= -ACTIVE_GAP * a_ref:
             return warm
     last = _roll(chords_a, springs, radii_a, "last", limits_a)

@@ -1,0 +1,104 @@
+"""Newton on the equilibrium of one active set of the rolled chain, batched (SI).
+
+The KKT equations of ``self_contact`` for a given active set (witnesses w
+touching, seams held at their closing limit)::
+
+    M_k(tau) - sum_w lambda_w dg_w/dtau_k - [k held] sigma_k nu_k = 0   (moments, N*m)
+    g_w(tau) = 0                                                        (touching gaps, m)
+    sigma_k (tau_k - limit_k) = 0                                       (held seams, rad)
+
+with sigma_k = -sign(limit_k). Unknowns z = (tau, lambda, nu). The Jacobian in lambda
+and nu is exact (-dg/dtau, sign(limit)); in tau it is the difference quotient of the
+residual, as ``self_contact._newton`` takes it, but the n_tau + 1 evaluations of each
+iteration are made in one vectorised pass over a (n_tau + 1, ...) batch of chains
+instead of one by one: a chain of a few tubes costs numpy's call overhead, not its
+arithmetic, so one pass costs about as much as one evaluation.
+
+Used by ``self_contact`` for the sweep's fast path (the previous pressure's active
+set, from its solution); the caller checks the answer's signs and gaps.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tubenet_cli.mechanics.springs import SeamSprings
+
+__all__ = ["kkt_residuals", "solve_active_set"]
+
+TOL = 1e-13  # residuals below this times the largest seam stiffness / mean chord: converged
+ITERATIONS = 30
+
+
+def _vertices(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
+    """(B, n + 1, 2) seam positions of a batch of chains (``self_contact.vertices_of``)."""
+    theta = np.concatenate([np.zeros((turns.shape[0], 1)), np.cumsum(turns, axis=1)], axis=1)
+    steps = chords[None, :, None] * np.stack([np.cos(theta), np.sin(theta)], axis=2)
+    return np.concatenate([np.zeros((turns.shape[0], 1, 2)), np.cumsum(steps, axis=1)], axis=1)
+
+
+def _gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray):
+    """(gaps (B, w), d gaps / d turns (B, w, n - 1)) of the witnesses ``rows`` of a batch
+    (``capsules.witness_gaps``: dg/dtau_k = [m > k] (r_m - r_k) x n - [j >= k] (q - r_k) x n)."""
+    m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
+    point, start, end = vertices[:, m], vertices[:, j], vertices[:, j + 1]
+    d = end - start
+    s = np.clip(np.sum((point - start) * d, 2) / np.sum(d * d, 2), 0.0, 1.0)
+    q = start + s[..., None] * d
+    gap_vec = point - q
+    dist = np.sqrt(np.sum(gap_vec * gap_vec, 2))
+    n = gap_vec / np.maximum(dist, 1e-300)[..., None]
+    seams = np.arange(1, vertices.shape[1] - 1)
+    at = vertices[:, seams]  # (B, n - 1, 2)
+
+    def moment(x):  # (x - r_k) x n, (B, w, n - 1)
+        arm = x[:, :, None, :] - at[:, None, :, :]
+        return arm[..., 0] * n[:, :, None, 1] - arm[..., 1] * n[:, :, None, 0]
+
+    jac = np.where(m[None, :, None] > seams[None, None, :], moment(point), 0.0)
+    jac -= np.where(j[None, :, None] >= seams[None, None, :], moment(q), 0.0)
+    return dist - radii[o] - radii[j], jac
+
+
+def kkt_residuals(chords, springs: SeamSprings, radii, rows, z, fixed, limits):
+    """(residuals (B, n_z), d gaps / d turns (B, w, n - 1)) of a batch of unknowns z (B, n_z)."""
+    nt, nf = springs.rest.size, rows.shape[0]
+    turns, forces, nus = z[:, :nt], z[:, nt : nt + nf], z[:, nt + nf :]
+    gaps, jac = _gaps(_vertices(chords, turns), radii, rows)
+    sigma = -np.sign(limits[fixed])
+    moment = springs.moment(turns) - np.einsum("bwk,bw->bk", jac, forces)
+    moment[:, fixed] -= sigma * nus
+    held = sigma * (turns[:, fixed] - limits[fixed])
+    return np.concatenate([moment, gaps, held], axis=1), jac
+
+
+def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, fixed, nus, limits):
+    """Newton from (turns, forces, nus) on the active set (witness ``rows``, ``fixed``
+    seams); (turns, forces, nus) once every residual is below TOL, or None.
+
+    Args:
+        chords: chord lengths, m. springs: the seam springs. radii: capsule radii, m.
+        rows: (w, 3) the touching witnesses (seam m, chord j, tube o). fixed: indices of
+            the seams held at their ``limits`` (rad).
+    """
+    chords, radii = np.asarray(chords, float), np.asarray(radii, float)
+    nt, nf = turns.size, rows.shape[0]
+    z = np.concatenate([turns, forces, nus])
+    k_ref, a_ref = float(np.max(np.abs(springs.k_contact))), float(np.mean(chords))
+    lanes = np.arange(nt)
+    for _ in range(ITERATIONS):
+        h = 1e-7 * np.maximum(1.0, np.abs(z[:nt]))
+        batch = np.repeat(z[None, :], nt + 1, axis=0)
+        batch[1 + lanes, lanes] += h  # row 0: z; row 1 + c: turn c moved by h_c
+        residuals, jac = kkt_residuals(chords, springs, radii, rows, batch, fixed, limits)
+        f = residuals[0]
+        if np.max(np.abs(f[:nt])) < TOL * k_ref and np.max(np.abs(f[nt:]), initial=0.0) < (
+            TOL * a_ref
+        ):
+            return z[:nt], z[nt : nt + nf], z[nt + nf :]
+        jac_f = np.zeros((f.size, z.size))
+        jac_f[:, :nt] = ((residuals[1:] - f) / h[:, None]).T
+        jac_f[:nt, nt : nt + nf] = -jac[0].T
+        jac_f[fixed, nt + nf + np.arange(fixed.size)] = np.sign(limits[fixed])
+        z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
+    return None
