@@ -52,6 +52,7 @@ validate: ## validate every shipped design
 bench: ## run the benchmarks (results go to bench/RESULTS.md by hand)
 	$(BIN)/python bench/issue24_bench.py
 	$(BIN)/python bench/geometry_stages.py
+	$(BIN)/python bench/sweep_stages.py
 	$(BIN)/python bench/issue12_bench.py
 	$(BIN)/python bench/onset_bench.py
 	$(BIN)/python bench/section_bench.py

@@ -6,7 +6,9 @@ cold whole processes (``timing.run_process``), and whether each target is met on
 wall median and on the CPU median. Inputs are written to a temporary directory:
 
 - the 4-tube sweep: ``designs/grab-release.yaml`` with 4 tubes and its log sweep at
-  10 000 steps (5 -> 400 kPa: through first contact, the rod model with contact);
+  10 000 steps (5 -> 400 kPa: through first contact, the rod model with contact), and
+  the same at 100 000 steps (not with ``--quick``; the JSON goes to a null stream, as
+  every row's stdout);
 - 3000-tube networks: ``big_design.py 3000`` (identical tubes, a patch on every third,
   neighbour pairs of 3 kinds) and ``graded`` (widths 10/12/14 mm and faces
   recto/recto/verso repeating: 3 tube kinds, 3 kinds of differing neighbours);
@@ -72,6 +74,8 @@ def _inputs(folder: Path) -> dict[str, Path]:
     sweep = grab.replace("count: 8", "count: 4").replace("steps: 16", "steps: 10000")
     out["sweep"] = folder / "sweep-4-tubes.yaml"
     out["sweep"].write_text(sweep)
+    out["sweep100k"] = folder / "sweep-4-tubes-100000.yaml"
+    out["sweep100k"].write_text(sweep.replace("steps: 10000", "steps: 100000"))
     for n in (1000, 3000, 5000):
         out[f"big{n}"] = write_big_design(n, folder / f"big-{n}.yaml")
     out["graded3000"] = folder / "graded-3000.yaml"
@@ -116,6 +120,10 @@ def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], st
          "--p-star-range", "1e-3:1e4:200", "--json"], "", None),
     ]  # fmt: skip
     if not quick:
+        rows += [
+            ("predict --json, 4 tubes, 100 000-step sweep",
+             ["predict", "--json", str(inputs["sweep100k"])], "< 15 s, < 500 MB", 15.0),
+        ]  # fmt: skip
         rows += [
             ("gcode, 5000 tubes", ["gcode", str(inputs["big5000"])], "< 10 s, < 1 GiB", 10.0),
             ("svg, 5000 tubes", ["svg", str(inputs["big5000"])], "< 10 s, < 1 GiB", 10.0),
