@@ -33,3 +33,19 @@ def test_continue_from_refuses_to_go_down_and_keys_round_once():
         continue_from(sol, [5.0])
     assert p_star_key(1.234567891234) == float(f"{1.234567891234:.{KEY_DIGITS}g}")
     assert p_star_key(p_star_key(7.77777777777)) == p_star_key(7.77777777777)
+
+
+def test_the_sections_kept_are_bounded_and_a_forgotten_one_is_solved_again(monkeypatch):
+    import tubenet_cli.physics.warm as warm
+
+    monkeypatch.setattr(warm, "_MAX_SECTIONS", 3)
+    solver = WarmSolver(10.0)
+    first = solver.section(2.0)
+    for p in (3.0, 4.0, 5.0):
+        solver.section(p)
+    assert len(solver._sections) == 3 and p_star_key(2.0) not in solver._sections
+    assert solver.section(5.0) is solver.section(5.0)  # kept: the same object
+    again = solver.section(2.0)  # forgotten: made again from its kept solution
+    assert again is not first and again.phi == first.phi
+    assert np.array_equal(again.profile.y_plus, first.profile.y_plus)
+    assert np.array_equal(again.profile.x_minus, first.profile.x_minus)

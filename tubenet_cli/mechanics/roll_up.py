@@ -188,27 +188,35 @@ def roll_up(
     if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
         big = tuple(_not_solved(s) for s in prediction.states)
         return dataclasses.replace(prediction, states=big)
-    found = [_touching(design, s)[::2] for s in prediction.states]  # (touches, radii)
-    touching = [t for t, _ in found]
+    found: dict[int, tuple[bool, np.ndarray | None]] = {}  # the states tested before the loop
     start: float | None = None
-    if any(touching) and first:
-        k = touching.index(True)
-        below = prediction.states[k - 1].pressure if k > 0 else 0.0
-        start = first_self_contact(design, below, prediction.states[k].pressure, contact_model)
-    states: list[PressureState | None] = [None] * len(touching)
+    if first:  # the first state that touches, in the given order, and the bisection below it
+        for k, state in enumerate(prediction.states):
+            touches, _, radii = _touching(design, state)  # its sheets are drawn again if rolled
+            found[k] = (touches, radii)
+            if touches:
+                below = prediction.states[k - 1].pressure if k > 0 else 0.0
+                start = first_self_contact(design, below, state.pressure, contact_model)
+                break
+    count = len(prediction.states)
+    states: list[PressureState | None] = [None] * count
     previous: RolledChain | None = None  # a sweep: each rolled pressure starts from the last
     seen: list[np.ndarray] = []  # the closing limits of the rolled pressures just below
-    for k in sorted(range(len(touching)), key=lambda i: prediction.states[i].pressure):
+    for k in sorted(range(count), key=lambda i: prediction.states[i].pressure):
         state = prediction.states[k]
-        radii = found[k][1]  # the sheets are not kept: drawn again (cached profiles) if rolled
+        sheets = None  # each state's sheets drawn where they are used: nothing kept per state
+        if k in found:
+            touches, radii = found.pop(k)
+        else:
+            touches, sheets, radii = _touching(design, state)
         if radii is None:
             radii = capsule_radii(design, state)
-        if not touching[k]:  # no capsules overlap: nothing to roll
+        if not touches:  # no capsules overlap: nothing to roll
             states[k], previous = _unrolled(state, radii), None
             seen.clear()
             continue
         near = _extrapolated(seen)
-        rolled, previous = _rolled(design, state, start, previous, None, near, radii)
+        rolled, previous = _rolled(design, state, start, previous, sheets, near, radii)
         states[k], sc = rolled, rolled.self_contact
         if sc is not None and sc.closing_limits:  # guesses for the next: a parabola through three
             seen[:] = [*seen[-2:], np.asarray(sc.closing_limits)]

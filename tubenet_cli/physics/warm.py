@@ -12,6 +12,7 @@ Keys are rounded by :func:`p_star_key`, the one rounding rule of the caches.
 from __future__ import annotations
 
 import bisect
+from collections import OrderedDict
 from collections.abc import Sequence
 from functools import lru_cache
 
@@ -24,6 +25,10 @@ KEY_DIGITS = 9
 """Significant digits of P* in every cache key (predict's section cache, contact searches)."""
 
 _MAX_STATES = 4096  # per r; beyond, the oldest half is forgotten
+_MAX_SECTIONS = 16_384
+"""Cross-sections with their profiles kept per r (about 9 kB each: 150 MB at most), the
+least recently used forgotten beyond: a 100 000-pressure sweep held all of them (0.9 GB).
+A forgotten one asked again is solved again from the nearest kept state below."""
 
 
 def p_star_key(p_star: float) -> float:
@@ -38,7 +43,7 @@ class WarmSolver:
         self.ratio = float(ratio)
         self._keys: list[float] = []
         self._states: list[Solution] = []
-        self._sections: dict[float, CrossSection] = {}
+        self._sections: OrderedDict[float, CrossSection] = OrderedDict()
         self.solves = 0  # continuations started (cold or warm), for tests and benchmarks
 
     def solutions(self, p_stars: Sequence[float]) -> list[Solution]:
@@ -67,10 +72,14 @@ class WarmSolver:
     def section(self, p_star: float) -> CrossSection:
         """The direct :class:`CrossSection` with its profile at P* (cached per key)."""
         key = p_star_key(p_star)
-        if key not in self._sections:
-            (sol,) = self.solutions([key])
-            self._sections[key] = from_solution(sol, with_profile=True)
-        return self._sections[key]
+        if key in self._sections:
+            self._sections.move_to_end(key)
+            return self._sections[key]
+        (sol,) = self.solutions([key])
+        section = self._sections[key] = from_solution(sol, with_profile=True)
+        if len(self._sections) > _MAX_SECTIONS:
+            self._sections.popitem(last=False)
+        return section
 
 
 @lru_cache(maxsize=64)
