@@ -1,7 +1,12 @@
 """`tubenet predict`: the inflated shape of a design at its pressures (table, JSON, CSV, plot).
 
 stdout carries only the requested output (table, JSON or CSV); warnings and the
-progress bar of long sweeps go to stderr.
+progress bar of long sweeps go to stderr. JSON and CSV are streamed, one pressure's
+row made and written at a time (the text of ``json.dumps(indent=2)``), never held
+whole: into the output file's temporary copy, renamed into place once complete, or,
+for stdout, into a spool (memory, then a temporary file) copied out once complete.
+A failure half-way writes no file and prints nothing on stdout, only its error on
+stderr, and the exit status says so: never half a document.
 """
 
 from __future__ import annotations
