@@ -81,9 +81,16 @@ def test_solve_rolled_takes_the_fast_path_in_a_sweep(previous, monkeypatch):
         return roll(*args, **kwargs)
 
     monkeypatch.setattr(self_contact, "_roll", counting)
-    chords, springs, radii = _chain(-0.8015)
+    chords, springs, radii = _chain(-0.8005)  # a step below FAST_STEP
     rolled = solve_rolled(chords, springs, radii, previous=previous)
     assert calls["slsqp"] == 0
+    _balanced(chords, springs, radii, rolled)
+
+
+def test_a_coarse_step_takes_the_slsqp_path(previous, monkeypatch):
+    monkeypatch.setattr(self_contact, "_continued", lambda *args: pytest.fail("tried"))
+    chords, springs, radii = _chain(-0.8 - 2 * self_contact.FAST_STEP)
+    rolled = solve_rolled(chords, springs, radii, previous=previous)
     _balanced(chords, springs, radii, rolled)
 
 
@@ -111,7 +118,7 @@ def _witness_sets(turns):
 
 
 def test_where_the_active_set_changes_the_fallback_is_taken(monkeypatch):
-    scan = list(np.linspace(-0.79, -0.81, 5))
+    scan = list(np.linspace(-0.79, -0.81, 41))  # steps of 5e-4 rad, below FAST_STEP
     sets = _witness_sets(scan)
     changes = [(a, b) for a, b in zip(scan, scan[1:], strict=False) if sets[a] != sets[b]]
     assert changes, "the scan must cross a change of the contacts"
@@ -128,8 +135,16 @@ def test_where_the_active_set_changes_the_fallback_is_taken(monkeypatch):
         return roll(*args, **kwargs)
 
     monkeypatch.setattr(self_contact, "_roll", counting)
+    tried = {"fast": 0}
+    continued = self_contact._continued
+
+    def trying(*args):
+        tried["fast"] += 1
+        return continued(*args)
+
+    monkeypatch.setattr(self_contact, "_continued", trying)
     rolled = solve_rolled(chords, springs_b, radii, previous=before)
-    assert calls["slsqp"] >= 1  # fell back
+    assert tried["fast"] == 1 and calls["slsqp"] >= 1  # tried, refused, fell back
     assert set(rolled.witnesses) == sets[b]
     _balanced(chords, springs_b, radii, rolled)
 
@@ -145,7 +160,7 @@ def sweep():
     design = load_design(Path(__file__).resolve().parents[2] / "designs" / "grab-release.yaml")
     tubes = design.network.tubes[:4]
     design = dataclasses.replace(design, network=dataclasses.replace(design.network, tubes=tubes))
-    return design, predict_network(design, list(np.geomspace(60e3, 66e3, 24)))
+    return design, predict_network(design, list(np.geomspace(60e3, 61.5e3, 24)))
 
 
 def test_a_rolled_sweep_takes_the_fast_path_and_agrees_with_slsqp(sweep, monkeypatch):

@@ -46,6 +46,11 @@ FORCE_FLOOR = 1e-6
 """Contact forces below this fraction of the largest are round-off, not contacts."""
 
 STEP = 0.05  # rad: largest change of a rest turn per continuation step
+FAST_STEP = 1e-3
+"""rad: the largest change of a rest turn since the previous solve for which the fast
+path (:func:`_continued`) is tried: a fine sweep's step (1e-4 rad at 10 000 steps); over
+coarser steps the contacts change more often than not and the SLSQP step is taken
+directly, as before (the shipped examples' results stay those of that path)."""
 NEAR = 0.5  # chords: witnesses farther apart than this are left out of a step
 
 
@@ -324,8 +329,9 @@ def solve_rolled(
         previous: the solution at a neighbouring pressure (a sweep): when every rest turn
             is within STEP of the rest turns it was solved for, the chain continues from
             its turns, on its side (the same end inside), instead of from a shape that
-            does not touch: first by Newton on its active set (:func:`_continued`), then,
-            if the active set changed, by one SLSQP step and the polish.
+            does not touch: first, within FAST_STEP, by Newton on its active set
+            (:func:`_continued`), then, if the active set changed, by one SLSQP step and
+            the polish.
     """
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
@@ -340,7 +346,8 @@ def solve_rolled(
         and float(np.max(np.abs(springs.rest - previous.rest))) < STEP
     ):
         a_ref = float(np.mean(chords_a))
-        fast = _continued(chords_a, springs, radii_a, limits_a, previous)
+        fine = float(np.max(np.abs(springs.rest - previous.rest))) < FAST_STEP
+        fast = _continued(chords_a, springs, radii_a, limits_a, previous) if fine else None
         if fast is not None and pair_gaps(fast.vertices, radii_a)[1].min() >= -ACTIVE_GAP * a_ref:
             return fast
         warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
