@@ -9,6 +9,8 @@ that cannot be reached (tubes through each other) has a red title naming why.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from tubenet_cli.io import figure_bytes
@@ -26,6 +28,56 @@ def view_points(tubes: int) -> int:
     from tubenet_cli.network.surface import OUTLINE_POINTS
 
     return max(8, min(OUTLINE_POINTS, FACE_BUDGET // max(tubes, 1)))
+
+
+SKIP_SIZING_SURFACES = True
+"""Leave the surfaces out of savefig's sizing pass (see :func:`_sizing_without`)."""
+
+
+def _in_sizing_pass(renderer: Any) -> bool:
+    """True inside ``savefig(bbox_inches="tight")``'s sizing draw.
+
+    matplotlib's ``print_figure`` draws the figure once with the renderer's ``draw_*``,
+    ``open_group`` and ``close_group`` replaced by instance attributes doing nothing
+    (``RendererBase._draw_disabled``: each wraps the ``RendererBase`` method, so its
+    ``__wrapped__`` is that method) to measure the tight box, then draws for real.
+    The SVG backend's renderer is a ``MixedModeRenderer`` that hands ``_draw_disabled``
+    to the renderer it wraps (``_renderer``), so that one is looked at too. Should the
+    mechanism change, this answers False and the surfaces are drawn in both passes, as
+    before.
+    """
+    from matplotlib.backend_bases import RendererBase
+
+    for each in (renderer, getattr(renderer, "__dict__", {}).get("_renderer")):
+        no_op = getattr(each, "__dict__", {}).get("open_group")
+        if getattr(no_op, "__wrapped__", None) is RendererBase.open_group:
+            return True
+    return False
+
+
+def _sizing_without(fig: Any, surfaces: list[Any]) -> None:
+    """Hide ``surfaces`` while savefig sizes the figure (issue 24: 3000-tube views).
+
+    The sizing pass draws nothing, yet each 3-D collection projects and depth-sorts its
+    96 000 polygons in it. The surfaces are clipped to their axes, so the tight box
+    does not depend on them (matplotlib leaves artists fully clipped to their axes out
+    of it): same box, same picture, bytes compared in
+    ``tests/network/test_view3d_sizing.py``.
+    """
+    draw = fig.draw
+
+    def draw_sized(renderer: Any) -> Any:
+        if not _in_sizing_pass(renderer):
+            return draw(renderer)
+        for surface in surfaces:
+            surface.set_visible(False)
+        try:
+            return draw(renderer)
+        finally:
+            for surface in surfaces:
+                surface.set_visible(True)
+
+    fig.draw = draw_sized
 
 
 def render_3d(
@@ -48,15 +100,17 @@ def render_3d(
     polygons = np.concatenate([mesh.vertices[mesh.faces] * 1e3 for mesh in meshes])
     face_colours = np.repeat(colours[: len(meshes)], [m.faces.shape[0] for m in meshes], axis=0)
     views = (("perspective", 25, -60), ("along the tubes", 0, 0))
+    surfaces = []
     for k, (name, elev, azim) in enumerate(views, start=1):
         ax = fig.add_subplot(1, 2, k, projection="3d")
         # one collection for all tubes (one artist, depth-sorted together): a 3000-tube
         # network draws in seconds, not a minute
-        ax.add_collection3d(
+        surfaces.append(
             Poly3DCollection(
                 polygons, facecolor=face_colours, edgecolor="none", alpha=0.9, linewidth=0
             )
         )
+        ax.add_collection3d(surfaces[-1])
         # framed on the shape: limits at its extent, the box in its proportions
         # (equal scales); the end view looks along X, its depth, kept short so
         # that the cross-section fills the panel
@@ -83,6 +137,8 @@ def render_3d(
             + " (the drawing passes tubes through each other)"
         )
     fig.suptitle(title, fontsize=10, color="red" if unreachable else "black")
+    if SKIP_SIZING_SURFACES:
+        _sizing_without(fig, surfaces)
     try:
         return figure_bytes(fig, file_type, bbox_inches="tight")
     finally:
