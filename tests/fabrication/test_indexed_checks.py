@@ -53,7 +53,10 @@ def _brute_pairs(seams, predicate, distance=None):
 class _AllRegions(airtight._Regions):
     def __init__(self, pattern):
         self.regions = list(pattern.tube_regions)
-        self.air = [pattern.air.intersection(r).area for r in pattern.tube_regions]
+        self._air = [pattern.air.intersection(r).area for r in pattern.tube_regions]
+
+    def welded_shut(self):  # every tube's area, no probe squares
+        return [k for k, a in enumerate(self.air) if a < airtight._MIN_AREA]
 
     def near(self, piece):
         return list(range(len(self.regions)))

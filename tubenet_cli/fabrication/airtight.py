@@ -14,7 +14,9 @@ mouth) must be one connected region containing the inlet:
   inscribed circle. Narrow ends of zone-transition wedges are only warned about
   (``seam_checks.width_problems``).
 
-The areas of air in each tube region come from one subdivision of the air
+"Welded shut" is first decided by probe squares on each tube's middle line (in the
+region and in the air: air enough); where one tube has none, and for the pockets and
+narrow passages, the areas of air in each tube region come from one subdivision of the air
 polygon indexed by an STRtree (:mod:`.spatial`), and a piece is clipped only by
 the tube regions the index finds near it: O(n log n) for n tubes.
 
@@ -58,13 +60,58 @@ def _inside(poly: Polygon) -> Point:
     return c if poly.contains(c) else poly.representative_point()
 
 
+_PROBE_SIDE = 2.0 * _MIN_AREA**0.5
+"""Side of the probe squares of :meth:`_Regions.welded_shut` (mm): four times ``_MIN_AREA``."""
+_PROBE_AT = (0.5, 0.25, 0.75)
+"""Where along a tube's middle line the probe squares sit (shares of its length)."""
+
+
 class _Regions:
-    """The tube regions of a pattern, their STRtree and the air area in each (mm²)."""
+    """The tube regions of a pattern, their STRtree and the air area in each (mm²).
+
+    The areas (``air``) are computed on first use: the "welded shut" test needs them only
+    for the tubes no probe square vouches for (:meth:`welded_shut`), the pockets and
+    narrow passages (rare) for the tubes they name.
+    """
 
     def __init__(self, pattern: SeamPattern) -> None:
+        self.pattern = pattern
         self.regions = np.asarray(pattern.tube_regions, dtype=object)
         self.tree = shapely.STRtree(self.regions)
-        self.air = areas_within(pattern.air, pattern.tube_regions)
+        self._air: list[float] | None = None
+
+    @property
+    def air(self) -> list[float]:
+        """The air area in each tube region, mm² (one subdivision of the air, indexed)."""
+        if self._air is None:
+            self._air = areas_within(self.pattern.air, self.pattern.tube_regions)
+        return self._air
+
+    def welded_shut(self) -> list[int]:
+        """The tubes whose region holds less than ``_MIN_AREA`` of air, ascending.
+
+        A tube is not welded shut when a probe square of ``4 * _MIN_AREA`` on its middle
+        line lies in its region and in the air (the air in the region is then at least the
+        square's area); only when some tube has no such square are the areas computed, and
+        then all tubes are judged on them, as without the probes.
+        """
+        if not len(self.regions):
+            return []
+        corners = shapely.get_coordinates(self.regions).reshape(len(self.regions), -1, 2)
+        start = (corners[:, 0] + corners[:, 3]) / 2  # seam k's and seam k + 1's first ends
+        end = (corners[:, 1] + corners[:, 2]) / 2
+        h = _PROBE_SIDE / 2
+        sure = np.zeros(len(self.regions), dtype=bool)
+        shapely.prepare(self.pattern.air)  # an index on the air's edges; no answer changes
+        for share in _PROBE_AT:
+            c = start + share * (end - start)
+            probes = shapely.box(c[:, 0] - h, c[:, 1] - h, c[:, 0] + h, c[:, 1] + h)
+            sure |= shapely.contains(self.regions, probes) & shapely.contains(
+                self.pattern.air, probes
+            )
+            if sure.all():
+                return []
+        return [k for k, air_k in enumerate(self.air) if air_k < _MIN_AREA]
 
     def near(self, piece) -> list[int]:
         """Indices, ascending, of the tube regions that intersect ``piece``."""
@@ -186,15 +233,14 @@ def air_problems(design: Design, pattern: SeamPattern) -> list[Problem]:
     for piece in sorted(pieces, key=lambda p: -p.area):
         if piece is not inlet:
             out.append(_pocket(design, pattern, regions, piece))
-    for k, air_k in enumerate(regions.air):
-        if air_k < _MIN_AREA:
-            out.append(
-                Problem(
-                    design.source,
-                    f"network.tubes[{k}]",
-                    (f"tube {k} has no air channel: it is welded shut"),
-                )
+    for k in regions.welded_shut():
+        out.append(
+            Problem(
+                design.source,
+                f"network.tubes[{k}]",
+                (f"tube {k} has no air channel: it is welded shut"),
             )
+        )
     if inlet is not None:
         out += _narrow(design, pattern, regions, inlet)
     return out
