@@ -138,23 +138,25 @@ def merge_seams(seams: Sequence[LineString], tol: float = TOL) -> list[Stroke]:
     seen = [False] * len(edges)
 
     def walk(end: int) -> Stroke:
-        pts: list[np.ndarray] = []
+        chunks: list[np.ndarray] = []
         members: list[int] = []
         first = end
         while True:
             e = end // 2
             seen[e] = True
             a = arrays[edges[e]] if end % 2 == 0 else arrays[edges[e]][::-1]
-            pts.extend(a if not pts else a[1:])
+            chunks.append(a if not chunks else a[1:])
             members.append(edges[e])
             nxt = partner[end ^ 1]
             if nxt < 0 or seen[nxt // 2]:
                 closed = nxt == first
                 break
             end = nxt
+        pts = np.concatenate(chunks)
         if closed:
             pts[-1] = pts[0]
-        return Stroke(tuple((float(x), float(y)) for x, y in pts), tuple(members), closed)
+        # the vertices as Python floats in one call, not two float() a vertex (issue 24)
+        return Stroke(tuple(map(tuple, pts.tolist())), tuple(members), closed)
 
     for end in range(len(ends)):
         if partner[end] < 0 and not seen[end // 2]:
