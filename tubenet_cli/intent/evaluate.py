@@ -33,7 +33,16 @@ from tubenet_cli.intent.align import align_profile, moved, point_polyline_distan
 from tubenet_cli.network.chain import ChainShape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
 
-__all__ = ["TargetResult", "MEASURES", "evaluate_targets", "measure", "residuals", "worst_miss"]
+__all__ = [
+    "TargetResult",
+    "MEASURES",
+    "evaluate_targets",
+    "targets_prediction",
+    "measure_targets",
+    "measure",
+    "residuals",
+    "worst_miss",
+]
 
 UNREACHED = 1e3
 """Normalised miss of a quantity that does not exist (no contact, flat network)."""
@@ -199,6 +208,16 @@ def evaluate_targets(
     chosen = tuple(design.targets if targets is None else targets)
     if not chosen:
         return ()
+    prediction = targets_prediction(design, chosen, contact=contact, contact_model=contact_model)
+    return measure_targets(design, chosen, prediction, poses)
+
+
+def targets_prediction(
+    design: Design, chosen: Sequence[Target], *, contact: bool = True, contact_model: str = "rod"
+) -> NetworkPrediction:
+    """The prediction ``evaluate_targets`` measures ``chosen`` (not empty) on, rolled where
+    the network would pass through itself: a function of the design and these arguments
+    only (the poses are not in it), so a caller may keep it for several poses."""
     pressures = sorted({t.pressure for t in chosen if t.pressure is not None})
     first = any(t.quantity == "first_contact" for t in chosen)
     prediction = predict_network(
@@ -208,7 +227,16 @@ def evaluate_targets(
         contact_up_to=None if first or not pressures else pressures[-1],
         contact_model=contact_model,
     )
-    prediction = _rolled(prediction, design, contact_model)
+    return _rolled(prediction, design, contact_model)
+
+
+def measure_targets(
+    design: Design,
+    chosen: Sequence[Target],
+    prediction: NetworkPrediction,
+    poses: dict[int, Sequence[float]] | None = None,
+) -> tuple[TargetResult, ...]:
+    """``chosen`` measured on their :func:`targets_prediction` (poses: see ``measure``)."""
     poses = poses or {}
     return tuple(
         _load(t, design) if t.quantity == "load" else measure(t, prediction, poses.get(t.index))

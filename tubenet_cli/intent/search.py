@@ -20,11 +20,22 @@ from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.free import FreeParameter
 from tubenet_cli.design.goal import Goal, default_values, goal_design
 from tubenet_cli.design.layout import Design
-from tubenet_cli.intent.evaluate import TargetResult, evaluate_targets, residuals, worst_miss
+from tubenet_cli.design.targets import Target
+from tubenet_cli.intent.evaluate import (
+    TargetResult,
+    evaluate_targets,
+    measure_targets,
+    residuals,
+    targets_prediction,
+    worst_miss,
+)
+from tubenet_cli.network.predict import NetworkPrediction
 
 __all__ = ["GoalError", "Search", "is_width", "PENALTY", "GOOD_ENOUGH"]
 
 PENALTY = 1e3
+PREDICTIONS = 8
+"""Predictions kept by ``Search`` (the latest designs: a difference quotient's centre)."""
 
 
 GOOD_ENOUGH = 0.5
@@ -67,6 +78,7 @@ class Search:
         self.progress = progress or (lambda message: None)
         self.count = 0
         self.cache: dict[tuple[Any, ...], tuple[Design | None, tuple[TargetResult, ...]]] = {}
+        self.predictions: dict[tuple[Any, ...], Any] = {}  # by values, not poses: _predicted
         self.cont = [i for i, p in enumerate(goal.free) if p.continuous]
         self.disc = [i for i, p in enumerate(goal.free) if not p.continuous]
         design = self._baseline()
@@ -135,13 +147,42 @@ class Search:
         )
         if key not in self.cache:
             self.count += 1
-            try:
-                design, _ = goal_design(self.goal, values)
-                results = evaluate_targets(design, self.targets, contact=contact, poses=poses)
-            except DesignError:
-                design, results = None, ()
-            self.cache[key] = (design, results)
+            found = self._predicted(values, contact)
+            self.cache[key] = (None, ())
+            if found is not None:
+                design, chosen, prediction = found
+                try:
+                    results = measure_targets(design, chosen, prediction, poses)
+                    self.cache[key] = (design, results)
+                except DesignError:
+                    pass
         return self.cache[key]
+
+    def _predicted(
+        self, values: list[Any], contact: bool
+    ) -> tuple[Design, tuple[Target, ...], NetworkPrediction] | None:
+        """(design, its targets, their prediction) of ``values``, None if the loader refuses.
+
+        The poses of profile targets are not in the prediction, only in its measures:
+        least squares moves them one at a time (a column of its difference quotient) at
+        the same design, which is predicted once (the last PREDICTIONS designs are kept,
+        by their exact values: not rounded like ``evaluate``'s key).
+        """
+        key = (contact, *(v if isinstance(v, float) else repr(v) for v in values))
+        if key in self.predictions:
+            return self.predictions[key]
+        found: tuple[Design, tuple[Target, ...], NetworkPrediction] | None = None
+        try:
+            design, _ = goal_design(self.goal, values)
+            chosen = tuple(design.targets if self.targets is None else self.targets)
+            # not empty: a goal without targets is refused by __init__
+            found = (design, chosen, targets_prediction(design, chosen, contact=contact))
+        except DesignError:
+            found = None
+        if len(self.predictions) >= PREDICTIONS:
+            del self.predictions[next(iter(self.predictions))]
+        self.predictions[key] = found
+        return found
 
     def vector(
         self, values: list[Any], contact: bool, poses: dict[int, Any] | None = None
