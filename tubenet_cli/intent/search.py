@@ -42,6 +42,10 @@ GOOD_ENOUGH = 0.5
 """A fit stops once every target is met with half its tolerance to spare (margin for rounding)."""
 
 
+_Predicted = tuple[Design, tuple[Target, ...], NetworkPrediction] | None
+"""A candidate's design, its targets and their prediction (None: refused by the loader)."""
+
+
 class _GoodEnough(Exception):
     def __init__(self, u: np.ndarray) -> None:
         self.u = u
@@ -78,7 +82,7 @@ class Search:
         self.progress = progress or (lambda message: None)
         self.count = 0
         self.cache: dict[tuple[Any, ...], tuple[Design | None, tuple[TargetResult, ...]]] = {}
-        self.predictions: dict[tuple[Any, ...], Any] = {}  # by values, not poses: _predicted
+        self.predictions: dict[tuple[Any, ...], _Predicted] = {}  # by values, not poses: _predicted
         self.cont = [i for i, p in enumerate(goal.free) if p.continuous]
         self.disc = [i for i, p in enumerate(goal.free) if not p.continuous]
         design = self._baseline()
@@ -158,9 +162,7 @@ class Search:
                     pass
         return self.cache[key]
 
-    def _predicted(
-        self, values: list[Any], contact: bool
-    ) -> tuple[Design, tuple[Target, ...], NetworkPrediction] | None:
+    def _predicted(self, values: list[Any], contact: bool) -> _Predicted:
         """(design, its targets, their prediction) of ``values``, None if the loader refuses.
 
         The poses of profile targets are not in the prediction, only in its measures:
@@ -171,7 +173,7 @@ class Search:
         key = (contact, *(v if isinstance(v, float) else repr(v) for v in values))
         if key in self.predictions:
             return self.predictions[key]
-        found: tuple[Design, tuple[Target, ...], NetworkPrediction] | None = None
+        found: _Predicted = None
         try:
             design, _ = goal_design(self.goal, values)
             chosen = tuple(design.targets if self.targets is None else self.targets)

@@ -22,7 +22,7 @@ from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["segment_pairs", "pair_gaps", "witnesses", "witness_gaps"]
+__all__ = ["segment_pairs", "pair_gaps", "witnesses", "witness_gaps", "witness_gap_values"]
 
 
 def segment_pairs(n: int) -> np.ndarray:
@@ -73,20 +73,34 @@ def witnesses(radii: np.ndarray) -> np.ndarray:
     return np.array(rows, dtype=int).reshape(-1, 3)
 
 
-def witness_gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray):
-    """(gaps (w,), d gaps / d turns (w, n - 1), nearest points q (w, 2)) of the witnesses."""
-    m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
+def _nearest(vertices: np.ndarray, rows: np.ndarray):
+    """(seam points r_m, nearest points q, r_m - q, |r_m - q|) of the witnesses ``rows``."""
+    m, j = rows[:, 0], rows[:, 1]
     point, start, end = vertices[m], vertices[j], vertices[j + 1]
     d = end - start
     s = np.clip(np.sum((point - start) * d, 1) / np.sum(d * d, 1), 0.0, 1.0)
     q = start + s[:, None] * d
     gap_vec = point - q
-    dist = np.linalg.norm(gap_vec, axis=1)
+    return point, q, gap_vec, np.linalg.norm(gap_vec, axis=1)
+
+
+def witness_gap_values(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """The gaps (w,) of :func:`witness_gaps` alone (the same bits), without the derivatives."""
+    dist = _nearest(vertices, rows)[3]
+    result: np.ndarray = dist - radii[rows[:, 2]] - radii[rows[:, 1]]
+    return result
+
+
+def witness_gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray):
+    """(gaps (w,), d gaps / d turns (w, n - 1), nearest points q (w, 2)) of the witnesses."""
+    m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
+    point, q, gap_vec, dist = _nearest(vertices, rows)
     n = gap_vec / np.maximum(dist, 1e-300)[:, None]
     seams = np.arange(1, len(vertices) - 1)
+    at = vertices[seams][None, :, :]
 
     def moment(x):  # (x - r_k) x n, per witness and seam
-        arm = x[:, None, :] - vertices[seams][None, :, :]
+        arm = x[:, None, :] - at
         return arm[..., 0] * n[:, None, 1] - arm[..., 1] * n[:, None, 0]
 
     jac = np.where(m[:, None] > seams[None, :], moment(point), 0.0)

@@ -32,8 +32,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps, witnesses
+from tubenet_cli.mechanics.capsules import pair_gaps, witness_gap_values, witness_gaps, witnesses
 from tubenet_cli.mechanics.kkt_newton import solve_active_set
+from tubenet_cli.mechanics.slsqp import minimize_slsqp
 from tubenet_cli.mechanics.springs import SeamSprings
 
 __all__ = ["RolledChain", "vertices_of", "solve_rolled", "ACTIVE_GAP", "FORCE_FLOOR"]
@@ -82,9 +83,17 @@ class RolledChain:
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
     """Seam positions, m: chord 0 along +x from the origin, then turning by ``turns``."""
-    theta = np.concatenate([[0.0], np.cumsum(turns)])
-    steps = chords[:, None] * np.column_stack([np.cos(theta), np.sin(theta)])
-    return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+    n = len(chords)  # written into arrays made once: the same sums and products, in order
+    theta = np.empty(n)
+    theta[0] = 0.0
+    np.cumsum(turns, out=theta[1:])
+    steps = np.empty((n, 2))
+    np.multiply(chords, np.cos(theta), out=steps[:, 0])
+    np.multiply(chords, np.sin(theta), out=steps[:, 1])
+    out = np.empty((n + 1, 2))
+    out[0] = 0.0
+    np.cumsum(steps, axis=0, out=out[1:])
+    return out
 
 
 @lru_cache(maxsize=32)
@@ -98,30 +107,48 @@ def _gap_jacobian(vertices: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, 
     return gaps, jac
 
 
+def _all_gaps(vertices: np.ndarray, radii: np.ndarray) -> np.ndarray:
+    """The gaps of :func:`_gap_jacobian` alone (``capsules.witness_gap_values``: the same bits)."""
+    return witness_gap_values(vertices, radii, _rows(tuple(float(r) for r in radii)))
+
+
+def _active_gaps(vertices: np.ndarray, radii: np.ndarray, active) -> tuple[np.ndarray, np.ndarray]:
+    """``_gap_jacobian``'s rows ``active`` (the same bits: every row is computed on its own)."""
+    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii))[active])
+    return gaps, jac
+
+
 def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits):
     """SLSQP from ``start`` with the given springs (energy scaled by k_ref, gaps by a_ref),
     constrained by the witnesses ``rows``."""
 
-    def gaps(t):
-        return witness_gaps(vertices_of(chords, t), radii, rows)[0] / a_ref
+    last: list = [None, None]  # the turns of the last gaps and their seams
+
+    def seams(t):  # SLSQP asks for the derivatives where it asked for the values
+        key = t.tobytes()
+        if key != last[0]:
+            last[:] = key, vertices_of(chords, t)
+        return last[1]
+
+    def gaps(t):  # the values alone: SLSQP asks for the derivatives at fewer points
+        return witness_gap_values(seams(t), radii, rows) / a_ref
 
     def jac(t):
-        return witness_gaps(vertices_of(chords, t), radii, rows)[1] / a_ref
+        return witness_gaps(seams(t), radii, rows)[1] / a_ref
 
-    from scipy.optimize import minimize  # 80 ms of imports: only where a network rolls
-
-    result = minimize(
+    bounds: list[tuple[float | None, float | None]] = [
+        (None, None) if np.isnan(x) else ((x, None) if x < 0 else (None, x)) for x in limits
+    ]
+    return minimize_slsqp(  # scipy's SLSQP loop without its wrappers: the same bits
         lambda t: springs.energy(t) / k_ref,
+        lambda t: springs.moment(t) / k_ref,
+        gaps,
+        jac,
         start,
-        jac=lambda t: springs.moment(t) / k_ref,
-        constraints=[{"type": "ineq", "fun": gaps, "jac": jac}],
-        bounds=[
-            (None, None) if np.isnan(x) else ((x, None) if x < 0 else (None, x)) for x in limits
-        ],
-        method="SLSQP",
-        options={"ftol": 1e-14, "maxiter": 500},
+        bounds,
+        ftol=1e-14,
+        maxiter=500,
     )
-    return np.asarray(result.x, dtype=float)
 
 
 def _step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits):
@@ -134,16 +161,16 @@ def _step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits
 
 
 def _gaps(chords, radii, turns, rows):
-    return witness_gaps(vertices_of(chords, turns), radii, rows)[0]
+    return witness_gap_values(vertices_of(chords, turns), radii, rows)
 
 
 def _kkt(chords, springs, radii, turns, active, forces, fixed, nus, limits):
     """Equilibrium residuals: moments, closed gaps, turns held at their closing limit."""
-    gaps, jac = _gap_jacobian(vertices_of(chords, turns), radii)
+    gaps, jac = _active_gaps(vertices_of(chords, turns), radii, active)
     sigma = -np.sign(limits[fixed])
-    moment = springs.moment(turns) - jac[active].T @ forces
+    moment = springs.moment(turns) - jac.T @ forces
     moment[fixed] -= sigma * nus
-    return np.concatenate([moment, gaps[active], sigma * (turns[fixed] - limits[fixed])])
+    return np.concatenate([moment, gaps, sigma * (turns[fixed] - limits[fixed])])
 
 
 def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a_ref):
@@ -168,7 +195,7 @@ def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a
             dz = z.copy()
             dz[col] += h
             jac_f[:, col] = (residual(dz) - f) / h
-        jac_f[:nt, nt : nt + nf] = -_gap_jacobian(vertices_of(chords, z[:nt]), radii)[1][active].T
+        jac_f[:nt, nt : nt + nf] = -_active_gaps(vertices_of(chords, z[:nt]), radii, active)[1].T
         jac_f[fixed, nt + nf + np.arange(fixed.size)] = np.sign(limits[fixed])
         z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
     return None
@@ -198,7 +225,7 @@ def _polish(chords, springs, radii, turns, a_ref, limits):
         if solved is None:
             break
         turns_p, forces_p, nus_p = solved
-        gaps_p = _gap_jacobian(vertices_of(chords, turns_p), radii)[0]
+        gaps_p = _all_gaps(vertices_of(chords, turns_p), radii)
         past = -np.sign(limits) * (turns_p - limits)  # < 0: closed past the limit
         past[fixed] = 0.0
         if forces_p.size and forces_p.min() < 0.0:  # this contact lets go
@@ -298,7 +325,7 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     if solved is None:
         return None
     turns, forces, nus = solved
-    gaps = _gap_jacobian(vertices_of(chords, turns), radii)[0]
+    gaps = _all_gaps(vertices_of(chords, turns), radii)
     past = -np.sign(limits) * (turns - limits)
     past[fixed] = 0.0
     if (

@@ -1,0 +1,131 @@
+"""SLSQP with analytic derivatives, driven without ``scipy.optimize.minimize``'s wrappers.
+
+``self_contact`` takes thousands of small SLSQP steps (a roll-up is a
+continuation of a few steps, a goal's search rolls hundreds of candidates);
+each costs about 16 evaluations of a few tubes' energy and gaps, and scipy's
+wrappers around them (``ScalarFunction``, the constraint triage, the copies,
+the bound checks) cost as much as the evaluations. :func:`minimize_slsqp` runs
+scipy's own loop of ``scipy.optimize._minimize_slsqp`` (scipy >= 1.16, the C
+``slsqp`` routine and its state dictionary) on the same arrays: the same
+calls of the routine with the same arguments, so the same iterates to the bit
+(``tests/mechanics/test_slsqp.py`` compares with ``minimize``). Where that
+routine is not there (an older scipy), ``minimize`` is called as before.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from functools import lru_cache
+
+import numpy as np
+
+__all__ = ["minimize_slsqp", "direct_available"]
+
+
+@lru_cache(maxsize=1)
+def _routine():
+    try:
+        import scipy
+        from scipy.optimize._slsqplib import slsqp
+    except ImportError:
+        return None
+    major, minor = (int(x) for x in scipy.__version__.split(".")[:2])
+    return slsqp if (major, minor) >= (1, 16) else None  # the state-dict interface
+
+
+def direct_available() -> bool:
+    """The C routine of scipy >= 1.16 is there (else ``minimize`` is called)."""
+    return _routine() is not None
+
+
+def minimize_slsqp(
+    fun: Callable[[np.ndarray], float],
+    grad: Callable[[np.ndarray], np.ndarray],
+    gaps: Callable[[np.ndarray], np.ndarray],
+    gaps_jac: Callable[[np.ndarray], np.ndarray],
+    x0: np.ndarray,
+    bounds: list[tuple[float | None, float | None]],
+    ftol: float,
+    maxiter: int,
+) -> np.ndarray:
+    """``minimize(fun, x0, jac=grad, constraints=[{"type": "ineq", "fun": gaps, "jac":
+    gaps_jac}], bounds=bounds, method="SLSQP", options={"ftol": ftol, "maxiter":
+    maxiter}).x``, the same bits.
+
+    ``bounds`` has one (lower, upper) per variable, None where there is none, and no
+    variable fixed (lower == upper: ``minimize`` would take it out of the problem).
+    """
+    slsqp = _routine()
+    if slsqp is None:
+        from scipy.optimize import minimize
+
+        result = minimize(
+            fun,
+            x0,
+            jac=grad,
+            constraints=[{"type": "ineq", "fun": gaps, "jac": gaps_jac}],
+            bounds=bounds,
+            method="SLSQP",
+            options={"ftol": ftol, "maxiter": maxiter},
+        )
+        return np.asarray(result.x, dtype=float)
+    n = len(x0)
+    low = np.array([-np.inf if lo is None else float(lo) for lo, _ in bounds])
+    high = np.array([np.inf if hi is None else float(hi) for _, hi in bounds])
+    x = np.clip(np.asarray(x0, dtype=np.float64).reshape(-1), low, high)
+    xl = np.where(np.isfinite(low), low, np.nan)  # the C code reads NaN as no bound
+    xu = np.where(np.isfinite(high), high, np.nan)
+    m = len(np.atleast_1d(gaps(x)))
+    state = {
+        "acc": ftol,
+        "alpha": 0.0,
+        "f0": 0.0,
+        "gs": 0.0,
+        "h1": 0.0,
+        "h2": 0.0,
+        "h3": 0.0,
+        "h4": 0.0,
+        "t": 0.0,
+        "t0": 0.0,
+        "tol": 10.0 * ftol,
+        "exact": 0,
+        "inconsistent": 0,
+        "reset": 0,
+        "iter": 0,
+        "itermax": int(maxiter),
+        "line": 0,
+        "m": m,
+        "meq": 0,
+        "mode": 0,
+        "n": n,
+    }
+    indices = np.zeros([max(m + 2 * n + 2, 1)], dtype=np.int32)
+    size = n * (n + 1) // 2 + 3 * m * n - (m + 5 * n + 7) * 0 + 9 * m + 8 * n * n + 35 * n + 28
+    if m == 0:  # no inequality constraints: scipy tops up the workspace
+        size += 2 * n * (n + 1)
+    buffer = np.zeros(max(size, 1), dtype=np.float64)
+    fx = _scalar(fun(np.copy(x)))
+    g = np.atleast_1d(grad(np.copy(x)))
+    mult = np.zeros([max(1, m + 2 * n + 2)], dtype=np.float64)
+    c = np.zeros([max(1, m), n], dtype=np.float64, order="F")
+    d = np.zeros([max(1, m)], dtype=np.float64)
+    if m:
+        c[:m, :] = np.atleast_2d(gaps_jac(x))
+        d[:m] = np.atleast_1d(gaps(x)).ravel()
+    while True:
+        slsqp(state, fx, g, c, d, x, mult, xl, xu, buffer, indices)
+        mode = state["mode"]
+        if mode == 1:  # the objective and the constraints at the new x
+            fx = _scalar(fun(np.copy(x)))
+            if m:
+                d[:m] = np.atleast_1d(gaps(x)).ravel()
+        if mode == -1:  # their derivatives
+            g = np.atleast_1d(grad(np.copy(x)))
+            if m:
+                c[:m, :] = np.atleast_2d(gaps_jac(x))
+        if abs(mode) != 1:
+            return x
+
+
+def _scalar(fx):
+    return fx if np.isscalar(fx) else np.asarray(fx).item()
