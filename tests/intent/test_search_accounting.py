@@ -40,17 +40,17 @@ def test_each_candidate_is_predicted_once_and_every_prediction_is_counted(
     candidate designs predicted, and no candidate is predicted twice with the same contact
     setting (the cache): an infeasible goal (minimax step) and one refitted with contact."""
     calls: list[tuple] = []
-    real = search_module.evaluate_targets
+    real = search_module.targets_prediction
 
-    def recording(design, targets=None, *, contact=True, poses=None):
+    def recording(design, chosen, *, contact=True, contact_model="rod"):
         calls.append((tuple(t.width for t in design.network.tubes), contact))
-        return real(design, targets, contact=contact, poses=poses)
+        return real(design, chosen, contact=contact, contact_model=contact_model)
 
-    monkeypatch.setattr(search_module, "evaluate_targets", recording)
+    monkeypatch.setattr(search_module, "targets_prediction", recording)
     said: list[str] = []
     found = solve_goal(_goal(targets, pressure=pressure), progress=said.append)
-    # the first call sizes the residual vector on the baseline design (not a candidate)
-    candidates = calls[1:]
+    # the baseline design that sizes the residual vector goes through evaluate_targets
+    candidates = calls
     assert found.evaluations == len(candidates) > 10
     repeated = [key for key, n in Counter(candidates).items() if n > 1]
     assert repeated == []
@@ -223,16 +223,16 @@ def test_a_fit_stops_at_its_first_candidate_with_half_the_tolerance_to_spare(mon
     from tubenet_cli.intent.search import GOOD_ENOUGH
 
     worst: list[float] = []
-    real = search_module.evaluate_targets
+    real = search_module.measure_targets
 
-    def recording(design, targets=None, *, contact=True, poses=None):
-        results = real(design, targets, contact=contact, poses=poses)
+    def recording(design, chosen, prediction, poses=None):
+        results = real(design, chosen, prediction, poses)
         worst.append(max(r.miss for r in results))
         return results
 
     goal = _goal('  - {pressure: "20 kPa", radius: "30 mm", tolerance: "1 %"}\n')
     search = Search(goal, None, None)
-    monkeypatch.setattr(search_module, "evaluate_targets", recording)
+    monkeypatch.setattr(search_module, "measure_targets", recording)
     values = search.fit((), [0.5], False, False, 1000)
     assert len(worst) >= 3 and worst[-1] <= GOOD_ENOUGH
     assert all(w > GOOD_ENOUGH for w in worst[:-1])
