@@ -10,6 +10,10 @@ wrapper, and the J-finger goal's answer as main gave it before the store (e6545b
 
 from __future__ import annotations
 
+import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -19,9 +23,9 @@ from tubenet_cli.design.goal import read_goal
 from tubenet_cli.intent import search as search_module
 from tubenet_cli.intent.evaluate import evaluate_targets, residuals
 from tubenet_cli.intent.search import PREDICTIONS, Search
-from tubenet_cli.intent.solve import solve_goal
 
-GOAL = Path(__file__).resolve().parents[2] / "designs" / "goals" / "j-finger.yaml"
+ROOT = Path(__file__).resolve().parents[2]
+GOAL = ROOT / "designs" / "goals" / "j-finger.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -75,10 +79,22 @@ def test_the_store_keeps_the_latest_designs_and_predicts_a_dropped_one_again(goa
     assert search.evaluate(first, False, {0: (0.0, 0.0, 0.0)})[1] == before  # the cache
 
 
-def test_the_j_finger_goal_keeps_mains_answer(goal):
-    found = solve_goal(goal)
-    widths = [t.width for t in found.design.network.tubes]
+def test_the_j_finger_goal_keeps_mains_answer():
+    """In a fresh interpreter: the search's path (and so its count) depends on what the
+    process solved before (the warm section solvers continue from the nearest P* solved),
+    on main as here (after the gripper and lifter goals: 591), so it is read from scratch."""
+    code = (
+        "import json, sys; from tubenet_cli.design.goal import read_goal; "
+        "from tubenet_cli.intent.solve import solve_goal; f = solve_goal(read_goal(sys.argv[1])); "
+        "print(json.dumps([f.evaluations, [t.width for t in f.design.network.tubes], "
+        "f.results[0].achieved, f.feasible]))"
+    )
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    done = subprocess.run(
+        [sys.executable, "-c", code, str(GOAL)], capture_output=True, text=True, env=env, check=True
+    )
+    evaluations, widths, achieved, feasible = json.loads(done.stdout)
     assert widths == pytest.approx([0.01366] * 12, abs=1e-12)
-    assert found.evaluations == 551  # solve_goal's count on main too (the CLI header: 552)
-    assert found.results[0].achieved == pytest.approx(1.393e-3, abs=5e-7)
-    assert found.feasible
+    assert evaluations == 551  # solve_goal's count on main (the CLI's header: 552)
+    assert achieved == pytest.approx(1.393e-3, abs=5e-7)
+    assert feasible

@@ -88,6 +88,44 @@ def _old_vertices(chords, turns):  # the formula vertices_of replaced
     return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
 
 
+def _old_gaps(vertices, radii, rows):  # witness_gaps' gaps as written before (np.sum, norm)
+    m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
+    point, start, end = vertices[m], vertices[j], vertices[j + 1]
+    d = end - start
+    s = np.clip(np.sum((point - start) * d, 1) / np.sum(d * d, 1), 0.0, 1.0)
+    q = start + s[:, None] * d
+    return np.linalg.norm(point - q, axis=1) - radii[o] - radii[j], q
+
+
+def _old_energy(springs, turns):  # SeamSprings.energy / moment without the first-branch exit
+    d, past = springs._opening(turns)
+    d_o = np.where(past, springs.opening, 0.0)
+    k_c, k_f = springs.k_contact, springs.k_free
+    linear = 0.5 * k_c * (turns - springs.rest) ** 2
+    beyond = 0.5 * k_c * d_o**2 + k_c * d_o * (d - d_o) + 0.5 * k_f * (d - d_o) ** 2
+    moment = np.where(
+        past, springs.sign * (k_c * d_o + k_f * (d - d_o)), k_c * (turns - springs.rest)
+    )
+    return float(np.sum(np.where(past, beyond, linear))), moment
+
+
+def test_the_springs_first_branch_exit_changes_no_bit():
+    rng = np.random.default_rng(3)
+    rest = rng.uniform(-1.0, -0.2, N - 1)
+    springs = SeamSprings(
+        rest, np.full(N - 1, 2.0), np.full(N - 1, 0.5), np.full(N - 1, 0.05), np.ones(N - 1)
+    )
+    opened = 0
+    for spread in (0.01, 0.3):  # all on the first branch, then some opened
+        for _ in range(10):
+            turns = rest + rng.uniform(-spread, spread, N - 1)
+            energy, moment = _old_energy(springs, turns)
+            opened += bool(springs.opened(turns).any())
+            assert np.float64(springs.energy(turns)).tobytes() == np.float64(energy).tobytes()
+            assert springs.moment(turns).tobytes() == moment.tobytes()
+    assert 0 < opened < 20
+
+
 def test_the_gap_functions_are_the_full_ones_to_the_bit():
     rng = np.random.default_rng(7)
     for _ in range(20):
@@ -97,7 +135,9 @@ def test_the_gap_functions_are_the_full_ones_to_the_bit():
         vertices = self_contact.vertices_of(chords, turns)
         assert vertices.tobytes() == _old_vertices(chords, turns).tobytes()
         rows = witnesses(radii)
-        gaps, jac, _ = witness_gaps(vertices, radii, rows)
+        gaps, jac, q = witness_gaps(vertices, radii, rows)
+        old, old_q = _old_gaps(vertices, radii, rows)
+        assert gaps.tobytes() == old.tobytes() and q.tobytes() == old_q.tobytes()
         assert witness_gap_values(vertices, radii, rows).tobytes() == gaps.tobytes()
         assert self_contact._all_gaps(vertices, radii).tobytes() == gaps.tobytes()
         active = np.sort(rng.choice(len(rows), size=5, replace=False))

@@ -78,10 +78,12 @@ def _nearest(vertices: np.ndarray, rows: np.ndarray):
     m, j = rows[:, 0], rows[:, 1]
     point, start, end = vertices[m], vertices[j], vertices[j + 1]
     d = end - start
-    s = np.clip(np.sum((point - start) * d, 1) / np.sum(d * d, 1), 0.0, 1.0)
-    q = start + s[:, None] * d
+    along, square = (point - start) * d, d * d  # sums of two columns written out: x + y,
+    s = np.clip((along[:, 0] + along[:, 1]) / (square[:, 0] + square[:, 1]), 0.0, 1.0)
+    q = start + s[:, None] * d  # what np.sum(..., axis=1) and np.linalg.norm add, in order
     gap_vec = point - q
-    return point, q, gap_vec, np.linalg.norm(gap_vec, axis=1)
+    g2 = gap_vec * gap_vec
+    return point, q, gap_vec, np.sqrt(g2[:, 0] + g2[:, 1])
 
 
 def witness_gap_values(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray) -> np.ndarray:

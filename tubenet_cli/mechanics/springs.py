@@ -67,6 +67,8 @@ class SeamSprings:
         turns = np.asarray(turns, dtype=float)
         d, past = self._opening(turns)
         linear = self.k_contact * (turns - self.rest)
+        if not past.any():  # every seam on its first branch: np.where would pick these
+            return linear
         d_o = np.where(past, self.opening, 0.0)
         beyond = self.sign * (self.k_contact * d_o + self.k_free * (d - d_o))
         return np.where(past, beyond, linear)
@@ -80,6 +82,8 @@ class SeamSprings:
         turns = np.asarray(turns, dtype=float)
         d, past = self._opening(turns)
         linear = 0.5 * self.k_contact * (turns - self.rest) ** 2
+        if not past.any():  # the same terms, summed the same way
+            return float(np.sum(linear))
         d_o = np.where(past, self.opening, 0.0)
         beyond = (
             0.5 * self.k_contact * d_o**2
