@@ -62,7 +62,7 @@ CASES = {
 }
 
 
-@pytest.mark.skipif(not direct_available(), reason="scipy < 1.16: minimize is called")
+@pytest.mark.skipif(not direct_available(), reason="scipy other than 1.16-1.17: minimize is called")
 @pytest.mark.parametrize("case", CASES, ids=list(CASES))
 def test_the_direct_loop_gives_scipys_answer_to_the_bit(case):
     springs, gaps, jac, start, bounds = _problem(*CASES[case])

@@ -5,11 +5,12 @@ continuation of a few steps, a goal's search rolls hundreds of candidates);
 each costs about 16 evaluations of a few tubes' energy and gaps, and scipy's
 wrappers around them (``ScalarFunction``, the constraint triage, the copies,
 the bound checks) cost as much as the evaluations. :func:`minimize_slsqp` runs
-scipy's own loop of ``scipy.optimize._minimize_slsqp`` (scipy >= 1.16, the C
-``slsqp`` routine and its state dictionary) on the same arrays: the same
+scipy's own loop of ``scipy.optimize._minimize_slsqp`` (the C
+``slsqp`` routine and its state dictionary; 1.16 and 1.17, newer versions get
+``minimize`` until checked) on the same arrays: the same
 calls of the routine with the same arguments, so the same iterates to the bit
-(``tests/mechanics/test_slsqp.py`` compares with ``minimize``). Where that
-routine is not there (an older scipy), ``minimize`` is called as before.
+(``tests/mechanics/test_slsqp_direct.py`` compares with ``minimize``). Where that
+routine is not there, ``minimize`` is called as before.
 """
 
 from __future__ import annotations
@@ -30,11 +31,13 @@ def _routine():
     except ImportError:
         return None
     major, minor = (int(x) for x in scipy.__version__.split(".")[:2])
-    return slsqp if (major, minor) >= (1, 16) else None  # the state-dict interface
+    # the state-dict interface of 1.16 and 1.17, whose loop this copies; a newer scipy
+    # may change that private loop, so it gets ``minimize`` until checked here
+    return slsqp if (1, 16) <= (major, minor) < (1, 18) else None
 
 
 def direct_available() -> bool:
-    """The C routine of scipy >= 1.16 is there (else ``minimize`` is called)."""
+    """The C routine of scipy 1.16 or 1.17 is there (else ``minimize`` is called)."""
     return _routine() is not None
 
 
