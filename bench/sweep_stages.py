@@ -29,7 +29,8 @@ from tubenet_cli.intent.evaluate import evaluate_targets  # noqa: E402
 from tubenet_cli.intent.target_report import targets_to_dicts  # noqa: E402
 from tubenet_cli.json_text import iter_json  # noqa: E402
 from tubenet_cli.mechanics import roll_up, self_contact  # noqa: E402
-from tubenet_cli.network import plot, report  # noqa: E402
+from tubenet_cli.network import plot  # noqa: E402
+from tubenet_cli.network import prediction_report as report  # noqa: E402
 from tubenet_cli.network.predict import predict_network  # noqa: E402
 from tubenet_cli.network.validity import with_measured_sheets  # noqa: E402
 

@@ -28,8 +28,8 @@ from tubenet_cli.network.predict import PressureState
 __all__ = ["closing_limits", "state_sheets", "Sheets"]
 
 BISECTION = 40
-NEAR_WIDTH = 1e-10  # rad: the first two tests either side of a guessed limit
-NEAR_ROUNDS = 8  # then 1e-9, 1e-8 ... rad on the side where the limit lies
+NEAR_WIDTH = 1e-9  # rad: the first two tests either side of a guessed limit
+NEAR_ROUNDS = 6  # then pairs of tests on the bisection's path about a secant root
 
 Sheets = list[tuple[np.ndarray, np.ndarray]]
 """Per tube, its (stiff, soft) drawn sheets in its own frame, m (``network.plot.tube_sheets``)."""
@@ -53,10 +53,6 @@ def state_sheets(design: Design, state: PressureState) -> Sheets:
 def _placed(sheets, mirror: float, direction: np.ndarray, middle: np.ndarray):
     rot = np.array([[direction[0], -direction[1]], [direction[1], direction[0]]])
     return _polygon(*((sheet * [1.0, mirror]) @ rot.T + middle for sheet in sheets))
-
-
-def _overlap(a, b) -> bool:
-    return bool(a.intersection(b).area > AREA_TOLERANCE * min(a.area, b.area))
 
 
 def closing_limits(
@@ -93,13 +89,14 @@ def closing_limits(
 def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None) -> float:
     """The closing limit of one seam between tubes drawn ``lower`` and ``upper`` (NaN: none).
 
-    The bisection from [rest, far]. ``near`` (a guess, e.g. extrapolated from the
-    neighbouring pressures of a sweep) adds tests first: at ``near`` -+ NEAR_WIDTH, then
-    ten times wider on the side where the limit lies until the two closest tests
-    bracket it. The overlap grows with the turn (the upper tube swings into the lower
-    one), so a turn known not to meet decides every bisection point before it and a
-    turn known to meet every point beyond it, without a test: the same 40 halvings and
-    the same answer, most of them decided without a test of their own.
+    The bisection from [rest, far]. The overlap grows with the turn (the upper tube
+    swings into the lower one), so a turn known not to meet decides every bisection
+    point before it and a turn known to meet every point beyond it, without a test: the
+    same 40 halvings and the same answer whichever turns were tested first. ``near`` (a
+    guess, e.g. extrapolated from the neighbouring pressures of a sweep) chooses those
+    first tests (:func:`_narrowed`): at ``near`` -+ NEAR_WIDTH, then the two midpoints of
+    the bisection's path nearest the secant root of the overlap margin, one either side:
+    when they bracket the limit, the 40 halvings find every point decided.
     """
     below = _placed(
         lower,
@@ -109,38 +106,106 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None) -> 
     )
     mirror, half = (-1.0 if hi_t.curl < 0 else 1.0), 0.5 * hi_t.w_eff_used
 
-    def meets(turn: float) -> bool:
+    def margin(turn: float) -> tuple[bool, float]:
+        """(the outlines meet, overlap area less the tolerated area: > 0 where they meet)."""
         d = np.array([math.cos(turn), math.sin(turn)])
-        return _overlap(below, _placed(upper, mirror, d, half * d))
+        above = _placed(upper, mirror, d, half * d)
+        area = below.intersection(above).area
+        allowed = AREA_TOLERANCE * min(below.area, above.area)
+        return bool(area > allowed), (area - allowed) if area > 0.0 else math.nan
 
     sense = math.copysign(1.0, rest)
-    if meets(rest):
+    if margin(rest)[0]:
         return rest
     far = sense * min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3)
-    if not meets(far):
-        return math.nan
     apart, meet = sense * rest, sense * far  # positions along the sense: known apart / meeting
-    if near is not None:  # tests at near -+ w, w growing tenfold until they bracket the limit
-        guess, width = sense * near, NEAR_WIDTH
-        for _ in range(NEAR_ROUNDS):
-            for x in (guess - width, guess + width):
-                if apart < x < meet:
-                    if meets(sense * x):
-                        meet = x
-                    else:
-                        apart = x
-            if meet - apart <= 2.0 * width * (1.0 + 1e-9):
-                break
-            width *= 10.0
+    far_meets = False
+    if near is not None:
+        apart, meet, far_meets = _narrowed(
+            lambda x: margin(sense * x),
+            apart,
+            meet,
+            sense * near,
+            lambda root: _midpoints(rest, far, sense, root),
+        )
+    if not far_meets and not margin(far)[0]:
+        return math.nan
     lo, hi = rest, far
-    for _ in range(BISECTION):
+    for _ in range(BISECTION):  # the arithmetic of _midpoints
         mid = 0.5 * (lo + hi)
         x = sense * mid
-        closes = x >= meet if (x <= apart or x >= meet) else meets(mid)
-        if x < meet and x > apart:
+        if x <= apart or x >= meet:
+            closes = x >= meet
+        else:
+            closes = margin(mid)[0]
             if closes:
                 meet = x
             else:
                 apart = x
         lo, hi = (lo, mid) if closes else (mid, hi)
     return lo
+
+
+def _midpoints(rest: float, far: float, sense: float, root: float) -> list[float]:
+    """Positions along the sense of the bisection's midpoints were the limit at ``root``
+    (a turn meets from ``root`` on): the arithmetic of :func:`_limit`'s bisection."""
+    out = []
+    lo, hi = rest, far
+    for _ in range(BISECTION):
+        mid = 0.5 * (lo + hi)
+        x = sense * mid
+        out.append(x)
+        lo, hi = (lo, mid) if x >= root else (mid, hi)
+    return out
+
+
+def _narrowed(test, apart: float, meet: float, guess: float, path):
+    """(apart, meet, a test met) after the tests that a guess of the limit chooses.
+
+    ``test(x)``: (meets, margin or NaN where nothing overlaps) at position x along the
+    sense; only positions strictly between ``apart`` and ``meet`` (the far end, untested)
+    are tested. First at ``guess`` -+ NEAR_WIDTH (while fewer than two tests overlap, one
+    more ten times wider on the side of the limit); then, up to NEAR_ROUNDS times, the
+    secant root of the margin through the two tests closest to the limit, and the two
+    points of the bisection's own path (``path(root)``: its midpoints, were the limit at
+    root) closest to it on either side: once the one below is apart and the one above
+    meets, every midpoint of the true path is decided.
+    """
+    tested: list[tuple[float, float]] = []  # (position, margin) of tests that overlap
+    met = False
+
+    def run(x: float) -> None:
+        nonlocal apart, meet, met
+        if not apart < x < meet:
+            return
+        meets, value = test(x)
+        if meets:
+            meet, met = x, True
+        else:
+            apart = x
+        if math.isfinite(value):
+            tested.append((x, value))
+
+    width = NEAR_WIDTH
+    for x in (guess - width, guess + width):
+        run(x)
+    for _ in range(NEAR_ROUNDS):
+        if len(tested) < 2:  # one more test, ten times wider, on the side of the limit
+            width *= 10.0
+            run(guess - width if met else guess + width)
+            continue
+        (x0, f0), (x1, f1) = sorted(tested, key=lambda t: abs(t[1]))[:2]
+        if f1 == f0:
+            break
+        root = x1 - f1 * (x1 - x0) / (f1 - f0)
+        if not apart < root < meet:
+            break
+        open_ = [x for x in path(root) if apart < x < meet]
+        lower = max((x for x in open_ if x < root), default=None)
+        upper = min((x for x in open_ if x >= root), default=None)
+        if lower is None and upper is None:
+            break  # every midpoint decided
+        for point in (lower, upper):
+            if point is not None:
+                run(point)
+    return apart, meet, met

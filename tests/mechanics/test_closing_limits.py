@@ -1,0 +1,107 @@
+"""Closing limits with a guess (``neighbour_limits._limit``): the plain bisection's answer,
+to the bit, in fewer overlap tests (issue 24, the sweep rows).
+
+The reference here is the bisection written out again: 40 halvings of [rest, far], every
+midpoint tested by shapely, no test skipped; the guesses are those a sweep makes (a
+parabola through the limits of the three pressures below, ``roll_up._extrapolated``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from shapely.geometry import Polygon
+from shapely.validation import make_valid
+
+from tubenet_cli.mechanics import neighbour_limits
+from tubenet_cli.mechanics.neighbour_limits import closing_limits, state_sheets
+from tubenet_cli.mechanics.roll_up import _extrapolated
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    """The 4-tube grab-release network, rolled, over a fine sweep (30 steps of 0.1 %)."""
+    from tubenet_cli.design import load_design
+    from tubenet_cli.network.predict import predict_network
+
+    design = load_design(Path(__file__).resolve().parents[2] / "designs" / "grab-release.yaml")
+    tubes = design.network.tubes[:4]
+    design = dataclasses.replace(design, network=dataclasses.replace(design.network, tubes=tubes))
+    return design, predict_network(design, list(np.geomspace(60e3, 61.8e3, 30)))
+
+
+def _outline(sheets, mirror, turn, centre):
+    d = np.array([math.cos(turn), math.sin(turn)])
+    rot = np.array([[d[0], -d[1]], [d[1], d[0]]])
+    stiff, soft = ((s * [1.0, mirror]) @ rot.T + centre * d for s in sheets)
+    return make_valid(Polygon(np.concatenate([stiff, soft[::-1]])))
+
+
+def _plain(design, state, k: int) -> float:
+    """Seam k's limit by the bisection written out (module docstring)."""
+    sheets = state_sheets(design, state)
+    lo_t, hi_t = state.tubes[k - 1], state.tubes[k]
+    below = _outline(sheets[k - 1], -1.0 if lo_t.curl < 0 else 1.0, 0.0, -0.5 * lo_t.w_eff_used)
+
+    def meets(turn):
+        above = _outline(sheets[k], -1.0 if hi_t.curl < 0 else 1.0, turn, 0.5 * hi_t.w_eff_used)
+        return below.intersection(above).area > 0.02 * min(below.area, above.area)
+
+    rest = float(state.chain.turns[k - 1])
+    if meets(rest):
+        return rest
+    far = math.copysign(min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3), rest)
+    if not meets(far):
+        return math.nan
+    lo, hi = rest, far
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if meets(mid) else (mid, hi)
+    return lo
+
+
+def test_guessed_limits_are_the_plain_bisection_in_fewer_tests(sweep, monkeypatch):
+    design, prediction = sweep
+    placed, limit = neighbour_limits._placed, neighbour_limits._limit
+    tests = {"n": 0}
+    found: list[tuple[float, float, int]] = []  # (limit, rest turn, overlap tests)
+
+    def counting(*args):
+        tests["n"] += 1
+        return placed(*args)
+
+    def recording(lower, upper, lo_t, hi_t, rest, near=None):
+        before = tests["n"]
+        out = limit(lower, upper, lo_t, hi_t, rest, near)
+        found.append((out, rest, tests["n"] - before - 1))  # less the lower tube's outline
+        return out
+
+    monkeypatch.setattr(neighbour_limits, "_placed", counting)
+    monkeypatch.setattr(neighbour_limits, "_limit", recording)
+    seen: list[np.ndarray] = []
+    used = []
+    for i, state in enumerate(prediction.states):
+        found.clear()
+        limits = closing_limits(design, state, near=_extrapolated(seen))
+        seen[:] = [*seen[-2:], limits]
+        plain = [_plain(design, state, k) for k in range(1, len(state.tubes))]
+        assert np.array_equal(limits, plain, equal_nan=True)  # to the bit
+        bisected = [n for out, rest, n in found if math.isfinite(out) and out != rest]
+        assert bisected  # the guesses are tried
+        if i >= 3:  # a parabola through three limits
+            used += bisected
+    assert max(used) <= 8 and np.mean(used) <= 5.0  # the plain bisection: 42 tests a limit
+
+
+def test_a_far_guess_costs_tests_not_bits(sweep):
+    design, prediction = sweep
+    state = prediction.states[-1]
+    exact = closing_limits(design, state)
+    for shift in (1e-12, -4e-10, 7e-8, -3e-5, 0.2, -1.0):
+        assert np.array_equal(
+            closing_limits(design, state, near=exact + shift), exact, equal_nan=True
+        )
