@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics import SolverError
+from tubenet_cli.physics.rods.collocation import residual
 from tubenet_cli.physics.rods.continuation import continue_from, continue_to
 from tubenet_cli.physics.rods.warm import KEY_DIGITS, WarmSolver, p_star_key
 
@@ -49,3 +50,30 @@ def test_the_sections_kept_are_bounded_and_a_forgotten_one_is_solved_again(monke
     assert again is not first and again.phi == first.phi
     assert np.array_equal(again.profile.y_plus, first.profile.y_plus)
     assert np.array_equal(again.profile.x_minus, first.profile.x_minus)
+
+
+def test_a_profile_alone_is_the_sections_profile_to_the_bit():
+    """``profile`` (the drawn sheets of a sweep) skips the section's other figures, never
+    its numbers: the same profiles as ``section``, and sections made after it the same."""
+    import dataclasses
+
+    p_stars = list(np.geomspace(4.0, 40.0, 25))  # a sweep: each continued from the last
+    with_sections, alone = WarmSolver(25.0), WarmSolver(25.0)
+    for p in p_stars:
+        a, b = with_sections.section(p).profile, alone.profile(p)
+        for field in dataclasses.fields(a):
+            assert np.array_equal(getattr(a, field.name), getattr(b, field.name))
+        assert alone.profile(p) is b  # kept
+    assert alone.solves == with_sections.solves == len(p_stars)
+    for p in p_stars[::6]:  # the sections' residual and contact margin, made later
+        late, early = alone.section(p), with_sections.section(p)
+        assert (late.residual, late.contact_margin, late.stiffness) == (
+            early.residual,
+            early.contact_margin,
+            early.stiffness,
+        )
+        assert 0.0 < late.residual < 1e-9  # the discrete equations, at the solution
+        (sol,) = alone.solutions([p])
+        again = residual(sol.s, sol.y, sol.p_star, sol.ratio)[0]  # the public residual
+        assert late.residual == float(np.abs(again).max())
+    assert alone.solves == len(p_stars)  # from the kept solutions, no solve again

@@ -106,7 +106,7 @@ def _profile(p_star: float, ratio: float):
     a step per pressure, not a continuation from P* = 1e-3; cached per key)."""
     from tubenet_cli.physics.rods.warm import warm_solver
 
-    return warm_solver(ratio).section(p_star).profile
+    return warm_solver(ratio).profile(p_star)
 
 
 def tube_sheets(tube: Tube, state: TubeState) -> tuple[np.ndarray, np.ndarray]:

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import NamedTuple
 
@@ -285,16 +285,41 @@ def _assemble(
 
 @dataclass
 class NewtonResult:
-    """Converged collocation solution with its sensitivities."""
+    """Converged collocation solution with its sensitivities.
+
+    ``residual`` and ``slopes`` (one more pass of the collocation equations at the
+    solution) are computed when first read and kept: a sweep's profiles read neither.
+    """
 
     y: np.ndarray  # (12, n)
     dy_dlogp: np.ndarray  # (12, n), d y / d ln P*
     dy_dtorque: np.ndarray  # (12, n), d y / d M*
     iterations: int
-    residual: float  # max |R| of the discrete equations at the solution
     step: float  # last scaled Newton step
-    slopes: np.ndarray  # (12, n), dy/ds* at the nodes of the solution
+    at: tuple[np.ndarray, float, float, float]  # (s, P*, r, M*) of the equations solved
     history: tuple[float, ...] = ()  # scaled Newton steps, first to last
+    _final: tuple[float, np.ndarray] | None = field(default=None, repr=False, compare=False)
+
+    def _parts(self) -> tuple[float, np.ndarray]:
+        if self._final is None:
+            s, p_star, ratio, torque = self.at
+            h = np.diff(s)
+            res_int, left, right, _, slopes = _residual_parts(
+                self.y, p_star, ratio, torque, (h / 8.0, h / 6.0)
+            )
+            worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
+            self._final = (float(worst), slopes)
+        return self._final
+
+    @property
+    def residual(self) -> float:
+        """max |R| of the discrete equations at the solution."""
+        return self._parts()[0]
+
+    @property
+    def slopes(self) -> np.ndarray:
+        """(12, n), dy/ds* at the nodes of the solution."""
+        return self._parts()[1]
 
 
 def newton(
@@ -343,17 +368,14 @@ def newton(
         # quadratic_tol: a Newton step that small leaves an error ~ C step^2 <~ 1e-10 (C = O(1-10)
         # measured on this problem, see tests), far below the discretisation error
         if step < tol or step < quadratic_tol:
-            res_int, left, right, _, slopes = _residual_parts(y, p_star, ratio, torque, steps[:2])
-            worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
             return NewtonResult(
                 y=y,
                 dy_dlogp=states[1],
                 dy_dtorque=states[2],
                 iterations=it,
-                residual=float(worst),
                 step=step,
+                at=(s, p_star, ratio, torque),
                 history=tuple(history),
-                slopes=slopes,
             )
         if step > 1e3 or not np.all(np.isfinite(y)):
             break

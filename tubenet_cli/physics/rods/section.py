@@ -39,6 +39,7 @@ __all__ = [
     "Source",
     "STRING_PRESSURE",
     "from_solution",
+    "profile_of",
     "seam_coordinates",
 ]
 
@@ -198,20 +199,24 @@ _BASIS = np.array(  # cubic Hermite basis h00, h10, h01, h11 at _FINE
 )
 
 
+def profile_of(sol: Solution) -> SectionProfile:
+    """The :class:`SectionProfile` of a converged :class:`Solution` (that of
+    :func:`from_solution`, without the section's other figures)."""
+    phys = eq.to_physical(sol.s, sol.y)
+    return SectionProfile(
+        sol.s.copy(),
+        *(phys[k].copy() for k in (eq.X_P, eq.Y_P, eq.TH_P, eq.KA_P, eq.N_P, eq.T_P)),
+        *(phys[k].copy() for k in (eq.X_M, eq.Y_M, eq.TH_M, eq.KA_M, eq.N_M, eq.T_M)),
+    )
+
+
 def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
     """Build the :class:`CrossSection` of a converged continuation :class:`Solution`."""
     y, s = sol.y, sol.s
     phi = float(y[eq.TH_P, -1])
     w_eff = 2.0 * float(y[eq.X_P, -1] + s[-1])  # x = u + s* (to_physical)
     compliance = float(sol.newton.dy_dtorque[eq.TH_P, -1])  # dphi/dM*
-    profile = None
-    if with_profile:
-        phys = eq.to_physical(s, y)
-        profile = SectionProfile(
-            sol.s.copy(),
-            *(phys[k].copy() for k in (eq.X_P, eq.Y_P, eq.TH_P, eq.KA_P, eq.N_P, eq.T_P)),
-            *(phys[k].copy() for k in (eq.X_M, eq.Y_M, eq.TH_M, eq.KA_M, eq.N_M, eq.T_M)),
-        )
+    profile = profile_of(sol) if with_profile else None
     return CrossSection(
         p_star=sol.p_star,
         ratio=sol.ratio,

@@ -17,7 +17,12 @@ from collections.abc import Sequence
 from functools import lru_cache
 
 from tubenet_cli.physics.rods.continuation import Solution, continue_from, continue_to
-from tubenet_cli.physics.rods.section import CrossSection, from_solution
+from tubenet_cli.physics.rods.section import (
+    CrossSection,
+    SectionProfile,
+    from_solution,
+    profile_of,
+)
 
 __all__ = ["KEY_DIGITS", "p_star_key", "WarmSolver", "warm_solver"]
 
@@ -44,6 +49,7 @@ class WarmSolver:
         self._keys: list[float] = []
         self._states: list[Solution] = []
         self._sections: OrderedDict[float, CrossSection] = OrderedDict()
+        self._profiles: OrderedDict[float, SectionProfile] = OrderedDict()  # profile() only
         self.solves = 0  # continuations started (cold or warm), for tests and benchmarks
 
     def solutions(self, p_stars: Sequence[float]) -> list[Solution]:
@@ -68,6 +74,22 @@ class WarmSolver:
         if len(self._keys) > _MAX_STATES:
             self._keys, self._states = self._keys[::2], self._states[::2]
         return out
+
+    def profile(self, p_star: float) -> SectionProfile:
+        """The direct profile at P*: that of :meth:`section`, without the section's other
+        figures (its contact margin, its residual), kept as the sections are."""
+        key = p_star_key(p_star)
+        if key in self._sections:
+            self._sections.move_to_end(key)
+            return self._sections[key].profile  # type: ignore[return-value]
+        if key in self._profiles:
+            self._profiles.move_to_end(key)
+            return self._profiles[key]
+        (sol,) = self.solutions([key])
+        profile = self._profiles[key] = profile_of(sol)
+        if len(self._profiles) > _MAX_SECTIONS:
+            self._profiles.popitem(last=False)
+        return profile
 
     def section(self, p_star: float) -> CrossSection:
         """The direct :class:`CrossSection` with its profile at P* (cached per key)."""
