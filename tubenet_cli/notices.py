@@ -64,7 +64,7 @@ LOAD_CODES = (
 search meets only with a chain pulled straight (``tubenet design``)."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Notice:
     """One model-validity warning, as data.
 

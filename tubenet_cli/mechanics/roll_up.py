@@ -188,12 +188,12 @@ def roll_up(
     if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
         big = tuple(_not_solved(s) for s in prediction.states)
         return dataclasses.replace(prediction, states=big)
-    found: dict[int, tuple[bool, np.ndarray | None]] = {}  # the states tested before the loop
+    found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
     start: float | None = None
     if first:  # the first state that touches, in the given order, and the bisection below it
         for k, state in enumerate(prediction.states):
-            touches, _, radii = _touching(design, state)  # its sheets are drawn again if rolled
-            found[k] = (touches, radii)
+            touches, sheets, radii = _touching(design, state)  # sheets: the touching one's only
+            found[k] = (touches, sheets if touches else None, radii)
             if touches:
                 below = prediction.states[k - 1].pressure if k > 0 else 0.0
                 start = first_self_contact(design, below, state.pressure, contact_model)
@@ -206,7 +206,7 @@ def roll_up(
         state = prediction.states[k]
         sheets = None  # each state's sheets drawn where they are used: nothing kept per state
         if k in found:
-            touches, radii = found.pop(k)
+            touches, sheets, radii = found.pop(k)
         else:
             touches, sheets, radii = _touching(design, state)
         if radii is None:

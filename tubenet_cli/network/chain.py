@@ -37,7 +37,7 @@ from shapely.geometry import LineString
 __all__ = ["ChainShape", "HelixFigures", "chain_vertices", "chain_shape", "helix_figures"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ChainShape:
     """Centre line of a network cross-section and its global figures.
 
@@ -81,7 +81,7 @@ class ChainShape:
         return math.inf if self.mean_curvature == 0 else 1.0 / abs(self.mean_curvature)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class HelixFigures:
     """The helix traced by a zone with pitch angle alpha (paper, Applications, Fig. 5c iii).
 

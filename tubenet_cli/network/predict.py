@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
 
 from tubenet_cli.design.layout import Design, Tube
@@ -56,7 +56,7 @@ CONTACT_MODELS = ("rod", "reduced")
 """Post-contact models: the rod model with contact (default) or the paper's reduced model."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class TubeState:
     """One tube at one pressure.
 
@@ -98,7 +98,7 @@ class TubeState:
             object.__setattr__(self, "h_eff_used", self.h_eff)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SeamState:
     """One interior seam k (between tube k - 1 and tube k) at one pressure.
 
@@ -126,7 +126,7 @@ class SeamState:
     opening_turn: float | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PressureState:
     """The network at one pressure.
 
@@ -348,7 +348,10 @@ def _state(
 
 def _replace(state: TubeState, **changes) -> TubeState:
     """``dataclasses.replace`` for a TubeState (all its fields are init fields), faster."""
-    return TubeState(**{**state.__dict__, **changes})
+    return TubeState(**{**{name: getattr(state, name) for name in _TUBE_FIELDS}, **changes})
+
+
+_TUBE_FIELDS = tuple(f.name for f in fields(TubeState))
 
 
 def predict_network(

@@ -22,7 +22,7 @@ from tubenet_cli.network.chain import ChainShape
 __all__ = ["TubeContact", "SelfContact"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class TubeContact:
     """One contact between two non-neighbouring tubes (tube_a < tube_b).
 
@@ -46,7 +46,7 @@ class TubeContact:
     seam: int = -1
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SelfContact:
     """Self-contact of the network at one pressure.
 

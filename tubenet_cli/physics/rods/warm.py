@@ -34,6 +34,10 @@ _MAX_SECTIONS = 16_384
 """Cross-sections with their profiles kept per r (about 9 kB each: 150 MB at most), the
 least recently used forgotten beyond: a 100 000-pressure sweep held all of them (0.9 GB).
 A forgotten one asked again is solved again from the nearest kept state below."""
+_MAX_PROFILES = 2048
+"""Profiles alone (:meth:`WarmSolver.profile`) kept per r, the least recently used
+forgotten beyond, as the sections: a sweep asks each pressure's once (the roll-up's drawn
+sheets), 16 384 of them were 160 MB of a 100 000-pressure sweep."""
 
 
 def p_star_key(p_star: float) -> float:
@@ -87,7 +91,7 @@ class WarmSolver:
             return self._profiles[key]
         (sol,) = self.solutions([key])
         profile = self._profiles[key] = profile_of(sol)
-        if len(self._profiles) > _MAX_SECTIONS:
+        if len(self._profiles) > _MAX_PROFILES:
             self._profiles.popitem(last=False)
         return profile
 
