@@ -66,19 +66,24 @@ def _touches(design: Design, state: PressureState) -> bool:
     return _touching(design, state)[0]
 
 
-def _touching(design: Design, state: PressureState):
-    """(:func:`_touches`, the tubes' sheets and capsule radii if drawn to find out, else None)."""
+def _touching(design: Design, state: PressureState, bound: bool = True):
+    """(:func:`_touches`, the tubes' sheets and capsule radii if drawn to find out, else None).
+
+    ``bound``: first try a bound of the radii that needs no profile (the roll-up, which
+    draws every state's radii anyway, skips it).
+    """
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     if chords.size < 3:
         return False, None, None
     vertices = vertices_of(chords, np.asarray(state.chain.turns))
-    # first with a bound that needs no profile: a sheet of length W between ends W_eff
-    # apart lies within the ellipse of those foci, 0.5 sqrt(W^2 - W_eff^2) from their chord
-    widths = np.asarray([t.width for t in design.network.tubes])
-    own = np.asarray([t.w_eff for t in state.tubes])
-    bound = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
-    if pair_gaps(vertices, 1.01 * bound)[1].min() >= 0:
-        return False, None, None
+    # a sheet of length W between ends W_eff apart lies within the ellipse of those foci,
+    # 0.5 sqrt(W^2 - W_eff^2) from their chord: apart within the bound, apart within the radii
+    if bound:
+        widths = np.asarray([t.width for t in design.network.tubes])
+        own = np.asarray([t.w_eff for t in state.tubes])
+        reach = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
+        if pair_gaps(vertices, 1.01 * reach)[1].min() >= 0:
+            return False, None, None
     sheets = state_sheets(design, state)
     radii = capsule_radii(design, state, sheets)
     return bool(pair_gaps(vertices, radii)[1].min() < 0), sheets, radii
@@ -192,8 +197,10 @@ def roll_up(
     start: float | None = None
     if first:  # the first state that touches, in the given order, and the bisection below it
         for k, state in enumerate(prediction.states):
-            touches, sheets, radii = _touching(design, state)  # sheets: the touching one's only
-            found[k] = (touches, sheets if touches else None, radii)
+            # with the bound: the states that pass it are profiled in the loop below, in
+            # the order of their pressures (warm solves continue from the one below)
+            touches, sheets, radii = _touching(design, state)
+            found[k] = (touches, sheets if touches else None, radii)  # the touching one's
             if touches:
                 below = prediction.states[k - 1].pressure if k > 0 else 0.0
                 start = first_self_contact(design, below, state.pressure, contact_model)
@@ -208,8 +215,8 @@ def roll_up(
         if k in found:
             touches, sheets, radii = found.pop(k)
         else:
-            touches, sheets, radii = _touching(design, state)
-        if radii is None:
+            touches, sheets, radii = _touching(design, state, bound=False)
+        if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
             radii = capsule_radii(design, state)
         if not touches:  # no capsules overlap: nothing to roll
             states[k], previous = _unrolled(state, radii), None
