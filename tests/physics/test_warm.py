@@ -77,3 +77,19 @@ def test_a_profile_alone_is_the_sections_profile_to_the_bit():
         again = residual(sol.s, sol.y, sol.p_star, sol.ratio)[0]  # the public residual
         assert late.residual == float(np.abs(again).max())
     assert alone.solves == len(p_stars)  # from the kept solutions, no solve again
+
+
+def test_the_profiles_kept_are_bounded_and_a_forgotten_one_is_made_again(monkeypatch):
+    import tubenet_cli.physics.rods.warm as warm
+
+    monkeypatch.setattr(warm, "_MAX_PROFILES", 2)
+    solver = WarmSolver(10.0)
+    first = solver.profile(2.0)
+    for p in (3.0, 4.0):
+        solver.profile(p)
+    assert len(solver._profiles) == 2 and p_star_key(2.0) not in solver._profiles
+    again = solver.profile(2.0)  # forgotten: made again from its kept solution, no solve
+    assert again is not first and solver.solves == 3
+    assert np.array_equal(again.y_plus, first.y_plus) and np.array_equal(
+        again.t_minus, first.t_minus
+    )
