@@ -15,7 +15,6 @@ import io
 import sys
 import tempfile
 import time
-from collections.abc import Callable
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -23,6 +22,7 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent))
 
 from big_design import write_big_design  # noqa: E402
+from timing import timed  # noqa: E402
 
 from tubenet_cli.design.loader import load_design  # noqa: E402
 from tubenet_cli.fabrication import (  # noqa: E402
@@ -48,17 +48,6 @@ STAGES = (
 )
 
 
-def _timed(totals: dict[str, float], label: str, fn: Callable) -> Callable:
-    def run(*args, **kwargs):
-        start = time.process_time()
-        try:
-            return fn(*args, **kwargs)
-        finally:
-            totals[label] = totals.get(label, 0.0) + time.process_time() - start
-
-    return run
-
-
 def stages(n: int, folder: Path) -> dict[str, float]:
     """CPU seconds per stage for the ``n``-tube network."""
     from tubenet_cli.fabrication.gcode import gcode_text
@@ -69,7 +58,7 @@ def stages(n: int, folder: Path) -> dict[str, float]:
     totals: dict[str, float] = {}
     saved = [(mod, name, getattr(mod, name)) for mod, name, _ in STAGES]
     for (mod, name, label), (_, _, fn) in zip(STAGES, saved, strict=True):
-        setattr(mod, name, _timed(totals, label, fn))
+        setattr(mod, name, timed(totals, label, fn))
     try:
         start = time.process_time()
         checked = preflight.preflight(design, text=False)

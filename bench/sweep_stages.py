@@ -17,12 +17,14 @@ import io
 import sys
 import tempfile
 import time
-from collections.abc import Callable
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(ROOT))
+
+from timing import timed  # noqa: E402
 
 from tubenet_cli.design.loader import load_design  # noqa: E402
 from tubenet_cli.intent.evaluate import evaluate_targets  # noqa: E402
@@ -53,23 +55,12 @@ WRAPPED = (
 )
 
 
-def _timed(totals: dict[str, float], label: str, fn: Callable) -> Callable:
-    def run(*args, **kwargs):
-        start = time.process_time()
-        try:
-            return fn(*args, **kwargs)
-        finally:
-            totals[label] = totals.get(label, 0.0) + time.process_time() - start
-
-    return run
-
-
 def stages(path: Path) -> dict[str, float]:
     """CPU seconds per stage of ``predict --json`` of ``path`` (module docstring)."""
     totals: dict[str, float] = {}
     saved = [(module, name, getattr(module, name)) for module, name, _ in WRAPPED]
     for module, name, label in WRAPPED:
-        setattr(module, name, _timed(totals, label, getattr(module, name)))
+        setattr(module, name, timed(totals, label, getattr(module, name)))
     calls = {"fast": 0}
     fast = self_contact._continued
     saved.append((self_contact, "_continued", fast))
@@ -79,7 +70,7 @@ def stages(path: Path) -> dict[str, float]:
         calls["fast"] += out is not None
         return out
 
-    self_contact._continued = _timed(totals, "    fast path (Newton, last active set)", counting)
+    self_contact._continued = timed(totals, "    fast path (Newton, last active set)", counting)
     try:
         clock = time.process_time
         start = clock()

@@ -14,10 +14,10 @@ import os
 import statistics
 import subprocess
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-__all__ = ["Runs", "run_process", "exponent", "row", "HEADER"]
+__all__ = ["Runs", "run_process", "exponent", "row", "timed", "HEADER"]
 
 
 @dataclass(frozen=True)
@@ -82,3 +82,17 @@ def row(what: str, runs: Runs, target: str, limit: float | None = None) -> str:
         f"{runs.cpu_median:>7.3f}s {runs.peak_kib / 1024:>8.0f}  {target:<18} "
         f"{wall_ok:<4} {cpu_ok:<3}"
     )
+
+
+def timed(totals: dict[str, float], label: str, fn: Callable) -> Callable:
+    """``fn`` wrapped to add its CPU seconds (``time.process_time``) to ``totals[label]``
+    (the stage benchmarks patch module functions with it)."""
+
+    def run(*args, **kwargs):
+        start = time.process_time()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            totals[label] = totals.get(label, 0.0) + time.process_time() - start
+
+    return run
