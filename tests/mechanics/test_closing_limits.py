@@ -8,15 +8,14 @@ parabola through the limits of the three pressures below, ``roll_up._extrapolate
 
 from __future__ import annotations
 
-import dataclasses
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 from shapely.geometry import Polygon
 from shapely.validation import make_valid
 
+from tests.mechanics.test_roll_up_fast_path import four_tube_grab_release
 from tubenet_cli.mechanics import neighbour_limits
 from tubenet_cli.mechanics.neighbour_limits import closing_limits, state_sheets
 from tubenet_cli.mechanics.roll_up import _extrapolated
@@ -25,13 +24,7 @@ from tubenet_cli.mechanics.roll_up import _extrapolated
 @pytest.fixture(scope="module")
 def sweep():
     """The 4-tube grab-release network, rolled, over a fine sweep (30 steps of 0.1 %)."""
-    from tubenet_cli.design import load_design
-    from tubenet_cli.network.predict import predict_network
-
-    design = load_design(Path(__file__).resolve().parents[2] / "designs" / "grab-release.yaml")
-    tubes = design.network.tubes[:4]
-    design = dataclasses.replace(design, network=dataclasses.replace(design.network, tubes=tubes))
-    return design, predict_network(design, list(np.geomspace(60e3, 61.8e3, 30)))
+    return four_tube_grab_release(np.geomspace(60e3, 61.8e3, 30))
 
 
 def _outline(sheets, mirror, turn, centre):

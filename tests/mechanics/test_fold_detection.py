@@ -12,24 +12,11 @@ coil: a fold just beyond the end of the branch, none on the branch well before i
 
 from __future__ import annotations
 
-import math
-from pathlib import Path
-
 import numpy as np
 
-from tubenet_cli.design.loader import load_design_text
+from tests.mechanics.test_snap_through import _coiled_finger
 from tubenet_cli.mechanics import equilibrium as eq
 from tubenet_cli.mechanics.fold import fold_ahead
-from tubenet_cli.mechanics.network_load import _loading, network_chain
-
-FINGER = Path(__file__).resolve().parents[2] / "designs" / "finger.yaml"
-
-
-def _coiled_finger(tubes: int):
-    text = FINGER.read_text().replace("count: 7", f"count: {tubes}")
-    design, _ = load_design_text(text, "coiled-finger.yaml")
-    chain, _, _, _ = network_chain(design, 20e3, self_weight=True)
-    return chain, _loading("cantilever", -0.5 * math.pi, -0.5 * math.pi)
 
 
 def _recorded(monkeypatch, chain, loading, fold_test: bool):

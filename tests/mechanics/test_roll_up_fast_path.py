@@ -72,18 +72,37 @@ def test_the_fast_path_agrees_with_the_slsqp_path(previous, turn):
     assert fast.energy == pytest.approx(slsqp.energy, rel=1e-12)
 
 
-def test_solve_rolled_takes_the_fast_path_in_a_sweep(previous, monkeypatch):
-    calls = {"slsqp": 0}
-    roll = self_contact._roll
+def _counted(monkeypatch, module, name: str) -> dict[str, int]:
+    """``module.name`` replaced by a wrapper that counts its calls (in ``["n"]``)."""
+    calls = {"n": 0}
+    original = getattr(module, name)
 
     def counting(*args, **kwargs):
-        calls["slsqp"] += 1
-        return roll(*args, **kwargs)
+        calls["n"] += 1
+        return original(*args, **kwargs)
 
-    monkeypatch.setattr(self_contact, "_roll", counting)
+    monkeypatch.setattr(module, name, counting)
+    return calls
+
+
+def four_tube_grab_release(pressures):
+    """The grab-release design cut to 4 tubes, and its prediction at ``pressures`` (Pa)."""
+    from pathlib import Path
+
+    from tubenet_cli.design import load_design
+    from tubenet_cli.network.predict import predict_network
+
+    design = load_design(Path(__file__).resolve().parents[2] / "designs" / "grab-release.yaml")
+    tubes = design.network.tubes[:4]
+    design = dataclasses.replace(design, network=dataclasses.replace(design.network, tubes=tubes))
+    return design, predict_network(design, list(pressures))
+
+
+def test_solve_rolled_takes_the_fast_path_in_a_sweep(previous, monkeypatch):
+    calls = _counted(monkeypatch, self_contact, "_roll")
     chords, springs, radii = _chain(-0.8005)  # a step below FAST_STEP
     rolled = solve_rolled(chords, springs, radii, previous=previous)
-    assert calls["slsqp"] == 0
+    assert calls["n"] == 0
     _balanced(chords, springs, radii, rolled)
 
 
@@ -127,24 +146,10 @@ def test_where_the_active_set_changes_the_fallback_is_taken(monkeypatch):
     before = solve_rolled(chords, springs_a, radii)
     chords, springs_b, radii = _chain(b)
     assert _continued(chords, springs_b, radii, NONE, before) is None  # refused
-    calls = {"slsqp": 0}
-    roll = self_contact._roll
-
-    def counting(*args, **kwargs):
-        calls["slsqp"] += 1
-        return roll(*args, **kwargs)
-
-    monkeypatch.setattr(self_contact, "_roll", counting)
-    tried = {"fast": 0}
-    continued = self_contact._continued
-
-    def trying(*args):
-        tried["fast"] += 1
-        return continued(*args)
-
-    monkeypatch.setattr(self_contact, "_continued", trying)
+    calls = _counted(monkeypatch, self_contact, "_roll")
+    tried = _counted(monkeypatch, self_contact, "_continued")
     rolled = solve_rolled(chords, springs_b, radii, previous=before)
-    assert tried["fast"] == 1 and calls["slsqp"] >= 1  # tried, refused, fell back
+    assert tried["n"] == 1 and calls["n"] >= 1  # tried, refused, fell back
     assert set(rolled.witnesses) == sets[b]
     _balanced(chords, springs_b, radii, rolled)
 
@@ -152,15 +157,7 @@ def test_where_the_active_set_changes_the_fallback_is_taken(monkeypatch):
 @pytest.fixture(scope="module")
 def sweep():
     """The 4-tube grab-release network over a fine sweep where it is rolled (issue 24's row)."""
-    from pathlib import Path
-
-    from tubenet_cli.design import load_design
-    from tubenet_cli.network.predict import predict_network
-
-    design = load_design(Path(__file__).resolve().parents[2] / "designs" / "grab-release.yaml")
-    tubes = design.network.tubes[:4]
-    design = dataclasses.replace(design, network=dataclasses.replace(design.network, tubes=tubes))
-    return design, predict_network(design, list(np.geomspace(60e3, 61.5e3, 24)))
+    return four_tube_grab_release(np.geomspace(60e3, 61.5e3, 24))
 
 
 def test_a_rolled_sweep_takes_the_fast_path_and_agrees_with_slsqp(sweep, monkeypatch):

@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from tests.physics.test_contact_pair import _relative
 from tubenet_cli.physics.api import cross_section
 from tubenet_cli.physics.contact.pair import PairKey
 from tubenet_cli.physics.contact.sites_balance import sites_balance
@@ -53,15 +54,6 @@ def test_a_symmetric_neighbour_is_its_own_flip():
         else:
             assert opp.value("length") == pytest.approx(same.value("length"), abs=1e-6)
     assert same.layout.sites[0].arc
-
-
-def _relative(half) -> tuple[float, float, float]:
-    scale = half["scale"]
-    return (
-        float(np.max(np.abs(half["rods"]))) / scale,
-        float(np.max(np.abs(half["centre_cut"]))) / scale,
-        half["t_sum"] / scale,
-    )
 
 
 @pytest.fixture(scope="module", params=OPPOSITE, ids=lambda k: f"rA{k.ratio_a}-rB{k.ratio_b}")
