@@ -22,7 +22,14 @@ from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["segment_pairs", "pair_gaps", "witnesses", "witness_gaps", "witness_gap_values"]
+__all__ = [
+    "segment_pairs",
+    "pair_gaps",
+    "witnesses",
+    "witness_gaps",
+    "witness_gap_values",
+    "WitnessRows",
+]
 
 
 def segment_pairs(n: int) -> np.ndarray:
@@ -108,3 +115,61 @@ def witness_gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray):
     jac = np.where(m[:, None] > seams[None, :], moment(point), 0.0)
     jac -= np.where(j[:, None] >= seams[None, :], moment(q), 0.0)
     return dist - radii[o] - radii[j], jac, q
+
+
+class WitnessRows:
+    """The witnesses ``rows`` of one chain's capsules ``radii``, made ready for many
+    evaluations: :func:`witness_gap_values` and :func:`witness_gaps` (gaps and Jacobian)
+    with the same arithmetic, so the same bits, but their index arrays, radii and masks
+    made once, the seam, start and end points taken in one indexing, and the nearest
+    points of a chain shared by its gaps and its Jacobian (``nearest``).
+
+    A roll-up step evaluates the same rows a few dozen times (SLSQP's iterates, Newton's
+    difference quotients); each evaluation is a few dozen small numpy calls, whose cost is
+    the call, not the arithmetic (``tests/mechanics/test_slsqp_direct.py``: every array
+    equals the functions' to the bit).
+    """
+
+    def __init__(self, rows: np.ndarray, radii: np.ndarray) -> None:
+        rows = np.asarray(rows)
+        m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
+        self.size = len(rows)
+        self._take = np.concatenate([m, j, j + 1])  # seam points, chord starts, chord ends
+        self._r_o, self._r_j = radii[o], radii[j]  # subtracted one after the other, as there
+        seams = np.arange(1, len(radii))  # the interior seams: one column each
+        self._beyond_m = m[:, None] > seams[None, :]
+        self._beyond_j = j[:, None] >= seams[None, :]
+
+    def nearest(self, vertices: np.ndarray):
+        """(seam points r_m, nearest points q, r_m - q, |r_m - q|): ``_nearest``'s arrays."""
+        w = self.size
+        taken = vertices[self._take]
+        point, start = taken[:w], taken[w : 2 * w]
+        d = taken[2 * w :] - start
+        along, square = (point - start) * d, d * d
+        s = ((along[:, 0] + along[:, 1]) / (square[:, 0] + square[:, 1])).clip(0.0, 1.0)
+        q = start + s[:, None] * d
+        gap_vec = point - q
+        g2 = gap_vec * gap_vec
+        return point, q, gap_vec, np.sqrt(g2[:, 0] + g2[:, 1])
+
+    def values(self, vertices: np.ndarray, near=None) -> np.ndarray:
+        """:func:`witness_gap_values` (``near``: this chain's :meth:`nearest`, if made)."""
+        dist = (self.nearest(vertices) if near is None else near)[3]
+        result: np.ndarray = dist - self._r_o - self._r_j
+        return result
+
+    def jacobian(self, vertices: np.ndarray, near=None) -> np.ndarray:
+        """d gaps / d turns (w, n - 1) of :func:`witness_gaps` (``near`` as in :meth:`values`)."""
+        point, q, gap_vec, dist = self.nearest(vertices) if near is None else near
+        n = gap_vec / np.maximum(dist, 1e-300)[:, None]
+        at = vertices[1:-1][None, :, :]
+        n_x, n_y = n[:, None, 0], n[:, None, 1]
+
+        def moment(x):  # (x - r_k) x n, per witness and seam
+            arm = x[:, None, :] - at
+            return arm[..., 0] * n_y - arm[..., 1] * n_x
+
+        jac = np.where(self._beyond_m, moment(point), 0.0)
+        jac -= np.where(self._beyond_j, moment(q), 0.0)
+        return jac

@@ -32,7 +32,13 @@ from functools import lru_cache
 
 import numpy as np
 
-from tubenet_cli.mechanics.capsules import pair_gaps, witness_gap_values, witness_gaps, witnesses
+from tubenet_cli.mechanics.capsules import (
+    WitnessRows,
+    pair_gaps,
+    witness_gap_values,
+    witness_gaps,
+    witnesses,
+)
 from tubenet_cli.mechanics.kkt_newton import solve_active_set
 from tubenet_cli.mechanics.slsqp import minimize_slsqp
 from tubenet_cli.mechanics.springs import SeamSprings
@@ -86,13 +92,13 @@ def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
     n = len(chords)  # written into arrays made once: the same sums and products, in order
     theta = np.empty(n)
     theta[0] = 0.0
-    np.cumsum(turns, out=theta[1:])
+    np.add.accumulate(turns, out=theta[1:])  # np.cumsum's loop, without its wrapper
     steps = np.empty((n, 2))
     np.multiply(chords, np.cos(theta), out=steps[:, 0])
     np.multiply(chords, np.sin(theta), out=steps[:, 1])
     out = np.empty((n + 1, 2))
     out[0] = 0.0
-    np.cumsum(steps, axis=0, out=out[1:])
+    np.add.accumulate(steps, axis=0, out=out[1:])
     return out
 
 
@@ -118,36 +124,72 @@ def _active_gaps(vertices: np.ndarray, radii: np.ndarray, active) -> tuple[np.nd
     return gaps, jac
 
 
+class _StepFunctions:
+    """The energy, moments, gaps and gap Jacobian of one SLSQP step (``_solve_step``),
+    scaled by k_ref and a_ref: ``SeamSprings.energy``/``moment`` and
+    ``capsules.witness_gap_values``/``witness_gaps`` with the same arithmetic (the same
+    bits), the constants of the step made once and what an iterate's values and
+    derivatives share (seam positions, nearest points, turns less rest) made once per
+    iterate: SLSQP asks for the derivatives where it last asked for the values.
+    """
+
+    def __init__(self, chords, springs: SeamSprings, radii, rows, k_ref, a_ref) -> None:
+        self.chords, self.springs, self.k_ref, self.a_ref = chords, springs, k_ref, a_ref
+        self.rows = WitnessRows(rows, radii)
+        self._half_k = 0.5 * springs.k_contact  # 0.5 * k_c * (tau - tau0) ** 2, in that order
+        self._piecewise = bool(np.any(springs.sign != 0))
+        self._key: bytes | None = None
+
+    def _at(self, t: np.ndarray) -> None:
+        key = t.tobytes()
+        if key == self._key:
+            return
+        self._key = key
+        self._vertices = vertices_of(self.chords, t)
+        self._near = None
+        springs = self.springs
+        self._diff = t - springs.rest
+        past = False
+        if self._piecewise:  # SeamSprings._opening: is any seam past its opening turn?
+            past = bool(((springs.sign != 0) & (springs.sign * self._diff > springs.opening)).any())
+        self._past = past
+
+    def _nearest(self):
+        if self._near is None:
+            self._near = self.rows.nearest(self._vertices)
+        return self._near
+
+    def energy(self, t: np.ndarray) -> float:
+        self._at(t)
+        if self._past:
+            return self.springs.energy(t) / self.k_ref
+        return float(np.add.reduce(self._half_k * (self._diff * self._diff))) / self.k_ref
+
+    def moment(self, t: np.ndarray) -> np.ndarray:
+        self._at(t)
+        if self._past:
+            return self.springs.moment(t) / self.k_ref
+        moment: np.ndarray = self.springs.k_contact * self._diff / self.k_ref
+        return moment
+
+    def gaps(self, t: np.ndarray) -> np.ndarray:
+        self._at(t)
+        return self.rows.values(self._vertices, self._nearest()) / self.a_ref
+
+    def jacobian(self, t: np.ndarray) -> np.ndarray:
+        self._at(t)
+        return self.rows.jacobian(self._vertices, self._nearest()) / self.a_ref
+
+
 def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits):
     """SLSQP from ``start`` with the given springs (energy scaled by k_ref, gaps by a_ref),
     constrained by the witnesses ``rows``."""
-
-    last: list = [None, None]  # the turns of the last gaps and their seams
-
-    def seams(t):  # SLSQP asks for the derivatives where it asked for the values
-        key = t.tobytes()
-        if key != last[0]:
-            last[:] = key, vertices_of(chords, t)
-        return last[1]
-
-    def gaps(t):  # the values alone: SLSQP asks for the derivatives at fewer points
-        return witness_gap_values(seams(t), radii, rows) / a_ref
-
-    def jac(t):
-        return witness_gaps(seams(t), radii, rows)[1] / a_ref
-
+    step = _StepFunctions(chords, springs, radii, rows, k_ref, a_ref)
     bounds: list[tuple[float | None, float | None]] = [
         (None, None) if np.isnan(x) else ((x, None) if x < 0 else (None, x)) for x in limits
     ]
     return minimize_slsqp(  # scipy's SLSQP loop without its wrappers: the same bits
-        lambda t: springs.energy(t) / k_ref,
-        lambda t: springs.moment(t) / k_ref,
-        gaps,
-        jac,
-        start,
-        bounds,
-        ftol=1e-14,
-        maxiter=500,
+        step.energy, step.moment, step.gaps, step.jacobian, start, bounds, ftol=1e-14, maxiter=500
     )
 
 
@@ -164,27 +206,39 @@ def _gaps(chords, radii, turns, rows):
     return witness_gap_values(vertices_of(chords, turns), radii, rows)
 
 
-def _kkt(chords, springs, radii, turns, active, forces, fixed, nus, limits):
-    """Equilibrium residuals: moments, closed gaps, turns held at their closing limit."""
-    gaps, jac = _active_gaps(vertices_of(chords, turns), radii, active)
-    sigma = -np.sign(limits[fixed])
-    moment = springs.moment(turns) - jac.T @ forces
-    moment[fixed] -= sigma * nus
-    return np.concatenate([moment, gaps, sigma * (turns[fixed] - limits[fixed])])
+def _spring_moments(springs: SeamSprings):
+    """``springs.moment``, its first branch written out when no seam can open (linear
+    springs: what ``SeamSprings.moment`` returns then, the same product)."""
+    if np.any(springs.sign != 0):
+        return springs.moment
+    k, rest = springs.k_contact, springs.rest
+    return lambda turns: k * (turns - rest)
 
 
 def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a_ref):
-    """Newton on the KKT equations of one active set; (turns, forces, nus) or None."""
+    """Newton on the KKT equations of one active set; (turns, forces, nus) or None.
+
+    The equilibrium residuals: moments, closed gaps, turns held at their closing limit;
+    their Jacobian in the turns by differences, in the forces and moments exact (the gap
+    Jacobian of the residual's own evaluation at z).
+    """
     z = np.concatenate([turns, forces, nus])
     nt, nf, k_ref = turns.size, forces.size, float(np.max(np.abs(springs.k_contact)))
+    rows = WitnessRows(_rows(tuple(float(r) for r in radii))[active], radii)
+    sigma, held = -np.sign(limits[fixed]), limits[fixed]
+    moments = _spring_moments(springs)
 
-    def residual(z):
-        return _kkt(
-            chords, springs, radii, z[:nt], active, z[nt : nt + nf], fixed, z[nt + nf :], limits
-        )
+    def residual(z):  # (residuals, d gaps / d turns) at z
+        t = z[:nt]
+        vertices = vertices_of(chords, t)
+        near = rows.nearest(vertices)
+        gaps, jac = rows.values(vertices, near), rows.jacobian(vertices, near)
+        moment = moments(t) - jac.T @ z[nt : nt + nf]
+        moment[fixed] -= sigma * z[nt + nf :]
+        return np.concatenate([moment, gaps, sigma * (t[fixed] - held)]), jac
 
     for _ in range(30):
-        f = residual(z)
+        f, jac = residual(z)
         if np.max(np.abs(f[:nt])) < 1e-13 * k_ref and np.max(np.abs(f[nt:]), initial=0.0) < (
             1e-13 * a_ref
         ):
@@ -194,8 +248,8 @@ def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a
             h = 1e-7 * max(1.0, abs(z[col]))
             dz = z.copy()
             dz[col] += h
-            jac_f[:, col] = (residual(dz) - f) / h
-        jac_f[:nt, nt : nt + nf] = -_active_gaps(vertices_of(chords, z[:nt]), radii, active)[1].T
+            jac_f[:, col] = (residual(dz)[0] - f) / h
+        jac_f[:nt, nt : nt + nf] = -jac.T
         jac_f[fixed, nt + nf + np.arange(fixed.size)] = np.sign(limits[fixed])
         z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
     return None

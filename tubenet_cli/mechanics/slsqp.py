@@ -56,7 +56,8 @@ def minimize_slsqp(
     maxiter}).x``, the same bits.
 
     ``bounds`` has one (lower, upper) per variable, None where there is none, and no
-    variable fixed (lower == upper: ``minimize`` would take it out of the problem).
+    variable fixed (lower == upper: ``minimize`` would take it out of the problem). The
+    functions get the iterate itself, not a copy: they must neither change nor keep it.
     """
     slsqp = _routine()
     if slsqp is None:
@@ -107,8 +108,8 @@ def minimize_slsqp(
     if m == 0:  # no inequality constraints: scipy tops up the workspace
         size += 2 * n * (n + 1)
     buffer = np.zeros(max(size, 1), dtype=np.float64)
-    fx = _scalar(fun(np.copy(x)))
-    g = np.atleast_1d(grad(np.copy(x)))
+    fx = _scalar(fun(x))
+    g = np.atleast_1d(grad(x))
     mult = np.zeros([max(1, m + 2 * n + 2)], dtype=np.float64)
     c = np.zeros([max(1, m), n], dtype=np.float64, order="F")
     d = np.zeros([max(1, m)], dtype=np.float64)
@@ -119,11 +120,11 @@ def minimize_slsqp(
         slsqp(state, fx, g, c, d, x, mult, xl, xu, buffer, indices)
         mode = state["mode"]
         if mode == 1:  # the objective and the constraints at the new x
-            fx = _scalar(fun(np.copy(x)))
+            fx = _scalar(fun(x))
             if m:
                 d[:m] = np.atleast_1d(gaps(x)).ravel()
         if mode == -1:  # their derivatives
-            g = np.atleast_1d(grad(np.copy(x)))
+            g = np.atleast_1d(grad(x))
             if m:
                 c[:m, :] = np.atleast_2d(gaps_jac(x))
         if abs(mode) != 1:
