@@ -44,40 +44,67 @@ def _segment_pairs(n: int) -> np.ndarray:
     return pairs
 
 
+@lru_cache(maxsize=16)
+def _pair_ends(n: int) -> np.ndarray:
+    """The seams at both ends of both chords of every pair: i, i + 1, j, j + 1 (one take)."""
+    pairs = _segment_pairs(n)
+    i, j = pairs[:, 0], pairs[:, 1]
+    ends = np.concatenate([i, i + 1, j, j + 1])
+    ends.setflags(write=False)
+    return ends
+
+
 def _closest(p1, q1, p2, q2):
-    """Closest points of segments p1-q1 and p2-q2 (rows), vectorised (Ericson, 5.1.9)."""
+    """Closest points of segments p1-q1 and p2-q2 (rows), vectorised (Ericson, 5.1.9).
+
+    The sums of two columns are ``np.add.reduce`` (what ``np.sum`` calls), the clips the
+    arrays' own ``clip`` (what ``np.clip`` calls): the same bits without the wrappers.
+    """
     d1, d2, r = q1 - p1, q2 - p2, p1 - p2
-    a, e = np.sum(d1 * d1, 1), np.sum(d2 * d2, 1)
-    b, c, f = np.sum(d1 * d2, 1), np.sum(d1 * r, 1), np.sum(d2 * r, 1)
+    add = np.add.reduce
+    a, e = add(d1 * d1, 1), add(d2 * d2, 1)
+    b, c, f = add(d1 * d2, 1), add(d1 * r, 1), add(d2 * r, 1)
     denom = a * e - b * b
     ok = denom > 1e-14 * a * e
-    s = np.where(ok, np.clip((b * f - c * e) / np.where(ok, denom, 1.0), 0.0, 1.0), 0.0)
+    s = np.where(ok, ((b * f - c * e) / np.where(ok, denom, 1.0)).clip(0.0, 1.0), 0.0)
     t = (b * s + f) / e
     low, high = t < 0.0, t > 1.0
-    s = np.where(low, np.clip(-c / a, 0.0, 1.0), np.where(high, np.clip((b - c) / a, 0.0, 1.0), s))
-    t = np.clip(t, 0.0, 1.0)
+    s = np.where(low, (-c / a).clip(0.0, 1.0), np.where(high, ((b - c) / a).clip(0.0, 1.0), s))
+    t = t.clip(0.0, 1.0)
     return p1 + s[:, None] * d1, p2 + t[:, None] * d2
 
 
 def pair_gaps(vertices: np.ndarray, radii: np.ndarray):
     """Chord-to-chord gaps of all non-neighbouring pairs, m: (pairs, gaps, p_i, p_j)."""
-    pairs = _segment_pairs(len(vertices) - 1)  # read only
-    i, j = pairs[:, 0], pairs[:, 1]
-    p_i, p_j = _closest(vertices[i], vertices[i + 1], vertices[j], vertices[j + 1])
-    gaps = np.linalg.norm(p_j - p_i, axis=1) - radii[i] - radii[j]
+    n = len(vertices) - 1
+    pairs = _segment_pairs(n)  # read only
+    k = len(pairs)
+    ends = vertices[_pair_ends(n)]  # vertices[i], vertices[i + 1], vertices[j], vertices[j + 1]
+    p_i, p_j = _closest(ends[:k], ends[k : 2 * k], ends[2 * k : 3 * k], ends[3 * k :])
+    diff = p_j - p_i  # np.linalg.norm(diff, axis=1): the root of the rows' sums of squares
+    gaps = np.sqrt(np.add.reduce(diff * diff, 1)) - radii[pairs[:, 0]] - radii[pairs[:, 1]]
     return pairs, gaps, p_i, p_j
 
 
 def witnesses(radii: np.ndarray) -> np.ndarray:
-    """Rows (seam m, chord j, tube o at the seam) of every witness (module docstring)."""
+    """Rows (seam m, chord j, tube o at the seam) of every witness (module docstring).
+
+    Seam m lies between tubes m - 1 and m; o is whichever of them is at least two tubes
+    from chord j, the one of larger radius where both are (the lower index on a tie).
+    """
+    radii = np.asarray(radii)
     n = len(radii)
-    rows = []
-    for m in range(n + 1):
-        for j in range(n):
-            owners = [o for o in (m - 1, m) if 0 <= o < n and abs(o - j) >= 2]
-            if owners:
-                rows.append((m, j, max(owners, key=lambda o: (radii[o], -o))))
-    return np.array(rows, dtype=int).reshape(-1, 3)
+    m = np.repeat(np.arange(n + 1), n)  # every (m, j), m-major: the rows' order
+    j = np.tile(np.arange(n), n + 1)
+    below = (m >= 1) & (np.abs(m - 1 - j) >= 2)  # tube m - 1 qualifies
+    above = (m < n) & (np.abs(m - j) >= 2)  # tube m qualifies
+    if n:
+        larger = radii[np.minimum(m, n - 1)] > radii[np.maximum(m - 1, 0)]
+    else:
+        larger = np.zeros(0, dtype=bool)
+    o = np.where(below & above, np.where(larger, m, m - 1), np.where(below, m - 1, m))
+    keep = below | above
+    return np.column_stack([m[keep], j[keep], o[keep]]).astype(int).reshape(-1, 3)
 
 
 def _nearest(vertices: np.ndarray, rows: np.ndarray):
@@ -126,19 +153,19 @@ class WitnessRows:
 
     A roll-up step evaluates the same rows a few dozen times (SLSQP's iterates, Newton's
     difference quotients); each evaluation is a few dozen small numpy calls, whose cost is
-    the call, not the arithmetic (``tests/mechanics/test_slsqp_direct.py``: every array
-    equals the functions' to the bit).
+    the call, not the arithmetic (``tests/mechanics/test_roll_step_functions.py``: every
+    array equals the functions' to the bit).
     """
 
     def __init__(self, rows: np.ndarray, radii: np.ndarray) -> None:
-        rows = np.asarray(rows)
+        self.rows = rows = np.asarray(rows)
         m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
         self.size = len(rows)
         self._take = np.concatenate([m, j, j + 1])  # seam points, chord starts, chord ends
         self._r_o, self._r_j = radii[o], radii[j]  # subtracted one after the other, as there
         seams = np.arange(1, len(radii))  # the interior seams: one column each
-        self._beyond_m = m[:, None] > seams[None, :]
-        self._beyond_j = j[:, None] >= seams[None, :]
+        self._before_m = ~(m[:, None] > seams[None, :])  # where the seam's arm is 0
+        self._before_j = ~(j[:, None] >= seams[None, :])  # where the nearest point's is
 
     def nearest(self, vertices: np.ndarray):
         """(seam points r_m, nearest points q, r_m - q, |r_m - q|): ``_nearest``'s arrays."""
@@ -163,13 +190,21 @@ class WitnessRows:
         """d gaps / d turns (w, n - 1) of :func:`witness_gaps` (``near`` as in :meth:`values`)."""
         point, q, gap_vec, dist = self.nearest(vertices) if near is None else near
         n = gap_vec / np.maximum(dist, 1e-300)[:, None]
-        at = vertices[1:-1][None, :, :]
-        n_x, n_y = n[:, None, 0], n[:, None, 1]
-
-        def moment(x):  # (x - r_k) x n, per witness and seam
-            arm = x[:, None, :] - at
-            return arm[..., 0] * n_y - arm[..., 1] * n_x
-
-        jac = np.where(self._beyond_m, moment(point), 0.0)
-        jac -= np.where(self._beyond_j, moment(q), 0.0)
+        n_x, n_y = n[:, 0:1], n[:, 1:2]
+        at_x, at_y = vertices[1:-1, 0], vertices[1:-1, 1]
+        # (x - r_k) x n per witness and seam, for x the seam point and the nearest point:
+        # witness_gaps' products and differences on (w, n - 1) arrays, in place
+        jac = np.subtract(point[:, 0:1], at_x)
+        jac *= n_y
+        other = np.subtract(point[:, 1:2], at_y)
+        other *= n_x
+        jac -= other
+        from_q = np.subtract(q[:, 0:1], at_x)
+        from_q *= n_y
+        np.subtract(q[:, 1:2], at_y, out=other)
+        other *= n_x
+        from_q -= other
+        np.copyto(jac, 0.0, where=self._before_m)  # np.where(m > k, ..., 0.0)
+        np.copyto(from_q, 0.0, where=self._before_j)  # np.where(j >= k, ..., 0.0)
+        jac -= from_q
         return jac

@@ -35,7 +35,6 @@ import numpy as np
 from tubenet_cli.mechanics.capsules import (
     WitnessRows,
     pair_gaps,
-    witness_gap_values,
     witness_gaps,
     witnesses,
 )
@@ -107,20 +106,31 @@ def _rows(radii: tuple[float, ...]) -> np.ndarray:
     return witnesses(np.asarray(radii))
 
 
+@lru_cache(maxsize=32)
+def _every(radii: tuple[float, ...]) -> WitnessRows:
+    """Every witness of the capsules ``radii`` (``_rows``), ready for evaluations."""
+    return WitnessRows(_rows(radii), np.asarray(radii))
+
+
+def _key(radii: np.ndarray) -> tuple[float, ...]:
+    return tuple(float(r) for r in radii)
+
+
 def _gap_jacobian(vertices: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(gaps, d gaps / d turns) of all witnesses, ``capsules.witness_gaps``."""
-    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii)))
-    return gaps, jac
+    every = _every(_key(radii))
+    near = every.nearest(vertices)
+    return every.values(vertices, near), every.jacobian(vertices, near)
 
 
 def _all_gaps(vertices: np.ndarray, radii: np.ndarray) -> np.ndarray:
     """The gaps of :func:`_gap_jacobian` alone (``capsules.witness_gap_values``: the same bits)."""
-    return witness_gap_values(vertices, radii, _rows(tuple(float(r) for r in radii)))
+    return _every(_key(radii)).values(vertices)
 
 
 def _active_gaps(vertices: np.ndarray, radii: np.ndarray, active) -> tuple[np.ndarray, np.ndarray]:
     """``_gap_jacobian``'s rows ``active`` (the same bits: every row is computed on its own)."""
-    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii))[active])
+    gaps, jac, _ = witness_gaps(vertices, radii, _rows(_key(radii))[active])
     return gaps, jac
 
 
@@ -193,17 +203,15 @@ def _solve_step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, 
     )
 
 
-def _step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, rows, limits):
-    """One continuation step with the witnesses within NEAR chords, all of them if one closes."""
-    near = rows[_gaps(chords, radii, start, rows) < NEAR * a_ref]
+def _step(chords, springs: SeamSprings, radii, start, k_ref, a_ref, every: WitnessRows, limits):
+    """One continuation step with the witnesses within NEAR chords, all of them if one closes
+    (``every``: all the witnesses)."""
+    rows = every.rows
+    near = rows[every.values(vertices_of(chords, start)) < NEAR * a_ref]
     turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, near, limits)
-    if _gaps(chords, radii, turns, rows).min() < -ACTIVE_GAP * a_ref:
+    if every.values(vertices_of(chords, turns)).min() < -ACTIVE_GAP * a_ref:
         turns = _solve_step(chords, springs, radii, start, k_ref, a_ref, rows, limits)
     return turns
-
-
-def _gaps(chords, radii, turns, rows):
-    return witness_gap_values(vertices_of(chords, turns), radii, rows)
 
 
 def _spring_moments(springs: SeamSprings):
@@ -224,7 +232,7 @@ def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a
     """
     z = np.concatenate([turns, forces, nus])
     nt, nf, k_ref = turns.size, forces.size, float(np.max(np.abs(springs.k_contact)))
-    rows = WitnessRows(_rows(tuple(float(r) for r in radii))[active], radii)
+    rows = WitnessRows(_rows(_key(radii))[active], radii)
     sigma, held = -np.sign(limits[fixed]), limits[fixed]
     moments = _spring_moments(springs)
 
@@ -322,7 +330,8 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
     rest = springs.rest
     a_ref = float(np.mean(chords))
     k_ref = float(np.mean(springs.k_contact))
-    rows = _rows(tuple(float(r) for r in radii))
+    every = _every(_key(radii))
+    rows = every.rows
     if start is None:
         bias = 0.15 if inside == "last" else -0.15
         turns = _start(chords, rest, radii, bias, a_ref)
@@ -333,7 +342,7 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
     for t in np.linspace(0.0, 1.0, steps + 1)[1:]:
         moved = dataclasses.replace(springs, rest=start + t * (rest - start))
         turns = _step(
-            chords, moved if t < 1.0 else springs, radii, turns, k_ref, a_ref, rows, limits
+            chords, moved if t < 1.0 else springs, radii, turns, k_ref, a_ref, every, limits
         )
     turns, active, forces, fixed, nus = _polish(chords, springs, radii, turns, a_ref, limits)
     return _chain(chords, springs, turns, rows, (active, forces, fixed, nus), inside, limits)
