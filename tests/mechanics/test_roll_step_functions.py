@@ -22,6 +22,7 @@ from tubenet_cli.design import load_design
 from tubenet_cli.mechanics import self_contact
 from tubenet_cli.mechanics.capsules import (
     WitnessRows,
+    pair_gaps,
     witness_gap_values,
     witness_gaps,
     witnesses,
@@ -29,7 +30,13 @@ from tubenet_cli.mechanics.capsules import (
 from tubenet_cli.mechanics.chain_model import seam_springs
 from tubenet_cli.mechanics.neighbour_limits import closing_limits, state_sheets
 from tubenet_cli.mechanics.roll_up import capsule_radii
-from tubenet_cli.mechanics.self_contact import _StepFunctions, solve_rolled, vertices_of
+from tubenet_cli.mechanics.self_contact import (
+    _start,
+    _StepFunctions,
+    _vertices_batch,
+    solve_rolled,
+    vertices_of,
+)
 from tubenet_cli.mechanics.springs import SeamSprings
 from tubenet_cli.network.predict import predict_network
 
@@ -101,6 +108,88 @@ def test_step_functions_are_the_springs_and_gaps_scaled_to_the_bit():
                     step.jacobian(u), witness_gaps(vertices_of(chords, u), radii, rows)[1] / 0.9
                 )
     assert 0 < opened < 32  # both branches of the piecewise springs are exercised
+
+
+def _old_witnesses(radii):  # the loop witnesses() replaced
+    n = len(radii)
+    rows = []
+    for m in range(n + 1):
+        for j in range(n):
+            owners = [o for o in (m - 1, m) if 0 <= o < n and abs(o - j) >= 2]
+            if owners:
+                rows.append((m, j, max(owners, key=lambda o: (radii[o], -o))))
+    return np.array(rows, dtype=int).reshape(-1, 3)
+
+
+def test_witnesses_are_the_rows_of_the_loop_they_replace():
+    rng = np.random.default_rng(2)
+    for n in range(0, 15):
+        for trial in range(6):  # ties between neighbours (the lower index wins) half the time
+            radii = rng.choice([0.1, 0.2], n) if trial % 2 else rng.uniform(0.05, 0.2, n)
+            assert _same(witnesses(radii), _old_witnesses(radii))
+
+
+def _old_pair_gaps(vertices, radii):  # pair_gaps and its closest points as written before
+    n = len(vertices) - 1
+    pairs = np.array([(i, j) for i in range(n) for j in range(i + 2, n)], dtype=int).reshape(-1, 2)
+    i, j = pairs[:, 0], pairs[:, 1]
+    p1, q1, p2, q2 = vertices[i], vertices[i + 1], vertices[j], vertices[j + 1]
+    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
+    a, e = np.sum(d1 * d1, 1), np.sum(d2 * d2, 1)
+    b, c, f = np.sum(d1 * d2, 1), np.sum(d1 * r, 1), np.sum(d2 * r, 1)
+    denom = a * e - b * b
+    ok = denom > 1e-14 * a * e
+    s = np.where(ok, np.clip((b * f - c * e) / np.where(ok, denom, 1.0), 0.0, 1.0), 0.0)
+    t = (b * s + f) / e
+    low, high = t < 0.0, t > 1.0
+    s = np.where(low, np.clip(-c / a, 0.0, 1.0), np.where(high, np.clip((b - c) / a, 0.0, 1.0), s))
+    t = np.clip(t, 0.0, 1.0)
+    p_i, p_j = p1 + s[:, None] * d1, p2 + t[:, None] * d2
+    return pairs, np.linalg.norm(p_j - p_i, axis=1) - radii[i] - radii[j], p_i, p_j
+
+
+def test_batches_of_chains_get_the_bits_each_chain_gets_alone():
+    rng = np.random.default_rng(4)
+    chords, radii = rng.uniform(0.5, 1.5, N), rng.uniform(0.05, 0.2, N)
+    turns = rng.uniform(-1.2, -0.2, (9, N - 1))
+    turns[3] = 0.0  # a straight chain: parallel chords, the degenerate branch
+    batch = _vertices_batch(chords, turns)
+    every = WitnessRows(witnesses(radii), radii)
+    gaps, jac = every.values(batch), every.jacobian(batch)
+    pairs, pair, p_i, p_j = pair_gaps(batch, radii)
+    for k, row in enumerate(turns):
+        vertices = vertices_of(chords, row)
+        assert _same(batch[k], vertices)
+        assert _same(gaps[k], every.values(vertices)) and _same(jac[k], every.jacobian(vertices))
+        old = _old_pair_gaps(vertices, radii)
+        alone = pair_gaps(vertices, radii)
+        for a, b, c in zip(old, alone, (pairs, pair[k], p_i[k], p_j[k]), strict=True):
+            assert _same(a, b) and _same(b, c)
+    assert pair.min() < 0 < pair.max()  # overlapping and apart pairs both compared
+
+
+def _old_start(chords, rest, radii, bias, a_ref):  # one scale at a time, as before
+    ramp = np.linspace(-1.0, 1.0, rest.size) * bias
+    for scale in np.linspace(1.0, 0.0, 101)[1:]:
+        turns = scale * rest * (1.0 + ramp)
+        if pair_gaps(vertices_of(chords, turns), radii)[1].min(initial=np.inf) > 1e-3 * a_ref:
+            return turns
+    return np.zeros_like(rest)
+
+
+# rest turns whose start is the first scale (0.99), one in the first batch of 16 (0.94),
+# in the third (0.64) and near the end (0.12)
+@pytest.mark.parametrize(
+    ("turn", "scale"), [(-0.3, 0.99), (-0.55, 0.94), (-0.8, 0.64), (-4.0, 0.12)]
+)
+def test_the_start_is_the_first_scale_apart_as_before(turn, scale):
+    chords, radii = np.linspace(0.8, 1.2, N), np.full(N, 0.12)
+    rest = np.full(N - 1, turn)
+    for bias in (0.15, -0.15):
+        found = _start(chords, rest, radii, bias, 1.0)
+        assert _same(found, _old_start(chords, rest, radii, bias, 1.0))
+        if bias > 0:
+            assert found[0] == pytest.approx(scale * turn * (1.0 - bias))
 
 
 # -- the step and the polish as they were written before ------------------------------

@@ -58,12 +58,13 @@ def _closest(p1, q1, p2, q2):
     """Closest points of segments p1-q1 and p2-q2 (rows), vectorised (Ericson, 5.1.9).
 
     The sums of two columns are ``np.add.reduce`` (what ``np.sum`` calls), the clips the
-    arrays' own ``clip`` (what ``np.clip`` calls): the same bits without the wrappers.
+    arrays' own ``clip`` (what ``np.clip`` calls): the same bits without the wrappers. The
+    rows may have batch axes in front: (..., k, 2).
     """
     d1, d2, r = q1 - p1, q2 - p2, p1 - p2
     add = np.add.reduce
-    a, e = add(d1 * d1, 1), add(d2 * d2, 1)
-    b, c, f = add(d1 * d2, 1), add(d1 * r, 1), add(d2 * r, 1)
+    a, e = add(d1 * d1, -1), add(d2 * d2, -1)
+    b, c, f = add(d1 * d2, -1), add(d1 * r, -1), add(d2 * r, -1)
     denom = a * e - b * b
     ok = denom > 1e-14 * a * e
     s = np.where(ok, ((b * f - c * e) / np.where(ok, denom, 1.0)).clip(0.0, 1.0), 0.0)
@@ -71,18 +72,28 @@ def _closest(p1, q1, p2, q2):
     low, high = t < 0.0, t > 1.0
     s = np.where(low, (-c / a).clip(0.0, 1.0), np.where(high, ((b - c) / a).clip(0.0, 1.0), s))
     t = t.clip(0.0, 1.0)
-    return p1 + s[:, None] * d1, p2 + t[:, None] * d2
+    return p1 + s[..., None] * d1, p2 + t[..., None] * d2
 
 
 def pair_gaps(vertices: np.ndarray, radii: np.ndarray):
-    """Chord-to-chord gaps of all non-neighbouring pairs, m: (pairs, gaps, p_i, p_j)."""
-    n = len(vertices) - 1
+    """Chord-to-chord gaps of all non-neighbouring pairs, m: (pairs, gaps, p_i, p_j).
+
+    ``vertices``: (n + 1, 2), or a batch (b, n + 1, 2) of chains (gaps (b, pairs), each
+    chain's the bits it would get alone).
+    """
+    vertices = np.asarray(vertices)
+    n = vertices.shape[-2] - 1
     pairs = _segment_pairs(n)  # read only
     k = len(pairs)
-    ends = vertices[_pair_ends(n)]  # vertices[i], vertices[i + 1], vertices[j], vertices[j + 1]
-    p_i, p_j = _closest(ends[:k], ends[k : 2 * k], ends[2 * k : 3 * k], ends[3 * k :])
+    ends = vertices[..., _pair_ends(n), :]  # at i, i + 1, j, j + 1
+    p_i, p_j = _closest(
+        ends[..., :k, :],
+        ends[..., k : 2 * k, :],
+        ends[..., 2 * k : 3 * k, :],
+        ends[..., 3 * k :, :],
+    )
     diff = p_j - p_i  # np.linalg.norm(diff, axis=1): the root of the rows' sums of squares
-    gaps = np.sqrt(np.add.reduce(diff * diff, 1)) - radii[pairs[:, 0]] - radii[pairs[:, 1]]
+    gaps = np.sqrt(np.add.reduce(diff * diff, -1)) - radii[pairs[:, 0]] - radii[pairs[:, 1]]
     return pairs, gaps, p_i, p_j
 
 
@@ -168,17 +179,21 @@ class WitnessRows:
         self._before_j = ~(j[:, None] >= seams[None, :])  # where the nearest point's is
 
     def nearest(self, vertices: np.ndarray):
-        """(seam points r_m, nearest points q, r_m - q, |r_m - q|): ``_nearest``'s arrays."""
+        """(seam points r_m, nearest points q, r_m - q, |r_m - q|): ``_nearest``'s arrays.
+
+        ``vertices``: (n + 1, 2), or a batch (b, n + 1, 2) of chains (then every array has
+        the batch axis first; each chain's entries are those it would get alone).
+        """
         w = self.size
-        taken = vertices[self._take]
-        point, start = taken[:w], taken[w : 2 * w]
-        d = taken[2 * w :] - start
+        taken = vertices[..., self._take, :]
+        point, start = taken[..., :w, :], taken[..., w : 2 * w, :]
+        d = taken[..., 2 * w :, :] - start
         along, square = (point - start) * d, d * d
-        s = ((along[:, 0] + along[:, 1]) / (square[:, 0] + square[:, 1])).clip(0.0, 1.0)
-        q = start + s[:, None] * d
+        s = ((along[..., 0] + along[..., 1]) / (square[..., 0] + square[..., 1])).clip(0.0, 1.0)
+        q = start + s[..., None] * d
         gap_vec = point - q
         g2 = gap_vec * gap_vec
-        return point, q, gap_vec, np.sqrt(g2[:, 0] + g2[:, 1])
+        return point, q, gap_vec, np.sqrt(g2[..., 0] + g2[..., 1])
 
     def values(self, vertices: np.ndarray, near=None) -> np.ndarray:
         """:func:`witness_gap_values` (``near``: this chain's :meth:`nearest`, if made)."""
@@ -187,21 +202,22 @@ class WitnessRows:
         return result
 
     def jacobian(self, vertices: np.ndarray, near=None) -> np.ndarray:
-        """d gaps / d turns (w, n - 1) of :func:`witness_gaps` (``near`` as in :meth:`values`)."""
+        """d gaps / d turns (w, n - 1) of :func:`witness_gaps` (``near`` as in :meth:`values`;
+        a batch of chains: (b, w, n - 1))."""
         point, q, gap_vec, dist = self.nearest(vertices) if near is None else near
-        n = gap_vec / np.maximum(dist, 1e-300)[:, None]
-        n_x, n_y = n[:, 0:1], n[:, 1:2]
-        at_x, at_y = vertices[1:-1, 0], vertices[1:-1, 1]
+        n = gap_vec / np.maximum(dist, 1e-300)[..., None]
+        n_x, n_y = n[..., 0:1], n[..., 1:2]
+        at_x, at_y = vertices[..., None, 1:-1, 0], vertices[..., None, 1:-1, 1]
         # (x - r_k) x n per witness and seam, for x the seam point and the nearest point:
         # witness_gaps' products and differences on (w, n - 1) arrays, in place
-        jac = np.subtract(point[:, 0:1], at_x)
+        jac = np.subtract(point[..., 0:1], at_x)
         jac *= n_y
-        other = np.subtract(point[:, 1:2], at_y)
+        other = np.subtract(point[..., 1:2], at_y)
         other *= n_x
         jac -= other
-        from_q = np.subtract(q[:, 0:1], at_x)
+        from_q = np.subtract(q[..., 0:1], at_x)
         from_q *= n_y
-        np.subtract(q[:, 1:2], at_y, out=other)
+        np.subtract(q[..., 1:2], at_y, out=other)
         other *= n_x
         from_q -= other
         np.copyto(jac, 0.0, where=self._before_m)  # np.where(m > k, ..., 0.0)

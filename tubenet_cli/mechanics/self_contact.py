@@ -223,12 +223,32 @@ def _spring_moments(springs: SeamSprings):
     return lambda turns: k * (turns - rest)
 
 
+def _vertices_batch(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
+    """(b, n + 1, 2): :func:`vertices_of` of every row of ``turns`` (b, n - 1), each row's
+    the same sums and products, in the same order, as it would get alone."""
+    b, n = turns.shape[0], len(chords)
+    theta = np.empty((b, n))
+    theta[:, 0] = 0.0
+    np.add.accumulate(turns, axis=1, out=theta[:, 1:])
+    steps = np.empty((b, n, 2))
+    np.multiply(chords, np.cos(theta), out=steps[..., 0])
+    np.multiply(chords, np.sin(theta), out=steps[..., 1])
+    out = np.empty((b, n + 1, 2))
+    out[:, 0] = 0.0
+    np.add.accumulate(steps, axis=1, out=out[:, 1:])
+    return out
+
+
 def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a_ref):
     """Newton on the KKT equations of one active set; (turns, forces, nus) or None.
 
     The equilibrium residuals: moments, closed gaps, turns held at their closing limit;
-    their Jacobian in the turns by differences, in the forces and moments exact (the gap
-    Jacobian of the residual's own evaluation at z).
+    their Jacobian in the turns by forward differences, in the forces and moments exact
+    (the gap Jacobian of the residual's own evaluation at z). The n_tau moved copies of z
+    are evaluated as one batch (``_vertices_batch``, ``WitnessRows`` on a batch; the
+    moments of the contact forces one chain at a time, as ``jac.T @ forces`` alone):
+    every difference quotient the bits of the one-by-one evaluation
+    (``tests/mechanics/test_roll_step_functions.py``).
     """
     z = np.concatenate([turns, forces, nus])
     nt, nf, k_ref = turns.size, forces.size, float(np.max(np.abs(springs.k_contact)))
@@ -245,18 +265,31 @@ def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a
         moment[fixed] -= sigma * z[nt + nf :]
         return np.concatenate([moment, gaps, sigma * (t[fixed] - held)]), jac
 
+    def residuals(batch):  # residual(z)[0] of every row of the batch
+        t = batch[:, :nt]
+        vertices = _vertices_batch(chords, t)
+        near = rows.nearest(vertices)
+        gaps, jac = rows.values(vertices, near), rows.jacobian(vertices, near)
+        contact = np.empty_like(t)
+        for k in range(batch.shape[0]):
+            contact[k] = jac[k].T @ batch[k, nt : nt + nf]
+        moment = moments(t) - contact
+        moment[:, fixed] -= sigma * batch[:, nt + nf :]
+        return np.concatenate([moment, gaps, sigma * (t[:, fixed] - held)], axis=1)
+
+    lanes = np.arange(nt)
     for _ in range(30):
         f, jac = residual(z)
         if np.max(np.abs(f[:nt])) < 1e-13 * k_ref and np.max(np.abs(f[nt:]), initial=0.0) < (
             1e-13 * a_ref
         ):
             return z[:nt], z[nt : nt + nf], z[nt + nf :]
+        # d/dturns by differences (turn c moved by h_c in row c), d/dforces and d/dnus exact
+        h = np.array([1e-7 * max(1.0, abs(z[col])) for col in range(nt)])
+        moved = np.repeat(z[None, :], nt, axis=0)
+        moved[lanes, lanes] += h
         jac_f = np.zeros((f.size, z.size))
-        for col in range(nt):  # d/dturns by differences, d/dforces and d/dnus exact
-            h = 1e-7 * max(1.0, abs(z[col]))
-            dz = z.copy()
-            dz[col] += h
-            jac_f[:, col] = (residual(dz)[0] - f) / h
+        jac_f[:, :nt] = ((residuals(moved) - f) / h[:, None]).T
         jac_f[:nt, nt : nt + nf] = -jac.T
         jac_f[fixed, nt + nf + np.arange(fixed.size)] = np.sign(limits[fixed])
         z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
@@ -314,12 +347,17 @@ def _reactions(n: int, fixed, nus, limits) -> np.ndarray:
 
 
 def _start(chords, rest, radii, bias, a_ref):
-    """Scaled, biased rest turns whose unconstrained chain touches nowhere."""
+    """Scaled, biased rest turns whose unconstrained chain touches nowhere: the first of the
+    scales 0.99, 0.98, ... 0.01 that is 1e-3 mean chords apart (tried 16 at a time, as a
+    batch: each chain's gaps the bits it gets alone), else no turns at all."""
     ramp = np.linspace(-1.0, 1.0, rest.size) * bias
-    for scale in np.linspace(1.0, 0.0, 101)[1:]:
-        turns = scale * rest * (1.0 + ramp)
-        if pair_gaps(vertices_of(chords, turns), radii)[1].min(initial=np.inf) > 1e-3 * a_ref:
-            return turns
+    scales = np.linspace(1.0, 0.0, 101)[1:]
+    for first in range(0, scales.size, 16):
+        turns = scales[first : first + 16, None] * rest * (1.0 + ramp)
+        gaps = pair_gaps(_vertices_batch(chords, turns), radii)[1]
+        apart = np.flatnonzero(gaps.min(axis=1, initial=np.inf) > 1e-3 * a_ref)
+        if apart.size:
+            return turns[apart[0]].copy()
     return np.zeros_like(rest)
 
 
