@@ -83,3 +83,20 @@ def test_si_to_display_divides_by_the_whole_number_of_a_small_factor():
     assert scaled(1.0, 180 / 3.141592653589793) == 180 / 3.141592653589793
     assert display(None, 1e3) is None and display(float("nan")) is None
     assert display(float("inf"), 1e-3) is None and display(2.5, 1e-3) == 0.0025
+
+
+def test_the_schemas_kept_quantities_are_the_parsed_ones_and_refusals_are_not_kept():
+    """``design.quantities`` keeps each kind's parsed strings (a goal's candidates share
+    them): a kept value is parse_quantity's, a refused string is refused every time."""
+    from pydantic import TypeAdapter, ValidationError
+
+    from tubenet_cli.design.quantities import Length
+
+    length = TypeAdapter(Length)
+    for text in ("15 mm", "0.5 in", "15 mm"):  # the second 15 mm: the kept value
+        assert length.validate_python(text) == parse_quantity(text, "length")
+    for _ in range(2):
+        with pytest.raises(ValidationError, match="unknown unit 'mmm'"):
+            length.validate_python("15 mmm")
+        with pytest.raises(ValidationError, match="bare number"):
+            length.validate_python(15)

@@ -70,7 +70,7 @@ def test_the_store_keeps_the_latest_designs_and_predicts_a_dropped_one_again(goa
     first = search.values([0.5] * 12, ())
     before = search.evaluate(first, False, {0: (0.0, 0.0, 0.0)})[1]
     for k in range(PREDICTIONS):
-        search.evaluate(search.values([0.2 + 0.01 * k] * 12, ()), False)
+        search.evaluate(search.values([0.2 + 0.005 * k] * 12, ()), False)  # none is 0.5
     assert len(search.predictions) == PREDICTIONS
     assert (False, *first) not in search.predictions
     again = search.evaluate(first, False, {0: (0.01, 0.0, 0.0)})[1]  # a new pose: predicted

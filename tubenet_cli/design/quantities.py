@@ -134,9 +134,23 @@ def standard_schema(node: Any) -> Any:
     return node
 
 
+_PARSED_MAX = 4096
+"""Quantity strings kept parsed per kind (a goal's search loads hundreds of candidates
+that share most of their strings: "250 mm", "1 mm", "40 kPa"...)."""
+
+
 def _quantity(kind: str) -> Any:
+    parsed: dict[str, float] = {}
+
     def parse(value: object) -> float:
-        return parse_quantity(value, kind)
+        if type(value) is not str:  # refused with parse_quantity's message, or parsed
+            return parse_quantity(value, kind)
+        found = parsed.get(value)
+        if found is None:  # a string parse_quantity refuses raises here, every time
+            found = parse_quantity(value, kind)
+            if len(parsed) < _PARSED_MAX:
+                parsed[value] = found
+        return found
 
     return Annotated[float, BeforeValidator(parse), WithJsonSchema(quantity_schema(kind))]
 

@@ -34,8 +34,10 @@ from tubenet_cli.network.predict import NetworkPrediction
 __all__ = ["GoalError", "Search", "is_width", "PENALTY", "GOOD_ENOUGH"]
 
 PENALTY = 1e3
-PREDICTIONS = 8
-"""Predictions kept by ``Search`` (the latest designs: a difference quotient's centre)."""
+PREDICTIONS = 32
+"""Predictions kept by ``Search`` (the latest designs: a difference quotient's centre, and
+the designs least squares comes back to a few evaluations later: 8 designs of the J-finger's
+search were predicted twice with 8 kept, none with 32)."""
 
 
 GOOD_ENOUGH = 0.5
