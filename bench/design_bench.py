@@ -7,7 +7,10 @@ command in a fresh process (start-up, search, contact check, validation,
 writing) with the package of this tree (``PYTHONPATH``, not whatever the
 venv's ``tubenet`` script would import); reported: the median and the runs of
 CPU time (the machine is shared, so CPU is the figure that does not depend on
-the other jobs) and of wall time. Run from the repository root:
+the other jobs) and of wall time. The tree's bytecode is compiled first (as pip
+compiles a wheel's, and ``issue24_bench.py`` does): where ``PYTHONDONTWRITEBYTECODE``
+is set, every run would otherwise compile tubenet's modules from source. Run from the
+repository root:
 ``.venv/bin/python bench/design_bench.py [--runs N] [--tree DIR] [GOAL ...]`` (goal
 stems; ``--tree``: time another worktree's package, e.g. main's, for a before/after).
 """
@@ -15,6 +18,7 @@ stems; ``--tree``: time another worktree's package, e.g. main's, for a before/af
 from __future__ import annotations
 
 import argparse
+import compileall
 import os
 import resource
 import statistics
@@ -58,6 +62,7 @@ def main() -> None:
     parser.add_argument("--tree", type=Path, default=ROOT)
     args = parser.parse_args()
     tree = args.tree.resolve()
+    compileall.compile_dir(str(tree / "tubenet_cli"), quiet=1)
     print(
         f"tubenet design ({tree}), {args.runs} whole-process runs each, "
         f"load {os.getloadavg()[0]:.2f}:"
