@@ -175,8 +175,8 @@ class WitnessRows:
         self._take = np.concatenate([m, j, j + 1])  # seam points, chord starts, chord ends
         self._r_o, self._r_j = radii[o], radii[j]  # subtracted one after the other, as there
         seams = np.arange(1, len(radii))  # the interior seams: one column each
-        self._before_m = ~(m[:, None] > seams[None, :])  # where the seam's arm is 0
-        self._before_j = ~(j[:, None] >= seams[None, :])  # where the nearest point's is
+        # where the seam point's arm is 0 (seam k not before m), then the nearest point's
+        self._before = np.concatenate([~(m[:, None] > seams), ~(j[:, None] >= seams)])
 
     def nearest(self, vertices: np.ndarray):
         """(seam points r_m, nearest points q, r_m - q, |r_m - q|): ``_nearest``'s arrays.
@@ -206,21 +206,16 @@ class WitnessRows:
         a batch of chains: (b, w, n - 1))."""
         point, q, gap_vec, dist = self.nearest(vertices) if near is None else near
         n = gap_vec / np.maximum(dist, 1e-300)[..., None]
-        n_x, n_y = n[..., 0:1], n[..., 1:2]
-        at_x, at_y = vertices[..., None, 1:-1, 0], vertices[..., None, 1:-1, 1]
-        # (x - r_k) x n per witness and seam, for x the seam point and the nearest point:
-        # witness_gaps' products and differences on (w, n - 1) arrays, in place
-        jac = np.subtract(point[..., 0:1], at_x)
-        jac *= n_y
-        other = np.subtract(point[..., 1:2], at_y)
-        other *= n_x
-        jac -= other
-        from_q = np.subtract(q[..., 0:1], at_x)
-        from_q *= n_y
-        np.subtract(q[..., 1:2], at_y, out=other)
-        other *= n_x
-        from_q -= other
-        np.copyto(jac, 0.0, where=self._before_m)  # np.where(m > k, ..., 0.0)
-        np.copyto(from_q, 0.0, where=self._before_j)  # np.where(j >= k, ..., 0.0)
-        jac -= from_q
+        # (x - r_k) x n per witness and seam, x the seam point (first w rows) and the
+        # nearest point (last w): witness_gaps' differences and products, on (2w, n - 1)
+        x = np.concatenate([point, q], axis=-2)
+        both = np.concatenate([n, n], axis=-2)
+        arms = np.subtract(x[..., 0:1], vertices[..., None, 1:-1, 0])
+        arms *= both[..., 1:2]
+        other = np.subtract(x[..., 1:2], vertices[..., None, 1:-1, 1])
+        other *= both[..., 0:1]
+        arms -= other
+        np.copyto(arms, 0.0, where=self._before)  # np.where(m > k, ...), np.where(j >= k, ...)
+        w = self.size
+        jac: np.ndarray = np.subtract(arms[..., :w, :], arms[..., w:, :])
         return jac
