@@ -202,7 +202,9 @@ class Search:
         self, combo: Sequence[Any], start: Sequence[float], contact: bool, tied: bool, nfev: int
     ) -> list[Any]:
         """Least squares over the continuous values (and the poses of profile targets)."""
-        from scipy.optimize import least_squares
+        from tubenet_cli.scipy_parts import optimize_module
+
+        least_squares = optimize_module("_lsq.least_squares").least_squares
 
         if not len(start):  # nothing continuous: no widths to tie either
             return self.values([], combo)

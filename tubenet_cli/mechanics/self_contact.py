@@ -309,8 +309,9 @@ def _polish(chords, springs, radii, turns, a_ref, limits):
     held = np.flatnonzero(np.abs(turns - limits) < 1e-9)
     sigma = -np.sign(limits[held])
     basis = np.hstack([jac[near].T, np.eye(turns.size)[:, held] * sigma])
-    from scipy.optimize import nnls
+    from tubenet_cli.scipy_parts import optimize_module
 
+    nnls = optimize_module("_nnls").nnls
     first = nnls(basis, springs.moment(turns))[0] if basis.size else np.zeros(0)
     start_f, start_n = first[: near.size], first[near.size :]
     active, forces = near[start_f > 0], start_f[start_f > 0]

@@ -27,8 +27,11 @@ __all__ = ["minimize_slsqp", "direct_available"]
 def _routine():
     try:
         import scipy
-        from scipy.optimize._slsqplib import slsqp
-    except ImportError:
+
+        from tubenet_cli.scipy_parts import optimize_module
+
+        slsqp = optimize_module("_slsqplib").slsqp  # without the rest of scipy.optimize
+    except (ImportError, AttributeError):
         return None
     major, minor = (int(x) for x in scipy.__version__.split(".")[:2])
     # the state-dict interface of 1.16 and 1.17, whose loop this copies; a newer scipy
