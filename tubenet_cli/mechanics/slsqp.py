@@ -112,27 +112,45 @@ def minimize_slsqp(
         size += 2 * n * (n + 1)
     buffer = np.zeros(max(size, 1), dtype=np.float64)
     fx = _scalar(fun(x))
-    g = np.atleast_1d(grad(x))
+    g = _gradient(grad(x))
     mult = np.zeros([max(1, m + 2 * n + 2)], dtype=np.float64)
     c = np.zeros([max(1, m), n], dtype=np.float64, order="F")
     d = np.zeros([max(1, m)], dtype=np.float64)
     if m:
-        c[:m, :] = np.atleast_2d(gaps_jac(x))
-        d[:m] = np.atleast_1d(gaps(x)).ravel()
+        c[:m, :] = _matrix(gaps_jac(x))
+        d[:m] = _vector(gaps(x))
     while True:
         slsqp(state, fx, g, c, d, x, mult, xl, xu, buffer, indices)
         mode = state["mode"]
         if mode == 1:  # the objective and the constraints at the new x
             fx = _scalar(fun(x))
             if m:
-                d[:m] = np.atleast_1d(gaps(x)).ravel()
+                d[:m] = _vector(gaps(x))
         if mode == -1:  # their derivatives
-            g = np.atleast_1d(grad(x))
+            g = _gradient(grad(x))
             if m:
-                c[:m, :] = np.atleast_2d(gaps_jac(x))
+                c[:m, :] = _matrix(gaps_jac(x))
         if abs(mode) != 1:
             return x
 
 
+# scipy's loop makes its inputs arrays of the right dimensions; for what self_contact
+# passes (a float, 1-D and 2-D float arrays) that is the object itself, taken at once
+
+
 def _scalar(fx):
+    if type(fx) is float:
+        return fx
     return fx if np.isscalar(fx) else np.asarray(fx).item()
+
+
+def _gradient(value):  # np.atleast_1d(value)
+    return value if type(value) is np.ndarray and value.ndim else np.atleast_1d(value)
+
+
+def _vector(value):  # np.atleast_1d(value).ravel()
+    return value if type(value) is np.ndarray and value.ndim == 1 else np.atleast_1d(value).ravel()
+
+
+def _matrix(value):  # np.atleast_2d(value)
+    return value if type(value) is np.ndarray and value.ndim == 2 else np.atleast_2d(value)
