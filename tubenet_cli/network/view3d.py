@@ -30,6 +30,12 @@ def view_points(tubes: int) -> int:
     return max(8, min(OUTLINE_POINTS, FACE_BUDGET // max(tubes, 1)))
 
 
+RASTER_FACES = 40_000
+"""An SVG 3-D view of more faces (both views together) embeds its surfaces as an image."""
+
+RASTER_DPI = 200
+"""Resolution of those embedded surfaces (the SVG's own units are 72 per inch)."""
+
 SKIP_SIZING_SURFACES = True
 """Leave the surfaces out of savefig's sizing pass (see :func:`_sizing_without`)."""
 
@@ -100,6 +106,10 @@ def render_3d(
     polygons = np.concatenate([mesh.vertices[mesh.faces] * 1e3 for mesh in meshes])
     face_colours = np.repeat(colours[: len(meshes)], [m.faces.shape[0] for m in meshes], axis=0)
     views = (("perspective", 25, -60), ("along the tubes", 0, 0))
+    # a vector drawing of more faces than RASTER_FACES is tens of MB that viewers crawl
+    # through (and matplotlib writes each path in Python): its surfaces are embedded as
+    # an image at RASTER_DPI; axes, ticks and titles stay vector
+    rasterized = file_type == "svg" and 2 * len(polygons) > RASTER_FACES
     surfaces = []
     for k, (name, elev, azim) in enumerate(views, start=1):
         ax = fig.add_subplot(1, 2, k, projection="3d")
@@ -107,7 +117,12 @@ def render_3d(
         # network draws in seconds, not a minute
         surfaces.append(
             Poly3DCollection(
-                polygons, facecolor=face_colours, edgecolor="none", alpha=0.9, linewidth=0
+                polygons,
+                facecolor=face_colours,
+                edgecolor="none",
+                alpha=0.9,
+                linewidth=0,
+                rasterized=rasterized,
             )
         )
         ax.add_collection3d(surfaces[-1])
@@ -140,6 +155,7 @@ def render_3d(
     if SKIP_SIZING_SURFACES:
         _sizing_without(fig, surfaces)
     try:
-        return figure_bytes(fig, file_type, bbox_inches="tight")
+        dpi = {"dpi": RASTER_DPI} if rasterized else {}
+        return figure_bytes(fig, file_type, bbox_inches="tight", **dpi)
     finally:
         plt.close(fig)
