@@ -1,5 +1,5 @@
 # yaml-language-server: $schema=../tubenet-design.schema.json
-# Solved by `tubenet design` from designs/goals/lifter.yaml (182 candidates).
+# Solved by `tubenet design` from designs/goals/lifter.yaml (173 candidates).
 # stroke: shrink_ratio at 60 kPa: wanted 0.7 ± 0.01; achieved 0.6977; margin 0.00766
 # under load: load at 60 kPa: wanted span 140 mm ± 1 % (pull, 2 N); achieved 139.5 mm; margin 0.8534 mm
 # Goal: a lifter whose stroke is set by intent. Inflated to 60 kPa it must
