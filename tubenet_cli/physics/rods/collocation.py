@@ -21,6 +21,7 @@ the solution (for the contact margin).
 from __future__ import annotations
 
 import math
+import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -116,15 +117,55 @@ def graded_nodes(
     n = max(ceil(integral of rho), 8) intervals, each holding the same share of the
     integral (evaluated on ``samples`` points by the trapezoid rule).
     """
-    d = np.linspace(0.0, length, samples)
-    rho = np.full_like(d, 1.0 / H_BULK)
+    # the same operations as rho = max(...) on fresh arrays, done in place on reused scratch
+    # memory (bit for bit the same nodes): fresh 160 kB temporaries are fresh pages, and the
+    # page faults were most of the cost (about 0.5 ms a mesh, 24 meshes on a 200-point curve)
+    d, diff = _samples(float(length), samples)
+    rho, work, count = _scratch(samples)
+    rho.fill(1.0 / H_BULK)
     for at_end, layer, grading in layers:
-        dist = length - d if at_end else d
-        rho = np.maximum(rho, grading.per / layer * np.exp(-dist / (grading.decay * layer)))
+        if at_end:  # -dist with dist = length - d
+            np.subtract(length, d, out=work)
+            np.negative(work, out=work)
+        else:
+            np.negative(d, out=work)
+        np.divide(work, grading.decay * layer, out=work)
+        np.exp(work, out=work)
+        np.multiply(grading.per / layer, work, out=work)
+        np.maximum(rho, work, out=rho)
     rho *= refine
-    count = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(d))])
+    trapezoids = work[:-1]  # 0.5 (rho_k+1 + rho_k) (d_k+1 - d_k)
+    np.add(rho[1:], rho[:-1], out=trapezoids)
+    np.multiply(0.5, trapezoids, out=trapezoids)
+    np.multiply(trapezoids, diff, out=trapezoids)
+    count[0] = 0.0
+    np.cumsum(trapezoids, out=count[1:])
     n_int = max(int(math.ceil(count[-1])), 8)
     return np.asarray(np.interp(np.linspace(0.0, count[-1], n_int + 1), count, d))
+
+
+@lru_cache(maxsize=16)
+def _samples(length: float, samples: int) -> tuple[np.ndarray, np.ndarray]:
+    """The sample points d of :func:`graded_nodes` and their spacings (read-only)."""
+    d = np.linspace(0.0, length, samples)
+    diff = np.diff(d)
+    d.setflags(write=False)
+    diff.setflags(write=False)
+    return d, diff
+
+
+_SCRATCH = threading.local()
+
+
+def _scratch(samples: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Three work arrays of ``samples`` values for :func:`graded_nodes`, kept per thread."""
+    kept: dict[int, np.ndarray] | None = getattr(_SCRATCH, "arrays", None)
+    if kept is None:
+        kept = _SCRATCH.arrays = {}
+    work = kept.get(samples)
+    if work is None:
+        work = kept[samples] = np.empty((3, samples))
+    return work[0], work[1], work[2]
 
 
 @lru_cache(maxsize=128)
