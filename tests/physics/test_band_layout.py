@@ -15,6 +15,7 @@ import pytest
 
 from tubenet_cli.physics.rods import collocation as col
 from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.assembly import FreeSystem
 from tubenet_cli.physics.rods.band_layout import BLOCK, layout
 from tubenet_cli.physics.rods.continuation import continue_to
 from tubenet_cli.physics.rods.section import _contact_margin, seam_coordinates
@@ -67,9 +68,7 @@ def test_folded_band_is_six_by_six_and_every_entry_has_its_own_slot(n):
 def test_band_jacobian_equals_the_complex_step_jacobian_of_the_residual(state):
     s, y, p_star, ratio = state
     lay = layout(s.size)
-    h = np.diff(s)
-    steps = (h / 8.0, h / 6.0, h / 3.0, h * h / 12.0)
-    res, band = col._assemble(y, p_star, ratio, 0.0, steps, lay)
+    res, band = FreeSystem(s, p_star, ratio, 0.0).assemble(y)
     reference = _complex_step_jacobian(s, y, p_star, ratio)
     dense = _dense(np.array(band), lay)
     assert np.max(np.abs(dense - reference)) < 1e-12 * np.max(np.abs(reference))

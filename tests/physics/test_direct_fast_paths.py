@@ -13,6 +13,9 @@ import numpy as np
 import pytest
 
 from tubenet_cli.physics.rods import collocation as col
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.assembly import FreeSystem
+from tubenet_cli.physics.rods.continuation import continue_to
 
 
 def _graded_nodes_reference(length, layers, *, samples, refine):
@@ -47,3 +50,55 @@ def test_graded_nodes_in_place_are_the_formula_bit_for_bit(refine):
     nodes = col.graded_nodes(0.5, free, samples=20001, refine=refine)
     assert nodes[0] == 0.0 and nodes[-1] == pytest.approx(0.5, abs=1e-15)
     assert np.all(np.diff(nodes) > 0)
+
+
+def _assemble_reference(y, p_star, ratio, torque, s):
+    """The band assembly as first written (issue 12): fresh arrays, the plain residual."""
+    from tubenet_cli.physics.rods import assembly
+    from tubenet_cli.physics.rods.band_layout import BLOCK, layout
+
+    lay = layout(s.size)
+    h = np.diff(s)
+    h6, h3, h12 = h / 6.0, h / 3.0, h * h / 12.0
+    step = col.simpson_step(y, h / 8.0, h6, lambda z: eq.rhs(z, p_star, ratio))
+    n = y.shape[1]
+    res = np.empty(eq.N_STATE * n)
+    res[lay.interval_rows] = step.residual
+    res[lay.left_rows] = eq.bc_left(y[:, 0])
+    res[lay.right_rows] = eq.bc_right(y[:, -1], ratio, torque)
+    vals = eq.rod_jac_values(np.concatenate([y, step.y_mid], axis=1), ratio)
+    pair_a, pair_b = assembly._PAIR_A, assembly._PAIR_B
+    n_j, n_p = vals.shape[0], pair_a.size
+    mix = np.empty((assembly._MIX.shape[1], 2, n - 1))
+    mid_h3 = h3 * vals[:, :, n:]
+    np.add(h6 * vals[:, :, : n - 1], mid_h3, out=mix[:n_j])
+    np.add(h6 * vals[:, :, 1:n], mid_h3, out=mix[n_j : 2 * n_j])
+    mid_pairs = h12 * vals[pair_a, :, n:]
+    second = vals[pair_b, :, :n]
+    np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * n_j : 2 * n_j + n_p])
+    np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * n_j + n_p :])
+    entries = assembly._MIX @ mix.reshape(mix.shape[0], -1)
+    entries[assembly._DIAG] -= 1.0
+    entries[assembly._DIAG + len(BLOCK)] += 1.0
+    storage = assembly.band_template(n, float(ratio)).copy()
+    storage.reshape(-1)[lay.interval_index.reshape(entries.shape)] = entries
+    return res, storage.T
+
+
+def test_free_system_assembles_the_plain_formulas_bit_for_bit():
+    # converged states along a curve and the same states perturbed (Newton's iterates are
+    # off the solution), with and without a point torque; one system reused for several
+    # states (its arrays are overwritten from call to call)
+    rng = np.random.default_rng(7)
+    for ratio in (1.0, 2.0, 37.0, 1e4):
+        for sol in continue_to([1e-3, 0.4, 30.0, 900.0, 1e4], ratio):
+            for torque in (0.0, 0.3):
+                system = FreeSystem(sol.s, sol.p_star, ratio, torque)
+                for scale in (0.0, 1e-6, 1e-2):
+                    y = sol.y + scale * rng.standard_normal(sol.y.shape)
+                    res, band = system.assemble(y)
+                    res_ref, band_ref = _assemble_reference(y, sol.p_star, ratio, torque, sol.s)
+                    assert np.array_equal(res, res_ref)
+                    assert np.array_equal(band, band_ref)
+                    # and the signs of zeros too (a -0.0 printed is not a 0.0)
+                    assert np.array_equal(np.signbit(band), np.signbit(band_ref))

@@ -11,8 +11,8 @@ Hermite-Simpson (Lobatto IIIA) scheme also used by ``scipy.integrate.solve_bvp``
 The analytic Jacobian of the 12 n equations is banded: with the unknowns in the
 folded order of :mod:`.band_layout` (stiff rod out to the junction, soft rod back)
 its bandwidths are (6, 6), against (18, 16) node by node. It is assembled on its
-structural entries only, for all intervals at once, and solved by LAPACK ``gbsv``
-(:mod:`.lapack`). Each Newton solve returns, from the same factorisation, the
+structural entries only, for all intervals at once, on arrays kept for the whole
+solve (:mod:`.assembly`), and solved by LAPACK ``gbsv`` (:mod:`.lapack`). Each Newton solve returns, from the same factorisation, the
 sensitivities dy/dlnP* (the continuation tangent) and dy/dM* (the point-torque
 response of Supp. F, i.e. the rotational compliance), and dy/ds* at the nodes of
 the solution (for the contact margin).
@@ -30,7 +30,7 @@ from typing import NamedTuple
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.band_layout import BLOCK, J_ENTRIES, PAIRS, Layout, layout
+from tubenet_cli.physics.rods.assembly import FreeSystem
 from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 from tubenet_cli.physics.rods.linear import linear_limit
 
@@ -241,89 +241,6 @@ def residual(
     return np.concatenate([left, res_int.T.ravel(), right]), y_mid
 
 
-def _combination() -> np.ndarray:
-    """Matrix M with [A-entries; B-entries] = M X + [-diag; diag] (see :func:`_assemble`).
-
-    X stacks, per rod and interval, h/6 J_i + h/3 J_m (8 rows), h/6 J_i+1 + h/3 J_m (8),
-    h^2/12 J_m[a] J_i[b] (one row per pair of :data:`.band_layout.PAIRS`) and the same
-    with J_i+1. Entries in the order of :data:`.band_layout.BLOCK`.
-    """
-    n_e, n_j, n_p = len(BLOCK), len(J_ENTRIES), len(PAIRS)
-    lin = np.zeros((n_e, n_j))
-    quad = np.zeros((n_e, n_p))
-    for e, entry in enumerate(BLOCK):
-        for a, j_entry in enumerate(J_ENTRIES):
-            lin[e, a] = float(entry == j_entry)
-        for q, (a, b) in enumerate(PAIRS):
-            quad[e, q] = float(entry == (J_ENTRIES[a][0], J_ENTRIES[b][1]))
-    zl, zq = np.zeros_like(lin), np.zeros_like(quad)
-    return np.block([[-lin, zl, -quad, zq], [zl, -lin, zq, quad]])
-
-
-_MIX = _combination()
-_PAIR_A = np.array([a for a, _ in PAIRS])
-_PAIR_B = np.array([b for _, b in PAIRS])
-_DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
-
-
-@lru_cache(maxsize=64)
-def _band_template(n: int, ratio: float) -> np.ndarray:
-    """Band storage, transposed (n_unknowns, rows), read-only: the boundary-condition
-    entries filled, the rest zero (the pins of bc_left and bc_right_jac depend on (n, r))."""
-    lay = layout(n)
-    storage = np.zeros((eq.N_STATE * n, lay.rows))
-    flat = storage.reshape(-1)
-    flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
-    flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
-    storage.setflags(write=False)
-    return storage
-
-
-def _assemble(
-    y: np.ndarray,
-    p_star: float,
-    ratio: float,
-    torque: float,
-    steps: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
-    lay: Layout,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Residual and LAPACK band storage of the Jacobian, both in the folded order of ``lay``.
-
-    Interval i couples y_i and y_i+1 through A_i = dR_i/dy_i and B_i = dR_i/dy_i+1.
-    With d y_mid / d y_i = I/2 + h/8 J_i and d y_mid / d y_i+1 = I/2 - h/8 J_i+1::
-
-        A_i = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
-        B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
-
-    computed on the 18 structural entries of each rod block (:mod:`.band_layout`)
-    for all rods and intervals at once, then scattered into a fresh copy of the
-    band (``gbsv`` overwrites it with its LU factors). ``steps`` = (h/8, h/6, h/3, h^2/12).
-    """
-    res_int, left, right, y_mid, _ = _residual_parts(y, p_star, ratio, torque, steps[:2])
-    n = y.shape[1]
-    res = np.empty(eq.N_STATE * n)
-    res[lay.interval_rows] = res_int
-    res[lay.left_rows] = left
-    res[lay.right_rows] = right
-    _, h6, h3, h12 = steps
-    vals = eq.rod_jac_values(np.concatenate([y, y_mid], axis=1), ratio)  # (8, 2, 2n - 1)
-    n_j, n_p = vals.shape[0], _PAIR_A.size
-    mix = np.empty((_MIX.shape[1], 2, n - 1))
-    mid_h3 = h3 * vals[:, :, n:]
-    np.add(h6 * vals[:, :, : n - 1], mid_h3, out=mix[:n_j])
-    np.add(h6 * vals[:, :, 1:n], mid_h3, out=mix[n_j : 2 * n_j])
-    mid_pairs = h12 * vals[_PAIR_A, :, n:]
-    second = vals[_PAIR_B, :, :n]
-    np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * n_j : 2 * n_j + n_p])
-    np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * n_j + n_p :])
-    entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
-    entries[_DIAG] -= 1.0  # -I in A_i
-    entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
-    storage = _band_template(n, float(ratio)).copy()
-    storage.reshape(-1)[lay.interval_index.reshape(entries.shape)] = entries
-    return res, storage.T  # (rows, n_unknowns), column-major as LAPACK wants it
-
-
 @dataclass
 class NewtonResult:
     """Converged collocation solution with its sensitivities.
@@ -381,8 +298,8 @@ def newton(
     """
     n = s.size
     h = np.diff(s)
-    steps = (h / 8.0, h / 6.0, h / 3.0, h * h / 12.0)
-    lay = layout(n)
+    system = FreeSystem(s, p_star, ratio, torque)  # the arrays of every iteration
+    lay = system.lay
     # right-hand sides, folded order: -R (per iteration), then -P* dR/dP* and -dR/dM* for the
     # tangents: only the interval equations depend on P* (through -h f_P, Simpson weights),
     # only the junction torque balance on M*. All three share one LU factorisation.
@@ -393,7 +310,7 @@ def newton(
     step = math.inf
     history = []
     for it in range(1, max_iter + 1):
-        res, band = _assemble(y, p_star, ratio, torque, steps, lay)
+        res, band = system.assemble(y)
         np.negative(res, out=rhs_cols[:, 0])
         _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
         if info != 0 or not math.isfinite(sol.sum()):

@@ -1,0 +1,188 @@
+"""The free collocation system of one Newton solve on arrays allocated once (issue 24).
+
+Each iteration of :func:`.collocation.newton` needs the Hermite-Simpson residual of
+:func:`.collocation.simpson_step` (module docstring of :mod:`.collocation`) and the band
+storage of its Jacobian::
+
+    A_i = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
+    B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
+
+(A_i = dR_i/dy_i, B_i = dR_i/dy_i+1, J = d rhs/dy at the nodes and at y_m) on the 18
+structural entries of each rod block (:mod:`.band_layout`). On the meshes of the free
+solver (30-90 nodes) a numpy call costs more than its arithmetic and a fresh temporary
+more than either; :class:`FreeSystem` keeps every array of the solve (states at the nodes
+and midpoints side by side, their right-hand sides, the Jacobian values, the band) and
+performs the same floating-point operations, in the same order, as the plain formulas:
+the iterates are bit for bit those of ``simpson_step`` and of the assembly first written
+(``tests/physics/test_direct_fast_paths.py``), so the shipped tables are unchanged.
+Units: those of :mod:`.equations` (lengths in W, forces in B+/W^2).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
+
+__all__ = ["FreeSystem", "band_template"]
+
+
+def _combination() -> np.ndarray:
+    """Matrix M with [A-entries; B-entries] = M X + [-diag; diag].
+
+    X stacks, per rod and interval, h/6 J_i + h/3 J_m (8 rows), h/6 J_i+1 + h/3 J_m (8),
+    h^2/12 J_m[a] J_i[b] (one row per pair of :data:`.band_layout.PAIRS`) and the same
+    with J_i+1. Entries in the order of :data:`.band_layout.BLOCK`.
+    """
+    n_e, n_j, n_p = len(BLOCK), len(J_ENTRIES), len(PAIRS)
+    lin = np.zeros((n_e, n_j))
+    quad = np.zeros((n_e, n_p))
+    for e, entry in enumerate(BLOCK):
+        for a, j_entry in enumerate(J_ENTRIES):
+            lin[e, a] = float(entry == j_entry)
+        for q, (a, b) in enumerate(PAIRS):
+            quad[e, q] = float(entry == (J_ENTRIES[a][0], J_ENTRIES[b][1]))
+    zl, zq = np.zeros_like(lin), np.zeros_like(quad)
+    return np.block([[-lin, zl, -quad, zq], [zl, -lin, zq, quad]])
+
+
+_MIX = _combination()
+_PAIR_A = np.array([a for a, _ in PAIRS])
+_PAIR_B = np.array([b for _, b in PAIRS])
+_DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
+_N_J, _N_P = len(J_ENTRIES), len(PAIRS)
+_LEFT = np.nonzero(eq.BC_LEFT_JAC)[1]  # the components pinned at s* = 0, in bc_left order
+
+
+@lru_cache(maxsize=64)
+def band_template(n: int, ratio: float) -> np.ndarray:
+    """Band storage, transposed (n_unknowns, rows), read-only: the boundary-condition
+    entries filled, the rest zero (the pins of bc_left and bc_right_jac depend on (n, r))."""
+    lay = layout(n)
+    storage = np.zeros((eq.N_STATE * n, lay.rows))
+    flat = storage.reshape(-1)
+    flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
+    flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
+    storage.setflags(write=False)
+    return storage
+
+
+class FreeSystem:
+    """The collocation equations of the free section on mesh ``s`` at (P*, r, M*).
+
+    :meth:`assemble` evaluates the residual and the Jacobian's band storage at a state,
+    in the folded order of :func:`.band_layout.layout`; every array it returns is owned
+    by the system and overwritten by the next call (``gbsv`` factorises the band in place).
+    """
+
+    def __init__(self, s: np.ndarray, p_star: float, ratio: float, torque: float) -> None:
+        n = s.size
+        h = np.diff(s)
+        self.n, self.lay = n, layout(n)
+        self.h8, self.h6, self.h3, self.h12 = h / 8.0, h / 6.0, h / 3.0, h * h / 12.0
+        self.ratio, self.torque = float(ratio), float(torque)
+        # the load +-P* and -B+/B of each rod, as eq.rhs and eq.rod_jac_entries build them
+        self._load = np.array([p_star, -p_star]).reshape(2, 1)
+        self._neg_stiff = -np.array([1.0, ratio]).reshape(2, 1)
+        m = 2 * n - 1
+        # states at the nodes then at the n - 1 midpoints, and their right-hand sides
+        self.z = np.empty((eq.N_STATE, m))
+        self.f = np.empty((eq.N_STATE, m))
+        self._rods_z = self.z.reshape(2, 6, m)  # (rod, component, column)
+        self._rods_f = self.f.reshape(2, 6, m)
+        self._tmp = np.empty((2, 2, m))
+        self._simpson = np.empty((eq.N_STATE, n - 1))
+        self._interval = np.empty((eq.N_STATE, n - 1))
+        self._res = np.empty(eq.N_STATE * n)
+        # Jacobian values of eq.rod_jac_entries, entry by rod by column; 1 and -stiff fixed
+        self._vals = np.empty((_N_J, 2, m))
+        self._vals[0] = 1.0
+        self._vals[1] = self._neg_stiff
+        self._mid_h3 = np.empty((_N_J, 2, n - 1))
+        self._mix = np.empty((_MIX.shape[1], 2, n - 1))
+        self._template = band_template(n, self.ratio)
+        self._band = np.empty_like(self._template)
+        self._index = self.lay.interval_index.reshape(2 * len(BLOCK), -1)
+
+    def _rhs(self, lo: int, hi: int) -> None:
+        """f = dy/ds* of the states in columns lo:hi (eq.rod_rhs, shortening form)."""
+        rod, out = self._rods_z[:, :, lo:hi], self._rods_f[:, :, lo:hi]
+        half, twice = self._tmp[0, :, : hi - lo], self._tmp[1, :, : hi - lo]
+        th, ka, nn, tt = rod[:, 0], rod[:, 1], rod[:, 2], rod[:, 3]
+        np.copyto(out[:, 0], ka)  # dtheta/ds = kappa
+        np.multiply(tt, self._neg_stiff, out=out[:, 1])  # dkappa/ds = -(B+/B) T
+        np.multiply(tt, ka, out=out[:, 2])  # dN/ds = T kappa
+        np.multiply(nn, ka, out=half)
+        np.subtract(self._load, half, out=out[:, 3])  # dT/ds = +-P* - N kappa
+        np.multiply(0.5, th, out=half)
+        np.sin(half, out=half)
+        np.multiply(-2.0, half, out=twice)
+        np.multiply(half, twice, out=out[:, 4])  # du/ds = -2 sin^2(theta/2)
+        np.sin(th, out=out[:, 5])  # dy/ds = sin theta
+
+    def residual_parts(self, y: np.ndarray) -> np.ndarray:
+        """Interval residuals (12, n - 1) at nodal states ``y`` (12, n); also leaves y_m and
+        f at the nodes and midpoints in :attr:`z` and :attr:`f` (columns n:, :n)."""
+        n, z, f = self.n, self.z, self.f
+        np.copyto(z[:, :n], y)
+        self._rhs(0, n)
+        y0, y1, f0, f1 = z[:, : n - 1], z[:, 1:n], f[:, : n - 1], f[:, 1:n]
+        mid, work, res = z[:, n:], self._simpson, self._interval
+        np.add(y1, y0, out=mid)  # y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
+        np.multiply(0.5, mid, out=mid)
+        np.subtract(f1, f0, out=work)
+        np.multiply(self.h8, work, out=work)
+        np.subtract(mid, work, out=mid)
+        self._rhs(n, 2 * n - 1)
+        np.multiply(4.0, f[:, n:], out=work)  # f_i + 4 f(y_m) + f_i+1
+        np.add(f0, work, out=work)
+        np.add(work, f1, out=work)
+        np.subtract(y1, y0, out=res)  # R_i = y_i+1 - y_i - h/6 (f_i + 4 f(y_m) + f_i+1)
+        np.multiply(self.h6, work, out=work)
+        np.subtract(res, work, out=res)
+        return res
+
+    def assemble(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Residual and LAPACK band storage of the Jacobian at ``y``, folded order.
+
+        The band is (rows, n_unknowns), column-major as LAPACK wants it.
+        """
+        n, lay = self.n, self.lay
+        res = self._res
+        res[lay.interval_rows] = self.residual_parts(y)
+        res[lay.left_rows] = y[_LEFT, 0]  # eq.bc_left: the pinned components at s* = 0
+        th_p, ka_p, n_p, _, x_p, y_p, th_m, ka_m, n_m, _, x_m, y_m = y[:, -1].tolist()
+        # eq.bc_right: junction conditions, in floats (the same IEEE operations)
+        res[lay.right_rows] = (
+            th_p - th_m, x_p - x_m, y_p - y_m, n_p + n_m, ka_p + ka_m / self.ratio - self.torque
+        )  # fmt: skip
+        # eq.rod_jac_entries at the nodes and midpoints: 1, -stiff (fixed), T, kappa, -N,
+        # -kappa, -sin theta (the sin of f), cos theta
+        vals, rods_z = self._vals, self._rods_z
+        np.copyto(vals[2], rods_z[:, 3])
+        np.copyto(vals[3], rods_z[:, 1])
+        np.negative(rods_z[:, 2], out=vals[4])
+        np.negative(rods_z[:, 1], out=vals[5])
+        np.negative(self._rods_f[:, 5], out=vals[6])
+        np.cos(rods_z[:, 0], out=vals[7])
+        mix, mid_h3 = self._mix, self._mid_h3
+        np.multiply(self.h3, vals[:, :, n:], out=mid_h3)
+        lin_a, lin_b = mix[:_N_J], mix[_N_J : 2 * _N_J]
+        np.multiply(self.h6, vals[:, :, : n - 1], out=lin_a)
+        np.add(lin_a, mid_h3, out=lin_a)
+        np.multiply(self.h6, vals[:, :, 1:n], out=lin_b)
+        np.add(lin_b, mid_h3, out=lin_b)
+        mid_pairs = self.h12 * vals[_PAIR_A, :, n:]
+        second = vals[_PAIR_B, :, :n]
+        np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * _N_J : 2 * _N_J + _N_P])
+        np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * _N_J + _N_P :])
+        entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
+        entries[_DIAG] -= 1.0  # -I in A_i
+        entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
+        band = self._band
+        np.copyto(band, self._template)
+        band.reshape(-1)[self._index] = entries
+        return res, band.T
