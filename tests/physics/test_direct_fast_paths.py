@@ -102,3 +102,45 @@ def test_free_system_assembles_the_plain_formulas_bit_for_bit():
                     assert np.array_equal(band, band_ref)
                     # and the signs of zeros too (a -0.0 printed is not a 0.0)
                     assert np.array_equal(np.signbit(band), np.signbit(band_ref))
+
+
+def test_residuals_of_a_curve_in_one_pass_are_each_points_own():
+    # two ratios' solutions mixed (each column carries its own P* and r), meshes of
+    # different sizes, and one result solved under a point torque
+    sols = continue_to(np.geomspace(1e-3, 1e4, 23), 2.0) + continue_to([0.7, 3e3], 150.0)
+    torqued = col.newton(sols[15].s, sols[15].y, sols[15].p_star, 2.0, torque=1e-3)
+    results = [sol.newton for sol in sols] + [torqued]
+    assert len({r.y.shape[1] for r in results}) > 3
+    own = []
+    for r in results:
+        s, p_star, ratio, torque = r.at
+        res_int, left, right, _, slopes = col._residual_parts(
+            r.y, p_star, ratio, torque, (np.diff(s) / 8.0, np.diff(s) / 6.0)
+        )
+        worst = max(np.abs(res_int).max(), np.abs(left).max(), np.abs(right).max())
+        own.append((float(worst), slopes))
+        assert r._final is None  # nothing read yet
+    col.fill_residuals(results)
+    for r, (worst, slopes) in zip(results, own, strict=True):
+        assert r.residual == worst
+        assert np.array_equal(r.slopes, slopes)
+        assert r.residual < 1e-7  # converged states (the torqued one too)
+    # an independent check of one of them: the residual is that of the plain residual()
+    s, p_star, ratio, _ = results[0].at
+    plain, _ = col.residual(s, results[0].y, p_star, ratio)
+    assert results[0].residual == np.abs(plain).max()
+
+
+def test_sections_of_a_curve_without_the_margin_differ_only_there():
+    from dataclasses import replace
+
+    from tubenet_cli.physics.rods.section import from_solution, sections_of
+
+    sols = continue_to(np.geomspace(0.01, 2e3, 9), 5.0)
+    plain = [from_solution(sol, with_profile=False) for sol in sols]
+    for sol in sols:
+        sol.newton._final = None  # the batch computes them again
+    fast = sections_of(sols, with_profile=False, margin=False)
+    for a, b in zip(plain, fast, strict=True):
+        assert math.isnan(b.contact_margin) and math.isfinite(a.contact_margin)
+        assert replace(b, contact_margin=a.contact_margin) == a

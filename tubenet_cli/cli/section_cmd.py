@@ -125,7 +125,8 @@ def section_command(
     need_profile = plot_path is not None
     try:
         if direct or need_profile:
-            sections = section_curve(points, ratio, profile=need_profile)
+            # the contact margin is read only by the contact keys
+            sections = section_curve(points, ratio, profile=need_profile, margin=contact)
         else:
             from tubenet_cli.cli.progress import progress
 

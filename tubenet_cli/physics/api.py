@@ -17,7 +17,7 @@ import numpy as np
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods.continuation import continue_to
-from tubenet_cli.physics.rods.section import CrossSection, from_solution, regime
+from tubenet_cli.physics.rods.section import CrossSection, from_solution, regime, sections_of
 from tubenet_cli.physics.tables import section_table as table
 
 __all__ = ["cross_section", "cross_sections", "section_curve"]
@@ -64,17 +64,19 @@ def section_curve(
     *,
     direct: bool = True,
     profile: bool = False,
+    margin: bool = True,
 ) -> list[CrossSection]:
     """Cross-sections at every P* of ``p_stars`` (results in the given order).
 
     ``direct=True`` (default) runs one continuation through all points;
-    ``direct=False`` reads the table where possible.
+    ``direct=False`` reads the table where possible. ``margin=False`` skips the contact
+    margin of the solved points (NaN; a caller that reads no contact).
     """
     for p in p_stars:
         _validate(float(p), float(ratio))
     if not direct and not profile:
         return [cross_section(p, ratio) for p in p_stars]
-    return [from_solution(s, with_profile=profile) for s in continue_to(p_stars, ratio)]
+    return sections_of(continue_to(p_stars, ratio), with_profile=profile, margin=margin)
 
 
 def cross_sections(

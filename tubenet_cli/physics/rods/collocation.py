@@ -45,6 +45,7 @@ __all__ = [
     "Mesh",
     "make_mesh",
     "NewtonResult",
+    "fill_residuals",
     "newton",
     "residual",
     "hermite_resample",
@@ -278,6 +279,45 @@ class NewtonResult:
     def slopes(self) -> np.ndarray:
         """(12, n), dy/ds* at the nodes of the solution."""
         return self._parts()[1]
+
+
+def fill_residuals(results: Sequence[NewtonResult]) -> None:
+    """Compute the ``residual`` and ``slopes`` of every result in one pass (a curve's points).
+
+    The nodes of all results side by side, each column with its own P* and r, and the
+    Hermite-Simpson step of :func:`simpson_step` over them (the intervals joining two
+    results are computed and dropped): the same elementwise operations as each result's
+    own evaluation, so the same numbers, for a few numpy calls instead of a few per point.
+    """
+    todo = [r for r in results if r._final is None]
+    if not todo:
+        return
+    sizes = [r.y.shape[1] for r in todo]
+    starts = np.cumsum([0] + sizes[:-1])
+    y = np.concatenate([r.y for r in todo], axis=1)
+    p_star = np.repeat([r.at[1] for r in todo], sizes)
+    ratio = np.repeat([float(r.at[2]) for r in todo], sizes)
+    torque = np.array([r.at[3] for r in todo])
+    h = np.concatenate([np.append(np.diff(r.at[0]), 0.0) for r in todo])[:-1]
+    load, stiff = np.stack([p_star, -p_star]), np.stack([np.ones_like(ratio), ratio])
+
+    def rhs(z: np.ndarray) -> np.ndarray:  # eq.rhs with the load and stiffness of each column
+        m = z.shape[1]
+        rods = z.reshape(2, 6, m)
+        out = np.empty_like(rods)
+        eq.rod_rhs(rods.swapaxes(0, 1), load[:, :m], stiff[:, :m], out=out.swapaxes(0, 1))
+        return out.reshape(z.shape)
+
+    step = simpson_step(y, h / 8.0, h / 6.0, rhs)
+    worst = np.abs(step.residual).max(axis=0)
+    ends = starts + np.array(sizes) - 1
+    worst[ends[:-1]] = 0.0  # the joins between results
+    interior = np.maximum.reduceat(worst, starts)
+    left = np.abs(eq.bc_left(y[:, starts])).max(axis=0)
+    right = np.abs(eq.bc_right(y[:, ends], ratio[ends], torque)).max(axis=0)
+    for k, r in enumerate(todo):
+        slopes = step.f[:, starts[k] : ends[k] + 1].copy()
+        r._final = (float(max(interior[k], left[k], right[k])), slopes)
 
 
 def newton(

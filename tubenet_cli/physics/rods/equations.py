@@ -198,8 +198,14 @@ for _row, _col in enumerate(_LEFT_ZERO):
     BC_LEFT_JAC[_row, _col] = 1.0
 
 
-def bc_right(y1: np.ndarray, ratio: float, torque: float = 0.0) -> np.ndarray:
-    """Residuals of the N_RIGHT = 5 junction conditions at s* = 1/2 (Supp. C / Supp. F)."""
+def bc_right(
+    y1: np.ndarray, ratio: float | np.ndarray, torque: float | np.ndarray = 0.0
+) -> np.ndarray:
+    """Residuals of the N_RIGHT = 5 junction conditions at s* = 1/2 (Supp. C / Supp. F).
+
+    ``y1`` may hold several states as columns (12, k), with ``ratio`` and ``torque`` of
+    shape (k,).
+    """
     return np.array(
         [
             y1[TH_P] - y1[TH_M],  # same tangent

@@ -22,6 +22,7 @@ string), "string-string".
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -29,6 +30,7 @@ import numpy as np
 
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import fill_residuals
 from tubenet_cli.physics.rods.continuation import Solution
 
 __all__ = [
@@ -39,6 +41,7 @@ __all__ = [
     "Source",
     "STRING_PRESSURE",
     "from_solution",
+    "sections_of",
     "profile_of",
     "seam_coordinates",
 ]
@@ -105,7 +108,8 @@ class CrossSection:
             M* is the point torque of the junction torque balance ka+ + ka-/r = M*.
         contact_margin: max over points M of both rods (junction excluded) of
             (x_M - x_j) cos phi + (y_M - y_j) sin phi (Supp. E(1)), units of W; an
-            identical neighbour is touched when contact_margin >= e_seam / (2 W).
+            identical neighbour is touched when contact_margin >= e_seam / (2 W). NaN
+            when a direct curve was asked without it (``section_curve(margin=False)``).
         regime: "rod-rod" | "rod-string" | "string-string".
         profile: arrays of the half section (None when read from the table).
         source: "table" or "direct".
@@ -210,8 +214,12 @@ def profile_of(sol: Solution) -> SectionProfile:
     )
 
 
-def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
-    """Build the :class:`CrossSection` of a converged continuation :class:`Solution`."""
+def from_solution(sol: Solution, *, with_profile: bool, margin: bool = True) -> CrossSection:
+    """Build the :class:`CrossSection` of a converged continuation :class:`Solution`.
+
+    ``margin=False`` leaves ``contact_margin`` NaN (for callers that read no contact: the
+    margin is a third of the cost of a direct section once solved).
+    """
     y, s = sol.y, sol.s
     phi = float(y[eq.TH_P, -1])
     w_eff = 2.0 * float(y[eq.X_P, -1] + s[-1])  # x = u + s* (to_physical)
@@ -225,7 +233,7 @@ def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
         h_eff=float(y[eq.Y_M, 0] - y[eq.Y_P, 0]),
         kappa0=network_curvature(phi, w_eff),
         stiffness=1.0 / compliance,
-        contact_margin=_contact_margin(sol),
+        contact_margin=_contact_margin(sol) if margin else math.nan,
         regime=regime(sol.p_star, sol.ratio),
         profile=profile,
         source="direct",
@@ -234,3 +242,12 @@ def from_solution(sol: Solution, *, with_profile: bool) -> CrossSection:
         steps=sol.steps,
         newton_iterations=sol.newton.iterations,
     )
+
+
+def sections_of(
+    solutions: Sequence[Solution], *, with_profile: bool, margin: bool = True
+) -> list[CrossSection]:
+    """:func:`from_solution` of every solution of a curve, their final residuals evaluated
+    together (:func:`.collocation.fill_residuals`: the same numbers)."""
+    fill_residuals([sol.newton for sol in solutions])
+    return [from_solution(sol, with_profile=with_profile, margin=margin) for sol in solutions]
