@@ -76,6 +76,9 @@ class FreeSystem:
     :meth:`assemble` evaluates the residual and the Jacobian's band storage at a state,
     in the folded order of :func:`.band_layout.layout`; every array it returns is owned
     by the system and overwritten by the next call (``gbsv`` factorises the band in place).
+    Inside, states and their right-hand sides are held component by component, both rods
+    side by side ((component, rod, node) at the nodes and at the midpoints): each
+    operation then runs over one contiguous block.
     """
 
     def __init__(self, s: np.ndarray, p_star: float, ratio: float, torque: float) -> None:
@@ -85,59 +88,43 @@ class FreeSystem:
         self.h8, self.h6, self.h3, self.h12 = h / 8.0, h / 6.0, h / 3.0, h * h / 12.0
         self.ratio, self.torque = float(ratio), float(torque)
         # the load +-P* and -B+/B of each rod, as eq.rhs and eq.rod_jac_entries build them
-        self._load = np.array([p_star, -p_star]).reshape(2, 1)
-        self._neg_stiff = -np.array([1.0, ratio]).reshape(2, 1)
-        m = 2 * n - 1
-        # states at the nodes then at the n - 1 midpoints, and their right-hand sides
-        self.z = np.empty((eq.N_STATE, m))
-        self.f = np.empty((eq.N_STATE, m))
-        self._rods_z = self.z.reshape(2, 6, m)  # (rod, component, column)
-        self._rods_f = self.f.reshape(2, 6, m)
-        self._tmp = np.empty((2, 2, m))
-        self._simpson = np.empty((eq.N_STATE, n - 1))
-        self._interval = np.empty((eq.N_STATE, n - 1))
+        load = np.array([p_star, -p_star]).reshape(2, 1)
+        neg_stiff = -np.array([1.0, ratio]).reshape(2, 1)
+        # (component, rod, node) states and right-hand sides at the nodes and midpoints
+        self._zn, self._fn = np.empty((6, 2, n)), np.empty((6, 2, n))
+        self._zm, self._fm = np.empty((6, 2, n - 1)), np.empty((6, 2, n - 1))
+        self._rhs_n = _RodRhs(self._zn, self._fn, load, neg_stiff)
+        self._rhs_m = _RodRhs(self._zm, self._fm, load, neg_stiff)
+        self._work = np.empty((6, 2, n - 1))
+        self._interval = np.empty((6, 2, n - 1))
         self._res = np.empty(eq.N_STATE * n)
-        # Jacobian values of eq.rod_jac_entries, entry by rod by column; 1 and -stiff fixed
-        self._vals = np.empty((_N_J, 2, m))
-        self._vals[0] = 1.0
-        self._vals[1] = self._neg_stiff
+        # interval equation (component c, rod, i) -> its row: interval_rows is (12, n - 1)
+        self._rows = self.lay.interval_rows.reshape(2, 6, n - 1).transpose(1, 0, 2).copy()
+        # Jacobian values of eq.rod_jac_entries, (entry, rod, node); 1 and -stiff fixed
+        self._vn, self._vm = np.empty((_N_J, 2, n)), np.empty((_N_J, 2, n - 1))
+        for vals in (self._vn, self._vm):
+            vals[0] = 1.0
+            vals[1] = neg_stiff
         self._mid_h3 = np.empty((_N_J, 2, n - 1))
         self._mix = np.empty((_MIX.shape[1], 2, n - 1))
         self._template = band_template(n, self.ratio)
         self._band = np.empty_like(self._template)
         self._index = self.lay.interval_index.reshape(2 * len(BLOCK), -1)
 
-    def _rhs(self, lo: int, hi: int) -> None:
-        """f = dy/ds* of the states in columns lo:hi (eq.rod_rhs, shortening form)."""
-        rod, out = self._rods_z[:, :, lo:hi], self._rods_f[:, :, lo:hi]
-        half, twice = self._tmp[0, :, : hi - lo], self._tmp[1, :, : hi - lo]
-        th, ka, nn, tt = rod[:, 0], rod[:, 1], rod[:, 2], rod[:, 3]
-        np.copyto(out[:, 0], ka)  # dtheta/ds = kappa
-        np.multiply(tt, self._neg_stiff, out=out[:, 1])  # dkappa/ds = -(B+/B) T
-        np.multiply(tt, ka, out=out[:, 2])  # dN/ds = T kappa
-        np.multiply(nn, ka, out=half)
-        np.subtract(self._load, half, out=out[:, 3])  # dT/ds = +-P* - N kappa
-        np.multiply(0.5, th, out=half)
-        np.sin(half, out=half)
-        np.multiply(-2.0, half, out=twice)
-        np.multiply(half, twice, out=out[:, 4])  # du/ds = -2 sin^2(theta/2)
-        np.sin(th, out=out[:, 5])  # dy/ds = sin theta
-
     def residual_parts(self, y: np.ndarray) -> np.ndarray:
-        """Interval residuals (12, n - 1) at nodal states ``y`` (12, n); also leaves y_m and
-        f at the nodes and midpoints in :attr:`z` and :attr:`f` (columns n:, :n)."""
-        n, z, f = self.n, self.z, self.f
-        np.copyto(z[:, :n], y)
-        self._rhs(0, n)
-        y0, y1, f0, f1 = z[:, : n - 1], z[:, 1:n], f[:, : n - 1], f[:, 1:n]
-        mid, work, res = z[:, n:], self._simpson, self._interval
-        np.add(y1, y0, out=mid)  # y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
-        np.multiply(0.5, mid, out=mid)
+        """Interval residuals at nodal states ``y`` (12, n), as (component, rod, interval);
+        also leaves the states and right-hand sides at the nodes and midpoints inside."""
+        zn, fn, zm, work, res = self._zn, self._fn, self._zm, self._work, self._interval
+        np.copyto(zn, y.reshape(2, 6, -1).transpose(1, 0, 2))
+        self._rhs_n()
+        y0, y1, f0, f1 = zn[:, :, :-1], zn[:, :, 1:], fn[:, :, :-1], fn[:, :, 1:]
+        np.add(y1, y0, out=zm)  # y_m = (y_i + y_i+1)/2 - h/8 (f_i+1 - f_i)
+        np.multiply(0.5, zm, out=zm)
         np.subtract(f1, f0, out=work)
         np.multiply(self.h8, work, out=work)
-        np.subtract(mid, work, out=mid)
-        self._rhs(n, 2 * n - 1)
-        np.multiply(4.0, f[:, n:], out=work)  # f_i + 4 f(y_m) + f_i+1
+        np.subtract(zm, work, out=zm)
+        self._rhs_m()
+        np.multiply(4.0, self._fm, out=work)  # f_i + 4 f(y_m) + f_i+1
         np.add(f0, work, out=work)
         np.add(work, f1, out=work)
         np.subtract(y1, y0, out=res)  # R_i = y_i+1 - y_i - h/6 (f_i + 4 f(y_m) + f_i+1)
@@ -150,9 +137,9 @@ class FreeSystem:
 
         The band is (rows, n_unknowns), column-major as LAPACK wants it.
         """
-        n, lay = self.n, self.lay
+        lay = self.lay
         res = self._res
-        res[lay.interval_rows] = self.residual_parts(y)
+        res[self._rows] = self.residual_parts(y)
         res[lay.left_rows] = y[_LEFT, 0]  # eq.bc_left: the pinned components at s* = 0
         th_p, ka_p, n_p, _, x_p, y_p, th_m, ka_m, n_m, _, x_m, y_m = y[:, -1].tolist()
         # eq.bc_right: junction conditions, in floats (the same IEEE operations)
@@ -160,23 +147,23 @@ class FreeSystem:
             th_p - th_m, x_p - x_m, y_p - y_m, n_p + n_m, ka_p + ka_m / self.ratio - self.torque
         )  # fmt: skip
         # eq.rod_jac_entries at the nodes and midpoints: 1, -stiff (fixed), T, kappa, -N,
-        # -kappa, -sin theta (the sin of f), cos theta
-        vals, rods_z = self._vals, self._rods_z
-        np.copyto(vals[2], rods_z[:, 3])
-        np.copyto(vals[3], rods_z[:, 1])
-        np.negative(rods_z[:, 2], out=vals[4])
-        np.negative(rods_z[:, 1], out=vals[5])
-        np.negative(self._rods_f[:, 5], out=vals[6])
-        np.cos(rods_z[:, 0], out=vals[7])
-        mix, mid_h3 = self._mix, self._mid_h3
-        np.multiply(self.h3, vals[:, :, n:], out=mid_h3)
+        # -kappa, -sin theta (the sin of the right-hand side), cos theta
+        for vals, z, f in ((self._vn, self._zn, self._fn), (self._vm, self._zm, self._fm)):
+            np.copyto(vals[2], z[3])
+            np.copyto(vals[3], z[1])
+            np.negative(z[2], out=vals[4])
+            np.negative(z[1], out=vals[5])
+            np.negative(f[5], out=vals[6])
+            np.cos(z[0], out=vals[7])
+        vn, vm, mix, mid_h3 = self._vn, self._vm, self._mix, self._mid_h3
+        np.multiply(self.h3, vm, out=mid_h3)
         lin_a, lin_b = mix[:_N_J], mix[_N_J : 2 * _N_J]
-        np.multiply(self.h6, vals[:, :, : n - 1], out=lin_a)
+        np.multiply(self.h6, vn[:, :, :-1], out=lin_a)  # h/6 J_i + h/3 J_m
         np.add(lin_a, mid_h3, out=lin_a)
-        np.multiply(self.h6, vals[:, :, 1:n], out=lin_b)
+        np.multiply(self.h6, vn[:, :, 1:], out=lin_b)  # h/6 J_i+1 + h/3 J_m
         np.add(lin_b, mid_h3, out=lin_b)
-        mid_pairs = self.h12 * vals[_PAIR_A, :, n:]
-        second = vals[_PAIR_B, :, :n]
+        mid_pairs = self.h12 * vm[_PAIR_A]  # h^2/12 J_m[a] J_i[b] and J_m[a] J_i+1[b]
+        second = vn[_PAIR_B]
         np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * _N_J : 2 * _N_J + _N_P])
         np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * _N_J + _N_P :])
         entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
@@ -186,3 +173,28 @@ class FreeSystem:
         np.copyto(band, self._template)
         band.reshape(-1)[self._index] = entries
         return res, band.T
+
+
+class _RodRhs:
+    """dY/ds* of the rod states in ``z`` into ``f``, both (component, rod, k): eq.rod_rhs
+    (shortening form) on views made once."""
+
+    def __init__(self, z: np.ndarray, f: np.ndarray, load: np.ndarray, neg_stiff: np.ndarray):
+        self.th, self.ka, self.nn, self.tt = z[0], z[1], z[2], z[3]
+        self.out = tuple(f)
+        self.load, self.neg_stiff = load, neg_stiff
+        self.half, self.twice = np.empty_like(z[0]), np.empty_like(z[0])
+
+    def __call__(self) -> None:
+        th, ka, nn, tt, half, twice = self.th, self.ka, self.nn, self.tt, self.half, self.twice
+        d_th, d_ka, d_n, d_t, d_u, d_y = self.out
+        np.copyto(d_th, ka)  # dtheta/ds = kappa
+        np.multiply(tt, self.neg_stiff, out=d_ka)  # dkappa/ds = -(B+/B) T
+        np.multiply(tt, ka, out=d_n)  # dN/ds = T kappa
+        np.multiply(nn, ka, out=half)
+        np.subtract(self.load, half, out=d_t)  # dT/ds = +-P* - N kappa
+        np.multiply(0.5, th, out=half)
+        np.sin(half, out=half)
+        np.multiply(-2.0, half, out=twice)
+        np.multiply(half, twice, out=d_u)  # du/ds = -2 sin^2(theta/2)
+        np.sin(th, out=d_y)  # dy/ds = sin theta
