@@ -68,7 +68,7 @@ def test_folded_band_is_six_by_six_and_every_entry_has_its_own_slot(n):
 def test_band_jacobian_equals_the_complex_step_jacobian_of_the_residual(state):
     s, y, p_star, ratio = state
     lay = layout(s.size)
-    res, band = FreeSystem(s, p_star, ratio, 0.0).assemble(y)
+    res, band = FreeSystem(s.size, ratio, 0.0).at(s, p_star).assemble(y)
     reference = _complex_step_jacobian(s, y, p_star, ratio)
     dense = _dense(np.array(band), lay)
     assert np.max(np.abs(dense - reference)) < 1e-12 * np.max(np.abs(reference))

@@ -14,7 +14,7 @@ import pytest
 
 from tubenet_cli.physics.rods import collocation as col
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.assembly import FreeSystem
+from tubenet_cli.physics.rods.assembly import free_system
 from tubenet_cli.physics.rods.continuation import continue_to
 
 
@@ -87,13 +87,17 @@ def _assemble_reference(y, p_star, ratio, torque, s):
 
 def test_free_system_assembles_the_plain_formulas_bit_for_bit():
     # converged states along a curve and the same states perturbed (Newton's iterates are
-    # off the solution), with and without a point torque; one system reused for several
-    # states (its arrays are overwritten from call to call)
+    # off the solution), with and without a point torque; the kept systems reused for
+    # several states, pressures and meshes (their arrays are overwritten call to call)
     rng = np.random.default_rng(7)
     for ratio in (1.0, 2.0, 37.0, 1e4):
         for sol in continue_to([1e-3, 0.4, 30.0, 900.0, 1e4], ratio):
             for torque in (0.0, 0.3):
-                system = FreeSystem(sol.s, sol.p_star, ratio, torque)
+                # another mesh of as many nodes and another P* first: nothing may stay
+                other = 0.5 * np.sqrt(2.0 * sol.s)
+                other.setflags(write=False)  # as the meshes of make_mesh
+                free_system(other, 2.0 * sol.p_star, ratio, torque).assemble(sol.y)
+                system = free_system(sol.s, sol.p_star, ratio, torque)
                 for scale in (0.0, 1e-6, 1e-2):
                     y = sol.y + scale * rng.standard_normal(sol.y.shape)
                     res, band = system.assemble(y)

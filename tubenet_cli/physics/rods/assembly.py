@@ -20,6 +20,7 @@ Units: those of :mod:`.equations` (lengths in W, forces in B+/W^2).
 
 from __future__ import annotations
 
+import threading
 from functools import lru_cache
 
 import numpy as np
@@ -27,7 +28,7 @@ import numpy as np
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.band_layout import BLOCK, J_ENTRIES, PAIRS, layout
 
-__all__ = ["FreeSystem", "band_template"]
+__all__ = ["FreeSystem", "band_template", "free_system"]
 
 
 def _combination() -> np.ndarray:
@@ -81,20 +82,19 @@ class FreeSystem:
     operation then runs over one contiguous block.
     """
 
-    def __init__(self, s: np.ndarray, p_star: float, ratio: float, torque: float) -> None:
-        n = s.size
-        h = np.diff(s)
+    def __init__(self, n: int, ratio: float, torque: float) -> None:
         self.n, self.lay = n, layout(n)
-        self.h8, self.h6, self.h3, self.h12 = h / 8.0, h / 6.0, h / 3.0, h * h / 12.0
         self.ratio, self.torque = float(ratio), float(torque)
-        # the load +-P* and -B+/B of each rod, as eq.rhs and eq.rod_jac_entries build them
-        load = np.array([p_star, -p_star]).reshape(2, 1)
+        self._s: np.ndarray | None = None
+        self.h8 = self.h6 = self.h3 = self.h12 = np.empty(0)
+        # the load +-P* (set by at()) and -B+/B of each rod, as eq.rhs builds them
+        self._load = np.empty((2, 1))
         neg_stiff = -np.array([1.0, ratio]).reshape(2, 1)
         # (component, rod, node) states and right-hand sides at the nodes and midpoints
         self._zn, self._fn = np.empty((6, 2, n)), np.empty((6, 2, n))
         self._zm, self._fm = np.empty((6, 2, n - 1)), np.empty((6, 2, n - 1))
-        self._rhs_n = _RodRhs(self._zn, self._fn, load, neg_stiff)
-        self._rhs_m = _RodRhs(self._zm, self._fm, load, neg_stiff)
+        self._rhs_n = _RodRhs(self._zn, self._fn, self._load, neg_stiff)
+        self._rhs_m = _RodRhs(self._zm, self._fm, self._load, neg_stiff)
         self._work = np.empty((6, 2, n - 1))
         self._interval = np.empty((6, 2, n - 1))
         self._res = np.empty(eq.N_STATE * n)
@@ -110,6 +110,22 @@ class FreeSystem:
         self._template = band_template(n, self.ratio)
         self._band = np.empty_like(self._template)
         self._index = self.lay.interval_index.reshape(2 * len(BLOCK), -1)
+        # right-hand sides of the LU solves, folded order: -R (written per iteration), then
+        # -P* dR/dP* and -dR/dM* for the tangents: only the interval equations depend on P*
+        # (through -h f_P, Simpson weights), only the junction torque balance on M*
+        self.rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
+        self.rhs_cols[self.lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
+
+    def at(self, s: np.ndarray, p_star: float) -> FreeSystem:
+        """Set the mesh (n nodes) and P* of the equations; returns the system."""
+        if s is not self._s or s.flags.writeable:  # the meshes of make_mesh are read-only
+            h = np.diff(s)
+            self.h8, self.h6, self.h3, self.h12 = h / 8.0, h / 6.0, h / 3.0, h * h / 12.0
+            self._h, self._s = h, s
+        self._load[0, 0], self._load[1, 0] = p_star, -p_star
+        lay = self.lay
+        self.rhs_cols[lay.dp_rows, 1] = -p_star * (-self._h[None, :] * lay.dp_values[:, None])
+        return self
 
     def residual_parts(self, y: np.ndarray) -> np.ndarray:
         """Interval residuals at nodal states ``y`` (12, n), as (component, rod, interval);
@@ -173,6 +189,24 @@ class FreeSystem:
         np.copyto(band, self._template)
         band.reshape(-1)[self._index] = entries
         return res, band.T
+
+
+_KEPT = threading.local()
+
+
+def free_system(s: np.ndarray, p_star: float, ratio: float, torque: float) -> FreeSystem:
+    """The :class:`FreeSystem` on mesh ``s`` at (P*, r, M*): its arrays kept, per thread, for
+    the next solve on as many nodes (a continuation's steps share a few meshes)."""
+    kept: dict[tuple[int, float, float], FreeSystem] | None = getattr(_KEPT, "systems", None)
+    if kept is None:
+        kept = _KEPT.systems = {}
+    key = (s.size, float(ratio), float(torque))
+    system = kept.get(key)
+    if system is None:
+        if len(kept) >= 32:
+            kept.clear()
+        system = kept[key] = FreeSystem(s.size, ratio, torque)
+    return system.at(s, p_star)
 
 
 class _RodRhs:

@@ -30,7 +30,7 @@ from typing import NamedTuple
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.assembly import FreeSystem
+from tubenet_cli.physics.rods.assembly import free_system
 from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 from tubenet_cli.physics.rods.linear import linear_limit
 
@@ -337,15 +337,10 @@ def newton(
         NewtonFailure: no convergence in ``max_iter`` iterations, or non-finite values.
     """
     n = s.size
-    h = np.diff(s)
-    system = FreeSystem(s, p_star, ratio, torque)  # the arrays of every iteration
+    system = free_system(s, p_star, ratio, torque)  # the arrays of every iteration
     lay = system.lay
-    # right-hand sides, folded order: -R (per iteration), then -P* dR/dP* and -dR/dM* for the
-    # tangents: only the interval equations depend on P* (through -h f_P, Simpson weights),
-    # only the junction torque balance on M*. All three share one LU factorisation.
-    rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
-    rhs_cols[lay.dp_rows, 1] = -p_star * (-h[None, :] * lay.dp_values[:, None])
-    rhs_cols[lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
+    # -R (per iteration), -P* dR/dP* and -dR/dM* (the tangents): one LU factorisation
+    rhs_cols = system.rhs_cols
     y = np.array(y, dtype=float)
     step = math.inf
     history = []
