@@ -282,23 +282,38 @@ class NewtonResult:
 
 
 def fill_residuals(results: Sequence[NewtonResult]) -> None:
-    """Compute the ``residual`` and ``slopes`` of every result in one pass (a curve's points).
+    """Compute the ``residual`` and ``slopes`` of every result in a few passes (a curve).
 
-    The nodes of all results side by side, each column with its own P* and r, and the
+    The nodes of several results side by side, each column with its own P* and r, and the
     Hermite-Simpson step of :func:`simpson_step` over them (the intervals joining two
     results are computed and dropped): the same elementwise operations as each result's
     own evaluation, so the same numbers, for a few numpy calls instead of a few per point.
+    Groups of about :data:`_BATCH` nodes keep the temporaries small (fresh pages cost more
+    than the arithmetic).
     """
     todo = [r for r in results if r._final is None]
-    if not todo:
-        return
+    group: list[NewtonResult] = []
+    for r in todo:
+        group.append(r)
+        if sum(g.y.shape[1] for g in group) >= _BATCH:
+            _fill_group(group)
+            group = []
+    if group:
+        _fill_group(group)
+
+
+_BATCH = 512  # nodes per pass of fill_residuals (12 x 512 values: 48 kB arrays)
+
+
+def _fill_group(todo: list[NewtonResult]) -> None:
     sizes = [r.y.shape[1] for r in todo]
     starts = np.cumsum([0] + sizes[:-1])
+    ends = starts + np.array(sizes) - 1
     y = np.concatenate([r.y for r in todo], axis=1)
     p_star = np.repeat([r.at[1] for r in todo], sizes)
     ratio = np.repeat([float(r.at[2]) for r in todo], sizes)
     torque = np.array([r.at[3] for r in todo])
-    h = np.concatenate([np.append(np.diff(r.at[0]), 0.0) for r in todo])[:-1]
+    h = np.diff(np.concatenate([r.at[0] for r in todo]))  # at the joins: dropped below
     load, stiff = np.stack([p_star, -p_star]), np.stack([np.ones_like(ratio), ratio])
 
     def rhs(z: np.ndarray) -> np.ndarray:  # eq.rhs with the load and stiffness of each column
@@ -310,14 +325,13 @@ def fill_residuals(results: Sequence[NewtonResult]) -> None:
 
     step = simpson_step(y, h / 8.0, h / 6.0, rhs)
     worst = np.abs(step.residual).max(axis=0)
-    ends = starts + np.array(sizes) - 1
     worst[ends[:-1]] = 0.0  # the joins between results
-    interior = np.maximum.reduceat(worst, starts)
-    left = np.abs(eq.bc_left(y[:, starts])).max(axis=0)
-    right = np.abs(eq.bc_right(y[:, ends], ratio[ends], torque)).max(axis=0)
+    interior = np.maximum.reduceat(worst, starts).tolist()
+    left = np.abs(eq.bc_left(y[:, starts])).max(axis=0).tolist()
+    right = np.abs(eq.bc_right(y[:, ends], ratio[ends], torque)).max(axis=0).tolist()
     for k, r in enumerate(todo):
         slopes = step.f[:, starts[k] : ends[k] + 1].copy()
-        r._final = (float(max(interior[k], left[k], right[k])), slopes)
+        r._final = (max(interior[k], left[k], right[k]), slopes)
 
 
 def newton(
