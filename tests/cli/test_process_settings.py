@@ -24,6 +24,7 @@ print(json.dumps({
     "openblas": os.environ.get("OPENBLAS_NUM_THREADS"),
     "plugins": os.environ.get("PYDANTIC_DISABLE_PLUGINS"),
     "gc": gc.isenabled(),
+    "frozen": gc.get_freeze_count(),
 }), file=sys.stderr)
 """
 
@@ -47,6 +48,8 @@ def test_openblas_one_thread_set_before_numpy_and_collector_off():
     assert found["openblas"] == "1"
     assert found["plugins"] == "__all__"
     assert found["gc"] is False
+    # and every object is frozen at the end: the interpreter's last collection skips them
+    assert found["frozen"] > 10_000
 
 
 def test_an_explicit_thread_count_is_kept():

@@ -111,3 +111,9 @@ def run() -> None:
         click.echo(f"tubenet: internal error: {type(error).__name__}: {error}", err=True)
         click.echo("set TUBENET_DEBUG=1 for the traceback and please report it", err=True)
         sys.exit(70)
+    finally:
+        # At exit the interpreter runs one more full collection, collector disabled or not,
+        # over every object left: 10-15 ms of each command. Frozen objects are skipped (the
+        # process's memory goes back to the system at exit anyway; atexit handlers still
+        # run; docs/development.md, "Start-up").
+        gc.freeze()
