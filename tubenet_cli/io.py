@@ -189,6 +189,8 @@ def write_all(files: Sequence[tuple[str | os.PathLike[str], Data]]) -> None:
     temporary files and leaves every target untouched. Targets that are not
     regular files (``/dev/null``) are written in place, last.
     """
+    if not files:  # (nothing to stage: no tempfile, 2-3 ms of imports)
+        return
     import tempfile
 
     staged: list[tuple[str, Path]] = []

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -42,6 +41,8 @@ FIELDS = ("phi", "w_eff", "h_eff", "log_stiffness", "contact_margin")
 
 def table_path() -> Path:
     """Location of ``section_table.npz`` inside the package."""
+    from importlib import resources  # 2-3 ms of imports a direct solve does not need
+
     return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "section_table.npz"))
 
 
