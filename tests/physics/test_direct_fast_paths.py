@@ -148,3 +148,14 @@ def test_sections_of_a_curve_without_the_margin_differ_only_there():
     for a, b in zip(plain, fast, strict=True):
         assert math.isnan(b.contact_margin) and math.isfinite(a.contact_margin)
         assert replace(b, contact_margin=a.contact_margin) == a
+
+
+def test_the_written_out_gauss_legendre_rule_is_numpys_and_a_rule():
+    from tubenet_cli.physics.rods import linear
+
+    nodes, weights = np.polynomial.legendre.leggauss(64)
+    assert np.array_equal(linear._GL_X, nodes) and np.array_equal(linear._GL_W, weights)
+    # independently: exact for polynomials up to degree 2 * 64 - 1 (int x^k over [-1, 1])
+    for k in (0, 1, 2, 10, 63, 126, 127):
+        exact = 0.0 if k % 2 else 2.0 / (k + 1)
+        assert np.sum(linear._GL_W * linear._GL_X**k) == pytest.approx(exact, abs=1e-14)
