@@ -125,15 +125,22 @@ def graded_nodes(
     rho, work, count = _scratch(samples)
     rho.fill(1.0 / H_BULK)
     for at_end, layer, grading in layers:
+        # the layer's density exceeds the bulk's only within dist < decay l ln(per H / l):
+        # beyond (plus a margin far above round-off) max() keeps rho, so it is not computed
+        if grading.per * H_BULK <= layer:
+            continue
+        reach = grading.decay * layer * (math.log(grading.per * H_BULK / layer) + 1e-6)
         if at_end:  # -dist with dist = length - d
-            np.subtract(length, d, out=work)
-            np.negative(work, out=work)
+            part = slice(int(np.searchsorted(d, length - reach, side="left")), samples)
+            np.subtract(length, d[part], out=work[part])
+            np.negative(work[part], out=work[part])
         else:
-            np.negative(d, out=work)
-        np.divide(work, grading.decay * layer, out=work)
-        np.exp(work, out=work)
-        np.multiply(grading.per / layer, work, out=work)
-        np.maximum(rho, work, out=rho)
+            part = slice(0, int(np.searchsorted(d, reach, side="right")))
+            np.negative(d[part], out=work[part])
+        np.divide(work[part], grading.decay * layer, out=work[part])
+        np.exp(work[part], out=work[part])
+        np.multiply(grading.per / layer, work[part], out=work[part])
+        np.maximum(rho[part], work[part], out=rho[part])
     rho *= refine
     trapezoids = work[:-1]  # 0.5 (rho_k+1 + rho_k) (d_k+1 - d_k)
     np.add(rho[1:], rho[:-1], out=trapezoids)
