@@ -159,3 +159,61 @@ def test_the_written_out_gauss_legendre_rule_is_numpys_and_a_rule():
     for k in (0, 1, 2, 10, 63, 126, 127):
         exact = 0.0 if k % 2 else 2.0 / (k + 1)
         assert np.sum(linear._GL_W * linear._GL_X**k) == pytest.approx(exact, abs=1e-14)
+
+
+def _layout_reference(n):
+    """The band layout as first written (issue 12), every index computed for this n."""
+    from tubenet_cli.physics.rods.band_layout import _ORDER, BLOCK, ROD
+
+    n_unk = eq.N_STATE * n
+    node = np.repeat(np.arange(n), eq.N_STATE)
+    comp = np.tile(np.arange(eq.N_STATE), n)
+    rod, local = comp // ROD, comp % ROD
+    col_of = ROD * np.where(rod == 0, node, 2 * n - 1 - node) + np.argsort(_ORDER)[local]
+    blk_r = np.array([r for r, _ in BLOCK])
+    blk_c = np.array([c for _, c in BLOCK])
+    i = np.arange(n - 1)[None, None, :]
+    rho = np.arange(2)[None, :, None]
+    e_r = np.concatenate([blk_r, blk_r])[:, None, None]
+    e_c = np.concatenate([blk_c, blk_c])[:, None, None]
+    e_node = np.repeat([0, 1], len(BLOCK))[:, None, None]
+    old_r = eq.N_LEFT + eq.N_STATE * i + ROD * rho + e_r
+    old_c = eq.N_STATE * (i + e_node) + ROD * rho + e_c
+    pin_c = np.nonzero(eq.BC_LEFT_JAC)[1]
+    jr, jc = np.nonzero(eq.bc_right_jac(1.0))
+    bc_r = np.concatenate([np.arange(eq.N_LEFT), n_unk - eq.N_RIGHT + jr])
+    bc_c = np.concatenate([pin_c, eq.N_STATE * (n - 1) + jc])
+    all_r = np.concatenate([old_r.ravel(), bc_r])
+    all_c = col_of[np.concatenate([np.broadcast_to(old_c, old_r.shape).ravel(), bc_c])]
+    lo = np.full(n_unk, n_unk)
+    hi = np.full(n_unk, -1)
+    np.minimum.at(lo, all_r, all_c)
+    np.maximum.at(hi, all_r, all_c)
+    row_perm = np.lexsort((np.arange(n_unk), hi, lo + hi))
+    new_row = np.empty(n_unk, dtype=int)
+    new_row[row_perm] = np.arange(n_unk)
+    nr = new_row[all_r]
+    kl, ku = int(np.max(nr - all_c)), int(np.max(all_c - nr))
+    flat = all_c * (2 * kl + ku + 1) + (kl + ku + nr - all_c)
+    interval_rows = new_row[eq.N_LEFT : n_unk - eq.N_RIGHT].reshape(n - 1, eq.N_STATE).T
+    dp_comp = np.nonzero(eq.rhs_dp())[0]
+    return {
+        "kl": kl, "ku": ku, "rows": 2 * kl + ku + 1, "row_perm": row_perm, "col_of": col_of,
+        "state_cols": col_of.reshape(n, eq.N_STATE).T.ravel(),
+        "interval_index": flat[: old_r.size].reshape(old_r.shape),
+        "bc_index": flat[old_r.size :], "bc_right_nz": np.array([jr, jc]),
+        "interval_rows": interval_rows, "left_rows": new_row[: eq.N_LEFT],
+        "right_rows": new_row[n_unk - eq.N_RIGHT :], "dp_rows": interval_rows[dp_comp],
+        "dp_values": eq.rhs_dp()[dp_comp],
+    }  # fmt: skip
+
+
+@pytest.mark.parametrize("n", [2, 3, 9, 31, 54, 84, 131])
+def test_band_layout_is_the_one_first_written(n):
+    from tubenet_cli.physics.rods.band_layout import layout
+
+    lay = layout(n)
+    for name, want in _layout_reference(n).items():
+        got = getattr(lay, name)
+        got = np.array(got) if isinstance(got, tuple) else got
+        assert np.array_equal(got, want), name

@@ -97,14 +97,26 @@ class Layout:
     dp_values: np.ndarray
 
 
+# the same for every n: the components' chain slots, one interval's entries, the pins
+_ROD_OF = np.arange(eq.N_STATE) // ROD
+_SLOT_OF = np.argsort(_ORDER)[np.arange(eq.N_STATE) % ROD]
+_BLK_R = np.array([r for r, _ in BLOCK])
+_BLK_C = np.array([c for _, c in BLOCK])
+_E_R = np.concatenate([_BLK_R, _BLK_R])[:, None, None]
+_E_C = np.concatenate([_BLK_C, _BLK_C])[:, None, None]
+_E_NODE = np.repeat([0, 1], len(BLOCK))[:, None, None]
+_RHO = np.arange(2)[None, :, None]
+_PIN_R = np.arange(eq.N_LEFT)
+_PIN_C = np.nonzero(eq.BC_LEFT_JAC)[1]
+_JR, _JC = np.nonzero(eq.bc_right_jac(1.0))
+_DP_COMP = np.nonzero(eq.rhs_dp())[0]
+
+
 def _new_column(n: int) -> np.ndarray:
     """``col_of[12 i + c]``: the stiff rod up the chain, the soft rod back down it."""
-    node = np.repeat(np.arange(n), eq.N_STATE)
-    comp = np.tile(np.arange(eq.N_STATE), n)
-    rod, local = comp // ROD, comp % ROD
-    position = np.where(rod == 0, node, 2 * n - 1 - node)
-    slot = np.argsort(_ORDER)[local]
-    column: np.ndarray = ROD * position + slot
+    node = np.arange(n)[:, None]
+    position = np.where(_ROD_OF == 0, node, 2 * n - 1 - node)
+    column: np.ndarray = (ROD * position + _SLOT_OF).ravel()
     return column
 
 
@@ -113,24 +125,15 @@ def layout(n: int) -> Layout:
     """The :class:`Layout` of a mesh of ``n`` nodes (cached)."""
     n_unk = eq.N_STATE * n
     col_of = _new_column(n)
-    blk_r = np.array([r for r, _ in BLOCK])
-    blk_c = np.array([c for _, c in BLOCK])
     # old (row, col) of every interval entry, shape (2 * len(BLOCK), 2 rods, n - 1)
     i = np.arange(n - 1)[None, None, :]
-    rho = np.arange(2)[None, :, None]
-    e_r = np.concatenate([blk_r, blk_r])[:, None, None]
-    e_c = np.concatenate([blk_c, blk_c])[:, None, None]
-    e_node = np.repeat([0, 1], len(BLOCK))[:, None, None]
-    old_r = eq.N_LEFT + eq.N_STATE * i + ROD * rho + e_r
-    old_c = eq.N_STATE * (i + e_node) + ROD * rho + e_c
+    old_r = eq.N_LEFT + eq.N_STATE * i + ROD * _RHO + _E_R
+    old_c = eq.N_STATE * (i + _E_NODE) + ROD * _RHO + _E_C
     # boundary conditions: pins at node 0, the junction conditions at node n - 1
-    pin_r = np.arange(eq.N_LEFT)
-    pin_c = np.nonzero(eq.BC_LEFT_JAC)[1]
-    jr, jc = np.nonzero(eq.bc_right_jac(1.0))
-    bc_r = np.concatenate([pin_r, n_unk - eq.N_RIGHT + jr])
-    bc_c = np.concatenate([pin_c, eq.N_STATE * (n - 1) + jc])
+    bc_r = np.concatenate([_PIN_R, n_unk - eq.N_RIGHT + _JR])
+    bc_c = np.concatenate([_PIN_C, eq.N_STATE * (n - 1) + _JC])
     all_r = np.concatenate([old_r.ravel(), bc_r])
-    all_c = col_of[np.concatenate([np.broadcast_to(old_c, old_r.shape).ravel(), bc_c])]
+    all_c = col_of[np.concatenate([old_c.ravel(), bc_c])]
     # sort the equations by the columns they touch (centre, then right end)
     lo = np.full(n_unk, n_unk)
     hi = np.full(n_unk, -1)
@@ -140,11 +143,11 @@ def layout(n: int) -> Layout:
     new_row = np.empty(n_unk, dtype=int)
     new_row[row_perm] = np.arange(n_unk)
     nr = new_row[all_r]
-    kl, ku = int(np.max(nr - all_c)), int(np.max(all_c - nr))
-    flat = all_c * (2 * kl + ku + 1) + (kl + ku + nr - all_c)  # Fortran order (column-major)
+    offset = nr - all_c
+    kl, ku = int(offset.max()), int(-offset.min())
+    flat = all_c * (2 * kl + ku + 1) + (kl + ku + offset)  # Fortran order (column-major)
     n_int = old_r.size
     interval_rows = new_row[eq.N_LEFT : n_unk - eq.N_RIGHT].reshape(n - 1, eq.N_STATE).T.copy()
-    dp_comp = np.nonzero(eq.rhs_dp())[0]
     return Layout(
         n=n,
         kl=kl,
@@ -155,10 +158,10 @@ def layout(n: int) -> Layout:
         state_cols=col_of.reshape(n, eq.N_STATE).T.ravel(),
         interval_index=flat[:n_int].reshape(old_r.shape),
         bc_index=flat[n_int:],
-        bc_right_nz=(jr, jc),
+        bc_right_nz=(_JR, _JC),
         interval_rows=interval_rows,
         left_rows=new_row[: eq.N_LEFT],
         right_rows=new_row[n_unk - eq.N_RIGHT :],
-        dp_rows=interval_rows[dp_comp],
-        dp_values=eq.rhs_dp()[dp_comp],
+        dp_rows=interval_rows[_DP_COMP],
+        dp_values=eq.rhs_dp()[_DP_COMP],
     )
