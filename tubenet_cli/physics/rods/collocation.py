@@ -12,10 +12,11 @@ The analytic Jacobian of the 12 n equations is banded: with the unknowns in the
 folded order of :mod:`.band_layout` (stiff rod out to the junction, soft rod back)
 its bandwidths are (6, 6), against (18, 16) node by node. It is assembled on its
 structural entries only, for all intervals at once, on arrays kept for the whole
-solve (:mod:`.assembly`), and solved by LAPACK ``gbsv`` (:mod:`.lapack`). Each Newton solve returns, from the same factorisation, the
-sensitivities dy/dlnP* (the continuation tangent) and dy/dM* (the point-torque
-response of Supp. F, i.e. the rotational compliance), and dy/ds* at the nodes of
-the solution (for the contact margin).
+solve (:mod:`.assembly`), and solved by LAPACK ``gbsv`` (:mod:`.lapack`). Each
+Newton solve returns, from the same factorisation, the sensitivities dy/dlnP* (the
+continuation tangent) and dy/dM* (the point-torque response of Supp. F, i.e. the
+rotational compliance), and dy/ds* at the nodes of the solution (for the contact
+margin).
 """
 
 from __future__ import annotations
