@@ -11,16 +11,18 @@ Hermite-Simpson (Lobatto IIIA) scheme also used by ``scipy.integrate.solve_bvp``
 The analytic Jacobian of the 12 n equations is banded: with the unknowns in the
 folded order of :mod:`.band_layout` (stiff rod out to the junction, soft rod back)
 its bandwidths are (6, 6), against (18, 16) node by node. It is assembled on its
-structural entries only, for all intervals at once, and solved by LAPACK ``gbsv``
-(:mod:`.lapack`). Each Newton solve returns, from the same factorisation, the
-sensitivities dy/dlnP* (the continuation tangent) and dy/dM* (the point-torque
-response of Supp. F, i.e. the rotational compliance), and dy/ds* at the nodes of
-the solution (for the contact margin).
+structural entries only, for all intervals at once, on arrays kept for the whole
+solve (:mod:`.assembly`), and solved by LAPACK ``gbsv`` (:mod:`.lapack`). Each
+Newton solve returns, from the same factorisation, the sensitivities dy/dlnP* (the
+continuation tangent) and dy/dM* (the point-torque response of Supp. F, i.e. the
+rotational compliance), and dy/ds* at the nodes of the solution (for the contact
+margin).
 """
 
 from __future__ import annotations
 
 import math
+import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -29,7 +31,7 @@ from typing import NamedTuple
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.band_layout import BLOCK, J_ENTRIES, PAIRS, Layout, layout
+from tubenet_cli.physics.rods.assembly import free_system
 from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 from tubenet_cli.physics.rods.linear import linear_limit
 
@@ -44,6 +46,7 @@ __all__ = [
     "Mesh",
     "make_mesh",
     "NewtonResult",
+    "fill_residuals",
     "newton",
     "residual",
     "hermite_resample",
@@ -116,15 +119,62 @@ def graded_nodes(
     n = max(ceil(integral of rho), 8) intervals, each holding the same share of the
     integral (evaluated on ``samples`` points by the trapezoid rule).
     """
-    d = np.linspace(0.0, length, samples)
-    rho = np.full_like(d, 1.0 / H_BULK)
+    # the same operations as rho = max(...) on fresh arrays, done in place on reused scratch
+    # memory (bit for bit the same nodes): fresh 160 kB temporaries are fresh pages, and the
+    # page faults were most of the cost (about 0.5 ms a mesh, 24 meshes on a 200-point curve)
+    d, diff = _samples(float(length), samples)
+    rho, work, count = _scratch(samples)
+    rho.fill(1.0 / H_BULK)
     for at_end, layer, grading in layers:
-        dist = length - d if at_end else d
-        rho = np.maximum(rho, grading.per / layer * np.exp(-dist / (grading.decay * layer)))
+        # the layer's density exceeds the bulk's only within dist < decay l ln(per H / l):
+        # beyond (plus a margin far above round-off) max() keeps rho, so it is not computed
+        if grading.per * H_BULK <= layer:
+            continue
+        reach = grading.decay * layer * (math.log(grading.per * H_BULK / layer) + 1e-6)
+        if at_end:  # -dist with dist = length - d
+            part = slice(int(np.searchsorted(d, length - reach, side="left")), samples)
+            np.subtract(length, d[part], out=work[part])
+            np.negative(work[part], out=work[part])
+        else:
+            part = slice(0, int(np.searchsorted(d, reach, side="right")))
+            np.negative(d[part], out=work[part])
+        np.divide(work[part], grading.decay * layer, out=work[part])
+        np.exp(work[part], out=work[part])
+        np.multiply(grading.per / layer, work[part], out=work[part])
+        np.maximum(rho[part], work[part], out=rho[part])
     rho *= refine
-    count = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(d))])
+    trapezoids = work[:-1]  # 0.5 (rho_k+1 + rho_k) (d_k+1 - d_k)
+    np.add(rho[1:], rho[:-1], out=trapezoids)
+    np.multiply(0.5, trapezoids, out=trapezoids)
+    np.multiply(trapezoids, diff, out=trapezoids)
+    count[0] = 0.0
+    np.cumsum(trapezoids, out=count[1:])
     n_int = max(int(math.ceil(count[-1])), 8)
     return np.asarray(np.interp(np.linspace(0.0, count[-1], n_int + 1), count, d))
+
+
+@lru_cache(maxsize=16)
+def _samples(length: float, samples: int) -> tuple[np.ndarray, np.ndarray]:
+    """The sample points d of :func:`graded_nodes` and their spacings (read-only)."""
+    d = np.linspace(0.0, length, samples)
+    diff = np.diff(d)
+    d.setflags(write=False)
+    diff.setflags(write=False)
+    return d, diff
+
+
+_SCRATCH = threading.local()
+
+
+def _scratch(samples: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Three work arrays of ``samples`` values for :func:`graded_nodes`, kept per thread."""
+    kept: dict[int, np.ndarray] | None = getattr(_SCRATCH, "arrays", None)
+    if kept is None:
+        kept = _SCRATCH.arrays = {}
+    work = kept.get(samples)
+    if work is None:
+        work = kept[samples] = np.empty((3, samples))
+    return work[0], work[1], work[2]
 
 
 @lru_cache(maxsize=128)
@@ -200,89 +250,6 @@ def residual(
     return np.concatenate([left, res_int.T.ravel(), right]), y_mid
 
 
-def _combination() -> np.ndarray:
-    """Matrix M with [A-entries; B-entries] = M X + [-diag; diag] (see :func:`_assemble`).
-
-    X stacks, per rod and interval, h/6 J_i + h/3 J_m (8 rows), h/6 J_i+1 + h/3 J_m (8),
-    h^2/12 J_m[a] J_i[b] (one row per pair of :data:`.band_layout.PAIRS`) and the same
-    with J_i+1. Entries in the order of :data:`.band_layout.BLOCK`.
-    """
-    n_e, n_j, n_p = len(BLOCK), len(J_ENTRIES), len(PAIRS)
-    lin = np.zeros((n_e, n_j))
-    quad = np.zeros((n_e, n_p))
-    for e, entry in enumerate(BLOCK):
-        for a, j_entry in enumerate(J_ENTRIES):
-            lin[e, a] = float(entry == j_entry)
-        for q, (a, b) in enumerate(PAIRS):
-            quad[e, q] = float(entry == (J_ENTRIES[a][0], J_ENTRIES[b][1]))
-    zl, zq = np.zeros_like(lin), np.zeros_like(quad)
-    return np.block([[-lin, zl, -quad, zq], [zl, -lin, zq, quad]])
-
-
-_MIX = _combination()
-_PAIR_A = np.array([a for a, _ in PAIRS])
-_PAIR_B = np.array([b for _, b in PAIRS])
-_DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
-
-
-@lru_cache(maxsize=64)
-def _band_template(n: int, ratio: float) -> np.ndarray:
-    """Band storage, transposed (n_unknowns, rows), read-only: the boundary-condition
-    entries filled, the rest zero (the pins of bc_left and bc_right_jac depend on (n, r))."""
-    lay = layout(n)
-    storage = np.zeros((eq.N_STATE * n, lay.rows))
-    flat = storage.reshape(-1)
-    flat[lay.bc_index[: eq.N_LEFT]] = 1.0  # the pins of bc_left
-    flat[lay.bc_index[eq.N_LEFT :]] = eq.bc_right_jac(ratio)[lay.bc_right_nz]
-    storage.setflags(write=False)
-    return storage
-
-
-def _assemble(
-    y: np.ndarray,
-    p_star: float,
-    ratio: float,
-    torque: float,
-    steps: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
-    lay: Layout,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Residual and LAPACK band storage of the Jacobian, both in the folded order of ``lay``.
-
-    Interval i couples y_i and y_i+1 through A_i = dR_i/dy_i and B_i = dR_i/dy_i+1.
-    With d y_mid / d y_i = I/2 + h/8 J_i and d y_mid / d y_i+1 = I/2 - h/8 J_i+1::
-
-        A_i = -I - h/6 J_i - h/3 J_m - h^2/12 J_m J_i
-        B_i =  I - h/6 J_i+1 - h/3 J_m + h^2/12 J_m J_i+1
-
-    computed on the 18 structural entries of each rod block (:mod:`.band_layout`)
-    for all rods and intervals at once, then scattered into a fresh copy of the
-    band (``gbsv`` overwrites it with its LU factors). ``steps`` = (h/8, h/6, h/3, h^2/12).
-    """
-    res_int, left, right, y_mid, _ = _residual_parts(y, p_star, ratio, torque, steps[:2])
-    n = y.shape[1]
-    res = np.empty(eq.N_STATE * n)
-    res[lay.interval_rows] = res_int
-    res[lay.left_rows] = left
-    res[lay.right_rows] = right
-    _, h6, h3, h12 = steps
-    vals = eq.rod_jac_values(np.concatenate([y, y_mid], axis=1), ratio)  # (8, 2, 2n - 1)
-    n_j, n_p = vals.shape[0], _PAIR_A.size
-    mix = np.empty((_MIX.shape[1], 2, n - 1))
-    mid_h3 = h3 * vals[:, :, n:]
-    np.add(h6 * vals[:, :, : n - 1], mid_h3, out=mix[:n_j])
-    np.add(h6 * vals[:, :, 1:n], mid_h3, out=mix[n_j : 2 * n_j])
-    mid_pairs = h12 * vals[_PAIR_A, :, n:]
-    second = vals[_PAIR_B, :, :n]
-    np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * n_j : 2 * n_j + n_p])
-    np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * n_j + n_p :])
-    entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
-    entries[_DIAG] -= 1.0  # -I in A_i
-    entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
-    storage = _band_template(n, float(ratio)).copy()
-    storage.reshape(-1)[lay.interval_index.reshape(entries.shape)] = entries
-    return res, storage.T  # (rows, n_unknowns), column-major as LAPACK wants it
-
-
 @dataclass
 class NewtonResult:
     """Converged collocation solution with its sensitivities.
@@ -322,6 +289,59 @@ class NewtonResult:
         return self._parts()[1]
 
 
+def fill_residuals(results: Sequence[NewtonResult]) -> None:
+    """Compute the ``residual`` and ``slopes`` of every result in a few passes (a curve).
+
+    The nodes of several results side by side, each column with its own P* and r, and the
+    Hermite-Simpson step of :func:`simpson_step` over them (the intervals joining two
+    results are computed and dropped): the same elementwise operations as each result's
+    own evaluation, so the same numbers, for a few numpy calls instead of a few per point.
+    Groups of about :data:`_BATCH` nodes keep the temporaries small (fresh pages cost more
+    than the arithmetic).
+    """
+    todo = [r for r in results if r._final is None]
+    group: list[NewtonResult] = []
+    for r in todo:
+        group.append(r)
+        if sum(g.y.shape[1] for g in group) >= _BATCH:
+            _fill_group(group)
+            group = []
+    if group:
+        _fill_group(group)
+
+
+_BATCH = 512  # nodes per pass of fill_residuals (12 x 512 values: 48 kB arrays)
+
+
+def _fill_group(todo: list[NewtonResult]) -> None:
+    sizes = [r.y.shape[1] for r in todo]
+    starts = np.cumsum([0] + sizes[:-1])
+    ends = starts + np.array(sizes) - 1
+    y = np.concatenate([r.y for r in todo], axis=1)
+    p_star = np.repeat([r.at[1] for r in todo], sizes)
+    ratio = np.repeat([float(r.at[2]) for r in todo], sizes)
+    torque = np.array([r.at[3] for r in todo])
+    h = np.diff(np.concatenate([r.at[0] for r in todo]))  # at the joins: dropped below
+    load, stiff = np.stack([p_star, -p_star]), np.stack([np.ones_like(ratio), ratio])
+
+    def rhs(z: np.ndarray) -> np.ndarray:  # eq.rhs with the load and stiffness of each column
+        m = z.shape[1]
+        rods = z.reshape(2, 6, m)
+        out = np.empty_like(rods)
+        eq.rod_rhs(rods.swapaxes(0, 1), load[:, :m], stiff[:, :m], out=out.swapaxes(0, 1))
+        return out.reshape(z.shape)
+
+    step = simpson_step(y, h / 8.0, h / 6.0, rhs)
+    worst = np.abs(step.residual).max(axis=0)
+    worst[ends[:-1]] = 0.0  # the joins between results
+    interior = np.maximum.reduceat(worst, starts).tolist()
+    left = np.abs(eq.bc_left(y[:, starts])).max(axis=0).tolist()
+    right = np.abs(eq.bc_right(y[:, ends], ratio[ends], torque)).max(axis=0).tolist()
+    for k, r in enumerate(todo):
+        slopes = step.f[:, starts[k] : ends[k] + 1].copy()
+        r._final = (max(interior[k], left[k], right[k]), slopes)
+
+
 def newton(
     s: np.ndarray,
     y: np.ndarray,
@@ -339,20 +359,15 @@ def newton(
         NewtonFailure: no convergence in ``max_iter`` iterations, or non-finite values.
     """
     n = s.size
-    h = np.diff(s)
-    steps = (h / 8.0, h / 6.0, h / 3.0, h * h / 12.0)
-    lay = layout(n)
-    # right-hand sides, folded order: -R (per iteration), then -P* dR/dP* and -dR/dM* for the
-    # tangents: only the interval equations depend on P* (through -h f_P, Simpson weights),
-    # only the junction torque balance on M*. All three share one LU factorisation.
-    rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
-    rhs_cols[lay.dp_rows, 1] = -p_star * (-h[None, :] * lay.dp_values[:, None])
-    rhs_cols[lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
+    system = free_system(s, p_star, ratio, torque)  # the arrays of every iteration
+    lay = system.lay
+    # -R (per iteration), -P* dR/dP* and -dR/dM* (the tangents): one LU factorisation
+    rhs_cols = system.rhs_cols
     y = np.array(y, dtype=float)
     step = math.inf
     history = []
     for it in range(1, max_iter + 1):
-        res, band = _assemble(y, p_star, ratio, torque, steps, lay)
+        res, band = system.assemble(y)
         np.negative(res, out=rhs_cols[:, 0])
         _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
         if info != 0 or not math.isfinite(sol.sum()):
