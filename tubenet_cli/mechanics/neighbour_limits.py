@@ -35,9 +35,10 @@ Sheets = list[tuple[np.ndarray, np.ndarray]]
 """Per tube, its (stiff, soft) drawn sheets in its own frame, m (``network.plot.tube_sheets``)."""
 
 
-def state_sheets(design: Design, state: PressureState) -> Sheets:
+def state_sheets(design: Design, state: PressureState, profiles=None) -> Sheets:
     """Every tube's drawn sheets at ``state``; identical tubes (same W, r, P*, W_eff: what
-    ``tube_sheets`` reads) share one pair of arrays, drawn once."""
+    ``tube_sheets`` reads) share one pair of arrays, drawn once. ``profiles``: the profile
+    source of ``tube_sheets`` (None: the direct profiles)."""
     from tubenet_cli.network.plot import tube_sheets
 
     memo: dict[tuple[float, float, float, float], tuple[np.ndarray, np.ndarray]] = {}
@@ -45,7 +46,7 @@ def state_sheets(design: Design, state: PressureState) -> Sheets:
     for tube, ts in zip(design.network.tubes, state.tubes, strict=True):
         key = (tube.width, tube.ratio, ts.p_star, ts.w_eff)
         if key not in memo:
-            memo[key] = tube_sheets(tube, ts)
+            memo[key] = tube_sheets(tube, ts, profiles)
         out.append(memo[key])
     return out
 

@@ -16,6 +16,7 @@ which non-neighbours touch (found by bisection in the pressure).
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
@@ -30,7 +31,14 @@ from tubenet_cli.network.predict import NetworkPrediction, PressureState, predic
 from tubenet_cli.network.rolled import SelfContact, TubeContact
 from tubenet_cli.notices import CLOSED, ROLL_UP_NOT_SOLVED, Notice
 
-__all__ = ["capsule_radii", "rolled_state", "roll_up", "first_self_contact"]
+__all__ = [
+    "capsule_radii",
+    "rolled_state",
+    "roll_up",
+    "RollUp",
+    "dense_sweep",
+    "first_self_contact",
+]
 
 BISECTION_STEPS = 14  # first self-contact pressure to about 1e-4 of the bracket
 ROLL_UP_MAX_TUBES = 200
@@ -66,11 +74,12 @@ def _touches(design: Design, state: PressureState) -> bool:
     return _touching(design, state)[0]
 
 
-def _touching(design: Design, state: PressureState, bound: bool = True):
+def _touching(design: Design, state: PressureState, bound: bool = True, profiles=None):
     """(:func:`_touches`, the tubes' sheets and capsule radii if drawn to find out, else None).
 
     ``bound``: first try a bound of the radii that needs no profile (the roll-up, which
-    draws every state's radii anyway, skips it).
+    draws every state's radii anyway, skips it). ``profiles``: the source of the drawn
+    sheets' profiles (``state_sheets``; None: direct).
     """
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     if chords.size < 3:
@@ -84,7 +93,7 @@ def _touching(design: Design, state: PressureState, bound: bool = True):
         reach = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
         if pair_gaps(vertices, 1.01 * reach)[1].min() >= 0:
             return False, None, None
-    sheets = state_sheets(design, state)
+    sheets = state_sheets(design, state, profiles)
     radii = capsule_radii(design, state, sheets)
     return bool(pair_gaps(vertices, radii)[1].min() < 0), sheets, radii
 
@@ -121,14 +130,24 @@ def rolled_state(
     return _rolled(design, state, first_pressure, previous)[0]
 
 
-def _rolled(design, state, first_pressure=None, previous=None, sheets=None, near=None, radii=None):
+def _rolled(
+    design,
+    state,
+    first_pressure=None,
+    previous=None,
+    sheets=None,
+    near=None,
+    radii=None,
+    profiles=None,
+):
     """(state, the rolled chain or None): :func:`rolled_state` and what the next starts from.
 
     ``near``: guessed closing limits (``closing_limits``), from the pressures below.
+    ``profiles``: the drawn sheets' profile source, if they are drawn here (``state_sheets``).
     """
     length = design.network.length
     if sheets is None:
-        sheets = state_sheets(design, state)
+        sheets = state_sheets(design, state, profiles)
     if radii is None:
         radii = capsule_radii(design, state, sheets)
     springs = seam_springs(state.seams, length)[0]
@@ -182,6 +201,116 @@ def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:
     )
 
 
+DENSE = 4.0
+"""Pressures per knot interval (``physics.rods.warm.KNOT_SPACING`` of ln P*), on average
+over a request's range, from which its drawn sheets are interpolated between knots
+(``warm.SweepProfiles``: two knot solves an interval instead of a solve a pressure) rather
+than solved at every pressure. The shipped examples' sweeps (16 steps over 5 -> 400 kPa:
+0.03 a knot interval) and single pressures are far below: their profiles stay direct."""
+DENSE_MIN = 256  # and never for fewer pressures than this
+
+
+def dense_sweep(pressures) -> bool:
+    """A request of these pressures (Pa) is a dense sweep (:data:`DENSE`): its drawn sheets
+    are interpolated. The drawn P* of a tube is proportional to the pressure, so the
+    pressures' range in ln is that of every tube's P*."""
+    from tubenet_cli.physics.rods.warm import KNOT_SPACING
+
+    positive = [float(p) for p in pressures if p > 0]
+    if len(positive) < DENSE_MIN:
+        return False
+    intervals = max(math.log(max(positive) / min(positive)) / KNOT_SPACING, 1.0)
+    return len(positive) >= DENSE * intervals
+
+
+class RollUp:
+    """The roll-up of a prediction's states, all at once or in chunks of pressures.
+
+    What carries from one pressure to the next lives here, so that consecutive chunks of a
+    sweep (``states(chunk)`` in order) give what one call on the whole does: the first
+    self-contact pressure (searched for in the given order until a state touches, then
+    bisected from the state before it, kept for every later rolled state), the last rolled
+    chain (the start of the next rolled pressure: the fast path), the closing limits of the
+    rolled pressures just below (guesses for the next) and, for a dense sweep, the
+    interpolated profiles with their knots.
+
+    Args:
+        first: also find the pressure of first self-contact (a bisection in the pressure).
+        dense: interpolate the drawn sheets (:func:`dense_sweep` of the whole request);
+            None: decided by the pressures of the first call of :meth:`states`.
+    """
+
+    def __init__(
+        self,
+        design: Design,
+        contact_model: str = "rod",
+        first: bool = True,
+        dense: bool | None = None,
+    ) -> None:
+        self.design, self.contact_model, self.dense = design, contact_model, dense
+        self.searching = first  # the first touching state not met yet
+        self.start: float | None = None  # the first self-contact pressure, once found
+        self.below = 0.0  # the pressure of the last state searched (the bisection's bracket)
+        self.previous: RolledChain | None = None  # each rolled pressure starts from the last
+        self.seen: list[np.ndarray] = []  # the closing limits of the rolled pressures below
+        self._sweep: dict[float, object] = {}  # r -> warm.SweepProfiles of a dense sweep
+
+    def _profiles(self, p_star: float, ratio: float):
+        from tubenet_cli.physics.rods.warm import SweepProfiles
+
+        source = self._sweep.get(ratio)
+        if source is None:
+            source = self._sweep[ratio] = SweepProfiles(ratio)
+        return source.profile(p_star)  # type: ignore[attr-defined]
+
+    def states(self, given) -> tuple[PressureState, ...]:
+        """Every state of ``given`` (a sequence of states) with self-contact, in its order."""
+        design = self.design
+        if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
+            return tuple(_not_solved(s) for s in given)
+        if self.dense is None:
+            self.dense = dense_sweep([s.pressure for s in given])
+        profiles = self._profiles if self.dense else None
+        found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
+        if self.searching:  # the first state that touches, in the given order, and the bisection
+            for k, state in enumerate(given):
+                # with the bound: the states that pass it are profiled in the loop below, in
+                # the order of their pressures (warm solves continue from the one below)
+                touches, sheets, radii = _touching(design, state, profiles=profiles)
+                found[k] = (touches, sheets if touches else None, radii)  # the touching one's
+                if touches:
+                    self.start = first_self_contact(
+                        design, self.below, state.pressure, self.contact_model
+                    )
+                    self.searching = False
+                    break
+                self.below = state.pressure
+        count = len(given)
+        out: list[PressureState | None] = [None] * count
+        for k in sorted(range(count), key=lambda i: given[i].pressure):
+            state = given[k]
+            if k in found:
+                touches, sheets, radii = found.pop(k)
+            else:  # each state's sheets drawn where they are used: nothing kept per state
+                touches, sheets, radii = _touching(design, state, bound=False, profiles=profiles)
+            if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
+                radii = capsule_radii(design, state, state_sheets(design, state, profiles))
+            if not touches:  # no capsules overlap: nothing to roll
+                out[k], self.previous = _unrolled(state, radii), None
+                self.seen.clear()
+                continue
+            near = _extrapolated(self.seen)
+            rolled, self.previous = _rolled(
+                design, state, self.start, self.previous, sheets, near, radii, profiles
+            )
+            out[k], sc = rolled, rolled.self_contact
+            if sc is not None and sc.closing_limits:  # guesses for the next: a parabola
+                self.seen[:] = [*self.seen[-2:], np.asarray(sc.closing_limits)]
+            else:
+                self.seen.clear()
+        return tuple(s for s in out if s is not None)
+
+
 def roll_up(
     prediction: NetworkPrediction, design: Design, contact_model: str = "rod", first: bool = True
 ) -> NetworkPrediction:
@@ -189,47 +318,11 @@ def roll_up(
 
     Args:
         first: also find the pressure of first self-contact (a bisection in the pressure).
+            In chunks of pressures: :class:`RollUp`, whose ``states`` carries from one to
+            the next.
     """
-    if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
-        big = tuple(_not_solved(s) for s in prediction.states)
-        return dataclasses.replace(prediction, states=big)
-    found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
-    start: float | None = None
-    if first:  # the first state that touches, in the given order, and the bisection below it
-        for k, state in enumerate(prediction.states):
-            # with the bound: the states that pass it are profiled in the loop below, in
-            # the order of their pressures (warm solves continue from the one below)
-            touches, sheets, radii = _touching(design, state)
-            found[k] = (touches, sheets if touches else None, radii)  # the touching one's
-            if touches:
-                below = prediction.states[k - 1].pressure if k > 0 else 0.0
-                start = first_self_contact(design, below, state.pressure, contact_model)
-                break
-    count = len(prediction.states)
-    states: list[PressureState | None] = [None] * count
-    previous: RolledChain | None = None  # a sweep: each rolled pressure starts from the last
-    seen: list[np.ndarray] = []  # the closing limits of the rolled pressures just below
-    for k in sorted(range(count), key=lambda i: prediction.states[i].pressure):
-        state = prediction.states[k]
-        sheets = None  # each state's sheets drawn where they are used: nothing kept per state
-        if k in found:
-            touches, sheets, radii = found.pop(k)
-        else:
-            touches, sheets, radii = _touching(design, state, bound=False)
-        if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
-            radii = capsule_radii(design, state)
-        if not touches:  # no capsules overlap: nothing to roll
-            states[k], previous = _unrolled(state, radii), None
-            seen.clear()
-            continue
-        near = _extrapolated(seen)
-        rolled, previous = _rolled(design, state, start, previous, sheets, near, radii)
-        states[k], sc = rolled, rolled.self_contact
-        if sc is not None and sc.closing_limits:  # guesses for the next: a parabola through three
-            seen[:] = [*seen[-2:], np.asarray(sc.closing_limits)]
-        else:
-            seen.clear()
-    return dataclasses.replace(prediction, states=tuple(s for s in states if s is not None))
+    states = RollUp(design, contact_model, first).states(prediction.states)
+    return dataclasses.replace(prediction, states=states)
 
 
 def _extrapolated(seen: list[np.ndarray]) -> np.ndarray | None:

@@ -109,12 +109,18 @@ def _profile(p_star: float, ratio: float):
     return warm_solver(ratio).profile(p_star)
 
 
-def tube_sheets(tube: Tube, state: TubeState) -> tuple[np.ndarray, np.ndarray]:
-    """(stiff, soft) sheet polylines of one tube in its own frame, m (soft on +y)."""
+def tube_sheets(tube: Tube, state: TubeState, profiles=None) -> tuple[np.ndarray, np.ndarray]:
+    """(stiff, soft) sheet polylines of one tube in its own frame, m (soft on +y).
+
+    ``profiles``: (P*, r) -> the profile to draw, if not the direct one (``_profile``):
+    the roll-up of a dense sweep interpolates them (``physics.rods.warm.SweepProfiles``).
+    """
     sheets = None
     if state.p_star > 0:
         try:
-            profile = _profile(float(f"{state.p_star:.9g}"), tube.ratio)
+            profile = (_profile if profiles is None else profiles)(
+                float(f"{state.p_star:.9g}"), tube.ratio
+            )
             sheets = profile_sheets(profile, state.w_eff, tube.width)
         except Exception:  # noqa: BLE001 - fall back to arcs, the figure is indicative
             sheets = None

@@ -7,15 +7,24 @@ of one r and continues from the nearest solved P* below the target, usually
 one or two steps (issue 12). Results are those of a cold continuation to the
 solver tolerance (same mesh at the target; ``tests/physics/test_warm.py``).
 Keys are rounded by :func:`p_star_key`, the one rounding rule of the caches.
+
+A dense sweep (thousands of P*) needs only its profiles (drawn sheets, capsule radii):
+:class:`SweepProfiles` gives them by cubic Hermite interpolation in ln P* between exact
+solutions at fixed knots (every :data:`KNOT_SPACING` in ln P*) with their exact tangents
+dy/dln P*, within 2e-11 of the direct solve (scaled states; the solver's own Newton
+tolerance leaves up to ~1e-10), instead of a Newton solve at every P*.
 """
 
 from __future__ import annotations
 
 import bisect
+import math
 from collections import OrderedDict
 from collections.abc import Sequence
 from functools import lru_cache
 
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import make_mesh, newton
 from tubenet_cli.physics.rods.continuation import Solution, continue_from, continue_to
 from tubenet_cli.physics.rods.section import (
     CrossSection,
@@ -24,7 +33,14 @@ from tubenet_cli.physics.rods.section import (
     profile_of,
 )
 
-__all__ = ["KEY_DIGITS", "p_star_key", "WarmSolver", "warm_solver"]
+__all__ = [
+    "KEY_DIGITS",
+    "KNOT_SPACING",
+    "p_star_key",
+    "WarmSolver",
+    "warm_solver",
+    "SweepProfiles",
+]
 
 KEY_DIGITS = 9
 """Significant digits of P* in every cache key (predict's section cache, contact searches)."""
@@ -112,3 +128,73 @@ class WarmSolver:
 def warm_solver(ratio: float) -> WarmSolver:
     """The process-wide :class:`WarmSolver` of r = ``ratio`` (solves shared within a run)."""
     return WarmSolver(ratio)
+
+
+KNOT_SPACING = 1.0 / 256.0
+"""ln P* between the knots of :class:`SweepProfiles`. The cubic Hermite error is about
+spacing^4 / 384 |d^4 y / d(ln P*)^4|: measured at r = 25, P* 4 -> 320 against the direct
+solve at 10 000 P*, 4.4e-9 (scaled states) at 1/32, 2.7e-10 at 1/64, 1.7e-11 at 1/128."""
+_POLISH_STEP = 1e-8
+"""A knot whose last Newton step was larger (error ~ step^2, up to 1e-10) gets one more
+Newton iteration: its interpolants are then within their own error of the exact ones."""
+_MAX_KNOTS = 256  # per SweepProfiles, least recently used forgotten beyond
+
+
+class SweepProfiles:
+    """The profiles of a dense sweep at one r, interpolated between exact knots.
+
+    Knot m is the direct solution at P*_m = ``p_star_key(exp(m spacing))`` (from the
+    process-wide :func:`warm_solver`, polished by one Newton iteration if its last step
+    was above ``_POLISH_STEP``). A profile at P* (rounded by :func:`p_star_key`) between
+    knots m and m + 1 is the cubic Hermite interpolant in ln P* of their states and
+    tangents dy/dln P* (the continuation's own predictor, ``continuation._predict``, used
+    inside its span), on the mesh that the direct solve at P* would use; where the knots'
+    meshes differ from it (the mesh changes every quarter octave of a boundary layer), the
+    direct profile (:meth:`WarmSolver.profile`) instead. Each value depends on P* alone,
+    not on the order of the requests. Costs two knot solves per ``spacing`` of ln P*: only
+    worth it where a request has several P* per knot interval (``mechanics.roll_up``).
+    """
+
+    def __init__(self, ratio: float, spacing: float = KNOT_SPACING) -> None:
+        self.ratio = float(ratio)
+        self.spacing = float(spacing)
+        self.solver = warm_solver(self.ratio)
+        self._knots: OrderedDict[int, Solution] = OrderedDict()
+        self.interpolated = 0  # profiles interpolated / solved directly, for tests and benches
+        self.direct = 0
+
+    def _knot(self, m: int) -> Solution:
+        if m in self._knots:
+            self._knots.move_to_end(m)
+            return self._knots[m]
+        key = p_star_key(math.exp(m * self.spacing))
+        (sol,) = self.solver.solutions([key])
+        if sol.newton.step > _POLISH_STEP:
+            res = newton(sol.s, sol.y, key, self.ratio, tol=1e-9, quadratic_tol=1e-9)
+            sol = Solution(key, self.ratio, sol.s, res, sol.steps + 1, sol.refine)
+        self._knots[m] = sol
+        if len(self._knots) > _MAX_KNOTS:
+            self._knots.popitem(last=False)
+        return sol
+
+    def profile(self, p_star: float) -> SectionProfile:
+        """The profile at P*: interpolated between its knots, or direct (class docstring)."""
+        key = p_star_key(p_star)
+        m = math.floor(math.log(key) / self.spacing)
+        a, b = self._knot(m), self._knot(m + 1)
+        s = make_mesh(key, self.ratio).s
+        if a.s is not s or b.s is not s or not a.p_star <= key <= b.p_star:
+            self.direct += 1
+            return self.solver.profile(key)
+        self.interpolated += 1
+        span = math.log(b.p_star / a.p_star)
+        x = math.log(key / a.p_star) / span
+        h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
+        h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
+        y = (h00 * a.y + h01 * b.y) + span * (h10 * a.newton.dy_dlogp + h11 * b.newton.dy_dlogp)
+        phys = eq.to_physical(s, y)
+        return SectionProfile(
+            s,
+            *(phys[k] for k in (eq.X_P, eq.Y_P, eq.TH_P, eq.KA_P, eq.N_P, eq.T_P)),
+            *(phys[k] for k in (eq.X_M, eq.Y_M, eq.TH_M, eq.KA_M, eq.N_M, eq.T_M)),
+        )

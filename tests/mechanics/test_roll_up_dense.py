@@ -1,0 +1,94 @@
+"""The roll-up of a dense sweep: interpolated sheets, and chunks of pressures (``RollUp``).
+
+A dense sweep's drawn sheets (capsule radii, closing limits) come from profiles
+interpolated between knots (``warm.SweepProfiles``); the rolled states must agree with
+those of the direct profiles (same contacts, radii to 1e-11, forces to 1e-9 or 1e-9 of
+the largest force where they grow from zero at first contact, the
+free-body balance of the returned state), and a sweep rolled up in chunks, one
+``RollUp`` carried from each to the next, must give the states of one call on the whole.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tests.mechanics.test_roll_up_fast_path import four_tube_grab_release
+from tubenet_cli.mechanics import roll_up as module
+from tubenet_cli.mechanics.roll_up import RollUp, dense_sweep, roll_up
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    """300 pressures through first self-contact (51.6 kPa): 20 a knot interval."""
+    return four_tube_grab_release(np.geomspace(51e3, 54e3, 300))
+
+
+def test_only_dense_requests_interpolate(sweep):
+    pressures = [s.pressure for s in sweep[1].states]
+    assert dense_sweep(pressures)
+    assert not dense_sweep(np.geomspace(5e3, 400e3, 16))  # the shipped sweep
+    assert not dense_sweep(pressures[:100])  # too few pressures
+    assert not dense_sweep(np.geomspace(5e3, 400e3, 4000))  # 3.6 a knot interval
+    assert dense_sweep(np.geomspace(5e3, 400e3, 10_000))  # issue 24's row: 8.9
+
+
+def test_a_dense_sweep_agrees_with_the_direct_sheets(sweep, monkeypatch):
+    design, prediction = sweep
+    dense = roll_up(prediction, design)
+    monkeypatch.setattr(module, "dense_sweep", lambda pressures: False)
+    direct = roll_up(prediction, design)
+    rolled = 0
+    scale = max(c.force for s in direct.states for c in s.self_contact.contacts)
+    for a, b in zip(dense.states, direct.states, strict=True):
+        sa, sb = a.self_contact, b.self_contact
+        assert sa.rolled == sb.rolled and sa.first_pressure == sb.first_pressure
+        np.testing.assert_allclose(sa.radii, sb.radii, rtol=1e-11, atol=0)
+        if not sa.rolled:
+            continue
+        rolled += 1
+        assert [(c.tube_a, c.tube_b, c.seam) for c in sa.contacts] == [
+            (c.tube_a, c.tube_b, c.seam) for c in sb.contacts
+        ]
+        forces_a = [c.force for c in sa.contacts]
+        forces_b = [c.force for c in sb.contacts]  # from 0 at first contact: 1e-9 of the
+        np.testing.assert_allclose(forces_a, forces_b, rtol=1e-9, atol=1e-9 * scale)  # largest
+        np.testing.assert_allclose(a.chain.turns, b.chain.turns, rtol=0, atol=1e-11)
+        np.testing.assert_allclose(sa.closing_limits, sb.closing_limits, rtol=0, atol=1e-10)
+        assert sa.balance_residual < 1e-9  # N*m per m: the free-body balance, recomputed
+        assert all(c.force > 0 for c in sa.contacts)
+    assert rolled >= 200
+
+
+def test_chunks_carried_in_one_roll_up_give_the_whole(sweep):
+    design, prediction = sweep
+    whole = roll_up(prediction, design).states
+    carried = RollUp(design, dense=dense_sweep([s.pressure for s in prediction.states]))
+    chunked = tuple(
+        s for k in range(0, 300, 75) for s in carried.states(prediction.states[k : k + 75])
+    )
+    assert carried.start == whole[-1].self_contact.first_pressure is not None
+    assert len(chunked) == len(whole)
+    for a, b in zip(chunked, whole, strict=True):
+        _same(a, b)  # every field, to the bit
+
+
+def _same(a, b, path="state") -> None:
+    """``a`` and ``b`` equal to the bit, field by field (dataclasses, tuples, arrays)."""
+    import dataclasses
+    import math
+
+    assert type(a) is type(b), path
+    if dataclasses.is_dataclass(a):
+        for field in dataclasses.fields(a):
+            _same(getattr(a, field.name), getattr(b, field.name), f"{path}.{field.name}")
+    elif isinstance(a, (tuple, list)):
+        assert len(a) == len(b), path
+        for k, (x, y) in enumerate(zip(a, b, strict=True)):
+            _same(x, y, f"{path}[{k}]")
+    elif isinstance(a, np.ndarray):
+        assert np.array_equal(a, b, equal_nan=True), path
+    elif isinstance(a, float):
+        assert a == b or (math.isnan(a) and math.isnan(b)), path
+    else:
+        assert a == b, path

@@ -1,0 +1,68 @@
+"""A dense sweep's profiles interpolated between knots (``warm.SweepProfiles``).
+
+Checked against the direct solve at every P* of a sweep (each continued from the last,
+as a sweep's drawn sheets were made) and, independently of any solve, by the residual of
+the collocation equations at the interpolated states.
+"""
+
+import dataclasses
+
+import numpy as np
+
+from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.collocation import make_mesh, residual
+from tubenet_cli.physics.rods.warm import SweepProfiles, WarmSolver, p_star_key
+
+NAMES = (  # SectionProfile's fields in the order of the states (equations.TH_P ... Y_M)
+    "theta_plus kappa_plus n_plus t_plus x_plus y_plus "
+    "theta_minus kappa_minus n_minus t_minus x_minus y_minus"
+).split()
+
+
+def _states(profile):
+    y = np.array([getattr(profile, n) for n in NAMES])
+    y[eq.X_P] -= profile.s  # back to the internal u = x - s*
+    y[eq.X_M] -= profile.s
+    return y
+
+
+def test_interpolated_profiles_are_the_direct_ones_and_solve_the_equations():
+    ratio = 25.0
+    p_stars = np.geomspace(30.0, 45.0, 400)  # crosses a change of mesh (direct there)
+    direct, sweep = WarmSolver(ratio), SweepProfiles(ratio)
+    worst = dict.fromkeys(NAMES, 0.0)
+    for p in p_stars:
+        a, b = direct.profile(p), sweep.profile(p)
+        assert np.array_equal(a.s, b.s)  # the direct solve's mesh
+        for name in NAMES:
+            x, y = getattr(a, name), getattr(b, name)
+            worst[name] = max(worst[name], float(np.max(np.abs(x - y)) / (1 + np.max(np.abs(x)))))
+        key = p_star_key(p)
+        own = float(np.max(np.abs(residual(b.s, _states(b), key, ratio)[0])))
+        assert own < 1e-10  # the direct solves' own: up to 1.1e-11 here (Newton stops at 1e-5)
+    assert sweep.interpolated >= 350 and 0 < sweep.direct <= 50
+    assert max(worst[n] for n in ("x_plus", "y_plus", "x_minus", "y_minus")) < 5e-12
+    assert max(worst.values()) < 5e-11
+
+
+def test_a_profile_depends_on_its_p_star_alone():
+    """Asked in another order, from another instance: the same bits (the knots are fixed)."""
+    p_stars = list(np.geomspace(60.0, 62.0, 40))
+    up, down = SweepProfiles(10.0), SweepProfiles(10.0)
+    first = [up.profile(p) for p in p_stars]
+    second = [down.profile(p) for p in p_stars[::-1]][::-1]
+    for a, b in zip(first, second, strict=True):
+        for field in dataclasses.fields(a):
+            assert np.array_equal(getattr(a, field.name), getattr(b, field.name))
+    assert up.interpolated == len(p_stars)
+
+
+def test_a_p_star_whose_knots_have_another_mesh_is_solved_directly():
+    ratio, sweep = 25.0, SweepProfiles(25.0)
+    p_stars = np.geomspace(30.0, 45.0, 400)
+    meshes = [make_mesh(p_star_key(p), ratio).s for p in p_stars]
+    change = next(k for k in range(1, len(meshes)) if meshes[k] is not meshes[k - 1])
+    p = float(p_stars[change])
+    profile = sweep.profile(p)
+    assert sweep.direct == 1 and sweep.interpolated == 0
+    assert profile is sweep.solver.profile(p)  # the direct one, kept by the warm solver
