@@ -72,6 +72,28 @@ def test_the_fast_path_agrees_with_the_slsqp_path(previous, turn):
     assert fast.energy == pytest.approx(slsqp.energy, rel=1e-12)
 
 
+def test_a_start_extrapolated_from_two_pressures_saves_a_newton_step(previous, monkeypatch):
+    """The second fast step starts on the line through the two solutions before it: the
+    same solution (and the same checks) in fewer residual passes (a sweep's 4-tube chain:
+    2 instead of 3, ``bench/RESULTS.md``)."""
+    from tubenet_cli.mechanics import kkt_newton
+
+    chords, springs, radii = _chain(-0.8001)
+    middle = _continued(chords, springs, radii, NONE, previous)
+    assert previous.prior is None and middle.prior is not None  # SLSQP, then continued
+    assert np.array_equal(middle.prior[1], previous.turns)
+    chords, springs, radii = _chain(-0.8002)
+    passes = _counted(monkeypatch, kkt_newton, "kkt_residuals")
+    extrapolated = _continued(chords, springs, radii, NONE, middle)
+    first = passes["n"]
+    plain = _continued(chords, springs, radii, NONE, dataclasses.replace(middle, prior=None))
+    assert first < passes["n"] - first  # from the last solution alone: one step more
+    assert extrapolated.witnesses == plain.witnesses
+    assert np.allclose(extrapolated.turns, plain.turns, rtol=0, atol=1e-12)
+    assert np.allclose(extrapolated.forces, plain.forces, rtol=1e-10)
+    _balanced(chords, springs, radii, extrapolated)
+
+
 def _counted(monkeypatch, module, name: str) -> dict[str, int]:
     """``module.name`` replaced by a wrapper that counts its calls (in ``["n"]``)."""
     calls = {"n": 0}

@@ -79,6 +79,10 @@ class RolledChain:
     kkt: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
     """(active witnesses as rows of ``capsules.witnesses``, their forces, seams held at
     their closing limit, their moments): the active set the next pressure starts from."""
+    prior: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
+    """(rest turns, turns, forces, held moments) of the solution this one was continued
+    from by the fast path (the same active set), else None: with this one, the two points
+    from which the next pressure's start is extrapolated (:func:`_continued`)."""
 
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
@@ -285,7 +289,9 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
     return _chain(chords, springs, turns, rows, (active, forces, fixed, nus), inside, limits)
 
 
-def _chain(chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits) -> RolledChain:
+def _chain(
+    chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits, prior=None
+) -> RolledChain:
     """The :class:`RolledChain` of a solved state: contacts below FORCE_FLOOR dropped."""
     active, forces, fixed, nus = kkt
     keep = forces > FORCE_FLOOR * float(forces.max(initial=0.0))
@@ -299,6 +305,7 @@ def _chain(chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits) 
         _reactions(turns.size, fixed, nus, limits),
         springs.rest,
         (active, forces, fixed, nus),
+        prior,
     )
 
 
@@ -313,14 +320,29 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     chord), no seam closed past its limit. Anything else (a contact that lets go or a
     pair that closes, an active set that changed) returns None: the caller solves
     by SLSQP as before.
+
+    Newton starts from ``previous``'s solution, or, when that was itself continued by
+    this path (``previous.prior``), from the line through the two extrapolated to the
+    new rest turns (a sweep's step: one Newton step then converges, not two). Either
+    start converges to the same equations' solution within their tolerance.
     """
     if previous.kkt is None:
         return None
     active, forces, fixed, nus = previous.kkt
     a_ref = float(np.mean(chords))
     rows = _rows(tuple(float(r) for r in radii))
+    turns = previous.turns
+    if previous.prior is not None and previous.rest is not None:
+        rest0, turns0, forces0, nus0 = previous.prior
+        step = previous.rest - rest0
+        square = float(step @ step)
+        if square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape:
+            along = float(np.clip((springs.rest - previous.rest) @ step / square, -2.0, 2.0))
+            turns = turns + along * (turns - turns0)
+            forces = forces + along * (forces - forces0)
+            nus = nus + along * (nus - nus0)
     solved = solve_active_set(
-        chords, springs, radii, rows[active], previous.turns, forces, fixed, nus, limits
+        chords, springs, radii, rows[active], turns, forces, fixed, nus, limits
     )
     if solved is None:
         return None
@@ -335,8 +357,10 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
         or np.nanmin(past, initial=0.0) < -1e-10
     ):
         return None
+    _, forces1, _, nus1 = previous.kkt
+    prior = (previous.rest, previous.turns, forces1, nus1) if previous.rest is not None else None
     return _chain(
-        chords, springs, turns, rows, (active, forces, fixed, nus), previous.inside, limits
+        chords, springs, turns, rows, (active, forces, fixed, nus), previous.inside, limits, prior
     )
 
 
