@@ -67,9 +67,9 @@ def test_guessed_limits_are_the_plain_bisection_in_fewer_tests(sweep, monkeypatc
         tests["n"] += 1
         return placed(*args)
 
-    def recording(lower, upper, lo_t, hi_t, rest, near=None):
+    def recording(lower, upper, lo_t, hi_t, rest, near=None, pair=None):
         before = tests["n"]
-        out = limit(lower, upper, lo_t, hi_t, rest, near)
+        out = limit(lower, upper, lo_t, hi_t, rest, near, pair)
         found.append((out, rest, tests["n"] - before - 1))  # less the lower tube's outline
         return out
 
@@ -98,3 +98,65 @@ def test_a_far_guess_costs_tests_not_bits(sweep):
         assert np.array_equal(
             closing_limits(design, state, near=exact + shift), exact, equal_nan=True
         )
+
+
+def test_held_seams_decided_by_the_bound_are_the_same_limits(monkeypatch):
+    """The last overlaps carried from pressure to pressure (``Held``) spare shapely tests,
+    not bits: the limits of every pressure equal those found without them."""
+    design, prediction = four_tube_grab_release(np.geomspace(150e3, 153e3, 30))  # held
+    placed = neighbour_limits._placed
+    tests = {"n": 0}
+
+    def counting(*args):
+        tests["n"] += 1
+        return placed(*args)
+
+    monkeypatch.setattr(neighbour_limits, "_placed", counting)
+    held: dict = {}
+    spared = 0
+    for state in prediction.states:
+        before = tests["n"]
+        plain = closing_limits(design, state)
+        alone = tests["n"] - before
+        with_held = closing_limits(design, state, held=held)
+        assert np.array_equal(with_held, plain, equal_nan=True)  # to the bit
+        spared += alone - (tests["n"] - before - alone)
+        assert np.array_equal(plain, state.chain.turns)  # every seam held here
+    assert set(held) == {1, 2, 3}  # their overlaps kept
+    assert spared >= 2 * (len(prediction.states) - 3)  # a held seam: its two outlines
+
+
+def test_the_bound_of_a_held_seam_never_claims_an_overlap_that_shapely_denies():
+    """Rings moved by up to delta (the upper one pulled away, both jittered): where
+    ``_still_held`` says they still overlap by more than the allowed area, shapely's
+    intersection says so too; small moves are decided (not a bound that never decides),
+    and among the moves some do fall below (a bound without its loss term would fail)."""
+    from shapely import polygons
+
+    from tubenet_cli.mechanics.neighbour_limits import Held, _still_held
+
+    rng = np.random.default_rng(7)
+    t = np.linspace(0.0, math.pi, 120)
+    stiff = np.column_stack([np.cos(t), -0.3 * np.sin(t)])
+    soft = np.column_stack([-np.cos(t), np.sin(t)])
+    lens = np.concatenate([stiff, soft[1:-1]]) * 0.01  # a tube's outline, m
+    below, above = lens - [0.01, 0.0], lens + [0.0085, 0.0]  # overlapping by a sliver
+    common = polygons(below).intersection(polygons(above))
+    held = Held(below, above, common.area, common.length, 400)
+    decided = denied = 0
+    for fraction in (0.5, 0.9, 0.99, 0.999):
+        allowed = fraction * common.area
+        for scale in (1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4):
+            for _ in range(10):
+                pull = [rng.uniform(0.0, 0.5 * scale), 0.0]
+                moved_b = below + rng.uniform(-0.5 * scale, 0.5 * scale, below.shape)
+                moved_a = above + pull + rng.uniform(-0.5 * scale, 0.5 * scale, above.shape)
+                if not (polygons(moved_b).is_valid and polygons(moved_a).is_valid):
+                    continue  # the bound is for valid outlines (closing_limits checks)
+                area = polygons(moved_b).intersection(polygons(moved_a)).area
+                denied += area <= allowed
+                if _still_held(held, moved_b, moved_a, allowed):
+                    decided += 1
+                    assert area > allowed
+    assert decided >= 120 and denied >= 10
+    assert not _still_held(held, below + 1e-3, above, 0.5 * common.area)  # a big move

@@ -13,19 +13,31 @@ A seam whose outlines already overlap at the predicted turn (neighbours that
 touch in the contact model, drawn with their free shapes) is held there. The
 limit has the sign of the predicted turn; NaN when the seam is flat or its
 neighbours never meet within a half turn more.
+
+In a sweep most seams are held, and the overlap of a held seam changes little from
+one pressure to the next: given the last overlap that shapely measured at that seam
+(:class:`Held`, carried by the roll-up), a held seam is decided without shapely when
+a bound says the outlines still overlap by more than the tolerance (:func:`_still_held`):
+every vertex of both outlines has moved by at most delta since, so the common area
+has lost at most delta x its perimeter + (pi/2) n delta^2 (n: its vertices), and the
+outlines' own areas are their shoelace sums. Where the bound cannot tell, shapely
+decides, as before: the same answer, to the bit.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
+import shapely
+from shapely.validation import make_valid
 
 from tubenet_cli.design.layout import Design
-from tubenet_cli.network.overlap import AREA_TOLERANCE, _polygon
+from tubenet_cli.network.overlap import AREA_TOLERANCE
 from tubenet_cli.network.predict import PressureState
 
-__all__ = ["closing_limits", "state_sheets", "Sheets"]
+__all__ = ["closing_limits", "state_sheets", "Sheets", "Held"]
 
 BISECTION = 40
 NEAR_WIDTH = 1e-9  # rad: the first two tests either side of a guessed limit
@@ -52,8 +64,64 @@ def state_sheets(design: Design, state: PressureState, profiles=None) -> Sheets:
 
 
 def _placed(sheets, mirror: float, direction: np.ndarray, middle: np.ndarray):
+    """The outline placed (``network.overlap._polygon`` of the placed sheets: the same
+    geometry, made by ``shapely.polygons``, without ``Polygon``'s checks of its argument)."""
     rot = np.array([[direction[0], -direction[1]], [direction[1], direction[0]]])
-    return _polygon(*((sheet * [1.0, mirror]) @ rot.T + middle for sheet in sheets))
+    stiff, soft = ((sheet * [1.0, mirror]) @ rot.T + middle for sheet in sheets)
+    return make_valid(shapely.polygons(np.concatenate([stiff, soft[::-1]])))
+
+
+@dataclass(slots=True)
+class Held:
+    """The last overlap that shapely measured at one held seam (module docstring).
+
+    Attributes:
+        below, above: the two outlines' rings as placed then (lower tube, upper tube), m.
+        common: the area of their intersection, m^2. perimeter: its perimeter, m.
+        vertices: its vertex count.
+    """
+
+    below: np.ndarray
+    above: np.ndarray
+    common: float
+    perimeter: float
+    vertices: int
+
+
+class _Outline:
+    """A tube's drawn outline in its own frame: the ring of ``_placed``, its area (the
+    shoelace sum, the same for every placement) and whether shapely finds it valid."""
+
+    __slots__ = ("ring", "area", "valid")
+
+    def __init__(self, sheets) -> None:
+        stiff, soft = sheets
+        self.ring = np.concatenate([stiff, soft[::-1]])
+        x, y = self.ring[:, 0], self.ring[:, 1]
+        twice = float(x[:-1] @ y[1:] - y[:-1] @ x[1:]) + float(x[-1] * y[0] - y[-1] * x[0])
+        self.area = 0.5 * abs(twice)
+        self.valid = bool(shapely.polygons(self.ring).is_valid)
+
+
+def _ring(outline: _Outline, mirror: float, direction, middle) -> np.ndarray:
+    """The outline's ring placed as :func:`_placed` places its sheets, m."""
+    rot = np.array([[direction[0], -direction[1]], [direction[1], direction[0]]])
+    placed: np.ndarray = (outline.ring * [1.0, mirror]) @ rot.T + middle
+    return placed
+
+
+def _still_held(held: Held, below: np.ndarray, above: np.ndarray, allowed: float) -> bool:
+    """The outlines ``below`` and ``above`` (valid rings, as ``held``'s were) overlap by more
+    than ``allowed`` (m^2): by the bound of the module docstring, else False (not known)."""
+    if below.shape != held.below.shape or above.shape != held.above.shape:
+        return False
+    moved = max(
+        float(np.max(np.abs(below - held.below).sum(axis=1))),  # |dx| + |dy| >= the distance
+        float(np.max(np.abs(above - held.above).sum(axis=1))),
+    )
+    moved += 1e-15  # the rings shapely was given were placed by other arithmetic
+    lost = moved * held.perimeter + 0.5 * math.pi * held.vertices * moved * moved
+    return held.common * (1.0 - 1e-12) - lost > allowed * (1.0 + 1e-9)
 
 
 def closing_limits(
@@ -61,18 +129,22 @@ def closing_limits(
     state: PressureState,
     sheets: Sheets | None = None,
     near: np.ndarray | None = None,
+    held: dict[int, Held] | None = None,
 ) -> np.ndarray:
     """Per interior seam, the turn (rad) at which its neighbours' outlines meet (module doc).
 
     Seams whose two tubes are drawn the same (same sheets, chords and curl sides) and
     turn the same have the same limit: found once. ``near``: per seam, a guess of the
-    limit (NaN: none), which only spares tests (:func:`_limit`).
+    limit (NaN: none), which only spares tests (:func:`_limit`). ``held``: per seam, the
+    last overlap shapely measured there (read and updated; a sweep carries it from one
+    pressure to the next), which only spares the test of a held seam.
     """
     tubes, states = design.network.tubes, state.tubes
     if sheets is None:
         sheets = state_sheets(design, state)
     out = np.full(len(tubes) - 1, np.nan)
     memo: dict[tuple[float, ...], float] = {}
+    outlines: dict[int, _Outline] = {}  # per drawn sheets, when a held seam's bound is tried
     for k in range(1, len(tubes)):
         rest = float(state.chain.turns[k - 1])
         if rest == 0.0:
@@ -82,12 +154,18 @@ def closing_limits(
         key += (hi_t.w_eff_used, float(lo_t.curl < 0), float(hi_t.curl < 0), rest)
         if key not in memo:
             guess = None if near is None or not np.isfinite(near[k - 1]) else float(near[k - 1])
-            memo[key] = _limit(sheets[k - 1], sheets[k], lo_t, hi_t, rest, guess)
+            pair = None
+            if held is not None:
+                for i in (k - 1, k):
+                    if id(sheets[i]) not in outlines:
+                        outlines[id(sheets[i])] = _Outline(sheets[i])
+                pair = (outlines[id(sheets[k - 1])], outlines[id(sheets[k])], held, k)
+            memo[key] = _limit(sheets[k - 1], sheets[k], lo_t, hi_t, rest, guess, pair)
         out[k - 1] = memo[key]
     return out
 
 
-def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None) -> float:
+def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pair=None) -> float:
     """The closing limit of one seam between tubes drawn ``lower`` and ``upper`` (NaN: none).
 
     The bisection from [rest, far]. The overlap grows with the turn (the upper tube
@@ -98,14 +176,22 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None) -> 
     first tests (:func:`_narrowed`): at ``near`` -+ NEAR_WIDTH, then the two midpoints of
     the bisection's path nearest the secant root of the overlap margin, one either side:
     when they bracket the limit, the 40 halvings find every point decided.
+
+    ``pair``: (the two tubes' :class:`_Outline`, the seams' :class:`Held` by seam, this
+    seam), to decide a held seam by the bound (:func:`_still_held`) where it can.
     """
-    below = _placed(
-        lower,
-        -1.0 if lo_t.curl < 0 else 1.0,
-        np.array([1.0, 0.0]),
-        np.array([-0.5 * lo_t.w_eff_used, 0.0]),
-    )
-    mirror, half = (-1.0 if hi_t.curl < 0 else 1.0), 0.5 * hi_t.w_eff_used
+    low_mirror, mirror = (-1.0 if lo_t.curl < 0 else 1.0), (-1.0 if hi_t.curl < 0 else 1.0)
+    start, half = np.array([-0.5 * lo_t.w_eff_used, 0.0]), 0.5 * hi_t.w_eff_used
+    rings = None
+    if pair is not None and pair[0].valid and pair[1].valid:
+        low_o, up_o, held, seam = pair
+        d = np.array([math.cos(rest), math.sin(rest)])
+        rings = (_ring(low_o, low_mirror, (1.0, 0.0), start), _ring(up_o, mirror, d, half * d))
+        last = held.get(seam)
+        allowed = AREA_TOLERANCE * min(low_o.area, up_o.area)
+        if last is not None and _still_held(last, *rings, allowed):
+            return rest
+    below = _placed(lower, low_mirror, np.array([1.0, 0.0]), start)
 
     def margin(turn: float) -> tuple[bool, float]:
         """(the outlines meet, overlap area less the tolerated area: > 0 where they meet)."""
@@ -116,8 +202,19 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None) -> 
         return bool(area > allowed), (area - allowed) if area > 0.0 else math.nan
 
     sense = math.copysign(1.0, rest)
-    if margin(rest)[0]:
-        return rest
+    if rings is None:
+        if margin(rest)[0]:
+            return rest
+    else:  # the overlap kept for the bound of the next pressure (pair: both outlines valid)
+        d = np.array([math.cos(rest), math.sin(rest)])
+        above = _placed(upper, mirror, d, half * d)
+        common = below.intersection(above)
+        area = common.area
+        if area > AREA_TOLERANCE * min(below.area, above.area):
+            count = int(shapely.get_num_coordinates(common))
+            pair[2][pair[3]] = Held(rings[0], rings[1], area, common.length, count)
+            return rest
+        pair[2].pop(pair[3], None)
     far = sense * min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3)
     apart, meet = sense * rest, sense * far  # positions along the sense: known apart / meeting
     far_meets = False

@@ -23,7 +23,7 @@ import numpy as np
 from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps
 from tubenet_cli.mechanics.chain_model import seam_springs
-from tubenet_cli.mechanics.neighbour_limits import Sheets, closing_limits, state_sheets
+from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
 from tubenet_cli.mechanics.self_contact_check import seam_balance
 from tubenet_cli.network.chain import chain_shape
@@ -139,11 +139,13 @@ def _rolled(
     near=None,
     radii=None,
     profiles=None,
+    held=None,
 ):
     """(state, the rolled chain or None): :func:`rolled_state` and what the next starts from.
 
     ``near``: guessed closing limits (``closing_limits``), from the pressures below.
     ``profiles``: the drawn sheets' profile source, if they are drawn here (``state_sheets``).
+    ``held``: the held seams' last overlaps (``closing_limits``), carried along a sweep.
     """
     length = design.network.length
     if sheets is None:
@@ -152,7 +154,7 @@ def _rolled(
         radii = capsule_radii(design, state, sheets)
     springs = seam_springs(state.seams, length)[0]
     chords = np.asarray([t.w_eff_used for t in state.tubes])
-    limits = closing_limits(design, state, sheets, near) if chords.size >= 3 else None
+    limits = closing_limits(design, state, sheets, near, held) if chords.size >= 3 else None
     solved = solve_rolled(chords, springs, radii, limits, previous) if chords.size >= 3 else None
     if solved is None:
         return _unrolled(state, radii), None
@@ -231,8 +233,9 @@ class RollUp:
     self-contact pressure (searched for in the given order until a state touches, then
     bisected from the state before it, kept for every later rolled state), the last rolled
     chain (the start of the next rolled pressure: the fast path), the closing limits of the
-    rolled pressures just below (guesses for the next) and, for a dense sweep, the
-    interpolated profiles with their knots.
+    rolled pressures just below (guesses for the next), the held seams' last overlaps
+    (``neighbour_limits.Held``: they spare shapely tests, never change a limit) and, for a
+    dense sweep, the interpolated profiles with their knots.
 
     Args:
         first: also find the pressure of first self-contact (a bisection in the pressure).
@@ -253,6 +256,7 @@ class RollUp:
         self.below = 0.0  # the pressure of the last state searched (the bisection's bracket)
         self.previous: RolledChain | None = None  # each rolled pressure starts from the last
         self.seen: list[np.ndarray] = []  # the closing limits of the rolled pressures below
+        self.held: dict[int, Held] = {}  # the held seams' last overlaps (closing_limits)
         self._sweep: dict[float, object] = {}  # r -> warm.SweepProfiles of a dense sweep
 
     def _profiles(self, p_star: float, ratio: float):
@@ -301,7 +305,7 @@ class RollUp:
                 continue
             near = _extrapolated(self.seen)
             rolled, self.previous = _rolled(
-                design, state, self.start, self.previous, sheets, near, radii, profiles
+                design, state, self.start, self.previous, sheets, near, radii, profiles, self.held
             )
             out[k], sc = rolled, rolled.self_contact
             if sc is not None and sc.closing_limits:  # guesses for the next: a parabola
