@@ -18,11 +18,19 @@ everything beyond it about r_k; with n = (r_m - q)/|r_m - q|::
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["segment_pairs", "pair_gaps", "witnesses", "witness_gaps", "witness_gap_values"]
+__all__ = [
+    "segment_pairs",
+    "pair_gaps",
+    "pair_gap_values",
+    "witnesses",
+    "witness_gaps",
+    "witness_gap_values",
+]
 
 
 def segment_pairs(n: int) -> np.ndarray:
@@ -59,6 +67,46 @@ def pair_gaps(vertices: np.ndarray, radii: np.ndarray):
     p_i, p_j = _closest(vertices[i], vertices[i + 1], vertices[j], vertices[j + 1])
     gaps = np.linalg.norm(p_j - p_i, axis=1) - radii[i] - radii[j]
     return pairs, gaps, p_i, p_j
+
+
+SMALL_PAIRS = 10
+"""Up to this many pairs (a chain of up to 6 tubes), :func:`pair_gap_values` works on
+Python floats: numpy's calls cost more than the arithmetic of so few pairs."""
+
+
+def pair_gap_values(vertices: np.ndarray, radii) -> np.ndarray:
+    """The gaps of :func:`pair_gaps` alone, m: the same bits (the same operations in the
+    same order on the same floats; a chain of a few tubes without numpy's call overhead)."""
+    pairs = _segment_pairs(len(vertices) - 1)
+    if len(pairs) > SMALL_PAIRS:
+        return pair_gaps(vertices, np.asarray(radii))[1]
+    v, r = vertices.tolist(), np.asarray(radii).tolist()
+    out = []
+    for i, j in pairs.tolist():
+        (p1x, p1y), (q1x, q1y), (p2x, p2y), (q2x, q2y) = v[i], v[i + 1], v[j], v[j + 1]
+        d1x, d1y, d2x, d2y = q1x - p1x, q1y - p1y, q2x - p2x, q2y - p2y
+        rx, ry = p1x - p2x, p1y - p2y
+        a, e = d1x * d1x + d1y * d1y, d2x * d2x + d2y * d2y
+        if a == 0.0 or e == 0.0:  # a chord of length 0: numpy's NaN and infinities
+            return pair_gaps(vertices, np.asarray(radii))[1]
+        b, c, f = d1x * d2x + d1y * d2y, d1x * rx + d1y * ry, d2x * rx + d2y * ry
+        denom = a * e - b * b
+        s = _unit((b * f - c * e) / denom) if denom > 1e-14 * a * e else 0.0
+        t = (b * s + f) / e
+        if t < 0.0:
+            s = _unit(-c / a)
+        elif t > 1.0:
+            s = _unit((b - c) / a)
+        t = _unit(t)
+        dx = (p2x + t * d2x) - (p1x + s * d1x)
+        dy = (p2y + t * d2y) - (p1y + s * d1y)
+        out.append(math.sqrt(dx * dx + dy * dy) - r[i] - r[j])
+    return np.array(out, dtype=float)
+
+
+def _unit(x: float) -> float:
+    """``np.clip(x, 0, 1)`` of one float (but for the sign of a zero, squared away above)."""
+    return 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
 
 
 def witnesses(radii: np.ndarray) -> np.ndarray:

@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from tubenet_cli.design.layout import Design
-from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps
+from tubenet_cli.mechanics.capsules import pair_gap_values, witness_gaps
 from tubenet_cli.mechanics.chain_model import seam_springs
 from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
@@ -91,11 +91,11 @@ def _touching(design: Design, state: PressureState, bound: bool = True, profiles
         widths = np.asarray([t.width for t in design.network.tubes])
         own = np.asarray([t.w_eff for t in state.tubes])
         reach = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
-        if pair_gaps(vertices, 1.01 * reach)[1].min() >= 0:
+        if pair_gap_values(vertices, 1.01 * reach).min() >= 0:
             return False, None, None
     sheets = state_sheets(design, state, profiles)
     radii = capsule_radii(design, state, sheets)
-    return bool(pair_gaps(vertices, radii)[1].min() < 0), sheets, radii
+    return bool(pair_gap_values(vertices, radii).min() < 0), sheets, radii
 
 
 def first_self_contact(

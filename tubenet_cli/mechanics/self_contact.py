@@ -32,7 +32,12 @@ from functools import lru_cache
 
 import numpy as np
 
-from tubenet_cli.mechanics.capsules import pair_gaps, witness_gap_values, witness_gaps, witnesses
+from tubenet_cli.mechanics.capsules import (
+    pair_gap_values,
+    witness_gap_values,
+    witness_gaps,
+    witnesses,
+)
 from tubenet_cli.mechanics.kkt_newton import solve_active_set
 from tubenet_cli.mechanics.slsqp import minimize_slsqp
 from tubenet_cli.mechanics.springs import SeamSprings
@@ -260,7 +265,7 @@ def _start(chords, rest, radii, bias, a_ref):
     ramp = np.linspace(-1.0, 1.0, rest.size) * bias
     for scale in np.linspace(1.0, 0.0, 101)[1:]:
         turns = scale * rest * (1.0 + ramp)
-        if pair_gaps(vertices_of(chords, turns), radii)[1].min(initial=np.inf) > 1e-3 * a_ref:
+        if pair_gap_values(vertices_of(chords, turns), radii).min(initial=np.inf) > 1e-3 * a_ref:
             return turns
     return np.zeros_like(rest)
 
@@ -390,7 +395,7 @@ def solve_rolled(
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
     limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
-    free = pair_gaps(vertices_of(chords_a, springs.rest), radii_a)[1]
+    free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a)
     if free.size == 0 or free.min() >= 0.0:
         return None
     if (
@@ -402,10 +407,13 @@ def solve_rolled(
         a_ref = float(np.mean(chords_a))
         fine = float(np.max(np.abs(springs.rest - previous.rest))) < FAST_STEP
         fast = _continued(chords_a, springs, radii_a, limits_a, previous) if fine else None
-        if fast is not None and pair_gaps(fast.vertices, radii_a)[1].min() >= -ACTIVE_GAP * a_ref:
+        if (
+            fast is not None
+            and pair_gap_values(fast.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref
+        ):
             return fast
         warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
-        if pair_gaps(warm.vertices, radii_a)[1].min() >= -ACTIVE_GAP * a_ref:
+        if pair_gap_values(warm.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref:
             return warm
     last = _roll(chords_a, springs, radii_a, "last", limits_a)
     if _symmetric(chords_a, springs, radii_a) and np.array_equal(
