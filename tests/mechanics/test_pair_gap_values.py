@@ -49,3 +49,18 @@ def test_few_tubes_take_the_float_path(monkeypatch):
     pair_gap_values(vertices_of(np.ones(7), np.full(6, 1.2)), np.full(7, 0.2))
     assert calls["n"] == 1
     assert pair_gap_values(vertices_of(np.ones(2), np.ones(1)), np.ones(2)).size == 0
+
+
+def test_witness_rows_are_the_witnesses_of_the_radii():
+    """Shared by the order of neighbouring radii: the same rows as ``witnesses``, ties
+    and all, for every order of 2 to 7 radii."""
+    from tubenet_cli.mechanics.capsules import witness_rows, witnesses
+
+    rng = np.random.default_rng(3)
+    for _ in range(400):
+        n = int(rng.integers(2, 8))
+        radii = rng.choice([0.1, 0.2, 0.3], size=n)  # ties between neighbours too
+        assert np.array_equal(witness_rows(radii), witnesses(radii))
+        jittered = radii * (1.0 + 1e-9 * rng.normal(size=n))  # another order, other rows
+        assert np.array_equal(witness_rows(jittered), witnesses(jittered))
+    assert not witness_rows(np.full(4, 0.1)).flags.writeable  # shared: read only

@@ -28,6 +28,7 @@ __all__ = [
     "pair_gaps",
     "pair_gap_values",
     "witnesses",
+    "witness_rows",
     "witness_gaps",
     "witness_gap_values",
 ]
@@ -119,6 +120,33 @@ def witnesses(radii: np.ndarray) -> np.ndarray:
             if owners:
                 rows.append((m, j, max(owners, key=lambda o: (radii[o], -o))))
     return np.array(rows, dtype=int).reshape(-1, 3)
+
+
+def witness_rows(radii) -> np.ndarray:
+    """:func:`witnesses` of ``radii``, shared and read only: the rows depend on the radii
+    only through which of two neighbours is the larger (the tube at a seam), so every
+    pressure of a sweep whose radii keep their order has the same rows."""
+    r = np.asarray(radii, dtype=float)
+    if not np.all(np.isfinite(r)):
+        return witnesses(r)
+    return _witness_rows(r.size, tuple((r[:-1] >= r[1:]).tolist()))
+
+
+@lru_cache(maxsize=64)
+def _witness_rows(n: int, order: tuple[bool, ...]) -> np.ndarray:
+    """The rows of :func:`witnesses` for n tubes with radii[k] >= radii[k + 1] as ``order``
+    says: where both tubes at seam m can own a witness, m - 1 is taken iff order[m - 1]."""
+    rows = []
+    for m in range(n + 1):
+        for j in range(n):
+            owners = [o for o in (m - 1, m) if 0 <= o < n and abs(o - j) >= 2]
+            if owners:
+                rows.append(
+                    (m, j, (m - 1 if order[m - 1] else m) if len(owners) == 2 else owners[0])
+                )
+    out = np.array(rows, dtype=int).reshape(-1, 3)
+    out.setflags(write=False)
+    return out
 
 
 def _nearest(vertices: np.ndarray, rows: np.ndarray):

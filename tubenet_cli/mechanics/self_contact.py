@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
@@ -36,7 +35,7 @@ from tubenet_cli.mechanics.capsules import (
     pair_gap_values,
     witness_gap_values,
     witness_gaps,
-    witnesses,
+    witness_rows,
 )
 from tubenet_cli.mechanics.kkt_newton import solve_active_set
 from tubenet_cli.mechanics.slsqp import minimize_slsqp
@@ -105,25 +104,24 @@ def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
     return out
 
 
-@lru_cache(maxsize=32)
-def _rows(radii: tuple[float, ...]) -> np.ndarray:
-    return witnesses(np.asarray(radii))
+def _rows(radii) -> np.ndarray:
+    return witness_rows(radii)  # shared, read only
 
 
 def _gap_jacobian(vertices: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(gaps, d gaps / d turns) of all witnesses, ``capsules.witness_gaps``."""
-    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii)))
+    gaps, jac, _ = witness_gaps(vertices, radii, _rows(radii))
     return gaps, jac
 
 
 def _all_gaps(vertices: np.ndarray, radii: np.ndarray) -> np.ndarray:
     """The gaps of :func:`_gap_jacobian` alone (``capsules.witness_gap_values``: the same bits)."""
-    return witness_gap_values(vertices, radii, _rows(tuple(float(r) for r in radii)))
+    return witness_gap_values(vertices, radii, _rows(radii))
 
 
 def _active_gaps(vertices: np.ndarray, radii: np.ndarray, active) -> tuple[np.ndarray, np.ndarray]:
     """``_gap_jacobian``'s rows ``active`` (the same bits: every row is computed on its own)."""
-    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii))[active])
+    gaps, jac, _ = witness_gaps(vertices, radii, _rows(radii)[active])
     return gaps, jac
 
 
@@ -277,7 +275,7 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
     rest = springs.rest
     a_ref = float(np.mean(chords))
     k_ref = float(np.mean(springs.k_contact))
-    rows = _rows(tuple(float(r) for r in radii))
+    rows = _rows(radii)
     if start is None:
         bias = 0.15 if inside == "last" else -0.15
         turns = _start(chords, rest, radii, bias, a_ref)
@@ -335,7 +333,7 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
         return None
     active, forces, fixed, nus = previous.kkt
     a_ref = float(np.mean(chords))
-    rows = _rows(tuple(float(r) for r in radii))
+    rows = _rows(radii)
     turns = previous.turns
     if previous.prior is not None and previous.rest is not None:
         rest0, turns0, forces0, nus0 = previous.prior
