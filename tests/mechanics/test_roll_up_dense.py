@@ -92,3 +92,24 @@ def _same(a, b, path="state") -> None:
         assert a == b or (math.isnan(a) and math.isnan(b)), path
     else:
         assert a == b, path
+
+
+@pytest.mark.parametrize("name", ["grab-release", "j-finger", "paper-12-tubes", "helix"])
+def test_radii_without_sheets_are_the_radii_of_the_sheets(name):
+    """``state_radii`` (the half profiles) equals ``capsule_radii`` of the drawn sheets to
+    the bit: direct profiles, interpolated ones and the arcs drawn without a profile."""
+    from pathlib import Path
+
+    from tubenet_cli.design import load_design
+    from tubenet_cli.mechanics.neighbour_limits import state_sheets
+    from tubenet_cli.mechanics.roll_up import capsule_radii, state_radii
+    from tubenet_cli.network.predict import predict_network
+
+    design = load_design(Path(__file__).resolve().parents[2] / "designs" / f"{name}.yaml")
+    prediction = predict_network(design, [0.0, 2e3, 20e3, 60e3, 150e3, 400e3])
+    sweep = RollUp(design, dense=True)
+    for state in prediction.states:
+        for profiles in (None, sweep._profiles):
+            sheets = state_sheets(design, state, profiles)
+            expected = capsule_radii(design, state, sheets)
+            assert np.array_equal(state_radii(design, state, profiles), expected)

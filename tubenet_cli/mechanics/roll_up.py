@@ -69,13 +69,68 @@ def capsule_radii(design: Design, state: PressureState, sheets: Sheets | None = 
     return np.asarray(out)
 
 
+def state_radii(design: Design, state: PressureState, profiles=None) -> np.ndarray:
+    """:func:`capsule_radii` of the drawn sheets, to the bit, without drawing them.
+
+    A sheet is its half profile and that half mirrored (``plot.profile_sheets``: x -> -x,
+    the same |x| and y), scaled, and perhaps turned over (y -> -y): the distance of each
+    point from the chord, and so the largest, is that of a point of the half profile,
+    with the same products in the same order. A tube drawn another way (arcs: no
+    profile, or one of another layout) is drawn as before. ``profiles``: as
+    ``state_sheets``'s.
+    """
+    from tubenet_cli.network.plot import _profile, _profile_arrays, tube_sheets
+
+    source = _profile if profiles is None else profiles
+    out = []
+    memo: dict[tuple[float, ...], float] = {}  # identical tubes at one pressure: once
+    for tube, ts in zip(design.network.tubes, state.tubes, strict=True):
+        key = (tube.width, tube.ratio, ts.p_star, ts.w_eff, ts.w_eff_used)
+        if key not in memo:
+            reach = None
+            if ts.p_star > 0:
+                try:
+                    arrays = _profile_arrays(source(float(f"{ts.p_star:.9g}"), tube.ratio))
+                    reach = _half_reach(arrays, ts.w_eff, tube.width, 0.5 * ts.w_eff_used)
+                except Exception:  # noqa: BLE001 - drawn as tube_sheets draws it: arcs
+                    reach = None
+            if reach is None:
+                own = tube_sheets(tube, ts, profiles)
+                reach = float(capsule_radii(design, _one(state, ts), [own])[0])
+            memo[key] = reach
+        out.append(memo[key])
+    return np.asarray(out)
+
+
+def _half_reach(arrays, w_eff: float, width: float, half: float) -> float | None:
+    """Largest distance from the chord (half-length ``half``) of the sheets that
+    ``plot.profile_sheets`` draws from ``arrays``, m (None: no layout known)."""
+    if arrays is None:
+        return None
+    (xp, yp), (xm, ym) = arrays
+    x_j, y_j = xp[-1], yp[-1]
+    scale = w_eff / (2 * abs(x_j) * width) if x_j else 1.0
+    reach = 0.0
+    for x, y in ((xp, yp), (xm, ym)):
+        across = ((y - y_j) * width) * scale  # profile_sheets' arithmetic, term by term
+        beyond = np.maximum(np.abs((x * width) * scale) - half, 0.0)
+        reach = max(reach, float(np.max(np.hypot(beyond, across))))
+    return reach
+
+
+def _one(state: PressureState, ts) -> PressureState:
+    """``state`` with the one tube ``ts`` (for :func:`capsule_radii` of one tube)."""
+    return dataclasses.replace(state, tubes=(ts,))
+
+
 def _touches(design: Design, state: PressureState) -> bool:
     """The predicted chain's capsules overlap somewhere (it would pass through itself)."""
     return _touching(design, state)[0]
 
 
 def _touching(design: Design, state: PressureState, bound: bool = True, profiles=None):
-    """(:func:`_touches`, the tubes' sheets and capsule radii if drawn to find out, else None).
+    """(:func:`_touches`, None (the sheets: drawn where used), the capsule radii if they
+    were needed to find out, else None).
 
     ``bound``: first try a bound of the radii that needs no profile (the roll-up, which
     draws every state's radii anyway, skips it). ``profiles``: the source of the drawn
@@ -93,9 +148,8 @@ def _touching(design: Design, state: PressureState, bound: bool = True, profiles
         reach = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
         if pair_gap_values(vertices, 1.01 * reach).min() >= 0:
             return False, None, None
-    sheets = state_sheets(design, state, profiles)
-    radii = capsule_radii(design, state, sheets)
-    return bool(pair_gap_values(vertices, radii).min() < 0), sheets, radii
+    radii = state_radii(design, state, profiles)  # the sheets are drawn if it touches
+    return bool(pair_gap_values(vertices, radii).min() < 0), None, radii
 
 
 def first_self_contact(
@@ -258,14 +312,19 @@ class RollUp:
         self.seen: list[np.ndarray] = []  # the closing limits of the rolled pressures below
         self.held: dict[int, Held] = {}  # the held seams' last overlaps (closing_limits)
         self._sweep: dict[float, object] = {}  # r -> warm.SweepProfiles of a dense sweep
+        self._last: tuple = (None, None)  # the last interpolated profile asked for, and its key
 
     def _profiles(self, p_star: float, ratio: float):
         from tubenet_cli.physics.rods.warm import SweepProfiles
 
+        if self._last[0] == (p_star, ratio):  # a rolled state's radii, then its sheets
+            return self._last[1]
         source = self._sweep.get(ratio)
         if source is None:
             source = self._sweep[ratio] = SweepProfiles(ratio)
-        return source.profile(p_star)  # type: ignore[attr-defined]
+        profile = source.profile(p_star)  # type: ignore[attr-defined]
+        self._last = ((p_star, ratio), profile)
+        return profile
 
     def states(self, given) -> tuple[PressureState, ...]:
         """Every state of ``given`` (a sequence of states) with self-contact, in its order."""
@@ -281,7 +340,7 @@ class RollUp:
                 # with the bound: the states that pass it are profiled in the loop below, in
                 # the order of their pressures (warm solves continue from the one below)
                 touches, sheets, radii = _touching(design, state, profiles=profiles)
-                found[k] = (touches, sheets if touches else None, radii)  # the touching one's
+                found[k] = (touches, sheets, radii)
                 if touches:
                     self.start = first_self_contact(
                         design, self.below, state.pressure, self.contact_model
@@ -298,7 +357,7 @@ class RollUp:
             else:  # each state's sheets drawn where they are used: nothing kept per state
                 touches, sheets, radii = _touching(design, state, bound=False, profiles=profiles)
             if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
-                radii = capsule_radii(design, state, state_sheets(design, state, profiles))
+                radii = state_radii(design, state, profiles)
             if not touches:  # no capsules overlap: nothing to roll
                 out[k], self.previous = _unrolled(state, radii), None
                 self.seen.clear()
