@@ -41,6 +41,7 @@ def test_interpolated_profiles_are_the_direct_ones_and_solve_the_equations():
         own = float(np.max(np.abs(residual(b.s, _states(b), key, ratio)[0])))
         assert own < 1e-10  # the direct solves' own: up to 1.1e-11 here (Newton stops at 1e-5)
     assert sweep.interpolated >= 350 and 0 < sweep.direct <= 50
+    assert sweep.stepped >= 5  # knots from the two below, by one Newton solve
     assert max(worst[n] for n in ("x_plus", "y_plus", "x_minus", "y_minus")) < 5e-12
     assert max(worst.values()) < 5e-11
 
@@ -66,3 +67,25 @@ def test_a_p_star_whose_knots_have_another_mesh_is_solved_directly():
     profile = sweep.profile(p)
     assert sweep.direct == 1 and sweep.interpolated == 0
     assert profile is sweep.solver.profile(p)  # the direct one, kept by the warm solver
+
+
+def test_knots_solved_from_the_two_below_are_the_warm_solvers_to_round_off():
+    """A knot stepped from the two below (cubic start, Newton to 1e-9) against the same
+    knot continued by the warm solver and polished: the discrete solution both times."""
+    ratio = 25.0
+    stepped = SweepProfiles(ratio)
+    for p in np.geomspace(31.0, 33.0, 60):
+        stepped.profile(p)
+    assert stepped.stepped >= 3
+    alone = SweepProfiles(ratio)
+    alone.solver = WarmSolver(ratio)  # its own: not the knots kept by the process-wide one
+    compared = 0
+    for m, knot in stepped._knots.items():
+        if m - 2 not in stepped._knots:
+            continue  # from the warm solver itself
+        alone._knots.clear()  # no knots below: from the warm solver
+        other = alone._knot(m)
+        assert other.p_star == knot.p_star and other.s is knot.s
+        assert np.max(np.abs(other.y - knot.y)) < 1e-12 * (1 + np.max(np.abs(knot.y)))
+        compared += 1
+    assert compared >= 3 and alone.stepped == 0

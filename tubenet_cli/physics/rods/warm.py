@@ -23,8 +23,10 @@ from collections import OrderedDict
 from collections.abc import Sequence
 from functools import lru_cache
 
+import numpy as np
+
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.collocation import make_mesh, newton
+from tubenet_cli.physics.rods.collocation import NewtonFailure, make_mesh, newton
 from tubenet_cli.physics.rods.continuation import Solution, continue_from, continue_to
 from tubenet_cli.physics.rods.section import (
     CrossSection,
@@ -95,6 +97,17 @@ class WarmSolver:
             self._keys, self._states = self._keys[::2], self._states[::2]
         return out
 
+    def keep(self, sol: Solution) -> None:
+        """Keep a converged solution solved elsewhere (a knot of :class:`SweepProfiles`) as
+        a state to continue from, unless one at its key is kept already."""
+        i = bisect.bisect_left(self._keys, sol.p_star)
+        if i < len(self._keys) and self._keys[i] == sol.p_star:
+            return
+        self._keys.insert(i, sol.p_star)
+        self._states.insert(i, sol)
+        if len(self._keys) > _MAX_STATES:
+            self._keys, self._states = self._keys[::2], self._states[::2]
+
     def profile(self, p_star: float) -> SectionProfile:
         """The direct profile at P*: that of :meth:`section`, without the section's other
         figures (its contact margin, its residual), kept as the sections are."""
@@ -162,20 +175,46 @@ class SweepProfiles:
         self._knots: OrderedDict[int, Solution] = OrderedDict()
         self.interpolated = 0  # profiles interpolated / solved directly, for tests and benches
         self.direct = 0
+        self.stepped = 0  # knots solved from the two below (the others: the warm solver)
 
     def _knot(self, m: int) -> Solution:
         if m in self._knots:
             self._knots.move_to_end(m)
             return self._knots[m]
         key = p_star_key(math.exp(m * self.spacing))
-        (sol,) = self.solver.solutions([key])
-        if sol.newton.step > _POLISH_STEP:
-            res = newton(sol.s, sol.y, key, self.ratio, tol=1e-9, quadratic_tol=1e-9)
-            sol = Solution(key, self.ratio, sol.s, res, sol.steps + 1, sol.refine)
+        stepped = self._stepped(m, key)
+        if stepped is not None:
+            sol = stepped
+            self.solver.keep(sol)  # a state the direct solves near it continue from
+        else:
+            (sol,) = self.solver.solutions([key])
+            if sol.newton.step > _POLISH_STEP:
+                res = newton(sol.s, sol.y, key, self.ratio, tol=1e-9, quadratic_tol=1e-9)
+                sol = Solution(key, self.ratio, sol.s, res, sol.steps + 1, sol.refine)
         self._knots[m] = sol
         if len(self._knots) > _MAX_KNOTS:
             self._knots.popitem(last=False)
         return sol
+
+    def _stepped(self, m: int, key: float) -> Solution | None:
+        """Knot m by Newton from the cubic Hermite extrapolation of knots m - 2 and m - 1
+        (an error of ~1e-10: one iteration to round-off), or None where they are not both
+        kept on knot m's mesh or Newton fails: then from the warm solver."""
+        a, b = self._knots.get(m - 2), self._knots.get(m - 1)
+        if a is None or b is None:
+            return None
+        s = make_mesh(key, self.ratio).s
+        if a.s is not s or b.s is not s:
+            return None
+        guess = _hermite(a, b, key)
+        try:
+            res = newton(s, guess, key, self.ratio, tol=1e-9, quadratic_tol=1e-9)
+        except NewtonFailure:
+            return None
+        if abs(res.y[eq.TH_P, -1] - guess[eq.TH_P, -1]) > 1e-6:  # not the branch followed
+            return None
+        self.stepped += 1
+        return Solution(key, self.ratio, s, res, b.steps + 1, b.refine)
 
     def profile(self, p_star: float) -> SectionProfile:
         """The profile at P*: interpolated between its knots, or direct (class docstring)."""
@@ -187,14 +226,22 @@ class SweepProfiles:
             self.direct += 1
             return self.solver.profile(key)
         self.interpolated += 1
-        span = math.log(b.p_star / a.p_star)
-        x = math.log(key / a.p_star) / span
-        h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
-        h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
-        y = (h00 * a.y + h01 * b.y) + span * (h10 * a.newton.dy_dlogp + h11 * b.newton.dy_dlogp)
-        phys = eq.to_physical(s, y)
+        phys = eq.to_physical(s, _hermite(a, b, key))
         return SectionProfile(
             s,
             *(phys[k] for k in (eq.X_P, eq.Y_P, eq.TH_P, eq.KA_P, eq.N_P, eq.T_P)),
             *(phys[k] for k in (eq.X_M, eq.Y_M, eq.TH_M, eq.KA_M, eq.N_M, eq.T_M)),
         )
+
+
+def _hermite(a: Solution, b: Solution, key: float) -> np.ndarray:
+    """The cubic Hermite polynomial in ln P* through the states and tangents of ``a`` and
+    ``b`` (one mesh), at P* = ``key``: inside their span, or beyond it (a knot's start)."""
+    span = math.log(b.p_star / a.p_star)
+    x = math.log(key / a.p_star) / span
+    h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
+    h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
+    y: np.ndarray = (h00 * a.y + h01 * b.y) + span * (
+        h10 * a.newton.dy_dlogp + h11 * b.newton.dy_dlogp
+    )
+    return y
