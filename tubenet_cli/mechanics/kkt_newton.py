@@ -37,9 +37,12 @@ def _vertices(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
     return np.concatenate([np.zeros((turns.shape[0], 1, 2)), np.cumsum(steps, axis=1)], axis=1)
 
 
-def _gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray):
+def _gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray, masks=None):
     """(gaps (B, w), d gaps / d turns (B, w, n - 1)) of the witnesses ``rows`` of a batch
-    (``capsules.witness_gaps``: dg/dtau_k = [m > k] (r_m - r_k) x n - [j >= k] (q - r_k) x n)."""
+    (``capsules.witness_gaps``: dg/dtau_k = [m > k] (r_m - r_k) x n - [j >= k] (q - r_k) x n).
+
+    ``masks``: :func:`_masks` of ``rows``, if made once for many batches.
+    """
     m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
     point, start, end = vertices[:, m], vertices[:, j], vertices[:, j + 1]
     d = end - start
@@ -55,16 +58,24 @@ def _gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray):
         arm = x[:, :, None, :] - at[:, None, :, :]
         return arm[..., 0] * n[:, :, None, 1] - arm[..., 1] * n[:, :, None, 0]
 
-    jac = np.where(m[None, :, None] > seams[None, None, :], moment(point), 0.0)
-    jac -= np.where(j[None, :, None] >= seams[None, None, :], moment(q), 0.0)
+    after, on = _masks(rows, vertices.shape[1] - 1) if masks is None else masks
+    jac = np.where(after, moment(point), 0.0)
+    jac -= np.where(on, moment(q), 0.0)
     return dist - radii[o] - radii[j], jac
 
 
-def kkt_residuals(chords, springs: SeamSprings, radii, rows, z, fixed, limits):
+def _masks(rows: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """([m > k], [j >= k]) of the witnesses ``rows`` and the seams k of n chords, (1, w, n - 1)."""
+    seams = np.arange(1, n)
+    m, j = rows[:, 0], rows[:, 1]
+    return m[None, :, None] > seams[None, None, :], j[None, :, None] >= seams[None, None, :]
+
+
+def kkt_residuals(chords, springs: SeamSprings, radii, rows, z, fixed, limits, masks=None):
     """(residuals (B, n_z), d gaps / d turns (B, w, n - 1)) of a batch of unknowns z (B, n_z)."""
     nt, nf = springs.rest.size, rows.shape[0]
     turns, forces, nus = z[:, :nt], z[:, nt : nt + nf], z[:, nt + nf :]
-    gaps, jac = _gaps(_vertices(chords, turns), radii, rows)
+    gaps, jac = _gaps(_vertices(chords, turns), radii, rows, masks)
     sigma = -np.sign(limits[fixed])
     moment = springs.moment(turns) - np.einsum("bwk,bw->bk", jac, forces)
     moment[:, fixed] -= sigma * nus
@@ -86,11 +97,13 @@ def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, f
     z = np.concatenate([turns, forces, nus])
     k_ref, a_ref = float(np.max(np.abs(springs.k_contact))), float(np.mean(chords))
     lanes = np.arange(nt)
+    masks = _masks(rows, chords.size)
+    held = nt + nf + np.arange(fixed.size)
     for _ in range(ITERATIONS):
         h = 1e-7 * np.maximum(1.0, np.abs(z[:nt]))
         batch = np.repeat(z[None, :], nt + 1, axis=0)
         batch[1 + lanes, lanes] += h  # row 0: z; row 1 + c: turn c moved by h_c
-        residuals, jac = kkt_residuals(chords, springs, radii, rows, batch, fixed, limits)
+        residuals, jac = kkt_residuals(chords, springs, radii, rows, batch, fixed, limits, masks)
         f = residuals[0]
         if np.max(np.abs(f[:nt])) < TOL * k_ref and np.max(np.abs(f[nt:]), initial=0.0) < (
             TOL * a_ref
@@ -99,6 +112,9 @@ def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, f
         jac_f = np.zeros((f.size, z.size))
         jac_f[:, :nt] = ((residuals[1:] - f) / h[:, None]).T
         jac_f[:nt, nt : nt + nf] = -jac[0].T
-        jac_f[fixed, nt + nf + np.arange(fixed.size)] = np.sign(limits[fixed])
-        z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
+        jac_f[fixed, held] = np.sign(limits[fixed])
+        try:  # square: as many equations as unknowns
+            z = z - np.linalg.solve(jac_f, f)
+        except np.linalg.LinAlgError:  # singular: the least-squares step
+            z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
     return None
