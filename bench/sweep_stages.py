@@ -4,11 +4,13 @@
 tubes and its log sweep at STEPS steps (default 10 000; the design of the issue's sweep
 rows, ``issue24_bench.py``) and prints the CPU seconds of each stage of ``predict
 --json`` in one process after the imports, as ``cli/predict_cmd.py`` runs them: the
-prediction, the roll-up (which tubes touch and the capsule radii, the closing limits,
-the rolled solves by the fast path and by SLSQP, the first self-contact's bisection),
-the targets, and the JSON (rows made and text written, to a null stream). Indented
-stages are parts of the one above (the drawn sheets are inside both the touch test and
-the rolled states).
+prediction, the roll-up (which tubes touch; the capsule radii, with the profiles they
+are drawn from and, for a dense sweep, the knots those are interpolated between; the
+rolled states' drawn sheets, the closing limits, the rolled solves by the fast path and
+by SLSQP, the first self-contact's bisection), the targets, and the JSON (rows made and
+text written, to a null stream). Indented stages are parts of the one above; the radii
+are found within the touch test and, for the states that pass the bound before the
+loop, outside it.
 """
 
 from __future__ import annotations
@@ -35,6 +37,7 @@ from tubenet_cli.network import plot  # noqa: E402
 from tubenet_cli.network import prediction_report as report  # noqa: E402
 from tubenet_cli.network.predict import predict_network  # noqa: E402
 from tubenet_cli.network.validity import with_measured_sheets  # noqa: E402
+from tubenet_cli.physics.rods import warm  # noqa: E402
 
 
 def sweep_design(steps: int, folder: Path) -> Path:
@@ -47,7 +50,9 @@ def sweep_design(steps: int, folder: Path) -> Path:
 
 WRAPPED = (
     (roll_up, "_touching", "  touch test and capsule radii"),
-    (plot, "tube_sheets", "    drawn sheets (a direct profile solve)"),
+    (roll_up, "state_radii", "  capsule radii (profiles: interpolated or direct)"),
+    (warm.SweepProfiles, "_knot", "    knots of the interpolated profiles"),
+    (plot, "tube_sheets", "  drawn sheets of the rolled states"),
     (roll_up, "closing_limits", "  closing limits"),
     (roll_up, "solve_rolled", "  rolled solves"),
     (self_contact, "_roll", "    SLSQP path"),
@@ -111,9 +116,9 @@ ORDER = (
     "load the design",
     "predict_network",
     "roll-up",
-    *(label for _, _, label in WRAPPED[:4]),
+    *(label for _, _, label in WRAPPED[:6]),
     "    fast path (Newton, last active set)",
-    *(label for _, _, label in WRAPPED[4:]),
+    *(label for _, _, label in WRAPPED[6:]),
     "targets, measured sheets",
     "JSON rows and text",
     "(MB of JSON)",
@@ -126,14 +131,14 @@ def main(argv: list[str]) -> int:
     sizes = [int(a) for a in argv] or [10_000]
     with tempfile.TemporaryDirectory() as tmp:
         columns = [stages(sweep_design(n, Path(tmp))) for n in sizes]
-    print(f"{'CPU seconds, after the imports':<44}" + "".join(f"{n:>12} steps" for n in sizes))
+    print(f"{'CPU seconds, after the imports':<52}" + "".join(f"{n:>12} steps" for n in sizes))
     for label in ORDER:
         cells = "".join(
             f"{c.get(label, 0.0):>18.0f}" if label.startswith("(rolled") else
             f"{c.get(label, 0.0):>18.3f}"
             for c in columns
         )  # fmt: skip
-        print(f"{label:<44}{cells}")
+        print(f"{label:<52}{cells}")
     return 0
 
 
