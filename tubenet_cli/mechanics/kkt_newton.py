@@ -32,9 +32,17 @@ ITERATIONS = 30
 
 def _vertices(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
     """(B, n + 1, 2) seam positions of a batch of chains (``self_contact.vertices_of``)."""
-    theta = np.concatenate([np.zeros((turns.shape[0], 1)), np.cumsum(turns, axis=1)], axis=1)
-    steps = chords[None, :, None] * np.stack([np.cos(theta), np.sin(theta)], axis=2)
-    return np.concatenate([np.zeros((turns.shape[0], 1, 2)), np.cumsum(steps, axis=1)], axis=1)
+    batch, n = turns.shape[0], chords.size  # into arrays made once: the same sums, in order
+    theta = np.empty((batch, n))
+    theta[:, 0] = 0.0
+    np.cumsum(turns, axis=1, out=theta[:, 1:])
+    steps = np.empty((batch, n, 2))
+    np.multiply(chords, np.cos(theta), out=steps[..., 0])
+    np.multiply(chords, np.sin(theta), out=steps[..., 1])
+    out = np.empty((batch, n + 1, 2))
+    out[:, 0] = 0.0
+    np.cumsum(steps, axis=1, out=out[:, 1:])
+    return out
 
 
 def _gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray, masks=None):
@@ -46,10 +54,12 @@ def _gaps(vertices: np.ndarray, radii: np.ndarray, rows: np.ndarray, masks=None)
     m, j, o = rows[:, 0], rows[:, 1], rows[:, 2]
     point, start, end = vertices[:, m], vertices[:, j], vertices[:, j + 1]
     d = end - start
-    s = np.clip(np.sum((point - start) * d, 2) / np.sum(d * d, 2), 0.0, 1.0)
+    along, square = (point - start) * d, d * d  # sums of the two components written out
+    s = np.clip((along[..., 0] + along[..., 1]) / (square[..., 0] + square[..., 1]), 0.0, 1.0)
     q = start + s[..., None] * d
     gap_vec = point - q
-    dist = np.sqrt(np.sum(gap_vec * gap_vec, 2))
+    g2 = gap_vec * gap_vec
+    dist = np.sqrt(g2[..., 0] + g2[..., 1])
     n = gap_vec / np.maximum(dist, 1e-300)[..., None]
     seams = np.arange(1, vertices.shape[1] - 1)
     at = vertices[:, seams]  # (B, n - 1, 2)
