@@ -89,3 +89,11 @@ def test_knots_solved_from_the_two_below_are_the_warm_solvers_to_round_off():
         assert np.max(np.abs(other.y - knot.y)) < 1e-12 * (1 + np.max(np.abs(knot.y)))
         compared += 1
     assert compared >= 3 and alone.stepped == 0
+
+
+def test_an_outline_is_the_profiles_x_and_y_to_the_bit():
+    sweep = SweepProfiles(25.0)
+    for p in np.geomspace(30.0, 45.0, 80):
+        full, outline = sweep.profile(p), sweep.outline(p)
+        for name in ("x_plus", "y_plus", "x_minus", "y_minus"):
+            assert np.array_equal(getattr(full, name), getattr(outline, name))

@@ -322,7 +322,7 @@ class RollUp:
         source = self._sweep.get(ratio)
         if source is None:
             source = self._sweep[ratio] = SweepProfiles(ratio)
-        profile = source.profile(p_star)  # type: ignore[attr-defined]
+        profile = source.outline(p_star)  # type: ignore[attr-defined]
         self._last = ((p_star, ratio), profile)
         return profile
 

@@ -22,6 +22,7 @@ import math
 from collections import OrderedDict
 from collections.abc import Sequence
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -42,6 +43,7 @@ __all__ = [
     "WarmSolver",
     "warm_solver",
     "SweepProfiles",
+    "Outline",
 ]
 
 KEY_DIGITS = 9
@@ -233,15 +235,45 @@ class SweepProfiles:
             *(phys[k] for k in (eq.X_M, eq.Y_M, eq.TH_M, eq.KA_M, eq.N_M, eq.T_M)),
         )
 
+    def outline(self, p_star: float) -> Outline | SectionProfile:
+        """The sheets' shapes alone at P* (what a drawing reads): the x and y of
+        :meth:`profile`, the same bits, without interpolating the other eight states
+        (the direct profile itself where :meth:`profile` would solve)."""
+        key = p_star_key(p_star)
+        m = math.floor(math.log(key) / self.spacing)
+        a, b = self._knot(m), self._knot(m + 1)
+        s = make_mesh(key, self.ratio).s
+        if a.s is not s or b.s is not s or not a.p_star <= key <= b.p_star:
+            self.direct += 1
+            return self.solver.profile(key)
+        self.interpolated += 1
+        xp, yp, xm, ym = _hermite(a, b, key, _OUTLINE)
+        return Outline(xp + s, yp, xm + s, ym)  # x = u + s* (equations.to_physical)
 
-def _hermite(a: Solution, b: Solution, key: float) -> np.ndarray:
+
+_OUTLINE = np.array([eq.X_P, eq.Y_P, eq.X_M, eq.Y_M])
+
+
+class Outline(NamedTuple):
+    """Both sheets' x and y (units of W, from the mid point to the junction) at one P*:
+    the fields of :class:`SectionProfile` that a drawing reads (``network.plot``)."""
+
+    x_plus: np.ndarray
+    y_plus: np.ndarray
+    x_minus: np.ndarray
+    y_minus: np.ndarray
+
+
+def _hermite(a: Solution, b: Solution, key: float, rows: np.ndarray | None = None) -> np.ndarray:
     """The cubic Hermite polynomial in ln P* through the states and tangents of ``a`` and
-    ``b`` (one mesh), at P* = ``key``: inside their span, or beyond it (a knot's start)."""
+    ``b`` (one mesh), at P* = ``key``: inside their span, or beyond it (a knot's start).
+    ``rows``: those states only (each row is computed on its own: the same bits)."""
     span = math.log(b.p_star / a.p_star)
     x = math.log(key / a.p_star) / span
     h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
     h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
-    y: np.ndarray = (h00 * a.y + h01 * b.y) + span * (
-        h10 * a.newton.dy_dlogp + h11 * b.newton.dy_dlogp
-    )
+    ya, yb, ta, tb = a.y, b.y, a.newton.dy_dlogp, b.newton.dy_dlogp
+    if rows is not None:
+        ya, yb, ta, tb = ya[rows], yb[rows], ta[rows], tb[rows]
+    y: np.ndarray = (h00 * ya + h01 * yb) + span * (h10 * ta + h11 * tb)
     return y
