@@ -16,13 +16,14 @@ which non-neighbours touch (found by bisection in the pressure).
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
 from tubenet_cli.design.layout import Design
-from tubenet_cli.mechanics.capsules import pair_gaps, witness_gaps
+from tubenet_cli.mechanics.capsules import pair_gap_values, witness_gaps
 from tubenet_cli.mechanics.chain_model import seam_springs
-from tubenet_cli.mechanics.neighbour_limits import Sheets, closing_limits, state_sheets
+from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
 from tubenet_cli.mechanics.self_contact_check import seam_balance
 from tubenet_cli.network.chain import chain_shape
@@ -30,7 +31,14 @@ from tubenet_cli.network.predict import NetworkPrediction, PressureState, predic
 from tubenet_cli.network.rolled import SelfContact, TubeContact
 from tubenet_cli.notices import CLOSED, ROLL_UP_NOT_SOLVED, Notice
 
-__all__ = ["capsule_radii", "rolled_state", "roll_up", "first_self_contact"]
+__all__ = [
+    "capsule_radii",
+    "rolled_state",
+    "roll_up",
+    "RollUp",
+    "dense_sweep",
+    "first_self_contact",
+]
 
 BISECTION_STEPS = 14  # first self-contact pressure to about 1e-4 of the bracket
 ROLL_UP_MAX_TUBES = 200
@@ -61,16 +69,72 @@ def capsule_radii(design: Design, state: PressureState, sheets: Sheets | None = 
     return np.asarray(out)
 
 
+def state_radii(design: Design, state: PressureState, profiles=None) -> np.ndarray:
+    """:func:`capsule_radii` of the drawn sheets, to the bit, without drawing them.
+
+    A sheet is its half profile and that half mirrored (``plot.profile_sheets``: x -> -x,
+    the same |x| and y), scaled, and perhaps turned over (y -> -y): the distance of each
+    point from the chord, and so the largest, is that of a point of the half profile,
+    with the same products in the same order. A tube drawn another way (arcs: no
+    profile, or one of another layout) is drawn as before. ``profiles``: as
+    ``state_sheets``'s.
+    """
+    from tubenet_cli.network.plot import _profile, _profile_arrays, tube_sheets
+
+    source = _profile if profiles is None else profiles
+    out = []
+    memo: dict[tuple[float, ...], float] = {}  # identical tubes at one pressure: once
+    for tube, ts in zip(design.network.tubes, state.tubes, strict=True):
+        key = (tube.width, tube.ratio, ts.p_star, ts.w_eff, ts.w_eff_used)
+        if key not in memo:
+            reach = None
+            if ts.p_star > 0:
+                try:
+                    arrays = _profile_arrays(source(float(f"{ts.p_star:.9g}"), tube.ratio))
+                    reach = _half_reach(arrays, ts.w_eff, tube.width, 0.5 * ts.w_eff_used)
+                except Exception:  # noqa: BLE001 - drawn as tube_sheets draws it: arcs
+                    reach = None
+            if reach is None:
+                own = tube_sheets(tube, ts, profiles)
+                reach = float(capsule_radii(design, _one(state, ts), [own])[0])
+            memo[key] = reach
+        out.append(memo[key])
+    return np.asarray(out)
+
+
+def _half_reach(arrays, w_eff: float, width: float, half: float) -> float | None:
+    """Largest distance from the chord (half-length ``half``) of the sheets that
+    ``plot.profile_sheets`` draws from ``arrays``, m (None: no layout known)."""
+    if arrays is None:
+        return None
+    (xp, yp), (xm, ym) = arrays
+    x_j, y_j = xp[-1], yp[-1]
+    scale = w_eff / (2 * abs(x_j) * width) if x_j else 1.0
+    reach = 0.0
+    for x, y in ((xp, yp), (xm, ym)):
+        across = ((y - y_j) * width) * scale  # profile_sheets' arithmetic, term by term
+        beyond = np.maximum(np.abs((x * width) * scale) - half, 0.0)
+        reach = max(reach, float(np.max(np.hypot(beyond, across))))
+    return reach
+
+
+def _one(state: PressureState, ts) -> PressureState:
+    """``state`` with the one tube ``ts`` (for :func:`capsule_radii` of one tube)."""
+    return dataclasses.replace(state, tubes=(ts,))
+
+
 def _touches(design: Design, state: PressureState) -> bool:
     """The predicted chain's capsules overlap somewhere (it would pass through itself)."""
     return _touching(design, state)[0]
 
 
-def _touching(design: Design, state: PressureState, bound: bool = True):
-    """(:func:`_touches`, the tubes' sheets and capsule radii if drawn to find out, else None).
+def _touching(design: Design, state: PressureState, bound: bool = True, profiles=None):
+    """(:func:`_touches`, None (the sheets: drawn where used), the capsule radii if they
+    were needed to find out, else None).
 
     ``bound``: first try a bound of the radii that needs no profile (the roll-up, which
-    draws every state's radii anyway, skips it).
+    draws every state's radii anyway, skips it). ``profiles``: the source of the drawn
+    sheets' profiles (``state_sheets``; None: direct).
     """
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     if chords.size < 3:
@@ -82,11 +146,10 @@ def _touching(design: Design, state: PressureState, bound: bool = True):
         widths = np.asarray([t.width for t in design.network.tubes])
         own = np.asarray([t.w_eff for t in state.tubes])
         reach = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
-        if pair_gaps(vertices, 1.01 * reach)[1].min() >= 0:
+        if pair_gap_values(vertices, 1.01 * reach).min() >= 0:
             return False, None, None
-    sheets = state_sheets(design, state)
-    radii = capsule_radii(design, state, sheets)
-    return bool(pair_gaps(vertices, radii)[1].min() < 0), sheets, radii
+    radii = state_radii(design, state, profiles)  # the sheets are drawn if it touches
+    return bool(pair_gap_values(vertices, radii).min() < 0), None, radii
 
 
 def first_self_contact(
@@ -121,19 +184,31 @@ def rolled_state(
     return _rolled(design, state, first_pressure, previous)[0]
 
 
-def _rolled(design, state, first_pressure=None, previous=None, sheets=None, near=None, radii=None):
+def _rolled(
+    design,
+    state,
+    first_pressure=None,
+    previous=None,
+    sheets=None,
+    near=None,
+    radii=None,
+    profiles=None,
+    held=None,
+):
     """(state, the rolled chain or None): :func:`rolled_state` and what the next starts from.
 
     ``near``: guessed closing limits (``closing_limits``), from the pressures below.
+    ``profiles``: the drawn sheets' profile source, if they are drawn here (``state_sheets``).
+    ``held``: the held seams' last overlaps (``closing_limits``), carried along a sweep.
     """
     length = design.network.length
     if sheets is None:
-        sheets = state_sheets(design, state)
+        sheets = state_sheets(design, state, profiles)
     if radii is None:
         radii = capsule_radii(design, state, sheets)
     springs = seam_springs(state.seams, length)[0]
     chords = np.asarray([t.w_eff_used for t in state.tubes])
-    limits = closing_limits(design, state, sheets, near) if chords.size >= 3 else None
+    limits = closing_limits(design, state, sheets, near, held) if chords.size >= 3 else None
     solved = solve_rolled(chords, springs, radii, limits, previous) if chords.size >= 3 else None
     if solved is None:
         return _unrolled(state, radii), None
@@ -182,6 +257,123 @@ def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:
     )
 
 
+DENSE = 4.0
+"""Pressures per knot interval (``physics.rods.warm.KNOT_SPACING`` of ln P*), on average
+over a request's range, from which its drawn sheets are interpolated between knots
+(``warm.SweepProfiles``: two knot solves an interval instead of a solve a pressure) rather
+than solved at every pressure. The shipped examples' sweeps (16 steps over 5 -> 400 kPa:
+0.03 a knot interval) and single pressures are far below: their profiles stay direct."""
+DENSE_MIN = 256  # and never for fewer pressures than this
+
+
+def dense_sweep(pressures) -> bool:
+    """A request of these pressures (Pa) is a dense sweep (:data:`DENSE`): its drawn sheets
+    are interpolated. The drawn P* of a tube is proportional to the pressure, so the
+    pressures' range in ln is that of every tube's P*."""
+    from tubenet_cli.physics.rods.warm import KNOT_SPACING
+
+    positive = [float(p) for p in pressures if p > 0]
+    if len(positive) < DENSE_MIN:
+        return False
+    intervals = max(math.log(max(positive) / min(positive)) / KNOT_SPACING, 1.0)
+    return len(positive) >= DENSE * intervals
+
+
+class RollUp:
+    """The roll-up of a prediction's states, all at once or in chunks of pressures.
+
+    What carries from one pressure to the next lives here, so that consecutive chunks of a
+    sweep (``states(chunk)`` in order) give what one call on the whole does: the first
+    self-contact pressure (searched for in the given order until a state touches, then
+    bisected from the state before it, kept for every later rolled state), the last rolled
+    chain (the start of the next rolled pressure: the fast path), the closing limits of the
+    rolled pressures just below (guesses for the next), the held seams' last overlaps
+    (``neighbour_limits.Held``: they spare shapely tests, never change a limit) and, for a
+    dense sweep, the interpolated profiles with their knots.
+
+    Args:
+        first: also find the pressure of first self-contact (a bisection in the pressure).
+        dense: interpolate the drawn sheets (:func:`dense_sweep` of the whole request);
+            None: decided by the pressures of the first call of :meth:`states`.
+    """
+
+    def __init__(
+        self,
+        design: Design,
+        contact_model: str = "rod",
+        first: bool = True,
+        dense: bool | None = None,
+    ) -> None:
+        self.design, self.contact_model, self.dense = design, contact_model, dense
+        self.searching = first  # the first touching state not met yet
+        self.start: float | None = None  # the first self-contact pressure, once found
+        self.below = 0.0  # the pressure of the last state searched (the bisection's bracket)
+        self.previous: RolledChain | None = None  # each rolled pressure starts from the last
+        self.seen: list[np.ndarray] = []  # the closing limits of the rolled pressures below
+        self.held: dict[int, Held] = {}  # the held seams' last overlaps (closing_limits)
+        self._sweep: dict[float, object] = {}  # r -> warm.SweepProfiles of a dense sweep
+        self._last: tuple = (None, None)  # the last interpolated profile asked for, and its key
+
+    def _profiles(self, p_star: float, ratio: float):
+        from tubenet_cli.physics.rods.warm import SweepProfiles
+
+        if self._last[0] == (p_star, ratio):  # a rolled state's radii, then its sheets
+            return self._last[1]
+        source = self._sweep.get(ratio)
+        if source is None:
+            source = self._sweep[ratio] = SweepProfiles(ratio)
+        profile = source.outline(p_star)  # type: ignore[attr-defined]
+        self._last = ((p_star, ratio), profile)
+        return profile
+
+    def states(self, given) -> tuple[PressureState, ...]:
+        """Every state of ``given`` (a sequence of states) with self-contact, in its order."""
+        design = self.design
+        if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
+            return tuple(_not_solved(s) for s in given)
+        if self.dense is None:
+            self.dense = dense_sweep([s.pressure for s in given])
+        profiles = self._profiles if self.dense else None
+        found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
+        if self.searching:  # the first state that touches, in the given order, and the bisection
+            for k, state in enumerate(given):
+                # with the bound: the states that pass it are profiled in the loop below, in
+                # the order of their pressures (warm solves continue from the one below)
+                touches, sheets, radii = _touching(design, state, profiles=profiles)
+                found[k] = (touches, sheets, radii)
+                if touches:
+                    self.start = first_self_contact(
+                        design, self.below, state.pressure, self.contact_model
+                    )
+                    self.searching = False
+                    break
+                self.below = state.pressure
+        count = len(given)
+        out: list[PressureState | None] = [None] * count
+        for k in sorted(range(count), key=lambda i: given[i].pressure):
+            state = given[k]
+            if k in found:
+                touches, sheets, radii = found.pop(k)
+            else:  # each state's sheets drawn where they are used: nothing kept per state
+                touches, sheets, radii = _touching(design, state, bound=False, profiles=profiles)
+            if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
+                radii = state_radii(design, state, profiles)
+            if not touches:  # no capsules overlap: nothing to roll
+                out[k], self.previous = _unrolled(state, radii), None
+                self.seen.clear()
+                continue
+            near = _extrapolated(self.seen)
+            rolled, self.previous = _rolled(
+                design, state, self.start, self.previous, sheets, near, radii, profiles, self.held
+            )
+            out[k], sc = rolled, rolled.self_contact
+            if sc is not None and sc.closing_limits:  # guesses for the next: a parabola
+                self.seen[:] = [*self.seen[-2:], np.asarray(sc.closing_limits)]
+            else:
+                self.seen.clear()
+        return tuple(s for s in out if s is not None)
+
+
 def roll_up(
     prediction: NetworkPrediction, design: Design, contact_model: str = "rod", first: bool = True
 ) -> NetworkPrediction:
@@ -189,47 +381,11 @@ def roll_up(
 
     Args:
         first: also find the pressure of first self-contact (a bisection in the pressure).
+            In chunks of pressures: :class:`RollUp`, whose ``states`` carries from one to
+            the next.
     """
-    if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
-        big = tuple(_not_solved(s) for s in prediction.states)
-        return dataclasses.replace(prediction, states=big)
-    found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
-    start: float | None = None
-    if first:  # the first state that touches, in the given order, and the bisection below it
-        for k, state in enumerate(prediction.states):
-            # with the bound: the states that pass it are profiled in the loop below, in
-            # the order of their pressures (warm solves continue from the one below)
-            touches, sheets, radii = _touching(design, state)
-            found[k] = (touches, sheets if touches else None, radii)  # the touching one's
-            if touches:
-                below = prediction.states[k - 1].pressure if k > 0 else 0.0
-                start = first_self_contact(design, below, state.pressure, contact_model)
-                break
-    count = len(prediction.states)
-    states: list[PressureState | None] = [None] * count
-    previous: RolledChain | None = None  # a sweep: each rolled pressure starts from the last
-    seen: list[np.ndarray] = []  # the closing limits of the rolled pressures just below
-    for k in sorted(range(count), key=lambda i: prediction.states[i].pressure):
-        state = prediction.states[k]
-        sheets = None  # each state's sheets drawn where they are used: nothing kept per state
-        if k in found:
-            touches, sheets, radii = found.pop(k)
-        else:
-            touches, sheets, radii = _touching(design, state, bound=False)
-        if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
-            radii = capsule_radii(design, state)
-        if not touches:  # no capsules overlap: nothing to roll
-            states[k], previous = _unrolled(state, radii), None
-            seen.clear()
-            continue
-        near = _extrapolated(seen)
-        rolled, previous = _rolled(design, state, start, previous, sheets, near, radii)
-        states[k], sc = rolled, rolled.self_contact
-        if sc is not None and sc.closing_limits:  # guesses for the next: a parabola through three
-            seen[:] = [*seen[-2:], np.asarray(sc.closing_limits)]
-        else:
-            seen.clear()
-    return dataclasses.replace(prediction, states=tuple(s for s in states if s is not None))
+    states = RollUp(design, contact_model, first).states(prediction.states)
+    return dataclasses.replace(prediction, states=states)
 
 
 def _extrapolated(seen: list[np.ndarray]) -> np.ndarray | None:

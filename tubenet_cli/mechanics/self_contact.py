@@ -28,11 +28,15 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
-from tubenet_cli.mechanics.capsules import pair_gaps, witness_gap_values, witness_gaps, witnesses
+from tubenet_cli.mechanics.capsules import (
+    pair_gap_values,
+    witness_gap_values,
+    witness_gaps,
+    witness_rows,
+)
 from tubenet_cli.mechanics.kkt_newton import solve_active_set
 from tubenet_cli.mechanics.slsqp import minimize_slsqp
 from tubenet_cli.mechanics.springs import SeamSprings
@@ -79,6 +83,10 @@ class RolledChain:
     kkt: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
     """(active witnesses as rows of ``capsules.witnesses``, their forces, seams held at
     their closing limit, their moments): the active set the next pressure starts from."""
+    prior: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
+    """(rest turns, turns, forces, held moments) of the solution this one was continued
+    from by the fast path (the same active set), else None: with this one, the two points
+    from which the next pressure's start is extrapolated (:func:`_continued`)."""
 
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
@@ -96,25 +104,24 @@ def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
     return out
 
 
-@lru_cache(maxsize=32)
-def _rows(radii: tuple[float, ...]) -> np.ndarray:
-    return witnesses(np.asarray(radii))
+def _rows(radii) -> np.ndarray:
+    return witness_rows(radii)  # shared, read only
 
 
 def _gap_jacobian(vertices: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(gaps, d gaps / d turns) of all witnesses, ``capsules.witness_gaps``."""
-    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii)))
+    gaps, jac, _ = witness_gaps(vertices, radii, _rows(radii))
     return gaps, jac
 
 
 def _all_gaps(vertices: np.ndarray, radii: np.ndarray) -> np.ndarray:
     """The gaps of :func:`_gap_jacobian` alone (``capsules.witness_gap_values``: the same bits)."""
-    return witness_gap_values(vertices, radii, _rows(tuple(float(r) for r in radii)))
+    return witness_gap_values(vertices, radii, _rows(radii))
 
 
 def _active_gaps(vertices: np.ndarray, radii: np.ndarray, active) -> tuple[np.ndarray, np.ndarray]:
     """``_gap_jacobian``'s rows ``active`` (the same bits: every row is computed on its own)."""
-    gaps, jac, _ = witness_gaps(vertices, radii, _rows(tuple(float(r) for r in radii))[active])
+    gaps, jac, _ = witness_gaps(vertices, radii, _rows(radii)[active])
     return gaps, jac
 
 
@@ -256,7 +263,7 @@ def _start(chords, rest, radii, bias, a_ref):
     ramp = np.linspace(-1.0, 1.0, rest.size) * bias
     for scale in np.linspace(1.0, 0.0, 101)[1:]:
         turns = scale * rest * (1.0 + ramp)
-        if pair_gaps(vertices_of(chords, turns), radii)[1].min(initial=np.inf) > 1e-3 * a_ref:
+        if pair_gap_values(vertices_of(chords, turns), radii).min(initial=np.inf) > 1e-3 * a_ref:
             return turns
     return np.zeros_like(rest)
 
@@ -268,7 +275,7 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
     rest = springs.rest
     a_ref = float(np.mean(chords))
     k_ref = float(np.mean(springs.k_contact))
-    rows = _rows(tuple(float(r) for r in radii))
+    rows = _rows(radii)
     if start is None:
         bias = 0.15 if inside == "last" else -0.15
         turns = _start(chords, rest, radii, bias, a_ref)
@@ -285,7 +292,9 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
     return _chain(chords, springs, turns, rows, (active, forces, fixed, nus), inside, limits)
 
 
-def _chain(chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits) -> RolledChain:
+def _chain(
+    chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits, prior=None
+) -> RolledChain:
     """The :class:`RolledChain` of a solved state: contacts below FORCE_FLOOR dropped."""
     active, forces, fixed, nus = kkt
     keep = forces > FORCE_FLOOR * float(forces.max(initial=0.0))
@@ -299,6 +308,7 @@ def _chain(chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits) 
         _reactions(turns.size, fixed, nus, limits),
         springs.rest,
         (active, forces, fixed, nus),
+        prior,
     )
 
 
@@ -313,14 +323,29 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     chord), no seam closed past its limit. Anything else (a contact that lets go or a
     pair that closes, an active set that changed) returns None: the caller solves
     by SLSQP as before.
+
+    Newton starts from ``previous``'s solution, or, when that was itself continued by
+    this path (``previous.prior``), from the line through the two extrapolated to the
+    new rest turns (a sweep's step: one Newton step then converges, not two). Either
+    start converges to the same equations' solution within their tolerance.
     """
     if previous.kkt is None:
         return None
     active, forces, fixed, nus = previous.kkt
     a_ref = float(np.mean(chords))
-    rows = _rows(tuple(float(r) for r in radii))
+    rows = _rows(radii)
+    turns = previous.turns
+    if previous.prior is not None and previous.rest is not None:
+        rest0, turns0, forces0, nus0 = previous.prior
+        step = previous.rest - rest0
+        square = float(step @ step)
+        if square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape:
+            along = float(np.clip((springs.rest - previous.rest) @ step / square, -2.0, 2.0))
+            turns = turns + along * (turns - turns0)
+            forces = forces + along * (forces - forces0)
+            nus = nus + along * (nus - nus0)
     solved = solve_active_set(
-        chords, springs, radii, rows[active], previous.turns, forces, fixed, nus, limits
+        chords, springs, radii, rows[active], turns, forces, fixed, nus, limits
     )
     if solved is None:
         return None
@@ -335,8 +360,10 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
         or np.nanmin(past, initial=0.0) < -1e-10
     ):
         return None
+    _, forces1, _, nus1 = previous.kkt
+    prior = (previous.rest, previous.turns, forces1, nus1) if previous.rest is not None else None
     return _chain(
-        chords, springs, turns, rows, (active, forces, fixed, nus), previous.inside, limits
+        chords, springs, turns, rows, (active, forces, fixed, nus), previous.inside, limits, prior
     )
 
 
@@ -366,7 +393,7 @@ def solve_rolled(
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
     limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
-    free = pair_gaps(vertices_of(chords_a, springs.rest), radii_a)[1]
+    free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a)
     if free.size == 0 or free.min() >= 0.0:
         return None
     if (
@@ -378,10 +405,13 @@ def solve_rolled(
         a_ref = float(np.mean(chords_a))
         fine = float(np.max(np.abs(springs.rest - previous.rest))) < FAST_STEP
         fast = _continued(chords_a, springs, radii_a, limits_a, previous) if fine else None
-        if fast is not None and pair_gaps(fast.vertices, radii_a)[1].min() >= -ACTIVE_GAP * a_ref:
+        if (
+            fast is not None
+            and pair_gap_values(fast.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref
+        ):
             return fast
         warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
-        if pair_gaps(warm.vertices, radii_a)[1].min() >= -ACTIVE_GAP * a_ref:
+        if pair_gap_values(warm.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref:
             return warm
     last = _roll(chords_a, springs, radii_a, "last", limits_a)
     if _symmetric(chords_a, springs, radii_a) and np.array_equal(
