@@ -192,6 +192,16 @@ def test_the_start_is_the_first_scale_apart_as_before(turn, scale):
             assert found[0] == pytest.approx(scale * turn * (1.0 - bias))
 
 
+@pytest.mark.parametrize("tubes", [4, 5, 6])  # up to SMALL_PAIRS pairs: one scale at a time
+def test_a_few_tubes_start_at_the_first_scale_apart_as_before(tubes):
+    chords, radii = np.linspace(0.8, 1.2, tubes), np.full(tubes, 0.3)
+    for turn in (-0.3, -1.2, -2.0):
+        rest = np.full(tubes - 1, turn)
+        for bias in (0.15, -0.15):
+            found = _start(chords, rest, radii, bias, 1.0)
+            assert _same(found, _old_start(chords, rest, radii, bias, 1.0))
+
+
 # -- the step and the polish as they were written before ------------------------------
 
 
