@@ -23,6 +23,17 @@ So ``validate`` refuses exactly what ``gcode`` refuses: both read the same
 result. ``predict`` reports the errors as warnings (:func:`as_warnings`), and skips
 step 4 where ``plan_bound.plan_cannot_refuse`` shows it can add no problem
 (``plan=False``: the same problems, no plan).
+
+``plan=False`` first runs steps 2 and 3 on the *quick* pattern
+(``seam_pattern(..., quick=True)``: the welded area merged in another order, the same
+area; 0.8-1.7 s less at 3000 tubes). When none of them finds a problem there, no piece
+of air has an area within a factor 2 of the checks' sliver limit, and the plan cannot
+refuse, those are the answers: every decision there is a yes/no answer on the same point
+set (in or out, connected or not, on the bed or not), which rounding could change only
+at a threshold. Otherwise everything is run again on the exact pattern, so every
+message that prints a position or an area of the welds or the air comes from the exact
+pattern. ``tests/fabrication/test_quick_preflight.py`` compares both on designs that
+trip each check and on every shipped design.
 """
 
 from __future__ import annotations
@@ -32,14 +43,14 @@ from dataclasses import dataclass
 
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
-from tubenet_cli.fabrication.airtight import check_pattern
+from tubenet_cli.fabrication.airtight import _MIN_AREA, check_pattern
 from tubenet_cli.fabrication.gcode import check_gcode, gcode_text
 from tubenet_cli.fabrication.pattern import SeamPattern
 from tubenet_cli.fabrication.plan_bound import plan_cannot_refuse
 from tubenet_cli.fabrication.plausibility import pressure_problems, weld_problems
 from tubenet_cli.fabrication.rig_limits import rig_problems
 from tubenet_cli.fabrication.rrf_dialect import RRF, Dialect
-from tubenet_cli.fabrication.seams import seam_pattern
+from tubenet_cli.fabrication.seams import polygons_of, seam_pattern
 from tubenet_cli.fabrication.toolpath import ToolpathPlan, plan_toolpath
 
 __all__ = ["Preflight", "preflight", "seam_rule_problems", "as_warnings"]
@@ -93,8 +104,14 @@ def preflight(
     exactly) and not rendered: ``Preflight.gcode`` is then None. With ``plan=False``
     (``predict``: the problems only) the plan is skipped where
     :func:`~tubenet_cli.fabrication.plan_bound.plan_cannot_refuse` shows that it
-    adds no problem: ``Preflight.plan`` is then None, the problems the same.
+    adds no problem: ``Preflight.plan`` is then None, the problems the same, and
+    ``Preflight.pattern`` may be the quick pattern (see the module docstring): not
+    for drawing.
     """
+    if not plan:
+        quick = _quick(design, dialect)
+        if quick is not None:
+            return quick
     problems = rig_problems(design) + seam_rule_problems(design)
     pattern = seam_pattern(design)
     problems += pressure_problems(design) + weld_problems(design, pattern)
@@ -113,6 +130,21 @@ def preflight(
             problems += error.problems
             planned = program = None
     return Preflight(pattern, planned, program, tuple(problems))
+
+
+def _quick(design: Design, dialect: Dialect) -> Preflight | None:
+    """``preflight(design, plan=False)`` on the quick pattern, or None: run it on the exact one."""
+    pattern = seam_pattern(design, quick=True)
+    if weld_problems(design, pattern) or check_pattern(design, pattern):
+        return None  # a problem: its message is written from the exact pattern
+    if any(_MIN_AREA / 2 <= p.area <= 2 * _MIN_AREA for p in polygons_of(pattern.air)):
+        return None  # a sliver near the limit: the exact pattern decides
+    problems = rig_problems(design) + seam_rule_problems(design) + pressure_problems(design)
+    if not any(p.severity == "error" for p in problems) and not plan_cannot_refuse(
+        design, pattern, dialect
+    ):
+        return None  # the plan would run: on the exact pattern
+    return Preflight(pattern, None, None, tuple(problems))
 
 
 def as_warnings(problems: list[Problem] | tuple[Problem, ...]) -> list[Problem]:

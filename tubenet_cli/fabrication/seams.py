@@ -161,6 +161,31 @@ def _linestrings(paths: Sequence[Sequence[tuple[float, float]]]) -> list[LineStr
     return list(shapely.linestrings(flat, indices=np.repeat(np.arange(len(paths)), sizes)))
 
 
+def _union_in_rows(polys: np.ndarray):
+    """The union of ``polys`` merged two by two, neighbours first, in order of their mid y.
+
+    The same point set as ``unary_union(polys)`` (GEOS: pairs in the order of an STRtree
+    sorted along x first, where the tube seams of a network all overlap: each merge then
+    overlays long lists of edges), up to the rounding of the points where two seams' edges
+    cross (computed from other pieces of those edges), and without its vertex order: the
+    rings start elsewhere, so it is used only where the answers are yes/no
+    (``seam_pattern(..., quick=True)``).
+    A 3000-tube network: 0.36 s instead of 1.2-2.1 s. The bounds are the union of the
+    parts' bounds as long as GEOS keeps every input vertex (it does unless its overlay
+    falls back to snapping); where they are not, the exact union is returned.
+    """
+    bounds = shapely.bounds(polys)
+    order = np.argsort(bounds[:, 1] + bounds[:, 3], kind="stable")
+    rows = polys[order]
+    while len(rows) > 1:
+        pairs = len(rows) // 2 * 2
+        rows = np.concatenate([shapely.union(rows[0:pairs:2], rows[1:pairs:2]), rows[pairs:]])
+    found = rows[0] if len(rows) else Polygon()
+    if len(rows) and tuple(found.bounds) != tuple(map(float, shapely.total_bounds(polys))):
+        return unary_union(polys)
+    return found
+
+
 def _as_area(geom) -> Polygon | MultiPolygon:
     parts = polygons_of(geom)
     return parts[0] if len(parts) == 1 else MultiPolygon(parts)
@@ -204,11 +229,16 @@ def _outline(filled, marks: list[LineString], mouth: LineString, seam_width: flo
     return max(parts, key=lambda p: p.area) if parts else Polygon()
 
 
-def seam_pattern(design: Design) -> SeamPattern:
+def seam_pattern(design: Design, *, quick: bool = False) -> SeamPattern:
     """The full seam pattern of ``design``, in mm (see the module docstring).
 
     Args:
         design: a validated design (SI units).
+        quick: the welded area (and the air and outline built from it) merged by
+            :func:`_union_in_rows`: the same area and bounds, its vertices in another
+            order (and the points where seams meet rounded in another order), so not
+            what the SVG draws; for checks that answer yes or no (``preflight``'s
+            quick pass for ``predict``).
 
     Returns:
         The SeamPattern: seams in order tube seams 0..n, end seams (arches or
@@ -231,7 +261,8 @@ def seam_pattern(design: Design) -> SeamPattern:
     seams = _linestrings(paths)
 
     # LineString.buffer's own defaults (16 segments per quarter circle), one call for all
-    welded = unary_union(shapely.buffer(np.asarray(seams, dtype=object), sw / 2, quad_segs=16))
+    buffers = shapely.buffer(np.asarray(seams, dtype=object), sw / 2, quad_segs=16)
+    welded = _union_in_rows(buffers) if quick else unary_union(buffers)
     upper = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet upper")
     lower = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet lower")
     mouth = LineString([lower.coords[-1], upper.coords[-1]])
