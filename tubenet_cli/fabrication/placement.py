@@ -21,6 +21,7 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
+import shapely
 
 from tubenet_cli.design.errors import Problem
 from tubenet_cli.design.layout import Rig
@@ -31,6 +32,7 @@ from tubenet_cli.fabrication.strokes import Stroke, add_overlaps, merge_seams, u
 __all__ = [
     "sealing_strokes",
     "sealing_extent",
+    "strokes_inside_welds",
     "job_extent",
     "auto_origin",
     "bed_origin",
@@ -99,6 +101,25 @@ def auto_origin(extent: Box, bed: Pt) -> Pt:
     return mx - x0, my - y0
 
 
+def strokes_inside_welds(pattern: SeamPattern, settings: ToolSettings) -> bool:
+    """True when the strokes and their leads cannot widen the box of the welds.
+
+    With no lead, every point of a sealing stroke is a seam vertex or a point
+    interpolated on a seam (the overlaps run along other seams), so it lies in the
+    seams' box up to one rounding; the welds' box reaches about half a seam width
+    beyond it. Where it does by more than that rounding, on every side, ``job_extent``
+    is the same with the strokes or without them (min and max of the same boxes, the
+    strokes' inside), and the strokes need not be built for it (issue 24: 0.45 s at
+    3000 tubes).
+    """
+    if settings.lead > 0 or not pattern.seams or pattern.welded.is_empty:
+        return False
+    sx0, sy0, sx1, sy1 = map(float, shapely.total_bounds(np.asarray(pattern.seams, dtype=object)))
+    wx0, wy0, wx1, wy1 = pattern.welded.bounds
+    rounding = 1e-9 * (1.0 + max(abs(sx0), abs(sy0), abs(sx1), abs(sy1)))
+    return min(sx0 - wx0, sy0 - wy0, wx1 - sx1, wy1 - sy1) > rounding  # False if not finite
+
+
 _LAST_EXTENT: list[tuple[SeamPattern, float, float, Box]] = []  # the last pattern's extent
 
 
@@ -107,11 +128,13 @@ def sealing_extent(pattern: SeamPattern, settings: ToolSettings) -> Box:
 
     The bed check and the toolpath plan both place the same pattern (issue 12): the
     extent depends on the pattern, the overlap (through the strokes) and the lead only.
+    Where :func:`strokes_inside_welds`, without building the strokes (the same extent).
     """
     for known, overlap, lead, extent in _LAST_EXTENT:
         if known is pattern and overlap == settings.overlap and lead == settings.lead:
             return extent
-    extent = job_extent(pattern, settings, sealing_strokes(pattern, settings))
+    inside = strokes_inside_welds(pattern, settings)
+    extent = job_extent(pattern, settings, () if inside else sealing_strokes(pattern, settings))
     _LAST_EXTENT[:] = [(pattern, settings.overlap, settings.lead, extent)]
     return extent
 

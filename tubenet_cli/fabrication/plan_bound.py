@@ -14,7 +14,9 @@ the settings and the dialect alone:
    one. A lead is computed from the shifted stroke, at its start or its end, and a
    stroke the order reverses leads from the same two points (``a - l u`` at one
    end is ``b + l (-u)`` at the other, negation being exact), so the moves' box
-   lies inside the box of those points, computed here the same way;
+   lies inside the box of those points, computed here the same way (with no lead and
+   the strokes inside the welds' box, ``placement.strokes_inside_welds``: the box of
+   the start and the shifted job extent, which holds them, without building them);
    ``off_bed`` of the smaller box passes whenever it passes for the larger;
 3. a move below the seal height: moves are at the seal or the travel height;
 4. a G-code line over ``dialect.max_line``: the move lines are bounded as
@@ -38,7 +40,13 @@ import numpy as np
 from tubenet_cli.design.layout import Design
 from tubenet_cli.fabrication import gcode
 from tubenet_cli.fabrication.pattern import SeamPattern
-from tubenet_cli.fabrication.placement import bed_origin, off_bed, sealing_strokes
+from tubenet_cli.fabrication.placement import (
+    bed_origin,
+    off_bed,
+    sealing_extent,
+    sealing_strokes,
+    strokes_inside_welds,
+)
 from tubenet_cli.fabrication.rrf_dialect import Dialect
 from tubenet_cli.fabrication.settings import ToolSettings
 from tubenet_cli.fabrication.strokes import unit_vector
@@ -63,8 +71,19 @@ def _settings_refused(c: ToolSettings, pattern: SeamPattern) -> bool:
 
 
 def _move_box(pattern: SeamPattern, c: ToolSettings, ox: float, oy: float) -> np.ndarray:
-    """(xmin, ymin, xmax, ymax) over the start, the shifted strokes and their lead ends."""
+    """(xmin, ymin, xmax, ymax) over the start, the shifted strokes and their lead ends.
+
+    Where :func:`~.placement.strokes_inside_welds` (no lead), a box around them without
+    building them: the start and the job's extent shifted as the strokes are (each
+    coordinate plus the origin's, rounded: monotone, so the shifted strokes lie inside
+    the shifted extent).
+    """
     points = [np.array([[ox, oy]])]
+    if strokes_inside_welds(pattern, c):
+        x0, y0, x1, y1 = sealing_extent(pattern, c)
+        points.append(np.array([[x0 + ox, y0 + oy], [x1 + ox, y1 + oy]]))
+        xy = np.vstack(points)
+        return np.concatenate([xy.min(axis=0), xy.max(axis=0)])
     for stroke in sealing_strokes(pattern, c):
         a = np.asarray(stroke.shifted(ox, oy).path, float)  # as ``plan_toolpath`` shifts it
         points.append(a.reshape(-1, 2))
