@@ -23,7 +23,14 @@ from tests.factories import MM, default_rig, make_design, make_tubes
 from tubenet_cli.design.loader import load_design
 from tubenet_cli.fabrication import preflight as pf
 from tubenet_cli.fabrication import seams
-from tubenet_cli.fabrication.seams import _union_in_rows, inlet_point, polygons_of, seam_pattern
+from tubenet_cli.fabrication.seams import (
+    _union_in_rows,
+    bare_pattern,
+    inlet_point,
+    polygons_of,
+    seam_pattern,
+    with_welds,
+)
 
 RIG = default_rig(origin=(40 * MM, 40 * MM))
 
@@ -34,7 +41,7 @@ def _with_extra(design, extra):
 
 def _exact(design):
     saved = pf._quick
-    pf._quick = lambda design, dialect: None
+    pf._quick = lambda *args: None
     try:
         return pf.preflight(design, text=False, plan=False)
     finally:
@@ -42,7 +49,8 @@ def _exact(design):
 
 
 def _quick_taken(design) -> bool:
-    return pf._quick(design, pf.RRF) is not None
+    found = pf.rig_problems(design) + pf.seam_rule_problems(design) + pf.pressure_problems(design)
+    return pf._quick(design, pf.RRF, *bare_pattern(design), found) is not None
 
 
 def _across_the_inlet(design):
@@ -125,6 +133,36 @@ def test_shipped_designs_give_the_same_problems(path):
 def test_shipped_designs_mostly_take_the_quick_pass():
     taken = [_quick_taken(load_design(p)) for p in DESIGNS]
     assert sum(taken) >= len(DESIGNS) // 2, taken
+
+
+def test_off_the_bed_hands_over_before_any_union(monkeypatch):
+    # a 3000-tube coil larger than its bed: the bed check on the bare pattern decides
+    design = make_design(rig=default_rig(bed_size=(100 * MM, 100 * MM)))
+    monkeypatch.setattr(seams, "_union_in_rows", lambda *a: pytest.fail("a quick union"))
+    assert not _quick_taken(design)
+    assert pf.preflight(design, text=False, plan=False).problems == _exact(design).problems
+
+
+@pytest.mark.parametrize("path", DESIGNS, ids=lambda p: p.rsplit("/", 1)[-1])
+def test_the_bare_pattern_completed_is_the_seam_pattern(path):
+    design = load_design(path)
+    bare, buffers = bare_pattern(design)
+    assert tuple(bare.welded.bounds) == tuple(shapely.total_bounds(buffers))
+    assert bare.air.is_empty and bare.outline.is_empty
+    got, want = with_welds(bare, buffers), seam_pattern(design)
+    for name in ("welded", "outline", "air", "inlet_mouth"):
+        assert shapely.equals_exact(getattr(got, name), getattr(want, name), 0), name
+        assert getattr(got, name).wkb == getattr(want, name).wkb, name
+    for name in ("seams", "marks", "tube_regions"):
+        assert [g.wkb for g in getattr(got, name)] == [g.wkb for g in getattr(want, name)], name
+    assert [(p.tube, p.face, p.outline.wkb) for p in got.patches] == [
+        (p.tube, p.face, p.outline.wkb) for p in want.patches
+    ]
+    assert (got.seam_kinds, got.seam_labels, got.seam_width) == (
+        want.seam_kinds,
+        want.seam_labels,
+        want.seam_width,
+    )
 
 
 def test_a_sliver_of_air_near_the_limit_hands_over(monkeypatch):

@@ -24,9 +24,10 @@ result. ``predict`` reports the errors as warnings (:func:`as_warnings`), and sk
 step 4 where ``plan_bound.plan_cannot_refuse`` shows it can add no problem
 (``plan=False``: the same problems, no plan).
 
-``plan=False`` first runs steps 2 and 3 on the *quick* pattern
-(``seam_pattern(..., quick=True)``: the welded area merged in another order, the same
-area; 0.8-1.7 s less at 3000 tubes). When none of them finds a problem there, no piece
+``plan=False`` first runs steps 2 and 3 on the *quick* pattern: the checks that need
+no union of the welds on ``bare_pattern`` (seams, patches, marks, the welds' box), then
+the others on ``with_welds(..., quick=True)`` (the welded area merged in another order,
+the same area; 0.8-1.7 s less at 3000 tubes). When none of them finds a problem, no piece
 of air has an area within a factor 2 of the checks' sliver limit, and the plan cannot
 refuse, those are the answers: every decision there is a yes/no answer on the same point
 set (in or out, connected or not, on the bed or not), which rounding could change only
@@ -43,14 +44,15 @@ from dataclasses import dataclass
 
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
-from tubenet_cli.fabrication.airtight import _MIN_AREA, check_pattern
+from tubenet_cli.fabrication import seam_checks
+from tubenet_cli.fabrication.airtight import _MIN_AREA, air_problems, check_pattern
 from tubenet_cli.fabrication.gcode import check_gcode, gcode_text
 from tubenet_cli.fabrication.pattern import SeamPattern
 from tubenet_cli.fabrication.plan_bound import plan_cannot_refuse
 from tubenet_cli.fabrication.plausibility import pressure_problems, weld_problems
 from tubenet_cli.fabrication.rig_limits import rig_problems
 from tubenet_cli.fabrication.rrf_dialect import RRF, Dialect
-from tubenet_cli.fabrication.seams import polygons_of, seam_pattern
+from tubenet_cli.fabrication.seams import bare_pattern, polygons_of, seam_pattern, with_welds
 from tubenet_cli.fabrication.toolpath import ToolpathPlan, plan_toolpath
 
 __all__ = ["Preflight", "preflight", "seam_rule_problems", "as_warnings"]
@@ -108,12 +110,15 @@ def preflight(
     ``Preflight.pattern`` may be the quick pattern (see the module docstring): not
     for drawing.
     """
-    if not plan:
-        quick = _quick(design, dialect)
+    problems = rig_problems(design) + seam_rule_problems(design)
+    if plan:
+        pattern = seam_pattern(design)
+    else:
+        bare, buffers = bare_pattern(design)
+        quick = _quick(design, dialect, bare, buffers, problems + pressure_problems(design))
         if quick is not None:
             return quick
-    problems = rig_problems(design) + seam_rule_problems(design)
-    pattern = seam_pattern(design)
+        pattern = with_welds(bare, buffers)  # = seam_pattern(design)
     problems += pressure_problems(design) + weld_problems(design, pattern)
     problems += check_pattern(design, pattern)
     planned = program = None
@@ -132,16 +137,35 @@ def preflight(
     return Preflight(pattern, planned, program, tuple(problems))
 
 
-def _quick(design: Design, dialect: Dialect) -> Preflight | None:
-    """``preflight(design, plan=False)`` on the quick pattern, or None: run it on the exact one."""
-    pattern = seam_pattern(design, quick=True)
-    if weld_problems(design, pattern) or check_pattern(design, pattern):
+def _quick(
+    design: Design, dialect: Dialect, bare: SeamPattern, buffers, problems: list[Problem]
+) -> Preflight | None:
+    """``preflight(design, plan=False)`` on the quick pattern, or None: run it on the exact one.
+
+    ``problems``: those of the rig, the seam rules and the pressure (no pattern). The checks
+    that need no union run first, on the bare pattern (a 3000-tube coil off its bed hands
+    over before any union); all of ``check_pattern`` must find nothing, so their order
+    does not matter here.
+    """
+    if (
+        seam_checks.bed_problems(design, bare)
+        or seam_checks.width_problems(design, bare)
+        or seam_checks.patch_problems(design, bare)
+        or seam_checks.crossing_problems(design, bare)
+        or seam_checks.spacing_problems(design, bare)
+    ):
+        return None  # a problem: reported from the exact pattern
+    pattern = with_welds(bare, buffers, quick=True)
+    if pattern.welded.bounds != bare.welded.bounds:
+        return None  # the union moved a vertex (GEOS snapped): the exact pattern decides
+    if weld_problems(design, pattern) or air_problems(design, pattern):
         return None  # a problem: its message is written from the exact pattern
     if any(_MIN_AREA / 2 <= p.area <= 2 * _MIN_AREA for p in polygons_of(pattern.air)):
         return None  # a sliver near the limit: the exact pattern decides
-    problems = rig_problems(design) + seam_rule_problems(design) + pressure_problems(design)
     if not any(p.severity == "error" for p in problems) and not plan_cannot_refuse(
-        design, pattern, dialect
+        design,
+        bare,
+        dialect,  # the bare pattern's strokes and extent: already built
     ):
         return None  # the plan would run: on the exact pattern
     return Preflight(pattern, None, None, tuple(problems))

@@ -48,6 +48,7 @@ Other shapes:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 
@@ -65,7 +66,9 @@ __all__ = [
     "MARK_ARM",
     "polygons_of",
     "inlet_point",
+    "bare_pattern",
     "seam_pattern",
+    "with_welds",
     "tube_seam_lines",
     "wedge_tubes",
 ]
@@ -244,6 +247,19 @@ def seam_pattern(design: Design, *, quick: bool = False) -> SeamPattern:
         The SeamPattern: seams in order tube seams 0..n, end seams (arches or
         manifold, inlet), extra seams; welded area, air, outline, patches, marks.
     """
+    return with_welds(*bare_pattern(design), quick=quick)
+
+
+def bare_pattern(design: Design) -> tuple[SeamPattern, np.ndarray]:
+    """The pattern but for the union of the welds, and the seams' buffers (mm).
+
+    Seams, kinds, labels, tube regions, patches, marks and the inlet mouth as in
+    :func:`seam_pattern`; ``welded`` stands in as the box of the buffers' bounds
+    (the union's bounds wherever GEOS keeps every input vertex), ``air`` and
+    ``outline`` are empty. For the checks that read only those (seam widths,
+    crossings, spacing, patches, the bed; ``preflight``'s quick pass) before the
+    union is built; :func:`with_welds` completes it.
+    """
     net = design.network
     sw = net.seam_width * MM
     lines = tube_seam_lines(net)
@@ -262,14 +278,9 @@ def seam_pattern(design: Design, *, quick: bool = False) -> SeamPattern:
 
     # LineString.buffer's own defaults (16 segments per quarter circle), one call for all
     buffers = shapely.buffer(np.asarray(seams, dtype=object), sw / 2, quad_segs=16)
-    welded = _union_in_rows(buffers) if quick else unary_union(buffers)
     upper = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet upper")
     lower = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet lower")
     mouth = LineString([lower.coords[-1], upper.coords[-1]])
-    plug = mouth.buffer(sw / 2, cap_style="flat")
-    closed = unary_union([welded, plug])
-    filled = unary_union([Polygon(p.exterior) for p in polygons_of(closed)])
-    air = _air(filled, closed)
 
     corners = np.asarray(lines, dtype=float)  # (n + 1, 2 ends, 2)
     regions = list(
@@ -278,18 +289,39 @@ def seam_pattern(design: Design, *, quick: bool = False) -> SeamPattern:
         )
     )
     marks = _marks(lines, sw) if net.registration_marks else []
-    return SeamPattern(
+    box_of_welds = box(*shapely.total_bounds(buffers)) if len(buffers) else Polygon()
+    bare = SeamPattern(
         seams=tuple(seams),
         seam_width=sw,
-        welded=_as_area(welded),
-        outline=_outline(filled, marks, mouth, sw),
-        air=_as_area(air),
+        welded=box_of_welds,
+        outline=Polygon(),
+        air=Polygon(),
         inlet_mouth=mouth,
         patches=tuple(_patches(design, regions, sw)),
         marks=tuple(marks),
         seam_kinds=tuple(kinds),
         seam_labels=tuple(labels),
         tube_regions=tuple(regions),
+    )
+    return bare, buffers
+
+
+def with_welds(bare: SeamPattern, buffers: np.ndarray, *, quick: bool = False) -> SeamPattern:
+    """:func:`bare_pattern`'s pattern with the welded area, the air and the outline.
+
+    ``quick``: the union merged by rows, as in :func:`seam_pattern`.
+    """
+    sw, mouth = bare.seam_width, bare.inlet_mouth
+    welded = _union_in_rows(buffers) if quick else unary_union(buffers)
+    plug = mouth.buffer(sw / 2, cap_style="flat")
+    closed = unary_union([welded, plug])
+    filled = unary_union([Polygon(p.exterior) for p in polygons_of(closed)])
+    air = _air(filled, closed)
+    return dataclasses.replace(
+        bare,
+        welded=_as_area(welded),
+        outline=_outline(filled, list(bare.marks), mouth, sw),
+        air=_as_area(air),
     )
 
 
