@@ -48,6 +48,7 @@ Other shapes:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 
@@ -65,7 +66,9 @@ __all__ = [
     "MARK_ARM",
     "polygons_of",
     "inlet_point",
+    "bare_pattern",
     "seam_pattern",
+    "with_welds",
     "tube_seam_lines",
     "wedge_tubes",
 ]
@@ -161,6 +164,31 @@ def _linestrings(paths: Sequence[Sequence[tuple[float, float]]]) -> list[LineStr
     return list(shapely.linestrings(flat, indices=np.repeat(np.arange(len(paths)), sizes)))
 
 
+def _union_in_rows(polys: np.ndarray):
+    """The union of ``polys`` merged two by two, neighbours first, in order of their mid y.
+
+    The same point set as ``unary_union(polys)`` (GEOS: pairs in the order of an STRtree
+    sorted along x first, where the tube seams of a network all overlap: each merge then
+    overlays long lists of edges), up to the rounding of the points where two seams' edges
+    cross (computed from other pieces of those edges), and without its vertex order: the
+    rings start elsewhere, so it is used only where the answers are yes/no
+    (``seam_pattern(..., quick=True)``).
+    A 3000-tube network: 0.36 s instead of 1.2-2.1 s. The bounds are the union of the
+    parts' bounds as long as GEOS keeps every input vertex (it does unless its overlay
+    falls back to snapping); where they are not, the exact union is returned.
+    """
+    bounds = shapely.bounds(polys)
+    order = np.argsort(bounds[:, 1] + bounds[:, 3], kind="stable")
+    rows = polys[order]
+    while len(rows) > 1:
+        pairs = len(rows) // 2 * 2
+        rows = np.concatenate([shapely.union(rows[0:pairs:2], rows[1:pairs:2]), rows[pairs:]])
+    found = rows[0] if len(rows) else Polygon()
+    if len(rows) and tuple(found.bounds) != tuple(map(float, shapely.total_bounds(polys))):
+        return unary_union(polys)
+    return found
+
+
 def _as_area(geom) -> Polygon | MultiPolygon:
     parts = polygons_of(geom)
     return parts[0] if len(parts) == 1 else MultiPolygon(parts)
@@ -204,15 +232,33 @@ def _outline(filled, marks: list[LineString], mouth: LineString, seam_width: flo
     return max(parts, key=lambda p: p.area) if parts else Polygon()
 
 
-def seam_pattern(design: Design) -> SeamPattern:
+def seam_pattern(design: Design, *, quick: bool = False) -> SeamPattern:
     """The full seam pattern of ``design``, in mm (see the module docstring).
 
     Args:
         design: a validated design (SI units).
+        quick: the welded area (and the air and outline built from it) merged by
+            :func:`_union_in_rows`: the same area and bounds, its vertices in another
+            order (and the points where seams meet rounded in another order), so not
+            what the SVG draws; for checks that answer yes or no (``preflight``'s
+            quick pass for ``predict``).
 
     Returns:
         The SeamPattern: seams in order tube seams 0..n, end seams (arches or
         manifold, inlet), extra seams; welded area, air, outline, patches, marks.
+    """
+    return with_welds(*bare_pattern(design), quick=quick)
+
+
+def bare_pattern(design: Design) -> tuple[SeamPattern, np.ndarray]:
+    """The pattern but for the union of the welds, and the seams' buffers (mm).
+
+    Seams, kinds, labels, tube regions, patches, marks and the inlet mouth as in
+    :func:`seam_pattern`; ``welded`` stands in as the box of the buffers' bounds
+    (the union's bounds wherever GEOS keeps every input vertex), ``air`` and
+    ``outline`` are empty. For the checks that read only those (seam widths,
+    crossings, spacing, patches, the bed; ``preflight``'s quick pass) before the
+    union is built; :func:`with_welds` completes it.
     """
     net = design.network
     sw = net.seam_width * MM
@@ -231,14 +277,10 @@ def seam_pattern(design: Design) -> SeamPattern:
     seams = _linestrings(paths)
 
     # LineString.buffer's own defaults (16 segments per quarter circle), one call for all
-    welded = unary_union(shapely.buffer(np.asarray(seams, dtype=object), sw / 2, quad_segs=16))
+    buffers = shapely.buffer(np.asarray(seams, dtype=object), sw / 2, quad_segs=16)
     upper = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet upper")
     lower = next(s for s, lab in zip(seams, labels, strict=True) if lab == "inlet lower")
     mouth = LineString([lower.coords[-1], upper.coords[-1]])
-    plug = mouth.buffer(sw / 2, cap_style="flat")
-    closed = unary_union([welded, plug])
-    filled = unary_union([Polygon(p.exterior) for p in polygons_of(closed)])
-    air = _air(filled, closed)
 
     corners = np.asarray(lines, dtype=float)  # (n + 1, 2 ends, 2)
     regions = list(
@@ -247,18 +289,39 @@ def seam_pattern(design: Design) -> SeamPattern:
         )
     )
     marks = _marks(lines, sw) if net.registration_marks else []
-    return SeamPattern(
+    box_of_welds = box(*shapely.total_bounds(buffers)) if len(buffers) else Polygon()
+    bare = SeamPattern(
         seams=tuple(seams),
         seam_width=sw,
-        welded=_as_area(welded),
-        outline=_outline(filled, marks, mouth, sw),
-        air=_as_area(air),
+        welded=box_of_welds,
+        outline=Polygon(),
+        air=Polygon(),
         inlet_mouth=mouth,
         patches=tuple(_patches(design, regions, sw)),
         marks=tuple(marks),
         seam_kinds=tuple(kinds),
         seam_labels=tuple(labels),
         tube_regions=tuple(regions),
+    )
+    return bare, buffers
+
+
+def with_welds(bare: SeamPattern, buffers: np.ndarray, *, quick: bool = False) -> SeamPattern:
+    """:func:`bare_pattern`'s pattern with the welded area, the air and the outline.
+
+    ``quick``: the union merged by rows, as in :func:`seam_pattern`.
+    """
+    sw, mouth = bare.seam_width, bare.inlet_mouth
+    welded = _union_in_rows(buffers) if quick else unary_union(buffers)
+    plug = mouth.buffer(sw / 2, cap_style="flat")
+    closed = unary_union([welded, plug])
+    filled = unary_union([Polygon(p.exterior) for p in polygons_of(closed)])
+    air = _air(filled, closed)
+    return dataclasses.replace(
+        bare,
+        welded=_as_area(welded),
+        outline=_outline(filled, list(bare.marks), mouth, sw),
+        air=_as_area(air),
     )
 
 
