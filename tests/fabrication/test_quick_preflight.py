@@ -77,6 +77,15 @@ TRIPPING = [
         ),
         "outside every sheet outline",
     ),
+    (
+        "seams crossing (cut air too)",
+        _with_extra(_BASE, [((70 * MM, 30 * MM), (80 * MM, 100 * MM))]),
+        "cross",
+    ),
+    ("inlet welded shut", _with_extra(_BASE, [_across_the_inlet(_BASE)]), "no air"),
+]
+# designs that trip only checks decided without the union (kept from the bare pattern)
+UNION_FREE = [
     ("off the bed", make_design(rig=default_rig(bed_size=(100 * MM, 100 * MM))), "rig.bed_size"),
     ("origin off the bed", make_design(rig=default_rig(origin=(10 * MM, 10 * MM))), "rig.origin"),
     (
@@ -84,7 +93,6 @@ TRIPPING = [
         make_design(rig=RIG, n=3, width=2.5 * MM, connection="manifold"),
         "narrower than network.min_channel",
     ),
-    ("inlet welded shut", _with_extra(_BASE, [_across_the_inlet(_BASE)]), "no air"),
 ]
 # designs that trip none of them (the quick answer is kept)
 CLEAN = [
@@ -116,6 +124,14 @@ def test_a_tripped_check_is_reported_from_the_exact_pattern(name, design, words)
     assert pf.weld_problems(design, quick) == pf.weld_problems(design, exact)
 
 
+@pytest.mark.parametrize("name,design,words", UNION_FREE, ids=[c[0] for c in UNION_FREE])
+def test_a_check_without_the_union_is_reported_from_the_bare_pattern(name, design, words):
+    got = pf.preflight(design, text=False, plan=False)
+    assert got.problems == _exact(design).problems
+    assert any(words in p.message or words == p.path for p in got.problems), got.problems
+    assert _quick_taken(design)  # kept: no exact union built
+
+
 @pytest.mark.parametrize("name,design", CLEAN, ids=[c[0] for c in CLEAN])
 def test_a_clean_design_keeps_the_quick_answer(name, design):
     got = pf.preflight(design, text=False, plan=False)
@@ -135,12 +151,18 @@ def test_shipped_designs_mostly_take_the_quick_pass():
     assert sum(taken) >= len(DESIGNS) // 2, taken
 
 
-def test_off_the_bed_hands_over_before_any_union(monkeypatch):
-    # a 3000-tube coil larger than its bed: the bed check on the bare pattern decides
+def test_off_the_bed_needs_no_exact_union(monkeypatch):
+    # a 3000-tube coil larger than its bed: reported from the bare and quick patterns
     design = make_design(rig=default_rig(bed_size=(100 * MM, 100 * MM)))
-    monkeypatch.setattr(seams, "_union_in_rows", lambda *a: pytest.fail("a quick union"))
-    assert not _quick_taken(design)
-    assert pf.preflight(design, text=False, plan=False).problems == _exact(design).problems
+    want = _exact(design).problems
+    welds = pf.with_welds
+
+    def quick_only(bare, buffers, *, quick=False):
+        assert quick, "the exact union was built"
+        return welds(bare, buffers, quick=quick)
+
+    monkeypatch.setattr(pf, "with_welds", quick_only)
+    assert pf.preflight(design, text=False, plan=False).problems == want
 
 
 @pytest.mark.parametrize("path", DESIGNS, ids=lambda p: p.rsplit("/", 1)[-1])

@@ -25,11 +25,11 @@ step 4 where ``plan_bound.plan_cannot_refuse`` shows it can add no problem
 (``plan=False``: the same problems, no plan).
 
 ``plan=False`` first runs steps 2 and 3 on the *quick* pattern: the checks that need
-no union of the welds on ``bare_pattern`` (seams, patches, marks, the welds' box), then
-the others on ``with_welds(..., quick=True)`` (the welded area merged in another order,
-the same area; 0.8-1.7 s less at 3000 tubes). When none of them finds a problem, no piece
-of air has an area within a factor 2 of the checks' sliver limit, and the plan cannot
-refuse, those are the answers: every decision there is a yes/no answer on the same point
+no union of the welds on ``bare_pattern`` (seams, patches, marks, the welds' box: their
+problems are kept as found), then the others on ``with_welds(..., quick=True)`` (the
+welded area merged in another order, the same area; 0.8-1.7 s less at 3000 tubes). When
+those find no problem, no piece of air has an area within a factor 2 of the checks'
+sliver limit, and the plan cannot refuse (or an error skips it), those are the answers: every decision there is a yes/no answer on the same point
 set (in or out, connected or not, on the bed or not), which rounding could change only
 at a threshold. Otherwise everything is run again on the exact pattern, so every
 message that prints a position or an area of the welds or the air comes from the exact
@@ -143,18 +143,17 @@ def _quick(
     """``preflight(design, plan=False)`` on the quick pattern, or None: run it on the exact one.
 
     ``problems``: those of the rig, the seam rules and the pressure (no pattern). The checks
-    that need no union run first, on the bare pattern (a 3000-tube coil off its bed hands
-    over before any union); all of ``check_pattern`` must find nothing, so their order
-    does not matter here.
+    that need no union are run on the bare pattern (the same seams, patches and marks and
+    the welds' box: the same answers, messages included, as on the exact pattern); their
+    problems are kept, in ``check_pattern``'s order. The checks of the welded area and the
+    air must find nothing on the quick pattern (a problem there is written from the exact
+    pattern). So a 3000-tube coil off its bed is reported without the exact union.
     """
-    if (
-        seam_checks.bed_problems(design, bare)
-        or seam_checks.width_problems(design, bare)
-        or seam_checks.patch_problems(design, bare)
-        or seam_checks.crossing_problems(design, bare)
-        or seam_checks.spacing_problems(design, bare)
-    ):
-        return None  # a problem: reported from the exact pattern
+    width = seam_checks.width_problems(design, bare)
+    crossing = seam_checks.crossing_problems(design, bare)
+    spacing = seam_checks.spacing_problems(design, bare)
+    patch = seam_checks.patch_problems(design, bare)
+    bed = seam_checks.bed_problems(design, bare)
     pattern = with_welds(bare, buffers, quick=True)
     if pattern.welded.bounds != bare.welded.bounds:
         return None  # the union moved a vertex (GEOS snapped): the exact pattern decides
@@ -162,6 +161,8 @@ def _quick(
         return None  # a problem: its message is written from the exact pattern
     if any(_MIN_AREA / 2 <= p.area <= 2 * _MIN_AREA for p in polygons_of(pattern.air)):
         return None  # a sliver near the limit: the exact pattern decides
+    # what preflight adds after the pressure: weld_problems and check_pattern (air: none)
+    problems = problems + width + crossing + spacing + patch + bed
     if not any(p.severity == "error" for p in problems) and not plan_cannot_refuse(
         design,
         bare,
