@@ -25,7 +25,7 @@ from functools import lru_cache
 from json.encoder import encode_basestring  # the C speed-up where there is one
 from typing import Any
 
-__all__ = ["Rows", "iter_json", "dumps"]
+__all__ = ["Rows", "Text", "iter_rows", "iter_json", "dumps"]
 
 INDENT = "  "
 SHORT = 3  # lists of floats up to this long are joined in Python
@@ -40,6 +40,14 @@ class Rows:
 
     def __iter__(self) -> Iterator[Any]:
         return iter(self.items)
+
+
+class Text:
+    """A value's JSON text already written at its place in the document (by
+    :func:`iter_rows`, say, into a spool): its chunks are written as they come."""
+
+    def __init__(self, chunks: Iterable[str]) -> None:
+        self.chunks = chunks
 
 
 def _float(value: float) -> str:
@@ -145,17 +153,25 @@ def _encode(value: Any, level: int, out: list[str]) -> None:
         raise TypeError(f"Object of type {type(value).__name__} is not JSON serializable")
 
 
+def iter_rows(items: Iterable[Any], level: int) -> Iterator[str]:
+    """The text of a list of ``items`` at nesting ``level``, one chunk per item (and one to
+    close): what :class:`Rows` of them writes there."""
+    inner = "\n" + INDENT * (level + 1)
+    first = True
+    for item in items:
+        row = ["[" + inner if first else "," + inner]
+        first = False
+        _encode(item, level + 1, row)
+        yield "".join(row)
+    yield "[]" if first else "\n" + INDENT * level + "]"
+
+
 def _chunks(value: Any, level: int) -> Iterator[str]:
     """The text of ``value`` in chunks: a dict or :class:`Rows` piece by piece."""
     if isinstance(value, Rows):
-        inner = "\n" + INDENT * (level + 1)
-        first = True
-        for item in value:
-            row = ["[" + inner if first else "," + inner]
-            first = False
-            _encode(item, level + 1, row)
-            yield "".join(row)
-        yield "[]" if first else "\n" + INDENT * level + "]"
+        yield from iter_rows(value, level)
+    elif isinstance(value, Text):
+        yield from value.chunks
     elif isinstance(value, dict) and value:
         inner = "\n" + INDENT * (level + 1)
         first = True
@@ -173,8 +189,8 @@ def _chunks(value: Any, level: int) -> Iterator[str]:
 def iter_json(document: Any) -> Iterator[str]:
     """The indented JSON text of ``document`` in chunks (:class:`Rows` made as they come).
 
-    :class:`Rows` may stand for a list anywhere along a path of dicts from the top
-    (``{"pressures": Rows(...)}``); inside a row, plain data only.
+    :class:`Rows` (or :class:`Text`) may stand for a list anywhere along a path of dicts
+    from the top (``{"pressures": Rows(...)}``); inside a row, plain data only.
     """
     return _chunks(document, 0)
 

@@ -3,6 +3,7 @@ memory, and nothing at all written when a row fails half-way through a sweep."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import pytest
@@ -12,6 +13,7 @@ import tubenet_cli.cli.predict_cmd as predict_cmd
 import tubenet_cli.network.prediction_report as report
 from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.cli import main
+from tubenet_cli.network.warning_report import run_warnings
 
 SWEEP = tuple(5e3 * (80.0 ** (k / 23)) for k in range(24))  # 5 -> 400 kPa, log
 
@@ -28,32 +30,54 @@ def sweep(monkeypatch, tmp_path):
 
 
 def _capture(monkeypatch):
-    """Record the prediction and the extra entries the command streams."""
-    seen: dict = {}
-    original = report.json_document
+    """Record the states the command streams past, its head and the entries after the rows."""
+    seen: dict = {"states": []}
+    rows, document = report.iter_rows, report.streamed_document
 
-    def recording(prediction, **more):
-        seen["prediction"], seen["more"] = prediction, more
-        return original(prediction, **more)
+    def recording_rows(states):
+        def kept():
+            for state in states:
+                seen["states"].append(state)
+                yield state
 
-    monkeypatch.setattr(report, "json_document", recording)
+        return rows(kept())
+
+    def recording_document(head, warnings, text, **more):
+        seen["head"], seen["warnings"], seen["more"] = head, warnings, more
+        return document(head, warnings, text, **more)
+
+    monkeypatch.setattr(report, "iter_rows", recording_rows)
+    monkeypatch.setattr(report, "streamed_document", recording_document)
     return seen
+
+
+def _prediction(seen):
+    """The whole prediction of the states seen (as the command would have held it)."""
+    return dataclasses.replace(seen["head"], states=tuple(seen["states"]))
 
 
 def test_streamed_json_is_the_in_memory_document(sweep, monkeypatch):
     seen = _capture(monkeypatch)
     result = CliRunner().invoke(main, ["predict", "--json", sweep], catch_exceptions=False)
     assert result.exit_code == 0, result.output
-    whole = {**report.to_dict(seen["prediction"]), **seen["more"]}
+    prediction = _prediction(seen)
+    assert [s.pressure for s in prediction.states] == sorted(SWEEP)
+    assert any(s.self_contact.rolled for s in prediction.states)  # the roll-up streamed too
+    assert any(not s.self_contact.rolled for s in prediction.states)
+    assert seen["warnings"] == run_warnings(prediction)  # tallied state by state
+    assert seen["warnings"][0]["pressures_kpa"]  # holding somewhere
+    whole = {**report.to_dict(prediction), **seen["more"]}
     assert len(whole["pressures"]) == len(SWEEP)
     assert json.loads(result.stdout) == json.loads(json.dumps(whole))  # the same value
     assert result.stdout == json.dumps(whole, indent=2, ensure_ascii=False) + "\n"  # and bytes
+    lines = [f"warning [{w['code']}] {w['message']}" for w in seen["warnings"]]
+    assert lines and all(line in result.stderr for line in lines)
 
 
 def test_streamed_csv_is_the_whole_csv(sweep, monkeypatch):
     seen = _capture(monkeypatch)
     CliRunner().invoke(main, ["predict", "--json", sweep], catch_exceptions=False)
-    prediction = seen["prediction"]
+    prediction = _prediction(seen)
     chunks = list(report.iter_csv(prediction))
     assert len(chunks) == len(SWEEP)  # one chunk per pressure
     assert chunks[0].startswith("pressure_kpa,tube,")
@@ -102,3 +126,31 @@ def test_a_failure_mid_sweep_leaves_an_existing_file_as_it_was(sweep, monkeypatc
     _failing_after(monkeypatch, 3)
     CliRunner().invoke(main, ["predict", "--json", sweep, "-o", str(out)])
     assert out.read_text() == "old\n"
+
+
+def test_the_stream_solves_as_the_whole_prediction(tmp_path):
+    """Each in a fresh process: the streamed command (no state kept, its first states made
+    twice, the roll-up's bisection between) against the path that holds the whole
+    prediction (taken with ``--plot``): the same bytes, so the same solves in the same
+    order (the warm solver continues from the states solved before)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    grab = (root / "designs" / "grab-release.yaml").read_text()
+    design = tmp_path / "sweep.yaml"
+    design.write_text(grab.replace("count: 8", "count: 4").replace("steps: 16", "steps: 30"))
+
+    def run(*extra: str) -> subprocess.CompletedProcess:
+        command = [sys.executable, "-m", "tubenet_cli", "predict", str(design), *extra]
+        return subprocess.run(command, capture_output=True, text=True, cwd=root, check=True)
+
+    for flag in ("--json", "--csv"):
+        streamed = run(flag)
+        whole = run(flag, "--plot", str(tmp_path / "plot.svg"))
+        assert streamed.stdout == whole.stdout
+        assert streamed.stderr == whole.stderr.replace(f"wrote {tmp_path / 'plot.svg'}\n", "")
+    document = json.loads(run("--json").stdout)
+    rolled = [p["self_contact"]["rolled"] for p in document["pressures"]]
+    assert 0 < sum(rolled) < len(rolled)  # through the first self-contact

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import itertools
 import sys
+from collections.abc import Iterable
 
 import click
 
@@ -77,6 +78,63 @@ def _wrapped(line: str) -> str:
 
     width = shutil.get_terminal_size().columns
     return textwrap.fill(line, width=max(width, 40), subsequent_indent="    ")
+
+
+def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: bool):
+    """(the JSON or CSV text in chunks, the warning lines for stderr) of a prediction made,
+    rolled up and written state by state, none kept: each state's text goes to a spool
+    (memory, then a temporary file) as it is made, its warnings to a tally; the JSON's
+    run-wide ``warnings``, which come before the rows, are written once all are known,
+    then the spooled rows. The same text as the whole prediction's, in the same order of
+    solves (the targets after the roll-up). A failure leaves nothing (the spool is gone)."""
+    from tubenet_cli.intent.evaluate import evaluate_targets
+    from tubenet_cli.intent.target_report import targets_to_dicts
+    from tubenet_cli.json_text import iter_json
+    from tubenet_cli.mechanics.roll_up import iter_roll_up
+    from tubenet_cli.network import prediction_report as report
+    from tubenet_cli.network.predict import predict_stream
+    from tubenet_cli.network.warning_report import WarningTally
+
+    stream = predict_stream(design, chosen, contact_model=contact_model, direct=direct)
+    mark = report.measured_marker(design)
+    head = mark(stream.head)
+    tally = WarningTally(head.warnings)
+
+    def states(progress=None):
+        for state in iter_roll_up(lambda: stream.states(), design, contact_model):
+            state = mark(state)
+            tally.add(state)
+            yield state
+            if progress is not None:
+                progress()
+
+    def fill(progress=None):
+        chunks = (report.iter_rows if fmt == "json" else report.iter_csv)(states(progress))
+        return report.spool_text(chunks)
+
+    if count >= PROGRESS_FROM and sys.stderr.isatty():
+        from rich.console import Console
+        from rich.progress import Progress
+
+        with Progress(console=Console(stderr=True), transient=True) as bar:
+            task = bar.add_task("predicting", total=count)
+            spool = fill(lambda: bar.advance(task))
+    else:
+        spool = fill()
+    try:
+        results = evaluate_targets(design, contact_model=contact_model)
+        rows = report.spooled_chunks(spool)
+        body: Iterable[str] = rows
+        if fmt == "json":
+            document = report.streamed_document(
+                head, tally.entries(), rows, targets=targets_to_dicts(results)
+            )
+            body = itertools.chain(iter_json(document), ["\n"])
+    except BaseException:
+        spool.close()
+        raise
+    # short tubes were reported by the loader's checks, with their line (same wording)
+    return body, tally.lines(skip=("short-tubes",))
 
 
 @click.command("predict", cls=CheckedCommand)
@@ -185,6 +243,16 @@ def predict_command(
         raise click.UsageError(
             f"--export writes one shape: give exactly one --pressure (got {count} pressures)"
         )
+    drawing = bool(plot_file or export_file or plot3d_file)
+    if fmt in ("json", "csv") and not drawing:  # no state kept: streamed (issue 24)
+        try:
+            streamed, lines = _streamed(design, chosen, fmt, count, contact_model, direct)
+        except SolverError as error:
+            raise click.ClickException(f"the cross-section solver failed: {error}") from None
+        emit(streamed, output)
+        for line in lines:
+            warn(_wrapped(line))
+        return
     try:
         if count >= PROGRESS_FROM and sys.stderr.isatty():
             from rich.console import Console
@@ -208,7 +276,6 @@ def predict_command(
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     from tubenet_cli.cli.progress import progress
 
-    drawing = bool(plot_file or export_file or plot3d_file)
     big = drawing and len(design.network.tubes) >= DRAW_SPINNER_FROM
     with progress(f"drawing {len(design.network.tubes)} tubes", 0, 0 if big else 1):
         if plot_file:

@@ -16,6 +16,7 @@ which non-neighbours touch (found by bisection in the pressure).
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable, Iterable, Iterator
 
 import numpy as np
 
@@ -30,7 +31,7 @@ from tubenet_cli.network.predict import NetworkPrediction, PressureState, predic
 from tubenet_cli.network.rolled import SelfContact, TubeContact
 from tubenet_cli.notices import CLOSED, ROLL_UP_NOT_SOLVED, Notice
 
-__all__ = ["capsule_radii", "rolled_state", "roll_up", "first_self_contact"]
+__all__ = ["capsule_radii", "rolled_state", "roll_up", "iter_roll_up", "first_self_contact"]
 
 BISECTION_STEPS = 14  # first self-contact pressure to about 1e-4 of the bracket
 ROLL_UP_MAX_TUBES = 200
@@ -190,27 +191,50 @@ def roll_up(
     Args:
         first: also find the pressure of first self-contact (a bisection in the pressure).
     """
+    order = sorted(range(len(prediction.states)), key=lambda i: prediction.states[i].pressure)
+    ordered = [prediction.states[i] for i in order]  # ascending (NetworkPrediction's order)
+    states: list[PressureState | None] = [None] * len(order)
+    for i, state in zip(order, iter_roll_up(lambda: iter(ordered), design, contact_model, first),
+                        strict=True):  # fmt: skip
+        states[i] = state
+    return dataclasses.replace(prediction, states=tuple(s for s in states if s is not None))
+
+
+def iter_roll_up(
+    passes: Callable[[], Iterable[PressureState]],
+    design: Design,
+    contact_model: str = "rod",
+    first: bool = True,
+) -> Iterator[PressureState]:
+    """:func:`roll_up`'s states one at a time, for states ascending in pressure.
+
+    ``passes()`` gives the states afresh at each call, the same each time: once for the
+    search for the first touching state (with ``first``; it stops there), once for the
+    loop. Nothing is kept per state but the capsule radii of the states the search tested.
+    """
     if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
-        big = tuple(_not_solved(s) for s in prediction.states)
-        return dataclasses.replace(prediction, states=big)
+        yield from map(_not_solved, passes())
+        return
     found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
     start: float | None = None
     if first:  # the first state that touches, in the given order, and the bisection below it
-        for k, state in enumerate(prediction.states):
+        below = 0.0
+        for k, state in enumerate(passes()):
             # with the bound: the states that pass it are profiled in the loop below, in
             # the order of their pressures (warm solves continue from the one below)
             touches, sheets, radii = _touching(design, state)
             found[k] = (touches, sheets if touches else None, radii)  # the touching one's
             if touches:
-                below = prediction.states[k - 1].pressure if k > 0 else 0.0
                 start = first_self_contact(design, below, state.pressure, contact_model)
                 break
-    count = len(prediction.states)
-    states: list[PressureState | None] = [None] * count
+            below = state.pressure
     previous: RolledChain | None = None  # a sweep: each rolled pressure starts from the last
     seen: list[np.ndarray] = []  # the closing limits of the rolled pressures just below
-    for k in sorted(range(count), key=lambda i: prediction.states[i].pressure):
-        state = prediction.states[k]
+    last = -np.inf
+    for k, state in enumerate(passes()):
+        if state.pressure < last:
+            raise ValueError("iter_roll_up: the states must be ascending in pressure")
+        last = state.pressure
         sheets = None  # each state's sheets drawn where they are used: nothing kept per state
         if k in found:
             touches, sheets, radii = found.pop(k)
@@ -219,17 +243,18 @@ def roll_up(
         if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
             radii = capsule_radii(design, state)
         if not touches:  # no capsules overlap: nothing to roll
-            states[k], previous = _unrolled(state, radii), None
+            previous = None
             seen.clear()
+            yield _unrolled(state, radii)
             continue
         near = _extrapolated(seen)
         rolled, previous = _rolled(design, state, start, previous, sheets, near, radii)
-        states[k], sc = rolled, rolled.self_contact
+        sc = rolled.self_contact
         if sc is not None and sc.closing_limits:  # guesses for the next: a parabola through three
             seen[:] = [*seen[-2:], np.asarray(sc.closing_limits)]
         else:
             seen.clear()
-    return dataclasses.replace(prediction, states=tuple(s for s in states if s is not None))
+        yield rolled
 
 
 def _extrapolated(seen: list[np.ndarray]) -> np.ndarray | None:

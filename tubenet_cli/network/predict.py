@@ -25,8 +25,9 @@ Pipeline per pressure P (one table look-up per tube, no direct solve):
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, fields
 from typing import Any
 
@@ -48,7 +49,9 @@ __all__ = [
     "SeamState",
     "PressureState",
     "NetworkPrediction",
+    "PredictionStream",
     "predict_network",
+    "predict_stream",
     "CONTACT_MODELS",
 ]
 
@@ -181,14 +184,25 @@ class NetworkPrediction:
 
 
 _SECTIONS: dict[tuple[float, float], Any] = {}  # (p_star_key(P*), r) -> CrossSection, per run
+_MAX_TABLE_SECTIONS = 16_384
+"""Sections read from the table kept in ``_SECTIONS`` (about 0.5 kB each); beyond, the
+oldest half of them is forgotten between chunks of a sweep (:data:`CHUNK`). A forgotten
+one is read again to the bit (the vectorised query answers a point the same in any
+batch); sections solved directly (outside the table) are always kept."""
+CHUNK = 1000
+"""Pressures whose sections are read from the table in one query (:meth:`PredictionStream.states`)."""
 
 
-def _section(p_star: float, ratio: float):
-    from tubenet_cli.physics import cross_section
+def _section(p_star: float, ratio: float, one: bool = False):
+    """The section at (P* key, r): cached, else read as :func:`_prefetch` reads it (the
+    vectorised query; ``one``: the one-point query, the flat sheet's)."""
+    from tubenet_cli.physics import cross_section, cross_sections
 
     key = (p_star, ratio)
     if key not in _SECTIONS:
-        _SECTIONS[key] = cross_section(p_star, ratio)
+        _SECTIONS[key] = (
+            cross_section(p_star, ratio) if one else cross_sections([p_star], [ratio])[0]
+        )
     return _SECTIONS[key]
 
 
@@ -211,6 +225,14 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
         _SECTIONS.update(zip(missing, found, strict=True))
 
 
+def _forget_sections() -> None:
+    """Bound ``_SECTIONS`` (:data:`_MAX_TABLE_SECTIONS`): the oldest table sections go."""
+    table = [k for k, sec in _SECTIONS.items() if sec.source == "table"]
+    if len(table) > _MAX_TABLE_SECTIONS:
+        for key in table[: len(table) - _MAX_TABLE_SECTIONS // 2]:
+            del _SECTIONS[key]
+
+
 def _tube_values(tube: Tube, pressure: float) -> tuple:
     """The fields of a :class:`TubeState` after ``index`` and ``zone``, in their order."""
     from tubenet_cli.physics.derived import network_curvature
@@ -218,7 +240,7 @@ def _tube_values(tube: Tube, pressure: float) -> tuple:
 
     p_star = tube.p_star(pressure)
     if p_star <= 0.0:  # flat sheet: no look-up at zero pressure
-        sec = _section(1e-3, tube.ratio)  # stiffness tends to a constant at low P*
+        sec = _section(1e-3, tube.ratio, one=True)  # stiffness: a constant at low P*
         phi, w_eff, h_eff, k_star, regime = 0.0, 1.0, 0.0, sec.stiffness, "flat"
     else:
         sec = _section(p_star_key(p_star), tube.ratio)
@@ -274,9 +296,12 @@ def _state(
     limits: tuple[SheetLimit, ...],
     joints: dict[tuple[int, int, float], JunctionContact] | None = None,
     kinds: Sequence[tuple] | None = None,
+    fetched: bool = False,
 ) -> PressureState:
+    """The network at ``pressure`` (``fetched``: its sections are in ``_SECTIONS`` already)."""
     tubes = design.network.tubes
-    _prefetch(tubes, [pressure])
+    if not fetched:
+        _prefetch(tubes, [pressure])
     states = _tube_states(tubes, kinds or [_tube_kind(t) for t in tubes], pressure)
     free_k = [s.stiffness for s in states]
     k_junction = {}  # (seam, tube index) -> junction stiffness as it is now, N m/rad per m
@@ -354,6 +379,77 @@ def _replace(state: TubeState, **changes) -> TubeState:
 _TUBE_FIELDS = tuple(f.name for f in fields(TubeState))
 
 
+@dataclass(frozen=True)
+class PredictionStream:
+    """A prediction whose states are made when asked (:func:`predict_stream`).
+
+    Attributes:
+        head: the :class:`NetworkPrediction` with every field but its ``states`` (empty).
+    """
+
+    head: NetworkPrediction
+    design: Design
+    limits: tuple[SheetLimit, ...]
+    joints: dict[tuple[int, int, float], JunctionContact] | None
+
+    def states(self, progress: Callable[[int, int], None] | None = None) -> Iterator[PressureState]:
+        """Every :class:`PressureState`, ascending in pressure, made one at a time (the
+        sections of :data:`CHUNK` pressures read in one table query). Each call makes them
+        afresh, the same states: nothing is kept but the bounded section cache."""
+        design, chosen = self.design, self.head.pressures
+        tubes = design.network.tubes
+        contacts = self.head.contacts
+        kinds = [_tube_kind(t) for t in tubes]
+        done = 0
+        for first in range(0, len(chosen), CHUNK):
+            chunk = chosen[first : first + CHUNK]
+            _forget_sections()
+            _prefetch(tubes, chunk)
+            for pressure in chunk:
+                yield _state(design, pressure, contacts, self.limits, self.joints, kinds, True)
+                done += 1
+                if progress is not None:
+                    progress(done, len(chosen))
+
+
+def predict_stream(
+    design: Design,
+    pressures: Sequence[float] | None = None,
+    *,
+    contact_model: str = "rod",
+    opening: bool = True,
+    direct: bool = False,
+    contact: bool = True,
+    contact_up_to: float | None = None,
+) -> PredictionStream:
+    """:func:`predict_network` with its states made when asked (:class:`PredictionStream`):
+    first contact and the junctions with contact are found here, for every pressure at
+    once (their continuations run through the whole sweep); the states are not. The same
+    arguments as :func:`predict_network`, the same states."""
+    chosen = tuple(sorted(float(p) for p in (design.pressures if pressures is None else pressures)))
+    tubes = design.network.tubes
+    limits = sheet_limits(tubes)
+    slender = min((limit for _, _, limit in limits), default=math.inf)
+    if contact_model not in CONTACT_MODELS:
+        raise ValueError(f"contact_model must be one of {CONTACT_MODELS}, got {contact_model!r}")
+    if contact_up_to is not None and chosen and contact_up_to < chosen[-1]:
+        raise ValueError("contact_up_to is below the highest pressure asked")
+    contacts = (
+        seam_contacts(tubes, design.network.seam_width, up_to=contact_up_to) if contact else ()
+    )
+    joints = (
+        junction_contacts(
+            tubes, design.network.seam_width, contacts, chosen, opening=opening, direct=direct
+        )
+        if contact_model == "rod"
+        else None
+    )
+    failed = [c.seam for c in contacts if c.method == "failed"]
+    warnings = design_notices(design, limits, failed)
+    head = NetworkPrediction(design.name, chosen, (), contacts, slender, warnings, contact_model)
+    return PredictionStream(head, design, limits, joints)
+
+
 def predict_network(
     design: Design,
     pressures: Sequence[float] | None = None,
@@ -389,33 +485,13 @@ def predict_network(
     Returns:
         The :class:`NetworkPrediction` (pressures sorted ascending).
     """
-    chosen = tuple(sorted(float(p) for p in (design.pressures if pressures is None else pressures)))
-    tubes = design.network.tubes
-    limits = sheet_limits(tubes)
-    slender = min((limit for _, _, limit in limits), default=math.inf)
-    if contact_model not in CONTACT_MODELS:
-        raise ValueError(f"contact_model must be one of {CONTACT_MODELS}, got {contact_model!r}")
-    if contact_up_to is not None and chosen and contact_up_to < chosen[-1]:
-        raise ValueError("contact_up_to is below the highest pressure asked")
-    contacts = (
-        seam_contacts(tubes, design.network.seam_width, up_to=contact_up_to) if contact else ()
+    stream = predict_stream(
+        design,
+        pressures,
+        contact_model=contact_model,
+        opening=opening,
+        direct=direct,
+        contact=contact,
+        contact_up_to=contact_up_to,
     )
-    joints = (
-        junction_contacts(
-            tubes, design.network.seam_width, contacts, chosen, opening=opening, direct=direct
-        )
-        if contact_model == "rod"
-        else None
-    )
-    failed = [c.seam for c in contacts if c.method == "failed"]
-    warnings = design_notices(design, limits, failed)
-    _prefetch(tubes, chosen)
-    kinds = [_tube_kind(t) for t in tubes]
-    states = []
-    for done, pressure in enumerate(chosen, start=1):
-        states.append(_state(design, pressure, contacts, limits, joints, kinds))
-        if progress is not None:
-            progress(done, len(chosen))
-    return NetworkPrediction(
-        design.name, chosen, tuple(states), contacts, slender, warnings, contact_model
-    )
+    return dataclasses.replace(stream.head, states=tuple(stream.states(progress)))

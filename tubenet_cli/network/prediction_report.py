@@ -17,15 +17,18 @@ towards the recto (top) sheet (``tubes[].curvature_per_m`` as
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
+from typing import Any
 
+from tubenet_cli.design.layout import Design
 from tubenet_cli.network.predict import NetworkPrediction, PressureState
 from tubenet_cli.network.warning_report import run_warnings
-from tubenet_cli.notices import as_dict
+from tubenet_cli.notices import Notice, as_dict
 from tubenet_cli.units import display
 
 __all__ = [
@@ -38,8 +41,13 @@ __all__ = [
     "iter_csv",
     "pressure_row",
     "json_document",
+    "streamed_document",
+    "iter_rows",
     "tables",
     "cell",
+    "measured_marker",
+    "spool_text",
+    "spooled_chunks",
 ]
 
 SIGNIFICANT = 4
@@ -197,8 +205,9 @@ def pressure_row(state: PressureState) -> dict:
     }
 
 
-def _head(prediction: NetworkPrediction) -> dict:
-    """Every entry of :func:`to_dict` but ``pressures``, in its order."""
+def _head(prediction: NetworkPrediction, warnings: list[dict] | None = None) -> dict:
+    """Every entry of :func:`to_dict` but ``pressures``, in its order (``warnings``: the
+    run's, if gathered elsewhere: ``warning_report.WarningTally``)."""
     contacts = [
         {
             "seam": c.seam,
@@ -217,7 +226,7 @@ def _head(prediction: NetworkPrediction) -> dict:
         "slender_pressure_kpa": _r(prediction.slender_pressure, 1e-3),
         "first_contact_kpa": _r(prediction.first_contact, 1e-3),
         "contacts": contacts,
-        "warnings": run_warnings(prediction),
+        "warnings": run_warnings(prediction) if warnings is None else warnings,
     }
 
 
@@ -246,6 +255,27 @@ def json_document(prediction: NetworkPrediction, **more: object) -> dict:
     head["pressures"] = Rows(pressure_row(state) for state in prediction.states)
     head.update(more)
     return head
+
+
+def streamed_document(
+    head: NetworkPrediction, warnings: list[dict], rows: Iterable[str], **more: object
+) -> dict:
+    """:func:`json_document` of a prediction streamed past: ``head`` (its fields but
+    ``states``), its run's ``warnings`` (``WarningTally.entries``) and the text of its
+    ``pressures`` (:func:`iter_rows` of its states, spooled). The same text."""
+    from tubenet_cli.json_text import Text
+
+    document = _head(head, warnings)
+    document["pressures"] = Text(rows)
+    document.update(more)
+    return document
+
+
+def iter_rows(states: Iterable[PressureState]) -> Iterator[str]:
+    """The text of the document's ``pressures`` (``json_text.iter_rows``), a row a chunk."""
+    from tubenet_cli.json_text import iter_rows as rows
+
+    return rows(map(pressure_row, states), 1)
 
 
 def to_json(prediction: NetworkPrediction) -> str:
@@ -392,11 +422,13 @@ def to_csv(prediction: NetworkPrediction) -> str:
     return "".join(iter_csv(prediction))
 
 
-def iter_csv(prediction: NetworkPrediction) -> Iterator[str]:
-    """:func:`to_csv` in chunks, one pressure's rows each (made as they are written)."""
+def iter_csv(prediction: NetworkPrediction | Iterable[PressureState]) -> Iterator[str]:
+    """:func:`to_csv` in chunks, one pressure's rows each (made as they are written); of a
+    prediction or of its states."""
+    states = prediction.states if isinstance(prediction, NetworkPrediction) else prediction
     out = io.StringIO()
     writer = None
-    for state in prediction.states:
+    for state in states:
         entry = pressure_row(state)
         net = {k: v for k, v in entry["network"].items() if k != "centre_line_mm"}
         line = entry["network"]["centre_line_mm"]
@@ -416,3 +448,62 @@ def iter_csv(prediction: NetworkPrediction) -> Iterator[str]:
         yield out.getvalue()
         out.seek(0)
         out.truncate()
+
+
+def measured_marker(design: Design) -> Callable[[Any], Any]:
+    """``validity.with_measured_sheets`` for one state at a time (or for a prediction's own
+    ``warnings``): each slender-sheet warning told whether its sheet was measured."""
+    from tubenet_cli.network.validity import measured_faces
+    from tubenet_cli.notices import SLENDER
+
+    faces = measured_faces(design)
+    done: dict[tuple[Notice, ...], tuple[Notice, ...]] = {}  # a sweep repeats its notices
+
+    def notices(found: tuple[Notice, ...]) -> tuple[Notice, ...]:
+        out = done.get(found)
+        if out is None:
+            out = done[found] = tuple(
+                dataclasses.replace(n, measured=n.sheet in faces) if n.code == SLENDER else n
+                for n in found
+            )
+        return out
+
+    def mark(item: Any) -> Any:
+        return dataclasses.replace(item, warnings=notices(item.warnings))
+
+    return mark
+
+
+def spool_text(chunks: Iterable[str]) -> Any:
+    """The chunks written to a rewound spool (memory up to ``io.SPOOL``, then a temporary
+    file, gone once closed); nothing is left if making them fails."""
+    import tempfile
+
+    from tubenet_cli.io import SPOOL
+
+    spool = tempfile.SpooledTemporaryFile(max_size=SPOOL, mode="w+", encoding="utf-8", newline="")
+    try:
+        pending: list[str] = []  # joined into 64 kB writes
+        size = 0
+        for chunk in chunks:
+            pending.append(chunk)
+            size += len(chunk)
+            if size >= 1 << 16:
+                spool.write("".join(pending))
+                pending.clear()
+                size = 0
+        spool.write("".join(pending))
+        spool.seek(0)
+    except BaseException:
+        spool.close()
+        raise
+    return spool
+
+
+def spooled_chunks(spool: Any) -> Iterator[str]:
+    """The text of a :func:`spool_text` spool in 1 MB chunks; closes it once read."""
+    try:
+        while block := spool.read(1 << 20):
+            yield block
+    finally:
+        spool.close()

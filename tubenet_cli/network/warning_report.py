@@ -8,10 +8,10 @@ Units: pressures kPa in the output.
 
 from __future__ import annotations
 
-from tubenet_cli.network.predict import NetworkPrediction
+from tubenet_cli.network.predict import NetworkPrediction, PressureState
 from tubenet_cli.notices import CODES, Notice, as_dict, describe
 
-__all__ = ["run_warnings", "warning_lines", "pressure_span"]
+__all__ = ["WarningTally", "tally", "run_warnings", "warning_lines", "pressure_span"]
 
 
 def pressure_span(at: list[float], every: list[float]) -> str:
@@ -40,30 +40,70 @@ def pressure_span(at: list[float], every: list[float]) -> str:
     return f"at {', '.join(parts)} kPa"
 
 
+class WarningTally:
+    """A run's warnings gathered state by state (a sweep streamed: no state is kept).
+
+    ``run_wide``: the warnings of the whole run (``NetworkPrediction.warnings``), which
+    hold at every pressure. :meth:`add` each state in the order of the prediction, then
+    :meth:`entries` is :func:`run_warnings`.
+    """
+
+    def __init__(self, run_wide: tuple[Notice, ...]) -> None:
+        self.every: list[float] = []  # every pressure, kPa
+        self._wide = set(run_wide)
+        # where each notice holds beyond every pressure (run-wide) or at all (the others),
+        # in the order first met: the run-wide ones first
+        self._where: dict[Notice, list[float]] = {n: [] for n in run_wide}
+
+    def add(self, state: PressureState) -> None:
+        """Count the warnings of ``state`` (the next pressure of the run)."""
+        kpa = state.pressure / 1e3
+        self.every.append(kpa)
+        for notice in state.warnings:
+            self._where.setdefault(notice, []).append(kpa)
+
+    def entries(self) -> list[dict]:
+        """:func:`run_warnings` of the states added so far."""
+        every = self.every
+        where = {n: (every + at if n in self._wide else at) for n, at in self._where.items()}
+
+        def order(item: tuple[Notice, list[float]]) -> tuple:
+            notice, at = item
+            rank = CODES.index(notice.code) if notice.code in CODES else len(CODES)
+            return (rank, at[0] if at else 0.0, notice.sheet or "", notice.tubes, notice.seams)
+
+        out = []
+        for notice, at in sorted(where.items(), key=order):
+            entry = as_dict(notice)
+            entry["pressures_kpa"] = at
+            span = pressure_span(at, every) if every else "for this design"
+            entry["message"] = f"{span}: {describe(notice)}"
+            out.append(entry)
+        return out
+
+    def lines(self, skip: tuple[str, ...] = ()) -> list[str]:
+        """:func:`warning_lines` of the states added so far."""
+        return _lines(self.entries(), skip)
+
+
+def tally(prediction: NetworkPrediction) -> WarningTally:
+    """The :class:`WarningTally` of every state of ``prediction``."""
+    out = WarningTally(prediction.warnings)
+    for state in prediction.states:
+        out.add(state)
+    return out
+
+
 def run_warnings(prediction: NetworkPrediction) -> list[dict]:
     """Every warning of the run once: code, fields, ``pressures_kpa`` where it holds, message.
 
     Run-wide warnings (short tubes, unknown thickness...) hold at every pressure.
     """
-    every = [s.pressure / 1e3 for s in prediction.states]
-    where: dict[Notice, list[float]] = {n: list(every) for n in prediction.warnings}
-    for state in prediction.states:
-        for notice in state.warnings:
-            where.setdefault(notice, []).append(state.pressure / 1e3)
+    return tally(prediction).entries()
 
-    def order(item: tuple[Notice, list[float]]) -> tuple:
-        notice, at = item
-        rank = CODES.index(notice.code) if notice.code in CODES else len(CODES)
-        return (rank, at[0] if at else 0.0, notice.sheet or "", notice.tubes, notice.seams)
 
-    out = []
-    for notice, at in sorted(where.items(), key=order):
-        entry = as_dict(notice)
-        entry["pressures_kpa"] = at
-        span = pressure_span(at, every) if every else "for this design"
-        entry["message"] = f"{span}: {describe(notice)}"
-        out.append(entry)
-    return out
+def _lines(entries: list[dict], skip: tuple[str, ...]) -> list[str]:
+    return [f"warning [{w['code']}] {w['message']}" for w in entries if w["code"] not in skip]
 
 
 def warning_lines(prediction: NetworkPrediction, skip: tuple[str, ...] = ()) -> list[str]:
@@ -73,8 +113,4 @@ def warning_lines(prediction: NetworkPrediction, skip: tuple[str, ...] = ()) -> 
         prediction: the prediction.
         skip: codes already reported elsewhere (the design checks' ``short-tubes``).
     """
-    return [
-        f"warning [{w['code']}] {w['message']}"
-        for w in run_warnings(prediction)
-        if w["code"] not in skip
-    ]
+    return _lines(run_warnings(prediction), skip)
