@@ -25,7 +25,7 @@ from functools import lru_cache
 from json.encoder import encode_basestring  # the C speed-up where there is one
 from typing import Any
 
-__all__ = ["Rows", "Text", "iter_rows", "iter_json", "dumps"]
+__all__ = ["Rows", "Text", "iter_rows", "iter_json", "dumps", "scalar_text", "value_text"]
 
 INDENT = "  "
 SHORT = 3  # lists of floats up to this long are joined in Python
@@ -164,6 +164,33 @@ def iter_rows(items: Iterable[Any], level: int) -> Iterator[str]:
         _encode(item, level + 1, row)
         yield "".join(row)
     yield "[]" if first else "\n" + INDENT * level + "]"
+
+
+def scalar_text(value: Any) -> str:
+    """The text of one value as :func:`iter_json` writes it (a scalar of an exact built-in
+    type quickly; anything else through the encoder, at nesting 0)."""
+    kind = type(value)
+    if kind is float:
+        return _float(value)
+    if value is None:
+        return "null"
+    if value is True:
+        return "true"
+    if value is False:
+        return "false"
+    if kind is int:
+        return int.__repr__(value)
+    if kind is str:
+        return encode_basestring(value)
+    return value_text(value, 0)
+
+
+def value_text(value: Any, level: int) -> str:
+    """The text of ``value`` at nesting ``level`` (its items at ``level + 1``), as
+    :func:`iter_json` writes it there."""
+    out: list[str] = []
+    _encode(value, level, out)
+    return "".join(out)
 
 
 def _chunks(value: Any, level: int) -> Iterator[str]:

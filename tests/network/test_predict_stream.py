@@ -88,16 +88,20 @@ def test_streamed_csv_is_the_whole_csv(sweep, monkeypatch):
 
 
 def _failing_after(monkeypatch, rows: int) -> list[int]:
+    """Rows (JSON: ``row_text``; CSV: ``pressure_row``) that fail after ``rows`` of them."""
     made: list[int] = []
-    original = report.pressure_row
 
-    def row(state):
-        if len(made) == rows:
-            raise RuntimeError("row failed")
-        made.append(1)
-        return original(state)
+    def failing(original):
+        def row(state):
+            if len(made) == rows:
+                raise RuntimeError("row failed")
+            made.append(1)
+            return original(state)
 
-    monkeypatch.setattr(report, "pressure_row", row)
+        return row
+
+    for name in ("pressure_row", "row_text"):
+        monkeypatch.setattr(report, name, failing(getattr(report, name)))
     return made
 
 

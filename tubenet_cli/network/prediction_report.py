@@ -25,10 +25,13 @@ from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from tubenet_cli.design.layout import Design
+from tubenet_cli.json_text import scalar_text, value_text
 from tubenet_cli.network.predict import NetworkPrediction, PressureState
 from tubenet_cli.network.warning_report import run_warnings
-from tubenet_cli.notices import Notice, as_dict
+from tubenet_cli.notices import as_dict
 from tubenet_cli.units import display
 
 __all__ = [
@@ -43,6 +46,7 @@ __all__ = [
     "json_document",
     "streamed_document",
     "iter_rows",
+    "row_text",
     "tables",
     "cell",
     "measured_marker",
@@ -205,6 +209,268 @@ def pressure_row(state: PressureState) -> dict:
     }
 
 
+_NL = tuple("\n" + "  " * k for k in range(16))  # a new line at nesting k
+
+
+def _template(keys: tuple[str, ...], level: int) -> str:
+    """The text of a dict of these keys at nesting ``level``, a ``%s`` for each value."""
+    inner = _NL[level + 1]
+    items = (f"{'{' if i == 0 else ','}{inner}{json.dumps(k)}: %s" for i, k in enumerate(keys))
+    return "".join(items) + _NL[level] + "}"
+
+
+def _list(texts: list[str], level: int) -> str:
+    """The text of a list at nesting ``level`` of items already written (at ``level + 1``)."""
+    if not texts:
+        return "[]"
+    inner = _NL[level + 1]
+    return "[" + inner + ("," + inner).join(texts) + _NL[level] + "]"
+
+
+_repr = float.__repr__
+
+
+def _num(value: float | None) -> str:
+    """The text of ``_r(value)`` (a finite float, the common case, quickly: x - x is 0
+    for finite x only)."""
+    if type(value) is float and value - value == 0.0:
+        return _repr(value)
+    return scalar_text(_r(value))
+
+
+def _mm(value: float | None) -> str:
+    """The text of ``_r(value, 1e3)``."""
+    if type(value) is float:
+        scaled = value * 1e3
+        if scaled - scaled == 0.0:
+            return _repr(scaled)
+    return scalar_text(_r(value, 1e3))
+
+
+def _kpa(value: float | None) -> str:
+    """The text of ``_r(value, 1e-3)`` (``units.scaled``: divided by 1000)."""
+    if type(value) is float:
+        scaled = value / 1000
+        if scaled - scaled == 0.0:
+            return _repr(scaled)
+    return scalar_text(_r(value, 1e-3))
+
+
+def _floats(values: list[float]) -> list[str]:
+    """The texts of floats as they are (``json``'s: NaN and infinities by name)."""
+    return [_repr(x) if type(x) is float and x - x == 0.0 else scalar_text(x) for x in values]
+
+
+def _points(vertices: Any, level: int) -> str:
+    """The text of ``[[float(u) * 1e3, float(z) * 1e3] for u, z in vertices]`` at ``level``
+    (the products those of numpy's float64: the same doubles)."""
+    inner, close = _NL[level + 2], _NL[level + 1] + "]"
+    points = np.asarray(vertices, dtype=float)
+    if points.ndim != 2 or points.shape[1] != 2:  # not a centre line: as the row has it
+        return value_text([[float(u) * 1e3, float(z) * 1e3] for u, z in vertices], level)
+    flat = _floats((points * 1e3).ravel().tolist())
+    texts = [
+        "[" + inner + flat[i] + "," + inner + flat[i + 1] + close for i in range(0, len(flat), 2)
+    ]
+    return _list(texts, level)
+
+
+_ROW = _template(
+    ("pressure_kpa", "network", "tubes", "seams", "helices", "warnings", "self_contact"), 2
+)
+_NETWORK = _template(
+    (
+        "curvature_per_m",
+        "radius_mm",
+        "max_curvature_per_m",
+        "shrink_ratio",
+        "end_to_end_mm",
+        "wrap_deg",
+        "closes_on_itself",
+        "seams_in_contact",
+        "seams",
+        "k_seam_min_n_m_per_rad_m",
+        "k_seam_min_nm_per_rad_m",
+        "centre_line_mm",
+    ),
+    3,
+)
+_TUBE = _template(
+    (
+        "tube",
+        "zone",
+        "p_star",
+        "phi_deg",
+        "phi_used_deg",
+        "curls_to",
+        "w_eff_mm",
+        "h_eff_mm",
+        "w_eff_used_mm",
+        "h_eff_used_mm",
+        "curvature_per_m",
+        "k_junction_n_m_per_rad_m",
+        "regime",
+        "kappa0_per_m",
+        "k_junction_nm_per_rad_m",
+    ),
+    4,
+)
+_SEAM = _template(
+    (
+        "seam",
+        "turn_deg",
+        "curvature_per_m",
+        "in_contact",
+        "k_seam_n_m_per_rad_m",
+        "k_seam_free_n_m_per_rad_m",
+        "opening_turn_deg",
+        "k_seam_nm_per_rad_m",
+        "k_seam_free_nm_per_rad_m",
+    ),
+    4,
+)
+_HELIX = _template(("zone", "alpha_deg", "radius_mm", "pitch_mm", "contraction"), 4)
+_CONTACT = _template(
+    ("tube_a", "tube_b", "seam", "force_n_per_m", "gap_mm", "point_a_mm", "point_b_mm"), 5
+)
+_SELF_CONTACT = _template(
+    (
+        "rolled",
+        "first_self_contact_kpa",
+        "contacts",
+        "capsule_radius_mm",
+        "balance_residual_n_m_per_m",
+        "neighbour_moment_n_m_per_m",
+        "unrolled_centre_line_mm",
+    ),
+    3,
+)
+_NOTICES: dict[Any, str] = {}  # a notice's text in a row (a sweep repeats them)
+
+
+def row_text(state: PressureState) -> str:
+    """The text of :func:`pressure_row` as an item of the document's ``pressures`` (nesting
+    2): what ``json_text`` writes for it, made from the state without the row's dicts
+    (``tests/network/test_row_text.py`` compares the two)."""
+    tubes, seams = state.tubes, state.seams
+    chain = state.chain
+    n = len(tubes)
+    network = _NETWORK % (
+        _num(chain.mean_curvature),
+        _mm(chain.radius),
+        _num(max((abs(s.curvature) for s in seams), default=None)),
+        _num(chain.shrink_ratio),
+        _mm(chain.end_to_end),
+        _num(math.degrees(chain.wrap)),
+        scalar_text(chain.closed),
+        scalar_text(sum(s.in_contact for s in seams)),
+        scalar_text(len(seams)),
+        _num(min((s.stiffness for s in seams), default=None)),
+        _num(min((s.stiffness for s in seams), default=None)),
+        _points(chain.vertices, 4),
+    )
+    tube_texts = []
+    for i, t in enumerate(tubes):
+        used = [t.phi_bottom] if i > 0 else []
+        used += [t.phi_top] if i < n - 1 else []
+        stiffness = _num(t.stiffness)
+        tube_texts.append(
+            _TUBE
+            % (
+                scalar_text(t.index),
+                scalar_text(t.zone),
+                _num(t.p_star),
+                _num(math.degrees(t.phi)),
+                _num(math.degrees(min(used) if used else t.phi)),
+                scalar_text(_side(t.curl)),
+                _mm(t.w_eff),
+                _mm(t.h_eff),
+                _mm(t.w_eff_used),
+                _mm(t.h_eff_used),
+                _num(t.curl * abs(t.kappa0)),
+                stiffness,
+                scalar_text(t.regime),
+                _num(t.kappa0),
+                stiffness,
+            )
+        )
+    seam_texts = []
+    for sm in seams:
+        k, k_free = _num(sm.stiffness), _num(sm.stiffness_free)
+        seam_texts.append(
+            _SEAM
+            % (
+                scalar_text(sm.seam),
+                _num(math.degrees(sm.turn)),
+                _num(sm.curvature),
+                scalar_text(sm.in_contact),
+                k,
+                k_free,
+                "null" if sm.opening_turn is None else _num(math.degrees(sm.opening_turn)),
+                k,
+                k_free,
+            )
+        )
+    helix_texts = [
+        _HELIX
+        % (
+            scalar_text(name),
+            _num(math.degrees(h.alpha)),
+            _mm(h.radius),
+            _mm(h.pitch),
+            _num(h.contraction),
+        )
+        for name, h in state.helices
+    ]
+    notices = []
+    for notice in state.warnings:  # equal notices, the same text (their numbers' types too)
+        key = (notice, type(notice.threshold), type(notice.value), type(notice.angle))
+        text = _NOTICES.get(key)
+        if text is None:
+            if len(_NOTICES) >= 4096:
+                _NOTICES.clear()
+            text = _NOTICES[key] = value_text(as_dict(notice), 4)
+        notices.append(text)
+    return _ROW % (
+        _kpa(state.pressure),
+        network,
+        _list(tube_texts, 3),
+        _list(seam_texts, 3),
+        _list(helix_texts, 3),
+        _list(notices, 3),
+        _self_contact_text(state),
+    )
+
+
+def _self_contact_text(state: PressureState) -> str:
+    """The text of :func:`_self_contact_row` at nesting 3."""
+    sc = state.self_contact
+    if sc is None:
+        return "null"
+    contacts = [
+        _CONTACT
+        % (
+            scalar_text(c.tube_a),
+            scalar_text(c.tube_b),
+            scalar_text(c.seam),
+            _num(c.force),
+            _mm(c.gap),
+            _list(_floats((np.asarray(c.point_a, dtype=float) * 1e3).tolist()), 6),
+            _list(_floats((np.asarray(c.point_b, dtype=float) * 1e3).tolist()), 6),
+        )
+        for c in sc.contacts
+    ]
+    return _SELF_CONTACT % (
+        scalar_text(sc.rolled),
+        _kpa(sc.first_pressure),
+        _list(contacts, 4),
+        _list(_floats([r * 1e3 for r in sc.radii]), 4),
+        _num(sc.balance_residual),
+        _list([_num(m) for m in sc.seam_reactions], 4),
+        _points(sc.unrolled.vertices, 4),
+    )
+
+
 def _head(prediction: NetworkPrediction, warnings: list[dict] | None = None) -> dict:
     """Every entry of :func:`to_dict` but ``pressures``, in its order (``warnings``: the
     run's, if gathered elsewhere: ``warning_report.WarningTally``)."""
@@ -272,10 +538,14 @@ def streamed_document(
 
 
 def iter_rows(states: Iterable[PressureState]) -> Iterator[str]:
-    """The text of the document's ``pressures`` (``json_text.iter_rows``), a row a chunk."""
-    from tubenet_cli.json_text import iter_rows as rows
-
-    return rows(map(pressure_row, states), 1)
+    """The text of the document's ``pressures`` (``json_text.iter_rows`` of their
+    :func:`pressure_row`), a row a chunk (:func:`row_text`)."""
+    inner = _NL[2]
+    first = True
+    for state in states:
+        yield ("[" if first else ",") + inner + row_text(state)
+        first = False
+    yield "[]" if first else _NL[1] + "]"
 
 
 def to_json(prediction: NetworkPrediction) -> str:
@@ -457,19 +727,18 @@ def measured_marker(design: Design) -> Callable[[Any], Any]:
     from tubenet_cli.notices import SLENDER
 
     faces = measured_faces(design)
-    done: dict[tuple[Notice, ...], tuple[Notice, ...]] = {}  # a sweep repeats its notices
-
-    def notices(found: tuple[Notice, ...]) -> tuple[Notice, ...]:
-        out = done.get(found)
-        if out is None:
-            out = done[found] = tuple(
-                dataclasses.replace(n, measured=n.sheet in faces) if n.code == SLENDER else n
-                for n in found
-            )
-        return out
 
     def mark(item: Any) -> Any:
-        return dataclasses.replace(item, warnings=notices(item.warnings))
+        notices = item.warnings
+        marked = tuple(
+            dataclasses.replace(n, measured=n.sheet in faces)
+            if n.code == SLENDER and n.measured != (n.sheet in faces)
+            else n
+            for n in notices
+        )  # unchanged notices kept: the same values as with_measured_sheets's copies
+        if all(a is b for a, b in zip(marked, notices, strict=True)):
+            return item
+        return dataclasses.replace(item, warnings=marked)
 
     return mark
 
