@@ -101,7 +101,7 @@ def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: 
     tally = WarningTally(head.warnings)
 
     def states(progress=None):
-        for state in iter_roll_up(lambda: stream.states(), design, contact_model):
+        for state in iter_roll_up(stream.passes(), design, contact_model):
             state = mark(state)
             tally.add(state)
             yield state

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, fields
 from typing import Any
@@ -190,6 +191,9 @@ oldest half of them is forgotten between chunks of a sweep (:data:`CHUNK`). A fo
 one is read again to the bit (the vectorised query answers a point the same in any
 batch); sections solved directly (outside the table) are always kept."""
 CHUNK = 1000
+KEEP = 20_000
+"""States the first of several passes keeps for the next (:meth:`PredictionStream.passes`;
+about 3 kB each: 60 MB)."""
 """Pressures whose sections are read from the table in one query (:meth:`PredictionStream.states`)."""
 
 
@@ -392,16 +396,19 @@ class PredictionStream:
     limits: tuple[SheetLimit, ...]
     joints: dict[tuple[int, int, float], JunctionContact] | None
 
-    def states(self, progress: Callable[[int, int], None] | None = None) -> Iterator[PressureState]:
-        """Every :class:`PressureState`, ascending in pressure, made one at a time (the
-        sections of :data:`CHUNK` pressures read in one table query). Each call makes them
-        afresh, the same states: nothing is kept but the bounded section cache."""
+    def states(
+        self, progress: Callable[[int, int], None] | None = None, start: int = 0
+    ) -> Iterator[PressureState]:
+        """Every :class:`PressureState` from the ``start``-th, ascending in pressure, made
+        one at a time (the sections of :data:`CHUNK` pressures read in one table query).
+        Each call makes them afresh, the same states: nothing is kept but the bounded
+        section cache."""
         design, chosen = self.design, self.head.pressures
         tubes = design.network.tubes
         contacts = self.head.contacts
         kinds = [_tube_kind(t) for t in tubes]
-        done = 0
-        for first in range(0, len(chosen), CHUNK):
+        done = start
+        for first in range(start, len(chosen), CHUNK):
             chunk = chosen[first : first + CHUNK]
             _forget_sections()
             _prefetch(tubes, chunk)
@@ -410,6 +417,32 @@ class PredictionStream:
                 done += 1
                 if progress is not None:
                     progress(done, len(chosen))
+
+    def passes(self, keep: int = KEEP) -> Callable[[], Iterator[PressureState]]:
+        """Passes over the states (``mechanics.roll_up.iter_roll_up``'s): each call gives
+        every state again; the first keeps its first ``keep`` states, which the next gives
+        back (and lets go) instead of making them again."""
+        kept: deque[PressureState] = deque()
+        calls = 0
+
+        def first() -> Iterator[PressureState]:
+            for state in self.states():
+                if len(kept) < keep:
+                    kept.append(state)
+                yield state
+
+        def again() -> Iterator[PressureState]:
+            count = len(kept)
+            while kept:
+                yield kept.popleft()
+            yield from self.states(start=count)
+
+        def passes() -> Iterator[PressureState]:
+            nonlocal calls
+            calls += 1
+            return first() if calls == 1 else again()
+
+        return passes
 
 
 def predict_stream(
