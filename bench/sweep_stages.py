@@ -3,17 +3,18 @@
 ``python bench/sweep_stages.py [STEPS ...]`` writes ``designs/grab-release.yaml`` with 4
 tubes and its log sweep at STEPS steps (default 10 000; the design of the issue's sweep
 rows, ``issue24_bench.py``) and prints the CPU seconds of each stage of ``predict
---json`` in one process after the imports, as ``cli/predict_cmd.py`` runs them: the
-prediction, the roll-up (which tubes touch and the capsule radii, the closing limits,
-the rolled solves by the fast path and by SLSQP, the first self-contact's bisection),
-the targets, and the JSON (rows made and text written, to a null stream). Indented
-stages are parts of the one above (the drawn sheets are inside both the touch test and
-the rolled states).
-"""
+--json`` in one process after the imports, as ``cli/predict_cmd.py`` runs them (streamed:
+``predict_cmd._streamed``, each state predicted, rolled up and written before the next):
+first contact and the junctions with contact (for every pressure at once), the states
+(predicted one at a time), the roll-up (which tubes touch and the capsule radii, the
+closing limits, the rolled solves by the fast path and by SLSQP, the first self-contact's
+bisection), the targets, the JSON rows' text, the rest of the loop (marks, warnings
+tally, spool), and the head then the spooled rows read back as the output is given them.
+Indented stages are parts of the one above (the drawn sheets are inside both the touch
+test and the rolled states)."""
 
 from __future__ import annotations
 
-import io
 import sys
 import tempfile
 import time
@@ -26,15 +27,12 @@ sys.path.insert(0, str(ROOT))
 
 from timing import timed  # noqa: E402
 
+from tubenet_cli.cli import predict_cmd  # noqa: E402
 from tubenet_cli.design.loader import load_design  # noqa: E402
-from tubenet_cli.intent.evaluate import evaluate_targets  # noqa: E402
-from tubenet_cli.intent.target_report import targets_to_dicts  # noqa: E402
-from tubenet_cli.json_text import iter_json  # noqa: E402
+from tubenet_cli.intent import evaluate  # noqa: E402
 from tubenet_cli.mechanics import roll_up, self_contact  # noqa: E402
-from tubenet_cli.network import plot  # noqa: E402
+from tubenet_cli.network import plot, predict, warning_report  # noqa: E402
 from tubenet_cli.network import prediction_report as report  # noqa: E402
-from tubenet_cli.network.predict import predict_network  # noqa: E402
-from tubenet_cli.network.validity import with_measured_sheets  # noqa: E402
 
 
 def sweep_design(steps: int, folder: Path) -> Path:
@@ -46,12 +44,16 @@ def sweep_design(steps: int, folder: Path) -> Path:
 
 
 WRAPPED = (
+    (predict, "predict_stream", "first contact and junctions (all pressures)"),
+    (predict, "_state", "states (predict, a pressure at a time)"),
     (roll_up, "_touching", "  touch test and capsule radii"),
     (plot, "tube_sheets", "    drawn sheets (a direct profile solve)"),
     (roll_up, "closing_limits", "  closing limits"),
     (roll_up, "solve_rolled", "  rolled solves"),
     (self_contact, "_roll", "    SLSQP path"),
     (roll_up, "first_self_contact", "  first self-contact (bisection)"),
+    (evaluate, "evaluate_targets", "targets"),
+    (report, "row_text", "JSON rows (text of each)"),
 )
 
 
@@ -61,7 +63,7 @@ def stages(path: Path) -> dict[str, float]:
     saved = [(module, name, getattr(module, name)) for module, name, _ in WRAPPED]
     for module, name, label in WRAPPED:
         setattr(module, name, timed(totals, label, getattr(module, name)))
-    calls = {"fast": 0}
+    calls = {"fast": 0, "rolled": 0}
     fast = self_contact._continued
     saved.append((self_contact, "_continued", fast))
 
@@ -71,35 +73,38 @@ def stages(path: Path) -> dict[str, float]:
         return out
 
     self_contact._continued = timed(totals, "    fast path (Newton, last active set)", counting)
+    marker, add = report.measured_marker, warning_report.WarningTally.add
+    saved += [(report, "measured_marker", marker), (warning_report.WarningTally, "add", add)]
+    label = "warnings tallied, sheets marked"
+    report.measured_marker = lambda design: timed(totals, label, marker(design))
+    warning_report.WarningTally.add = timed(totals, label, add)
     try:
         clock = time.process_time
         start = clock()
         design = load_design(path)
         totals["load the design"] = clock() - start
         start = clock()
-        prediction = predict_network(design)
-        totals["predict_network"] = clock() - start
+        count = len(design.pressures)
+        body, _ = predict_cmd._streamed(design, None, "json", count, "rod", False)
+        totals["streamed pipeline"] = clock() - start
         start = clock()
-        prediction = roll_up.roll_up(prediction, design)
-        totals["roll-up"] = clock() - start
-        start = clock()
-        results = evaluate_targets(design)
-        prediction = with_measured_sheets(prediction, design)
-        totals["targets, measured sheets"] = clock() - start
-        start = clock()
-        document = report.json_document(prediction, targets=targets_to_dicts(results))
-        sink = io.StringIO()
         size = 0
-        for chunk in iter_json(document):
+        for chunk in body:  # what the output's spool or file is given
             size += len(chunk)
-            sink.write(chunk)
-            if sink.tell() > 1 << 20:
-                sink.seek(0)
-                sink.truncate()
-        totals["JSON rows and text"] = clock() - start
+        totals["head, then the spooled rows read back"] = clock() - start
+        totals["total"] = (
+            totals["streamed pipeline"] + totals["head, then the spooled rows read back"]
+        )
+        totals["roll-up (the rest of the pipeline)"] = totals["streamed pipeline"] - sum(
+            totals.get(label, 0.0) for label in (
+                "first contact and junctions (all pressures)",
+                "states (predict, a pressure at a time)",
+                "targets",
+                "JSON rows (text of each)",
+                "warnings tallied, sheets marked",
+            )
+        )  # fmt: skip
         totals["(MB of JSON)"] = size / 1e6
-        rolled = sum(1 for s in prediction.states if s.self_contact and s.self_contact.rolled)
-        totals["(rolled pressures)"] = rolled
         totals["(rolled by the fast path)"] = calls["fast"]
     finally:
         for module, name, fn in saved:
@@ -109,15 +114,18 @@ def stages(path: Path) -> dict[str, float]:
 
 ORDER = (
     "load the design",
-    "predict_network",
-    "roll-up",
-    *(label for _, _, label in WRAPPED[:4]),
+    "first contact and junctions (all pressures)",
+    "states (predict, a pressure at a time)",
+    "roll-up (the rest of the pipeline)",
+    *(label for _, _, label in WRAPPED[2:6]),
     "    fast path (Newton, last active set)",
-    *(label for _, _, label in WRAPPED[4:]),
-    "targets, measured sheets",
-    "JSON rows and text",
+    *(label for _, _, label in WRAPPED[6:8]),
+    "targets",
+    "JSON rows (text of each)",
+    "warnings tallied, sheets marked",
+    "head, then the spooled rows read back",
+    "total",
     "(MB of JSON)",
-    "(rolled pressures)",
     "(rolled by the fast path)",
 )
 

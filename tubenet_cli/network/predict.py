@@ -312,23 +312,23 @@ def _state(
     opening: dict[int, list[float | None]] = {}
     sides: dict[int, list[tuple[float, float]]] = {}  # tube -> (w_eff, h_eff) per side, m
     touching = []
+    changes: dict[int, dict[str, float]] = {}  # tube -> its fields as the contacts set them
     for c in contacts:
         if c.pressure is None or pressure < c.pressure:
             continue
         touching.append(c.seam)
         lo, hi = states[c.seam - 1], states[c.seam]
         if joints is None:  # the paper's reduced model
-            states[c.seam - 1] = _replace(
-                lo, phi_top=junction_phi(lo.phi, lo.p_star, c.phi_below, c.p_star_below, True)
+            changes.setdefault(c.seam - 1, {})["phi_top"] = junction_phi(
+                lo.phi, lo.p_star, c.phi_below, c.p_star_below, True
             )
-            states[c.seam] = _replace(
-                hi, phi_bottom=junction_phi(hi.phi, hi.p_star, c.phi_above, c.p_star_above, True)
+            changes.setdefault(c.seam, {})["phi_bottom"] = junction_phi(
+                hi.phi, hi.p_star, c.phi_above, c.p_star_above, True
             )
             continue
         for tube, key in ((tubes[c.seam - 1], "phi_top"), (tubes[c.seam], "phi_bottom")):
             joint = joints[(c.seam, tube.index, pressure)]
-            st = states[tube.index]
-            states[tube.index] = _replace(st, **{key: joint.phi})
+            changes.setdefault(tube.index, {})[key] = joint.phi
             sides.setdefault(tube.index, []).append(
                 (joint.w_eff * tube.width, joint.h_eff * tube.width)
             )
@@ -337,11 +337,10 @@ def _state(
     for i, found in sides.items():  # mean of both junctions; a free one (no contact, or the
         free = [(states[i].w_eff, states[i].h_eff)] * (2 - len(found))  # network edge) is free
         vals = found + free
-        states[i] = _replace(
-            states[i],
-            w_eff_used=sum(v[0] for v in vals) / len(vals),
-            h_eff_used=sum(v[1] for v in vals) / len(vals),
-        )
+        changes[i]["w_eff_used"] = sum(v[0] for v in vals) / len(vals)
+        changes[i]["h_eff_used"] = sum(v[1] for v in vals) / len(vals)
+    for i, fields_set in changes.items():  # one copy of each tube's state, all changes at once
+        states[i] = _replace(states[i], **fields_set)
     widths = [t.width for t in tubes]
     chain = _sub_chain(states, widths)
     seams = []
