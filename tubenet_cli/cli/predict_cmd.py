@@ -1,12 +1,15 @@
 """`tubenet predict`: the inflated shape of a design at its pressures (table, JSON, CSV, plot).
 
 stdout carries only the requested output (table, JSON or CSV); warnings and the
-progress bar of long sweeps go to stderr. JSON and CSV are streamed, one pressure's
-row made and written at a time (the text of ``json.dumps(indent=2)``), never held
-whole: into the output file's temporary copy, renamed into place once complete, or,
-for stdout, into a spool (memory, then a temporary file) copied out once complete.
-A failure half-way writes no file and prints nothing on stdout, only its error on
-stderr, and the exit status says so: never half a document.
+progress bar of long sweeps go to stderr. JSON and CSV (without drawings) are
+streamed (:func:`_streamed`): each pressure predicted, rolled up and its row written
+(the text of ``json.dumps(indent=2)``) to a spool before the next, the run's warnings
+tallied; neither the document nor the prediction is held whole. The document's head
+(its run-wide warnings come before the rows) is written once the rows are made, then
+the spooled rows: into the output file's temporary copy, renamed into place once
+complete, or, for stdout, into a spool (memory, then a temporary file) copied out once
+complete. A failure half-way writes no file and prints nothing on stdout, only its
+error on stderr, and the exit status says so: never half a document.
 """
 
 from __future__ import annotations
