@@ -93,3 +93,19 @@ def test_iter_roll_up_refuses_states_out_of_order(design):
     states = predict_network(design).states
     with pytest.raises(ValueError, match="ascending"):
         list(roll.iter_roll_up(lambda: iter(states[::-1]), design, first=False))
+
+
+def test_fewer_than_three_tubes_take_one_pass():
+    two = make_design(tubes=make_tubes([15 * MM, 20 * MM]), pressures=SWEEP)
+    calls = []
+    states = predict_network(two).states
+
+    def passes():
+        calls.append(1)
+        return iter(states)
+
+    streamed = list(roll.iter_roll_up(passes, two))
+    assert len(calls) == 1  # no search for a first self-contact: two tubes never touch
+    for a, b in zip(streamed, roll.roll_up(predict_network(two), two).states, strict=True):
+        _same(a, b)
+    assert all(not s.self_contact.rolled for s in streamed)

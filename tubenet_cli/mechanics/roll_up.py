@@ -217,7 +217,9 @@ def iter_roll_up(
         return
     found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
     start: float | None = None
-    if first:  # the first state that touches, in the given order, and the bisection below it
+    # the first state that touches, in the given order, and the bisection below it (fewer
+    # than 3 tubes never touch: no search, no pass)
+    if first and len(design.network.tubes) >= 3:
         below = 0.0
         for k, state in enumerate(passes()):
             # with the bound: the states that pass it are profiled in the loop below, in
