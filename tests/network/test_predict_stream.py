@@ -158,3 +158,26 @@ def test_the_stream_solves_as_the_whole_prediction(tmp_path):
     document = json.loads(run("--json").stdout)
     rolled = [p["self_contact"]["rolled"] for p in document["pressures"]]
     assert 0 < sum(rolled) < len(rolled)  # through the first self-contact
+
+
+def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch):
+    """While the rows are written, only the states the first pass keeps for the second
+    (here 3) and the one being written are alive: not the sweep's."""
+    import gc
+
+    from tubenet_cli.network import predict
+    from tubenet_cli.network.predict import PressureState
+
+    monkeypatch.setattr(predict, "KEEP", 3)
+    alive: list[int] = []
+    row_text = report.row_text
+
+    def counting(state):
+        alive.append(sum(isinstance(o, PressureState) for o in gc.get_objects()))
+        return row_text(state)
+
+    monkeypatch.setattr(report, "row_text", counting)
+    result = CliRunner().invoke(main, ["predict", "--json", sweep], catch_exceptions=False)
+    assert result.exit_code == 0
+    assert len(alive) == len(SWEEP) == len(json.loads(result.stdout)["pressures"])
+    assert max(alive) <= 3 + 4  # kept, the state written, its rolled and marked copies

@@ -417,10 +417,12 @@ class PredictionStream:
                 if progress is not None:
                     progress(done, len(chosen))
 
-    def passes(self, keep: int = KEEP) -> Callable[[], Iterator[PressureState]]:
+    def passes(self, keep: int | None = None) -> Callable[[], Iterator[PressureState]]:
         """Passes over the states (``mechanics.roll_up.iter_roll_up``'s): each call gives
-        every state again; the first keeps its first ``keep`` states, which the next gives
-        back (and lets go) instead of making them again."""
+        every state again; the first keeps its first ``keep`` states (default
+        :data:`KEEP`), which the next gives back (and lets go) instead of making them
+        again."""
+        keep = KEEP if keep is None else keep
         kept: deque[PressureState] = deque()
         calls = 0
 
