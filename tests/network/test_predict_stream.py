@@ -177,7 +177,9 @@ def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch):
         return row_text(state)
 
     monkeypatch.setattr(report, "row_text", counting)
+    gc.collect()
+    before = sum(isinstance(o, PressureState) for o in gc.get_objects())  # other tests'
     result = CliRunner().invoke(main, ["predict", "--json", sweep], catch_exceptions=False)
     assert result.exit_code == 0
     assert len(alive) == len(SWEEP) == len(json.loads(result.stdout)["pressures"])
-    assert max(alive) <= 3 + 4  # kept, the state written, its rolled and marked copies
+    assert max(alive) - before <= 3 + 4  # kept, the state written, its rolled, marked copies
