@@ -168,7 +168,7 @@ def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch):
     from tubenet_cli.network import predict
     from tubenet_cli.network.predict import PressureState
 
-    monkeypatch.setattr(predict, "KEEP", 3)
+    monkeypatch.setattr(predict, "KEEP", 3 * 5)  # tube states: 3 pressures of 5 tubes
     alive: list[int] = []
     row_text = report.row_text
 

@@ -191,9 +191,10 @@ oldest half of them is forgotten between chunks of a sweep (:data:`CHUNK`). A fo
 one is read again to the bit (the vectorised query answers a point the same in any
 batch); sections solved directly (outside the table) are always kept."""
 CHUNK = 1000
-KEEP = 20_000
-"""States the first of several passes keeps for the next (:meth:`PredictionStream.passes`;
-about 3 kB each: 60 MB)."""
+KEEP = 80_000
+"""Tube states the first of several passes keeps for the next, in the states of whole
+pressures (:meth:`PredictionStream.passes`): 20 000 pressures of 4 tubes, about 3 kB
+each (60 MB); fewer of more tubes."""
 """Pressures whose sections are read from the table in one query (:meth:`PredictionStream.states`)."""
 
 
@@ -419,10 +420,10 @@ class PredictionStream:
 
     def passes(self, keep: int | None = None) -> Callable[[], Iterator[PressureState]]:
         """Passes over the states (``mechanics.roll_up.iter_roll_up``'s): each call gives
-        every state again; the first keeps its first ``keep`` states (default
-        :data:`KEEP`), which the next gives back (and lets go) instead of making them
-        again."""
-        keep = KEEP if keep is None else keep
+        every state again; the first keeps its first ``keep`` states (default: as many
+        as hold :data:`KEEP` tube states), which the next gives back (and lets go)
+        instead of making them again."""
+        keep = KEEP // max(len(self.design.network.tubes), 1) if keep is None else keep
         kept: deque[PressureState] = deque()
         calls = 0
 
