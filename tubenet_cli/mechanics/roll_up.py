@@ -217,7 +217,7 @@ def iter_roll_up(
         return
     found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
     start: float | None = None
-    # the first state that touches, in the given order, and the bisection below it (fewer
+    # the first state that touches (in pressure order) and the bisection below it (fewer
     # than 3 tubes never touch: no search, no pass)
     if first and len(design.network.tubes) >= 3:
         below = 0.0
