@@ -10,8 +10,8 @@ first contact and the junctions with contact (for every pressure at once), the s
 closing limits, the rolled solves by the fast path and by SLSQP, the first self-contact's
 bisection), the targets, the JSON rows' text, the rest of the loop (marks, warnings
 tally, spool), and the head then the spooled rows read back as the output is given them.
-Indented stages are parts of the one above (the drawn sheets are inside both the touch
-test and the rolled states)."""
+Indented stages are parts of the one above (the capsule radii are inside the touch
+test, the rolled states' drawn sheets inside the roll-up)."""
 
 from __future__ import annotations
 
@@ -33,6 +33,7 @@ from tubenet_cli.intent import evaluate  # noqa: E402
 from tubenet_cli.mechanics import roll_up, self_contact  # noqa: E402
 from tubenet_cli.network import plot, predict, warning_report  # noqa: E402
 from tubenet_cli.network import prediction_report as report  # noqa: E402
+from tubenet_cli.physics.rods import warm  # noqa: E402
 
 
 def sweep_design(steps: int, folder: Path) -> Path:
@@ -47,7 +48,9 @@ WRAPPED = (
     (predict, "predict_stream", "first contact and junctions (all pressures)"),
     (predict, "_state", "states (predict, a pressure at a time)"),
     (roll_up, "_touching", "  touch test and capsule radii"),
-    (plot, "tube_sheets", "    drawn sheets (a direct profile solve)"),
+    (roll_up, "state_radii", "  capsule radii (profiles: interpolated or direct)"),
+    (warm.SweepProfiles, "_knot", "    knots of the interpolated profiles"),
+    (plot, "tube_sheets", "  drawn sheets of the rolled states"),
     (roll_up, "closing_limits", "  closing limits"),
     (roll_up, "solve_rolled", "  rolled solves"),
     (self_contact, "_roll", "    SLSQP path"),
@@ -117,9 +120,9 @@ ORDER = (
     "first contact and junctions (all pressures)",
     "states (predict, a pressure at a time)",
     "roll-up (the rest of the pipeline)",
-    *(label for _, _, label in WRAPPED[2:6]),
+    *(label for _, _, label in WRAPPED[2:8]),
     "    fast path (Newton, last active set)",
-    *(label for _, _, label in WRAPPED[6:8]),
+    *(label for _, _, label in WRAPPED[8:10]),
     "targets",
     "JSON rows (text of each)",
     "warnings tallied, sheets marked",

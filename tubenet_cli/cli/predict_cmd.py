@@ -93,7 +93,7 @@ def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: 
     from tubenet_cli.intent.evaluate import evaluate_targets
     from tubenet_cli.intent.target_report import targets_to_dicts
     from tubenet_cli.json_text import iter_json
-    from tubenet_cli.mechanics.roll_up import iter_roll_up
+    from tubenet_cli.mechanics.roll_up import dense_sweep, iter_roll_up
     from tubenet_cli.network import prediction_report as report
     from tubenet_cli.network.predict import predict_stream
     from tubenet_cli.network.warning_report import WarningTally
@@ -102,9 +102,11 @@ def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: 
     mark = report.measured_marker(design)
     head = mark(stream.head)
     tally = WarningTally(head.warnings)
+    dense = dense_sweep(stream.head.pressures)  # as RollUp decides it from all the states
 
     def states(progress=None):
-        for state in iter_roll_up(stream.passes(), design, contact_model):
+        passes = stream.passes()
+        for state in iter_roll_up(passes, design, contact_model, dense=dense):
             state = mark(state)
             tally.add(state)
             yield state
