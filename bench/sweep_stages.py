@@ -137,14 +137,14 @@ def main(argv: list[str]) -> int:
     sizes = [int(a) for a in argv] or [10_000]
     with tempfile.TemporaryDirectory() as tmp:
         columns = [stages(sweep_design(n, Path(tmp))) for n in sizes]
-    print(f"{'CPU seconds, after the imports':<44}" + "".join(f"{n:>12} steps" for n in sizes))
+    print(f"{'CPU seconds, after the imports':<52}" + "".join(f"{n:>12} steps" for n in sizes))
     for label in ORDER:
         cells = "".join(
             f"{c.get(label, 0.0):>18.0f}" if label.startswith("(rolled") else
             f"{c.get(label, 0.0):>18.3f}"
             for c in columns
         )  # fmt: skip
-        print(f"{label:<44}{cells}")
+        print(f"{label:<52}{cells}")
     return 0
 
 
