@@ -1,18 +1,22 @@
 """`tubenet predict`: the inflated shape of a design at its pressures (table, JSON, CSV, plot).
 
 stdout carries only the requested output (table, JSON or CSV); warnings and the
-progress bar of long sweeps go to stderr. JSON and CSV are streamed, one pressure's
-row made and written at a time (the text of ``json.dumps(indent=2)``), never held
-whole: into the output file's temporary copy, renamed into place once complete, or,
-for stdout, into a spool (memory, then a temporary file) copied out once complete.
-A failure half-way writes no file and prints nothing on stdout, only its error on
-stderr, and the exit status says so: never half a document.
+progress bar of long sweeps go to stderr. JSON and CSV (without drawings) are
+streamed (:func:`_streamed`): each pressure predicted, rolled up and its row written
+(the text of ``json.dumps(indent=2)``) to a spool before the next, the run's warnings
+tallied; neither the document nor the prediction is held whole. The document's head
+(its run-wide warnings come before the rows) is written once the rows are made, then
+the spooled rows: into the output file's temporary copy, renamed into place once
+complete, or, for stdout, into a spool (memory, then a temporary file) copied out once
+complete. A failure half-way writes no file and prints nothing on stdout, only its
+error on stderr, and the exit status says so: never half a document.
 """
 
 from __future__ import annotations
 
 import itertools
 import sys
+from collections.abc import Iterable
 
 import click
 
@@ -77,6 +81,65 @@ def _wrapped(line: str) -> str:
 
     width = shutil.get_terminal_size().columns
     return textwrap.fill(line, width=max(width, 40), subsequent_indent="    ")
+
+
+def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: bool):
+    """(the JSON or CSV text in chunks, the warning lines for stderr) of a prediction made,
+    rolled up and written state by state, none kept: each state's text goes to a spool
+    (memory, then a temporary file) as it is made, its warnings to a tally; the JSON's
+    run-wide ``warnings``, which come before the rows, are written once all are known,
+    then the spooled rows. The same text as the whole prediction's, in the same order of
+    solves (the targets after the roll-up). A failure leaves nothing (the spool is gone)."""
+    from tubenet_cli.intent.evaluate import evaluate_targets
+    from tubenet_cli.intent.target_report import targets_to_dicts
+    from tubenet_cli.json_text import iter_json
+    from tubenet_cli.mechanics.roll_up import dense_sweep, iter_roll_up
+    from tubenet_cli.network import prediction_report as report
+    from tubenet_cli.network.predict import predict_stream
+    from tubenet_cli.network.warning_report import WarningTally
+
+    stream = predict_stream(design, chosen, contact_model=contact_model, direct=direct)
+    mark = report.measured_marker(design)
+    head = mark(stream.head)
+    tally = WarningTally(head.warnings)
+    dense = dense_sweep(stream.head.pressures)  # as RollUp decides it from all the states
+
+    def states(progress=None):
+        passes = stream.passes()
+        for state in iter_roll_up(passes, design, contact_model, dense=dense):
+            state = mark(state)
+            tally.add(state)
+            yield state
+            if progress is not None:
+                progress()
+
+    def fill(progress=None):
+        chunks = (report.iter_rows if fmt == "json" else report.iter_csv)(states(progress))
+        return report.spool_text(chunks)
+
+    if count >= PROGRESS_FROM and sys.stderr.isatty():
+        from rich.console import Console
+        from rich.progress import Progress
+
+        with Progress(console=Console(stderr=True), transient=True) as bar:
+            task = bar.add_task("predicting", total=count)
+            spool = fill(lambda: bar.advance(task))
+    else:
+        spool = fill()
+    try:
+        results = evaluate_targets(design, contact_model=contact_model)
+        rows = report.spooled_chunks(spool)
+        body: Iterable[str] = rows
+        if fmt == "json":
+            document = report.streamed_document(
+                head, tally.entries(), rows, targets=targets_to_dicts(results)
+            )
+            body = itertools.chain(iter_json(document), ["\n"])
+    except BaseException:
+        spool.close()
+        raise
+    # short tubes were reported by the loader's checks, with their line (same wording)
+    return body, tally.lines(skip=("short-tubes",))
 
 
 @click.command("predict", cls=CheckedCommand)
@@ -185,6 +248,16 @@ def predict_command(
         raise click.UsageError(
             f"--export writes one shape: give exactly one --pressure (got {count} pressures)"
         )
+    drawing = bool(plot_file or export_file or plot3d_file)
+    if fmt in ("json", "csv") and not drawing:  # no state kept: streamed (issue 24)
+        try:
+            streamed, lines = _streamed(design, chosen, fmt, count, contact_model, direct)
+        except SolverError as error:
+            raise click.ClickException(f"the cross-section solver failed: {error}") from None
+        emit(streamed, output)
+        for line in lines:
+            warn(_wrapped(line))
+        return
     try:
         if count >= PROGRESS_FROM and sys.stderr.isatty():
             from rich.console import Console
@@ -208,7 +281,6 @@ def predict_command(
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     from tubenet_cli.cli.progress import progress
 
-    drawing = bool(plot_file or export_file or plot3d_file)
     big = drawing and len(design.network.tubes) >= DRAW_SPINNER_FROM
     with progress(f"drawing {len(design.network.tubes)} tubes", 0, 0 if big else 1):
         if plot_file:

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable, Iterable, Iterator
 
 import numpy as np
 
@@ -36,6 +37,7 @@ __all__ = [
     "rolled_state",
     "roll_up",
     "RollUp",
+    "iter_roll_up",
     "dense_sweep",
     "first_self_contact",
 ]
@@ -333,9 +335,20 @@ class RollUp:
             return tuple(_not_solved(s) for s in given)
         if self.dense is None:
             self.dense = dense_sweep([s.pressure for s in given])
+        found = self._search(given)
+        count = len(given)
+        out: list[PressureState | None] = [None] * count
+        for k in sorted(range(count), key=lambda i: given[i].pressure):
+            out[k] = self._one(given[k], found.pop(k, None))
+        return tuple(s for s in out if s is not None)
+
+    def _search(self, given: Iterable[PressureState]) -> dict[int, tuple]:
+        """While searching: the first state that touches, in the given order, and the
+        bisection below it; the states tested, by their place: (touches, sheets, radii)."""
+        design = self.design
         profiles = self._profiles if self.dense else None
-        found: dict[int, tuple] = {}  # the states tested before the loop: (touches, sheets, radii)
-        if self.searching:  # the first state that touches, in the given order, and the bisection
+        found: dict[int, tuple] = {}
+        if self.searching:
             for k, state in enumerate(given):
                 # with the bound: the states that pass it are profiled in the loop below, in
                 # the order of their pressures (warm solves continue from the one below)
@@ -348,30 +361,63 @@ class RollUp:
                     self.searching = False
                     break
                 self.below = state.pressure
-        count = len(given)
-        out: list[PressureState | None] = [None] * count
-        for k in sorted(range(count), key=lambda i: given[i].pressure):
-            state = given[k]
-            if k in found:
-                touches, sheets, radii = found.pop(k)
-            else:  # each state's sheets drawn where they are used: nothing kept per state
-                touches, sheets, radii = _touching(design, state, bound=False, profiles=profiles)
-            if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
-                radii = state_radii(design, state, profiles)
-            if not touches:  # no capsules overlap: nothing to roll
-                out[k], self.previous = _unrolled(state, radii), None
-                self.seen.clear()
-                continue
-            near = _extrapolated(self.seen)
-            rolled, self.previous = _rolled(
-                design, state, self.start, self.previous, sheets, near, radii, profiles, self.held
-            )
-            out[k], sc = rolled, rolled.self_contact
-            if sc is not None and sc.closing_limits:  # guesses for the next: a parabola
-                self.seen[:] = [*self.seen[-2:], np.asarray(sc.closing_limits)]
-            else:
-                self.seen.clear()
-        return tuple(s for s in out if s is not None)
+        return found
+
+    def _one(self, state: PressureState, tested: tuple | None) -> PressureState:
+        """``state`` with self-contact, the next pressure of the loop (``tested``: what the
+        search found of it, if it tested it)."""
+        design = self.design
+        profiles = self._profiles if self.dense else None
+        if tested is not None:
+            touches, sheets, radii = tested
+        else:  # each state's sheets drawn where they are used: nothing kept per state
+            touches, sheets, radii = _touching(design, state, bound=False, profiles=profiles)
+        if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
+            radii = state_radii(design, state, profiles)
+        if not touches:  # no capsules overlap: nothing to roll
+            self.previous = None
+            self.seen.clear()
+            return _unrolled(state, radii)
+        near = _extrapolated(self.seen)
+        rolled, self.previous = _rolled(
+            design, state, self.start, self.previous, sheets, near, radii, profiles, self.held
+        )
+        sc = rolled.self_contact
+        if sc is not None and sc.closing_limits:  # guesses for the next: a parabola
+            self.seen[:] = [*self.seen[-2:], np.asarray(sc.closing_limits)]
+        else:
+            self.seen.clear()
+        return rolled
+
+
+def iter_roll_up(
+    passes: Callable[[], Iterable[PressureState]],
+    design: Design,
+    contact_model: str = "rod",
+    first: bool = True,
+    dense: bool = False,
+) -> Iterator[PressureState]:
+    """:func:`roll_up`'s states one at a time, for states ascending in pressure (a sweep
+    streamed: ``predict --json``).
+
+    ``passes()`` gives the states afresh at each call, the same each time: once for the
+    search for the first touching state (with ``first``; it stops there), once for the
+    loop, so that the solves run in the order of one :meth:`RollUp.states` on them all.
+    Nothing is kept per state but the capsule radii of the states the search tested.
+    ``dense``: :func:`dense_sweep` of all the pressures.
+    """
+    if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
+        yield from map(_not_solved, passes())
+        return
+    roll = RollUp(design, contact_model, first, dense)
+    # fewer than 3 tubes never touch: no search, no pass
+    found = roll._search(passes()) if first and len(design.network.tubes) >= 3 else {}
+    last = -math.inf
+    for k, state in enumerate(passes()):
+        if state.pressure < last:
+            raise ValueError("iter_roll_up: the states must be ascending in pressure")
+        last = state.pressure
+        yield roll._one(state, found.pop(k, None))
 
 
 def roll_up(

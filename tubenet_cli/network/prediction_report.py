@@ -17,12 +17,18 @@ towards the recto (top) sheet (``tubes[].curvature_per_m`` as
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
+from typing import Any
 
+import numpy as np
+
+from tubenet_cli.design.layout import Design
+from tubenet_cli.json_text import scalar_text, value_text
 from tubenet_cli.network.predict import NetworkPrediction, PressureState
 from tubenet_cli.network.warning_report import run_warnings
 from tubenet_cli.notices import as_dict
@@ -38,8 +44,14 @@ __all__ = [
     "iter_csv",
     "pressure_row",
     "json_document",
+    "streamed_document",
+    "iter_rows",
+    "row_text",
     "tables",
     "cell",
+    "measured_marker",
+    "spool_text",
+    "spooled_chunks",
 ]
 
 SIGNIFICANT = 4
@@ -197,8 +209,271 @@ def pressure_row(state: PressureState) -> dict:
     }
 
 
-def _head(prediction: NetworkPrediction) -> dict:
-    """Every entry of :func:`to_dict` but ``pressures``, in its order."""
+_NL = tuple("\n" + "  " * k for k in range(16))  # a new line at nesting k
+
+
+def _template(keys: tuple[str, ...], level: int) -> str:
+    """The text of a dict of these keys at nesting ``level``, a ``%s`` for each value."""
+    inner = _NL[level + 1]
+    items = (f"{'{' if i == 0 else ','}{inner}{json.dumps(k)}: %s" for i, k in enumerate(keys))
+    return "".join(items) + _NL[level] + "}"
+
+
+def _list(texts: list[str], level: int) -> str:
+    """The text of a list at nesting ``level`` of items already written (at ``level + 1``)."""
+    if not texts:
+        return "[]"
+    inner = _NL[level + 1]
+    return "[" + inner + ("," + inner).join(texts) + _NL[level] + "]"
+
+
+_repr = float.__repr__
+
+
+def _num(value: float | None) -> str:
+    """The text of ``_r(value)`` (a finite float, the common case, quickly: x - x is 0
+    for finite x only)."""
+    if type(value) is float and value - value == 0.0:
+        return _repr(value)
+    return scalar_text(_r(value))
+
+
+def _mm(value: float | None) -> str:
+    """The text of ``_r(value, 1e3)``."""
+    if type(value) is float:
+        scaled = value * 1e3
+        if scaled - scaled == 0.0:
+            return _repr(scaled)
+    return scalar_text(_r(value, 1e3))
+
+
+def _kpa(value: float | None) -> str:
+    """The text of ``_r(value, 1e-3)`` (``units.scaled``: divided by 1000)."""
+    if type(value) is float:
+        scaled = value / 1000
+        if scaled - scaled == 0.0:
+            return _repr(scaled)
+    return scalar_text(_r(value, 1e-3))
+
+
+def _floats(values: list[float]) -> list[str]:
+    """The texts of floats as they are (``json``'s: NaN and infinities by name)."""
+    return [_repr(x) if type(x) is float and x - x == 0.0 else scalar_text(x) for x in values]
+
+
+def _points(vertices: Any, level: int) -> str:
+    """The text of ``[[float(u) * 1e3, float(z) * 1e3] for u, z in vertices]`` at ``level``
+    (the products those of numpy's float64: the same doubles)."""
+    inner, close = _NL[level + 2], _NL[level + 1] + "]"
+    points = np.asarray(vertices, dtype=float)
+    if points.ndim != 2 or points.shape[1] != 2:  # not a centre line: as the row has it
+        return value_text([[float(u) * 1e3, float(z) * 1e3] for u, z in vertices], level)
+    flat = _floats((points * 1e3).ravel().tolist())
+    texts = [
+        "[" + inner + flat[i] + "," + inner + flat[i + 1] + close for i in range(0, len(flat), 2)
+    ]
+    return _list(texts, level)
+
+
+_ROW = _template(
+    ("pressure_kpa", "network", "tubes", "seams", "helices", "warnings", "self_contact"), 2
+)
+_NETWORK = _template(
+    (
+        "curvature_per_m",
+        "radius_mm",
+        "max_curvature_per_m",
+        "shrink_ratio",
+        "end_to_end_mm",
+        "wrap_deg",
+        "closes_on_itself",
+        "seams_in_contact",
+        "seams",
+        "k_seam_min_n_m_per_rad_m",
+        "k_seam_min_nm_per_rad_m",
+        "centre_line_mm",
+    ),
+    3,
+)
+_TUBE = _template(
+    (
+        "tube",
+        "zone",
+        "p_star",
+        "phi_deg",
+        "phi_used_deg",
+        "curls_to",
+        "w_eff_mm",
+        "h_eff_mm",
+        "w_eff_used_mm",
+        "h_eff_used_mm",
+        "curvature_per_m",
+        "k_junction_n_m_per_rad_m",
+        "regime",
+        "kappa0_per_m",
+        "k_junction_nm_per_rad_m",
+    ),
+    4,
+)
+_SEAM = _template(
+    (
+        "seam",
+        "turn_deg",
+        "curvature_per_m",
+        "in_contact",
+        "k_seam_n_m_per_rad_m",
+        "k_seam_free_n_m_per_rad_m",
+        "opening_turn_deg",
+        "k_seam_nm_per_rad_m",
+        "k_seam_free_nm_per_rad_m",
+    ),
+    4,
+)
+_HELIX = _template(("zone", "alpha_deg", "radius_mm", "pitch_mm", "contraction"), 4)
+_CONTACT = _template(
+    ("tube_a", "tube_b", "seam", "force_n_per_m", "gap_mm", "point_a_mm", "point_b_mm"), 5
+)
+_SELF_CONTACT = _template(
+    (
+        "rolled",
+        "first_self_contact_kpa",
+        "contacts",
+        "capsule_radius_mm",
+        "balance_residual_n_m_per_m",
+        "neighbour_moment_n_m_per_m",
+        "unrolled_centre_line_mm",
+    ),
+    3,
+)
+_NOTICES: dict[Any, str] = {}  # a notice's text in a row (a sweep repeats them)
+
+
+def row_text(state: PressureState) -> str:
+    """The text of :func:`pressure_row` as an item of the document's ``pressures`` (nesting
+    2): what ``json_text`` writes for it, made from the state without the row's dicts
+    (``tests/network/test_row_text.py`` compares the two)."""
+    tubes, seams = state.tubes, state.seams
+    chain = state.chain
+    n = len(tubes)
+    network = _NETWORK % (
+        _num(chain.mean_curvature),
+        _mm(chain.radius),
+        _num(max((abs(s.curvature) for s in seams), default=None)),
+        _num(chain.shrink_ratio),
+        _mm(chain.end_to_end),
+        _num(math.degrees(chain.wrap)),
+        scalar_text(chain.closed),
+        scalar_text(sum(s.in_contact for s in seams)),
+        scalar_text(len(seams)),
+        _num(min((s.stiffness for s in seams), default=None)),
+        _num(min((s.stiffness for s in seams), default=None)),
+        _points(chain.vertices, 4),
+    )
+    tube_texts = []
+    for i, t in enumerate(tubes):
+        used = [t.phi_bottom] if i > 0 else []
+        used += [t.phi_top] if i < n - 1 else []
+        stiffness = _num(t.stiffness)
+        tube_texts.append(
+            _TUBE
+            % (
+                scalar_text(t.index),
+                scalar_text(t.zone),
+                _num(t.p_star),
+                _num(math.degrees(t.phi)),
+                _num(math.degrees(min(used) if used else t.phi)),
+                scalar_text(_side(t.curl)),
+                _mm(t.w_eff),
+                _mm(t.h_eff),
+                _mm(t.w_eff_used),
+                _mm(t.h_eff_used),
+                _num(t.curl * abs(t.kappa0)),
+                stiffness,
+                scalar_text(t.regime),
+                _num(t.kappa0),
+                stiffness,
+            )
+        )
+    seam_texts = []
+    for sm in seams:
+        k, k_free = _num(sm.stiffness), _num(sm.stiffness_free)
+        seam_texts.append(
+            _SEAM
+            % (
+                scalar_text(sm.seam),
+                _num(math.degrees(sm.turn)),
+                _num(sm.curvature),
+                scalar_text(sm.in_contact),
+                k,
+                k_free,
+                "null" if sm.opening_turn is None else _num(math.degrees(sm.opening_turn)),
+                k,
+                k_free,
+            )
+        )
+    helix_texts = [
+        _HELIX
+        % (
+            scalar_text(name),
+            _num(math.degrees(h.alpha)),
+            _mm(h.radius),
+            _mm(h.pitch),
+            _num(h.contraction),
+        )
+        for name, h in state.helices
+    ]
+    notices = []
+    for notice in state.warnings:  # equal notices, the same text (their numbers' types too)
+        key = (notice, type(notice.threshold), type(notice.value), type(notice.angle))
+        text = _NOTICES.get(key)
+        if text is None:
+            if len(_NOTICES) >= 4096:
+                _NOTICES.clear()
+            text = _NOTICES[key] = value_text(as_dict(notice), 4)
+        notices.append(text)
+    return _ROW % (
+        _kpa(state.pressure),
+        network,
+        _list(tube_texts, 3),
+        _list(seam_texts, 3),
+        _list(helix_texts, 3),
+        _list(notices, 3),
+        _self_contact_text(state),
+    )
+
+
+def _self_contact_text(state: PressureState) -> str:
+    """The text of :func:`_self_contact_row` at nesting 3."""
+    sc = state.self_contact
+    if sc is None:
+        return "null"
+    contacts = [
+        _CONTACT
+        % (
+            scalar_text(c.tube_a),
+            scalar_text(c.tube_b),
+            scalar_text(c.seam),
+            _num(c.force),
+            _mm(c.gap),
+            _list(_floats((np.asarray(c.point_a, dtype=float) * 1e3).tolist()), 6),
+            _list(_floats((np.asarray(c.point_b, dtype=float) * 1e3).tolist()), 6),
+        )
+        for c in sc.contacts
+    ]
+    return _SELF_CONTACT % (
+        scalar_text(sc.rolled),
+        _kpa(sc.first_pressure),
+        _list(contacts, 4),
+        _list(_floats([r * 1e3 for r in sc.radii]), 4),
+        _num(sc.balance_residual),
+        _list([_num(m) for m in sc.seam_reactions], 4),
+        _points(sc.unrolled.vertices, 4),
+    )
+
+
+def _head(prediction: NetworkPrediction, warnings: list[dict] | None = None) -> dict:
+    """Every entry of :func:`to_dict` but ``pressures``, in its order (``warnings``: the
+    run's, if gathered elsewhere: ``warning_report.WarningTally``)."""
     contacts = [
         {
             "seam": c.seam,
@@ -217,7 +492,7 @@ def _head(prediction: NetworkPrediction) -> dict:
         "slender_pressure_kpa": _r(prediction.slender_pressure, 1e-3),
         "first_contact_kpa": _r(prediction.first_contact, 1e-3),
         "contacts": contacts,
-        "warnings": run_warnings(prediction),
+        "warnings": run_warnings(prediction) if warnings is None else warnings,
     }
 
 
@@ -246,6 +521,31 @@ def json_document(prediction: NetworkPrediction, **more: object) -> dict:
     head["pressures"] = Rows(pressure_row(state) for state in prediction.states)
     head.update(more)
     return head
+
+
+def streamed_document(
+    head: NetworkPrediction, warnings: list[dict], rows: Iterable[str], **more: object
+) -> dict:
+    """:func:`json_document` of a prediction streamed past: ``head`` (its fields but
+    ``states``), its run's ``warnings`` (``WarningTally.entries``) and the text of its
+    ``pressures`` (:func:`iter_rows` of its states, spooled). The same text."""
+    from tubenet_cli.json_text import Text
+
+    document = _head(head, warnings)
+    document["pressures"] = Text(rows)
+    document.update(more)
+    return document
+
+
+def iter_rows(states: Iterable[PressureState]) -> Iterator[str]:
+    """The text of the document's ``pressures`` (``json_text.iter_rows`` of their
+    :func:`pressure_row`), a row a chunk (:func:`row_text`)."""
+    inner = _NL[2]
+    first = True
+    for state in states:
+        yield ("[" if first else ",") + inner + row_text(state)
+        first = False
+    yield "[]" if first else _NL[1] + "]"
 
 
 def to_json(prediction: NetworkPrediction) -> str:
@@ -392,11 +692,13 @@ def to_csv(prediction: NetworkPrediction) -> str:
     return "".join(iter_csv(prediction))
 
 
-def iter_csv(prediction: NetworkPrediction) -> Iterator[str]:
-    """:func:`to_csv` in chunks, one pressure's rows each (made as they are written)."""
+def iter_csv(prediction: NetworkPrediction | Iterable[PressureState]) -> Iterator[str]:
+    """:func:`to_csv` in chunks, one pressure's rows each (made as they are written); of a
+    prediction or of its states."""
+    states = prediction.states if isinstance(prediction, NetworkPrediction) else prediction
     out = io.StringIO()
     writer = None
-    for state in prediction.states:
+    for state in states:
         entry = pressure_row(state)
         net = {k: v for k, v in entry["network"].items() if k != "centre_line_mm"}
         line = entry["network"]["centre_line_mm"]
@@ -416,3 +718,61 @@ def iter_csv(prediction: NetworkPrediction) -> Iterator[str]:
         yield out.getvalue()
         out.seek(0)
         out.truncate()
+
+
+def measured_marker(design: Design) -> Callable[[Any], Any]:
+    """``validity.with_measured_sheets`` for one state at a time (or for a prediction's own
+    ``warnings``): each slender-sheet warning told whether its sheet was measured."""
+    from tubenet_cli.network.validity import measured_faces
+    from tubenet_cli.notices import SLENDER
+
+    faces = measured_faces(design)
+
+    def mark(item: Any) -> Any:
+        notices = item.warnings
+        marked = tuple(
+            dataclasses.replace(n, measured=n.sheet in faces)
+            if n.code == SLENDER and n.measured != (n.sheet in faces)
+            else n
+            for n in notices
+        )  # unchanged notices kept: the same values as with_measured_sheets's copies
+        if all(a is b for a, b in zip(marked, notices, strict=True)):
+            return item
+        return dataclasses.replace(item, warnings=marked)
+
+    return mark
+
+
+def spool_text(chunks: Iterable[str]) -> Any:
+    """The chunks written to a rewound spool (memory up to ``io.SPOOL``, then a temporary
+    file, gone once closed); nothing is left if making them fails."""
+    import tempfile
+
+    from tubenet_cli.io import SPOOL
+
+    spool = tempfile.SpooledTemporaryFile(max_size=SPOOL, mode="w+", encoding="utf-8", newline="")
+    try:
+        pending: list[str] = []  # joined into 64 kB writes
+        size = 0
+        for chunk in chunks:
+            pending.append(chunk)
+            size += len(chunk)
+            if size >= 1 << 16:
+                spool.write("".join(pending))
+                pending.clear()
+                size = 0
+        spool.write("".join(pending))
+        spool.seek(0)
+    except BaseException:
+        spool.close()
+        raise
+    return spool
+
+
+def spooled_chunks(spool: Any) -> Iterator[str]:
+    """The text of a :func:`spool_text` spool in 1 MB chunks; closes it once read."""
+    try:
+        while block := spool.read(1 << 20):
+            yield block
+    finally:
+        spool.close()
