@@ -18,6 +18,7 @@ __all__ = [
     "save_figure",
     "write_all",
     "write_atomic",
+    "write_chunks",
     "write_stdout",
 ]
 
@@ -31,7 +32,8 @@ to stdout only once complete. Either way a stream that fails half-way (an error 
 row is made) leaves no output at all, and the error is reported as any other."""
 
 
-def _write(handle: Any, data: Data) -> None:
+def write_chunks(handle: Any, data: Data) -> None:
+    """``data`` (text, bytes or text chunks) written to ``handle``, chunks joined into 64 kB writes."""
     if isinstance(data, (str, bytes)):
         handle.write(data)
         return
@@ -126,7 +128,7 @@ def _spooled(text: Data) -> Any:
 
     spool = tempfile.SpooledTemporaryFile(max_size=SPOOL, mode="w+", encoding="utf-8", newline="")
     try:
-        _write(spool, text)
+        write_chunks(spool, text)
         spool.seek(0)
     except BaseException:
         spool.close()
@@ -139,7 +141,7 @@ def _to_stdout(text: Any) -> None:
     import sys
 
     if isinstance(text, (str, bytes)):
-        _write(sys.stdout.buffer if isinstance(text, bytes) else sys.stdout, text)
+        write_chunks(sys.stdout.buffer if isinstance(text, bytes) else sys.stdout, text)
     else:
         import shutil
 
@@ -205,7 +207,7 @@ def write_all(files: Sequence[tuple[str | os.PathLike[str], Data]]) -> None:
                 fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
                 staged.append((tmp, target))
                 with os.fdopen(fd, _mode(data)) as handle:
-                    _write(handle, data)
+                    write_chunks(handle, data)
             except OSError as error:  # named by its target, not by the temporary file
                 raise OSError(error.errno, error.strerror, str(target)) from None
         umask = os.umask(0)
@@ -220,7 +222,7 @@ def write_all(files: Sequence[tuple[str | os.PathLike[str], Data]]) -> None:
         raise
     for target, data in devices:
         with open(target, _mode(data)) as handle:
-            _write(handle, data)
+            write_chunks(handle, data)
 
 
 def figure_bytes(figure: Any, file_type: str, **options: Any) -> bytes:

@@ -748,20 +748,11 @@ def spool_text(chunks: Iterable[str]) -> Any:
     file, gone once closed); nothing is left if making them fails."""
     import tempfile
 
-    from tubenet_cli.io import SPOOL
+    from tubenet_cli.io import SPOOL, write_chunks
 
     spool = tempfile.SpooledTemporaryFile(max_size=SPOOL, mode="w+", encoding="utf-8", newline="")
     try:
-        pending: list[str] = []  # joined into 64 kB writes
-        size = 0
-        for chunk in chunks:
-            pending.append(chunk)
-            size += len(chunk)
-            if size >= 1 << 16:
-                spool.write("".join(pending))
-                pending.clear()
-                size = 0
-        spool.write("".join(pending))
+        write_chunks(spool, chunks)
         spool.seek(0)
     except BaseException:
         spool.close()

@@ -218,16 +218,25 @@ class SweepProfiles:
         self.stepped += 1
         return Solution(key, self.ratio, s, res, b.steps + 1, b.refine)
 
-    def profile(self, p_star: float) -> SectionProfile:
-        """The profile at P*: interpolated between its knots, or direct (class docstring)."""
-        key = p_star_key(p_star)
+    def _knots_around(self, key: float) -> tuple[Solution, Solution, np.ndarray] | None:
+        """(the knots either side of P* = ``key``, its mesh), or None: solve it directly
+        (the knots are on another mesh, or ``key`` is not between them)."""
         m = math.floor(math.log(key) / self.spacing)
         a, b = self._knot(m), self._knot(m + 1)
         s = make_mesh(key, self.ratio).s
         if a.s is not s or b.s is not s or not a.p_star <= key <= b.p_star:
             self.direct += 1
-            return self.solver.profile(key)
+            return None
         self.interpolated += 1
+        return a, b, s
+
+    def profile(self, p_star: float) -> SectionProfile:
+        """The profile at P*: interpolated between its knots, or direct (class docstring)."""
+        key = p_star_key(p_star)
+        around = self._knots_around(key)
+        if around is None:
+            return self.solver.profile(key)
+        a, b, s = around
         phys = eq.to_physical(s, _hermite(a, b, key))
         return SectionProfile(
             s,
@@ -240,13 +249,10 @@ class SweepProfiles:
         :meth:`profile`, the same bits, without interpolating the other eight states
         (the direct profile itself where :meth:`profile` would solve)."""
         key = p_star_key(p_star)
-        m = math.floor(math.log(key) / self.spacing)
-        a, b = self._knot(m), self._knot(m + 1)
-        s = make_mesh(key, self.ratio).s
-        if a.s is not s or b.s is not s or not a.p_star <= key <= b.p_star:
-            self.direct += 1
+        around = self._knots_around(key)
+        if around is None:
             return self.solver.profile(key)
-        self.interpolated += 1
+        a, b, s = around
         xp, yp, xm, ym = _hermite(a, b, key, _OUTLINE)
         return Outline(xp + s, yp, xm + s, ym)  # x = u + s* (equations.to_physical)
 
