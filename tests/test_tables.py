@@ -9,7 +9,7 @@ from click.testing import CliRunner
 
 from tubenet_cli.cli import main
 from tubenet_cli.cli.tables import render
-from tubenet_cli.network.prediction_report import TableSpec
+from tubenet_cli.table_spec import TableSpec
 
 WIDTHS = ["80", "120", "200"]
 

@@ -213,7 +213,7 @@ def _material_rows(entries) -> list[dict[str, Any]]:
 def _materials_text(rows: list[dict[str, Any]], output: str | None, wide: bool) -> str:
     """The numbers in a table; descriptions and sources below it (or in it, with --wide)."""
     from tubenet_cli.cli.tables import destination, render
-    from tubenet_cli.network.prediction_report import TableSpec
+    from tubenet_cli.table_spec import TableSpec
 
     headers: tuple[str, ...] = ("name", "weldable", "B\n(mN·m)", "±1σ\n(%)", "t\n(µm)")
     cells: list[tuple[str, ...]] = [

@@ -60,7 +60,7 @@ def _parse_pressures(values: tuple[str, ...]) -> list[float] | None:
 def _targets_table(results):
     """The targets block (wanted, achieved, margin, ok) as a table of its own."""
     from tubenet_cli.intent.target_report import TARGET_HEADERS, target_rows
-    from tubenet_cli.network.prediction_report import TableSpec
+    from tubenet_cli.table_spec import TableSpec
 
     return TableSpec("targets", TARGET_HEADERS, target_rows(results), keys=1, left=(0, 2, 3, 4))
 

@@ -117,7 +117,7 @@ def radial_predict(
         raise click.ClickException(f"the cross-section solver failed: {error}") from None
     from tubenet_cli.intent.radial_targets import cone_targets
     from tubenet_cli.intent.target_report import TARGET_HEADERS, target_rows, targets_to_dicts
-    from tubenet_cli.network.prediction_report import TableSpec
+    from tubenet_cli.table_spec import TableSpec
 
     results = cone_targets(design, contact_model=options.get("contact_model", "rod"))
     _write_figures(prediction, design, options.get("plot_file"), export_file, plot3d)

@@ -212,7 +212,7 @@ def _contact_keys(c, stiffness: bool) -> dict:
 def _table_text(rows, ratio, contact, onset, seam_ratio, stiffness, output, wide) -> str:
     """The table (split to fit the destination's width) and the contact-onset line."""
     from tubenet_cli.cli.tables import destination, render
-    from tubenet_cli.network.prediction_report import TableSpec
+    from tubenet_cli.table_spec import TableSpec
 
     headers = ["P*", "φ\n(deg)", "W_eff/W", "H_eff/W", "κ0·W", "regime"]
     if stiffness:

@@ -24,7 +24,7 @@ from rich.measure import Measurement
 from rich.table import Table
 from rich.text import Text
 
-from tubenet_cli.network.prediction_report import TableSpec
+from tubenet_cli.table_spec import TableSpec
 
 __all__ = ["FILE_WIDTH", "Destination", "destination", "render", "split_to_fit"]
 

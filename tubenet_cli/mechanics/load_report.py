@@ -15,8 +15,8 @@ import json
 import math
 
 from tubenet_cli.mechanics.network_load import LoadResult, LoadRow
-from tubenet_cli.network.prediction_report import TableSpec
 from tubenet_cli.notices import describe
+from tubenet_cli.table_spec import TableSpec
 from tubenet_cli.units import display
 
 __all__ = [

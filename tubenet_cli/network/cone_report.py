@@ -12,7 +12,7 @@ import math
 
 from tubenet_cli.design.radial import RadialDesign
 from tubenet_cli.network.cone import ConePrediction, ConeState
-from tubenet_cli.network.prediction_report import TableSpec
+from tubenet_cli.table_spec import TableSpec
 from tubenet_cli.units import scaled
 
 __all__ = ["cone_dict", "cone_tables", "cone_csv"]

@@ -22,7 +22,6 @@ import io
 import json
 import math
 from collections.abc import Callable, Iterable, Iterator
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -32,6 +31,7 @@ from tubenet_cli.json_text import scalar_text, value_text
 from tubenet_cli.network.predict import NetworkPrediction, PressureState
 from tubenet_cli.network.warning_report import run_warnings
 from tubenet_cli.notices import as_dict
+from tubenet_cli.table_spec import TableSpec
 from tubenet_cli.units import display
 
 __all__ = [
@@ -63,26 +63,6 @@ RENAMED = {
     "k_seam_nm_per_rad_m": "k_seam_n_m_per_rad_m",
     "k_seam_free_nm_per_rad_m": "k_seam_free_n_m_per_rad_m",
 }
-
-
-@dataclass(frozen=True)
-class TableSpec:
-    """A table to render: title, column headers (with units) and rows of cell text.
-
-    Attributes:
-        title: shown above the table.
-        headers: one per column; a newline splits a header over lines (name, then unit).
-        rows: cell texts.
-        keys: the leading columns that identify a row; a renderer that splits the
-            table to fit a width repeats them in every part.
-        left: indices of the left-aligned (text) columns; the others are numbers.
-    """
-
-    title: str
-    headers: tuple[str, ...]
-    rows: tuple[tuple[str, ...], ...]
-    keys: int = 1
-    left: tuple[int, ...] = ()
 
 
 _r = display  # SI -> the output unit at full precision; None for missing or infinite values
