@@ -15,20 +15,9 @@ import numpy as np
 import pytest
 from matplotlib.image import imread
 
-from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.network import view3d
-from tubenet_cli.network.predict import predict_network
-from tubenet_cli.network.surface import tube_meshes
 
 IMAGE = re.compile(r'<image xlink:href="data:image/png;base64,([^"]+)"[^>]*width="([\d.]+)"')
-
-
-@pytest.fixture(scope="module")
-def meshes():
-    tubes = make_tubes([15 * MM, 12 * MM, 15 * MM], patch_faces=["verso"], patch_b=10e-3)
-    design = make_design(tubes=tubes, pressures=(30e3,))
-    state = predict_network(design, contact=False).states[0]
-    return tube_meshes(design, state, points=24)
 
 
 def _faces(meshes):

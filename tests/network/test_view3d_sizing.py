@@ -11,18 +11,7 @@ import io
 import pytest
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from tests.factories import MM, make_design, make_tubes
 from tubenet_cli.network import view3d
-from tubenet_cli.network.predict import predict_network
-from tubenet_cli.network.surface import tube_meshes
-
-
-@pytest.fixture(scope="module")
-def meshes():
-    tubes = make_tubes([15 * MM, 12 * MM, 15 * MM], patch_faces=["verso"], patch_b=10e-3)
-    design = make_design(tubes=tubes, pressures=(30e3,))
-    state = predict_network(design, contact=False).states[0]
-    return tube_meshes(design, state, points=24)
 
 
 def _render(meshes, monkeypatch, file_type, skip, unreachable=None):
