@@ -191,11 +191,11 @@ oldest half of them is forgotten between chunks of a sweep (:data:`CHUNK`). A fo
 one is read again to the bit (the vectorised query answers a point the same in any
 batch); sections solved directly (outside the table) are always kept."""
 CHUNK = 1000
+"""Pressures whose sections are read from the table in one query (:meth:`PredictionStream.states`)."""
 KEEP = 80_000
 """Tube states the first of several passes keeps for the next, in the states of whole
 pressures (:meth:`PredictionStream.passes`): 20 000 pressures of 4 tubes, about 3 kB
 each (60 MB); fewer of more tubes."""
-"""Pressures whose sections are read from the table in one query (:meth:`PredictionStream.states`)."""
 
 
 def _section(p_star: float, ratio: float, one: bool = False):
