@@ -127,36 +127,70 @@ def test_held_seams_decided_by_the_bound_are_the_same_limits(monkeypatch):
 
 
 def test_the_bound_of_a_held_seam_never_claims_an_overlap_that_shapely_denies():
-    """Rings moved by up to delta (the upper one pulled away, both jittered): where
-    ``_still_held`` says they still overlap by more than the allowed area, shapely's
-    intersection says so too; small moves are decided (not a bound that never decides),
-    and among the moves some do fall below (a bound without its loss term would fail)."""
+    """Outlines changed in their own frames by up to delta, their placement changed (the
+    upper one turned away and both shifted): where ``_still_held`` says they still overlap
+    by more than the allowed area, shapely's intersection of the placed outlines says so
+    too; small changes are decided (not a bound that never decides), and the bound's
+    terms are needed: among the changes denied by shapely are some that the bound without
+    its loss term, or without its turn term, would have claimed held."""
     from shapely import polygons
 
-    from tubenet_cli.mechanics.neighbour_limits import Held, _still_held
+    from tubenet_cli.mechanics.neighbour_limits import (
+        Held,
+        _placed,
+        _ring_reach,
+        _still_held,
+    )
 
     rng = np.random.default_rng(7)
     t = np.linspace(0.0, math.pi, 120)
-    stiff = np.column_stack([np.cos(t), -0.3 * np.sin(t)])
-    soft = np.column_stack([-np.cos(t), np.sin(t)])
-    lens = np.concatenate([stiff, soft[1:-1]]) * 0.01  # a tube's outline, m
-    below, above = lens - [0.01, 0.0], lens + [0.0085, 0.0]  # overlapping by a sliver
-    common = polygons(below).intersection(polygons(above))
-    held = Held(below, above, common.area, common.length, 400)
+    stiff = np.column_stack([-np.cos(t), -0.3 * np.sin(t)]) * 0.005  # a tube's sheets, m
+    soft = np.column_stack([np.cos(t), np.sin(t)])[::-1] * 0.005
+
+    def placed(sheets, placement):
+        low_mirror, shift, mirror, turn, half = placement
+        d = np.array([math.cos(turn), math.sin(turn)])
+        below = _placed(sheets, low_mirror, np.array([1.0, 0.0]), np.array([shift, 0.0]))
+        return below, _placed(sheets, mirror, d, half * d)
+
+    def ring(sheets):
+        return np.concatenate([sheets[0], sheets[1][::-1]])
+
+    sheets = (stiff, soft)
+    then = (1.0, -0.0048, 1.0, 0.2, 0.0048)  # the outlines overlap by a sliver at the hinge
+    common = placed(sheets, then)
+    common = common[0].intersection(common[1])
+    assert common.area > 0
+    own = ring(sheets)
+    held = Held(own, own, then, _ring_reach(own), common.area, common.length, 400)
     decided = denied = 0
+    needed = {"loss": 0, "turn": 0}
     for fraction in (0.5, 0.9, 0.99, 0.999):
         allowed = fraction * common.area
         for scale in (1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4):
-            for _ in range(10):
-                pull = [rng.uniform(0.0, 0.5 * scale), 0.0]
-                moved_b = below + rng.uniform(-0.5 * scale, 0.5 * scale, below.shape)
-                moved_a = above + pull + rng.uniform(-0.5 * scale, 0.5 * scale, above.shape)
-                if not (polygons(moved_b).is_valid and polygons(moved_a).is_valid):
+            for i in range(20):
+                jitter = 0.0 if i % 2 else 0.5 * scale  # every other move: a turn alone
+                moved = tuple(s + rng.uniform(-jitter, jitter, s.shape) for s in sheets)
+                turn = then[3] - rng.uniform(0.0, 0.5 * scale / 0.005)  # opened: less overlap
+                shift = then[1] - rng.uniform(0.0, jitter)
+                now = (1.0, shift, 1.0, turn, then[4] + rng.uniform(0.0, jitter))
+                below, above = placed(moved, now)
+                if not (below.is_valid and above.is_valid and polygons(ring(moved)).is_valid):
                     continue  # the bound is for valid outlines (closing_limits checks)
-                area = polygons(moved_b).intersection(polygons(moved_a)).area
-                denied += area <= allowed
-                if _still_held(held, moved_b, moved_a, allowed):
+                area = below.intersection(above).area
+                says = _still_held(held, ring(moved), ring(moved), now, allowed)
+                if says:
                     decided += 1
                     assert area > allowed
-    assert decided >= 120 and denied >= 10
-    assert not _still_held(held, below + 1e-3, above, 0.5 * common.area)  # a big move
+                if area <= allowed:
+                    denied += 1
+                    no_turn = (*now[:3], then[3], now[4])  # the turn's change left out
+                    needed["turn"] += _still_held(held, ring(moved), ring(moved), no_turn, allowed)
+                    lossless = Held(own, own, then, held.reach, common.area, 0.0, 0)
+                    needed["loss"] += _still_held(lossless, ring(moved), ring(moved), now, allowed)
+    assert decided >= 240 and denied >= 20
+    assert needed["loss"] >= 1 and needed["turn"] >= 1
+    far = (1.0, then[1] - 1e-3, 1.0, then[3], then[4])
+    assert not _still_held(held, own, own, far, 0.5 * common.area)  # a big move
+    flipped = (-1.0, *then[1:])
+    assert not _still_held(held, own, own, flipped, 0.0)  # another curl side: not known

@@ -21,7 +21,12 @@ a bound says the outlines still overlap by more than the tolerance (:func:`_stil
 every vertex of both outlines has moved by at most delta since, so the common area
 has lost at most delta x its perimeter + (pi/2) n delta^2 (n: its vertices), and the
 outlines' own areas are their shoelace sums. Where the bound cannot tell, shapely
-decides, as before: the same answer, to the bit.
+decides, as before: the same answer, to the bit. delta is bounded without placing
+the outlines: a placed vertex is M r + t (lower tube) or R(tau) M r + (W_eff/2) d(tau)
+(upper; M the curl side's mirror, r the vertex in the tube's frame), so it has moved by
+at most |r - r_then| + |tau - tau_then| (|r_then| + W_then/2) + |W/2 - W_then/2| (and
+the lower |r - r_then| + its shift's change): the rings' own change, once per pair of
+drawn sheets, and scalars per seam.
 """
 
 from __future__ import annotations
@@ -76,13 +81,19 @@ class Held:
     """The last overlap that shapely measured at one held seam (module docstring).
 
     Attributes:
-        below, above: the two outlines' rings as placed then (lower tube, upper tube), m.
+        below, above: the two outlines' rings then, each in its own tube's frame
+            (:class:`_Outline`'s ``ring``: not copied, never changed), m.
+        placement: how they were placed then (:func:`_placement`: the lower ring's mirror
+            and shift, the upper ring's mirror, turn and half chord).
+        reach: an upper bound of the upper ring's largest distance from its centre, m.
         common: the area of their intersection, m^2. perimeter: its perimeter, m.
         vertices: its vertex count.
     """
 
     below: np.ndarray
     above: np.ndarray
+    placement: tuple[float, float, float, float, float]
+    reach: float
     common: float
     perimeter: float
     vertices: int
@@ -103,23 +114,53 @@ class _Outline:
         self.valid = bool(shapely.polygons(self.ring).is_valid)
 
 
-def _ring(outline: _Outline, mirror: float, direction, middle) -> np.ndarray:
-    """The outline's ring placed as :func:`_placed` places its sheets, m."""
-    rot = np.array([[direction[0], -direction[1]], [direction[1], direction[0]]])
-    placed: np.ndarray = (outline.ring * [1.0, mirror]) @ rot.T + middle
-    return placed
+def _placement(lo_t, hi_t, rest: float) -> tuple[float, float, float, float, float]:
+    """(lower mirror, lower shift along x, upper mirror, upper turn, upper half chord): how
+    :func:`_limit` places the two outlines of a seam at the turn ``rest`` (m, rad)."""
+    low_mirror, mirror = (-1.0 if lo_t.curl < 0 else 1.0), (-1.0 if hi_t.curl < 0 else 1.0)
+    return low_mirror, -0.5 * lo_t.w_eff_used, mirror, rest, 0.5 * hi_t.w_eff_used
 
 
-def _still_held(held: Held, below: np.ndarray, above: np.ndarray, allowed: float) -> bool:
-    """The outlines ``below`` and ``above`` (valid rings, as ``held``'s were) overlap by more
-    than ``allowed`` (m^2): by the bound of the module docstring, else False (not known)."""
+def _change(ring: np.ndarray, then: np.ndarray, memo: dict | None = None) -> float:
+    """An upper bound of the largest distance between a ring's vertices and those of the
+    same ring then (|dx| + |dy| >= the distance), m; ``memo``: by the two arrays' ids."""
+    key = (id(ring), id(then))
+    if memo is not None and key in memo:
+        found: float = memo[key]
+        return found
+    change = float(np.max(np.abs(ring - then).sum(axis=1)))
+    if memo is not None:
+        memo[key] = change
+    return change
+
+
+def _ring_reach(ring: np.ndarray) -> float:
+    """An upper bound of the ring's largest distance from its frame's origin, m."""
+    return float(np.max(np.abs(ring).sum(axis=1)))
+
+
+def _still_held(
+    held: Held,
+    below: np.ndarray,
+    above: np.ndarray,
+    placement: tuple[float, float, float, float, float],
+    allowed: float,
+    memo: dict | None = None,
+) -> bool:
+    """The outlines ``below`` and ``above`` (valid rings in their own frames, as ``held``'s
+    were) placed by ``placement`` overlap by more than ``allowed`` (m^2): by the bound of
+    the module docstring, else False (not known). ``memo``: of :func:`_change`."""
+    low_mirror, shift, mirror, turn, half = placement
+    low_then, shift_then, mirror_then, turn_then, half_then = held.placement
+    if low_mirror != low_then or mirror != mirror_then:
+        return False
     if below.shape != held.below.shape or above.shape != held.above.shape:
         return False
-    moved = max(
-        float(np.max(np.abs(below - held.below).sum(axis=1))),  # |dx| + |dy| >= the distance
-        float(np.max(np.abs(above - held.above).sum(axis=1))),
-    )
-    moved += 1e-15  # the rings shapely was given were placed by other arithmetic
+    moved_below = _change(below, held.below, memo) + abs(shift - shift_then)
+    swing = abs(turn - turn_then) * (held.reach + half_then) + abs(half - half_then)
+    moved = max(moved_below, _change(above, held.above, memo) + swing)
+    # the rings shapely was given were placed by other arithmetic (round-off of ~1e-17 m)
+    moved = moved * (1.0 + 1e-12) + 1e-15
     lost = moved * held.perimeter + 0.5 * math.pi * held.vertices * moved * moved
     return held.common * (1.0 - 1e-12) - lost > allowed * (1.0 + 1e-9)
 
@@ -145,6 +186,7 @@ def closing_limits(
     out = np.full(len(tubes) - 1, np.nan)
     memo: dict[tuple[float, ...], float] = {}
     outlines: dict[int, _Outline] = {}  # per drawn sheets, when a held seam's bound is tried
+    changes: dict[tuple[int, int], float] = {}  # _change of a ring since a held overlap
     for k in range(1, len(tubes)):
         rest = float(state.chain.turns[k - 1])
         if rest == 0.0:
@@ -159,7 +201,7 @@ def closing_limits(
                 for i in (k - 1, k):
                     if id(sheets[i]) not in outlines:
                         outlines[id(sheets[i])] = _Outline(sheets[i])
-                pair = (outlines[id(sheets[k - 1])], outlines[id(sheets[k])], held, k)
+                pair = (outlines[id(sheets[k - 1])], outlines[id(sheets[k])], held, k, changes)
             memo[key] = _limit(sheets[k - 1], sheets[k], lo_t, hi_t, rest, guess, pair)
         out[k - 1] = memo[key]
     return out
@@ -178,18 +220,20 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
     when they bracket the limit, the 40 halvings find every point decided.
 
     ``pair``: (the two tubes' :class:`_Outline`, the seams' :class:`Held` by seam, this
-    seam), to decide a held seam by the bound (:func:`_still_held`) where it can.
+    seam, the memo of :func:`_change`), to decide a held seam by the bound
+    (:func:`_still_held`) where it can.
     """
     low_mirror, mirror = (-1.0 if lo_t.curl < 0 else 1.0), (-1.0 if hi_t.curl < 0 else 1.0)
     start, half = np.array([-0.5 * lo_t.w_eff_used, 0.0]), 0.5 * hi_t.w_eff_used
-    rings = None
+    placement = None
     if pair is not None and pair[0].valid and pair[1].valid:
-        low_o, up_o, held, seam = pair
-        d = np.array([math.cos(rest), math.sin(rest)])
-        rings = (_ring(low_o, low_mirror, (1.0, 0.0), start), _ring(up_o, mirror, d, half * d))
+        low_o, up_o, held, seam, changes = pair
+        placement = _placement(lo_t, hi_t, rest)
         last = held.get(seam)
         allowed = AREA_TOLERANCE * min(low_o.area, up_o.area)
-        if last is not None and _still_held(last, *rings, allowed):
+        if last is not None and _still_held(
+            last, low_o.ring, up_o.ring, placement, allowed, changes
+        ):
             return rest
     below = _placed(lower, low_mirror, np.array([1.0, 0.0]), start)
 
@@ -202,7 +246,7 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
         return bool(area > allowed), (area - allowed) if area > 0.0 else math.nan
 
     sense = math.copysign(1.0, rest)
-    if rings is None:
+    if placement is None:
         if margin(rest)[0]:
             return rest
     else:  # the overlap kept for the bound of the next pressure (pair: both outlines valid)
@@ -212,7 +256,10 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
         area = common.area
         if area > AREA_TOLERANCE * min(below.area, above.area):
             count = int(shapely.get_num_coordinates(common))
-            pair[2][pair[3]] = Held(rings[0], rings[1], area, common.length, count)
+            low_o, up_o = pair[0], pair[1]
+            reach = _ring_reach(up_o.ring)
+            held_now = Held(low_o.ring, up_o.ring, placement, reach, area, common.length, count)
+            pair[2][pair[3]] = held_now
             return rest
         pair[2].pop(pair[3], None)
     far = sense * min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3)
