@@ -84,16 +84,24 @@ def state_radii(design: Design, state: PressureState, profiles=None) -> np.ndarr
     from tubenet_cli.network.plot import _profile, _profile_arrays, tube_sheets
 
     source = _profile if profiles is None else profiles
+    shape_of = getattr(source, "shape", None)  # interpolated: both sheets' x, y as arrays
     out = []
     memo: dict[tuple[float, ...], float] = {}  # identical tubes at one pressure: once
     for tube, ts in zip(design.network.tubes, state.tubes, strict=True):
-        key = (tube.width, tube.ratio, ts.p_star, ts.w_eff, ts.w_eff_used)
+        ratio = tube.ratio
+        key = (tube.width, ratio, ts.p_star, ts.w_eff, ts.w_eff_used)
         if key not in memo:
             reach = None
             if ts.p_star > 0:
                 try:
-                    arrays = _profile_arrays(source(float(f"{ts.p_star:.9g}"), tube.ratio))
-                    reach = _half_reach(arrays, ts.w_eff, tube.width, 0.5 * ts.w_eff_used)
+                    p_star = float(f"{ts.p_star:.9g}")
+                    shape = None if shape_of is None else shape_of(p_star, ratio)
+                    if shape is not None:
+                        x, y = shape
+                        reach = _shape_reach(x, y, ts.w_eff, tube.width, 0.5 * ts.w_eff_used)
+                    else:
+                        arrays = _profile_arrays(source(p_star, ratio))
+                        reach = _half_reach(arrays, ts.w_eff, tube.width, 0.5 * ts.w_eff_used)
                 except Exception:  # noqa: BLE001 - drawn as tube_sheets draws it: arcs
                     reach = None
             if reach is None:
@@ -118,6 +126,17 @@ def _half_reach(arrays, w_eff: float, width: float, half: float) -> float | None
         beyond = np.maximum(np.abs((x * width) * scale) - half, 0.0)
         reach = max(reach, float(np.max(np.hypot(beyond, across))))
     return reach
+
+
+def _shape_reach(x: np.ndarray, y: np.ndarray, w_eff: float, width: float, half: float) -> float:
+    """:func:`_half_reach` of both sheets at once: ``x``, ``y`` (2, n), rows the + and the
+    - sheet (``warm.SweepProfiles.shape``); the same operations element by element, so
+    the same bits."""
+    x_j, y_j = x[0, -1], y[0, -1]
+    scale = w_eff / (2 * abs(x_j) * width) if x_j else 1.0
+    across = ((y - y_j) * width) * scale
+    beyond = np.maximum(np.abs((x * width) * scale) - half, 0.0)
+    return float(np.max(np.hypot(beyond, across)))
 
 
 def _one(state: PressureState, ts) -> PressureState:
@@ -281,6 +300,31 @@ def dense_sweep(pressures) -> bool:
     return len(positive) >= DENSE * intervals
 
 
+class _Interpolated:
+    """(P*, r) -> the outline of a dense sweep's profile (``warm.SweepProfiles.outline``);
+    ``shape(P*, r)``: both sheets' x, y as arrays, or None (:func:`state_radii`)."""
+
+    __slots__ = ("sweeps",)
+
+    def __init__(self, sweeps: dict) -> None:
+        self.sweeps = sweeps  # r -> SweepProfiles
+
+    def _of(self, ratio: float):
+        from tubenet_cli.physics.rods.warm import SweepProfiles
+
+        source = self.sweeps.get(ratio)
+        if source is None:
+            source = self.sweeps[ratio] = SweepProfiles(ratio)
+        return source
+
+    def __call__(self, p_star: float, ratio: float):
+        return self._of(ratio).outline(p_star)
+
+    def shape(self, p_star: float, ratio: float) -> tuple[np.ndarray, np.ndarray] | None:
+        shape: tuple[np.ndarray, np.ndarray] | None = self._of(ratio).shape(p_star)
+        return shape
+
+
 class RollUp:
     """The roll-up of a prediction's states, all at once or in chunks of pressures.
 
@@ -314,19 +358,15 @@ class RollUp:
         self.seen: list[np.ndarray] = []  # the closing limits of the rolled pressures below
         self.held: dict[int, Held] = {}  # the held seams' last overlaps (closing_limits)
         self._sweep: dict[float, object] = {}  # r -> warm.SweepProfiles of a dense sweep
-        self._last: tuple = (None, None)  # the last interpolated profile asked for, and its key
 
-    def _profiles(self, p_star: float, ratio: float):
-        from tubenet_cli.physics.rods.warm import SweepProfiles
-
-        if self._last[0] == (p_star, ratio):  # a rolled state's radii, then its sheets
-            return self._last[1]
-        source = self._sweep.get(ratio)
-        if source is None:
-            source = self._sweep[ratio] = SweepProfiles(ratio)
-        profile = source.outline(p_star)  # type: ignore[attr-defined]
-        self._last = ((p_star, ratio), profile)
-        return profile
+    @property
+    def _profiles(self) -> _Interpolated:
+        """The drawn sheets' profile source of a dense sweep (``state_sheets``'s
+        ``profiles``): its interpolated profiles, one ``SweepProfiles`` per r."""
+        found = self.__dict__.get("_interpolated")
+        if found is None:
+            found = self.__dict__["_interpolated"] = _Interpolated(self._sweep)
+        return found
 
     def states(self, given) -> tuple[PressureState, ...]:
         """Every state of ``given`` (a sequence of states) with self-contact, in its order."""

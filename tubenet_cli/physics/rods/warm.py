@@ -175,6 +175,8 @@ class SweepProfiles:
         self.spacing = float(spacing)
         self.solver = warm_solver(self.ratio)
         self._knots: OrderedDict[int, Solution] = OrderedDict()
+        self._rows: dict[int, tuple[Solution, np.ndarray, np.ndarray]] = {}  # :meth:`_shape`
+        self._last: tuple[float, np.ndarray | None] | None = None  # the last shape asked for
         self.interpolated = 0  # profiles interpolated / solved directly, for tests and benches
         self.direct = 0
         self.stepped = 0  # knots solved from the two below (the others: the warm solver)
@@ -195,8 +197,16 @@ class SweepProfiles:
                 sol = Solution(key, self.ratio, sol.s, res, sol.steps + 1, sol.refine)
         self._knots[m] = sol
         if len(self._knots) > _MAX_KNOTS:
-            self._knots.popitem(last=False)
+            gone, _ = self._knots.popitem(last=False)
+            self._rows.pop(gone, None)
         return sol
+
+    def _knot_rows(self, m: int, sol: Solution) -> tuple[np.ndarray, np.ndarray]:
+        """Knot m's states and tangents of the rows of :meth:`shape` (indexed once a knot)."""
+        found = self._rows.get(m)
+        if found is None or found[0] is not sol:
+            found = self._rows[m] = (sol, sol.y[_SHAPE], sol.newton.dy_dlogp[_SHAPE])
+        return found[1], found[2]
 
     def _stepped(self, m: int, key: float) -> Solution | None:
         """Knot m by Newton from the cubic Hermite extrapolation of knots m - 2 and m - 1
@@ -221,6 +231,11 @@ class SweepProfiles:
     def _knots_around(self, key: float) -> tuple[Solution, Solution, np.ndarray] | None:
         """(the knots either side of P* = ``key``, its mesh), or None: solve it directly
         (the knots are on another mesh, or ``key`` is not between them)."""
+        around = self._around(key)
+        return None if around is None else around[1:]
+
+    def _around(self, key: float) -> tuple[int, Solution, Solution, np.ndarray] | None:
+        """(m, knots m and m + 1 either side of P* = ``key``, its mesh), or None (direct)."""
         m = math.floor(math.log(key) / self.spacing)
         a, b = self._knot(m), self._knot(m + 1)
         s = make_mesh(key, self.ratio).s
@@ -228,7 +243,7 @@ class SweepProfiles:
             self.direct += 1
             return None
         self.interpolated += 1
-        return a, b, s
+        return m, a, b, s
 
     def profile(self, p_star: float) -> SectionProfile:
         """The profile at P*: interpolated between its knots, or direct (class docstring)."""
@@ -249,15 +264,35 @@ class SweepProfiles:
         :meth:`profile`, the same bits, without interpolating the other eight states
         (the direct profile itself where :meth:`profile` would solve)."""
         key = p_star_key(p_star)
-        around = self._knots_around(key)
-        if around is None:
+        shape = self.shape(key)
+        if shape is None:
             return self.solver.profile(key)
-        a, b, s = around
-        xp, yp, xm, ym = _hermite(a, b, key, _OUTLINE)
-        return Outline(xp + s, yp, xm + s, ym)  # x = u + s* (equations.to_physical)
+        x, y = shape
+        return Outline(x[0], y[0], x[1], y[1])
+
+    def shape(self, p_star: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """(x, y) of both sheets at P* (rows: the + sheet, the - sheet; units of W), those
+        of :meth:`outline`, the same bits; None where :meth:`outline` gives the direct
+        profile. The last P* asked for is kept (a state's radii, then its sheets)."""
+        key = p_star_key(p_star)
+        last = self._last
+        if last is not None and last[0] == key:
+            found = last[1]
+        else:
+            found = None
+            around = self._around(key)
+            if around is not None:
+                m, a, b, s = around
+                ya, ta = self._knot_rows(m, a)
+                yb, tb = self._knot_rows(m + 1, b)
+                found = _hermite_rows(a.p_star, b.p_star, key, ya, yb, ta, tb)
+                found[:2] += s  # x = u + s* (equations.to_physical)
+            self._last = (key, found)
+        return None if found is None else (found[:2], found[2:])
 
 
-_OUTLINE = np.array([eq.X_P, eq.Y_P, eq.X_M, eq.Y_M])
+_SHAPE = np.array([eq.X_P, eq.X_M, eq.Y_P, eq.Y_M])
+"""The rows of :meth:`SweepProfiles.shape`: both sheets' x (u, before + s*), then y."""
 
 
 class Outline(NamedTuple):
@@ -274,12 +309,26 @@ def _hermite(a: Solution, b: Solution, key: float, rows: np.ndarray | None = Non
     """The cubic Hermite polynomial in ln P* through the states and tangents of ``a`` and
     ``b`` (one mesh), at P* = ``key``: inside their span, or beyond it (a knot's start).
     ``rows``: those states only (each row is computed on its own: the same bits)."""
-    span = math.log(b.p_star / a.p_star)
-    x = math.log(key / a.p_star) / span
-    h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
-    h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
     ya, yb, ta, tb = a.y, b.y, a.newton.dy_dlogp, b.newton.dy_dlogp
     if rows is not None:
         ya, yb, ta, tb = ya[rows], yb[rows], ta[rows], tb[rows]
+    return _hermite_rows(a.p_star, b.p_star, key, ya, yb, ta, tb)
+
+
+def _hermite_rows(
+    p_a: float,
+    p_b: float,
+    key: float,
+    ya: np.ndarray,
+    yb: np.ndarray,
+    ta: np.ndarray,
+    tb: np.ndarray,
+) -> np.ndarray:
+    """:func:`_hermite` of the states ``ya``, ``yb`` and tangents ``ta``, ``tb`` of two
+    knots at P* ``p_a``, ``p_b`` (a new array)."""
+    span = math.log(p_b / p_a)
+    x = math.log(key / p_a) / span
+    h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
+    h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
     y: np.ndarray = (h00 * ya + h01 * yb) + span * (h10 * ta + h11 * tb)
     return y
