@@ -87,7 +87,9 @@ def test_guessed_limits_are_the_plain_bisection_in_fewer_tests(sweep, monkeypatc
         assert bisected  # the guesses are tried
         if i >= 3:  # a parabola through three limits
             used += bisected
-    assert max(used) <= 8 and np.mean(used) <= 5.0  # the plain bisection: 42 tests a limit
+    # the plain bisection: 42 tests a limit; here 4 (the predicted turn spared: a test of
+    # the guess beyond it was apart)
+    assert max(used) <= 8 and np.mean(used) <= 4.2
 
 
 def test_a_far_guess_costs_tests_not_bits(sweep):

@@ -47,6 +47,7 @@ __all__ = ["closing_limits", "state_sheets", "Sheets", "Held"]
 BISECTION = 40
 NEAR_WIDTH = 1e-9  # rad: the first two tests either side of a guessed limit
 NEAR_ROUNDS = 6  # then pairs of tests on the bisection's path about a secant root
+_BEYOND = 1e-6  # rad: a guess this far beyond the predicted turn is tested before it
 
 Sheets = list[tuple[np.ndarray, np.ndarray]]
 """Per tube, its (stiff, soft) drawn sheets in its own frame, m (``network.plot.tube_sheets``)."""
@@ -217,7 +218,9 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
     guess, e.g. extrapolated from the neighbouring pressures of a sweep) chooses those
     first tests (:func:`_narrowed`): at ``near`` -+ NEAR_WIDTH, then the two midpoints of
     the bisection's path nearest the secant root of the overlap margin, one either side:
-    when they bracket the limit, the 40 halvings find every point decided.
+    when they bracket the limit, the 40 halvings find every point decided. A guess
+    beyond the predicted turn is tried before the predicted turn itself: where one of its
+    tests is apart, so is the predicted turn (the seam is not held), spared its test.
 
     ``pair``: (the two tubes' :class:`_Outline`, the seams' :class:`Held` by seam, this
     seam, the memo of :func:`_change`), to decide a held seam by the bound
@@ -246,7 +249,24 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
         return bool(area > allowed), (area - allowed) if area > 0.0 else math.nan
 
     sense = math.copysign(1.0, rest)
-    if placement is None:
+    far = sense * min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3)
+    apart, meet = sense * rest, sense * far  # positions along the sense: known apart / meeting
+    far_meets = False
+    narrow = near is not None and sense * (near - rest) > _BEYOND
+    if near is not None and narrow:  # a guess beyond the predicted turn: tested first
+        apart, meet, far_meets = _narrowed(
+            lambda x: margin(sense * x),
+            apart,
+            meet,
+            sense * near,
+            lambda root: _midpoints(rest, far, sense, root),
+        )
+    if narrow and apart > sense * rest:
+        # a turn beyond the predicted one was apart, so the predicted one is (the overlap
+        # grows with the turn): not held, and its own test is spared
+        if placement is not None:
+            pair[2].pop(pair[3], None)
+    elif placement is None:
         if margin(rest)[0]:
             return rest
     else:  # the overlap kept for the bound of the next pressure (pair: both outlines valid)
@@ -262,10 +282,7 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
             pair[2][pair[3]] = held_now
             return rest
         pair[2].pop(pair[3], None)
-    far = sense * min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3)
-    apart, meet = sense * rest, sense * far  # positions along the sense: known apart / meeting
-    far_meets = False
-    if near is not None:
+    if near is not None and not narrow:
         apart, meet, far_meets = _narrowed(
             lambda x: margin(sense * x),
             apart,
