@@ -108,7 +108,8 @@ class _Outline:
 
     def __init__(self, sheets) -> None:
         stiff, soft = sheets
-        self.ring = np.concatenate([stiff, soft[::-1]])
+        ring = getattr(sheets, "ring", None)  # drawn as one ring (plot.ring_sheets)
+        self.ring = np.concatenate([stiff, soft[::-1]]) if ring is None else ring
         x, y = self.ring[:, 0], self.ring[:, 1]
         twice = float(x[:-1] @ y[1:] - y[:-1] @ x[1:]) + float(x[-1] * y[0] - y[-1] * x[0])
         self.area = 0.5 * abs(twice)

@@ -32,6 +32,7 @@ __all__ = [
     "write_plot",
     "build_figure",
     "tube_sheets",
+    "ring_sheets",
     "profile_sheets",
     "placed_sheets",
     "unreachable_notes",
@@ -109,19 +110,56 @@ def _profile(p_star: float, ratio: float):
     return warm_solver(ratio).profile(p_star)
 
 
+class RingSheets(tuple):
+    """(stiff, soft) of :func:`tube_sheets` drawn from the rows of both sheets at once,
+    with ``ring``: their outline ``concatenate([stiff, soft[::-1]])``, the same values
+    (stiff and soft are views of it)."""
+
+    ring: np.ndarray
+
+
+def ring_sheets(x: np.ndarray, y: np.ndarray, w_eff: float, width: float) -> RingSheets | None:
+    """:func:`profile_sheets` of the half profiles ``x``, ``y`` ((2, n): rows the + and
+    the - sheet, units of W), the same bits: the same operations element by element on
+    both sheets at once, the outline made once. None where the soft sheet's side is too
+    close to call (the two sheets' mean heights within 1e-12): then ``profile_sheets``."""
+    x_j, y_j = x[0, -1], y[0, -1]
+    full_x = np.concatenate([-x[:, ::-1], x[:, 1:]], axis=1) * width
+    full_y = (np.concatenate([y[:, ::-1], y[:, 1:]], axis=1) - y_j) * width
+    stiff_mean, soft_mean = np.mean(full_y[0]), np.mean(full_y[1])
+    if abs(soft_mean - stiff_mean) <= 1e-12 * (abs(soft_mean) + abs(stiff_mean)):
+        return None
+    if soft_mean < stiff_mean:  # put the soft sheet on +y (a product by -1: a negation)
+        full_y = -full_y
+    scale = w_eff / (2 * abs(x_j) * width) if x_j else 1.0
+    n = full_x.shape[1]
+    ring = np.empty((2 * n, 2))
+    ring[:n, 0], ring[n:, 0] = full_x[0], full_x[1, ::-1]
+    ring[:n, 1], ring[n:, 1] = full_y[0], full_y[1, ::-1]
+    ring *= scale
+    out = RingSheets((ring[:n], ring[n:][::-1]))
+    out.ring = ring
+    return out
+
+
 def tube_sheets(tube: Tube, state: TubeState, profiles=None) -> tuple[np.ndarray, np.ndarray]:
     """(stiff, soft) sheet polylines of one tube in its own frame, m (soft on +y).
 
     ``profiles``: (P*, r) -> the profile to draw, if not the direct one (``_profile``):
-    the roll-up of a dense sweep interpolates them (``physics.rods.warm.SweepProfiles``).
+    the roll-up of a dense sweep interpolates them (``physics.rods.warm.SweepProfiles``);
+    where it gives both sheets' rows at once (``profiles.shape``), :func:`ring_sheets`.
     """
-    sheets = None
+    sheets: tuple[np.ndarray, np.ndarray] | None = None
     if state.p_star > 0:
         try:
-            profile = (_profile if profiles is None else profiles)(
-                float(f"{state.p_star:.9g}"), tube.ratio
-            )
-            sheets = profile_sheets(profile, state.w_eff, tube.width)
+            source = _profile if profiles is None else profiles
+            p_star = float(f"{state.p_star:.9g}")
+            shape_of = getattr(source, "shape", None)
+            shape = None if shape_of is None else shape_of(p_star, tube.ratio)
+            if shape is not None:
+                sheets = ring_sheets(shape[0], shape[1], state.w_eff, tube.width)
+            if sheets is None:
+                sheets = profile_sheets(source(p_star, tube.ratio), state.w_eff, tube.width)
         except Exception:  # noqa: BLE001 - fall back to arcs, the figure is indicative
             sheets = None
     if sheets is None:  # two arcs of length W on the chord W_eff
