@@ -196,3 +196,16 @@ def test_the_bound_of_a_held_seam_never_claims_an_overlap_that_shapely_denies():
     assert not _still_held(held, own, own, far, 0.5 * common.area)  # a big move
     flipped = (-1.0, *then[1:])
     assert not _still_held(held, own, own, flipped, 0.0)  # another curl side: not known
+
+
+def test_a_guess_beyond_a_held_seam_still_finds_it_held():
+    """A guess beyond the predicted turn is tested first (its tests can spare the predicted
+    turn's); where the seam is held all of them meet, and the predicted turn is the limit."""
+    design, prediction = four_tube_grab_release(np.geomspace(150e3, 153e3, 3))  # held
+    for state in prediction.states:
+        turns = np.asarray(state.chain.turns)
+        for shift in (1e-5, 0.05, 0.3):
+            near = turns + np.sign(turns) * shift
+            for held in (None, {}):
+                limits = closing_limits(design, state, near=near, held=held)
+                assert np.array_equal(limits, turns)  # every seam held here

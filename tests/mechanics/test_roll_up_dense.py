@@ -113,3 +113,30 @@ def test_radii_without_sheets_are_the_radii_of_the_sheets(name):
             sheets = state_sheets(design, state, profiles)
             expected = capsule_radii(design, state, sheets)
             assert np.array_equal(state_radii(design, state, profiles), expected)
+
+
+def test_interpolated_shapes_and_radii_are_those_of_the_profiles():
+    """``SweepProfiles.shape`` (both sheets' rows at once) and ``roll_up._shape_reach`` on
+    them against the full profile (``SweepProfiles.profile``: every state interpolated) and
+    ``roll_up._half_reach`` of its arrays, at random P*, chords and widths: the same bits."""
+    from tubenet_cli.mechanics.roll_up import _half_reach, _shape_reach
+    from tubenet_cli.network.plot import _profile_arrays
+    from tubenet_cli.physics.rods.warm import SweepProfiles
+
+    rng = np.random.default_rng(3)
+    sweep, full = SweepProfiles(25.0), SweepProfiles(25.0)
+    compared = 0
+    for p in np.exp(rng.uniform(np.log(3.0), np.log(300.0), 200)):
+        shape, profile = sweep.shape(p), full.profile(p)
+        if shape is None:
+            continue  # direct there (a change of mesh)
+        x, y = shape
+        for got, name in ((x[0], "x_plus"), (y[0], "y_plus"), (x[1], "x_minus"), (y[1], "y_minus")):
+            assert np.array_equal(got, getattr(profile, name))
+        width = rng.uniform(0.005, 0.05)
+        w_eff = width * rng.uniform(0.5, 0.9)
+        half = 0.5 * w_eff * rng.uniform(0.9, 1.0)  # contact: a shorter chord than W_eff
+        reach = _half_reach(_profile_arrays(profile), w_eff, width, half)
+        assert _shape_reach(x, y, w_eff, width, half) == reach
+        compared += 1
+    assert compared >= 150
