@@ -124,7 +124,7 @@ def test_interpolated_shapes_and_radii_are_those_of_the_profiles():
     from tubenet_cli.physics.rods.warm import SweepProfiles
 
     rng = np.random.default_rng(3)
-    sweep, full = SweepProfiles(25.0), SweepProfiles(25.0)
+    sweep, full = SweepProfiles(22.0), SweepProfiles(22.0)  # an r of its own (warm solver)
     compared = 0
     for p in np.exp(rng.uniform(np.log(3.0), np.log(300.0), 200)):
         shape, profile = sweep.shape(p), full.profile(p)

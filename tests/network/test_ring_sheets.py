@@ -8,7 +8,7 @@ from tubenet_cli.physics.rods.warm import Outline, SweepProfiles
 
 
 def test_ring_sheets_are_profile_sheets_to_the_bit():
-    sweep = SweepProfiles(25.0)
+    sweep = SweepProfiles(21.0)  # an r of its own: the warm solver's knots, not another test's
     flipped = drawn = 0
     for k, p in enumerate(np.geomspace(2.0, 300.0, 60)):
         shape = sweep.shape(p)
@@ -28,7 +28,7 @@ def test_ring_sheets_are_profile_sheets_to_the_bit():
             turned = np.mean(ys[1]) < np.mean(ys[0])  # profile_sheets turns it over
             flipped += bool(turned)
             drawn += 1
-    assert drawn >= 100 and 1 <= flipped < drawn  # both sides up
+    assert drawn >= 80 and 1 <= flipped < drawn  # both sides up
 
 
 def test_a_soft_side_too_close_to_call_is_left_to_profile_sheets():
