@@ -12,13 +12,17 @@ and nu is exact (-dg/dtau, sign(limit)); in tau it is the difference quotient of
 residual, as ``self_contact._newton`` takes it, but the n_tau + 1 evaluations of each
 iteration are made in one vectorised pass over a (n_tau + 1, ...) batch of chains
 instead of one by one: a chain of a few tubes costs numpy's call overhead, not its
-arithmetic, so one pass costs about as much as one evaluation.
+arithmetic, so one pass costs about as much as one evaluation. A chain of up to
+SMALL_TUBES tubes (the sweeps' chains) is evaluated on Python floats instead, with the
+same operations in the same order: the same residuals, iterates and answer, to the bit.
 
 Used by ``self_contact`` for the sweep's fast path (the previous pressure's active
 set, from its solution); the caller checks the answer's signs and gaps.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -103,6 +107,14 @@ def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, f
             the seams held at their ``limits`` (rad).
     """
     chords, radii = np.asarray(chords, float), np.asarray(radii, float)
+    if chords.size <= SMALL_TUBES:
+        chain = _Chain(chords, springs, radii, rows, fixed, limits)
+        return _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain)
+    return _solve_batched(chords, springs, radii, rows, turns, forces, fixed, nus, limits)
+
+
+def _solve_batched(chords, springs, radii, rows, turns, forces, fixed, nus, limits):
+    """:func:`solve_active_set` with the residuals of each iteration in one numpy batch."""
     nt, nf = turns.size, rows.shape[0]
     z = np.concatenate([turns, forces, nus])
     k_ref, a_ref = float(np.max(np.abs(springs.k_contact))), float(np.mean(chords))
@@ -127,4 +139,130 @@ def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, f
             z = z - np.linalg.solve(jac_f, f)
         except np.linalg.LinAlgError:  # singular: the least-squares step
             z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
+    return None
+
+
+SMALL_TUBES = 6
+"""Up to this many tubes (``capsules.SMALL_PAIRS``' chains), :func:`solve_active_set`
+works on Python floats (:func:`_small_residual`): numpy's calls cost more than the
+arithmetic of so few seams and witnesses."""
+
+
+class _Chain:
+    """One chain's constants of an active set, as Python floats and ints, for
+    :func:`_small_residual`."""
+
+    def __init__(self, chords, springs: SeamSprings, radii, rows, fixed, limits) -> None:
+        self.chords = np.asarray(chords, float).tolist()
+        self.rest = springs.rest.tolist()
+        self.k_c = springs.k_contact.tolist()
+        self.k_f = springs.k_free.tolist()
+        self.opening = springs.opening.tolist()
+        self.sign = springs.sign.tolist()
+        self.piecewise = any(s != 0.0 for s in self.sign)
+        r = np.asarray(radii, float).tolist()
+        self.rows = [(int(m), int(j), r[int(o)], r[int(j)]) for m, j, o in rows.tolist()]
+        lim = np.asarray(limits, float)
+        self.fixed = [int(k) for k in fixed]
+        self.sigma = (-np.sign(lim[fixed])).tolist()  # the numpy signs, then floats
+        self.held = lim[fixed].tolist()
+
+
+def _small_residual(c: _Chain, z: list[float], nt: int, jacobian: bool):
+    """``kkt_residuals`` of one chain on Python floats: the same operations in the same
+    order on the same floats (``vertices_of``'s sums in order, the witnesses' nearest
+    points and moment arms as ``_gaps``, the contact moments summed over the witnesses in
+    order as ``einsum`` does), so the same bits (``tests/mechanics/test_kkt_small.py``).
+    Returns (residuals, d gaps / d turns as rows per witness, or None)."""
+    cos, sin = math.cos, math.sin
+    chords = c.chords
+    xs, ys = [0.0], [0.0]
+    theta, x, y = 0.0, 0.0, 0.0
+    for i, a in enumerate(chords):  # theta_0 = 0, theta_i = tau_1 + ... + tau_i in order
+        if i:
+            theta = z[0] if i == 1 else theta + z[i - 1]
+        dx, dy = a * cos(theta), a * sin(theta)
+        x, y = (dx, dy) if i == 0 else (x + dx, y + dy)
+        xs.append(x)
+        ys.append(y)
+    nf = len(c.rows)
+    gaps: list[float] = []
+    rows_j: list[list[float]] = []
+    contact = [0.0] * nt
+    for w, (m, j, r_o, r_j) in enumerate(c.rows):
+        px, py, sx, sy = xs[m], ys[m], xs[j], ys[j]
+        dx, dy = xs[j + 1] - sx, ys[j + 1] - sy
+        s = ((px - sx) * dx + (py - sy) * dy) / (dx * dx + dy * dy)
+        s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)  # np.clip: x within [0, 1]
+        qx, qy = sx + s * dx, sy + s * dy
+        gx, gy = px - qx, py - qy
+        dist = math.sqrt(gx * gx + gy * gy)
+        norm = dist if dist > 1e-300 else 1e-300
+        nx, ny = gx / norm, gy / norm
+        gaps.append(dist - r_o - r_j)
+        force = z[nt + w]
+        row = []
+        for k in range(1, nt + 1):  # seam k: (x - r_k) x n of the seam point, the nearest
+            vx, vy = xs[k], ys[k]
+            a = (px - vx) * ny - (py - vy) * nx if m > k else 0.0
+            b = (qx - vx) * ny - (qy - vy) * nx if j >= k else 0.0
+            d = a - b
+            row.append(d)
+            contact[k - 1] = contact[k - 1] + d * force if w else d * force
+        rows_j.append(row)
+    out = []
+    for k in range(nt):
+        t = z[k]
+        if c.piecewise and c.sign[k] != 0.0 and c.sign[k] * (t - c.rest[k]) > c.opening[k]:
+            d = c.sign[k] * (t - c.rest[k])
+            moment = c.sign[k] * (c.k_c[k] * c.opening[k] + c.k_f[k] * (d - c.opening[k]))
+        else:
+            moment = c.k_c[k] * (t - c.rest[k])
+        out.append(moment - contact[k] if nf else moment)
+    held = []
+    for i, k in enumerate(c.fixed):
+        out[k] = out[k] - c.sigma[i] * z[nt + nf + i]
+        held.append(c.sigma[i] * (z[k] - c.held[i]))
+    return out + gaps + held, (rows_j if jacobian else None)
+
+
+def _solve_small(chords, springs: SeamSprings, rows, turns, forces, fixed, nus, limits, chain):
+    """:func:`solve_active_set` with the residuals on Python floats (the same iterates,
+    the same bits: the same residuals, difference quotients, Jacobian and LU solve)."""
+    nt, nf = turns.size, rows.shape[0]
+    z = np.concatenate([turns, forces, nus]).tolist()
+    nz = len(z)
+    k_ref, a_ref = float(np.max(np.abs(springs.k_contact))), float(np.mean(chords))
+    tol_m, tol_g = TOL * k_ref, TOL * a_ref
+    signs = np.sign(np.asarray(limits, float)[fixed]).tolist()
+    for _ in range(ITERATIONS):
+        f, jac = _small_residual(chain, z, nt, True)
+        assert jac is not None
+        # np.max(|f|) < tol, a NaN failing it as there
+        if all(abs(v) < tol_m for v in f[:nt]) and all(abs(v) < tol_g for v in f[nt:]):
+            return (
+                np.array(z[:nt]),
+                np.array(z[nt : nt + nf]),
+                np.array(z[nt + nf :], dtype=float),
+            )
+        matrix = [[0.0] * nz for _ in range(nz)]
+        for col in range(nt):
+            zc = z[col]
+            h = 1e-7 * (1.0 if 1.0 >= abs(zc) else abs(zc))  # np.maximum(1, |z|)
+            moved = z.copy()
+            moved[col] = zc + h
+            g = _small_residual(chain, moved, nt, False)[0]
+            for r in range(nz):
+                matrix[r][col] = (g[r] - f[r]) / h
+        for w in range(nf):
+            for k in range(nt):
+                matrix[k][nt + w] = -jac[w][k]
+        for i, k in enumerate(fixed.tolist()):
+            matrix[k][nt + nf + i] = signs[i]
+        a, b = np.array(matrix), np.array(f)
+        try:  # square: as many equations as unknowns
+            step = np.linalg.solve(a, b)
+        except np.linalg.LinAlgError:  # singular: the least-squares step
+            step = np.linalg.lstsq(a, b, rcond=None)[0]
+        z = (np.array(z) - step).tolist()
     return None
