@@ -31,6 +31,8 @@ __all__ = [
     "witness_rows",
     "witness_gaps",
     "witness_gap_values",
+    "witness_row_tuples",
+    "witness_floats",
     "WitnessRows",
 ]
 
@@ -185,6 +187,36 @@ def _witness_rows(n: int, order: tuple[bool, ...]) -> np.ndarray:
                 )
     out = np.array(rows, dtype=int).reshape(-1, 3)
     out.setflags(write=False)
+    return out
+
+
+def witness_row_tuples(radii) -> tuple[tuple[int, int, int], ...]:
+    """:func:`witness_rows` as tuples of Python ints (shared, as the rows are)."""
+    r = np.asarray(radii, dtype=float)
+    if not np.all(np.isfinite(r)):
+        return tuple((m, j, o) for m, j, o in witnesses(r).tolist())
+    return _witness_tuples(r.size, tuple((r[:-1] >= r[1:]).tolist()))
+
+
+@lru_cache(maxsize=64)
+def _witness_tuples(n: int, order: tuple[bool, ...]) -> tuple[tuple[int, int, int], ...]:
+    return tuple((m, j, o) for m, j, o in _witness_rows(n, order).tolist())
+
+
+def witness_floats(vertices: list, radii: list, rows) -> list[tuple[float, float, float]]:
+    """(gap, q_x, q_y) of every witness ``rows`` ((m, j, o) ints) on Python floats:
+    ``vertices`` and ``radii`` as lists (``tolist``). The arithmetic of :func:`_nearest`
+    and :func:`witness_gap_values`, in order: the gaps and nearest points of
+    :func:`witness_gaps` to the bit (a chain of a few tubes without numpy's calls)."""
+    out = []
+    for m, j, o in rows:
+        (px, py), (sx, sy), (ex, ey) = vertices[m], vertices[j], vertices[j + 1]
+        dx, dy = ex - sx, ey - sy
+        s = ((px - sx) * dx + (py - sy) * dy) / (dx * dx + dy * dy)
+        s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)  # np.clip, s within [0, 1] kept
+        qx, qy = sx + s * dx, sy + s * dy
+        gx, gy = px - qx, py - qy
+        out.append((math.sqrt(gx * gx + gy * gy) - radii[o] - radii[j], qx, qy))
     return out
 
 

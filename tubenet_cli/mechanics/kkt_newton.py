@@ -172,7 +172,7 @@ def _small_residual(c: _Chain, z: list[float], nt: int, jacobian: bool):
     """``kkt_residuals`` of one chain on Python floats: the same operations in the same
     order on the same floats (``vertices_of``'s sums in order, the witnesses' nearest
     points and moment arms as ``_gaps``, the contact moments summed over the witnesses in
-    order as ``einsum`` does), so the same bits (``tests/mechanics/test_kkt_small.py``).
+    order as ``einsum`` does), so the same bits (``tests/mechanics/test_roll_floats.py``).
     Returns (residuals, d gaps / d turns as rows per witness, or None)."""
     cos, sin = math.cos, math.sin
     chords = c.chords

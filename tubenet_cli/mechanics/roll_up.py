@@ -22,7 +22,7 @@ from collections.abc import Callable, Iterable, Iterator
 import numpy as np
 
 from tubenet_cli.design.layout import Design
-from tubenet_cli.mechanics.capsules import pair_gap_values, witness_gaps
+from tubenet_cli.mechanics.capsules import pair_gap_values, witness_floats
 from tubenet_cli.mechanics.chain_model import seam_springs
 from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
@@ -216,16 +216,16 @@ def _rolled(
         return _unrolled(state, radii), None
     widths = [t.width for t in design.network.tubes]
     chain = chain_shape(chords.tolist(), solved.turns.tolist(), widths, state.chain.end_turns)
-    rows = np.asarray(solved.witnesses, dtype=int).reshape(-1, 3)
-    gaps, _, nearest = witness_gaps(chain.vertices, radii, rows)
+    # the contacts' gaps and nearest points: witness_gaps' arithmetic on floats (its bits)
+    near = witness_floats(chain.vertices.tolist(), np.asarray(radii).tolist(), solved.witnesses)
     contacts = []
-    for (m, j, o), f, gap, q in zip(rows, solved.forces, gaps, nearest, strict=True):
-        at_seam, other = chain.vertices[m], q
+    for (m, j, o), f, (gap, qx, qy) in zip(
+        solved.witnesses, solved.forces.tolist(), near, strict=True
+    ):
+        at_seam, other = chain.vertices[m], np.array([qx, qy])
         a, b = (o, j) if o < j else (j, o)
         p_a, p_b = (at_seam, other) if o < j else (other, at_seam)
-        contacts.append(
-            TubeContact(int(a), int(b), float(f) / length, p_a, p_b, float(gap), int(m))
-        )
+        contacts.append(TubeContact(a, b, f / length, p_a, p_b, gap, m))
     moments = springs.moment(solved.turns) / length  # N*m per m of tube
     reactions = solved.reactions / length  # neighbours pressed together at a held seam
     residual = float(np.max(np.abs(seam_balance(chain.vertices, moments - reactions, contacts))))

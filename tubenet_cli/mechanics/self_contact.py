@@ -27,6 +27,7 @@ unknowns (first guess: non-negative least squares on the active gaps).
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -38,7 +39,9 @@ from tubenet_cli.mechanics.capsules import (
     pair_gap_values,
     pair_gaps,
     segment_pairs,
+    witness_floats,
     witness_gaps,
+    witness_row_tuples,
     witness_rows,
 )
 from tubenet_cli.mechanics.kkt_newton import solve_active_set
@@ -402,14 +405,15 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
 
 
 def _chain(
-    chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits, prior=None
+    chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits, prior=None, vertices=None
 ) -> RolledChain:
-    """The :class:`RolledChain` of a solved state: contacts below FORCE_FLOOR dropped."""
+    """The :class:`RolledChain` of a solved state: contacts below FORCE_FLOOR dropped
+    (``vertices``: its :func:`vertices_of`, if made)."""
     active, forces, fixed, nus = kkt
     keep = forces > FORCE_FLOOR * float(forces.max(initial=0.0))
     return RolledChain(
         turns,
-        vertices_of(chords, turns),
+        vertices_of(chords, turns) if vertices is None else vertices,
         tuple((int(rows[a, 0]), int(rows[a, 1]), int(rows[a, 2])) for a in active[keep]),
         forces[keep],
         springs.energy(turns),
@@ -459,21 +463,34 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     if solved is None:
         return None
     turns, forces, nus = solved
-    gaps = _all_gaps(vertices_of(chords, turns), radii)
-    past = -np.sign(limits) * (turns - limits)
-    past[fixed] = 0.0
-    if (
-        (forces.size and forces.min() < 0.0)
-        or (nus.size and nus.min() < 0.0)
-        or gaps.min(initial=np.inf) < -ACTIVE_GAP * a_ref
-        or np.nanmin(past, initial=0.0) < -1e-10
-    ):
+    vertices = vertices_of(chords, turns)
+    if not _accepted(vertices, radii, turns, forces, fixed, nus, limits, a_ref):
         return None
     _, forces1, _, nus1 = previous.kkt
     prior = (previous.rest, previous.turns, forces1, nus1) if previous.rest is not None else None
-    return _chain(
-        chords, springs, turns, rows, (active, forces, fixed, nus), previous.inside, limits, prior
-    )
+    kkt = (active, forces, fixed, nus)
+    return _chain(chords, springs, turns, rows, kkt, previous.inside, limits, prior, vertices)
+
+
+def _accepted(vertices, radii, turns, forces, fixed, nus, limits, a_ref) -> bool:
+    """:func:`_continued`'s checks of a Newton answer, on Python floats: every force and
+    held moment >= 0, no witness gap (``_all_gaps``' arithmetic: ``capsules.witness_floats``)
+    below -ACTIVE_GAP mean chords, no free seam past its limit by 1e-10 rad
+    (-sign(limit) (turn - limit), NaN limits none). The same decisions as numpy's
+    ``min``s of the same values (a NaN answer never converges to get here)."""
+    if any(f < 0.0 for f in forces.tolist()) or any(n < 0.0 for n in nus.tolist()):
+        return False
+    floor = -ACTIVE_GAP * a_ref
+    every = witness_floats(vertices.tolist(), radii.tolist(), witness_row_tuples(radii))
+    if any(gap < floor for gap, _, _ in every):
+        return False
+    held = set(fixed.tolist())
+    for k, (t, limit) in enumerate(zip(turns.tolist(), limits.tolist(), strict=True)):
+        if k in held or limit != limit or limit == 0.0:  # held, NaN (none), sign 0
+            continue
+        if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
+            return False
+    return True
 
 
 def _symmetric(chords, springs: SeamSprings, radii) -> bool:

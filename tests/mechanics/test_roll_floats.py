@@ -119,3 +119,60 @@ def test_the_sweep_solves_take_the_float_newton_with_the_same_bits(monkeypatch):
     monkeypatch.setattr(self_contact, "solve_active_set", both)
     roll_up(prediction, design, first=False)
     assert seen["n"] >= 20 and seen["small"] == seen["n"]
+
+
+def test_the_float_witness_gaps_are_the_bits_of_witness_gaps():
+    from tubenet_cli.mechanics.capsules import witness_floats, witness_gaps, witness_row_tuples
+    from tubenet_cli.mechanics.self_contact import vertices_of
+
+    rng = np.random.default_rng(3)
+    for _ in range(400):
+        n = int(rng.integers(3, 9))
+        radii = rng.uniform(0.05, 0.3, n)
+        if rng.random() < 0.2:
+            radii[: n // 2] = 0.1  # ties: the rows' owners
+        vertices = vertices_of(rng.uniform(0.5, 1.5, n), rng.uniform(-1.5, 1.5, n - 1))
+        rows = witness_rows(radii)
+        assert witness_row_tuples(radii) == tuple(map(tuple, rows.tolist()))
+        gaps, _, nearest = witness_gaps(vertices, radii, rows)
+        floats = np.array(witness_floats(vertices.tolist(), radii.tolist(), rows.tolist()))
+        assert floats[:, 0].tobytes() == gaps.tobytes()
+        assert floats[:, 1:].tobytes() == np.ascontiguousarray(nearest).tobytes()
+
+
+def _accepted_numpy(vertices, radii, turns, forces, fixed, nus, limits, a_ref) -> bool:
+    """``self_contact._continued``'s checks as they were written on numpy (main 6d9acc4)."""
+    from tubenet_cli.mechanics.self_contact import ACTIVE_GAP, _all_gaps
+
+    gaps = _all_gaps(vertices, radii)
+    past = -np.sign(limits) * (turns - limits)
+    past[fixed] = 0.0
+    return not (
+        (forces.size and forces.min() < 0.0)
+        or (nus.size and nus.min() < 0.0)
+        or gaps.min(initial=np.inf) < -ACTIVE_GAP * a_ref
+        or np.nanmin(past, initial=0.0) < -1e-10
+    )
+
+
+def test_the_float_acceptance_checks_decide_as_the_numpy_ones():
+    from tubenet_cli.mechanics.self_contact import _accepted, vertices_of
+
+    rng = np.random.default_rng(11)
+    verdicts = set()
+    for _ in range(2000):
+        n = int(rng.integers(3, 7))
+        chords, radii = rng.uniform(0.5, 1.5, n), rng.uniform(0.02, 0.25, n)
+        turns = rng.uniform(-1.6, 1.6, n - 1)
+        fixed = np.sort(rng.choice(n - 1, rng.integers(0, n - 1), replace=False))
+        limits = np.where(rng.random(n - 1) < 0.3, np.nan, turns + rng.normal(0, 1e-9, n - 1))
+        limits[rng.random(n - 1) < 0.1] = 0.0
+        forces = rng.normal(1.0, 0.6, int(rng.integers(0, 3)))
+        nus = rng.normal(1.0, 0.6, fixed.size)
+        vertices = vertices_of(chords, turns)
+        a_ref = float(np.mean(chords))
+        args = (vertices, radii, turns, forces, fixed, nus, limits, a_ref)
+        verdict = _accepted(*args)
+        assert verdict == _accepted_numpy(*args)
+        verdicts.add(verdict)
+    assert verdicts == {True, False}
