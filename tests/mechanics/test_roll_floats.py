@@ -15,6 +15,7 @@ import pytest
 
 from tubenet_cli.mechanics import kkt_newton
 from tubenet_cli.mechanics.capsules import witness_rows
+from tubenet_cli.mechanics.self_contact import vertices_of
 from tubenet_cli.mechanics.springs import SeamSprings
 
 
@@ -52,9 +53,11 @@ def test_the_float_residuals_are_the_bits_of_the_batched_ones(n):
             chords, springs, radii, rows, z[None], fixed, limits
         )
         chain = kkt_newton._Chain(chords, springs, radii, rows, fixed, limits)
-        floats, rows_j = kkt_newton._small_residual(chain, z.tolist(), nt, True)
+        floats, rows_j, (xs, ys) = kkt_newton._small_residual(chain, z.tolist(), nt, True)
         assert np.array(floats).tobytes() == batched[0].tobytes()
         assert np.array(rows_j, dtype=float).reshape(nf, nt).tobytes() == jac[0].tobytes()
+        vertices = vertices_of(chords, z[:nt])
+        assert np.column_stack([xs, ys]).tobytes() == vertices.tobytes()
         past += bool(springs.opened(z[:nt]).any())
     assert past > 30  # the springs' second branch is exercised
 
@@ -62,6 +65,10 @@ def test_the_float_residuals_are_the_bits_of_the_batched_ones(n):
 def _solve_both(chords, springs, radii, rows, turns, forces, fixed, nus, limits):
     chain = kkt_newton._Chain(chords, springs, radii, rows, fixed, limits)
     small = kkt_newton._solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain)
+    if small is not None:
+        xs, ys = small[3]
+        assert np.column_stack([xs, ys]).tobytes() == vertices_of(chords, small[0]).tobytes()
+        small = small[:3]
     batched = kkt_newton._solve_batched(
         chords, springs, radii, rows, turns, forces, fixed, nus, limits
     )
@@ -94,36 +101,43 @@ def test_the_sweep_solves_take_the_float_newton_with_the_same_bits(monkeypatch):
     from tubenet_cli.mechanics.roll_up import roll_up
 
     design, prediction = four_tube_grab_release(np.geomspace(60e3, 61.5e3, 24))
-    seen = {"n": 0, "small": 0}
-    small_solve = kkt_newton._solve_small
+    seen = {"n": 0}
+    small_solve = kkt_newton.solve_small
 
-    def counting(*args):
-        seen["small"] += 1
-        return small_solve(*args)
-
-    def both(chords, springs, radii, rows, turns, forces, fixed, nus, limits):
+    def both(chords, springs, radii, rows, turns, forces, fixed, nus, limits, a_ref):
         seen["n"] += 1
-        out = kkt_newton.solve_active_set(
+        out = small_solve(chords, springs, radii, rows, turns, forces, fixed, nus, limits, a_ref)
+        batched = kkt_newton._solve_batched(
             chords, springs, radii, rows, turns, forces, fixed, nus, limits
         )
-        batched = kkt_newton._solve_batched(
-            np.asarray(chords, float), springs, np.asarray(radii, float), rows, turns, forces,
-            fixed, nus, limits,
-        )  # fmt: skip
         assert out is not None and batched is not None
-        for a, b in zip(out, batched, strict=True):
+        for a, b in zip(out[:3], batched, strict=True):
             assert a.tobytes() == b.tobytes()
+        xs, ys = out[3]
+        assert np.column_stack([xs, ys]).tobytes() == vertices_of(chords, out[0]).tobytes()
         return out
 
-    monkeypatch.setattr(kkt_newton, "_solve_small", counting)
-    monkeypatch.setattr(self_contact, "solve_active_set", both)
+    monkeypatch.setattr(self_contact, "solve_small", both)
     roll_up(prediction, design, first=False)
-    assert seen["n"] >= 20 and seen["small"] == seen["n"]
+    assert seen["n"] >= 20
+
+
+def test_the_float_energy_is_the_bits_of_the_springs_energy():
+    from tubenet_cli.mechanics.self_contact import _energy
+
+    rng = np.random.default_rng(5)
+    past = 0
+    for _ in range(2000):
+        n = int(rng.integers(3, 11))
+        chords, springs, radii, rows, fixed, limits = _random_chain(rng, n)
+        turns = springs.rest + rng.normal(0, 0.2, n - 1)
+        assert _energy(springs, turns).hex() == springs.energy(turns).hex()
+        past += bool(springs.opened(turns).any())
+    assert past > 100
 
 
 def test_the_float_witness_gaps_are_the_bits_of_witness_gaps():
     from tubenet_cli.mechanics.capsules import witness_floats, witness_gaps, witness_row_tuples
-    from tubenet_cli.mechanics.self_contact import vertices_of
 
     rng = np.random.default_rng(3)
     for _ in range(400):
@@ -156,7 +170,7 @@ def _accepted_numpy(vertices, radii, turns, forces, fixed, nus, limits, a_ref) -
 
 
 def test_the_float_acceptance_checks_decide_as_the_numpy_ones():
-    from tubenet_cli.mechanics.self_contact import _accepted, vertices_of
+    from tubenet_cli.mechanics.self_contact import _accepted
 
     rng = np.random.default_rng(11)
     verdicts = set()
@@ -171,8 +185,8 @@ def test_the_float_acceptance_checks_decide_as_the_numpy_ones():
         nus = rng.normal(1.0, 0.6, fixed.size)
         vertices = vertices_of(chords, turns)
         a_ref = float(np.mean(chords))
-        args = (vertices, radii, turns, forces, fixed, nus, limits, a_ref)
-        verdict = _accepted(*args)
-        assert verdict == _accepted_numpy(*args)
+        args = (radii, turns, forces, fixed, nus, limits, a_ref)
+        verdict = _accepted(vertices.tolist(), *args)
+        assert verdict == _accepted_numpy(vertices, *args)
         verdicts.add(verdict)
     assert verdicts == {True, False}

@@ -27,6 +27,7 @@ __all__ = [
     "segment_pairs",
     "pair_gaps",
     "pair_gap_values",
+    "pair_gap_floats",
     "witnesses",
     "witness_rows",
     "witness_gaps",
@@ -113,15 +114,23 @@ def pair_gap_values(vertices: np.ndarray, radii) -> np.ndarray:
     pairs = _segment_pairs(len(vertices) - 1)
     if len(pairs) > SMALL_PAIRS:
         return pair_gaps(vertices, np.asarray(radii))[1]
-    v, r = vertices.tolist(), np.asarray(radii).tolist()
+    out = pair_gap_floats(vertices.tolist(), np.asarray(radii).tolist())
+    if out is None:
+        return pair_gaps(vertices, np.asarray(radii))[1]
+    return np.array(out, dtype=float)
+
+
+def pair_gap_floats(v: list, r: list) -> list[float] | None:
+    """:func:`pair_gap_values` of a few tubes on lists (``tolist``: seam positions, radii),
+    as a list; None where a chord has length 0 (numpy's NaN and infinities: ask it)."""
     out = []
-    for i, j in pairs.tolist():
+    for i, j in _pair_list(len(v) - 1):
         (p1x, p1y), (q1x, q1y), (p2x, p2y), (q2x, q2y) = v[i], v[i + 1], v[j], v[j + 1]
         d1x, d1y, d2x, d2y = q1x - p1x, q1y - p1y, q2x - p2x, q2y - p2y
         rx, ry = p1x - p2x, p1y - p2y
         a, e = d1x * d1x + d1y * d1y, d2x * d2x + d2y * d2y
         if a == 0.0 or e == 0.0:  # a chord of length 0: numpy's NaN and infinities
-            return pair_gaps(vertices, np.asarray(radii))[1]
+            return None
         b, c, f = d1x * d2x + d1y * d2y, d1x * rx + d1y * ry, d2x * rx + d2y * ry
         denom = a * e - b * b
         s = _unit((b * f - c * e) / denom) if denom > 1e-14 * a * e else 0.0
@@ -134,7 +143,12 @@ def pair_gap_values(vertices: np.ndarray, radii) -> np.ndarray:
         dx = (p2x + t * d2x) - (p1x + s * d1x)
         dy = (p2y + t * d2y) - (p1y + s * d1y)
         out.append(math.sqrt(dx * dx + dy * dy) - r[i] - r[j])
-    return np.array(out, dtype=float)
+    return out
+
+
+@lru_cache(maxsize=16)
+def _pair_list(n: int) -> tuple[tuple[int, int], ...]:
+    return tuple((i, j) for i, j in _segment_pairs(n).tolist())
 
 
 def _unit(x: float) -> float:

@@ -109,7 +109,8 @@ def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, f
     chords, radii = np.asarray(chords, float), np.asarray(radii, float)
     if chords.size <= SMALL_TUBES:
         chain = _Chain(chords, springs, radii, rows, fixed, limits)
-        return _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain)
+        solved = _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain)
+        return None if solved is None else solved[:3]
     return _solve_batched(chords, springs, radii, rows, turns, forces, fixed, nus, limits)
 
 
@@ -168,27 +169,35 @@ class _Chain:
         self.held = lim[fixed].tolist()
 
 
+def vertex_floats(chords: list[float], turns) -> tuple[list[float], list[float]]:
+    """(x, y) of the seams of a chain on Python floats: ``self_contact.vertices_of``'s
+    cumulative sums, products and sines in its order, so its bits (``tolist``)."""
+    cos, sin = math.cos, math.sin
+    a = chords[0]
+    x, y = a * cos(0.0), a * sin(0.0)  # chord 0 along theta_0 = 0
+    xs, ys = [0.0, x], [0.0, y]
+    theta = 0.0
+    for i, t in enumerate(turns[: len(chords) - 1]):  # theta_i = tau_1 + ... + tau_i in order
+        theta = t if i == 0 else theta + t
+        a = chords[i + 1]
+        x, y = x + a * cos(theta), y + a * sin(theta)
+        xs.append(x)
+        ys.append(y)
+    return xs, ys
+
+
 def _small_residual(c: _Chain, z: list[float], nt: int, jacobian: bool):
     """``kkt_residuals`` of one chain on Python floats: the same operations in the same
     order on the same floats (``vertices_of``'s sums in order, the witnesses' nearest
     points and moment arms as ``_gaps``, the contact moments summed over the witnesses in
     order as ``einsum`` does), so the same bits (``tests/mechanics/test_roll_floats.py``).
-    Returns (residuals, d gaps / d turns as rows per witness, or None)."""
-    cos, sin = math.cos, math.sin
-    chords = c.chords
-    xs, ys = [0.0], [0.0]
-    theta, x, y = 0.0, 0.0, 0.0
-    for i, a in enumerate(chords):  # theta_0 = 0, theta_i = tau_1 + ... + tau_i in order
-        if i:
-            theta = z[0] if i == 1 else theta + z[i - 1]
-        dx, dy = a * cos(theta), a * sin(theta)
-        x, y = (dx, dy) if i == 0 else (x + dx, y + dy)
-        xs.append(x)
-        ys.append(y)
+    Returns (residuals, d gaps / d turns as rows per witness or None, (x, y) of the seams)."""
+    xs, ys = vertex_floats(c.chords, z)
     nf = len(c.rows)
-    gaps: list[float] = []
+    out = [0.0] * (nt + nf + len(c.fixed))
     rows_j: list[list[float]] = []
     contact = [0.0] * nt
+    seams = range(1, nt + 1)
     for w, (m, j, r_o, r_j) in enumerate(c.rows):
         px, py, sx, sy = xs[m], ys[m], xs[j], ys[j]
         dx, dy = xs[j + 1] - sx, ys[j + 1] - sy
@@ -199,44 +208,56 @@ def _small_residual(c: _Chain, z: list[float], nt: int, jacobian: bool):
         dist = math.sqrt(gx * gx + gy * gy)
         norm = dist if dist > 1e-300 else 1e-300
         nx, ny = gx / norm, gy / norm
-        gaps.append(dist - r_o - r_j)
+        out[nt + w] = dist - r_o - r_j
         force = z[nt + w]
-        row = []
-        for k in range(1, nt + 1):  # seam k: (x - r_k) x n of the seam point, the nearest
+        row = [0.0] * nt
+        for k in seams:  # seam k: (x - r_k) x n of the seam point, less the nearest point's
             vx, vy = xs[k], ys[k]
-            a = (px - vx) * ny - (py - vy) * nx if m > k else 0.0
-            b = (qx - vx) * ny - (qy - vy) * nx if j >= k else 0.0
-            d = a - b
-            row.append(d)
+            d = ((px - vx) * ny - (py - vy) * nx if m > k else 0.0) - (
+                (qx - vx) * ny - (qy - vy) * nx if j >= k else 0.0
+            )
+            row[k - 1] = d
             contact[k - 1] = contact[k - 1] + d * force if w else d * force
         rows_j.append(row)
-    out = []
+    rest, k_c = c.rest, c.k_c
     for k in range(nt):
         t = z[k]
-        if c.piecewise and c.sign[k] != 0.0 and c.sign[k] * (t - c.rest[k]) > c.opening[k]:
-            d = c.sign[k] * (t - c.rest[k])
-            moment = c.sign[k] * (c.k_c[k] * c.opening[k] + c.k_f[k] * (d - c.opening[k]))
+        if c.piecewise and c.sign[k] != 0.0 and c.sign[k] * (t - rest[k]) > c.opening[k]:
+            d = c.sign[k] * (t - rest[k])
+            moment = c.sign[k] * (k_c[k] * c.opening[k] + c.k_f[k] * (d - c.opening[k]))
         else:
-            moment = c.k_c[k] * (t - c.rest[k])
-        out.append(moment - contact[k] if nf else moment)
-    held = []
+            moment = k_c[k] * (t - rest[k])
+        out[k] = moment - contact[k] if nf else moment
     for i, k in enumerate(c.fixed):
         out[k] = out[k] - c.sigma[i] * z[nt + nf + i]
-        held.append(c.sigma[i] * (z[k] - c.held[i]))
-    return out + gaps + held, (rows_j if jacobian else None)
+        out[nt + nf + i] = c.sigma[i] * (z[k] - c.held[i])
+    return out, (rows_j if jacobian else None), (xs, ys)
 
 
-def _solve_small(chords, springs: SeamSprings, rows, turns, forces, fixed, nus, limits, chain):
-    """:func:`solve_active_set` with the residuals on Python floats (the same iterates,
-    the same bits: the same residuals, difference quotients, Jacobian and LU solve)."""
+def solve_small(
+    chords, springs: SeamSprings, radii, rows, turns, forces, fixed, nus, limits, a_ref
+):
+    """:func:`solve_active_set` of a chain of up to SMALL_TUBES tubes on Python floats,
+    ``a_ref`` its mean chord (``float(np.mean(chords))``): (turns, forces, nus, (x, y) of
+    its seams as lists, the bits of ``vertices_of``) or None."""
+    chain = _Chain(chords, springs, radii, rows, fixed, limits)
+    return _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain, a_ref)
+
+
+def _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain, a_ref=None):
+    """:func:`solve_small` (the same iterates as :func:`_solve_batched`, the same bits:
+    the same residuals, difference quotients, Jacobian and LU solve)."""
     nt, nf = turns.size, rows.shape[0]
-    z = np.concatenate([turns, forces, nus]).tolist()
+    z = turns.tolist() + forces.tolist() + nus.tolist()
     nz = len(z)
-    k_ref, a_ref = float(np.max(np.abs(springs.k_contact))), float(np.mean(chords))
+    k_ref = max(abs(k) for k in chain.k_c)  # np.max(np.abs(k)): exact either way
+    if a_ref is None:
+        a_ref = float(np.mean(chords))
     tol_m, tol_g = TOL * k_ref, TOL * a_ref
-    signs = np.sign(np.asarray(limits, float)[fixed]).tolist()
+    signs = [-s for s in chain.sigma]  # np.sign(limits[fixed])
+    fixed_l = chain.fixed
     for _ in range(ITERATIONS):
-        f, jac = _small_residual(chain, z, nt, True)
+        f, jac, xy = _small_residual(chain, z, nt, True)
         assert jac is not None
         # np.max(|f|) < tol, a NaN failing it as there
         if all(abs(v) < tol_m for v in f[:nt]) and all(abs(v) < tol_g for v in f[nt:]):
@@ -244,6 +265,7 @@ def _solve_small(chords, springs: SeamSprings, rows, turns, forces, fixed, nus, 
                 np.array(z[:nt]),
                 np.array(z[nt : nt + nf]),
                 np.array(z[nt + nf :], dtype=float),
+                xy,
             )
         matrix = [[0.0] * nz for _ in range(nz)]
         for col in range(nt):
@@ -257,7 +279,7 @@ def _solve_small(chords, springs: SeamSprings, rows, turns, forces, fixed, nus, 
         for w in range(nf):
             for k in range(nt):
                 matrix[k][nt + w] = -jac[w][k]
-        for i, k in enumerate(fixed.tolist()):
+        for i, k in enumerate(fixed_l):
             matrix[k][nt + nf + i] = signs[i]
         a, b = np.array(matrix), np.array(f)
         try:  # square: as many equations as unknowns

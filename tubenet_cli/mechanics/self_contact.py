@@ -36,6 +36,7 @@ import numpy as np
 from tubenet_cli.mechanics.capsules import (
     SMALL_PAIRS,
     WitnessRows,
+    pair_gap_floats,
     pair_gap_values,
     pair_gaps,
     segment_pairs,
@@ -44,7 +45,12 @@ from tubenet_cli.mechanics.capsules import (
     witness_row_tuples,
     witness_rows,
 )
-from tubenet_cli.mechanics.kkt_newton import solve_active_set
+from tubenet_cli.mechanics.kkt_newton import (
+    SMALL_TUBES,
+    solve_active_set,
+    solve_small,
+    vertex_floats,
+)
 from tubenet_cli.mechanics.slsqp import minimize_slsqp
 from tubenet_cli.mechanics.springs import SeamSprings
 
@@ -416,7 +422,7 @@ def _chain(
         vertices_of(chords, turns) if vertices is None else vertices,
         tuple((int(rows[a, 0]), int(rows[a, 1]), int(rows[a, 2])) for a in active[keep]),
         forces[keep],
-        springs.energy(turns),
+        _energy(springs, turns),
         inside,
         _reactions(turns.size, fixed, nus, limits),
         springs.rest,
@@ -425,7 +431,28 @@ def _chain(
     )
 
 
-def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChain):
+def _energy(springs: SeamSprings, turns: np.ndarray) -> float:
+    """``springs.energy(turns)``: for fewer than 8 seams on the springs' first branch, on
+    Python floats (numpy sums fewer than 8 terms in order, from 0: the same bits)."""
+    if turns.size >= 8:
+        return springs.energy(turns)
+    total = 0.0
+    for t, rest, k, sign, opening in zip(
+        turns.tolist(),
+        springs.rest.tolist(),
+        springs.k_contact.tolist(),
+        springs.sign.tolist(),
+        springs.opening.tolist(),
+        strict=True,
+    ):
+        if sign != 0.0 and sign * (t - rest) > opening:  # past the kink: numpy's own
+            return springs.energy(turns)
+        d = t - rest
+        total += (0.5 * k) * (d * d)  # 0.5 * k_c * (tau - tau0) ** 2, in that order
+    return total
+
+
+def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref=None):
     """The fast path of a sweep: Newton on the KKT equations of ``previous``'s active set
     (same contacts touching, same seams held) from its turns, or None
     (``kkt_newton.solve_active_set``: the same equations and tolerance as :func:`_newton`,
@@ -445,7 +472,8 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     if previous.kkt is None:
         return None
     active, forces, fixed, nus = previous.kkt
-    a_ref = float(np.mean(chords))
+    if a_ref is None:  # the mean chord
+        a_ref = float(np.mean(chords))
     rows = _rows(radii)
     turns = previous.turns
     if previous.prior is not None and previous.rest is not None:
@@ -457,14 +485,25 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
             turns = turns + along * (turns - turns0)
             forces = forces + along * (forces - forces0)
             nus = nus + along * (nus - nus0)
-    solved = solve_active_set(
-        chords, springs, radii, rows[active], turns, forces, fixed, nus, limits
-    )
-    if solved is None:
-        return None
-    turns, forces, nus = solved
-    vertices = vertices_of(chords, turns)
-    if not _accepted(vertices, radii, turns, forces, fixed, nus, limits, a_ref):
+    if chords.size <= SMALL_TUBES:  # on floats, the bits of solve_active_set
+        small = solve_small(
+            chords, springs, radii, rows[active], turns, forces, fixed, nus, limits, a_ref
+        )
+        if small is None:
+            return None
+        turns, forces, nus, (xs, ys) = small
+        seams = list(zip(xs, ys, strict=True))  # the last residual's vertices_of(chords, turns)
+        vertices = np.array(seams)
+    else:
+        solved = solve_active_set(
+            chords, springs, radii, rows[active], turns, forces, fixed, nus, limits
+        )
+        if solved is None:
+            return None
+        turns, forces, nus = solved
+        vertices = vertices_of(chords, turns)
+        seams = vertices.tolist()
+    if not _accepted(seams, radii, turns, forces, fixed, nus, limits, a_ref):
         return None
     _, forces1, _, nus1 = previous.kkt
     prior = (previous.rest, previous.turns, forces1, nus1) if previous.rest is not None else None
@@ -472,16 +511,17 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     return _chain(chords, springs, turns, rows, kkt, previous.inside, limits, prior, vertices)
 
 
-def _accepted(vertices, radii, turns, forces, fixed, nus, limits, a_ref) -> bool:
+def _accepted(seams: list, radii, turns, forces, fixed, nus, limits, a_ref) -> bool:
     """:func:`_continued`'s checks of a Newton answer, on Python floats: every force and
     held moment >= 0, no witness gap (``_all_gaps``' arithmetic: ``capsules.witness_floats``)
     below -ACTIVE_GAP mean chords, no free seam past its limit by 1e-10 rad
     (-sign(limit) (turn - limit), NaN limits none). The same decisions as numpy's
-    ``min``s of the same values (a NaN answer never converges to get here)."""
+    ``min``s of the same values (a NaN answer never converges to get here). ``seams``:
+    the seam positions as a list of (x, y)."""
     if any(f < 0.0 for f in forces.tolist()) or any(n < 0.0 for n in nus.tolist()):
         return False
     floor = -ACTIVE_GAP * a_ref
-    every = witness_floats(vertices.tolist(), radii.tolist(), witness_row_tuples(radii))
+    every = witness_floats(seams, radii.tolist(), witness_row_tuples(radii))
     if any(gap < floor for gap, _, _ in every):
         return False
     held = set(fixed.tolist())
@@ -519,18 +559,24 @@ def solve_rolled(
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
     limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
-    free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a)
-    if free.size == 0 or free.min() >= 0.0:
+    free = None
+    if 1 <= chords_a.size <= SMALL_TUBES:  # pair_gap_values on floats: the same bits
+        xs, ys = vertex_floats(chords_a.tolist(), springs.rest.tolist())
+        free = pair_gap_floats(list(zip(xs, ys, strict=True)), radii_a.tolist())
+    if free is None:
+        free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
+    if all(gap >= 0.0 for gap in free):  # none, or none closed (numpy's min >= 0, NaN not)
         return None
-    if (
-        previous is not None
-        and previous.rest is not None
-        and previous.rest.size == n
-        and float(np.max(np.abs(springs.rest - previous.rest))) < STEP
-    ):
+    shift = (
+        float(np.max(np.abs(springs.rest - previous.rest)))
+        if previous is not None and previous.rest is not None and previous.rest.size == n
+        else math.inf
+    )
+    if shift < STEP:
+        assert previous is not None
         a_ref = float(np.mean(chords_a))
-        fine = float(np.max(np.abs(springs.rest - previous.rest))) < FAST_STEP
-        fast = _continued(chords_a, springs, radii_a, limits_a, previous) if fine else None
+        fine = shift < FAST_STEP
+        fast = _continued(chords_a, springs, radii_a, limits_a, previous, a_ref) if fine else None
         if (
             fast is not None
             and pair_gap_values(fast.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref
