@@ -190,3 +190,69 @@ def test_the_float_acceptance_checks_decide_as_the_numpy_ones():
         assert verdict == _accepted_numpy(vertices, *args)
         verdicts.add(verdict)
     assert verdicts == {True, False}
+
+
+def _random_contacts(rng, n: int):
+    """Contacts of a random chain: each at a seam m of its owner, on a chord j >= 2 away."""
+    from tubenet_cli.network.rolled import TubeContact
+
+    out = []
+    for _ in range(int(rng.integers(1, 4))):
+        m = int(rng.integers(0, n + 1))
+        owners = [o for o in (m - 1, m) if 0 <= o < n]
+        o = owners[int(rng.integers(0, len(owners)))]
+        others = [j for j in range(n) if abs(j - o) >= 2 and j not in (m - 1, m)]
+        if not others:
+            continue
+        j = others[int(rng.integers(0, len(others)))]
+        a, b = min(o, j), max(o, j)
+        out.append(TubeContact(a, b, float(rng.uniform(0, 3)), np.zeros(2), np.zeros(2), 0.0, m))
+    return out
+
+
+def test_the_float_seam_balance_is_the_bits_of_shapelys():
+    """``seam_balance_floats`` (GEOS's projection on floats) against ``seam_balance``
+    (shapely's), including seams whose nearest point is a chord's end or beyond it."""
+    from tubenet_cli.mechanics.self_contact_check import seam_balance, seam_balance_floats
+
+    rng = np.random.default_rng(13)
+    ends = 0
+    for _ in range(1500):
+        n = int(rng.integers(4, 9))
+        vertices = vertices_of(rng.uniform(0.5, 1.5, n), rng.uniform(-2.0, 2.0, n - 1))
+        if rng.random() < 0.3:
+            vertices = vertices * 10.0 ** rng.integers(-3, 1)  # metres, as the tubes are
+        contacts = _random_contacts(rng, n)
+        moments = rng.normal(0, 1, n - 1)
+        floats = seam_balance_floats(vertices.tolist(), moments.tolist(), contacts)
+        assert np.array(floats).tobytes() == seam_balance(vertices, moments, contacts).tobytes()
+        for c in contacts:
+            owner = c.tube_a if c.seam in (c.tube_a, c.tube_a + 1) else c.tube_b
+            other = c.tube_b if owner == c.tube_a else c.tube_a
+            d = vertices[other + 1] - vertices[other]
+            s = (vertices[c.seam] - vertices[other]) @ d / (d @ d)
+            ends += not 0.0 < s < 1.0
+    assert ends > 100
+
+
+def test_the_rolled_states_balance_is_the_bits_of_shapelys(monkeypatch):
+    """The 4-tube sweep's rolled states: ``_rolled``'s residual (floats) against the one of
+    ``seam_balance`` recomputed from the returned state (shapely)."""
+    from tests.mechanics.test_roll_up_fast_path import four_tube_grab_release
+    from tubenet_cli.mechanics import roll_up as module
+    from tubenet_cli.mechanics.chain_model import seam_springs
+    from tubenet_cli.mechanics.self_contact_check import seam_balance
+
+    design, prediction = four_tube_grab_release(np.geomspace(60e3, 61.5e3, 12))
+    rolled = module.roll_up(prediction, design, first=False)
+    length = design.network.length
+    for before, state in zip(prediction.states, rolled.states, strict=True):
+        sc = state.self_contact
+        assert sc.rolled and sc.contacts
+        springs = seam_springs(before.seams, length)[0]
+        moments = springs.moment(np.asarray(state.chain.turns)) / length
+        out = seam_balance(
+            state.chain.vertices, moments - np.asarray(sc.seam_reactions), sc.contacts
+        )
+        assert float(np.max(np.abs(out))).hex() == sc.balance_residual.hex()
+        assert sc.balance_residual < 1e-9  # N*m per m

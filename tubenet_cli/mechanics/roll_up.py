@@ -26,7 +26,7 @@ from tubenet_cli.mechanics.capsules import pair_gap_values, witness_floats
 from tubenet_cli.mechanics.chain_model import seam_springs
 from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
-from tubenet_cli.mechanics.self_contact_check import seam_balance
+from tubenet_cli.mechanics.self_contact_check import seam_balance, seam_balance_floats
 from tubenet_cli.network.chain import chain_shape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
 from tubenet_cli.network.rolled import SelfContact, TubeContact
@@ -228,7 +228,7 @@ def _rolled(
         contacts.append(TubeContact(a, b, f / length, p_a, p_b, gap, m))
     moments = springs.moment(solved.turns) / length  # N*m per m of tube
     reactions = solved.reactions / length  # neighbours pressed together at a held seam
-    residual = float(np.max(np.abs(seam_balance(chain.vertices, moments - reactions, contacts))))
+    residual = _balance(chain.vertices, moments - reactions, contacts)
     contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
     seams = tuple(
         dataclasses.replace(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
@@ -251,6 +251,17 @@ def _rolled(
         state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
     )
     return rolled, solved
+
+
+def _balance(vertices: np.ndarray, moments: np.ndarray, contacts) -> float:
+    """The largest |``seam_balance``| over the seams, N*m/m: on floats
+    (``seam_balance_floats``, the same bits) unless a contact point is degenerate."""
+    try:
+        out = seam_balance_floats(vertices.tolist(), moments.tolist(), contacts)
+    except ZeroDivisionError:  # a chord of length 0 or a contact on the chord: numpy's
+        return float(np.max(np.abs(seam_balance(vertices, moments, contacts))))
+    largest = [abs(x) for x in out]
+    return math.nan if any(x != x for x in largest) else max(largest)  # np.max: NaN wins
 
 
 def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:
