@@ -253,7 +253,7 @@ def _rolled(
     return rolled, solved
 
 
-def _balance(vertices: np.ndarray, moments: np.ndarray, contacts) -> float:
+def _balance(vertices: np.ndarray, moments, contacts) -> float:
     """The largest |``seam_balance``| over the seams, N*m/m: on floats
     (``seam_balance_floats``, the same bits) unless a contact point is degenerate."""
     try:
