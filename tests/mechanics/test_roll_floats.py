@@ -256,3 +256,48 @@ def test_the_rolled_states_balance_is_the_bits_of_shapelys(monkeypatch):
         )
         assert float(np.max(np.abs(out))).hex() == sc.balance_residual.hex()
         assert sc.balance_residual < 1e-9  # N*m per m
+
+
+def test_the_float_mean_and_pair_check_are_numpys():
+    from tubenet_cli.mechanics.capsules import pair_gap_values
+    from tubenet_cli.mechanics.self_contact import _apart, _mean
+
+    rng = np.random.default_rng(17)
+    verdicts = set()
+    for _ in range(3000):
+        n = int(rng.integers(1, 10))
+        chords = rng.uniform(0.5, 1.5, n) * 10.0 ** rng.integers(-3, 1)
+        assert _mean(chords).hex() == float(np.mean(chords)).hex()
+        if n < 3:
+            continue
+        vertices, radii = vertices_of(chords, rng.uniform(-2, 2, n - 1)), rng.uniform(0, 0.3, n)
+        floor = float(rng.normal(0, 0.05))
+        verdict = _apart(vertices, radii, floor)
+        assert verdict == bool(pair_gap_values(vertices, radii).min() >= floor)
+        verdicts.add(verdict)
+    assert verdicts == {True, False}
+
+
+def test_the_lean_springs_and_replace_are_the_old_ones():
+    """``seam_spring_arrays`` against ``seam_springs``' springs, ``_replaced`` against
+    ``dataclasses.replace``, on the states of a sweep through neighbour contact."""
+    import dataclasses
+
+    from tests.mechanics.test_roll_up_fast_path import four_tube_grab_release
+    from tubenet_cli.mechanics.chain_model import seam_spring_arrays, seam_springs
+    from tubenet_cli.mechanics.roll_up import _replaced
+
+    design, prediction = four_tube_grab_release(np.geomspace(20e3, 400e3, 12))
+    models = set()
+    for state in prediction.states:
+        old, infos, _ = seam_springs(state.seams, design.network.length)
+        new = seam_spring_arrays(state.seams, design.network.length)
+        for name in ("rest", "k_contact", "k_free", "opening", "sign"):
+            assert getattr(new, name).tobytes() == getattr(old, name).tobytes()
+        models |= {info.model for info in infos}
+        seam = state.seams[1]
+        assert _replaced(seam, turn=0.5, curvature=2.0) == dataclasses.replace(
+            seam, turn=0.5, curvature=2.0
+        )
+        assert _replaced(state, warnings=()) == dataclasses.replace(state, warnings=())
+    assert {"linear", "contact"} <= models

@@ -205,11 +205,12 @@ def _witness_rows(n: int, order: tuple[bool, ...]) -> np.ndarray:
 
 
 def witness_row_tuples(radii) -> tuple[tuple[int, int, int], ...]:
-    """:func:`witness_rows` as tuples of Python ints (shared, as the rows are)."""
-    r = np.asarray(radii, dtype=float)
-    if not np.all(np.isfinite(r)):
-        return tuple((m, j, o) for m, j, o in witnesses(r).tolist())
-    return _witness_tuples(r.size, tuple((r[:-1] >= r[1:]).tolist()))
+    """:func:`witness_rows` as tuples of Python ints (shared, as the rows are); ``radii``
+    an array or a list of floats."""
+    r = radii if isinstance(radii, list) else np.asarray(radii, dtype=float).tolist()
+    if not all(math.isfinite(x) for x in r):
+        return tuple((m, j, o) for m, j, o in witnesses(np.asarray(r)).tolist())
+    return _witness_tuples(len(r), tuple(a >= b for a, b in zip(r[:-1], r[1:], strict=True)))
 
 
 @lru_cache(maxsize=64)

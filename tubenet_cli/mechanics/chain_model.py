@@ -24,7 +24,14 @@ from tubenet_cli.mechanics.springs import SeamSprings
 from tubenet_cli.network.predict import SeamState
 from tubenet_cli.notices import CHAIN_CLOSED, CONTACT_NO_OPENING, PITCH_IN_PLANE, Notice
 
-__all__ = ["G", "LoadError", "SeamSpringInfo", "seam_springs", "network_chain"]
+__all__ = [
+    "G",
+    "LoadError",
+    "SeamSpringInfo",
+    "seam_springs",
+    "seam_spring_arrays",
+    "network_chain",
+]
 
 G = 9.80665  # standard gravity, m/s^2
 
@@ -97,13 +104,8 @@ def seam_springs(seams: Sequence[SeamState], tube_length: float):
     infos, k_eff_only = [], []
     rest, k_c, k_f, opening, sign = [], [], [], [], []
     for seam in seams:
-        model, k1, k2, d_o, s = "linear", seam.stiffness, seam.stiffness, math.inf, 0.0
-        if seam.in_contact and seam.opening_turn is not None and seam.turn != 0.0:
-            model, k2, d_o = "contact", seam.stiffness_free, seam.opening_turn
-            s = -math.copysign(1.0, seam.turn)  # opening = uncurling the seam
-        elif seam.in_contact:
-            model, k1 = "contact-k-eff", seam.stiffness_free
-            k2 = k1
+        model, k1, k2, d_o, s = _law(seam)
+        if model == "contact-k-eff":
             k_eff_only.append(seam.seam)
         infos.append(
             SeamSpringInfo(
@@ -123,6 +125,28 @@ def seam_springs(seams: Sequence[SeamState], tube_length: float):
         np.asarray(sign, float),
     )
     return springs, tuple(infos), k_eff_only
+
+
+def _law(seam: SeamState) -> tuple[str, float, float, float, float]:
+    """(model, k_contact, k_free, opening turn, opening sign) of a seam, per metre."""
+    if seam.in_contact and seam.opening_turn is not None and seam.turn != 0.0:
+        s = -math.copysign(1.0, seam.turn)  # opening = uncurling the seam
+        return "contact", seam.stiffness, seam.stiffness_free, seam.opening_turn, s
+    if seam.in_contact:
+        return "contact-k-eff", seam.stiffness_free, seam.stiffness_free, math.inf, 0.0
+    return "linear", seam.stiffness, seam.stiffness, math.inf, 0.0
+
+
+def seam_spring_arrays(seams: Sequence[SeamState], tube_length: float) -> SeamSprings:
+    """``seam_springs(seams, tube_length)[0]`` alone: the same arrays, no infos."""
+    laws = [_law(seam) for seam in seams]
+    return SeamSprings(
+        np.asarray([seam.turn for seam in seams], float),
+        np.asarray([law[1] * tube_length for law in laws], float),
+        np.asarray([law[2] * tube_length for law in laws], float),
+        np.asarray([law[3] for law in laws], float),
+        np.asarray([law[4] for law in laws], float),
+    )
 
 
 def network_chain(design: Design, pressure: float, *, self_weight: bool = False):

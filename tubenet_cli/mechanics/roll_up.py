@@ -18,12 +18,13 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Callable, Iterable, Iterator
+from functools import lru_cache
 
 import numpy as np
 
 from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.capsules import pair_gap_values, witness_floats
-from tubenet_cli.mechanics.chain_model import seam_springs
+from tubenet_cli.mechanics.chain_model import seam_spring_arrays
 from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
 from tubenet_cli.mechanics.self_contact_check import seam_balance, seam_balance_floats
@@ -208,7 +209,7 @@ def _rolled(
         sheets = state_sheets(design, state, profiles)
     if radii is None:
         radii = capsule_radii(design, state, sheets)
-    springs = seam_springs(state.seams, length)[0]
+    springs = seam_spring_arrays(state.seams, length)
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     limits = closing_limits(design, state, sheets, near, held) if chords.size >= 3 else None
     solved = solve_rolled(chords, springs, radii, limits, previous) if chords.size >= 3 else None
@@ -231,7 +232,7 @@ def _rolled(
     residual = _balance(chain.vertices, moments - reactions, contacts)
     contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
     seams = tuple(
-        dataclasses.replace(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
+        _replaced(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
         for k, s in enumerate(state.seams)
     )
     inside = len(chords) - 1 if solved.inside == "last" else 0
@@ -240,17 +241,29 @@ def _rolled(
     contact = SelfContact(
         True,
         tuple(contacts),
-        tuple(map(float, radii)),
+        tuple(np.asarray(radii, float).tolist()),  # tuple(map(float, ...)): the same floats
         state.chain,
         first_pressure,
         residual,
-        tuple(map(float, reactions)),
-        tuple(map(float, limits)) if limits is not None else (),
+        tuple(reactions.tolist()),
+        tuple(np.asarray(limits, float).tolist()) if limits is not None else (),
     )
-    rolled = dataclasses.replace(
+    rolled = _replaced(
         state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
     )
     return rolled, solved
+
+
+@lru_cache(maxsize=8)
+def _init_fields(cls) -> tuple[str, ...]:
+    return tuple(f.name for f in dataclasses.fields(cls) if f.init)
+
+
+def _replaced(obj, **changes):
+    """``dataclasses.replace(obj, **changes)`` of a dataclass whose fields are all init
+    fields (``SeamState``, ``PressureState``), the field names looked up once a class."""
+    cls = type(obj)
+    return cls(**{n: changes[n] if n in changes else getattr(obj, n) for n in _init_fields(cls)})
 
 
 def _balance(vertices: np.ndarray, moments, contacts) -> float:

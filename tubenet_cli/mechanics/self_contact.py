@@ -481,7 +481,8 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
         step = previous.rest - rest0
         square = float(step @ step)
         if square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape:
-            along = float(np.clip((springs.rest - previous.rest) @ step / square, -2.0, 2.0))
+            along = float((springs.rest - previous.rest) @ step / square)
+            along = -2.0 if along < -2.0 else (2.0 if along > 2.0 else along)  # np.clip's
             turns = turns + along * (turns - turns0)
             forces = forces + along * (forces - forces0)
             nus = nus + along * (nus - nus0)
@@ -521,7 +522,8 @@ def _accepted(seams: list, radii, turns, forces, fixed, nus, limits, a_ref) -> b
     if any(f < 0.0 for f in forces.tolist()) or any(n < 0.0 for n in nus.tolist()):
         return False
     floor = -ACTIVE_GAP * a_ref
-    every = witness_floats(seams, radii.tolist(), witness_row_tuples(radii))
+    radii_l = radii.tolist()
+    every = witness_floats(seams, radii_l, witness_row_tuples(radii_l))
     if any(gap < floor for gap, _, _ in every):
         return False
     held = set(fixed.tolist())
@@ -531,6 +533,29 @@ def _accepted(seams: list, radii, turns, forces, fixed, nus, limits, a_ref) -> b
         if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
             return False
     return True
+
+
+def _mean(values: np.ndarray) -> float:
+    """``float(np.mean(values))``: fewer than 8 values on floats (numpy sums them in
+    order from 0, then divides by their count: the same bits)."""
+    if not 1 <= values.size < 8:
+        return float(np.mean(values))
+    total = 0.0
+    for x in values.tolist():
+        total += x
+    return total / values.size
+
+
+def _apart(vertices: np.ndarray, radii: np.ndarray, floor: float) -> bool:
+    """``pair_gap_values(vertices, radii).min() >= floor``, on floats for a few tubes."""
+    gaps = None
+    if len(vertices) - 1 <= SMALL_TUBES:
+        gaps = pair_gap_floats(vertices.tolist(), radii.tolist())
+    if gaps is None:
+        gaps = pair_gap_values(vertices, radii).tolist()
+    if not gaps:  # numpy's min of no gaps: an error
+        raise ValueError("zero-size array to reduction operation minimum which has no identity")
+    return all(gap >= floor for gap in gaps)
 
 
 def _symmetric(chords, springs: SeamSprings, radii) -> bool:
@@ -567,20 +592,17 @@ def solve_rolled(
         free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
     if all(gap >= 0.0 for gap in free):  # none, or none closed (numpy's min >= 0, NaN not)
         return None
-    shift = (
-        float(np.max(np.abs(springs.rest - previous.rest)))
-        if previous is not None and previous.rest is not None and previous.rest.size == n
-        else math.inf
-    )
-    if shift < STEP:
+    shift = math.inf  # the largest change of a rest turn since ``previous``, rad
+    if previous is not None and previous.rest is not None and previous.rest.size == n:
+        pairs = zip(springs.rest.tolist(), previous.rest.tolist(), strict=True)
+        moved = [abs(a - b) for a, b in pairs]
+        shift = math.nan if any(x != x for x in moved) else max(moved, default=-math.inf)
+    if shift < STEP:  # np.max(np.abs(rest - previous.rest)), its NaN failing as there
         assert previous is not None
-        a_ref = float(np.mean(chords_a))
+        a_ref = _mean(chords_a)
         fine = shift < FAST_STEP
         fast = _continued(chords_a, springs, radii_a, limits_a, previous, a_ref) if fine else None
-        if (
-            fast is not None
-            and pair_gap_values(fast.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref
-        ):
+        if fast is not None and _apart(fast.vertices, radii_a, -ACTIVE_GAP * a_ref):
             return fast
         warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
         if pair_gap_values(warm.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref:
