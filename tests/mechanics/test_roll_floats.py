@@ -52,7 +52,7 @@ def test_the_float_residuals_are_the_bits_of_the_batched_ones(n):
         batched, jac = kkt_newton.kkt_residuals(
             chords, springs, radii, rows, z[None], fixed, limits
         )
-        chain = kkt_newton._Chain(chords, springs, radii, rows, fixed, limits)
+        chain = kkt_newton.FloatChain.of(chords, springs, radii, rows, fixed, limits)
         floats, rows_j, (xs, ys) = kkt_newton._small_residual(chain, z.tolist(), nt, True)
         assert np.array(floats).tobytes() == batched[0].tobytes()
         assert np.array(rows_j, dtype=float).reshape(nf, nt).tobytes() == jac[0].tobytes()
@@ -63,7 +63,7 @@ def test_the_float_residuals_are_the_bits_of_the_batched_ones(n):
 
 
 def _solve_both(chords, springs, radii, rows, turns, forces, fixed, nus, limits):
-    chain = kkt_newton._Chain(chords, springs, radii, rows, fixed, limits)
+    chain = kkt_newton.FloatChain.of(chords, springs, radii, rows, fixed, limits)
     small = kkt_newton._solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain)
     if small is not None:
         xs, ys = small[3]
@@ -92,34 +92,6 @@ def test_the_float_newton_is_the_bits_of_the_batched_one_on_random_active_sets()
             for a, b in zip(small, batched, strict=True):
                 assert a.tobytes() == b.tobytes()
     assert converged > 20
-
-
-def test_the_sweep_solves_take_the_float_newton_with_the_same_bits(monkeypatch):
-    """The 4-tube grab-release sweep's fast path (issue 24): every solve both ways."""
-    from tests.mechanics.test_roll_up_fast_path import four_tube_grab_release
-    from tubenet_cli.mechanics import self_contact
-    from tubenet_cli.mechanics.roll_up import roll_up
-
-    design, prediction = four_tube_grab_release(np.geomspace(60e3, 61.5e3, 24))
-    seen = {"n": 0}
-    small_solve = kkt_newton.solve_small
-
-    def both(chords, springs, radii, rows, turns, forces, fixed, nus, limits, a_ref):
-        seen["n"] += 1
-        out = small_solve(chords, springs, radii, rows, turns, forces, fixed, nus, limits, a_ref)
-        batched = kkt_newton._solve_batched(
-            chords, springs, radii, rows, turns, forces, fixed, nus, limits
-        )
-        assert out is not None and batched is not None
-        for a, b in zip(out[:3], batched, strict=True):
-            assert a.tobytes() == b.tobytes()
-        xs, ys = out[3]
-        assert np.column_stack([xs, ys]).tobytes() == vertices_of(chords, out[0]).tobytes()
-        return out
-
-    monkeypatch.setattr(self_contact, "solve_small", both)
-    roll_up(prediction, design, first=False)
-    assert seen["n"] >= 20
 
 
 def test_the_float_energy_is_the_bits_of_the_springs_energy():
@@ -170,6 +142,7 @@ def _accepted_numpy(vertices, radii, turns, forces, fixed, nus, limits, a_ref) -
 
 
 def test_the_float_acceptance_checks_decide_as_the_numpy_ones():
+    from tubenet_cli.mechanics.capsules import witness_row_tuples
     from tubenet_cli.mechanics.self_contact import _accepted
 
     rng = np.random.default_rng(11)
@@ -185,8 +158,11 @@ def test_the_float_acceptance_checks_decide_as_the_numpy_ones():
         nus = rng.normal(1.0, 0.6, fixed.size)
         vertices = vertices_of(chords, turns)
         a_ref = float(np.mean(chords))
+        lists = [x.tolist() for x in (turns, forces, fixed, nus, limits)]
+        verdict = _accepted(
+            vertices.tolist(), radii.tolist(), witness_row_tuples(radii), *lists, a_ref
+        )
         args = (radii, turns, forces, fixed, nus, limits, a_ref)
-        verdict = _accepted(vertices.tolist(), *args)
         assert verdict == _accepted_numpy(vertices, *args)
         verdicts.add(verdict)
     assert verdicts == {True, False}
@@ -301,3 +277,55 @@ def test_the_lean_springs_and_replace_are_the_old_ones():
         )
         assert _replaced(state, warnings=()) == dataclasses.replace(state, warnings=())
     assert {"linear", "contact"} <= models
+
+
+def _fields(rolled) -> list[bytes]:
+    """Every field of a RolledChain as bytes (arrays and the tuples of arrays too)."""
+    out = []
+    for value in (rolled.turns, rolled.vertices, rolled.forces, rolled.reactions, rolled.rest):
+        out.append(np.asarray(value).tobytes() + str(np.asarray(value).shape).encode())
+    for group in (rolled.kkt, rolled.prior):
+        out += [np.asarray(x).tobytes() for x in group or ()]
+    out += [repr(rolled.witnesses).encode(), rolled.energy.hex().encode(), rolled.inside.encode()]
+    return out
+
+
+def test_the_float_fast_path_is_the_bits_of_the_numpy_one(monkeypatch):
+    """``_continued`` of the 4-tube sweep (and of a 6-tube chain with several contacts) on
+    floats against the numpy path (every field of the RolledChain, to the bit)."""
+    from tests.mechanics.test_roll_up_fast_path import four_tube_grab_release
+    from tubenet_cli.mechanics import self_contact
+    from tubenet_cli.mechanics.roll_up import roll_up
+
+    design, prediction = four_tube_grab_release(np.geomspace(60e3, 61.5e3, 16))
+    calls = []
+    continued = self_contact._continued
+
+    def both(*args):
+        out = continued(*args)
+        with monkeypatch.context() as numpy_path:
+            numpy_path.setattr(self_contact, "SMALL_TUBES", 0)
+            numpy_path.setattr(kkt_newton, "SMALL_TUBES", 0)
+            reference = continued(*args)
+        assert (out is None) == (reference is None)
+        if out is not None:
+            assert _fields(out) == _fields(reference)
+            calls.append(out)
+        return out
+
+    monkeypatch.setattr(self_contact, "_continued", both)
+    roll_up(prediction, design, first=False)
+    assert len(calls) >= 12 and any(c.prior is not None for c in calls)
+    n = 6
+    chords, springs, radii = (
+        np.ones(n),
+        SeamSprings.linear(np.full(n - 1, -1.3), 1.0),
+        np.full(n, 0.2),
+    )
+    previous = self_contact.solve_rolled(chords, springs, radii)
+    assert previous is not None and len(previous.witnesses) >= 2
+    limits = np.full(n - 1, np.nan)
+    for turn in (-1.3002, -1.3004, -1.3006):
+        moved = SeamSprings.linear(np.full(n - 1, turn), 1.0)
+        previous = both(chords, moved, radii, limits, previous, float(np.mean(chords)))
+        assert previous is not None

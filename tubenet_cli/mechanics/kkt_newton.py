@@ -28,7 +28,14 @@ import numpy as np
 
 from tubenet_cli.mechanics.springs import SeamSprings
 
-__all__ = ["kkt_residuals", "solve_active_set"]
+__all__ = [
+    "kkt_residuals",
+    "solve_active_set",
+    "solve_small",
+    "newton_floats",
+    "FloatChain",
+    "vertex_floats",
+]
 
 TOL = 1e-13  # residuals below this times the largest seam stiffness / mean chord: converged
 ITERATIONS = 30
@@ -108,7 +115,7 @@ def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, f
     """
     chords, radii = np.asarray(chords, float), np.asarray(radii, float)
     if chords.size <= SMALL_TUBES:
-        chain = _Chain(chords, springs, radii, rows, fixed, limits)
+        chain = FloatChain.of(chords, springs, radii, rows, fixed, limits)
         solved = _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain)
         return None if solved is None else solved[:3]
     return _solve_batched(chords, springs, radii, rows, turns, forces, fixed, nus, limits)
@@ -149,24 +156,41 @@ works on Python floats (:func:`_small_residual`): numpy's calls cost more than t
 arithmetic of so few seams and witnesses."""
 
 
-class _Chain:
+class FloatChain:
     """One chain's constants of an active set, as Python floats and ints, for
-    :func:`_small_residual`."""
+    :func:`_small_residual` (:meth:`of` arrays; the constructor takes lists: chords,
+    the springs' rest, k_contact, k_free, opening and sign, the radii, the witness rows
+    (m, j, o), the held seams and every seam's limit)."""
 
-    def __init__(self, chords, springs: SeamSprings, radii, rows, fixed, limits) -> None:
-        self.chords = np.asarray(chords, float).tolist()
-        self.rest = springs.rest.tolist()
-        self.k_c = springs.k_contact.tolist()
-        self.k_f = springs.k_free.tolist()
-        self.opening = springs.opening.tolist()
-        self.sign = springs.sign.tolist()
-        self.piecewise = any(s != 0.0 for s in self.sign)
-        r = np.asarray(radii, float).tolist()
-        self.rows = [(int(m), int(j), r[int(o)], r[int(j)]) for m, j, o in rows.tolist()]
-        lim = np.asarray(limits, float)
-        self.fixed = [int(k) for k in fixed]
-        self.sigma = (-np.sign(lim[fixed])).tolist()  # the numpy signs, then floats
-        self.held = lim[fixed].tolist()
+    def __init__(self, chords, rest, k_c, k_f, opening, sign, radii, rows, fixed, limits):
+        self.chords, self.rest, self.k_c, self.k_f = chords, rest, k_c, k_f
+        self.opening, self.sign = opening, sign
+        self.piecewise = any(s != 0.0 for s in sign)
+        self.rows = [(m, j, radii[o], radii[j]) for m, j, o in rows]
+        self.fixed = fixed
+        held = [limits[k] for k in fixed]
+        self.sigma = [-sign_of(x) for x in held]  # -np.sign(limits[fixed])
+        self.held = held
+
+    @classmethod
+    def of(cls, chords, springs: SeamSprings, radii, rows, fixed, limits) -> FloatChain:
+        return cls(
+            np.asarray(chords, float).tolist(),
+            springs.rest.tolist(),
+            springs.k_contact.tolist(),
+            springs.k_free.tolist(),
+            springs.opening.tolist(),
+            springs.sign.tolist(),
+            np.asarray(radii, float).tolist(),
+            [(int(m), int(j), int(o)) for m, j, o in np.asarray(rows).tolist()],
+            [int(k) for k in fixed],
+            np.asarray(limits, float).tolist(),
+        )
+
+
+def sign_of(x: float) -> float:
+    """``np.sign`` of a float (NaN for NaN, 0.0 for zeros)."""
+    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else (0.0 if x == 0.0 else math.nan))
 
 
 def vertex_floats(chords: list[float], turns) -> tuple[list[float], list[float]]:
@@ -186,7 +210,7 @@ def vertex_floats(chords: list[float], turns) -> tuple[list[float], list[float]]
     return xs, ys
 
 
-def _small_residual(c: _Chain, z: list[float], nt: int, jacobian: bool):
+def _small_residual(c: FloatChain, z: list[float], nt: int, jacobian: bool):
     """``kkt_residuals`` of one chain on Python floats: the same operations in the same
     order on the same floats (``vertices_of``'s sums in order, the witnesses' nearest
     points and moment arms as ``_gaps``, the contact moments summed over the witnesses in
@@ -240,7 +264,7 @@ def solve_small(
     """:func:`solve_active_set` of a chain of up to SMALL_TUBES tubes on Python floats,
     ``a_ref`` its mean chord (``float(np.mean(chords))``): (turns, forces, nus, (x, y) of
     its seams as lists, the bits of ``vertices_of``) or None."""
-    chain = _Chain(chords, springs, radii, rows, fixed, limits)
+    chain = FloatChain.of(chords, springs, radii, rows, fixed, limits)
     return _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain, a_ref)
 
 
@@ -248,25 +272,35 @@ def _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain
     """:func:`solve_small` (the same iterates as :func:`_solve_batched`, the same bits:
     the same residuals, difference quotients, Jacobian and LU solve)."""
     nt, nf = turns.size, rows.shape[0]
-    z = turns.tolist() + forces.tolist() + nus.tolist()
-    nz = len(z)
-    k_ref = max(abs(k) for k in chain.k_c)  # np.max(np.abs(k)): exact either way
     if a_ref is None:
         a_ref = float(np.mean(chords))
+    z = turns.tolist() + forces.tolist() + nus.tolist()
+    solved = newton_floats(chain, z, nt, nf, a_ref)
+    if solved is None:
+        return None
+    z, xy = solved
+    return (
+        np.array(z[:nt]),
+        np.array(z[nt : nt + nf]),
+        np.array(z[nt + nf :], dtype=float),
+        xy,
+    )
+
+
+def newton_floats(chain: FloatChain, z: list[float], nt: int, nf: int, a_ref: float):
+    """The Newton loop of :func:`solve_active_set` from the unknowns ``z`` (turns, forces,
+    held moments: a list) with the residuals on floats: (z, (x, y) of the seams) or None."""
+    nz = len(z)
+    k_ref = max(abs(k) for k in chain.k_c)  # np.max(np.abs(k)): exact either way
     tol_m, tol_g = TOL * k_ref, TOL * a_ref
     signs = [-s for s in chain.sigma]  # np.sign(limits[fixed])
-    fixed_l = chain.fixed
+    fixed = chain.fixed
     for _ in range(ITERATIONS):
         f, jac, xy = _small_residual(chain, z, nt, True)
         assert jac is not None
         # np.max(|f|) < tol, a NaN failing it as there
         if all(abs(v) < tol_m for v in f[:nt]) and all(abs(v) < tol_g for v in f[nt:]):
-            return (
-                np.array(z[:nt]),
-                np.array(z[nt : nt + nf]),
-                np.array(z[nt + nf :], dtype=float),
-                xy,
-            )
+            return z, xy
         matrix = [[0.0] * nz for _ in range(nz)]
         for col in range(nt):
             zc = z[col]
@@ -277,9 +311,10 @@ def _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain
             for r in range(nz):
                 matrix[r][col] = (g[r] - f[r]) / h
         for w in range(nf):
+            row = jac[w]
             for k in range(nt):
-                matrix[k][nt + w] = -jac[w][k]
-        for i, k in enumerate(fixed_l):
+                matrix[k][nt + w] = -row[k]
+        for i, k in enumerate(fixed):
             matrix[k][nt + nf + i] = signs[i]
         a, b = np.array(matrix), np.array(f)
         try:  # square: as many equations as unknowns

@@ -47,8 +47,10 @@ from tubenet_cli.mechanics.capsules import (
 )
 from tubenet_cli.mechanics.kkt_newton import (
     SMALL_TUBES,
+    FloatChain,
+    newton_floats,
+    sign_of,
     solve_active_set,
-    solve_small,
     vertex_floats,
 )
 from tubenet_cli.mechanics.slsqp import minimize_slsqp
@@ -471,9 +473,11 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     """
     if previous.kkt is None:
         return None
-    active, forces, fixed, nus = previous.kkt
     if a_ref is None:  # the mean chord
         a_ref = float(np.mean(chords))
+    if chords.size <= SMALL_TUBES:
+        return _continued_small(chords, springs, radii, limits, previous, a_ref)
+    active, forces, fixed, nus = previous.kkt
     rows = _rows(radii)
     turns = previous.turns
     if previous.prior is not None and previous.rest is not None:
@@ -486,25 +490,18 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
             turns = turns + along * (turns - turns0)
             forces = forces + along * (forces - forces0)
             nus = nus + along * (nus - nus0)
-    if chords.size <= SMALL_TUBES:  # on floats, the bits of solve_active_set
-        small = solve_small(
-            chords, springs, radii, rows[active], turns, forces, fixed, nus, limits, a_ref
-        )
-        if small is None:
-            return None
-        turns, forces, nus, (xs, ys) = small
-        seams = list(zip(xs, ys, strict=True))  # the last residual's vertices_of(chords, turns)
-        vertices = np.array(seams)
-    else:
-        solved = solve_active_set(
-            chords, springs, radii, rows[active], turns, forces, fixed, nus, limits
-        )
-        if solved is None:
-            return None
-        turns, forces, nus = solved
-        vertices = vertices_of(chords, turns)
-        seams = vertices.tolist()
-    if not _accepted(seams, radii, turns, forces, fixed, nus, limits, a_ref):
+    solved = solve_active_set(
+        chords, springs, radii, rows[active], turns, forces, fixed, nus, limits
+    )
+    if solved is None:
+        return None
+    turns, forces, nus = solved
+    vertices = vertices_of(chords, turns)
+    radii_l = radii.tolist()
+    rows_t = witness_row_tuples(radii_l)
+    seams = vertices.tolist()
+    if not _accepted(seams, radii_l, rows_t, turns.tolist(), forces.tolist(), fixed.tolist(),
+                     nus.tolist(), limits.tolist(), a_ref):  # fmt: skip
         return None
     _, forces1, _, nus1 = previous.kkt
     prior = (previous.rest, previous.turns, forces1, nus1) if previous.rest is not None else None
@@ -512,22 +509,88 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     return _chain(chords, springs, turns, rows, kkt, previous.inside, limits, prior, vertices)
 
 
-def _accepted(seams: list, radii, turns, forces, fixed, nus, limits, a_ref) -> bool:
+def _continued_small(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref):
+    """:func:`_continued` of a chain of up to SMALL_TUBES tubes on Python floats: the
+    start, the Newton iterations (``kkt_newton.newton_floats``), the checks and the
+    :class:`RolledChain` with the operations of the numpy path in its order (the same
+    bits; ``tests/mechanics/test_roll_floats.py``)."""
+    assert previous.kkt is not None
+    active, forces, fixed, nus = previous.kkt
+    radii_l, limits_l = radii.tolist(), limits.tolist()
+    rows_t = witness_row_tuples(radii_l)
+    active_l, fixed_l = active.tolist(), fixed.tolist()
+    turns_l, forces_l, nus_l = previous.turns.tolist(), forces.tolist(), nus.tolist()
+    if previous.prior is not None and previous.rest is not None:
+        rest0, turns0, forces0, nus0 = previous.prior
+        step = previous.rest - rest0
+        square = float(step @ step)
+        if square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape:
+            along = float((springs.rest - previous.rest) @ step / square)
+            along = -2.0 if along < -2.0 else (2.0 if along > 2.0 else along)  # np.clip's
+            # x + along * (x - x0), elementwise as numpy
+            turns_l = [x + along * (x - x0) for x, x0 in zip(turns_l, turns0.tolist(), strict=True)]
+            forces_l = [
+                x + along * (x - x0) for x, x0 in zip(forces_l, forces0.tolist(), strict=True)
+            ]
+            nus_l = [x + along * (x - x0) for x, x0 in zip(nus_l, nus0.tolist(), strict=True)]
+    chain = FloatChain(
+        chords.tolist(),
+        springs.rest.tolist(),
+        springs.k_contact.tolist(),
+        springs.k_free.tolist(),
+        springs.opening.tolist(),
+        springs.sign.tolist(),
+        radii_l,
+        [rows_t[a] for a in active_l],
+        fixed_l,
+        limits_l,
+    )
+    nt, nf = len(turns_l), len(forces_l)
+    solved = newton_floats(chain, turns_l + forces_l + nus_l, nt, nf, a_ref)
+    if solved is None:
+        return None
+    z, (xs, ys) = solved
+    seams = list(zip(xs, ys, strict=True))  # the last residual's vertices_of(chords, turns)
+    turns_l, forces_l, nus_l = z[:nt], z[nt : nt + nf], z[nt + nf :]
+    if not _accepted(seams, radii_l, rows_t, turns_l, forces_l, fixed_l, nus_l, limits_l, a_ref):
+        return None
+    _, forces1, _, nus1 = previous.kkt
+    prior = (previous.rest, previous.turns, forces1, nus1) if previous.rest is not None else None
+    turns, forces = np.array(turns_l), np.array(forces_l)
+    nus = np.array(nus_l, dtype=float)
+    floor = FORCE_FLOOR * max([0.0, *forces_l])  # forces.max(initial=0.0), all >= 0 here
+    keep = [f > floor for f in forces_l]
+    reactions = [0.0] * nt  # _reactions: -sign(limit) * nu at the held seams
+    for k, nu in zip(fixed_l, nus_l, strict=True):
+        reactions[k] = -sign_of(limits_l[k]) * nu
+    return RolledChain(
+        turns,
+        np.array(seams),
+        tuple(rows_t[a] for a, kept in zip(active_l, keep, strict=True) if kept),
+        np.array([f for f, kept in zip(forces_l, keep, strict=True) if kept], dtype=float),
+        _energy(springs, turns),
+        previous.inside,
+        np.array(reactions),
+        springs.rest,
+        (active, forces, fixed, nus),
+        prior,
+    )
+
+
+def _accepted(seams: list, radii, rows, turns, forces, fixed, nus, limits, a_ref) -> bool:
     """:func:`_continued`'s checks of a Newton answer, on Python floats: every force and
     held moment >= 0, no witness gap (``_all_gaps``' arithmetic: ``capsules.witness_floats``)
     below -ACTIVE_GAP mean chords, no free seam past its limit by 1e-10 rad
     (-sign(limit) (turn - limit), NaN limits none). The same decisions as numpy's
-    ``min``s of the same values (a NaN answer never converges to get here). ``seams``:
-    the seam positions as a list of (x, y)."""
-    if any(f < 0.0 for f in forces.tolist()) or any(n < 0.0 for n in nus.tolist()):
+    ``min``s of the same values (a NaN answer never converges to get here). All lists:
+    ``seams`` the seam positions (x, y), ``rows`` every witness (m, j, o)."""
+    if any(f < 0.0 for f in forces) or any(n < 0.0 for n in nus):
         return False
     floor = -ACTIVE_GAP * a_ref
-    radii_l = radii.tolist()
-    every = witness_floats(seams, radii_l, witness_row_tuples(radii_l))
-    if any(gap < floor for gap, _, _ in every):
+    if any(gap < floor for gap, _, _ in witness_floats(seams, radii, rows)):
         return False
-    held = set(fixed.tolist())
-    for k, (t, limit) in enumerate(zip(turns.tolist(), limits.tolist(), strict=True)):
+    held = set(fixed)
+    for k, (t, limit) in enumerate(zip(turns, limits, strict=True)):
         if k in held or limit != limit or limit == 0.0:  # held, NaN (none), sign 0
             continue
         if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
