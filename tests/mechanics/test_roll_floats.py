@@ -329,3 +329,44 @@ def test_the_float_fast_path_is_the_bits_of_the_numpy_one(monkeypatch):
         moved = SeamSprings.linear(np.full(n - 1, turn), 1.0)
         previous = both(chords, moved, radii, limits, previous, float(np.mean(chords)))
         assert previous is not None
+
+
+def test_the_float_path_states_pass_the_independent_checks(monkeypatch):
+    """The 4-tube sweep's rolled states (the float fast path), checked from the returned
+    state alone with shapely: each seam's spring moment against the moments of the contact
+    forces and held seams' reactions beyond it (``seam_balance``), the capsule gaps
+    (>= 0, to round-off), forces > 0 only where the gap is closed."""
+    from tests.mechanics.test_roll_up_fast_path import four_tube_grab_release
+    from tubenet_cli.mechanics import self_contact
+    from tubenet_cli.mechanics.chain_model import seam_springs
+    from tubenet_cli.mechanics.roll_up import roll_up
+    from tubenet_cli.mechanics.self_contact_check import (
+        capsule_gaps,
+        complementarity,
+        seam_balance,
+    )
+
+    design, prediction = four_tube_grab_release(np.geomspace(60e3, 62e3, 20))
+    fast = {"n": 0}
+    continued = self_contact._continued
+
+    def counting(*args):
+        out = continued(*args)
+        fast["n"] += out is not None
+        return out
+
+    monkeypatch.setattr(self_contact, "_continued", counting)
+    rolled = roll_up(prediction, design, first=False)
+    assert fast["n"] >= 15
+    length = design.network.length
+    for before, state in zip(prediction.states, rolled.states, strict=True):
+        sc = state.self_contact
+        vertices = state.chain.vertices
+        springs = seam_springs(before.seams, length)[0]
+        moments = springs.moment(np.asarray(state.chain.turns)) / length
+        assert np.max(np.abs(moments)) > 1e-3  # N*m per m: the springs carry moments
+        balance = seam_balance(vertices, moments - np.asarray(sc.seam_reactions), sc.contacts)
+        assert np.max(np.abs(balance)) < 1e-9 * np.max(np.abs(moments))
+        assert min(capsule_gaps(vertices, sc.radii).values()) > -1e-12
+        assert sc.contacts and all(c.force > 0 for c in sc.contacts)
+        assert complementarity(vertices, sc.radii, sc.contacts) < 1e-12

@@ -133,13 +133,17 @@ def pair_gap_floats(v: list, r: list) -> list[float] | None:
             return None
         b, c, f = d1x * d2x + d1y * d2y, d1x * rx + d1y * ry, d2x * rx + d2y * ry
         denom = a * e - b * b
-        s = _unit((b * f - c * e) / denom) if denom > 1e-14 * a * e else 0.0
+        s = 0.0
+        if denom > 1e-14 * a * e:  # _unit((b f - c e) / denom), written out
+            s = (b * f - c * e) / denom
+            s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
         t = (b * s + f) / e
         if t < 0.0:
-            s = _unit(-c / a)
+            s = -c / a
+            s, t = (0.0 if s < 0.0 else (1.0 if s > 1.0 else s)), 0.0
         elif t > 1.0:
-            s = _unit((b - c) / a)
-        t = _unit(t)
+            s = (b - c) / a
+            s, t = (0.0 if s < 0.0 else (1.0 if s > 1.0 else s)), 1.0
         dx = (p2x + t * d2x) - (p1x + s * d1x)
         dy = (p2y + t * d2y) - (p1y + s * d1y)
         out.append(math.sqrt(dx * dx + dy * dy) - r[i] - r[j])
