@@ -53,7 +53,7 @@ from tubenet_cli.mechanics.kkt_newton import (
     solve_active_set,
     vertex_floats,
 )
-from tubenet_cli.mechanics.slsqp import minimize_slsqp
+from tubenet_cli.mechanics.slsqp import minimize_slsqp, nnls
 from tubenet_cli.mechanics.springs import SeamSprings
 
 __all__ = ["RolledChain", "vertices_of", "solve_rolled", "ACTIVE_GAP", "FORCE_FLOOR"]
@@ -326,10 +326,7 @@ def _polish(chords, springs, radii, turns, a_ref, limits):
     held = np.flatnonzero(np.abs(turns - limits) < 1e-9)
     sigma = -np.sign(limits[held])
     basis = np.hstack([jac[near].T, np.eye(turns.size)[:, held] * sigma])
-    from tubenet_cli.scipy_parts import optimize_module
-
-    nnls = optimize_module("_nnls").nnls
-    first = nnls(basis, springs.moment(turns))[0] if basis.size else np.zeros(0)
+    first = nnls(basis, springs.moment(turns)) if basis.size else np.zeros(0)
     start_f, start_n = first[: near.size], first[near.size :]
     active, forces = near[start_f > 0], start_f[start_f > 0]
     fixed, nus = held, start_n

@@ -20,23 +20,89 @@ from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["minimize_slsqp", "direct_available"]
+__all__ = ["minimize_slsqp", "direct_available", "nnls"]
+
+
+LIBRARY = "scipy.optimize._slsqplib"
+ALONE = ((1, 17), (1, 18))
+"""scipy versions [from, to) whose compiled SLSQP and NNLS (``_slsqplib``) are loaded on
+their own, without ``scipy.optimize`` (whose submodules import ``scipy.linalg`` and
+``scipy.sparse.linalg``: about 0.1 s of CPU of every roll-up's process), and whose
+``nnls`` wrapper :func:`nnls` repeats."""
+
+
+def _version() -> tuple[int, int] | None:
+    try:
+        import scipy
+
+        major, minor = (int(x) for x in scipy.__version__.split(".")[:2])
+    except (ImportError, ValueError):
+        return None
+    return major, minor
+
+
+@lru_cache(maxsize=1)
+def _library():
+    """The extension ``scipy.optimize._slsqplib``: the one already imported, else, for
+    the ALONE versions, that extension loaded by itself (it needs numpy only), else
+    through ``scipy_parts.optimize_module``; None if there is none."""
+    import sys
+
+    if LIBRARY in sys.modules:
+        return sys.modules[LIBRARY]
+    version = _version()
+    if version is not None and ALONE[0] <= version < ALONE[1]:
+        try:
+            import importlib.machinery
+            import importlib.util
+
+            package = importlib.util.find_spec("scipy.optimize")  # located, not run
+            assert package is not None and package.submodule_search_locations is not None
+            found = importlib.machinery.PathFinder.find_spec(
+                LIBRARY, list(package.submodule_search_locations)
+            )
+            assert found is not None and found.loader is not None
+            module = importlib.util.module_from_spec(found)
+            found.loader.exec_module(module)
+            module.slsqp, module.nnls  # noqa: B018 - the two routines used here
+            return module
+        except Exception:  # noqa: BLE001 - anything unexpected: through the package
+            pass
+    try:
+        from tubenet_cli.scipy_parts import optimize_module
+
+        return optimize_module("_slsqplib")  # without the rest of scipy.optimize
+    except ImportError:
+        return None
 
 
 @lru_cache(maxsize=1)
 def _routine():
-    try:
-        import scipy
-
-        from tubenet_cli.scipy_parts import optimize_module
-
-        slsqp = optimize_module("_slsqplib").slsqp  # without the rest of scipy.optimize
-    except (ImportError, AttributeError):
-        return None
-    major, minor = (int(x) for x in scipy.__version__.split(".")[:2])
+    library = _library()
+    slsqp = getattr(library, "slsqp", None)
+    version = _version()
     # the state-dict interface of 1.16 and 1.17, whose loop this copies; a newer scipy
     # may change that private loop, so it gets ``minimize`` until checked here
-    return slsqp if (1, 16) <= (major, minor) < (1, 18) else None
+    return slsqp if version is not None and (1, 16) <= version < (1, 18) else None
+
+
+def nnls(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``scipy.optimize.nnls(a, b)[0]``: for the ALONE versions its wrapper's steps on the
+    routine of :func:`_library` (the same call, the same bits), else scipy's own."""
+    version = _version()
+    library = _library()
+    if version is None or not ALONE[0] <= version < ALONE[1] or library is None:
+        from tubenet_cli.scipy_parts import optimize_module
+
+        return np.asarray(optimize_module("_nnls").nnls(a, b)[0])
+    a = np.asarray_chkfinite(a, dtype=np.float64, order="C")
+    b = np.asarray_chkfinite(b, dtype=np.float64)
+    if a.ndim != 2 or b.ndim != 1 or a.shape[0] != b.shape[0]:
+        raise ValueError(f"nnls: shapes {a.shape} and {b.shape}")
+    x, _, info = library.nnls(a, b, 3 * a.shape[1])  # maxiter: scipy's default, 3 n
+    if info == 3:
+        raise RuntimeError("Maximum number of iterations reached.")
+    return np.asarray(x)
 
 
 def direct_available() -> bool:
