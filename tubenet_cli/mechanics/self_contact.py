@@ -455,7 +455,8 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     """The fast path of a sweep: Newton on the KKT equations of ``previous``'s active set
     (same contacts touching, same seams held) from its turns, or None
     (``kkt_newton.solve_active_set``: the same equations and tolerance as :func:`_newton`,
-    its difference quotients in one batched pass).
+    its difference quotients in one batched pass; a chain of up to SMALL_TUBES tubes on
+    Python floats, :func:`_continued_small`, the same bits). ``a_ref``: the mean chord.
 
     Accepted only where :func:`_polish` would accept its own last Newton solve: every
     force and every held seam's moment >= 0, no witness gap below -ACTIVE_GAP (mean
