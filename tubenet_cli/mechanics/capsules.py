@@ -27,10 +27,13 @@ __all__ = [
     "segment_pairs",
     "pair_gaps",
     "pair_gap_values",
+    "pair_gap_floats",
     "witnesses",
     "witness_rows",
     "witness_gaps",
     "witness_gap_values",
+    "witness_row_tuples",
+    "witness_floats",
     "WitnessRows",
 ]
 
@@ -111,28 +114,45 @@ def pair_gap_values(vertices: np.ndarray, radii) -> np.ndarray:
     pairs = _segment_pairs(len(vertices) - 1)
     if len(pairs) > SMALL_PAIRS:
         return pair_gaps(vertices, np.asarray(radii))[1]
-    v, r = vertices.tolist(), np.asarray(radii).tolist()
+    out = pair_gap_floats(vertices.tolist(), np.asarray(radii).tolist())
+    if out is None:
+        return pair_gaps(vertices, np.asarray(radii))[1]
+    return np.array(out, dtype=float)
+
+
+def pair_gap_floats(v: list, r: list) -> list[float] | None:
+    """:func:`pair_gap_values` of a few tubes on lists (``tolist``: seam positions, radii),
+    as a list; None where a chord has length 0 (numpy's NaN and infinities: ask it)."""
     out = []
-    for i, j in pairs.tolist():
+    for i, j in _pair_list(len(v) - 1):
         (p1x, p1y), (q1x, q1y), (p2x, p2y), (q2x, q2y) = v[i], v[i + 1], v[j], v[j + 1]
         d1x, d1y, d2x, d2y = q1x - p1x, q1y - p1y, q2x - p2x, q2y - p2y
         rx, ry = p1x - p2x, p1y - p2y
         a, e = d1x * d1x + d1y * d1y, d2x * d2x + d2y * d2y
         if a == 0.0 or e == 0.0:  # a chord of length 0: numpy's NaN and infinities
-            return pair_gaps(vertices, np.asarray(radii))[1]
+            return None
         b, c, f = d1x * d2x + d1y * d2y, d1x * rx + d1y * ry, d2x * rx + d2y * ry
         denom = a * e - b * b
-        s = _unit((b * f - c * e) / denom) if denom > 1e-14 * a * e else 0.0
+        s = 0.0
+        if denom > 1e-14 * a * e:  # _unit((b f - c e) / denom), written out
+            s = (b * f - c * e) / denom
+            s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
         t = (b * s + f) / e
         if t < 0.0:
-            s = _unit(-c / a)
+            s = -c / a
+            s, t = (0.0 if s < 0.0 else (1.0 if s > 1.0 else s)), 0.0
         elif t > 1.0:
-            s = _unit((b - c) / a)
-        t = _unit(t)
+            s = (b - c) / a
+            s, t = (0.0 if s < 0.0 else (1.0 if s > 1.0 else s)), 1.0
         dx = (p2x + t * d2x) - (p1x + s * d1x)
         dy = (p2y + t * d2y) - (p1y + s * d1y)
         out.append(math.sqrt(dx * dx + dy * dy) - r[i] - r[j])
-    return np.array(out, dtype=float)
+    return out
+
+
+@lru_cache(maxsize=16)
+def _pair_list(n: int) -> tuple[tuple[int, int], ...]:
+    return tuple((i, j) for i, j in _segment_pairs(n).tolist())
 
 
 def _unit(x: float) -> float:
@@ -185,6 +205,37 @@ def _witness_rows(n: int, order: tuple[bool, ...]) -> np.ndarray:
                 )
     out = np.array(rows, dtype=int).reshape(-1, 3)
     out.setflags(write=False)
+    return out
+
+
+def witness_row_tuples(radii) -> tuple[tuple[int, int, int], ...]:
+    """:func:`witness_rows` as tuples of Python ints (shared, as the rows are); ``radii``
+    an array or a list of floats."""
+    r = radii if isinstance(radii, list) else np.asarray(radii, dtype=float).tolist()
+    if not all(math.isfinite(x) for x in r):
+        return tuple((m, j, o) for m, j, o in witnesses(np.asarray(r)).tolist())
+    return _witness_tuples(len(r), tuple(a >= b for a, b in zip(r[:-1], r[1:], strict=True)))
+
+
+@lru_cache(maxsize=64)
+def _witness_tuples(n: int, order: tuple[bool, ...]) -> tuple[tuple[int, int, int], ...]:
+    return tuple((m, j, o) for m, j, o in _witness_rows(n, order).tolist())
+
+
+def witness_floats(vertices: list, radii: list, rows) -> list[tuple[float, float, float]]:
+    """(gap, q_x, q_y) of every witness ``rows`` ((m, j, o) ints) on Python floats:
+    ``vertices`` and ``radii`` as lists (``tolist``). The arithmetic of :func:`_nearest`
+    and :func:`witness_gap_values`, in order: the gaps and nearest points of
+    :func:`witness_gaps` to the bit (a chain of a few tubes without numpy's calls)."""
+    out = []
+    for m, j, o in rows:
+        (px, py), (sx, sy), (ex, ey) = vertices[m], vertices[j], vertices[j + 1]
+        dx, dy = ex - sx, ey - sy
+        s = ((px - sx) * dx + (py - sy) * dy) / (dx * dx + dy * dy)
+        s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)  # np.clip, s within [0, 1] kept
+        qx, qy = sx + s * dx, sy + s * dy
+        gx, gy = px - qx, py - qy
+        out.append((math.sqrt(gx * gx + gy * gy) - radii[o] - radii[j], qx, qy))
     return out
 
 

@@ -12,7 +12,9 @@ and nu is exact (-dg/dtau, sign(limit)); in tau it is the difference quotient of
 residual, as ``self_contact._newton`` takes it, but the n_tau + 1 evaluations of each
 iteration are made in one vectorised pass over a (n_tau + 1, ...) batch of chains
 instead of one by one: a chain of a few tubes costs numpy's call overhead, not its
-arithmetic, so one pass costs about as much as one evaluation.
+arithmetic, so one pass costs about as much as one evaluation. A chain of up to
+SMALL_TUBES tubes (the sweeps' chains) is evaluated on Python floats instead, with the
+same operations in the same order: the same residuals, iterates and answer, to the bit.
 
 Used by ``self_contact`` for the sweep's fast path (the previous pressure's active
 set, from its solution); the caller checks the answer's signs and gaps.
@@ -20,11 +22,20 @@ set, from its solution); the caller checks the answer's signs and gaps.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from tubenet_cli.mechanics.springs import SeamSprings
 
-__all__ = ["kkt_residuals", "solve_active_set"]
+__all__ = [
+    "kkt_residuals",
+    "solve_active_set",
+    "solve_small",
+    "newton_floats",
+    "FloatChain",
+    "vertex_floats",
+]
 
 TOL = 1e-13  # residuals below this times the largest seam stiffness / mean chord: converged
 ITERATIONS = 30
@@ -103,6 +114,15 @@ def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, f
             the seams held at their ``limits`` (rad).
     """
     chords, radii = np.asarray(chords, float), np.asarray(radii, float)
+    if chords.size <= SMALL_TUBES:
+        chain = FloatChain.of(chords, springs, radii, rows, fixed, limits)
+        solved = _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain)
+        return None if solved is None else solved[:3]
+    return _solve_batched(chords, springs, radii, rows, turns, forces, fixed, nus, limits)
+
+
+def _solve_batched(chords, springs, radii, rows, turns, forces, fixed, nus, limits):
+    """:func:`solve_active_set` with the residuals of each iteration in one numpy batch."""
     nt, nf = turns.size, rows.shape[0]
     z = np.concatenate([turns, forces, nus])
     k_ref, a_ref = float(np.max(np.abs(springs.k_contact))), float(np.mean(chords))
@@ -127,4 +147,179 @@ def solve_active_set(chords, springs: SeamSprings, radii, rows, turns, forces, f
             z = z - np.linalg.solve(jac_f, f)
         except np.linalg.LinAlgError:  # singular: the least-squares step
             z = z - np.linalg.lstsq(jac_f, f, rcond=None)[0]
+    return None
+
+
+SMALL_TUBES = 6
+"""Up to this many tubes (``capsules.SMALL_PAIRS``' chains), :func:`solve_active_set`
+works on Python floats (:func:`_small_residual`): numpy's calls cost more than the
+arithmetic of so few seams and witnesses."""
+
+
+class FloatChain:
+    """One chain's constants of an active set, as Python floats and ints, for
+    :func:`_small_residual` (:meth:`of` arrays; the constructor takes lists: chords,
+    the springs' rest, k_contact, k_free, opening and sign, the radii, the witness rows
+    (m, j, o), the held seams and every seam's limit)."""
+
+    def __init__(self, chords, rest, k_c, k_f, opening, sign, radii, rows, fixed, limits):
+        self.chords, self.rest, self.k_c, self.k_f = chords, rest, k_c, k_f
+        self.opening, self.sign = opening, sign
+        self.piecewise = any(s != 0.0 for s in sign)
+        self.rows = [(m, j, radii[o], radii[j]) for m, j, o in rows]
+        self.fixed = fixed
+        held = [limits[k] for k in fixed]
+        self.sigma = [-sign_of(x) for x in held]  # -np.sign(limits[fixed])
+        self.held = held
+
+    @classmethod
+    def of(cls, chords, springs: SeamSprings, radii, rows, fixed, limits) -> FloatChain:
+        return cls(
+            np.asarray(chords, float).tolist(),
+            springs.rest.tolist(),
+            springs.k_contact.tolist(),
+            springs.k_free.tolist(),
+            springs.opening.tolist(),
+            springs.sign.tolist(),
+            np.asarray(radii, float).tolist(),
+            [(int(m), int(j), int(o)) for m, j, o in np.asarray(rows).tolist()],
+            [int(k) for k in fixed],
+            np.asarray(limits, float).tolist(),
+        )
+
+
+def sign_of(x: float) -> float:
+    """``np.sign`` of a float (NaN for NaN, 0.0 for zeros)."""
+    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else (0.0 if x == 0.0 else math.nan))
+
+
+def vertex_floats(chords: list[float], turns) -> tuple[list[float], list[float]]:
+    """(x, y) of the seams of a chain on Python floats: ``self_contact.vertices_of``'s
+    cumulative sums, products and sines in its order, so its bits (``tolist``)."""
+    cos, sin = math.cos, math.sin
+    a = chords[0]
+    x, y = a * cos(0.0), a * sin(0.0)  # chord 0 along theta_0 = 0
+    xs, ys = [0.0, x], [0.0, y]
+    theta = 0.0
+    for i, t in enumerate(turns[: len(chords) - 1]):  # theta_i = tau_1 + ... + tau_i in order
+        theta = t if i == 0 else theta + t
+        a = chords[i + 1]
+        x, y = x + a * cos(theta), y + a * sin(theta)
+        xs.append(x)
+        ys.append(y)
+    return xs, ys
+
+
+def _small_residual(c: FloatChain, z: list[float], nt: int, jacobian: bool):
+    """``kkt_residuals`` of one chain on Python floats: the same operations in the same
+    order on the same floats (``vertices_of``'s sums in order, the witnesses' nearest
+    points and moment arms as ``_gaps``, the contact moments summed over the witnesses in
+    order as ``einsum`` does), so the same bits (``tests/mechanics/test_roll_floats.py``).
+    Returns (residuals, d gaps / d turns as rows per witness or None, (x, y) of the seams)."""
+    xs, ys = vertex_floats(c.chords, z)
+    nf = len(c.rows)
+    out = [0.0] * (nt + nf + len(c.fixed))
+    rows_j: list[list[float]] = []
+    contact = [0.0] * nt
+    seams = range(1, nt + 1)
+    for w, (m, j, r_o, r_j) in enumerate(c.rows):
+        px, py, sx, sy = xs[m], ys[m], xs[j], ys[j]
+        dx, dy = xs[j + 1] - sx, ys[j + 1] - sy
+        s = ((px - sx) * dx + (py - sy) * dy) / (dx * dx + dy * dy)
+        s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)  # np.clip: x within [0, 1]
+        qx, qy = sx + s * dx, sy + s * dy
+        gx, gy = px - qx, py - qy
+        dist = math.sqrt(gx * gx + gy * gy)
+        norm = dist if dist > 1e-300 else 1e-300
+        nx, ny = gx / norm, gy / norm
+        out[nt + w] = dist - r_o - r_j
+        force = z[nt + w]
+        row = [0.0] * nt
+        for k in seams:  # seam k: (x - r_k) x n of the seam point, less the nearest point's
+            vx, vy = xs[k], ys[k]
+            d = ((px - vx) * ny - (py - vy) * nx if m > k else 0.0) - (
+                (qx - vx) * ny - (qy - vy) * nx if j >= k else 0.0
+            )
+            row[k - 1] = d
+            contact[k - 1] = contact[k - 1] + d * force if w else d * force
+        rows_j.append(row)
+    rest, k_c = c.rest, c.k_c
+    for k in range(nt):
+        t = z[k]
+        if c.piecewise and c.sign[k] != 0.0 and c.sign[k] * (t - rest[k]) > c.opening[k]:
+            d = c.sign[k] * (t - rest[k])
+            moment = c.sign[k] * (k_c[k] * c.opening[k] + c.k_f[k] * (d - c.opening[k]))
+        else:
+            moment = k_c[k] * (t - rest[k])
+        out[k] = moment - contact[k] if nf else moment
+    for i, k in enumerate(c.fixed):
+        out[k] = out[k] - c.sigma[i] * z[nt + nf + i]
+        out[nt + nf + i] = c.sigma[i] * (z[k] - c.held[i])
+    return out, (rows_j if jacobian else None), (xs, ys)
+
+
+def solve_small(
+    chords, springs: SeamSprings, radii, rows, turns, forces, fixed, nus, limits, a_ref
+):
+    """:func:`solve_active_set` of a chain of up to SMALL_TUBES tubes on Python floats,
+    ``a_ref`` its mean chord (``float(np.mean(chords))``): (turns, forces, nus, (x, y) of
+    its seams as lists, the bits of ``vertices_of``) or None."""
+    chain = FloatChain.of(chords, springs, radii, rows, fixed, limits)
+    return _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain, a_ref)
+
+
+def _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain, a_ref=None):
+    """:func:`solve_small` (the same iterates as :func:`_solve_batched`, the same bits:
+    the same residuals, difference quotients, Jacobian and LU solve)."""
+    nt, nf = turns.size, rows.shape[0]
+    if a_ref is None:
+        a_ref = float(np.mean(chords))
+    z = turns.tolist() + forces.tolist() + nus.tolist()
+    solved = newton_floats(chain, z, nt, nf, a_ref)
+    if solved is None:
+        return None
+    z, xy = solved
+    return (
+        np.array(z[:nt]),
+        np.array(z[nt : nt + nf]),
+        np.array(z[nt + nf :], dtype=float),
+        xy,
+    )
+
+
+def newton_floats(chain: FloatChain, z: list[float], nt: int, nf: int, a_ref: float):
+    """The Newton loop of :func:`solve_active_set` from the unknowns ``z`` (turns, forces,
+    held moments: a list) with the residuals on floats: (z, (x, y) of the seams) or None."""
+    nz = len(z)
+    k_ref = max(abs(k) for k in chain.k_c)  # np.max(np.abs(k)): exact either way
+    tol_m, tol_g = TOL * k_ref, TOL * a_ref
+    signs = [-s for s in chain.sigma]  # np.sign(limits[fixed])
+    fixed = chain.fixed
+    for _ in range(ITERATIONS):
+        f, jac, xy = _small_residual(chain, z, nt, True)
+        assert jac is not None
+        # np.max(|f|) < tol, a NaN failing it as there
+        if all(abs(v) < tol_m for v in f[:nt]) and all(abs(v) < tol_g for v in f[nt:]):
+            return z, xy
+        matrix = [[0.0] * nz for _ in range(nz)]
+        for col in range(nt):
+            zc = z[col]
+            h = 1e-7 * (1.0 if 1.0 >= abs(zc) else abs(zc))  # np.maximum(1, |z|)
+            moved = z.copy()
+            moved[col] = zc + h
+            g = _small_residual(chain, moved, nt, False)[0]
+            for r in range(nz):
+                matrix[r][col] = (g[r] - f[r]) / h
+        for w in range(nf):
+            row = jac[w]
+            for k in range(nt):
+                matrix[k][nt + w] = -row[k]
+        for i, k in enumerate(fixed):
+            matrix[k][nt + nf + i] = signs[i]
+        a, b = np.array(matrix), np.array(f)
+        try:  # square: as many equations as unknowns
+            step = np.linalg.solve(a, b)
+        except np.linalg.LinAlgError:  # singular: the least-squares step
+            step = np.linalg.lstsq(a, b, rcond=None)[0]
+        z = (np.array(z) - step).tolist()
     return None

@@ -18,15 +18,16 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Callable, Iterable, Iterator
+from functools import lru_cache
 
 import numpy as np
 
 from tubenet_cli.design.layout import Design
-from tubenet_cli.mechanics.capsules import pair_gap_values, witness_gaps
-from tubenet_cli.mechanics.chain_model import seam_springs
+from tubenet_cli.mechanics.capsules import pair_gap_values, witness_floats
+from tubenet_cli.mechanics.chain_model import seam_spring_arrays
 from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
-from tubenet_cli.mechanics.self_contact_check import seam_balance
+from tubenet_cli.mechanics.self_contact_check import seam_balance, seam_balance_floats
 from tubenet_cli.network.chain import chain_shape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
 from tubenet_cli.network.rolled import SelfContact, TubeContact
@@ -227,7 +228,7 @@ def _rolled(
         sheets = state_sheets(design, state, profiles)
     if radii is None:
         radii = capsule_radii(design, state, sheets)
-    springs = seam_springs(state.seams, length)[0]
+    springs = seam_spring_arrays(state.seams, length)
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     limits = closing_limits(design, state, sheets, near, held) if chords.size >= 3 else None
     solved = solve_rolled(chords, springs, radii, limits, previous) if chords.size >= 3 else None
@@ -235,22 +236,22 @@ def _rolled(
         return _unrolled(state, radii), None
     widths = [t.width for t in design.network.tubes]
     chain = chain_shape(chords.tolist(), solved.turns.tolist(), widths, state.chain.end_turns)
-    rows = np.asarray(solved.witnesses, dtype=int).reshape(-1, 3)
-    gaps, _, nearest = witness_gaps(chain.vertices, radii, rows)
+    # the contacts' gaps and nearest points: witness_gaps' arithmetic on floats (its bits)
+    near = witness_floats(chain.vertices.tolist(), np.asarray(radii).tolist(), solved.witnesses)
     contacts = []
-    for (m, j, o), f, gap, q in zip(rows, solved.forces, gaps, nearest, strict=True):
-        at_seam, other = chain.vertices[m], q
+    for (m, j, o), f, (gap, qx, qy) in zip(
+        solved.witnesses, solved.forces.tolist(), near, strict=True
+    ):
+        at_seam, other = chain.vertices[m], np.array([qx, qy])
         a, b = (o, j) if o < j else (j, o)
         p_a, p_b = (at_seam, other) if o < j else (other, at_seam)
-        contacts.append(
-            TubeContact(int(a), int(b), float(f) / length, p_a, p_b, float(gap), int(m))
-        )
+        contacts.append(TubeContact(a, b, f / length, p_a, p_b, gap, m))
     moments = springs.moment(solved.turns) / length  # N*m per m of tube
     reactions = solved.reactions / length  # neighbours pressed together at a held seam
-    residual = float(np.max(np.abs(seam_balance(chain.vertices, moments - reactions, contacts))))
+    residual = _balance(chain.vertices, moments - reactions, contacts)
     contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
     seams = tuple(
-        dataclasses.replace(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
+        _replaced(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
         for k, s in enumerate(state.seams)
     )
     inside = len(chords) - 1 if solved.inside == "last" else 0
@@ -259,17 +260,40 @@ def _rolled(
     contact = SelfContact(
         True,
         tuple(contacts),
-        tuple(map(float, radii)),
+        tuple(np.asarray(radii, float).tolist()),  # tuple(map(float, ...)): the same floats
         state.chain,
         first_pressure,
         residual,
-        tuple(map(float, reactions)),
-        tuple(map(float, limits)) if limits is not None else (),
+        tuple(reactions.tolist()),
+        tuple(np.asarray(limits, float).tolist()) if limits is not None else (),
     )
-    rolled = dataclasses.replace(
+    rolled = _replaced(
         state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
     )
     return rolled, solved
+
+
+@lru_cache(maxsize=8)
+def _init_fields(cls) -> tuple[str, ...]:
+    return tuple(f.name for f in dataclasses.fields(cls) if f.init)
+
+
+def _replaced(obj, **changes):
+    """``dataclasses.replace(obj, **changes)`` of a dataclass whose fields are all init
+    fields (``SeamState``, ``PressureState``), the field names looked up once a class."""
+    cls = type(obj)
+    return cls(**{n: changes[n] if n in changes else getattr(obj, n) for n in _init_fields(cls)})
+
+
+def _balance(vertices: np.ndarray, moments, contacts) -> float:
+    """The largest |``seam_balance``| over the seams, N*m/m: on floats
+    (``seam_balance_floats``, the same bits) unless a contact point is degenerate."""
+    try:
+        out = seam_balance_floats(vertices.tolist(), moments.tolist(), contacts)
+    except ZeroDivisionError:  # a chord of length 0 or a contact on the chord: numpy's
+        return float(np.max(np.abs(seam_balance(vertices, moments, contacts))))
+    largest = [abs(x) for x in out]
+    return math.nan if any(x != x for x in largest) else max(largest)  # np.max: NaN wins
 
 
 def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:

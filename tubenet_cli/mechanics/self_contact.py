@@ -27,6 +27,7 @@ unknowns (first guess: non-negative least squares on the active gaps).
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -35,14 +36,24 @@ import numpy as np
 from tubenet_cli.mechanics.capsules import (
     SMALL_PAIRS,
     WitnessRows,
+    pair_gap_floats,
     pair_gap_values,
     pair_gaps,
     segment_pairs,
+    witness_floats,
     witness_gaps,
+    witness_row_tuples,
     witness_rows,
 )
-from tubenet_cli.mechanics.kkt_newton import solve_active_set
-from tubenet_cli.mechanics.slsqp import minimize_slsqp
+from tubenet_cli.mechanics.kkt_newton import (
+    SMALL_TUBES,
+    FloatChain,
+    newton_floats,
+    sign_of,
+    solve_active_set,
+    vertex_floats,
+)
+from tubenet_cli.mechanics.slsqp import minimize_slsqp, nnls
 from tubenet_cli.mechanics.springs import SeamSprings
 
 __all__ = ["RolledChain", "vertices_of", "solve_rolled", "ACTIVE_GAP", "FORCE_FLOOR"]
@@ -315,10 +326,7 @@ def _polish(chords, springs, radii, turns, a_ref, limits):
     held = np.flatnonzero(np.abs(turns - limits) < 1e-9)
     sigma = -np.sign(limits[held])
     basis = np.hstack([jac[near].T, np.eye(turns.size)[:, held] * sigma])
-    from tubenet_cli.scipy_parts import optimize_module
-
-    nnls = optimize_module("_nnls").nnls
-    first = nnls(basis, springs.moment(turns))[0] if basis.size else np.zeros(0)
+    first = nnls(basis, springs.moment(turns)) if basis.size else np.zeros(0)
     start_f, start_n = first[: near.size], first[near.size :]
     active, forces = near[start_f > 0], start_f[start_f > 0]
     fixed, nus = held, start_n
@@ -402,17 +410,18 @@ def _roll(chords, springs: SeamSprings, radii, inside: str, limits, start=None) 
 
 
 def _chain(
-    chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits, prior=None
+    chords, springs: SeamSprings, turns, rows, kkt, inside: str, limits, prior=None, vertices=None
 ) -> RolledChain:
-    """The :class:`RolledChain` of a solved state: contacts below FORCE_FLOOR dropped."""
+    """The :class:`RolledChain` of a solved state: contacts below FORCE_FLOOR dropped
+    (``vertices``: its :func:`vertices_of`, if made)."""
     active, forces, fixed, nus = kkt
     keep = forces > FORCE_FLOOR * float(forces.max(initial=0.0))
     return RolledChain(
         turns,
-        vertices_of(chords, turns),
+        vertices_of(chords, turns) if vertices is None else vertices,
         tuple((int(rows[a, 0]), int(rows[a, 1]), int(rows[a, 2])) for a in active[keep]),
         forces[keep],
-        springs.energy(turns),
+        _energy(springs, turns),
         inside,
         _reactions(turns.size, fixed, nus, limits),
         springs.rest,
@@ -421,11 +430,33 @@ def _chain(
     )
 
 
-def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChain):
+def _energy(springs: SeamSprings, turns: np.ndarray) -> float:
+    """``springs.energy(turns)``: for fewer than 8 seams on the springs' first branch, on
+    Python floats (numpy sums fewer than 8 terms in order, from 0: the same bits)."""
+    if turns.size >= 8:
+        return springs.energy(turns)
+    total = 0.0
+    for t, rest, k, sign, opening in zip(
+        turns.tolist(),
+        springs.rest.tolist(),
+        springs.k_contact.tolist(),
+        springs.sign.tolist(),
+        springs.opening.tolist(),
+        strict=True,
+    ):
+        if sign != 0.0 and sign * (t - rest) > opening:  # past the kink: numpy's own
+            return springs.energy(turns)
+        d = t - rest
+        total += (0.5 * k) * (d * d)  # 0.5 * k_c * (tau - tau0) ** 2, in that order
+    return total
+
+
+def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref=None):
     """The fast path of a sweep: Newton on the KKT equations of ``previous``'s active set
     (same contacts touching, same seams held) from its turns, or None
     (``kkt_newton.solve_active_set``: the same equations and tolerance as :func:`_newton`,
-    its difference quotients in one batched pass).
+    its difference quotients in one batched pass; a chain of up to SMALL_TUBES tubes on
+    Python floats, :func:`_continued_small`, the same bits). ``a_ref``: the mean chord.
 
     Accepted only where :func:`_polish` would accept its own last Newton solve: every
     force and every held seam's moment >= 0, no witness gap below -ACTIVE_GAP (mean
@@ -440,8 +471,11 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     """
     if previous.kkt is None:
         return None
+    if a_ref is None:  # the mean chord
+        a_ref = float(np.mean(chords))
+    if chords.size <= SMALL_TUBES:
+        return _continued_small(chords, springs, radii, limits, previous, a_ref)
     active, forces, fixed, nus = previous.kkt
-    a_ref = float(np.mean(chords))
     rows = _rows(radii)
     turns = previous.turns
     if previous.prior is not None and previous.rest is not None:
@@ -449,7 +483,8 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
         step = previous.rest - rest0
         square = float(step @ step)
         if square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape:
-            along = float(np.clip((springs.rest - previous.rest) @ step / square, -2.0, 2.0))
+            along = float((springs.rest - previous.rest) @ step / square)
+            along = -2.0 if along < -2.0 else (2.0 if along > 2.0 else along)  # np.clip's
             turns = turns + along * (turns - turns0)
             forces = forces + along * (forces - forces0)
             nus = nus + along * (nus - nus0)
@@ -459,21 +494,129 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     if solved is None:
         return None
     turns, forces, nus = solved
-    gaps = _all_gaps(vertices_of(chords, turns), radii)
-    past = -np.sign(limits) * (turns - limits)
-    past[fixed] = 0.0
-    if (
-        (forces.size and forces.min() < 0.0)
-        or (nus.size and nus.min() < 0.0)
-        or gaps.min(initial=np.inf) < -ACTIVE_GAP * a_ref
-        or np.nanmin(past, initial=0.0) < -1e-10
-    ):
+    vertices = vertices_of(chords, turns)
+    radii_l = radii.tolist()
+    rows_t = witness_row_tuples(radii_l)
+    seams = vertices.tolist()
+    if not _accepted(seams, radii_l, rows_t, turns.tolist(), forces.tolist(), fixed.tolist(),
+                     nus.tolist(), limits.tolist(), a_ref):  # fmt: skip
         return None
     _, forces1, _, nus1 = previous.kkt
     prior = (previous.rest, previous.turns, forces1, nus1) if previous.rest is not None else None
-    return _chain(
-        chords, springs, turns, rows, (active, forces, fixed, nus), previous.inside, limits, prior
+    kkt = (active, forces, fixed, nus)
+    return _chain(chords, springs, turns, rows, kkt, previous.inside, limits, prior, vertices)
+
+
+def _continued_small(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref):
+    """:func:`_continued` of a chain of up to SMALL_TUBES tubes on Python floats: the
+    start, the Newton iterations (``kkt_newton.newton_floats``), the checks and the
+    :class:`RolledChain` with the operations of the numpy path in its order (the same
+    bits; ``tests/mechanics/test_roll_floats.py``)."""
+    assert previous.kkt is not None
+    active, forces, fixed, nus = previous.kkt
+    radii_l, limits_l = radii.tolist(), limits.tolist()
+    rows_t = witness_row_tuples(radii_l)
+    active_l, fixed_l = active.tolist(), fixed.tolist()
+    turns_l, forces_l, nus_l = previous.turns.tolist(), forces.tolist(), nus.tolist()
+    if previous.prior is not None and previous.rest is not None:
+        rest0, turns0, forces0, nus0 = previous.prior
+        step = previous.rest - rest0
+        square = float(step @ step)
+        if square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape:
+            along = float((springs.rest - previous.rest) @ step / square)
+            along = -2.0 if along < -2.0 else (2.0 if along > 2.0 else along)  # np.clip's
+            # x + along * (x - x0), elementwise as numpy
+            turns_l = [x + along * (x - x0) for x, x0 in zip(turns_l, turns0.tolist(), strict=True)]
+            forces_l = [
+                x + along * (x - x0) for x, x0 in zip(forces_l, forces0.tolist(), strict=True)
+            ]
+            nus_l = [x + along * (x - x0) for x, x0 in zip(nus_l, nus0.tolist(), strict=True)]
+    chain = FloatChain(
+        chords.tolist(),
+        springs.rest.tolist(),
+        springs.k_contact.tolist(),
+        springs.k_free.tolist(),
+        springs.opening.tolist(),
+        springs.sign.tolist(),
+        radii_l,
+        [rows_t[a] for a in active_l],
+        fixed_l,
+        limits_l,
     )
+    nt, nf = len(turns_l), len(forces_l)
+    solved = newton_floats(chain, turns_l + forces_l + nus_l, nt, nf, a_ref)
+    if solved is None:
+        return None
+    z, (xs, ys) = solved
+    seams = list(zip(xs, ys, strict=True))  # the last residual's vertices_of(chords, turns)
+    turns_l, forces_l, nus_l = z[:nt], z[nt : nt + nf], z[nt + nf :]
+    if not _accepted(seams, radii_l, rows_t, turns_l, forces_l, fixed_l, nus_l, limits_l, a_ref):
+        return None
+    _, forces1, _, nus1 = previous.kkt
+    prior = (previous.rest, previous.turns, forces1, nus1) if previous.rest is not None else None
+    turns, forces = np.array(turns_l), np.array(forces_l)
+    nus = np.array(nus_l, dtype=float)
+    floor = FORCE_FLOOR * max([0.0, *forces_l])  # forces.max(initial=0.0), all >= 0 here
+    keep = [f > floor for f in forces_l]
+    reactions = [0.0] * nt  # _reactions: -sign(limit) * nu at the held seams
+    for k, nu in zip(fixed_l, nus_l, strict=True):
+        reactions[k] = -sign_of(limits_l[k]) * nu
+    return RolledChain(
+        turns,
+        np.array(seams),
+        tuple(rows_t[a] for a, kept in zip(active_l, keep, strict=True) if kept),
+        np.array([f for f, kept in zip(forces_l, keep, strict=True) if kept], dtype=float),
+        _energy(springs, turns),
+        previous.inside,
+        np.array(reactions),
+        springs.rest,
+        (active, forces, fixed, nus),
+        prior,
+    )
+
+
+def _accepted(seams: list, radii, rows, turns, forces, fixed, nus, limits, a_ref) -> bool:
+    """:func:`_continued`'s checks of a Newton answer, on Python floats: every force and
+    held moment >= 0, no witness gap (``_all_gaps``' arithmetic: ``capsules.witness_floats``)
+    below -ACTIVE_GAP mean chords, no free seam past its limit by 1e-10 rad
+    (-sign(limit) (turn - limit), NaN limits none). The same decisions as numpy's
+    ``min``s of the same values (a NaN answer never converges to get here). All lists:
+    ``seams`` the seam positions (x, y), ``rows`` every witness (m, j, o)."""
+    if any(f < 0.0 for f in forces) or any(n < 0.0 for n in nus):
+        return False
+    floor = -ACTIVE_GAP * a_ref
+    if any(gap < floor for gap, _, _ in witness_floats(seams, radii, rows)):
+        return False
+    held = set(fixed)
+    for k, (t, limit) in enumerate(zip(turns, limits, strict=True)):
+        if k in held or limit != limit or limit == 0.0:  # held, NaN (none), sign 0
+            continue
+        if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
+            return False
+    return True
+
+
+def _mean(values: np.ndarray) -> float:
+    """``float(np.mean(values))``: fewer than 8 values on floats (numpy sums them in
+    order from 0, then divides by their count: the same bits)."""
+    if not 1 <= values.size < 8:
+        return float(np.mean(values))
+    total = 0.0
+    for x in values.tolist():
+        total += x
+    return total / values.size
+
+
+def _apart(vertices: np.ndarray, radii: np.ndarray, floor: float) -> bool:
+    """``pair_gap_values(vertices, radii).min() >= floor``, on floats for a few tubes."""
+    gaps = None
+    if len(vertices) - 1 <= SMALL_TUBES:
+        gaps = pair_gap_floats(vertices.tolist(), radii.tolist())
+    if gaps is None:
+        gaps = pair_gap_values(vertices, radii).tolist()
+    if not gaps:  # numpy's min of no gaps: an error
+        raise ValueError("zero-size array to reduction operation minimum which has no identity")
+    return all(gap >= floor for gap in gaps)
 
 
 def _symmetric(chords, springs: SeamSprings, radii) -> bool:
@@ -502,22 +645,25 @@ def solve_rolled(
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
     limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
-    free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a)
-    if free.size == 0 or free.min() >= 0.0:
+    free = None
+    if 1 <= chords_a.size <= SMALL_TUBES:  # pair_gap_values on floats: the same bits
+        xs, ys = vertex_floats(chords_a.tolist(), springs.rest.tolist())
+        free = pair_gap_floats(list(zip(xs, ys, strict=True)), radii_a.tolist())
+    if free is None:
+        free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
+    if all(gap >= 0.0 for gap in free):  # none, or none closed (numpy's min >= 0, NaN not)
         return None
-    if (
-        previous is not None
-        and previous.rest is not None
-        and previous.rest.size == n
-        and float(np.max(np.abs(springs.rest - previous.rest))) < STEP
-    ):
-        a_ref = float(np.mean(chords_a))
-        fine = float(np.max(np.abs(springs.rest - previous.rest))) < FAST_STEP
-        fast = _continued(chords_a, springs, radii_a, limits_a, previous) if fine else None
-        if (
-            fast is not None
-            and pair_gap_values(fast.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref
-        ):
+    shift = math.inf  # the largest change of a rest turn since ``previous``, rad
+    if previous is not None and previous.rest is not None and previous.rest.size == n:
+        pairs = zip(springs.rest.tolist(), previous.rest.tolist(), strict=True)
+        moved = [abs(a - b) for a, b in pairs]
+        shift = math.nan if any(x != x for x in moved) else max(moved, default=-math.inf)
+    if shift < STEP:  # np.max(np.abs(rest - previous.rest)), its NaN failing as there
+        assert previous is not None
+        a_ref = _mean(chords_a)
+        fine = shift < FAST_STEP
+        fast = _continued(chords_a, springs, radii_a, limits_a, previous, a_ref) if fine else None
+        if fast is not None and _apart(fast.vertices, radii_a, -ACTIVE_GAP * a_ref):
             return fast
         warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
         if pair_gap_values(warm.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref:
