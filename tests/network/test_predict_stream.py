@@ -88,7 +88,7 @@ def test_streamed_csv_is_the_whole_csv(sweep, monkeypatch):
 
 
 def _failing_after(monkeypatch, rows: int) -> list[int]:
-    """Rows (JSON: ``row_text``; CSV: ``pressure_row``) that fail after ``rows`` of them."""
+    """Rows (JSON: ``row_text``; CSV: ``csv_text``) that fail after ``rows`` of them."""
     made: list[int] = []
 
     def failing(original):
@@ -100,7 +100,7 @@ def _failing_after(monkeypatch, rows: int) -> list[int]:
 
         return row
 
-    for name in ("pressure_row", "row_text"):
+    for name in ("pressure_row", "row_text", "csv_text"):
         monkeypatch.setattr(report, name, failing(getattr(report, name)))
     return made
 

@@ -21,6 +21,7 @@ import dataclasses
 import io
 import json
 import math
+from array import array
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
@@ -47,6 +48,8 @@ __all__ = [
     "streamed_document",
     "iter_rows",
     "row_text",
+    "csv_text",
+    "CSV_COLUMNS",
     "tables",
     "cell",
     "measured_marker",
@@ -328,10 +331,22 @@ _SELF_CONTACT = _template(
 _NOTICES: dict[Any, str] = {}  # a notice's text in a row (a sweep repeats them)
 
 
-def row_text(state: PressureState) -> str:
-    """The text of :func:`pressure_row` as an item of the document's ``pressures`` (nesting
-    2): what ``json_text`` writes for it, made from the state without the row's dicts
-    (``tests/network/test_row_text.py`` compares the two)."""
+def _notice_text(notice: Any) -> str:
+    """The text of ``as_dict(notice)`` in a row (nesting 4), cached: equal notices, the
+    same text (their numbers' types too: equal notices of 200 and 200.0 are their own)."""
+    key = (notice, type(notice.threshold), type(notice.value), type(notice.angle))
+    text = _NOTICES.get(key)
+    if text is None:
+        if len(_NOTICES) >= 4096:
+            _NOTICES.clear()
+        text = _NOTICES[key] = value_text(as_dict(notice), 4)
+    return text
+
+
+def _general_row(state: PressureState) -> str:
+    """:func:`row_text` of any state, a value at a time (``_num``, ``_mm``...): the rows
+    :func:`_fast_row` leaves (non-finite or missing numbers, numpy scalars, negative
+    zeros...)."""
     tubes, seams = state.tubes, state.seams
     chain = state.chain
     n = len(tubes)
@@ -402,15 +417,7 @@ def row_text(state: PressureState) -> str:
         )
         for name, h in state.helices
     ]
-    notices = []
-    for notice in state.warnings:  # equal notices, the same text (their numbers' types too)
-        key = (notice, type(notice.threshold), type(notice.value), type(notice.angle))
-        text = _NOTICES.get(key)
-        if text is None:
-            if len(_NOTICES) >= 4096:
-                _NOTICES.clear()
-            text = _NOTICES[key] = value_text(as_dict(notice), 4)
-        notices.append(text)
+    notices = [_notice_text(notice) for notice in state.warnings]
     return _ROW % (
         _kpa(state.pressure),
         network,
@@ -419,6 +426,292 @@ def row_text(state: PressureState) -> str:
         _list(helix_texts, 3),
         _list(notices, 3),
         _self_contact_text(state),
+    )
+
+
+_ROWS: dict[tuple, str] = {}  # a row's shape -> its template (a sweep repeats a few shapes)
+_LIMIT = 4096  # shapes kept (beyond: forgotten, made again)
+_NEGATIVE_ZERO = array("d", [-0.0]).tobytes()
+_DOUBLE = len(_NEGATIVE_ZERO)
+
+
+def row_text(state: PressureState) -> str:
+    """The text of :func:`pressure_row` as an item of the document's ``pressures`` (nesting
+    2): what ``json_text`` writes for it, made from the state without the row's dicts
+    (``tests/network/test_row_text.py`` compares the two): by :func:`_fast_row` where it
+    can, else a value at a time."""
+    text = _fast_row(state)
+    return _general_row(state) if text is None else text
+
+
+def _fast_row(state: PressureState) -> str | None:
+    """:func:`row_text` of a state whose numbers are all finite and of a float's value (the
+    common case), else None (:func:`_gather`, :func:`_number_texts`): the row's template,
+    made once per shape (:data:`_ROWS`), given the texts of its numbers."""
+    gathered = _gather(state, True)
+    if gathered is None:
+        return None
+    values, shape, has_radius, notices = gathered
+    texts = _number_texts(values)
+    if texts is None:
+        return None
+    key = (*shape, *map(type, shape))  # equal values of other types are other shapes
+    template = _ROWS.get(key)
+    if template is None:
+        if len(_ROWS) >= _LIMIT:
+            _ROWS.clear()
+        template = _ROWS[key] = _row_template(state, has_radius, notices)
+    return template % texts
+
+
+def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[str]] | None:
+    """The numbers of a state's row in the order of its text, scaled as ``_num``, ``_mm``,
+    ``_kpa`` and ``_points`` scale them (``pressure_kpa``, then ``network``, ``tubes`` and
+    ``seams``; with ``whole``, ``helices`` and ``self_contact`` too), with its shape:
+    everything else the text depends on (counts, names, integers, booleans, which numbers
+    are null, the notices' texts). None for a state the general path must write (an
+    error met here is its to raise) or not a centre line of points."""
+    try:
+        degrees = math.degrees
+        tubes, seams, chain = state.tubes, state.seams, state.chain
+        n = len(tubes)
+        vertices = np.asarray(chain.vertices, dtype=float)
+        if vertices.ndim != 2 or vertices.shape[1] != 2:
+            return None
+        radius = chain.radius
+        has_radius = radius - radius == 0.0  # finite (else null)
+        notices = [_notice_text(notice) for notice in state.warnings] if whole else []
+        shape: list[Any] = [n, len(seams), len(vertices), len(notices), has_radius, chain.closed]
+        seam_values: list[Any] = []
+        for sm in seams:
+            k, k_free, opening = sm.stiffness, sm.stiffness_free, sm.opening_turn
+            shape += (sm.seam, sm.in_contact, opening is None)
+            seam_values += (degrees(sm.turn), sm.curvature, k, k_free)
+            if opening is not None:
+                seam_values.append(degrees(opening))
+            seam_values += (k, k_free)
+        values: list[Any] = [state.pressure / 1000, chain.mean_curvature]
+        if has_radius:
+            values.append(radius * 1e3)
+        if seams:
+            values.append(max([abs(sm.curvature) for sm in seams]))
+        values += (chain.shrink_ratio, chain.end_to_end * 1e3, degrees(chain.wrap))
+        if seams:
+            k_min = min([sm.stiffness for sm in seams])
+            values += (k_min, k_min)
+        values += (vertices * 1e3).ravel().tolist()
+        last = n - 1
+        for i, t in enumerate(tubes):
+            if n == 1:
+                used = t.phi
+            elif i == 0:
+                used = t.phi_top
+            elif i == last:
+                used = t.phi_bottom
+            else:
+                used = min(t.phi_bottom, t.phi_top)
+            k, kappa0 = t.stiffness, t.kappa0
+            shape += (t.index, t.zone, t.curl, t.regime)
+            values += (
+                t.p_star,
+                degrees(t.phi),
+                degrees(used),
+                t.w_eff * 1e3,
+                t.h_eff * 1e3,
+                t.w_eff_used * 1e3,
+                t.h_eff_used * 1e3,
+                t.curl * abs(kappa0),
+                k,
+                kappa0,
+                k,
+            )
+        values += seam_values
+        if whole:
+            shape += notices
+            shape.append(len(state.helices))
+            for name, h in state.helices:
+                shape.append(name)
+                values += (degrees(h.alpha), h.radius * 1e3, h.pitch * 1e3, h.contraction)
+            if not _gather_self_contact(state.self_contact, values, shape):
+                return None
+    except Exception:  # the general path writes it, or raises its own error
+        return None
+    return values, shape, has_radius, notices
+
+
+def _gather_self_contact(sc: Any, values: list, shape: list) -> bool:
+    """:func:`_gather` of ``self_contact`` (False: not points where the row has points)."""
+    if sc is None:
+        shape.append(None)
+        return True
+    first = sc.first_pressure
+    has_first = first is not None and first - first == 0.0
+    unrolled = np.asarray(sc.unrolled.vertices, dtype=float)
+    if unrolled.ndim != 2 or unrolled.shape[1] != 2:
+        return False
+    shape += (
+        sc.rolled,
+        has_first,
+        len(sc.contacts),
+        len(sc.radii),
+        len(sc.seam_reactions),
+        len(unrolled),
+    )
+    if has_first:
+        values.append(first / 1000)
+    for c in sc.contacts:
+        a = np.asarray(c.point_a, dtype=float)
+        b = np.asarray(c.point_b, dtype=float)
+        if a.ndim != 1 or b.ndim != 1:
+            return False
+        shape += (c.tube_a, c.tube_b, c.seam, len(a), len(b))
+        values += (c.force, c.gap * 1e3)
+        values += (a * 1e3).tolist()
+        values += (b * 1e3).tolist()
+    values += [r * 1e3 for r in sc.radii]
+    values.append(sc.balance_residual)
+    values += sc.seam_reactions
+    values += (unrolled * 1e3).ravel().tolist()
+    return True
+
+
+def _number_texts(values: list) -> tuple[str, ...] | None:
+    """The text of each of ``values``, each distinct number written once (``repr`` of
+    their list: each one's ``float.__repr__``); None unless all are finite and the
+    distinct ones floats.
+
+    Values equal as numbers share an entry: an integer or numpy scalar equal to a float
+    has that float's text, which is what ``_r`` (``float(x * factor)``) writes for it.
+    -0.0 equals 0.0 but has a text of its own: where there is one, each zero is written
+    on its own. Non-finite numbers are null or NaN by their place: the general path's."""
+    try:
+        if not math.isfinite(sum(values)):  # NaN, an infinity (or an overflowing sum)
+            return None
+        distinct = list(dict.fromkeys(values))
+        if set(map(type, distinct)) != {float}:
+            return None
+        texts = dict(zip(distinct, repr(distinct)[1:-1].split(", "), strict=True))
+        if 0.0 in texts and _negative_zero(values):  # each zero its own sign's text
+            return tuple(repr(float(x)) if x == 0.0 else texts[x] for x in values)
+    except Exception:  # not numbers (None...): the general path's
+        return None
+    return tuple(map(texts.__getitem__, values))
+
+
+def _negative_zero(values: list) -> bool:
+    """Whether a -0.0 is among ``values`` (its bytes at the start of one of theirs)."""
+    data = array("d", values).tobytes()
+    at = data.find(_NEGATIVE_ZERO)
+    while at >= 0:
+        if at % _DOUBLE == 0:
+            return True
+        at = data.find(_NEGATIVE_ZERO, at + 1)
+    return False
+
+
+_S = "%s"  # a number's place in a template
+
+
+def _literal(value: object) -> str:
+    """A value's JSON text in a template (its ``%`` doubled)."""
+    return scalar_text(value).replace("%", "%%")
+
+
+def _places(count: int, level: int) -> str:
+    """A list of ``count`` numbers at nesting ``level`` in a template."""
+    return _list([_S] * count, level)
+
+
+def _point_places(count: int, level: int) -> str:
+    """:func:`_points` of ``count`` points at ``level`` in a template."""
+    inner = _NL[level + 2]
+    point = "[" + inner + _S + "," + inner + _S + _NL[level + 1] + "]"
+    return _list([point] * count, level)
+
+
+def _row_template(state: PressureState, has_radius: bool, notices: list[str]) -> str:
+    """The text of :func:`row_text` with ``%s`` for each number :func:`_gather` gathers,
+    in its order; everything else as :func:`_general_row` writes it (``%`` doubled)."""
+    tubes, seams, chain, sc = state.tubes, state.seams, state.chain, state.self_contact
+    some = _S if seams else "null"
+    network = _NETWORK % (
+        _S,
+        _S if has_radius else "null",
+        some,
+        _S,
+        _S,
+        _S,
+        _literal(chain.closed),
+        _literal(sum(s.in_contact for s in seams)),
+        _literal(len(seams)),
+        some,
+        some,
+        _point_places(len(chain.vertices), 4),
+    )
+    tube_texts = [
+        _TUBE
+        % (
+            _literal(t.index),
+            _literal(t.zone),
+            *(_S,) * 3,
+            _literal(_side(t.curl)),
+            *(_S,) * 6,
+            _literal(t.regime),
+            _S,
+            _S,
+        )
+        for t in tubes
+    ]
+    seam_texts = [
+        _SEAM
+        % (
+            _literal(sm.seam),
+            _S,
+            _S,
+            _literal(sm.in_contact),
+            _S,
+            _S,
+            "null" if sm.opening_turn is None else _S,
+            _S,
+            _S,
+        )
+        for sm in seams
+    ]
+    helix_texts = [_HELIX % (_literal(name), _S, _S, _S, _S) for name, _ in state.helices]
+    if sc is None:
+        self_contact = "null"
+    else:
+        first = sc.first_pressure
+        contacts = [
+            _CONTACT
+            % (
+                _literal(c.tube_a),
+                _literal(c.tube_b),
+                _literal(c.seam),
+                _S,
+                _S,
+                _places(len(c.point_a), 6),
+                _places(len(c.point_b), 6),
+            )
+            for c in sc.contacts
+        ]
+        self_contact = _SELF_CONTACT % (
+            _literal(sc.rolled),
+            _S if first is not None and first - first == 0.0 else "null",
+            _list(contacts, 4),
+            _places(len(sc.radii), 4),
+            _S,
+            _places(len(sc.seam_reactions), 4),
+            _point_places(len(sc.unrolled.vertices), 4),
+        )
+    return _ROW % (
+        _S,
+        network,
+        _list(tube_texts, 3),
+        _list(seam_texts, 3),
+        _list(helix_texts, 3),
+        _list([text.replace("%", "%%") for text in notices], 3),
+        self_contact,
     )
 
 
@@ -674,30 +967,196 @@ def to_csv(prediction: NetworkPrediction) -> str:
 
 def iter_csv(prediction: NetworkPrediction | Iterable[PressureState]) -> Iterator[str]:
     """:func:`to_csv` in chunks, one pressure's rows each (made as they are written); of a
-    prediction or of its states."""
+    prediction or of its states (:func:`csv_text` of each; the header with the first
+    line)."""
     states = prediction.states if isinstance(prediction, NetworkPrediction) else prediction
-    out = io.StringIO()
-    writer = None
+    header = _CSV_HEADER
     for state in states:
-        entry = pressure_row(state)
-        net = {k: v for k, v in entry["network"].items() if k != "centre_line_mm"}
-        line = entry["network"]["centre_line_mm"]
-        for i, row in enumerate(entry["tubes"]):
-            edges = {  # the centre line at the tube's two edges (seams i and i + 1), mm
-                "edge_u0_mm": line[i][0],
-                "edge_z0_mm": line[i][1],
-                "edge_u1_mm": line[i + 1][0],
-                "edge_z1_mm": line[i + 1][1],
-            }
-            own = {(f"tube_{k}" if k in net else k): v for k, v in row.items()}
-            record = {"pressure_kpa": entry["pressure_kpa"], **own, **edges, **net}
-            if writer is None:
-                writer = csv.DictWriter(out, fieldnames=list(record), lineterminator="\n")
-                writer.writeheader()
-            writer.writerow({k: ("" if v is None else v) for k, v in record.items()})  # repr floats
-        yield out.getvalue()
-        out.seek(0)
-        out.truncate()
+        text = csv_text(state)
+        if header and text:
+            text, header = header + text, ""
+        yield text
+
+
+def csv_text(state: PressureState) -> str:
+    """The CSV lines of one pressure, a line per tube (no header): by :func:`_fast_csv`
+    where it can, else from :func:`pressure_row` (``tests/network/test_csv_text.py``
+    compares the two)."""
+    text = _fast_csv(state)
+    return _general_csv(state) if text is None else text
+
+
+_CSV_NETWORK = (  # the network's columns (``centre_line_mm`` is the edges')
+    "curvature_per_m",
+    "radius_mm",
+    "max_curvature_per_m",
+    "shrink_ratio",
+    "end_to_end_mm",
+    "wrap_deg",
+    "closes_on_itself",
+    "seams_in_contact",
+    "seams",
+    "k_seam_min_n_m_per_rad_m",
+    "k_seam_min_nm_per_rad_m",
+)
+_CSV_TUBE = (  # a tube's, named apart from the network's
+    "tube",
+    "zone",
+    "p_star",
+    "phi_deg",
+    "phi_used_deg",
+    "curls_to",
+    "w_eff_mm",
+    "h_eff_mm",
+    "w_eff_used_mm",
+    "h_eff_used_mm",
+    "tube_curvature_per_m",
+    "k_junction_n_m_per_rad_m",
+    "regime",
+    "kappa0_per_m",
+    "k_junction_nm_per_rad_m",
+)
+CSV_COLUMNS = (
+    "pressure_kpa",
+    *_CSV_TUBE,
+    "edge_u0_mm",
+    "edge_z0_mm",
+    "edge_u1_mm",
+    "edge_z1_mm",
+    *_CSV_NETWORK,
+)
+"""The columns of :func:`to_csv`, in order (its header)."""
+
+
+def _csv_writer(out: io.StringIO) -> Any:
+    return csv.writer(out, lineterminator="\n")
+
+
+def _csv_line(fields: Iterable[object]) -> str:
+    """A line of ``fields`` as the CSV writer writes it."""
+    out = io.StringIO()
+    _csv_writer(out).writerow(fields)
+    return out.getvalue()
+
+
+_CSV_HEADER = _csv_line(CSV_COLUMNS)
+
+
+def _general_csv(state: PressureState) -> str:
+    """The CSV lines of one pressure (no header), from :func:`pressure_row`."""
+    entry = pressure_row(state)
+    net = {k: v for k, v in entry["network"].items() if k != "centre_line_mm"}
+    line = entry["network"]["centre_line_mm"]
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=CSV_COLUMNS, lineterminator="\n")
+    for i, row in enumerate(entry["tubes"]):
+        edges = {  # the centre line at the tube's two edges (seams i and i + 1), mm
+            "edge_u0_mm": line[i][0],
+            "edge_z0_mm": line[i][1],
+            "edge_u1_mm": line[i + 1][0],
+            "edge_z1_mm": line[i + 1][1],
+        }
+        own = {(f"tube_{k}" if k in net else k): v for k, v in row.items()}
+        record = {"pressure_kpa": entry["pressure_kpa"], **own, **edges, **net}
+        if list(record) != list(CSV_COLUMNS):
+            raise ValueError(f"CSV columns {list(record)} are not {list(CSV_COLUMNS)}")
+        writer.writerow({k: ("" if v is None else v) for k, v in record.items()})  # repr floats
+    return out.getvalue()
+
+
+_CSV_ROWS: dict[tuple, tuple[str, Callable[[tuple], tuple]]] = {}  # shape -> template, picks
+
+
+def _fast_csv(state: PressureState) -> str | None:
+    """:func:`_general_csv` of a state :func:`_gather` and :func:`_number_texts` take
+    (else None): a template per shape (:data:`_CSV_ROWS`) and which of the numbers'
+    texts go where (each line repeats the pressure and the network's, and the edges are
+    the centre line's points)."""
+    gathered = _gather(state, False)
+    if gathered is None:
+        return None
+    values, shape, has_radius, _ = gathered
+    if not state.tubes or len(state.chain.vertices) < len(state.tubes) + 1:
+        return None
+    texts = _number_texts(values)
+    if texts is None:
+        return None
+    key = (*shape, *map(type, shape))
+    made = _CSV_ROWS.get(key)
+    if made is None:
+        if len(_CSV_ROWS) >= _LIMIT:
+            _CSV_ROWS.clear()
+        made = _CSV_ROWS[key] = _csv_template(state, has_radius)
+    template, pick = made
+    return template % pick(texts)
+
+
+def _csv_field(value: object) -> str:
+    """A value's text in a CSV template (None empty, quoted as the writer quotes it, its
+    ``%`` doubled)."""
+    return _csv_line(["" if value is None else value, ""])[:-2].replace("%", "%%")
+
+
+def _csv_template(state: PressureState, has_radius: bool) -> tuple[str, Callable]:
+    """The lines of :func:`_fast_csv` with ``%s`` for numbers, and the positions in the
+    numbers :func:`_gather` gathers (``pressure_kpa``, ``network``, its centre line, then
+    the tubes') of the number each ``%s`` takes."""
+    from operator import itemgetter
+
+    tubes, seams, chain = state.tubes, state.seams, state.chain
+    at = 2  # after the pressure (0) and the mean curvature (1)
+    radius = at if has_radius else None
+    at += has_radius
+    largest = at if seams else None
+    at += bool(seams)
+    shrink = at  # then the end-to-end length and the wrap
+    at += 3
+    k_min = at if seams else None
+    at += 2 if seams else 0
+    points = at
+    at += 2 * len(chain.vertices)
+    network = [
+        1,
+        radius,
+        largest,
+        shrink,
+        shrink + 1,
+        shrink + 2,
+        _csv_field(chain.closed),
+        _csv_field(sum(s.in_contact for s in seams)),
+        _csv_field(len(seams)),
+        k_min,
+        k_min,
+    ]
+    lines, picks = [], []
+    for i, t in enumerate(tubes):
+        own = at + 11 * i  # the tube's 11 numbers, in their columns' order
+        fields = [
+            0,
+            _csv_field(t.index),
+            _csv_field(t.zone),
+            own,
+            own + 1,
+            own + 2,
+            _csv_field(_side(t.curl)),
+            *range(own + 3, own + 9),
+            _csv_field(t.regime),
+            own + 9,
+            own + 10,
+            *range(points + 2 * i, points + 2 * i + 4),
+            *network,
+        ]
+        texts = []
+        for field in fields:
+            if isinstance(field, str):
+                texts.append(field)
+            elif field is None:
+                texts.append("")
+            else:
+                texts.append(_S)
+                picks.append(field)
+        lines.append(",".join(texts) + "\n")
+    return "".join(lines), itemgetter(*picks)
 
 
 def measured_marker(design: Design) -> Callable[[Any], Any]:
