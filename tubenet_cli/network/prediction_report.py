@@ -499,7 +499,8 @@ def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[s
         if seams:
             k_min = min([sm.stiffness for sm in seams])
             values += (k_min, k_min)
-        values += (vertices * 1e3).ravel().tolist()
+        centre = [x * 1e3 for x in vertices.ravel().tolist()]  # numpy's products: the same
+        values += centre
         last = n - 1
         for i, t in enumerate(tubes):
             if n == 1:
@@ -532,15 +533,18 @@ def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[s
             for name, h in state.helices:
                 shape.append(name)
                 values += (degrees(h.alpha), h.radius * 1e3, h.pitch * 1e3, h.contraction)
-            if not _gather_self_contact(state.self_contact, values, shape):
+            sc = state.self_contact
+            same = sc is not None and sc.unrolled is chain  # not rolled: the same numbers
+            if not _gather_self_contact(sc, values, shape, centre if same else None):
                 return None
     except Exception:  # the general path writes it, or raises its own error
         return None
     return values, shape, has_radius, notices
 
 
-def _gather_self_contact(sc: Any, values: list, shape: list) -> bool:
-    """:func:`_gather` of ``self_contact`` (False: not points where the row has points)."""
+def _gather_self_contact(sc: Any, values: list, shape: list, centre: list | None) -> bool:
+    """:func:`_gather` of ``self_contact`` (False: not points where the row has points;
+    ``centre``: the centre line's numbers if its unrolled chain is the state's)."""
     if sc is None:
         shape.append(None)
         return True
@@ -566,12 +570,12 @@ def _gather_self_contact(sc: Any, values: list, shape: list) -> bool:
             return False
         shape += (c.tube_a, c.tube_b, c.seam, len(a), len(b))
         values += (c.force, c.gap * 1e3)
-        values += (a * 1e3).tolist()
-        values += (b * 1e3).tolist()
+        values += [x * 1e3 for x in a.tolist()]
+        values += [x * 1e3 for x in b.tolist()]
     values += [r * 1e3 for r in sc.radii]
     values.append(sc.balance_residual)
     values += sc.seam_reactions
-    values += (unrolled * 1e3).ravel().tolist()
+    values += [x * 1e3 for x in unrolled.ravel().tolist()] if centre is None else centre
     return True
 
 
