@@ -160,15 +160,18 @@ def test_the_stream_solves_as_the_whole_prediction(tmp_path):
     assert 0 < sum(rolled) < len(rolled)  # through the first self-contact
 
 
-def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch):
+@pytest.mark.parametrize("batch", [1, 5])
+def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch, batch):
     """While the rows are written, only the states the first pass keeps for the second
-    (here 3) and the one being written are alive: not the sweep's."""
+    (here 3), the one being written and the others of its batch (``report.BATCH``) are
+    alive: not the sweep's."""
     import gc
 
     from tubenet_cli.network import predict
     from tubenet_cli.network.predict import PressureState
 
     monkeypatch.setattr(predict, "KEEP", 3 * 5)  # tube states: 3 pressures of 5 tubes
+    monkeypatch.setattr(report, "BATCH", batch)
     alive: list[int] = []
     row_text = report.row_text
 
@@ -182,4 +185,5 @@ def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch):
     result = CliRunner().invoke(main, ["predict", "--json", sweep], catch_exceptions=False)
     assert result.exit_code == 0
     assert len(alive) == len(SWEEP) == len(json.loads(result.stdout)["pressures"])
-    assert max(alive) - before <= 3 + 4  # kept, the state written, its rolled, marked copies
+    # kept, the state written, its rolled, marked copies, the rest of its batch
+    assert max(alive) - before <= 3 + 4 + (batch - 1)
