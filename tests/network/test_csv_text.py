@@ -122,11 +122,11 @@ def test_negative_zero_and_numpy_scalars():
 
 
 def test_the_templates_are_bounded(monkeypatch):
-    monkeypatch.setattr(report, "_CSV_ROWS", {})
+    monkeypatch.setattr(report, "_CSV_ROWS", report._Templates())
     monkeypatch.setattr(report, "_LIMIT", 2)
     state = STATES[0]
     for k in range(5):
         tubes = (dataclasses.replace(state.tubes[0], zone=f"zone {k}"), *state.tubes[1:])
         changed = dataclasses.replace(state, tubes=tubes)
         assert report.csv_text(changed) == _lines(changed)
-        assert len(report._CSV_ROWS) <= 2
+        assert len(report._CSV_ROWS.made) <= 2

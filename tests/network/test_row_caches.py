@@ -174,11 +174,24 @@ def test_odd_numbers_leave_the_fast_path():
 
 
 def test_the_templates_are_bounded(monkeypatch):
-    monkeypatch.setattr(report, "_ROWS", {})
+    monkeypatch.setattr(report, "_ROWS", report._Templates())
     monkeypatch.setattr(report, "_LIMIT", 2)
     states = [_tube(_open(), 1, zone=f"zone {k}") for k in range(5)]
     for state in states:
         assert report.row_text(state) == _reference(state)
-        assert len(report._ROWS) <= 2
+        assert len(report._ROWS.made) <= 2
     for state in states:  # made again once forgotten
         assert report.row_text(state) == _reference(state)
+
+
+def test_the_templates_are_bounded_in_size(monkeypatch):
+    states = [_tube(_open(), 1, zone=f"zone {k}") for k in range(6)]
+    monkeypatch.setattr(report, "_ROWS", report._Templates())
+    report.row_text(states[0])
+    one = report._ROWS.size  # a shape's template and key
+    monkeypatch.setattr(report, "_ROWS", report._Templates())
+    monkeypatch.setattr(report, "_BUDGET", int(2.5 * one))  # room for two
+    for k, state in enumerate(states):
+        assert report.row_text(state) == _reference(state)
+        assert report._ROWS.size <= report._BUDGET
+        assert len(report._ROWS.made) == 1 + k % 2  # two, then all forgotten

@@ -431,8 +431,33 @@ def _general_row(state: PressureState) -> str:
     )
 
 
-_ROWS: dict[tuple, str] = {}  # a row's shape -> its template (a sweep repeats a few shapes)
-_LIMIT = 4096  # shapes kept (beyond: forgotten, made again)
+_LIMIT = 4096  # templates kept (beyond, or beyond _BUDGET: all forgotten, made again)
+_BUDGET = 1 << 25  # their text and keys, about 32 MB (a 3000-tube row's template is 3.5 MB)
+
+
+class _Templates:
+    """Templates by row shape (a sweep repeats a few shapes), bounded in number
+    (:data:`_LIMIT`) and in size (:data:`_BUDGET`: a network of many tubes may have a
+    shape of its own at each pressure)."""
+
+    def __init__(self) -> None:
+        self.made: dict[tuple, Any] = {}
+        self.size = 0  # characters of the templates, 16 per item of their keys
+
+    def get(self, key: tuple) -> Any:
+        return self.made.get(key)
+
+    def add(self, key: tuple, template: Any, text: str) -> Any:
+        size = len(text) + 16 * len(key)
+        if len(self.made) >= _LIMIT or self.size + size > _BUDGET:
+            self.made.clear()
+            self.size = 0
+        self.made[key] = template
+        self.size += size
+        return template
+
+
+_ROWS = _Templates()  # a row's shape -> its template
 _NEGATIVE_ZERO = array("d", [-0.0]).tobytes()
 _DOUBLE = len(_NEGATIVE_ZERO)
 
@@ -460,9 +485,8 @@ def _fast_row(state: PressureState) -> str | None:
     key = (*shape, *map(type, shape))  # equal values of other types are other shapes
     template = _ROWS.get(key)
     if template is None:
-        if len(_ROWS) >= _LIMIT:
-            _ROWS.clear()
-        template = _ROWS[key] = _row_template(state, has_radius, notices)
+        template = _row_template(state, has_radius, notices)
+        _ROWS.add(key, template, template)
     return template % texts
 
 
@@ -1088,7 +1112,7 @@ def _general_csv(state: PressureState) -> str:
     return out.getvalue()
 
 
-_CSV_ROWS: dict[tuple, tuple[str, Callable[[tuple], tuple]]] = {}  # shape -> template, picks
+_CSV_ROWS = _Templates()  # a pressure's shape -> (the template of its lines, their picks)
 
 
 def _fast_csv(state: PressureState) -> str | None:
@@ -1108,9 +1132,8 @@ def _fast_csv(state: PressureState) -> str | None:
     key = (*shape, *map(type, shape))
     made = _CSV_ROWS.get(key)
     if made is None:
-        if len(_CSV_ROWS) >= _LIMIT:
-            _CSV_ROWS.clear()
-        made = _CSV_ROWS[key] = _csv_template(state, has_radius)
+        made = _csv_template(state, has_radius)
+        _CSV_ROWS.add(key, made, made[0])
     template, pick = made
     return template % pick(texts)
 
