@@ -23,6 +23,13 @@ wall median and on the CPU median. Inputs are written to a temporary directory:
 root: ``.venv/bin/python bench/issue24_bench.py`` (``make bench``); ``--quick`` skips
 the 5000-tube networks and the slow rows; ``--only TEXT`` runs the rows whose name
 contains TEXT.
+
+``--installed`` times the package as a user's ``make install`` lays it out instead of the
+dev venv's editable install (``bench/installed.py``: the tree's ``tubenet_cli/`` copied
+into a fresh venv, no editable finder run at start-up, the same dependency files): every
+row runs that venv's console script ``tubenet`` (not ``python -m tubenet_cli``), and the
+paper's script runs under that venv's ``python`` too, so both processes of the section
+ratio start the same way.
 """
 
 from __future__ import annotations
@@ -40,6 +47,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
 from big_design import write_big_design  # noqa: E402
+from installed import installed  # noqa: E402
 from timing import HEADER, Runs, row, run_process  # noqa: E402
 
 PY = sys.executable
@@ -144,11 +152,14 @@ def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], st
     return rows
 
 
-def _runner(tree: Path | None) -> Callable[[list[str], int], Runs]:
-    """Run ``python -m tubenet_cli ARGS`` from ``tree`` (its package first on the path)."""
+def _runner(tree: Path | None, script: Path | None = None) -> Callable[[list[str], int], Runs]:
+    """Run ``python -m tubenet_cli ARGS`` from ``tree`` (its package first on the path), or
+    the console script ``script`` of an install (``--installed``) from a neutral folder."""
     cwd = str((tree or ROOT).resolve())  # python -m puts the working directory first
 
     def run(args: list[str], n: int) -> Runs:
+        if script is not None:
+            return run_process([str(script), *args], n, cwd=str(script.parent))
         return run_process([PY, "-m", "tubenet_cli", *args], n, cwd=cwd)
 
     return run
@@ -161,13 +172,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--n-slow", type=int, default=3, help="runs of rows over 5 s")
     parser.add_argument("--tree", type=Path, help="time the package of this checkout")
     parser.add_argument("--only", help="run the rows whose name contains this text")
+    parser.add_argument(
+        "--installed", action="store_true", help="time a make-install layout (bench/installed.py)"
+    )
     args = parser.parse_args(argv)
     tree = args.tree or ROOT
     compileall.compile_dir(str(tree / "tubenet_cli"), quiet=1)
     load = os.getloadavg()
     print(f"tree {tree}; {os.cpu_count()} cores, load average {load[0]:.2f} {load[1]:.2f}")
-    run = _runner(args.tree)
     with tempfile.TemporaryDirectory() as tmp:
+        python, script = PY, None
+        if args.installed:
+            python, script = installed(tree, Path(tmp) / "install")
+            print(f"installed layout: {script}")
+        run = _runner(args.tree, script)
         inputs = _inputs(Path(tmp))
         print(HEADER)
         section = None
@@ -184,7 +202,7 @@ def main(argv: list[str] | None = None) -> int:
             section = runs if name.startswith("section") else section
             print(row(name, runs, target, limit), flush=True)
         if section is not None:
-            paper = run_process([PY, str(HERE / "paper_script.py")], args.n)
+            paper = run_process([str(python), str(HERE / "paper_script.py")], args.n, cwd=tmp)
             print(row("paper's script (Supp. H), 100 steps", paper, ""))
             ratio, ratio_cpu = paper.median / section.median, paper.cpu_median / section.cpu_median
             print(
