@@ -6,8 +6,10 @@ import io
 import os
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager
-from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:  # imported where used: pathlib is 2 ms of start-up (`section` needs none)
+    from pathlib import Path
 
 __all__ = [
     "Data",
@@ -194,6 +196,7 @@ def write_all(files: Sequence[tuple[str | os.PathLike[str], Data]]) -> None:
     if not files:  # (nothing to stage: no tempfile, 2-3 ms of imports)
         return
     import tempfile
+    from pathlib import Path
 
     staged: list[tuple[str, Path]] = []
     devices: list[tuple[Path, Data]] = []
@@ -243,4 +246,6 @@ def figure_bytes(figure: Any, file_type: str, **options: Any) -> bytes:
 
 def save_figure(figure: Any, path: str | os.PathLike[str], **options: Any) -> None:
     """Render a matplotlib figure in memory (format from the extension), then write it atomically."""
+    from pathlib import Path
+
     write_atomic(path, figure_bytes(figure, Path(path).suffix.lstrip(".").lower(), **options))

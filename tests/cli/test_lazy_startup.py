@@ -1,7 +1,9 @@
 """Start-up of the CLI (issue 12): sub-commands are imported only when used."""
 
+import gc
 import importlib
 import json
+import os
 import subprocess
 import sys
 
@@ -94,3 +96,36 @@ def test_the_lapack_routine_is_scipys_own():
     from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 
     assert _gbsv() is get_lapack_funcs("gbsv", dtype=np.float64)
+
+
+def test_a_direct_section_imports_no_table_and_no_design_errors():
+    # direct3: the section table (pathlib, the spline evaluator) and the design errors (a
+    # dataclass, 1 ms) are imported where read, and a direct curve reads neither
+    modules = _modules_after(["section", "--direct", "--ratio", "2", "--p-star", "1"])
+    assert "tubenet_cli.physics.rods.section" in modules  # the probe did solve
+    unwanted = ("tubenet_cli.physics.tables.section_table", "tubenet_cli.physics.tables.bspline",
+                "tubenet_cli.design.errors", "glob")  # fmt: skip
+    assert [name for name in unwanted if name in modules] == []
+
+
+def test_a_design_error_still_exits_1_with_its_problems(monkeypatch, capsys):
+    # run() imports DesignError only once something failed: its handler must still apply,
+    # and before the last guard's "internal error"
+    import tubenet_cli.cli as cli
+    from tubenet_cli.design.errors import DesignError, Problem
+
+    def failing(**_):
+        raise DesignError([Problem("d.yaml", "network.tubes", "no tubes")])
+
+    monkeypatch.setattr(cli, "main", failing)
+    for name in ("PYDANTIC_DISABLE_PLUGINS", "OPENBLAS_NUM_THREADS"):  # run() sets them
+        monkeypatch.setenv(name, os.environ.get(name, ""))
+    try:
+        with pytest.raises(SystemExit) as exit_info:
+            cli.run()
+    finally:  # run() is the process's last call: give the test process its collector back
+        gc.unfreeze()
+        gc.enable()
+    assert exit_info.value.code == 1
+    err = capsys.readouterr().err
+    assert "no tubes" in err and "d.yaml" in err and "internal error" not in err

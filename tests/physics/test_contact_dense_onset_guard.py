@@ -19,6 +19,7 @@ import pytest
 from tubenet_cli.physics import cross_section
 from tubenet_cli.physics.contact import onset as contact
 from tubenet_cli.physics.contact.onset import contact_onset, seam_frame
+from tubenet_cli.physics.tables import section_table
 
 WIDTH = 0.02
 
@@ -65,7 +66,7 @@ def test_a_margin_past_the_threshold_at_the_first_point_puts_contact_there(direc
         monkeypatch.setattr(contact, "section_curve", _touching(0.3))
     else:
         monkeypatch.setattr(
-            contact.table,
+            section_table,  # (onset imports it where it reads it)
             "query_arrays",
             lambda grid, r: {"contact_margin": np.full(grid.size, 0.3)},
         )

@@ -78,8 +78,6 @@ def run() -> None:
     Design problems and I/O failures exit 1 with their messages; an unexpected exception is
     reported in one line (set TUBENET_DEBUG=1 for the traceback) and exits 70.
     """
-    from tubenet_cli.design.errors import DesignError
-
     # pydantic looks for plugins in every installed distribution's entry points when it
     # builds the first model (30-40 ms of each command that reads a design); the design
     # schema uses none. An explicit PYDANTIC_DISABLE_PLUGINS (even empty) is respected.
@@ -97,15 +95,19 @@ def run() -> None:
     gc.disable()
     try:
         main(standalone_mode=True)
-    except DesignError as error:
-        for problem in error.problems:
-            click.echo(str(problem), err=True)
-        sys.exit(1)
     except OSError as error:  # an output that cannot be written, a full disk...
         where = f"{error.filename}: " if error.filename else ""
         click.echo(f"tubenet: {where}{error.strerror or error}", err=True)
         sys.exit(1)
     except Exception as error:  # noqa: BLE001 - the last guard of the CLI
+        # DesignError imported only when something failed (its module and its dataclass:
+        # about 1 ms of every command that reads no design)
+        from tubenet_cli.design.errors import DesignError
+
+        if isinstance(error, DesignError):
+            for problem in error.problems:
+                click.echo(str(problem), err=True)
+            sys.exit(1)
         if os.environ.get("TUBENET_DEBUG"):
             raise
         click.echo(f"tubenet: internal error: {type(error).__name__}: {error}", err=True)

@@ -9,10 +9,10 @@ from typing import TYPE_CHECKING, TypeVar
 import click
 
 from tubenet_cli.cli.paths import PathError
-from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.io import Data, after_commit, write_atomic, write_stdout
 
 if TYPE_CHECKING:  # annotations only: `section` needs neither shapely nor the design model
+    from tubenet_cli.design.errors import Problem  # (nor the design errors: 1 ms)
     from tubenet_cli.design.layout import Design
     from tubenet_cli.design.radial import RadialDesign
     from tubenet_cli.fabrication.pattern import SeamPattern
@@ -73,6 +73,8 @@ def loaded_or_exit(
 ) -> Loaded:
     """``load(path)`` (a strip or radial loader: the design and its warnings); on errors
     print them on stderr and exit 1; the warnings then, through :func:`warn_or_refuse`."""
+    from tubenet_cli.design.errors import DesignError
+
     try:
         design, warnings = load(path)
     except DesignError as error:

@@ -16,9 +16,8 @@ import numpy as np
 
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.errors import SolverError
-from tubenet_cli.physics.rods.continuation import continue_to
-from tubenet_cli.physics.rods.section import CrossSection, from_solution, regime, sections_of
-from tubenet_cli.physics.tables import section_table as table
+from tubenet_cli.physics.rods.continuation import continue_each, continue_to
+from tubenet_cli.physics.rods.section import CrossSection, from_solution, regime, sections_along
 
 __all__ = ["cross_section", "cross_sections", "section_curve"]
 
@@ -40,6 +39,10 @@ def cross_section(
     """
     p_star, ratio = float(p_star), float(ratio)
     _validate(p_star, ratio)
+    # the table imported where read: a direct solve needs none of it (pathlib and the
+    # spline evaluator, about 3 ms of `section --direct`'s start-up)
+    from tubenet_cli.physics.tables import section_table as table
+
     if not (direct or profile) and table.in_table(p_star, ratio):
         v = table.query(p_star, ratio)
         return CrossSection(
@@ -76,7 +79,9 @@ def section_curve(
         _validate(float(p), float(ratio))
     if not direct and not profile:
         return [cross_section(p, ratio) for p in p_stars]
-    return sections_of(continue_to(p_stars, ratio), with_profile=profile, margin=margin)
+    # each run of points turned into sections as it is solved (same numbers: sections_along)
+    solved = continue_each(p_stars, ratio)
+    return sections_along(solved, len(p_stars), with_profile=profile, margin=margin)
 
 
 def cross_sections(
@@ -91,6 +96,8 @@ def cross_sections(
     r = np.broadcast_to(np.asarray(ratios, dtype=float), p.shape).ravel()
     for pk, rk in zip(p.tolist(), r.tolist(), strict=True):
         _validate(pk, rk)
+    from tubenet_cli.physics.tables import section_table as table
+
     inside = table.in_table_arrays(p, r)
     out: list[CrossSection | None] = [None] * p.size
     if np.any(inside):

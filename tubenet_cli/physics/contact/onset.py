@@ -18,7 +18,6 @@ import numpy as np
 from tubenet_cli.physics.api import cross_section, section_curve
 from tubenet_cli.physics.rods.roots import brentq
 from tubenet_cli.physics.rods.section import CrossSection, seam_coordinates
-from tubenet_cli.physics.tables import section_table as table
 
 __all__ = ["ContactOnset", "contact_onset", "pair_contact_gap", "post_contact_phi", "seam_frame"]
 
@@ -51,6 +50,9 @@ def contact_onset(
     if seam_ratio < 0:
         raise ValueError("seam_ratio must be >= 0")
     threshold = 0.5 * seam_ratio
+    # imported here: a direct `section` (no --contact) never reads the table (start-up)
+    from tubenet_cli.physics.tables import section_table as table
+
     use_table = not direct and table.in_table(1.0, ratio)
     grid = np.logspace(-3, math.log10(P_CONTACT_MAX), 141)
     if use_table:

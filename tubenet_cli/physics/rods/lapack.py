@@ -37,7 +37,6 @@ def gbsv() -> Any:
 
 
 def _flapack() -> ModuleType:
-    import glob
     import os
 
     name = "scipy.linalg._flapack"
@@ -46,8 +45,10 @@ def _flapack() -> ModuleType:
     spec = importlib.util.find_spec("scipy")  # locates scipy without importing it
     if spec is None or spec.origin is None:
         raise ImportError("scipy not found")
-    pattern = os.path.join(os.path.dirname(spec.origin), "linalg", "_flapack*")
-    path = next(p for p in sorted(glob.glob(pattern)) if p.endswith(_EXT_SUFFIXES))
+    folder = os.path.join(os.path.dirname(spec.origin), "linalg")
+    # the names glob("_flapack*") matched, without glob and fnmatch (start-up)
+    names = sorted(f for f in os.listdir(folder) if f.startswith("_flapack"))
+    path = next(os.path.join(folder, f) for f in names if f.endswith(_EXT_SUFFIXES))
     loader = importlib.machinery.ExtensionFileLoader(name, path)
     module_spec = importlib.util.spec_from_file_location(name, path, loader=loader)
     if module_spec is None:
