@@ -58,7 +58,7 @@ _N_J, _N_P = len(J_ENTRIES), len(PAIRS)
 _LEFT = np.nonzero(eq.BC_LEFT_JAC)[1]  # the components pinned at s* = 0, in bc_left order
 
 
-@lru_cache(maxsize=64)
+@lru_cache(maxsize=8)
 def band_template(n: int, ratio: float) -> np.ndarray:
     """Band storage, transposed (n_unknowns, rows), read-only: the boundary-condition
     entries filled, the rest zero (the pins of bc_left and bc_right_jac depend on (n, r))."""
@@ -194,6 +194,14 @@ class FreeSystem:
 _KEPT = threading.local()
 
 
+_KEEP = 4
+"""Systems kept per thread, the most recently used. A continuation uses one mesh size for
+many steps, then moves on for good: keeping every size it passed (21 on a 200-point
+curve, 0.3 MB each with its band template) only grows the process, and fresh memory costs
+a page fault per 4 kB here (about 5 ms of a 200-point ``section --direct``). A system
+dropped and made again costs 10 us (its layout and template are cached)."""
+
+
 def free_system(s: np.ndarray, p_star: float, ratio: float, torque: float) -> FreeSystem:
     """The :class:`FreeSystem` on mesh ``s`` at (P*, r, M*): its arrays kept, per thread, for
     the next solve on as many nodes (a continuation's steps share a few meshes)."""
@@ -201,11 +209,12 @@ def free_system(s: np.ndarray, p_star: float, ratio: float, torque: float) -> Fr
     if kept is None:
         kept = _KEPT.systems = {}
     key = (s.size, float(ratio), float(torque))
-    system = kept.get(key)
+    system = kept.pop(key, None)  # re-inserted last: the dict's order is that of use
     if system is None:
-        if len(kept) >= 32:
-            kept.clear()
-        system = kept[key] = FreeSystem(s.size, ratio, torque)
+        if len(kept) >= _KEEP:
+            del kept[next(iter(kept))]  # the least recently used
+        system = FreeSystem(s.size, ratio, torque)
+    kept[key] = system
     return system.at(s, p_star)
 
 

@@ -18,12 +18,12 @@ into LAPACK band storage of every structural entry. Units: none (indices).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.records import FrozenRecord
 
 __all__ = [
     "ROD",
@@ -58,8 +58,7 @@ BLOCK = tuple(
 _ORDER = (_TH, _Y, _X, _KA, _N, _T)  # order of the components within a chain position
 
 
-@dataclass(frozen=True)
-class Layout:
+class Layout(FrozenRecord):
     """Band layout for n nodes (module docstring).
 
     Attributes:
@@ -80,6 +79,23 @@ class Layout:
             components with d(rhs)/dP* != 0, and those derivatives (k,).
     """
 
+    FIELDS = (
+        "n",
+        "kl",
+        "ku",
+        "rows",
+        "row_perm",
+        "col_of",
+        "state_cols",
+        "interval_index",
+        "bc_index",
+        "bc_right_nz",
+        "interval_rows",
+        "left_rows",
+        "right_rows",
+        "dp_rows",
+        "dp_values",
+    )
     n: int
     kl: int
     ku: int
@@ -95,6 +111,40 @@ class Layout:
     right_rows: np.ndarray
     dp_rows: np.ndarray
     dp_values: np.ndarray
+
+    def __init__(
+        self,
+        n: int,
+        kl: int,
+        ku: int,
+        rows: int,
+        row_perm: np.ndarray,
+        col_of: np.ndarray,
+        state_cols: np.ndarray,
+        interval_index: np.ndarray,
+        bc_index: np.ndarray,
+        bc_right_nz: tuple[np.ndarray, np.ndarray],
+        interval_rows: np.ndarray,
+        left_rows: np.ndarray,
+        right_rows: np.ndarray,
+        dp_rows: np.ndarray,
+        dp_values: np.ndarray,
+    ) -> None:
+        object.__setattr__(self, "n", n)
+        object.__setattr__(self, "kl", kl)
+        object.__setattr__(self, "ku", ku)
+        object.__setattr__(self, "rows", rows)
+        object.__setattr__(self, "row_perm", row_perm)
+        object.__setattr__(self, "col_of", col_of)
+        object.__setattr__(self, "state_cols", state_cols)
+        object.__setattr__(self, "interval_index", interval_index)
+        object.__setattr__(self, "bc_index", bc_index)
+        object.__setattr__(self, "bc_right_nz", bc_right_nz)
+        object.__setattr__(self, "interval_rows", interval_rows)
+        object.__setattr__(self, "left_rows", left_rows)
+        object.__setattr__(self, "right_rows", right_rows)
+        object.__setattr__(self, "dp_rows", dp_rows)
+        object.__setattr__(self, "dp_values", dp_values)
 
 
 # the same for every n: the components' chain slots, one interval's entries, the pins

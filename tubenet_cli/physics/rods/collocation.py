@@ -24,7 +24,6 @@ from __future__ import annotations
 import math
 import threading
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import NamedTuple
 
@@ -34,6 +33,7 @@ from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.assembly import free_system
 from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 from tubenet_cli.physics.rods.linear import linear_limit
+from tubenet_cli.physics.rods.records import FrozenRecord, Record
 
 __all__ = [
     "H_BULK",
@@ -47,6 +47,7 @@ __all__ = [
     "make_mesh",
     "NewtonResult",
     "fill_residuals",
+    "BATCH",
     "newton",
     "residual",
     "hermite_resample",
@@ -56,15 +57,19 @@ __all__ = [
 H_BULK = 1.0 / 48.0  # largest interval, units of W
 
 
-@dataclass(frozen=True)
-class Grading:
+class Grading(FrozenRecord):
     """Node density ``per``/l exp(-d / (``decay`` l)) at distance d from a layer of size l.
 
     Equidistributes the h^4 error of a boundary layer decaying as exp(-d/l).
     """
 
+    FIELDS = ("per", "decay")
     per: float
     decay: float
+
+    def __init__(self, per: float, decay: float) -> None:
+        object.__setattr__(self, "per", per)
+        object.__setattr__(self, "decay", decay)
 
 
 SOFT_LAYER = Grading(32.0, 2.0)  # the soft rod's layer l-: dense at the junction
@@ -76,13 +81,18 @@ class NewtonFailure(RuntimeError):
     """Newton iteration did not converge (internal; continuation retries)."""
 
 
-@dataclass(frozen=True)
-class Mesh:
+class Mesh(FrozenRecord):
     """Nodes s* in [0, 1/2] for the boundary layers (l-, l+) that produced them."""
 
+    FIELDS = ("s", "layers", "refine")
     s: np.ndarray
     layers: tuple[float, float]
     refine: float
+
+    def __init__(self, s: np.ndarray, layers: tuple[float, float], refine: float) -> None:
+        object.__setattr__(self, "s", s)
+        object.__setattr__(self, "layers", layers)
+        object.__setattr__(self, "refine", refine)
 
 
 def layer_sizes(p_star: float, ratio: float) -> tuple[float, float]:
@@ -250,22 +260,37 @@ def residual(
     return np.concatenate([left, res_int.T.ravel(), right]), y_mid
 
 
-@dataclass
-class NewtonResult:
+class NewtonResult(Record):
     """Converged collocation solution with its sensitivities.
 
     ``residual`` and ``slopes`` (one more pass of the collocation equations at the
     solution) are computed when first read and kept: a sweep's profiles read neither.
     """
 
+    FIELDS = ("y", "dy_dlogp", "dy_dtorque", "iterations", "step", "at", "history")
     y: np.ndarray  # (12, n)
     dy_dlogp: np.ndarray  # (12, n), d y / d ln P*
     dy_dtorque: np.ndarray  # (12, n), d y / d M*
     iterations: int
     step: float  # last scaled Newton step
     at: tuple[np.ndarray, float, float, float]  # (s, P*, r, M*) of the equations solved
-    history: tuple[float, ...] = ()  # scaled Newton steps, first to last
-    _final: tuple[float, np.ndarray] | None = field(default=None, repr=False, compare=False)
+    history: tuple[float, ...]  # scaled Newton steps, first to last
+    _final: tuple[float, np.ndarray] | None  # (not in repr or equality)
+
+    def __init__(
+        self,
+        y: np.ndarray,
+        dy_dlogp: np.ndarray,
+        dy_dtorque: np.ndarray,
+        iterations: int,
+        step: float,
+        at: tuple[np.ndarray, float, float, float],
+        history: tuple[float, ...] = (),
+        _final: tuple[float, np.ndarray] | None = None,
+    ) -> None:
+        self.y, self.dy_dlogp, self.dy_dtorque = y, dy_dlogp, dy_dtorque
+        self.iterations, self.step, self.at, self.history = iterations, step, at, history
+        self._final = _final
 
     def _parts(self) -> tuple[float, np.ndarray]:
         if self._final is None:
@@ -296,21 +321,21 @@ def fill_residuals(results: Sequence[NewtonResult]) -> None:
     Hermite-Simpson step of :func:`simpson_step` over them (the intervals joining two
     results are computed and dropped): the same elementwise operations as each result's
     own evaluation, so the same numbers, for a few numpy calls instead of a few per point.
-    Groups of about :data:`_BATCH` nodes keep the temporaries small (fresh pages cost more
+    Groups of about :data:`BATCH` nodes keep the temporaries small (fresh pages cost more
     than the arithmetic).
     """
     todo = [r for r in results if r._final is None]
     group: list[NewtonResult] = []
     for r in todo:
         group.append(r)
-        if sum(g.y.shape[1] for g in group) >= _BATCH:
+        if sum(g.y.shape[1] for g in group) >= BATCH:
             _fill_group(group)
             group = []
     if group:
         _fill_group(group)
 
 
-_BATCH = 512  # nodes per pass of fill_residuals (12 x 512 values: 48 kB arrays)
+BATCH = 512  # nodes per pass of fill_residuals (12 x 512 values: 48 kB arrays)
 
 
 def _fill_group(todo: list[NewtonResult]) -> None:

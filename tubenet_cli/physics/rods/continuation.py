@@ -14,8 +14,7 @@ ever returned.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Iterator, Sequence
 
 import numpy as np
 
@@ -29,8 +28,9 @@ from tubenet_cli.physics.rods.collocation import (
     newton,
 )
 from tubenet_cli.physics.rods.linear import linear_guess
+from tubenet_cli.physics.rods.records import Record
 
-__all__ = ["Solution", "continue_to", "continue_from", "P_MIN", "START_P"]
+__all__ = ["Solution", "continue_to", "continue_each", "continue_from", "P_MIN", "START_P"]
 
 START_P = 1e-3  # continuation starts here (or lower, at the first target)
 P_MIN = 1e-6  # below, the axial forces are fixed by an O(P*^2) condition lost in round-off
@@ -38,16 +38,28 @@ _STEP_INIT, _STEP_MAX, _STEP_MIN = 0.5, 1.2, 1e-4
 _MAX_PHI_JUMP = 0.05  # rad between predicted and corrected phi
 
 
-@dataclass
-class Solution:
+class Solution(Record):
     """A converged half cross-section (internal state, see :mod:`.equations`)."""
 
+    FIELDS = ("p_star", "ratio", "s", "newton", "steps", "refine")
     p_star: float
     ratio: float
     s: np.ndarray
     newton: NewtonResult
     steps: int  # accepted continuation steps from the start of the path
     refine: float
+
+    def __init__(
+        self,
+        p_star: float,
+        ratio: float,
+        s: np.ndarray,
+        newton: NewtonResult,
+        steps: int,
+        refine: float,
+    ) -> None:
+        self.p_star, self.ratio, self.s, self.newton = p_star, ratio, s, newton
+        self.steps, self.refine = steps, refine
 
     @property
     def y(self) -> np.ndarray:
@@ -142,9 +154,26 @@ def continue_to(
     Raises:
         SolverError: a point is out of range or cannot be reached.
     """
+    out: list[Solution | None] = [None] * len(p_stars)
+    for k, sol in continue_each(p_stars, ratio, refine=refine):
+        out[k] = sol
+    return [s for s in out if s is not None]
+
+
+def continue_each(
+    p_stars: Sequence[float] | np.ndarray, ratio: float, *, refine: float = 1.0
+) -> Iterator[tuple[int, Solution]]:
+    """(k, solution at ``p_stars[k]``) along the path of :func:`continue_to` (increasing
+    P*), each as soon as it is solved: a caller that keeps only what it reads of each
+    (a curve's figures) holds a few solutions at a time instead of all of them.
+
+    Raises:
+        SolverError: a point is out of range (before the first is yielded) or cannot be
+            reached.
+    """
     targets = [float(p) for p in p_stars]
     if not targets:
-        return []
+        return
     for p in targets:
         _check(p, float(ratio))
     order = sorted(range(len(targets)), key=targets.__getitem__)
@@ -152,11 +181,9 @@ def continue_to(
     sol = _start(min(START_P, first), float(ratio), refine)
     step = _STEP_INIT
     prev: Solution | None = None
-    out: list[Solution | None] = [None] * len(targets)
     for k in order:
         sol, prev, step = _advance(sol, prev, targets[k], step)
-        out[k] = sol
-    return [s for s in out if s is not None]
+        yield k, sol
 
 
 def continue_from(sol: Solution, p_stars: Sequence[float] | np.ndarray) -> list[Solution]:

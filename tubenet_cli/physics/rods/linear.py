@@ -21,12 +21,12 @@ predicts phi = 0. For r = 1, m = 0 and theta- = -theta+ = P*(s^3/6 - s/24).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
+from tubenet_cli.physics.rods.records import FrozenRecord
 from tubenet_cli.physics.rods.roots import brentq
 
 __all__ = ["LinearLimit", "linear_limit", "linear_guess"]
@@ -63,14 +63,20 @@ _S_Q = 0.25 * (_GL_X + 1.0)  # Gauss nodes on [0, 1/2]
 _W_Q = 0.25 * _GL_W
 
 
-@dataclass(frozen=True)
-class LinearLimit:
+class LinearLimit(FrozenRecord):
     """Leading-order small-P* solution per unit P* (except ``m``, which is O(1))."""
 
+    FIELDS = ("ratio", "m", "a_coef", "c_coef")
     ratio: float
     m: float  # compression of the stiff rod, -N+ in B+/W^2
     a_coef: float
     c_coef: float
+
+    def __init__(self, ratio: float, m: float, a_coef: float, c_coef: float) -> None:
+        object.__setattr__(self, "ratio", ratio)
+        object.__setattr__(self, "m", m)
+        object.__setattr__(self, "a_coef", a_coef)
+        object.__setattr__(self, "c_coef", c_coef)
 
     def fields(self, s: np.ndarray) -> dict[str, np.ndarray]:
         """theta, kappa, dkappa/ds and int theta for both rods, per unit P*."""

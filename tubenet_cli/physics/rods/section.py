@@ -22,7 +22,7 @@ string), "string-string".
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -30,7 +30,7 @@ import numpy as np
 
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.collocation import fill_residuals
+from tubenet_cli.physics.rods.collocation import BATCH, fill_residuals
 from tubenet_cli.physics.rods.continuation import Solution
 
 __all__ = [
@@ -42,6 +42,7 @@ __all__ = [
     "STRING_PRESSURE",
     "from_solution",
     "sections_of",
+    "sections_along",
     "profile_of",
     "seam_coordinates",
 ]
@@ -251,3 +252,33 @@ def sections_of(
     together (:func:`.collocation.fill_residuals`: the same numbers)."""
     fill_residuals([sol.newton for sol in solutions])
     return [from_solution(sol, with_profile=with_profile, margin=margin) for sol in solutions]
+
+
+def sections_along(
+    solved: Iterable[tuple[int, Solution]], count: int, *, with_profile: bool, margin: bool = True
+) -> list[CrossSection]:
+    """:func:`sections_of` of a curve solved point by point: ``solved`` gives (k, solution
+    of point k), k < ``count`` (:func:`.continuation.continue_each`). Each run of about
+    :data:`.collocation.BATCH` nodes is turned into its sections as soon as it is solved and
+    its solutions let go: the same numbers as :func:`sections_of` (the final residuals are
+    elementwise, grouping does not change them), and the process does not grow by every
+    point's arrays (fresh memory costs a page fault per 4 kB: about 2 ms of a 200-point
+    curve)."""
+    out: list[CrossSection | None] = [None] * count
+    group: list[tuple[int, Solution]] = []
+    nodes = 0
+
+    def flush() -> None:
+        fill_residuals([sol.newton for _, sol in group])
+        for k, sol in group:
+            out[k] = from_solution(sol, with_profile=with_profile, margin=margin)
+        group.clear()
+
+    for k, sol in solved:
+        group.append((k, sol))
+        nodes += sol.s.size
+        if nodes >= BATCH:
+            flush()
+            nodes = 0
+    flush()
+    return [sec for sec in out if sec is not None]
