@@ -132,3 +132,52 @@ def test_the_written_out_records_behave_as_the_dataclasses_they_replace():
     assert again.history == () and again._final is None
     assert "_final" not in repr(res) and repr(res).startswith("NewtonResult(y=array(")
     assert math.isfinite(res.residual)  # the lazy final pass still runs
+
+
+@pytest.mark.parametrize("name", ["CrossSection", "SectionProfile", "ContactOnset"])
+def test_the_public_results_are_still_the_frozen_dataclasses_they_were(name):
+    from tubenet_cli.physics import ContactOnset, CrossSection, SectionProfile
+
+    cls = {"CrossSection": CrossSection, "SectionProfile": SectionProfile,
+           "ContactOnset": ContactOnset}[name]  # fmt: skip
+    fields = dataclasses.fields(cls)
+    assert cls.FIELDS == tuple(f.name for f in fields)
+    # the dataclass the module declared before (frozen=True, every method generated)
+    reference = dataclasses.make_dataclass(
+        name,
+        [
+            (f.name, f.type, f) if f.default is not dataclasses.MISSING else (f.name, f.type)
+            for f in fields
+        ],  # fmt: skip
+        frozen=True,
+    )
+    sol = continue_to([3.0], 2.0)[0]
+    from tubenet_cli.physics.rods.section import from_solution
+
+    section = from_solution(sol, with_profile=False)  # (no arrays: hashable)
+    source = {"CrossSection": section,
+              "SectionProfile": from_solution(sol, with_profile=True).profile,
+              "ContactOnset": ContactOnset(0.5, 0.25)}[name]  # fmt: skip
+    values = {f.name: getattr(source, f.name) for f in fields}
+    ours, theirs = cls(**values), reference(**values)
+    assert repr(ours) == repr(theirs)
+    assert dataclasses.asdict(ours).keys() == dataclasses.asdict(theirs).keys()
+    first = fields[0].name
+    with pytest.raises(AttributeError):
+        setattr(ours, first, 1.0)  # frozen
+    changed = dataclasses.replace(ours, **{first: values[first]})
+    assert type(changed) is cls
+    assert all(getattr(changed, f.name) is getattr(ours, f.name) for f in fields)
+    assert ours.__eq__(theirs) is NotImplemented  # another class: not equal, as dataclasses
+    if name != "SectionProfile":  # (arrays: neither compares nor hashes, as before)
+        twin = cls(**values)
+        assert twin == ours and hash(twin) == hash(ours) == hash(theirs)
+        assert twin != dataclasses.replace(ours, **{first: 7.0})
+    # positional construction in the declared order, defaults as declared
+    positional = cls(*[values[f.name] for f in fields if f.default is dataclasses.MISSING])
+    for f in fields:
+        expected = values[f.name] if f.default is dataclasses.MISSING else f.default
+        got = getattr(positional, f.name)
+        assert got is expected or (
+            isinstance(got, float) and math.isnan(got) and math.isnan(expected)
+        )

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from tubenet_cli.physics.api import cross_section, section_curve
+from tubenet_cli.physics.rods.records import FrozenRecord
 from tubenet_cli.physics.rods.roots import brentq
 from tubenet_cli.physics.rods.section import CrossSection, seam_coordinates
 
@@ -25,12 +26,17 @@ P_CONTACT_MAX = 1e4
 JUNCTION_BAND = 0.02  # |v| / min(W_a, W_b) ignored by pair_contact_gap (see there)
 
 
-@dataclass(frozen=True)
-class ContactOnset:
+@dataclass(init=False, repr=False, eq=False)  # no code compiled at import (rods/records.py)
+class ContactOnset(FrozenRecord):
     """First contact of identical neighbours: P*_contact and phi_contact (rad)."""
 
     p_star: float
     phi: float
+    FIELDS = ("p_star", "phi")
+
+    def __init__(self, p_star: float, phi: float) -> None:
+        object.__setattr__(self, "p_star", p_star)
+        object.__setattr__(self, "phi", phi)
 
 
 def contact_onset(

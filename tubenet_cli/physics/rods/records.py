@@ -8,7 +8,11 @@ records of :mod:`.collocation`, :mod:`.continuation`, :mod:`.linear` and
 rest from here: the same repr (``Name(field=value, ...)``) and equality (same class and
 equal field tuples) as a dataclass, and for :class:`FrozenRecord` the refusal of
 assignment and the hash of a frozen one. None is used with ``dataclasses.replace`` or
-``fields``; the public results (:class:`.section.CrossSection`, ...) stay dataclasses.
+``fields``. The public results (:class:`.section.CrossSection`, ...) stay dataclasses
+for ``dataclasses.replace``, ``fields`` and ``asdict``, declared with
+``@dataclass(init=False, repr=False, eq=False)`` over a :class:`FrozenRecord` (fields
+recorded, no code generated: 50 us a class instead of 0.6 ms), their ``__init__``
+written out.
 """
 
 from __future__ import annotations

@@ -32,6 +32,7 @@ from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.rods import equations as eq
 from tubenet_cli.physics.rods.collocation import BATCH, fill_residuals
 from tubenet_cli.physics.rods.continuation import Solution
+from tubenet_cli.physics.rods.records import FrozenRecord
 
 __all__ = [
     "CrossSection",
@@ -64,8 +65,11 @@ def regime(p_star: float, ratio: float) -> Regime:
     return "rod-string" if soft_string else "rod-rod"
 
 
-@dataclass(frozen=True)
-class SectionProfile:
+# fields recorded for dataclasses.replace / fields / asdict; __init__, repr, equality, hash
+# and the refusal of assignment (frozen) from FrozenRecord and written out: no dataclass
+# code compiled at import (records.py)
+@dataclass(init=False, repr=False, eq=False)
+class SectionProfile(FrozenRecord):
     """Half cross-section (mid point s* = 0 to junction s* = 1/2), arrays in units of W.
 
     Forces N, T in B+/W^2, curvatures in 1/W, angles in rad; ``plus`` is the stiff rod.
@@ -84,6 +88,29 @@ class SectionProfile:
     kappa_minus: np.ndarray
     n_minus: np.ndarray
     t_minus: np.ndarray
+    FIELDS = ("s", "x_plus", "y_plus", "theta_plus", "kappa_plus", "n_plus", "t_plus",
+              "x_minus", "y_minus", "theta_minus", "kappa_minus", "n_minus", "t_minus")  # fmt: skip
+
+    def __init__(
+        self,
+        s: np.ndarray,
+        x_plus: np.ndarray,
+        y_plus: np.ndarray,
+        theta_plus: np.ndarray,
+        kappa_plus: np.ndarray,
+        n_plus: np.ndarray,
+        t_plus: np.ndarray,
+        x_minus: np.ndarray,
+        y_minus: np.ndarray,
+        theta_minus: np.ndarray,
+        kappa_minus: np.ndarray,
+        n_minus: np.ndarray,
+        t_minus: np.ndarray,
+    ) -> None:
+        values = (s, x_plus, y_plus, theta_plus, kappa_plus, n_plus, t_plus,
+                  x_minus, y_minus, theta_minus, kappa_minus, n_minus, t_minus)  # fmt: skip
+        for name, value in zip(self.FIELDS, values, strict=True):
+            object.__setattr__(self, name, value)
 
     def full_outline(self) -> tuple[np.ndarray, np.ndarray]:
         """Closed outline (x, y) of the whole section, centred on the mid line."""
@@ -96,8 +123,8 @@ class SectionProfile:
         return x, y
 
 
-@dataclass(frozen=True)
-class CrossSection:
+@dataclass(init=False, repr=False, eq=False)  # (as SectionProfile)
+class CrossSection(FrozenRecord):
     """Shape and stiffness of one tube cross-section at (P*, r).
 
     Attributes:
@@ -133,6 +160,32 @@ class CrossSection:
     nodes: int = 0
     steps: int = 0
     newton_iterations: int = 0
+    FIELDS = ("p_star", "ratio", "phi", "w_eff", "h_eff", "kappa0", "stiffness",
+              "contact_margin", "regime", "profile", "source", "residual", "nodes", "steps",
+              "newton_iterations")  # fmt: skip
+
+    def __init__(
+        self,
+        p_star: float,
+        ratio: float,
+        phi: float,
+        w_eff: float,
+        h_eff: float,
+        kappa0: float,
+        stiffness: float,
+        contact_margin: float,
+        regime: Regime,
+        profile: SectionProfile | None,
+        source: Source,
+        residual: float = math.nan,
+        nodes: int = 0,
+        steps: int = 0,
+        newton_iterations: int = 0,
+    ) -> None:
+        values = (p_star, ratio, phi, w_eff, h_eff, kappa0, stiffness, contact_margin, regime,
+                  profile, source, residual, nodes, steps, newton_iterations)  # fmt: skip
+        for name, value in zip(self.FIELDS, values, strict=True):
+            object.__setattr__(self, name, value)
 
 
 def seam_coordinates(x: Any, y: Any, x_j: Any, y_j: Any, phi: Any) -> tuple[Any, Any]:
