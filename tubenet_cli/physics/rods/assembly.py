@@ -55,6 +55,11 @@ _PAIR_A = np.array([a for a, _ in PAIRS])
 _PAIR_B = np.array([b for _, b in PAIRS])
 _DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
 _N_J, _N_P = len(J_ENTRIES), len(PAIRS)
+# -I in A_i, +I in B_i as one addition over the entries: -1 and +1 on the diagonal rows,
+# -0.0 elsewhere (x + -0.0 is x to the bit, the sign of a zero included; x + -1.0 is x - 1.0)
+_SHIFT = np.full((2 * len(BLOCK), 1), -0.0)
+_SHIFT[_DIAG] = -1.0
+_SHIFT[_DIAG + len(BLOCK)] = 1.0
 _LEFT = np.nonzero(eq.BC_LEFT_JAC)[1]  # the components pinned at s* = 0, in bc_left order
 
 
@@ -183,8 +188,7 @@ class FreeSystem:
         np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * _N_J : 2 * _N_J + _N_P])
         np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * _N_J + _N_P :])
         entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
-        entries[_DIAG] -= 1.0  # -I in A_i
-        entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
+        np.add(entries, _SHIFT, out=entries)  # -I in A_i, +I in B_i
         band = self._band
         np.copyto(band, self._template)
         band.reshape(-1)[self._index] = entries
