@@ -181,3 +181,24 @@ def test_the_public_results_are_still_the_frozen_dataclasses_they_were(name):
         assert got is expected or (
             isinstance(got, float) and math.isnan(got) and math.isnan(expected)
         )
+
+
+def test_the_pressure_column_of_the_tangents_is_the_formula_it_replaces():
+    # FreeSystem.at writes -P* (-h f_P) on the dp rows from a product kept per mesh
+    from tubenet_cli.physics.rods.collocation import make_mesh
+
+    for ratio in (1.0, 7.0):
+        mesh, other = make_mesh(50.0, ratio), make_mesh(0.01, ratio)
+        system = assembly.FreeSystem(mesh.s.size, ratio, 0.0)
+        for s, p_star in ((mesh.s, 50.0), (mesh.s, 3e3), (other.s, 0.01), (mesh.s, 1e-6)):
+            if s.size != mesh.s.size:
+                continue
+            system.at(s, p_star)
+            lay = system.lay
+            expected = -p_star * (-np.diff(s)[None, :] * lay.dp_values[:, None])
+            got = system.rhs_cols[lay.dp_rows, 1]
+            assert np.array_equal(got, expected)
+            assert np.array_equal(np.signbit(got), np.signbit(expected))
+            others = np.ones(system.rhs_cols.shape[0], dtype=bool)
+            others[lay.dp_rows.ravel()] = False
+            assert not system.rhs_cols[others, 1].any()  # nothing else in that column

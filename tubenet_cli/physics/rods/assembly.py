@@ -120,6 +120,11 @@ class FreeSystem:
         # (through -h f_P, Simpson weights), only the junction torque balance on M*
         self.rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
         self.rhs_cols[self.lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
+        # -P* dR/dP* = -P* (-h f_P) on the dp rows: -h f_P kept per mesh, written per P*
+        # into the (contiguous) second column at flat indices
+        self._col_p = self.rhs_cols[:, 1]
+        self._dp_index = self.lay.dp_rows.ravel()
+        self._h_dp = self._dp_work = np.empty(0)
 
     def at(self, s: np.ndarray, p_star: float) -> FreeSystem:
         """Set the mesh (n nodes) and P* of the equations; returns the system."""
@@ -127,9 +132,12 @@ class FreeSystem:
             h = np.diff(s)
             self.h8, self.h6, self.h3, self.h12 = h / 8.0, h / 6.0, h / 3.0, h * h / 12.0
             self._h, self._s = h, s
+            self._h_dp = (-h[None, :] * self.lay.dp_values[:, None]).ravel()
+            self._dp_work = np.empty_like(self._h_dp)
         self._load[0, 0], self._load[1, 0] = p_star, -p_star
-        lay = self.lay
-        self.rhs_cols[lay.dp_rows, 1] = -p_star * (-self._h[None, :] * lay.dp_values[:, None])
+        # rhs_cols[dp_rows, 1] = -P* (-h f_P): the same products, no temporaries
+        np.multiply(-p_star, self._h_dp, out=self._dp_work)
+        self._col_p[self._dp_index] = self._dp_work
         return self
 
     def residual_parts(self, y: np.ndarray) -> np.ndarray:
