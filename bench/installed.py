@@ -11,7 +11,7 @@ before the program runs), which a user's install does not have.
 --without-pip`` from the base interpreter of the running venv, the checkout's
 ``tubenet_cli/`` copied into its ``site-packages`` (``__pycache__`` left out, then
 byte-compiled as pip compiles a wheel's files), ``bin/tubenet`` written as pip writes a
-console script, and one ``.pth`` line naming the running venv's ``site-packages`` so the
+console script (the entry point of the tree's ``pyproject.toml``), and one ``.pth`` line naming the running venv's ``site-packages`` so the
 dependencies (numpy, click, scipy, ...) are the same files. The ``.pth`` files of that
 ``site-packages`` (the editable finder, coverage's hook) are not run: Python runs the
 ``.pth`` files of site directories only, and a directory named by a ``.pth`` line is not
@@ -33,11 +33,20 @@ __all__ = ["installed"]
 
 _SCRIPT = """#!{python}
 import sys
-from tubenet_cli.cli import run
+from {module} import {attr}
 if __name__ == '__main__':
     sys.argv[0] = sys.argv[0].removesuffix('.exe')
-    sys.exit(run())
+    sys.exit({attr}())
 """
+
+
+def entry_point(tree: Path) -> tuple[str, str]:
+    """(module, attribute) of the ``tubenet`` script in ``tree``'s ``pyproject.toml``."""
+    import tomllib
+
+    scripts = tomllib.loads((Path(tree) / "pyproject.toml").read_text())["project"]["scripts"]
+    module, attr = scripts["tubenet"].split(":")
+    return module, attr
 
 
 def installed(tree: Path, folder: Path) -> tuple[Path, Path]:
@@ -67,6 +76,7 @@ def installed(tree: Path, folder: Path) -> tuple[Path, Path]:
         if shim.exists():
             shutil.copy(shim, target / shim.name)
     script = venv / "bin" / "tubenet"
-    script.write_text(_SCRIPT.format(python=python))
+    module, attr = entry_point(tree)
+    script.write_text(_SCRIPT.format(python=python, module=module, attr=attr))
     script.chmod(0o755)
     return python, script
