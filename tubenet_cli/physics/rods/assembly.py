@@ -55,10 +55,15 @@ _PAIR_A = np.array([a for a, _ in PAIRS])
 _PAIR_B = np.array([b for _, b in PAIRS])
 _DIAG = np.array([k for k, (r, c) in enumerate(BLOCK) if r == c])
 _N_J, _N_P = len(J_ENTRIES), len(PAIRS)
+# -I in A_i, +I in B_i as one addition over the entries: -1 and +1 on the diagonal rows,
+# -0.0 elsewhere (x + -0.0 is x to the bit, the sign of a zero included; x + -1.0 is x - 1.0)
+_SHIFT = np.full((2 * len(BLOCK), 1), -0.0)
+_SHIFT[_DIAG] = -1.0
+_SHIFT[_DIAG + len(BLOCK)] = 1.0
 _LEFT = np.nonzero(eq.BC_LEFT_JAC)[1]  # the components pinned at s* = 0, in bc_left order
 
 
-@lru_cache(maxsize=64)
+@lru_cache(maxsize=8)
 def band_template(n: int, ratio: float) -> np.ndarray:
     """Band storage, transposed (n_unknowns, rows), read-only: the boundary-condition
     entries filled, the rest zero (the pins of bc_left and bc_right_jac depend on (n, r))."""
@@ -115,6 +120,11 @@ class FreeSystem:
         # (through -h f_P, Simpson weights), only the junction torque balance on M*
         self.rhs_cols = np.zeros((eq.N_STATE * n, 3), order="F")
         self.rhs_cols[self.lay.right_rows[eq.TORQUE_ROW], 2] = 1.0
+        # -P* dR/dP* = -P* (-h f_P) on the dp rows: -h f_P kept per mesh, written per P*
+        # into the (contiguous) second column at flat indices
+        self._col_p = self.rhs_cols[:, 1]
+        self._dp_index = self.lay.dp_rows.ravel()
+        self._h_dp = self._dp_work = np.empty(0)
 
     def at(self, s: np.ndarray, p_star: float) -> FreeSystem:
         """Set the mesh (n nodes) and P* of the equations; returns the system."""
@@ -122,9 +132,12 @@ class FreeSystem:
             h = np.diff(s)
             self.h8, self.h6, self.h3, self.h12 = h / 8.0, h / 6.0, h / 3.0, h * h / 12.0
             self._h, self._s = h, s
+            self._h_dp = (-h[None, :] * self.lay.dp_values[:, None]).ravel()
+            self._dp_work = np.empty_like(self._h_dp)
         self._load[0, 0], self._load[1, 0] = p_star, -p_star
-        lay = self.lay
-        self.rhs_cols[lay.dp_rows, 1] = -p_star * (-self._h[None, :] * lay.dp_values[:, None])
+        # rhs_cols[dp_rows, 1] = -P* (-h f_P): the same products, no temporaries
+        np.multiply(-p_star, self._h_dp, out=self._dp_work)
+        self._col_p[self._dp_index] = self._dp_work
         return self
 
     def residual_parts(self, y: np.ndarray) -> np.ndarray:
@@ -183,8 +196,7 @@ class FreeSystem:
         np.multiply(mid_pairs, second[:, :, :-1], out=mix[2 * _N_J : 2 * _N_J + _N_P])
         np.multiply(mid_pairs, second[:, :, 1:], out=mix[2 * _N_J + _N_P :])
         entries = _MIX @ mix.reshape(mix.shape[0], -1)  # (2 * 18, 2 (n - 1))
-        entries[_DIAG] -= 1.0  # -I in A_i
-        entries[_DIAG + len(BLOCK)] += 1.0  # +I in B_i
+        np.add(entries, _SHIFT, out=entries)  # -I in A_i, +I in B_i
         band = self._band
         np.copyto(band, self._template)
         band.reshape(-1)[self._index] = entries
@@ -194,6 +206,14 @@ class FreeSystem:
 _KEPT = threading.local()
 
 
+_KEEP = 4
+"""Systems kept per thread, the most recently used. A continuation uses one mesh size for
+many steps, then moves on for good: keeping every size it passed (21 on a 200-point
+curve, 0.3 MB each with its band template) only grows the process, and fresh memory costs
+a page fault per 4 kB here (about 5 ms of a 200-point ``section --direct``). A system
+dropped and made again costs 10 us (its layout and template are cached)."""
+
+
 def free_system(s: np.ndarray, p_star: float, ratio: float, torque: float) -> FreeSystem:
     """The :class:`FreeSystem` on mesh ``s`` at (P*, r, M*): its arrays kept, per thread, for
     the next solve on as many nodes (a continuation's steps share a few meshes)."""
@@ -201,11 +221,12 @@ def free_system(s: np.ndarray, p_star: float, ratio: float, torque: float) -> Fr
     if kept is None:
         kept = _KEPT.systems = {}
     key = (s.size, float(ratio), float(torque))
-    system = kept.get(key)
+    system = kept.pop(key, None)  # re-inserted last: the dict's order is that of use
     if system is None:
-        if len(kept) >= 32:
-            kept.clear()
-        system = kept[key] = FreeSystem(s.size, ratio, torque)
+        if len(kept) >= _KEEP:
+            del kept[next(iter(kept))]  # the least recently used
+        system = FreeSystem(s.size, ratio, torque)
+    kept[key] = system
     return system.at(s, p_star)
 
 
