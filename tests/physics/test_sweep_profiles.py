@@ -97,3 +97,25 @@ def test_an_outline_is_the_profiles_x_and_y_to_the_bit():
         full, outline = sweep.profile(p), sweep.outline(p)
         for name in ("x_plus", "y_plus", "x_minus", "y_minus"):
             assert np.array_equal(getattr(full, name), getattr(outline, name))
+
+
+def test_a_profile_does_not_depend_on_the_mesh_cache():
+    """The knots' mesh forgotten by ``make_mesh``'s cache (another solve in the process
+    used many meshes) and made again as another object: still interpolated, the same
+    bits (the mesh was told apart by identity: a direct solve, 1e-10 away)."""
+    from tubenet_cli.physics.rods import collocation
+
+    p_stars = list(np.geomspace(80.0, 81.0, 6))
+    kept, forgotten = SweepProfiles(12.0), SweepProfiles(12.0)
+    first = [kept.profile(p) for p in p_stars]
+    forgotten.profile(p_stars[0])  # its knots solved, their mesh in the cache
+    collocation._mesh.cache_clear()
+    assert make_mesh(p_star_key(p_stars[1]), 12.0).s is not forgotten._knots_around(
+        p_star_key(p_stars[1])
+    )[0].s
+    second = [forgotten.profile(p) for p in p_stars]
+    for a, b in zip(first, second, strict=True):
+        for field in dataclasses.fields(a):
+            assert np.array_equal(getattr(a, field.name), getattr(b, field.name))
+    assert forgotten.interpolated == kept.interpolated + 2  # the first profile and the probe
+    assert forgotten.direct == kept.direct

@@ -36,6 +36,7 @@ from tubenet_cli.physics.rods.linear import linear_limit
 from tubenet_cli.physics.rods.records import FrozenRecord, Record
 
 __all__ = [
+    "same_mesh",
     "H_BULK",
     "Grading",
     "SOFT_LAYER",
@@ -107,6 +108,13 @@ def layer_sizes(p_star: float, ratio: float) -> tuple[float, float]:
         level = math.floor(-4.0 * math.log2(min(layer, 1.0)))
         out.append(2.0 ** (-level / 4.0))
     return out[0], out[1]
+
+
+def same_mesh(a: np.ndarray, b: np.ndarray) -> bool:
+    """Two node arrays are the same mesh: the one object (``make_mesh``'s cache) or, once
+    the cache has forgotten it, equal nodes. Identity alone made a result depend on what
+    the process solved before (a forgotten mesh remade is another object)."""
+    return a is b or (a.shape == b.shape and bool(np.array_equal(a, b)))
 
 
 def make_mesh(p_star: float, ratio: float, refine: float = 1.0) -> Mesh:

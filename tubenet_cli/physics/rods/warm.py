@@ -27,7 +27,7 @@ from typing import NamedTuple
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.collocation import NewtonFailure, make_mesh, newton
+from tubenet_cli.physics.rods.collocation import NewtonFailure, make_mesh, newton, same_mesh
 from tubenet_cli.physics.rods.continuation import Solution, continue_from, continue_to
 from tubenet_cli.physics.rods.section import (
     CrossSection,
@@ -216,7 +216,7 @@ class SweepProfiles:
         if a is None or b is None:
             return None
         s = make_mesh(key, self.ratio).s
-        if a.s is not s or b.s is not s:
+        if not (same_mesh(a.s, s) and same_mesh(b.s, s)):
             return None
         guess = _hermite(a, b, key)
         try:
@@ -239,7 +239,7 @@ class SweepProfiles:
         m = math.floor(math.log(key) / self.spacing)
         a, b = self._knot(m), self._knot(m + 1)
         s = make_mesh(key, self.ratio).s
-        if a.s is not s or b.s is not s or not a.p_star <= key <= b.p_star:
+        if not (same_mesh(a.s, s) and same_mesh(b.s, s) and a.p_star <= key <= b.p_star):
             self.direct += 1
             return None
         self.interpolated += 1
