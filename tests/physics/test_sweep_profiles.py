@@ -110,9 +110,10 @@ def test_a_profile_does_not_depend_on_the_mesh_cache():
     first = [kept.profile(p) for p in p_stars]
     forgotten.profile(p_stars[0])  # its knots solved, their mesh in the cache
     collocation._mesh.cache_clear()
-    assert make_mesh(p_star_key(p_stars[1]), 12.0).s is not forgotten._knots_around(
-        p_star_key(p_stars[1])
-    )[0].s
+    assert (
+        make_mesh(p_star_key(p_stars[1]), 12.0).s
+        is not forgotten._knots_around(p_star_key(p_stars[1]))[0].s
+    )
     second = [forgotten.profile(p) for p in p_stars]
     for a, b in zip(first, second, strict=True):
         for field in dataclasses.fields(a):
