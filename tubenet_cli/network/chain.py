@@ -32,9 +32,16 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from shapely.geometry import LineString
+import shapely
 
-__all__ = ["ChainShape", "HelixFigures", "chain_vertices", "chain_shape", "helix_figures"]
+__all__ = [
+    "ChainShape",
+    "HelixFigures",
+    "chain_vertices",
+    "chain_shape",
+    "chain_shapes",
+    "helix_figures",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -120,24 +127,47 @@ def chain_vertices(chords: Sequence[float], turns: Sequence[float]) -> np.ndarra
     return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
 
 
-def _menger(vertices: np.ndarray) -> tuple[float, ...]:
+def _vertices(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
+    """:func:`chain_vertices` of every row: (count, n) chords, (count, n - 1) turns ->
+    (count, n + 1, 2), each row to the bit as :func:`chain_vertices` makes it."""
+    count, n = chords.shape
+    theta = np.empty((count, n))
+    theta[:, 0] = 0.0
+    np.cumsum(turns, axis=1, out=theta[:, 1:])
+    theta += (-0.5 * turns.sum(axis=1))[:, None]  # the pairwise sum of each row
+    out = np.empty((count, n + 1, 2))
+    out[:, 0] = 0.0
+    steps = out[:, 1:]
+    np.multiply(chords, np.cos(theta), out=steps[:, :, 0])
+    np.multiply(chords, np.sin(theta), out=steps[:, :, 1])
+    np.cumsum(steps, axis=1, out=steps)
+    return out
+
+
+def _menger(vertices: np.ndarray) -> np.ndarray:
     """Signed curvature of the circle through every three consecutive vertices, 1/m.
 
-    > 0 counter-clockwise; one per interior vertex, all at once (issue 24: one call per
-    seam and pressure was a third of a sweep's chain).
+    > 0 counter-clockwise; (count, n + 1, 2) vertices -> (count, n - 1), all at once
+    (issue 24: one call per seam and pressure was a third of a sweep's chain).
     """
-    a, b, c = vertices[:-2], vertices[1:-1], vertices[2:]
+    a, b, c = vertices[:, :-2], vertices[:, 1:-1], vertices[:, 2:]
     ab, bc, ac = b - a, c - b, c - a
-    cross = ab[:, 0] * bc[:, 1] - ab[:, 1] * bc[:, 0]
+    cross = ab[..., 0] * bc[..., 1] - ab[..., 1] * bc[..., 0]
 
     def norm(v: np.ndarray) -> np.ndarray:
-        return np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1])
+        return np.sqrt(v[..., 0] * v[..., 0] + v[..., 1] * v[..., 1])
 
     denominator = norm(ab) * norm(bc) * norm(ac)
     with np.errstate(divide="ignore", invalid="ignore"):
         # two coincident points: then cross = 0 too, no bend
-        curvature = np.where(denominator == 0.0, 0.0, 2.0 * cross / denominator)
-    return tuple(curvature.tolist())
+        out: np.ndarray = np.where(denominator == 0.0, 0.0, 2.0 * cross / denominator)
+    return out
+
+
+def _inner(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise dot products of (count, m) arrays, each as ``np.dot`` of the two rows."""
+    out: np.ndarray = np.matmul(a[:, None, :], b[:, :, None])[:, 0, 0]
+    return out
 
 
 def chain_shape(
@@ -155,7 +185,7 @@ def chain_shape(
         end_turns: signed junction angles at the first and last outer seam, rad.
 
     Returns:
-        The :class:`ChainShape`.
+        The :class:`ChainShape` (for many chains of the same tubes: :func:`chain_shapes`).
     """
     vertices = chain_vertices(chords, turns)
     span = vertices[-1] - vertices[0]
@@ -163,7 +193,7 @@ def chain_shape(
         c, s = span / np.hypot(*span)
         vertices = vertices @ np.array([[c, -s], [s, c]])
     vertices.setflags(write=False)
-    local = _menger(vertices)
+    local = tuple(_menger(vertices[None])[0].tolist())
     if local:
         weights = np.add(chords[:-1], chords[1:])
         mean = float(np.dot(weights, local) / weights.sum())
@@ -174,7 +204,7 @@ def chain_shape(
     wrap = float(sum(turns) + end_turns[0] + end_turns[1])
     end_to_end = float(np.linalg.norm(vertices[-1] - vertices[0]))
     flat = float(sum(flat_widths))
-    crosses = len(chords) > 2 and not LineString(vertices).is_simple
+    crosses = len(chords) > 2 and not shapely.is_simple(shapely.linestrings(vertices))
     return ChainShape(
         vertices=vertices,
         chords=tuple(float(c) for c in chords),
@@ -188,6 +218,84 @@ def chain_shape(
         wrap=wrap,
         closed=bool(abs(wrap) >= 2.0 * math.pi - 1e-12 or crosses),
     )
+
+
+def chain_shapes(
+    chords: np.ndarray,
+    turns: np.ndarray,
+    flat_widths: Sequence[float],
+    end_turns: np.ndarray,
+) -> list[ChainShape]:
+    """:func:`chain_shape` of many chains of the same tubes at once (a sweep's, issue 24).
+
+    Args:
+        chords: (count, n) W_eff of every tube in every chain, m.
+        turns: (count, n - 1) turns at the interior seams, rad.
+        flat_widths: the n unswollen widths W, m (the same tubes in every chain).
+        end_turns: (count, 2) signed junction angles at the outer seams, rad.
+
+    Returns:
+        One :class:`ChainShape` per row, each to the bit the one of that row alone
+        (the same floating-point operations in the same order; the matrix products and
+        the dot products through the same kernels, one row at a time).
+    """
+    chords = np.ascontiguousarray(chords, dtype=float)
+    turns = np.ascontiguousarray(turns, dtype=float)
+    count, n = chords.shape
+    if turns.shape != (count, max(n - 1, 0)):
+        raise ValueError(f"{n} chords need {n - 1} turns")
+    ends = np.asarray(end_turns, dtype=float).tolist()
+    chord_rows, turn_rows = chords.tolist(), turns.tolist()
+    totals = np.array([sum(row) for row in chord_rows])  # as float(sum(chords))
+    vertices = _vertices(chords, turns)
+    span = vertices[:, -1] - vertices[:, 0]
+    length = np.hypot(span[:, 0], span[:, 1])
+    opened = length > 0.05 * totals  # open chain: end-to-end along +u
+    if opened.any():
+        cs = span[opened] / length[opened][:, None]
+        turn = np.empty((cs.shape[0], 2, 2))
+        turn[:, 0, 0], turn[:, 0, 1], turn[:, 1, 0], turn[:, 1, 1] = (
+            cs[:, 0], -cs[:, 1], cs[:, 1], cs[:, 0])  # fmt: skip
+        vertices[opened] = np.matmul(vertices[opened], turn)
+    vertices.setflags(write=False)
+    local = _menger(vertices)
+    means: list[float] = []
+    if n > 1:
+        weights = np.add(chords[:, :-1], chords[:, 1:])
+        means = (_inner(weights, local) / weights.sum(axis=1)).tolist()
+    gap = vertices[:, -1] - vertices[:, 0]
+    end_to_end = np.sqrt(_inner(gap, gap)).tolist()  # np.linalg.norm of each
+    crosses = (
+        (~shapely.is_simple(shapely.linestrings(vertices))).tolist() if n > 2 else [False] * count
+    )
+    flat = float(sum(flat_widths))
+    out = []
+    for i, (row, bends, (first, last), curv) in enumerate(
+        zip(chord_rows, turn_rows, ends, local.tolist(), strict=True)
+    ):
+        if curv:
+            mean = means[i]
+            if abs(mean) <= 1e-12 * max(abs(k) for k in curv):  # cancelling turns: round-off
+                mean = 0.0
+        else:  # a single tube: the circle its two end junctions would start
+            mean = 2.0 * math.sin(0.5 * (first + last)) / row[0]
+        wrap = sum(bends) + first + last
+        out.append(
+            ChainShape(
+                vertices=vertices[i],
+                chords=tuple(row),
+                turns=tuple(bends),
+                end_turns=(first, last),
+                local_curvature=tuple(curv),
+                mean_curvature=mean,
+                end_to_end=end_to_end[i],
+                flat_length=flat,
+                shrink_ratio=end_to_end[i] / flat if flat > 0 else math.nan,
+                wrap=wrap,
+                closed=abs(wrap) >= 2.0 * math.pi - 1e-12 or crosses[i],
+            )
+        )
+    return out
 
 
 def helix_figures(shape: ChainShape, flat_widths: Sequence[float], alpha: float) -> HelixFigures:
