@@ -46,7 +46,7 @@ def sweep_design(steps: int, folder: Path) -> Path:
 
 WRAPPED = (
     (predict, "predict_stream", "first contact and junctions (all pressures)"),
-    (predict, "_state", "states (predict, a pressure at a time)"),
+    (predict, "_states", "states (predict, a batch of pressures at a time)"),
     (roll_up, "_touching", "  touch test and capsule radii"),
     (roll_up, "state_radii", "  capsule radii (profiles: interpolated or direct)"),
     (warm.SweepProfiles, "_knot", "    knots of the interpolated profiles"),
@@ -101,7 +101,7 @@ def stages(path: Path) -> dict[str, float]:
         totals["roll-up (the rest of the pipeline)"] = totals["streamed pipeline"] - sum(
             totals.get(label, 0.0) for label in (
                 "first contact and junctions (all pressures)",
-                "states (predict, a pressure at a time)",
+                "states (predict, a batch of pressures at a time)",
                 "targets",
                 "JSON rows (text of each)",
                 "warnings tallied, sheets marked",
@@ -118,7 +118,7 @@ def stages(path: Path) -> dict[str, float]:
 ORDER = (
     "load the design",
     "first contact and junctions (all pressures)",
-    "states (predict, a pressure at a time)",
+    "states (predict, a batch of pressures at a time)",
     "roll-up (the rest of the pipeline)",
     *(label for _, _, label in WRAPPED[2:8]),
     "    fast path (Newton, last active set)",

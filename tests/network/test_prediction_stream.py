@@ -62,8 +62,9 @@ def test_the_stream_makes_the_states_of_predict_network(design, monkeypatch):
 def test_passes_make_the_kept_states_once(design, monkeypatch, keep):
     stream = predict_stream(design)
     made = []
-    state = predict_module._state
-    monkeypatch.setattr(predict_module, "_state", lambda *a: made.append(a[1]) or state(*a))
+    states = predict_module._states
+    monkeypatch.setattr(predict_module, "BATCH", 1)  # one state per batch
+    monkeypatch.setattr(predict_module, "_states", lambda *a: made.extend(a[1]) or states(*a))
     passes = stream.passes(keep)
     first = []
     for s in passes():  # a first pass that stops early, as iter_roll_up's search does

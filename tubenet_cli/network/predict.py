@@ -29,11 +29,14 @@ import dataclasses
 import math
 from collections import deque
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
+from itertools import pairwise
 from typing import Any
 
+import numpy as np
+
 from tubenet_cli.design.layout import Design, Tube
-from tubenet_cli.network.chain import ChainShape, HelixFigures, chain_shape, helix_figures
+from tubenet_cli.network.chain import ChainShape, HelixFigures, chain_shapes, helix_figures
 from tubenet_cli.network.contact_model import JunctionContact, junction_contacts
 from tubenet_cli.network.neighbour_contact import (
     SeamContact,
@@ -269,29 +272,14 @@ def _tube_kind(tube: Tube) -> tuple[float, float, float, int]:
     return (tube.width, tube.b_plus, tube.ratio, curl_sign(tube))
 
 
-def _tube_states(tubes: Sequence[Tube], kinds: Sequence[tuple], pressure: float) -> list[TubeState]:
-    """The state of every tube at ``pressure``, computed once per kind of tube (issue 24)."""
-    values: dict[tuple, tuple] = {}
-    out = []
-    for tube, kind in zip(tubes, kinds, strict=True):
-        found = values.get(kind)
-        if found is None:
-            found = values[kind] = _tube_values(tube, pressure)
-        out.append(TubeState(tube.index, tube.zone, *found))
-    return out
-
-
 def _series(k_a: float, k_b: float) -> float:
     return 1.0 / (1.0 / k_a + 1.0 / k_b) if k_a > 0 and k_b > 0 else 0.0
 
 
-def _sub_chain(tubes: Sequence[TubeState], widths: Sequence[float]) -> ChainShape:
-    turns = [
-        a.curl * a.phi_top + b.curl * b.phi_bottom
-        for a, b in zip(tubes[:-1], tubes[1:], strict=True)
-    ]
-    ends = (tubes[0].curl * tubes[0].phi_bottom, tubes[-1].curl * tubes[-1].phi_top)
-    return chain_shape([t.w_eff_used for t in tubes], turns, widths, ends)
+BATCH = 4000
+"""Tube states made together (:func:`_states`): the chains of up to ``BATCH // tubes``
+pressures computed as arrays (a :data:`CHUNK` of pressures of 4 tubes, one pressure of
+4000 tubes and more)."""
 
 
 def _state(
@@ -304,83 +292,162 @@ def _state(
     fetched: bool = False,
 ) -> PressureState:
     """The network at ``pressure`` (``fetched``: its sections are in ``_SECTIONS`` already)."""
-    tubes = design.network.tubes
     if not fetched:
-        _prefetch(tubes, [pressure])
-    states = _tube_states(tubes, kinds or [_tube_kind(t) for t in tubes], pressure)
-    free_k = [s.stiffness for s in states]
-    k_junction = {}  # (seam, tube index) -> junction stiffness as it is now, N m/rad per m
-    opening: dict[int, list[float | None]] = {}
-    sides: dict[int, list[tuple[float, float]]] = {}  # tube -> (w_eff, h_eff) per side, m
-    touching = []
-    changes: dict[int, dict[str, float]] = {}  # tube -> its fields as the contacts set them
-    for c in contacts:
-        if c.pressure is None or pressure < c.pressure:
-            continue
-        touching.append(c.seam)
-        lo, hi = states[c.seam - 1], states[c.seam]
-        if joints is None:  # the paper's reduced model
-            changes.setdefault(c.seam - 1, {})["phi_top"] = junction_phi(
-                lo.phi, lo.p_star, c.phi_below, c.p_star_below, True
-            )
-            changes.setdefault(c.seam, {})["phi_bottom"] = junction_phi(
-                hi.phi, hi.p_star, c.phi_above, c.p_star_above, True
-            )
-            continue
-        for tube, key in ((tubes[c.seam - 1], "phi_top"), (tubes[c.seam], "phi_bottom")):
-            joint = joints[(c.seam, tube.index, pressure)]
-            changes.setdefault(tube.index, {})[key] = joint.phi
-            sides.setdefault(tube.index, []).append(
-                (joint.w_eff * tube.width, joint.h_eff * tube.width)
-            )
-            k_junction[(c.seam, tube.index)] = joint.k_star * tube.b_plus / tube.width
-            opening.setdefault(c.seam, []).append(joint.opening_angle if joint.in_contact else None)
-    for i, found in sides.items():  # mean of both junctions; a free one (no contact, or the
-        free = [(states[i].w_eff, states[i].h_eff)] * (2 - len(found))  # network edge) is free
-        vals = found + free
-        changes[i]["w_eff_used"] = sum(v[0] for v in vals) / len(vals)
-        changes[i]["h_eff_used"] = sum(v[1] for v in vals) / len(vals)
-    for i, fields_set in changes.items():  # one copy of each tube's state, all changes at once
-        states[i] = _replace(states[i], **fields_set)
+        _prefetch(design.network.tubes, [pressure])
+    return _states(design, [pressure], contacts, limits, joints, kinds)[0]
+
+
+def _states(
+    design: Design,
+    pressures: Sequence[float],
+    contacts: tuple[SeamContact, ...],
+    limits: tuple[SheetLimit, ...],
+    joints: dict[tuple[int, int, float], JunctionContact] | None = None,
+    kinds: Sequence[tuple] | None = None,
+) -> list[PressureState]:
+    """The network at every pressure (their sections in ``_SECTIONS``), made together.
+
+    Per pressure, the state of each kind of tube once (issue 24), the contact rule at the
+    seams past first contact, then the chains of all the pressures as arrays
+    (:func:`.chain.chain_shapes`); the warnings once per distinct set of them.
+    """
+    tubes = design.network.tubes
+    kinds = kinds or [_tube_kind(t) for t in tubes]
+    first_of: dict[tuple, Tube] = {}
+    for tube, kind in zip(tubes, kinds, strict=True):
+        first_of.setdefault(kind, tube)
+    names = [(t.index, t.zone) for t in tubes]
+    touched = [c for c in contacts if c.pressure is not None]
     widths = [t.width for t in tubes]
-    chain = _sub_chain(states, widths)
-    seams = []
-    for k in range(1, len(tubes)):
-        k_lo = k_junction.get((k, k - 1), free_k[k - 1])
-        k_hi = k_junction.get((k, k), free_k[k])
-        angles = opening.get(k, [None])
-        turn_open = None if None in angles or len(angles) < 2 else sum(a for a in angles if a)
-        seams.append(
-            SeamState(
-                k,
-                chain.turns[k - 1],
-                chain.local_curvature[k - 1],
-                k in touching,
-                _series(k_lo, k_hi),
-                _series(free_k[k - 1], free_k[k]),
-                turn_open,
-            )
-        )
-    helices = []
-    for zone in design.network.zones:
-        if zone.pitch_angle != 0.0:
-            part = slice(zone.first_tube, zone.first_tube + zone.count)
-            shape = _sub_chain(states[part], widths[part])
-            helices.append((zone.name, helix_figures(shape, widths[part], zone.pitch_angle)))
-    first_touch = min(
-        (c.pressure for c in contacts if c.seam in touching and c.pressure is not None),
-        default=None,
+    zones = [
+        (zone, slice(zone.first_tube, zone.first_tube + zone.count))
+        for zone in design.network.zones
+        if zone.pitch_angle != 0.0
+    ]
+    made = []  # per pressure: (tube states, touching, k_junction, opening)
+    chords, turns, ends = [], [], []
+    for pressure in pressures:
+        values = {kind: _tube_values(tube, pressure) for kind, tube in first_of.items()}
+        vals = [values[kind] for kind in kinds]
+        k_junction = {}  # (seam, tube index) -> junction stiffness as it is now, N m/rad per m
+        opening: dict[int, list[float | None]] = {}
+        sides: dict[int, list[tuple[float, float]]] = {}  # tube -> (w_eff, h_eff) per side, m
+        touching = []
+        changes: dict[int, dict[str, float]] = {}  # tube -> its fields as the contacts set them
+        for c in touched:
+            if pressure < c.pressure:  # type: ignore[operator]
+                continue
+            touching.append(c.seam)
+            if joints is None:  # the paper's reduced model (TubeState: phi 1, p_star 0)
+                lo, hi = vals[c.seam - 1], vals[c.seam]
+                changes.setdefault(c.seam - 1, {})["phi_top"] = junction_phi(
+                    lo[1], lo[0], c.phi_below, c.p_star_below, True
+                )
+                changes.setdefault(c.seam, {})["phi_bottom"] = junction_phi(
+                    hi[1], hi[0], c.phi_above, c.p_star_above, True
+                )
+                continue
+            for tube, key in ((tubes[c.seam - 1], "phi_top"), (tubes[c.seam], "phi_bottom")):
+                joint = joints[(c.seam, tube.index, pressure)]
+                changes.setdefault(tube.index, {})[key] = joint.phi
+                sides.setdefault(tube.index, []).append(
+                    (joint.w_eff * tube.width, joint.h_eff * tube.width)
+                )
+                k_junction[(c.seam, tube.index)] = joint.k_star * tube.b_plus / tube.width
+                opening.setdefault(c.seam, []).append(
+                    joint.opening_angle if joint.in_contact else None
+                )
+        for i, found in sides.items():  # mean of both junctions; a free one (no contact, or
+            w_h = (vals[i][5], vals[i][6])  # the network edge) is free
+            both = found + [w_h] * (2 - len(found))
+            changes[i]["w_eff_used"] = sum(v[0] for v in both) / len(both)
+            changes[i]["h_eff_used"] = sum(v[1] for v in both) / len(both)
+        states = [
+            TubeState(*name, *found) if i not in changes else _changed(name, found, changes[i])
+            for i, (name, found) in enumerate(zip(names, vals, strict=True))
+        ]
+        made.append((states, touching, k_junction, opening))
+        chords.append([t.w_eff_used for t in states])
+        turns.append([a.curl * a.phi_top + b.curl * b.phi_bottom for a, b in pairwise(states)])
+        ends.append((states[0].curl * states[0].phi_bottom, states[-1].curl * states[-1].phi_top))
+    if not made:
+        return []
+    count = len(made)
+    chains = chain_shapes(
+        np.array(chords), np.array(turns).reshape(count, len(tubes) - 1), widths, np.array(ends)
     )
-    warnings = pressure_notices(pressure, limits, touching, chain.closed, first_touch)
-    return PressureState(pressure, tuple(states), tuple(seams), chain, tuple(helices), warnings)
+    helices = [
+        (zone, _zone_chains([m[0][part] for m in made], widths[part]), part) for zone, part in zones
+    ]
+    free_k = [[t.stiffness for t in m[0]] for m in made]
+    notices: dict[tuple, tuple[Notice, ...]] = {}
+    out = []
+    for j, (pressure, (states, touching, k_junction, opening), chain) in enumerate(
+        zip(pressures, made, chains, strict=True)
+    ):
+        free = free_k[j]
+        seams = []
+        for k in range(1, len(tubes)):
+            k_lo = k_junction.get((k, k - 1), free[k - 1])
+            k_hi = k_junction.get((k, k), free[k])
+            angles = opening.get(k, [None])
+            turn_open = None if None in angles or len(angles) < 2 else sum(a for a in angles if a)
+            seams.append(
+                SeamState(
+                    k,
+                    chain.turns[k - 1],
+                    chain.local_curvature[k - 1],
+                    k in touching,
+                    _series(k_lo, k_hi),
+                    _series(free[k - 1], free[k]),
+                    turn_open,
+                )
+            )
+        zoned = tuple(
+            (zone.name, helix_figures(shapes[j], widths[part], zone.pitch_angle))
+            for zone, shapes, part in helices
+        )
+        first_touch = min(
+            (c.pressure for c in touched if c.seam in touching),  # type: ignore[type-var]
+            default=None,
+        )
+        met = (tuple(pressure > limit for _, _, limit in limits), tuple(touching), chain.closed,
+               first_touch)  # fmt: skip
+        warnings = notices.get(met)
+        if warnings is None:
+            warnings = notices[met] = pressure_notices(
+                pressure, limits, touching, chain.closed, first_touch
+            )
+        out.append(PressureState(pressure, tuple(states), tuple(seams), chain, zoned, warnings))
+    return out
 
 
-def _replace(state: TubeState, **changes) -> TubeState:
-    """``dataclasses.replace`` for a TubeState (all its fields are init fields), faster."""
-    return TubeState(**{**{name: getattr(state, name) for name in _TUBE_FIELDS}, **changes})
+def _changed(name: tuple, values: tuple, changes: dict[str, float]) -> TubeState:
+    """The TubeState of ``values`` (its fields after ``index`` and ``zone``, ``name``) with
+    the fields that ``changes`` sets (``phi_bottom``, ``phi_top``, ``w_eff_used``,
+    ``h_eff_used``)."""
+    get = changes.get
+    return TubeState(  # type: ignore[call-arg]
+        *name,
+        values[0],
+        values[1],
+        get("phi_bottom", values[2]),
+        get("phi_top", values[3]),
+        *values[4:],
+        get("w_eff_used", values[5]),
+        get("h_eff_used", values[6]),
+    )
 
 
-_TUBE_FIELDS = tuple(f.name for f in fields(TubeState))
+def _zone_chains(parts: list[list[TubeState]], widths: Sequence[float]) -> list[ChainShape]:
+    """The chains of a zone's tubes (``parts``: their states at every pressure), as arrays."""
+    count, size = len(parts), len(parts[0])
+    chords = np.array([[t.w_eff_used for t in tubes] for tubes in parts])
+    turns = np.array(
+        [[a.curl * a.phi_top + b.curl * b.phi_bottom for a, b in pairwise(t)] for t in parts]
+    ).reshape(count, size - 1)
+    ends = np.array([(t[0].curl * t[0].phi_bottom, t[-1].curl * t[-1].phi_top) for t in parts])
+    return chain_shapes(chords, turns, widths, ends)
 
 
 @dataclass(frozen=True)
@@ -400,23 +467,40 @@ class PredictionStream:
         self, progress: Callable[[int, int], None] | None = None, start: int = 0
     ) -> Iterator[PressureState]:
         """Every :class:`PressureState` from the ``start``-th, ascending in pressure, made
-        one at a time (the sections of :data:`CHUNK` pressures read in one table query).
-        Each call makes them afresh, the same states: nothing is kept but the bounded
-        section cache."""
+        a batch at a time (the sections of :data:`CHUNK` pressures read in one table query,
+        the states of up to :data:`BATCH` tubes made together, :func:`_states`). Each call
+        makes them afresh, the same states: nothing is kept but the bounded section
+        cache and the batch being given."""
         design, chosen = self.design, self.head.pressures
         tubes = design.network.tubes
         contacts = self.head.contacts
         kinds = [_tube_kind(t) for t in tubes]
+        batch = max(1, min(CHUNK, BATCH // max(len(tubes), 1)))
         done = start
         for first in range(start, len(chosen), CHUNK):
             chunk = chosen[first : first + CHUNK]
             _forget_sections()
             _prefetch(tubes, chunk)
-            for pressure in chunk:
-                yield _state(design, pressure, contacts, self.limits, self.joints, kinds, True)
-                done += 1
-                if progress is not None:
-                    progress(done, len(chosen))
+            for at in range(0, len(chunk), batch):
+                part = chunk[at : at + batch]
+                yield from self._given(
+                    _states(design, part, contacts, self.limits, self.joints, kinds),
+                    done,
+                    progress,
+                )
+                done += len(part)
+
+    def _given(
+        self, states: list[PressureState], done: int, progress: Callable[[int, int], None] | None
+    ) -> Iterator[PressureState]:
+        """``states`` one at a time, each let go once given, ``progress`` told after each."""
+        total = len(self.head.pressures)
+        states.reverse()
+        while states:
+            yield states.pop()
+            done += 1
+            if progress is not None:
+                progress(done, total)
 
     def passes(self, keep: int | None = None) -> Callable[[], Iterator[PressureState]]:
         """Passes over the states (``mechanics.roll_up.iter_roll_up``'s): each call gives
