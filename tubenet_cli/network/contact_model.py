@@ -123,8 +123,9 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
     if not direct:  # the table first, wherever it answers (deterministic within a run)
         chosen = {k: _SOLVED[(k, ratio, seam_ratio, "table")] for k in keys
                   if (k, ratio, seam_ratio, "table") in _SOLVED}  # fmt: skip
-        todo = sorted({k for k in keys if k not in chosen
-                       and tabled.branch(k, ratio, seam_ratio) is not None})  # fmt: skip
+        asked = sorted({k for k in keys if k not in chosen})
+        todo = [k for k, found in zip(asked, tabled.branches(asked, ratio, seam_ratio),
+                                      strict=True) if found is not None]  # fmt: skip
         if todo:
             found = contact_curve(todo, ratio, seam_ratio, opening=False, table=True)
             for k, sec in zip(todo, found, strict=True):
@@ -151,8 +152,8 @@ def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
 
     need = sorted(k for k, sec in chosen.items()
                   if sec.in_contact and (k, ratio, seam_ratio) not in _OPENING)  # fmt: skip
-    for k in need:  # tabulated points: phi_open from the opening table where it answers
-        row = tabled.opening(k, ratio, seam_ratio)
+    rows = tabled.openings(need, ratio, seam_ratio)  # tabulated points: from the opening
+    for k, row in zip(need, rows, strict=True):  # table where it answers
         if row is not None:
             _OPENING[(k, ratio, seam_ratio)] = chosen[k].phi - row["phi_open"]
     need = [k for k in need if (k, ratio, seam_ratio) not in _OPENING]

@@ -278,7 +278,7 @@ def _from_table(
     """All points from the contact table (:func:`.tabled.branch`), or None if it cannot answer one of them."""
     from tubenet_cli.physics.contact import tabled
 
-    values = [tabled.branch(float(p), ratio, seam_ratio) for p in p_stars]
+    values = tabled.branches([float(p) for p in p_stars], ratio, seam_ratio)
     if any(v is None for v in values):
         return None
     out = []

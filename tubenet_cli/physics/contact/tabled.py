@@ -9,12 +9,13 @@ this wing computes and the tables only receive. Units and fields: as the tables'
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from functools import lru_cache
 
 from tubenet_cli.physics.contact.onset import contact_onset
 from tubenet_cli.physics.tables import contact_table, opening_table
 
-__all__ = ["log_onset", "branch", "opening"]
+__all__ = ["log_onset", "branch", "branches", "opening", "openings"]
 
 
 @lru_cache(maxsize=256)
@@ -40,3 +41,19 @@ def opening(p_star: float, ratio: float, seam_ratio: float) -> dict[str, float] 
     """M*_open and phi_open at (P*, r, e/W) from the opening table, or None where it cannot
     answer (:func:`.opening_table.query`)."""
     return opening_table.query(p_star, ratio, seam_ratio, log_onset)
+
+
+def branches(
+    p_stars: Sequence[float], ratio: float, seam_ratio: float
+) -> list[dict[str, float] | None]:
+    """:func:`branch` at every P* of one (r, e/W), read as arrays
+    (:func:`.contact_table.query_many`: the same answers, to the bit)."""
+    return contact_table.query_many(p_stars, ratio, seam_ratio, log_onset)
+
+
+def openings(
+    p_stars: Sequence[float], ratio: float, seam_ratio: float
+) -> list[dict[str, float] | None]:
+    """:func:`opening` at every P* of one (r, e/W), read as arrays
+    (:func:`.opening_table.query_many`: the same answers, to the bit)."""
+    return opening_table.query_many(p_stars, ratio, seam_ratio, log_onset)

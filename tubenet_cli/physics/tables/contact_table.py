@@ -26,7 +26,8 @@ contact-table``: about 16 min of CPU).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -38,11 +39,15 @@ __all__ = [
     "P_TOP",
     "Onset",
     "Stencil",
+    "Stencils",
     "query",
+    "query_many",
     "read_table",
     "table_path",
     "stencil",
+    "stencils",
     "interpolate",
+    "interpolate_many",
 ]
 
 FIELDS = ("phi", "w_eff", "h_eff", "contact_length", "contact_force", "log_stiffness")
@@ -51,6 +56,8 @@ Onset = Callable[[float, float], "float | None"]
 """ln P*_on(r, e/W) of the free model, or None where it finds no contact below P* = 1e4."""
 Stencil = tuple[int, int, int, np.ndarray, np.ndarray, np.ndarray]
 """(ir, ie, iu, w_r, w_e, w_u): first indices and cubic Lagrange weights on the three axes."""
+Plane = tuple[int, int, np.ndarray, np.ndarray, float]
+"""(ir, ie, w_r, w_e, ln P*_on): the (r, e) part of a stencil, shared by every P* there."""
 # largest spread of ln P*_on over a query's 4 x 4 (r, e) stencil: beyond it (near the
 # edge of the region where the tubes touch, onset rising steeply) the table measured
 # 1.4e-5 rad (r = 14.6, e/W = 0.174, spread 2.3), so the caller solves directly
@@ -100,6 +107,34 @@ def _weights(x: float, grid: np.ndarray, shift: int = 0) -> tuple[int, np.ndarra
     return i, w
 
 
+def _plane(
+    ratio: float,
+    seam_ratio: float,
+    onset: Onset | None,
+    data: dict[str, np.ndarray],
+    shift: tuple[int, int, int],
+) -> Plane | None:
+    """The (r, e) part of :func:`stencil` (the same for every P*), or None where the
+    table cannot answer at (r, e/W)."""
+    wr = _weights(math.log(ratio), data["log_r"], shift[0])
+    we = _weights(math.sqrt(max(seam_ratio, 0.0)), data["sqrt_seam"], shift[1])
+    if wr is None or we is None:
+        return None
+    (ir, w_r), (ie, w_e) = wr, we
+    onset_block = data["log_onset"][ir : ir + 4, ie : ie + 4]
+    if not np.all(np.isfinite(onset_block)) or np.ptp(onset_block) > ONSET_SPREAD:
+        return None  # no contact at some node, or the onset rises steeply (region edge)
+    # the onset of the free model where the caller gives it (five times closer to the
+    # discrete onset, :func:`tubenet_cli.physics.contact.tabled.log_onset`); otherwise
+    # the table's own, interpolated
+    log_on = (
+        float(w_r @ onset_block @ w_e) if onset is None else onset(float(ratio), float(seam_ratio))
+    )
+    if log_on is None:  # the free model finds no contact below P* = 1e4: region edge
+        return None
+    return ir, ie, w_r, w_e, log_on
+
+
 def stencil(
     p_star: float,
     ratio: float,
@@ -120,22 +155,10 @@ def stencil(
     data = _data() if data is None else data
     if data is None or p_star <= 0:
         return None
-    wr = _weights(math.log(ratio), data["log_r"], shift[0])
-    we = _weights(math.sqrt(max(seam_ratio, 0.0)), data["sqrt_seam"], shift[1])
-    if wr is None or we is None:
+    plane = _plane(ratio, seam_ratio, onset, data, shift)
+    if plane is None:
         return None
-    (ir, w_r), (ie, w_e) = wr, we
-    onset_block = data["log_onset"][ir : ir + 4, ie : ie + 4]
-    if not np.all(np.isfinite(onset_block)) or np.ptp(onset_block) > ONSET_SPREAD:
-        return None  # no contact at some node, or the onset rises steeply (region edge)
-    # the onset of the free model where the caller gives it (five times closer to the
-    # discrete onset, :func:`tubenet_cli.physics.contact.tabled.log_onset`); otherwise
-    # the table's own, interpolated
-    log_on = (
-        float(w_r @ onset_block @ w_e) if onset is None else onset(float(ratio), float(seam_ratio))
-    )
-    if log_on is None:  # the free model finds no contact below P* = 1e4: region edge
-        return None
+    ir, ie, w_r, w_e, log_on = plane
     span = math.log(P_TOP) - log_on
     t = math.log(p_star) - log_on
     if t <= 0.0:
@@ -147,6 +170,94 @@ def stencil(
         return None
     iu, w_u = wu
     return log_on, (ir, ie, iu, w_r, w_e, w_u)
+
+
+@dataclass(frozen=True)
+class Stencils:
+    """:func:`stencil` of many P* at one (r, e/W), as arrays (:func:`stencils`).
+
+    Attributes:
+        plane: the shared (r, e) part, or None when the table cannot answer at (r, e/W).
+        state: per P*, -1 where the table cannot answer, 0 before the onset, 1 on the grid.
+        iu, w_u: per P* on the grid (``state == 1``), in that order: the first u index
+            and the four cubic Lagrange weights along u, (m,) and (m, 4).
+    """
+
+    plane: Plane | None
+    state: np.ndarray
+    iu: np.ndarray
+    w_u: np.ndarray
+
+
+def _weights_many(
+    x: np.ndarray, grid: np.ndarray, shift: int = 0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`_weights` of every x: (inside, first indices, weights (m, 4)), each to the bit."""
+    h = grid[1] - grid[0]
+    pos = (x - grid[0]) / h
+    inside = ~((pos < -1e-12) | (pos > grid.size - 1 + 1e-12))
+    pos = np.where(inside, pos, 0.0)
+    i = np.minimum(np.maximum(np.floor(pos).astype(np.int64) - 1 + shift, 0), grid.size - 4)
+    t = pos - i
+    w = np.empty((x.size, 4))
+    w[:, 0] = -(t - 1) * (t - 2) * (t - 3) / 6
+    w[:, 1] = t * (t - 2) * (t - 3) / 2
+    w[:, 2] = -t * (t - 1) * (t - 3) / 2
+    w[:, 3] = t * (t - 1) * (t - 2) / 6
+    return inside, i, w
+
+
+def stencils(
+    p_stars: Sequence[float],
+    ratio: float,
+    seam_ratio: float,
+    onset: Onset | None = None,
+    data: dict[str, np.ndarray] | None = None,
+    shift: tuple[int, int, int] = (0, 0, 0),
+) -> Stencils:
+    """:func:`stencil` of every P* at one (r, e/W), the (r, e) part once (issue 24): the
+    same answers, to the bit, as arrays (:class:`Stencils`)."""
+    count = len(p_stars)
+    data = _data() if data is None else data
+    state = np.full(count, -1, dtype=np.int8)
+    none = Stencils(None, state, np.zeros(0, dtype=np.int64), np.zeros((0, 4)))
+    if data is None or count == 0 or not any(p > 0 for p in p_stars):
+        return none
+    plane = _plane(ratio, seam_ratio, onset, data, shift)
+    if plane is None:
+        return none
+    log_on = plane[4]
+    span = math.log(P_TOP) - log_on
+    spans = []
+    on: list[int] = []
+    for q, p in enumerate(p_stars):
+        if p <= 0:
+            continue
+        t = math.log(p) - log_on
+        if t <= 0.0:
+            state[q] = 0
+        elif t <= span:
+            on.append(q)
+            spans.append(t / span)
+    inside, iu, w_u = _weights_many(np.sqrt(np.array(spans)), data["u"], shift[2])
+    where = np.array(on, dtype=np.int64)[inside]
+    state[where] = 1
+    return Stencils(plane, state, iu[inside], w_u[inside])
+
+
+def interpolate_many(stack: np.ndarray, found: Stencils) -> np.ndarray:
+    """:func:`interpolate` at every P* on the grid of ``found``: (m, field), each row to the
+    bit as ``einsum`` sums it (over (i, j, k) in order, ((w_r w_e) w_u) times the node)."""
+    assert found.plane is not None
+    ir, ie, w_r, w_e, _ = found.plane
+    nodes = stack[ir : ir + 4, ie : ie + 4][:, :, found.iu[:, None] + np.arange(4)]
+    out = np.zeros((found.iu.size, stack.shape[-1]))
+    for i in range(4):
+        for j in range(4):
+            rowe = w_r[i] * w_e[j]
+            for k in range(4):
+                out += (rowe * found.w_u[:, k])[:, None] * nodes[i, j, :, k]
+    return out
 
 
 def interpolate(stack: np.ndarray, where: Stencil) -> np.ndarray:
@@ -178,4 +289,32 @@ def query(p_star: float, ratio: float, seam_ratio: float, onset: Onset) -> dict[
     out = dict(zip(FIELDS, vals.tolist(), strict=True))
     out["onset_p_star"] = math.exp(log_on)
     out["stiffness"] = math.exp(out.pop("log_stiffness"))
+    return out
+
+
+def query_many(
+    p_stars: Sequence[float], ratio: float, seam_ratio: float, onset: Onset
+) -> list[dict[str, float] | None]:
+    """:func:`query` at every P* of one (r, e/W), as arrays (issue 24): the same answers,
+    to the bit, a list of them."""
+    found = stencils(p_stars, ratio, seam_ratio, onset)
+    out: list[dict[str, float] | None] = [None] * len(p_stars)
+    if found.plane is None:
+        return out
+    onset_p_star = math.exp(found.plane[4])
+    for q in np.flatnonzero(found.state == 0).tolist():
+        out[q] = {"onset_p_star": onset_p_star}
+    on = np.flatnonzero(found.state == 1).tolist()
+    if not on:
+        return out
+    data = _data()
+    assert data is not None
+    values = interpolate_many(data["stack"], found)
+    finite = np.all(np.isfinite(values), axis=1).tolist()
+    for q, row, ok in zip(on, values.tolist(), finite, strict=True):
+        if ok:  # a NaN node in the stencil: not tabulated here
+            answer = dict(zip(FIELDS, row, strict=True))
+            answer["onset_p_star"] = onset_p_star
+            answer["stiffness"] = math.exp(answer.pop("log_stiffness"))
+            out[q] = answer
     return out

@@ -21,6 +21,7 @@ about 14 min of CPU), after the contact table.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -29,7 +30,7 @@ import numpy as np
 
 from tubenet_cli.physics.tables import contact_table
 
-__all__ = ["OPENING_FIELDS", "query", "table_path"]
+__all__ = ["OPENING_FIELDS", "query", "query_many", "table_path"]
 
 OPENING_FIELDS = ("opening_torque", "phi_open")
 # largest estimated error of phi_open (rad, :func:`_error`) answered from the table; beyond
@@ -89,3 +90,41 @@ def _error(
             other = contact_table.interpolate(data["stack"], found[1])[1]
             worst = max(worst, abs(other - vals[1]) if math.isfinite(other) else math.inf)
     return worst
+
+
+def query_many(
+    p_stars: Sequence[float], ratio: float, seam_ratio: float, onset: contact_table.Onset
+) -> list[dict[str, float] | None]:
+    """:func:`query` at every P* of one (r, e/W), as arrays (issue 24): the same answers,
+    to the bit, a list of them (the error estimate of :func:`_error` for all at once)."""
+    count = len(p_stars)
+    data = _data()
+    out: list[dict[str, float] | None] = [None] * count
+    if data is None or count == 0:
+        return out
+    branch = contact_table.query_many(p_stars, ratio, seam_ratio, onset)
+    found = contact_table.stencils(p_stars, ratio, seam_ratio, None, data)
+    on = np.flatnonzero(found.state == 1)
+    if on.size == 0:
+        return out
+    vals = contact_table.interpolate_many(data["stack"], found)
+    worst = np.zeros(on.size)
+    for axis in range(3):
+        for step in (-1, 1):
+            shift = (step * (axis == 0), step * (axis == 1), step * (axis == 2))
+            moved = contact_table.stencils(p_stars, ratio, seam_ratio, None, data, shift)
+            there = moved.state[on] == 1  # the points of ``on`` the moved stencil answers
+            if not there.any():
+                continue
+            other = np.full(on.size, np.nan)
+            other[there] = contact_table.interpolate_many(data["stack"], moved)[
+                np.cumsum(moved.state == 1)[on[there]] - 1, 1
+            ]
+            change = np.where(np.isfinite(other), np.abs(other - vals[:, 1]), np.inf)
+            worst = np.where(there, np.maximum(worst, change), worst)
+    finite = np.all(np.isfinite(vals), axis=1)
+    good = (finite & (worst <= PHI_TOL)).tolist()
+    for q, row, ok in zip(on.tolist(), vals.tolist(), good, strict=True):
+        if ok and branch[q] is not None:
+            out[q] = dict(zip(OPENING_FIELDS, row, strict=True))
+    return out
