@@ -95,3 +95,17 @@ def test_no_points_and_no_table_answer_empty_lists():
     assert tabled.branches([], 10.0, 0.05) == []
     assert tabled.openings([], 10.0, 0.05) == []
     assert tabled.branches([0.0, -1.0], 10.0, 0.05) == [None, None]
+
+
+def test_with_opening_is_dataclasses_replace():
+    from dataclasses import replace
+
+    from tubenet_cli.network.contact_model import _with_opening
+    from tubenet_cli.physics.contact.curve import contact_curve
+
+    sec = contact_curve([300.0], 10.0, 0.05, opening=False, table=True)[0]
+    assert sec.in_contact and sec.opening_angle is None
+    for angle in (0.0123, None):
+        made = _with_opening(sec, angle)
+        assert made == replace(sec, opening_angle=angle) and made is not sec
+        assert type(made) is type(sec) and sec.opening_angle is None

@@ -221,33 +221,38 @@ def chain_shape(
 
 
 def chain_shapes(
-    chords: np.ndarray,
-    turns: np.ndarray,
+    chords: np.ndarray | Sequence[Sequence[float]],
+    turns: np.ndarray | Sequence[Sequence[float]],
     flat_widths: Sequence[float],
-    end_turns: np.ndarray,
+    end_turns: np.ndarray | Sequence[tuple[float, float]],
 ) -> list[ChainShape]:
     """:func:`chain_shape` of many chains of the same tubes at once (a sweep's, issue 24).
 
     Args:
-        chords: (count, n) W_eff of every tube in every chain, m.
-        turns: (count, n - 1) turns at the interior seams, rad.
+        chords: (count, n) W_eff of every tube in every chain, m (an array, or rows of
+            floats: then the rows are what the shapes keep).
+        turns: (count, n - 1) turns at the interior seams, rad (likewise).
         flat_widths: the n unswollen widths W, m (the same tubes in every chain).
-        end_turns: (count, 2) signed junction angles at the outer seams, rad.
+        end_turns: (count, 2) signed junction angles at the outer seams, rad (likewise).
 
     Returns:
         One :class:`ChainShape` per row, each to the bit the one of that row alone
         (the same floating-point operations in the same order; the matrix products and
         the dot products through the same kernels, one row at a time).
     """
-    chords = np.ascontiguousarray(chords, dtype=float)
-    turns = np.ascontiguousarray(turns, dtype=float)
-    count, n = chords.shape
-    if turns.shape != (count, max(n - 1, 0)):
+    chord_rows = chords.tolist() if isinstance(chords, np.ndarray) else chords
+    turn_rows = turns.tolist() if isinstance(turns, np.ndarray) else turns
+    ends = end_turns.tolist() if isinstance(end_turns, np.ndarray) else end_turns
+    chords_a = np.array(chord_rows, dtype=float)
+    count = len(chord_rows)
+    n = chords_a.shape[1] if count else 0
+    turns_a = np.array(turn_rows, dtype=float).reshape(count, -1) if count else np.zeros((0, 0))
+    if chords_a.ndim != 2 or turns_a.shape != (count, max(n - 1, 0)):
         raise ValueError(f"{n} chords need {n - 1} turns")
-    ends = np.asarray(end_turns, dtype=float).tolist()
-    chord_rows, turn_rows = chords.tolist(), turns.tolist()
+    if count == 0:
+        return []
     totals = np.array([sum(row) for row in chord_rows])  # as float(sum(chords))
-    vertices = _vertices(chords, turns)
+    vertices = _vertices(chords_a, turns_a)
     span = vertices[:, -1] - vertices[:, 0]
     length = np.hypot(span[:, 0], span[:, 1])
     opened = length > 0.05 * totals  # open chain: end-to-end along +u
@@ -261,38 +266,39 @@ def chain_shapes(
     local = _menger(vertices)
     means: list[float] = []
     if n > 1:
-        weights = np.add(chords[:, :-1], chords[:, 1:])
+        weights = np.add(chords_a[:, :-1], chords_a[:, 1:])
         means = (_inner(weights, local) / weights.sum(axis=1)).tolist()
     gap = vertices[:, -1] - vertices[:, 0]
-    end_to_end = np.sqrt(_inner(gap, gap)).tolist()  # np.linalg.norm of each
+    end_to_end = np.sqrt(_inner(gap, gap))  # np.linalg.norm of each
+    flat = float(sum(flat_widths))
+    shrink = (end_to_end / flat).tolist() if flat > 0 else [math.nan] * count
     crosses = (
         (~shapely.is_simple(shapely.linestrings(vertices))).tolist() if n > 2 else [False] * count
     )
-    flat = float(sum(flat_widths))
     out = []
-    for i, (row, bends, (first, last), curv) in enumerate(
-        zip(chord_rows, turn_rows, ends, local.tolist(), strict=True)
+    for i, (row, bends, (first, last), curv, length_i) in enumerate(
+        zip(chord_rows, turn_rows, ends, local.tolist(), end_to_end.tolist(), strict=True)
     ):
         if curv:
             mean = means[i]
-            if abs(mean) <= 1e-12 * max(abs(k) for k in curv):  # cancelling turns: round-off
+            if abs(mean) <= 1e-12 * max(map(abs, curv)):  # cancelling turns: round-off
                 mean = 0.0
         else:  # a single tube: the circle its two end junctions would start
             mean = 2.0 * math.sin(0.5 * (first + last)) / row[0]
         wrap = sum(bends) + first + last
         out.append(
             ChainShape(
-                vertices=vertices[i],
-                chords=tuple(row),
-                turns=tuple(bends),
-                end_turns=(first, last),
-                local_curvature=tuple(curv),
-                mean_curvature=mean,
-                end_to_end=end_to_end[i],
-                flat_length=flat,
-                shrink_ratio=end_to_end[i] / flat if flat > 0 else math.nan,
-                wrap=wrap,
-                closed=abs(wrap) >= 2.0 * math.pi - 1e-12 or crosses[i],
+                vertices[i],
+                tuple(row),
+                tuple(bends),
+                (first, last),
+                tuple(curv),
+                mean,
+                length_i,
+                flat,
+                shrink[i],
+                wrap,
+                abs(wrap) >= 2.0 * math.pi - 1e-12 or crosses[i],
             )
         )
     return out

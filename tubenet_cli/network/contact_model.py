@@ -38,7 +38,7 @@ e_eff = 0 is used.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any, Literal
 
@@ -163,7 +163,16 @@ def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
             _OPENING[(k, ratio, seam_ratio)] = None if opened is None else opened[1]
     for k, sec in chosen.items():
         if sec.in_contact:
-            chosen[k] = replace(sec, opening_angle=_OPENING.get((k, ratio, seam_ratio)))
+            chosen[k] = _with_opening(sec, _OPENING.get((k, ratio, seam_ratio)))
+
+
+def _with_opening(sec: Any, angle: float | None) -> Any:
+    """``dataclasses.replace(sec, opening_angle=angle)`` for a ContactSection (a frozen
+    dataclass of plain fields, no ``__post_init__``): its fields copied, faster."""
+    out = object.__new__(type(sec))
+    out.__dict__.update(sec.__dict__)
+    out.__dict__["opening_angle"] = angle
+    return out
 
 
 def pair_key(below: Tube, above: Tube, seam_width: float) -> Any:

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from bisect import bisect_left
 from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -311,115 +312,162 @@ def _states(
     seams past first contact, then the chains of all the pressures as arrays
     (:func:`.chain.chain_shapes`); the warnings once per distinct set of them.
     """
+    from tubenet_cli.physics.derived import network_curvature
+    from tubenet_cli.physics.rods.warm import p_star_key
+
     tubes = design.network.tubes
     kinds = kinds or [_tube_kind(t) for t in tubes]
     first_of: dict[tuple, Tube] = {}
     for tube, kind in zip(tubes, kinds, strict=True):
         first_of.setdefault(kind, tube)
+    order = list(first_of)
+    kind_of = [order.index(kind) for kind in kinds] if len(order) > 1 else [0] * len(tubes)
+    # per kind: W, W^3 and B+ as Tube.p_star takes them, r, the curl side
+    consts = [(t, t.width, t.width**3, t.b_plus, t.ratio, kind[3]) for kind, t in
+              first_of.items()]  # fmt: skip
     names = [(t.index, t.zone) for t in tubes]
     touched = [c for c in contacts if c.pressure is not None]
+    placed = [(t.index, t.width, t.b_plus) for t in tubes]
+    seam_consts = [(c, c.seam, placed[c.seam - 1], placed[c.seam]) for c in touched]
+    first_touch = min((c.pressure for c in touched), default=None)  # type: ignore[type-var]
+    thresholds = [limit for _, _, limit in limits]
+    ordered = sorted(thresholds) if not any(math.isnan(x) for x in thresholds) else None
     widths = [t.width for t in tubes]
     zones = [
         (zone, slice(zone.first_tube, zone.first_tube + zone.count))
         for zone in design.network.zones
         if zone.pitch_angle != 0.0
     ]
-    made = []  # per pressure: (tube states, touching, k_junction, opening)
-    chords, turns, ends = [], [], []
+    made: list[tuple[list[TubeState], list[int], dict | None, dict | None]] = []  # per pressure
+    chords, turns, ends = [], [], []  # per pressure, the chain's rows
     for pressure in pressures:
-        values = {kind: _tube_values(tube, pressure) for kind, tube in first_of.items()}
-        vals = [values[kind] for kind in kinds]
-        k_junction = {}  # (seam, tube index) -> junction stiffness as it is now, N m/rad per m
-        opening: dict[int, list[float | None]] = {}
-        sides: dict[int, list[tuple[float, float]]] = {}  # tube -> (w_eff, h_eff) per side, m
-        touching = []
-        changes: dict[int, dict[str, float]] = {}  # tube -> its fields as the contacts set them
-        for c in touched:
-            if pressure < c.pressure:  # type: ignore[operator]
+        values = []
+        for tube, width, cube, b_plus, ratio, curl in consts:  # as _tube_values
+            p_star = pressure * cube / b_plus
+            sec = _SECTIONS.get((p_star_key(p_star), ratio)) if p_star > 0.0 else None
+            if sec is None:  # a flat sheet, or a section not read yet
+                values.append(_tube_values(tube, pressure))
                 continue
-            touching.append(c.seam)
-            if joints is None:  # the paper's reduced model (TubeState: phi 1, p_star 0)
-                lo, hi = vals[c.seam - 1], vals[c.seam]
-                changes.setdefault(c.seam - 1, {})["phi_top"] = junction_phi(
-                    lo[1], lo[0], c.phi_below, c.p_star_below, True
-                )
-                changes.setdefault(c.seam, {})["phi_bottom"] = junction_phi(
-                    hi[1], hi[0], c.phi_above, c.p_star_above, True
-                )
-                continue
-            for tube, key in ((tubes[c.seam - 1], "phi_top"), (tubes[c.seam], "phi_bottom")):
-                joint = joints[(c.seam, tube.index, pressure)]
-                changes.setdefault(tube.index, {})[key] = joint.phi
-                sides.setdefault(tube.index, []).append(
-                    (joint.w_eff * tube.width, joint.h_eff * tube.width)
-                )
-                k_junction[(c.seam, tube.index)] = joint.k_star * tube.b_plus / tube.width
-                opening.setdefault(c.seam, []).append(
-                    joint.opening_angle if joint.in_contact else None
-                )
-        for i, found in sides.items():  # mean of both junctions; a free one (no contact, or
-            w_h = (vals[i][5], vals[i][6])  # the network edge) is free
-            both = found + [w_h] * (2 - len(found))
-            changes[i]["w_eff_used"] = sum(v[0] for v in both) / len(both)
-            changes[i]["h_eff_used"] = sum(v[1] for v in both) / len(both)
-        states = [
-            TubeState(*name, *found) if i not in changes else _changed(name, found, changes[i])
-            for i, (name, found) in enumerate(zip(names, vals, strict=True))
-        ]
-        made.append((states, touching, k_junction, opening))
+            phi, w_eff = sec.phi, sec.w_eff * width
+            values.append((p_star, phi, phi, phi, curl, w_eff, sec.h_eff * width,
+                           network_curvature(phi, w_eff), sec.stiffness * b_plus / width,
+                           str(sec.regime)))  # fmt: skip
+        vals = [values[k] for k in kind_of]
+        if first_touch is None or pressure < first_touch:  # no seam in contact
+            states = [TubeState(*name, *found) for name, found in zip(names, vals, strict=True)]
+            made.append((states, [], None, None))
+        else:
+            made.append(_contact_rule(pressure, names, vals, seam_consts, joints))
+            states = made[-1][0]
         chords.append([t.w_eff_used for t in states])
         turns.append([a.curl * a.phi_top + b.curl * b.phi_bottom for a, b in pairwise(states)])
         ends.append((states[0].curl * states[0].phi_bottom, states[-1].curl * states[-1].phi_top))
     if not made:
         return []
-    count = len(made)
-    chains = chain_shapes(
-        np.array(chords), np.array(turns).reshape(count, len(tubes) - 1), widths, np.array(ends)
-    )
+    chains = chain_shapes(chords, turns, widths, ends)
     helices = [
         (zone, _zone_chains([m[0][part] for m in made], widths[part]), part) for zone, part in zones
     ]
-    free_k = [[t.stiffness for t in m[0]] for m in made]
     notices: dict[tuple, tuple[Notice, ...]] = {}
     out = []
+    seam_range = range(1, len(tubes))
     for j, (pressure, (states, touching, k_junction, opening), chain) in enumerate(
         zip(pressures, made, chains, strict=True)
-    ):
-        free = free_k[j]
-        seams = []
-        for k in range(1, len(tubes)):
-            k_lo = k_junction.get((k, k - 1), free[k - 1])
-            k_hi = k_junction.get((k, k), free[k])
-            angles = opening.get(k, [None])
-            turn_open = None if None in angles or len(angles) < 2 else sum(a for a in angles if a)
-            seams.append(
-                SeamState(
-                    k,
-                    chain.turns[k - 1],
-                    chain.local_curvature[k - 1],
-                    k in touching,
-                    _series(k_lo, k_hi),
-                    _series(free[k - 1], free[k]),
-                    turn_open,
+    ):  # the seams, the helices, the warnings
+        stiff = [t.stiffness for t in states]
+        bends, curvatures = chain.turns, chain.local_curvature
+        if k_junction is None or opening is None:  # no contact: every seam as free
+            seams = []
+            for k in seam_range:
+                k_free = _series(stiff[k - 1], stiff[k])
+                seams.append(
+                    SeamState(k, bends[k - 1], curvatures[k - 1], False, k_free, k_free, None)
                 )
-            )
+        else:
+            inside = set(touching)
+            seams = []
+            for k in seam_range:
+                k_lo = k_junction.get((k, k - 1), stiff[k - 1])
+                k_hi = k_junction.get((k, k), stiff[k])
+                angles = opening.get(k, [None])
+                turn_open = (
+                    None if None in angles or len(angles) < 2 else sum(a for a in angles if a)
+                )
+                seams.append(
+                    SeamState(
+                        k,
+                        bends[k - 1],
+                        curvatures[k - 1],
+                        k in inside,
+                        _series(k_lo, k_hi),
+                        _series(stiff[k - 1], stiff[k]),
+                        turn_open,
+                    )
+                )
         zoned = tuple(
             (zone.name, helix_figures(shapes[j], widths[part], zone.pitch_angle))
             for zone, shapes, part in helices
         )
-        first_touch = min(
-            (c.pressure for c in touched if c.seam in touching),  # type: ignore[type-var]
-            default=None,
+        # the lowest first contact of the touching seams is the lowest of all; the sheets
+        # past their limits, those of the limits below the pressure
+        slender = (
+            bisect_left(ordered, pressure)
+            if ordered is not None
+            else tuple(pressure > limit for limit in thresholds)
         )
-        met = (tuple(pressure > limit for _, _, limit in limits), tuple(touching), chain.closed,
-               first_touch)  # fmt: skip
+        met = (slender, tuple(touching), chain.closed)
         warnings = notices.get(met)
         if warnings is None:
             warnings = notices[met] = pressure_notices(
-                pressure, limits, touching, chain.closed, first_touch
+                pressure, limits, touching, chain.closed, first_touch if touching else None
             )
         out.append(PressureState(pressure, tuple(states), tuple(seams), chain, zoned, warnings))
     return out
+
+
+def _contact_rule(
+    pressure: float,
+    names: list[tuple[int, str]],
+    vals: list[tuple],
+    seam_consts: list[tuple[SeamContact, int, tuple, tuple]],
+    joints: dict[tuple[int, int, float], JunctionContact] | None,
+) -> tuple[list[TubeState], list[int], dict[tuple[int, int], float], dict[int, list]]:
+    """The tube states at ``pressure`` past first contact at some seams (``vals``: their
+    free values), the touching seams, the junction stiffnesses with contact
+    {(seam, tube index): K} and the opening angles {seam: [one per junction]}."""
+    k_junction = {}  # (seam, tube index) -> junction stiffness as it is now, N m/rad per m
+    opening: dict[int, list[float | None]] = {}
+    sides: dict[int, list[tuple[float, float]]] = {}  # tube -> (w_eff, h_eff) per side, m
+    touching = []
+    changes: dict[int, dict[str, float]] = {}  # tube -> its fields as the contacts set them
+    for c, seam, below, above in seam_consts:
+        if pressure < c.pressure:  # type: ignore[operator]
+            continue
+        touching.append(seam)
+        if joints is None:  # the paper's reduced model (values: phi 1, p_star 0)
+            lo, hi = vals[seam - 1], vals[seam]
+            changes.setdefault(seam - 1, {})["phi_top"] = junction_phi(
+                lo[1], lo[0], c.phi_below, c.p_star_below, True
+            )
+            changes.setdefault(seam, {})["phi_bottom"] = junction_phi(
+                hi[1], hi[0], c.phi_above, c.p_star_above, True
+            )
+            continue
+        for (index, width, b_plus), key in ((below, "phi_top"), (above, "phi_bottom")):
+            joint = joints[(seam, index, pressure)]
+            changes.setdefault(index, {})[key] = joint.phi
+            sides.setdefault(index, []).append((joint.w_eff * width, joint.h_eff * width))
+            k_junction[(seam, index)] = joint.k_star * b_plus / width
+            opening.setdefault(seam, []).append(joint.opening_angle if joint.in_contact else None)
+    for i, found in sides.items():  # mean of both junctions; a free one (no contact, or
+        (w_a, h_a), (w_b, h_b) = found if len(found) == 2 else (found[0], vals[i][5:7])
+        changes[i]["w_eff_used"] = (0.0 + w_a + w_b) / 2  # the network edge) is free
+        changes[i]["h_eff_used"] = (0.0 + h_a + h_b) / 2  # (as sum() / 2)
+    states = [
+        TubeState(*name, *found) if i not in changes else _changed(name, found, changes[i])
+        for i, (name, found) in enumerate(zip(names, vals, strict=True))
+    ]
+    return states, touching, k_junction, opening
 
 
 def _changed(name: tuple, values: tuple, changes: dict[str, float]) -> TubeState:
