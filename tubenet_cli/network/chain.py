@@ -187,37 +187,80 @@ def chain_shape(
     Returns:
         The :class:`ChainShape` (for many chains of the same tubes: :func:`chain_shapes`).
     """
-    vertices = chain_vertices(chords, turns)
-    span = vertices[-1] - vertices[0]
-    if np.hypot(*span) > 0.05 * float(sum(chords)):  # open chain: end-to-end along +u
-        c, s = span / np.hypot(*span)
+    turns_a = np.asarray(turns, dtype=float)
+    n = len(chords)
+    if turns_a.size != max(n - 1, 0):
+        raise ValueError(f"{n} chords need {n - 1} turns")
+    # one chain: the arithmetic of chain_vertices and _menger on Python floats (each
+    # operation the same IEEE one as numpy's, in the same order), numpy where its own
+    # rounding is the rule (the pairwise sum, cos and sin, hypot, the BLAS products)
+    lengths = [float(c) for c in chords]
+    bends = turns_a.tolist()
+    half = float(-0.5 * turns_a.sum())
+    thetas = [half + 0.0]
+    if bends:
+        total = bends[0]
+        thetas.append(half + total)
+        for t in bends[1:]:
+            total = total + t
+            thetas.append(half + total)
+    angles = np.array(thetas)
+    points = [[0.0, 0.0]]
+    x = z = 0.0
+    for k, (c, cos_k, sin_k) in enumerate(
+        zip(lengths, np.cos(angles).tolist(), np.sin(angles).tolist(), strict=True)
+    ):
+        x, z = (c * cos_k, c * sin_k) if k == 0 else (x + c * cos_k, z + c * sin_k)
+        points.append([x, z])
+    vertices = np.array(points)
+    length = np.hypot(x - 0.0, z - 0.0)
+    if length > 0.05 * float(sum(chords)):  # open chain: end-to-end along +u
+        c, s = (x - 0.0) / float(length), (z - 0.0) / float(length)
         vertices = vertices @ np.array([[c, -s], [s, c]])
+        points = vertices.tolist()
     vertices.setflags(write=False)
-    local = tuple(_menger(vertices[None])[0].tolist())
+    local = _menger_one(points)
     if local:
-        weights = np.add(chords[:-1], chords[1:])
+        weights = np.add(lengths[:-1], lengths[1:])
         mean = float(np.dot(weights, local) / weights.sum())
-        if abs(mean) <= 1e-12 * max(abs(k) for k in local):  # cancelling turns: round-off
+        if abs(mean) <= 1e-12 * max(map(abs, local)):  # cancelling turns: round-off
             mean = 0.0
     else:  # a single tube: the circle its two end junctions would start
-        mean = 2.0 * math.sin(0.5 * (end_turns[0] + end_turns[1])) / float(chords[0])
+        mean = 2.0 * math.sin(0.5 * (end_turns[0] + end_turns[1])) / lengths[0]
     wrap = float(sum(turns) + end_turns[0] + end_turns[1])
-    end_to_end = float(np.linalg.norm(vertices[-1] - vertices[0]))
+    gap = vertices[-1] - vertices[0]
+    end_to_end = math.sqrt(gap.dot(gap))  # np.linalg.norm
     flat = float(sum(flat_widths))
-    crosses = len(chords) > 2 and not shapely.is_simple(shapely.linestrings(vertices))
+    turned = abs(wrap) >= 2.0 * math.pi - 1e-12  # past a full turn: closed, crossing or not
+    crosses = not turned and n > 2 and not shapely.is_simple(shapely.linestrings(vertices))
     return ChainShape(
-        vertices=vertices,
-        chords=tuple(float(c) for c in chords),
-        turns=tuple(float(t) for t in turns),
-        end_turns=(float(end_turns[0]), float(end_turns[1])),
-        local_curvature=local,
-        mean_curvature=mean,
-        end_to_end=end_to_end,
-        flat_length=flat,
-        shrink_ratio=end_to_end / flat if flat > 0 else math.nan,
-        wrap=wrap,
-        closed=bool(abs(wrap) >= 2.0 * math.pi - 1e-12 or crosses),
+        vertices,
+        tuple(lengths),
+        tuple(bends),
+        (float(end_turns[0]), float(end_turns[1])),
+        local,
+        mean,
+        end_to_end,
+        flat,
+        end_to_end / flat if flat > 0 else math.nan,
+        wrap,
+        bool(turned or crosses),
     )
+
+
+def _menger_one(points: list[list[float]]) -> tuple[float, ...]:
+    """:func:`_menger` of one chain's vertices as Python floats (the same operations)."""
+    out = []
+    for (ax, az), (bx, bz), (cx, cz) in zip(points, points[1:], points[2:], strict=False):
+        abx, abz, bcx, bcz, acx, acz = bx - ax, bz - az, cx - bx, cz - bz, cx - ax, cz - az
+        cross = abx * bcz - abz * bcx
+        denominator = (
+            math.sqrt(abx * abx + abz * abz)
+            * math.sqrt(bcx * bcx + bcz * bcz)
+            * math.sqrt(acx * acx + acz * acz)
+        )
+        out.append(0.0 if denominator == 0.0 else 2.0 * cross / denominator)
+    return tuple(out)
 
 
 def chain_shapes(
@@ -272,9 +315,14 @@ def chain_shapes(
     end_to_end = np.sqrt(_inner(gap, gap))  # np.linalg.norm of each
     flat = float(sum(flat_widths))
     shrink = (end_to_end / flat).tolist() if flat > 0 else [math.nan] * count
-    crosses = (
-        (~shapely.is_simple(shapely.linestrings(vertices))).tolist() if n > 2 else [False] * count
-    )
+    wraps = [sum(b) + first + last for b, (first, last) in zip(turn_rows, ends, strict=True)]
+    crosses = [False] * count
+    # past a full turn a chain is closed, crossing or not: the others are asked
+    asked = [i for i, wrap in enumerate(wraps) if not abs(wrap) >= 2.0 * math.pi - 1e-12]
+    if n > 2 and asked:
+        simple = shapely.is_simple(shapely.linestrings(vertices[asked])).tolist()
+        for i, ok in zip(asked, simple, strict=True):
+            crosses[i] = not ok
     out = []
     for i, (row, bends, (first, last), curv, length_i) in enumerate(
         zip(chord_rows, turn_rows, ends, local.tolist(), end_to_end.tolist(), strict=True)
@@ -285,7 +333,7 @@ def chain_shapes(
                 mean = 0.0
         else:  # a single tube: the circle its two end junctions would start
             mean = 2.0 * math.sin(0.5 * (first + last)) / row[0]
-        wrap = sum(bends) + first + last
+        wrap = wraps[i]
         out.append(
             ChainShape(
                 vertices[i],
