@@ -224,10 +224,12 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
     from tubenet_cli.physics import cross_sections
     from tubenet_cli.physics.rods.warm import p_star_key
 
-    kinds = {(t.width, t.b_plus, t.ratio): t for t in tubes}.values()  # P* = P W^3 / B+
-    keys = {
-        (p_star_key(t.p_star(p)), t.ratio) for t in kinds for p in pressures if t.p_star(p) > 0.0
-    }
+    kinds = {(t.width, t.b_plus, t.ratio) for t in tubes}  # P* = P W^3 / B+ (Tube.p_star)
+    keys = set()
+    for width, b_plus, ratio in kinds:
+        cube = width**3
+        stars = [p * cube / b_plus for p in pressures]
+        keys.update((p_star_key(p_star), ratio) for p_star in stars if p_star > 0.0)
     missing = sorted(k for k in keys if k not in _SECTIONS)
     if missing:
         found = cross_sections([k[0] for k in missing], [k[1] for k in missing])
