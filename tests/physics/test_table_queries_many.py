@@ -8,6 +8,7 @@ axis, at P* <= 0, and where the table refuses the (r, e) stencil or the opening 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -109,3 +110,36 @@ def test_with_opening_is_dataclasses_replace():
         made = _with_opening(sec, angle)
         assert made == replace(sec, opening_angle=angle) and made is not sec
         assert type(made) is type(sec) and sec.opening_angle is None
+
+
+def test_table_sections_are_the_one_point_cross_sections():
+    """api.table_sections (the section table's one-point interpolation, batched) against
+    cross_section point by point, to the bit, inside the table and outside it."""
+    from tubenet_cli.physics.api import cross_section, table_sections
+    from tubenet_cli.physics.tables import section_table
+
+    rng = np.random.default_rng(7)
+    for ratio in (1.0, 2.5, 25.0, 800.0):
+        low, high = section_table.TABLE_P_RANGE
+        stars = np.exp(rng.uniform(math.log(low), math.log(high), 60)).tolist()
+        stars += [low, high, 0.5 * low]  # the ends, and one point solved directly
+        many = table_sections(stars, ratio)
+        for p, sec in zip(stars, many, strict=True):
+            one = cross_section(p, ratio)
+            assert sec.source == one.source == ("table" if p >= low else sec.source)
+            for field in dataclasses.fields(one):
+                if field.name != "profile":
+                    assert repr(getattr(sec, field.name)) == repr(getattr(one, field.name))
+    assert table_sections([], 10.0) == []
+
+
+def test_the_spline_at_many_points_is_the_one_point_spline():
+    from tubenet_cli.physics.tables import section_table
+
+    spline = section_table._spline()
+    rng = np.random.default_rng(3)
+    x = rng.uniform(spline.tx[0] - 0.5, spline.tx[-1] + 0.5, 300)  # with extrapolation
+    y = rng.uniform(spline.ty[0], spline.ty[-1], 300)
+    rows = spline.at_many(x, y)
+    for q in range(x.size):
+        assert rows[q].tobytes() == spline.at(float(x[q]), float(y[q])).tobytes()

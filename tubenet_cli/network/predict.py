@@ -225,7 +225,7 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
     from tubenet_cli.physics.rods.warm import p_star_key
 
     kinds = {(t.width, t.b_plus, t.ratio) for t in tubes}  # P* = P W^3 / B+ (Tube.p_star)
-    keys = set()
+    keys: set[tuple[float, float]] = set()
     for width, b_plus, ratio in kinds:
         cube = width**3
         stars = [p * cube / b_plus for p in pressures]

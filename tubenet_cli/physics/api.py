@@ -20,7 +20,7 @@ from tubenet_cli.physics.rods.continuation import continue_to
 from tubenet_cli.physics.rods.section import CrossSection, from_solution, regime, sections_of
 from tubenet_cli.physics.tables import section_table as table
 
-__all__ = ["cross_section", "cross_sections", "section_curve"]
+__all__ = ["cross_section", "cross_sections", "section_curve", "table_sections"]
 
 
 def _validate(p_star: float, ratio: float) -> None:
@@ -115,3 +115,34 @@ def cross_sections(
     for k in np.nonzero(~inside)[0].tolist():
         out[k] = cross_section(float(p[k]), float(r[k]))
     return [sec for sec in out if sec is not None]
+
+
+def table_sections(p_stars: Sequence[float] | np.ndarray, ratio: float) -> list[CrossSection]:
+    """:func:`cross_section` at every P* of one r, to the bit (the table's one-point
+    interpolation, batched: :func:`.section_table.query_many`; points outside the table
+    solved directly, one by one)."""
+    stars = [float(p) for p in p_stars]
+    ratio = float(ratio)
+    for p in stars:
+        _validate(p, ratio)
+    inside = [k for k, p in enumerate(stars) if table.in_table(p, ratio)]
+    out: list[CrossSection | None] = [None] * len(stars)
+    kind = {k: regime(stars[k], ratio) for k in inside}
+    for k, v in zip(inside, table.query_many([stars[k] for k in inside], ratio), strict=True):
+        out[k] = CrossSection(
+            p_star=stars[k],
+            ratio=ratio,
+            phi=v["phi"],
+            w_eff=v["w_eff"],
+            h_eff=v["h_eff"],
+            kappa0=network_curvature(v["phi"], v["w_eff"]),
+            stiffness=v["stiffness"],
+            contact_margin=v["contact_margin"],
+            regime=kind[k],
+            profile=None,
+            source="table",
+        )
+    return [
+        sec if sec is not None else cross_section(p, ratio)
+        for sec, p in zip(out, stars, strict=True)
+    ]

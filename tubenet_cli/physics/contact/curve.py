@@ -36,7 +36,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from tubenet_cli.physics.api import cross_section
+from tubenet_cli.physics.api import cross_section, table_sections
 from tubenet_cli.physics.contact import path as cp
 from tubenet_cli.physics.contact.onset import contact_onset
 from tubenet_cli.physics.contact.opening import Opening, find_openings
@@ -281,10 +281,11 @@ def _from_table(
     values = tabled.branches([float(p) for p in p_stars], ratio, seam_ratio)
     if any(v is None for v in values):
         return None
+    frees = free if free is not None else table_sections(p_stars, ratio)  # as cross_section
     out = []
     for k, (p, v) in enumerate(zip(p_stars, values, strict=True)):
         assert v is not None
-        sec = free[k] if free is not None else cross_section(float(p), ratio)
+        sec = frees[k]
         onset = v["onset_p_star"]
         if "phi" not in v:
             out.append(replace(_free_result(sec, seam_ratio, onset), source="table"))

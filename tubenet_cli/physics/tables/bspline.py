@@ -152,3 +152,17 @@ class BicubicSpline:
         block = self.coef[:, fx : fx + _K + 1, fy : fy + _K + 1]
         out: np.ndarray = (block @ np.array(vy)) @ np.array(vx)
         return out
+
+    def at_many(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """:meth:`at` of every point (x[q], y[q]), shape (q, fields): each row to the bit
+        the one-point answer (the same basis values, and the same two matrix-vector
+        products, one point at a time in one batched call)."""
+        x, y = np.ravel(np.asarray(x, dtype=float)), np.ravel(np.asarray(y, dtype=float))
+        fx, vx = basis(self.tx, x)
+        fy, vy = basis(self.ty, y)
+        a = np.arange(_K + 1)
+        block = self.coef[:, (fx[:, None] + a)[:, :, None], (fy[:, None] + a)[:, None, :]]
+        block = np.ascontiguousarray(np.moveaxis(block, 1, 0))  # (q, fields, 4, 4)
+        step = np.matmul(block, vy[:, None, :, None])[..., 0]
+        out: np.ndarray = np.matmul(step, vx[:, :, None])[..., 0]
+        return out

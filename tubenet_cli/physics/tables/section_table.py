@@ -16,6 +16,7 @@ Built offline by ``tools/build_tables.py section`` (``make table``).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 
@@ -30,6 +31,7 @@ __all__ = [
     "in_table",
     "in_table_arrays",
     "query",
+    "query_many",
     "query_arrays",
     "table_path",
 ]
@@ -80,6 +82,21 @@ def query(p_star: float, ratio: float) -> dict[str, float]:
     v = _spline().at(math.log(p_star), math.log(ratio)).tolist()
     out = dict(zip(FIELDS, v, strict=True))
     out["stiffness"] = math.exp(out.pop("log_stiffness"))
+    return out
+
+
+def query_many(p_stars: Sequence[float], ratio: float) -> list[dict[str, float]]:
+    """:func:`query` at every P* of one r (the caller checks :func:`in_table` of each):
+    the same answers, to the bit, in one batched call (issue 24)."""
+    if not p_stars:
+        return []
+    x = np.array([math.log(p) for p in p_stars])
+    rows = _spline().at_many(x, np.full(x.size, math.log(ratio))).tolist()
+    out = []
+    for row in rows:
+        answer = dict(zip(FIELDS, row, strict=True))
+        answer["stiffness"] = math.exp(answer.pop("log_stiffness"))
+        out.append(answer)
     return out
 
 
