@@ -254,10 +254,14 @@ def junction_contacts(
     # identical junctions (same r, e/W and P* along the sweep) are built once: a network
     # of 3000 identical tubes has 5998 junctions in contact and one kind of them
     built: dict[tuple[float, float, tuple[float, ...], str], list[JunctionContact]] = {}
+    past: dict[float, list[float]] = {}  # first contact -> the pressures from it on
+    stars_at: dict[tuple[float, float, float], tuple[float, ...]] = {}  # (W, B+, contact)
     for c in contacts:
         if c.pressure is None:
             continue
-        after = [p for p in pressures if p >= c.pressure]
+        after = past.get(c.pressure)
+        if after is None:
+            after = past[c.pressure] = [p for p in pressures if p >= c.pressure]
         if not after:
             continue
         if c.method != "identical":
@@ -270,7 +274,13 @@ def junction_contacts(
                 e_ratio = seam_width / tube.width
             else:
                 e_ratio = effective_seam_ratio(tube.ratio, float(f"{star_c:.9g}"))
-            stars = tuple(tube.p_star(p) for p in after)
+            width, b_plus = tube.width, tube.b_plus
+            stars = stars_at.get((width, b_plus, c.pressure))  # P* of each, as Tube.p_star
+            if stars is None:
+                cube = width**3
+                stars = stars_at[(width, b_plus, c.pressure)] = tuple(
+                    p * cube / b_plus for p in after
+                )
             source: ContactSource = "mirror" if c.method == "identical" else "approximation"
             kind = (tube.ratio, e_ratio, stars, source)
             if kind not in built:

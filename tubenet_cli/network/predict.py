@@ -324,6 +324,12 @@ def _states(
         first_of.setdefault(kind, tube)
     order = list(first_of)
     kind_of = [order.index(kind) for kind in kinds] if len(order) > 1 else [0] * len(tubes)
+    pairs = sorted(set(pairwise(kind_of)))  # the kinds met at each seam
+    pair_of = (
+        [pairs.index(pair) for pair in pairwise(kind_of)]
+        if len(pairs) > 1
+        else [0] * (len(tubes) - 1)
+    )
     # per kind: W, W^3 and B+ as Tube.p_star takes them, r, the curl side
     consts = [(t, t.width, t.width**3, t.b_plus, t.ratio, kind[3]) for kind, t in
               first_of.items()]  # fmt: skip
@@ -340,7 +346,10 @@ def _states(
         for zone in design.network.zones
         if zone.pitch_angle != 0.0
     ]
-    made: list[tuple[list[TubeState], list[int], dict | None, dict | None]] = []  # per pressure
+    # per pressure: the tube states, then before first contact the free stiffness of each
+    # seam, past it (touching seams, junction stiffnesses, opening angles: _contact_rule)
+    Contact = tuple[list[int], dict[tuple[int, int], float], dict[int, list]]
+    made: list[tuple[list[TubeState], list[float] | None, Contact | None]] = []
     chords, turns, ends = [], [], []  # per pressure, the chain's rows
     for pressure in pressures:
         values = []
@@ -355,12 +364,22 @@ def _states(
                            network_curvature(phi, w_eff), sec.stiffness * b_plus / width,
                            str(sec.regime)))  # fmt: skip
         vals = [values[k] for k in kind_of]
-        if first_touch is None or pressure < first_touch:  # no seam in contact
+        if first_touch is None or pressure < first_touch:  # no seam in contact: the turns
             states = [TubeState(*name, *found) for name, found in zip(names, vals, strict=True)]
-            made.append((states, [], None, None))
-        else:
-            made.append(_contact_rule(pressure, names, vals, seam_consts, joints))
-            states = made[-1][0]
+            bend = [v[4] * v[3] for v in values]  # and seam stiffnesses per pair of kinds
+            free = [v[8] for v in values]
+            at_pair = [(bend[a] + values[b][4] * values[b][2], _series(free[a], free[b]))
+                       for a, b in pairs]  # fmt: skip
+            made.append((states, [at_pair[k][1] for k in pair_of], None))
+            chords.append([values[k][5] for k in kind_of])
+            turns.append([at_pair[k][0] for k in pair_of])
+            first, last = values[kind_of[0]], values[kind_of[-1]]
+            ends.append((first[4] * first[2], last[4] * last[3]))
+            continue
+        states, touching, k_junction, opening = _contact_rule(
+            pressure, names, vals, seam_consts, joints
+        )
+        made.append((states, None, (touching, k_junction, opening)))
         chords.append([t.w_eff_used for t in states])
         turns.append([a.curl * a.phi_top + b.curl * b.phi_bottom for a, b in pairwise(states)])
         ends.append((states[0].curl * states[0].phi_bottom, states[-1].curl * states[-1].phi_top))
@@ -373,19 +392,20 @@ def _states(
     notices: dict[tuple, tuple[Notice, ...]] = {}
     out = []
     seam_range = range(1, len(tubes))
-    for j, (pressure, (states, touching, k_junction, opening), chain) in enumerate(
+    for j, (pressure, (states, seam_free, contact), chain) in enumerate(
         zip(pressures, made, chains, strict=True)
     ):  # the seams, the helices, the warnings
-        stiff = [t.stiffness for t in states]
         bends, curvatures = chain.turns, chain.local_curvature
-        if k_junction is None or opening is None:  # no contact: every seam as free
-            seams = []
-            for k in seam_range:
-                k_free = _series(stiff[k - 1], stiff[k])
-                seams.append(
-                    SeamState(k, bends[k - 1], curvatures[k - 1], False, k_free, k_free, None)
-                )
+        touching = []
+        if seam_free is not None:  # no contact: every seam as free
+            seams = [
+                SeamState(k, bends[k - 1], curvatures[k - 1], False, free_k, free_k, None)
+                for k, free_k in zip(seam_range, seam_free, strict=True)
+            ]
         else:
+            assert contact is not None
+            touching, k_junction, opening = contact
+            stiff = [t.stiffness for t in states]
             inside = set(touching)
             seams = []
             for k in seam_range:
