@@ -165,6 +165,7 @@ def test_opening_angles_outside_the_opening_table_come_from_one_branch(monkeypat
 
     monkeypatch.setattr(cs, "opening_angles", counting)
     monkeypatch.setattr(opening_table, "query", lambda *a: None)  # the table answers nothing
+    monkeypatch.setattr(opening_table, "query_many", lambda p_stars, *a: [None] * len(p_stars))
     monkeypatch.setattr(contact_model, "_SOLVED", {})
     monkeypatch.setattr(contact_model, "_OPENING", {})
     design = r10_design(n=4)

@@ -98,6 +98,7 @@ def test_an_opening_branch_that_is_not_found_gives_no_opening_angle(fresh):
     from tubenet_cli.physics.contact import curve as cs
 
     fresh.setattr(opening_table, "query", lambda *a: None)
+    fresh.setattr(opening_table, "query_many", lambda p_stars, *a: [None] * len(p_stars))
     fresh.setattr(cs, "opening_angles", lambda p_stars, *a: [None] * len(p_stars))
     tubes, seam, contacts = _network(3)
     found = junction_contacts(tubes, seam, contacts, (p_of(3000.0),))
