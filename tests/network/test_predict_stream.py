@@ -162,13 +162,15 @@ def test_the_stream_solves_as_the_whole_prediction(tmp_path):
 
 def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch):
     """While the rows are written, only the states the first pass keeps for the second
-    (here 3) and the one being written are alive: not the sweep's."""
+    (here 3), the rest of the batch being given (here 2 a batch) and the one being
+    written are alive: not the sweep's."""
     import gc
 
     from tubenet_cli.network import predict
     from tubenet_cli.network.predict import PressureState
 
     monkeypatch.setattr(predict, "KEEP", 3 * 5)  # tube states: 3 pressures of 5 tubes
+    monkeypatch.setattr(predict, "BATCH", 2 * 5)  # 2 pressures made together
     alive: list[int] = []
     row_text = report.row_text
 
@@ -182,4 +184,5 @@ def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch):
     result = CliRunner().invoke(main, ["predict", "--json", sweep], catch_exceptions=False)
     assert result.exit_code == 0
     assert len(alive) == len(SWEEP) == len(json.loads(result.stdout)["pressures"])
-    assert max(alive) - before <= 3 + 4  # kept, the state written, its rolled, marked copies
+    # kept, the other of its batch, the state written, its rolled, marked copies
+    assert max(alive) - before <= 3 + 1 + 4

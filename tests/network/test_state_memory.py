@@ -8,7 +8,6 @@ from pathlib import Path
 
 from tubenet_cli.design import load_design
 from tubenet_cli.mechanics.roll_up import roll_up
-from tubenet_cli.network import predict
 from tubenet_cli.network.predict import predict_network
 
 DESIGNS = Path(__file__).resolve().parents[2] / "designs"
@@ -25,5 +24,8 @@ def test_every_object_of_a_rolled_state_is_slotted():
     for obj in objects:
         assert not hasattr(obj, "__dict__"), type(obj).__name__
     tube = state.tubes[1]
-    assert predict._replace(tube, phi_top=0.5) == dataclasses.replace(tube, phi_top=0.5)
-    assert predict._replace(tube, phi_top=0.5).phi_top == 0.5
+    changed = dataclasses.replace(tube, phi_top=0.5)
+    assert changed.phi_top == 0.5 and not hasattr(changed, "__dict__")
+    assert dataclasses.replace(changed, phi_top=tube.phi_top) == tube
+    top = state.tubes[0]  # a state made past first contact keeps its junction fields
+    assert (top.w_eff_used, top.phi_top) != (top.w_eff, top.phi)
