@@ -32,9 +32,16 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from shapely.geometry import LineString
+import shapely
 
-__all__ = ["ChainShape", "HelixFigures", "chain_vertices", "chain_shape", "helix_figures"]
+__all__ = [
+    "ChainShape",
+    "HelixFigures",
+    "chain_vertices",
+    "chain_shape",
+    "chain_shapes",
+    "helix_figures",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -120,24 +127,47 @@ def chain_vertices(chords: Sequence[float], turns: Sequence[float]) -> np.ndarra
     return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
 
 
-def _menger(vertices: np.ndarray) -> tuple[float, ...]:
+def _vertices(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
+    """:func:`chain_vertices` of every row: (count, n) chords, (count, n - 1) turns ->
+    (count, n + 1, 2), each row to the bit as :func:`chain_vertices` makes it."""
+    count, n = chords.shape
+    theta = np.empty((count, n))
+    theta[:, 0] = 0.0
+    np.cumsum(turns, axis=1, out=theta[:, 1:])
+    theta += (-0.5 * turns.sum(axis=1))[:, None]  # the pairwise sum of each row
+    out = np.empty((count, n + 1, 2))
+    out[:, 0] = 0.0
+    steps = out[:, 1:]
+    np.multiply(chords, np.cos(theta), out=steps[:, :, 0])
+    np.multiply(chords, np.sin(theta), out=steps[:, :, 1])
+    np.cumsum(steps, axis=1, out=steps)
+    return out
+
+
+def _menger(vertices: np.ndarray) -> np.ndarray:
     """Signed curvature of the circle through every three consecutive vertices, 1/m.
 
-    > 0 counter-clockwise; one per interior vertex, all at once (issue 24: one call per
-    seam and pressure was a third of a sweep's chain).
+    > 0 counter-clockwise; (count, n + 1, 2) vertices -> (count, n - 1), all at once
+    (issue 24: one call per seam and pressure was a third of a sweep's chain).
     """
-    a, b, c = vertices[:-2], vertices[1:-1], vertices[2:]
+    a, b, c = vertices[:, :-2], vertices[:, 1:-1], vertices[:, 2:]
     ab, bc, ac = b - a, c - b, c - a
-    cross = ab[:, 0] * bc[:, 1] - ab[:, 1] * bc[:, 0]
+    cross = ab[..., 0] * bc[..., 1] - ab[..., 1] * bc[..., 0]
 
     def norm(v: np.ndarray) -> np.ndarray:
-        return np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1])
+        return np.sqrt(v[..., 0] * v[..., 0] + v[..., 1] * v[..., 1])
 
     denominator = norm(ab) * norm(bc) * norm(ac)
     with np.errstate(divide="ignore", invalid="ignore"):
         # two coincident points: then cross = 0 too, no bend
-        curvature = np.where(denominator == 0.0, 0.0, 2.0 * cross / denominator)
-    return tuple(curvature.tolist())
+        out: np.ndarray = np.where(denominator == 0.0, 0.0, 2.0 * cross / denominator)
+    return out
+
+
+def _inner(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise dot products of (count, m) arrays, each as ``np.dot`` of the two rows."""
+    out: np.ndarray = np.matmul(a[:, None, :], b[:, :, None])[:, 0, 0]
+    return out
 
 
 def chain_shape(
@@ -155,39 +185,171 @@ def chain_shape(
         end_turns: signed junction angles at the first and last outer seam, rad.
 
     Returns:
-        The :class:`ChainShape`.
+        The :class:`ChainShape` (for many chains of the same tubes: :func:`chain_shapes`).
     """
-    vertices = chain_vertices(chords, turns)
-    span = vertices[-1] - vertices[0]
-    if np.hypot(*span) > 0.05 * float(sum(chords)):  # open chain: end-to-end along +u
-        c, s = span / np.hypot(*span)
+    turns_a = np.asarray(turns, dtype=float)
+    n = len(chords)
+    if turns_a.size != max(n - 1, 0):
+        raise ValueError(f"{n} chords need {n - 1} turns")
+    # one chain: the arithmetic of chain_vertices and _menger on Python floats (each
+    # operation the same IEEE one as numpy's, in the same order), numpy where its own
+    # rounding is the rule (the pairwise sum, cos and sin, hypot, the BLAS products)
+    lengths = [float(c) for c in chords]
+    bends = turns_a.tolist()
+    half = float(-0.5 * turns_a.sum())
+    thetas = [half + 0.0]
+    if bends:
+        total = bends[0]
+        thetas.append(half + total)
+        for t in bends[1:]:
+            total = total + t
+            thetas.append(half + total)
+    angles = np.array(thetas)
+    points = [[0.0, 0.0]]
+    x = z = 0.0
+    for k, (c, cos_k, sin_k) in enumerate(
+        zip(lengths, np.cos(angles).tolist(), np.sin(angles).tolist(), strict=True)
+    ):
+        x, z = (c * cos_k, c * sin_k) if k == 0 else (x + c * cos_k, z + c * sin_k)
+        points.append([x, z])
+    vertices = np.array(points)
+    length = np.hypot(x - 0.0, z - 0.0)
+    if length > 0.05 * float(sum(chords)):  # open chain: end-to-end along +u
+        c, s = (x - 0.0) / float(length), (z - 0.0) / float(length)
         vertices = vertices @ np.array([[c, -s], [s, c]])
+        points = vertices.tolist()
     vertices.setflags(write=False)
-    local = _menger(vertices)
+    local = _menger_one(points)
     if local:
-        weights = np.add(chords[:-1], chords[1:])
+        weights = np.add(lengths[:-1], lengths[1:])
         mean = float(np.dot(weights, local) / weights.sum())
-        if abs(mean) <= 1e-12 * max(abs(k) for k in local):  # cancelling turns: round-off
+        if abs(mean) <= 1e-12 * max(map(abs, local)):  # cancelling turns: round-off
             mean = 0.0
     else:  # a single tube: the circle its two end junctions would start
-        mean = 2.0 * math.sin(0.5 * (end_turns[0] + end_turns[1])) / float(chords[0])
+        mean = 2.0 * math.sin(0.5 * (end_turns[0] + end_turns[1])) / lengths[0]
     wrap = float(sum(turns) + end_turns[0] + end_turns[1])
-    end_to_end = float(np.linalg.norm(vertices[-1] - vertices[0]))
+    gap = vertices[-1] - vertices[0]
+    end_to_end = math.sqrt(gap.dot(gap))  # np.linalg.norm
     flat = float(sum(flat_widths))
-    crosses = len(chords) > 2 and not LineString(vertices).is_simple
+    turned = abs(wrap) >= 2.0 * math.pi - 1e-12  # past a full turn: closed, crossing or not
+    crosses = not turned and n > 2 and not shapely.is_simple(shapely.linestrings(vertices))
     return ChainShape(
-        vertices=vertices,
-        chords=tuple(float(c) for c in chords),
-        turns=tuple(float(t) for t in turns),
-        end_turns=(float(end_turns[0]), float(end_turns[1])),
-        local_curvature=local,
-        mean_curvature=mean,
-        end_to_end=end_to_end,
-        flat_length=flat,
-        shrink_ratio=end_to_end / flat if flat > 0 else math.nan,
-        wrap=wrap,
-        closed=bool(abs(wrap) >= 2.0 * math.pi - 1e-12 or crosses),
+        vertices,
+        tuple(lengths),
+        tuple(bends),
+        (float(end_turns[0]), float(end_turns[1])),
+        local,
+        mean,
+        end_to_end,
+        flat,
+        end_to_end / flat if flat > 0 else math.nan,
+        wrap,
+        bool(turned or crosses),
     )
+
+
+def _menger_one(points: list[list[float]]) -> tuple[float, ...]:
+    """:func:`_menger` of one chain's vertices as Python floats (the same operations)."""
+    out = []
+    for (ax, az), (bx, bz), (cx, cz) in zip(points, points[1:], points[2:], strict=False):
+        abx, abz, bcx, bcz, acx, acz = bx - ax, bz - az, cx - bx, cz - bz, cx - ax, cz - az
+        cross = abx * bcz - abz * bcx
+        denominator = (
+            math.sqrt(abx * abx + abz * abz)
+            * math.sqrt(bcx * bcx + bcz * bcz)
+            * math.sqrt(acx * acx + acz * acz)
+        )
+        out.append(0.0 if denominator == 0.0 else 2.0 * cross / denominator)
+    return tuple(out)
+
+
+def chain_shapes(
+    chords: np.ndarray | Sequence[Sequence[float]],
+    turns: np.ndarray | Sequence[Sequence[float]],
+    flat_widths: Sequence[float],
+    end_turns: np.ndarray | Sequence[tuple[float, float]],
+) -> list[ChainShape]:
+    """:func:`chain_shape` of many chains of the same tubes at once (a sweep's, issue 24).
+
+    Args:
+        chords: (count, n) W_eff of every tube in every chain, m (an array, or rows of
+            floats: then the rows are what the shapes keep).
+        turns: (count, n - 1) turns at the interior seams, rad (likewise).
+        flat_widths: the n unswollen widths W, m (the same tubes in every chain).
+        end_turns: (count, 2) signed junction angles at the outer seams, rad (likewise).
+
+    Returns:
+        One :class:`ChainShape` per row, each to the bit the one of that row alone
+        (the same floating-point operations in the same order; the matrix products and
+        the dot products through the same kernels, one row at a time).
+    """
+    chord_rows = chords.tolist() if isinstance(chords, np.ndarray) else chords
+    turn_rows = turns.tolist() if isinstance(turns, np.ndarray) else turns
+    ends = end_turns.tolist() if isinstance(end_turns, np.ndarray) else end_turns
+    chords_a = np.array(chord_rows, dtype=float)
+    count = len(chord_rows)
+    n = chords_a.shape[1] if count else 0
+    turns_a = np.array(turn_rows, dtype=float).reshape(count, -1) if count else np.zeros((0, 0))
+    if chords_a.ndim != 2 or turns_a.shape != (count, max(n - 1, 0)):
+        raise ValueError(f"{n} chords need {n - 1} turns")
+    if count == 0:
+        return []
+    totals = np.array([sum(row) for row in chord_rows])  # as float(sum(chords))
+    vertices = _vertices(chords_a, turns_a)
+    span = vertices[:, -1] - vertices[:, 0]
+    length = np.hypot(span[:, 0], span[:, 1])
+    opened = length > 0.05 * totals  # open chain: end-to-end along +u
+    if opened.any():
+        cs = span[opened] / length[opened][:, None]
+        turn = np.empty((cs.shape[0], 2, 2))
+        turn[:, 0, 0], turn[:, 0, 1], turn[:, 1, 0], turn[:, 1, 1] = (
+            cs[:, 0], -cs[:, 1], cs[:, 1], cs[:, 0])  # fmt: skip
+        vertices[opened] = np.matmul(vertices[opened], turn)
+    vertices.setflags(write=False)
+    local = _menger(vertices)
+    means: list[float] = []
+    if n > 1:
+        weights = np.add(chords_a[:, :-1], chords_a[:, 1:])
+        means = (_inner(weights, local) / weights.sum(axis=1)).tolist()
+    gap = vertices[:, -1] - vertices[:, 0]
+    end_to_end = np.sqrt(_inner(gap, gap))  # np.linalg.norm of each
+    flat = float(sum(flat_widths))
+    shrink = (end_to_end / flat).tolist() if flat > 0 else [math.nan] * count
+    wraps = [sum(b) + first + last for b, (first, last) in zip(turn_rows, ends, strict=True)]
+    crosses = [False] * count
+    # past a full turn a chain is closed, crossing or not: the others are asked
+    asked = [i for i, wrap in enumerate(wraps) if not abs(wrap) >= 2.0 * math.pi - 1e-12]
+    if n > 2 and asked:
+        simple = shapely.is_simple(shapely.linestrings(vertices[asked])).tolist()
+        for i, ok in zip(asked, simple, strict=True):
+            crosses[i] = not ok
+    out = []
+    for i, (row, bends, (first, last), curv, length_i) in enumerate(
+        zip(chord_rows, turn_rows, ends, local.tolist(), end_to_end.tolist(), strict=True)
+    ):
+        if curv:
+            mean = means[i]
+            if abs(mean) <= 1e-12 * max(map(abs, curv)):  # cancelling turns: round-off
+                mean = 0.0
+        else:  # a single tube: the circle its two end junctions would start
+            mean = 2.0 * math.sin(0.5 * (first + last)) / row[0]
+        wrap = wraps[i]
+        out.append(
+            ChainShape(
+                vertices[i],
+                tuple(row),
+                tuple(bends),
+                (first, last),
+                tuple(curv),
+                mean,
+                length_i,
+                flat,
+                shrink[i],
+                wrap,
+                abs(wrap) >= 2.0 * math.pi - 1e-12 or crosses[i],
+            )
+        )
+    return out
 
 
 def helix_figures(shape: ChainShape, flat_widths: Sequence[float], alpha: float) -> HelixFigures:

@@ -38,7 +38,7 @@ e_eff = 0 is used.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any, Literal
 
@@ -123,8 +123,9 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
     if not direct:  # the table first, wherever it answers (deterministic within a run)
         chosen = {k: _SOLVED[(k, ratio, seam_ratio, "table")] for k in keys
                   if (k, ratio, seam_ratio, "table") in _SOLVED}  # fmt: skip
-        todo = sorted({k for k in keys if k not in chosen
-                       and tabled.branch(k, ratio, seam_ratio) is not None})  # fmt: skip
+        asked = sorted({k for k in keys if k not in chosen})
+        todo = [k for k, found in zip(asked, tabled.branches(asked, ratio, seam_ratio),
+                                      strict=True) if found is not None]  # fmt: skip
         if todo:
             found = contact_curve(todo, ratio, seam_ratio, opening=False, table=True)
             for k, sec in zip(todo, found, strict=True):
@@ -151,8 +152,8 @@ def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
 
     need = sorted(k for k, sec in chosen.items()
                   if sec.in_contact and (k, ratio, seam_ratio) not in _OPENING)  # fmt: skip
-    for k in need:  # tabulated points: phi_open from the opening table where it answers
-        row = tabled.opening(k, ratio, seam_ratio)
+    rows = tabled.openings(need, ratio, seam_ratio)  # tabulated points: from the opening
+    for k, row in zip(need, rows, strict=True):  # table where it answers
         if row is not None:
             _OPENING[(k, ratio, seam_ratio)] = chosen[k].phi - row["phi_open"]
     need = [k for k in need if (k, ratio, seam_ratio) not in _OPENING]
@@ -162,7 +163,16 @@ def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
             _OPENING[(k, ratio, seam_ratio)] = None if opened is None else opened[1]
     for k, sec in chosen.items():
         if sec.in_contact:
-            chosen[k] = replace(sec, opening_angle=_OPENING.get((k, ratio, seam_ratio)))
+            chosen[k] = _with_opening(sec, _OPENING.get((k, ratio, seam_ratio)))
+
+
+def _with_opening(sec: Any, angle: float | None) -> Any:
+    """``dataclasses.replace(sec, opening_angle=angle)`` for a ContactSection (a frozen
+    dataclass of plain fields, no ``__post_init__``): its fields copied, faster."""
+    out = object.__new__(type(sec))
+    out.__dict__.update(sec.__dict__)
+    out.__dict__["opening_angle"] = angle
+    return out
 
 
 def pair_key(below: Tube, above: Tube, seam_width: float) -> Any:
@@ -244,10 +254,14 @@ def junction_contacts(
     # identical junctions (same r, e/W and P* along the sweep) are built once: a network
     # of 3000 identical tubes has 5998 junctions in contact and one kind of them
     built: dict[tuple[float, float, tuple[float, ...], str], list[JunctionContact]] = {}
+    past: dict[float, list[float]] = {}  # first contact -> the pressures from it on
+    stars_at: dict[tuple[float, float, float], tuple[float, ...]] = {}  # (W, B+, contact)
     for c in contacts:
         if c.pressure is None:
             continue
-        after = [p for p in pressures if p >= c.pressure]
+        after = past.get(c.pressure)
+        if after is None:
+            after = past[c.pressure] = [p for p in pressures if p >= c.pressure]
         if not after:
             continue
         if c.method != "identical":
@@ -260,7 +274,13 @@ def junction_contacts(
                 e_ratio = seam_width / tube.width
             else:
                 e_ratio = effective_seam_ratio(tube.ratio, float(f"{star_c:.9g}"))
-            stars = tuple(tube.p_star(p) for p in after)
+            width, b_plus = tube.width, tube.b_plus
+            stars = stars_at.get((width, b_plus, c.pressure))  # P* of each, as Tube.p_star
+            if stars is None:
+                cube = width**3
+                stars = stars_at[(width, b_plus, c.pressure)] = tuple(
+                    p * cube / b_plus for p in after
+                )
             source: ContactSource = "mirror" if c.method == "identical" else "approximation"
             kind = (tube.ratio, e_ratio, stars, source)
             if kind not in built:
