@@ -112,8 +112,13 @@ def layer_sizes(p_star: float, ratio: float) -> tuple[float, float]:
 
 def same_mesh(a: np.ndarray, b: np.ndarray) -> bool:
     """Two node arrays are the same mesh: the one object (``make_mesh``'s cache) or, once
-    the cache has forgotten it, equal nodes. Identity alone made a result depend on what
-    the process solved before (a forgotten mesh remade is another object)."""
+    the cache has forgotten it, equal nodes. Identity alone makes a result depend on what
+    the process solved before (a forgotten mesh remade is another object): the dense
+    sweep's interpolated profiles (``warm.SweepProfiles``) use this. The continuation
+    (``continuation._predict``/``_advance``) still tells meshes by identity: with this
+    rule the shipped designs' predictions move by up to 2.8e-13 (relative), which would
+    break their byte-identity for nothing a user sees (a fresh process is reproducible
+    either way)."""
     return a is b or (a.shape == b.shape and bool(np.array_equal(a, b)))
 
 

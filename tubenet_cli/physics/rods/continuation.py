@@ -26,7 +26,6 @@ from tubenet_cli.physics.rods.collocation import (
     hermite_resample,
     make_mesh,
     newton,
-    same_mesh,
 )
 from tubenet_cli.physics.rods.linear import linear_guess
 from tubenet_cli.physics.rods.records import Record
@@ -94,7 +93,7 @@ def _predict(sol: Solution, prev: Solution | None, dlog: float) -> np.ndarray:
     tangents when they share a mesh (error O(dlog^4)), else first order.
     """
     tangent = sol.newton.dy_dlogp
-    if prev is None or not same_mesh(prev.s, sol.s):
+    if prev is None or prev.s is not sol.s:
         first: np.ndarray = sol.y + dlog * tangent
         return first
     span = math.log(sol.p_star / prev.p_star)
@@ -120,7 +119,7 @@ def _advance(
         p_new = target if dlog >= remaining else sol.p_star * math.exp(dlog)
         mesh = make_mesh(p_new, r, sol.refine)
         guess = _predict(sol, prev, dlog)
-        if not same_mesh(mesh.s, sol.s):
+        if mesh.s is not sol.s:
             guess = hermite_resample(sol.s, guess, mesh.s, eq.rhs(guess, p_new, r))
         phi_pred = float(guess[eq.TH_P, -1])
         try:
