@@ -263,23 +263,21 @@ def _points(vertices: Any, level: int) -> str:
 _ROW = _template(
     ("pressure_kpa", "network", "tubes", "seams", "helices", "warnings", "self_contact"), 2
 )
-_NETWORK = _template(
-    (
-        "curvature_per_m",
-        "radius_mm",
-        "max_curvature_per_m",
-        "shrink_ratio",
-        "end_to_end_mm",
-        "wrap_deg",
-        "closes_on_itself",
-        "seams_in_contact",
-        "seams",
-        "k_seam_min_n_m_per_rad_m",
-        "k_seam_min_nm_per_rad_m",
-        "centre_line_mm",
-    ),
-    3,
+_NETWORK_KEYS = (  # a row's "network" in its order; the CSV's network columns but the last
+    "curvature_per_m",
+    "radius_mm",
+    "max_curvature_per_m",
+    "shrink_ratio",
+    "end_to_end_mm",
+    "wrap_deg",
+    "closes_on_itself",
+    "seams_in_contact",
+    "seams",
+    "k_seam_min_n_m_per_rad_m",
+    "k_seam_min_nm_per_rad_m",
+    "centre_line_mm",
 )
+_NETWORK = _template(_NETWORK_KEYS, 3)
 _TUBE = _template(
     (
         "tube",
@@ -1034,19 +1032,7 @@ def csv_text(state: PressureState) -> str:
     return _general_csv(state) if text is None else text
 
 
-_CSV_NETWORK = (  # the network's columns (``centre_line_mm`` is the edges')
-    "curvature_per_m",
-    "radius_mm",
-    "max_curvature_per_m",
-    "shrink_ratio",
-    "end_to_end_mm",
-    "wrap_deg",
-    "closes_on_itself",
-    "seams_in_contact",
-    "seams",
-    "k_seam_min_n_m_per_rad_m",
-    "k_seam_min_nm_per_rad_m",
-)
+_CSV_NETWORK = _NETWORK_KEYS[:-1]  # the network's columns (``centre_line_mm`` is the edges')
 _CSV_TUBE = (  # a tube's, named apart from the network's
     "tube",
     "zone",

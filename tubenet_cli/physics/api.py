@@ -10,14 +10,20 @@ beyond it the solver tries and raises :class:`SolverError` if it fails).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from tubenet_cli.physics.derived import network_curvature
 from tubenet_cli.physics.errors import SolverError
 from tubenet_cli.physics.rods.continuation import continue_each, continue_to
-from tubenet_cli.physics.rods.section import CrossSection, from_solution, regime, sections_along
+from tubenet_cli.physics.rods.section import (
+    CrossSection,
+    Regime,
+    from_solution,
+    regime,
+    sections_along,
+)
 
 __all__ = ["cross_section", "cross_sections", "section_curve", "table_sections"]
 
@@ -44,20 +50,7 @@ def cross_section(
     from tubenet_cli.physics.tables import section_table as table
 
     if not (direct or profile) and table.in_table(p_star, ratio):
-        v = table.query(p_star, ratio)
-        return CrossSection(
-            p_star=p_star,
-            ratio=ratio,
-            phi=v["phi"],
-            w_eff=v["w_eff"],
-            h_eff=v["h_eff"],
-            kappa0=network_curvature(v["phi"], v["w_eff"]),
-            stiffness=v["stiffness"],
-            contact_margin=v["contact_margin"],
-            regime=regime(p_star, ratio),
-            profile=None,
-            source="table",
-        )
+        return _tabled(p_star, ratio, table.query(p_star, ratio), regime(p_star, ratio))
     return from_solution(continue_to([p_star], ratio)[0], with_profile=True)
 
 
@@ -124,6 +117,23 @@ def cross_sections(
     return [sec for sec in out if sec is not None]
 
 
+def _tabled(p_star: float, ratio: float, v: Mapping[str, float], kind: Regime) -> CrossSection:
+    """The :class:`CrossSection` of the table's values ``v`` at (P*, r), regime ``kind``."""
+    return CrossSection(
+        p_star=p_star,
+        ratio=ratio,
+        phi=v["phi"],
+        w_eff=v["w_eff"],
+        h_eff=v["h_eff"],
+        kappa0=network_curvature(v["phi"], v["w_eff"]),
+        stiffness=v["stiffness"],
+        contact_margin=v["contact_margin"],
+        regime=kind,
+        profile=None,
+        source="table",
+    )
+
+
 def table_sections(p_stars: Sequence[float] | np.ndarray, ratio: float) -> list[CrossSection]:
     """:func:`cross_section` at every P* of one r, to the bit (the table's one-point
     interpolation, batched: :func:`.section_table.query_many`; points outside the table
@@ -138,19 +148,7 @@ def table_sections(p_stars: Sequence[float] | np.ndarray, ratio: float) -> list[
     out: list[CrossSection | None] = [None] * len(stars)
     kind = {k: regime(stars[k], ratio) for k in inside}
     for k, v in zip(inside, table.query_many([stars[k] for k in inside], ratio), strict=True):
-        out[k] = CrossSection(
-            p_star=stars[k],
-            ratio=ratio,
-            phi=v["phi"],
-            w_eff=v["w_eff"],
-            h_eff=v["h_eff"],
-            kappa0=network_curvature(v["phi"], v["w_eff"]),
-            stiffness=v["stiffness"],
-            contact_margin=v["contact_margin"],
-            regime=kind[k],
-            profile=None,
-            source="table",
-        )
+        out[k] = _tabled(stars[k], ratio, v, kind[k])
     return [
         sec if sec is not None else cross_section(p, ratio)
         for sec, p in zip(out, stars, strict=True)
