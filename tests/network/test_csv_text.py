@@ -1,4 +1,4 @@
-"""``prediction_report.csv_text``: a pressure's CSV lines written from a template per shape
+"""``row_csv.csv_text``: a pressure's CSV lines written from a template per shape
 (``_CSV_ROWS``) must be what ``csv.DictWriter`` writes for the records of its
 ``pressure_row``, the way ``iter_csv`` wrote them before (the reference below), for every
 state and every change of a field the template is keyed by."""
@@ -15,7 +15,8 @@ import pytest
 
 from tests.network.test_row_caches import CHANGES
 from tests.network.test_row_text import STATES
-from tubenet_cli.network import prediction_report as report
+from tubenet_cli.network import prediction_report, row_text
+from tubenet_cli.network import row_csv as report
 
 
 def _reference(states) -> str:
@@ -48,7 +49,7 @@ def _lines(state) -> str:
 
 
 def test_the_header_is_the_records_keys():
-    assert report._CSV_HEADER == _reference(STATES[:1]).split("\n", 1)[0] + "\n"
+    assert report.CSV_HEADER == _reference(STATES[:1]).split("\n", 1)[0] + "\n"
 
 
 @pytest.mark.parametrize("index", range(len(STATES)))
@@ -61,7 +62,7 @@ def test_csv_text_is_the_written_records(index):
 
 def test_iter_csv_is_the_written_records():
     for states in (STATES, STATES[:1], []):
-        assert "".join(report.iter_csv(states)) == _reference(states)
+        assert "".join(prediction_report.iter_csv(states)) == _reference(states)
 
 
 def _odd(state):
@@ -123,7 +124,7 @@ def test_negative_zero_and_numpy_scalars():
 
 def test_the_templates_are_bounded(monkeypatch):
     monkeypatch.setattr(report, "_CSV_ROWS", report._Templates())
-    monkeypatch.setattr(report, "_LIMIT", 2)
+    monkeypatch.setattr(row_text, "_LIMIT", 2)  # the bound of every _Templates
     state = STATES[0]
     for k in range(5):
         tubes = (dataclasses.replace(state.tubes[0], zone=f"zone {k}"), *state.tubes[1:])

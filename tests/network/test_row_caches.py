@@ -1,4 +1,4 @@
-"""``prediction_report.row_text``'s fast path and its caches: a template per row shape
+"""``row_text.row_text``'s fast path and its caches: a template per row shape
 (``_ROWS``, keyed by everything of the row's text that is not one of its numbers) and a
 table of the texts of a row's distinct numbers (``_number_texts``). Whatever changes in a
 keyed field must change the text, as ``json.dumps`` of ``pressure_row`` has it."""
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from tests.network.test_row_text import STATES, _reference
-from tubenet_cli.network import prediction_report as report
+from tubenet_cli.network import row_text as report
 from tubenet_cli.notices import CLOSED, CONTACT, Notice
 
 
