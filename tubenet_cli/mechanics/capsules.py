@@ -85,7 +85,7 @@ def pair_gaps(vertices: np.ndarray, radii: np.ndarray):
     """Chord-to-chord gaps of all non-neighbouring pairs, m: (pairs, gaps, p_i, p_j).
 
     ``vertices``: (n + 1, 2), or a batch (b, n + 1, 2) of chains (gaps (b, pairs), each
-    chain's the bits it would get alone).
+    chain's the bits it would get alone; ``radii`` (n,), or (b, n): each chain's own).
     """
     vertices = np.asarray(vertices)
     n = vertices.shape[-2] - 1
@@ -99,7 +99,9 @@ def pair_gaps(vertices: np.ndarray, radii: np.ndarray):
         ends[..., 3 * k :, :],
     )
     diff = p_j - p_i  # np.linalg.norm(diff, axis=1): the root of the rows' sums of squares
-    gaps = np.sqrt(np.add.reduce(diff * diff, -1)) - radii[pairs[:, 0]] - radii[pairs[:, 1]]
+    gaps = (
+        np.sqrt(np.add.reduce(diff * diff, -1)) - radii[..., pairs[:, 0]] - radii[..., pairs[:, 1]]
+    )
     return pairs, gaps, p_i, p_j
 
 

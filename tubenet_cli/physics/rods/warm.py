@@ -290,6 +290,57 @@ class SweepProfiles:
             self._last = (key, found)
         return None if found is None else (found[:2], found[2:])
 
+    def plan(self, p_star: float) -> tuple[int, Solution, Solution, np.ndarray] | None:
+        """What :meth:`shape` reads at P* before its arithmetic: (m, knots m and m + 1, the
+        mesh) where it interpolates, None where it gives None (then kept as the last P*
+        asked for, as :meth:`shape` keeps it). The knots are solved here, in the order of
+        the calls, as :meth:`shape` would solve them; :func:`shapes` does the arithmetic
+        later, of many P* at once (``mechanics.roll_up``: a batch of a sweep's states)."""
+        key = p_star_key(p_star)
+        around = self._around(key)
+        if around is None:
+            self._last = (key, None)
+        return around
+
+    def knot_rows(self, m: int, sol: Solution) -> tuple[np.ndarray, np.ndarray]:
+        """Knot m's states and tangents of the rows of :meth:`shape` (shared, not to change)."""
+        return self._knot_rows(m, sol)
+
+    def keep_last(self, key: float, found: np.ndarray | None) -> None:
+        """Make (``key``, its :meth:`shape` rows) the last P* asked for, as :meth:`shape`
+        leaves it (after :meth:`plan` and :func:`shapes` of a batch)."""
+        self._last = (p_star_key(key), found)
+
+
+def shapes(
+    p_a: float,
+    p_b: float,
+    keys: Sequence[float],
+    ya: np.ndarray,
+    yb: np.ndarray,
+    ta: np.ndarray,
+    tb: np.ndarray,
+    s: np.ndarray,
+) -> np.ndarray:
+    """:meth:`SweepProfiles.shape`'s rows (before the split into x and y) at every P* of
+    ``keys`` (keys already rounded, all between the two knots at ``p_a``, ``p_b`` whose
+    shape rows are ``ya``, ``yb``, ``ta``, ``tb``, on the mesh ``s``), (len(keys), 4, n):
+    :func:`_hermite_rows`'s weights computed per P* on floats as there, then its
+    element-by-element products and sums on the stacked rows in the same order, and
+    x = u + s*, so each P*'s rows are the bits :meth:`SweepProfiles.shape` gives."""
+    span = math.log(p_b / p_a)
+    weights = []
+    for key in keys:
+        x = math.log(key / p_a) / span
+        weights.append(
+            (2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x, -2 * x**3 + 3 * x**2, x**3 - x**2)
+        )
+    w = np.array(weights).reshape(-1, 4, 1, 1)
+    h00, h10, h01, h11 = w[:, 0], w[:, 1], w[:, 2], w[:, 3]
+    y: np.ndarray = (h00 * ya + h01 * yb) + span * (h10 * ta + h11 * tb)
+    y[:, :2] += s
+    return y
+
 
 _SHAPE = np.array([eq.X_P, eq.X_M, eq.Y_P, eq.Y_M])
 """The rows of :meth:`SweepProfiles.shape`: both sheets' x (u, before + s*), then y."""
