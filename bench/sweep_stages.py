@@ -57,6 +57,10 @@ WRAPPED = (
     (roll_up, "first_self_contact", "  first self-contact (bisection)"),
     (evaluate, "evaluate_targets", "targets"),
     (report, "row_text", "JSON rows (text of each)"),
+    # a dense sweep's batches of states (``RollUp._many``): the same stages, made together
+    (roll_up, "_batch_tested", "  touch test and capsule radii"),
+    (roll_up, "_batch_radii", "  capsule radii (profiles: interpolated or direct)"),
+    (roll_up, "_unrolled_floats", "  unrolled states (of a batch)"),
 )
 
 
@@ -120,7 +124,9 @@ ORDER = (
     "first contact and junctions (all pressures)",
     "states (predict, a batch of pressures at a time)",
     "roll-up (the rest of the pipeline)",
-    *(label for _, _, label in WRAPPED[2:8]),
+    *(label for _, _, label in WRAPPED[2:5]),
+    "  unrolled states (of a batch)",
+    *(label for _, _, label in WRAPPED[5:8]),
     "    fast path (Newton, last active set)",
     *(label for _, _, label in WRAPPED[8:10]),
     "targets",

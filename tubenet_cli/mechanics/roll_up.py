@@ -16,14 +16,16 @@ which non-neighbours touch (found by bisection in the pressure).
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 from collections.abc import Callable, Iterable, Iterator
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
 
 from tubenet_cli.design.layout import Design
-from tubenet_cli.mechanics.capsules import pair_gap_values, witness_floats
+from tubenet_cli.mechanics.capsules import pair_gap_values, pair_gaps, witness_floats
 from tubenet_cli.mechanics.chain_model import seam_spring_arrays
 from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
@@ -111,6 +113,222 @@ def state_radii(design: Design, state: PressureState, profiles=None) -> np.ndarr
             memo[key] = reach
         out.append(memo[key])
     return np.asarray(out)
+
+
+def _batch_tested(design: Design, states: list, tested: list, profiles: _Interpolated):
+    """(radii per state (:func:`_batch_radii`), the same as lists of floats, as an array
+    (b, n), whether each touches (``tested``'s answer where the search tested it, else
+    :func:`_batch_touches`)) of a dense sweep's batch of states."""
+    known = [None if t is None else t[2] for t in tested]
+    radii = _batch_radii(design, states, known, profiles)
+    lists = [r if isinstance(r, list) else np.asarray(r).tolist() for r in radii]
+    arrays = np.array(lists, dtype=float).reshape(len(states), -1)
+    touches = _batch_touches(states, arrays).tolist()
+    for k, t in enumerate(tested):
+        if t is not None:
+            touches[k] = t[0]
+    return radii, lists, arrays, touches
+
+
+def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list:
+    """:func:`state_radii` of every state of ``states`` (a dense sweep's, ascending),
+    each to the bit, ``known`` (per state: its radii if already found, else None) kept.
+
+    The tubes are taken in :func:`state_radii`'s order, state after state, and each P*'s
+    knots solved (``SweepProfiles.plan``) or its direct profile drawn where it asks for
+    it, so every solve comes in the order of :func:`state_radii` called state by state;
+    the interpolations (``warm.shapes``) and the reaches (:func:`_shape_reach`'s
+    operations) are then made as arrays, those of a knot interval at once. What was found
+    at each P* is held (``profiles.held``) for the sheets of the batch's rolled states.
+    Returns per state its radii: a list of floats (or ``known``'s)."""
+    from tubenet_cli.network.plot import _profile_arrays, tube_sheets
+    from tubenet_cli.physics.rods.warm import p_star_key
+
+    tubes = [(t, t.width, t.ratio) for t in design.network.tubes]  # read once a batch
+    held = profiles.held
+    held.clear()
+    rows: list = []
+    groups: list[list] = []  # [sweep, m, a, b, s, keys, ratio]: the P* of one knot interval
+    requests: list[tuple] = []  # (row, place, group, place in it, w_eff, width, half)
+    last: dict[float, tuple[float, Any]] = {}  # r -> (P* key, (group, at) or found)
+    for state, radii in zip(states, known, strict=True):
+        if radii is not None:
+            rows.append(radii)
+            continue
+        row: list = []
+        memo: dict[tuple[float, ...], Any] = {}  # identical tubes at one pressure: once
+        for (tube, width, ratio), ts in zip(tubes, state.tubes, strict=True):
+            key = (width, ratio, ts.p_star, ts.w_eff, ts.w_eff_used)
+            if key in memo:
+                found = memo[key]
+                row.append(found if isinstance(found, float) else None)
+                if not isinstance(found, float):
+                    requests.append((len(rows), len(row) - 1, *found))
+                continue
+            reach: Any = None
+            if ts.p_star > 0:
+                try:
+                    p_star = float(f"{ts.p_star:.9g}")
+                    at = p_star_key(p_star)
+                    sweep = profiles._of(ratio)
+                    before = last.get(ratio)
+                    if before is None and sweep._last is not None:  # as shape() keeps it
+                        before = (sweep._last[0], ("found", sweep._last[1]))
+                    if before is not None and before[0] == at:
+                        planned: Any = before[1]
+                    else:
+                        around = sweep.plan(p_star)
+                        planned = (
+                            None if around is None else _grouped(groups, sweep, ratio, at, around)
+                        )
+                        last[ratio] = (at, planned)
+                    if isinstance(planned, tuple) and planned[0] == "found":
+                        planned = planned[1]
+                        if planned is not None:  # the last shape of the batch before
+                            planned = _found_group(groups, sweep, ratio, at, planned)
+                            last[ratio] = (at, planned)
+                    if planned is not None:
+                        half = 0.5 * ts.w_eff_used
+                        reach = (planned[0], planned[1], ts.w_eff, width, half)
+                    else:
+                        drawn = profiles(p_star, ratio)
+                        held[(ratio, at)] = drawn
+                        arrays = _profile_arrays(drawn)
+                        reach = _half_reach(arrays, ts.w_eff, width, 0.5 * ts.w_eff_used)
+                except Exception:  # noqa: BLE001 - drawn as tube_sheets draws it: arcs
+                    reach = None
+            if reach is None:
+                own = tube_sheets(tube, ts, profiles)
+                reach = float(capsule_radii(design, _one(state, ts), [own])[0])
+            memo[key] = reach
+            if isinstance(reach, float):
+                row.append(reach)
+            else:
+                row.append(None)
+                requests.append((len(rows), len(row) - 1, *reach))
+        rows.append(row)
+    made = [_group_rows(g, held) for g in groups]
+    _reaches(made, requests, rows)
+    for group, found in zip(groups, made, strict=True):  # each sweep's last P*, as shape()
+        sweep = group[0]
+        sweep.keep_last(group[5][-1], found[-1])
+    for ratio, (at, planned) in last.items():  # a direct one after its last interpolated
+        if planned is None:
+            profiles._of(ratio).keep_last(at, None)
+    return rows
+
+
+def _grouped(groups: list, sweep, ratio: float, at: float, around) -> tuple[int, int]:
+    """(group, place) of P* key ``at`` among the batch's knot intervals (``around``:
+    ``SweepProfiles.plan``'s): the current group of its sweep if the same knots and mesh."""
+    m, a, b, s = around
+    for g in range(len(groups) - 1, -1, -1):
+        group = groups[g]
+        if group[0] is sweep:
+            if group[1] == m and group[2] is a and group[3] is b and group[4] is s:
+                group[5].append(at)
+                return g, len(group[5]) - 1
+            break
+    groups.append([sweep, m, a, b, s, [at], ratio])
+    return len(groups) - 1, 0
+
+
+def _found_group(groups: list, sweep, ratio: float, at: float, found: np.ndarray):
+    """(group, place) of shape rows already made (the last of the batch before)."""
+    groups.append([sweep, None, None, None, None, [at], ratio, found])
+    return len(groups) - 1, 0
+
+
+def _group_rows(group: list, held: dict) -> np.ndarray:
+    """The shape rows (keys, 4, n) of a group's P* (``warm.shapes``), held by P*."""
+    from tubenet_cli.physics.rods.warm import shapes
+
+    sweep, m, a, b, s, keys, ratio = group[:7]
+    if m is None:
+        found = group[7][None]
+    else:
+        ya, ta = sweep.knot_rows(m, a)
+        yb, tb = sweep.knot_rows(m + 1, b)
+        found = shapes(a.p_star, b.p_star, keys, ya, yb, ta, tb, s)
+    for k, at in enumerate(keys):
+        held[(ratio, at)] = found[k]
+    return found
+
+
+def _reaches(made: list, requests: list, rows: list) -> None:
+    """:func:`_shape_reach` of every request (row, place, group, at, w_eff, width, half)
+    into ``rows``: the same operations element by element on the requests stacked, all
+    those whose shapes have one length at once (a max over each one's own elements)."""
+    by_size: dict[int, list] = {}
+    for request in requests:
+        by_size.setdefault(made[request[2]].shape[-1], []).append(request)
+    for asked in by_size.values():
+        found = np.stack([made[r[2]][r[3]] for r in asked])
+        w_eff = np.array([r[4] for r in asked])
+        width = np.array([r[5] for r in asked])[:, None, None]
+        half = np.array([r[6] for r in asked])[:, None, None]
+        x, y = found[:, :2], found[:, 2:]
+        x_j, y_j = x[:, 0, -1], y[:, 0, -1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            scale = np.where(x_j != 0, w_eff / (2 * np.abs(x_j) * width[:, 0, 0]), 1.0)
+        scale = scale[:, None, None]
+        across = ((y - y_j[:, None, None]) * width) * scale
+        beyond = np.maximum(np.abs((x * width) * scale) - half, 0.0)
+        reach = np.max(np.hypot(beyond, across), axis=(1, 2)).tolist()
+        for (row, place, *_), value in zip(asked, reach, strict=True):
+            rows[row][place] = value
+
+
+def _batch_touches(states, radii: np.ndarray) -> np.ndarray:
+    """:func:`_touching`'s answer without the bound (``bound=False``) for every state of
+    ``states`` (their capsule radii ``radii``, (b, n)), each to the bit: the chords'
+    vertices (``vertices_of``'s sums and products along each chain) and the pair gaps
+    (``pair_gaps`` of the batch, each chain's the bits it gets alone) as arrays."""
+    count = len(states[0].tubes) if states else 0
+    if count < 3:
+        return np.zeros(len(states), dtype=bool)
+    chords = _chords(states)
+    gaps = pair_gaps(_batch_vertices(states, chords), radii)[1]
+    touches: np.ndarray = gaps.min(axis=1) < 0
+    return touches
+
+
+def _batch_apart(design: Design, states) -> list[bool]:
+    """Per state of ``states``: :func:`_touching` answers (False, None, None) without a
+    profile (fewer than 3 tubes, or the chain's capsules apart within the bound of the
+    radii), each to the bit, the bounds and pair gaps made as arrays over the batch."""
+    count = len(states[0].tubes) if states else 0
+    if count < 3:
+        return [True] * len(states)
+    chords = _chords(states)
+    widths = np.asarray([t.width for t in design.network.tubes])
+    own = np.array([[t.w_eff for t in s.tubes] for s in states], dtype=float)
+    reach = 0.5 * np.sqrt(np.maximum(widths**2 - own**2, 0.0)) + 0.5 * np.abs(own - chords)
+    gaps = pair_gaps(_batch_vertices(states, chords), 1.01 * reach)[1]
+    apart: list[bool] = (gaps.min(axis=1) >= 0).tolist()
+    return apart
+
+
+def _chords(states) -> np.ndarray:
+    """The chords W_eff,used of every tube of every state, (b, n), m."""
+    return np.array([[t.w_eff_used for t in s.tubes] for s in states], dtype=float)
+
+
+def _batch_vertices(states, chords: np.ndarray) -> np.ndarray:
+    """``vertices_of`` of every state's chords and turns, (b, n + 1, 2): its sums (along
+    each chain, in order) and products, element by element on the stacked chains."""
+    b, n = chords.shape
+    turns = np.array([s.chain.turns for s in states], dtype=float).reshape(b, n - 1)
+    theta = np.empty((b, n))
+    theta[:, 0] = 0.0
+    np.add.accumulate(turns, axis=1, out=theta[:, 1:])
+    steps = np.empty((b, n, 2))
+    np.multiply(chords, np.cos(theta), out=steps[..., 0])
+    np.multiply(chords, np.sin(theta), out=steps[..., 1])
+    vertices = np.empty((b, n + 1, 2))
+    vertices[:, 0] = 0.0
+    np.add.accumulate(steps, axis=1, out=vertices[:, 1:])
+    return vertices
 
 
 def _half_reach(arrays, w_eff: float, width: float, half: float) -> float | None:
@@ -302,6 +520,11 @@ def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:
     )
 
 
+def _unrolled_floats(state: PressureState, radii: list[float]) -> PressureState:
+    """:func:`_unrolled` of radii given as floats (the same state)."""
+    return _replaced(state, self_contact=SelfContact(False, (), tuple(radii), state.chain))
+
+
 DENSE = 4.0
 """Pressures per knot interval (``physics.rods.warm.KNOT_SPACING`` of ln P*), on average
 over a request's range, from which its drawn sheets are interpolated between knots
@@ -326,12 +549,19 @@ def dense_sweep(pressures) -> bool:
 
 class _Interpolated:
     """(P*, r) -> the outline of a dense sweep's profile (``warm.SweepProfiles.outline``);
-    ``shape(P*, r)``: both sheets' x, y as arrays, or None (:func:`state_radii`)."""
+    ``shape(P*, r)``: both sheets' x, y as arrays, or None (:func:`state_radii`).
 
-    __slots__ = ("sweeps",)
+    ``held``: (r, P* key) -> what :func:`_batch_radii` found at that P* for a batch of
+    states (its shape rows, or the direct profile where there are none), given back to
+    the drawn sheets of the batch's rolled states as ``SweepProfiles`` would give them
+    (the last P* asked for kept) when each state's radii and sheets came one after the
+    other: no knot or profile asked of the sweep again."""
+
+    __slots__ = ("sweeps", "held")
 
     def __init__(self, sweeps: dict) -> None:
         self.sweeps = sweeps  # r -> SweepProfiles
+        self.held: dict[tuple[float, float], object] = {}
 
     def _of(self, ratio: float):
         from tubenet_cli.physics.rods.warm import SweepProfiles
@@ -342,9 +572,24 @@ class _Interpolated:
         return source
 
     def __call__(self, p_star: float, ratio: float):
+        if self.held:
+            from tubenet_cli.physics.rods.warm import Outline, p_star_key
+
+            found = self.held.get((ratio, p_star_key(p_star)))
+            if isinstance(found, np.ndarray):  # SweepProfiles.outline of its shape
+                return Outline(found[0], found[2], found[1], found[3])
+            if found is not None:  # the direct profile
+                return found
         return self._of(ratio).outline(p_star)
 
     def shape(self, p_star: float, ratio: float) -> tuple[np.ndarray, np.ndarray] | None:
+        if self.held:
+            from tubenet_cli.physics.rods.warm import p_star_key
+
+            key = (ratio, p_star_key(p_star))
+            if key in self.held:
+                found = self.held[key]
+                return (found[:2], found[2:]) if isinstance(found, np.ndarray) else None
         shape: tuple[np.ndarray, np.ndarray] | None = self._of(ratio).shape(p_star)
         return shape
 
@@ -402,8 +647,13 @@ class RollUp:
         found = self._search(given)
         count = len(given)
         out: list[PressureState | None] = [None] * count
-        for k in sorted(range(count), key=lambda i: given[i].pressure):
-            out[k] = self._one(given[k], found.pop(k, None))
+        order = sorted(range(count), key=lambda i: given[i].pressure)
+        size = _batch_size(design)
+        for at in range(0, count, size):
+            part = order[at : at + size]
+            tested = [found.pop(k, None) for k in part]
+            for k, state in zip(part, self._many([given[k] for k in part], tested), strict=True):
+                out[k] = state
         return tuple(s for s in out if s is not None)
 
     def _search(self, given: Iterable[PressureState]) -> dict[int, tuple]:
@@ -412,18 +662,27 @@ class RollUp:
         design = self.design
         profiles = self._profiles if self.dense else None
         found: dict[int, tuple] = {}
-        if self.searching:
-            for k, state in enumerate(given):
-                # with the bound: the states that pass it are profiled in the loop below, in
-                # the order of their pressures (warm solves continue from the one below)
-                touches, sheets, radii = _touching(design, state, profiles=profiles)
+        if not self.searching:
+            return found
+        batches = getattr(given, "batches", None)  # a stream's pass: as made together
+        k = 0
+        for batch in batches() if batches is not None else _chunks(given, _batch_size(design)):
+            # the bound of every state of the batch at once (it needs no profile); those that
+            # pass it are profiled in the loop, in the order of their pressures (warm solves
+            # continue from the one below), the others here, in the given order
+            for state, apart in zip(batch, _batch_apart(design, batch), strict=True):
+                if apart:  # _touching's answer within the bound
+                    touches, sheets, radii = False, None, None
+                else:
+                    touches, sheets, radii = _touching(design, state, False, profiles)
                 found[k] = (touches, sheets, radii)
+                k += 1
                 if touches:
                     self.start = first_self_contact(
                         design, self.below, state.pressure, self.contact_model
                     )
                     self.searching = False
-                    break
+                    return found
                 self.below = state.pressure
         return found
 
@@ -438,6 +697,45 @@ class RollUp:
             touches, sheets, radii = _touching(design, state, bound=False, profiles=profiles)
         if radii is None:  # fewer than 3 tubes, or passed the bound before the loop
             radii = state_radii(design, state, profiles)
+        return self._next(state, touches, sheets, radii)
+
+    def _many(self, states: list[PressureState], tested: list) -> Iterator[PressureState]:
+        """:meth:`_one` of each of ``states`` (the next pressures of the loop, ascending;
+        ``tested``: what the search found of each, or None), one at a time, each state let
+        go once given. A dense sweep's batch has its capsule radii (:func:`_batch_radii`),
+        touch tests (:func:`_batch_touches`) and unrolled states made together first (no
+        solve of the roll-up depends on them: only the rolled states carry from one to
+        the next); the rolled states then follow in order, as :meth:`_one` makes them."""
+        if not self.dense or not states:
+            states.reverse()
+            tested.reverse()
+            while states:
+                yield self._one(states.pop(), tested.pop())
+            return
+        profiles = self._profiles
+        radii, lists, arrays, touches = _batch_tested(self.design, states, tested, profiles)
+        try:
+            for k in range(len(states)):
+                state, states[k] = states[k], None  # type: ignore[call-overload]
+                if not touches[k]:
+                    self.previous = None
+                    self.seen.clear()
+                    yield _unrolled_floats(state, lists[k])
+                else:
+                    given = (
+                        radii[k]
+                        if tested[k] is not None and tested[k][2] is not None
+                        else arrays[k]
+                    )
+                    sheets = tested[k][1] if tested[k] is not None else None
+                    yield self._next(state, True, sheets, given)
+        finally:
+            profiles.held.clear()
+
+    def _next(self, state: PressureState, touches: bool, sheets, radii) -> PressureState:
+        """:meth:`_one` of ``state`` once its touch test and radii are known."""
+        design = self.design
+        profiles = self._profiles if self.dense else None
         if not touches:  # no capsules overlap: nothing to roll
             self.previous = None
             self.seen.clear()
@@ -477,11 +775,32 @@ def iter_roll_up(
     # fewer than 3 tubes never touch: no search, no pass
     found = roll._search(passes()) if first and len(design.network.tubes) >= 3 else {}
     last = -math.inf
-    for k, state in enumerate(passes()):
-        if state.pressure < last:
-            raise ValueError("iter_roll_up: the states must be ascending in pressure")
-        last = state.pressure
-        yield roll._one(state, found.pop(k, None))
+    done = 0
+    given = passes()
+    batches = getattr(given, "batches", None)  # a stream's pass: its states as made together
+    for batch in batches() if batches is not None else _chunks(given, _batch_size(design)):
+        for state in batch:
+            if state.pressure < last:
+                raise ValueError("iter_roll_up: the states must be ascending in pressure")
+            last = state.pressure
+        tested = [found.pop(done + k, None) for k in range(len(batch))]
+        done += len(batch)
+        yield from roll._many(batch, tested)
+
+
+def _batch_size(design: Design) -> int:
+    """States rolled up a batch at a time (:meth:`RollUp._many`): as many as the stream
+    makes together (``network.predict.BATCH`` tube states, up to a ``CHUNK``)."""
+    from tubenet_cli.network import predict
+
+    return max(1, min(predict.CHUNK, predict.BATCH // max(len(design.network.tubes), 1)))
+
+
+def _chunks(states: Iterable[PressureState], size: int) -> Iterator[list[PressureState]]:
+    """``states`` in lists of up to ``size``, in order."""
+    it = iter(states)
+    while batch := list(itertools.islice(it, size)):
+        yield batch
 
 
 def roll_up(

@@ -541,24 +541,26 @@ class PredictionStream:
         the states of up to :data:`BATCH` tubes made together, :func:`_states`). Each call
         makes them afresh, the same states: nothing is kept but the bounded section
         cache and the batch being given."""
+        done = start
+        for states in self._batches(start):
+            count = len(states)
+            yield from self._given(states, done, progress)
+            done += count
+
+    def _batches(self, start: int = 0) -> Iterator[list[PressureState]]:
+        """:meth:`states` as the lists made together (:func:`_states`), each given once."""
         design, chosen = self.design, self.head.pressures
         tubes = design.network.tubes
         contacts = self.head.contacts
         kinds = [_tube_kind(t) for t in tubes]
         batch = max(1, min(CHUNK, BATCH // max(len(tubes), 1)))
-        done = start
         for first in range(start, len(chosen), CHUNK):
             chunk = chosen[first : first + CHUNK]
             _forget_sections()
             _prefetch(tubes, chunk)
             for at in range(0, len(chunk), batch):
                 part = chunk[at : at + batch]
-                yield from self._given(
-                    _states(design, part, contacts, self.limits, self.joints, kinds),
-                    done,
-                    progress,
-                )
-                done += len(part)
+                yield _states(design, part, contacts, self.limits, self.joints, kinds)
 
     def _given(
         self, states: list[PressureState], done: int, progress: Callable[[int, int], None] | None
@@ -577,28 +579,58 @@ class PredictionStream:
         every state again; the first keeps its first ``keep`` states (default: as many
         as hold :data:`KEEP` tube states), which the next gives back (and lets go)
         instead of making them again."""
-        keep = KEEP // max(len(self.design.network.tubes), 1) if keep is None else keep
+        tubes = len(self.design.network.tubes)
+        keep = KEEP // max(tubes, 1) if keep is None else keep
+        batch = max(1, min(CHUNK, BATCH // max(tubes, 1)))
         kept: deque[PressureState] = deque()
         calls = 0
 
-        def first() -> Iterator[PressureState]:
-            for state in self.states():
-                if len(kept) < keep:
-                    kept.append(state)
-                yield state
+        def first() -> Iterator[list[PressureState]]:
+            for states in self._batches():
+                kept.extend(states[: max(keep - len(kept), 0)])
+                yield states
 
-        def again() -> Iterator[PressureState]:
+        def again() -> Iterator[list[PressureState]]:
             count = len(kept)
             while kept:
-                yield kept.popleft()
-            yield from self.states(start=count)
+                yield [kept.popleft() for _ in range(min(batch, len(kept)))]
+            yield from self._batches(start=count)
 
-        def passes() -> Iterator[PressureState]:
+        def passes() -> _Pass:
             nonlocal calls
             calls += 1
-            return first() if calls == 1 else again()
+            return _Pass(first() if calls == 1 else again())
 
         return passes
+
+
+class _Pass:
+    """One pass of :meth:`PredictionStream.passes`: an iterator of its states, one at a
+    time (each let go once given), or with :meth:`batches` the lists of them as they are
+    made together (``mechanics.roll_up.iter_roll_up`` rolls them up a batch at a time)."""
+
+    __slots__ = ("_lists", "_rest")
+
+    def __init__(self, lists: Iterator[list[PressureState]]) -> None:
+        self._lists = lists
+        self._rest: list[PressureState] = []  # the batch being given, reversed
+
+    def __iter__(self) -> _Pass:
+        return self
+
+    def __next__(self) -> PressureState:
+        while not self._rest:
+            states = next(self._lists)
+            states.reverse()
+            self._rest = states
+        return self._rest.pop()
+
+    def batches(self) -> Iterator[list[PressureState]]:
+        """The rest of the pass, a list at a time."""
+        if self._rest:
+            rest, self._rest = self._rest[::-1], []
+            yield rest
+        yield from self._lists
 
 
 def predict_stream(
