@@ -61,6 +61,7 @@ WRAPPED = (
     (roll_up, "_batch_tested", "  touch test and capsule radii"),
     (roll_up, "_batch_radii", "  capsule radii (profiles: interpolated or direct)"),
     (roll_up, "_unrolled_floats", "  unrolled states (of a batch)"),
+    (roll_up, "_rolled", "  rolled states (closing limits, solves, contacts)"),
 )
 
 
@@ -126,6 +127,7 @@ ORDER = (
     "roll-up (the rest of the pipeline)",
     *(label for _, _, label in WRAPPED[2:5]),
     "  unrolled states (of a batch)",
+    "  rolled states (closing limits, solves, contacts)",
     *(label for _, _, label in WRAPPED[5:8]),
     "    fast path (Newton, last active set)",
     *(label for _, _, label in WRAPPED[8:10]),

@@ -272,9 +272,17 @@ def _reaches(made: list, requests: list, rows: list) -> None:
         with np.errstate(divide="ignore", invalid="ignore"):
             scale = np.where(x_j != 0, w_eff / (2 * np.abs(x_j) * width[:, 0, 0]), 1.0)
         scale = scale[:, None, None]
-        across = ((y - y_j[:, None, None]) * width) * scale
-        beyond = np.maximum(np.abs((x * width) * scale) - half, 0.0)
-        reach = np.max(np.hypot(beyond, across), axis=(1, 2)).tolist()
+        # ((y - y_j) width) scale and max(|(x width) scale| - half, 0): in place, in order
+        across = np.subtract(y, y_j[:, None, None])
+        across *= width
+        across *= scale
+        beyond = np.multiply(x, width)
+        beyond *= scale
+        np.abs(beyond, out=beyond)
+        beyond -= half
+        np.maximum(beyond, 0.0, out=beyond)
+        np.hypot(beyond, across, out=beyond)
+        reach = beyond.max(axis=(1, 2)).tolist()
         for (row, place, *_), value in zip(asked, reach, strict=True):
             rows[row][place] = value
 
