@@ -149,7 +149,7 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
     held.clear()
     rows: list = []
     groups: list[list] = []  # [sweep, m, a, b, s, keys, ratio]: the P* of one knot interval
-    requests: list[tuple] = []  # (row, place, group, place in it, w_eff, width, half)
+    requests: list[tuple] = []  # ([(row, place), ...], group, place in it, w_eff, width, half)
     last: dict[float, tuple[float, Any]] = {}  # r -> (P* key, (group, at) or found)
     for state, radii in zip(states, known, strict=True):
         if radii is not None:
@@ -162,8 +162,8 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
             if key in memo:
                 found = memo[key]
                 row.append(found if isinstance(found, float) else None)
-                if not isinstance(found, float):
-                    requests.append((len(rows), len(row) - 1, *found))
+                if not isinstance(found, float):  # the same request: one reach, two places
+                    found[0].append((len(rows), len(row) - 1))
                 continue
             reach: Any = None
             if ts.p_star > 0:
@@ -200,12 +200,13 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
             if reach is None:
                 own = tube_sheets(tube, ts, profiles)
                 reach = float(capsule_radii(design, _one(state, ts), [own])[0])
-            memo[key] = reach
             if isinstance(reach, float):
                 row.append(reach)
             else:
                 row.append(None)
-                requests.append((len(rows), len(row) - 1, *reach))
+                reach = ([(len(rows), len(row) - 1)], *reach)
+                requests.append(reach)
+            memo[key] = reach
         rows.append(row)
     made = [_group_rows(g, held) for g in groups]
     _reaches(made, requests, rows)
@@ -256,17 +257,18 @@ def _group_rows(group: list, held: dict) -> np.ndarray:
 
 
 def _reaches(made: list, requests: list, rows: list) -> None:
-    """:func:`_shape_reach` of every request (row, place, group, at, w_eff, width, half)
-    into ``rows``: the same operations element by element on the requests stacked, all
-    those whose shapes have one length at once (a max over each one's own elements)."""
+    """:func:`_shape_reach` of every request ([(row, place), ...], group, place in it,
+    w_eff, width, half) into its places in ``rows``: the same operations element by
+    element on the requests stacked, all those whose shapes have one length at once (a max
+    over each one's own elements)."""
     by_size: dict[int, list] = {}
     for request in requests:
-        by_size.setdefault(made[request[2]].shape[-1], []).append(request)
+        by_size.setdefault(made[request[1]].shape[-1], []).append(request)
     for asked in by_size.values():
-        found = np.stack([made[r[2]][r[3]] for r in asked])
-        w_eff = np.array([r[4] for r in asked])
-        width = np.array([r[5] for r in asked])[:, None, None]
-        half = np.array([r[6] for r in asked])[:, None, None]
+        found = np.stack([made[r[1]][r[2]] for r in asked])
+        w_eff = np.array([r[3] for r in asked])
+        width = np.array([r[4] for r in asked])[:, None, None]
+        half = np.array([r[5] for r in asked])[:, None, None]
         x, y = found[:, :2], found[:, 2:]
         x_j, y_j = x[:, 0, -1], y[:, 0, -1]
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -283,8 +285,9 @@ def _reaches(made: list, requests: list, rows: list) -> None:
         np.maximum(beyond, 0.0, out=beyond)
         np.hypot(beyond, across, out=beyond)
         reach = beyond.max(axis=(1, 2)).tolist()
-        for (row, place, *_), value in zip(asked, reach, strict=True):
-            rows[row][place] = value
+        for request, value in zip(asked, reach, strict=True):
+            for row, place in request[0]:
+                rows[row][place] = value
 
 
 def _batch_touches(states, radii: np.ndarray) -> np.ndarray:
