@@ -16,7 +16,10 @@ wall median and on the CPU median. Inputs are written to a temporary directory:
   many turns that snaps under its weight) and ``alternating-lifter.yaml`` with 3000
   tubes and patch areal density (turns that cancel, a straight chain);
 - the 3-D outputs of that coil at 20 kPa: ``--export .stl`` and ``--plot-3d`` (.png and
-  .svg), written to the temporary directory.
+  .svg), written to the temporary directory;
+- ``measure fit`` of 100 000 junction angles (:func:`_fit_csv`: the cross-section model's
+  phi for the paper's 250/160 um couple, B+ = 4 mN m and B+/B- = 10, at 2 -> 100 kPa on
+  15 mm tubes, with 0.005 rad of seeded noise).
 
 ``--tree DIR`` times the package of another checkout (``python -m tubenet_cli`` run in
 ``DIR``), for before/after tables with the same inputs. Run from the repository
@@ -69,6 +72,23 @@ rig:
 """
 
 
+def _fit_csv(path: Path, rows: int = 100_000) -> Path:
+    """A ``measure fit`` CSV of ``rows`` noisy junction angles (module docstring)."""
+    sys.path.insert(0, str(ROOT))
+    import numpy as np
+
+    from tubenet_cli.measure.fit import model_values
+
+    pressures = np.geomspace(2e3, 1e5, rows)
+    true = model_values("phi", pressures, np.full(rows, 0.015), 4e-3, 10.0)
+    noisy = true + np.random.default_rng(24).normal(0.0, 0.005, rows)
+    lines = ["pressure_kPa,width_mm,phi_deg"]
+    kpa, degrees = (pressures / 1e3).tolist(), np.degrees(noisy).tolist()
+    lines += [f"{p!r},15,{v!r}" for p, v in zip(kpa, degrees, strict=True)]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
 def _inputs(folder: Path) -> dict[str, Path]:
     """Write every input design; returns name -> path."""
     out = {}
@@ -94,6 +114,7 @@ def _inputs(folder: Path) -> dict[str, Path]:
     out["straight3000"].write_text(lifter)
     for kind in ("stl", "png", "svg"):  # the 3-D outputs of the 3000-tube coil
         out[kind] = folder / f"finger-3000.{kind}"
+    out["angles"] = _fit_csv(folder / "angles-100000.csv")
     return out
 
 
@@ -127,6 +148,9 @@ def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], st
         ("predict --plot-3d .svg, 3000 tubes (coil)",
          ["predict", "-p", "20kPa", "--plot-3d", str(inputs["svg"]), str(inputs["coil3000"])],
          "< 5 s", 5.0),
+        ("measure fit, 100 000 rows",
+         ["measure", "fit", str(inputs["angles"]), "--thickness-plus", "250 um",
+          "--thickness-minus", "160 um", "--json"], "< 3 s", 3.0),
         ("design designs/goals/j-finger.yaml", ["design", "-q", str(d / "goals" / "j-finger.yaml")],
          "< 1.5 s CPU", 1.5),
         ("section --direct, 200 points", ["section", "--direct", "--ratio", "2",
