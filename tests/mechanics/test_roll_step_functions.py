@@ -33,8 +33,8 @@ from tubenet_cli.mechanics.roll_up import capsule_radii
 from tubenet_cli.mechanics.self_contact import (
     _start,
     _StepFunctions,
-    _vertices_batch,
     solve_rolled,
+    vertices_batch,
     vertices_of,
 )
 from tubenet_cli.mechanics.springs import SeamSprings
@@ -153,7 +153,7 @@ def test_batches_of_chains_get_the_bits_each_chain_gets_alone():
     chords, radii = rng.uniform(0.5, 1.5, N), rng.uniform(0.05, 0.2, N)
     turns = rng.uniform(-1.2, -0.2, (9, N - 1))
     turns[3] = 0.0  # a straight chain: parallel chords, the degenerate branch
-    batch = _vertices_batch(chords, turns)
+    batch = vertices_batch(chords, turns)
     every = WitnessRows(witnesses(radii), radii)
     gaps, jac = every.values(batch), every.jacobian(batch)
     pairs, pair, p_i, p_j = pair_gaps(batch, radii)

@@ -28,7 +28,12 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.capsules import pair_gap_values, pair_gaps, witness_floats
 from tubenet_cli.mechanics.chain_model import seam_spring_arrays
 from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
-from tubenet_cli.mechanics.self_contact import RolledChain, solve_rolled, vertices_of
+from tubenet_cli.mechanics.self_contact import (
+    RolledChain,
+    solve_rolled,
+    vertices_batch,
+    vertices_of,
+)
 from tubenet_cli.mechanics.self_contact_check import seam_balance, seam_balance_floats
 from tubenet_cli.network.chain import chain_shape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
@@ -326,20 +331,10 @@ def _chords(states) -> np.ndarray:
 
 
 def _batch_vertices(states, chords: np.ndarray) -> np.ndarray:
-    """``vertices_of`` of every state's chords and turns, (b, n + 1, 2): its sums (along
-    each chain, in order) and products, element by element on the stacked chains."""
+    """``vertices_of`` of every state's chords (b, n) and turns, (b, n + 1, 2)."""
     b, n = chords.shape
     turns = np.array([s.chain.turns for s in states], dtype=float).reshape(b, n - 1)
-    theta = np.empty((b, n))
-    theta[:, 0] = 0.0
-    np.add.accumulate(turns, axis=1, out=theta[:, 1:])
-    steps = np.empty((b, n, 2))
-    np.multiply(chords, np.cos(theta), out=steps[..., 0])
-    np.multiply(chords, np.sin(theta), out=steps[..., 1])
-    vertices = np.empty((b, n + 1, 2))
-    vertices[:, 0] = 0.0
-    np.add.accumulate(steps, axis=1, out=vertices[:, 1:])
-    return vertices
+    return vertices_batch(chords, turns)
 
 
 def _half_reach(arrays, w_eff: float, width: float, half: float) -> float | None:

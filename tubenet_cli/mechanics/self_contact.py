@@ -56,7 +56,14 @@ from tubenet_cli.mechanics.kkt_newton import (
 from tubenet_cli.mechanics.slsqp import minimize_slsqp, nnls
 from tubenet_cli.mechanics.springs import SeamSprings
 
-__all__ = ["RolledChain", "vertices_of", "solve_rolled", "ACTIVE_GAP", "FORCE_FLOOR"]
+__all__ = [
+    "RolledChain",
+    "vertices_of",
+    "vertices_batch",
+    "solve_rolled",
+    "ACTIVE_GAP",
+    "FORCE_FLOOR",
+]
 
 ACTIVE_GAP = 1e-7
 """Gap, as a fraction of the mean chord, under which a pair counts as touching."""
@@ -240,10 +247,11 @@ def _spring_moments(springs: SeamSprings):
     return lambda turns: k * (turns - rest)
 
 
-def _vertices_batch(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
+def vertices_batch(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
     """(b, n + 1, 2): :func:`vertices_of` of every row of ``turns`` (b, n - 1), each row's
-    the same sums and products, in the same order, as it would get alone."""
-    b, n = turns.shape[0], len(chords)
+    the same sums and products, in the same order, as it would get alone; ``chords``: (n,)
+    for every row, or (b, n), a row's own."""
+    b, n = turns.shape[0], turns.shape[1] + 1
     theta = np.empty((b, n))
     theta[:, 0] = 0.0
     np.add.accumulate(turns, axis=1, out=theta[:, 1:])
@@ -262,7 +270,7 @@ def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a
     The equilibrium residuals: moments, closed gaps, turns held at their closing limit;
     their Jacobian in the turns by forward differences, in the forces and moments exact
     (the gap Jacobian of the residual's own evaluation at z). The n_tau moved copies of z
-    are evaluated as one batch (``_vertices_batch``, ``WitnessRows`` on a batch; the
+    are evaluated as one batch (``vertices_batch``, ``WitnessRows`` on a batch; the
     moments of the contact forces one chain at a time, as ``jac.T @ forces`` alone):
     every difference quotient the bits of the one-by-one evaluation
     (``tests/mechanics/test_roll_step_functions.py``).
@@ -284,7 +292,7 @@ def _newton(chords, springs, radii, turns, active, forces, fixed, nus, limits, a
 
     def residuals(batch):  # residual(z)[0] of every row of the batch
         t = batch[:, :nt]
-        vertices = _vertices_batch(chords, t)
+        vertices = vertices_batch(chords, t)
         near = rows.nearest(vertices)
         gaps, jac = rows.values(vertices, near), rows.jacobian(vertices, near)
         contact = np.empty_like(t)
@@ -377,7 +385,7 @@ def _start(chords, rest, radii, bias, a_ref):
     scales = np.linspace(1.0, 0.0, 101)[1:]
     for first in range(0, scales.size, 16):
         turns = scales[first : first + 16, None] * rest * (1.0 + ramp)
-        gaps = pair_gaps(_vertices_batch(chords, turns), radii)[1]
+        gaps = pair_gaps(vertices_batch(chords, turns), radii)[1]
         apart = np.flatnonzero(gaps.min(axis=1, initial=np.inf) > 1e-3 * a_ref)
         if apart.size:
             return turns[apart[0]].copy()

@@ -11,7 +11,14 @@ from typing import Any
 
 from tubenet_cli.network.predict import PressureState
 from tubenet_cli.network.pressure_row import _side, pressure_row
-from tubenet_cli.network.row_text import _S, NETWORK_KEYS, _gather, _number_texts, _Templates
+from tubenet_cli.network.row_text import (
+    _S,
+    NETWORK_KEYS,
+    TUBE_KEYS,
+    _gather,
+    _number_texts,
+    _Templates,
+)
 
 __all__ = ["csv_text", "CSV_COLUMNS", "CSV_HEADER"]
 
@@ -25,22 +32,8 @@ def csv_text(state: PressureState) -> str:
 
 
 _CSV_NETWORK = NETWORK_KEYS[:-1]  # the network's columns (``centre_line_mm`` is the edges')
-_CSV_TUBE = (  # a tube's, named apart from the network's
-    "tube",
-    "zone",
-    "p_star",
-    "phi_deg",
-    "phi_used_deg",
-    "curls_to",
-    "w_eff_mm",
-    "h_eff_mm",
-    "w_eff_used_mm",
-    "h_eff_used_mm",
-    "tube_curvature_per_m",
-    "k_junction_n_m_per_rad_m",
-    "regime",
-    "kappa0_per_m",
-    "k_junction_nm_per_rad_m",
+_CSV_TUBE = tuple(  # a tube's, named apart from the network's
+    f"tube_{k}" if k in _CSV_NETWORK else k for k in TUBE_KEYS
 )
 CSV_COLUMNS = (
     "pressure_kpa",

@@ -20,7 +20,7 @@ from tubenet_cli.units import display
 
 _r = display  # SI -> the output unit at full precision; None for missing or infinite values
 
-__all__ = ["row_text", "NETWORK_KEYS", "NEW_LINE"]
+__all__ = ["row_text", "NETWORK_KEYS", "TUBE_KEYS", "NEW_LINE"]
 
 
 NEW_LINE = tuple("\n" + "  " * k for k in range(16))  # a new line at nesting k
@@ -108,26 +108,24 @@ NETWORK_KEYS = (  # a row's "network" in its order; the CSV's network columns bu
     "centre_line_mm",
 )
 _NETWORK = _template(NETWORK_KEYS, 3)
-_TUBE = _template(
-    (
-        "tube",
-        "zone",
-        "p_star",
-        "phi_deg",
-        "phi_used_deg",
-        "curls_to",
-        "w_eff_mm",
-        "h_eff_mm",
-        "w_eff_used_mm",
-        "h_eff_used_mm",
-        "curvature_per_m",
-        "k_junction_n_m_per_rad_m",
-        "regime",
-        "kappa0_per_m",
-        "k_junction_nm_per_rad_m",
-    ),
-    4,
+TUBE_KEYS = (  # a row's tube in its order (the CSV's tube columns)
+    "tube",
+    "zone",
+    "p_star",
+    "phi_deg",
+    "phi_used_deg",
+    "curls_to",
+    "w_eff_mm",
+    "h_eff_mm",
+    "w_eff_used_mm",
+    "h_eff_used_mm",
+    "curvature_per_m",
+    "k_junction_n_m_per_rad_m",
+    "regime",
+    "kappa0_per_m",
+    "k_junction_nm_per_rad_m",
 )
+_TUBE = _template(TUBE_KEYS, 4)
 _SEAM = _template(
     (
         "seam",
