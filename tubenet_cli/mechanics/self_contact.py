@@ -486,16 +486,13 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     active, forces, fixed, nus = previous.kkt
     rows = _rows(radii)
     turns = previous.turns
-    if previous.prior is not None and previous.rest is not None:
-        rest0, turns0, forces0, nus0 = previous.prior
-        step = previous.rest - rest0
-        square = float(step @ step)
-        if square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape:
-            along = float((springs.rest - previous.rest) @ step / square)
-            along = -2.0 if along < -2.0 else (2.0 if along > 2.0 else along)  # np.clip's
-            turns = turns + along * (turns - turns0)
-            forces = forces + along * (forces - forces0)
-            nus = nus + along * (nus - nus0)
+    along = _along(previous, springs, forces, nus)
+    if along is not None:
+        assert previous.prior is not None  # (_along: a line only through a prior)
+        _, turns0, forces0, nus0 = previous.prior
+        turns = turns + along * (turns - turns0)
+        forces = forces + along * (forces - forces0)
+        nus = nus + along * (nus - nus0)
     solved = solve_active_set(
         chords, springs, radii, rows[active], turns, forces, fixed, nus, limits
     )
@@ -515,6 +512,20 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     return _chain(chords, springs, turns, rows, kkt, previous.inside, limits, prior, vertices)
 
 
+def _along(previous: RolledChain, springs: SeamSprings, forces, nus) -> float | None:
+    """How far along the line through the two previous rest turns the new ones lie (clipped
+    to +-2), the fast path's start (:func:`_continued`); None: no such line."""
+    if previous.prior is None or previous.rest is None:
+        return None
+    rest0, _, forces0, nus0 = previous.prior
+    step = previous.rest - rest0
+    square = float(step @ step)
+    if not (square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape):
+        return None
+    along = float((springs.rest - previous.rest) @ step / square)
+    return -2.0 if along < -2.0 else (2.0 if along > 2.0 else along)  # np.clip's
+
+
 def _continued_small(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref):
     """:func:`_continued` of a chain of up to SMALL_TUBES tubes on Python floats: the
     start, the Newton iterations (``kkt_newton.newton_floats``), the checks and the
@@ -526,19 +537,13 @@ def _continued_small(chords, springs: SeamSprings, radii, limits, previous: Roll
     rows_t = witness_row_tuples(radii_l)
     active_l, fixed_l = active.tolist(), fixed.tolist()
     turns_l, forces_l, nus_l = previous.turns.tolist(), forces.tolist(), nus.tolist()
-    if previous.prior is not None and previous.rest is not None:
-        rest0, turns0, forces0, nus0 = previous.prior
-        step = previous.rest - rest0
-        square = float(step @ step)
-        if square > 0.0 and forces0.shape == forces.shape and nus0.shape == nus.shape:
-            along = float((springs.rest - previous.rest) @ step / square)
-            along = -2.0 if along < -2.0 else (2.0 if along > 2.0 else along)  # np.clip's
-            # x + along * (x - x0), elementwise as numpy
-            turns_l = [x + along * (x - x0) for x, x0 in zip(turns_l, turns0.tolist(), strict=True)]
-            forces_l = [
-                x + along * (x - x0) for x, x0 in zip(forces_l, forces0.tolist(), strict=True)
-            ]
-            nus_l = [x + along * (x - x0) for x, x0 in zip(nus_l, nus0.tolist(), strict=True)]
+    along = _along(previous, springs, forces, nus)
+    if along is not None:  # x + along * (x - x0), elementwise as numpy
+        assert previous.prior is not None  # (_along: a line only through a prior)
+        _, turns0, forces0, nus0 = previous.prior
+        turns_l = [x + along * (x - x0) for x, x0 in zip(turns_l, turns0.tolist(), strict=True)]
+        forces_l = [x + along * (x - x0) for x, x0 in zip(forces_l, forces0.tolist(), strict=True)]
+        nus_l = [x + along * (x - x0) for x, x0 in zip(nus_l, nus0.tolist(), strict=True)]
     chain = FloatChain(
         chords.tolist(),
         springs.rest.tolist(),
