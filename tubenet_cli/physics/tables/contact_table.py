@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -46,6 +47,7 @@ __all__ = [
     "table_path",
     "stencil",
     "stencils",
+    "log_stars",
     "interpolate",
     "interpolate_many",
 ]
@@ -207,6 +209,11 @@ def _weights_many(
     return inside, i, w
 
 
+def log_stars(p_stars: Sequence[float]) -> np.ndarray:
+    """ln P* of every P* as :func:`stencil` takes it (``math.log``), NaN where P* <= 0."""
+    return np.array([math.log(p) if p > 0 else math.nan for p in p_stars])
+
+
 def stencils(
     p_stars: Sequence[float],
     ratio: float,
@@ -214,9 +221,11 @@ def stencils(
     onset: Onset | None = None,
     data: dict[str, np.ndarray] | None = None,
     shift: tuple[int, int, int] = (0, 0, 0),
+    logs: np.ndarray | None = None,
 ) -> Stencils:
     """:func:`stencil` of every P* at one (r, e/W), the (r, e) part once (issue 24): the
-    same answers, to the bit, as arrays (:class:`Stencils`)."""
+    same answers, to the bit, as arrays (:class:`Stencils`). ``logs``: :func:`log_stars`
+    of ``p_stars`` where the caller has them (the opening table's seven stencils)."""
     count = len(p_stars)
     data = _data() if data is None else data
     state = np.full(count, -1, dtype=np.int8)
@@ -228,35 +237,34 @@ def stencils(
         return none
     log_on = plane[4]
     span = math.log(P_TOP) - log_on
-    spans = []
-    on: list[int] = []
-    for q, p in enumerate(p_stars):
-        if p <= 0:
-            continue
-        t = math.log(p) - log_on
-        if t <= 0.0:
-            state[q] = 0
-        elif t <= span:
-            on.append(q)
-            spans.append(t / span)
-    inside, iu, w_u = _weights_many(np.sqrt(np.array(spans)), data["u"], shift[2])
-    where = np.array(on, dtype=np.int64)[inside]
+    t = (log_stars(p_stars) if logs is None else logs) - log_on  # ln P* - ln P*_on
+    state[t <= 0.0] = 0
+    on = np.flatnonzero((t > 0.0) & (t <= span))
+    inside, iu, w_u = _weights_many(np.sqrt(t[on] / span), data["u"], shift[2])
+    where = on[inside]
     state[where] = 1
     return Stencils(plane, state, iu[inside], w_u[inside])
 
 
 def interpolate_many(stack: np.ndarray, found: Stencils) -> np.ndarray:
     """:func:`interpolate` at every P* on the grid of ``found``: (m, field), each row to the
-    bit as ``einsum`` sums it (over (i, j, k) in order, ((w_r w_e) w_u) times the node)."""
+    bit as ``einsum`` sums it (over (i, j, k) in order, ((w_r w_e) w_u) times the node),
+    the products and sums made in place (one scratch array)."""
     assert found.plane is not None
     ir, ie, w_r, w_e, _ = found.plane
-    nodes = stack[ir : ir + 4, ie : ie + 4][:, :, found.iu[:, None] + np.arange(4)]
-    out = np.zeros((found.iu.size, stack.shape[-1]))
+    count = found.iu.size
+    out = np.zeros((count, stack.shape[-1]))
+    weight = np.empty((count, 4))
+    term = np.empty_like(out)
+    rows = [found.iu + k for k in range(4)]  # each row's node along u, for each k
     for i in range(4):
         for j in range(4):
-            rowe = w_r[i] * w_e[j]
+            line = stack[ir + i, ie + j]  # (u, field)
+            np.multiply(w_r[i] * w_e[j], found.w_u, out=weight)  # (w_r w_e) w_u, each k
             for k in range(4):
-                out += (rowe * found.w_u[:, k])[:, None] * nodes[i, j, :, k]
+                np.take(line, rows[k], axis=0, out=term)
+                term *= weight[:, k : k + 1]
+                out += term
     return out
 
 
@@ -292,12 +300,53 @@ def query(p_star: float, ratio: float, seam_ratio: float, onset: Onset) -> dict[
     return out
 
 
+_ANSWERS: dict[tuple[int, float, float, Onset], tuple[dict, dict]] = {}
+_MAX_ANSWERS = 65_536
+"""Answers of :func:`query_many` kept per table and (r, e/W, onset); beyond this many at
+one place they are forgotten (read again, to the bit: a point's answer does not depend on
+the others queried with it)."""
+
+
+def _answers(data: dict[str, np.ndarray], ratio: float, seam_ratio: float, onset: Onset) -> dict:
+    """The kept answers {P*: answer} of ``data`` at (r, e/W) with ``onset``."""
+    key = (id(data), ratio, seam_ratio, onset)
+    held = _ANSWERS.get(key)
+    if held is None or held[0] is not data:  # (the table itself held: its id stays its own)
+        held = _ANSWERS[key] = (data, {})
+    if len(held[1]) > _MAX_ANSWERS:
+        held[1].clear()
+    return held[1]
+
+
+_MISSING: Any = object()
+
+
 def query_many(
     p_stars: Sequence[float], ratio: float, seam_ratio: float, onset: Onset
 ) -> list[dict[str, float] | None]:
     """:func:`query` at every P* of one (r, e/W), as arrays (issue 24): the same answers,
-    to the bit, a list of them."""
-    found = stencils(p_stars, ratio, seam_ratio, onset)
+    to the bit, a list of them. Each point is read once per run: the contact model asks
+    the same points up to three times (the points the table answers, their sections,
+    their opening angles); the answers given are shared, read-only."""
+    data = _data()
+    if data is None:
+        return [None] * len(p_stars)
+    kept = _answers(data, ratio, seam_ratio, onset)
+    out = [kept.get(p, _MISSING) for p in p_stars]
+    todo = [q for q, answer in enumerate(out) if answer is _MISSING]
+    if todo:
+        asked = [p_stars[q] for q in todo]
+        for q, p, answer in zip(todo, asked, _query_many(asked, ratio, seam_ratio, onset, data),
+                                strict=True):  # fmt: skip
+            out[q] = kept[p] = answer
+    return out
+
+
+def _query_many(
+    p_stars: Sequence[float], ratio: float, seam_ratio: float, onset: Onset, data: dict
+) -> list[dict[str, float] | None]:
+    """:func:`query_many` of points not read yet."""
+    found = stencils(p_stars, ratio, seam_ratio, onset, data)
     out: list[dict[str, float] | None] = [None] * len(p_stars)
     if found.plane is None:
         return out
@@ -307,8 +356,6 @@ def query_many(
     on = np.flatnonzero(found.state == 1).tolist()
     if not on:
         return out
-    data = _data()
-    assert data is not None
     values = interpolate_many(data["stack"], found)
     finite = np.all(np.isfinite(values), axis=1).tolist()
     for q, row, ok in zip(on, values.tolist(), finite, strict=True):

@@ -103,7 +103,8 @@ def query_many(
     if data is None or count == 0:
         return out
     branch = contact_table.query_many(p_stars, ratio, seam_ratio, onset)
-    found = contact_table.stencils(p_stars, ratio, seam_ratio, None, data)
+    logs = contact_table.log_stars(p_stars)
+    found = contact_table.stencils(p_stars, ratio, seam_ratio, None, data, logs=logs)
     on = np.flatnonzero(found.state == 1)
     if on.size == 0:
         return out
@@ -112,7 +113,7 @@ def query_many(
     for axis in range(3):
         for step in (-1, 1):
             shift = (step * (axis == 0), step * (axis == 1), step * (axis == 2))
-            moved = contact_table.stencils(p_stars, ratio, seam_ratio, None, data, shift)
+            moved = contact_table.stencils(p_stars, ratio, seam_ratio, None, data, shift, logs)
             there = moved.state[on] == 1  # the points of ``on`` the moved stencil answers
             if not there.any():
                 continue
