@@ -32,13 +32,14 @@ from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from itertools import pairwise
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from tubenet_cli.design.layout import Design, Tube
 from tubenet_cli.network.chain import ChainShape, HelixFigures, chain_shapes, helix_figures
 from tubenet_cli.network.contact_model import JunctionContact, junction_contacts
+from tubenet_cli.network.makers import maker
 from tubenet_cli.network.neighbour_contact import (
     SeamContact,
     curl_sign,
@@ -188,6 +189,11 @@ class NetworkPrediction:
         return min(found) if found else None
 
 
+# the states made by the ten thousand, every field given (``makers``: 5-8x faster)
+_tube = maker(TubeState)
+_seam = maker(SeamState)
+_pressure = maker(PressureState)
+
 _SECTIONS: dict[tuple[float, float], Any] = {}  # (p_star_key(P*), r) -> CrossSection, per run
 _MAX_TABLE_SECTIONS = 16_384
 """Sections read from the table kept in ``_SECTIONS`` (about 0.5 kB each); beyond, the
@@ -221,7 +227,6 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
     The key is the section's own (``p_star_key(P*)``, r): identical tubes share it, and
     a 10 000-step sweep makes one query of all its points instead of one per pressure.
     """
-    from tubenet_cli.physics import cross_sections
     from tubenet_cli.physics.rods.warm import p_star_key
 
     kinds = {(t.width, t.b_plus, t.ratio) for t in tubes}  # P* = P W^3 / B+ (Tube.p_star)
@@ -232,8 +237,48 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
         keys.update((p_star_key(p_star), ratio) for p_star in stars if p_star > 0.0)
     missing = sorted(k for k in keys if k not in _SECTIONS)
     if missing:
-        found = cross_sections([k[0] for k in missing], [k[1] for k in missing])
-        _SECTIONS.update(zip(missing, found, strict=True))
+        _SECTIONS.update(zip(missing, _read_sections(missing), strict=True))
+
+
+class _Tabled(NamedTuple):
+    """What a state reads of a section read from the table (:func:`_read_sections`)."""
+
+    phi: float
+    w_eff: float
+    h_eff: float
+    stiffness: float
+    regime: str
+    source: str
+
+
+def _read_sections(keys: list[tuple[float, float]]) -> list[Any]:
+    """The sections at (P*, r) of ``keys``: ``physics.cross_sections``' values (its one
+    vectorised query of the points inside the table, each to the bit as it reads it) as
+    the few fields a state reads (:class:`_Tabled`: a 10 000-step sweep made 10 000
+    ``CrossSection`` objects, 30 ms); the points outside the table solved by it."""
+    from tubenet_cli.physics import cross_sections
+    from tubenet_cli.physics.rods.section import regime
+    from tubenet_cli.physics.tables import section_table as table
+
+    p = np.array([k[0] for k in keys], dtype=float)
+    r = np.array([k[1] for k in keys], dtype=float)
+    inside = table.in_table_arrays(p, r)
+    out: list[Any] = [None] * len(keys)
+    if np.any(inside):
+        v = table.query_arrays(p[inside], r[inside])
+        phi, w_eff, h_eff, stiffness = (v[name].tolist() for name in _READ)
+        for j, k in enumerate(np.nonzero(inside)[0].tolist()):
+            pk, rk = float(p[k]), float(r[k])
+            out[k] = _Tabled(phi[j], w_eff[j], h_eff[j], stiffness[j], regime(pk, rk), "table")
+    rest = [k for k, sec in enumerate(out) if sec is None]
+    if rest:
+        found = cross_sections([keys[k][0] for k in rest], [keys[k][1] for k in rest])
+        for k, sec in zip(rest, found, strict=True):
+            out[k] = sec
+    return out
+
+
+_READ = ("phi", "w_eff", "h_eff", "stiffness")
 
 
 def _forget_sections() -> None:
@@ -351,31 +396,44 @@ def _states(
     Contact = tuple[list[int], dict[tuple[int, int], float], dict[int, list]]
     made: list[tuple[list[TubeState], list[float] | None, Contact | None]] = []
     chords, turns, ends = [], [], []  # per pressure, the chain's rows
+    count, seams_n = len(tubes), len(tubes) - 1
+    single = len(consts) == 1  # one kind of tube (so one pair of kinds at the seams)
+    get, tube_state = _SECTIONS.get, _tube
     for pressure in pressures:
-        values = []
+        values = []  # per kind, the fields of its TubeState after index and zone
         for tube, width, cube, b_plus, ratio, curl in consts:  # as _tube_values
             p_star = pressure * cube / b_plus
-            sec = _SECTIONS.get((p_star_key(p_star), ratio)) if p_star > 0.0 else None
+            sec = get((p_star_key(p_star), ratio)) if p_star > 0.0 else None
             if sec is None:  # a flat sheet, or a section not read yet
-                values.append(_tube_values(tube, pressure))
+                found = _tube_values(tube, pressure)
+                values.append((*found, found[5], found[6]))
                 continue
-            phi, w_eff = sec.phi, sec.w_eff * width
-            values.append((p_star, phi, phi, phi, curl, w_eff, sec.h_eff * width,
+            phi, w_eff, h_eff = sec.phi, sec.w_eff * width, sec.h_eff * width
+            values.append((p_star, phi, phi, phi, curl, w_eff, h_eff,
                            network_curvature(phi, w_eff), sec.stiffness * b_plus / width,
-                           str(sec.regime)))  # fmt: skip
-        vals = [values[k] for k in kind_of]
+                           str(sec.regime), w_eff, h_eff))  # fmt: skip
         if first_touch is None or pressure < first_touch:  # no seam in contact: the turns
-            states = [TubeState(*name, *found) for name, found in zip(names, vals, strict=True)]
             bend = [v[4] * v[3] for v in values]  # and seam stiffnesses per pair of kinds
-            free = [v[8] for v in values]
-            at_pair = [(bend[a] + values[b][4] * values[b][2], _series(free[a], free[b]))
+            at_pair = [(bend[a] + values[b][4] * values[b][2], _series(values[a][8], values[b][8]))
                        for a, b in pairs]  # fmt: skip
-            made.append((states, [at_pair[k][1] for k in pair_of], None))
-            chords.append([values[k][5] for k in kind_of])
-            turns.append([at_pair[k][0] for k in pair_of])
             first, last = values[kind_of[0]], values[kind_of[-1]]
+            if single:
+                (found,) = values
+                states = [tube_state(*name, *found) for name in names]
+                (turn, free), chord = at_pair[0] if at_pair else (0.0, 0.0), found[5]
+                made.append((states, [free] * seams_n, None))
+                chords.append([chord] * count)
+                turns.append([turn] * seams_n)
+            else:
+                states = [
+                    tube_state(*name, *values[k]) for name, k in zip(names, kind_of, strict=True)
+                ]
+                made.append((states, [at_pair[k][1] for k in pair_of], None))
+                chords.append([values[k][5] for k in kind_of])
+                turns.append([at_pair[k][0] for k in pair_of])
             ends.append((first[4] * first[2], last[4] * last[3]))
             continue
+        vals = [values[k] for k in kind_of]
         states, touching, k_junction, opening = _contact_rule(
             pressure, names, vals, seam_consts, joints
         )
@@ -391,23 +449,23 @@ def _states(
     ]
     notices: dict[tuple, tuple[Notice, ...]] = {}
     out = []
-    seam_range = range(1, len(tubes))
+    seam_range = range(1, count)
+    apart, unopened = [False] * seams_n, [None] * seams_n  # the seams of no contact
     for j, (pressure, (states, seam_free, contact), chain) in enumerate(
         zip(pressures, made, chains, strict=True)
     ):  # the seams, the helices, the warnings
         bends, curvatures = chain.turns, chain.local_curvature
         touching = []
         if seam_free is not None:  # no contact: every seam as free
-            seams = [
-                SeamState(k, bends[k - 1], curvatures[k - 1], False, free_k, free_k, None)
-                for k, free_k in zip(seam_range, seam_free, strict=True)
-            ]
+            seams = tuple(
+                map(_seam, seam_range, bends, curvatures, apart, seam_free, seam_free, unopened)
+            )
         else:
             assert contact is not None
             touching, k_junction, opening = contact
             stiff = [t.stiffness for t in states]
             inside = set(touching)
-            seams = []
+            listed = []
             for k in seam_range:
                 k_lo = k_junction.get((k, k - 1), stiff[k - 1])
                 k_hi = k_junction.get((k, k), stiff[k])
@@ -415,8 +473,8 @@ def _states(
                 turn_open = (
                     None if None in angles or len(angles) < 2 else sum(a for a in angles if a)
                 )
-                seams.append(
-                    SeamState(
+                listed.append(
+                    _seam(
                         k,
                         bends[k - 1],
                         curvatures[k - 1],
@@ -426,9 +484,14 @@ def _states(
                         turn_open,
                     )
                 )
-        zoned = tuple(
-            (zone.name, helix_figures(shapes[j], widths[part], zone.pitch_angle))
-            for zone, shapes, part in helices
+            seams = tuple(listed)
+        zoned = (
+            tuple(
+                (zone.name, helix_figures(shapes[j], widths[part], zone.pitch_angle))
+                for zone, shapes, part in helices
+            )
+            if helices
+            else ()
         )
         # the lowest first contact of the touching seams is the lowest of all; the sheets
         # past their limits, those of the limits below the pressure
@@ -443,7 +506,7 @@ def _states(
             warnings = notices[met] = pressure_notices(
                 pressure, limits, touching, chain.closed, first_touch if touching else None
             )
-        out.append(PressureState(pressure, tuple(states), tuple(seams), chain, zoned, warnings))
+        out.append(_pressure(pressure, tuple(states), seams, chain, zoned, warnings, None))
     return out
 
 
@@ -461,52 +524,55 @@ def _contact_rule(
     opening: dict[int, list[float | None]] = {}
     sides: dict[int, list[tuple[float, float]]] = {}  # tube -> (w_eff, h_eff) per side, m
     touching = []
-    changes: dict[int, dict[str, float]] = {}  # tube -> its fields as the contacts set them
-    for c, seam, below, above in seam_consts:
+    angles: dict[int, list] = {}  # tube -> [phi_bottom, phi_top] the contacts set, or None
+    for c, seam, (i_lo, w_lo, b_lo), (i_hi, w_hi, b_hi) in seam_consts:
         if pressure < c.pressure:  # type: ignore[operator]
             continue
         touching.append(seam)
         if joints is None:  # the paper's reduced model (values: phi 1, p_star 0)
             lo, hi = vals[seam - 1], vals[seam]
-            changes.setdefault(seam - 1, {})["phi_top"] = junction_phi(
+            angles.setdefault(seam - 1, [None, None])[1] = junction_phi(
                 lo[1], lo[0], c.phi_below, c.p_star_below, True
             )
-            changes.setdefault(seam, {})["phi_bottom"] = junction_phi(
+            angles.setdefault(seam, [None, None])[0] = junction_phi(
                 hi[1], hi[0], c.phi_above, c.p_star_above, True
             )
             continue
-        for (index, width, b_plus), key in ((below, "phi_top"), (above, "phi_bottom")):
-            joint = joints[(seam, index, pressure)]
-            changes.setdefault(index, {})[key] = joint.phi
-            sides.setdefault(index, []).append((joint.w_eff * width, joint.h_eff * width))
-            k_junction[(seam, index)] = joint.k_star * b_plus / width
-            opening.setdefault(seam, []).append(joint.opening_angle if joint.in_contact else None)
-    for i, found in sides.items():  # mean of both junctions; a free one (no contact, or
-        (w_a, h_a), (w_b, h_b) = found if len(found) == 2 else (found[0], vals[i][5:7])
-        changes[i]["w_eff_used"] = (0.0 + w_a + w_b) / 2  # the network edge) is free
-        changes[i]["h_eff_used"] = (0.0 + h_a + h_b) / 2  # (as sum() / 2)
-    states = [
-        TubeState(*name, *found) if i not in changes else _changed(name, found, changes[i])
-        for i, (name, found) in enumerate(zip(names, vals, strict=True))
-    ]
+        below, above = joints[(seam, i_lo, pressure)], joints[(seam, i_hi, pressure)]
+        angles.setdefault(i_lo, [None, None])[1] = below.phi  # the lower tube's top junction
+        angles.setdefault(i_hi, [None, None])[0] = above.phi
+        sides.setdefault(i_lo, []).append((below.w_eff * w_lo, below.h_eff * w_lo))
+        sides.setdefault(i_hi, []).append((above.w_eff * w_hi, above.h_eff * w_hi))
+        k_junction[(seam, i_lo)] = below.k_star * b_lo / w_lo
+        k_junction[(seam, i_hi)] = above.k_star * b_hi / w_hi
+        opening[seam] = [below.opening_angle if below.in_contact else None,
+                         above.opening_angle if above.in_contact else None]  # fmt: skip
+    states = []
+    for i, (name, found) in enumerate(zip(names, vals, strict=True)):
+        set_by = angles.get(i)
+        if set_by is None:
+            states.append(_tube(*name, *found))
+            continue
+        w_used, h_used = found[5], found[6]
+        side = sides.get(i)
+        if side is not None:  # mean of both junctions; a free one (no contact, or the
+            (w_a, h_a), (w_b, h_b) = side if len(side) == 2 else (side[0], found[5:7])
+            w_used = (0.0 + w_a + w_b) / 2  # network edge) is free (as sum() / 2)
+            h_used = (0.0 + h_a + h_b) / 2
+        bottom, top = set_by
+        states.append(
+            _tube(
+                *name,
+                found[0],
+                found[1],
+                found[2] if bottom is None else bottom,
+                found[3] if top is None else top,
+                *found[4:10],
+                found[5] if math.isnan(w_used) else w_used,  # TubeState's NaN: its w_eff
+                found[6] if math.isnan(h_used) else h_used,
+            )
+        )
     return states, touching, k_junction, opening
-
-
-def _changed(name: tuple, values: tuple, changes: dict[str, float]) -> TubeState:
-    """The TubeState of ``values`` (its fields after ``index`` and ``zone``, ``name``) with
-    the fields that ``changes`` sets (``phi_bottom``, ``phi_top``, ``w_eff_used``,
-    ``h_eff_used``)."""
-    get = changes.get
-    return TubeState(  # type: ignore[call-arg]
-        *name,
-        values[0],
-        values[1],
-        get("phi_bottom", values[2]),
-        get("phi_top", values[3]),
-        *values[4:],
-        get("w_eff_used", values[5]),
-        get("h_eff_used", values[6]),
-    )
 
 
 def _zone_chains(parts: list[list[TubeState]], widths: Sequence[float]) -> list[ChainShape]:

@@ -300,14 +300,15 @@ def query(p_star: float, ratio: float, seam_ratio: float, onset: Onset) -> dict[
     return out
 
 
-_ANSWERS: dict[tuple[int, float, float, Onset], tuple[dict, dict]] = {}
+Answers = dict[float, "dict[str, float] | None"]
+_ANSWERS: dict[tuple[int, float, float, Onset], tuple[dict[str, np.ndarray], Answers]] = {}
 _MAX_ANSWERS = 65_536
 """Answers of :func:`query_many` kept per table and (r, e/W, onset); beyond this many at
 one place they are forgotten (read again, to the bit: a point's answer does not depend on
 the others queried with it)."""
 
 
-def _answers(data: dict[str, np.ndarray], ratio: float, seam_ratio: float, onset: Onset) -> dict:
+def _answers(data: dict[str, np.ndarray], ratio: float, seam_ratio: float, onset: Onset) -> Answers:
     """The kept answers {P*: answer} of ``data`` at (r, e/W) with ``onset``."""
     key = (id(data), ratio, seam_ratio, onset)
     held = _ANSWERS.get(key)
@@ -343,7 +344,11 @@ def query_many(
 
 
 def _query_many(
-    p_stars: Sequence[float], ratio: float, seam_ratio: float, onset: Onset, data: dict
+    p_stars: Sequence[float],
+    ratio: float,
+    seam_ratio: float,
+    onset: Onset,
+    data: dict[str, np.ndarray],
 ) -> list[dict[str, float] | None]:
     """:func:`query_many` of points not read yet."""
     found = stencils(p_stars, ratio, seam_ratio, onset, data)
