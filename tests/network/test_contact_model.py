@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from tests.network.test_predict import B_PLUS, W, p_of, r10_design
@@ -130,25 +132,50 @@ def test_contact_solutions_are_solved_once_per_p_star_r_and_seam(monkeypatch):
     from tubenet_cli.network import contact_model
     from tubenet_cli.physics.contact import curve as cs
 
-    calls = []
-    real = cs.contact_curve
+    solved, read = [], []
+    real, tabled = cs.contact_curve, contact_model._tabled
 
     def counting(p_stars, ratio, seam_ratio=0.0, **kw):
-        calls.append((tuple(p_stars), kw.get("table", False), kw.get("opening", True)))
+        solved.append(tuple(p_stars))
         return real(p_stars, ratio, seam_ratio, **kw)
 
+    def reading(answers, ratio, seam_ratio):
+        read.append(tuple(k for k, _ in answers))
+        return tabled(answers, ratio, seam_ratio)
+
     monkeypatch.setattr(cs, "contact_curve", counting)
+    monkeypatch.setattr(contact_model, "_tabled", reading)
     monkeypatch.setattr(contact_model, "_SOLVED", {})
     monkeypatch.setattr(contact_model, "_OPENING", {})
     design = r10_design(n=4)  # 3 identical seams: one tube type
     predict_network(design, [p_of(1000.0), p_of(3000.0)])
     # the tables answered both points once (the opening angles too: nothing solved)
-    assert sum(len(c[0]) for c in calls if c[1]) == 2
-    assert not [c for c in calls if c[2]]
+    assert sum(len(points) for points in read) == 2
+    assert solved == []
     assert len(contact_model._OPENING) == 2
-    calls.clear()
-    predict_network(design, [p_of(3000.0)])  # same run: nothing solved again
-    assert calls == []
+    read.clear()
+    predict_network(design, [p_of(3000.0)])  # same run: nothing read or solved again
+    assert read == [] and solved == []
+
+
+def test_the_table_sections_are_contact_curves_fields():
+    """A junction reads of a tabulated point what ``contact_curve(..., table=True)`` gives
+    (on the branch and before the onset), to the bit."""
+    from tubenet_cli.network import contact_model
+    from tubenet_cli.physics.contact import tabled
+    from tubenet_cli.physics.contact.curve import contact_curve
+
+    ratio, seam_ratio = 10.0, 0.05
+    onset = math.exp(tabled.log_onset(ratio, seam_ratio))
+    stars = [onset * f for f in (0.5, 0.99, 1.01, 1.5, 4.0, 30.0)]
+    answers = list(zip(stars, tabled.branches(stars, ratio, seam_ratio), strict=True))
+    mine = contact_model._tabled(answers, ratio, seam_ratio)
+    theirs = contact_curve(stars, ratio, seam_ratio, opening=False, table=True)
+    assert [sec.in_contact for _, sec in mine] == [False, False, True, True, True, True]
+    for (k, sec), ref in zip(mine, theirs, strict=True):
+        assert k == ref.p_star
+        for name in ("in_contact", "phi", "w_eff", "h_eff", "stiffness", "opening_angle"):
+            assert repr(getattr(sec, name)) == repr(getattr(ref, name))
 
 
 def test_opening_angles_outside_the_opening_table_come_from_one_branch(monkeypatch):

@@ -40,7 +40,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 from tubenet_cli.design.layout import Tube
 from tubenet_cli.network.neighbour_contact import SeamContact, curl_sign
@@ -115,7 +115,6 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
     (:mod:`...physics.contact.opening`); for points solved directly, solved directly.
     """
     from tubenet_cli.physics.contact import tabled
-    from tubenet_cli.physics.contact.curve import contact_curve
     from tubenet_cli.physics.rods.warm import p_star_key
 
     keys = [p_star_key(p) for p in p_stars]
@@ -124,17 +123,18 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
         chosen = {k: _SOLVED[(k, ratio, seam_ratio, "table")] for k in keys
                   if (k, ratio, seam_ratio, "table") in _SOLVED}  # fmt: skip
         asked = sorted({k for k in keys if k not in chosen})
-        todo = [k for k, found in zip(asked, tabled.branches(asked, ratio, seam_ratio),
-                                      strict=True) if found is not None]  # fmt: skip
-        if todo:
-            found = contact_curve(todo, ratio, seam_ratio, opening=False, table=True)
-            for k, sec in zip(todo, found, strict=True):
+        answers = [(k, v) for k, v in zip(asked, tabled.branches(asked, ratio, seam_ratio),
+                                          strict=True) if v is not None]  # fmt: skip
+        if answers:
+            for k, sec in _tabled(answers, ratio, seam_ratio):
                 chosen[k] = _SOLVED[(k, ratio, seam_ratio, "table")] = sec
     for k in keys:
         if k not in chosen and (k, ratio, seam_ratio, "direct") in _SOLVED:
             chosen[k] = _SOLVED[(k, ratio, seam_ratio, "direct")]
     todo = sorted({k for k in keys if k not in chosen})
     if todo:  # outside the table, or asked for: solved directly, one continuation
+        from tubenet_cli.physics.contact.curve import contact_curve
+
         for k, sec in zip(todo, contact_curve(todo, ratio, seam_ratio, opening=opening),
                           strict=True):  # fmt: skip
             chosen[k] = _SOLVED[(k, ratio, seam_ratio, "direct")] = sec
@@ -145,10 +145,44 @@ def _curve(ratio: float, seam_ratio: float, p_stars: tuple[float, ...], opening:
     return [chosen[k] for k in keys]
 
 
+class _Branch(NamedTuple):
+    """What a junction reads of a contact section the table answers (:func:`_tabled`)."""
+
+    in_contact: bool
+    phi: float
+    w_eff: float
+    h_eff: float
+    stiffness: float
+    opening_angle: float | None
+
+
+def _tabled(
+    answers: list[tuple[float, dict[str, float]]], ratio: float, seam_ratio: float
+) -> list[tuple[float, Any]]:
+    """(P*, section) of ``answers``, the contact table's (:func:`.tabled.branches`), with the
+    fields ``contact_curve(..., table=True)`` gives them (``physics.contact.curve``: on the
+    branch the table's values, before the onset the free section's, ``table_sections``) and
+    only those a junction reads (:class:`_Branch`; the rest was 5 us a point for nothing)."""
+    from tubenet_cli.physics import SolverError
+    from tubenet_cli.physics.api import table_sections
+
+    if not (math.isfinite(seam_ratio) and seam_ratio >= 0):  # as contact_curve refuses it
+        raise SolverError(math.nan, ratio, "e_seam/W must be a number >= 0")
+    before = [k for k, v in answers if "phi" not in v]
+    free = dict(zip(before, table_sections(before, ratio), strict=True)) if before else {}
+    out = []
+    for k, v in answers:
+        if "phi" in v:
+            out.append((k, _Branch(True, v["phi"], v["w_eff"], v["h_eff"], v["stiffness"], None)))
+        else:
+            sec = free[k]
+            out.append((k, _Branch(False, sec.phi, sec.w_eff, sec.h_eff, sec.stiffness, None)))
+    return out
+
+
 def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
     """Put the opening angle into each section of ``chosen`` {P* key: section} in contact."""
     from tubenet_cli.physics.contact import tabled
-    from tubenet_cli.physics.contact.curve import opening_angles
 
     need = sorted(k for k, sec in chosen.items()
                   if sec.in_contact and (k, ratio, seam_ratio) not in _OPENING)  # fmt: skip
@@ -158,6 +192,8 @@ def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
             _OPENING[(k, ratio, seam_ratio)] = chosen[k].phi - row["phi_open"]
     need = [k for k in need if (k, ratio, seam_ratio) not in _OPENING]
     if need:  # the rest: one direct continuation of the opening branch (per run)
+        from tubenet_cli.physics.contact.curve import opening_angles
+
         angles = opening_angles(need, ratio, seam_ratio, [chosen[k].phi for k in need])
         for k, opened in zip(need, angles, strict=True):
             _OPENING[(k, ratio, seam_ratio)] = None if opened is None else opened[1]
@@ -168,7 +204,10 @@ def _open(chosen: dict[float, Any], ratio: float, seam_ratio: float) -> None:
 
 def _with_opening(sec: Any, angle: float | None) -> Any:
     """``dataclasses.replace(sec, opening_angle=angle)`` for a ContactSection (a frozen
-    dataclass of plain fields, no ``__post_init__``): its fields copied, faster."""
+    dataclass of plain fields, no ``__post_init__``): its fields copied, faster; a
+    :class:`_Branch` with its own ``_replace``."""
+    if isinstance(sec, _Branch):
+        return sec._replace(opening_angle=angle)
     out = object.__new__(type(sec))
     out.__dict__.update(sec.__dict__)
     out.__dict__["opening_angle"] = angle
@@ -296,6 +335,6 @@ def junction_contacts(
                     )
                     for sec in _curve(tube.ratio, e_ratio, stars, opening, direct)
                 ]
-            for p, joint in zip(after, built[kind], strict=True):
-                out[(c.seam, tube.index, p)] = joint
+            seam, index = c.seam, tube.index
+            out.update(zip([(seam, index, p) for p in after], built[kind], strict=True))
     return out
