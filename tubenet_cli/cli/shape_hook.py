@@ -19,7 +19,8 @@ def _ext(path: str) -> str:
 
 def check_shape_options(export_file: str | None, plot3d_file: str | None) -> None:
     """Refuse unknown extensions before any work is done."""
-    from tubenet_cli.network.surface import EXPORT_FORMATS
+    if export_file:  # (the 3-D module imported only when a mesh is asked for: 1 ms)
+        from tubenet_cli.network.surface import EXPORT_FORMATS
 
     if export_file and _ext(export_file) not in EXPORT_FORMATS:
         raise click.BadParameter(

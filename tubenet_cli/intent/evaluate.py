@@ -29,7 +29,6 @@ import numpy as np
 
 from tubenet_cli.design.layout import Design
 from tubenet_cli.design.targets import Quantity, Target
-from tubenet_cli.intent.align import align_profile, moved, point_polyline_distances
 from tubenet_cli.network.chain import ChainShape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
 
@@ -106,6 +105,8 @@ def _chain_figure(figure: Callable[[ChainShape], float | None]) -> Measure:
 
 
 def _profile(target: Target, state: PressureState, pose: Pose) -> TargetResult:
+    from tubenet_cli.intent.align import align_profile, moved, point_polyline_distances
+
     points = np.asarray(target.points)
     vertices = state.chain.vertices
     pose_found: tuple[float, float, float]
