@@ -393,7 +393,7 @@ def _states(
     ]
     # per pressure: the tube states, then before first contact the free stiffness of each
     # seam, past it (touching seams, junction stiffnesses, opening angles: _contact_rule)
-    Contact = tuple[list[int], dict[tuple[int, int], float], dict[int, list]]
+    Contact = tuple[list[int], dict[int, tuple]]
     made: list[tuple[list[TubeState], list[float] | None, Contact | None]] = []
     chords, turns, ends = [], [], []  # per pressure, the chain's rows
     count, seams_n = len(tubes), len(tubes) - 1
@@ -434,10 +434,8 @@ def _states(
             ends.append((first[4] * first[2], last[4] * last[3]))
             continue
         vals = [values[k] for k in kind_of]
-        states, touching, k_junction, opening = _contact_rule(
-            pressure, names, vals, seam_consts, joints
-        )
-        made.append((states, None, (touching, k_junction, opening)))
+        states, touching, at_seam = _contact_rule(pressure, names, vals, seam_consts, joints)
+        made.append((states, None, (touching, at_seam)))
         chords.append([t.w_eff_used for t in states])
         turns.append([a.curl * a.phi_top + b.curl * b.phi_bottom for a, b in pairwise(states)])
         ends.append((states[0].curl * states[0].phi_bottom, states[-1].curl * states[-1].phi_top))
@@ -462,28 +460,19 @@ def _states(
             )
         else:
             assert contact is not None
-            touching, k_junction, opening = contact
+            touching, at_seam = contact
             stiff = [t.stiffness for t in states]
-            inside = set(touching)
             listed = []
-            for k in seam_range:
-                k_lo = k_junction.get((k, k - 1), stiff[k - 1])
-                k_hi = k_junction.get((k, k), stiff[k])
-                angles = opening.get(k, [None])
-                turn_open = (
-                    None if None in angles or len(angles) < 2 else sum(a for a in angles if a)
-                )
-                listed.append(
-                    _seam(
-                        k,
-                        bends[k - 1],
-                        curvatures[k - 1],
-                        k in inside,
-                        _series(k_lo, k_hi),
-                        _series(stiff[k - 1], stiff[k]),
-                        turn_open,
-                    )
-                )
+            for k, turn_k, curvature in zip(seam_range, bends, curvatures, strict=True):
+                lo, hi = stiff[k - 1], stiff[k]
+                free_k = _series(lo, hi)
+                got = at_seam.get(k)
+                if got is None:  # not touching
+                    listed.append(_seam(k, turn_k, curvature, False, free_k, free_k, None))
+                    continue
+                k_lo, k_hi, turn_open = got
+                with_contact = _series(lo if k_lo is None else k_lo, hi if k_hi is None else k_hi)
+                listed.append(_seam(k, turn_k, curvature, True, with_contact, free_k, turn_open))
             seams = tuple(listed)
         zoned = (
             tuple(
@@ -516,12 +505,12 @@ def _contact_rule(
     vals: list[tuple],
     seam_consts: list[tuple[SeamContact, int, tuple, tuple]],
     joints: dict[tuple[int, int, float], JunctionContact] | None,
-) -> tuple[list[TubeState], list[int], dict[tuple[int, int], float], dict[int, list]]:
+) -> tuple[list[TubeState], list[int], dict[int, tuple]]:
     """The tube states at ``pressure`` past first contact at some seams (``vals``: their
-    free values), the touching seams, the junction stiffnesses with contact
-    {(seam, tube index): K} and the opening angles {seam: [one per junction]}."""
-    k_junction = {}  # (seam, tube index) -> junction stiffness as it is now, N m/rad per m
-    opening: dict[int, list[float | None]] = {}
+    free values), the touching seams and, per touching seam, (K below, K above, opening
+    turn): the junction stiffnesses with contact (None: the junction's own, the reduced
+    model's) and the seam turn that opens the contact (None: no opening angle)."""
+    at_seam: dict[int, tuple] = {}  # touching seam -> (K below, K above, opening turn)
     sides: dict[int, list[tuple[float, float]]] = {}  # tube -> (w_eff, h_eff) per side, m
     touching = []
     angles: dict[int, list] = {}  # tube -> [phi_bottom, phi_top] the contacts set, or None
@@ -537,16 +526,20 @@ def _contact_rule(
             angles.setdefault(seam, [None, None])[0] = junction_phi(
                 hi[1], hi[0], c.phi_above, c.p_star_above, True
             )
+            at_seam[seam] = (None, None, None)
             continue
         below, above = joints[(seam, i_lo, pressure)], joints[(seam, i_hi, pressure)]
         angles.setdefault(i_lo, [None, None])[1] = below.phi  # the lower tube's top junction
         angles.setdefault(i_hi, [None, None])[0] = above.phi
         sides.setdefault(i_lo, []).append((below.w_eff * w_lo, below.h_eff * w_lo))
         sides.setdefault(i_hi, []).append((above.w_eff * w_hi, above.h_eff * w_hi))
-        k_junction[(seam, i_lo)] = below.k_star * b_lo / w_lo
-        k_junction[(seam, i_hi)] = above.k_star * b_hi / w_hi
-        opening[seam] = [below.opening_angle if below.in_contact else None,
-                         above.opening_angle if above.in_contact else None]  # fmt: skip
+        opened = [below.opening_angle if below.in_contact else None,
+                  above.opening_angle if above.in_contact else None]  # fmt: skip
+        at_seam[seam] = (
+            below.k_star * b_lo / w_lo,
+            above.k_star * b_hi / w_hi,
+            None if None in opened else sum(a for a in opened if a),  # both junctions'
+        )
     states = []
     for i, (name, found) in enumerate(zip(names, vals, strict=True)):
         set_by = angles.get(i)
@@ -572,7 +565,7 @@ def _contact_rule(
                 found[6] if math.isnan(h_used) else h_used,
             )
         )
-    return states, touching, k_junction, opening
+    return states, touching, at_seam
 
 
 def _zone_chains(parts: list[list[TubeState]], widths: Sequence[float]) -> list[ChainShape]:
