@@ -81,7 +81,9 @@ def build_section(path: Path | None = None, *, verbose: bool = True) -> Path:
             print(f"r = {ratio:8.3f}  ({time.perf_counter() - start:5.1f} s)", file=sys.stderr)
     path = section_table.table_path() if path is None else path
     path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, log_p=log_p, log_r=log_r, **values)  # type: ignore[arg-type]
+    # stored uncompressed (np.savez): float data barely compresses (349 -> 306 kB) and
+    # inflating it cost 1 ms of every start-up that reads it (issue 24)
+    np.savez(path, log_p=log_p, log_r=log_r, **values)  # type: ignore[arg-type]
     section_table._spline.cache_clear()
     return path
 
@@ -236,7 +238,8 @@ def build_grid(
     stacked = np.stack([r[1] for r in rows], axis=1)  # (field, r, e, u)
     values = {name: stacked[k] for k, name in enumerate(fields)}
     path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, log_r=log_r, sqrt_seam=sqrt_seam, u=u, log_onset=log_onset, **values)  # type: ignore[arg-type]
+    # uncompressed, as the section table (1394 kB, not 1053: read in 2.2 ms, not 5.1)
+    np.savez(path, log_r=log_r, sqrt_seam=sqrt_seam, u=u, log_onset=log_onset, **values)  # type: ignore[arg-type]
     return path
 
 
