@@ -194,7 +194,7 @@ _tube = maker(TubeState)
 _seam = maker(SeamState)
 _pressure = maker(PressureState)
 
-_SECTIONS: dict[tuple[float, float], Any] = {}  # (p_star_key(P*), r) -> CrossSection, per run
+_SECTIONS: dict[tuple[float, float], Any] = {}  # (p_star_key(P*), r) -> section, per run
 _MAX_TABLE_SECTIONS = 16_384
 """Sections read from the table kept in ``_SECTIONS`` (about 0.5 kB each); beyond, the
 oldest half of them is forgotten between chunks of a sweep (:data:`CHUNK`). A forgotten

@@ -327,8 +327,8 @@ def query_many(
 ) -> list[dict[str, float] | None]:
     """:func:`query` at every P* of one (r, e/W), as arrays (issue 24): the same answers,
     to the bit, a list of them. Each point is read once per run: the contact model asks
-    the same points up to three times (the points the table answers, their sections,
-    their opening angles); the answers given are shared, read-only."""
+    the same points twice (the points the table answers, then the opening table, which
+    answers where this one does); the answers given are shared, read-only."""
     data = _data()
     if data is None:
         return [None] * len(p_stars)
