@@ -221,6 +221,12 @@ def _section(p_star: float, ratio: float, one: bool = False):
     return _SECTIONS[key]
 
 
+_KEYS: dict[tuple[float, float, float], dict[float, float]] = {}
+"""The P* keys of the pressures :func:`_prefetch` was last given, per kind of tube
+(W, B+, r): {pressure: p_star_key(P*)}, which :func:`_states` reads instead of making
+them again (1 us each: a string formatted and parsed)."""
+
+
 def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
     """Cache the sections of every distinct tube at every pressure: one vectorised table query.
 
@@ -231,10 +237,14 @@ def _prefetch(tubes: Sequence[Tube], pressures: Sequence[float]) -> None:
 
     kinds = {(t.width, t.b_plus, t.ratio) for t in tubes}  # P* = P W^3 / B+ (Tube.p_star)
     keys: set[tuple[float, float]] = set()
+    _KEYS.clear()
     for width, b_plus, ratio in kinds:
         cube = width**3
-        stars = [p * cube / b_plus for p in pressures]
-        keys.update((p_star_key(p_star), ratio) for p_star in stars if p_star > 0.0)
+        stars = [(p, p * cube / b_plus) for p in pressures]
+        known = _KEYS[(width, b_plus, ratio)] = {
+            p: p_star_key(p_star) for p, p_star in stars if p_star > 0.0
+        }
+        keys.update((key, ratio) for key in known.values())
     missing = sorted(k for k in keys if k not in _SECTIONS)
     if missing:
         _SECTIONS.update(zip(missing, _read_sections(missing), strict=True))
@@ -375,8 +385,9 @@ def _states(
         if len(pairs) > 1
         else [0] * (len(tubes) - 1)
     )
-    # per kind: W, W^3 and B+ as Tube.p_star takes them, r, the curl side
-    consts = [(t, t.width, t.width**3, t.b_plus, t.ratio, kind[3]) for kind, t in
+    # per kind: W, W^3 and B+ as Tube.p_star takes them, r, the curl side, its P* keys
+    consts = [(t, t.width, t.width**3, t.b_plus, t.ratio, kind[3],
+               _KEYS.get((t.width, t.b_plus, t.ratio), {})) for kind, t in
               first_of.items()]  # fmt: skip
     names = [(t.index, t.zone) for t in tubes]
     touched = [c for c in contacts if c.pressure is not None]
@@ -401,9 +412,13 @@ def _states(
     get, tube_state = _SECTIONS.get, _tube
     for pressure in pressures:
         values = []  # per kind, the fields of its TubeState after index and zone
-        for tube, width, cube, b_plus, ratio, curl in consts:  # as _tube_values
+        for tube, width, cube, b_plus, ratio, curl, known in consts:  # as _tube_values
             p_star = pressure * cube / b_plus
-            sec = get((p_star_key(p_star), ratio)) if p_star > 0.0 else None
+            if p_star > 0.0:
+                key = known.get(pressure)
+                sec = get((p_star_key(p_star) if key is None else key, ratio))
+            else:
+                sec = None
             if sec is None:  # a flat sheet, or a section not read yet
                 found = _tube_values(tube, pressure)
                 values.append((*found, found[5], found[6]))
@@ -413,18 +428,18 @@ def _states(
                            network_curvature(phi, w_eff), sec.stiffness * b_plus / width,
                            str(sec.regime), w_eff, h_eff))  # fmt: skip
         if first_touch is None or pressure < first_touch:  # no seam in contact: the turns
-            bend = [v[4] * v[3] for v in values]  # and seam stiffnesses per pair of kinds
-            at_pair = [(bend[a] + values[b][4] * values[b][2], _series(values[a][8], values[b][8]))
-                       for a, b in pairs]  # fmt: skip
-            first, last = values[kind_of[0]], values[kind_of[-1]]
-            if single:
+            first, last = values[kind_of[0]], values[kind_of[-1]]  # and seam stiffnesses
+            if single:  # (one pair of kinds: the general rule below with a = b = 0)
                 (found,) = values
                 states = [tube_state(*name, *found) for name in names]
-                (turn, free), chord = at_pair[0] if at_pair else (0.0, 0.0), found[5]
-                made.append((states, [free] * seams_n, None))
-                chords.append([chord] * count)
+                turn = found[4] * found[3] + found[4] * found[2]
+                made.append((states, [_series(found[8], found[8])] * seams_n, None))
+                chords.append([found[5]] * count)
                 turns.append([turn] * seams_n)
-            else:
+            else:  # per pair of kinds (a below, b above)
+                bend = [v[4] * v[3] for v in values]
+                at_pair = [(bend[a] + values[b][4] * values[b][2],
+                            _series(values[a][8], values[b][8])) for a, b in pairs]  # fmt: skip
                 states = [
                     tube_state(*name, *values[k]) for name, k in zip(names, kind_of, strict=True)
                 ]
