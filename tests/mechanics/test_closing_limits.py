@@ -149,14 +149,15 @@ def test_the_bound_of_a_held_seam_never_claims_an_overlap_that_shapely_denies():
     stiff = np.column_stack([-np.cos(t), -0.3 * np.sin(t)]) * 0.005  # a tube's sheets, m
     soft = np.column_stack([np.cos(t), np.sin(t)])[::-1] * 0.005
 
+    def ring(sheets):
+        return np.concatenate([sheets[0], sheets[1][::-1]])
+
     def placed(sheets, placement):
         low_mirror, shift, mirror, turn, half = placement
         d = np.array([math.cos(turn), math.sin(turn)])
-        below = _placed(sheets, low_mirror, np.array([1.0, 0.0]), np.array([shift, 0.0]))
-        return below, _placed(sheets, mirror, d, half * d)
-
-    def ring(sheets):
-        return np.concatenate([sheets[0], sheets[1][::-1]])
+        own = ring(sheets)
+        below = _placed(own * [1.0, low_mirror], np.array([1.0, 0.0]), np.array([shift, 0.0]))
+        return below, _placed(own * [1.0, mirror], d, half * d)
 
     sheets = (stiff, soft)
     then = (1.0, -0.0048, 1.0, 0.2, 0.0048)  # the outlines overlap by a sliver at the hinge

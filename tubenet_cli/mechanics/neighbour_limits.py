@@ -42,12 +42,13 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.network.overlap import AREA_TOLERANCE
 from tubenet_cli.network.predict import PressureState
 
-__all__ = ["closing_limits", "state_sheets", "Sheets", "Held"]
+__all__ = ["closing_limits", "state_sheets", "Sheets", "Held", "Slope"]
 
 BISECTION = 40
 NEAR_WIDTH = 1e-9  # rad: the first two tests either side of a guessed limit
 NEAR_ROUNDS = 6  # then pairs of tests on the bisection's path about a secant root
 _BEYOND = 1e-6  # rad: a guess this far beyond the predicted turn is tested before it
+SLOPE_SPAN = 1e-6  # rad: the farthest test from the limit that its slope is measured to
 
 Sheets = list[tuple[np.ndarray, np.ndarray]]
 """Per tube, its (stiff, soft) drawn sheets in its own frame, m (``network.plot.tube_sheets``)."""
@@ -69,12 +70,14 @@ def state_sheets(design: Design, state: PressureState, profiles=None) -> Sheets:
     return out
 
 
-def _placed(sheets, mirror: float, direction: np.ndarray, middle: np.ndarray):
-    """The outline placed (``network.overlap._polygon`` of the placed sheets: the same
-    geometry, made by ``shapely.polygons``, without ``Polygon``'s checks of its argument)."""
+def _placed(ring: np.ndarray, direction: np.ndarray, middle: np.ndarray):
+    """The outline ``ring`` (the curl side's mirror applied: :meth:`_Outline.mirrored`)
+    turned to ``direction`` and shifted to ``middle``, as a valid shapely geometry
+    (``network.overlap._polygon`` of the placed sheets: the same geometry, made by
+    ``shapely.polygons``, without ``Polygon``'s checks of its argument). The rotation is
+    one product of the whole ring, row by row the bits of the sheets' products apart."""
     rot = np.array([[direction[0], -direction[1]], [direction[1], direction[0]]])
-    stiff, soft = ((sheet * [1.0, mirror]) @ rot.T + middle for sheet in sheets)
-    return make_valid(shapely.polygons(np.concatenate([stiff, soft[::-1]])))
+    return make_valid(shapely.polygons(ring @ rot.T + middle))
 
 
 @dataclass(slots=True)
@@ -100,20 +103,52 @@ class Held:
     vertices: int
 
 
-class _Outline:
-    """A tube's drawn outline in its own frame: the ring of ``_placed``, its area (the
-    shoelace sum, the same for every placement) and whether shapely finds it valid."""
+@dataclass(slots=True)
+class Slope:
+    """The overlap margin's slope at one seam's last limit, where it was not held: d(the
+    overlap area less the tolerated area)/d(turn) along the sense of the seam's turn,
+    m^2/rad (> 0: the overlap grows with the turn). It makes the first test of the next
+    pressure's limit a Newton step (:func:`_narrowed`)."""
 
-    __slots__ = ("ring", "area", "valid")
+    value: float
+
+
+class _Outline:
+    """A tube's drawn outline in its own frame: its ring (stiff, then soft reversed), the
+    ring mirrored to a curl side (``_placed``'s argument), and, for the bound of a held
+    seam, its area (the shoelace sum, the same for every placement) and whether shapely
+    finds it valid; each made once, when first asked for."""
+
+    __slots__ = ("ring", "_area", "_valid", "_mirrored")
 
     def __init__(self, sheets) -> None:
         stiff, soft = sheets
         ring = getattr(sheets, "ring", None)  # drawn as one ring (plot.ring_sheets)
         self.ring = np.concatenate([stiff, soft[::-1]]) if ring is None else ring
-        x, y = self.ring[:, 0], self.ring[:, 1]
-        twice = float(x[:-1] @ y[1:] - y[:-1] @ x[1:]) + float(x[-1] * y[0] - y[-1] * x[0])
-        self.area = 0.5 * abs(twice)
-        self.valid = bool(shapely.polygons(self.ring).is_valid)
+        self._area: float | None = None
+        self._valid: bool | None = None
+        self._mirrored: dict[float, np.ndarray] = {}
+
+    @property
+    def area(self) -> float:
+        if self._area is None:
+            x, y = self.ring[:, 0], self.ring[:, 1]
+            twice = float(x[:-1] @ y[1:] - y[:-1] @ x[1:]) + float(x[-1] * y[0] - y[-1] * x[0])
+            self._area = 0.5 * abs(twice)
+        return self._area
+
+    @property
+    def valid(self) -> bool:
+        if self._valid is None:
+            self._valid = bool(shapely.polygons(self.ring).is_valid)
+        return self._valid
+
+    def mirrored(self, mirror: float) -> np.ndarray:
+        """The ring with its y times ``mirror`` (+-1: exact)."""
+        found = self._mirrored.get(mirror)
+        if found is None:
+            found = self._mirrored[mirror] = self.ring * [1.0, mirror]
+        return found
 
 
 def _placement(lo_t, hi_t, rest: float) -> tuple[float, float, float, float, float]:
@@ -172,22 +207,24 @@ def closing_limits(
     state: PressureState,
     sheets: Sheets | None = None,
     near: np.ndarray | None = None,
-    held: dict[int, Held] | None = None,
+    held: dict[int, Held | Slope] | None = None,
 ) -> np.ndarray:
     """Per interior seam, the turn (rad) at which its neighbours' outlines meet (module doc).
 
     Seams whose two tubes are drawn the same (same sheets, chords and curl sides) and
     turn the same have the same limit: found once. ``near``: per seam, a guess of the
-    limit (NaN: none), which only spares tests (:func:`_limit`). ``held``: per seam, the
-    last overlap shapely measured there (read and updated; a sweep carries it from one
-    pressure to the next), which only spares the test of a held seam.
+    limit (NaN: none), which only spares tests (:func:`_limit`). ``held``: per seam, what
+    shapely measured there at the last pressure (read and updated; a sweep carries it
+    from one pressure to the next): the overlap of a held seam (:class:`Held`), which
+    spares its test, or the margin's slope at a seam that was not (:class:`Slope`),
+    which spares a test of its limit.
     """
     tubes, states = design.network.tubes, state.tubes
     if sheets is None:
         sheets = state_sheets(design, state)
     out = np.full(len(tubes) - 1, np.nan)
     memo: dict[tuple[float, ...], float] = {}
-    outlines: dict[int, _Outline] = {}  # per drawn sheets, when a held seam's bound is tried
+    outlines: dict[int, _Outline] = {}  # per drawn sheets
     changes: dict[tuple[int, int], float] = {}  # _change of a ring since a held overlap
     for k in range(1, len(tubes)):
         rest = float(state.chain.turns[k - 1])
@@ -198,18 +235,19 @@ def closing_limits(
         key += (hi_t.w_eff_used, float(lo_t.curl < 0), float(hi_t.curl < 0), rest)
         if key not in memo:
             guess = None if near is None or not np.isfinite(near[k - 1]) else float(near[k - 1])
-            pair = None
-            if held is not None:
-                for i in (k - 1, k):
-                    if id(sheets[i]) not in outlines:
-                        outlines[id(sheets[i])] = _Outline(sheets[i])
-                pair = (outlines[id(sheets[k - 1])], outlines[id(sheets[k])], held, k, changes)
-            memo[key] = _limit(sheets[k - 1], sheets[k], lo_t, hi_t, rest, guess, pair)
+            for i in (k - 1, k):
+                if id(sheets[i]) not in outlines:
+                    outlines[id(sheets[i])] = _Outline(sheets[i])
+            pair = None if held is None else (held, k, changes)
+            lower, upper = outlines[id(sheets[k - 1])], outlines[id(sheets[k])]
+            memo[key] = _limit(lower, upper, lo_t, hi_t, rest, guess, pair)
         out[k - 1] = memo[key]
     return out
 
 
-def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pair=None) -> float:
+def _limit(
+    lower: _Outline, upper: _Outline, lo_t, hi_t, rest: float, near: float | None = None, pair=None
+) -> float:
     """The closing limit of one seam between tubes drawn ``lower`` and ``upper`` (NaN: none).
 
     The bisection from [rest, far]. The overlap grows with the turn (the upper tube
@@ -217,34 +255,37 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
     point before it and a turn known to meet every point beyond it, without a test: the
     same 40 halvings and the same answer whichever turns were tested first. ``near`` (a
     guess, e.g. extrapolated from the neighbouring pressures of a sweep) chooses those
-    first tests (:func:`_narrowed`): at ``near`` -+ NEAR_WIDTH, then the two midpoints of
-    the bisection's path nearest the secant root of the overlap margin, one either side:
-    when they bracket the limit, the 40 halvings find every point decided. A guess
-    beyond the predicted turn is tried before the predicted turn itself: where one of its
-    tests is apart, so is the predicted turn (the seam is not held), spared its test.
+    first tests (:func:`_narrowed`), so that the tests either side of the limit are the
+    two midpoints of the bisection's path that bracket it: then the 40 halvings find
+    every point decided. A guess beyond the predicted turn is tried before the predicted
+    turn itself: where one of its tests is apart, so is the predicted turn (the seam is
+    not held), spared its test.
 
-    ``pair``: (the two tubes' :class:`_Outline`, the seams' :class:`Held` by seam, this
-    seam, the memo of :func:`_change`), to decide a held seam by the bound
-    (:func:`_still_held`) where it can.
+    ``pair``: (what the last pressure measured per seam, this seam, the memo of
+    :func:`_change`): a held seam's :class:`Held`, to decide it by the bound
+    (:func:`_still_held`) where it can, or a :class:`Slope`, for the first of the tests
+    the guess chooses; updated with what this pressure measures.
     """
     low_mirror, mirror = (-1.0 if lo_t.curl < 0 else 1.0), (-1.0 if hi_t.curl < 0 else 1.0)
     start, half = np.array([-0.5 * lo_t.w_eff_used, 0.0]), 0.5 * hi_t.w_eff_used
     placement = None
-    if pair is not None and pair[0].valid and pair[1].valid:
-        low_o, up_o, held, seam, changes = pair
-        placement = _placement(lo_t, hi_t, rest)
-        last = held.get(seam)
-        allowed = AREA_TOLERANCE * min(low_o.area, up_o.area)
-        if last is not None and _still_held(
-            last, low_o.ring, up_o.ring, placement, allowed, changes
-        ):
-            return rest
-    below = _placed(lower, low_mirror, np.array([1.0, 0.0]), start)
+    last = None
+    if pair is not None:
+        last = pair[0].get(pair[1])
+        if lower.valid and upper.valid:
+            placement = _placement(lo_t, hi_t, rest)
+            if isinstance(last, Held):
+                allowed = AREA_TOLERANCE * min(lower.area, upper.area)
+                if _still_held(last, lower.ring, upper.ring, placement, allowed, pair[2]):
+                    return rest
+    slope = last.value if isinstance(last, Slope) else None
+    below = _placed(lower.mirrored(low_mirror), np.array([1.0, 0.0]), start)
+    ring = upper.mirrored(mirror)
 
     def margin(turn: float) -> tuple[bool, float]:
         """(the outlines meet, overlap area less the tolerated area: > 0 where they meet)."""
         d = np.array([math.cos(turn), math.sin(turn)])
-        above = _placed(upper, mirror, d, half * d)
+        above = _placed(ring, d, half * d)
         area = below.intersection(above).area
         allowed = AREA_TOLERANCE * min(below.area, above.area)
         return bool(area > allowed), (area - allowed) if area > 0.0 else math.nan
@@ -253,44 +294,49 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
     far = sense * min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3)
     apart, meet = sense * rest, sense * far  # positions along the sense: known apart / meeting
     far_meets = False
-    narrow = near is not None and sense * (near - rest) > _BEYOND
-    if near is not None and narrow:  # a guess beyond the predicted turn: tested first
-        apart, meet, far_meets = _narrowed(
+    tested: list[tuple[float, float]] = []  # (position, margin) of the guess's tests
+
+    def narrowed() -> tuple[float, float, bool]:
+        assert near is not None
+        return _narrowed(
             lambda x: margin(sense * x),
             apart,
             meet,
             sense * near,
             lambda root: _midpoints(rest, far, sense, root),
+            slope,
+            tested,
         )
+
+    narrow = near is not None and sense * (near - rest) > _BEYOND
+    if narrow:  # a guess beyond the predicted turn: tested first
+        apart, meet, far_meets = narrowed()
     if narrow and apart > sense * rest:
         # a turn beyond the predicted one was apart, so the predicted one is (the overlap
         # grows with the turn): not held, and its own test is spared
-        if placement is not None:
-            pair[2].pop(pair[3], None)
+        pass
     elif placement is None:
         if margin(rest)[0]:
             return rest
     else:  # the overlap kept for the bound of the next pressure (pair: both outlines valid)
         d = np.array([math.cos(rest), math.sin(rest)])
-        above = _placed(upper, mirror, d, half * d)
+        above = _placed(ring, d, half * d)
         common = below.intersection(above)
         area = common.area
         if area > AREA_TOLERANCE * min(below.area, above.area):
             count = int(shapely.get_num_coordinates(common))
-            low_o, up_o = pair[0], pair[1]
-            reach = _ring_reach(up_o.ring)
-            held_now = Held(low_o.ring, up_o.ring, placement, reach, area, common.length, count)
-            pair[2][pair[3]] = held_now
+            reach = _ring_reach(upper.ring)
+            held_now = Held(lower.ring, upper.ring, placement, reach, area, common.length, count)
+            pair[0][pair[1]] = held_now
             return rest
-        pair[2].pop(pair[3], None)
     if near is not None and not narrow:
-        apart, meet, far_meets = _narrowed(
-            lambda x: margin(sense * x),
-            apart,
-            meet,
-            sense * near,
-            lambda root: _midpoints(rest, far, sense, root),
-        )
+        apart, meet, far_meets = narrowed()
+    if pair is not None:  # not held: the margin's slope kept for the next pressure's guess
+        found = _slope(tested)
+        if found is None:
+            pair[0].pop(pair[1], None)
+        else:
+            pair[0][pair[1]] = Slope(found)
     if not far_meets and not margin(far)[0]:
         return math.nan
     lo, hi = rest, far
@@ -309,6 +355,20 @@ def _limit(lower, upper, lo_t, hi_t, rest: float, near: float | None = None, pai
     return lo
 
 
+def _slope(tested: list[tuple[float, float]]) -> float | None:
+    """The margin's slope along the sense (m^2/rad) by the secant through the test nearest
+    the limit (the smallest margin) and the one farthest from it within SLOPE_SPAN; None
+    where there are not two such tests or the secant does not rise."""
+    if len(tested) < 2:
+        return None
+    x0, f0 = min(tested, key=lambda t: abs(t[1]))
+    x1, f1 = max((t for t in tested if abs(t[0] - x0) <= SLOPE_SPAN), key=lambda t: abs(t[0] - x0))
+    if x1 == x0:
+        return None
+    slope = (f1 - f0) / (x1 - x0)
+    return slope if math.isfinite(slope) and slope > 0.0 else None
+
+
 def _midpoints(rest: float, far: float, sense: float, root: float) -> list[float]:
     """Positions along the sense of the bisection's midpoints were the limit at ``root``
     (a turn meets from ``root`` on): the arithmetic of :func:`_limit`'s bisection."""
@@ -322,24 +382,37 @@ def _midpoints(rest: float, far: float, sense: float, root: float) -> list[float
     return out
 
 
-def _narrowed(test, apart: float, meet: float, guess: float, path):
+def _narrowed(
+    test,
+    apart: float,
+    meet: float,
+    guess: float,
+    path,
+    slope: float | None = None,
+    tested: list[tuple[float, float]] | None = None,
+) -> tuple[float, float, bool]:
     """(apart, meet, a test met) after the tests that a guess of the limit chooses.
 
     ``test(x)``: (meets, margin or NaN where nothing overlaps) at position x along the
     sense; only positions strictly between ``apart`` and ``meet`` (the far end, untested)
-    are tested. First at ``guess`` -+ NEAR_WIDTH (while fewer than two tests overlap, one
-    more ten times wider on the side of the limit); then, up to NEAR_ROUNDS times, the
-    secant root of the margin through the two tests closest to the limit, and the two
-    points of the bisection's own path (``path(root)``: its midpoints, were the limit at
-    root) closest to it on either side: once the one below is apart and the one above
-    meets, every midpoint of the true path is decided.
+    are tested. ``path(root)``: the bisection's own midpoints, were the limit at root:
+    once the one closest below the limit is apart and the one closest above it meets,
+    every midpoint of the true path is decided. With ``slope`` (the margin's slope along
+    the sense, e.g. measured at the last pressure) the first test is at the midpoint of
+    the guess's path nearest the guess, then at the two about its Newton step; without,
+    at ``guess`` -+ NEAR_WIDTH (while fewer than two tests overlap, one more ten times
+    wider on the side of the limit). Then, up to NEAR_ROUNDS times, the secant root of
+    the margin through the two tests closest to the limit, and the two midpoints of its
+    path closest to it on either side. ``tested``: the (position, margin) of the tests
+    that overlap, appended to.
     """
-    tested: list[tuple[float, float]] = []  # (position, margin) of tests that overlap
+    if tested is None:
+        tested = []
     met = False
 
-    def run(x: float) -> None:
+    def run(x: float | None) -> None:
         nonlocal apart, meet, met
-        if not apart < x < meet:
+        if x is None or not apart < x < meet:
             return
         meets, value = test(x)
         if meets:
@@ -349,9 +422,28 @@ def _narrowed(test, apart: float, meet: float, guess: float, path):
         if math.isfinite(value):
             tested.append((x, value))
 
+    def around(root: float) -> tuple[float | None, float | None]:
+        """The open midpoints of ``path(root)`` closest to ``root``: (below, at or above)."""
+        open_ = [x for x in path(root) if apart < x < meet]
+        lower = max((x for x in open_ if x < root), default=None)
+        upper = min((x for x in open_ if x >= root), default=None)
+        return lower, upper
+
     width = NEAR_WIDTH
-    for x in (guess - width, guess + width):
-        run(x)
+    if slope is not None:  # a Newton step from the first test
+        below, above = around(guess)
+        first = min(
+            (x for x in (below, above) if x is not None), key=lambda x: abs(x - guess), default=None
+        )
+        run(first)
+        if tested and tested[-1][0] == first:
+            root = first - tested[-1][1] / slope
+            if apart < root < meet:
+                for point in around(root):
+                    run(point)
+    else:
+        for x in (guess - width, guess + width):
+            run(x)
     for _ in range(NEAR_ROUNDS):
         if len(tested) < 2:  # one more test, ten times wider, on the side of the limit
             width *= 10.0
@@ -363,12 +455,9 @@ def _narrowed(test, apart: float, meet: float, guess: float, path):
         root = x1 - f1 * (x1 - x0) / (f1 - f0)
         if not apart < root < meet:
             break
-        open_ = [x for x in path(root) if apart < x < meet]
-        lower = max((x for x in open_ if x < root), default=None)
-        upper = min((x for x in open_ if x >= root), default=None)
+        lower, upper = around(root)
         if lower is None and upper is None:
             break  # every midpoint decided
         for point in (lower, upper):
-            if point is not None:
-                run(point)
+            run(point)
     return apart, meet, met
