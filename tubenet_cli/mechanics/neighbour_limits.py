@@ -42,13 +42,14 @@ from tubenet_cli.design.layout import Design
 from tubenet_cli.network.overlap import AREA_TOLERANCE
 from tubenet_cli.network.predict import PressureState
 
-__all__ = ["closing_limits", "state_sheets", "Sheets", "Held", "Slope"]
+__all__ = ["closing_limits", "state_sheets", "Sheets", "Held", "Trail"]
 
 BISECTION = 40
 NEAR_WIDTH = 1e-9  # rad: the first two tests either side of a guessed limit
 NEAR_ROUNDS = 6  # then pairs of tests on the bisection's path about a secant root
 _BEYOND = 1e-6  # rad: a guess this far beyond the predicted turn is tested before it
-SLOPE_SPAN = 1e-6  # rad: the farthest test from the limit that its slope is measured to
+SLOPE_SPAN = 1e-9  # rad: a root kept only where the tests either side are this close
+TRAIL = 4  # roots a seam's Trail keeps: the cubic through them guesses the next
 
 Sheets = list[tuple[np.ndarray, np.ndarray]]
 """Per tube, its (stiff, soft) drawn sheets in its own frame, m (``network.plot.tube_sheets``)."""
@@ -77,7 +78,17 @@ def _placed(ring: np.ndarray, direction: np.ndarray, middle: np.ndarray):
     ``shapely.polygons``, without ``Polygon``'s checks of its argument). The rotation is
     one product of the whole ring, row by row the bits of the sheets' products apart."""
     rot = np.array([[direction[0], -direction[1]], [direction[1], direction[0]]])
-    return make_valid(shapely.polygons(ring @ rot.T + middle))
+    return make_valid(_polygon(ring @ rot.T + middle))
+
+
+_NO_HOLES = np.empty((0,), dtype=object)
+
+
+def _polygon(ring: np.ndarray):
+    """``shapely.polygons(ring)`` of a closed (n, 2) ring: the same two calls of shapely's
+    library (``linearrings``, NaN allowed, then ``polygons`` without holes), without its
+    Python wrappers' checks of their arguments."""
+    return shapely.lib.polygons(shapely.lib.linearrings(ring, np.intc(0)), _NO_HOLES)
 
 
 @dataclass(slots=True)
@@ -104,13 +115,22 @@ class Held:
 
 
 @dataclass(slots=True)
-class Slope:
-    """The overlap margin's slope at one seam's last limit, where it was not held: d(the
-    overlap area less the tolerated area)/d(turn) along the sense of the seam's turn,
-    m^2/rad (> 0: the overlap grows with the turn). It makes the first test of the next
-    pressure's limit a Newton step (:func:`_narrowed`)."""
+class Trail:
+    """What the last pressures measured at one seam that was not held: where the overlap
+    margin (the overlap area less the tolerated area) crossed zero, by the secant of the
+    two tests either side of each limit, and the margin's slope there.
 
-    value: float
+    Attributes:
+        slope: d(margin)/d(turn) along the sense of the seam's turn at the last root,
+            m^2/rad (> 0: the overlap grows with the turn).
+        points: up to TRAIL (the P* the upper tube was drawn at, the root, rad), the last
+            pressure's last. A seam's outlines are drawn at that P* on chords in a
+            proportion that a sweep changes smoothly, so its root is a smooth function of
+            it: a cubic through the last four guesses the next (:func:`_trail_guess`).
+    """
+
+    slope: float
+    points: tuple[tuple[float, float], ...]
 
 
 class _Outline:
@@ -140,7 +160,7 @@ class _Outline:
     @property
     def valid(self) -> bool:
         if self._valid is None:
-            self._valid = bool(shapely.polygons(self.ring).is_valid)
+            self._valid = bool(_polygon(self.ring).is_valid)
         return self._valid
 
     def mirrored(self, mirror: float) -> np.ndarray:
@@ -165,7 +185,9 @@ def _change(ring: np.ndarray, then: np.ndarray, memo: dict | None = None) -> flo
     if memo is not None and key in memo:
         found: float = memo[key]
         return found
-    change = float(np.max(np.abs(ring - then).sum(axis=1)))
+    moved = ring - then
+    np.abs(moved, out=moved)
+    change = float((moved[:, 0] + moved[:, 1]).max())
     if memo is not None:
         memo[key] = change
     return change
@@ -207,7 +229,7 @@ def closing_limits(
     state: PressureState,
     sheets: Sheets | None = None,
     near: np.ndarray | None = None,
-    held: dict[int, Held | Slope] | None = None,
+    held: dict[int, Held | Trail] | None = None,
 ) -> np.ndarray:
     """Per interior seam, the turn (rad) at which its neighbours' outlines meet (module doc).
 
@@ -216,7 +238,7 @@ def closing_limits(
     limit (NaN: none), which only spares tests (:func:`_limit`). ``held``: per seam, what
     shapely measured there at the last pressure (read and updated; a sweep carries it
     from one pressure to the next): the overlap of a held seam (:class:`Held`), which
-    spares its test, or the margin's slope at a seam that was not (:class:`Slope`),
+    spares its test, or the margin's slope at a seam that was not (:class:`Trail`),
     which spares a test of its limit.
     """
     tubes, states = design.network.tubes, state.tubes
@@ -234,7 +256,9 @@ def closing_limits(
         key: tuple[float, ...] = (id(sheets[k - 1]), id(sheets[k]), lo_t.w_eff_used)
         key += (hi_t.w_eff_used, float(lo_t.curl < 0), float(hi_t.curl < 0), rest)
         if key not in memo:
-            guess = None if near is None or not np.isfinite(near[k - 1]) else float(near[k - 1])
+            guess = None if near is None else float(near[k - 1])
+            if guess is not None and not math.isfinite(guess):
+                guess = None
             for i in (k - 1, k):
                 if id(sheets[i]) not in outlines:
                     outlines[id(sheets[i])] = _Outline(sheets[i])
@@ -253,18 +277,18 @@ def _limit(
     The bisection from [rest, far]. The overlap grows with the turn (the upper tube
     swings into the lower one), so a turn known not to meet decides every bisection
     point before it and a turn known to meet every point beyond it, without a test: the
-    same 40 halvings and the same answer whichever turns were tested first. ``near`` (a
-    guess, e.g. extrapolated from the neighbouring pressures of a sweep) chooses those
-    first tests (:func:`_narrowed`), so that the tests either side of the limit are the
-    two midpoints of the bisection's path that bracket it: then the 40 halvings find
-    every point decided. A guess beyond the predicted turn is tried before the predicted
-    turn itself: where one of its tests is apart, so is the predicted turn (the seam is
-    not held), spared its test.
+    same 40 halvings and the same answer whichever turns were tested first. A guess of
+    the limit chooses those first tests (:func:`_narrowed`), so that the tests either
+    side of the limit are the two midpoints of the bisection's path that bracket it: then
+    the 40 halvings find every point decided. The guess: the seam's :class:`Trail`
+    extrapolated to this pressure (:func:`_trail_guess`), else ``near`` (e.g.
+    extrapolated from the limits of the neighbouring pressures of a sweep). A guess
+    beyond the predicted turn is tried before the predicted turn itself: where one of its
+    tests is apart, so is the predicted turn (the seam is not held), spared its test.
 
     ``pair``: (what the last pressure measured per seam, this seam, the memo of
-    :func:`_change`): a held seam's :class:`Held`, to decide it by the bound
-    (:func:`_still_held`) where it can, or a :class:`Slope`, for the first of the tests
-    the guess chooses; updated with what this pressure measures.
+    :func:`_change`), read and updated: a held seam's :class:`Held`, to decide it by the
+    bound (:func:`_still_held`) where it can, or the :class:`Trail` of a seam that was not.
     """
     low_mirror, mirror = (-1.0 if lo_t.curl < 0 else 1.0), (-1.0 if hi_t.curl < 0 else 1.0)
     start, half = np.array([-0.5 * lo_t.w_eff_used, 0.0]), 0.5 * hi_t.w_eff_used
@@ -278,9 +302,15 @@ def _limit(
                 allowed = AREA_TOLERANCE * min(lower.area, upper.area)
                 if _still_held(last, lower.ring, upper.ring, placement, allowed, pair[2]):
                     return rest
-    slope = last.value if isinstance(last, Slope) else None
+    trail = last if isinstance(last, Trail) else None
+    drawn = _drawn_p_star(hi_t.p_star)
+    guess = None if trail is None else _trail_guess(trail, drawn)
+    if guess is None:
+        guess = near
     below = _placed(lower.mirrored(low_mirror), np.array([1.0, 0.0]), start)
     ring = upper.mirrored(mirror)
+    sense = math.copysign(1.0, rest)
+    tested: list[tuple[float, float]] = []  # (position along the sense, margin) of each test
 
     def margin(turn: float) -> tuple[bool, float]:
         """(the outlines meet, overlap area less the tolerated area: > 0 where they meet)."""
@@ -288,29 +318,29 @@ def _limit(
         above = _placed(ring, d, half * d)
         area = below.intersection(above).area
         allowed = AREA_TOLERANCE * min(below.area, above.area)
-        return bool(area > allowed), (area - allowed) if area > 0.0 else math.nan
+        value = (area - allowed) if area > 0.0 else math.nan
+        if area > 0.0:
+            tested.append((sense * turn, value))
+        return bool(area > allowed), value
 
-    sense = math.copysign(1.0, rest)
     far = sense * min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3)
     apart, meet = sense * rest, sense * far  # positions along the sense: known apart / meeting
     far_meets = False
-    tested: list[tuple[float, float]] = []  # (position, margin) of the guess's tests
 
-    def narrowed() -> tuple[float, float, bool]:
-        assert near is not None
+    def narrowed(guess: float) -> tuple[float, float, bool]:
         return _narrowed(
             lambda x: margin(sense * x),
             apart,
             meet,
-            sense * near,
-            lambda root: _midpoints(rest, far, sense, root),
-            slope,
+            sense * guess,
+            lambda root: _bracket(rest, far, sense, root),
+            None if trail is None else trail.slope,
             tested,
         )
 
-    narrow = near is not None and sense * (near - rest) > _BEYOND
-    if narrow:  # a guess beyond the predicted turn: tested first
-        apart, meet, far_meets = narrowed()
+    narrow = guess is not None and sense * (guess - rest) > _BEYOND
+    if guess is not None and narrow:  # a guess beyond the predicted turn: tested first
+        apart, meet, far_meets = narrowed(guess)
     if narrow and apart > sense * rest:
         # a turn beyond the predicted one was apart, so the predicted one is (the overlap
         # grows with the turn): not held, and its own test is spared
@@ -329,15 +359,11 @@ def _limit(
             held_now = Held(lower.ring, upper.ring, placement, reach, area, common.length, count)
             pair[0][pair[1]] = held_now
             return rest
-    if near is not None and not narrow:
-        apart, meet, far_meets = narrowed()
-    if pair is not None:  # not held: the margin's slope kept for the next pressure's guess
-        found = _slope(tested)
-        if found is None:
-            pair[0].pop(pair[1], None)
-        else:
-            pair[0][pair[1]] = Slope(found)
+    if guess is not None and not narrow:
+        apart, meet, far_meets = narrowed(guess)
     if not far_meets and not margin(far)[0]:
+        if pair is not None:
+            pair[0].pop(pair[1], None)
         return math.nan
     lo, hi = rest, far
     for _ in range(BISECTION):  # the arithmetic of _midpoints
@@ -352,34 +378,70 @@ def _limit(
             else:
                 apart = x
         lo, hi = (lo, mid) if closes else (mid, hi)
+    if pair is not None:  # not held: the root and the slope kept for the next pressure
+        found = _root(tested)
+        if found is None:
+            pair[0].pop(pair[1], None)
+        else:
+            root, slope = found
+            kept = () if trail is None else trail.points[1 - TRAIL :]
+            pair[0][pair[1]] = Trail(slope, (*kept, (drawn, sense * root)))
     return lo
 
 
-def _slope(tested: list[tuple[float, float]]) -> float | None:
-    """The margin's slope along the sense (m^2/rad) by the secant through the test nearest
-    the limit (the smallest margin) and the one farthest from it within SLOPE_SPAN; None
-    where there are not two such tests or the secant does not rise."""
-    if len(tested) < 2:
-        return None
-    x0, f0 = min(tested, key=lambda t: abs(t[1]))
-    x1, f1 = max((t for t in tested if abs(t[0] - x0) <= SLOPE_SPAN), key=lambda t: abs(t[0] - x0))
-    if x1 == x0:
-        return None
-    slope = (f1 - f0) / (x1 - x0)
-    return slope if math.isfinite(slope) and slope > 0.0 else None
+def _drawn_p_star(p_star: float) -> float:
+    """The P* a tube's sheets are drawn at (``network.plot.tube_sheets`` rounds it to 9
+    digits: its profile, and so the outline's shape, is that P*'s); NaN for none."""
+    return float(f"{p_star:.9g}") if p_star > 0 else math.nan
 
 
-def _midpoints(rest: float, far: float, sense: float, root: float) -> list[float]:
-    """Positions along the sense of the bisection's midpoints were the limit at ``root``
-    (a turn meets from ``root`` on): the arithmetic of :func:`_limit`'s bisection."""
-    out = []
+def _trail_guess(trail: Trail, drawn: float) -> float | None:
+    """The limit guessed at the drawn P* ``drawn``: the cubic through the trail's TRAIL
+    roots (Lagrange's form), evaluated there; None where the trail is shorter, two of its
+    P* are the same or the guess is not a number."""
+    points = trail.points
+    xs = [x for x, _ in points]
+    if len(points) < TRAIL or not math.isfinite(drawn) or len({*xs, drawn}) <= TRAIL:
+        return None
+    guess = 0.0
+    for i, (x_i, y_i) in enumerate(points):
+        term = y_i
+        for j, x_j in enumerate(xs):
+            if j != i:
+                term *= (drawn - x_j) / (x_i - x_j)
+        guess += term
+    return guess if math.isfinite(guess) else None
+
+
+def _root(tested: list[tuple[float, float]]) -> tuple[float, float] | None:
+    """(where the margin crosses zero, along the sense; its slope there, m^2/rad): the
+    secant through the last test apart and the first that meets, where they are within
+    SLOPE_SPAN of each other and the secant rises; else None."""
+    apart = max((t for t in tested if t[1] <= 0.0), default=None)
+    meets = min((t for t in tested if t[1] > 0.0), default=None)
+    if apart is None or meets is None or not 0.0 < meets[0] - apart[0] <= SLOPE_SPAN:
+        return None
+    slope = (meets[1] - apart[1]) / (meets[0] - apart[0])
+    if not (math.isfinite(slope) and slope > 0.0):
+        return None
+    return apart[0] - apart[1] / slope, slope
+
+
+def _bracket(rest: float, far: float, sense: float, root: float) -> tuple[float, float]:
+    """Positions along the sense of the bisection's midpoints closest to ``root`` on either
+    side (below it, at or above it; -+inf for none), were the limit at ``root`` (a turn
+    meets from ``root`` on): the arithmetic of :func:`_limit`'s bisection. Each midpoint
+    lies between the last below and the last above, so those are the closest."""
+    below, above = -math.inf, math.inf
     lo, hi = rest, far
     for _ in range(BISECTION):
         mid = 0.5 * (lo + hi)
         x = sense * mid
-        out.append(x)
-        lo, hi = (lo, mid) if x >= root else (mid, hi)
-    return out
+        if x >= root:
+            hi, above = mid, x
+        else:
+            lo, below = mid, x
+    return below, above
 
 
 def _narrowed(
@@ -395,39 +457,46 @@ def _narrowed(
 
     ``test(x)``: (meets, margin or NaN where nothing overlaps) at position x along the
     sense; only positions strictly between ``apart`` and ``meet`` (the far end, untested)
-    are tested. ``path(root)``: the bisection's own midpoints, were the limit at root:
-    once the one closest below the limit is apart and the one closest above it meets,
-    every midpoint of the true path is decided. With ``slope`` (the margin's slope along
-    the sense, e.g. measured at the last pressure) the first test is at the midpoint of
-    the guess's path nearest the guess, then at the two about its Newton step; without,
-    at ``guess`` -+ NEAR_WIDTH (while fewer than two tests overlap, one more ten times
-    wider on the side of the limit). Then, up to NEAR_ROUNDS times, the secant root of
-    the margin through the two tests closest to the limit, and the two midpoints of its
-    path closest to it on either side. ``tested``: the (position, margin) of the tests
-    that overlap, appended to.
+    are tested. ``path(root)``: the bisection's own two midpoints closest to root on
+    either side, were the limit at root (:func:`_bracket`): once the true path's one below
+    the limit is apart and its one above meets, every midpoint of the true path is
+    decided. With ``slope`` (the margin's slope along the sense, e.g. measured at the
+    last pressure) the first test is at the nearer to the guess of its path's two, then at
+    the two of its Newton step's path; without, at ``guess`` -+ NEAR_WIDTH (while fewer
+    than two tests overlap, one more ten times wider on the side of the limit). Then, up
+    to NEAR_ROUNDS times, the secant root of the margin through the two tests closest to
+    the limit, and its path's two. ``tested``: the list to which ``test`` appends
+    (position, margin) where the outlines overlap (None: ``test`` does not, a list is made
+    here).
     """
+    probe = test
     if tested is None:
-        tested = []
+        own: list[tuple[float, float]] = []
+        tested = own
+
+        def probe(x: float) -> tuple[bool, float]:
+            meets, value = test(x)
+            if math.isfinite(value):
+                own.append((x, value))
+            return meets, value
+
     met = False
 
     def run(x: float | None) -> None:
         nonlocal apart, meet, met
         if x is None or not apart < x < meet:
             return
-        meets, value = test(x)
+        meets, _ = probe(x)
         if meets:
             meet, met = x, True
         else:
             apart = x
-        if math.isfinite(value):
-            tested.append((x, value))
 
     def around(root: float) -> tuple[float | None, float | None]:
-        """The open midpoints of ``path(root)`` closest to ``root``: (below, at or above)."""
-        open_ = [x for x in path(root) if apart < x < meet]
-        lower = max((x for x in open_ if x < root), default=None)
-        upper = min((x for x in open_ if x >= root), default=None)
-        return lower, upper
+        """The midpoints of ``path(root)`` closest to ``root`` (below, at or above) where
+        they are open (strictly between apart and meet), else None."""
+        below, above = path(root)
+        return (below if apart < below < meet else None), (above if apart < above < meet else None)
 
     width = NEAR_WIDTH
     if slope is not None:  # a Newton step from the first test

@@ -27,7 +27,7 @@ import numpy as np
 from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.capsules import pair_gap_values, pair_gaps, witness_floats
 from tubenet_cli.mechanics.chain_model import seam_spring_arrays
-from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, Slope, closing_limits, state_sheets
+from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, Trail, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import (
     RolledChain,
     solve_rolled,
@@ -631,7 +631,7 @@ class RollUp:
         self.below = 0.0  # the pressure of the last state searched (the bisection's bracket)
         self.previous: RolledChain | None = None  # each rolled pressure starts from the last
         self.seen: list[np.ndarray] = []  # the closing limits of the rolled pressures below
-        self.held: dict[int, Held | Slope] = {}  # what closing_limits measured per seam
+        self.held: dict[int, Held | Trail] = {}  # what closing_limits measured per seam
         self._sweep: dict[float, object] = {}  # r -> warm.SweepProfiles of a dense sweep
 
     @property
