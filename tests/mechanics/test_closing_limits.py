@@ -210,3 +210,208 @@ def test_a_guess_beyond_a_held_seam_still_finds_it_held():
             for held in (None, {}):
                 limits = closing_limits(design, state, near=near, held=held)
                 assert np.array_equal(limits, turns)  # every seam held here
+
+
+def _limits_plain(design, state, sheets) -> list[float]:
+    """Every seam's limit by the bisection written out, with the given drawn sheets."""
+    out = []
+    for k in range(1, len(state.tubes)):
+        lo_t, hi_t = state.tubes[k - 1], state.tubes[k]
+        shift = -0.5 * lo_t.w_eff_used
+        below = _outline(sheets[k - 1], -1.0 if lo_t.curl < 0 else 1.0, 0.0, shift)
+        mirror, half = -1.0 if hi_t.curl < 0 else 1.0, 0.5 * hi_t.w_eff_used
+
+        def meets(turn, below=below, k=k, mirror=mirror, half=half):
+            above = _outline(sheets[k], mirror, turn, half)
+            return below.intersection(above).area > 0.02 * min(below.area, above.area)
+
+        rest = float(state.chain.turns[k - 1])
+        if rest == 0.0:
+            out.append(math.nan)
+            continue
+        if meets(rest):
+            out.append(rest)
+            continue
+        far = math.copysign(min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3), rest)
+        if not meets(far):
+            out.append(math.nan)
+            continue
+        lo, hi = rest, far
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (lo, mid) if meets(mid) else (mid, hi)
+        out.append(lo)
+    return out
+
+
+def _as_rings(sheets):
+    """The drawn sheets as a dense sweep's interpolated profiles give them (one ring)."""
+    from tubenet_cli.network.plot import RingSheets
+
+    out = []
+    for stiff, soft in sheets:
+        ring = RingSheets((stiff, soft))
+        ring.ring = np.concatenate([stiff, soft[::-1]])
+        out.append(ring)
+    return out
+
+
+@pytest.fixture(scope="module")
+def fine_sweep():
+    """The 4-tube grab-release network over 40 steps of 0.04 % (a 10 000-step sweep's)."""
+    return four_tube_grab_release(np.geomspace(60e3, 61e3, 40))
+
+
+@pytest.mark.parametrize("dense", [False, True])
+def test_a_seams_trail_gives_the_plain_bisection_in_fewer_tests(fine_sweep, monkeypatch, dense):
+    """A sweep's carried trails (``Trail``: roots by the drawn P*, the margin's slope): the
+    limits of the plain bisection to the bit, in two overlap tests a bisected limit once
+    four roots are known; a dense sweep's (outlines drawn as one ring), mostly one: the
+    second test of the bracket decided by the first and the slope."""
+    design, prediction = fine_sweep
+    placed, limit = neighbour_limits._placed, neighbour_limits._limit
+    tests = {"n": 0}
+    found: list[tuple[float, float, int]] = []
+
+    def counting(*args):
+        tests["n"] += 1
+        return placed(*args)
+
+    def recording(lower, upper, lo_t, hi_t, rest, near=None, pair=None):
+        before = tests["n"]
+        out = limit(lower, upper, lo_t, hi_t, rest, near, pair)
+        found.append((out, rest, tests["n"] - before - 1))
+        return out
+
+    monkeypatch.setattr(neighbour_limits, "_placed", counting)
+    monkeypatch.setattr(neighbour_limits, "_limit", recording)
+    held: dict = {}
+    seen: list[np.ndarray] = []
+    used = []
+    for i, state in enumerate(prediction.states):
+        found.clear()
+        sheets = state_sheets(design, state)
+        if dense:
+            sheets = _as_rings(sheets)
+        limits = closing_limits(design, state, sheets, near=_extrapolated(seen), held=held)
+        seen[:] = [*seen[-2:], limits]
+        assert np.array_equal(limits, _limits_plain(design, state, sheets), equal_nan=True)
+        bisected = [n for out, rest, n in found if math.isfinite(out) and out != rest]
+        assert bisected
+        if i >= 5:  # four roots in the trail
+            used += bisected
+    assert any(isinstance(v, neighbour_limits.Trail) for v in held.values())
+    if dense:  # the slope measured again every SLOPE_AGE pressures: two tests then
+        assert np.mean(used) <= 1.3 and min(used) == 1
+    else:
+        assert max(used) <= 3 and np.mean(used) <= 2.1
+
+
+def _synthetic(root: float, slope: float, bend: float, noise: float):
+    """A margin along the sense: rising through ``root``, bent, with a round-off-like
+    noise of up to ``noise`` (the same at the same x); (meets, margin) as ``_limit``'s."""
+
+    def test(x: float) -> tuple[bool, float]:
+        d = x - root
+        value = slope * d + bend * d * d + noise * math.sin(1e15 * x)
+        return value > 0.0, value
+
+    return test
+
+
+def _solved(test, rest, far, guess, slope, guard):
+    """``_limit``'s path with the synthetic ``test``: the guess's tests, the bisection."""
+    sense = math.copysign(1.0, rest)
+    calls = {"n": 0}
+
+    def counted(x):
+        calls["n"] += 1
+        return test(x)
+
+    apart, meet, _ = neighbour_limits._narrowed(
+        counted,
+        sense * rest,
+        sense * far,
+        sense * guess,
+        lambda root: neighbour_limits._bracket(rest, far, sense, root),
+        slope,
+        None,
+        guard,
+    )
+    out = neighbour_limits._bisection(rest, far, apart, meet, lambda t: counted(sense * t)[0])
+    return out, calls["n"]
+
+
+def _plain_bisection(test, rest, far):
+    sense = math.copysign(1.0, rest)
+    return neighbour_limits._bisection(
+        rest, far, sense * rest, sense * far, lambda t: test(sense * t)[0]
+    )
+
+
+def test_the_guessed_tests_give_the_bisections_answer_for_any_guess_and_slope():
+    """Random roots, guesses (1e-15 ... 1 rad off), slopes (right, 1 % off, wrong by 10x,
+    none) and both senses: the bisection's answer every time (the bracket logic decides a
+    midpoint only where a test, or the guarded slope, has)."""
+    rng = np.random.default_rng(24)
+    counts = []
+    for _ in range(400):
+        sense = rng.choice([-1.0, 1.0])
+        rest = sense * rng.uniform(0.2, 1.5)
+        far = sense * min(abs(rest) + 0.5 * math.pi, math.pi - 1e-3)
+        root = sense * rng.uniform(abs(rest) + 1e-3, abs(far) - 1e-3)  # along the sense
+        slope = 10.0 ** rng.uniform(-6, -4)
+        test = _synthetic(sense * root, slope, slope * rng.uniform(-0.3, 0.3), 1e-21)
+        off = sense * 10.0 ** rng.uniform(-15, 0) * rng.choice([-1.0, 1.0])
+        guess = root + off
+        given = rng.choice([None, slope, slope * 1.001, slope * 10.0, slope / 10.0])
+        guard = rng.choice([None, 1e-18])
+        if given is not None and given != slope * 1.001:
+            guard = None  # the guard is for slopes within SLOPE_TOLERANCE
+        out, n = _solved(test, rest, far, guess, given, guard)
+        assert out == _plain_bisection(test, rest, far)
+        counts.append(n)
+    assert np.median(counts) <= 4  # the guesses are used, not a bisection of every midpoint
+
+
+def test_the_slope_decides_a_test_only_within_its_guard(monkeypatch):
+    """A dense sweep's second test of the bracket decided by the first and the slope: with
+    slopes up to SLOPE_TOLERANCE / 4 off and margins with round-off below the guard, the
+    bisection's answer every time, mostly from one test; where the limit lies 1e-16 ...
+    1e-14 rad from the second test's midpoint (its margin within the slope's error), the
+    guard sends it to a test; loosened (no tolerance for the slope, no guard), some of
+    those answers change."""
+    rng = np.random.default_rng(9)
+    rest, far, sense = -1.4, -1.4 - 0.5 * math.pi, -1.0
+    tolerance = neighbour_limits.SLOPE_TOLERANCE
+    ones = 0
+    for _ in range(200):  # limits anywhere: one test, mostly
+        root = rng.uniform(1.6, 2.4)  # along the sense
+        slope = 2.5e-5 * rng.uniform(0.5, 2.0)
+        test = _synthetic(root, slope, 0.0, 1e-21)
+        given = slope * (1.0 + rng.uniform(-0.25, 0.25) * tolerance)
+        guess = sense * (root + rng.uniform(-3e-13, 3e-13))
+        out, n = _solved(test, rest, far, guess, given, 1e-18)
+        assert out == _plain_bisection(test, rest, far)
+        ones += n == 1
+    assert ones >= 150
+    close = []
+    for _ in range(200):  # limits next to the second test's midpoint
+        below, above = neighbour_limits._bracket(rest, far, sense, rng.uniform(1.6, 2.4))
+        delta = 10.0 ** rng.uniform(-16, -14)
+        upper = rng.random() < 0.5
+        root = above - delta if upper else below + delta
+        slope = 2.5e-5 * rng.uniform(0.5, 2.0)
+        test = _synthetic(root, slope, 0.0, 1e-22)
+        given = slope * (1.0 + rng.uniform(-0.25, 0.25) * tolerance)
+        first = below if upper else above  # tested first: the other one
+        close.append((test, sense * first, given))
+    for test, guess, given in close:
+        out, n = _solved(test, rest, far, guess, given, 1e-18)
+        assert out == _plain_bisection(test, rest, far)
+    monkeypatch.setattr(neighbour_limits, "SLOPE_TOLERANCE", 0.0)
+    wrong = sum(
+        _solved(test, rest, far, guess, given, 0.0)[0] != _plain_bisection(test, rest, far)
+        for test, guess, given in close
+    )
+    assert wrong >= 10

@@ -50,6 +50,10 @@ NEAR_ROUNDS = 6  # then pairs of tests on the bisection's path about a secant ro
 _BEYOND = 1e-6  # rad: a guess this far beyond the predicted turn is tested before it
 SLOPE_SPAN = 1e-9  # rad: a root kept only where the tests either side are this close
 TRAIL = 4  # roots a seam's Trail keeps: the cubic through them guesses the next
+# a dense sweep's limit: the second test of its bracket decided by the first and the slope
+SLOPE_AGE = 8  # pressures a measured slope serves before two tests measure it again
+SLOPE_TOLERANCE = 1e-2  # relative error of the slope allowed for (4x what its drift says)
+ROUND_GUARD = 1e-12  # x the tolerated area: the round-off allowed for in a margin, m^2
 
 Sheets = list[tuple[np.ndarray, np.ndarray]]
 """Per tube, its (stiff, soft) drawn sheets in its own frame, m (``network.plot.tube_sheets``)."""
@@ -127,10 +131,16 @@ class Trail:
             pressure's last. A seam's outlines are drawn at that P* on chords in a
             proportion that a sweep changes smoothly, so its root is a smooth function of
             it: a cubic through the last four guesses the next (:func:`_trail_guess`).
+        age: pressures since two tests either side of a limit measured the slope (0: the
+            last pressure's).
+        drift: the slope's relative change per pressure between its last two
+            measurements (inf: not known).
     """
 
     slope: float
     points: tuple[tuple[float, float], ...]
+    age: int = 0
+    drift: float = math.inf
 
 
 class _Outline:
@@ -139,12 +149,14 @@ class _Outline:
     seam, its area (the shoelace sum, the same for every placement) and whether shapely
     finds it valid; each made once, when first asked for."""
 
-    __slots__ = ("ring", "_area", "_valid", "_mirrored")
+    __slots__ = ("ring", "dense", "_area", "_valid", "_mirrored")
 
     def __init__(self, sheets) -> None:
         stiff, soft = sheets
         ring = getattr(sheets, "ring", None)  # drawn as one ring (plot.ring_sheets)
         self.ring = np.concatenate([stiff, soft[::-1]]) if ring is None else ring
+        # drawn from a dense sweep's interpolated profiles (only those give one ring)
+        self.dense = ring is not None
         self._area: float | None = None
         self._valid: bool | None = None
         self._mirrored: dict[float, np.ndarray] = {}
@@ -309,6 +321,10 @@ def _limit(
         guess = near
     below = _placed(lower.mirrored(low_mirror), np.array([1.0, 0.0]), start)
     ring = upper.mirrored(mirror)
+    guard = None  # a dense sweep's round-off guard of a margin decided by the slope, m^2
+    if trail is not None and lower.dense and upper.dense and trail.age < SLOPE_AGE:
+        if trail.drift * (trail.age + 1) <= 0.25 * SLOPE_TOLERANCE:
+            guard = ROUND_GUARD * AREA_TOLERANCE * below.area
     sense = math.copysign(1.0, rest)
     tested: list[tuple[float, float]] = []  # (position along the sense, margin) of each test
 
@@ -336,6 +352,7 @@ def _limit(
             lambda root: _bracket(rest, far, sense, root),
             None if trail is None else trail.slope,
             tested,
+            guard,
         )
 
     narrow = guess is not None and sense * (guess - rest) > _BEYOND
@@ -365,27 +382,43 @@ def _limit(
         if pair is not None:
             pair[0].pop(pair[1], None)
         return math.nan
+    lo = _bisection(rest, far, apart, meet, lambda turn: margin(turn)[0])
+    if pair is not None:  # not held: the root and the slope kept for the next pressure
+        pair[0].pop(pair[1], None)
+        kept = () if trail is None else trail.points[1 - TRAIL :]
+        found = _root(tested)
+        if found is not None:  # two tests either side: the slope measured
+            root, slope = found
+            drift = math.inf if trail is None else abs(slope - trail.slope) / slope
+            drift /= 1 if trail is None else trail.age + 1
+            pair[0][pair[1]] = Trail(slope, (*kept, (drawn, sense * root)), 0, drift)
+        elif trail is not None and tested:  # one test and the slope: its Newton step
+            x, value = min(tested, key=lambda t: abs(t[1]))
+            if abs(x - sense * lo) <= SLOPE_SPAN:
+                root = x - value / trail.slope
+                point = (drawn, sense * root)
+                pair[0][pair[1]] = Trail(trail.slope, (*kept, point), trail.age + 1, trail.drift)
+    return lo
+
+
+def _bisection(rest: float, far: float, apart: float, meet: float, meets) -> float:
+    """The last turn apart of the 40 halvings of [rest, far] (rad): each midpoint decided
+    by its position along the sense (at or before ``apart``: apart; at or beyond ``meet``:
+    meets) or else by ``meets(turn)``, which moves them."""
+    sense = math.copysign(1.0, rest)
     lo, hi = rest, far
-    for _ in range(BISECTION):  # the arithmetic of _midpoints
+    for _ in range(BISECTION):  # the arithmetic of _bracket
         mid = 0.5 * (lo + hi)
         x = sense * mid
         if x <= apart or x >= meet:
             closes = x >= meet
         else:
-            closes = margin(mid)[0]
+            closes = meets(mid)
             if closes:
                 meet = x
             else:
                 apart = x
         lo, hi = (lo, mid) if closes else (mid, hi)
-    if pair is not None:  # not held: the root and the slope kept for the next pressure
-        found = _root(tested)
-        if found is None:
-            pair[0].pop(pair[1], None)
-        else:
-            root, slope = found
-            kept = () if trail is None else trail.points[1 - TRAIL :]
-            pair[0][pair[1]] = Trail(slope, (*kept, (drawn, sense * root)))
     return lo
 
 
@@ -452,6 +485,7 @@ def _narrowed(
     path,
     slope: float | None = None,
     tested: list[tuple[float, float]] | None = None,
+    guard: float | None = None,
 ) -> tuple[float, float, bool]:
     """(apart, meet, a test met) after the tests that a guess of the limit chooses.
 
@@ -467,7 +501,9 @@ def _narrowed(
     to NEAR_ROUNDS times, the secant root of the margin through the two tests closest to
     the limit, and its path's two. ``tested``: the list to which ``test`` appends
     (position, margin) where the outlines overlap (None: ``test`` does not, a list is made
-    here).
+    here). ``guard`` (a dense sweep's, m^2): a point of the Newton step's pair is decided
+    without a test where the margin predicted there from the first test and ``slope``
+    exceeds ``guard`` plus SLOPE_TOLERANCE of its change from the first test's.
     """
     probe = test
     if tested is None:
@@ -505,11 +541,28 @@ def _narrowed(
             (x for x in (below, above) if x is not None), key=lambda x: abs(x - guess), default=None
         )
         run(first)
-        if tested and tested[-1][0] == first:
-            root = first - tested[-1][1] / slope
+        if first is not None and tested and tested[-1][0] == first:
+            value = tested[-1][1]
+            root = first - value / slope
             if apart < root < meet:
-                for point in around(root):
-                    run(point)
+                pair = path(root)
+                for point in pair:
+                    if not apart < point < meet:
+                        continue
+                    # a dense sweep's: decided by the slope where the margin's sign is
+                    # beyond its round-off and the slope's error (SLOPE_TOLERANCE)
+                    predicted = value + slope * (point - first)
+                    if guard is not None and abs(predicted) > guard + SLOPE_TOLERANCE * abs(
+                        predicted - value
+                    ):
+                        if predicted > 0.0:
+                            meet, met = point, True
+                        else:
+                            apart = point
+                    else:
+                        run(point)
+                if apart >= pair[0] and meet <= pair[1]:
+                    return apart, meet, met  # the true path's two: every midpoint decided
     else:
         for x in (guess - width, guess + width):
             run(x)
