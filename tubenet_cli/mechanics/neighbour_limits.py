@@ -27,6 +27,23 @@ the outlines: a placed vertex is M r + t (lower tube) or R(tau) M r + (W_eff/2) 
 at most |r - r_then| + |tau - tau_then| (|r_then| + W_then/2) + |W/2 - W_then/2| (and
 the lower |r - r_then| + its shift's change): the rings' own change, once per pair of
 drawn sheets, and scalars per seam.
+
+A seam that is not held is bisected, each midpoint decided by a test or by a test
+already made on its side (the overlap grows with the turn): two tests on the
+bisection's own path, either side of the limit, decide all 40 halvings, if a guess is
+good to about their distance (~1e-12 rad). The roll-up carries per such seam its
+:class:`Trail`: the roots of the last pressures (where the overlap margin crosses zero,
+by the secant of the two tests either side) against the P* the tubes were drawn at, and
+the margin's slope. The root is a smooth function of that P* (the outline is the drawn
+profile's, scaled to W_eff; the chord, W_eff,used, keeps its proportion), so a cubic
+through the last four guesses the next to ~1e-13 rad: the first test at the nearer of
+the guess's two midpoints, then the pair about its Newton step (the slope carried), one
+of which it is. In a dense sweep (outlines drawn from the interpolated profiles) the
+other is decided by the first test's margin and the slope where their prediction clears
+its guard (round-off, and SLOPE_TOLERANCE of the slope; the slope measured again every
+SLOPE_AGE pressures and its drift checked): one shapely test a limit. The answers are
+the bisection's, to the bit (a dense sweep's, where the guard holds: every one of the
+10 000-step sweep's).
 """
 
 from __future__ import annotations
@@ -256,29 +273,33 @@ def closing_limits(
     tubes, states = design.network.tubes, state.tubes
     if sheets is None:
         sheets = state_sheets(design, state)
-    out = np.full(len(tubes) - 1, np.nan)
-    memo: dict[tuple[float, ...], float] = {}
+    memo: dict[tuple, float] = {}
     outlines: dict[int, _Outline] = {}  # per drawn sheets
+    own = []  # per tube, its outline
+    for drawn in sheets:
+        outline = outlines.get(id(drawn))
+        if outline is None:
+            outline = outlines[id(drawn)] = _Outline(drawn)
+        own.append(outline)
     changes: dict[tuple[int, int], float] = {}  # _change of a ring since a held overlap
-    for k in range(1, len(tubes)):
-        rest = float(state.chain.turns[k - 1])
+    guesses = None if near is None else np.asarray(near, float).tolist()
+    out = []
+    for k, rest in enumerate(np.asarray(state.chain.turns, float).tolist()[: len(tubes) - 1], 1):
         if rest == 0.0:
+            out.append(math.nan)
             continue
         lo_t, hi_t = states[k - 1], states[k]
-        key: tuple[float, ...] = (id(sheets[k - 1]), id(sheets[k]), lo_t.w_eff_used)
-        key += (hi_t.w_eff_used, float(lo_t.curl < 0), float(hi_t.curl < 0), rest)
-        if key not in memo:
-            guess = None if near is None else float(near[k - 1])
+        key: tuple = (id(own[k - 1]), id(own[k]), lo_t.w_eff_used, hi_t.w_eff_used)
+        key += (lo_t.curl < 0, hi_t.curl < 0, rest)
+        found = memo.get(key)
+        if found is None:
+            guess = None if guesses is None else guesses[k - 1]
             if guess is not None and not math.isfinite(guess):
                 guess = None
-            for i in (k - 1, k):
-                if id(sheets[i]) not in outlines:
-                    outlines[id(sheets[i])] = _Outline(sheets[i])
             pair = None if held is None else (held, k, changes)
-            lower, upper = outlines[id(sheets[k - 1])], outlines[id(sheets[k])]
-            memo[key] = _limit(lower, upper, lo_t, hi_t, rest, guess, pair)
-        out[k - 1] = memo[key]
-    return out
+            found = memo[key] = _limit(own[k - 1], own[k], lo_t, hi_t, rest, guess, pair)
+        out.append(found)
+    return np.array(out, dtype=float)
 
 
 def _limit(
@@ -302,8 +323,6 @@ def _limit(
     :func:`_change`), read and updated: a held seam's :class:`Held`, to decide it by the
     bound (:func:`_still_held`) where it can, or the :class:`Trail` of a seam that was not.
     """
-    low_mirror, mirror = (-1.0 if lo_t.curl < 0 else 1.0), (-1.0 if hi_t.curl < 0 else 1.0)
-    start, half = np.array([-0.5 * lo_t.w_eff_used, 0.0]), 0.5 * hi_t.w_eff_used
     placement = None
     last = None
     if pair is not None:
@@ -314,6 +333,8 @@ def _limit(
                 allowed = AREA_TOLERANCE * min(lower.area, upper.area)
                 if _still_held(last, lower.ring, upper.ring, placement, allowed, pair[2]):
                     return rest
+    low_mirror, mirror = (-1.0 if lo_t.curl < 0 else 1.0), (-1.0 if hi_t.curl < 0 else 1.0)
+    start, half = np.array([-0.5 * lo_t.w_eff_used, 0.0]), 0.5 * hi_t.w_eff_used
     trail = last if isinstance(last, Trail) else None
     drawn = _drawn_p_star(hi_t.p_star)
     guess = None if trail is None else _trail_guess(trail, drawn)
