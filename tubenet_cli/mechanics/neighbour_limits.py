@@ -557,7 +557,8 @@ def _narrowed(
 
     width = NEAR_WIDTH
     if slope is not None:  # a Newton step from the first test
-        below, above = around(guess)
+        guessed = path(guess)
+        below, above = (x if apart < x < meet else None for x in guessed)
         first = min(
             (x for x in (below, above) if x is not None), key=lambda x: abs(x - guess), default=None
         )
@@ -566,7 +567,8 @@ def _narrowed(
             value = tested[-1][1]
             root = first - value / slope
             if apart < root < meet:
-                pair = path(root)
+                # the guess's pair where the root lies between them (the same path)
+                pair = guessed if guessed[0] < root <= guessed[1] else path(root)
                 for point in pair:
                     if not apart < point < meet:
                         continue
