@@ -608,9 +608,10 @@ class RollUp:
     self-contact pressure (searched for in the given order until a state touches, then
     bisected from the state before it, kept for every later rolled state), the last rolled
     chain (the start of the next rolled pressure: the fast path), the closing limits of the
-    rolled pressures just below (guesses for the next), the held seams' last overlaps
-    (``neighbour_limits.Held``: they spare shapely tests, never change a limit) and, for a
-    dense sweep, the interpolated profiles with their knots.
+    rolled pressures just below (guesses for the next), the held seams' last overlaps and
+    the other seams' trails of roots (``neighbour_limits.Held``, ``Trail``: they spare
+    shapely tests, never change a limit) and, for a dense sweep, the interpolated profiles
+    with their knots.
 
     Args:
         first: also find the pressure of first self-contact (a bisection in the pressure).
