@@ -415,3 +415,18 @@ def test_the_slope_decides_a_test_only_within_its_guard(monkeypatch):
         for test, guess, given in close
     )
     assert wrong >= 10
+
+
+def test_a_slope_serves_only_the_next_pressures_of_its_trail():
+    """The slope decides a test only while it is fresh (age, drift) and the pressure is the
+    trail's next: after a jump in the drawn P* (pressures passed unseen) two tests again."""
+    from tubenet_cli.mechanics.neighbour_limits import SLOPE_AGE, Trail, _slope_current
+
+    points = ((50.0, -2.0), (50.01, -2.001), (50.02, -2.002), (50.03, -2.003))
+    fresh = Trail(2.5e-5, points, 0, 1e-4)
+    assert _slope_current(fresh, 50.04)
+    assert not _slope_current(fresh, 50.5)  # a gap
+    assert not _slope_current(fresh, 50.03)  # the same P* again
+    assert not _slope_current(Trail(2.5e-5, points, SLOPE_AGE, 1e-4), 50.04)  # old
+    assert not _slope_current(Trail(2.5e-5, points, 0, math.inf), 50.04)  # drift unknown
+    assert not _slope_current(Trail(2.5e-5, points[-1:], 0, 1e-4), 50.04)  # one point

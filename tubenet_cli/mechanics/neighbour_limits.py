@@ -41,9 +41,9 @@ the guess's two midpoints, then the pair about its Newton step (the slope carrie
 of which it is. In a dense sweep (outlines drawn from the interpolated profiles) the
 other is decided by the first test's margin and the slope where their prediction clears
 its guard (round-off, and SLOPE_TOLERANCE of the slope; the slope measured again every
-SLOPE_AGE pressures and its drift checked): one shapely test a limit. The answers are
-the bisection's, to the bit (a dense sweep's, where the guard holds: every one of the
-10 000-step sweep's).
+SLOPE_AGE pressures, its drift checked, and used only at the trail's next pressure): one
+shapely test a limit. The answers are the bisection's, to the bit (a dense sweep's,
+where the guard holds: every one of the 10 000-step sweep's).
 """
 
 from __future__ import annotations
@@ -343,9 +343,8 @@ def _limit(
     below = _placed(lower.mirrored(low_mirror), np.array([1.0, 0.0]), start)
     ring = upper.mirrored(mirror)
     guard = None  # a dense sweep's round-off guard of a margin decided by the slope, m^2
-    if trail is not None and lower.dense and upper.dense and trail.age < SLOPE_AGE:
-        if trail.drift * (trail.age + 1) <= 0.25 * SLOPE_TOLERANCE:
-            guard = ROUND_GUARD * AREA_TOLERANCE * below.area
+    if trail is not None and lower.dense and upper.dense and _slope_current(trail, drawn):
+        guard = ROUND_GUARD * AREA_TOLERANCE * below.area
     sense = math.copysign(1.0, rest)
     tested: list[tuple[float, float]] = []  # (position along the sense, margin) of each test
 
@@ -465,6 +464,19 @@ def _trail_guess(trail: Trail, drawn: float) -> float | None:
                 term *= (drawn - x_j) / (x_i - x_j)
         guess += term
     return guess if math.isfinite(guess) else None
+
+
+def _slope_current(trail: Trail, drawn: float) -> bool:
+    """The trail's slope may decide a test at the drawn P* ``drawn``: measured fewer than
+    SLOPE_AGE limits ago, its drift times its age under a quarter of SLOPE_TOLERANCE, and
+    this pressure the next of the trail's (its step in the drawn P* at most twice the
+    trail's last: no pressures passed unseen, e.g. while the seam was held or unrolled)."""
+    if trail.age >= SLOPE_AGE or not trail.drift * (trail.age + 1) <= 0.25 * SLOPE_TOLERANCE:
+        return False
+    if len(trail.points) < 2:
+        return False
+    (before, _), (last, _) = trail.points[-2:]
+    return 0.0 < abs(drawn - last) <= 2.0 * abs(last - before)
 
 
 def _root(tested: list[tuple[float, float]]) -> tuple[float, float] | None:
