@@ -27,7 +27,7 @@ import numpy as np
 from tubenet_cli.design.layout import Design
 from tubenet_cli.mechanics.capsules import pair_gap_values, pair_gaps, witness_floats
 from tubenet_cli.mechanics.chain_model import seam_spring_arrays
-from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
+from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, Trail, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import (
     RolledChain,
     solve_rolled,
@@ -608,9 +608,10 @@ class RollUp:
     self-contact pressure (searched for in the given order until a state touches, then
     bisected from the state before it, kept for every later rolled state), the last rolled
     chain (the start of the next rolled pressure: the fast path), the closing limits of the
-    rolled pressures just below (guesses for the next), the held seams' last overlaps
-    (``neighbour_limits.Held``: they spare shapely tests, never change a limit) and, for a
-    dense sweep, the interpolated profiles with their knots.
+    rolled pressures just below (guesses for the next), the held seams' last overlaps and
+    the other seams' trails of roots (``neighbour_limits.Held``, ``Trail``: they spare
+    shapely tests, never change a limit) and, for a dense sweep, the interpolated profiles
+    with their knots.
 
     Args:
         first: also find the pressure of first self-contact (a bisection in the pressure).
@@ -631,7 +632,7 @@ class RollUp:
         self.below = 0.0  # the pressure of the last state searched (the bisection's bracket)
         self.previous: RolledChain | None = None  # each rolled pressure starts from the last
         self.seen: list[np.ndarray] = []  # the closing limits of the rolled pressures below
-        self.held: dict[int, Held] = {}  # the held seams' last overlaps (closing_limits)
+        self.held: dict[int, Held | Trail] = {}  # what closing_limits measured per seam
         self._sweep: dict[float, object] = {}  # r -> warm.SweepProfiles of a dense sweep
 
     @property
