@@ -140,13 +140,16 @@ def _law(seam: SeamState) -> tuple[str, float, float, float, float]:
 def seam_spring_arrays(seams: Sequence[SeamState], tube_length: float) -> SeamSprings:
     """``seam_springs(seams, tube_length)[0]`` alone: the same arrays, no infos."""
     laws = [_law(seam) for seam in seams]
-    return SeamSprings(
-        np.asarray([seam.turn for seam in seams], float),
-        np.asarray([law[1] * tube_length for law in laws], float),
-        np.asarray([law[2] * tube_length for law in laws], float),
-        np.asarray([law[3] for law in laws], float),
-        np.asarray([law[4] for law in laws], float),
+    lists = (
+        [float(seam.turn) for seam in seams],
+        [float(law[1] * tube_length) for law in laws],
+        [float(law[2] * tube_length) for law in laws],
+        [float(law[3]) for law in laws],
+        [float(law[4]) for law in laws],
     )
+    springs = SeamSprings(*(np.array(x, float) for x in lists))
+    springs.__dict__["floats"] = lists  # SeamSprings.floats, made here (the same floats)
+    return springs
 
 
 def network_chain(design: Design, pressure: float, *, self_weight: bool = False):

@@ -23,12 +23,17 @@ set, from its solution); the caller checks the answer's signs and gaps.
 from __future__ import annotations
 
 import math
+import operator
 
 import numpy as np
 
 from tubenet_cli.mechanics.springs import SeamSprings
 
 __all__ = [
+    "chord_floats",
+    "CHORD_STRICT",
+    "inverse_of",
+    "jacobian_floats",
     "kkt_residuals",
     "solve_active_set",
     "solve_small",
@@ -287,39 +292,106 @@ def _solve_small(chords, springs, rows, turns, forces, fixed, nus, limits, chain
     )
 
 
-def newton_floats(chain: FloatChain, z: list[float], nt: int, nf: int, a_ref: float):
-    """The Newton loop of :func:`solve_active_set` from the unknowns ``z`` (turns, forces,
-    held moments: a list) with the residuals on floats: (z, (x, y) of the seams) or None."""
+def _matrix(chain: FloatChain, z, f, jac, nt: int, nf: int, signs) -> list[list[float]]:
+    """The Newton Jacobian at z (residuals f, gap derivatives jac): in the turns by forward
+    differences, in the forces and held moments exact (``_solve_batched``'s)."""
     nz = len(z)
+    matrix = [[0.0] * nz for _ in range(nz)]
+    for col in range(nt):
+        zc = z[col]
+        h = 1e-7 * (1.0 if 1.0 >= abs(zc) else abs(zc))  # np.maximum(1, |z|)
+        moved = z.copy()
+        moved[col] = zc + h
+        g = _small_residual(chain, moved, nt, False)[0]
+        for r in range(nz):
+            matrix[r][col] = (g[r] - f[r]) / h
+    for w in range(nf):
+        row = jac[w]
+        for k in range(nt):
+            matrix[k][nt + w] = -row[k]
+    for i, k in enumerate(chain.fixed):
+        matrix[k][nt + nf + i] = signs[i]
+    return matrix
+
+
+def jacobian_floats(chain: FloatChain, z: list[float], nt: int, nf: int) -> np.ndarray:
+    """The Jacobian :func:`newton_floats` would build at ``z``, as an array."""
+    f, jac, _ = _small_residual(chain, z, nt, True)
+    return np.array(_matrix(chain, z, f, jac, nt, nf, [-s for s in chain.sigma]))
+
+
+def newton_floats(
+    chain: FloatChain,
+    z: list[float],
+    nt: int,
+    nf: int,
+    a_ref: float,
+    last: list | None = None,
+    strict: float = 1.0,
+):
+    """The Newton loop of :func:`solve_active_set` from the unknowns ``z`` (turns, forces,
+    held moments: a list) with the residuals on floats: (z, (x, y) of the seams) or None.
+
+    ``last``: if given, each Jacobian built is appended to it (as an array), for
+    :func:`chord_floats` to reuse. ``strict``: the moments' test is TOL times this."""
     k_ref = max(abs(k) for k in chain.k_c)  # np.max(np.abs(k)): exact either way
-    tol_m, tol_g = TOL * k_ref, TOL * a_ref
+    tol_m, tol_g = TOL * strict * k_ref, TOL * a_ref
     signs = [-s for s in chain.sigma]  # np.sign(limits[fixed])
-    fixed = chain.fixed
     for _ in range(ITERATIONS):
         f, jac, xy = _small_residual(chain, z, nt, True)
         assert jac is not None
         # np.max(|f|) < tol, a NaN failing it as there
         if all(abs(v) < tol_m for v in f[:nt]) and all(abs(v) < tol_g for v in f[nt:]):
             return z, xy
-        matrix = [[0.0] * nz for _ in range(nz)]
-        for col in range(nt):
-            zc = z[col]
-            h = 1e-7 * (1.0 if 1.0 >= abs(zc) else abs(zc))  # np.maximum(1, |z|)
-            moved = z.copy()
-            moved[col] = zc + h
-            g = _small_residual(chain, moved, nt, False)[0]
-            for r in range(nz):
-                matrix[r][col] = (g[r] - f[r]) / h
-        for w in range(nf):
-            row = jac[w]
-            for k in range(nt):
-                matrix[k][nt + w] = -row[k]
-        for i, k in enumerate(fixed):
-            matrix[k][nt + nf + i] = signs[i]
-        a, b = np.array(matrix), np.array(f)
+        a, b = np.array(_matrix(chain, z, f, jac, nt, nf, signs)), np.array(f)
+        if last is not None:
+            last.append(a)
         try:  # square: as many equations as unknowns
             step = np.linalg.solve(a, b)
         except np.linalg.LinAlgError:  # singular: the least-squares step
             step = np.linalg.lstsq(a, b, rcond=None)[0]
         z = (np.array(z) - step).tolist()
     return None
+
+
+CHORD_STRICT = 0.01
+"""The moments' test of :func:`chord_floats` (and of the dense fast path's Newton) is TOL
+times this: stricter than Newton's, since the chord's linear convergence does not
+overshoot the test as Newton's quadratic steps do, and the seams' free-body balance
+(``self_contact_check``) should stay round-off sized (as Newton's answers give it)."""
+CHORD_STEPS = 3
+"""The most steps :func:`chord_floats` takes with a kept Jacobian before giving up (the
+caller then takes full Newton steps and keeps their Jacobian)."""
+
+
+def chord_floats(
+    chain: FloatChain, z: list[float], nt: int, a_ref: float, inverse: list[list[float]]
+):
+    """Chord Newton: the steps ``inverse`` @ f(z) with the inverse of a Jacobian kept from
+    an earlier solve of the same active set (a dense sweep's previous pressures), each
+    residual on floats (:func:`_small_residual`) and the same convergence test as
+    :func:`newton_floats` (every residual below TOL), so its answer is a solution to the
+    same tolerance or less (the moments' to CHORD_STRICT of it); (z, (x, y) of the seams,
+    the steps taken) or None within CHORD_STEPS steps."""
+    k_ref = max(abs(k) for k in chain.k_c)
+    tol_m, tol_g = TOL * CHORD_STRICT * k_ref, TOL * a_ref
+    below_m, below_g, mul = tol_m.__gt__, tol_g.__gt__, operator.mul
+    for step in range(CHORD_STEPS + 1):
+        f, _, xy = _small_residual(chain, z, nt, False)
+        # every |residual| below its tolerance (a NaN is not)
+        if all(map(below_m, map(abs, f[:nt]))) and all(map(below_g, map(abs, f[nt:]))):
+            return z, xy, step
+        if step == CHORD_STEPS:
+            break
+        z = [x - sum(map(mul, row, f)) for x, row in zip(z, inverse, strict=True)]
+    return None
+
+
+def inverse_of(matrix: np.ndarray) -> list[list[float]] | None:
+    """The inverse of a Newton Jacobian as lists (:func:`chord_floats`), or None if it is
+    singular or not finite."""
+    try:
+        inverse = np.linalg.inv(matrix)
+    except np.linalg.LinAlgError:
+        return None
+    return inverse.tolist() if bool(np.isfinite(inverse).all()) else None

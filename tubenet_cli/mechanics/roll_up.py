@@ -18,6 +18,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+import operator
 from collections.abc import Callable, Iterable, Iterator
 from functools import lru_cache
 from typing import Any
@@ -29,13 +30,15 @@ from tubenet_cli.mechanics.capsules import pair_gap_values, pair_gaps, witness_f
 from tubenet_cli.mechanics.chain_model import seam_spring_arrays
 from tubenet_cli.mechanics.neighbour_limits import Held, Sheets, closing_limits, state_sheets
 from tubenet_cli.mechanics.self_contact import (
+    ACTIVE_GAP,
     RolledChain,
     solve_rolled,
     vertices_batch,
     vertices_of,
 )
 from tubenet_cli.mechanics.self_contact_check import seam_balance, seam_balance_floats
-from tubenet_cli.network.chain import chain_shape
+from tubenet_cli.mechanics.springs import moment_floats
+from tubenet_cli.network.chain import chain_shape, placed_chain_shape
 from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
 from tubenet_cli.network.rolled import SelfContact, TubeContact
 from tubenet_cli.notices import CLOSED, ROLL_UP_NOT_SOLVED, Notice
@@ -440,12 +443,15 @@ def _rolled(
     radii=None,
     profiles=None,
     held=None,
+    dense=False,
 ):
     """(state, the rolled chain or None): :func:`rolled_state` and what the next starts from.
 
     ``near``: guessed closing limits (``closing_limits``), from the pressures below.
     ``profiles``: the drawn sheets' profile source, if they are drawn here (``state_sheets``).
     ``held``: the held seams' last overlaps (``closing_limits``), carried along a sweep.
+    ``dense``: a dense sweep's state (:func:`dense_sweep`): solved and described to the
+    tolerance of the exact path rather than to its bits (``solve_rolled``'s ``dense``).
     """
     length = design.network.length
     if sheets is None:
@@ -455,13 +461,24 @@ def _rolled(
     springs = seam_spring_arrays(state.seams, length)
     chords = np.asarray([t.w_eff_used for t in state.tubes])
     limits = closing_limits(design, state, sheets, near, held) if chords.size >= 3 else None
-    solved = solve_rolled(chords, springs, radii, limits, previous) if chords.size >= 3 else None
+    solved = (
+        solve_rolled(chords, springs, radii, limits, previous, dense) if chords.size >= 3 else None
+    )
     if solved is None:
         return _unrolled(state, radii), None
     widths = [t.width for t in design.network.tubes]
-    chain = chain_shape(chords.tolist(), solved.turns.tolist(), widths, state.chain.end_turns)
+    chords_l, turns_l = chords.tolist(), solved.turns.tolist()
+    radii_l = np.asarray(radii, float).tolist()
+    if dense:  # the solve's seam positions turned into the chain's frame (round-off)
+        simple = _simple(solved, radii_l, chords_l, turns_l)
+        chain = placed_chain_shape(
+            solved.vertices.tolist(), chords_l, turns_l, widths, state.chain.end_turns, simple
+        )
+    else:
+        chain = chain_shape(chords_l, turns_l, widths, state.chain.end_turns)
+    points = chain.vertices.tolist()
     # the contacts' gaps and nearest points: witness_gaps' arithmetic on floats (its bits)
-    near = witness_floats(chain.vertices.tolist(), np.asarray(radii).tolist(), solved.witnesses)
+    near = witness_floats(points, radii_l, solved.witnesses)
     contacts = []
     for (m, j, o), f, (gap, qx, qy) in zip(
         solved.witnesses, solved.forces.tolist(), near, strict=True
@@ -470,25 +487,25 @@ def _rolled(
         a, b = (o, j) if o < j else (j, o)
         p_a, p_b = (at_seam, other) if o < j else (other, at_seam)
         contacts.append(TubeContact(a, b, f / length, p_a, p_b, gap, m))
-    moments = springs.moment(solved.turns) / length  # N*m per m of tube
-    reactions = solved.reactions / length  # neighbours pressed together at a held seam
-    residual = _balance(chain.vertices, moments - reactions, contacts)
+    # N*m per m of tube: the spring moments less the neighbours pressed together at a
+    # held seam (springs.moment(turns) / length - reactions / length, numpy's operations)
+    reactions = [r / length for r in solved.reactions.tolist()]
+    spring = moment_floats(springs, turns_l)
+    moments = [m / length - r for m, r in zip(spring, reactions, strict=True)]
+    residual = _balance(chain.vertices, moments, contacts, points)
     contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
-    seams = tuple(
-        _replaced(s, turn=chain.turns[k], curvature=chain.local_curvature[k])
-        for k, s in enumerate(state.seams)
-    )
+    seams = _turned(state.seams, chain.turns, chain.local_curvature)
     inside = len(chords) - 1 if solved.inside == "last" else 0
     notices = [n for n in state.warnings if n.code != CLOSED]
     notices.append(Notice(CLOSED, tubes=(inside,), threshold=first_pressure))
     contact = SelfContact(
         True,
         tuple(contacts),
-        tuple(np.asarray(radii, float).tolist()),  # tuple(map(float, ...)): the same floats
+        tuple(radii_l),  # tuple(map(float, ...)): the same floats
         state.chain,
         first_pressure,
         residual,
-        tuple(reactions.tolist()),
+        tuple(reactions),
         tuple(np.asarray(limits, float).tolist()) if limits is not None else (),
     )
     rolled = _replaced(
@@ -498,22 +515,47 @@ def _rolled(
 
 
 @lru_cache(maxsize=8)
-def _init_fields(cls) -> tuple[str, ...]:
-    return tuple(f.name for f in dataclasses.fields(cls) if f.init)
+def _init_fields(cls) -> tuple[tuple[str, ...], Callable]:
+    names = tuple(f.name for f in dataclasses.fields(cls) if f.init)
+    return names, operator.attrgetter(*names)
 
 
 def _replaced(obj, **changes):
     """``dataclasses.replace(obj, **changes)`` of a dataclass whose fields are all init
-    fields (``SeamState``, ``PressureState``), the field names looked up once a class."""
+    fields (``SeamState``, ``PressureState``), the field names looked up once a class
+    and the fields passed in their order."""
     cls = type(obj)
-    return cls(**{n: changes[n] if n in changes else getattr(obj, n) for n in _init_fields(cls)})
+    names, values = _init_fields(cls)
+    given = values(obj)
+    return cls(*[changes[n] if n in changes else v for n, v in zip(names, given, strict=True)])
 
 
-def _balance(vertices: np.ndarray, moments, contacts) -> float:
+def _simple(solved: RolledChain, radii: list, chords: list, turns: list) -> bool | None:
+    """True where the rolled centre line cannot cross itself (``chain_shape``'s shapely
+    test would say so): its capsules were found apart by the solve (``solved.apart``:
+    every pair gap >= -ACTIVE_GAP mean chords), every non-neighbouring pair's radii sum
+    exceeds ten times that (twice the least radius does: so their chords are apart), and no turn is near +-pi (so
+    neighbouring chords do not overlap); None: not known, ask shapely."""
+    if not solved.apart:
+        return None
+    clear = 10.0 * ACTIVE_GAP * sum(chords) / len(chords)
+    return True if 2.0 * min(radii) > clear and all(abs(t) < 3.0 for t in turns) else None
+
+
+def _turned(seams, turns, curvatures) -> tuple:
+    """The seams with their turns and curvatures of the rolled chain (``_replaced``)."""
+    return tuple(
+        _replaced(s, turn=t, curvature=c) for s, t, c in zip(seams, turns, curvatures, strict=True)
+    )
+
+
+def _balance(vertices: np.ndarray, moments: list, contacts, points: list | None = None) -> float:
     """The largest |``seam_balance``| over the seams, N*m/m: on floats
-    (``seam_balance_floats``, the same bits) unless a contact point is degenerate."""
+    (``seam_balance_floats``, the same bits) unless a contact point is degenerate
+    (``points``: ``vertices.tolist()``, if made)."""
     try:
-        out = seam_balance_floats(vertices.tolist(), moments.tolist(), contacts)
+        listed = vertices.tolist() if points is None else points
+        out = seam_balance_floats(listed, moments, contacts)
     except ZeroDivisionError:  # a chord of length 0 or a contact on the chord: numpy's
         return float(np.max(np.abs(seam_balance(vertices, moments, contacts))))
     largest = [abs(x) for x in out]
@@ -748,7 +790,16 @@ class RollUp:
             return _unrolled(state, radii)
         near = _extrapolated(self.seen)
         rolled, self.previous = _rolled(
-            design, state, self.start, self.previous, sheets, near, radii, profiles, self.held
+            design,
+            state,
+            self.start,
+            self.previous,
+            sheets,
+            near,
+            radii,
+            profiles,
+            self.held,
+            bool(self.dense),
         )
         sc = rolled.self_contact
         if sc is not None and sc.closing_limits:  # guesses for the next: a parabola

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import operator
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -46,8 +47,12 @@ from tubenet_cli.mechanics.capsules import (
     witness_rows,
 )
 from tubenet_cli.mechanics.kkt_newton import (
+    CHORD_STRICT,
     SMALL_TUBES,
     FloatChain,
+    chord_floats,
+    inverse_of,
+    jacobian_floats,
     newton_floats,
     sign_of,
     solve_active_set,
@@ -109,6 +114,15 @@ class RolledChain:
     """(rest turns, turns, forces, held moments) of the solution this one was continued
     from by the fast path (the same active set), else None: with this one, the two points
     from which the next pressure's start is extrapolated (:func:`_continued`)."""
+    inverse: list[list[float]] | None = None
+    """A dense sweep's chord Newton (``kkt_newton.chord_floats``): the inverse of the last
+    Newton Jacobian of this active set, or None."""
+    apart: bool = False
+    """Its capsules were found apart (every pair gap >= -ACTIVE_GAP mean chords) by the
+    dense fast path itself, so :func:`solve_rolled` need not look again."""
+    history: tuple[tuple[list[float], list[float]], ...] = ()
+    """A dense sweep's: (rest turns, unknowns z) of up to the last HISTORY solutions of
+    this active set, this one last (:func:`_dense_start`)."""
 
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
@@ -439,27 +453,40 @@ def _chain(
 
 
 def _energy(springs: SeamSprings, turns: np.ndarray) -> float:
-    """``springs.energy(turns)``: for fewer than 8 seams on the springs' first branch, on
-    Python floats (numpy sums fewer than 8 terms in order, from 0: the same bits)."""
+    """``springs.energy(turns)``: for fewer than 8 seams on Python floats (numpy sums
+    fewer than 8 terms in order, from 0, and its terms are these operations: the same
+    bits)."""
     if turns.size >= 8:
         return springs.energy(turns)
+    return _energy_floats(springs, turns.tolist())
+
+
+def _energy_floats(springs: SeamSprings, turns: list[float]) -> float:
+    """:func:`_energy` of turns given as a list of fewer than 8 (the same bits)."""
     total = 0.0
-    for t, rest, k, sign, opening in zip(
-        turns.tolist(),
-        springs.rest.tolist(),
-        springs.k_contact.tolist(),
-        springs.sign.tolist(),
-        springs.opening.tolist(),
-        strict=True,
+    rests, k_cs, k_fs, openings, signs = springs.floats
+    for t, rest, k, k_f, sign, opening in zip(
+        turns, rests, k_cs, k_fs, signs, openings, strict=True
     ):
-        if sign != 0.0 and sign * (t - rest) > opening:  # past the kink: numpy's own
-            return springs.energy(turns)
+        d = sign * (t - rest)
+        if sign != 0.0 and d > opening:  # past the kink: SeamSprings.energy's terms
+            e = d - opening  # (x ** 2: numpy squares as x * x)
+            total += (0.5 * k * (opening * opening) + k * opening * e) + 0.5 * k_f * (e * e)
+            continue
         d = t - rest
         total += (0.5 * k) * (d * d)  # 0.5 * k_c * (tau - tau0) ** 2, in that order
     return total
 
 
-def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref=None):
+def _continued(
+    chords,
+    springs: SeamSprings,
+    radii,
+    limits,
+    previous: RolledChain,
+    a_ref=None,
+    dense: bool = False,
+):
     """The fast path of a sweep: Newton on the KKT equations of ``previous``'s active set
     (same contacts touching, same seams held) from its turns, or None
     (``kkt_newton.solve_active_set``: the same equations and tolerance as :func:`_newton`,
@@ -482,6 +509,8 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     if a_ref is None:  # the mean chord
         a_ref = float(np.mean(chords))
     if chords.size <= SMALL_TUBES:
+        if dense:
+            return _continued_dense(chords, springs, radii, limits, previous, a_ref)
         return _continued_small(chords, springs, radii, limits, previous, a_ref)
     active, forces, fixed, nus = previous.kkt
     rows = _rows(radii)
@@ -588,6 +617,138 @@ def _continued_small(chords, springs: SeamSprings, radii, limits, previous: Roll
     )
 
 
+def _continued_dense(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref):
+    """:func:`_continued_small` of a dense sweep's pressure (``roll_up.dense_sweep``): a
+    solution of the same equations to the same tolerance or less, not the same bits.
+
+    Newton starts from the polynomial through the last HISTORY solutions of the active
+    set (:func:`_dense_start`; else from the line of :func:`_along`) and takes chord
+    steps with the inverse Jacobian ``previous`` kept (``kkt_newton.chord_floats``; a new
+    Jacobian at the answer where they took more than one); without one, or where they do
+    not converge, Newton's steps, whose last Jacobian is kept. Accepted as there, the
+    witness gaps checked through the pair gaps (each witness's gap is at least the gap of
+    the pair of its seam's chord and its chord: a seam is an end of its chord), which
+    :func:`solve_rolled` then need not check again (``apart``).
+    """
+    assert previous.kkt is not None
+    active, forces, fixed, nus = previous.kkt
+    radii_l, limits_l = radii.tolist(), limits.tolist()
+    rests, k_cs, k_fs, openings, signs = springs.floats
+    rows_t = witness_row_tuples(radii_l)
+    active_l, fixed_l = active.tolist(), fixed.tolist()
+    nt, nf = len(rests), len(active_l)
+    start = _dense_start(previous.history, rests)
+    if start is None:
+        start = previous.turns.tolist() + forces.tolist() + nus.tolist()
+        along = _along(previous, springs, forces, nus)
+        if along is not None:
+            assert previous.prior is not None  # (_along: a line only through a prior)
+            _, turns0, forces0, nus0 = previous.prior
+            before = turns0.tolist() + forces0.tolist() + nus0.tolist()
+            start = [x + along * (x - x0) for x, x0 in zip(start, before, strict=True)]
+    chain = FloatChain(
+        chords.tolist(), rests, k_cs, k_fs, openings, signs, radii_l,
+        [rows_t[a] for a in active_l], fixed_l, limits_l,
+    )  # fmt: skip
+    inverse = previous.inverse
+    solved = None
+    if inverse is not None and len(inverse) == len(start):
+        chorded = chord_floats(chain, start, nt, a_ref, inverse)
+        if chorded is not None:
+            solved = chorded[:2]
+            if chorded[2] > 1:  # the kept Jacobian has drifted: a new one, at the answer
+                inverse = inverse_of(jacobian_floats(chain, solved[0], nt, nf))
+    if solved is None:
+        jacobians: list = []
+        solved = newton_floats(chain, start, nt, nf, a_ref, jacobians, CHORD_STRICT)
+        if jacobians:
+            inverse = inverse_of(jacobians[-1])
+    if solved is None:
+        return None
+    z, (xs, ys) = solved
+    seams = list(zip(xs, ys, strict=True))
+    turns_l, forces_l, nus_l = z[:nt], z[nt : nt + nf], z[nt + nf :]
+    if not _held(turns_l, forces_l, fixed_l, nus_l, limits_l):
+        return None
+    gaps = pair_gap_floats(seams, radii_l)
+    if not gaps or not all(gap >= -ACTIVE_GAP * a_ref for gap in gaps):
+        return None  # (no pairs, or a chord of length 0: the exact path's)
+    prior = (previous.rest, previous.turns, forces, nus) if previous.rest is not None else None
+    floor = FORCE_FLOOR * max([0.0, *forces_l])
+    keep = [f > floor for f in forces_l]
+    reactions = [0.0] * nt
+    for k, nu in zip(fixed_l, nus_l, strict=True):
+        reactions[k] = -sign_of(limits_l[k]) * nu
+    return RolledChain(
+        np.array(turns_l),
+        np.array(seams),
+        tuple(rows_t[a] for a, kept in zip(active_l, keep, strict=True) if kept),
+        np.array([f for f, kept in zip(forces_l, keep, strict=True) if kept], dtype=float),
+        _energy_floats(springs, turns_l) if nt < 8 else springs.energy(np.array(turns_l)),
+        previous.inside,
+        np.array(reactions),
+        springs.rest,
+        (active, np.array(forces_l), fixed, np.array(nus_l, dtype=float)),
+        prior,
+        inverse,
+        True,
+        (*previous.history[1 - HISTORY :], (rests, z)),
+    )
+
+
+HISTORY = 4
+"""A dense sweep's fast path starts Newton from the polynomial through this many of the
+last solutions of its active set (:func:`_dense_start`)."""
+
+
+def _dense_start(history, rest: list[float]) -> list[float] | None:
+    """A dense sweep's Newton start: the unknowns z of the last HISTORY solutions of the
+    active set (``history``: (rest turns, z), the last one last) extrapolated to the rest
+    turns ``rest`` by the polynomial (Lagrange) through them, each placed along the line
+    of the last two rest turns (the rest turns are what the solution follows: a better
+    coordinate than ln P, which the tables' interpolated turns follow only piecewise);
+    None with fewer, or with steps far from even (a polynomial through uneven nodes
+    extrapolates badly)."""
+    if len(history) < HISTORY:
+        return None
+    mul, last = operator.mul, history[-1][0]
+    step = list(map(operator.sub, last, history[-2][0]))
+    square = sum(map(mul, step, step))
+    if not square > 0.0:
+        return None
+    nodes = [sum(map(mul, map(operator.sub, r, last), step)) / square for r, _ in history]
+    at = sum(map(mul, map(operator.sub, rest, last), step)) / square
+    if not 0.0 < at <= 2.0:
+        return None
+    for a, b in zip(nodes, nodes[1:], strict=False):
+        if not 0.5 <= b - a <= 2.0:
+            return None
+    weights = []
+    for i, u in enumerate(nodes):
+        w = 1.0
+        for j, v in enumerate(nodes):
+            if j != i:
+                w *= (at - v) / (u - v)
+        weights.append(w)
+    zs = [z for _, z in history]
+    if any(len(z) != len(zs[-1]) for z in zs):
+        return None
+    return [sum(map(mul, weights, column)) for column in zip(*zs, strict=True)]
+
+
+def _held(turns, forces, fixed, nus, limits) -> bool:
+    """:func:`_accepted`'s checks but the witness gaps', on lists."""
+    if any(f < 0.0 for f in forces) or any(n < 0.0 for n in nus):
+        return False
+    held = set(fixed)
+    for k, (t, limit) in enumerate(zip(turns, limits, strict=True)):
+        if k in held or limit != limit or limit == 0.0:  # held, NaN (none), sign 0
+            continue
+        if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
+            return False
+    return True
+
+
 def _accepted(seams: list, radii, rows, turns, forces, fixed, nus, limits, a_ref) -> bool:
     """:func:`_continued`'s checks of a Newton answer, on Python floats: every force and
     held moment >= 0, no witness gap (``_all_gaps``' arithmetic: ``capsules.witness_floats``)
@@ -639,7 +800,12 @@ def _symmetric(chords, springs: SeamSprings, radii) -> bool:
 
 
 def solve_rolled(
-    chords, springs: SeamSprings, radii, limits=None, previous: RolledChain | None = None
+    chords,
+    springs: SeamSprings,
+    radii,
+    limits=None,
+    previous: RolledChain | None = None,
+    dense: bool = False,
 ) -> RolledChain | None:
     """The rolled chain of lowest energy (last or first end inside), or None if it does not touch.
 
@@ -654,6 +820,10 @@ def solve_rolled(
             does not touch: first, within FAST_STEP, by Newton on its active set
             (:func:`_continued`), then, if the active set changed, by one SLSQP step and
             the polish.
+        dense: a dense sweep's pressure (``roll_up.dense_sweep``): the fast path starts
+            from the solutions below and takes chord Newton steps with a Jacobian kept
+            from them (:func:`_continued_dense`), a solution to the same tolerance or
+            less but not the same bits.
     """
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
@@ -675,8 +845,12 @@ def solve_rolled(
         assert previous is not None
         a_ref = _mean(chords_a)
         fine = shift < FAST_STEP
-        fast = _continued(chords_a, springs, radii_a, limits_a, previous, a_ref) if fine else None
-        if fast is not None and _apart(fast.vertices, radii_a, -ACTIVE_GAP * a_ref):
+        fast = (
+            _continued(chords_a, springs, radii_a, limits_a, previous, a_ref, dense)
+            if fine
+            else None
+        )
+        if fast is not None and (fast.apart or _apart(fast.vertices, radii_a, -ACTIVE_GAP * a_ref)):
             return fast
         warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
         if pair_gap_values(warm.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref:

@@ -23,10 +23,11 @@ exact law, so a converged state satisfies the piecewise law exactly.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
-__all__ = ["SeamSprings"]
+__all__ = ["SeamSprings", "moment_floats"]
 
 
 @dataclass(frozen=True)
@@ -53,6 +54,18 @@ class SeamSprings:
         rest_a = np.asarray(rest, dtype=float)
         k = np.broadcast_to(np.asarray(stiffness, dtype=float), rest_a.shape).copy()
         return cls(rest_a, k, k.copy(), np.full(rest_a.shape, np.inf), np.zeros(rest_a.shape))
+
+    @cached_property
+    def floats(self) -> tuple[list[float], list[float], list[float], list[float], list[float]]:
+        """(rest, k_contact, k_free, opening, sign) as lists of Python floats, made once
+        (the arrays are not changed once made)."""
+        return (
+            self.rest.tolist(),
+            self.k_contact.tolist(),
+            self.k_free.tolist(),
+            self.opening.tolist(),
+            self.sign.tolist(),
+        )
 
     def _opening(self, turns: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         d = self.sign * (turns - self.rest)
@@ -91,3 +104,19 @@ class SeamSprings:
             + 0.5 * self.k_free * (d - d_o) ** 2
         )
         return float(np.sum(np.where(past, beyond, linear)))
+
+
+def moment_floats(springs: SeamSprings, turns: list[float]) -> list[float]:
+    """``springs.moment(turns)`` on Python floats (``turns`` a list): the same operations
+    on the same floats, so its bits, without numpy's calls (a chain of a few seams)."""
+    out = []
+    rests, k_cs, k_fs, openings, signs = springs.floats
+    for t, rest, k_c, k_f, opening, sign in zip(
+        turns, rests, k_cs, k_fs, openings, signs, strict=True
+    ):
+        d = sign * (t - rest)
+        if sign != 0.0 and d > opening:  # past the kink
+            out.append(sign * (k_c * opening + k_f * (d - opening)))
+        else:
+            out.append(k_c * (t - rest))
+    return out

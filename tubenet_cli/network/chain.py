@@ -41,6 +41,7 @@ __all__ = [
     "chain_shape",
     "chain_shapes",
     "helix_figures",
+    "placed_chain_shape",
 ]
 
 
@@ -233,6 +234,78 @@ def chain_shape(
     flat = float(sum(flat_widths))
     turned = abs(wrap) >= 2.0 * math.pi - 1e-12  # past a full turn: closed, crossing or not
     crosses = not turned and n > 2 and not shapely.is_simple(shapely.linestrings(vertices))
+    return ChainShape(
+        vertices,
+        tuple(lengths),
+        tuple(bends),
+        (float(end_turns[0]), float(end_turns[1])),
+        local,
+        mean,
+        end_to_end,
+        flat,
+        end_to_end / flat if flat > 0 else math.nan,
+        wrap,
+        bool(turned or crosses),
+    )
+
+
+def placed_chain_shape(
+    points: Sequence[Sequence[float]],
+    chords: Sequence[float],
+    turns: Sequence[float],
+    flat_widths: Sequence[float],
+    end_turns: tuple[float, float] = (0.0, 0.0),
+    simple: bool | None = None,
+) -> ChainShape:
+    """:func:`chain_shape` of a chain whose seam positions are known in another frame
+    (``points``: (x, y) of every seam of these chords and turns, e.g. chord 0 along +x as
+    ``mechanics.self_contact`` places it), on Python floats: the same figures to round-off,
+    not to the bit (a dense sweep's rolled states, issue 24).
+
+    The points are turned into :func:`chain_shape`'s frame: an open chain with its
+    end-to-end vector along +u (the two frames differ by a rotation, so no sine is
+    needed), a nearly closed one turned by -sum(turns)/2 from chord 0.
+    ``simple``: the centre line is known not to cross itself (its non-neighbouring
+    chords apart, no turn near +-pi); None: shapely decides, as there.
+    """
+    lengths = [float(c) for c in chords]
+    bends = [float(t) for t in turns]
+    n = len(lengths)
+    if len(bends) != max(n - 1, 0) or len(points) != n + 1:
+        raise ValueError(f"{n} chords need {n - 1} turns and {n + 1} points")
+    x0, y0 = points[0]
+    xs = [x - x0 for x, _ in points]
+    ys = [y - y0 for _, y in points]
+    span = math.hypot(xs[-1], ys[-1])
+    if span > 0.05 * float(sum(chords)):  # open chain: end-to-end along +u
+        c, s = xs[-1] / span, ys[-1] / span
+    else:  # chord 0 at -sum(turns)/2, as chain_vertices places it
+        half = float(-0.5 * np.add.reduce(bends))
+        angle = half - math.atan2(ys[1], xs[1])
+        c, s = math.cos(angle), -math.sin(angle)
+    placed = [[x * c + y * s, y * c - x * s] for x, y in zip(xs, ys, strict=True)]
+    vertices = np.array(placed)
+    vertices.setflags(write=False)
+    local = _menger_one(placed)
+    if local:
+        total = weight = 0.0
+        for a, b, kappa in zip(lengths[:-1], lengths[1:], local, strict=False):
+            total += (a + b) * kappa
+            weight += a + b
+        mean = total / weight
+        if abs(mean) <= 1e-12 * max(map(abs, local)):  # cancelling turns: round-off
+            mean = 0.0
+    else:  # a single tube: the circle its two end junctions would start
+        mean = 2.0 * math.sin(0.5 * (end_turns[0] + end_turns[1])) / lengths[0]
+    wrap = float(sum(turns) + end_turns[0] + end_turns[1])
+    gx, gy = placed[-1][0] - placed[0][0], placed[-1][1] - placed[0][1]
+    end_to_end = math.sqrt(gx * gx + gy * gy)
+    flat = float(sum(flat_widths))
+    turned = abs(wrap) >= 2.0 * math.pi - 1e-12  # past a full turn: closed, crossing or not
+    crosses = False
+    if not turned and n > 2:
+        crosses = not (simple if simple is not None else shapely.is_simple(
+            shapely.linestrings(vertices)))  # fmt: skip
     return ChainShape(
         vertices,
         tuple(lengths),
