@@ -147,7 +147,8 @@ def seam_spring_arrays(seams: Sequence[SeamState], tube_length: float) -> SeamSp
         [float(law[3]) for law in laws],
         [float(law[4]) for law in laws],
     )
-    springs = SeamSprings(*(np.array(x, float) for x in lists))
+    rows = np.array(lists, float).reshape(5, len(laws))  # one array, a row each
+    springs = SeamSprings(rows[0], rows[1], rows[2], rows[3], rows[4])
     springs.__dict__["floats"] = lists  # SeamSprings.floats, made here (the same floats)
     return springs
 

@@ -333,9 +333,10 @@ def newton_floats(
     held moments: a list) with the residuals on floats: (z, (x, y) of the seams) or None.
 
     ``last``: if given, each Jacobian built is appended to it (as an array), for
-    :func:`chord_floats` to reuse. ``strict``: the moments' test is TOL times this."""
+    :func:`chord_floats` to reuse. ``strict``: the moments' test is TOL times this, the
+    gaps' TOL times ten times this (at most TOL: :data:`CHORD_STRICT`)."""
     k_ref = max(abs(k) for k in chain.k_c)  # np.max(np.abs(k)): exact either way
-    tol_m, tol_g = TOL * strict * k_ref, TOL * a_ref
+    tol_m, tol_g = TOL * strict * k_ref, TOL * min(1.0, 10.0 * strict) * a_ref
     signs = [-s for s in chain.sigma]  # np.sign(limits[fixed])
     for _ in range(ITERATIONS):
         f, jac, xy = _small_residual(chain, z, nt, True)
@@ -356,9 +357,11 @@ def newton_floats(
 
 CHORD_STRICT = 0.01
 """The moments' test of :func:`chord_floats` (and of the dense fast path's Newton) is TOL
-times this: stricter than Newton's, since the chord's linear convergence does not
-overshoot the test as Newton's quadratic steps do, and the seams' free-body balance
-(``self_contact_check``) should stay round-off sized (as Newton's answers give it)."""
+times this, the gaps' TOL times ten times this: stricter than Newton's, since the chord's
+linear convergence does not overshoot the test as Newton's quadratic steps do, and the
+seams' free-body balance (``self_contact_check``) and the contacts' gaps should stay
+round-off sized as Newton's answers leave them (about 1e-16 of the moments' and the
+chords' scales, so not stricter still)."""
 CHORD_STEPS = 3
 """The most steps :func:`chord_floats` takes with a kept Jacobian before giving up (the
 caller then takes full Newton steps and keeps their Jacobian)."""
@@ -371,10 +374,10 @@ def chord_floats(
     an earlier solve of the same active set (a dense sweep's previous pressures), each
     residual on floats (:func:`_small_residual`) and the same convergence test as
     :func:`newton_floats` (every residual below TOL), so its answer is a solution to the
-    same tolerance or less (the moments' to CHORD_STRICT of it); (z, (x, y) of the seams,
+    same tolerance or less (:data:`CHORD_STRICT`); (z, (x, y) of the seams,
     the steps taken) or None within CHORD_STEPS steps."""
     k_ref = max(abs(k) for k in chain.k_c)
-    tol_m, tol_g = TOL * CHORD_STRICT * k_ref, TOL * a_ref
+    tol_m, tol_g = TOL * CHORD_STRICT * k_ref, TOL * min(1.0, 10.0 * CHORD_STRICT) * a_ref
     below_m, below_g, mul = tol_m.__gt__, tol_g.__gt__, operator.mul
     for step in range(CHORD_STEPS + 1):
         f, _, xy = _small_residual(chain, z, nt, False)

@@ -534,8 +534,9 @@ def _simple(solved: RolledChain, radii: list, chords: list, turns: list) -> bool
     """True where the rolled centre line cannot cross itself (``chain_shape``'s shapely
     test would say so): its capsules were found apart by the solve (``solved.apart``:
     every pair gap >= -ACTIVE_GAP mean chords), every non-neighbouring pair's radii sum
-    exceeds ten times that (twice the least radius does: so their chords are apart), and no turn is near +-pi (so
-    neighbouring chords do not overlap); None: not known, ask shapely."""
+    exceeds ten times that (twice the least radius does: so their chords are apart), and
+    no turn is near +-pi (so neighbouring chords do not overlap); None: not known, ask
+    shapely."""
     if not solved.apart:
         return None
     clear = 10.0 * ACTIVE_GAP * sum(chords) / len(chords)
@@ -543,10 +544,22 @@ def _simple(solved: RolledChain, radii: list, chords: list, turns: list) -> bool
 
 
 def _turned(seams, turns, curvatures) -> tuple:
-    """The seams with their turns and curvatures of the rolled chain (``_replaced``)."""
-    return tuple(
-        _replaced(s, turn=t, curvature=c) for s, t, c in zip(seams, turns, curvatures, strict=True)
-    )
+    """The seams with their turns and curvatures of the rolled chain (``_replaced``'s,
+    the two fields' places looked up once a class)."""
+    out = []
+    for s, t, c in zip(seams, turns, curvatures, strict=True):
+        cls: Any = type(s)
+        names, values = _init_fields(cls)
+        at_turn, at_curvature = _places(names)
+        fields = list(values(s))
+        fields[at_turn], fields[at_curvature] = t, c
+        out.append(cls(*fields))
+    return tuple(out)
+
+
+@lru_cache(maxsize=8)
+def _places(names: tuple[str, ...]) -> tuple[int, int]:
+    return names.index("turn"), names.index("curvature")
 
 
 def _balance(vertices: np.ndarray, moments: list, contacts, points: list | None = None) -> float:

@@ -120,9 +120,9 @@ class RolledChain:
     apart: bool = False
     """Its capsules were found apart (every pair gap >= -ACTIVE_GAP mean chords) by the
     dense fast path itself, so :func:`solve_rolled` need not look again."""
-    history: tuple[tuple[list[float], list[float]], ...] = ()
-    """A dense sweep's: (rest turns, unknowns z) of up to the last HISTORY solutions of
-    this active set, this one last (:func:`_dense_start`)."""
+    history: tuple[tuple[float, list[float], list[float]], ...] = ()
+    """A dense sweep's: (place along the sweep, rest turns, unknowns z) of up to the last
+    HISTORY solutions of this active set, this one last (:func:`_dense_start`)."""
 
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
@@ -637,7 +637,7 @@ def _continued_dense(chords, springs: SeamSprings, radii, limits, previous: Roll
     rows_t = witness_row_tuples(radii_l)
     active_l, fixed_l = active.tolist(), fixed.tolist()
     nt, nf = len(rests), len(active_l)
-    start = _dense_start(previous.history, rests)
+    at, start = _dense_start(previous.history, rests)
     if start is None:
         start = previous.turns.tolist() + forces.tolist() + nus.tolist()
         along = _along(previous, springs, forces, nus)
@@ -692,7 +692,7 @@ def _continued_dense(chords, springs: SeamSprings, radii, limits, previous: Roll
         prior,
         inverse,
         True,
-        (*previous.history[1 - HISTORY :], (rests, z)),
+        (*previous.history[1 - HISTORY :], (at, rests, z)),
     )
 
 
@@ -701,51 +701,57 @@ HISTORY = 4
 last solutions of its active set (:func:`_dense_start`)."""
 
 
-def _dense_start(history, rest: list[float]) -> list[float] | None:
-    """A dense sweep's Newton start: the unknowns z of the last HISTORY solutions of the
-    active set (``history``: (rest turns, z), the last one last) extrapolated to the rest
-    turns ``rest`` by the polynomial (Lagrange) through them, each placed along the line
-    of the last two rest turns (the rest turns are what the solution follows: a better
-    coordinate than ln P, which the tables' interpolated turns follow only piecewise);
-    None with fewer, or with steps far from even (a polynomial through uneven nodes
-    extrapolates badly)."""
+def _dense_start(history, rest: list[float]) -> tuple[float, list[float] | None]:
+    """A dense sweep's Newton start: (the new rest turns' place s along the sweep, the
+    unknowns z of the last HISTORY solutions of the active set extrapolated to it by the
+    polynomial (Lagrange) through them, or None with fewer of them or with steps far from
+    even, where a polynomial extrapolates badly).
+
+    ``history``: (s, rest turns, z) of each, the last one last; s is the length of the
+    rest turns' path so far (the rest turns are what the solution follows: a better
+    coordinate than ln P, which the tables' interpolated turns follow only piecewise).
+    """
+    if not history:
+        return 0.0, None
+    u, last, _ = history[-1]
+    step = list(map(operator.sub, rest, last))
+    at = u + math.sqrt(sum(map(operator.mul, step, step)))
     if len(history) < HISTORY:
-        return None
-    mul, last = operator.mul, history[-1][0]
-    step = list(map(operator.sub, last, history[-2][0]))
-    square = sum(map(mul, step, step))
-    if not square > 0.0:
-        return None
-    nodes = [sum(map(mul, map(operator.sub, r, last), step)) / square for r, _ in history]
-    at = sum(map(mul, map(operator.sub, rest, last), step)) / square
-    if not 0.0 < at <= 2.0:
-        return None
+        return at, None
+    nodes = [v for v, _, _ in history]
+    gap = at - u
     for a, b in zip(nodes, nodes[1:], strict=False):
-        if not 0.5 <= b - a <= 2.0:
-            return None
+        if not 0.5 * gap <= b - a <= 2.0 * gap:
+            return at, None
     weights = []
-    for i, u in enumerate(nodes):
+    for i, v in enumerate(nodes):
         w = 1.0
-        for j, v in enumerate(nodes):
+        for j, x in enumerate(nodes):
             if j != i:
-                w *= (at - v) / (u - v)
+                w *= (at - x) / (v - x)
         weights.append(w)
-    zs = [z for _, z in history]
+    zs = [z for _, _, z in history]
     if any(len(z) != len(zs[-1]) for z in zs):
-        return None
-    return [sum(map(mul, weights, column)) for column in zip(*zs, strict=True)]
+        return at, None
+    mul = operator.mul
+    return at, [sum(map(mul, weights, column)) for column in zip(*zs, strict=True)]
 
 
 def _held(turns, forces, fixed, nus, limits) -> bool:
     """:func:`_accepted`'s checks but the witness gaps', on lists."""
-    if any(f < 0.0 for f in forces) or any(n < 0.0 for n in nus):
-        return False
-    held = set(fixed)
-    for k, (t, limit) in enumerate(zip(turns, limits, strict=True)):
-        if k in held or limit != limit or limit == 0.0:  # held, NaN (none), sign 0
-            continue
-        if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
+    for x in forces:
+        if x < 0.0:
             return False
+    for x in nus:
+        if x < 0.0:
+            return False
+    k = 0
+    for t, limit in zip(turns, limits, strict=True):
+        # held, NaN (none) or sign 0: no test
+        if limit == limit and limit != 0.0 and k not in fixed:
+            if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
+                return False
+        k += 1
     return True
 
 
@@ -830,7 +836,7 @@ def solve_rolled(
     limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
     free = None
     if 1 <= chords_a.size <= SMALL_TUBES:  # pair_gap_values on floats: the same bits
-        xs, ys = vertex_floats(chords_a.tolist(), springs.rest.tolist())
+        xs, ys = vertex_floats(chords_a.tolist(), springs.floats[0])
         free = pair_gap_floats(list(zip(xs, ys, strict=True)), radii_a.tolist())
     if free is None:
         free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
@@ -838,7 +844,7 @@ def solve_rolled(
         return None
     shift = math.inf  # the largest change of a rest turn since ``previous``, rad
     if previous is not None and previous.rest is not None and previous.rest.size == n:
-        pairs = zip(springs.rest.tolist(), previous.rest.tolist(), strict=True)
+        pairs = zip(springs.floats[0], previous.rest.tolist(), strict=True)
         moved = [abs(a - b) for a, b in pairs]
         shift = math.nan if any(x != x for x in moved) else max(moved, default=-math.inf)
     if shift < STEP:  # np.max(np.abs(rest - previous.rest)), its NaN failing as there

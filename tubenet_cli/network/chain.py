@@ -274,8 +274,10 @@ def placed_chain_shape(
     if len(bends) != max(n - 1, 0) or len(points) != n + 1:
         raise ValueError(f"{n} chords need {n - 1} turns and {n + 1} points")
     x0, y0 = points[0]
-    xs = [x - x0 for x, _ in points]
-    ys = [y - y0 for _, y in points]
+    if x0 == 0.0 and y0 == 0.0:  # (x - 0.0 is x)
+        xs, ys = [x for x, _ in points], [y for _, y in points]
+    else:
+        xs, ys = [x - x0 for x, _ in points], [y - y0 for _, y in points]
     span = math.hypot(xs[-1], ys[-1])
     if span > 0.05 * float(sum(chords)):  # open chain: end-to-end along +u
         c, s = xs[-1] / span, ys[-1] / span
