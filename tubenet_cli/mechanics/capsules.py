@@ -19,6 +19,7 @@ everything beyond it about r_k; with n = (r_m - q)/|r_m - q|::
 from __future__ import annotations
 
 import math
+import operator
 from functools import lru_cache
 
 import numpy as np
@@ -214,9 +215,9 @@ def witness_row_tuples(radii) -> tuple[tuple[int, int, int], ...]:
     """:func:`witness_rows` as tuples of Python ints (shared, as the rows are); ``radii``
     an array or a list of floats."""
     r = radii if isinstance(radii, list) else np.asarray(radii, dtype=float).tolist()
-    if not all(math.isfinite(x) for x in r):
+    if not all(map(math.isfinite, r)):
         return tuple((m, j, o) for m, j, o in witnesses(np.asarray(r)).tolist())
-    return _witness_tuples(len(r), tuple(a >= b for a, b in zip(r[:-1], r[1:], strict=True)))
+    return _witness_tuples(len(r), tuple(map(operator.ge, r[:-1], r[1:])))
 
 
 @lru_cache(maxsize=64)

@@ -170,7 +170,7 @@ class FloatChain:
     def __init__(self, chords, rest, k_c, k_f, opening, sign, radii, rows, fixed, limits):
         self.chords, self.rest, self.k_c, self.k_f = chords, rest, k_c, k_f
         self.opening, self.sign = opening, sign
-        self.piecewise = any(s != 0.0 for s in sign)
+        self.piecewise = any(map((0.0).__ne__, sign))
         self.rows = [(m, j, radii[o], radii[j]) for m, j, o in rows]
         self.fixed = fixed
         held = [limits[k] for k in fixed]

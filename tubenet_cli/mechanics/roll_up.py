@@ -540,7 +540,8 @@ def _simple(solved: RolledChain, radii: list, chords: list, turns: list) -> bool
     if not solved.apart:
         return None
     clear = 10.0 * ACTIVE_GAP * sum(chords) / len(chords)
-    return True if 2.0 * min(radii) > clear and all(abs(t) < 3.0 for t in turns) else None
+    near_pi = not all(map((3.0).__gt__, map(abs, turns)))  # |turn| >= 3, or NaN
+    return True if 2.0 * min(radii) > clear and not near_pi else None
 
 
 def _turned(seams, turns, curvatures) -> tuple:
@@ -572,7 +573,7 @@ def _balance(vertices: np.ndarray, moments: list, contacts, points: list | None 
     except ZeroDivisionError:  # a chord of length 0 or a contact on the chord: numpy's
         return float(np.max(np.abs(seam_balance(vertices, moments, contacts))))
     largest = [abs(x) for x in out]
-    return math.nan if any(x != x for x in largest) else max(largest)  # np.max: NaN wins
+    return math.nan if any(map(math.isnan, largest)) else max(largest)  # np.max: NaN wins
 
 
 def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:

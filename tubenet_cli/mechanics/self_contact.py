@@ -671,7 +671,7 @@ def _continued_dense(chords, springs: SeamSprings, radii, limits, previous: Roll
     if not _held(turns_l, forces_l, fixed_l, nus_l, limits_l):
         return None
     gaps = pair_gap_floats(seams, radii_l)
-    if not gaps or not all(gap >= -ACTIVE_GAP * a_ref for gap in gaps):
+    if not gaps or not all(map((-ACTIVE_GAP * a_ref).__le__, gaps)):  # NaN fails
         return None  # (no pairs, or a chord of length 0: the exact path's)
     prior = (previous.rest, previous.turns, forces, nus) if previous.rest is not None else None
     floor = FORCE_FLOOR * max([0.0, *forces_l])
@@ -840,13 +840,13 @@ def solve_rolled(
         free = pair_gap_floats(list(zip(xs, ys, strict=True)), radii_a.tolist())
     if free is None:
         free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
-    if all(gap >= 0.0 for gap in free):  # none, or none closed (numpy's min >= 0, NaN not)
+    if all(map((0.0).__le__, free)):  # none, or none closed (numpy's min >= 0, NaN not)
         return None
     shift = math.inf  # the largest change of a rest turn since ``previous``, rad
     if previous is not None and previous.rest is not None and previous.rest.size == n:
         pairs = zip(springs.floats[0], previous.rest.tolist(), strict=True)
         moved = [abs(a - b) for a, b in pairs]
-        shift = math.nan if any(x != x for x in moved) else max(moved, default=-math.inf)
+        shift = math.nan if any(map(math.isnan, moved)) else max(moved, default=-math.inf)
     if shift < STEP:  # np.max(np.abs(rest - previous.rest)), its NaN failing as there
         assert previous is not None
         a_ref = _mean(chords_a)
