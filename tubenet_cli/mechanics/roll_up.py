@@ -497,7 +497,7 @@ def _rolled(
     seams = _turned(state.seams, chain.turns, chain.local_curvature)
     inside = len(chords) - 1 if solved.inside == "last" else 0
     notices = [n for n in state.warnings if n.code != CLOSED]
-    notices.append(Notice(CLOSED, tubes=(inside,), threshold=first_pressure))
+    notices.append(_closed(inside, first_pressure))
     contact = SelfContact(
         True,
         tuple(contacts),
@@ -528,6 +528,12 @@ def _replaced(obj, **changes):
     names, values = _init_fields(cls)
     given = values(obj)
     return cls(*[changes[n] if n in changes else v for n, v in zip(names, given, strict=True)])
+
+
+@lru_cache(maxsize=16)
+def _closed(inside: int, first_pressure: float | None) -> Notice:
+    """The ``network-closes`` notice of a rolled state (one, shared: notices are frozen)."""
+    return Notice(CLOSED, tubes=(inside,), threshold=first_pressure)
 
 
 def _simple(solved: RolledChain, radii: list, chords: list, turns: list) -> bool | None:

@@ -268,8 +268,7 @@ def placed_chain_shape(
     ``simple``: the centre line is known not to cross itself (its non-neighbouring
     chords apart, no turn near +-pi); None: shapely decides, as there.
     """
-    lengths = [float(c) for c in chords]
-    bends = [float(t) for t in turns]
+    lengths, bends = list(map(float, chords)), list(map(float, turns))
     n = len(lengths)
     if len(bends) != max(n - 1, 0) or len(points) != n + 1:
         raise ValueError(f"{n} chords need {n - 1} turns and {n + 1} points")
@@ -279,7 +278,7 @@ def placed_chain_shape(
     else:
         xs, ys = [x - x0 for x, _ in points], [y - y0 for _, y in points]
     span = math.hypot(xs[-1], ys[-1])
-    if span > 0.05 * float(sum(chords)):  # open chain: end-to-end along +u
+    if span > 0.05 * float(sum(lengths)):  # open chain: end-to-end along +u
         c, s = xs[-1] / span, ys[-1] / span
     else:  # chord 0 at -sum(turns)/2, as chain_vertices places it
         half = float(-0.5 * np.add.reduce(bends))
