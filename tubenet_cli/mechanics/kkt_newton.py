@@ -17,7 +17,9 @@ SMALL_TUBES tubes (the sweeps' chains) is evaluated on Python floats instead, wi
 same operations in the same order: the same residuals, iterates and answer, to the bit.
 
 Used by ``self_contact`` for the sweep's fast path (the previous pressure's active
-set, from its solution); the caller checks the answer's signs and gaps.
+set, from its solution); the caller checks the answer's signs and gaps. A dense sweep's
+fast path takes chord steps (:func:`chord_floats`: a Jacobian inverted once, kept over
+many pressures, the residuals' test as strict or stricter) before Newton's.
 """
 
 from __future__ import annotations

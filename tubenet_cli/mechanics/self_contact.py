@@ -22,6 +22,12 @@ spiral has one end in and one out, and a symmetric chain must choose) to the
 predicted ones, each step an SLSQP minimisation from the last state; then an
 active-set Newton polish of the KKT equations with the contact forces as
 unknowns (first guess: non-negative least squares on the active gaps).
+
+A sweep continues each pressure from the last by Newton on its active set (the fast
+path, :func:`_continued`, to the polish's tolerance); a dense sweep's
+(``roll_up.dense_sweep``) from the cubic through the last four solutions, by chord
+Newton steps with a Jacobian kept from them (:func:`_continued_dense`): the same
+equations to a stricter test, not the same bits.
 """
 
 from __future__ import annotations
