@@ -702,15 +702,15 @@ def _continued_dense(chords, springs: SeamSprings, radii, limits, previous: Roll
     )
 
 
-HISTORY = 4
-"""A dense sweep's fast path starts Newton from the polynomial through this many of the
-last solutions of its active set (:func:`_dense_start`)."""
+HISTORY = 4  # (the cubic: _dense_start takes four)
+"""A dense sweep's fast path starts Newton from the cubic through this many of the last
+solutions of its active set (:func:`_dense_start`)."""
 
 
 def _dense_start(history, rest: list[float]) -> tuple[float, list[float] | None]:
     """A dense sweep's Newton start: (the new rest turns' place s along the sweep, the
     unknowns z of the last HISTORY solutions of the active set extrapolated to it by the
-    polynomial (Lagrange) through them, or None with fewer of them or with steps far from
+    cubic (Lagrange) through them, or None with fewer of them or with steps far from
     even, where a polynomial extrapolates badly).
 
     ``history``: (s, rest turns, z) of each, the last one last; s is the length of the
@@ -719,28 +719,26 @@ def _dense_start(history, rest: list[float]) -> tuple[float, list[float] | None]
     """
     if not history:
         return 0.0, None
-    u, last, _ = history[-1]
+    u3, last, z3 = history[-1]
     step = list(map(operator.sub, rest, last))
-    at = u + math.sqrt(sum(map(operator.mul, step, step)))
+    at = u3 + math.sqrt(sum(map(operator.mul, step, step)))
     if len(history) < HISTORY:
         return at, None
-    nodes = [v for v, _, _ in history]
-    gap = at - u
-    for a, b in zip(nodes, nodes[1:], strict=False):
-        if not 0.5 * gap <= b - a <= 2.0 * gap:
-            return at, None
-    weights = []
-    for i, v in enumerate(nodes):
-        w = 1.0
-        for j, x in enumerate(nodes):
-            if j != i:
-                w *= (at - x) / (v - x)
-        weights.append(w)
-    zs = [z for _, _, z in history]
-    if any(len(z) != len(zs[-1]) for z in zs):
+    (u0, _, z0), (u1, _, z1), (u2, _, z2) = history[-4:-1]
+    gap = at - u3
+    low, high = 0.5 * gap, 2.0 * gap
+    if not (low <= u1 - u0 <= high and low <= u2 - u1 <= high and low <= u3 - u2 <= high):
         return at, None
-    mul = operator.mul
-    return at, [sum(map(mul, weights, column)) for column in zip(*zs, strict=True)]
+    if not len(z0) == len(z1) == len(z2) == len(z3):
+        return at, None
+    d0, d1, d2, d3 = at - u0, at - u1, at - u2, at - u3  # the Lagrange weights at ``at``
+    w0 = d1 * d2 * d3 / ((u0 - u1) * (u0 - u2) * (u0 - u3))
+    w1 = d0 * d2 * d3 / ((u1 - u0) * (u1 - u2) * (u1 - u3))
+    w2 = d0 * d1 * d3 / ((u2 - u0) * (u2 - u1) * (u2 - u3))
+    w3 = d0 * d1 * d2 / ((u3 - u0) * (u3 - u1) * (u3 - u2))
+    return at, [
+        w0 * a + w1 * b + w2 * c + w3 * d for a, b, c, d in zip(z0, z1, z2, z3, strict=True)
+    ]
 
 
 def _held(turns, forces, fixed, nus, limits) -> bool:

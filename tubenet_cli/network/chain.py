@@ -273,18 +273,18 @@ def placed_chain_shape(
     if len(bends) != max(n - 1, 0) or len(points) != n + 1:
         raise ValueError(f"{n} chords need {n - 1} turns and {n + 1} points")
     x0, y0 = points[0]
-    if x0 == 0.0 and y0 == 0.0:  # (x - 0.0 is x)
-        xs, ys = [x for x, _ in points], [y for _, y in points]
-    else:
-        xs, ys = [x - x0 for x, _ in points], [y - y0 for _, y in points]
-    span = math.hypot(xs[-1], ys[-1])
+    xe, ye = points[-1][0] - x0, points[-1][1] - y0
+    span = math.hypot(xe, ye)
     if span > 0.05 * float(sum(lengths)):  # open chain: end-to-end along +u
-        c, s = xs[-1] / span, ys[-1] / span
+        c, s = xe / span, ye / span
     else:  # chord 0 at -sum(turns)/2, as chain_vertices places it
         half = float(-0.5 * np.add.reduce(bends))
-        angle = half - math.atan2(ys[1], xs[1])
+        angle = half - math.atan2(points[1][1] - y0, points[1][0] - x0)
         c, s = math.cos(angle), -math.sin(angle)
-    placed = [[x * c + y * s, y * c - x * s] for x, y in zip(xs, ys, strict=True)]
+    if x0 == 0.0 and y0 == 0.0:  # (x - 0.0 is x)
+        placed = [[x * c + y * s, y * c - x * s] for x, y in points]
+    else:
+        placed = [[(x - x0) * c + (y - y0) * s, (y - y0) * c - (x - x0) * s] for x, y in points]
     vertices = np.array(placed)
     vertices.setflags(write=False)
     local = _menger_one(placed)
