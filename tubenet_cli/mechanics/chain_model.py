@@ -139,15 +139,20 @@ def _law(seam: SeamState) -> tuple[str, float, float, float, float]:
 
 def seam_spring_arrays(seams: Sequence[SeamState], tube_length: float) -> SeamSprings:
     """``seam_springs(seams, tube_length)[0]`` alone: the same arrays, no infos."""
-    laws = [_law(seam) for seam in seams]
-    lists = (
-        [float(seam.turn) for seam in seams],
-        [float(law[1] * tube_length) for law in laws],
-        [float(law[2] * tube_length) for law in laws],
-        [float(law[3]) for law in laws],
-        [float(law[4]) for law in laws],
-    )
-    rows = np.array(lists, float).reshape(5, len(laws))  # one array, a row each
+    rest: list[float] = []
+    k_contact: list[float] = []
+    k_free: list[float] = []
+    opening: list[float] = []
+    sign: list[float] = []
+    for seam in seams:  # _law of each, as floats
+        _, k_c, k_f, turn, s = _law(seam)
+        rest.append(float(seam.turn))
+        k_contact.append(float(k_c * tube_length))
+        k_free.append(float(k_f * tube_length))
+        opening.append(float(turn))
+        sign.append(float(s))
+    lists = (rest, k_contact, k_free, opening, sign)
+    rows = np.array(lists, float).reshape(5, len(rest))  # one array, a row each
     springs = SeamSprings(rows[0], rows[1], rows[2], rows[3], rows[4])
     springs.__dict__["floats"] = lists  # SeamSprings.floats, made here (the same floats)
     return springs
