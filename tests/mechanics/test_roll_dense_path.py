@@ -226,6 +226,7 @@ def test_the_placed_chain_is_chain_shapes_to_round_off(recorded):
         assert (new.chords, new.turns, new.end_turns) == (old.chords, old.turns, old.end_turns)
         assert new.closed == old.closed
         assert not new.vertices.flags.writeable
+        assert new.vertices[0].tolist() == [0.0, 0.0] and not np.signbit(new.vertices[0]).any()
         closed += math.hypot(*(old.vertices[-1] - old.vertices[0])) <= 0.05 * sum(chords)
     assert closed >= 5
 

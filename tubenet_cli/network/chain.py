@@ -285,6 +285,7 @@ def placed_chain_shape(
         placed = [[x * c + y * s, y * c - x * s] for x, y in points]
     else:
         placed = [[(x - x0) * c + (y - y0) * s, (y - y0) * c - (x - x0) * s] for x, y in points]
+    placed[0] = [0.0, 0.0]  # the first seam at the origin, as there (no signed zeros)
     vertices = np.array(placed)
     vertices.setflags(write=False)
     local = _menger_one(placed)
