@@ -22,12 +22,19 @@ spiral has one end in and one out, and a symmetric chain must choose) to the
 predicted ones, each step an SLSQP minimisation from the last state; then an
 active-set Newton polish of the KKT equations with the contact forces as
 unknowns (first guess: non-negative least squares on the active gaps).
+
+A sweep continues each pressure from the last by Newton on its active set (the fast
+path, :func:`_continued`, to the polish's tolerance); a dense sweep's
+(``roll_up.dense_sweep``) from the cubic through the last four solutions, by chord
+Newton steps with a Jacobian kept from them (:func:`_continued_dense`): the same
+equations to a stricter test, not the same bits.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+import operator
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -46,8 +53,12 @@ from tubenet_cli.mechanics.capsules import (
     witness_rows,
 )
 from tubenet_cli.mechanics.kkt_newton import (
+    CHORD_STRICT,
     SMALL_TUBES,
     FloatChain,
+    chord_floats,
+    inverse_of,
+    jacobian_floats,
     newton_floats,
     sign_of,
     solve_active_set,
@@ -109,6 +120,15 @@ class RolledChain:
     """(rest turns, turns, forces, held moments) of the solution this one was continued
     from by the fast path (the same active set), else None: with this one, the two points
     from which the next pressure's start is extrapolated (:func:`_continued`)."""
+    inverse: list[list[float]] | None = None
+    """A dense sweep's chord Newton (``kkt_newton.chord_floats``): the inverse of the last
+    Newton Jacobian of this active set, or None."""
+    apart: bool = False
+    """Its capsules were found apart (every pair gap >= -ACTIVE_GAP mean chords) by the
+    dense fast path itself, so :func:`solve_rolled` need not look again."""
+    history: tuple[tuple[float, list[float], list[float]], ...] = ()
+    """A dense sweep's: (place along the sweep, rest turns, unknowns z) of up to the last
+    HISTORY solutions of this active set, this one last (:func:`_dense_start`)."""
 
 
 def vertices_of(chords: np.ndarray, turns: np.ndarray) -> np.ndarray:
@@ -439,27 +459,40 @@ def _chain(
 
 
 def _energy(springs: SeamSprings, turns: np.ndarray) -> float:
-    """``springs.energy(turns)``: for fewer than 8 seams on the springs' first branch, on
-    Python floats (numpy sums fewer than 8 terms in order, from 0: the same bits)."""
+    """``springs.energy(turns)``: for fewer than 8 seams on Python floats (numpy sums
+    fewer than 8 terms in order, from 0, and its terms are these operations: the same
+    bits)."""
     if turns.size >= 8:
         return springs.energy(turns)
+    return _energy_floats(springs, turns.tolist())
+
+
+def _energy_floats(springs: SeamSprings, turns: list[float]) -> float:
+    """:func:`_energy` of turns given as a list of fewer than 8 (the same bits)."""
     total = 0.0
-    for t, rest, k, sign, opening in zip(
-        turns.tolist(),
-        springs.rest.tolist(),
-        springs.k_contact.tolist(),
-        springs.sign.tolist(),
-        springs.opening.tolist(),
-        strict=True,
+    rests, k_cs, k_fs, openings, signs = springs.floats
+    for t, rest, k, k_f, sign, opening in zip(
+        turns, rests, k_cs, k_fs, signs, openings, strict=True
     ):
-        if sign != 0.0 and sign * (t - rest) > opening:  # past the kink: numpy's own
-            return springs.energy(turns)
+        d = sign * (t - rest)
+        if sign != 0.0 and d > opening:  # past the kink: SeamSprings.energy's terms
+            e = d - opening  # (x ** 2: numpy squares as x * x)
+            total += (0.5 * k * (opening * opening) + k * opening * e) + 0.5 * k_f * (e * e)
+            continue
         d = t - rest
         total += (0.5 * k) * (d * d)  # 0.5 * k_c * (tau - tau0) ** 2, in that order
     return total
 
 
-def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref=None):
+def _continued(
+    chords,
+    springs: SeamSprings,
+    radii,
+    limits,
+    previous: RolledChain,
+    a_ref=None,
+    dense: bool = False,
+):
     """The fast path of a sweep: Newton on the KKT equations of ``previous``'s active set
     (same contacts touching, same seams held) from its turns, or None
     (``kkt_newton.solve_active_set``: the same equations and tolerance as :func:`_newton`,
@@ -482,6 +515,8 @@ def _continued(chords, springs: SeamSprings, radii, limits, previous: RolledChai
     if a_ref is None:  # the mean chord
         a_ref = float(np.mean(chords))
     if chords.size <= SMALL_TUBES:
+        if dense:
+            return _continued_dense(chords, springs, radii, limits, previous, a_ref)
         return _continued_small(chords, springs, radii, limits, previous, a_ref)
     active, forces, fixed, nus = previous.kkt
     rows = _rows(radii)
@@ -588,6 +623,142 @@ def _continued_small(chords, springs: SeamSprings, radii, limits, previous: Roll
     )
 
 
+def _continued_dense(chords, springs: SeamSprings, radii, limits, previous: RolledChain, a_ref):
+    """:func:`_continued_small` of a dense sweep's pressure (``roll_up.dense_sweep``): a
+    solution of the same equations to the same tolerance or less, not the same bits.
+
+    Newton starts from the polynomial through the last HISTORY solutions of the active
+    set (:func:`_dense_start`; else from the line of :func:`_along`) and takes chord
+    steps with the inverse Jacobian ``previous`` kept (``kkt_newton.chord_floats``; a new
+    Jacobian at the answer where they took more than one); without one, or where they do
+    not converge, Newton's steps, whose last Jacobian is kept. Accepted as there, the
+    witness gaps checked through the pair gaps (each witness's gap is at least the gap of
+    the pair of its seam's chord and its chord: a seam is an end of its chord), which
+    :func:`solve_rolled` then need not check again (``apart``).
+    """
+    assert previous.kkt is not None
+    active, forces, fixed, nus = previous.kkt
+    radii_l, limits_l = radii.tolist(), limits.tolist()
+    rests, k_cs, k_fs, openings, signs = springs.floats
+    rows_t = witness_row_tuples(radii_l)
+    active_l, fixed_l = active.tolist(), fixed.tolist()
+    nt, nf = len(rests), len(active_l)
+    at, start = _dense_start(previous.history, rests)
+    if start is None:
+        start = previous.turns.tolist() + forces.tolist() + nus.tolist()
+        along = _along(previous, springs, forces, nus)
+        if along is not None:
+            assert previous.prior is not None  # (_along: a line only through a prior)
+            _, turns0, forces0, nus0 = previous.prior
+            before = turns0.tolist() + forces0.tolist() + nus0.tolist()
+            start = [x + along * (x - x0) for x, x0 in zip(start, before, strict=True)]
+    chain = FloatChain(
+        chords.tolist(), rests, k_cs, k_fs, openings, signs, radii_l,
+        [rows_t[a] for a in active_l], fixed_l, limits_l,
+    )  # fmt: skip
+    inverse = previous.inverse
+    solved = None
+    if inverse is not None and len(inverse) == len(start):
+        chorded = chord_floats(chain, start, nt, a_ref, inverse)
+        if chorded is not None:
+            solved = chorded[:2]
+            if chorded[2] > 1:  # the kept Jacobian has drifted: a new one, at the answer
+                inverse = inverse_of(jacobian_floats(chain, solved[0], nt, nf))
+    if solved is None:
+        jacobians: list = []
+        solved = newton_floats(chain, start, nt, nf, a_ref, jacobians, CHORD_STRICT)
+        if jacobians:
+            inverse = inverse_of(jacobians[-1])
+    if solved is None:
+        return None
+    z, (xs, ys) = solved
+    seams = list(zip(xs, ys, strict=True))
+    turns_l, forces_l, nus_l = z[:nt], z[nt : nt + nf], z[nt + nf :]
+    if not _held(turns_l, forces_l, fixed_l, nus_l, limits_l):
+        return None
+    gaps = pair_gap_floats(seams, radii_l)
+    if not gaps or not all(map((-ACTIVE_GAP * a_ref).__le__, gaps)):  # NaN fails
+        return None  # (no pairs, or a chord of length 0: the exact path's)
+    prior = (previous.rest, previous.turns, forces, nus) if previous.rest is not None else None
+    floor = FORCE_FLOOR * max([0.0, *forces_l])
+    keep = [f > floor for f in forces_l]
+    reactions = [0.0] * nt
+    for k, nu in zip(fixed_l, nus_l, strict=True):
+        reactions[k] = -sign_of(limits_l[k]) * nu
+    return RolledChain(
+        np.array(turns_l),
+        np.array(seams),
+        tuple(rows_t[a] for a, kept in zip(active_l, keep, strict=True) if kept),
+        np.array([f for f, kept in zip(forces_l, keep, strict=True) if kept], dtype=float),
+        _energy_floats(springs, turns_l) if nt < 8 else springs.energy(np.array(turns_l)),
+        previous.inside,
+        np.array(reactions),
+        springs.rest,
+        (active, np.array(forces_l), fixed, np.array(nus_l, dtype=float)),
+        prior,
+        inverse,
+        True,
+        (*previous.history[1 - HISTORY :], (at, rests, z)),
+    )
+
+
+HISTORY = 4  # (the cubic: _dense_start takes four)
+"""A dense sweep's fast path starts Newton from the cubic through this many of the last
+solutions of its active set (:func:`_dense_start`)."""
+
+
+def _dense_start(history, rest: list[float]) -> tuple[float, list[float] | None]:
+    """A dense sweep's Newton start: (the new rest turns' place s along the sweep, the
+    unknowns z of the last HISTORY solutions of the active set extrapolated to it by the
+    cubic (Lagrange) through them, or None with fewer of them or with steps far from
+    even, where a polynomial extrapolates badly).
+
+    ``history``: (s, rest turns, z) of each, the last one last; s is the length of the
+    rest turns' path so far (the rest turns are what the solution follows: a better
+    coordinate than ln P, which the tables' interpolated turns follow only piecewise).
+    """
+    if not history:
+        return 0.0, None
+    u3, last, z3 = history[-1]
+    step = list(map(operator.sub, rest, last))
+    at = u3 + math.sqrt(sum(map(operator.mul, step, step)))
+    if len(history) < HISTORY:
+        return at, None
+    (u0, _, z0), (u1, _, z1), (u2, _, z2) = history[-4:-1]
+    gap = at - u3
+    low, high = 0.5 * gap, 2.0 * gap
+    if not (low <= u1 - u0 <= high and low <= u2 - u1 <= high and low <= u3 - u2 <= high):
+        return at, None
+    if not len(z0) == len(z1) == len(z2) == len(z3):
+        return at, None
+    d0, d1, d2, d3 = at - u0, at - u1, at - u2, at - u3  # the Lagrange weights at ``at``
+    w0 = d1 * d2 * d3 / ((u0 - u1) * (u0 - u2) * (u0 - u3))
+    w1 = d0 * d2 * d3 / ((u1 - u0) * (u1 - u2) * (u1 - u3))
+    w2 = d0 * d1 * d3 / ((u2 - u0) * (u2 - u1) * (u2 - u3))
+    w3 = d0 * d1 * d2 / ((u3 - u0) * (u3 - u1) * (u3 - u2))
+    return at, [
+        w0 * a + w1 * b + w2 * c + w3 * d for a, b, c, d in zip(z0, z1, z2, z3, strict=True)
+    ]
+
+
+def _held(turns, forces, fixed, nus, limits) -> bool:
+    """:func:`_accepted`'s checks but the witness gaps', on lists."""
+    for x in forces:
+        if x < 0.0:
+            return False
+    for x in nus:
+        if x < 0.0:
+            return False
+    k = 0
+    for t, limit in zip(turns, limits, strict=True):
+        # held, NaN (none) or sign 0: no test
+        if limit == limit and limit != 0.0 and k not in fixed:
+            if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
+                return False
+        k += 1
+    return True
+
+
 def _accepted(seams: list, radii, rows, turns, forces, fixed, nus, limits, a_ref) -> bool:
     """:func:`_continued`'s checks of a Newton answer, on Python floats: every force and
     held moment >= 0, no witness gap (``_all_gaps``' arithmetic: ``capsules.witness_floats``)
@@ -639,7 +810,12 @@ def _symmetric(chords, springs: SeamSprings, radii) -> bool:
 
 
 def solve_rolled(
-    chords, springs: SeamSprings, radii, limits=None, previous: RolledChain | None = None
+    chords,
+    springs: SeamSprings,
+    radii,
+    limits=None,
+    previous: RolledChain | None = None,
+    dense: bool = False,
 ) -> RolledChain | None:
     """The rolled chain of lowest energy (last or first end inside), or None if it does not touch.
 
@@ -654,29 +830,37 @@ def solve_rolled(
             does not touch: first, within FAST_STEP, by Newton on its active set
             (:func:`_continued`), then, if the active set changed, by one SLSQP step and
             the polish.
+        dense: a dense sweep's pressure (``roll_up.dense_sweep``): the fast path starts
+            from the solutions below and takes chord Newton steps with a Jacobian kept
+            from them (:func:`_continued_dense`), a solution to the same tolerance or
+            less but not the same bits.
     """
     chords_a, radii_a = np.asarray(chords, float), np.asarray(radii, float)
     n = springs.rest.size
     limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
     free = None
     if 1 <= chords_a.size <= SMALL_TUBES:  # pair_gap_values on floats: the same bits
-        xs, ys = vertex_floats(chords_a.tolist(), springs.rest.tolist())
+        xs, ys = vertex_floats(chords_a.tolist(), springs.floats[0])
         free = pair_gap_floats(list(zip(xs, ys, strict=True)), radii_a.tolist())
     if free is None:
         free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
-    if all(gap >= 0.0 for gap in free):  # none, or none closed (numpy's min >= 0, NaN not)
+    if all(map((0.0).__le__, free)):  # none, or none closed (numpy's min >= 0, NaN not)
         return None
     shift = math.inf  # the largest change of a rest turn since ``previous``, rad
     if previous is not None and previous.rest is not None and previous.rest.size == n:
-        pairs = zip(springs.rest.tolist(), previous.rest.tolist(), strict=True)
+        pairs = zip(springs.floats[0], previous.rest.tolist(), strict=True)
         moved = [abs(a - b) for a, b in pairs]
-        shift = math.nan if any(x != x for x in moved) else max(moved, default=-math.inf)
+        shift = math.nan if any(map(math.isnan, moved)) else max(moved, default=-math.inf)
     if shift < STEP:  # np.max(np.abs(rest - previous.rest)), its NaN failing as there
         assert previous is not None
         a_ref = _mean(chords_a)
         fine = shift < FAST_STEP
-        fast = _continued(chords_a, springs, radii_a, limits_a, previous, a_ref) if fine else None
-        if fast is not None and _apart(fast.vertices, radii_a, -ACTIVE_GAP * a_ref):
+        fast = (
+            _continued(chords_a, springs, radii_a, limits_a, previous, a_ref, dense)
+            if fine
+            else None
+        )
+        if fast is not None and (fast.apart or _apart(fast.vertices, radii_a, -ACTIVE_GAP * a_ref)):
             return fast
         warm = _roll(chords_a, springs, radii_a, previous.inside, limits_a, previous.turns)
         if pair_gap_values(warm.vertices, radii_a).min() >= -ACTIVE_GAP * a_ref:
