@@ -62,6 +62,7 @@ WRAPPED = (
     (roll_up, "_batch_radii", "  capsule radii (profiles: interpolated or direct)"),
     (roll_up, "_unrolled_floats", "  unrolled states (of a batch)"),
     (roll_up, "_rolled", "  rolled states (closing limits, solves, contacts)"),
+    (roll_up, "_batch_sheets", "    drawn sheets of the states to roll (with the radii)"),
 )
 
 
@@ -126,6 +127,7 @@ ORDER = (
     "states (predict, a batch of pressures at a time)",
     "roll-up (the rest of the pipeline)",
     *(label for _, _, label in WRAPPED[2:5]),
+    "    drawn sheets of the states to roll (with the radii)",
     "  unrolled states (of a batch)",
     "  rolled states (closing limits, solves, contacts)",
     *(label for _, _, label in WRAPPED[5:8]),

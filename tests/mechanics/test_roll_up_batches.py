@@ -170,13 +170,17 @@ def test_the_search_in_batches_tests_what_the_states_one_by_one_test(dense, monk
 
 
 def test_batched_radii_are_the_radii_of_each_state(dense):
-    """``_batch_radii`` against ``state_radii`` and the drawn sheets' ``capsule_radii``."""
+    """``_batch_tested``'s radii against ``state_radii`` and the drawn sheets'
+    ``capsule_radii``; the touching states' sheets made with them (``_batch_sheets``)
+    against the sheets drawn alone (``tube_sheets``): the same bits, the same ring."""
     from tubenet_cli.mechanics.neighbour_limits import state_sheets
 
     design, prediction = dense
     states = list(prediction.states)
     roll = RollUp(design, dense=True)
-    rows = module._batch_radii(design, states, [None] * len(states), roll._profiles)
+    rows, _, _, touches = module._batch_tested(design, states, [None] * len(states), roll._profiles)
+    made = [k for k in roll._profiles.held if k[0] == "sheets"]
+    assert len(made) >= sum(touches) >= 100  # every touching state's sheets, made at once
     alone = RollUp(design, dense=True)._profiles
     for state, row in zip(states, rows, strict=True):
         expected = module.state_radii(design, state, alone)
@@ -184,8 +188,10 @@ def test_batched_radii_are_the_radii_of_each_state(dense):
         drawn = module.capsule_radii(design, state, state_sheets(design, state, alone))
         assert np.array_equal(np.asarray(row), drawn)
         held = state_sheets(design, state, roll._profiles)  # the held shapes: same sheets
-        for (s1, s2), (d1, d2) in zip(held, state_sheets(design, state, alone), strict=True):
-            assert np.array_equal(s1, d1) and np.array_equal(s2, d2)
+        for got, own in zip(held, state_sheets(design, state, alone), strict=True):
+            assert type(got) is type(own)
+            assert all(np.array_equal(a, b) for a, b in zip(got, own, strict=True))
+            assert np.array_equal(getattr(got, "ring", None), getattr(own, "ring", None))
 
 
 def test_batched_shapes_are_each_p_stars_shape():
@@ -196,11 +202,8 @@ def test_batched_shapes_are_each_p_stars_shape():
     m = int(np.floor(np.log(40.0) / KNOT_SPACING))
     keys = [p_star_key(float(np.exp((m + f) * KNOT_SPACING))) for f in (0.01, 0.3, 0.5, 0.97)]
     plans = [sweep.plan(k) for k in keys]
-    assert all(p is not None and p[0] == m for p in plans)
-    _, a, b, s = plans[0]
-    ya, ta = sweep.knot_rows(m, a)
-    yb, tb = sweep.knot_rows(m + 1, b)
-    rows = shapes(a.p_star, b.p_star, keys, ya, yb, ta, tb, s)
+    assert all(p is not None and p[0] == m and p[1] is plans[0][1] for p in plans)
+    rows = shapes(plans[0][1], keys)
     for key, row in zip(keys, rows, strict=True):
         x, y = alone.shape(key)
         assert np.array_equal(row[:2], x) and np.array_equal(row[2:], y)

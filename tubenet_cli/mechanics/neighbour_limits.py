@@ -59,13 +59,21 @@ def state_sheets(design: Design, state: PressureState, profiles=None) -> Sheets:
     source of ``tube_sheets`` (None: the direct profiles)."""
     from tubenet_cli.network.plot import tube_sheets
 
+    held = getattr(profiles, "held", None)  # a dense sweep's batch: sheets made together
+    if held:
+        kinds = profiles.kinds(design)  # type: ignore[union-attr]
+    else:
+        kinds = [(t.width, t.ratio) for t in design.network.tubes]
     memo: dict[tuple[float, float, float, float], tuple[np.ndarray, np.ndarray]] = {}
     out = []
-    for tube, ts in zip(design.network.tubes, state.tubes, strict=True):
-        key = (tube.width, tube.ratio, ts.p_star, ts.w_eff)
-        if key not in memo:
-            memo[key] = tube_sheets(tube, ts, profiles)
-        out.append(memo[key])
+    for tube, (width, ratio), ts in zip(design.network.tubes, kinds, state.tubes, strict=True):
+        key = (width, ratio, ts.p_star, ts.w_eff)
+        found = memo.get(key)
+        if found is None:
+            if held:
+                found = held.get(("sheets", *key))
+            found = memo[key] = tube_sheets(tube, ts, profiles) if found is None else found
+        out.append(found)
     return out
 
 

@@ -132,7 +132,39 @@ def _batch_tested(design: Design, states: list, tested: list, profiles: _Interpo
     for k, t in enumerate(tested):
         if t is not None:
             touches[k] = t[0]
+    _batch_sheets(design, [s for s, t in zip(states, touches, strict=True) if t], profiles)
     return radii, lists, arrays, touches
+
+
+def _batch_sheets(design: Design, states: list, profiles: _Interpolated) -> None:
+    """The drawn sheets of ``states`` (the batch's touching ones: rolled next) whose
+    profiles are interpolated, made at once (``plot.ring_sheets_many``: each the bits of
+    ``tube_sheets``) and held for ``state_sheets`` (``profiles.held``, by what
+    ``tube_sheets`` reads: ("sheets", W, r, P*, W_eff)); the others are drawn there."""
+    from tubenet_cli.network.plot import ring_sheets_many
+
+    held = profiles.held
+    kinds = profiles.kinds(design)
+    asked: dict[tuple, np.ndarray] = {}
+    for state in states:
+        for (width, ratio), ts in zip(kinds, state.tubes, strict=True):
+            key = ("sheets", width, ratio, ts.p_star, ts.w_eff)
+            if key in asked or ts.p_star <= 0:
+                continue
+            rows = held.get((ratio, float(f"{ts.p_star:.9g}")))  # its p_star_key
+            if isinstance(rows, np.ndarray):
+                asked[key] = rows
+    by_size: dict[int, list] = {}
+    for key, rows in asked.items():
+        by_size.setdefault(rows.shape[-1], []).append((key, rows))
+    for group in by_size.values():
+        stacked = np.stack([r for _, r in group])
+        w_eff = np.array([k[4] for k, _ in group], dtype=float)
+        widths = np.array([k[1] for k, _ in group], dtype=float)
+        made = ring_sheets_many(stacked, w_eff, widths)
+        for (key, _), sheets in zip(group, made, strict=True):
+            if sheets is not None:
+                held[key] = sheets
 
 
 def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list:
@@ -147,35 +179,41 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
     at each P* is held (``profiles.held``) for the sheets of the batch's rolled states.
     Returns per state its radii: a list of floats (or ``known``'s)."""
     from tubenet_cli.network.plot import _profile_arrays, tube_sheets
-    from tubenet_cli.physics.rods.warm import p_star_key
 
-    tubes = [(t, t.width, t.ratio) for t in design.network.tubes]  # read once a batch
+    tubes = design.network.tubes
+    kinds = profiles.kinds(design)  # (W, r) of each tube, read once
     held = profiles.held
     held.clear()
     rows: list = []
-    groups: list[list] = []  # [sweep, m, a, b, s, keys, ratio]: the P* of one knot interval
+    groups: list[list] = []  # [sweep, m, stencil, keys, ratio]: the P* of one knot interval
     requests: list[tuple] = []  # ([(row, place), ...], group, place in it, w_eff, width, half)
     last: dict[float, tuple[float, Any]] = {}  # r -> (P* key, (group, at) or found)
+    sweeps: dict[float, Any] = {}  # r -> its SweepProfiles, looked up once
     for state, radii in zip(states, known, strict=True):
         if radii is not None:
             rows.append(radii)
             continue
         row: list = []
+        at_row = len(rows)
         memo: dict[tuple[float, ...], Any] = {}  # identical tubes at one pressure: once
-        for (tube, width, ratio), ts in zip(tubes, state.tubes, strict=True):
+        for place, ((width, ratio), ts) in enumerate(zip(kinds, state.tubes, strict=True)):
             key = (width, ratio, ts.p_star, ts.w_eff, ts.w_eff_used)
-            if key in memo:
-                found = memo[key]
-                row.append(found if isinstance(found, float) else None)
-                if not isinstance(found, float):  # the same request: one reach, two places
-                    found[0].append((len(rows), len(row) - 1))
+            found = memo.get(key)
+            if found is not None:
+                if isinstance(found, float):
+                    row.append(found)
+                else:  # the same request: one reach, two places
+                    row.append(None)
+                    found[0].append((at_row, place))
                 continue
             reach: Any = None
             if ts.p_star > 0:
                 try:
-                    p_star = float(f"{ts.p_star:.9g}")
-                    at = p_star_key(p_star)
-                    sweep = profiles._of(ratio)
+                    # p_star_key of the 9-digit P* is that P* (9 digits print back as such)
+                    at = p_star = float(f"{ts.p_star:.9g}")
+                    sweep = sweeps.get(ratio)
+                    if sweep is None:
+                        sweep = sweeps[ratio] = profiles._of(ratio)
                     before = last.get(ratio)
                     if before is None and sweep._last is not None:  # as shape() keeps it
                         before = (sweep._last[0], ("found", sweep._last[1]))
@@ -193,8 +231,7 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
                             planned = _found_group(groups, sweep, ratio, at, planned)
                             last[ratio] = (at, planned)
                     if planned is not None:
-                        half = 0.5 * ts.w_eff_used
-                        reach = (planned[0], planned[1], ts.w_eff, width, half)
+                        reach = (planned[0], planned[1], ts.w_eff, width, 0.5 * ts.w_eff_used)
                     else:
                         drawn = profiles(p_star, ratio)
                         held[(ratio, at)] = drawn
@@ -203,13 +240,13 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
                 except Exception:  # noqa: BLE001 - drawn as tube_sheets draws it: arcs
                     reach = None
             if reach is None:
-                own = tube_sheets(tube, ts, profiles)
+                own = tube_sheets(tubes[place], ts, profiles)
                 reach = float(capsule_radii(design, _one(state, ts), [own])[0])
             if isinstance(reach, float):
                 row.append(reach)
             else:
                 row.append(None)
-                reach = ([(len(rows), len(row) - 1)], *reach)
+                reach = ([(at_row, place)], *reach)
                 requests.append(reach)
             memo[key] = reach
         rows.append(row)
@@ -217,7 +254,7 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
     _reaches(made, requests, rows)
     for group, found in zip(groups, made, strict=True):  # each sweep's last P*, as shape()
         sweep = group[0]
-        sweep.keep_last(group[5][-1], found[-1])
+        sweep.keep_last(group[3][-1], found[-1])
     for ratio, (at, planned) in last.items():  # a direct one after its last interpolated
         if planned is None:
             profiles._of(ratio).keep_last(at, None)
@@ -226,22 +263,22 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
 
 def _grouped(groups: list, sweep, ratio: float, at: float, around) -> tuple[int, int]:
     """(group, place) of P* key ``at`` among the batch's knot intervals (``around``:
-    ``SweepProfiles.plan``'s): the current group of its sweep if the same knots and mesh."""
-    m, a, b, s = around
+    ``SweepProfiles.plan``'s): the current group of its sweep if the same stencil."""
+    m, stencil, s = around
     for g in range(len(groups) - 1, -1, -1):
         group = groups[g]
         if group[0] is sweep:
-            if group[1] == m and group[2] is a and group[3] is b and group[4] is s:
-                group[5].append(at)
-                return g, len(group[5]) - 1
+            if group[1] == m and group[2] is stencil:
+                group[3].append(at)
+                return g, len(group[3]) - 1
             break
-    groups.append([sweep, m, a, b, s, [at], ratio])
+    groups.append([sweep, m, stencil, [at], ratio])
     return len(groups) - 1, 0
 
 
 def _found_group(groups: list, sweep, ratio: float, at: float, found: np.ndarray):
     """(group, place) of shape rows already made (the last of the batch before)."""
-    groups.append([sweep, None, None, None, None, [at], ratio, found])
+    groups.append([sweep, None, None, [at], ratio, found])
     return len(groups) - 1, 0
 
 
@@ -249,13 +286,8 @@ def _group_rows(group: list, held: dict) -> np.ndarray:
     """The shape rows (keys, 4, n) of a group's P* (``warm.shapes``), held by P*."""
     from tubenet_cli.physics.rods.warm import shapes
 
-    sweep, m, a, b, s, keys, ratio = group[:7]
-    if m is None:
-        found = group[7][None]
-    else:
-        ya, ta = sweep.knot_rows(m, a)
-        yb, tb = sweep.knot_rows(m + 1, b)
-        found = shapes(a.p_star, b.p_star, keys, ya, yb, ta, tb, s)
+    m, stencil, keys, ratio = group[1:5]
+    found = group[5][None] if m is None else shapes(stencil, keys)
     for k, at in enumerate(keys):
         held[(ratio, at)] = found[k]
     return found
@@ -532,11 +564,12 @@ def _unrolled_floats(state: PressureState, radii: list[float]) -> PressureState:
 
 
 DENSE = 4.0
-"""Pressures per knot interval (``physics.rods.warm.KNOT_SPACING`` of ln P*), on average
-over a request's range, from which its drawn sheets are interpolated between knots
-(``warm.SweepProfiles``: two knot solves an interval instead of a solve a pressure) rather
-than solved at every pressure. The shipped examples' sweeps (16 steps over 5 -> 400 kPa:
-0.03 a knot interval) and single pressures are far below: their profiles stay direct."""
+"""Pressures per :data:`DENSE_SPACING` of ln P*, on average over a request's range, from
+which its drawn sheets are interpolated between knots (``warm.SweepProfiles``: a knot
+solve every ``warm.KNOT_SPACING`` instead of a solve a pressure) rather than solved at
+every pressure. The shipped examples' sweeps (16 steps over 5 -> 400 kPa: 0.03 a
+``DENSE_SPACING``) and single pressures are far below: their profiles stay direct."""
+DENSE_SPACING = 1.0 / 256.0  # the knots' spacing up to session 8: the rule stays the same
 DENSE_MIN = 256  # and never for fewer pressures than this
 
 
@@ -544,12 +577,10 @@ def dense_sweep(pressures) -> bool:
     """A request of these pressures (Pa) is a dense sweep (:data:`DENSE`): its drawn sheets
     are interpolated. The drawn P* of a tube is proportional to the pressure, so the
     pressures' range in ln is that of every tube's P*."""
-    from tubenet_cli.physics.rods.warm import KNOT_SPACING
-
     positive = [float(p) for p in pressures if p > 0]
     if len(positive) < DENSE_MIN:
         return False
-    intervals = max(math.log(max(positive) / min(positive)) / KNOT_SPACING, 1.0)
+    intervals = max(math.log(max(positive) / min(positive)) / DENSE_SPACING, 1.0)
     return len(positive) >= DENSE * intervals
 
 
@@ -563,11 +594,19 @@ class _Interpolated:
     (the last P* asked for kept) when each state's radii and sheets came one after the
     other: no knot or profile asked of the sweep again."""
 
-    __slots__ = ("sweeps", "held")
+    __slots__ = ("sweeps", "held", "_kinds")
 
     def __init__(self, sweeps: dict) -> None:
         self.sweeps = sweeps  # r -> SweepProfiles
-        self.held: dict[tuple[float, float], object] = {}
+        self.held: dict[tuple, object] = {}
+        self._kinds: tuple[object, list[tuple[float, float]]] | None = None
+
+    def kinds(self, design: Design) -> list[tuple[float, float]]:
+        """(W, r) of every tube of ``design`` (its tubes' properties read once)."""
+        tubes = design.network.tubes
+        if self._kinds is None or self._kinds[0] is not tubes:
+            self._kinds = (tubes, [(t.width, t.ratio) for t in tubes])
+        return self._kinds[1]
 
     def _of(self, ratio: float):
         from tubenet_cli.physics.rods.warm import SweepProfiles

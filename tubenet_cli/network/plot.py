@@ -33,6 +33,7 @@ __all__ = [
     "build_figure",
     "tube_sheets",
     "ring_sheets",
+    "ring_sheets_many",
     "profile_sheets",
     "placed_sheets",
     "unreachable_notes",
@@ -139,6 +140,43 @@ def ring_sheets(x: np.ndarray, y: np.ndarray, w_eff: float, width: float) -> Rin
     ring *= scale
     out = RingSheets((ring[:n], ring[n:][::-1]))
     out.ring = ring
+    return out
+
+
+def ring_sheets_many(
+    rows: np.ndarray, w_eff: np.ndarray, width: np.ndarray
+) -> list[RingSheets | None]:
+    """:func:`ring_sheets` of many tubes' half profiles at once: ``rows`` (k, 4, n), each
+    the x rows then the y rows of both sheets (``warm.SweepProfiles.shape``'s), with their
+    W_eff and W (k,); the same operations element by element on the stacked rows (and
+    the means over each row of the last axis, numpy's sum of that row), so each is the
+    bits of :func:`ring_sheets` alone, None where it gives None."""
+    k, _, n = rows.shape
+    x, y = rows[:, :2], rows[:, 2:]
+    x_j, y_j = x[:, 0, -1], y[:, 0, -1]
+    wide = width[:, None, None]
+    full_x = np.concatenate([-x[:, :, ::-1], x[:, :, 1:]], axis=2) * wide
+    full_y = (np.concatenate([y[:, :, ::-1], y[:, :, 1:]], axis=2) - y_j[:, None, None]) * wide
+    means = np.mean(full_y, axis=2)
+    stiff_mean, soft_mean = means[:, 0], means[:, 1]
+    close = np.abs(soft_mean - stiff_mean) <= 1e-12 * (np.abs(soft_mean) + np.abs(stiff_mean))
+    full_y = np.where((soft_mean < stiff_mean)[:, None, None], -full_y, full_y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = np.where(x_j != 0, w_eff / (2 * np.abs(x_j) * width), 1.0)
+    m = full_x.shape[2]
+    ring = np.empty((k, 2 * m, 2))
+    ring[:, :m, 0], ring[:, m:, 0] = full_x[:, 0], full_x[:, 1, ::-1]
+    ring[:, :m, 1], ring[:, m:, 1] = full_y[:, 0], full_y[:, 1, ::-1]
+    ring *= scale[:, None, None]
+    out: list[RingSheets | None] = []
+    for i in range(k):
+        if close[i]:
+            out.append(None)
+            continue
+        one = ring[i]
+        sheets = RingSheets((one[:m], one[m:][::-1]))
+        sheets.ring = one
+        out.append(sheets)
     return out
 
 

@@ -9,10 +9,11 @@ solver tolerance (same mesh at the target; ``tests/physics/test_warm.py``).
 Keys are rounded by :func:`p_star_key`, the one rounding rule of the caches.
 
 A dense sweep (thousands of P*) needs only its profiles (drawn sheets, capsule radii):
-:class:`SweepProfiles` gives them by cubic Hermite interpolation in ln P* between exact
-solutions at fixed knots (every :data:`KNOT_SPACING` in ln P*) with their exact tangents
-dy/dln P*, within 2e-11 of the direct solve (scaled states; the solver's own Newton
-tolerance leaves up to ~1e-10), instead of a Newton solve at every P*.
+:class:`SweepProfiles` gives them by Hermite interpolation in ln P* (degree 7, through four
+exact solutions at fixed knots every :data:`KNOT_SPACING` in ln P* with their tangents
+dy/dln P*, checked at run time against another four), within ~1e-13 of the discrete
+solution (scaled states; the direct solve's own Newton tolerance leaves up to ~1e-10),
+instead of a Newton solve at every P*.
 """
 
 from __future__ import annotations
@@ -110,6 +111,11 @@ class WarmSolver:
         if len(self._keys) > _MAX_STATES:
             self._keys, self._states = self._keys[::2], self._states[::2]
 
+    def kept(self, key: float) -> Solution | None:
+        """The solution kept at P* = ``key`` exactly (a rounded key), if any."""
+        i = bisect.bisect_left(self._keys, key)
+        return self._states[i] if i < len(self._keys) and self._keys[i] == key else None
+
     def profile(self, p_star: float) -> SectionProfile:
         """The direct profile at P*: that of :meth:`section`, without the section's other
         figures (its contact margin, its residual), kept as the sections are."""
@@ -145,29 +151,121 @@ def warm_solver(ratio: float) -> WarmSolver:
     return WarmSolver(ratio)
 
 
-KNOT_SPACING = 1.0 / 256.0
-"""ln P* between the knots of :class:`SweepProfiles`. The cubic Hermite error is about
-spacing^4 / 384 |d^4 y / d(ln P*)^4|: measured at r = 25, P* 4 -> 320 against the direct
-solve at 10 000 P*, 4.4e-9 (scaled states) at 1/32, 2.7e-10 at 1/64, 1.7e-11 at 1/128."""
-_POLISH_STEP = 1e-8
-"""A knot whose last Newton step was larger (error ~ step^2, up to 1e-10) gets one more
-Newton iteration: its interpolants are then within their own error of the exact ones."""
-_MAX_KNOTS = 256  # per SweepProfiles, least recently used forgotten beyond
+KNOT_SPACING = 1.0 / 64.0
+"""ln P* between the knots of :class:`SweepProfiles`. An interval is interpolated by the
+degree-7 Hermite polynomial in ln P* through the states and tangents of four knots on its
+mesh (a :class:`Stencil`), whose error is about spacing^8 |d^8 y / d(ln P*)^8|: measured at
+r = 25, P* 4 -> 320 against the direct solve polished to round-off at 1000 P*, 1.8e-15
+(scaled states) at 1/32, where the cubic Hermite between two knots (the interpolant up to
+session 8, at 1/256) was 8.0e-9 at 1/32, 3.1e-11 at 1/128 and about 2e-12 at 1/256."""
+KNOT_TOL = 1e-11
+"""A knot's Newton iterations stop at a scaled step below this (one or two from the
+extrapolated start). Its tangent comes from the Jacobian before the last step, so it is
+good to about this too: the stencil reads tangents times the spacing, values to ~1e-13."""
+CHECK_TOL = 1e-12
+"""Largest scaled difference, at the middle of an interval, between its stencil's
+interpolant and that of the next stencil on the same mesh (another four knots): above it,
+or where there is no second stencil, the interval's P* are solved directly (the run-time
+check of the interpolation; 1e-15 or so where the states are smooth)."""
+_STENCILS = (
+    (-1, 0, 1, 2),
+    (0, 1, 2, 3),
+    (-2, -1, 0, 1),
+    (1, 2, 3, 4),
+    (-3, -2, -1, 0),
+    (2, 3, 4, 5),
+    (-4, -3, -2, -1),
+)
+"""The knots (offsets from m) of interval m's stencil, most centred first: the first
+whose four knots have the P*'s mesh is used, the second checks it (:data:`CHECK_TOL`).
+The off-centre ones serve an interval with a change of mesh (the knots past it are on
+another mesh): the polynomial then reaches one interval beyond its knots (two for the
+last two, which only check: less accurate, so a looser check, never a laxer one)."""
+_MAX_KNOTS = 256  # per SweepProfiles, least recently used forgotten beyond (and stencils)
+
+
+def _inverse(xs: Sequence[float]) -> tuple[np.ndarray, float]:
+    """(the inverse of the conditions' matrix, the centre) of the degree-7 polynomial in
+    z = x - centre through values and d/dz at the four nodes ``xs``: coefficients per power
+    of z = inverse @ (the four values, then the four derivatives)."""
+    centre = 0.5 * (xs[0] + xs[-1])
+    z = np.asarray(xs, dtype=float)[:, None] - centre
+    values = z**_POWERS
+    slopes = np.zeros_like(values)
+    slopes[:, 1:] = _POWERS[1:] * values[:, :-1]
+    return np.linalg.inv(np.concatenate([values, slopes])), centre
+
+
+_POWERS = np.arange(8.0)
+
+
+def _polynomial_at(knots: Sequence[Solution], p_a: float, span: float, x: float) -> np.ndarray:
+    """The states (12, n) at x = ln(P* / p_a) / span of the degree-7 polynomial through
+    four knots' states and span x tangents (:class:`Stencil`'s, evaluated at one point)."""
+    inverse, centre = _inverse([math.log(k.p_star / p_a) / span for k in knots])
+    z = x - centre
+    weights = z**_POWERS @ inverse
+    data = [k.y for k in knots] + [span * k.newton.dy_dlogp for k in knots]
+    y: np.ndarray = np.tensordot(weights, np.stack(data), axes=1)
+    return y
+
+
+class Stencil:
+    """Interval m's interpolant on one mesh ``s``: the degree-7 polynomial in
+    z = ln(P* / P*_m) / span - centre (span = ln(P*_{m+1} / P*_m), centre: the middle of
+    the four knots) through the knots' states and span x tangents dy/dln P*, as its
+    coefficients (8, 12, n) per power of z; a P*'s states are Horner's rule on them,
+    element by element, so they do not depend on what else is asked with it."""
+
+    __slots__ = ("m", "knots", "s", "p_a", "span", "centre", "coefficients", "_shape")
+
+    def __init__(self, m: int, knots: Sequence[Solution], s: np.ndarray, p_a: float, span: float):
+        self.m, self.knots, self.s, self.p_a, self.span = m, tuple(knots), s, p_a, span
+        inverse, self.centre = _inverse([math.log(k.p_star / p_a) / span for k in knots])
+        data = np.stack([k.y for k in knots] + [span * k.newton.dy_dlogp for k in knots])
+        coefficients = np.tensordot(inverse, data, axes=1)
+        # the sheets meet at the junction: where every knot has them meet to the bit (the
+        # discrete solutions do), so does the polynomial (the tangents differ by ~1e-17:
+        # two points a few ulp apart would make the drawn outline cross itself)
+        if all(
+            k.y[eq.X_M, -1] == k.y[eq.X_P, -1] and k.y[eq.Y_M, -1] == k.y[eq.Y_P, -1] for k in knots
+        ):
+            coefficients[:, eq.X_M, -1] = coefficients[:, eq.X_P, -1]
+            coefficients[:, eq.Y_M, -1] = coefficients[:, eq.Y_P, -1]
+        self.coefficients = coefficients  # (8, 12, n)
+        self._shape = np.ascontiguousarray(self.coefficients[:, _SHAPE])
+
+    def z(self, key: float) -> float:
+        """The stencil's variable at P* = ``key``."""
+        return math.log(key / self.p_a) / self.span - self.centre
+
+    def states(self, zs: Sequence[float], shape: bool = False) -> np.ndarray:
+        """The interpolated internal states at each z of ``zs``, (len(zs), 12, n), or the
+        rows of :meth:`SweepProfiles.shape` alone (``shape``: (len(zs), 4, n), before
+        x = u + s*)."""
+        c = self._shape if shape else self.coefficients
+        z = np.asarray(zs, dtype=float).reshape(-1, 1, 1)
+        y: np.ndarray = c[7] * z
+        for p in range(6, 0, -1):
+            y += c[p]
+            y *= z
+        y += c[0]
+        return y
 
 
 class SweepProfiles:
     """The profiles of a dense sweep at one r, interpolated between exact knots.
 
-    Knot m is the direct solution at P*_m = ``p_star_key(exp(m spacing))`` (from the
-    process-wide :func:`warm_solver`, polished by one Newton iteration if its last step
-    was above ``_POLISH_STEP``). A profile at P* (rounded by :func:`p_star_key`) between
-    knots m and m + 1 is the cubic Hermite interpolant in ln P* of their states and
-    tangents dy/dln P* (the continuation's own predictor, ``continuation._predict``, used
-    inside its span), on the mesh that the direct solve at P* would use; where the knots'
-    meshes differ from it (the mesh changes every quarter octave of a boundary layer), the
-    direct profile (:meth:`WarmSolver.profile`) instead. Each value depends on P* alone,
-    not on the order of the requests. Costs two knot solves per ``spacing`` of ln P*: only
-    worth it where a request has several P* per knot interval (``mechanics.roll_up``).
+    Knot m is the direct solution at P*_m = ``p_star_key(exp(m spacing))`` on its mesh,
+    Newton to a step below :data:`KNOT_TOL` from the extrapolation of the knots below it
+    (else continued by the process-wide :func:`warm_solver`, then polished). A profile at
+    P* (rounded by :func:`p_star_key`) in interval m is its :class:`Stencil`'s polynomial
+    (four knots on the mesh that the direct solve at P* would use, checked against a
+    second stencil: :data:`CHECK_TOL`); where there is no such pair of stencils or the
+    check fails, the direct profile (:meth:`WarmSolver.profile`) instead. Each value
+    depends on P* alone, not on the order of the requests. Costs a knot solve per
+    ``spacing`` of ln P*: only worth it where a request has many P* per knot interval
+    (``mechanics.roll_up``).
     """
 
     def __init__(self, ratio: float, spacing: float = KNOT_SPACING) -> None:
@@ -175,84 +273,126 @@ class SweepProfiles:
         self.spacing = float(spacing)
         self.solver = warm_solver(self.ratio)
         self._knots: OrderedDict[int, Solution] = OrderedDict()
-        self._rows: dict[int, tuple[Solution, np.ndarray, np.ndarray]] = {}  # :meth:`_shape`
+        self._stencils: OrderedDict[int, list[tuple[np.ndarray, Stencil | None]]] = OrderedDict()
         self._last: tuple[float, np.ndarray | None] | None = None  # the last shape asked for
+        self._meshes: dict[int, tuple[float, np.ndarray]] = {}  # m -> (P*_m, its mesh)
         self.interpolated = 0  # profiles interpolated / solved directly, for tests and benches
         self.direct = 0
-        self.stepped = 0  # knots solved from the two below (the others: the warm solver)
+        self.stepped = 0  # knots solved from the knots below (the others: the warm solver)
+
+    def _key(self, m: int) -> float:
+        return p_star_key(math.exp(m * self.spacing))
+
+    def _mesh(self, m: int) -> np.ndarray:
+        """The mesh of knot m (``make_mesh`` at its P*, before it is solved)."""
+        found = self._meshes.get(m)
+        if found is None:
+            if len(self._meshes) > 4 * _MAX_KNOTS:
+                self._meshes.clear()
+            key = self._key(m)
+            found = self._meshes[m] = (key, make_mesh(key, self.ratio).s)
+        return found[1]
 
     def _knot(self, m: int) -> Solution:
         if m in self._knots:
             self._knots.move_to_end(m)
             return self._knots[m]
-        key = p_star_key(math.exp(m * self.spacing))
-        stepped = self._stepped(m, key)
+        key = self._key(m)
+        # a knot solved before in the process (kept by the warm solver) is taken as it is:
+        # a knot's bits do not depend on which instance asks, or in what order
+        stepped = None if self.solver.kept(key) is not None else self._stepped(m, key)
         if stepped is not None:
             sol = stepped
             self.solver.keep(sol)  # a state the direct solves near it continue from
         else:
             (sol,) = self.solver.solutions([key])
-            if sol.newton.step > _POLISH_STEP:
-                res = newton(sol.s, sol.y, key, self.ratio, tol=1e-9, quadratic_tol=1e-9)
+            if sol.newton.step > KNOT_TOL:
+                res = newton(sol.s, sol.y, key, self.ratio, tol=KNOT_TOL, quadratic_tol=KNOT_TOL)
                 sol = Solution(key, self.ratio, sol.s, res, sol.steps + 1, sol.refine)
         self._knots[m] = sol
         if len(self._knots) > _MAX_KNOTS:
-            gone, _ = self._knots.popitem(last=False)
-            self._rows.pop(gone, None)
+            self._knots.popitem(last=False)
         return sol
 
-    def _knot_rows(self, m: int, sol: Solution) -> tuple[np.ndarray, np.ndarray]:
-        """Knot m's states and tangents of the rows of :meth:`shape` (indexed once a knot)."""
-        found = self._rows.get(m)
-        if found is None or found[0] is not sol:
-            found = self._rows[m] = (sol, sol.y[_SHAPE], sol.newton.dy_dlogp[_SHAPE])
-        return found[1], found[2]
-
     def _stepped(self, m: int, key: float) -> Solution | None:
-        """Knot m by Newton from the cubic Hermite extrapolation of knots m - 2 and m - 1
-        (an error of ~1e-10: one iteration to round-off), or None where they are not both
-        kept on knot m's mesh or Newton fails: then from the warm solver."""
-        a, b = self._knots.get(m - 2), self._knots.get(m - 1)
-        if a is None or b is None:
-            return None
+        """Knot m by Newton from the extrapolation of the knots below on its mesh (the
+        four below: their degree-7 polynomial; else the two below: the cubic one), or None
+        where there are not two or Newton fails: then from the warm solver."""
         s = make_mesh(key, self.ratio).s
-        if not (same_mesh(a.s, s) and same_mesh(b.s, s)):
+        below: list[Solution] = []
+        for j in range(1, 5):
+            knot = self._knots.get(m - j)
+            if knot is None or not same_mesh(knot.s, s):
+                break
+            below.insert(0, knot)
+        if len(below) < 2:
             return None
-        guess = _hermite(a, b, key)
+        if len(below) == 4:  # their polynomial at the knot
+            p_a = below[2].p_star
+            span = math.log(below[3].p_star / p_a)
+            guess = _polynomial_at(below, p_a, span, math.log(key / p_a) / span)
+        else:
+            guess = _hermite(below[-2], below[-1], key)
         try:
-            res = newton(s, guess, key, self.ratio, tol=1e-9, quadratic_tol=1e-9)
+            res = newton(s, guess, key, self.ratio, tol=KNOT_TOL, quadratic_tol=KNOT_TOL)
         except NewtonFailure:
             return None
         if abs(res.y[eq.TH_P, -1] - guess[eq.TH_P, -1]) > 1e-6:  # not the branch followed
             return None
         self.stepped += 1
-        return Solution(key, self.ratio, s, res, b.steps + 1, b.refine)
+        return Solution(key, self.ratio, s, res, below[-1].steps + 1, below[-1].refine)
 
-    def _knots_around(self, key: float) -> tuple[Solution, Solution, np.ndarray] | None:
-        """(the knots either side of P* = ``key``, its mesh), or None: solve it directly
-        (the knots are on another mesh, or ``key`` is not between them)."""
-        around = self._around(key)
-        return None if around is None else around[1:]
+    def _stencil(self, m: int, s: np.ndarray) -> Stencil | None:
+        """Interval m's checked stencil on the mesh ``s`` (class docstring), or None."""
+        found = self._stencils.get(m)
+        if found is not None:
+            self._stencils.move_to_end(m)
+            for mesh, stencil in found:
+                if same_mesh(mesh, s):
+                    return stencil
+        else:
+            found = self._stencils[m] = []
+            if len(self._stencils) > _MAX_KNOTS:
+                self._stencils.popitem(last=False)
+        stencil = self._checked(m, s)
+        found.append((s, stencil))
+        return stencil
 
-    def _around(self, key: float) -> tuple[int, Solution, Solution, np.ndarray] | None:
-        """(m, knots m and m + 1 either side of P* = ``key``, its mesh), or None (direct)."""
+    def _checked(self, m: int, s: np.ndarray) -> Stencil | None:
+        on = {j: same_mesh(self._mesh(m + j), s) for j in range(-4, 6)}
+        fits = [st for st in _STENCILS if all(on[j] for j in st)][:2]
+        if len(fits) < 2:
+            return None
+        knots = {j: self._knot(m + j) for j in sorted({*fits[0], *fits[1]})}  # ascending
+        if not all(same_mesh(k.s, s) for k in knots.values()):
+            return None
+        p_a = self._key(m)
+        span = math.log(self._key(m + 1) / p_a)
+        used = Stencil(m, [knots[j] for j in fits[0]], s, p_a, span)
+        a = used.states([0.5 - used.centre])[0]  # the middle of the interval
+        b = _polynomial_at([knots[j] for j in fits[1]], p_a, span, 0.5)
+        scale = 1.0 + np.abs(a).max(axis=1, keepdims=True)
+        return used if float((np.abs(a - b) / scale).max()) <= CHECK_TOL else None
+
+    def _around(self, key: float) -> tuple[int, Stencil, np.ndarray] | None:
+        """(m, interval m's stencil for P* = ``key``, its mesh), or None (direct)."""
         m = math.floor(math.log(key) / self.spacing)
-        a, b = self._knot(m), self._knot(m + 1)
         s = make_mesh(key, self.ratio).s
-        if not (same_mesh(a.s, s) and same_mesh(b.s, s) and a.p_star <= key <= b.p_star):
+        stencil = self._stencil(m, s)
+        if stencil is None:
             self.direct += 1
             return None
         self.interpolated += 1
-        return m, a, b, s
+        return m, stencil, s
 
     def profile(self, p_star: float) -> SectionProfile:
         """The profile at P*: interpolated between its knots, or direct (class docstring)."""
         key = p_star_key(p_star)
-        around = self._knots_around(key)
+        around = self._around(key)
         if around is None:
             return self.solver.profile(key)
-        a, b, s = around
-        phys = eq.to_physical(s, _hermite(a, b, key))
+        _, stencil, s = around
+        phys = eq.to_physical(s, stencil.states([stencil.z(key)])[0])
         return SectionProfile(
             s,
             *(phys[k] for k in (eq.X_P, eq.Y_P, eq.TH_P, eq.KA_P, eq.N_P, eq.T_P)),
@@ -282,29 +422,21 @@ class SweepProfiles:
             found = None
             around = self._around(key)
             if around is not None:
-                m, a, b, s = around
-                ya, ta = self._knot_rows(m, a)
-                yb, tb = self._knot_rows(m + 1, b)
-                found = _hermite_rows(a.p_star, b.p_star, key, ya, yb, ta, tb)
-                found[:2] += s  # x = u + s* (equations.to_physical)
+                found = shapes(around[1], [key])[0]
             self._last = (key, found)
         return None if found is None else (found[:2], found[2:])
 
-    def plan(self, p_star: float) -> tuple[int, Solution, Solution, np.ndarray] | None:
-        """What :meth:`shape` reads at P* before its arithmetic: (m, knots m and m + 1, the
-        mesh) where it interpolates, None where it gives None (then kept as the last P*
-        asked for, as :meth:`shape` keeps it). The knots are solved here, in the order of
-        the calls, as :meth:`shape` would solve them; :func:`shapes` does the arithmetic
-        later, of many P* at once (``mechanics.roll_up``: a batch of a sweep's states)."""
+    def plan(self, p_star: float) -> tuple[int, Stencil, np.ndarray] | None:
+        """What :meth:`shape` reads at P* before its arithmetic: (m, interval m's stencil,
+        the mesh) where it interpolates, None where it gives None (then kept as the last
+        P* asked for, as :meth:`shape` keeps it). The knots are solved here, in the order
+        of the calls, as :meth:`shape` would solve them; :func:`shapes` does the
+        arithmetic later, of many P* at once (``mechanics.roll_up``: a batch of states)."""
         key = p_star_key(p_star)
         around = self._around(key)
         if around is None:
             self._last = (key, None)
         return around
-
-    def knot_rows(self, m: int, sol: Solution) -> tuple[np.ndarray, np.ndarray]:
-        """Knot m's states and tangents of the rows of :meth:`shape` (shared, not to change)."""
-        return self._knot_rows(m, sol)
 
     def keep_last(self, key: float, found: np.ndarray | None) -> None:
         """Make (``key``, its :meth:`shape` rows) the last P* asked for, as :meth:`shape`
@@ -312,33 +444,13 @@ class SweepProfiles:
         self._last = (p_star_key(key), found)
 
 
-def shapes(
-    p_a: float,
-    p_b: float,
-    keys: Sequence[float],
-    ya: np.ndarray,
-    yb: np.ndarray,
-    ta: np.ndarray,
-    tb: np.ndarray,
-    s: np.ndarray,
-) -> np.ndarray:
+def shapes(stencil: Stencil, keys: Sequence[float]) -> np.ndarray:
     """:meth:`SweepProfiles.shape`'s rows (before the split into x and y) at every P* of
-    ``keys`` (keys already rounded, all between the two knots at ``p_a``, ``p_b`` whose
-    shape rows are ``ya``, ``yb``, ``ta``, ``tb``, on the mesh ``s``), (len(keys), 4, n):
-    :func:`_hermite_rows`'s weights computed per P* on floats as there, then its
-    element-by-element products and sums on the stacked rows in the same order, and
-    x = u + s*, so each P*'s rows are the bits :meth:`SweepProfiles.shape` gives."""
-    span = math.log(p_b / p_a)
-    weights = []
-    for key in keys:
-        x = math.log(key / p_a) / span
-        weights.append(
-            (2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x, -2 * x**3 + 3 * x**2, x**3 - x**2)
-        )
-    w = np.array(weights).reshape(-1, 4, 1, 1)
-    h00, h10, h01, h11 = w[:, 0], w[:, 1], w[:, 2], w[:, 3]
-    y: np.ndarray = (h00 * ya + h01 * yb) + span * (h10 * ta + h11 * tb)
-    y[:, :2] += s
+    ``keys`` (keys already rounded, all of one interval, whose stencil is ``stencil``),
+    (len(keys), 4, n): the stencil's polynomial, element by element, and x = u + s*, so
+    each P*'s rows are the bits :meth:`SweepProfiles.shape` gives."""
+    y = stencil.states([stencil.z(key) for key in keys], shape=True)
+    y[:, :2] += stencil.s
     return y
 
 
@@ -356,28 +468,12 @@ class Outline(NamedTuple):
     y_minus: np.ndarray
 
 
-def _hermite(a: Solution, b: Solution, key: float, rows: np.ndarray | None = None) -> np.ndarray:
+def _hermite(a: Solution, b: Solution, key: float) -> np.ndarray:
     """The cubic Hermite polynomial in ln P* through the states and tangents of ``a`` and
-    ``b`` (one mesh), at P* = ``key``: inside their span, or beyond it (a knot's start).
-    ``rows``: those states only (each row is computed on its own: the same bits)."""
+    ``b`` (one mesh), at P* = ``key``, beyond their span (a knot's start)."""
     ya, yb, ta, tb = a.y, b.y, a.newton.dy_dlogp, b.newton.dy_dlogp
-    if rows is not None:
-        ya, yb, ta, tb = ya[rows], yb[rows], ta[rows], tb[rows]
-    return _hermite_rows(a.p_star, b.p_star, key, ya, yb, ta, tb)
-
-
-def _hermite_rows(
-    p_a: float,
-    p_b: float,
-    key: float,
-    ya: np.ndarray,
-    yb: np.ndarray,
-    ta: np.ndarray,
-    tb: np.ndarray,
-) -> np.ndarray:
-    """:func:`_hermite` of the states ``ya``, ``yb`` and tangents ``ta``, ``tb`` of two
-    knots at P* ``p_a``, ``p_b`` (a new array)."""
-    span = math.log(p_b / p_a)
+    span = math.log(b.p_star / a.p_star)
+    p_a = a.p_star
     x = math.log(key / p_a) / span
     h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
     h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
