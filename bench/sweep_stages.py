@@ -31,7 +31,7 @@ from tubenet_cli.cli import predict_cmd  # noqa: E402
 from tubenet_cli.design.loader import load_design  # noqa: E402
 from tubenet_cli.intent import evaluate  # noqa: E402
 from tubenet_cli.mechanics import roll_up, self_contact  # noqa: E402
-from tubenet_cli.network import plot, predict, warning_report  # noqa: E402
+from tubenet_cli.network import predict, warning_report  # noqa: E402
 from tubenet_cli.network import prediction_report as report  # noqa: E402
 from tubenet_cli.physics.rods import warm  # noqa: E402
 
@@ -50,7 +50,7 @@ WRAPPED = (
     (roll_up, "_touching", "  touch test and capsule radii"),
     (roll_up, "state_radii", "  capsule radii (profiles: interpolated or direct)"),
     (warm.SweepProfiles, "_knot", "    knots of the interpolated profiles"),
-    (plot, "tube_sheets", "  drawn sheets of the rolled states"),
+    (roll_up, "state_sheets", "  drawn sheets of the rolled states"),
     (roll_up, "closing_limits", "  closing limits"),
     (roll_up, "solve_rolled", "  rolled solves"),
     (self_contact, "_roll", "    SLSQP path"),

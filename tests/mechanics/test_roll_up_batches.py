@@ -223,3 +223,33 @@ def test_iter_roll_up_over_a_stream_in_batches(dense, monkeypatch):
     for a, b, c in zip(got, plain, expected, strict=True):
         _same(a, c)
         _same(b, c)
+
+
+@pytest.mark.parametrize("name", ["j-finger", "muscle-finger-gripper", "manifold-strip"])
+def test_batched_radii_of_tubes_of_several_kinds(name):
+    """Tubes of several W and r (each P* its own), a state at P = 0 (arcs) and P* whose
+    interval is solved directly: ``_batch_radii`` and the sheets made with them
+    (``_batch_tested``) against ``state_radii`` and ``state_sheets`` state by state."""
+    from tubenet_cli.design import load_design
+    from tubenet_cli.mechanics.neighbour_limits import state_sheets
+    from tubenet_cli.network.predict import predict_network
+    from tubenet_cli.physics.rods import warm
+
+    design = load_design(ROOT / "designs" / f"{name}.yaml")
+    kinds = {(t.width, t.ratio) for t in design.network.tubes}
+    prediction = predict_network(design, [0.0, *np.geomspace(20e3, 60e3, 120)])
+    states = list(prediction.states)
+    roll = RollUp(design, dense=True)
+    rows, _, _, touches = module._batch_tested(design, states, [None] * len(states), roll._profiles)
+    alone = RollUp(design, dense=True)._profiles
+    for state, row in zip(states, rows, strict=True):
+        assert np.array_equal(np.asarray(row), module.state_radii(design, state, alone))
+        for got, own in zip(
+            state_sheets(design, state, roll._profiles),
+            state_sheets(design, state, alone),
+            strict=True,
+        ):
+            assert all(np.array_equal(a, b) for a, b in zip(got, own, strict=True))
+    sweeps = list(roll._profiles.sweeps.values())
+    assert len(kinds) > 1 and all(isinstance(s, warm.SweepProfiles) for s in sweeps)
+    assert sum(s.interpolated for s in sweeps) > 100 and len(touches) == len(states)

@@ -61,6 +61,9 @@ def state_sheets(design: Design, state: PressureState, profiles=None) -> Sheets:
 
     held = getattr(profiles, "held", None)  # a dense sweep's batch: sheets made together
     if held:
+        made = held.get(("state", id(state), state.pressure))  # roll_up._held_state
+        if made is not None:
+            return list(made)
         kinds = profiles.kinds(design)  # type: ignore[union-attr]
     else:
         kinds = [(t.width, t.ratio) for t in design.network.tubes]

@@ -139,21 +139,38 @@ def _batch_tested(design: Design, states: list, tested: list, profiles: _Interpo
 def _batch_sheets(design: Design, states: list, profiles: _Interpolated) -> None:
     """The drawn sheets of ``states`` (the batch's touching ones: rolled next) whose
     profiles are interpolated, made at once (``plot.ring_sheets_many``: each the bits of
-    ``tube_sheets``) and held for ``state_sheets`` (``profiles.held``, by what
-    ``tube_sheets`` reads: ("sheets", W, r, P*, W_eff)); the others are drawn there."""
+    ``tube_sheets``) and held for ``state_sheets`` (``profiles.held``): each pair by what
+    ``tube_sheets`` reads, ("sheets", W, r, P*, W_eff), and each state's list of them
+    (:func:`_held_state`) where every tube has one; the others are drawn there."""
     from tubenet_cli.network.plot import ring_sheets_many
 
     held = profiles.held
     kinds = profiles.kinds(design)
+    count = len(kinds)
+    p_stars = [t.p_star for s in states for t in s.tubes]
+    w_effs = [t.w_eff for s in states for t in s.tubes]
+    alike = np.zeros(len(states), dtype=bool)  # all its tubes drawn the same
+    if states and len(set(kinds)) == 1:
+        p, w = (np.array(v, dtype=float).reshape(len(states), count) for v in (p_stars, w_effs))
+        alike = ((p == p[:, :1]) & (w == w[:, :1])).all(axis=1)
     asked: dict[tuple, np.ndarray] = {}
-    for state in states:
-        for (width, ratio), ts in zip(kinds, state.tubes, strict=True):
-            key = ("sheets", width, ratio, ts.p_star, ts.w_eff)
-            if key in asked or ts.p_star <= 0:
+    lists = []  # per state: its tubes' keys
+    for i, same in enumerate(alike.tolist()):
+        found: dict[tuple[float, float], Any] = {}  # (r, P*) -> its rows: once a state
+        keys = []
+        for j in range(1 if same else count):
+            (width, ratio), p_star = kinds[j], p_stars[i * count + j]
+            key = ("sheets", width, ratio, p_star, w_effs[i * count + j])
+            keys.append(key)
+            if key in asked or p_star <= 0:
                 continue
-            rows = held.get((ratio, float(f"{ts.p_star:.9g}")))  # its p_star_key
+            rows = found.get((ratio, p_star))
+            if rows is None:
+                at = float(f"{p_star:.9g}")  # its p_star_key
+                rows = found[(ratio, p_star)] = held.get((ratio, at))
             if isinstance(rows, np.ndarray):
                 asked[key] = rows
+        lists.append(keys * count if same else keys)
     by_size: dict[int, list] = {}
     for key, rows in asked.items():
         by_size.setdefault(rows.shape[-1], []).append((key, rows))
@@ -165,6 +182,17 @@ def _batch_sheets(design: Design, states: list, profiles: _Interpolated) -> None
         for (key, _), sheets in zip(group, made, strict=True):
             if sheets is not None:
                 held[key] = sheets
+    for state, keys in zip(states, lists, strict=True):
+        pairs = [held.get(key) for key in keys]
+        if all(pair is not None for pair in pairs):
+            held[_held_state(state)] = pairs
+
+
+def _held_state(state: PressureState) -> tuple:
+    """The key of a state's drawn sheets among ``_Interpolated.held``: the state object
+    itself, by identity (the batch's states are all alive while it is held), and its
+    pressure."""
+    return ("state", id(state), state.pressure)
 
 
 def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list:
@@ -172,93 +200,139 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
     each to the bit, ``known`` (per state: its radii if already found, else None) kept.
 
     The tubes are taken in :func:`state_radii`'s order, state after state, and each P*'s
-    knots solved (``SweepProfiles.plan``) or its direct profile drawn where it asks for
-    it, so every solve comes in the order of :func:`state_radii` called state by state;
-    the interpolations (``warm.shapes``) and the reaches (:func:`_shape_reach`'s
-    operations) are then made as arrays, those of a knot interval at once. What was found
-    at each P* is held (``profiles.held``) for the sheets of the batch's rolled states.
-    Returns per state its radii: a list of floats (or ``known``'s)."""
+    knots solved (``SweepProfiles.plan_key``) or its direct profile drawn where it asks
+    for it, so every solve comes in the order of :func:`state_radii` called state by
+    state; the interpolations (``warm.shapes``) and the reaches (:func:`_reaches`) are
+    then made as arrays, those of a knot interval at once, each distinct request once.
+    What was found at each P* is held (``profiles.held``) for the sheets of the batch's
+    rolled states. Returns per state its radii: a list of floats (or ``known``'s)."""
     from tubenet_cli.network.plot import _profile_arrays, tube_sheets
 
     tubes = design.network.tubes
     kinds = profiles.kinds(design)  # (W, r) of each tube, read once
+    ratios = [r for _, r in kinds]
     held = profiles.held
     held.clear()
-    rows: list = []
+    todo = [k for k, r in enumerate(known) if r is None]
+    count = len(kinds)
+    p_stars = [t.p_star for k in todo for t in states[k].tubes]  # flat, state by state
+    group = np.full((len(todo), count), -1)  # an interpolated tube's group, place in it
+    place = np.zeros((len(todo), count), dtype=int)
+    radii = np.zeros((len(todo), count))  # the others' reaches, found in the walk
+    table = np.array(p_stars, dtype=float).reshape(len(todo), count)
+    alike = np.ones(len(todo), dtype=bool)  # every tube of the state at one (r, P*)
+    if count > 1:
+        one_ratio = np.array(ratios[1:]) == np.array(ratios[:-1])
+        alike = ((table[:, 1:] == table[:, :-1]) & one_ratio).all(axis=1)
+    whole: list[tuple[int, int, int]] = []  # (state, group, place): all its tubes
     groups: list[list] = []  # [sweep, m, stencil, keys, ratio]: the P* of one knot interval
-    requests: list[tuple] = []  # ([(row, place), ...], group, place in it, w_eff, width, half)
     last: dict[float, tuple[float, Any]] = {}  # r -> (P* key, (group, at) or found)
     sweeps: dict[float, Any] = {}  # r -> its SweepProfiles, looked up once
-    for state, radii in zip(states, known, strict=True):
-        if radii is not None:
-            rows.append(radii)
-            continue
-        row: list = []
-        at_row = len(rows)
-        memo: dict[tuple[float, ...], Any] = {}  # identical tubes at one pressure: once
-        for place, ((width, ratio), ts) in enumerate(zip(kinds, state.tubes, strict=True)):
-            key = (width, ratio, ts.p_star, ts.w_eff, ts.w_eff_used)
-            found = memo.get(key)
-            if found is not None:
-                if isinstance(found, float):
-                    row.append(found)
-                else:  # the same request: one reach, two places
-                    row.append(None)
-                    found[0].append((at_row, place))
+    for i, same in enumerate(alike.tolist()):
+        before_tube = None  # (r, P*, what was planned): a tube like the one before it
+        for j in range(count):
+            p_star, ratio = p_stars[i * count + j], ratios[j]
+            if before_tube is not None and before_tube[0] == ratio and before_tube[1] == p_star:
+                planned: Any = before_tube[2]
+            else:
+                planned = None
+                if p_star > 0:
+                    try:
+                        planned = _planned(profiles, groups, last, sweeps, ratio, p_star)
+                    except Exception:  # noqa: BLE001 - drawn as tube_sheets draws it: arcs
+                        planned = None
+                before_tube = (ratio, p_star, planned)
+            if isinstance(planned, tuple):
+                if same:  # the state's tubes all drawn from it
+                    whole.append((i, planned[0], planned[1]))
+                    break
+                group[i, j], place[i, j] = planned
                 continue
-            reach: Any = None
-            if ts.p_star > 0:
+            reach = None
+            state, ts = states[todo[i]], states[todo[i]].tubes[j]
+            if planned is not None:  # the direct profile at this P*, held
                 try:
-                    # p_star_key of the 9-digit P* is that P* (9 digits print back as such)
-                    at = p_star = float(f"{ts.p_star:.9g}")
-                    sweep = sweeps.get(ratio)
-                    if sweep is None:
-                        sweep = sweeps[ratio] = profiles._of(ratio)
-                    before = last.get(ratio)
-                    if before is None and sweep._last is not None:  # as shape() keeps it
-                        before = (sweep._last[0], ("found", sweep._last[1]))
-                    if before is not None and before[0] == at:
-                        planned: Any = before[1]
-                    else:
-                        around = sweep.plan(p_star)
-                        planned = (
-                            None if around is None else _grouped(groups, sweep, ratio, at, around)
-                        )
-                        last[ratio] = (at, planned)
-                    if isinstance(planned, tuple) and planned[0] == "found":
-                        planned = planned[1]
-                        if planned is not None:  # the last shape of the batch before
-                            planned = _found_group(groups, sweep, ratio, at, planned)
-                            last[ratio] = (at, planned)
-                    if planned is not None:
-                        reach = (planned[0], planned[1], ts.w_eff, width, 0.5 * ts.w_eff_used)
-                    else:
-                        drawn = profiles(p_star, ratio)
-                        held[(ratio, at)] = drawn
-                        arrays = _profile_arrays(drawn)
-                        reach = _half_reach(arrays, ts.w_eff, width, 0.5 * ts.w_eff_used)
+                    half = 0.5 * ts.w_eff_used
+                    reach = _half_reach(_profile_arrays(planned), ts.w_eff, kinds[j][0], half)
                 except Exception:  # noqa: BLE001 - drawn as tube_sheets draws it: arcs
                     reach = None
             if reach is None:
-                own = tube_sheets(tubes[place], ts, profiles)
+                own = tube_sheets(tubes[j], ts, profiles)
                 reach = float(capsule_radii(design, _one(state, ts), [own])[0])
-            if isinstance(reach, float):
-                row.append(reach)
-            else:
-                row.append(None)
-                reach = ([(at_row, place)], *reach)
-                requests.append(reach)
-            memo[key] = reach
-        rows.append(row)
+            radii[i, j] = reach
+    if whole:
+        rows_, groups_, places_ = np.array(whole).T
+        group[rows_] = groups_[:, None]
+        place[rows_] = places_[:, None]
     made = [_group_rows(g, held) for g in groups]
-    _reaches(made, requests, rows)
-    for group, found in zip(groups, made, strict=True):  # each sweep's last P*, as shape()
-        sweep = group[0]
-        sweep.keep_last(group[3][-1], found[-1])
+    asked = group >= 0
+    if asked.any():
+        tubes_of = [states[k].tubes for k in todo]
+        w_eff = np.array([t.w_eff for ts in tubes_of for t in ts], dtype=float)
+        w_used = np.array([t.w_eff_used for ts in tubes_of for t in ts], dtype=float)
+        widths = np.broadcast_to(np.array([w for w, _ in kinds], dtype=float), asked.shape)
+        # (group, place in it, w_eff, W, W_eff,used) of each tube, (states, tubes, 5)
+        shape = asked.shape
+        requests = np.stack(
+            [group, place, w_eff.reshape(shape), widths, w_used.reshape(shape)], axis=-1
+        )
+        radii[asked] = _distinct_reaches(made, requests, asked)[asked]
+    for group_, found in zip(groups, made, strict=True):  # each sweep's last P*, as shape()
+        group_[0].keep_last(group_[3][-1], found[-1])
     for ratio, (at, planned) in last.items():  # a direct one after its last interpolated
         if planned is None:
             profiles._of(ratio).keep_last(at, None)
-    return rows
+    lists = iter(radii.tolist())
+    return [next(lists) if r is None else r for r in known]
+
+
+def _distinct_reaches(made: list, requests: np.ndarray, asked: np.ndarray) -> np.ndarray:
+    """:func:`_reaches` of the ``asked`` tubes' ``requests`` (states, tubes, 5), each
+    distinct one of a state once (a tube asking what the state's first tube or the tube
+    before it asks takes that one's reach), as (states, tubes) (the others: 0)."""
+    count = requests.shape[1]
+    source = np.broadcast_to(np.arange(count), asked.shape).copy()  # whose reach it takes
+    for j in range(1, count):
+        like_first = asked[:, j] & asked[:, 0] & (requests[:, j] == requests[:, 0]).all(axis=1)
+        like_before = asked[:, j] & asked[:, j - 1]
+        like_before &= (requests[:, j] == requests[:, j - 1]).all(axis=1)
+        source[:, j] = np.where(like_first, 0, np.where(like_before, source[:, j - 1], j))
+    own = asked & (source == np.arange(count))
+    where = np.cumsum(own.ravel()).reshape(own.shape) - 1  # an own request's place in order
+    values = _reaches(made, requests[own])
+    out: np.ndarray = np.where(asked, values[np.take_along_axis(where, source, axis=1)], 0.0)
+    return out
+
+
+def _planned(profiles: _Interpolated, groups: list, last: dict, sweeps: dict, ratio, p_star):
+    """What a tube at (r, P*) of the walk of :func:`_batch_radii` is drawn from: (group,
+    place) of its P* among the batch's knot intervals, or its direct profile (held), each
+    P* planned (``SweepProfiles.plan_key``) as ``SweepProfiles.shape`` would be asked."""
+    # p_star_key of the 9-digit P* is that P* (9 digits print back as such)
+    at = float(f"{p_star:.9g}")
+    sweep = sweeps.get(ratio)
+    if sweep is None:
+        sweep = sweeps[ratio] = profiles._of(ratio)
+    before = last.get(ratio)
+    if before is None and sweep._last is not None:  # as shape() keeps it
+        before = (sweep._last[0], ("found", sweep._last[1]))
+    if before is not None and before[0] == at:
+        planned: Any = before[1]
+    else:
+        around = sweep.plan_key(at)
+        planned = None if around is None else _grouped(groups, sweep, ratio, at, around)
+        last[ratio] = (at, planned)
+    if isinstance(planned, tuple) and planned[0] == "found":
+        planned = planned[1]
+        if planned is not None:  # the last shape of the batch before
+            planned = _found_group(groups, sweep, ratio, at, planned)
+            last[ratio] = (at, planned)
+    if planned is None:  # the direct profile, drawn once a P*
+        drawn = profiles.held.get((ratio, at))
+        if drawn is None:
+            drawn = profiles.held[(ratio, at)] = profiles(at, ratio)
+        return drawn
+    return planned
 
 
 def _grouped(groups: list, sweep, ratio: float, at: float, around) -> tuple[int, int]:
@@ -293,19 +367,25 @@ def _group_rows(group: list, held: dict) -> np.ndarray:
     return found
 
 
-def _reaches(made: list, requests: list, rows: list) -> None:
-    """:func:`_shape_reach` of every request ([(row, place), ...], group, place in it,
-    w_eff, width, half) into its places in ``rows``: the same operations element by
+def _reaches(made: list, requests: np.ndarray) -> np.ndarray:
+    """:func:`_shape_reach` of every request (rows: group, place in it, w_eff, W,
+    W_eff,used; the shape rows ``made[group][place]``): the same operations element by
     element on the requests stacked, all those whose shapes have one length at once (a max
     over each one's own elements)."""
-    by_size: dict[int, list] = {}
-    for request in requests:
-        by_size.setdefault(made[request[1]].shape[-1], []).append(request)
-    for asked in by_size.values():
-        found = np.stack([made[r[1]][r[2]] for r in asked])
-        w_eff = np.array([r[3] for r in asked])
-        width = np.array([r[4] for r in asked])[:, None, None]
-        half = np.array([r[5] for r in asked])[:, None, None]
+    out = np.empty(len(requests))
+    which = requests[:, 0].astype(int)
+    sizes = np.array([m.shape[-1] for m in made])
+    for size in np.unique(sizes[which]).tolist():
+        groups = np.flatnonzero(sizes == size)
+        offset = np.zeros(len(made), dtype=int)  # a group's first row among those stacked
+        offset[groups] = np.cumsum([0] + [len(made[g]) for g in groups[:-1]])
+        stacked = made[groups[0]] if len(groups) == 1 else np.concatenate([made[g] for g in groups])
+        mine = np.flatnonzero(sizes[which] == size)
+        asked = requests[mine]
+        found = stacked[offset[which[mine]] + asked[:, 1].astype(int)]
+        w_eff = asked[:, 2]
+        width = asked[:, 3][:, None, None]
+        half = (0.5 * asked[:, 4])[:, None, None]
         x, y = found[:, :2], found[:, 2:]
         x_j, y_j = x[:, 0, -1], y[:, 0, -1]
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -321,10 +401,8 @@ def _reaches(made: list, requests: list, rows: list) -> None:
         beyond -= half
         np.maximum(beyond, 0.0, out=beyond)
         np.hypot(beyond, across, out=beyond)
-        reach = beyond.max(axis=(1, 2)).tolist()
-        for request, value in zip(asked, reach, strict=True):
-            for row, place in request[0]:
-                rows[row][place] = value
+        out[mine] = beyond.max(axis=(1, 2))
+    return out
 
 
 def _batch_touches(states, radii: np.ndarray) -> np.ndarray:

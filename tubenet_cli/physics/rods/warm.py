@@ -211,9 +211,9 @@ def _polynomial_at(knots: Sequence[Solution], p_a: float, span: float, x: float)
 
 
 class Stencil:
-    """Interval m's interpolant on one mesh ``s``: the degree-7 polynomial in
-    z = ln(P* / P*_m) / span - centre (span = ln(P*_{m+1} / P*_m), centre: the middle of
-    the four knots) through the knots' states and span x tangents dy/dln P*, as its
+    """Four knots' interpolant on one mesh ``s``: the degree-7 polynomial in
+    z = ln(P* / P*_m) / span - centre (m: the second knot; span = ln(P*_{m+1} / P*_m);
+    centre: the middle of the four knots) through the knots' states and span x tangents dy/dln P*, as its
     coefficients (8, 12, n) per power of z; a P*'s states are Horner's rule on them,
     element by element, so they do not depend on what else is asked with it."""
 
@@ -227,8 +227,9 @@ class Stencil:
         # the sheets meet at the junction: where every knot has them meet to the bit (the
         # discrete solutions do), so does the polynomial (the tangents differ by ~1e-17:
         # two points a few ulp apart would make the drawn outline cross itself)
-        if all(
-            k.y[eq.X_M, -1] == k.y[eq.X_P, -1] and k.y[eq.Y_M, -1] == k.y[eq.Y_P, -1] for k in knots
+        ends = data[:4, :, -1]  # the knots' states at the junction
+        if np.array_equal(ends[:, eq.X_M], ends[:, eq.X_P]) and np.array_equal(
+            ends[:, eq.Y_M], ends[:, eq.Y_P]
         ):
             coefficients[:, eq.X_M, -1] = coefficients[:, eq.X_P, -1]
             coefficients[:, eq.Y_M, -1] = coefficients[:, eq.Y_P, -1]
@@ -274,6 +275,7 @@ class SweepProfiles:
         self.solver = warm_solver(self.ratio)
         self._knots: OrderedDict[int, Solution] = OrderedDict()
         self._stencils: OrderedDict[int, list[tuple[np.ndarray, Stencil | None]]] = OrderedDict()
+        self._built: OrderedDict[int, list[tuple[np.ndarray, Stencil]]] = OrderedDict()
         self._last: tuple[float, np.ndarray | None] | None = None  # the last shape asked for
         self._meshes: dict[int, tuple[float, np.ndarray]] = {}  # m -> (P*_m, its mesh)
         self.interpolated = 0  # profiles interpolated / solved directly, for tests and benches
@@ -363,16 +365,35 @@ class SweepProfiles:
         fits = [st for st in _STENCILS if all(on[j] for j in st)][:2]
         if len(fits) < 2:
             return None
-        knots = {j: self._knot(m + j) for j in sorted({*fits[0], *fits[1]})}  # ascending
-        if not all(same_mesh(k.s, s) for k in knots.values()):
+        knots = [self._knot(m + j) for j in sorted({*fits[0], *fits[1]})]  # ascending
+        if not all(same_mesh(k.s, s) for k in knots):
             return None
-        p_a = self._key(m)
-        span = math.log(self._key(m + 1) / p_a)
-        used = Stencil(m, [knots[j] for j in fits[0]], s, p_a, span)
-        a = used.states([0.5 - used.centre])[0]  # the middle of the interval
-        b = _polynomial_at([knots[j] for j in fits[1]], p_a, span, 0.5)
+        used, other = (self._polynomial(m + st[0], s) for st in fits)
+        middle = self._key(m) * math.sqrt(self._key(m + 1) / self._key(m))  # of the interval
+        a = used.states([used.z(middle)])[0]
+        b = other.states([other.z(middle)])[0]
         scale = 1.0 + np.abs(a).max(axis=1, keepdims=True)
         return used if float((np.abs(a - b) / scale).max()) <= CHECK_TOL else None
+
+    def _polynomial(self, first: int, s: np.ndarray) -> Stencil:
+        """The stencil of knots ``first`` ... ``first`` + 3 on the mesh ``s`` (solved and on
+        it), in the variable of interval ``first`` + 1 whichever interval uses it (one
+        interval's, another's check: the same object, the same bits)."""
+        found = self._built.get(first)
+        if found is None:
+            found = self._built[first] = []
+            if len(self._built) > _MAX_KNOTS:
+                self._built.popitem(last=False)
+        for mesh, stencil in found:
+            if same_mesh(mesh, s):
+                return stencil
+        origin = first + 1
+        p_a = self._key(origin)
+        span = math.log(self._key(origin + 1) / p_a)
+        knots = [self._knot(first + j) for j in range(4)]
+        stencil = Stencil(origin, knots, s, p_a, span)
+        found.append((s, stencil))
+        return stencil
 
     def _around(self, key: float) -> tuple[int, Stencil, np.ndarray] | None:
         """(m, interval m's stencil for P* = ``key``, its mesh), or None (direct)."""
@@ -432,7 +453,10 @@ class SweepProfiles:
         P* asked for, as :meth:`shape` keeps it). The knots are solved here, in the order
         of the calls, as :meth:`shape` would solve them; :func:`shapes` does the
         arithmetic later, of many P* at once (``mechanics.roll_up``: a batch of states)."""
-        key = p_star_key(p_star)
+        return self.plan_key(p_star_key(p_star))
+
+    def plan_key(self, key: float) -> tuple[int, Stencil, np.ndarray] | None:
+        """:meth:`plan` of a P* already rounded by :func:`p_star_key`."""
         around = self._around(key)
         if around is None:
             self._last = (key, None)
