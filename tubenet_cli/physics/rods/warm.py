@@ -240,6 +240,12 @@ class Stencil:
         """The stencil's variable at P* = ``key``."""
         return math.log(key / self.p_a) / self.span - self.centre
 
+    def near(self, key: float) -> np.ndarray:
+        """The states (12, n) at P* = ``key`` as one sum of the coefficients (not the bits
+        of :meth:`states`: within round-off of them; the run-time check's)."""
+        y: np.ndarray = np.tensordot(self.z(key) ** _POWERS, self.coefficients, axes=1)
+        return y
+
     def states(self, zs: Sequence[float], shape: bool = False) -> np.ndarray:
         """The interpolated internal states at each z of ``zs``, (len(zs), 12, n), or the
         rows of :meth:`SweepProfiles.shape` alone (``shape``: (len(zs), 4, n), before
@@ -370,8 +376,7 @@ class SweepProfiles:
             return None
         used, other = (self._polynomial(m + st[0], s) for st in fits)
         middle = self._key(m) * math.sqrt(self._key(m + 1) / self._key(m))  # of the interval
-        a = used.states([used.z(middle)])[0]
-        b = other.states([other.z(middle)])[0]
+        a, b = used.near(middle), other.near(middle)
         scale = 1.0 + np.abs(a).max(axis=1, keepdims=True)
         return used if float((np.abs(a - b) / scale).max()) <= CHECK_TOL else None
 
