@@ -154,10 +154,12 @@ def warm_solver(ratio: float) -> WarmSolver:
 KNOT_SPACING = 1.0 / 64.0
 """ln P* between the knots of :class:`SweepProfiles`. An interval is interpolated by the
 degree-7 Hermite polynomial in ln P* through the states and tangents of four knots on its
-mesh (a :class:`Stencil`), whose error is about spacing^8 |d^8 y / d(ln P*)^8|: measured at
-r = 25, P* 4 -> 320 against the direct solve polished to round-off at 1000 P*, 1.8e-15
-(scaled states) at 1/32, where the cubic Hermite between two knots (the interpolant up to
-session 8, at 1/256) was 8.0e-9 at 1/32, 3.1e-11 at 1/128 and about 2e-12 at 1/256."""
+mesh (a :class:`Stencil`), whose error is about spacing^8 |d^8 y / d(ln P*)^8|: measured
+at P* 4 -> 320 against the direct solve polished to round-off at 1000 P* (r = 25, 4, 100),
+1.1e-13 to 2.9e-13 (scaled states; the drawn x, y 2.2e-14 to 4.4e-14), where the cubic
+Hermite between two knots (the interpolant up to session 8, at 1/256) is 5e-10 at 1/64 and
+3.1e-11 at 1/128 (r = 25). At 1/32 the stencils next to a change of mesh (one-sided) fail
+the check (:data:`CHECK_TOL`) in places: about 5 % of the P* were solved directly."""
 KNOT_TOL = 1e-11
 """A knot's Newton iterations stop at a scaled step below this (one or two from the
 extrapolated start). Its tangent comes from the Jacobian before the last step, so it is
@@ -180,7 +182,7 @@ _STENCILS = (
 whose four knots have the P*'s mesh is used, the second checks it (:data:`CHECK_TOL`).
 The off-centre ones serve an interval with a change of mesh (the knots past it are on
 another mesh): the polynomial then reaches one interval beyond its knots (two for the
-last two, which only check: less accurate, so a looser check, never a laxer one)."""
+last two: less accurate, so as a check they are stricter, never laxer)."""
 _MAX_KNOTS = 256  # per SweepProfiles, least recently used forgotten beyond (and stencils)
 
 
