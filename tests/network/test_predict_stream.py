@@ -78,8 +78,9 @@ def test_streamed_csv_is_the_whole_csv(sweep, monkeypatch):
     seen = _capture(monkeypatch)
     CliRunner().invoke(main, ["predict", "--json", sweep], catch_exceptions=False)
     prediction = _prediction(seen)
+    monkeypatch.setattr(report, "BATCH", 5)
     chunks = list(report.iter_csv(prediction))
-    assert len(chunks) == len(SWEEP)  # one chunk per pressure
+    assert len(chunks) == -(-len(SWEEP) // 5)  # one chunk per batch of pressures
     assert chunks[0].startswith("pressure_kpa,tube,")
     assert sum(c.count("\n") for c in chunks) == 1 + 5 * len(SWEEP)
     assert report.to_csv(prediction) == "".join(chunks)

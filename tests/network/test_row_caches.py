@@ -13,6 +13,7 @@ import pytest
 
 from tests.network.test_row_text import STATES, _reference
 from tubenet_cli.network import row_text as report
+from tubenet_cli.network.row_numbers import negative_zero
 from tubenet_cli.notices import CLOSED, CONTACT, Notice
 
 
@@ -142,10 +143,10 @@ def test_negative_and_positive_zero_in_one_row():
 
 
 def test_negative_zero_is_found_only_where_a_number_starts():
-    assert report._negative_zero([1.0, -0.0])
-    assert report._negative_zero([-0.0])
-    assert not report._negative_zero([0.0, 4.465111694749908])  # its bytes, misaligned
-    assert not report._negative_zero([0.0, 1.0])
+    assert negative_zero([1.0, -0.0])
+    assert negative_zero([-0.0])
+    assert not negative_zero([0.0, 4.465111694749908])  # its bytes, misaligned
+    assert not negative_zero([0.0, 1.0])
 
 
 @pytest.mark.parametrize(

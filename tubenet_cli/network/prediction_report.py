@@ -165,15 +165,17 @@ def _batches(states: Iterable[PressureState]) -> Iterator[list[PressureState]]:
 
 def iter_rows(states: Iterable[PressureState]) -> Iterator[str]:
     """The text of the document's ``pressures`` (``json_text.iter_rows`` of their
-    :func:`pressure_row`), a row a chunk (:func:`row_text`; the states taken
-    :data:`BATCH` at a time)."""
+    :func:`pressure_row`), a chunk per :data:`BATCH` of states (:func:`row_text` of
+    each)."""
     inner = NEW_LINE[2]
-    first = True
+    between = "," + inner
+    start = "[" + inner
     for batch in _batches(states):
-        for state in batch:
-            yield ("[" if first else ",") + inner + row_text(state)
-            first = False
-    yield "[]" if first else NEW_LINE[1] + "]"
+        texts = [row_text(state) for state in batch]
+        texts[0] = start + texts[0]
+        yield between.join(texts)
+        start = between
+    yield "[]" if start != between else NEW_LINE[1] + "]"
 
 
 def to_json(prediction: NetworkPrediction) -> str:
@@ -321,17 +323,16 @@ def to_csv(prediction: NetworkPrediction) -> str:
 
 
 def iter_csv(prediction: NetworkPrediction | Iterable[PressureState]) -> Iterator[str]:
-    """:func:`to_csv` in chunks, one pressure's rows each (made as they are written); of a
-    prediction or of its states (:func:`csv_text` of each, taken :data:`BATCH` at a
-    time; the header with the first line)."""
+    """:func:`to_csv` in chunks, a :data:`BATCH` of pressures' lines each (made as they
+    are written); of a prediction or of its states (:func:`csv_text` of each; the header
+    with the first line)."""
     states = prediction.states if isinstance(prediction, NetworkPrediction) else prediction
     header = CSV_HEADER
     for batch in _batches(states):
-        for state in batch:
-            text = csv_text(state)
-            if header and text:
-                text, header = header + text, ""
-            yield text
+        text = "".join([csv_text(state) for state in batch])
+        if header and text:
+            text, header = header + text, ""
+        yield text
 
 
 def measured_marker(design: Design) -> Callable[[Any], Any]:

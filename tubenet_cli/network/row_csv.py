@@ -11,14 +11,8 @@ from typing import Any
 
 from tubenet_cli.network.predict import PressureState
 from tubenet_cli.network.pressure_row import _side, pressure_row
-from tubenet_cli.network.row_text import (
-    _S,
-    NETWORK_KEYS,
-    TUBE_KEYS,
-    _gather,
-    _number_texts,
-    _Templates,
-)
+from tubenet_cli.network.row_numbers import Pattern, fill, pattern_texts, template_parts
+from tubenet_cli.network.row_text import _S, NETWORK_KEYS, TUBE_KEYS, _gather, _Templates
 
 __all__ = ["csv_text", "CSV_COLUMNS", "CSV_HEADER"]
 
@@ -83,11 +77,11 @@ def _general_csv(state: PressureState) -> str:
     return out.getvalue()
 
 
-_CSV_ROWS = _Templates()  # a pressure's shape -> (the template of its lines, their picks)
+_CSV_ROWS = _Templates()  # a pressure's shape -> (its lines' template parts, picks, Pattern)
 
 
 def _fast_csv(state: PressureState) -> str | None:
-    """:func:`_general_csv` of a state :func:`_gather` and :func:`_number_texts` take
+    """:func:`_general_csv` of a state :func:`_gather` and ``pattern_texts`` take
     (else None): a template per shape (:data:`_CSV_ROWS`) and which of the numbers'
     texts go where (each line repeats the pressure and the network's, and the edges are
     the centre line's points)."""
@@ -97,16 +91,14 @@ def _fast_csv(state: PressureState) -> str | None:
     values, shape, has_radius, _ = gathered
     if not state.tubes or len(state.chain.vertices) < len(state.tubes) + 1:
         return None
-    texts = _number_texts(values)
-    if texts is None:
-        return None
     key = (*shape, *map(type, shape))
     made = _CSV_ROWS.get(key)
     if made is None:
-        made = _csv_template(state, has_radius)
-        _CSV_ROWS.add(key, made, made[0])
-    template, pick = made
-    return template % pick(texts)
+        template, pick = _csv_template(state, has_radius)
+        made = _CSV_ROWS.add(key, (template_parts(template), pick, Pattern()), template)
+    parts, pick, pattern = made
+    texts = pattern_texts(values, pattern)
+    return None if texts is None else fill(parts, pick(texts))
 
 
 def _csv_field(value: object) -> str:

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import json
 import math
-from array import array
 from typing import Any
 
 import numpy as np
@@ -15,6 +14,7 @@ import numpy as np
 from tubenet_cli.json_text import scalar_text, value_text
 from tubenet_cli.network.predict import PressureState
 from tubenet_cli.network.pressure_row import _side
+from tubenet_cli.network.row_numbers import Pattern, fill, pattern_texts, template_parts
 from tubenet_cli.notices import as_dict
 from tubenet_cli.units import display
 
@@ -283,9 +283,7 @@ class _Templates:
         return template
 
 
-_ROWS = _Templates()  # a row's shape -> its template
-_NEGATIVE_ZERO = array("d", [-0.0]).tobytes()
-_DOUBLE = len(_NEGATIVE_ZERO)
+_ROWS = _Templates()  # a row's shape -> [its template's parts, its numbers' Pattern]
 
 
 def row_text(state: PressureState) -> str:
@@ -299,21 +297,24 @@ def row_text(state: PressureState) -> str:
 
 def _fast_row(state: PressureState) -> str | None:
     """:func:`row_text` of a state whose numbers are all finite and of a float's value (the
-    common case), else None (:func:`_gather`, :func:`_number_texts`): the row's template,
-    made once per shape (:data:`_ROWS`), given the texts of its numbers."""
-    gathered = _gather(state, True)
+    common case), else None (:func:`_gather`, :func:`.row_numbers.pattern_texts`): the
+    row's template, made once per shape (:data:`_ROWS`), given the texts of its numbers."""
+    return filled_row(state, _gather(state, True))
+
+
+def filled_row(state: PressureState, gathered: tuple | None) -> str | None:
+    """:func:`_fast_row` of a state whose numbers are ``gathered`` (``_gather(state, True)``,
+    or ``row_batch``'s)."""
     if gathered is None:
         return None
     values, shape, has_radius, notices = gathered
-    texts = _number_texts(values)
-    if texts is None:
-        return None
     key = (*shape, *map(type, shape))  # equal values of other types are other shapes
-    template = _ROWS.get(key)
-    if template is None:
+    made = _ROWS.get(key)
+    if made is None:
         template = _row_template(state, has_radius, notices)
-        _ROWS.add(key, template, template)
-    return template % texts
+        made = _ROWS.add(key, [template_parts(template), Pattern()], template)
+    texts = pattern_texts(values, made[1])
+    return None if texts is None else fill(made[0], texts)
 
 
 def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[str]] | None:
@@ -429,40 +430,6 @@ def _gather_self_contact(sc: Any, values: list, shape: list, centre: list | None
     values += sc.seam_reactions
     values += [x * 1e3 for x in unrolled.ravel().tolist()] if centre is None else centre
     return True
-
-
-def _number_texts(values: list) -> tuple[str, ...] | None:
-    """The text of each of ``values``, each distinct number written once (``repr`` of
-    their list: each one's ``float.__repr__``); None unless all are finite and the
-    distinct ones floats.
-
-    Values equal as numbers share an entry: an integer or numpy scalar equal to a float
-    has that float's text, which is what ``_r`` (``float(x * factor)``) writes for it.
-    -0.0 equals 0.0 but has a text of its own: where there is one, each zero is written
-    on its own. Non-finite numbers are null or NaN by their place: the general path's."""
-    try:
-        if not math.isfinite(sum(values)):  # NaN, an infinity (or an overflowing sum)
-            return None
-        distinct = list(dict.fromkeys(values))
-        if set(map(type, distinct)) != {float}:
-            return None
-        texts = dict(zip(distinct, repr(distinct)[1:-1].split(", "), strict=True))
-        if 0.0 in texts and _negative_zero(values):  # each zero its own sign's text
-            return tuple(repr(float(x)) if x == 0.0 else texts[x] for x in values)
-    except Exception:  # not numbers (None...): the general path's
-        return None
-    return tuple(map(texts.__getitem__, values))
-
-
-def _negative_zero(values: list) -> bool:
-    """Whether a -0.0 is among ``values`` (its bytes at the start of one of theirs)."""
-    data = array("d", values).tobytes()
-    at = data.find(_NEGATIVE_ZERO)
-    while at >= 0:
-        if at % _DOUBLE == 0:
-            return True
-        at = data.find(_NEGATIVE_ZERO, at + 1)
-    return False
 
 
 _S = "%s"  # a number's place in a template

@@ -1,0 +1,153 @@
+"""The texts of a row's numbers and the templates they fill (``row_text``, ``row_csv``).
+
+:func:`number_texts` writes each distinct number of a row once (``repr`` of their list).
+:func:`pattern_texts` does the same without finding the distinct ones: a row shape's
+:class:`Pattern` remembers which of its numbers have equalled an earlier one in every row
+so far (a sweep's identical tubes, a stiffness written twice, the unrolled centre line of
+a state not rolled), checks that they still do, and writes only the others; where one
+does not, the row is written by :func:`number_texts` and the pattern forgets it. A
+template is kept as its literal pieces (:func:`template_parts`), filled by one ``join``.
+"""
+
+from __future__ import annotations
+
+import math
+from array import array
+from collections.abc import Callable, Sequence
+from operator import itemgetter
+from typing import Any
+
+__all__ = ["number_texts", "negative_zero", "Pattern", "pattern_texts", "template_parts", "fill"]
+
+_NEGATIVE_ZERO = array("d", [-0.0]).tobytes()
+_DOUBLE = len(_NEGATIVE_ZERO)
+
+
+def number_texts(values: list) -> tuple[str, ...] | None:
+    """The text of each of ``values``, each distinct number written once (``repr`` of
+    their list: each one's ``float.__repr__``); None unless all are finite and the
+    distinct ones floats.
+
+    Values equal as numbers share an entry: an integer or numpy scalar equal to a float
+    has that float's text, which is what ``_r`` (``float(x * factor)``) writes for it.
+    -0.0 equals 0.0 but has a text of its own: where there is one, each zero is written
+    on its own. Non-finite numbers are null or NaN by their place: the general path's."""
+    try:
+        if not math.isfinite(sum(values)):  # NaN, an infinity (or an overflowing sum)
+            return None
+        distinct = list(dict.fromkeys(values))
+        if set(map(type, distinct)) != {float}:
+            return None
+        texts = dict(zip(distinct, repr(distinct)[1:-1].split(", "), strict=True))
+        if 0.0 in texts and negative_zero(values):  # each zero its own sign's text
+            return tuple(repr(float(x)) if x == 0.0 else texts[x] for x in values)
+    except Exception:  # not numbers (None...): the general path's
+        return None
+    return tuple(map(texts.__getitem__, values))
+
+
+def negative_zero(values: list) -> bool:
+    """Whether a -0.0 is among ``values`` (its bytes at the start of one of theirs)."""
+    data = array("d", values).tobytes()
+    at = data.find(_NEGATIVE_ZERO)
+    while at >= 0:
+        if at % _DOUBLE == 0:
+            return True
+        at = data.find(_NEGATIVE_ZERO, at + 1)
+    return False
+
+
+def _getter(places: Sequence[int]) -> Callable[[Sequence], tuple]:
+    """The items of a sequence at ``places``, always as a tuple (``itemgetter``'s, fast)."""
+    if len(places) == 1:
+        (at,) = places
+        return lambda items: (items[at],)
+    if not places:
+        return lambda items: ()
+    return itemgetter(*places)
+
+
+class Pattern:
+    """Which of a row shape's numbers have equalled an earlier one (``same[i]``, else
+    ``i``) in every row written by :func:`number_texts` so far; zeros never (-0.0 equals
+    0.0 but is written on its own)."""
+
+    __slots__ = ("same", "check")
+
+    def __init__(self) -> None:
+        self.same: list[int] | None = None
+        # (the repeats, the numbers they repeat, the others, each number's text among theirs)
+        self.check: tuple[Callable, Callable, Callable, Callable] | None = None
+
+    def learn(self, values: list) -> None:
+        """Keep only what held in ``values`` too (a row :func:`number_texts` wrote)."""
+        same = self.same
+        if same is None or len(same) != len(values):
+            first: dict[Any, int] = {}
+            same = [first.setdefault(x, i) if x else i for i, x in enumerate(values)]
+        else:
+            for i, j in enumerate(same):
+                if j != i and not (values[i] and values[i] == values[j]):
+                    same[i] = i
+        self.same = same
+        repeats = [i for i, j in enumerate(same) if j != i]
+        others = [i for i, j in enumerate(same) if j == i]
+        rank = {i: k for k, i in enumerate(others)}
+        self.check = (
+            _getter(repeats),
+            _getter([same[i] for i in repeats]),
+            _getter(others),
+            _getter([rank[j] for j in same]),
+        )
+
+
+def pattern_texts(values: list, pattern: Pattern) -> tuple[str, ...] | None:
+    """:func:`number_texts` of ``values`` (the same texts), writing only the numbers
+    ``pattern`` does not find equal to an earlier one, where its repeats still hold (bit
+    for bit: no zero among them, where a sign could differ); else :func:`number_texts`,
+    and the pattern learns from the row."""
+    check = pattern.check
+    if check is not None:
+        repeats, repeated, others, expand = check
+        try:
+            again = repeats(values)
+            if again == repeated(values) and all(again):
+                own = others(values)
+                if set(map(type, own)) == {float} and math.isfinite(sum(own)):
+                    texts = repr(own)[1:-1].split(", ") if len(own) > 1 else [repr(own[0])]
+                    return expand(texts)
+        except Exception:  # not numbers (None...): number_texts decides
+            pass
+    texts = number_texts(values)
+    if texts is not None:
+        pattern.learn(values)
+    return texts
+
+
+def template_parts(template: str) -> list[str]:
+    """A ``%s`` template's literal pieces (``%%`` as ``%``) with an empty slot between each
+    two: :func:`fill` of the texts is ``template % texts``."""
+    pieces, piece, at = [], [], 0
+    while (mark := template.find("%", at)) >= 0:
+        piece.append(template[at:mark])
+        kind = template[mark + 1 : mark + 2]
+        if kind == "s":
+            pieces.append("".join(piece))
+            piece = []
+        elif kind == "%":
+            piece.append("%")
+        else:
+            raise ValueError(f"not a %s template: {template[mark : mark + 2]!r}")
+        at = mark + 2
+    piece.append(template[at:])
+    pieces.append("".join(piece))
+    parts = [""] * (2 * len(pieces) - 1)
+    parts[::2] = pieces
+    return parts
+
+
+def fill(parts: list[str], texts: Sequence[str]) -> str:
+    """The template of ``parts`` (:func:`template_parts`) with ``texts`` in its slots (as
+    many as it has: else ValueError)."""
+    parts[1::2] = texts
+    return "".join(parts)
