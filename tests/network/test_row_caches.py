@@ -196,3 +196,14 @@ def test_the_templates_are_bounded_in_size(monkeypatch):
         assert report.row_text(state) == _reference(state)
         assert report._ROWS.size <= report._BUDGET
         assert len(report._ROWS.made) == 1 + k % 2  # two, then all forgotten
+
+
+def test_a_notice_s_text_is_its_own_whatever_notices_came_before():
+    """The notices' texts are found by identity first: a notice made where a forgotten
+    one lived (the same ``id``) still has its own text."""
+    for k in range(50):
+        notice = Notice(CLOSED, tubes=(1,), threshold=1e5 + k)
+        text = report._notice_text(notice)
+        assert str(1e5 + k) in text
+        assert report._notice_text(notice) is text
+        del notice

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import json
 import math
+from itertools import repeat
+from operator import mul
 from typing import Any
 
 import numpy as np
@@ -161,14 +163,24 @@ _NOTICES: dict[Any, str] = {}  # a notice's text in a row (a sweep repeats them)
 
 def _notice_text(notice: Any) -> str:
     """The text of ``as_dict(notice)`` in a row (nesting 4), cached: equal notices, the
-    same text (their numbers' types too: equal notices of 200 and 200.0 are their own)."""
+    same text (their numbers' types too: equal notices of 200 and 200.0 are their own);
+    the same notice (a sweep's states share them) found by identity first."""
+    seen = _SEEN.get(id(notice))
+    if seen is not None and seen[0] is notice:
+        return seen[1]
     key = (notice, type(notice.threshold), type(notice.value), type(notice.angle))
     text = _NOTICES.get(key)
     if text is None:
         if len(_NOTICES) >= 4096:
             _NOTICES.clear()
         text = _NOTICES[key] = value_text(as_dict(notice), 4)
+    if len(_SEEN) >= 4096:
+        _SEEN.clear()
+    _SEEN[id(notice)] = (notice, text)  # the notice kept: its id not another's
     return text
+
+
+_SEEN: dict[int, tuple[Any, str]] = {}  # id(notice) -> (the notice, its text)
 
 
 def _general_row(state: PressureState) -> str:
@@ -317,6 +329,17 @@ def filled_row(state: PressureState, gathered: tuple | None) -> str | None:
     return None if texts is None else fill(made[0], texts)
 
 
+_THOUSAND = repeat(1e3)  # map(mul, xs, _THOUSAND): [x * 1e3 for x in xs]
+_ARRAY, _FLOAT = np.ndarray, np.dtype(float)
+
+
+def _point_list(vertices: Any) -> Any:
+    """``vertices`` as an array of float points, or None if they are not points."""
+    if type(vertices) is not _ARRAY or vertices.dtype != _FLOAT:
+        vertices = np.asarray(vertices, dtype=float)
+    return vertices if vertices.ndim == 2 and vertices.shape[1] == 2 else None
+
+
 def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[str]] | None:
     """The numbers of a state's row in the order of its text, scaled as ``_num``, ``_mm``,
     ``_kpa`` and ``_points`` scale them (``pressure_kpa``, then ``network``, ``tubes`` and
@@ -328,21 +351,30 @@ def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[s
         degrees = math.degrees
         tubes, seams, chain = state.tubes, state.seams, state.chain
         n = len(tubes)
-        vertices = np.asarray(chain.vertices, dtype=float)
-        if vertices.ndim != 2 or vertices.shape[1] != 2:
+        vertices = _point_list(chain.vertices)
+        if vertices is None:
             return None
         radius = chain.radius
         has_radius = radius - radius == 0.0  # finite (else null)
-        notices = [_notice_text(notice) for notice in state.warnings] if whole else []
+        notices = list(map(_notice_text, state.warnings)) if whole else []
         shape: list[Any] = [n, len(seams), len(vertices), len(notices), has_radius, chain.closed]
         seam_values: list[Any] = []
         for sm in seams:
             k, k_free, opening = sm.stiffness, sm.stiffness_free, sm.opening_turn
-            shape += (sm.seam, sm.in_contact, opening is None)
-            seam_values += (degrees(sm.turn), sm.curvature, k, k_free)
-            if opening is not None:
-                seam_values.append(degrees(opening))
-            seam_values += (k, k_free)
+            if opening is None:
+                shape += (sm.seam, sm.in_contact, True)
+                seam_values += (degrees(sm.turn), sm.curvature, k, k_free, k, k_free)
+            else:
+                shape += (sm.seam, sm.in_contact, False)
+                seam_values += (
+                    degrees(sm.turn),
+                    sm.curvature,
+                    k,
+                    k_free,
+                    degrees(opening),
+                    k,
+                    k_free,
+                )
         values: list[Any] = [state.pressure / 1000, chain.mean_curvature]
         if has_radius:
             values.append(radius * 1e3)
@@ -352,7 +384,7 @@ def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[s
         if seams:
             k_min = min([sm.stiffness for sm in seams])
             values += (k_min, k_min)
-        centre = [x * 1e3 for x in vertices.ravel().tolist()]  # numpy's products: the same
+        centre = list(map(mul, vertices.ravel().tolist(), _THOUSAND))  # numpy's: the same
         values += centre
         last = n - 1
         for i, t in enumerate(tubes):
@@ -403,32 +435,28 @@ def _gather_self_contact(sc: Any, values: list, shape: list, centre: list | None
         return True
     first = sc.first_pressure
     has_first = first is not None and first - first == 0.0
-    unrolled = np.asarray(sc.unrolled.vertices, dtype=float)
-    if unrolled.ndim != 2 or unrolled.shape[1] != 2:
-        return False
-    shape += (
-        sc.rolled,
-        has_first,
-        len(sc.contacts),
-        len(sc.radii),
-        len(sc.seam_reactions),
-        len(unrolled),
-    )
+    if centre is None:
+        unrolled = _point_list(sc.unrolled.vertices)
+        if unrolled is None:
+            return False
+        centre = list(map(mul, unrolled.ravel().tolist(), _THOUSAND))
+    contacts, radii, reactions = sc.contacts, sc.radii, sc.seam_reactions
+    shape += (sc.rolled, has_first, len(contacts), len(radii), len(reactions), len(centre) // 2)
     if has_first:
         values.append(first / 1000)
-    for c in sc.contacts:
+    for c in contacts:
         a = np.asarray(c.point_a, dtype=float)
         b = np.asarray(c.point_b, dtype=float)
         if a.ndim != 1 or b.ndim != 1:
             return False
         shape += (c.tube_a, c.tube_b, c.seam, len(a), len(b))
         values += (c.force, c.gap * 1e3)
-        values += [x * 1e3 for x in a.tolist()]
-        values += [x * 1e3 for x in b.tolist()]
-    values += [r * 1e3 for r in sc.radii]
+        values += map(mul, a.tolist(), _THOUSAND)
+        values += map(mul, b.tolist(), _THOUSAND)
+    values += map(mul, radii, _THOUSAND)
     values.append(sc.balance_residual)
-    values += sc.seam_reactions
-    values += [x * 1e3 for x in unrolled.ravel().tolist()] if centre is None else centre
+    values += reactions
+    values += centre
     return True
 
 
