@@ -24,6 +24,7 @@ import dataclasses
 import itertools
 import json
 import math
+import operator
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
@@ -337,23 +338,34 @@ def iter_csv(prediction: NetworkPrediction | Iterable[PressureState]) -> Iterato
 
 def measured_marker(design: Design) -> Callable[[Any], Any]:
     """``validity.with_measured_sheets`` for one state at a time (or for a prediction's own
-    ``warnings``): each slender-sheet warning told whether its sheet was measured."""
+    ``warnings``): each slender-sheet warning told whether its sheet was measured (a
+    notice met again, as a sweep's states share them, marked as before: the same copy)."""
     from tubenet_cli.network.validity import measured_faces
     from tubenet_cli.notices import SLENDER
 
     faces = measured_faces(design)
+    seen: dict[int, tuple[Any, Any]] = {}  # id(notice) -> (the notice, it marked)
+
+    def marked(n: Any) -> Any:
+        known = seen.get(id(n))
+        if known is not None and known[0] is n:
+            return known[1]
+        out = n
+        if n.code == SLENDER and n.measured != (n.sheet in faces):
+            out = dataclasses.replace(n, measured=n.sheet in faces)
+        if len(seen) >= 4096:
+            seen.clear()
+        seen[id(n)] = (n, out)  # the notice kept: its id not another's
+        return out
 
     def mark(item: Any) -> Any:
         notices = item.warnings
-        marked = tuple(
-            dataclasses.replace(n, measured=n.sheet in faces)
-            if n.code == SLENDER and n.measured != (n.sheet in faces)
-            else n
-            for n in notices
-        )  # unchanged notices kept: the same values as with_measured_sheets's copies
-        if all(a is b for a, b in zip(marked, notices, strict=True)):
+        if not notices:
             return item
-        return dataclasses.replace(item, warnings=marked)
+        new = tuple(map(marked, notices))  # unchanged notices kept: with_measured_sheets's
+        if all(map(operator.is_, new, notices)):
+            return item
+        return dataclasses.replace(item, warnings=new)
 
     return mark
 

@@ -54,13 +54,21 @@ class WarningTally:
         # where each notice holds beyond every pressure (run-wide) or at all (the others),
         # in the order first met: the run-wide ones first
         self._where: dict[Notice, list[float]] = {n: [] for n in run_wide}
+        self._seen: dict[int, tuple[Notice, list[float]]] = {}  # id -> (notice, _where's)
 
     def add(self, state: PressureState) -> None:
-        """Count the warnings of ``state`` (the next pressure of the run)."""
+        """Count the warnings of ``state`` (the next pressure of the run; a notice met
+        again, as a sweep's states share them, found by identity)."""
         kpa = state.pressure / 1e3
         self.every.append(kpa)
+        seen = self._seen
         for notice in state.warnings:
-            self._where.setdefault(notice, []).append(kpa)
+            known = seen.get(id(notice))
+            if known is None or known[0] is not notice:
+                if len(seen) >= 4096:
+                    seen.clear()
+                known = seen[id(notice)] = (notice, self._where.setdefault(notice, []))
+            known[1].append(kpa)
 
     def entries(self) -> list[dict]:
         """:func:`run_warnings` of the states added so far."""
