@@ -1,0 +1,66 @@
+"""Rows of one shape written one after the other (``row_text``, ``csv_text``): the
+shape's pattern of repeated numbers learnt, then broken by rows whose equal numbers are
+no longer equal, turn zero of either sign, tiny or huge, or not finite: every row still
+the text ``json.dumps`` (and ``csv.DictWriter``) gives for its ``pressure_row``."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import random
+
+import pytest
+
+from tests.network.test_csv_text import _lines
+from tests.network.test_row_caches import _open, _rolled
+from tests.network.test_row_text import _reference
+from tubenet_cli.network import row_text
+from tubenet_cli.network.row_csv import csv_text
+
+ODD = (0.0, -0.0, 1e-300, -1e-300, 1e300, 5e-324, math.nan, math.inf, -math.inf)
+TUBE = ("p_star", "phi", "w_eff", "h_eff", "kappa0", "stiffness", "w_eff_used")
+SEAM = ("turn", "curvature", "stiffness", "stiffness_free")
+
+
+def _number(rng, value):
+    kind = rng.random()
+    if kind < 0.15:
+        return rng.choice(ODD)
+    if kind < 0.6:
+        return value  # unchanged: equal to its kind's again
+    return value * (1 + rng.uniform(-1e-3, 1e-3)) if value else rng.uniform(-1, 1)
+
+
+def _variant(rng, base):
+    """``base`` with some numbers changed: a tube's, the same for the tubes after it (their
+    repeats hold) or for it alone (they break); a seam's likewise."""
+    tubes = list(base.tubes)
+    for name in rng.sample(TUBE, 2):
+        value = _number(rng, getattr(tubes[0], name))
+        first = rng.randrange(len(tubes))
+        last = len(tubes) if rng.random() < 0.7 else first + 1
+        for i in range(first, last):
+            tubes[i] = dataclasses.replace(tubes[i], **{name: value})
+    seams = list(base.seams)
+    for name in rng.sample(SEAM, 1):
+        value = _number(rng, getattr(seams[0], name))
+        for i in range(rng.randrange(len(seams)), len(seams)):
+            seams[i] = dataclasses.replace(seams[i], **{name: value})
+    pressure = base.pressure * (1 + rng.uniform(0, 1e-2))
+    return dataclasses.replace(base, tubes=tuple(tubes), seams=tuple(seams), pressure=pressure)
+
+
+@pytest.mark.parametrize("which", [_open, _rolled])
+@pytest.mark.parametrize("seed", range(3))
+def test_rows_of_one_shape_are_their_json_and_csv_texts(which, seed, monkeypatch):
+    monkeypatch.setattr(row_text, "_ROWS", row_text._Templates())  # patterns learnt here
+    rng = random.Random(seed)
+    base = which()
+    fast = 0
+    for _ in range(120):
+        state = _variant(rng, base)
+        text = row_text.row_text(state)
+        assert text == _reference(state)
+        assert csv_text(state) == _lines(state)
+        fast += row_text._fast_row(state) is not None
+    assert fast > 20  # most rows of finite numbers by the fast path
