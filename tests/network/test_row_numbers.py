@@ -64,6 +64,8 @@ def test_a_repeat_that_turns_zero_of_either_sign_is_written_as_its_own():
     pattern = Pattern()
     row = [2.5, 7.0, 2.5, 7.0]
     assert pattern_texts(row, pattern) == _json(row)
+    assert pattern.same is None  # learnt from the second row on
+    assert pattern_texts(row, pattern) == _json(row)
     assert pattern.same == [0, 1, 0, 1]
     for zeros in ([0.0, 7.0, -0.0, 7.0], [-0.0, 7.0, 0.0, 7.0], [-0.0, 7.0, -0.0, 7.0]):
         assert pattern_texts(zeros, pattern) == _json(zeros)
@@ -75,6 +77,7 @@ def test_a_repeat_that_turns_zero_of_either_sign_is_written_as_its_own():
 def test_a_repeat_that_stops_is_forgotten():
     pattern = Pattern()
     row = [1.5, 2.5, 1.5, 2.5]
+    pattern_texts(row, pattern)
     pattern_texts(row, pattern)
     changed = [1.5, 2.5, 1.5, 2.5000000000000004]
     assert pattern_texts(changed, pattern) == _json(changed)
@@ -94,6 +97,8 @@ def test_a_repeat_that_stops_is_forgotten():
 def test_rows_the_general_path_must_write(row):
     pattern = Pattern()
     pattern_texts([1.0, 2.0, 1.0], pattern)
+    pattern_texts([1.0, 2.0, 1.0], pattern)
+    assert pattern.check is not None
     assert pattern_texts(row, pattern) is None
     assert number_texts(row) is None
 
@@ -101,6 +106,8 @@ def test_rows_the_general_path_must_write(row):
 def test_equal_numbers_of_other_types_have_the_float_s_text():
     pattern = Pattern()
     pattern_texts([4.0, 3.0, 4.0], pattern)
+    pattern_texts([4.0, 3.0, 4.0], pattern)
+    assert pattern.check is not None
     assert pattern_texts([4.0, 3.0, 4], pattern) == ("4.0", "3.0", "4.0")
     assert pattern_texts([4.0, 3.0, np.float64(4.0)], pattern) == ("4.0", "3.0", "4.0")
     assert pattern_texts([4, 3.0, 4.0], pattern) is None  # an integer first: not a float's

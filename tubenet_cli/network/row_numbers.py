@@ -72,9 +72,11 @@ class Pattern:
     ``i``) in every row written by :func:`number_texts` so far; zeros never (-0.0 equals
     0.0 but is written on its own)."""
 
-    __slots__ = ("same", "check")
+    __slots__ = ("met", "same", "check")
 
     def __init__(self) -> None:
+        self.met = False  # a row of the shape written: learn from the next (a shape met
+        # once, as a large network's may be at each pressure, costs nothing more)
         self.same: list[int] | None = None
         # (the repeats, the numbers they repeat, the others, each number's text among theirs)
         self.check: tuple[Callable, Callable, Callable, Callable] | None = None
@@ -105,7 +107,7 @@ def pattern_texts(values: list, pattern: Pattern) -> tuple[str, ...] | None:
     """:func:`number_texts` of ``values`` (the same texts), writing only the numbers
     ``pattern`` does not find equal to an earlier one, where its repeats still hold (bit
     for bit: no zero among them, where a sign could differ); else :func:`number_texts`,
-    and the pattern learns from the row."""
+    and the pattern learns from the row (from its shape's second row on)."""
     check = pattern.check
     if check is not None:
         repeats, repeated, others, expand = check
@@ -120,7 +122,9 @@ def pattern_texts(values: list, pattern: Pattern) -> tuple[str, ...] | None:
             pass
     texts = number_texts(values)
     if texts is not None:
-        pattern.learn(values)
+        if pattern.met:
+            pattern.learn(values)
+        pattern.met = True
     return texts
 
 
