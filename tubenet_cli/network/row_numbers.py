@@ -116,8 +116,8 @@ def pattern_texts(values: list, pattern: Pattern) -> tuple[str, ...] | None:
             if again == repeated(values) and all(again):
                 own = others(values)
                 if set(map(type, own)) == {float} and math.isfinite(sum(own)):
-                    texts = repr(own)[1:-1].split(", ") if len(own) > 1 else [repr(own[0])]
-                    return expand(texts)
+                    split = repr(own)[1:-1].split(", ") if len(own) > 1 else [repr(own[0])]
+                    return expand(split)
         except Exception:  # not numbers (None...): number_texts decides
             pass
     texts = number_texts(values)
