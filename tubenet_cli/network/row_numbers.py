@@ -19,6 +19,7 @@ from typing import Any
 
 __all__ = ["number_texts", "negative_zero", "Pattern", "pattern_texts", "template_parts", "fill"]
 
+_REPR = float.__repr__
 _NEGATIVE_ZERO = array("d", [-0.0]).tobytes()
 _DOUBLE = len(_NEGATIVE_ZERO)
 
@@ -116,8 +117,7 @@ def pattern_texts(values: list, pattern: Pattern) -> tuple[str, ...] | None:
             if again == repeated(values) and all(again):
                 own = others(values)
                 if set(map(type, own)) == {float} and math.isfinite(sum(own)):
-                    split = repr(own)[1:-1].split(", ") if len(own) > 1 else [repr(own[0])]
-                    return expand(split)
+                    return expand(list(map(_REPR, own)))  # one C loop, no text to split
         except Exception:  # not numbers (None...): number_texts decides
             pass
     texts = number_texts(values)
