@@ -109,3 +109,33 @@ def test_a_stream_that_fails_prints_nothing(capsys):
     with pytest.raises(ValueError):
         io_module.write_stdout(chunks())
     assert capsys.readouterr().out == ""
+
+
+def _spool(text):
+    import tempfile
+
+    spool = tempfile.SpooledTemporaryFile(max_size=16, mode="w+", encoding="utf-8", newline="")
+    spool.write(text)
+    spool.seek(0)
+    return spool
+
+
+def test_made_text_goes_to_stdout_as_it_is_and_its_files_are_closed(capsys):
+    import tubenet_cli.io as io_module
+
+    spool = _spool("é" * 30 + "\n" * 3 + "z" * (3 << 20))  # past 16 bytes: a file
+    made = io_module.Made(["{head ", spool, " tail}\n"])
+    assert io_module._spooled(made) is made  # complete already: no spool of its own
+    io_module.write_stdout(made)
+    assert capsys.readouterr().out == "{head " + "é" * 30 + "\n" * 3 + "z" * (3 << 20) + " tail}\n"
+    assert spool.closed
+
+
+def test_made_text_written_to_a_file(tmp_path):
+    import tubenet_cli.io as io_module
+
+    spool = _spool("rows\n" * 1000)
+    write_atomic(tmp_path / "out.json", io_module.Made(["[", spool, "]"]))
+    assert (tmp_path / "out.json").read_text() == "[" + "rows\n" * 1000 + "]"
+    assert spool.closed
+    assert [p.name for p in tmp_path.iterdir()] == ["out.json"]

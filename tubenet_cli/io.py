@@ -13,6 +13,7 @@ if TYPE_CHECKING:  # imported where used: pathlib is 2 ms of start-up (`section`
 
 __all__ = [
     "Data",
+    "Made",
     "OutputWriteError",
     "all_or_nothing",
     "after_commit",
@@ -30,7 +31,7 @@ Data = str | bytes | Iterable[str]
 large JSON document streamed row by row by ``json_text.iter_json``, never one string).
 Chunks for a file go to its temporary file, renamed into place once the last chunk is
 written; chunks for stdout go to a spool first (memory, then a temporary file), copied
-to stdout only once complete. Either way a stream that fails half-way (an error while a
+to stdout only once complete (text already complete, :class:`Made`, is copied as it is). Either way a stream that fails half-way (an error while a
 row is made) leaves no output at all, and the error is reported as any other."""
 
 
@@ -120,11 +121,38 @@ def _commit(pending: _Pending) -> None:
         callback()
 
 
+class Made:
+    """Text made in full before it is written: strings and rewound text files (spools), in
+    their order. Its chunks are theirs (each file read in 1 MB blocks, then closed); for
+    stdout it needs no spool of its own (:func:`_spooled`), its parts are copied out."""
+
+    def __init__(self, parts: Sequence[Any]) -> None:
+        self.parts = parts
+
+    def __iter__(self) -> Iterator[str]:
+        try:
+            for part in self.parts:
+                if isinstance(part, str):
+                    yield part
+                else:
+                    while block := part.read(1 << 20):
+                        yield block
+        finally:
+            self.close()
+
+    def close(self) -> None:
+        """Close its files."""
+        for part in self.parts:
+            if not isinstance(part, str):
+                part.close()
+
+
 def _spooled(text: Data) -> Any:
     """Text in chunks written to a spool (memory up to :data:`SPOOL`, then a temporary
     file) and rewound: a stream that fails half-way has put nothing on stdout yet, and a
-    large one is not held in memory. Text and bytes are returned as they are."""
-    if isinstance(text, (str, bytes)):
+    large one is not held in memory. Text, bytes and :class:`Made` text are returned as
+    they are."""
+    if isinstance(text, (str, bytes, Made)):
         return text
     import tempfile
 
@@ -147,7 +175,11 @@ def _to_stdout(text: Any) -> None:
     else:
         import shutil
 
-        shutil.copyfileobj(text, sys.stdout, 1 << 16)
+        for part in text.parts if isinstance(text, Made) else [text]:
+            if isinstance(part, str):
+                sys.stdout.write(part)
+            else:
+                shutil.copyfileobj(part, sys.stdout, 1 << 16)
     sys.stdout.flush()
 
 

@@ -7,8 +7,8 @@ streamed (:func:`_streamed`): each pressure predicted, rolled up and its row wri
 tallied; neither the document nor the prediction is held whole. The document's head
 (its run-wide warnings come before the rows) is written once the rows are made, then
 the spooled rows: into the output file's temporary copy, renamed into place once
-complete, or, for stdout, into a spool (memory, then a temporary file) copied out once
-complete. A failure half-way writes no file and prints nothing on stdout, only its
+complete, or, for stdout, copied out once complete (``io.Made``: the head, the spool,
+the tail). A failure half-way writes no file and prints nothing on stdout, only its
 error on stderr, and the exit status says so: never half a document.
 """
 
@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import itertools
 import sys
-from collections.abc import Iterable
 
 import click
 
@@ -40,7 +39,7 @@ from tubenet_cli.cli.options import (
     wide_option,
 )
 from tubenet_cli.cli.paths import CheckedCommand, InputPath, OutputPath
-from tubenet_cli.io import Data
+from tubenet_cli.io import Data, Made
 
 __all__ = ["predict_command", "COMMANDS"]
 
@@ -128,13 +127,15 @@ def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: 
         spool = fill()
     try:
         results = evaluate_targets(design, contact_model=contact_model)
-        rows = report.spooled_chunks(spool)
-        body: Iterable[str] = rows
-        if fmt == "json":
+        body = Made([spool])
+        if fmt == "json":  # the head and the tail written now, the spooled rows between
+            rows = "".join(["<", "rows>"])  # this very string marks their place
             document = report.streamed_document(
-                head, tally.entries(), rows, targets=targets_to_dicts(results)
+                head, tally.entries(), [rows], targets=targets_to_dicts(results)
             )
-            body = itertools.chain(iter_json(document), ["\n"])
+            chunks = list(iter_json(document))
+            at = next(k for k, chunk in enumerate(chunks) if chunk is rows)
+            body = Made(["".join(chunks[:at]), spool, "".join(chunks[at + 1 :]) + "\n"])
     except BaseException:
         spool.close()
         raise
