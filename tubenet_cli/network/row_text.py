@@ -1,7 +1,8 @@
 """One pressure's row as JSON text without its dict: :func:`row_text` writes what
-``json_text`` writes for :func:`.pressure_row.pressure_row` (a template per row shape, each
-distinct number written once; ``tests/network/test_row_text.py`` and
-``test_row_caches.py`` compare the two)."""
+``json_text`` writes for :func:`.pressure_row.pressure_row` (a template per row shape, its
+numbers written once but those its pattern finds repeated, :mod:`.row_numbers`;
+``tests/network/test_row_text.py``, ``test_row_caches.py`` and ``test_row_patterns.py``
+compare the two)."""
 
 from __future__ import annotations
 
@@ -311,12 +312,7 @@ def _fast_row(state: PressureState) -> str | None:
     """:func:`row_text` of a state whose numbers are all finite and of a float's value (the
     common case), else None (:func:`_gather`, :func:`.row_numbers.pattern_texts`): the
     row's template, made once per shape (:data:`_ROWS`), given the texts of its numbers."""
-    return filled_row(state, _gather(state, True))
-
-
-def filled_row(state: PressureState, gathered: tuple | None) -> str | None:
-    """:func:`_fast_row` of a state whose numbers are ``gathered`` (``_gather(state, True)``,
-    or ``row_batch``'s)."""
+    gathered = _gather(state, True)
     if gathered is None:
         return None
     values, shape, has_radius, notices = gathered
