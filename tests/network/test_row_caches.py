@@ -13,6 +13,7 @@ import pytest
 
 from tests.network.test_row_text import STATES, _reference
 from tubenet_cli.network import row_text as report
+from tubenet_cli.network.row_numbers import negative_zero
 from tubenet_cli.notices import CLOSED, CONTACT, Notice
 
 
@@ -142,10 +143,10 @@ def test_negative_and_positive_zero_in_one_row():
 
 
 def test_negative_zero_is_found_only_where_a_number_starts():
-    assert report._negative_zero([1.0, -0.0])
-    assert report._negative_zero([-0.0])
-    assert not report._negative_zero([0.0, 4.465111694749908])  # its bytes, misaligned
-    assert not report._negative_zero([0.0, 1.0])
+    assert negative_zero([1.0, -0.0])
+    assert negative_zero([-0.0])
+    assert not negative_zero([0.0, 4.465111694749908])  # its bytes, misaligned
+    assert not negative_zero([0.0, 1.0])
 
 
 @pytest.mark.parametrize(
@@ -195,3 +196,14 @@ def test_the_templates_are_bounded_in_size(monkeypatch):
         assert report.row_text(state) == _reference(state)
         assert report._ROWS.size <= report._BUDGET
         assert len(report._ROWS.made) == 1 + k % 2  # two, then all forgotten
+
+
+def test_a_notice_s_text_is_its_own_whatever_notices_came_before():
+    """The notices' texts are found by identity first: a notice made where a forgotten
+    one lived (the same ``id``) still has its own text."""
+    for k in range(50):
+        notice = Notice(CLOSED, tubes=(1,), threshold=1e5 + k)
+        text = report._notice_text(notice)
+        assert str(1e5 + k) in text
+        assert report._notice_text(notice) is text
+        del notice

@@ -24,6 +24,7 @@ import dataclasses
 import itertools
 import json
 import math
+import operator
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
@@ -165,15 +166,17 @@ def _batches(states: Iterable[PressureState]) -> Iterator[list[PressureState]]:
 
 def iter_rows(states: Iterable[PressureState]) -> Iterator[str]:
     """The text of the document's ``pressures`` (``json_text.iter_rows`` of their
-    :func:`pressure_row`), a row a chunk (:func:`row_text`; the states taken
-    :data:`BATCH` at a time)."""
+    :func:`pressure_row`), a chunk per :data:`BATCH` of states (:func:`row_text` of
+    each)."""
     inner = NEW_LINE[2]
-    first = True
+    between = "," + inner
+    start = "[" + inner
     for batch in _batches(states):
-        for state in batch:
-            yield ("[" if first else ",") + inner + row_text(state)
-            first = False
-    yield "[]" if first else NEW_LINE[1] + "]"
+        texts = [row_text(state) for state in batch]
+        texts[0] = start + texts[0]
+        yield between.join(texts)
+        start = between
+    yield "[]" if start != between else NEW_LINE[1] + "]"
 
 
 def to_json(prediction: NetworkPrediction) -> str:
@@ -321,38 +324,48 @@ def to_csv(prediction: NetworkPrediction) -> str:
 
 
 def iter_csv(prediction: NetworkPrediction | Iterable[PressureState]) -> Iterator[str]:
-    """:func:`to_csv` in chunks, one pressure's rows each (made as they are written); of a
-    prediction or of its states (:func:`csv_text` of each, taken :data:`BATCH` at a
-    time; the header with the first line)."""
+    """:func:`to_csv` in chunks, a :data:`BATCH` of pressures' lines each (made as they
+    are written); of a prediction or of its states (:func:`csv_text` of each; the header
+    with the first line)."""
     states = prediction.states if isinstance(prediction, NetworkPrediction) else prediction
     header = CSV_HEADER
     for batch in _batches(states):
-        for state in batch:
-            text = csv_text(state)
-            if header and text:
-                text, header = header + text, ""
-            yield text
+        text = "".join([csv_text(state) for state in batch])
+        if header and text:
+            text, header = header + text, ""
+        yield text
 
 
 def measured_marker(design: Design) -> Callable[[Any], Any]:
     """``validity.with_measured_sheets`` for one state at a time (or for a prediction's own
-    ``warnings``): each slender-sheet warning told whether its sheet was measured."""
+    ``warnings``): each slender-sheet warning told whether its sheet was measured (a
+    notice met again, as a sweep's states share them, marked as before: the same copy)."""
     from tubenet_cli.network.validity import measured_faces
     from tubenet_cli.notices import SLENDER
 
     faces = measured_faces(design)
+    seen: dict[int, tuple[Any, Any]] = {}  # id(notice) -> (the notice, it marked)
+
+    def marked(n: Any) -> Any:
+        known = seen.get(id(n))
+        if known is not None and known[0] is n:
+            return known[1]
+        out = n
+        if n.code == SLENDER and n.measured != (n.sheet in faces):
+            out = dataclasses.replace(n, measured=n.sheet in faces)
+        if len(seen) >= 4096:
+            seen.clear()
+        seen[id(n)] = (n, out)  # the notice kept: its id not another's
+        return out
 
     def mark(item: Any) -> Any:
         notices = item.warnings
-        marked = tuple(
-            dataclasses.replace(n, measured=n.sheet in faces)
-            if n.code == SLENDER and n.measured != (n.sheet in faces)
-            else n
-            for n in notices
-        )  # unchanged notices kept: the same values as with_measured_sheets's copies
-        if all(a is b for a, b in zip(marked, notices, strict=True)):
+        if not notices:
             return item
-        return dataclasses.replace(item, warnings=marked)
+        new = tuple(map(marked, notices))  # unchanged notices kept: with_measured_sheets's
+        if all(map(operator.is_, new, notices)):
+            return item
+        return dataclasses.replace(item, warnings=new)
 
     return mark
 

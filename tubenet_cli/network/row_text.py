@@ -1,13 +1,15 @@
 """One pressure's row as JSON text without its dict: :func:`row_text` writes what
-``json_text`` writes for :func:`.pressure_row.pressure_row` (a template per row shape, each
-distinct number written once; ``tests/network/test_row_text.py`` and
-``test_row_caches.py`` compare the two)."""
+``json_text`` writes for :func:`.pressure_row.pressure_row` (a template per row shape, its
+numbers written once but those its pattern finds repeated, :mod:`.row_numbers`;
+``tests/network/test_row_text.py``, ``test_row_caches.py`` and ``test_row_patterns.py``
+compare the two)."""
 
 from __future__ import annotations
 
 import json
 import math
-from array import array
+from itertools import repeat
+from operator import mul
 from typing import Any
 
 import numpy as np
@@ -15,6 +17,7 @@ import numpy as np
 from tubenet_cli.json_text import scalar_text, value_text
 from tubenet_cli.network.predict import PressureState
 from tubenet_cli.network.pressure_row import _side
+from tubenet_cli.network.row_numbers import Pattern, fill, pattern_texts, template_parts
 from tubenet_cli.notices import as_dict
 from tubenet_cli.units import display
 
@@ -161,14 +164,24 @@ _NOTICES: dict[Any, str] = {}  # a notice's text in a row (a sweep repeats them)
 
 def _notice_text(notice: Any) -> str:
     """The text of ``as_dict(notice)`` in a row (nesting 4), cached: equal notices, the
-    same text (their numbers' types too: equal notices of 200 and 200.0 are their own)."""
+    same text (their numbers' types too: equal notices of 200 and 200.0 are their own);
+    the same notice (a sweep's states share them) found by identity first."""
+    seen = _SEEN.get(id(notice))
+    if seen is not None and seen[0] is notice:
+        return seen[1]
     key = (notice, type(notice.threshold), type(notice.value), type(notice.angle))
     text = _NOTICES.get(key)
     if text is None:
         if len(_NOTICES) >= 4096:
             _NOTICES.clear()
         text = _NOTICES[key] = value_text(as_dict(notice), 4)
+    if len(_SEEN) >= 4096:
+        _SEEN.clear()
+    _SEEN[id(notice)] = (notice, text)  # the notice kept: its id not another's
     return text
+
+
+_SEEN: dict[int, tuple[Any, str]] = {}  # id(notice) -> (the notice, its text)
 
 
 def _general_row(state: PressureState) -> str:
@@ -283,9 +296,7 @@ class _Templates:
         return template
 
 
-_ROWS = _Templates()  # a row's shape -> its template
-_NEGATIVE_ZERO = array("d", [-0.0]).tobytes()
-_DOUBLE = len(_NEGATIVE_ZERO)
+_ROWS = _Templates()  # a row's shape -> [its template's parts, its numbers' Pattern]
 
 
 def row_text(state: PressureState) -> str:
@@ -299,21 +310,30 @@ def row_text(state: PressureState) -> str:
 
 def _fast_row(state: PressureState) -> str | None:
     """:func:`row_text` of a state whose numbers are all finite and of a float's value (the
-    common case), else None (:func:`_gather`, :func:`_number_texts`): the row's template,
-    made once per shape (:data:`_ROWS`), given the texts of its numbers."""
+    common case), else None (:func:`_gather`, :func:`.row_numbers.pattern_texts`): the
+    row's template, made once per shape (:data:`_ROWS`), given the texts of its numbers."""
     gathered = _gather(state, True)
     if gathered is None:
         return None
     values, shape, has_radius, notices = gathered
-    texts = _number_texts(values)
-    if texts is None:
-        return None
     key = (*shape, *map(type, shape))  # equal values of other types are other shapes
-    template = _ROWS.get(key)
-    if template is None:
+    made = _ROWS.get(key)
+    if made is None:
         template = _row_template(state, has_radius, notices)
-        _ROWS.add(key, template, template)
-    return template % texts
+        made = _ROWS.add(key, [template_parts(template), Pattern()], template)
+    texts = pattern_texts(values, made[1])
+    return None if texts is None else fill(made[0], texts)
+
+
+_THOUSAND = repeat(1e3)  # map(mul, xs, _THOUSAND): [x * 1e3 for x in xs]
+_ARRAY, _FLOAT = np.ndarray, np.dtype(float)
+
+
+def _point_list(vertices: Any) -> Any:
+    """``vertices`` as an array of float points, or None if they are not points."""
+    if type(vertices) is not _ARRAY or vertices.dtype != _FLOAT:
+        vertices = np.asarray(vertices, dtype=float)
+    return vertices if vertices.ndim == 2 and vertices.shape[1] == 2 else None
 
 
 def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[str]] | None:
@@ -327,21 +347,30 @@ def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[s
         degrees = math.degrees
         tubes, seams, chain = state.tubes, state.seams, state.chain
         n = len(tubes)
-        vertices = np.asarray(chain.vertices, dtype=float)
-        if vertices.ndim != 2 or vertices.shape[1] != 2:
+        vertices = _point_list(chain.vertices)
+        if vertices is None:
             return None
         radius = chain.radius
         has_radius = radius - radius == 0.0  # finite (else null)
-        notices = [_notice_text(notice) for notice in state.warnings] if whole else []
+        notices = list(map(_notice_text, state.warnings)) if whole else []
         shape: list[Any] = [n, len(seams), len(vertices), len(notices), has_radius, chain.closed]
         seam_values: list[Any] = []
         for sm in seams:
             k, k_free, opening = sm.stiffness, sm.stiffness_free, sm.opening_turn
-            shape += (sm.seam, sm.in_contact, opening is None)
-            seam_values += (degrees(sm.turn), sm.curvature, k, k_free)
-            if opening is not None:
-                seam_values.append(degrees(opening))
-            seam_values += (k, k_free)
+            if opening is None:
+                shape += (sm.seam, sm.in_contact, True)
+                seam_values += (degrees(sm.turn), sm.curvature, k, k_free, k, k_free)
+            else:
+                shape += (sm.seam, sm.in_contact, False)
+                seam_values += (
+                    degrees(sm.turn),
+                    sm.curvature,
+                    k,
+                    k_free,
+                    degrees(opening),
+                    k,
+                    k_free,
+                )
         values: list[Any] = [state.pressure / 1000, chain.mean_curvature]
         if has_radius:
             values.append(radius * 1e3)
@@ -351,7 +380,7 @@ def _gather(state: PressureState, whole: bool) -> tuple[list, list, bool, list[s
         if seams:
             k_min = min([sm.stiffness for sm in seams])
             values += (k_min, k_min)
-        centre = [x * 1e3 for x in vertices.ravel().tolist()]  # numpy's products: the same
+        centre = list(map(mul, vertices.ravel().tolist(), _THOUSAND))  # numpy's: the same
         values += centre
         last = n - 1
         for i, t in enumerate(tubes):
@@ -402,67 +431,29 @@ def _gather_self_contact(sc: Any, values: list, shape: list, centre: list | None
         return True
     first = sc.first_pressure
     has_first = first is not None and first - first == 0.0
-    unrolled = np.asarray(sc.unrolled.vertices, dtype=float)
-    if unrolled.ndim != 2 or unrolled.shape[1] != 2:
-        return False
-    shape += (
-        sc.rolled,
-        has_first,
-        len(sc.contacts),
-        len(sc.radii),
-        len(sc.seam_reactions),
-        len(unrolled),
-    )
+    if centre is None:
+        unrolled = _point_list(sc.unrolled.vertices)
+        if unrolled is None:
+            return False
+        centre = list(map(mul, unrolled.ravel().tolist(), _THOUSAND))
+    contacts, radii, reactions = sc.contacts, sc.radii, sc.seam_reactions
+    shape += (sc.rolled, has_first, len(contacts), len(radii), len(reactions), len(centre) // 2)
     if has_first:
         values.append(first / 1000)
-    for c in sc.contacts:
+    for c in contacts:
         a = np.asarray(c.point_a, dtype=float)
         b = np.asarray(c.point_b, dtype=float)
         if a.ndim != 1 or b.ndim != 1:
             return False
         shape += (c.tube_a, c.tube_b, c.seam, len(a), len(b))
         values += (c.force, c.gap * 1e3)
-        values += [x * 1e3 for x in a.tolist()]
-        values += [x * 1e3 for x in b.tolist()]
-    values += [r * 1e3 for r in sc.radii]
+        values += map(mul, a.tolist(), _THOUSAND)
+        values += map(mul, b.tolist(), _THOUSAND)
+    values += map(mul, radii, _THOUSAND)
     values.append(sc.balance_residual)
-    values += sc.seam_reactions
-    values += [x * 1e3 for x in unrolled.ravel().tolist()] if centre is None else centre
+    values += reactions
+    values += centre
     return True
-
-
-def _number_texts(values: list) -> tuple[str, ...] | None:
-    """The text of each of ``values``, each distinct number written once (``repr`` of
-    their list: each one's ``float.__repr__``); None unless all are finite and the
-    distinct ones floats.
-
-    Values equal as numbers share an entry: an integer or numpy scalar equal to a float
-    has that float's text, which is what ``_r`` (``float(x * factor)``) writes for it.
-    -0.0 equals 0.0 but has a text of its own: where there is one, each zero is written
-    on its own. Non-finite numbers are null or NaN by their place: the general path's."""
-    try:
-        if not math.isfinite(sum(values)):  # NaN, an infinity (or an overflowing sum)
-            return None
-        distinct = list(dict.fromkeys(values))
-        if set(map(type, distinct)) != {float}:
-            return None
-        texts = dict(zip(distinct, repr(distinct)[1:-1].split(", "), strict=True))
-        if 0.0 in texts and _negative_zero(values):  # each zero its own sign's text
-            return tuple(repr(float(x)) if x == 0.0 else texts[x] for x in values)
-    except Exception:  # not numbers (None...): the general path's
-        return None
-    return tuple(map(texts.__getitem__, values))
-
-
-def _negative_zero(values: list) -> bool:
-    """Whether a -0.0 is among ``values`` (its bytes at the start of one of theirs)."""
-    data = array("d", values).tobytes()
-    at = data.find(_NEGATIVE_ZERO)
-    while at >= 0:
-        if at % _DOUBLE == 0:
-            return True
-        at = data.find(_NEGATIVE_ZERO, at + 1)
-    return False
 
 
 _S = "%s"  # a number's place in a template
