@@ -30,6 +30,11 @@ UNUSED = (
     "tubenet_cli.physics.contact.curve",  # contact solved directly (outside the tables)
     "tubenet_cli.physics.contact.path",
     "tubenet_cli.intent.align",  # profile targets only
+    "tubenet_cli.design.radial_spec",  # a radial design's models (layout_kind asks first)
+    "tubenet_cli.design.radial",
+    "difflib",  # a misspelt key's or material's suggestion only
+    "importlib.metadata",  # pydantic's plugin scan, off (tubenet_cli.pydantic_parts)
+    "importlib.resources",  # the package's data files are read by path
 )
 
 
@@ -59,6 +64,16 @@ def test_predict_reads_the_contact_tables(modules):
 
 def test_predict_imports_nothing_it_does_not_use(modules):
     assert [name for name in UNUSED if name in modules] == []
+
+
+def test_the_radial_names_are_still_where_they_were():
+    from tubenet_cli.design import layout_kind, radial, radial_spec
+
+    assert radial_spec.is_radial is layout_kind.is_radial
+    assert radial.is_radial_file is layout_kind.is_radial_file
+    assert layout_kind.is_radial_file(str(ROOT / "designs" / "radial-cone.yaml")) is True
+    assert layout_kind.is_radial_file(str(ROOT / "designs" / "grab-release.yaml")) is False
+    assert layout_kind.is_radial_file("-") is False
 
 
 def test_the_load_names_are_still_the_packages():

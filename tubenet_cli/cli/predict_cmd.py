@@ -228,7 +228,7 @@ def predict_command(
 
     check_shape_options(export_file, plot3d_file)
     chosen = _parse_pressures(pressures)
-    from tubenet_cli.design.radial import is_radial_file
+    from tubenet_cli.design.layout_kind import is_radial_file
 
     if is_radial_file(design_file):  # network.layout: radial (issue 26)
         from tubenet_cli.cli.radial_cmds import radial_predict

@@ -8,7 +8,6 @@ else, whatever the input (the fuzz tests hold the loader to that).
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import os
 import re
 from typing import Any
@@ -20,6 +19,7 @@ from tubenet_cli.design.checks import check_design
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.free import FreeParameter, find_free
 from tubenet_cli.design.layout import Design
+from tubenet_cli.design.layout_kind import is_radial
 from tubenet_cli.design.materials import (
     LibraryMaterial,
     library,
@@ -27,7 +27,6 @@ from tubenet_cli.design.materials import (
     merge_catalog,
     read_materials_file,
 )
-from tubenet_cli.design.radial_spec import is_radial
 from tubenet_cli.design.resolve import Finding, resolve
 from tubenet_cli.design.targets import resolve_targets
 from tubenet_cli.design.yaml_source import Positions, dotted, read_yaml
@@ -140,6 +139,8 @@ def _key_names(loc: tuple[Any, ...], root: Any = None) -> list[str]:
 
 
 def _suggestion(loc: tuple[Any, ...], root: Any = None) -> str | None:
+    import difflib  # only for a misspelt key (1 ms of every start-up otherwise)
+
     close = difflib.get_close_matches(str(loc[-1]), _key_names(loc, root), n=1)
     return close[0] if close else None
 

@@ -23,6 +23,7 @@ from pydantic import ValidationError
 
 from tubenet_cli.design.errors import DesignError, Problem
 from tubenet_cli.design.layout import Design
+from tubenet_cli.design.layout_kind import is_radial_file
 from tubenet_cli.design.radial_spec import RadialDesignSpec, RadialNetworkSpec
 from tubenet_cli.design.schema import DesignSpec, NetworkSpec, TubesSpec
 from tubenet_cli.design.yaml_source import Positions
@@ -240,21 +241,3 @@ def load_radial(path: str) -> tuple[RadialDesign, list[Problem]]:
 
         raise _goal_error(goal.free, goal.source)
     return load_radial_data(goal.data, goal.positions, goal.source)
-
-
-def is_radial_file(path: str) -> bool:
-    """True when the file at ``path`` parses as YAML with ``network.layout: radial``.
-
-    Any reading or parsing problem gives False: the strip loader then reports it.
-    """
-    from tubenet_cli.design.radial_spec import is_radial
-    from tubenet_cli.design.yaml_source import read_yaml
-
-    if path == "-":
-        return False
-    try:
-        with open(path, encoding="utf-8-sig") as handle:
-            text = handle.read(2_000_001)
-        return is_radial(read_yaml(text, path)[0])
-    except (OSError, UnicodeDecodeError, DesignError):
-        return False

@@ -23,6 +23,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from tubenet_cli.design.layout_kind import is_radial
 from tubenet_cli.design.quantities import Angle, Length
 from tubenet_cli.design.schema import DesignSpec, Int, StiffeningSpec, _Strict
 
@@ -94,9 +95,3 @@ class RadialDesignSpec(DesignSpec):
 
 
 RADIAL_MODELS = (ManifoldSpec, RadialNetworkSpec)
-
-
-def is_radial(data: object) -> bool:
-    """True when parsed YAML ``data`` declares ``network.layout: radial``."""
-    network = data.get("network") if isinstance(data, dict) else None
-    return isinstance(network, dict) and network.get("layout") == "radial"

@@ -8,7 +8,6 @@ so the loader can point them at lines of the file.
 
 from __future__ import annotations
 
-import difflib
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -59,6 +58,8 @@ class _Resolver:
         if spec.material is not None:
             entry = self.catalog.get(spec.material)
             if entry is None:
+                import difflib  # only for an unknown material (1 ms of every start-up)
+
                 close = difflib.get_close_matches(spec.material, sorted(self.catalog), n=3)
                 hint = f"; did you mean {', '.join(close)}?" if close else ""
                 self.fail(
