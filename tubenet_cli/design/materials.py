@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
-from importlib import resources
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -174,7 +174,8 @@ def read_materials_file(path: str) -> tuple[dict[str, LibraryMaterial], dict[str
 @lru_cache(maxsize=1)
 def library() -> dict[str, LibraryMaterial]:
     """All library materials by name (validated like any user entry)."""
-    text = resources.files("tubenet_cli.design").joinpath("data/materials.yaml").read_text()
+    # the package's own file, by path (importlib.resources: 2-4 ms of imports for it)
+    text = (Path(__file__).parent / "data" / "materials.yaml").read_text(encoding="utf-8")
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml: same data, ~10x faster
     entries, problems = materials_from_mapping(yaml.load(text, Loader=loader), "library")
     if problems:  # a broken shipped library is a bug: the tests load it

@@ -58,6 +58,17 @@ PositivePressure = Annotated[Pressure, Field(gt=0)]
 PositiveLength = Annotated[Length, Field(gt=0)]
 
 
+def _no_items() -> list[Any]:
+    """A new empty list: the default of a list field (not ``list`` itself: pydantic reads a
+    builtin factory's signature from its text, through ``tokenize``, 1.5 ms at start-up)."""
+    return []
+
+
+def _no_entries() -> dict[str, Any]:
+    """A new empty mapping: the default of a mapping field (as :func:`_no_items`)."""
+    return {}
+
+
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
 
@@ -207,7 +218,7 @@ class NetworkSpec(_Strict):
     pitch_angle: Angle | None = None
     stiffening: StiffeningSpec | None = None
     zones: list[ZoneSpec] | None = Field(None, min_length=1)
-    extra_seams: list[SeamSpec] = Field(default_factory=list)
+    extra_seams: list[SeamSpec] = Field(default_factory=_no_items)
 
     @model_validator(mode="after")
     def _tubes_or_zones(self) -> NetworkSpec:
@@ -263,7 +274,7 @@ class SweepSpec(_Strict):
 class PressuresSpec(_Strict):
     """Gauge pressures to predict: a list of ``values`` and/or a ``sweep``."""
 
-    values: list[PositivePressure] = Field(default_factory=list)
+    values: list[PositivePressure] = Field(default_factory=_no_items)
     sweep: SweepSpec | None = None
 
     @model_validator(mode="after")
@@ -322,7 +333,7 @@ class DesignSpec(_Strict):
     name: str = Field(pattern=NAME_PATTERN, max_length=80)
     description: str = ""
     sheets: SheetsSpec
-    patches: dict[str, PatchSpec] = Field(default_factory=dict)
+    patches: dict[str, PatchSpec] = Field(default_factory=_no_entries)
     network: NetworkSpec
     inlet: InletSpec = Field(default_factory=InletSpec)
     pressures: PressuresSpec | None = Field(
@@ -330,10 +341,10 @@ class DesignSpec(_Strict):
     )
     rig: RigSpec = Field(default_factory=RigSpec)
     targets: list[TargetSpec] = Field(
-        default_factory=list, description="what the network should do (tubenet design)"
+        default_factory=_no_items, description="what the network should do (tubenet design)"
     )
     materials: dict[str, MaterialEntrySpec] = Field(
-        default_factory=dict,
+        default_factory=_no_entries,
         description="the design's own materials (library entry format); a library name "
         "needs `override: true`",
     )

@@ -29,7 +29,6 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -68,7 +67,7 @@ ONSET_SPREAD = 1.5
 
 def table_path() -> Path:
     """Location of ``contact_table.npz`` inside the package."""
-    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "contact_table.npz"))
+    return Path(__file__).parent / "data" / "contact_table.npz"
 
 
 @lru_cache(maxsize=1)

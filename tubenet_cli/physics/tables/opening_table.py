@@ -23,7 +23,6 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +40,7 @@ PHI_TOL = 1e-6
 
 def table_path() -> Path:
     """Location of ``opening_table.npz`` inside the package."""
-    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "opening_table.npz"))
+    return Path(__file__).parent / "data" / "opening_table.npz"
 
 
 @lru_cache(maxsize=1)

@@ -43,9 +43,7 @@ FIELDS = ("phi", "w_eff", "h_eff", "log_stiffness", "contact_margin")
 
 def table_path() -> Path:
     """Location of ``section_table.npz`` inside the package."""
-    from importlib import resources  # 2-3 ms of imports a direct solve does not need
-
-    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "section_table.npz"))
+    return Path(__file__).parent / "data" / "section_table.npz"
 
 
 def in_table(p_star: float, ratio: float) -> bool:

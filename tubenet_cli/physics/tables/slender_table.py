@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -38,7 +37,7 @@ __all__ = [
 
 def slender_table_path() -> Path:
     """Location of ``slender_table.npz`` inside the package."""
-    return Path(str(resources.files("tubenet_cli.physics.tables") / "data" / "slender_table.npz"))
+    return Path(__file__).parent / "data" / "slender_table.npz"
 
 
 @lru_cache(maxsize=1)
