@@ -33,8 +33,6 @@ UNUSED = (
     "tubenet_cli.design.radial_spec",  # a radial design's models (layout_kind asks first)
     "tubenet_cli.design.radial",
     "difflib",  # a misspelt key's or material's suggestion only
-    "importlib.metadata",  # pydantic's plugin scan, off (tubenet_cli.pydantic_parts)
-    "importlib.resources",  # the package's data files are read by path
 )
 
 

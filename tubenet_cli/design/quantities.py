@@ -16,12 +16,7 @@ from typing import Annotated, Any
 
 from pydantic import BeforeValidator, WithJsonSchema
 
-from tubenet_cli.pydantic_parts import skip_plugin_scan
 from tubenet_cli.units import EXAMPLES, KINDS, format_units, parse_quantity
-
-# every design model imports this module before it is built: with the plugins switched off
-# (cli.run), pydantic's plugin loader need not import importlib.metadata (pydantic_parts)
-skip_plugin_scan()
 
 __all__ = [
     "Length",
