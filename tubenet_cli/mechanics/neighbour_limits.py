@@ -135,6 +135,8 @@ class Held:
         reach: an upper bound of the upper ring's largest distance from its centre, m.
         common: the area of their intersection, m^2. perimeter: its perimeter, m.
         vertices: its vertex count.
+        latest: the rings of the last pressure whose change since then was bounded, and
+            moved: those bounds (:func:`_moved`; None, 0: none yet, the rings then).
     """
 
     below: np.ndarray
@@ -144,6 +146,8 @@ class Held:
     common: float
     perimeter: float
     vertices: int
+    latest: tuple[np.ndarray, np.ndarray] | None = None
+    moved: tuple[float, float] = (0.0, 0.0)
 
 
 @dataclass(slots=True)
@@ -233,6 +237,33 @@ def _change(ring: np.ndarray, then: np.ndarray, memo: dict | None = None) -> flo
     return change
 
 
+def _moved(
+    held: Held, below: np.ndarray, above: np.ndarray, memo: dict
+) -> tuple[float, float] | None:
+    """Upper bounds of how far the vertices of ``below`` and ``above`` are from those of
+    ``held``'s rings (m; None: other shapes), by the triangle inequality through the rings
+    of the pressures between: the bounds kept in ``held`` plus the change since its
+    ``latest`` rings (:func:`_change`, by ``memo``: a sweep's held seams of one pressure
+    share the rings before, so one change serves them all), rounded up. Updates ``held``."""
+    latest = held.latest or (held.below, held.above)
+    moved = held.moved
+    if below is not latest[0] or above is not latest[1]:
+        if below.shape != latest[0].shape or above.shape != latest[1].shape:
+            return None
+        step_below = 0.0 if below is latest[0] else _change(below, latest[0], memo)
+        if above is below and latest[1] is latest[0]:  # one ring (identical tubes)
+            step_above = step_below
+        else:
+            step_above = 0.0 if above is latest[1] else _change(above, latest[1], memo)
+        # each sum rounded up (one part in 2^50: above its half ulp of rounding)
+        moved = ((moved[0] + step_below) * _UP, (moved[1] + step_above) * _UP)
+        held.latest, held.moved = (below, above), moved
+    return moved
+
+
+_UP = 1.0 + 2.0**-50
+
+
 def _ring_reach(ring: np.ndarray) -> float:
     """An upper bound of the ring's largest distance from its frame's origin, m."""
     return float(np.max(np.abs(ring).sum(axis=1)))
@@ -245,19 +276,24 @@ def _still_held(
     placement: tuple[float, float, float, float, float],
     allowed: float,
     memo: dict | None = None,
+    changes: tuple[float, float] | None = None,
 ) -> bool:
     """The outlines ``below`` and ``above`` (valid rings in their own frames, as ``held``'s
     were) placed by ``placement`` overlap by more than ``allowed`` (m^2): by the bound of
-    the module docstring, else False (not known). ``memo``: of :func:`_change`."""
+    the module docstring, else False (not known). ``memo``: of :func:`_change`.
+    ``changes``: upper bounds of the rings' change since ``held``'s (:func:`_moved`;
+    None: measured here)."""
     low_mirror, shift, mirror, turn, half = placement
     low_then, shift_then, mirror_then, turn_then, half_then = held.placement
     if low_mirror != low_then or mirror != mirror_then:
         return False
-    if below.shape != held.below.shape or above.shape != held.above.shape:
-        return False
-    moved_below = _change(below, held.below, memo) + abs(shift - shift_then)
+    if changes is None:
+        if below.shape != held.below.shape or above.shape != held.above.shape:
+            return False
+        changes = (_change(below, held.below, memo), _change(above, held.above, memo))
+    moved_below = changes[0] + abs(shift - shift_then)
     swing = abs(turn - turn_then) * (held.reach + half_then) + abs(half - half_then)
-    moved = max(moved_below, _change(above, held.above, memo) + swing)
+    moved = max(moved_below, changes[1] + swing)
     # the rings shapely was given were placed by other arithmetic (round-off of ~1e-17 m)
     moved = moved * (1.0 + 1e-12) + 1e-15
     lost = moved * held.perimeter + 0.5 * math.pi * held.vertices * moved * moved
@@ -334,16 +370,15 @@ def _limit(
     :func:`_change`), read and updated: a held seam's :class:`Held`, to decide it by the
     bound (:func:`_still_held`) where it can, or the :class:`Trail` of a seam that was not.
     """
-    placement = None
-    last = None
-    if pair is not None:
-        last = pair[0].get(pair[1])
-        if lower.valid and upper.valid:
+    last = None if pair is None else pair[0].get(pair[1])
+    # validity (shapely's test, once a ring) only where it is the premise of what is kept
+    if pair is not None and isinstance(last, Held) and lower.valid and upper.valid:
+        changes = _moved(last, lower.ring, upper.ring, pair[2])
+        if changes is not None:
+            allowed = AREA_TOLERANCE * min(lower.area, upper.area)
             placement = _placement(lo_t, hi_t, rest)
-            if isinstance(last, Held):
-                allowed = AREA_TOLERANCE * min(lower.area, upper.area)
-                if _still_held(last, lower.ring, upper.ring, placement, allowed, pair[2]):
-                    return rest
+            if _still_held(last, lower.ring, upper.ring, placement, allowed, None, changes):
+                return rest
     low_mirror, mirror = (-1.0 if lo_t.curl < 0 else 1.0), (-1.0 if hi_t.curl < 0 else 1.0)
     start, half = np.array([-0.5 * lo_t.w_eff_used, 0.0]), 0.5 * hi_t.w_eff_used
     trail = last if isinstance(last, Trail) else None
@@ -374,13 +409,20 @@ def _limit(
     apart, meet = sense * rest, sense * far  # positions along the sense: known apart / meeting
     far_meets = False
 
+    paths: list[tuple[float, float, float]] = []  # each path(root) walked: _path's
+
+    def path(root: float) -> tuple[float, float]:
+        walked = _path(rest, far, sense, root)
+        paths.append(walked)
+        return walked[0], walked[1]
+
     def narrowed(guess: float) -> tuple[float, float, bool]:
         return _narrowed(
             lambda x: margin(sense * x),
             apart,
             meet,
             sense * guess,
-            lambda root: _bracket(rest, far, sense, root),
+            path,
             None if trail is None else trail.slope,
             tested,
             guard,
@@ -393,10 +435,11 @@ def _limit(
         # a turn beyond the predicted one was apart, so the predicted one is (the overlap
         # grows with the turn): not held, and its own test is spared
         pass
-    elif placement is None:
+    elif pair is None or not (lower.valid and upper.valid):
         if margin(rest)[0]:
             return rest
     else:  # the overlap kept for the bound of the next pressure (pair: both outlines valid)
+        placement = _placement(lo_t, hi_t, rest)
         d = np.array([math.cos(rest), math.sin(rest)])
         above = _placed(ring, d, half * d)
         common = below.intersection(above)
@@ -413,7 +456,12 @@ def _limit(
         if pair is not None:
             pair[0].pop(pair[1], None)
         return math.nan
-    lo = _bisection(rest, far, apart, meet, lambda turn: margin(turn)[0])
+    # a path walked whose two midpoints nearest its root are decided, the one below apart
+    # and the one above meeting, is the bisection's own (every midpoint of it decided
+    # alike): its last turn apart is the answer, without the halvings walked again
+    lo = next((end for below, above, end in paths if apart >= below and meet <= above), None)
+    if lo is None:
+        lo = _bisection(rest, far, apart, meet, lambda turn: margin(turn)[0])
     if pair is not None:  # not held: the root and the slope kept for the next pressure
         pair[0].pop(pair[1], None)
         kept = () if trail is None else trail.points[1 - TRAIL :]
@@ -509,6 +557,15 @@ def _bracket(rest: float, far: float, sense: float, root: float) -> tuple[float,
     side (below it, at or above it; -+inf for none), were the limit at ``root`` (a turn
     meets from ``root`` on): the arithmetic of :func:`_limit`'s bisection. Each midpoint
     lies between the last below and the last above, so those are the closest."""
+    below, above, _ = _path(rest, far, sense, root)
+    return below, above
+
+
+def _path(rest: float, far: float, sense: float, root: float) -> tuple[float, float, float]:
+    """:func:`_bracket`'s two positions and the bisection's answer (its last turn apart,
+    rad) on that path. Where the midpoint below is known apart and the one above known
+    to meet, :func:`_bisection` walks this path (each midpoint decided by its position:
+    at or before the one below, or at or beyond the one above) to this answer."""
     below, above = -math.inf, math.inf
     lo, hi = rest, far
     for _ in range(BISECTION):
@@ -518,7 +575,7 @@ def _bracket(rest: float, far: float, sense: float, root: float) -> tuple[float,
             hi, above = mid, x
         else:
             lo, below = mid, x
-    return below, above
+    return below, above, lo
 
 
 def _narrowed(
