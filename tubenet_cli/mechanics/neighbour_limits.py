@@ -109,18 +109,21 @@ def _placed(ring: np.ndarray, direction: np.ndarray, middle: np.ndarray):
     (``network.overlap._polygon`` of the placed sheets: the same geometry, made by
     ``shapely.polygons``, without ``Polygon``'s checks of its argument). The rotation is
     one product of the whole ring, row by row the bits of the sheets' products apart."""
-    rot = np.array([[direction[0], -direction[1]], [direction[1], direction[0]]])
-    return make_valid(_polygon(ring @ rot.T + middle))
+    c, s = direction.tolist()
+    placed = ring @ np.array([[c, s], [-s, c]])  # the rotation's transpose, made so
+    placed += middle  # in place: the same sums
+    return make_valid(_polygon(placed))
 
 
 _NO_HOLES = np.empty((0,), dtype=object)
+_NO_INDICES = np.intc(0)
 
 
 def _polygon(ring: np.ndarray):
     """``shapely.polygons(ring)`` of a closed (n, 2) ring: the same two calls of shapely's
     library (``linearrings``, NaN allowed, then ``polygons`` without holes), without its
     Python wrappers' checks of their arguments."""
-    return shapely.lib.polygons(shapely.lib.linearrings(ring, np.intc(0)), _NO_HOLES)
+    return shapely.lib.polygons(shapely.lib.linearrings(ring, _NO_INDICES), _NO_HOLES)
 
 
 @dataclass(slots=True)
