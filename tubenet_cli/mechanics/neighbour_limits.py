@@ -25,8 +25,11 @@ decides, as before: the same answer, to the bit. delta is bounded without placin
 the outlines: a placed vertex is M r + t (lower tube) or R(tau) M r + (W_eff/2) d(tau)
 (upper; M the curl side's mirror, r the vertex in the tube's frame), so it has moved by
 at most |r - r_then| + |tau - tau_then| (|r_then| + W_then/2) + |W/2 - W_then/2| (and
-the lower |r - r_then| + its shift's change): the rings' own change, once per pair of
-drawn sheets, and scalars per seam.
+the lower |r - r_then| + its shift's change): the rings' own change, and scalars per
+seam. |r - r_then| is bounded through the pressures between (:func:`_moved`: the bound
+at the last pressure plus the change since its rings, rounded up), so one change of the
+shared ring serves every held seam of a pressure. Shapely's validity of a ring (the
+bound's premise, and that of an overlap kept) is asked only where it is one.
 
 A seam that is not held is bisected, each midpoint decided by a test or by a test
 already made on its side (the overlap grows with the turn): two tests on the
