@@ -144,13 +144,27 @@ def seam_spring_arrays(seams: Sequence[SeamState], tube_length: float) -> SeamSp
     k_free: list[float] = []
     opening: list[float] = []
     sign: list[float] = []
-    for seam in seams:  # _law of each, as floats
-        _, k_c, k_f, turn, s = _law(seam)
-        rest.append(float(seam.turn))
-        k_contact.append(float(k_c * tube_length))
-        k_free.append(float(k_f * tube_length))
-        opening.append(float(turn))
-        sign.append(float(s))
+    inf = math.inf
+    for seam in seams:  # _law of each, written out, as floats
+        turn = seam.turn
+        if not seam.in_contact:  # linear
+            k = float(seam.stiffness * tube_length)
+            k_contact.append(k)
+            k_free.append(k)
+            opening.append(inf)
+            sign.append(0.0)
+        elif seam.opening_turn is not None and turn != 0.0:  # contact
+            k_contact.append(float(seam.stiffness * tube_length))
+            k_free.append(float(seam.stiffness_free * tube_length))
+            opening.append(float(seam.opening_turn))
+            sign.append(-math.copysign(1.0, turn))
+        else:  # contact-k-eff
+            k = float(seam.stiffness_free * tube_length)
+            k_contact.append(k)
+            k_free.append(k)
+            opening.append(inf)
+            sign.append(0.0)
+        rest.append(float(turn))
     lists = (rest, k_contact, k_free, opening, sign)
     rows = np.array(lists, float).reshape(5, len(rest))  # one array, a row each
     springs = SeamSprings(rows[0], rows[1], rows[2], rows[3], rows[4])

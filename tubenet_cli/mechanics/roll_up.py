@@ -39,7 +39,12 @@ from tubenet_cli.mechanics.self_contact import (
 from tubenet_cli.mechanics.self_contact_check import seam_balance, seam_balance_floats
 from tubenet_cli.mechanics.springs import moment_floats
 from tubenet_cli.network.chain import chain_shape, placed_chain_shape
-from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
+from tubenet_cli.network.predict import (
+    NetworkPrediction,
+    PressureState,
+    SeamState,
+    predict_network,
+)
 from tubenet_cli.network.rolled import SelfContact, TubeContact
 from tubenet_cli.notices import CLOSED, ROLL_UP_NOT_SOLVED, Notice
 
@@ -618,9 +623,14 @@ def _rolled(
         tuple(reactions),
         tuple(np.asarray(limits, float).tolist()) if limits is not None else (),
     )
-    rolled = _replaced(
-        state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
-    )
+    if type(state) is PressureState:  # _replaced's, the seven fields written out in order
+        rolled = PressureState(
+            state.pressure, state.tubes, seams, chain, state.helices, tuple(notices), contact
+        )
+    else:
+        rolled = _replaced(
+            state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
+        )
     return rolled, solved
 
 
@@ -663,6 +673,11 @@ def _simple(solved: RolledChain, radii: list, chords: list, turns: list) -> bool
 def _turned(seams, turns, curvatures) -> tuple:
     """The seams with their turns and curvatures of the rolled chain (``_replaced``'s,
     the two fields' places looked up once a class)."""
+    if all(type(s) is SeamState for s in seams):  # the seven fields written out, in order
+        return tuple(
+            SeamState(s.seam, t, c, s.in_contact, s.stiffness, s.stiffness_free, s.opening_turn)
+            for s, t, c in zip(seams, turns, curvatures, strict=True)
+        )
     out = []
     for s, t, c in zip(seams, turns, curvatures, strict=True):
         cls: Any = type(s)

@@ -743,19 +743,14 @@ def _dense_start(history, rest: list[float]) -> tuple[float, list[float] | None]
 
 def _held(turns, forces, fixed, nus, limits) -> bool:
     """:func:`_accepted`'s checks but the witness gaps', on lists."""
-    for x in forces:
-        if x < 0.0:
-            return False
-    for x in nus:
-        if x < 0.0:
-            return False
-    k = 0
-    for t, limit in zip(turns, limits, strict=True):
+    if any(map((0.0).__gt__, forces)) or any(map((0.0).__gt__, nus)):  # x < 0 (NaN not)
+        return False
+    copysign = math.copysign
+    for k, (t, limit) in enumerate(zip(turns, limits, strict=True)):
         # held, NaN (none) or sign 0: no test
         if limit == limit and limit != 0.0 and k not in fixed:
-            if -math.copysign(1.0, limit) * (t - limit) < -1e-10:
+            if -copysign(1.0, limit) * (t - limit) < -1e-10:
                 return False
-        k += 1
     return True
 
 
@@ -789,6 +784,16 @@ def _mean(values: np.ndarray) -> float:
     for x in values.tolist():
         total += x
     return total / values.size
+
+
+def _mean_floats(values: list[float]) -> float:
+    """:func:`_mean` of a list of 1 to 7 floats (the same sum in order, the same bits)."""
+    if not 1 <= len(values) < 8:
+        return float(np.mean(values))
+    total = 0.0
+    for x in values:
+        total += x
+    return total / len(values)
 
 
 def _apart(vertices: np.ndarray, radii: np.ndarray, floor: float) -> bool:
@@ -839,8 +844,10 @@ def solve_rolled(
     n = springs.rest.size
     limits_a = np.full(n, np.nan) if limits is None else np.asarray(limits, float)
     free = None
+    chords_l = None
     if 1 <= chords_a.size <= SMALL_TUBES:  # pair_gap_values on floats: the same bits
-        xs, ys = vertex_floats(chords_a.tolist(), springs.floats[0])
+        chords_l = chords_a.tolist()
+        xs, ys = vertex_floats(chords_l, springs.floats[0])
         free = pair_gap_floats(list(zip(xs, ys, strict=True)), radii_a.tolist())
     if free is None:
         free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
@@ -848,12 +855,13 @@ def solve_rolled(
         return None
     shift = math.inf  # the largest change of a rest turn since ``previous``, rad
     if previous is not None and previous.rest is not None and previous.rest.size == n:
-        pairs = zip(springs.floats[0], previous.rest.tolist(), strict=True)
-        moved = [abs(a - b) for a, b in pairs]
+        # a dense answer's rest turns as floats: its history's last (the same floats)
+        last = previous.history[-1][1] if previous.history else previous.rest.tolist()
+        moved = list(map(abs, map(operator.sub, springs.floats[0], last)))
         shift = math.nan if any(map(math.isnan, moved)) else max(moved, default=-math.inf)
     if shift < STEP:  # np.max(np.abs(rest - previous.rest)), its NaN failing as there
         assert previous is not None
-        a_ref = _mean(chords_a)
+        a_ref = _mean(chords_a) if chords_l is None else _mean_floats(chords_l)
         fine = shift < FAST_STEP
         fast = (
             _continued(chords_a, springs, radii_a, limits_a, previous, a_ref, dense)
