@@ -121,3 +121,52 @@ def test_held_refuses_what_it_refused():
         assert verdict == _held_before(turns, forces, fixed, nus, limits)
         verdicts.add(verdict)
     assert verdicts == {True, False}
+
+
+def test_pairs_apart_decides_as_the_pair_gaps_do():
+    """``capsules.pairs_apart`` against ``pair_gap_floats``' gaps: the same verdict
+    (every gap >= floor, NaN failing; None where the gaps ask numpy), on random chains
+    of 1-6 tubes, some with a chord of length 0 or NaN seams."""
+    from tubenet_cli.mechanics.capsules import pair_gap_floats, pairs_apart
+
+    rng = np.random.default_rng(13)
+    verdicts = set()
+    for _ in range(3000):
+        n = int(rng.integers(1, 7))
+        xs = np.cumsum(rng.normal(0, 1, n + 1)).tolist()
+        ys = np.cumsum(rng.normal(0, 1, n + 1)).tolist()
+        if rng.integers(6) == 0:  # a chord of length 0
+            k = int(rng.integers(n))
+            xs[k + 1], ys[k + 1] = xs[k], ys[k]
+        if rng.integers(10) == 0:
+            ys[int(rng.integers(n + 1))] = math.nan
+        radii = rng.uniform(0.0, 0.6, n).tolist()
+        floor = float(rng.choice([0.0, -1e-7, 0.1]))
+        gaps = pair_gap_floats(list(zip(xs, ys, strict=True)), radii)
+        verdict = pairs_apart(xs, ys, radii, floor)
+        if gaps is None:  # a chord of length 0: None, or False at a pair before it
+            assert verdict is None or verdict is False
+        else:
+            assert verdict is all(g >= floor for g in gaps)
+        verdicts.add(verdict)
+    assert verdicts == {True, False, None}
+
+
+def test_the_balance_on_floats_is_numpys():
+    """``roll_up._balance``: the largest |seam_balance| (NaN where numpy's max is NaN)."""
+    from tubenet_cli.mechanics.roll_up import _balance
+    from tubenet_cli.mechanics.self_contact_check import seam_balance
+    from tubenet_cli.network.rolled import TubeContact
+
+    rng = np.random.default_rng(17)
+    for _ in range(200):
+        vertices = np.cumsum(rng.normal(0, 1, (5, 2)), axis=0)
+        moments = rng.normal(0, 1, 3).tolist()
+        if rng.integers(8) == 0:
+            moments[int(rng.integers(3))] = math.nan
+        p = vertices[0]
+        q = 0.5 * (vertices[2] + vertices[3])
+        contacts = [TubeContact(0, 2, float(rng.uniform(0, 2)), p, q, 0.0, 0)]
+        expected = float(np.max(np.abs(seam_balance(vertices, moments, contacts))))
+        got = _balance(vertices, moments, contacts)
+        assert repr(got) == repr(expected)

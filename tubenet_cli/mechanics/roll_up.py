@@ -703,8 +703,7 @@ def _balance(vertices: np.ndarray, moments: list, contacts, points: list | None 
         out = seam_balance_floats(listed, moments, contacts)
     except ZeroDivisionError:  # a chord of length 0 or a contact on the chord: numpy's
         return float(np.max(np.abs(seam_balance(vertices, moments, contacts))))
-    largest = [abs(x) for x in out]
-    return math.nan if any(map(math.isnan, largest)) else max(largest)  # np.max: NaN wins
+    return math.nan if any(map(math.isnan, out)) else max(map(abs, out))  # np.max: NaN wins
 
 
 def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:

@@ -46,6 +46,7 @@ from tubenet_cli.mechanics.capsules import (
     pair_gap_floats,
     pair_gap_values,
     pair_gaps,
+    pairs_apart,
     segment_pairs,
     witness_floats,
     witness_gaps,
@@ -672,13 +673,14 @@ def _continued_dense(chords, springs: SeamSprings, radii, limits, previous: Roll
     if solved is None:
         return None
     z, (xs, ys) = solved
-    seams = list(zip(xs, ys, strict=True))
     turns_l, forces_l, nus_l = z[:nt], z[nt : nt + nf], z[nt + nf :]
     if not _held(turns_l, forces_l, fixed_l, nus_l, limits_l):
         return None
-    gaps = pair_gap_floats(seams, radii_l)
-    if not gaps or not all(map((-ACTIVE_GAP * a_ref).__le__, gaps)):  # NaN fails
-        return None  # (no pairs, or a chord of length 0: the exact path's)
+    # every pair gap >= -ACTIVE_GAP mean chords (NaN fails; no pairs, or a chord of
+    # length 0, fail: the exact path's)
+    if len(xs) < 4 or pairs_apart(xs, ys, radii_l, -ACTIVE_GAP * a_ref) is not True:
+        return None
+    seams = list(zip(xs, ys, strict=True))
     prior = (previous.rest, previous.turns, forces, nus) if previous.rest is not None else None
     floor = FORCE_FLOOR * max([0.0, *forces_l])
     keep = [f > floor for f in forces_l]
@@ -848,10 +850,11 @@ def solve_rolled(
     if 1 <= chords_a.size <= SMALL_TUBES:  # pair_gap_values on floats: the same bits
         chords_l = chords_a.tolist()
         xs, ys = vertex_floats(chords_l, springs.floats[0])
-        free = pair_gap_floats(list(zip(xs, ys, strict=True)), radii_a.tolist())
+        free = pairs_apart(xs, ys, radii_a.tolist(), 0.0)
     if free is None:
-        free = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
-    if all(map((0.0).__le__, free)):  # none, or none closed (numpy's min >= 0, NaN not)
+        gaps = pair_gap_values(vertices_of(chords_a, springs.rest), radii_a).tolist()
+        free = all(map((0.0).__le__, gaps))
+    if free:  # none, or none closed (numpy's min >= 0, NaN not)
         return None
     shift = math.inf  # the largest change of a rest turn since ``previous``, rad
     if previous is not None and previous.rest is not None and previous.rest.size == n:
