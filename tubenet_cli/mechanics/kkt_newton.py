@@ -249,7 +249,8 @@ def _small_residual(c: FloatChain, z: list[float], nt: int, jacobian: bool):
             )
             row[k - 1] = d
             contact[k - 1] = contact[k - 1] + d * force if w else d * force
-        rows_j.append(row)
+        if jacobian:
+            rows_j.append(row)
     rest, k_c = c.rest, c.k_c
     for k in range(nt):
         t = z[k]

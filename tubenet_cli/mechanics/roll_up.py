@@ -608,7 +608,8 @@ def _rolled(
     spring = moment_floats(springs, turns_l)
     moments = [m / length - r for m, r in zip(spring, reactions, strict=True)]
     residual = _balance(chain.vertices, moments, contacts, points)
-    contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
+    if len(contacts) > 1:
+        contacts.sort(key=lambda c: (c.tube_a, c.tube_b, c.seam))
     seams = _turned(state.seams, chain.turns, chain.local_curvature)
     inside = len(chords) - 1 if solved.inside == "last" else 0
     notices = [n for n in state.warnings if n.code != CLOSED]
