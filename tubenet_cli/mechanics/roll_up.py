@@ -39,7 +39,12 @@ from tubenet_cli.mechanics.self_contact import (
 from tubenet_cli.mechanics.self_contact_check import seam_balance, seam_balance_floats
 from tubenet_cli.mechanics.springs import moment_floats
 from tubenet_cli.network.chain import chain_shape, placed_chain_shape
-from tubenet_cli.network.predict import NetworkPrediction, PressureState, predict_network
+from tubenet_cli.network.predict import (
+    NetworkPrediction,
+    PressureState,
+    SeamState,
+    predict_network,
+)
 from tubenet_cli.network.rolled import SelfContact, TubeContact
 from tubenet_cli.notices import CLOSED, ROLL_UP_NOT_SOLVED, Notice
 
@@ -603,7 +608,8 @@ def _rolled(
     spring = moment_floats(springs, turns_l)
     moments = [m / length - r for m, r in zip(spring, reactions, strict=True)]
     residual = _balance(chain.vertices, moments, contacts, points)
-    contacts = sorted(contacts, key=lambda c: (c.tube_a, c.tube_b, c.seam))
+    if len(contacts) > 1:
+        contacts.sort(key=lambda c: (c.tube_a, c.tube_b, c.seam))
     seams = _turned(state.seams, chain.turns, chain.local_curvature)
     inside = len(chords) - 1 if solved.inside == "last" else 0
     notices = [n for n in state.warnings if n.code != CLOSED]
@@ -618,9 +624,14 @@ def _rolled(
         tuple(reactions),
         tuple(np.asarray(limits, float).tolist()) if limits is not None else (),
     )
-    rolled = _replaced(
-        state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
-    )
+    if type(state) is PressureState:  # _replaced's, the seven fields written out in order
+        rolled = PressureState(
+            state.pressure, state.tubes, seams, chain, state.helices, tuple(notices), contact
+        )
+    else:
+        rolled = _replaced(
+            state, chain=chain, seams=seams, warnings=tuple(notices), self_contact=contact
+        )
     return rolled, solved
 
 
@@ -663,6 +674,11 @@ def _simple(solved: RolledChain, radii: list, chords: list, turns: list) -> bool
 def _turned(seams, turns, curvatures) -> tuple:
     """The seams with their turns and curvatures of the rolled chain (``_replaced``'s,
     the two fields' places looked up once a class)."""
+    if all(type(s) is SeamState for s in seams):  # the seven fields written out, in order
+        return tuple(
+            SeamState(s.seam, t, c, s.in_contact, s.stiffness, s.stiffness_free, s.opening_turn)
+            for s, t, c in zip(seams, turns, curvatures, strict=True)
+        )
     out = []
     for s, t, c in zip(seams, turns, curvatures, strict=True):
         cls: Any = type(s)
@@ -688,8 +704,7 @@ def _balance(vertices: np.ndarray, moments: list, contacts, points: list | None 
         out = seam_balance_floats(listed, moments, contacts)
     except ZeroDivisionError:  # a chord of length 0 or a contact on the chord: numpy's
         return float(np.max(np.abs(seam_balance(vertices, moments, contacts))))
-    largest = [abs(x) for x in out]
-    return math.nan if any(map(math.isnan, largest)) else max(largest)  # np.max: NaN wins
+    return math.nan if any(map(math.isnan, out)) else max(map(abs, out))  # np.max: NaN wins
 
 
 def _unrolled(state: PressureState, radii: np.ndarray) -> PressureState:
