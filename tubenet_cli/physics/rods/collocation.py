@@ -30,13 +30,14 @@ from typing import NamedTuple
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.assembly import free_system
+from tubenet_cli.physics.rods.assembly import FreeSystem, free_system
 from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
 from tubenet_cli.physics.rods.linear import linear_limit
 from tubenet_cli.physics.rods.records import FrozenRecord, Record
 
 __all__ = [
     "same_mesh",
+    "same_layers",
     "H_BULK",
     "Grading",
     "SOFT_LAYER",
@@ -102,12 +103,37 @@ def layer_sizes(p_star: float, ratio: float) -> tuple[float, float]:
     l = sqrt(B/N) (Supp. D) with the tension N = max(P W/pi, m B+/W^2): at small P*
     the soft rod still carries the finite tension m of :mod:`.linear`.
     """
+    soft, stiff = _levels(p_star, ratio)
+    return 2.0 ** (-math.floor(soft) / 4.0), 2.0 ** (-math.floor(stiff) / 4.0)
+
+
+def _levels(p_star: float, ratio: float) -> tuple[float, float]:
+    """-4 log2 min(l, 1) of (l-, l+): :func:`layer_sizes` quantises their floors. Both
+    grow with P* (the tension grows, sqrt(pi/P*) shrinks)."""
     tension = max(p_star / math.pi, linear_limit(ratio).m)
-    out = []
-    for layer in (1.0 / math.sqrt(ratio * tension), math.sqrt(math.pi / p_star)):
-        level = math.floor(-4.0 * math.log2(min(layer, 1.0)))
-        out.append(2.0 ** (-level / 4.0))
-    return out[0], out[1]
+    soft = -4.0 * math.log2(min(1.0 / math.sqrt(ratio * tension), 1.0))
+    return soft, -4.0 * math.log2(min(math.sqrt(math.pi / p_star), 1.0))
+
+
+LEVEL_MARGIN = 1e-9
+"""How far from a quarter octave both ends' levels must be for :func:`same_layers` (the
+levels' round-off is ~1e-15)."""
+
+
+def same_layers(low: float, high: float, ratio: float) -> bool:
+    """Every P* in [``low``, ``high``] has the layer sizes (so the mesh) of ``low``: the
+    levels (:func:`_levels`, non-decreasing in P*) have one floor at both ends, each end
+    at least :data:`LEVEL_MARGIN` inside it (the lower end may sit on a floor of 0: a
+    level is never below 0), so round-off cannot move a P* between them to another."""
+    if not 0.0 < low <= high:
+        return False
+    for a, b in zip(_levels(low, ratio), _levels(high, ratio), strict=True):
+        floor = math.floor(a)
+        if math.floor(b) != floor or floor + 1.0 - b < LEVEL_MARGIN:
+            return False
+        if a - floor < LEVEL_MARGIN and floor != 0.0:
+            return False
+    return True
 
 
 def same_mesh(a: np.ndarray, b: np.ndarray) -> bool:
@@ -278,12 +304,15 @@ class NewtonResult(Record):
 
     ``residual`` and ``slopes`` (one more pass of the collocation equations at the
     solution) are computed when first read and kept: a sweep's profiles read neither.
+    ``dy_dtorque`` of a solve without it (``newton(..., torque_tangent=False)``) too: the
+    last iteration's Jacobian assembled again at the state it was taken at and solved
+    with the three right-hand sides, the very operations of a solve with it (the same
+    bits).
     """
 
     FIELDS = ("y", "dy_dlogp", "dy_dtorque", "iterations", "step", "at", "history")
     y: np.ndarray  # (12, n)
     dy_dlogp: np.ndarray  # (12, n), d y / d ln P*
-    dy_dtorque: np.ndarray  # (12, n), d y / d M*
     iterations: int
     step: float  # last scaled Newton step
     at: tuple[np.ndarray, float, float, float]  # (s, P*, r, M*) of the equations solved
@@ -294,16 +323,28 @@ class NewtonResult(Record):
         self,
         y: np.ndarray,
         dy_dlogp: np.ndarray,
-        dy_dtorque: np.ndarray,
+        dy_dtorque: np.ndarray | None,
         iterations: int,
         step: float,
         at: tuple[np.ndarray, float, float, float],
         history: tuple[float, ...] = (),
         _final: tuple[float, np.ndarray] | None = None,
+        _before: np.ndarray | None = None,
     ) -> None:
-        self.y, self.dy_dlogp, self.dy_dtorque = y, dy_dlogp, dy_dtorque
+        self.y, self.dy_dlogp, self._torque = y, dy_dlogp, dy_dtorque
         self.iterations, self.step, self.at, self.history = iterations, step, at, history
         self._final = _final
+        self._before = _before  # the state of the last iteration, while dy_dtorque is not
+
+    @property
+    def dy_dtorque(self) -> np.ndarray:
+        """(12, n), d y / d M* (class docstring)."""
+        if self._torque is None:
+            assert self._before is not None
+            s, p_star, ratio, torque = self.at
+            _, tangents = _step(free_system(s, p_star, ratio, torque), self._before, 3)
+            self._torque, self._before = tangents[1], None
+        return self._torque
 
     def _parts(self) -> tuple[float, np.ndarray]:
         if self._final is None:
@@ -390,32 +431,27 @@ def newton(
     tol: float = 1e-7,
     quadratic_tol: float = 1e-5,
     max_iter: int = 12,
+    torque_tangent: bool = True,
 ) -> NewtonResult:
     """Solve the collocation equations by Newton's method from the guess ``y``.
+
+    ``torque_tangent`` False: the result's ``dy_dtorque`` is solved when first read
+    (:class:`NewtonResult`), each Newton step one right-hand side fewer (a dense sweep's
+    knots, ``warm.SweepProfiles``, never read it).
 
     Raises:
         NewtonFailure: no convergence in ``max_iter`` iterations, or non-finite values.
     """
-    n = s.size
     system = free_system(s, p_star, ratio, torque)  # the arrays of every iteration
-    lay = system.lay
-    # -R (per iteration), -P* dR/dP* and -dR/dM* (the tangents): one LU factorisation
-    rhs_cols = system.rhs_cols
     y = np.array(y, dtype=float)
     step = math.inf
     history = []
+    columns = 3 if torque_tangent else 2
     for it in range(1, max_iter + 1):
-        res, band = system.assemble(y)
-        np.negative(res, out=rhs_cols[:, 0])
-        _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, rhs_cols, overwrite_ab=1, overwrite_b=0)
-        if info != 0 or not math.isfinite(sol.sum()):
-            raise NewtonFailure("non-finite Newton step")
-        # back to states (12, n), C-contiguous: the step, then the two tangents
-        states = sol.T.take(lay.state_cols, axis=1).reshape(3, eq.N_STATE, n)
-        delta = states[0]
+        delta, tangents = _step(system, y, columns)
         scale = 1.0 + np.abs(y).max(axis=1, keepdims=True)
         step = float((np.abs(delta) / scale).max())
-        y = y + delta
+        before, y = y, y + delta
         history.append(step)
         # converged (quadratic convergence: the next step would be ~ step^2)
         # quadratic_tol: a Newton step that small leaves an error ~ C step^2 <~ 1e-10 (C = O(1-10)
@@ -423,16 +459,35 @@ def newton(
         if step < tol or step < quadratic_tol:
             return NewtonResult(
                 y=y,
-                dy_dlogp=states[1],
-                dy_dtorque=states[2],
+                dy_dlogp=tangents[0],
+                dy_dtorque=tangents[1] if torque_tangent else None,
                 iterations=it,
                 step=step,
                 at=(s, p_star, ratio, torque),
                 history=tuple(history),
+                _before=None if torque_tangent else before,
             )
         if step > 1e3 or not np.all(np.isfinite(y)):
             break
     raise NewtonFailure(f"Newton did not converge (last scaled step {step:.2e})")
+
+
+def _step(system: FreeSystem, y: np.ndarray, columns: int) -> tuple[np.ndarray, np.ndarray]:
+    """(the Newton step at ``y``, the tangents dy/dln P* (and dy/dM* with ``columns`` 3)),
+    each (12, n), from one LU factorisation of the Jacobian: the right-hand sides -R,
+    -P* dR/dP*, -dR/dM* (each column solved on its own: the first two the same bits
+    whether the third is asked or not)."""
+    lay = system.lay
+    rhs_cols = system.rhs_cols
+    res, band = system.assemble(y)
+    np.negative(res, out=rhs_cols[:, 0])
+    given = rhs_cols if columns == 3 else rhs_cols[:, :columns]
+    _, _, sol, info = _gbsv()(lay.kl, lay.ku, band, given, overwrite_ab=1, overwrite_b=0)
+    if info != 0 or not math.isfinite(sol.sum()):
+        raise NewtonFailure("non-finite Newton step")
+    # back to states (12, n), C-contiguous: the step, then the tangents
+    states = sol.T.take(lay.state_cols, axis=1).reshape(columns, eq.N_STATE, y.shape[1])
+    return states[0], states[1:]
 
 
 def hermite_resample(
