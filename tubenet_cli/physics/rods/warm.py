@@ -28,7 +28,14 @@ from typing import NamedTuple
 import numpy as np
 
 from tubenet_cli.physics.rods import equations as eq
-from tubenet_cli.physics.rods.collocation import NewtonFailure, make_mesh, newton, same_mesh
+from tubenet_cli.physics.rods.collocation import (
+    NewtonFailure,
+    NewtonResult,
+    make_mesh,
+    newton,
+    same_layers,
+    same_mesh,
+)
 from tubenet_cli.physics.rods.continuation import Solution, continue_from, continue_to
 from tubenet_cli.physics.rods.section import (
     CrossSection,
@@ -286,6 +293,8 @@ class SweepProfiles:
         self._built: OrderedDict[int, list[tuple[np.ndarray, Stencil]]] = OrderedDict()
         self._last: tuple[float, np.ndarray | None] | None = None  # the last shape asked for
         self._meshes: dict[int, tuple[float, np.ndarray]] = {}  # m -> (P*_m, its mesh)
+        # (m, low, high, stencil, mesh): interval m's answer for every P* in [low, high]
+        self._run: tuple[int, float, float, Stencil | None, np.ndarray] | None = None
         self.interpolated = 0  # profiles interpolated / solved directly, for tests and benches
         self.direct = 0
         self.stepped = 0  # knots solved from the knots below (the others: the warm solver)
@@ -317,7 +326,7 @@ class SweepProfiles:
         else:
             (sol,) = self.solver.solutions([key])
             if sol.newton.step > KNOT_TOL:
-                res = newton(sol.s, sol.y, key, self.ratio, tol=KNOT_TOL, quadratic_tol=KNOT_TOL)
+                res = _knot_newton(sol.s, sol.y, key, self.ratio)
                 sol = Solution(key, self.ratio, sol.s, res, sol.steps + 1, sol.refine)
         self._knots[m] = sol
         if len(self._knots) > _MAX_KNOTS:
@@ -344,7 +353,7 @@ class SweepProfiles:
         else:
             guess = _hermite(below[-2], below[-1], key)
         try:
-            res = newton(s, guess, key, self.ratio, tol=KNOT_TOL, quadratic_tol=KNOT_TOL)
+            res = _knot_newton(s, guess, key, self.ratio)
         except NewtonFailure:
             return None
         if abs(res.y[eq.TH_P, -1] - guess[eq.TH_P, -1]) > 1e-6:  # not the branch followed
@@ -403,10 +412,23 @@ class SweepProfiles:
         return stencil
 
     def _around(self, key: float) -> tuple[int, Stencil, np.ndarray] | None:
-        """(m, interval m's stencil for P* = ``key``, its mesh), or None (direct)."""
+        """(m, interval m's stencil for P* = ``key``, its mesh), or None (direct).
+
+        The P*'s own mesh decides the stencil; the last interval's answer is kept with the
+        P* from the last one asked to the interval's top knot, when all of them have its
+        layer sizes (``collocation.same_layers``): a P* in that run and interval takes it
+        without making its mesh (what :meth:`_stencil` would find, the same objects)."""
         m = math.floor(math.log(key) / self.spacing)
-        s = make_mesh(key, self.ratio).s
-        stencil = self._stencil(m, s)
+        run = self._run
+        if run is not None and run[0] == m and run[1] <= key <= run[2] and m in self._stencils:
+            self._stencils.move_to_end(m)  # as _stencil's look-up
+            stencil, s = run[3], run[4]
+        else:
+            s = make_mesh(key, self.ratio).s
+            stencil = self._stencil(m, s)
+            top = self._key(m + 1)
+            high = top if same_layers(key, top, self.ratio) else key
+            self._run = (m, key, high, stencil, s)
         if stencil is None:
             self.direct += 1
             return None
@@ -497,6 +519,13 @@ class Outline(NamedTuple):
     y_plus: np.ndarray
     x_minus: np.ndarray
     y_minus: np.ndarray
+
+
+def _knot_newton(s: np.ndarray, y: np.ndarray, key: float, ratio: float) -> NewtonResult:
+    """A knot's Newton solve, to :data:`KNOT_TOL`; its torque tangent (which a sweep's
+    profiles never read) solved only if read (``collocation.NewtonResult``): one
+    right-hand side fewer a step, the same bits."""
+    return newton(s, y, key, ratio, tol=KNOT_TOL, quadratic_tol=KNOT_TOL, torque_tangent=False)
 
 
 def _hermite(a: Solution, b: Solution, key: float) -> np.ndarray:
