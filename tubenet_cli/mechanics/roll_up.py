@@ -382,23 +382,28 @@ def _reaches(made: list, requests: np.ndarray) -> np.ndarray:
         groups = np.flatnonzero(sizes == size)
         offset = np.zeros(len(made), dtype=int)  # a group's first row among those stacked
         offset[groups] = np.cumsum([0] + [len(made[g]) for g in groups[:-1]])
-        stacked = made[groups[0]] if len(groups) == 1 else np.concatenate([made[g] for g in groups])
         mine = np.flatnonzero(sizes[which] == size)
         asked = requests[mine]
-        found = stacked[offset[which[mine]] + asked[:, 1].astype(int)]
+        rows = offset[which[mine]] + asked[:, 1].astype(int)
+        stacked = made[groups[0]] if len(groups) == 1 else np.concatenate([made[g] for g in groups])
+        if len(rows) == len(stacked) and bool((rows == np.arange(len(rows))).all()):
+            # every row asked once, in order: the rows stacked (a copy) are the rows found
+            found = stacked.copy() if len(groups) == 1 else stacked
+        else:
+            found = stacked[rows]
         w_eff = asked[:, 2]
         width = asked[:, 3][:, None, None]
         half = (0.5 * asked[:, 4])[:, None, None]
-        x, y = found[:, :2], found[:, 2:]
-        x_j, y_j = x[:, 0, -1], y[:, 0, -1]
+        x, y = found[:, :2], found[:, 2:]  # a fresh copy: worked on in place below
+        x_j, y_j = x[:, 0, -1].copy(), y[:, 0, -1].copy()
         with np.errstate(divide="ignore", invalid="ignore"):
             scale = np.where(x_j != 0, w_eff / (2 * np.abs(x_j) * width[:, 0, 0]), 1.0)
         scale = scale[:, None, None]
         # ((y - y_j) width) scale and max(|(x width) scale| - half, 0): in place, in order
-        across = np.subtract(y, y_j[:, None, None])
+        across = np.subtract(y, y_j[:, None, None], out=y)
         across *= width
         across *= scale
-        beyond = np.multiply(x, width)
+        beyond = np.multiply(x, width, out=x)
         beyond *= scale
         np.abs(beyond, out=beyond)
         beyond -= half
