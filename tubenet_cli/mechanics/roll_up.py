@@ -173,7 +173,7 @@ def _batch_sheets(design: Design, states: list, profiles: _Interpolated) -> None
                 rows = found[(ratio, p_star)] = held.get((ratio, at))
             if isinstance(rows, np.ndarray):
                 asked[key] = rows
-        lists.append(keys * count if same else keys)
+        lists.append(keys)  # a state's tubes all drawn alike: its one key
     by_size: dict[int, list] = {}
     for key, rows in asked.items():
         by_size.setdefault(rows.shape[-1], []).append((key, rows))
@@ -188,7 +188,7 @@ def _batch_sheets(design: Design, states: list, profiles: _Interpolated) -> None
     for state, keys in zip(states, lists, strict=True):
         pairs = [held.get(key) for key in keys]
         if all(pair is not None for pair in pairs):
-            held[_held_state(state)] = pairs
+            held[_held_state(state)] = pairs * count if len(pairs) < count else pairs
 
 
 def _held_state(state: PressureState) -> tuple:
