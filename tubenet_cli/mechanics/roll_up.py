@@ -231,7 +231,16 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
     groups: list[list] = []  # [sweep, m, stencil, keys, ratio]: the P* of one knot interval
     last: dict[float, tuple[float, Any]] = {}  # r -> (P* key, (group, at) or found)
     sweeps: dict[float, Any] = {}  # r -> its SweepProfiles, looked up once
+    run: list | None = None  # the last state's plan, while the next may extend it (_run_place)
     for i, same in enumerate(alike.tolist()):
+        if run is not None:
+            if same and run[0] == ratios[0] and p_stars[i * count] > 0:
+                at = float(f"{p_stars[i * count]:.9g}")  # p_star_key, as _planned's
+                at_place = _run_place(run, groups, last, at)
+                if at_place is not None:
+                    whole.append((i, run[2], at_place))
+                    continue
+            run = None
         before_tube = None  # (r, P*, what was planned): a tube like the one before it
         for j in range(count):
             p_star, ratio = p_stars[i * count + j], ratios[j]
@@ -248,6 +257,7 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
             if isinstance(planned, tuple):
                 if same:  # the state's tubes all drawn from it
                     whole.append((i, planned[0], planned[1]))
+                    run = _run_of(sweeps[ratio], groups, ratio, planned)
                     break
                 group[i, j], place[i, j] = planned
                 continue
@@ -336,6 +346,42 @@ def _planned(profiles: _Interpolated, groups: list, last: dict, sweeps: dict, ra
             drawn = profiles.held[(ratio, at)] = profiles(at, ratio)
         return drawn
     return planned
+
+
+def _run_of(sweep, groups: list, ratio: float, planned: tuple[int, int]) -> list | None:
+    """[r, its sweep, group, place, P* key] of a state just planned in its sweep's kept run
+    (``SweepProfiles._around``: the stencil and interval of the group it joined), or None:
+    the next state may then extend it (:func:`_run_place`)."""
+    g, place = planned
+    group, kept = groups[g], sweep._run
+    if g != len(groups) - 1 or kept is None or kept[0] != group[1] or kept[3] is not group[2]:
+        return None
+    return [ratio, sweep, g, place, group[3][place]]
+
+
+def _run_place(run: list, groups: list, last: dict, at: float) -> int | None:
+    """The place in the run's group of the next state's P* key ``at`` (all its tubes at one
+    (r, P*)), where :func:`_planned` would give it without a solve: the key of the state
+    before (the same place), or a greater one in the sweep's kept run (its interval, below
+    its top: ``plan_key`` there takes the kept stencil, counted and its look-up made as
+    ``_around`` makes them, and ``_grouped`` appends to this group); else None."""
+    ratio, sweep, g, place, key = run
+    if at == key:
+        return place
+    kept = sweep._run
+    m = kept[0]
+    if not (key < at and kept[1] <= at <= kept[2]) or m not in sweep._stencils:
+        return None
+    if math.floor(math.log(at) / sweep.spacing) != m:
+        return None
+    sweep._stencils.move_to_end(m)
+    sweep.interpolated += 1
+    keys = groups[g][3]
+    keys.append(at)
+    place = run[3] = len(keys) - 1
+    run[4] = at
+    last[ratio] = (at, (g, place))
+    return place
 
 
 def _grouped(groups: list, sweep, ratio: float, at: float, around) -> tuple[int, int]:
