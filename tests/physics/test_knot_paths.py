@@ -79,7 +79,7 @@ def test_same_layers_refuses_a_run_across_or_at_a_quarter_octave():
     assert not same_layers(0.0, 1.0, ratio) and not same_layers(2.0, 1.0, ratio)
 
 
-@pytest.mark.parametrize("ratio", [25.0, 4.0])
+@pytest.mark.parametrize("ratio", [23.0, 6.0])  # r of no other test: its knots kept
 def test_the_kept_run_answers_as_the_p_stars_own_mesh(ratio):
     """Every P* of a dense run (crossing changes of mesh and intervals, some asked twice,
     one out of order) gets from the kept run what its own mesh gives (the very stencil
