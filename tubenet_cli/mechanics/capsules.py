@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import operator
+from collections.abc import Iterator
 from functools import lru_cache
 
 import numpy as np
@@ -127,13 +128,39 @@ def pair_gap_floats(v: list, r: list) -> list[float] | None:
     """:func:`pair_gap_values` of a few tubes on lists (``tolist``: seam positions, radii),
     as a list; None where a chord has length 0 (numpy's NaN and infinities: ask it)."""
     out = []
-    for i, j in _pair_list(len(v) - 1):
-        (p1x, p1y), (q1x, q1y), (p2x, p2y), (q2x, q2y) = v[i], v[i + 1], v[j], v[j + 1]
+    for gap in _gap_floats([p[0] for p in v], [p[1] for p in v], r):
+        if gap is None:
+            return None
+        out.append(gap)
+    return out
+
+
+def pairs_apart(xs: list[float], ys: list[float], r: list[float], floor: float) -> bool | None:
+    """Whether every gap of :func:`pair_gap_floats` of the seams (``xs``, ``ys``) is at
+    least ``floor`` (pair by pair in its order: False at the first that is not, NaN
+    included; True where there are no pairs); None where a chord of length 0 comes first
+    (ask :func:`pair_gap_values`)."""
+    for gap in _gap_floats(xs, ys, r):
+        if gap is None:
+            return None
+        if not gap >= floor:
+            return False
+    return True
+
+
+def _gap_floats(xs: list[float], ys: list[float], r: list[float]) -> Iterator[float | None]:
+    """The gaps of :func:`pair_gap_values`, pair by pair in its order, on floats; None, and
+    no more, where a chord has length 0 (numpy's NaN and infinities)."""
+    sqrt = math.sqrt
+    for i, j in _pair_list(len(xs) - 1):
+        p1x, p1y, q1x, q1y = xs[i], ys[i], xs[i + 1], ys[i + 1]
+        p2x, p2y, q2x, q2y = xs[j], ys[j], xs[j + 1], ys[j + 1]
         d1x, d1y, d2x, d2y = q1x - p1x, q1y - p1y, q2x - p2x, q2y - p2y
         rx, ry = p1x - p2x, p1y - p2y
         a, e = d1x * d1x + d1y * d1y, d2x * d2x + d2y * d2y
-        if a == 0.0 or e == 0.0:  # a chord of length 0: numpy's NaN and infinities
-            return None
+        if a == 0.0 or e == 0.0:
+            yield None
+            return
         b, c, f = d1x * d2x + d1y * d2y, d1x * rx + d1y * ry, d2x * rx + d2y * ry
         denom = a * e - b * b
         s = 0.0
@@ -149,42 +176,7 @@ def pair_gap_floats(v: list, r: list) -> list[float] | None:
             s, t = (0.0 if s < 0.0 else (1.0 if s > 1.0 else s)), 1.0
         dx = (p2x + t * d2x) - (p1x + s * d1x)
         dy = (p2y + t * d2y) - (p1y + s * d1y)
-        out.append(math.sqrt(dx * dx + dy * dy) - r[i] - r[j])
-    return out
-
-
-def pairs_apart(xs: list[float], ys: list[float], r: list[float], floor: float) -> bool | None:
-    """Whether every gap of :func:`pair_gap_floats` of the seams (``xs``, ``ys``) is at
-    least ``floor`` (its arithmetic, pair by pair in its order: False at the first that is
-    not, NaN included; True where there are no pairs); None where a chord of length 0
-    comes first (ask :func:`pair_gap_values`)."""
-    sqrt = math.sqrt
-    for i, j in _pair_list(len(xs) - 1):
-        p1x, p1y, q1x, q1y = xs[i], ys[i], xs[i + 1], ys[i + 1]
-        p2x, p2y, q2x, q2y = xs[j], ys[j], xs[j + 1], ys[j + 1]
-        d1x, d1y, d2x, d2y = q1x - p1x, q1y - p1y, q2x - p2x, q2y - p2y
-        rx, ry = p1x - p2x, p1y - p2y
-        a, e = d1x * d1x + d1y * d1y, d2x * d2x + d2y * d2y
-        if a == 0.0 or e == 0.0:
-            return None
-        b, c, f = d1x * d2x + d1y * d2y, d1x * rx + d1y * ry, d2x * rx + d2y * ry
-        denom = a * e - b * b
-        s = 0.0
-        if denom > 1e-14 * a * e:
-            s = (b * f - c * e) / denom
-            s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
-        t = (b * s + f) / e
-        if t < 0.0:
-            s = -c / a
-            s, t = (0.0 if s < 0.0 else (1.0 if s > 1.0 else s)), 0.0
-        elif t > 1.0:
-            s = (b - c) / a
-            s, t = (0.0 if s < 0.0 else (1.0 if s > 1.0 else s)), 1.0
-        dx = (p2x + t * d2x) - (p1x + s * d1x)
-        dy = (p2y + t * d2y) - (p1y + s * d1y)
-        if not sqrt(dx * dx + dy * dy) - r[i] - r[j] >= floor:
-            return False
-    return True
+        yield sqrt(dx * dx + dy * dy) - r[i] - r[j]
 
 
 @lru_cache(maxsize=16)

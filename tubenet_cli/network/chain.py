@@ -234,19 +234,8 @@ def chain_shape(
     flat = float(sum(flat_widths))
     turned = abs(wrap) >= 2.0 * math.pi - 1e-12  # past a full turn: closed, crossing or not
     crosses = not turned and n > 2 and not shapely.is_simple(shapely.linestrings(vertices))
-    return ChainShape(
-        vertices,
-        tuple(lengths),
-        tuple(bends),
-        (float(end_turns[0]), float(end_turns[1])),
-        local,
-        mean,
-        end_to_end,
-        flat,
-        end_to_end / flat if flat > 0 else math.nan,
-        wrap,
-        bool(turned or crosses),
-    )
+    return _shape(vertices, lengths, bends, end_turns, local, mean, end_to_end, flat, wrap,
+                  bool(turned or crosses))  # fmt: skip
 
 
 def placed_chain_shape(
@@ -308,6 +297,13 @@ def placed_chain_shape(
     if not turned and n > 2:
         crosses = not (simple if simple is not None else shapely.is_simple(
             shapely.linestrings(vertices)))  # fmt: skip
+    return _shape(vertices, lengths, bends, end_turns, local, mean, end_to_end, flat, wrap,
+                  bool(turned or crosses))  # fmt: skip
+
+
+def _shape(vertices, lengths, bends, end_turns, local, mean, end_to_end, flat, wrap, closed):
+    """The :class:`ChainShape` of :func:`chain_shape`'s and :func:`placed_chain_shape`'s
+    figures (``closed``: past a full turn or crossing itself)."""
     return ChainShape(
         vertices,
         tuple(lengths),
@@ -319,7 +315,7 @@ def placed_chain_shape(
         flat,
         end_to_end / flat if flat > 0 else math.nan,
         wrap,
-        bool(turned or crosses),
+        closed,
     )
 
 
