@@ -208,6 +208,15 @@ def _inverse(xs: Sequence[float]) -> tuple[np.ndarray, float]:
 _POWERS = np.arange(8.0)
 
 
+def _contracted(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.tensordot(a, b, axes=1)`` (a's last axis with b's first) by the one product
+    it makes, ``dot`` of a as rows (1-D: one row) and b as columns, reshaped: the same
+    bits, without its argument handling (about 8 us a call, some 1 100 a sweep)."""
+    rows = a.reshape(-1, a.shape[-1])
+    out: np.ndarray = np.dot(rows, b.reshape(b.shape[0], -1)).reshape(a.shape[:-1] + b.shape[1:])
+    return out
+
+
 def _polynomial_at(knots: Sequence[Solution], p_a: float, span: float, x: float) -> np.ndarray:
     """The states (12, n) at x = ln(P* / p_a) / span of the degree-7 polynomial through
     four knots' states and span x tangents (:class:`Stencil`'s, evaluated at one point)."""
@@ -215,8 +224,7 @@ def _polynomial_at(knots: Sequence[Solution], p_a: float, span: float, x: float)
     z = x - centre
     weights = z**_POWERS @ inverse
     data = [k.y for k in knots] + [span * k.newton.dy_dlogp for k in knots]
-    y: np.ndarray = np.tensordot(weights, np.stack(data), axes=1)
-    return y
+    return _contracted(weights, np.stack(data))
 
 
 class Stencil:
@@ -232,7 +240,7 @@ class Stencil:
         self.m, self.knots, self.s, self.p_a, self.span = m, tuple(knots), s, p_a, span
         inverse, self.centre = _inverse([math.log(k.p_star / p_a) / span for k in knots])
         data = np.stack([k.y for k in knots] + [span * k.newton.dy_dlogp for k in knots])
-        coefficients = np.tensordot(inverse, data, axes=1)
+        coefficients = _contracted(inverse, data)
         # the sheets meet at the junction: where every knot has them meet to the bit (the
         # discrete solutions do), so does the polynomial (the tangents differ by ~1e-17:
         # two points a few ulp apart would make the drawn outline cross itself)
@@ -252,8 +260,7 @@ class Stencil:
     def near(self, key: float) -> np.ndarray:
         """The states (12, n) at P* = ``key`` as one sum of the coefficients (not the bits
         of :meth:`states`: within round-off of them; the run-time check's)."""
-        y: np.ndarray = np.tensordot(self.z(key) ** _POWERS, self.coefficients, axes=1)
-        return y
+        return _contracted(self.z(key) ** _POWERS, self.coefficients)
 
     def states(self, zs: Sequence[float], shape: bool = False) -> np.ndarray:
         """The interpolated internal states at each z of ``zs``, (len(zs), 12, n), or the
