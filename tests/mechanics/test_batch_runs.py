@@ -1,5 +1,5 @@
 """A dense sweep's batch of states planned along its sweeps' kept runs
-(``roll_up._run_place``: no ``_planned`` a state) against the states one by one."""
+(``roll_up._run_along``: no ``_planned`` a state) against the states one by one."""
 
 from __future__ import annotations
 
@@ -17,14 +17,14 @@ def test_a_batch_along_the_kept_runs_has_the_radii_and_counts_of_each_state(monk
     design, prediction = four_tube_grab_release(pressures)
     states = list(prediction.states)
     taken = []
-    place = module._run_place
+    along = module._run_along
 
-    def counted(*args):
-        found = place(*args)
-        taken.append(found is not None)
+    def counted(run, groups, last, same, firsts, i, placed):
+        found = along(run, groups, last, same, firsts, i, placed)
+        taken.append(found - i)
         return found
 
-    monkeypatch.setattr(module, "_run_place", counted)
+    monkeypatch.setattr(module, "_run_along", counted)
     batched = RollUp(design, dense=True)._profiles
     radii = module._batch_radii(design, states, [None] * len(states), batched)
     assert sum(taken) > 250  # most states extend the run of the state before

@@ -162,11 +162,22 @@ def _batch_sheets(design: Design, states: list, profiles: _Interpolated) -> None
         p, w = (np.array(v, dtype=float).reshape(len(states), count) for v in (p_stars, w_effs))
         alike = ((p == p[:, :1]) & (w == w[:, :1])).all(axis=1)
     asked: dict[tuple, np.ndarray] = {}
-    lists = []  # per state: its tubes' keys
+    lists: list[Any] = []  # per state: its tubes' keys (a state drawn alike: its one key)
+    first_kind = kinds[0] if kinds else None
     for i, same in enumerate(alike.tolist()):
+        if same:  # the loop below for its first tube alone
+            width, ratio = first_kind  # type: ignore[misc]
+            p_star = p_stars[i * count]
+            key = ("sheets", width, ratio, p_star, w_effs[i * count])
+            lists.append(key)
+            if key not in asked and not p_star <= 0:
+                rows = held.get((ratio, float(f"{p_star:.9g}")))  # its p_star_key
+                if isinstance(rows, np.ndarray):
+                    asked[key] = rows
+            continue
         found: dict[tuple[float, float], Any] = {}  # (r, P*) -> its rows: once a state
         keys = []
-        for j in range(1 if same else count):
+        for j in range(count):
             (width, ratio), p_star = kinds[j], p_stars[i * count + j]
             key = ("sheets", width, ratio, p_star, w_effs[i * count + j])
             keys.append(key)
@@ -178,7 +189,7 @@ def _batch_sheets(design: Design, states: list, profiles: _Interpolated) -> None
                 rows = found[(ratio, p_star)] = held.get((ratio, at))
             if isinstance(rows, np.ndarray):
                 asked[key] = rows
-        lists.append(keys)  # a state's tubes all drawn alike: its one key
+        lists.append(keys)
     by_size: dict[int, list] = {}
     for key, rows in asked.items():
         by_size.setdefault(rows.shape[-1], []).append((key, rows))
@@ -191,6 +202,11 @@ def _batch_sheets(design: Design, states: list, profiles: _Interpolated) -> None
             if sheets is not None:
                 held[key] = sheets
     for state, keys in zip(states, lists, strict=True):
+        if type(keys) is tuple:  # drawn alike: its one pair for every tube
+            pair = held.get(keys)
+            if pair is not None:
+                held[("state", id(state), state.pressure)] = [pair] * count  # _held_state
+            continue
         pairs = [held.get(key) for key in keys]
         if all(pair is not None for pair in pairs):
             held[_held_state(state)] = pairs * count if len(pairs) < count else pairs
@@ -236,14 +252,19 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
     groups: list[list] = []  # [sweep, m, stencil, keys, ratio]: the P* of one knot interval
     last: dict[float, tuple[float, Any]] = {}  # r -> (P* key, (group, at) or found)
     sweeps: dict[float, Any] = {}  # r -> its SweepProfiles, looked up once
-    run: list | None = None  # the last state's plan, while the next may extend it (_run_place)
-    for i, same in enumerate(alike.tolist()):
+    run: list | None = None  # the last state's plan, while the next may extend it (_run_along)
+    same_list = alike.tolist()
+    firsts = p_stars[::count]  # each state's first tube's P*
+    along: list[int] = []  # states placed along a kept run (_run_along): state, group, place
+    i = -1
+    while i + 1 < len(same_list):
+        i += 1
+        same = same_list[i]
         if run is not None:
-            if same and run[0] == ratios[0] and p_stars[i * count] > 0:
-                at = float(f"{p_stars[i * count]:.9g}")  # p_star_key, as _planned's
-                at_place = _run_place(run, groups, last, at)
-                if at_place is not None:
-                    whole.append((i, run[2], at_place))
+            if same and run[0] == ratios[0] and firsts[i] > 0:
+                done = _run_along(run, groups, last, same_list, firsts, i, along)
+                if done > i:
+                    i = done - 1
                     continue
             run = None
         before_tube = None  # (r, P*, what was planned): a tube like the one before it
@@ -278,6 +299,10 @@ def _batch_radii(design: Design, states, known, profiles: _Interpolated) -> list
                 own = tube_sheets(tubes[j], ts, profiles)
                 reach = float(capsule_radii(design, _one(state, ts), [own])[0])
             radii[i, j] = reach
+    if along:
+        rows_, groups_, places_ = np.array(along).reshape(-1, 3).T
+        group[rows_] = groups_[:, None]
+        place[rows_] = places_[:, None]
     if whole:
         rows_, groups_, places_ = np.array(whole).T
         group[rows_] = groups_[:, None]
@@ -356,7 +381,7 @@ def _planned(profiles: _Interpolated, groups: list, last: dict, sweeps: dict, ra
 def _run_of(sweep, groups: list, ratio: float, planned: tuple[int, int]) -> list | None:
     """[r, its sweep, group, place, P* key] of a state just planned in its sweep's kept run
     (``SweepProfiles._around``: the stencil and interval of the group it joined), or None:
-    the next state may then extend it (:func:`_run_place`)."""
+    the next states may then extend it (:func:`_run_along`)."""
     g, place = planned
     group, kept = groups[g], sweep._run
     if g != len(groups) - 1 or kept is None or kept[0] != group[1] or kept[3] is not group[2]:
@@ -364,29 +389,45 @@ def _run_of(sweep, groups: list, ratio: float, planned: tuple[int, int]) -> list
     return [ratio, sweep, g, place, group[3][place]]
 
 
-def _run_place(run: list, groups: list, last: dict, at: float) -> int | None:
-    """The place in the run's group of the next state's P* key ``at`` (all its tubes at one
-    (r, P*)), where :func:`_planned` would give it without a solve: the key of the state
-    before (the same place), or a greater one in the sweep's kept run (its interval, below
-    its top: ``plan_key`` there takes the kept stencil, counted and its look-up made as
-    ``_around`` makes them, and ``_grouped`` appends to this group); else None."""
+def _run_along(
+    run: list, groups: list, last: dict, same: list, firsts: list, i: int, along: list
+) -> int:
+    """The places in the run's group of states ``i``, ``i`` + 1, ... (``same``: all its
+    tubes at one (r, P*); ``firsts``: its first tube's P*) while each extends the run,
+    their (state, group, place) appended to ``along`` (flat); returns the first state that
+    does not. A state extends it where :func:`_planned` would give its P* key without a
+    solve: the key of the state before (the same place), or a greater one in the sweep's
+    kept run (its interval, below its top: ``plan_key`` there takes the kept stencil,
+    counted and its look-up made as ``_around`` makes them, and ``_grouped`` appends to
+    this group). The same look-ups, counts and appends as those state by state: the kept
+    stencil moved to the end of the LRU order once (nothing else moves it meanwhile), the
+    interpolated P* counted together."""
     ratio, sweep, g, place, key = run
-    if at == key:
-        return place
     kept = sweep._run
-    m = kept[0]
-    if not (key < at and kept[1] <= at <= kept[2]) or m not in sweep._stencils:
-        return None
-    if math.floor(math.log(at) / sweep.spacing) != m:
-        return None
-    sweep._stencils.move_to_end(m)
-    sweep.interpolated += 1
-    keys = groups[g][3]
-    keys.append(at)
-    place = run[3] = len(keys) - 1
-    run[4] = at
-    last[ratio] = (at, (g, place))
-    return place
+    m, low, high = kept[0], kept[1], kept[2]
+    extends = m in sweep._stencils
+    spacing, keys = sweep.spacing, groups[g][3]
+    log, floor = math.log, math.floor
+    added, count = 0, len(same)
+    while i < count and same[i]:
+        p_star = firsts[i]
+        if not p_star > 0:
+            break
+        at = float(f"{p_star:.9g}")  # p_star_key, as _planned's
+        if at != key:
+            if not (extends and key < at and low <= at <= high) or floor(log(at) / spacing) != m:
+                break
+            keys.append(at)
+            added += 1
+            place, key = len(keys) - 1, at
+        along += (i, g, place)
+        i += 1
+    if added:
+        run[3], run[4] = place, key
+        last[ratio] = (key, (g, place))
+        sweep._stencils.move_to_end(m)
+        sweep.interpolated += added
+    return i
 
 
 def _grouped(groups: list, sweep, ratio: float, at: float, around) -> tuple[int, int]:
