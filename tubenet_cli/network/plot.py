@@ -155,19 +155,30 @@ def ring_sheets_many(
     x, y = rows[:, :2], rows[:, 2:]
     x_j, y_j = x[:, 0, -1], y[:, 0, -1]
     wide = width[:, None, None]
-    full_x = np.concatenate([-x[:, :, ::-1], x[:, :, 1:]], axis=2) * wide
-    full_y = (np.concatenate([y[:, :, ::-1], y[:, :, 1:]], axis=2) - y_j[:, None, None]) * wide
-    means = np.mean(full_y, axis=2)
+    # each value of ring_sheets' full rows is one of these n (x W, (y - y_j) W), negated
+    # or not: (-a) b is -(a b) exactly, so the products are made once a point, not twice
+    across = (y - y_j[:, None, None]) * wide
+    m = 2 * n - 1
+    full_y = np.empty((k, 2, m))  # ring_sheets' full y rows, laid out as it lays them
+    full_y[:, :, :n] = across[:, :, ::-1]
+    full_y[:, :, n:] = across[:, :, 1:]
+    means = np.mean(full_y, axis=2)  # the same rows: the same sums
     stiff_mean, soft_mean = means[:, 0], means[:, 1]
     close = np.abs(soft_mean - stiff_mean) <= 1e-12 * (np.abs(soft_mean) + np.abs(stiff_mean))
-    full_y = np.where((soft_mean < stiff_mean)[:, None, None], -full_y, full_y)
     with np.errstate(divide="ignore", invalid="ignore"):
-        scale = np.where(x_j != 0, w_eff / (2 * np.abs(x_j) * width), 1.0)
-    m = full_x.shape[2]
+        scale = np.where(x_j != 0, w_eff / (2 * np.abs(x_j) * width), 1.0)[:, None, None]
+    along = (x * wide) * scale  # ((x W) scale), the ring's x before its signs
+    across *= scale  # (((y - y_j) W) scale)
+    turned = soft_mean < stiff_mean  # the soft sheet on +y: those rows negated
+    if turned.any():
+        across[turned] = -across[turned]
     ring = np.empty((k, 2 * m, 2))
-    ring[:, :m, 0], ring[:, m:, 0] = full_x[:, 0], full_x[:, 1, ::-1]
-    ring[:, :m, 1], ring[:, m:, 1] = full_y[:, 0], full_y[:, 1, ::-1]
-    ring *= scale[:, None, None]
+    for col, half in ((0, along), (1, across)):
+        sign = np.negative if col == 0 else np.positive  # x: the mirrored half negated
+        sign(half[:, 0, ::-1], out=ring[:, :n, col])  # the + sheet, then the - sheet reversed
+        ring[:, n:m, col] = half[:, 0, 1:]
+        ring[:, m : m + n - 1, col] = half[:, 1, :0:-1]
+        sign(half[:, 1], out=ring[:, m + n - 1 :, col])
     out: list[RingSheets | None] = []
     for i in range(k):
         if close[i]:
