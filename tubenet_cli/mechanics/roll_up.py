@@ -500,9 +500,21 @@ def _reaches(made: list, requests: np.ndarray) -> np.ndarray:
         np.abs(beyond, out=beyond)
         beyond -= half
         np.maximum(beyond, 0.0, out=beyond)
-        np.hypot(beyond, across, out=beyond)
-        out[mine] = beyond.max(axis=(1, 2))
+        out[mine] = _hypot_max(beyond, across)
     return out
+
+
+def _hypot_max(beyond: np.ndarray, across: np.ndarray) -> np.ndarray:
+    """``np.hypot(beyond, across).max(axis=(1, 2))``, the same bits: hypot(+-0, a) is
+    |a| exactly (C99 F.10.4.3), and a point within the chord's span (``beyond`` 0: all but
+    some 0.1 % of a sweep's) takes |a|, the hypot (about 30 ns a point) made only at the
+    others (NaN among them)."""
+    found = np.abs(across)
+    far = np.nonzero(beyond != 0)
+    if far[0].size:
+        found[far] = np.hypot(beyond[far], across[far])
+    reach: np.ndarray = found.max(axis=(1, 2))
+    return reach
 
 
 def _batch_touches(states, radii: np.ndarray) -> np.ndarray:
