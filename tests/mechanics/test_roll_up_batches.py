@@ -253,3 +253,21 @@ def test_batched_radii_of_tubes_of_several_kinds(name):
     sweeps = list(roll._profiles.sweeps.values())
     assert len(kinds) > 1 and all(isinstance(s, warm.SweepProfiles) for s in sweeps)
     assert sum(s.interpolated for s in sweeps) > 100 and len(touches) == len(states)
+
+
+def test_a_batch_partly_tested_by_the_search_keeps_its_answers(dense):
+    """``_batch_tested`` with the search's answers for some states: those answers taken as
+    given (here the contrary of the truth, to tell), the others' touch tests made for the
+    untested states alone (``_batch_touches`` of a subset): those of the whole batch."""
+    design, prediction = dense
+    states = list(prediction.states)
+    roll = RollUp(design, dense=True)
+    _, _, arrays, truth = module._batch_tested(design, states, [None] * len(states), roll._profiles)
+    assert 0 < sum(truth) < len(truth)
+    tested = [None if k % 3 else (not truth[k], None, None) for k in range(len(states))]
+    again = RollUp(design, dense=True)
+    _, _, arrays_mixed, touches = module._batch_tested(design, states, tested, again._profiles)
+    assert np.array_equal(arrays_mixed, arrays)
+    for k, (got, want) in enumerate(zip(touches, truth, strict=True)):
+        assert got == (not want if k % 3 == 0 else want)
+        assert type(got) is bool

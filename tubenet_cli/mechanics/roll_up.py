@@ -131,15 +131,21 @@ def state_radii(design: Design, state: PressureState, profiles=None) -> np.ndarr
 def _batch_tested(design: Design, states: list, tested: list, profiles: _Interpolated):
     """(radii per state (:func:`_batch_radii`), the same as lists of floats, as an array
     (b, n), whether each touches (``tested``'s answer where the search tested it, else
-    :func:`_batch_touches`)) of a dense sweep's batch of states."""
+    :func:`_batch_touches` of the untested ones: each chain's the bits it gets alone))
+    of a dense sweep's batch of states."""
     known = [None if t is None else t[2] for t in tested]
     radii = _batch_radii(design, states, known, profiles)
     lists = [r if isinstance(r, list) else np.asarray(r).tolist() for r in radii]
     arrays = np.array(lists, dtype=float).reshape(len(states), -1)
-    touches = _batch_touches(states, arrays).tolist()
-    for k, t in enumerate(tested):
-        if t is not None:
-            touches[k] = t[0]
+    untested = [k for k, t in enumerate(tested) if t is None]
+    if len(untested) == len(states):
+        touches = _batch_touches(states, arrays).tolist()
+    else:  # the search's answers; the chains' gaps of the others alone
+        touches = [None if t is None else t[0] for t in tested]
+        if untested:
+            found = _batch_touches([states[k] for k in untested], arrays[untested]).tolist()
+            for k, touch in zip(untested, found, strict=True):
+                touches[k] = touch
     _batch_sheets(design, [s for s, t in zip(states, touches, strict=True) if t], profiles)
     return radii, lists, arrays, touches
 
