@@ -1,9 +1,13 @@
 """Issue 24 benchmarks: sweeps, 3000-tube networks, geometry, start-up, design, solver.
 
 One table, the figures of issue 24's own table: wall and CPU medians (user + sys of
-the process, which the load of a shared machine does not stretch) and peak memory of
-cold whole processes (``timing.run_process``), and whether each target is met on the
-wall median and on the CPU median. Inputs are written to a temporary directory:
+the process and of the children it forks, which the load of a shared machine does not
+stretch) and peak memory of cold whole processes (``timing.run_process``; for the sweeps
+and the rows with a memory target, the larger of the largest process's peak RSS and the
+process tree's summed PSS), and whether each target is met on the wall median and on
+the CPU median. The long sweeps are made in segments on every core the process may use
+(``predict --jobs``' default, ``cli/sweep_segments.py``); a row with ``--jobs 1`` gives
+the same sweep a segment at a time. Inputs are written to a temporary directory:
 
 - the 4-tube sweep: ``designs/grab-release.yaml`` with 4 tubes and its log sweep at
   10 000 steps (5 -> 400 kPa: through first contact, the rod model with contact), and
@@ -139,6 +143,8 @@ def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], st
         ("svg, 1000 tubes", ["svg", str(inputs["big1000"])], "< 2 s", 2.0),
         ("predict --json, 4 tubes, 10 000-step sweep", ["predict", "--json", str(inputs["sweep"])],
          "< 2 s", 2.0),
+        ("  the same sweep, --jobs 1 (a segment at a time)",
+         ["predict", "--json", "--jobs", "1", str(inputs["sweep"])], "", None),
         ("predict --json, 3000 tubes (big_design)", ["predict", "--json", str(inputs["big3000"])],
          "< 3 s", 3.0),
         ("predict --json, 3000 tubes (graded)", ["predict", "--json", str(inputs["graded3000"])],
@@ -176,15 +182,15 @@ def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], st
     return rows
 
 
-def _runner(tree: Path | None, script: Path | None = None) -> Callable[[list[str], int], Runs]:
+def _runner(tree: Path | None, script: Path | None = None) -> Callable[..., Runs]:
     """Run ``python -m tubenet_cli ARGS`` from ``tree`` (its package first on the path), or
     the console script ``script`` of an install (``--installed``) from a neutral folder."""
     cwd = str((tree or ROOT).resolve())  # python -m puts the working directory first
 
-    def run(args: list[str], n: int) -> Runs:
+    def run(args: list[str], n: int, tree: bool = False) -> Runs:
         if script is not None:
-            return run_process([str(script), *args], n, cwd=str(script.parent))
-        return run_process([PY, "-m", "tubenet_cli", *args], n, cwd=cwd)
+            return run_process([str(script), *args], n, cwd=str(script.parent), tree_memory=tree)
+        return run_process([PY, "-m", "tubenet_cli", *args], n, cwd=cwd, tree_memory=tree)
 
     return run
 
@@ -216,12 +222,13 @@ def main(argv: list[str] | None = None) -> int:
         for name, tubenet_args, target, limit in _rows(inputs, args.quick):
             if args.only and args.only not in name:
                 continue
+            whole = "sweep" in name or "MB" in target  # the process tree's memory too
             try:
-                first = run(tubenet_args, 1)
+                first = run(tubenet_args, 1, whole)
             except RuntimeError as error:
                 print(f"{name:<46} failed: {error}"[:160], flush=True)
                 continue
-            more = run(tubenet_args, (args.n if first.median < 5 else args.n_slow) - 1)
+            more = run(tubenet_args, (args.n if first.median < 5 else args.n_slow) - 1, whole)
             runs = first.merged(more)
             section = runs if name.startswith("section") else section
             print(row(name, runs, target, limit), flush=True)

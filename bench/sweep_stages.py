@@ -11,7 +11,9 @@ closing limits, the rolled solves by the fast path and by SLSQP, the first self-
 bisection), the targets, the JSON rows' text, the rest of the loop (marks, warnings
 tally, spool), and the head then the spooled rows read back as the output is given them.
 Indented stages are parts of the one above (the capsule radii are inside the touch
-test, the rolled states' drawn sheets inside the roll-up)."""
+test, the rolled states' drawn sheets inside the roll-up). The sweep is made in one
+piece in this process: the per-state work of every stage, without the segments that
+``predict`` forks for a long dense sweep (``cli/sweep_segments.py``)."""
 
 from __future__ import annotations
 
@@ -27,7 +29,7 @@ sys.path.insert(0, str(ROOT))
 
 from timing import timed  # noqa: E402
 
-from tubenet_cli.cli import predict_cmd  # noqa: E402
+from tubenet_cli.cli import predict_cmd, sweep_segments  # noqa: E402
 from tubenet_cli.design.loader import load_design  # noqa: E402
 from tubenet_cli.intent import evaluate  # noqa: E402
 from tubenet_cli.mechanics import roll_up, self_contact  # noqa: E402
@@ -82,6 +84,10 @@ def stages(path: Path) -> dict[str, float]:
         return out
 
     self_contact._continued = timed(totals, "    fast path (Newton, last active set)", counting)
+    # in one piece, in this process: a dense sweep's segments (``cli/sweep_segments.py``)
+    # are made in forked children, whose time this process's clock does not see
+    saved.append((sweep_segments, "in_segments", sweep_segments.in_segments))
+    sweep_segments.in_segments = lambda count, dense: False
     marker, add = report.measured_marker, warning_report.WarningTally.add
     saved += [(report, "measured_marker", marker), (warning_report.WarningTally, "add", add)]
     label = "warnings tallied, sheets marked"

@@ -2,9 +2,13 @@
 
 Each run is a fresh process (``subprocess.Popen`` + ``os.wait4``), so start-up is
 included and nothing is cached between runs; ``wait4`` gives that child's own CPU
-time (user + sys) and peak resident memory. Wall time is what the targets are
-stated in; CPU time is printed next to it because the machine is shared (load
-from other jobs stretches wall time, not CPU time).
+time (user + sys, with that of the children it waited for: a sweep's segments) and
+peak resident memory (of the largest single process). With ``tree_memory`` the memory
+of the whole process tree is sampled too (:func:`tree_pss_kib`, every 25 ms: the sum of
+the proportional set sizes of the process and its children, which share the pages
+they were forked with), and the peak is the larger of the two. Wall time is what the
+targets are stated in; CPU time is printed next to it because the machine is shared
+(load from other jobs stretches wall time, not CPU time).
 """
 
 from __future__ import annotations
@@ -13,11 +17,12 @@ import math
 import os
 import statistics
 import subprocess
+import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-__all__ = ["Runs", "run_process", "exponent", "row", "timed", "HEADER"]
+__all__ = ["Runs", "run_process", "tree_pss_kib", "exponent", "row", "timed", "HEADER"]
 
 
 @dataclass(frozen=True)
@@ -43,7 +48,9 @@ class Runs:
         )
 
 
-def run_process(argv: Sequence[str], n: int = 5, *, cwd: str | None = None) -> Runs:
+def run_process(
+    argv: Sequence[str], n: int = 5, *, cwd: str | None = None, tree_memory: bool = False
+) -> Runs:
     """Run ``argv`` ``n`` times as a cold process (stdout/stderr discarded)."""
     walls, cpus, peak = [], [], 0
     for _ in range(n):
@@ -51,14 +58,52 @@ def run_process(argv: Sequence[str], n: int = 5, *, cwd: str | None = None) -> R
         proc = subprocess.Popen(
             list(argv), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=cwd
         )
+        sampled = _TreeSampler(proc.pid) if tree_memory else None
         _, status, usage = os.wait4(proc.pid, 0)
         walls.append(time.perf_counter() - start)
         proc.returncode = os.waitstatus_to_exitcode(status)
         if proc.returncode != 0:
             raise RuntimeError(f"{' '.join(argv)} exited {proc.returncode}")
         cpus.append(usage.ru_utime + usage.ru_stime)
-        peak = max(peak, usage.ru_maxrss)
+        peak = max(peak, usage.ru_maxrss, sampled.stop() if sampled else 0)
     return Runs(tuple(walls), tuple(cpus), peak)
+
+
+def tree_pss_kib(pid: int) -> int:
+    """The summed PSS (KiB) of process ``pid`` and its descendants (Linux), 0 if gone."""
+    total, stack = 0, [pid]
+    while stack:
+        at = stack.pop()
+        try:
+            with open(f"/proc/{at}/smaps_rollup") as rollup:
+                for line in rollup:
+                    if line.startswith("Pss:"):
+                        total += int(line.split()[1])
+                        break
+            with open(f"/proc/{at}/task/{at}/children") as children:
+                stack.extend(int(c) for c in children.read().split())
+        except (FileNotFoundError, ProcessLookupError, PermissionError, ValueError):
+            continue
+    return total
+
+
+class _TreeSampler:
+    """The largest :func:`tree_pss_kib` of a running process, sampled in a thread."""
+
+    def __init__(self, pid: int, every: float = 0.025) -> None:
+        self.pid, self.every, self.peak = pid, every, 0
+        self._done = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        while not self._done.wait(self.every):
+            self.peak = max(self.peak, tree_pss_kib(self.pid))
+
+    def stop(self) -> int:
+        self._done.set()
+        self._thread.join()
+        return self.peak
 
 
 def exponent(size_a: float, time_a: float, size_b: float, time_b: float) -> float:

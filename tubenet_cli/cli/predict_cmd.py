@@ -82,13 +82,18 @@ def _wrapped(line: str) -> str:
     return textwrap.fill(line, width=max(width, 40), subsequent_indent="    ")
 
 
-def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: bool):
+def _streamed(
+    design, chosen, fmt: str, count: int, contact_model: str, direct: bool, jobs: int = 1
+):
     """(the JSON or CSV text in chunks, the warning lines for stderr) of a prediction made,
     rolled up and written state by state, none kept: each state's text goes to a spool
     (memory, then a temporary file) as it is made, its warnings to a tally; the JSON's
     run-wide ``warnings``, which come before the rows, are written once all are known,
     then the spooled rows. The same text as the whole prediction's, in the same order of
-    solves (the targets after the roll-up). A failure leaves nothing (the spool is gone)."""
+    solves (the targets after the roll-up), but for a dense sweep of many pressures: made
+    in segments, up to ``jobs`` at once (``sweep_segments``). A failure leaves nothing
+    (the spool is gone)."""
+    from tubenet_cli.cli.sweep_segments import in_segments, segmented_text
     from tubenet_cli.intent.evaluate import evaluate_targets
     from tubenet_cli.intent.target_report import targets_to_dicts
     from tubenet_cli.json_text import iter_json
@@ -100,21 +105,24 @@ def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: 
     stream = predict_stream(design, chosen, contact_model=contact_model, direct=direct)
     mark = report.measured_marker(design)
     head = mark(stream.head)
-    tally = WarningTally(head.warnings)
     dense = dense_sweep(stream.head.pressures)  # as RollUp decides it from all the states
 
-    def states(progress=None):
-        passes = stream.passes()
-        for state in iter_roll_up(passes, design, contact_model, dense=dense):
-            state = mark(state)
-            tally.add(state)
-            yield state
-            if progress is not None:
-                progress()
+    def fill(advance=None) -> tuple[list, WarningTally]:
+        if in_segments(len(stream.head.pressures), dense):
+            return segmented_text(stream, design, fmt, contact_model, jobs, advance)
+        tally = WarningTally(head.warnings)
 
-    def fill(progress=None):
-        chunks = (report.iter_rows if fmt == "json" else report.iter_csv)(states(progress))
-        return report.spool_text(chunks)
+        def states():
+            passes = stream.passes()
+            for state in iter_roll_up(passes, design, contact_model, dense=dense):
+                state = mark(state)
+                tally.add(state)
+                yield state
+                if advance is not None:
+                    advance(1)
+
+        chunks = (report.iter_rows if fmt == "json" else report.iter_csv)(states())
+        return [report.spool_text(chunks)], tally
 
     if count >= PROGRESS_FROM and sys.stderr.isatty():
         from rich.console import Console
@@ -122,12 +130,12 @@ def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: 
 
         with Progress(console=Console(stderr=True), transient=True) as bar:
             task = bar.add_task("predicting", total=count)
-            spool = fill(lambda: bar.advance(task))
+            parts, tally = fill(lambda n: bar.advance(task, n))
     else:
-        spool = fill()
+        parts, tally = fill()
     try:
         results = evaluate_targets(design, contact_model=contact_model)
-        body = Made([spool])
+        body = Made(parts)
         if fmt == "json":  # the head and the tail written now, the spooled rows between
             rows = "".join(["<", "rows>"])  # this very string marks their place
             document = report.streamed_document(
@@ -135,9 +143,10 @@ def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: 
             )
             chunks = list(iter_json(document))
             at = next(k for k, chunk in enumerate(chunks) if chunk is rows)
-            body = Made(["".join(chunks[:at]), spool, "".join(chunks[at + 1 :]) + "\n"])
+            body = Made(["".join(chunks[:at]), *parts, "".join(chunks[at + 1 :]) + "\n"])
     except BaseException:
-        spool.close()
+        for part in parts:
+            part.close()
         raise
     # short tubes were reported by the loader's checks, with their line (same wording)
     return body, tally.lines(skip=("short-tubes",))
@@ -193,6 +202,14 @@ def _streamed(design, chosen, fmt: str, count: int, contact_model: str, direct: 
     "3-D view",
     "Draw the inflated 3-D surface (.png or .svg) at the one (or highest) pressure.",
 )
+@click.option(
+    "--jobs",
+    type=click.IntRange(min=1),
+    default=None,
+    metavar="N",
+    help="Processes that make a long dense sweep's --json/--csv (2000 pressures and more, "
+    "in segments): default, the cores available. The output is the same for every N.",
+)
 def predict_command(
     design_file: str,
     pressures: tuple[str, ...],
@@ -205,6 +222,7 @@ def predict_command(
     direct: bool,
     export_file: str | None = None,
     plot3d_file: str | None = None,
+    jobs: int | None = None,
 ) -> None:
     """Predict the inflated network: per tube P*, phi, W_eff, H_eff; curvature,
     radius, shrink ratio L/L0, helix figures, contact and seam stiffness; and
@@ -252,7 +270,11 @@ def predict_command(
     drawing = bool(plot_file or export_file or plot3d_file)
     if fmt in ("json", "csv") and not drawing:  # no state kept: streamed (issue 24)
         try:
-            streamed, lines = _streamed(design, chosen, fmt, count, contact_model, direct)
+            if jobs is None:
+                from tubenet_cli.forked import default_jobs
+
+                jobs = default_jobs()
+            streamed, lines = _streamed(design, chosen, fmt, count, contact_model, direct, jobs)
         except SolverError as error:
             raise click.ClickException(f"the cross-section solver failed: {error}") from None
         emit(streamed, output)

@@ -56,6 +56,8 @@ __all__ = [
     "iter_roll_up",
     "dense_sweep",
     "first_self_contact",
+    "search_segment",
+    "roll_segment",
 ]
 
 BISECTION_STEPS = 14  # first self-contact pressure to about 1e-4 of the bracket
@@ -1044,6 +1046,72 @@ def iter_roll_up(
             if state.pressure < last:
                 raise ValueError("iter_roll_up: the states must be ascending in pressure")
             last = state.pressure
+        tested = [found.pop(done + k, None) for k in range(len(batch))]
+        done += len(batch)
+        yield from roll._many(batch, tested)
+
+
+def search_segment(
+    batches: list[list[PressureState]],
+    design: Design,
+    contact_model: str = "rod",
+    below: float = 0.0,
+    offset: int = 0,
+) -> tuple[float | None, dict[int, tuple]]:
+    """:meth:`RollUp._search` over one segment of a dense sweep (its states in
+    ``batches``, ascending, the first the sweep's ``offset``-th; ``below``: the pressure
+    of the state before it, 0 for the first): (the first self-contact pressure, found by
+    bisection from the state before the first that touches, or None where none touches;
+    the states tested, by their place in the sweep: (touches, sheets, radii)). The
+    search of the whole sweep is that of its segments in order, up to the first with a
+    pressure (``cli/sweep_segments.py``)."""
+    tubes = len(design.network.tubes)
+    if tubes < 3 or tubes > ROLL_UP_MAX_TUBES:  # nothing touches, or nothing is rolled
+        return None, {}
+    roll = RollUp(design, contact_model, first=True, dense=True)
+    roll.below = below
+    found = roll._search(_Listed(batches))
+    return roll.start, {offset + k: tested for k, tested in found.items()}
+
+
+class _Listed:
+    """Lists of states as a pass of them (``RollUp._search``'s ``batches``)."""
+
+    __slots__ = ("_lists",)
+
+    def __init__(self, lists: list[list[PressureState]]) -> None:
+        self._lists = lists
+
+    def __iter__(self) -> Iterator[PressureState]:
+        return itertools.chain.from_iterable(self._lists)
+
+    def batches(self) -> Iterator[list[PressureState]]:
+        return iter(self._lists)
+
+
+def roll_segment(
+    batches: Iterable[list[PressureState]],
+    design: Design,
+    contact_model: str,
+    start: float | None,
+    found: dict[int, tuple],
+    offset: int,
+) -> Iterator[PressureState]:
+    """The states of one segment of a dense sweep with self-contact, one at a time: its
+    states in ``batches`` (ascending, the first the sweep's ``offset``-th), rolled up as
+    :func:`iter_roll_up`'s loop rolls them but from cold (no rolled chain, closing limits,
+    held seams or interpolated profiles carried in from the segment below: a segment is
+    made alone, ``cli/sweep_segments.py``). ``start`` and ``found``: the first
+    self-contact pressure of the whole sweep and the states its search tested
+    (:func:`search_segment`)."""
+    if len(design.network.tubes) > ROLL_UP_MAX_TUBES:
+        for batch in batches:
+            yield from map(_not_solved, batch)
+        return
+    roll = RollUp(design, contact_model, first=False, dense=True)
+    roll.start = start
+    done = offset
+    for batch in batches:
         tested = [found.pop(done + k, None) for k in range(len(batch))]
         done += len(batch)
         yield from roll._many(batch, tested)

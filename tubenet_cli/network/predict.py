@@ -636,6 +636,20 @@ class PredictionStream:
                 part = chunk[at : at + batch]
                 yield _states(design, part, contacts, self.limits, self.joints, kinds)
 
+    def segment_batches(self, start: int, stop: int) -> Iterator[list[PressureState]]:
+        """The states from the ``start``-th up to the ``stop``-th (not included), as the
+        lists made together (``start`` a multiple of :data:`CHUNK`: the lists of a whole
+        pass, ``cli/sweep_segments.py``)."""
+        done = start
+        if done >= stop:
+            return
+        for states in self._batches(start):
+            states = states[: stop - done]
+            done += len(states)
+            yield states
+            if done >= stop:  # before the next list is made
+                return
+
     def _given(
         self, states: list[PressureState], done: int, progress: Callable[[int, int], None] | None
     ) -> Iterator[PressureState]:

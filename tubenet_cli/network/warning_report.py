@@ -70,6 +70,18 @@ class WarningTally:
                 known = seen[id(notice)] = (notice, self._where.setdefault(notice, []))
             known[1].append(kpa)
 
+    def merge(self, other: WarningTally) -> None:
+        """Count the states ``other`` counted, as if added here after these (the next
+        pressures of the run: a sweep's next segment, ``cli/sweep_segments.py``; ``other``
+        made with the same run-wide warnings)."""
+        self.every.extend(other.every)
+        for notice, at in other._where.items():
+            self._where.setdefault(notice, []).extend(at)
+
+    def __getstate__(self) -> dict:
+        """Pickled without the notices met by identity (ids are this process's)."""
+        return {**self.__dict__, "_seen": {}}
+
     def entries(self) -> list[dict]:
         """:func:`run_warnings` of the states added so far."""
         every = self.every
