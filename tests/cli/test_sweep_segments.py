@@ -130,3 +130,12 @@ def _children() -> list[str]:
     """This process's child processes (Linux), but for zombies reaped already."""
     path = Path(f"/proc/{os.getpid()}/task/{os.getpid()}/children")
     return path.read_text().split() if path.exists() else []
+
+
+def test_without_fork_the_segments_run_here_with_the_same_answers(sweep, outputs, monkeypatch):
+    import tubenet_cli.forked as forked
+
+    monkeypatch.setattr(forked, "can_fork", lambda: False)
+    here, warnings = _run("predict", "--json", "--jobs", "2", sweep)
+    assert warnings == outputs["2"][1]
+    assert _worst(json.loads(outputs["2"][0]), json.loads(here)) < 1e-9

@@ -23,6 +23,7 @@ dense path (the solves' round-off), never a different active set or contact.
 
 from __future__ import annotations
 
+import importlib
 import math
 import tempfile
 from collections.abc import Callable, Iterable, Iterator
@@ -33,6 +34,9 @@ __all__ = ["SEGMENTS", "SEGMENT_FROM", "segment_bounds", "in_segments", "segment
 SEGMENTS = 16
 """A dense sweep is cut into about this many segments (more than the cores of most
 machines, so that the segments of few rolled states and of many even out)."""
+WARM = ("numpy.ma", "scipy.linalg", "scipy.optimize", "tubenet_cli.network.plot")
+"""Modules the segments' solves import when first used (the rolled solves' SLSQP and
+LAPACK, the drawn sheets), imported here once before the forks rather than in each."""
 SEGMENT_FROM = 1000
 """Pressures of a segment at least (``network.predict.CHUNK``: a segment's states are made
 as in the whole pass); a sweep of fewer than two segments is made in one piece."""
@@ -71,6 +75,8 @@ def segmented_text(
     from tubenet_cli.network.prediction_report import measured_marker
     from tubenet_cli.network.warning_report import WarningTally
 
+    for name in WARM:
+        importlib.import_module(name)
     head = measured_marker(design)(stream.head)
     pressures = stream.head.pressures
     bounds = segment_bounds(len(pressures))
