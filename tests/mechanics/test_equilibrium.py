@@ -230,3 +230,19 @@ def test_random_chains_satisfy_statics(n, seed, force, angle):
         assert chain.springs.moment(state.turns) == pytest.approx(moments, rel=1e-8, abs=1e-12)
         if loading.case == "pull":
             assert abs(state.vertices[-1][1]) <= 1e-12 * chain.chords.sum()
+
+
+def test_kept_cos_and_sin_are_those_of_the_angles_asked():
+    """``_trig`` keeps the last two angles' cos and sin: alternating between angles (a
+    line search's trial and its start), each answer is that of the angles asked."""
+    system = EquilibriumEquations(_uniform(n=6), Loading("cantilever"))
+    a = np.linspace(0.0, 1.0, 6)
+    b, c = a + 1e-3, a - 2e-3
+    for theta in (a, b, a, b, c, a, c, b):
+        cos, sin = system._trig(theta.copy())
+        assert np.array_equal(cos, np.cos(theta)) and np.array_equal(sin, np.sin(theta))
+    kept = system._trig(a)[0]
+    nudged = a.copy()
+    nudged[3] = np.nextafter(nudged[3], 2.0)  # one bit apart: not the same angles
+    assert system._trig(nudged)[0] is not kept  # computed afresh, not taken
+    assert system._trig(a)[0] is kept  # and a's still kept

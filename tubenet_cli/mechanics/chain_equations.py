@@ -94,18 +94,22 @@ class EquilibriumEquations:
         self.pull = loading.case == "pull"
         self.first = 0 if self.pull else 1  # first free chord angle
         # Newton, its backtracking and the descent evaluate the same angles and loads
-        # several times over: the last cos/sin and load vectors are kept (same values)
-        self._trig_of: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        # several times over: the last two angles' cos/sin (a line search's trial and the
+        # point it returns to) and the last load vectors are kept (same values)
+        self._trig_of: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
         self._q_of: tuple[tuple[str, str, str], np.ndarray, np.ndarray] | None = None
 
     def _trig(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """cos and sin of ``theta``, kept for the last angles (compared bit for bit)."""
-        last = self._trig_of
-        if last is not None and last[0].shape == theta.shape:
-            if np.array_equal(last[0].view(np.int64), theta.view(np.int64)):
-                return last[1], last[2]
+        """cos and sin of ``theta``, kept for the last two angles (compared bit for bit)."""
+        kept = self._trig_of
+        bits = theta.view(np.int64)
+        for at in range(len(kept) - 1, -1, -1):  # the newest first
+            angles, cos, sin = kept[at]
+            if angles.shape == theta.shape and np.array_equal(angles.view(np.int64), bits):
+                return cos, sin
         cos, sin = np.cos(theta), np.sin(theta)
-        self._trig_of = (np.array(theta, dtype=float), cos, sin)
+        kept.append((np.array(theta, dtype=float), cos, sin))
+        del kept[:-2]
         return cos, sin
 
     def split(self, z: np.ndarray) -> tuple[np.ndarray, float]:
