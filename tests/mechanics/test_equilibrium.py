@@ -241,6 +241,7 @@ def test_kept_cos_and_sin_are_those_of_the_angles_asked():
     for theta in (a, b, a, b, c, a, c, b):
         cos, sin = system._trig(theta.copy())
         assert np.array_equal(cos, np.cos(theta)) and np.array_equal(sin, np.sin(theta))
+    system = EquilibriumEquations(_uniform(n=6), Loading("cantilever"))
     kept = system._trig(a)[0]
     nudged = a.copy()
     nudged[3] = np.nextafter(nudged[3], 2.0)  # one bit apart: not the same angles
