@@ -102,7 +102,9 @@ def _child(task: Callable[[], Any], write: int) -> None:
     parent's exit handlers (its buffers, temporary files and atexit belong to it)."""
     status = 1
     try:
-        signal.signal(signal.SIGINT, signal.SIG_DFL)  # stopped by ^C as the parent is
+        # ^C reaches the whole process group: the parent stops the children (run_forked's
+        # finally), so that it, not a child's death, tells what happened
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
         sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__  # not a progress bar's
         try:
             message = pickle.dumps((True, task()), protocol=pickle.HIGHEST_PROTOCOL)
@@ -134,7 +136,8 @@ def _finished(pid: int, data: bytearray) -> tuple[bool, Any]:
         except Exception:  # cut short: the child died while sending
             pass
     code = os.waitstatus_to_exitcode(status)
-    return False, RuntimeError(f"a worker process ended without a result (exit status {code})")
+    how = f"signal {-code}" if code < 0 else f"exit status {code}"
+    return False, RuntimeError(f"a worker process ended without a result ({how})")
 
 
 def _stop(pid: int) -> None:
