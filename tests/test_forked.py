@@ -125,3 +125,20 @@ def test_merged_tallies_are_the_tally_of_the_whole():
     expected = run_warnings(prediction)
     assert len(expected) >= 3  # warnings that hold over parts of the sweep
     assert merged.entries() == expected
+
+
+def test_no_task_starts_further_ahead_than_asked(tmp_path):
+    def task(k):
+        def run():
+            (tmp_path / f"started-{k}").write_text("")
+            time.sleep(0.3 if k == 0 else 0.0)  # the first is slow: the others wait
+            return k
+
+        return run
+
+    results = run_forked([task(k) for k in range(6)], 4, ahead=2)
+    assert next(results) == 0
+    started = sorted(p.name for p in tmp_path.iterdir())
+    assert started[:2] == ["started-0", "started-1"]
+    assert "started-3" not in started  # 0 not taken while it ran: 2 and beyond waited
+    results.close()

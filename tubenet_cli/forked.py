@@ -40,9 +40,13 @@ def default_jobs() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def run_forked(tasks: Sequence[Callable[[], Any]], jobs: int) -> Generator[Any, None, None]:
+def run_forked(
+    tasks: Sequence[Callable[[], Any]], jobs: int, ahead: int | None = None
+) -> Generator[Any, None, None]:
     """Each task's result, in the tasks' order, up to ``jobs`` children at a time (a
-    result is given once it and those before it are done)."""
+    result is given once it and those before it are done). ``ahead``: no task is started
+    more than this many places beyond the first whose result is not given yet (tasks
+    begun on speculation, whose results a caller that stops early never takes)."""
     if not can_fork() or len(tasks) <= 1:
         for task in tasks:
             yield task()
@@ -56,7 +60,8 @@ def run_forked(tasks: Sequence[Callable[[], Any]], jobs: int) -> Generator[Any, 
     started = given = 0
     try:
         while given < len(tasks):
-            while started < len(tasks) and len(running) < jobs:
+            limit = len(tasks) if ahead is None else min(len(tasks), given + ahead)
+            while started < limit and len(running) < jobs:
                 read, pid = _start(tasks[started])
                 running[read] = (started, pid, bytearray())
                 selector.register(read, selectors.EVENT_READ)

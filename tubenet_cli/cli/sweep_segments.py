@@ -86,7 +86,11 @@ def segmented_text(
     try:
         files.extend(_temporary() for _ in bounds)
         touching, start, found = len(bounds), None, {}
-        searches = run_forked([job.search(k, files[k]) for k in range(len(bounds))], jobs)
+        # no more searches at once than jobs, counted from the first not yet done (the
+        # search may end there; those begun above it are then let go), however soon
+        # those above it end
+        tasks = [job.search(k, files[k]) for k in range(len(bounds))]
+        searches = run_forked(tasks, jobs, ahead=jobs)
         try:
             for k, (first, end) in enumerate(bounds):
                 start, found, part = next(searches)
