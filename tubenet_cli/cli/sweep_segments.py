@@ -34,9 +34,12 @@ __all__ = ["SEGMENTS", "SEGMENT_FROM", "segment_bounds", "in_segments", "segment
 SEGMENTS = 16
 """A dense sweep is cut into about this many segments (more than the cores of most
 machines, so that the segments of few rolled states and of many even out)."""
-WARM = ("numpy.ma", "scipy.linalg", "scipy.optimize", "tubenet_cli.network.plot")
-"""Modules the segments' solves import when first used (the rolled solves' SLSQP and
-LAPACK, the drawn sheets), imported here once before the forks rather than in each."""
+WARM_SEARCH = ("numpy.ma", "scipy.linalg", "tubenet_cli.network.plot")
+"""Modules the searches import when first used (the knots' LAPACK, the drawn sheets),
+imported here once before they are forked rather than in each."""
+WARM_ROLL = ("scipy.optimize",)
+"""And those the rolled segments import (the first rolled state's SLSQP), imported here
+while the first searches run."""
 SEGMENT_FROM = 1000
 """Pressures of a segment at least (``network.predict.CHUNK``: a segment's states are made
 as in the whole pass); a sweep of fewer than two segments is made in one piece."""
@@ -75,8 +78,7 @@ def segmented_text(
     from tubenet_cli.network.prediction_report import measured_marker
     from tubenet_cli.network.warning_report import WarningTally
 
-    for name in WARM:
-        importlib.import_module(name)
+    _imported(WARM_SEARCH)
     head = measured_marker(design)(stream.head)
     pressures = stream.head.pressures
     bounds = segment_bounds(len(pressures))
@@ -100,8 +102,10 @@ def segmented_text(
                 tally.merge(part)
                 if advance is not None:
                     advance(end - first)
+                _imported(WARM_ROLL)  # the first time: while the next searches run
         finally:
             searches.close()  # the searches begun above it stopped
+        _imported(WARM_ROLL)
         for k in range(touching, len(bounds)):  # what a stopped search wrote is let go
             files[k].close()
             files[k] = _temporary()
@@ -122,6 +126,11 @@ def segmented_text(
             handle.close()
         raise
     return files, tally
+
+
+def _imported(names: tuple[str, ...]) -> None:
+    for name in names:
+        importlib.import_module(name)
 
 
 def _temporary() -> Any:
