@@ -64,3 +64,26 @@ def test_rows_of_one_shape_are_their_json_and_csv_texts(which, seed, monkeypatch
         assert csv_text(state) == _lines(state)
         fast += row_text._fast_row(state) is not None
     assert fast > 20  # most rows of finite numbers by the fast path
+
+
+@pytest.mark.parametrize("which", [_open, _rolled])
+def test_rows_of_random_doubles_of_every_magnitude_are_their_json_and_csv_texts(which, monkeypatch):
+    """The numbers the rows write by the list (``float_texts``) of every size, those
+    the compiled writer writes otherwise than ``repr`` (1e-9 <= |x| < 1e-4) among them."""
+    from tests.network.test_float_texts import _random_doubles
+
+    monkeypatch.setattr(row_text, "_ROWS", row_text._Templates())
+    rng = random.Random(11)
+    base = which()
+    fast = 0
+    for _ in range(60):
+        pool = _random_doubles(rng, 40) + [rng.uniform(1e-9, 1e-4) for _ in range(4)]
+        tubes = [
+            dataclasses.replace(t, **{name: rng.choice(pool) for name in TUBE[:4]})
+            for t in base.tubes
+        ]
+        state = dataclasses.replace(base, tubes=tuple(tubes), pressure=rng.choice(pool))
+        assert row_text.row_text(state) == _reference(state)
+        assert csv_text(state) == _lines(state)
+        fast += row_text._fast_row(state) is not None
+    assert fast > 20

@@ -4,7 +4,8 @@
 :func:`pattern_texts` does the same without finding the distinct ones: a row shape's
 :class:`Pattern` remembers which of its numbers have equalled an earlier one in every row
 so far (a sweep's identical tubes, a stiffness written twice, the unrolled centre line of
-a state not rolled), checks that they still do, and writes only the others; where one
+a state not rolled), checks that they still do, and writes only the others (:func:`.float_texts.float_texts`,
+the list at once); where one
 does not, the row is written by :func:`number_texts` and the pattern forgets it. A
 template is kept as its literal pieces (:func:`template_parts`), filled by one ``join``.
 """
@@ -16,6 +17,8 @@ from array import array
 from collections.abc import Callable, Sequence
 from operator import itemgetter
 from typing import Any
+
+from tubenet_cli.network.float_texts import float_texts
 
 __all__ = ["number_texts", "negative_zero", "Pattern", "pattern_texts", "template_parts", "fill"]
 
@@ -117,7 +120,7 @@ def pattern_texts(values: list, pattern: Pattern) -> tuple[str, ...] | None:
             if again == repeated(values) and all(again):
                 own = others(values)
                 if set(map(type, own)) == {float} and math.isfinite(sum(own)):
-                    return expand(list(map(_REPR, own)))  # one C loop, no text to split
+                    return expand(float_texts(own))  # compiled, the list at once
         except Exception:  # not numbers (None...): number_texts decides
             pass
     texts = number_texts(values)
