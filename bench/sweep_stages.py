@@ -56,7 +56,7 @@ WRAPPED = (
     (self_contact, "_roll", "    SLSQP path"),
     (roll_up, "first_self_contact", "  first self-contact (bisection)"),
     (evaluate, "evaluate_targets", "targets"),
-    (report, "row_text", "JSON rows (text of each)"),
+    (report, "rows_text", "JSON rows (text of each)"),  # a batch of rows at a time
     # a dense sweep's batches of states (``RollUp._many``): the same stages, made together
     (roll_up, "_batch_tested", "  touch test and capsule radii"),
     (roll_up, "_batch_radii", "  capsule radii (profiles: interpolated or direct)"),

@@ -30,15 +30,36 @@ def _random_doubles(rng: random.Random, count: int) -> list[float]:
     return values
 
 
-def test_the_compiled_writer_is_used_here():
+@pytest.fixture
+def compiled(monkeypatch):
+    """The compiled writer in use (as after the first :data:`_WARM` numbers), checked."""
+    monkeypatch.setattr(module, "_written", module._WARM)
+    monkeypatch.setattr(module, "_checked", False)
     float_texts([1.5])
     assert module._fast is not None  # pydantic_core's to_json, agreeing with repr
+    return module._fast
+
+
+def test_the_compiled_writer_is_tried_once_many_numbers_are_written(monkeypatch):
+    def unwanted():
+        raise AssertionError("tried")
+
+    monkeypatch.setattr(module, "_compiled", unwanted)
+    monkeypatch.setattr(module, "_written", 0)
+    monkeypatch.setattr(module, "_checked", False)
+    values = [0.1 * k for k in range(1000)]
+    for _ in range(module._WARM // 1000):
+        assert float_texts(values) == list(map(repr, values))
+    assert not module._checked
+    with pytest.raises(AssertionError, match="tried"):
+        float_texts(values)
 
 
 @pytest.mark.parametrize("size", [1, 2, 7, 40])
 def test_texts_are_repr_and_json_of_random_doubles(size, monkeypatch):
     monkeypatch.setattr(module, "_fast", module._compiled())  # the check alone, no probe
     monkeypatch.setattr(module, "_checked", True)
+    assert module._fast is not None
     rng = random.Random(size)
     values = _random_doubles(rng, 4000)
     for start in range(0, len(values), size):
@@ -48,7 +69,7 @@ def test_texts_are_repr_and_json_of_random_doubles(size, monkeypatch):
         assert ", ".join(texts) == json.dumps(chunk)[1:-1]
 
 
-def test_edges_alone_and_among_others():
+def test_edges_alone_and_among_others(compiled):
     rng = random.Random(7)
     for x in EDGES:
         assert float_texts([x]) == [repr(x)]
@@ -58,15 +79,13 @@ def test_edges_alone_and_among_others():
     assert float_texts([]) == []
 
 
-def test_a_list_the_compiled_writer_writes_otherwise_is_written_by_repr(monkeypatch):
-    float_texts([1.0])
+def test_numbers_the_compiled_writer_writes_otherwise_are_written_by_repr(compiled, monkeypatch):
     calls = []
-    compiled = module._fast
-    assert compiled is not None
     monkeypatch.setattr(module, "_fast", lambda values: calls.append(values) or compiled(values))
-    assert float_texts([1.25, 5e-07, 3e-05]) == ["1.25", "5e-07", "3e-05"]
+    values = [1.25, 5e-07, 3e-05, 10.00001, 2e-10, -7e-09]
+    assert float_texts(values) == ["1.25", "5e-07", "3e-05", "10.00001", "2e-10", "-7e-09"]
     assert compiled([5e-07, 3e-05]) != b"[5e-07,3e-05]"  # pydantic_core's own forms
-    assert len(calls) == 1
+    assert len(calls) == 1  # one call of the compiled writer for the list
 
 
 def test_a_writer_that_disagrees_with_repr_is_not_used(monkeypatch):
@@ -76,6 +95,7 @@ def test_a_writer_that_disagrees_with_repr_is_not_used(monkeypatch):
     assert not module._agrees(rounding)
     monkeypatch.setattr(module, "_compiled", lambda: rounding)
     monkeypatch.setattr(module, "_checked", False)
+    monkeypatch.setattr(module, "_written", module._WARM)
     values = [1.2345678901234567, 0.1, 2.5]
     assert float_texts(values) == list(map(repr, values))
     assert module._fast is None

@@ -89,20 +89,33 @@ def test_streamed_csv_is_the_whole_csv(sweep, monkeypatch):
 
 
 def _failing_after(monkeypatch, rows: int) -> list[int]:
-    """Rows (JSON: ``row_text``; CSV: ``csv_text``) that fail after ``rows`` of them."""
+    """Rows (JSON: ``rows_text``; CSV: ``csv_texts``, each of a batch of states) that fail
+    after ``rows`` of them."""
     made: list[int] = []
 
-    def failing(original):
-        def row(state):
+    def count(states):
+        for _ in states:
             if len(made) == rows:
                 raise RuntimeError("row failed")
             made.append(1)
+
+    def failing(original):
+        def row(state):
+            count([state])
             return original(state)
 
         return row
 
-    for name in ("pressure_row", "row_text", "csv_text"):
-        monkeypatch.setattr(report, name, failing(getattr(report, name)))
+    def failing_batch(original):
+        def batch(states):
+            count(states)
+            return original(states)
+
+        return batch
+
+    monkeypatch.setattr(report, "pressure_row", failing(report.pressure_row))
+    for name in ("rows_text", "csv_texts"):
+        monkeypatch.setattr(report, name, failing_batch(getattr(report, name)))
     return made
 
 
@@ -176,18 +189,21 @@ def test_the_stream_holds_a_few_states_at_a_time(sweep, monkeypatch, batch):
     monkeypatch.setattr(predict, "BATCH", 2 * 5)  # 2 pressures made together
     monkeypatch.setattr(report, "BATCH", batch)
     alive: list[int] = []
-    row_text = report.row_text
+    written: list[int] = []
+    rows_text = report.rows_text
 
-    def counting(state):
+    def counting(states):  # a batch of rows (report.BATCH states) at a time
         alive.append(sum(isinstance(o, PressureState) for o in gc.get_objects()))
-        return row_text(state)
+        written.append(len(states))
+        return rows_text(states)
 
-    monkeypatch.setattr(report, "row_text", counting)
+    monkeypatch.setattr(report, "rows_text", counting)
     gc.collect()
     before = sum(isinstance(o, PressureState) for o in gc.get_objects())  # other tests'
     result = CliRunner().invoke(main, ["predict", "--json", sweep], catch_exceptions=False)
     assert result.exit_code == 0
-    assert len(alive) == len(SWEEP) == len(json.loads(result.stdout)["pressures"])
+    assert sum(written) == len(SWEEP) == len(json.loads(result.stdout)["pressures"])
+    assert max(written) == min(batch, len(SWEEP))
     # kept, the other of its batch, the state written, its rolled, marked copies, the rest
     # of its batch of rows
     assert max(alive) - before <= 3 + 1 + 4 + (batch - 1)

@@ -14,12 +14,20 @@ import pytest
 from tests.network.test_csv_text import _lines
 from tests.network.test_row_caches import _open, _rolled
 from tests.network.test_row_text import _reference
-from tubenet_cli.network import row_text
+from tubenet_cli.network import float_texts, row_text
 from tubenet_cli.network.row_csv import csv_text
 
 ODD = (0.0, -0.0, 1e-300, -1e-300, 1e300, 5e-324, math.nan, math.inf, -math.inf)
 TUBE = ("p_star", "phi", "w_eff", "h_eff", "kappa0", "stiffness", "w_eff_used")
 SEAM = ("turn", "curvature", "stiffness", "stiffness_free")
+
+
+@pytest.fixture(autouse=True)
+def compiled_writer(monkeypatch):
+    """The numbers written by the compiled writer from the first row (``float_texts``)."""
+    monkeypatch.setattr(float_texts, "_fast", float_texts._compiled())
+    monkeypatch.setattr(float_texts, "_checked", True)
+    assert float_texts._fast is not None
 
 
 def _number(rng, value):
@@ -87,3 +95,30 @@ def test_rows_of_random_doubles_of_every_magnitude_are_their_json_and_csv_texts(
         assert csv_text(state) == _lines(state)
         fast += row_text._fast_row(state) is not None
     assert fast > 20
+
+
+@pytest.mark.parametrize("which", [_open, _rolled])
+@pytest.mark.parametrize("seed", range(3))
+def test_rows_of_a_batch_are_their_json_and_csv_texts(which, seed, monkeypatch):
+    """``rows_text`` and ``csv_texts`` of batches of states (their numbers written together):
+    learning rows, rows whose repeats break, rows of NaN or infinities (a batch's one such
+    row written on its own) among them; each the text of its row alone."""
+    from tubenet_cli.network import row_csv
+
+    monkeypatch.setattr(row_text, "_ROWS", row_text._Templates())
+    monkeypatch.setattr(row_csv, "_CSV_ROWS", row_text._Templates())
+    rng = random.Random(100 + seed)
+    base = which()
+    states = [_variant(rng, base) for _ in range(150)]
+    written = 0
+    for start in range(0, len(states), 17):
+        batch = states[start : start + 17]
+        rows = row_text.rows_text(batch)
+        assert rows == [_reference(state) for state in batch]
+        assert row_csv.csv_texts(batch) == [_lines(state) for state in batch]
+        written += len(rows)
+    assert written == len(states)
+    assert row_text.rows_text([]) == [] and row_csv.csv_texts([]) == []
+    finite = [s for s in states if row_text._fast_row(s) is not None]
+    assert len(finite) > 20
+    assert row_text.rows_text(finite[:30]) == [_reference(state) for state in finite[:30]]

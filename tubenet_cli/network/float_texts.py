@@ -5,12 +5,13 @@ its text is ``repr``'s, else by ``repr``.
 
 ``pydantic_core`` (a dependency of pydantic's) writes a float as ``repr`` does but for
 1e-9 <= |x| < 1e-4: ``5e-7`` and ``0.00005`` where ``repr`` writes ``5e-07`` and
-``5e-05``. A list whose text holds either form (:func:`_odd`: an exponent of one digit
-after ``e-``, or ``0.0000``, which may also be a false alarm as in ``10.00001``) is
-written by ``repr``; so is every list if the first call's probe (:func:`_agrees`: each
-decimal exponent, both signs, zeros, the extremes) finds a text that differs after
-that check (another version of ``pydantic_core``) or there is no ``pydantic_core``.
-``tests/network/test_float_texts.py`` compares the two on random doubles.
+``5e-05``. Where a list's text holds either form (:func:`_odd`: an exponent of one digit
+after ``e-``, or ``0.0000``, which may also be a false alarm as in ``10.00001``), the
+numbers of that form (:func:`_odd_text`) are written by ``repr``; every number is if the
+first call's probe (:func:`_agrees`: each decimal exponent, both signs, zeros, the
+extremes) finds a text that differs after that (another version of ``pydantic_core``)
+or there is no ``pydantic_core``. ``tests/network/test_float_texts.py`` compares the
+two on random doubles.
 """
 
 from __future__ import annotations
@@ -25,9 +26,17 @@ _ONE_DIGIT = re.compile(rb"e-[0-9][],]")  # a one-digit negative exponent: repr 
 _FOUR_ZEROS = b"0.0000"  # a decimal below 1e-4: repr writes an exponent
 
 
+_ONE_DIGIT_TEXT = re.compile(r"e-[0-9]$")
+
+
 def _odd(data: bytes) -> bool:
     """Whether ``data`` (a list's JSON) may hold a number whose text is not ``repr``'s."""
     return _FOUR_ZEROS in data or _ONE_DIGIT.search(data) is not None
+
+
+def _odd_text(text: str) -> bool:
+    """Whether one number's ``text`` may not be ``repr``'s (:func:`_odd` of it alone)."""
+    return "0.0000" in text or _ONE_DIGIT_TEXT.search(text) is not None
 
 
 def _compiled() -> Callable[[object], bytes] | None:
@@ -39,40 +48,56 @@ def _compiled() -> Callable[[object], bytes] | None:
 
 
 def _probe() -> list[float]:
-    """Doubles of every decimal exponent (three mantissas, both signs), zeros, extremes."""
+    """Doubles of each decimal exponent of -30 to 30 and of every seventh beyond (two
+    mantissas, both signs), zeros, the extremes and the edges of ``repr``'s forms."""
     values = [0.0, -0.0, 5e-324, -5e-324, 2.2250738585072014e-308, 1.7976931348623157e308]
-    for exponent in range(-323, 309):
+    for exponent in (*range(-323, -30, 7), *range(-30, 31), *range(31, 309, 7)):
         for mantissa in ("1", "1.2345678901234567", "9.999999999999998", "4.9"):
             x = float(f"{mantissa}e{exponent}")
-            if x and x != float("inf"):
-                values += (x, -x)
-    values += (1e16, 9999999999999998.0, 1e15, 123456789.0, 100.0, 0.1, 0.5, 2.0**53)
+            values += (x, -x)
+    values += (1e16, 9999999999999998.0, 1e15, 1e-4, 9.999999999999999e-05, 1e-9, 9.99e-10)
+    values += (123456789.0, 100.0, 0.1, 0.5, 2.0**53, 10.00001, 2.0**-1074)
     return values
 
 
 def _agrees(to_json: Callable[[object], bytes]) -> bool:
-    """Whether :func:`float_texts` by ``to_json`` is ``repr``'s for each probe value."""
-    for x in _probe():
-        data = to_json([x])
-        if not _odd(data) and data.decode() != "[" + _REPR(x) + "]":
-            return False
-    return True
+    """Whether :func:`_texts` by ``to_json`` of the probe values are their ``repr``."""
+    probe = _probe()
+    return _texts(to_json, probe) == list(map(_REPR, probe))
 
 
+def _texts(to_json: Callable[[object], bytes], values: Sequence[float]) -> list[str]:
+    """:func:`float_texts` by ``to_json`` (``repr`` for the numbers :func:`_odd_text` finds)."""
+    data = to_json(values)
+    texts = data.decode()[1:-1].split(",")  # no float's text has a comma
+    if len(texts) != len(values):  # pragma: no cover - not floats: the caller's to keep out
+        return list(map(_REPR, values))
+    if _odd(data):
+        for i, text in enumerate(texts):
+            if _odd_text(text):
+                texts[i] = _REPR(values[i])
+    return texts
+
+
+_WARM = 20_000
+"""Numbers written by ``repr`` before the compiled writer is tried (its first call costs
+about 4 ms, as many as ``repr`` writes 13 000 numbers in: a short output never pays it)."""
 _fast: Callable[[object], bytes] | None = None
 _checked = False
+_written = 0
 
 
 def float_texts(values: Sequence[float]) -> list[str]:
     """``list(map(float.__repr__, values))`` of finite floats (exactly ``float``s: NaN,
     infinities, subclasses and other types are the caller's to keep out)."""
-    global _fast, _checked
+    global _fast, _checked, _written
     if not _checked:
+        if _written < _WARM:
+            _written += len(values)
+            return list(map(_REPR, values))
         compiled = _compiled()
         _fast = compiled if compiled is not None and _agrees(compiled) else None
         _checked = True
-    if _fast is not None and values:
-        data = _fast(values)
-        if not _odd(data):
-            return data.decode()[1:-1].split(",")
-    return list(map(_REPR, values))
+    if _fast is None or not values:
+        return list(map(_REPR, values))
+    return _texts(_fast, values)

@@ -31,8 +31,8 @@ from typing import Any
 from tubenet_cli.design.layout import Design
 from tubenet_cli.network.predict import NetworkPrediction, PressureState
 from tubenet_cli.network.pressure_row import pressure_row
-from tubenet_cli.network.row_csv import CSV_COLUMNS, CSV_HEADER, csv_text
-from tubenet_cli.network.row_text import NEW_LINE, row_text
+from tubenet_cli.network.row_csv import CSV_COLUMNS, CSV_HEADER, csv_text, csv_texts
+from tubenet_cli.network.row_text import NEW_LINE, row_text, rows_text
 from tubenet_cli.network.warning_report import run_warnings
 from tubenet_cli.table_spec import TableSpec
 from tubenet_cli.units import display
@@ -167,12 +167,12 @@ def _batches(states: Iterable[PressureState]) -> Iterator[list[PressureState]]:
 def iter_rows(states: Iterable[PressureState]) -> Iterator[str]:
     """The text of the document's ``pressures`` (``json_text.iter_rows`` of their
     :func:`pressure_row`), a chunk per :data:`BATCH` of states (:func:`row_text` of
-    each)."""
+    each, by :func:`.row_text.rows_text`: their numbers written together)."""
     inner = NEW_LINE[2]
     between = "," + inner
     start = "[" + inner
     for batch in _batches(states):
-        texts = [row_text(state) for state in batch]
+        texts = rows_text(batch)
         texts[0] = start + texts[0]
         yield between.join(texts)
         start = between
@@ -330,7 +330,7 @@ def iter_csv(prediction: NetworkPrediction | Iterable[PressureState]) -> Iterato
     states = prediction.states if isinstance(prediction, NetworkPrediction) else prediction
     header = CSV_HEADER
     for batch in _batches(states):
-        text = "".join([csv_text(state) for state in batch])
+        text = "".join(csv_texts(batch))
         if header and text:
             text, header = header + text, ""
         yield text

@@ -6,15 +6,21 @@ from __future__ import annotations
 
 import csv
 import io
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
 from tubenet_cli.network.predict import PressureState
 from tubenet_cli.network.pressure_row import _side, pressure_row
-from tubenet_cli.network.row_numbers import Pattern, fill, pattern_texts, template_parts
+from tubenet_cli.network.row_numbers import (
+    Pattern,
+    fill,
+    pattern_texts,
+    patterns_texts,
+    template_parts,
+)
 from tubenet_cli.network.row_text import _S, NETWORK_KEYS, TUBE_KEYS, _gather, _Templates
 
-__all__ = ["csv_text", "CSV_COLUMNS", "CSV_HEADER"]
+__all__ = ["csv_text", "csv_texts", "CSV_COLUMNS", "CSV_HEADER"]
 
 
 def csv_text(state: PressureState) -> str:
@@ -80,11 +86,38 @@ def _general_csv(state: PressureState) -> str:
 _CSV_ROWS = _Templates()  # a pressure's shape -> (its lines' template parts, picks, Pattern)
 
 
+def csv_texts(states: Sequence[PressureState]) -> list[str]:
+    """:func:`csv_text` of each state (the pressures of a batch), the numbers of those
+    :func:`_fast_csv` writes written together (:func:`.row_numbers.patterns_texts`)."""
+    made = [_made(state) for state in states]
+    fast = [(values, pattern) for _, _, pattern, values in filter(None, made)]
+    texts = iter(patterns_texts(fast))
+    lines = []
+    for state, one in zip(states, made, strict=True):
+        own = None if one is None else next(texts)
+        if one is None or own is None:
+            lines.append(_general_csv(state))
+        else:
+            lines.append(fill(one[0], one[1](own)))
+    return lines
+
+
 def _fast_csv(state: PressureState) -> str | None:
-    """:func:`_general_csv` of a state :func:`_gather` and ``pattern_texts`` take
-    (else None): a template per shape (:data:`_CSV_ROWS`) and which of the numbers'
-    texts go where (each line repeats the pressure and the network's, and the edges are
-    the centre line's points)."""
+    """:func:`_general_csv` of a state :func:`_made` and ``pattern_texts`` take (else
+    None)."""
+    one = _made(state)
+    if one is None:
+        return None
+    parts, pick, pattern, values = one
+    texts = pattern_texts(values, pattern)
+    return None if texts is None else fill(parts, pick(texts))
+
+
+def _made(state: PressureState) -> tuple[list[str], Callable, Pattern, list] | None:
+    """A state's lines' template parts, made once per shape (:data:`_CSV_ROWS`), which of
+    the numbers' texts go where (each line repeats the pressure and the network's, and
+    the edges are the centre line's points), its numbers' ``Pattern`` and its numbers
+    (``_gather``); None for a state the general path writes."""
     gathered = _gather(state, False)
     if gathered is None:
         return None
@@ -97,8 +130,7 @@ def _fast_csv(state: PressureState) -> str | None:
         template, pick = _csv_template(state, has_radius)
         made = _CSV_ROWS.add(key, (template_parts(template), pick, Pattern()), template)
     parts, pick, pattern = made
-    texts = pattern_texts(values, pattern)
-    return None if texts is None else fill(parts, pick(texts))
+    return parts, pick, pattern, values
 
 
 def _csv_field(value: object) -> str:

@@ -20,9 +20,17 @@ from typing import Any
 
 from tubenet_cli.network.float_texts import float_texts
 
-__all__ = ["number_texts", "negative_zero", "Pattern", "pattern_texts", "template_parts", "fill"]
+__all__ = [
+    "number_texts",
+    "negative_zero",
+    "Pattern",
+    "pattern_own",
+    "pattern_texts",
+    "patterns_texts",
+    "template_parts",
+    "fill",
+]
 
-_REPR = float.__repr__
 _NEGATIVE_ZERO = array("d", [-0.0]).tobytes()
 _DOUBLE = len(_NEGATIVE_ZERO)
 
@@ -107,27 +115,67 @@ class Pattern:
         )
 
 
-def pattern_texts(values: list, pattern: Pattern) -> tuple[str, ...] | None:
-    """:func:`number_texts` of ``values`` (the same texts), writing only the numbers
-    ``pattern`` does not find equal to an earlier one, where its repeats still hold (bit
-    for bit: no zero among them, where a sign could differ); else :func:`number_texts`,
-    and the pattern learns from the row (from its shape's second row on)."""
+def pattern_own(values: list, pattern: Pattern) -> tuple[tuple, Callable] | None:
+    """The numbers of ``values`` :func:`pattern_texts` writes (``pattern``'s others) and
+    what spreads their texts to all places, where its repeats hold (bit for bit: no zero
+    among them, where a sign could differ); else None."""
     check = pattern.check
     if check is not None:
-        repeats, repeated, others, expand = check
+        repeats, repeated, others, spread = check
         try:
             again = repeats(values)
             if again == repeated(values) and all(again):
-                own = others(values)
-                if set(map(type, own)) == {float} and math.isfinite(sum(own)):
-                    return expand(float_texts(own))  # compiled, the list at once
+                return others(values), spread
         except Exception:  # not numbers (None...): number_texts decides
             pass
+    return None
+
+
+def _finite_floats(values: Sequence) -> bool:
+    """Whether ``values`` are all finite and exactly floats (``float_texts``' own)."""
+    return set(map(type, values)) == {float} and math.isfinite(sum(values))
+
+
+def pattern_texts(values: list, pattern: Pattern) -> tuple[str, ...] | None:
+    """:func:`number_texts` of ``values`` (the same texts), writing only the numbers
+    ``pattern`` does not find equal to an earlier one, where its repeats still hold
+    (:func:`pattern_own`); else :func:`number_texts`, and the pattern learns from the row
+    (from its shape's second row on)."""
+    found = pattern_own(values, pattern)
+    if found is not None and _finite_floats(found[0]):
+        return found[1](float_texts(found[0]))
     texts = number_texts(values)
     if texts is not None:
         if pattern.met:
             pattern.learn(values)
         pattern.met = True
+    return texts
+
+
+def patterns_texts(rows: Sequence[tuple[list, Pattern]]) -> list[tuple[str, ...] | None]:
+    """:func:`pattern_texts` of each row's values and pattern, in their order, the numbers
+    of the rows whose repeats hold written together (one :func:`.float_texts.float_texts`
+    of them all, the rows of a batch)."""
+    texts: list[tuple[str, ...] | None] = [None] * len(rows)
+    pending: list[tuple[int, int, Callable]] = []  # (row, its numbers, its spreading)
+    numbers: list[float] = []
+    for i, (values, pattern) in enumerate(rows):
+        found = pattern_own(values, pattern)
+        if found is None:
+            texts[i] = pattern_texts(values, pattern)  # the exact way (and learnt from)
+        else:
+            pending.append((i, len(found[0]), found[1]))
+            numbers += found[0]
+    if not pending:
+        return texts
+    if not _finite_floats(numbers):  # one row's not: each on its own
+        for i, _, _ in pending:
+            texts[i] = pattern_texts(*rows[i])
+        return texts
+    written, at = float_texts(numbers), 0
+    for i, count, spread in pending:
+        texts[i] = spread(written[at : at + count])
+        at += count
     return texts
 
 

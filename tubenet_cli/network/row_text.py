@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from itertools import repeat
 from operator import mul
 from typing import Any
@@ -17,13 +18,19 @@ import numpy as np
 from tubenet_cli.json_text import scalar_text, value_text
 from tubenet_cli.network.predict import PressureState
 from tubenet_cli.network.pressure_row import _side
-from tubenet_cli.network.row_numbers import Pattern, fill, pattern_texts, template_parts
+from tubenet_cli.network.row_numbers import (
+    Pattern,
+    fill,
+    pattern_texts,
+    patterns_texts,
+    template_parts,
+)
 from tubenet_cli.notices import as_dict
 from tubenet_cli.units import display
 
 _r = display  # SI -> the output unit at full precision; None for missing or infinite values
 
-__all__ = ["row_text", "NETWORK_KEYS", "TUBE_KEYS", "NEW_LINE"]
+__all__ = ["row_text", "rows_text", "NETWORK_KEYS", "TUBE_KEYS", "NEW_LINE"]
 
 
 NEW_LINE = tuple("\n" + "  " * k for k in range(16))  # a new line at nesting k
@@ -308,10 +315,37 @@ def row_text(state: PressureState) -> str:
     return _general_row(state) if text is None else text
 
 
+def rows_text(states: Sequence[PressureState]) -> list[str]:
+    """:func:`row_text` of each state (the rows of a batch), the numbers of the rows
+    :func:`_fast_row` writes written together (:func:`.row_numbers.patterns_texts`)."""
+    made = [_made(state) for state in states]
+    fast = [(values, pattern) for _, pattern, values in filter(None, made)]
+    texts = iter(patterns_texts(fast))
+    rows = []
+    for state, one in zip(states, made, strict=True):
+        own = None if one is None else next(texts)
+        if one is None or own is None:
+            rows.append(_general_row(state))
+        else:
+            rows.append(fill(one[0], own))
+    return rows
+
+
 def _fast_row(state: PressureState) -> str | None:
     """:func:`row_text` of a state whose numbers are all finite and of a float's value (the
-    common case), else None (:func:`_gather`, :func:`.row_numbers.pattern_texts`): the
-    row's template, made once per shape (:data:`_ROWS`), given the texts of its numbers."""
+    common case), else None (:func:`_made`, :func:`.row_numbers.pattern_texts`)."""
+    one = _made(state)
+    if one is None:
+        return None
+    parts, pattern, values = one
+    texts = pattern_texts(values, pattern)
+    return None if texts is None else fill(parts, texts)
+
+
+def _made(state: PressureState) -> tuple[list[str], Pattern, list] | None:
+    """The parts of the template of a state's row shape, made once per shape
+    (:data:`_ROWS`), its numbers' :class:`.row_numbers.Pattern` and its numbers
+    (:func:`_gather`); None for a state the general path writes."""
     gathered = _gather(state, True)
     if gathered is None:
         return None
@@ -321,8 +355,7 @@ def _fast_row(state: PressureState) -> str | None:
     if made is None:
         template = _row_template(state, has_radius, notices)
         made = _ROWS.add(key, [template_parts(template), Pattern()], template)
-    texts = pattern_texts(values, made[1])
-    return None if texts is None else fill(made[0], texts)
+    return made[0], made[1], values
 
 
 _THOUSAND = repeat(1e3)  # map(mul, xs, _THOUSAND): [x * 1e3 for x in xs]
