@@ -102,3 +102,14 @@ def test_a_writer_that_disagrees_with_repr_is_not_used(monkeypatch):
     monkeypatch.setattr(module, "_compiled", lambda: None)  # no compiled writer at all
     monkeypatch.setattr(module, "_checked", False)
     assert float_texts(values) == list(map(repr, values))
+
+
+def test_a_list_of_ordinary_numbers_is_written_by_the_compiled_writer_alone(compiled, monkeypatch):
+    def unwanted(x):
+        raise AssertionError(f"repr of {x!r}")
+
+    monkeypatch.setattr(module, "_REPR", unwanted)
+    values = [1.2345678901234567, -0.0, 0.0, 1e-300, 1e300, 123.5, 1e-4, 6.02e23]
+    assert float_texts(values) == [float.__repr__(x) for x in values]
+    with pytest.raises(AssertionError, match="repr of 5e-07"):
+        float_texts([*values, 5e-07])

@@ -1,17 +1,17 @@
 """The texts of many finite floats at once, each ``float.__repr__``'s (what ``json``
 writes): :func:`float_texts`, by ``pydantic_core.to_json`` of the whole list (compiled
-shortest round-trip digits, about a quarter of the time of ``repr`` one at a time) where
-its text is ``repr``'s, else by ``repr``.
+shortest round-trip digits: about 0.06 us a number against ``repr``'s 0.3-0.5 us)
+where its text is ``repr``'s, else by ``repr``.
 
 ``pydantic_core`` (a dependency of pydantic's) writes a float as ``repr`` does but for
 1e-9 <= |x| < 1e-4: ``5e-7`` and ``0.00005`` where ``repr`` writes ``5e-07`` and
 ``5e-05``. Where a list's text holds either form (:func:`_odd`: an exponent of one digit
 after ``e-``, or ``0.0000``, which may also be a false alarm as in ``10.00001``), the
-numbers of that form (:func:`_odd_text`) are written by ``repr``; every number is if the
-first call's probe (:func:`_agrees`: each decimal exponent, both signs, zeros, the
-extremes) finds a text that differs after that (another version of ``pydantic_core``)
-or there is no ``pydantic_core``. ``tests/network/test_float_texts.py`` compares the
-two on random doubles.
+numbers of that form (:func:`_odd_text`) are written by ``repr``. The compiled writer is
+tried once :data:`_WARM` numbers have been written, and used only if its texts of a probe
+(:func:`_agrees`: the decimal exponents, both signs, zeros, the extremes) are ``repr``'s
+after that (another version of ``pydantic_core`` may differ), else ``repr`` writes all.
+``tests/network/test_float_texts.py`` compares the two on random doubles.
 """
 
 from __future__ import annotations
@@ -23,10 +23,8 @@ __all__ = ["float_texts"]
 
 _REPR = float.__repr__
 _ONE_DIGIT = re.compile(rb"e-[0-9][],]")  # a one-digit negative exponent: repr writes two
-_FOUR_ZEROS = b"0.0000"  # a decimal below 1e-4: repr writes an exponent
-
-
 _ONE_DIGIT_TEXT = re.compile(r"e-[0-9]$")
+_FOUR_ZEROS = b"0.0000"  # a decimal below 1e-4: repr writes an exponent
 
 
 def _odd(data: bytes) -> bool:
