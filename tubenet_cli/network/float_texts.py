@@ -77,9 +77,10 @@ def _texts(to_json: Callable[[object], bytes], values: Sequence[float]) -> list[
     return texts
 
 
-_WARM = 20_000
-"""Numbers written by ``repr`` before the compiled writer is tried (its first call costs
-about 4 ms, as many as ``repr`` writes 13 000 numbers in: a short output never pays it)."""
+_WARM = 5000
+"""Numbers written by ``repr`` before the compiled writer is tried: its probe costs about
+1.6 ms in the CLI (the writer's first call 3 ms more where pydantic is not yet loaded),
+what it saves on about 6000 numbers; a short output never pays it."""
 _fast: Callable[[object], bytes] | None = None
 _checked = False
 _written = 0
