@@ -131,7 +131,8 @@ def test_negative_zero_is_found_only_where_a_number_starts():
 
 @pytest.mark.parametrize(
     "template",
-    ["%s", "a %s b %s", "%%s %s %%%s 100%%", "no numbers", "%s%s", "", '"x": %s,\n  "y": %s'],
+    ["%s", "a %s b %s", "%%s %s %%%s 100%%", "no numbers", "%s%s", "", '"x": %s,\n  "y": %s']
+    + ["a%%sb", "%%%s", "%s%%", "%s %%s %s"],  # a literal % before an s: not a slot
 )
 def test_a_filled_template_is_its_percent_text(template):
     texts = tuple(f"<{k}>" for k in range(template.replace("%%", "").count("%s")))
@@ -143,5 +144,7 @@ def test_a_filled_template_is_its_percent_text(template):
 def test_a_template_of_other_marks_is_refused():
     with pytest.raises(ValueError):
         template_parts("%d")
+    with pytest.raises(ValueError):
+        template_parts("%s %d %s")
     with pytest.raises(ValueError):
         fill(template_parts("%s %s"), ("1",))

@@ -182,6 +182,16 @@ def patterns_texts(rows: Sequence[tuple[list, Pattern]]) -> list[tuple[str, ...]
 def template_parts(template: str) -> list[str]:
     """A ``%s`` template's literal pieces (``%%`` as ``%``) with an empty slot between each
     two: :func:`fill` of the texts is ``template % texts``."""
+    pieces = template.split("%s")  # each % that of a %s (no %%: no literal %), else
+    if "%%" in template or template.count("%") != len(pieces) - 1:  # one % at a time
+        pieces = _pieces(template)
+    parts = [""] * (2 * len(pieces) - 1)
+    parts[::2] = pieces
+    return parts
+
+
+def _pieces(template: str) -> list[str]:
+    """A ``%s`` template's literal pieces (``%%`` as ``%``), between its ``%s``."""
     pieces, piece, at = [], [], 0
     while (mark := template.find("%", at)) >= 0:
         piece.append(template[at:mark])
@@ -196,9 +206,7 @@ def template_parts(template: str) -> list[str]:
         at = mark + 2
     piece.append(template[at:])
     pieces.append("".join(piece))
-    parts = [""] * (2 * len(pieces) - 1)
-    parts[::2] = pieces
-    return parts
+    return pieces
 
 
 def fill(parts: list[str], texts: Sequence[str]) -> str:
