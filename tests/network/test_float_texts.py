@@ -48,11 +48,14 @@ def test_the_compiled_writer_is_tried_once_many_numbers_are_written(monkeypatch)
     monkeypatch.setattr(module, "_written", 0)
     monkeypatch.setattr(module, "_checked", False)
     values = [0.1 * k for k in range(1000)]
-    for _ in range(module._WARM // 1000):
+    for _ in range(module._WARM // 1000 - 1):
         assert float_texts(values) == list(map(repr, values))
     assert not module._checked
     with pytest.raises(AssertionError, match="tried"):
-        float_texts(values)
+        float_texts(values)  # the one that reaches _WARM
+    monkeypatch.setattr(module, "_written", 0)
+    with pytest.raises(AssertionError, match="tried"):
+        float_texts([0.5] * module._WARM)  # one list as long: at once
 
 
 @pytest.mark.parametrize("size", [1, 2, 7, 40])

@@ -91,8 +91,8 @@ def float_texts(values: Sequence[float]) -> list[str]:
     infinities, subclasses and other types are the caller's to keep out)."""
     global _fast, _checked, _written
     if not _checked:
+        _written += len(values)
         if _written < _WARM:
-            _written += len(values)
             return list(map(_REPR, values))
         compiled = _compiled()
         _fast = compiled if compiled is not None and _agrees(compiled) else None

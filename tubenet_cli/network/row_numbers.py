@@ -36,9 +36,9 @@ _DOUBLE = len(_NEGATIVE_ZERO)
 
 
 def number_texts(values: list) -> tuple[str, ...] | None:
-    """The text of each of ``values``, each distinct number written once (``repr`` of
-    their list: each one's ``float.__repr__``); None unless all are finite and the
-    distinct ones floats.
+    """The text of each of ``values``, each distinct number written once (each one's
+    ``float.__repr__``, by :func:`.float_texts.float_texts`); None unless all are finite
+    and the distinct ones floats.
 
     Values equal as numbers share an entry: an integer or numpy scalar equal to a float
     has that float's text, which is what ``_r`` (``float(x * factor)``) writes for it.
@@ -50,7 +50,7 @@ def number_texts(values: list) -> tuple[str, ...] | None:
         distinct = list(dict.fromkeys(values))
         if set(map(type, distinct)) != {float}:
             return None
-        texts = dict(zip(distinct, repr(distinct)[1:-1].split(", "), strict=True))
+        texts = dict(zip(distinct, float_texts(distinct), strict=True))
         if 0.0 in texts and negative_zero(values):  # each zero its own sign's text
             return tuple(repr(float(x)) if x == 0.0 else texts[x] for x in values)
     except Exception:  # not numbers (None...): the general path's
