@@ -99,12 +99,15 @@ def test_rows_of_random_doubles_of_every_magnitude_are_their_json_and_csv_texts(
 
 @pytest.mark.parametrize("which", [_open, _rolled])
 @pytest.mark.parametrize("seed", range(3))
-def test_rows_of_a_batch_are_their_json_and_csv_texts(which, seed, monkeypatch):
-    """``rows_text`` and ``csv_texts`` of batches of states (their numbers written together):
-    learning rows, rows whose repeats break, rows of NaN or infinities (a batch's one such
-    row written on its own) among them; each the text of its row alone."""
+@pytest.mark.parametrize("numbers", [row_text.NUMBERS, 250, 1])
+def test_rows_of_a_batch_are_their_json_and_csv_texts(which, seed, numbers, monkeypatch):
+    """``rows_text`` and ``csv_texts`` of batches of states (their numbers written together,
+    in runs of ``numbers`` numbers: the whole batch, a few rows, one): learning rows, rows
+    whose repeats break, rows of NaN or infinities (a run's one such row written on its
+    own) among them; each the text of its row alone."""
     from tubenet_cli.network import row_csv
 
+    monkeypatch.setattr(row_text, "NUMBERS", numbers)
     monkeypatch.setattr(row_text, "_ROWS", row_text._Templates())
     monkeypatch.setattr(row_csv, "_CSV_ROWS", row_text._Templates())
     rng = random.Random(100 + seed)
@@ -122,3 +125,16 @@ def test_rows_of_a_batch_are_their_json_and_csv_texts(which, seed, monkeypatch):
     finite = [s for s in states if row_text._fast_row(s) is not None]
     assert len(finite) > 20
     assert row_text.rows_text(finite[:30]) == [_reference(state) for state in finite[:30]]
+
+
+def test_a_batch_is_made_in_runs_of_a_bounded_count_of_numbers(monkeypatch):
+    monkeypatch.setattr(row_text, "NUMBERS", 10)
+    sizes = {"a": 4, "b": 7, "c": None, "d": 12, "e": 1}
+
+    def made(state):
+        return None if sizes[state] is None else ("parts", [0.5] * sizes[state])
+
+    runs = list(row_text.runs(list(sizes), made))
+    assert [[state for state, _ in run] for run in runs] == [["a", "b"], ["c", "d"], ["e"]]
+    assert [one for run in runs for _, one in run] == [made(s) for s in sizes]
+    assert list(row_text.runs([], made)) == []

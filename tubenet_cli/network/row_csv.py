@@ -18,7 +18,7 @@ from tubenet_cli.network.row_numbers import (
     patterns_texts,
     template_parts,
 )
-from tubenet_cli.network.row_text import _S, NETWORK_KEYS, TUBE_KEYS, _gather, _Templates
+from tubenet_cli.network.row_text import _S, NETWORK_KEYS, TUBE_KEYS, _gather, _Templates, runs
 
 __all__ = ["csv_text", "csv_texts", "CSV_COLUMNS", "CSV_HEADER"]
 
@@ -88,17 +88,18 @@ _CSV_ROWS = _Templates()  # a pressure's shape -> (its lines' template parts, pi
 
 def csv_texts(states: Sequence[PressureState]) -> list[str]:
     """:func:`csv_text` of each state (the pressures of a batch), the numbers of those
-    :func:`_fast_csv` writes written together (:func:`.row_numbers.patterns_texts`)."""
-    made = [_made(state) for state in states]
-    fast = [(values, pattern) for _, _, pattern, values in filter(None, made)]
-    texts = iter(patterns_texts(fast))
+    :func:`_fast_csv` writes written together (:func:`.row_numbers.patterns_texts`), up
+    to ``row_text.NUMBERS`` of them at a time (``row_text.runs``)."""
     lines = []
-    for state, one in zip(states, made, strict=True):
-        own = None if one is None else next(texts)
-        if one is None or own is None:
-            lines.append(_general_csv(state))
-        else:
-            lines.append(fill(one[0], one[1](own)))
+    for run in runs(states, _made):
+        fast = [(one[3], one[2]) for _, one in run if one is not None]
+        texts = iter(patterns_texts(fast))
+        for state, one in run:
+            own = None if one is None else next(texts)
+            if one is None or own is None:
+                lines.append(_general_csv(state))
+            else:
+                lines.append(fill(one[0], one[1](own)))
     return lines
 
 

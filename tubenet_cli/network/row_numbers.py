@@ -1,13 +1,14 @@
 """The texts of a row's numbers and the templates they fill (``row_text``, ``row_csv``).
 
-:func:`number_texts` writes each distinct number of a row once (``repr`` of their list).
-:func:`pattern_texts` does the same without finding the distinct ones: a row shape's
-:class:`Pattern` remembers which of its numbers have equalled an earlier one in every row
-so far (a sweep's identical tubes, a stiffness written twice, the unrolled centre line of
-a state not rolled), checks that they still do, and writes only the others (:func:`.float_texts.float_texts`,
-the list at once); where one
-does not, the row is written by :func:`number_texts` and the pattern forgets it. A
-template is kept as its literal pieces (:func:`template_parts`), filled by one ``join``.
+:func:`number_texts` writes each distinct number of a row once. :func:`pattern_texts`
+does the same without finding the distinct ones: a row shape's :class:`Pattern`
+remembers which of its numbers have equalled an earlier one in every row so far (a
+sweep's identical tubes, a stiffness written twice, the unrolled centre line of a state
+not rolled), checks that they still do, and writes only the others; where one does not,
+the row is written by :func:`number_texts` and the pattern forgets it.
+:func:`patterns_texts` does it for the rows of a batch, their numbers written together.
+Numbers are written by :func:`.float_texts.float_texts` (a list at once). A template is
+kept as its literal pieces (:func:`template_parts`), filled by one ``join``.
 """
 
 from __future__ import annotations

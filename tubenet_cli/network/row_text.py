@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from itertools import repeat
 from operator import mul
 from typing import Any
@@ -317,18 +317,39 @@ def row_text(state: PressureState) -> str:
 
 def rows_text(states: Sequence[PressureState]) -> list[str]:
     """:func:`row_text` of each state (the rows of a batch), the numbers of the rows
-    :func:`_fast_row` writes written together (:func:`.row_numbers.patterns_texts`)."""
-    made = [_made(state) for state in states]
-    fast = [(values, pattern) for _, pattern, values in filter(None, made)]
-    texts = iter(patterns_texts(fast))
+    :func:`_fast_row` writes written together (:func:`.row_numbers.patterns_texts`), up
+    to :data:`NUMBERS` of them at a time (:func:`runs`)."""
     rows = []
-    for state, one in zip(states, made, strict=True):
-        own = None if one is None else next(texts)
-        if one is None or own is None:
-            rows.append(_general_row(state))
-        else:
-            rows.append(fill(one[0], own))
+    for run in runs(states, _made):
+        fast = [(one[2], one[1]) for _, one in run if one is not None]
+        texts = iter(patterns_texts(fast))
+        for state, one in run:
+            own = None if one is None else next(texts)
+            rows.append(_general_row(state) if one is None or own is None else fill(one[0], own))
     return rows
+
+
+NUMBERS = 1 << 16
+"""Numbers of rows made (gathered, their templates found) before they are written
+together (:func:`rows_text`, ``row_csv.csv_texts``): a batch of a sweep's rows at once
+(about 100 numbers each), a large network's two or three at a time (a 3000-tube row has
+33 000 numbers and may have a template of 3.5 MB of its own)."""
+
+
+def runs(states: Sequence[PressureState], made: Callable[[Any], Any]) -> Iterator[list]:
+    """``(state, made(state))`` of ``states`` in their order, in lists of up to
+    :data:`NUMBERS` numbers (``made``'s last item, or None for the general path's)."""
+    run: list[tuple[Any, Any]] = []
+    size = 0
+    for state in states:
+        one = made(state)
+        run.append((state, one))
+        size += 0 if one is None else len(one[-1])
+        if size >= NUMBERS:
+            yield run
+            run, size = [], 0
+    if run:
+        yield run
 
 
 def _fast_row(state: PressureState) -> str | None:
