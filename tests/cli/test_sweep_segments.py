@@ -110,14 +110,14 @@ def test_csv_in_segments_is_the_same_for_every_number_of_jobs(sweep):
 def test_a_failing_segment_writes_nothing(sweep, monkeypatch, tmp_path):
     import tubenet_cli.network.prediction_report as report
 
-    rows = report.row_text
+    rows = report.rows_text
 
-    def failing(state):
-        if state.pressure > 58e3:  # in the last segment, made in a child
+    def failing(states):
+        if any(state.pressure > 58e3 for state in states):  # the last segment, a child's
             raise ValueError("a row that cannot be written")
-        return rows(state)
+        return rows(states)
 
-    monkeypatch.setattr(report, "row_text", failing)
+    monkeypatch.setattr(report, "rows_text", failing)
     target = tmp_path / "out.json"
     result = CliRunner().invoke(main, ["predict", "--jobs", "2", "-o", str(target), sweep])
     assert result.exit_code != 0
