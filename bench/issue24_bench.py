@@ -55,6 +55,7 @@ sys.path.insert(0, str(HERE))
 
 from big_design import write_big_design  # noqa: E402
 from installed import installed  # noqa: E402
+from machine_speed import speed_line  # noqa: E402
 from timing import HEADER, Runs, row, run_process  # noqa: E402
 
 PY = sys.executable
@@ -210,6 +211,7 @@ def main(argv: list[str] | None = None) -> int:
     compileall.compile_dir(str(tree / "tubenet_cli"), quiet=1)
     load = os.getloadavg()
     print(f"tree {tree}; {os.cpu_count()} cores, load average {load[0]:.2f} {load[1]:.2f}")
+    print(speed_line())
     with tempfile.TemporaryDirectory() as tmp:
         python, script = PY, None
         if args.installed:
@@ -243,6 +245,7 @@ def main(argv: list[str] | None = None) -> int:
             )
     load = os.getloadavg()
     print(f"load average at the end {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
+    print(speed_line())
     return 0
 
 
