@@ -142,3 +142,23 @@ def test_no_task_starts_further_ahead_than_asked(tmp_path):
     assert started[:2] == ["started-0", "started-1"]
     assert "started-3" not in started  # 0 not taken while it ran: 2 and beyond waited
     results.close()
+
+
+def test_meanwhile_runs_here_once_the_first_children_are_started(tmp_path):
+    seen = {"calls": 0}
+
+    def work():
+        seen["calls"] += 1
+        seen["imported"] = True  # what the children started after it see
+
+    def task(k):
+        def run():
+            time.sleep(0.05)
+            return k, "imported" in seen
+
+        return run
+
+    got = list(run_forked([task(k) for k in range(4)], 2, meanwhile=work))
+    assert seen["calls"] == 1
+    assert [k for k, _ in got] == [0, 1, 2, 3]
+    assert [saw for _, saw in got] == [False, False, True, True]  # two before it, two after

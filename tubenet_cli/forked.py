@@ -41,15 +41,24 @@ def default_jobs() -> int:
 
 
 def run_forked(
-    tasks: Sequence[Callable[[], Any]], jobs: int, ahead: int | None = None
+    tasks: Sequence[Callable[[], Any]],
+    jobs: int,
+    ahead: int | None = None,
+    meanwhile: Callable[[], None] | None = None,
 ) -> Generator[Any, None, None]:
     """Each task's result, in the tasks' order, up to ``jobs`` children at a time (a
     result is given once it and those before it are done). ``ahead``: no task is started
     more than this many places beyond the first whose result is not given yet (tasks
-    begun on speculation, whose results a caller that stops early never takes)."""
+    begun on speculation, whose results a caller that stops early never takes).
+    ``meanwhile``: called here once the first children are started (work for this
+    process while they run; the children started after it see what it did)."""
     if not can_fork() or len(tasks) <= 1:
-        for task in tasks:
+        for k, task in enumerate(tasks):
+            if k == 1 and meanwhile is not None:
+                meanwhile()
             yield task()
+        if len(tasks) <= 1 and meanwhile is not None:
+            meanwhile()
         return
     for stream in (sys.stdout, sys.stderr):  # nothing buffered is written twice
         stream.flush()
@@ -66,6 +75,9 @@ def run_forked(
                 running[read] = (started, pid, bytearray())
                 selector.register(read, selectors.EVENT_READ)
                 started += 1
+            if meanwhile is not None:
+                work, meanwhile = meanwhile, None
+                work()
             for key, _ in selector.select():
                 fd = int(key.fd)  # type: ignore[call-overload]
                 index, pid, data = running[fd]

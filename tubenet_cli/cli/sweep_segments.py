@@ -39,7 +39,7 @@ WARM_SEARCH = ("numpy.ma", "scipy.linalg", "tubenet_cli.network.plot")
 imported here once before they are forked rather than in each."""
 WARM_ROLL = ("scipy.optimize",)
 """And those the rolled segments import (the first rolled state's SLSQP), imported here
-while the first searches run."""
+while the first searches run (``run_forked``'s ``meanwhile``)."""
 SEGMENT_FROM = 1000
 """Pressures of a segment at least (``network.predict.CHUNK``: a segment's states are made
 as in the whole pass); a sweep of fewer than two segments is made in one piece."""
@@ -92,7 +92,7 @@ def segmented_text(
         # search may end there; those begun above it are then let go), however soon
         # those above it end
         tasks = [job.search(k, files[k]) for k in range(len(bounds))]
-        searches = run_forked(tasks, jobs, ahead=jobs)
+        searches = run_forked(tasks, jobs, ahead=jobs, meanwhile=lambda: _imported(WARM_ROLL))
         try:
             for k, (first, end) in enumerate(bounds):
                 start, found, part = next(searches)
@@ -102,7 +102,6 @@ def segmented_text(
                 tally.merge(part)
                 if advance is not None:
                     advance(end - first)
-                _imported(WARM_ROLL)  # the first time: while the next searches run
         finally:
             searches.close()  # the searches begun above it stopped
         _imported(WARM_ROLL)
