@@ -139,3 +139,12 @@ def test_without_fork_the_segments_run_here_with_the_same_answers(sweep, outputs
     here, warnings = _run("predict", "--json", "--jobs", "2", sweep)
     assert warnings == outputs["2"][1]
     assert _worst(json.loads(outputs["2"][0]), json.loads(here)) < 1e-9
+
+
+def test_the_segments_with_most_states_to_roll_go_first():
+    bounds = segments.segment_bounds(10_000)  # ten of 1000
+    found = {k: None for k in range(5327)}  # the search touched at state 5326
+    assert segments._most_rolled_first(bounds, 5, found) == [6, 7, 8, 9, 5]
+    short = segments.segment_bounds(2400)  # 1000, 1000, 400
+    assert segments._most_rolled_first(short, 1, {1500: None}) == [1, 2]
+    assert segments._most_rolled_first(short, 0, {0: None}) == [0, 1, 2]

@@ -108,16 +108,18 @@ def segmented_text(
         for k in range(touching, len(bounds)):  # what a stopped search wrote is let go
             files[k].close()
             files[k] = _temporary()
-        rolls = run_forked(
-            [job.roll(k, files[k], start, found) for k in range(touching, len(bounds))], jobs
-        )
+        order = _most_rolled_first(bounds, touching, found)
+        rolls = run_forked([job.roll(k, files[k], start, found) for k in order], jobs)
+        parts = {}
         try:
-            for first, end in bounds[touching:]:
-                tally.merge(next(rolls))
+            for k in order:
+                parts[k] = next(rolls)
                 if advance is not None:
-                    advance(end - first)
+                    advance(bounds[k][1] - bounds[k][0])
         finally:
             rolls.close()
+        for k in sorted(parts):  # in the sweep's order
+            tally.merge(parts[k])
         for handle in files:
             handle.seek(0)
     except BaseException:
@@ -125,6 +127,19 @@ def segmented_text(
             handle.close()
         raise
     return files, tally
+
+
+def _most_rolled_first(bounds: list[tuple[int, int]], touching: int, found: dict) -> list[int]:
+    """The segments from ``touching`` up, those with the most states to roll first (the
+    longest first: the last round of a few jobs is a short one; the segment where the
+    search ended rolls from the state it found touching, the last of ``found``)."""
+    touch = max(found, default=bounds[touching][0]) if touching < len(bounds) else 0
+
+    def rolled(k: int) -> int:
+        first, end = bounds[k]
+        return end - (touch if k == touching else first)
+
+    return sorted(range(touching, len(bounds)), key=lambda k: -rolled(k))
 
 
 def _imported(names: tuple[str, ...]) -> None:
