@@ -52,13 +52,11 @@ def run_forked(
     begun on speculation, whose results a caller that stops early never takes).
     ``meanwhile``: called here once the first children are started (work for this
     process while they run; the children started after it see what it did)."""
-    if not can_fork() or len(tasks) <= 1:
-        for k, task in enumerate(tasks):
-            if k == 1 and meanwhile is not None:
-                meanwhile()
-            yield task()
-        if len(tasks) <= 1 and meanwhile is not None:
+    if not can_fork() or len(tasks) <= 1:  # here, one after the other
+        if meanwhile is not None:
             meanwhile()
+        for task in tasks:
+            yield task()
         return
     for stream in (sys.stdout, sys.stderr):  # nothing buffered is written twice
         stream.flush()

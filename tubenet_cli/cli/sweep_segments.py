@@ -104,7 +104,6 @@ def segmented_text(
                     advance(end - first)
         finally:
             searches.close()  # the searches begun above it stopped
-        _imported(WARM_ROLL)
         for k in range(touching, len(bounds)):  # what a stopped search wrote is let go
             files[k].close()
             files[k] = _temporary()
