@@ -23,7 +23,7 @@ import sys
 from collections.abc import Callable, Generator, Sequence
 from typing import Any
 
-__all__ = ["can_fork", "default_jobs", "run_forked"]
+__all__ = ["Forked", "can_fork", "default_jobs", "run_forked"]
 
 
 def can_fork() -> bool:
@@ -99,6 +99,49 @@ def run_forked(
             selector.unregister(fd)
             os.close(fd)
         selector.close()
+
+
+class Forked:
+    """One task begun now in a forked child (where ``can_fork``; else run here and now),
+    its result when asked (:meth:`result`: raised if the task raised), or let go
+    (:meth:`stop`). For work of its own alongside what this process does meanwhile."""
+
+    def __init__(self, task: Callable[[], Any]) -> None:
+        self._child: tuple[int, int] | None = None
+        self._done: tuple[bool, Any] | None = None
+        if not can_fork():
+            try:
+                self._done = (True, task())
+            except Exception as error:  # raised when the result is asked, as a child's
+                self._done = (False, error)
+            return
+        for stream in (sys.stdout, sys.stderr):  # nothing buffered is written twice
+            stream.flush()
+        self._child = _start(task)
+
+    def result(self) -> Any:
+        if self._done is None and self._child is not None:
+            read, pid = self._child
+            data = bytearray()
+            try:
+                while block := os.read(read, 1 << 20):
+                    data += block
+            finally:
+                os.close(read)
+                self._child = None
+            self._done = _finished(pid, data)
+        assert self._done is not None
+        done, value = self._done
+        if not done:
+            raise value
+        return value
+
+    def stop(self) -> None:
+        if self._child is not None:
+            read, pid = self._child
+            self._child = None
+            _stop(pid)
+            os.close(read)
 
 
 def _start(task: Callable[[], Any]) -> tuple[int, int]:

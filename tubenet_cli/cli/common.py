@@ -30,7 +30,8 @@ __all__ = [
     "emit",
     "parse_file_value",
     "check_option_pressures",
-    "fabrication_warnings",
+    "fabrication_lines",
+    "EarlyWarnings",
     "pressure_range_warnings",
     "warn",
     "write_file",
@@ -181,12 +182,50 @@ def check_option_pressures(design: Design, pressures, option: str = "--pressure"
 pressure_range_warnings = check_option_pressures  # the name main's commands call
 
 
-def fabrication_warnings(design: Design) -> None:
-    """Every fabrication problem as a warning on stderr (for ``predict``)."""
+def fabrication_lines(design: Design) -> list[str]:
+    """Every fabrication problem as a warning line (for ``predict``: :class:`EarlyWarnings`)."""
     from tubenet_cli.fabrication.preflight import as_warnings
 
-    for problem in as_warnings(fabrication_check(design, text=False, plan=False)[1]):
-        warn(str(problem))
+    return [str(p) for p in as_warnings(fabrication_check(design, text=False, plan=False)[1])]
+
+
+AHEAD_FROM = 500
+"""Tubes from which ``predict`` checks the fabrication in a forked child while it
+predicts (:class:`EarlyWarnings`): about 0.8 s of a 3000-tube network's preflight."""
+
+
+class EarlyWarnings:
+    """What ``predict`` prints on stderr before its results: the fabrication warnings
+    (what ``validate`` and ``gcode`` would refuse), then the option pressures' range
+    warnings; printed once, in that order, when called (before the first output or
+    error). For a design of :data:`AHEAD_FROM` tubes or more the fabrication check runs
+    in a forked child from the start (``forked.Forked``), alongside the prediction."""
+
+    def __init__(self, design: Design, pressures: Sequence[float] | None) -> None:
+        from tubenet_cli.forked import Forked
+
+        self.design, self.pressures, self.printed = design, pressures, False
+        self.ahead: Forked | None = None
+        self.lines: list[str] = []
+        if len(design.network.tubes) >= AHEAD_FROM:
+            self.ahead = Forked(lambda: fabrication_lines(design))
+        else:  # now, as the command always did
+            self.lines = fabrication_lines(design)
+
+    def __call__(self) -> None:
+        if self.printed:
+            return
+        self.printed = True
+        for line in self.ahead.result() if self.ahead is not None else self.lines:
+            warn(line)
+        if self.pressures is not None:  # the file's own pressures were checked as it loaded
+            pressure_range_warnings(self.design, self.pressures)
+
+    def stop(self) -> None:
+        """Let the check go unprinted (^C)."""
+        self.printed = True
+        if self.ahead is not None:
+            self.ahead.stop()
 
 
 def emit(text: Data, output: str | None) -> None:

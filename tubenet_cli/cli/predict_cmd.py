@@ -21,13 +21,12 @@ import click
 
 from tubenet_cli.cli.common import (
     MODEL_RANGE_ERRORS,
+    EarlyWarnings,
     check_option_pressures,
     emit,
-    fabrication_warnings,
     load_or_exit,
     output_format,
     parse_file_value,
-    pressure_range_warnings,
     warn,
     wrote,
 )
@@ -257,83 +256,94 @@ def predict_command(
     design = load_or_exit(design_file)
     if chosen:
         check_option_pressures(design, chosen, "--pressure")
-    fabrication_warnings(design)  # what `validate` and `gcode` would refuse, as warnings
-    if chosen is not None:  # the file's own pressures were checked as it loaded
-        pressure_range_warnings(design, chosen)
-    if not (chosen if chosen is not None else design.pressures):
-        raise click.UsageError("no pressures: give --pressure or list pressures in the design")
-    count = len(chosen if chosen is not None else design.pressures)
-    if export_file and count != 1:  # before any work: nothing is written on a refusal
-        raise click.UsageError(
-            f"--export writes one shape: give exactly one --pressure (got {count} pressures)"
-        )
-    drawing = bool(plot_file or export_file or plot3d_file)
-    if fmt in ("json", "csv") and not drawing:  # no state kept: streamed (issue 24)
-        try:
-            if jobs is None:
-                from tubenet_cli.forked import default_jobs
+    # what `validate` and `gcode` would refuse, then the option pressures' range, as
+    # warnings: printed before the first output or error (a large design's check runs in
+    # a forked child meanwhile)
+    early = EarlyWarnings(design, chosen)
+    try:
+        if not (chosen if chosen is not None else design.pressures):
+            raise click.UsageError("no pressures: give --pressure or list pressures in the design")
+        count = len(chosen if chosen is not None else design.pressures)
+        if export_file and count != 1:  # before any work: nothing is written on a refusal
+            raise click.UsageError(
+                f"--export writes one shape: give exactly one --pressure (got {count} pressures)"
+            )
+        drawing = bool(plot_file or export_file or plot3d_file)
+        if fmt in ("json", "csv") and not drawing:  # no state kept: streamed (issue 24)
+            try:
+                if jobs is None:
+                    from tubenet_cli.forked import default_jobs
 
-                jobs = default_jobs()
-            streamed, lines = _streamed(design, chosen, fmt, count, contact_model, direct, jobs)
+                    jobs = default_jobs()
+                streamed, lines = _streamed(design, chosen, fmt, count, contact_model, direct, jobs)
+            except SolverError as error:
+                raise click.ClickException(f"the cross-section solver failed: {error}") from None
+            early()
+            emit(streamed, output)
+            for line in lines:
+                warn(_wrapped(line))
+            return
+        try:
+            if count >= PROGRESS_FROM and sys.stderr.isatty():
+                from rich.console import Console
+                from rich.progress import Progress
+
+                with Progress(console=Console(stderr=True), transient=True) as bar:
+                    task = bar.add_task("predicting", total=count)
+                    prediction = predict_network(
+                        design,
+                        chosen,
+                        progress=lambda done, total: bar.update(task, completed=done),
+                        contact_model=contact_model,
+                        direct=direct,
+                    )
+            else:
+                prediction = predict_network(design, chosen, contact_model=contact_model, direct=direct)
+            prediction = roll_up(prediction, design, contact_model)  # self-contact past a full turn
+            results = evaluate_targets(design, contact_model=contact_model)
+            prediction = with_measured_sheets(prediction, design)  # the advice fits the sheet
         except SolverError as error:
             raise click.ClickException(f"the cross-section solver failed: {error}") from None
-        emit(streamed, output)
-        for line in lines:
-            warn(_wrapped(line))
-        return
-    try:
-        if count >= PROGRESS_FROM and sys.stderr.isatty():
-            from rich.console import Console
-            from rich.progress import Progress
+        from tubenet_cli.cli.progress import progress
 
-            with Progress(console=Console(stderr=True), transient=True) as bar:
-                task = bar.add_task("predicting", total=count)
-                prediction = predict_network(
-                    design,
-                    chosen,
-                    progress=lambda done, total: bar.update(task, completed=done),
-                    contact_model=contact_model,
-                    direct=direct,
-                )
+        big = drawing and len(design.network.tubes) >= DRAW_SPINNER_FROM
+        with progress(f"drawing {len(design.network.tubes)} tubes", 0, 0 if big else 1):
+            if plot_file:
+                from tubenet_cli.network.plot import write_plot
+
+                write_plot(prediction, design, plot_file)  # held: written with the other outputs
+                wrote(f"wrote {plot_file}")
+            write_shapes(prediction, design, export_file, plot3d_file)
+        body: Data
+        if fmt == "json":
+            from tubenet_cli.json_text import iter_json
+            from tubenet_cli.network.prediction_report import json_document
+
+            # streamed: each pressure's row made and written as the text goes out (a 100 000-
+            # pressure sweep is about 700 MB of JSON), the same text as json.dumps(indent=2)
+            document = json_document(prediction, targets=targets_to_dicts(results))
+            body = itertools.chain(iter_json(document), ["\n"])
+        elif fmt == "csv":
+            body = iter_csv(prediction)
         else:
-            prediction = predict_network(design, chosen, contact_model=contact_model, direct=direct)
-        prediction = roll_up(prediction, design, contact_model)  # self-contact past a full turn
-        results = evaluate_targets(design, contact_model=contact_model)
-        prediction = with_measured_sheets(prediction, design)  # the advice fits the sheet
-    except SolverError as error:
-        raise click.ClickException(f"the cross-section solver failed: {error}") from None
-    from tubenet_cli.cli.progress import progress
+            text = _render_tables(prediction, output, wide)
+            if results:
+                from tubenet_cli.cli.tables import destination, render
 
-    big = drawing and len(design.network.tubes) >= DRAW_SPINNER_FROM
-    with progress(f"drawing {len(design.network.tubes)} tubes", 0, 0 if big else 1):
-        if plot_file:
-            from tubenet_cli.network.plot import write_plot
+                text += render([_targets_table(results)], destination(output, wide))
+            body = text
+        early()
+        emit(body, output)
+        # short tubes were reported by the loader's checks, with their line (same wording)
+        for line in warning_lines(prediction, skip=("short-tubes",)):
+            warn(_wrapped(line))
 
-            write_plot(prediction, design, plot_file)  # held: written with the other outputs
-            wrote(f"wrote {plot_file}")
-        write_shapes(prediction, design, export_file, plot3d_file)
-    body: Data
-    if fmt == "json":
-        from tubenet_cli.json_text import iter_json
-        from tubenet_cli.network.prediction_report import json_document
-
-        # streamed: each pressure's row made and written as the text goes out (a 100 000-
-        # pressure sweep is about 700 MB of JSON), the same text as json.dumps(indent=2)
-        document = json_document(prediction, targets=targets_to_dicts(results))
-        body = itertools.chain(iter_json(document), ["\n"])
-    elif fmt == "csv":
-        body = iter_csv(prediction)
-    else:
-        text = _render_tables(prediction, output, wide)
-        if results:
-            from tubenet_cli.cli.tables import destination, render
-
-            text += render([_targets_table(results)], destination(output, wide))
-        body = text
-    emit(body, output)
-    # short tubes were reported by the loader's checks, with their line (same wording)
-    for line in warning_lines(prediction, skip=("short-tubes",)):
-        warn(_wrapped(line))
+    except KeyboardInterrupt:
+        early.stop()
+        raise
+    except BaseException:
+        early()
+        raise
 
 
 COMMANDS = [predict_command]
