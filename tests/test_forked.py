@@ -162,3 +162,28 @@ def test_meanwhile_runs_here_once_the_first_children_are_started(tmp_path):
     assert seen["calls"] == 1
     assert [k for k, _ in got] == [0, 1, 2, 3]
     assert [saw for _, saw in got] == [False, False, True, True]  # two before it, two after
+
+
+def test_a_forked_task_gives_its_result_when_asked():
+    from tubenet_cli.forked import Forked
+
+    started = time.monotonic()
+    task = Forked(lambda: (time.sleep(0.2), os.getpid())[1])
+    assert time.monotonic() - started < 0.15  # begun, not waited for
+    pid = task.result()
+    assert pid != os.getpid() and task.result() == pid  # asked again: the same
+    assert _children() == []
+
+
+def test_a_forked_task_raises_when_asked_and_stops_when_let_go():
+    from tubenet_cli.forked import Forked
+
+    def fails():
+        raise ValueError("no such check")
+
+    failing = Forked(fails)
+    with pytest.raises(ValueError, match="no such check"):
+        failing.result()
+    slow = Forked(lambda: time.sleep(30))
+    slow.stop()
+    assert _children() == []
