@@ -298,7 +298,9 @@ def predict_command(
                         direct=direct,
                     )
             else:
-                prediction = predict_network(design, chosen, contact_model=contact_model, direct=direct)
+                prediction = predict_network(
+                    design, chosen, contact_model=contact_model, direct=direct
+                )
             prediction = roll_up(prediction, design, contact_model)  # self-contact past a full turn
             results = evaluate_targets(design, contact_model=contact_model)
             prediction = with_measured_sheets(prediction, design)  # the advice fits the sheet
