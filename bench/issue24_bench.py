@@ -5,7 +5,10 @@ the process and of the children it forks, which the load of a shared machine doe
 stretch) and peak memory of cold whole processes (``timing.run_process``; for the sweeps
 and the rows with a memory target, the larger of the largest process's peak RSS and the
 process tree's summed PSS), and whether each target is met on the wall median and on
-the CPU median. The long sweeps are made in segments on every core the process may use
+the CPU median. The last column, ``loop``, is the median CPU seconds of
+``machine_speed.py``'s fixed loop, run alone just before each run of the row: how fast the
+machine was while the row ran (0.18-0.20 s at its fastest; the row's times scale with it).
+The section ratio is taken pair by pair (:func:`paired`). The long sweeps are made in segments on every core the process may use
 (``predict --jobs``' default, ``cli/sweep_segments.py``); a row with ``--jobs 1`` gives
 the same sweep a segment at a time. Inputs are written to a temporary directory:
 
@@ -44,6 +47,7 @@ from __future__ import annotations
 import argparse
 import compileall
 import os
+import statistics
 import sys
 import tempfile
 from collections.abc import Callable
@@ -55,7 +59,7 @@ sys.path.insert(0, str(HERE))
 
 from big_design import write_big_design  # noqa: E402
 from installed import installed  # noqa: E402
-from machine_speed import speed_line  # noqa: E402
+from machine_speed import loop_alone, speed_line  # noqa: E402
 from timing import HEADER, Runs, row, run_process  # noqa: E402
 
 PY = sys.executable
@@ -183,6 +187,25 @@ def _rows(inputs: dict[str, Path], quick: bool) -> list[tuple[str, list[str], st
     return rows
 
 
+def paired(
+    ours: Callable[[], Runs], paper_argv: list[str], n: int, cwd: str
+) -> tuple[Runs, Runs, float, float]:
+    """The section ratio from ``n`` pairs of runs, tubenet's then the paper's script, one
+    after the other: (tubenet's runs, the paper's, the median of the pairs' wall ratios,
+    the median of their CPU ratios). This machine's speed moves by up to 2x from one
+    minute to the next (``machine_speed.py``); the two processes of a pair see the same
+    phase, where a block of one then a block of the other did not (session 11: 7.5x in a
+    slow minute, 12.6x in another, from the blocks)."""
+    mine = theirs = Runs((), (), 0)
+    walls, cpus = [], []
+    for _ in range(n):
+        ours_now, paper_now = ours(), run_process(paper_argv, 1, cwd=cwd)
+        walls.append(paper_now.wall[0] / ours_now.wall[0])
+        cpus.append(paper_now.cpu[0] / ours_now.cpu[0])
+        mine, theirs = mine.merged(ours_now), theirs.merged(paper_now)
+    return mine, theirs, statistics.median(walls), statistics.median(cpus)
+
+
 def _runner(tree: Path | None, script: Path | None = None) -> Callable[..., Runs]:
     """Run ``python -m tubenet_cli ARGS`` from ``tree`` (its package first on the path), or
     the console script ``script`` of an install (``--installed``) from a neutral folder."""
@@ -219,29 +242,32 @@ def main(argv: list[str] | None = None) -> int:
             print(f"installed layout: {script}")
         run = _runner(args.tree, script)
         inputs = _inputs(Path(tmp))
-        print(HEADER)
-        section = None
+        print(f"{HEADER} loop")
+        section_args = None
         for name, tubenet_args, target, limit in _rows(inputs, args.quick):
             if args.only and args.only not in name:
                 continue
             whole = "sweep" in name or "MB" in target  # the process tree's memory too
+            loops = [loop_alone()]
             try:
-                first = run(tubenet_args, 1, whole)
+                runs = run(tubenet_args, 1, whole)
             except RuntimeError as error:
                 print(f"{name:<46} failed: {error}"[:160], flush=True)
                 continue
-            more = run(tubenet_args, (args.n if first.median < 5 else args.n_slow) - 1, whole)
-            runs = first.merged(more)
-            section = runs if name.startswith("section") else section
-            print(row(name, runs, target, limit), flush=True)
-        if section is not None:
-            paper = run_process([str(python), str(HERE / "paper_script.py")], args.n, cwd=tmp)
+            for _ in range((args.n if runs.median < 5 else args.n_slow) - 1):
+                loops.append(loop_alone())
+                runs = runs.merged(run(tubenet_args, 1, whole))
+            section_args = tubenet_args if name.startswith("section") else section_args
+            print(f"{row(name, runs, target, limit)} {statistics.median(loops):.3f}", flush=True)
+        if section_args is not None:
+            paper_argv = [str(python), str(HERE / "paper_script.py")]
+            ours, paper, walls, cpus = paired(lambda: run(section_args, 1), paper_argv, args.n, tmp)
+            print(row("  section, paired runs", ours, ""))
             print(row("paper's script (Supp. H), 100 steps", paper, ""))
-            ratio, ratio_cpu = paper.median / section.median, paper.cpu_median / section.cpu_median
             print(
-                f"{'  paper / tubenet, whole processes':<46} {ratio:>8.2f}x "
-                f"{'(CPU: ' + format(ratio_cpu, '.2f') + 'x)':>28}  {'>= 10x':<18} "
-                f"{'yes' if ratio >= 10 else 'NO':<4} {'yes' if ratio_cpu >= 10 else 'NO'}"
+                f"{'  paper / tubenet, pair by pair (median)':<46} {walls:>8.2f}x "
+                f"{'(CPU: ' + format(cpus, '.2f') + 'x)':>28}  {'>= 10x':<18} "
+                f"{'yes' if walls >= 10 else 'NO':<4} {'yes' if cpus >= 10 else 'NO'}"
             )
     load = os.getloadavg()
     print(f"load average at the end {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")

@@ -48,6 +48,11 @@ def _forked(count: int) -> list[float]:
     return out
 
 
+def loop_alone() -> float:
+    """The loop's CPU seconds, alone (in a forked process where there is ``os.fork``)."""
+    return _forked(1)[0] if hasattr(os, "fork") else _work()
+
+
 def speed_line() -> str:
     """One line: the loop alone, and two at once (CPU s of each)."""
     if not hasattr(os, "fork"):

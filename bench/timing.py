@@ -3,7 +3,10 @@
 Each run is a fresh process (``subprocess.Popen`` + ``os.wait4``), so start-up is
 included and nothing is cached between runs; ``wait4`` gives that child's own CPU
 time (user + sys, with that of the children it waited for: a sweep's segments) and
-peak resident memory (of the largest single process). With ``tree_memory`` the memory
+peak resident memory (of the largest single process; never below the benchmark process's
+own peak at the time: Linux carries the peak of the process a child was forked from through
+its exec, about 117 MiB in ``issue24_bench.py`` once its inputs are written, far below the
+memory targets). With ``tree_memory`` the memory
 of the whole process tree is sampled too (:func:`tree_pss_kib`, every 25 ms: the sum of
 the proportional set sizes of the process and its children, which share the pages
 they were forked with), and the peak is the larger of the two. Wall time is what the
