@@ -6,6 +6,7 @@ import json
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import click
 import pytest
@@ -89,13 +90,28 @@ def test_a_direct_solve_loads_lapack_without_the_scipy_linalg_package():
     assert "scipy.linalg" not in modules and "scipy.optimize" not in modules
 
 
-def test_the_lapack_routine_is_scipys_own():
+@pytest.mark.parametrize("name", ["gbsv", "gtsv", "ptsv", "pbtrf"])
+def test_the_lapack_routine_is_scipys_own(name):
     import numpy as np
     from scipy.linalg import get_lapack_funcs
 
     from tubenet_cli.physics.rods.lapack import gbsv as _gbsv
+    from tubenet_cli.physics.rods.lapack import routine
 
-    assert _gbsv() is get_lapack_funcs("gbsv", dtype=np.float64)
+    assert routine(name) is get_lapack_funcs(name, dtype=np.float64)
+    assert _gbsv() is routine("gbsv")
+
+
+def test_a_self_weight_load_imports_no_scipy_package():
+    # the chain's tridiagonal solves, the descent's and the fold test's LAPACK (dgtsv,
+    # dptsv, dpbtrf) come from physics.rods.lapack: scipy.linalg's imports are 0.06-0.13 s
+    finger = str(Path(__file__).resolve().parents[2] / "designs" / "finger.yaml")
+    args = ["load", finger, "--case", "cantilever", "--self-weight"]
+    modules = _modules_after([*args, "-p", "20kPa", "-f", "0.01N"])
+    assert "tubenet_cli.mechanics.equilibrium" in modules  # the probe did solve
+    linalg = {name for name in modules if name.split(".")[:2] == ["scipy", "linalg"]}
+    assert linalg <= {"scipy.linalg._flapack"}  # the extension alone, not the package
+    assert "scipy.optimize" not in modules and "scipy.sparse" not in modules
 
 
 def test_a_direct_section_imports_no_table_and_no_design_errors():

@@ -148,3 +148,46 @@ def test_the_segments_with_most_states_to_roll_go_first():
     short = segments.segment_bounds(2400)  # 1000, 1000, 400
     assert segments._most_rolled_first(short, 1, {1500: None}) == [1, 2]
     assert segments._most_rolled_first(short, 0, {0: None}) == [0, 1, 2]
+
+
+_WARM_PROBE = """
+import json, os, sys
+import tubenet_cli.forked as forked
+folder, child = sys.argv[2], forked._child
+def watched(task, write):  # in each forked child: the modules its task imported
+    before = set(sys.modules)
+    def run():
+        try:
+            return task()
+        finally:
+            with open(os.path.join(folder, str(os.getpid())), "w") as out:
+                json.dump(sorted(set(sys.modules) - before), out)
+    child(run, write)
+forked._child = watched
+from tubenet_cli.cli import run
+sys.argv = ["tubenet", "predict", "--json", "--jobs", "2", sys.argv[1]]
+try:
+    run()
+except SystemExit:
+    pass
+print(json.dumps(sorted(sys.modules)), file=sys.stderr)
+"""
+
+
+@pytest.mark.skipif(not can_fork(), reason="segments run in this process here")
+def test_the_segments_import_nothing_and_the_parent_no_scipy_package(sweep, tmp_path):
+    # what every segment would load is loaded once before they are forked (_warm_search,
+    # _warm_roll), and only that: not scipy.linalg nor scipy.optimize whole (0.25 s)
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, "-c", _WARM_PROBE, sweep, str(tmp_path)],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=True,
+    )  # fmt: skip
+    children = [json.loads(p.read_text()) for p in tmp_path.iterdir()]
+    assert len(children) >= 3  # searches, then rolled segments
+    assert [new for new in children if new] == []
+    modules = set(json.loads(done.stderr.strip().splitlines()[-1]))
+    assert "tubenet_cli.mechanics.roll_up" in modules
+    assert "scipy.linalg" not in modules and "scipy.optimize" not in modules

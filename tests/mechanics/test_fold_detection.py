@@ -82,3 +82,32 @@ def test_the_fold_test_on_the_branch():
     assert fold_ahead(system, z, 0.742, 1.0, "gamma", 0.0, tangent, eq.MAX_STEP)
     system, z, tangent = _branch_state(chain, loading, 0.3)
     assert not fold_ahead(system, z, 0.3, 1.0, "gamma", 0.0, tangent, eq.MAX_STEP)
+
+
+def test_the_banded_cholesky_test_agrees_with_scipys():
+    # fold.banded_cholesky calls scipy's dpbtrf as scipy.linalg.cholesky_banded does: the
+    # same verdict on positive definite and indefinite tridiagonal bands, either sign of
+    # the off-diagonal, and the same error type
+    from scipy.linalg import cholesky_banded
+
+    from tubenet_cli.mechanics.fold import banded_cholesky
+
+    rng = np.random.default_rng(7)
+    verdicts = set()
+    for n in (1, 2, 5, 40):
+        for shift in (-1.5, -0.2, 0.0, 0.3, 2.0):
+            off = rng.normal(0.0, 1.0, n)
+            band = np.vstack([np.append(0.0, off[1:]), 2.0 * np.abs(off) + shift + 0.1])
+            try:
+                cholesky_banded(band, check_finite=False)
+                theirs = True
+            except np.linalg.LinAlgError:
+                theirs = False
+            try:
+                banded_cholesky(band.copy())
+                ours = True
+            except np.linalg.LinAlgError:
+                ours = False
+            assert ours == theirs, (n, shift)
+            verdicts.add(ours)
+    assert verdicts == {True, False}  # both cases were met

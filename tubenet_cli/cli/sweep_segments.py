@@ -34,12 +34,11 @@ __all__ = ["SEGMENTS", "SEGMENT_FROM", "segment_bounds", "in_segments", "segment
 SEGMENTS = 16
 """A dense sweep is cut into about this many segments (more than the cores of most
 machines, so that the segments of few rolled states and of many even out)."""
-WARM_SEARCH = ("numpy.ma", "scipy.linalg", "tubenet_cli.network.plot")
-"""Modules the searches import when first used (the knots' LAPACK, the drawn sheets),
-imported here once before they are forked rather than in each."""
-WARM_ROLL = ("scipy.optimize",)
-"""And those the rolled segments import (the first rolled state's SLSQP), imported here
-while the first searches run (``run_forked``'s ``meanwhile``)."""
+WARM_SEARCH = ("numpy.ma", "tubenet_cli.network.plot", "tubenet_cli.physics.rods.warm")
+"""Modules the searches import when first used (``np.unique``'s, the drawn sheets', the
+knots'; ``tests/cli/test_sweep_segments.py`` checks that no segment imports more),
+imported here once before they are forked rather than in each; the knots' LAPACK is
+loaded here too (:func:`_warm_search`)."""
 SEGMENT_FROM = 1000
 """Pressures of a segment at least (``network.predict.CHUNK``: a segment's states are made
 as in the whole pass); a sweep of fewer than two segments is made in one piece."""
@@ -78,7 +77,7 @@ def segmented_text(
     from tubenet_cli.network.prediction_report import measured_marker
     from tubenet_cli.network.warning_report import WarningTally
 
-    _imported(WARM_SEARCH)
+    _warm_search()
     head = measured_marker(design)(stream.head)
     pressures = stream.head.pressures
     bounds = segment_bounds(len(pressures))
@@ -92,7 +91,7 @@ def segmented_text(
         # search may end there; those begun above it are then let go), however soon
         # those above it end
         tasks = [job.search(k, files[k]) for k in range(len(bounds))]
-        searches = run_forked(tasks, jobs, ahead=jobs, meanwhile=lambda: _imported(WARM_ROLL))
+        searches = run_forked(tasks, jobs, ahead=jobs, meanwhile=_warm_roll)
         try:
             for k, (first, end) in enumerate(bounds):
                 start, found, part = next(searches)
@@ -141,9 +140,25 @@ def _most_rolled_first(bounds: list[tuple[int, int]], touching: int, found: dict
     return sorted(range(touching, len(bounds)), key=lambda k: -rolled(k))
 
 
-def _imported(names: tuple[str, ...]) -> None:
-    for name in names:
+def _warm_search() -> None:
+    """What every search would load when first used, loaded here before they are forked:
+    :data:`WARM_SEARCH` and scipy's ``dgbsv`` (``physics.rods.lapack``: without the
+    ``scipy.linalg`` package, which no segment imports)."""
+    from tubenet_cli.physics.rods.lapack import gbsv
+
+    for name in WARM_SEARCH:
         importlib.import_module(name)
+    gbsv()
+
+
+def _warm_roll() -> None:
+    """What the rolled segments would load, loaded here while the first searches run
+    (``run_forked``'s ``meanwhile``): the compiled SLSQP the roll-up calls
+    (``mechanics.slsqp``: on its own for the scipy versions it knows, else through the
+    part of ``scipy.optimize`` it needs), not ``scipy.optimize`` whole (0.1-0.2 s)."""
+    from tubenet_cli.mechanics import slsqp
+
+    slsqp.direct_available()
 
 
 def _temporary() -> Any:

@@ -277,7 +277,10 @@ def solve_banded(band: np.ndarray, b: np.ndarray) -> np.ndarray:
     bits), without the wrapper's validation and batching: thousands of calls per load
     path, each about as long in the wrapper as in LAPACK at 3000 tubes (issue 24).
     """
-    from scipy.linalg.lapack import dgtsv  # 60 ms of imports: not for every predict
+    # scipy's own dgtsv, without the scipy.linalg package's imports (0.06-0.13 s)
+    from tubenet_cli.physics.rods.lapack import routine
+
+    dgtsv = routine("gtsv")
 
     if band.shape[-1] != b.shape[0]:
         raise ValueError("shapes of ab and b are not compatible.")

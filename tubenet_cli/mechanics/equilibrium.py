@@ -104,7 +104,9 @@ def _descend(
     then polished by :func:`_newton`. None for ``pull`` (a constrained saddle, not a
     minimum) or when no minimum is found.
     """
-    from scipy.linalg.lapack import dptsv
+    from tubenet_cli.physics.rods.lapack import routine  # scipy's dptsv, scipy.linalg unread
+
+    dptsv = routine("ptsv")
 
     if system.pull:
         return None

@@ -24,10 +24,23 @@ import numpy as np
 
 from tubenet_cli.mechanics.chain_equations import EquilibriumEquations
 
-__all__ = ["FOLD_STEPS", "fold_ahead"]
+__all__ = ["FOLD_STEPS", "banded_cholesky", "fold_ahead"]
 
 
 FOLD_STEPS = 4  # pseudo-arclength steps of the test, each turning a chord by ``max_step``
+
+
+def banded_cholesky(band: np.ndarray) -> None:
+    """``scipy.linalg.cholesky_banded(band, check_finite=False)`` as a test: its ``?pbtrf``
+    call (upper band storage) on scipy's own routine, without the ``scipy.linalg`` package's
+    imports (``physics.rods.lapack``); LinAlgError where ``band`` is not positive definite."""
+    from tubenet_cli.physics.rods.lapack import routine
+
+    _factor, info = routine("pbtrf")(band, lower=0, overwrite_ab=0)
+    if info > 0:
+        raise np.linalg.LinAlgError(f"{info}-th leading minor not positive definite")
+    if info < 0:
+        raise ValueError(f"illegal value in {-info}-th argument of internal pbtrf")
 
 
 def fold_ahead(
@@ -52,7 +65,6 @@ def fold_ahead(
     are required; False when a step does not converge (no conclusion) or the branch
     runs on, stable, for ``FOLD_STEPS`` steps.
     """
-    from scipy.linalg import cholesky_banded
 
     def loads(p: float) -> tuple[float, float]:
         return (p, fixed) if param == "force" else (fixed, p)
@@ -98,7 +110,7 @@ def fold_ahead(
             if ahead[-1] * t[-1] < 0:  # the load turned back: a fold, if unstable beyond
                 diag, off, _border = system.parts(z, f, g)
                 band = np.vstack([np.append(0.0, off[1:]), diag[1:]])
-                cholesky_banded(band, check_finite=False)
+                banded_cholesky(band)
                 return False  # still positive definite: not a fold
             t = ahead
     except np.linalg.LinAlgError:

@@ -1,12 +1,12 @@
-"""LAPACK ``dgbsv`` (banded LU solve) for the collocation Newton steps, loaded cheaply.
+"""LAPACK routines of scipy (``dgbsv``, ``dgtsv``, ``dptsv``, ``dpbtrf``), loaded cheaply.
 
 ``scipy.linalg.get_lapack_funcs("gbsv")`` returns the ``dgbsv`` of scipy's compiled
-wrapper ``scipy.linalg._flapack``; importing it that way runs the ``scipy.linalg``
-package's ``__init__`` (0.1-0.3 s of imports on this machine, a quarter of a
-200-point ``tubenet section --direct``: issue 12). :func:`gbsv` loads the same
-extension module directly (the same function object, checked by
-``tests/cli/test_lazy_startup.py``) and falls back to ``scipy.linalg`` if scipy's
-files are not laid out as expected.
+wrapper ``scipy.linalg._flapack``; importing it that way (or ``from scipy.linalg.lapack
+import dgtsv``) runs the ``scipy.linalg`` package's ``__init__`` (0.1-0.3 s of imports on
+this machine: a quarter of a 200-point ``tubenet section --direct``, issue 12; of every
+``tubenet load``, issue 24). :func:`routine` loads the same extension module directly
+(the same function objects, checked by ``tests/cli/test_lazy_startup.py``) and falls back
+to ``scipy.linalg`` if scipy's files are not laid out as expected.
 """
 
 from __future__ import annotations
@@ -20,22 +20,30 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["gbsv"]
+__all__ = ["gbsv", "routine"]
 
 _EXT_SUFFIXES = tuple(importlib.machinery.EXTENSION_SUFFIXES)
 
 
-@lru_cache(maxsize=1)
-def gbsv() -> Any:
-    """LAPACK ``dgbsv``: ``gbsv(kl, ku, ab, b, overwrite_ab=...)`` as in scipy (module docstring)."""
+@lru_cache(maxsize=8)
+def routine(name: str) -> Any:
+    """The double-precision LAPACK routine ``name`` (``"gbsv"``, ``"gtsv"``...) of scipy's
+    wrapper, called as scipy's own (``dgbsv(kl, ku, ab, b, overwrite_ab=...)``)."""
     try:
-        return _flapack().dgbsv
+        return getattr(_flapack(), f"d{name}")
     except (ImportError, OSError, StopIteration, AttributeError):
         from scipy.linalg import get_lapack_funcs
 
-        return get_lapack_funcs("gbsv", dtype=np.float64)
+        return get_lapack_funcs(name, dtype=np.float64)
 
 
+@lru_cache(maxsize=1)
+def gbsv() -> Any:
+    """LAPACK ``dgbsv``: ``gbsv(kl, ku, ab, b, overwrite_ab=...)`` as in scipy."""
+    return routine("gbsv")
+
+
+@lru_cache(maxsize=1)
 def _flapack() -> ModuleType:
     import os
 
