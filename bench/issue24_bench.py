@@ -1,15 +1,16 @@
 """Issue 24 benchmarks: sweeps, 3000-tube networks, geometry, start-up, design, solver.
 
 One table, the figures of issue 24's own table: wall and CPU medians (user + sys of
-the process and of the children it forks, which the load of a shared machine does not
-stretch) and peak memory of cold whole processes (``timing.run_process``; for the sweeps
+the process and of the children it forks, which other processes' load stretches less than
+wall time; the speed of this virtual machine's cores moves both, see ``loop``) and peak memory of cold whole processes (``timing.run_process``; for the sweeps
 and the rows with a memory target, the larger of the largest process's peak RSS and the
 process tree's summed PSS), and whether each target is met on the wall median and on
 the CPU median. The last column, ``loop``, is the median CPU seconds of
 ``machine_speed.py``'s fixed loop, run alone just before each run of the row: how fast the
-machine was while the row ran (0.18-0.20 s at its fastest; the row's times scale with it).
-The section ratio is taken pair by pair (:func:`paired`). The long sweeps are made in segments on every core the process may use
-(``predict --jobs``' default, ``cli/sweep_segments.py``); a row with ``--jobs 1`` gives
+machine was while the row ran (0.17-0.20 s at its fastest; the row's times scale with it).
+The section ratio is taken pair by pair (:func:`paired`). The long sweeps are made in
+segments on every core the process may use (``predict --jobs``' default,
+``cli/sweep_segments.py``); a row with ``--jobs 1`` gives
 the same sweep a segment at a time. Inputs are written to a temporary directory:
 
 - the 4-tube sweep: ``designs/grab-release.yaml`` with 4 tubes and its log sweep at
@@ -194,8 +195,8 @@ def paired(
     after the other: (tubenet's runs, the paper's, the median of the pairs' wall ratios,
     the median of their CPU ratios). This machine's speed moves by up to 2x from one
     minute to the next (``machine_speed.py``); the two processes of a pair see the same
-    phase, where a block of one then a block of the other did not (session 11: 7.5x in a
-    slow minute, 12.6x in another, from the blocks)."""
+    phase, where a block of one then a block of the other did not (session 11, in a slow
+    minute: 7.49x from the blocks, 9.5-10.2x from pairs)."""
     mine = theirs = Runs((), (), 0)
     walls, cpus = [], []
     for _ in range(n):
