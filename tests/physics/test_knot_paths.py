@@ -129,3 +129,35 @@ def test_reaches_of_a_batch_are_each_requests_own(repeat):
         rows = made[int(g)][int(p)]
         assert value == _shape_reach(rows[:2], rows[2:], w_eff, width, 0.5 * used)
     assert all(np.array_equal(a, b) for a, b in zip(made, kept, strict=True))
+
+
+@pytest.mark.parametrize("ratio", [2.0, 30.0])
+def test_a_curve_without_its_stiffness_has_the_other_figures_bit_for_bit(ratio):
+    """``section_curve(stiffness=False)`` (``tubenet section`` without ``--stiffness`` or
+    ``--contact``) solves one right-hand side fewer per LU: its every other figure is the
+    full curve's, bit for bit, through the mesh changes of 1e-3 -> 1e4; its stiffness is
+    NaN, not a number made up."""
+    from tubenet_cli.physics import section_curve
+
+    grid = np.geomspace(1e-3, 1e4, 60)
+    full = section_curve(grid, ratio, margin=False)
+    short = section_curve(grid, ratio, margin=False, stiffness=False)
+    assert len({c.nodes for c in full}) > 5  # the path crosses meshes
+    for a, b in zip(full, short, strict=True):
+        assert math.isnan(b.stiffness) and math.isfinite(a.stiffness) and a.stiffness > 0
+        for name in ("phi", "w_eff", "h_eff", "kappa0", "residual", "nodes", "steps",
+                     "newton_iterations"):  # fmt: skip
+            assert getattr(a, name) == getattr(b, name), name
+
+
+def test_a_path_without_the_torque_tangent_still_answers_it_when_read():
+    """``continue_each(torque_tangent=False)``: dy/dM* solved when first read is the one
+    of the full path (its stiffness the same number)."""
+    from tubenet_cli.physics.rods.continuation import continue_each
+
+    grid = [0.5, 5.0, 50.0]
+    full = dict(continue_each(grid, 8.0))
+    short = dict(continue_each(grid, 8.0, torque_tangent=False))
+    for k in full:
+        assert short[k].newton._torque is None
+        assert np.array_equal(full[k].newton.dy_dtorque, short[k].newton.dy_dtorque)

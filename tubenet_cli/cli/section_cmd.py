@@ -125,8 +125,11 @@ def section_command(
     need_profile = plot_path is not None
     try:
         if direct or need_profile:
-            # the contact margin is read only by the contact keys
-            sections = section_curve(points, ratio, profile=need_profile, margin=contact)
+            # the contact margin is read only by the contact keys, the stiffness by its own
+            # keys and by the contact curve's free points
+            sections = section_curve(
+                points, ratio, profile=need_profile, margin=contact, stiffness=stiffness or contact
+            )
         else:
             from tubenet_cli.cli.progress import progress
 

@@ -61,20 +61,24 @@ def section_curve(
     direct: bool = True,
     profile: bool = False,
     margin: bool = True,
+    stiffness: bool = True,
 ) -> list[CrossSection]:
     """Cross-sections at every P* of ``p_stars`` (results in the given order).
 
     ``direct=True`` (default) runs one continuation through all points;
     ``direct=False`` reads the table where possible. ``margin=False`` skips the contact
-    margin of the solved points (NaN; a caller that reads no contact).
+    margin of the solved points, ``stiffness=False`` their rotational stiffness (NaN; a
+    caller that reads no contact, no stiffness: the other figures are the same bits).
     """
     for p in p_stars:
         _validate(float(p), float(ratio))
     if not direct and not profile:
         return [cross_section(p, ratio) for p in p_stars]
     # each run of points turned into sections as it is solved (same numbers: sections_along)
-    solved = continue_each(p_stars, ratio)
-    return sections_along(solved, len(p_stars), with_profile=profile, margin=margin)
+    solved = continue_each(p_stars, ratio, torque_tangent=stiffness)
+    return sections_along(
+        solved, len(p_stars), with_profile=profile, margin=margin, stiffness=stiffness
+    )
 
 
 def cross_sections(

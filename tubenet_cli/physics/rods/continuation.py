@@ -77,10 +77,11 @@ def _check(p_star: float, ratio: float) -> None:
         )
 
 
-def _start(p_star: float, ratio: float, refine: float) -> Solution:
+def _start(p_star: float, ratio: float, refine: float, torque_tangent: bool = True) -> Solution:
     mesh = make_mesh(p_star, ratio, refine)
+    guess = linear_guess(mesh.s, p_star, ratio)
     try:
-        res = newton(mesh.s, linear_guess(mesh.s, p_star, ratio), p_star, ratio)
+        res = newton(mesh.s, guess, p_star, ratio, torque_tangent=torque_tangent)
     except NewtonFailure as exc:
         raise SolverError(p_star, ratio, f"no convergence from the linear limit ({exc})") from exc
     return Solution(p_star, ratio, mesh.s, res, 0, refine)
@@ -107,9 +108,12 @@ def _predict(sol: Solution, prev: Solution | None, dlog: float) -> np.ndarray:
 
 
 def _advance(
-    sol: Solution, prev: Solution | None, target: float, step: float
+    sol: Solution, prev: Solution | None, target: float, step: float, torque_tangent: bool = True
 ) -> tuple[Solution, Solution | None, float]:
-    """Continue ``sol`` up to ``target``; returns the solution there, its predecessor, next step."""
+    """Continue ``sol`` up to ``target``; returns the solution there, its predecessor, next step.
+
+    ``torque_tangent`` False: each Newton solve leaves dy/dM* until it is read
+    (:func:`.collocation.newton`); the path and its states are the same bits."""
     r = sol.ratio
     while sol.p_star < target * (1 - 1e-14):
         remaining = math.log(target / sol.p_star)
@@ -123,7 +127,7 @@ def _advance(
             guess = hermite_resample(sol.s, guess, mesh.s, eq.rhs(guess, p_new, r))
         phi_pred = float(guess[eq.TH_P, -1])
         try:
-            res = newton(mesh.s, guess, p_new, r)
+            res = newton(mesh.s, guess, p_new, r, torque_tangent=torque_tangent)
             if abs(res.y[eq.TH_P, -1] - phi_pred) > _MAX_PHI_JUMP:
                 raise NewtonFailure("corrected junction angle far from prediction")
         except NewtonFailure as exc:
@@ -161,11 +165,18 @@ def continue_to(
 
 
 def continue_each(
-    p_stars: Sequence[float] | np.ndarray, ratio: float, *, refine: float = 1.0
+    p_stars: Sequence[float] | np.ndarray,
+    ratio: float,
+    *,
+    refine: float = 1.0,
+    torque_tangent: bool = True,
 ) -> Iterator[tuple[int, Solution]]:
     """(k, solution at ``p_stars[k]``) along the path of :func:`continue_to` (increasing
     P*), each as soon as it is solved: a caller that keeps only what it reads of each
     (a curve's figures) holds a few solutions at a time instead of all of them.
+    ``torque_tangent`` False: for a caller that reads no stiffness, every LU solve one
+    right-hand side fewer (about 5 % of a 200-point curve; the same states, see
+    :func:`_advance`).
 
     Raises:
         SolverError: a point is out of range (before the first is yielded) or cannot be
@@ -178,11 +189,11 @@ def continue_each(
         _check(p, float(ratio))
     order = sorted(range(len(targets)), key=targets.__getitem__)
     first = targets[order[0]]
-    sol = _start(min(START_P, first), float(ratio), refine)
+    sol = _start(min(START_P, first), float(ratio), refine, torque_tangent)
     step = _STEP_INIT
     prev: Solution | None = None
     for k in order:
-        sol, prev, step = _advance(sol, prev, targets[k], step)
+        sol, prev, step = _advance(sol, prev, targets[k], step, torque_tangent)
         yield k, sol
 
 

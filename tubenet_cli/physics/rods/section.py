@@ -133,7 +133,8 @@ class CrossSection(FrozenRecord):
         w_eff: W_eff / W = 2 x_j.  h_eff: H_eff / W = y-(0) - y+(0).
         kappa0: kappa0 W of a uniform network, 2 sin(phi) / w_eff.
         stiffness: K_eff* = dM*/dphi at M* = 0 (Supp. F), units of B+/W per unit length;
-            M* is the point torque of the junction torque balance ka+ + ka-/r = M*.
+            M* is the point torque of the junction torque balance ka+ + ka-/r = M*. NaN
+            when a direct curve was asked without it (``section_curve(stiffness=False)``).
         contact_margin: max over points M of both rods (junction excluded) of
             (x_M - x_j) cos phi + (y_M - y_j) sin phi (Supp. E(1)), units of W; an
             identical neighbour is touched when contact_margin >= e_seam / (2 W). NaN
@@ -268,16 +269,20 @@ def profile_of(sol: Solution) -> SectionProfile:
     )
 
 
-def from_solution(sol: Solution, *, with_profile: bool, margin: bool = True) -> CrossSection:
+def from_solution(
+    sol: Solution, *, with_profile: bool, margin: bool = True, stiffness: bool = True
+) -> CrossSection:
     """Build the :class:`CrossSection` of a converged continuation :class:`Solution`.
 
     ``margin=False`` leaves ``contact_margin`` NaN (for callers that read no contact: the
-    margin is a third of the cost of a direct section once solved).
+    margin is a third of the cost of a direct section once solved); ``stiffness=False``
+    leaves ``stiffness`` NaN (dy/dM* is then not solved, :func:`.continuation.continue_each`).
     """
     y, s = sol.y, sol.s
     phi = float(y[eq.TH_P, -1])
     w_eff = 2.0 * float(y[eq.X_P, -1] + s[-1])  # x = u + s* (to_physical)
-    compliance = float(sol.newton.dy_dtorque[eq.TH_P, -1])  # dphi/dM*
+    # dphi/dM*
+    compliance = float(sol.newton.dy_dtorque[eq.TH_P, -1]) if stiffness else math.nan
     profile = profile_of(sol) if with_profile else None
     return CrossSection(
         p_star=sol.p_star,
@@ -308,7 +313,12 @@ def sections_of(
 
 
 def sections_along(
-    solved: Iterable[tuple[int, Solution]], count: int, *, with_profile: bool, margin: bool = True
+    solved: Iterable[tuple[int, Solution]],
+    count: int,
+    *,
+    with_profile: bool,
+    margin: bool = True,
+    stiffness: bool = True,
 ) -> list[CrossSection]:
     """:func:`sections_of` of a curve solved point by point: ``solved`` gives (k, solution
     of point k), k < ``count`` (:func:`.continuation.continue_each`). Each run of about
@@ -324,7 +334,9 @@ def sections_along(
     def flush() -> None:
         fill_residuals([sol.newton for _, sol in group])
         for k, sol in group:
-            out[k] = from_solution(sol, with_profile=with_profile, margin=margin)
+            out[k] = from_solution(
+                sol, with_profile=with_profile, margin=margin, stiffness=stiffness
+            )
         group.clear()
 
     for k, sol in solved:
