@@ -79,8 +79,8 @@ def _check(p_star: float, ratio: float) -> None:
 
 def _start(p_star: float, ratio: float, refine: float, torque_tangent: bool = True) -> Solution:
     mesh = make_mesh(p_star, ratio, refine)
-    guess = linear_guess(mesh.s, p_star, ratio)
     try:
+        guess = linear_guess(mesh.s, p_star, ratio)
         res = newton(mesh.s, guess, p_star, ratio, torque_tangent=torque_tangent)
     except NewtonFailure as exc:
         raise SolverError(p_star, ratio, f"no convergence from the linear limit ({exc})") from exc
@@ -175,7 +175,7 @@ def continue_each(
     P*), each as soon as it is solved: a caller that keeps only what it reads of each
     (a curve's figures) holds a few solutions at a time instead of all of them.
     ``torque_tangent`` False: for a caller that reads no stiffness, every LU solve one
-    right-hand side fewer (about 5 % of a 200-point curve; the same states, see
+    right-hand side fewer (about 5 % of a 200-point curve's solve; the same states, see
     :func:`_advance`).
 
     Raises:
